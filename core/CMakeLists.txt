@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: MIT
+# The freestanding core: C++14, no C++ standard library, no exceptions, no
+# RTTI. Compiling it for the host with -nostdinc++ is the host half of the
+# "freestanding" check; cmake/AvrCheck.cmake is the ATmega32 half.
+set(CRAWLERLAB_CORE_SOURCES
+    types.cpp
+    rng.cpp
+    grid_world.cpp
+    bellman.cpp
+    value_iteration.cpp
+    deterministic_model.cpp
+    policy_cycle.cpp
+    exploration.cpp
+    online_value_iteration.cpp
+    q_learning.cpp)
+list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set(CRAWLERLAB_CORE_SOURCES ${CRAWLERLAB_CORE_SOURCES} PARENT_SCOPE)
+
+add_library(crawlerlab_core STATIC ${CRAWLERLAB_CORE_SOURCES})
+add_library(CrawlerLab::core ALIAS crawlerlab_core)
+set_target_properties(crawlerlab_core PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF
+                                                 POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+target_compile_options(crawlerlab_core PRIVATE -nostdinc++ -fno-exceptions -fno-rtti -Wall -Wextra -Wpedantic)
+target_include_directories(crawlerlab_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                  $<INSTALL_INTERFACE:include/crawlerlab>)
+target_link_libraries(crawlerlab_core PUBLIC m)
+
+if(CRAWLERLAB_AVR_CHECK)
+  include(${PROJECT_SOURCE_DIR}/cmake/AvrCheck.cmake)
+endif()

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "core/q_learning.h"
+
+namespace crawlerlab {
+namespace core {
+
+QLearning::QLearning(StateId states, Value* q, ActionMask* visited)
+    : states_(states), q_(q), visited_(visited), steps_(0), pendingState_(kNoState), pendingAction_(-1) {
+    reset();
+}
+
+void QLearning::reset() {
+    for (StateId i = 0; i < states_ * kActionCount; ++i) q_[i] = options_.initialValue;
+    for (StateId s = 0; s < states_; ++s) visited_[s] = 0;
+    steps_ = 0;
+    pendingState_ = kNoState;
+}
+
+int QLearning::act(StateId s, ActionMask available, Rng& rng) {
+    if (s == pendingState_ && hasAction(available, pendingAction_)) {
+        pendingState_ = kNoState;
+        return pendingAction_;
+    }
+    return epsilonGreedyAction(q_ + s * kActionCount, available, epsilonNow(), rng);
+}
+
+Value QLearning::stateValue(StateId s, ActionMask available) const {
+    Value best = 0;
+    bool any = false;
+    for (int a = 0; a < kActionCount; ++a)
+        if (hasAction(available, a) && (!any || q_[s * kActionCount + a] > best)) {
+            best = q_[s * kActionCount + a];
+            any = true;
+        }
+    return best;
+}
+
+Value QLearning::learn(StateId s, int action, Value reward, StateId next, ActionMask nextAvailable, bool terminal,
+                       Rng& rng) {
+    ++steps_;
+    visited_[s] |= actionBit(action);
+    Value future = 0;
+    if (!terminal && nextAvailable != 0) {
+        if (options_.sarsa) {
+            pendingAction_ = epsilonGreedyAction(q_ + next * kActionCount, nextAvailable, epsilonNow(), rng);
+            pendingState_ = next;
+            future = q_[next * kActionCount + pendingAction_];
+        } else {
+            future = stateValue(next, nextAvailable);
+        }
+    }
+    Value& q = q_[s * kActionCount + action];
+    const Value error = reward + options_.gamma * future - q;
+    q += options_.alpha * error;
+    return error;
+}
+
+ActionMask QLearning::greedy(StateId s, ActionMask available) const {
+    return bestActions(q_ + s * kActionCount, available);
+}
+
+}  // namespace core
+}  // namespace crawlerlab

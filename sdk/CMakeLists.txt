@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: MIT
+# The SDK: plugin API and runtime over core/, with Qt Core. Shared, so the
+# application and every plugin use one copy of it.
+add_library(crawlerlab_sdk SHARED
+    world.cpp
+    world_file.cpp)
+add_library(CrawlerLab::sdk ALIAS crawlerlab_sdk)
+set_target_properties(crawlerlab_sdk PROPERTIES EXPORT_NAME sdk OUTPUT_NAME crawlerlab-sdk)
+target_compile_definitions(crawlerlab_sdk PRIVATE CRAWLERLAB_SDK_LIBRARY)
+target_include_directories(crawlerlab_sdk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:include/crawlerlab>)
+target_link_libraries(crawlerlab_sdk PUBLIC crawlerlab_core Qt6::Core)
+target_compile_options(crawlerlab_sdk PRIVATE -Wall -Wextra)
+
+# The presets travel inside the library, so "preset:NAME" works wherever it is installed.
+file(GLOB preset_files RELATIVE ${PROJECT_SOURCE_DIR}/worlds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/worlds/*.world.json)
+set(preset_paths ${preset_files})
+list(TRANSFORM preset_paths PREPEND ${PROJECT_SOURCE_DIR}/worlds/)
+foreach(f ${preset_files})
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/worlds/${f} PROPERTIES QT_RESOURCE_ALIAS ${f})
+endforeach()
+qt_add_resources(crawlerlab_sdk crawlerlab_presets PREFIX /crawlerlab/worlds FILES ${preset_paths})
