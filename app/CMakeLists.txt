@@ -1,1 +1,2 @@
-# app
+# SPDX-License-Identifier: MIT
+add_subdirectory(cli)

@@ -12,7 +12,8 @@ set(CRAWLERLAB_CORE_SOURCES
     policy_cycle.cpp
     exploration.cpp
     online_value_iteration.cpp
-    q_learning.cpp)
+    q_learning.cpp
+    sampling.cpp)
 list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(CRAWLERLAB_CORE_SOURCES ${CRAWLERLAB_CORE_SOURCES} PARENT_SCOPE)
 

@@ -65,5 +65,11 @@ int32_t listPolicyCycle(const DeterministicModel& m, const ActionMask* policy, c
     return n;
 }
 
+PolicyCycle greedyCycleIn(const DeterministicModel& belief, const Value* values, Value gamma,
+                          const DeterministicModel& truth, StateId from, ActionMask* policy) {
+    for (StateId s = 0; s < belief.states; ++s) policy[s] = modelGreedyActions(belief, values, gamma, s);
+    return findPolicyCycle(truth, policy, from);
+}
+
 }  // namespace core
 }  // namespace crawlerlab

@@ -33,5 +33,13 @@ PolicyCycle findPolicyCycle(const DeterministicModel& model, const ActionMask* p
 int32_t listPolicyCycle(const DeterministicModel& model, const ActionMask* policy, const PolicyCycle& cycle,
                         StateId* states, uint8_t* actions, int32_t capacity);
 
+/**
+ * The cycle of the greedy policy of `belief` with `values` (first tied action),
+ * with its rewards taken from `truth` instead: how fast a learner's current
+ * gait really is. `policy` is scratch for belief.states masks.
+ */
+PolicyCycle greedyCycleIn(const DeterministicModel& belief, const Value* values, Value gamma,
+                          const DeterministicModel& truth, StateId from, ActionMask* policy);
+
 }  // namespace core
 }  // namespace crawlerlab

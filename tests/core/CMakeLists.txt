@@ -2,4 +2,10 @@
 crawlerlab_add_test(core_tests
   SOURCES
     rng_test.cpp
+    rng_exploration_test.cpp
+    grid_world_test.cpp
+    value_iteration_test.cpp
+    policy_cycle_test.cpp
+    online_value_iteration_test.cpp
+    q_learning_test.cpp
   LIBS crawlerlab_core)

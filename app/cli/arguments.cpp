@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "arguments.h"
+
+#include <cmath>
+
+namespace crawlerlab::cli {
+
+Arguments::Arguments(const QStringList& args, const QSet<QString>& valued, const QSet<QString>& flags) {
+    for (int i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        if (!a.startsWith("--")) {
+            positional_ << a;
+            continue;
+        }
+        QString name = a.mid(2), value;
+        const int eq = name.indexOf('=');
+        const bool inlineValue = eq >= 0;
+        if (inlineValue) {
+            value = name.mid(eq + 1);
+            name = name.left(eq);
+        }
+        if (flags.contains(name) && !inlineValue) {
+            flags_.insert(name);
+        } else if (valued.contains(name)) {
+            if (!inlineValue) {
+                if (i + 1 >= args.size()) throw UsageError(QString("option --%1 needs a value").arg(name));
+                value = args[++i];
+            }
+            values_[name] = value;
+        } else {
+            throw UsageError(QString("unknown option --%1").arg(name));
+        }
+    }
+}
+
+QString Arguments::text(const QString& option, const QString& fallback) const {
+    return values_.value(option, fallback);
+}
+
+double Arguments::number(const QString& option, double fallback, double low, double high) const {
+    if (!values_.contains(option)) return fallback;
+    bool ok = false;
+    const double v = values_[option].toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        throw UsageError(QString("--%1: expected a number, got \"%2\"").arg(option, values_[option]));
+    if (v < low || v > high)
+        throw UsageError(QString("--%1: %2 is out of range [%3, %4]").arg(option).arg(v).arg(low).arg(high));
+    return v;
+}
+
+long long Arguments::integer(const QString& option, long long fallback, long long low, long long high) const {
+    if (!values_.contains(option)) return fallback;
+    bool ok = false;
+    const long long v = values_[option].toLongLong(&ok);
+    if (!ok) throw UsageError(QString("--%1: expected a whole number, got \"%2\"").arg(option, values_[option]));
+    if (v < low || v > high)
+        throw UsageError(QString("--%1: %2 is out of range [%3, %4]").arg(option).arg(v).arg(low).arg(high));
+    return v;
+}
+
+}  // namespace crawlerlab::cli

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+#include <QStringList>
+
+namespace crawlerlab::cli {
+
+/** Each returns the process exit code; they throw UsageError for a bad command line. */
+int solveCommand(const QStringList& args);
+int evaluateCommand(const QStringList& args);
+int learnCommand(const QStringList& args);
+
+/** Prints `text` to stdout / stderr as UTF-8. */
+void out(const QString& text);
+void err(const QString& text);
+
+}  // namespace crawlerlab::cli

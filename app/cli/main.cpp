@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// crawlerlab-cli: every result the GUI shows, headless (DESIGN.md, "Command line").
+#include <QCoreApplication>
+#include <cstdio>
+
+#include "arguments.h"
+#include "commands.h"
+
+using namespace crawlerlab::cli;
+
+namespace {
+const char* const kUsage =
+    "usage:\n"
+    "  crawlerlab-cli solve    WORLD [--gamma G] [--sweep sync|inplace] [--theta T] [--max-sweeps N] [--json]\n"
+    "  crawlerlab-cli evaluate WORLD [--policy random|FILE] [--gamma G] [--sweep sync|inplace] [--theta T]\n"
+    "                          [--max-sweeps N] [--json]\n"
+    "  crawlerlab-cli learn    WORLD|crawler[:PRESET] --algorithm valueiteration|qlearning|sarsa\n"
+    "                          [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]\n"
+    "                          [--csv FILE] [--json] [--quiet]\n"
+    "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
+    "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n";
+}  // namespace
+
+namespace crawlerlab::cli {
+void out(const QString& text) {
+    std::fputs(text.toUtf8().constData(), stdout);
+    std::fflush(stdout);
+}
+void err(const QString& text) {
+    std::fputs(text.toUtf8().constData(), stderr);
+    std::fflush(stderr);
+}
+}  // namespace crawlerlab::cli
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("crawlerlab-cli");
+    QStringList args = QCoreApplication::arguments().mid(1);
+    if (args.isEmpty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        out(kUsage);
+        return args.isEmpty() ? 2 : 0;
+    }
+    const QString command = args.takeFirst();
+    try {
+        if (command == "solve") return solveCommand(args);
+        if (command == "evaluate") return evaluateCommand(args);
+        if (command == "learn") return learnCommand(args);
+        err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate or learn)\n").arg(command));
+        return 2;
+    } catch (const UsageError& e) {
+        err(QString("crawlerlab-cli %1: %2\n").arg(command, QString::fromStdString(e.what())));
+        return 2;
+    }
+}

@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "sdk/planning.h"
+
+#include <QJsonArray>
+
+namespace crawlerlab {
+
+using namespace core;
+
+PlanReport planWorld(const World& world, const PlannerOptions& options) {
+    const GridWorld view = world.view();
+    PlanReport report;
+    std::vector<Value> first(world.stateCount(), 0), second(world.stateCount(), 0);
+    ValueIterationPlanner planner(view, options, first.data(), second.data());
+    report.stop = planner.run();
+    report.sweeps = planner.sweeps();
+    report.residual = planner.residual();
+    report.span = planner.span();
+    report.values.assign(planner.values(), planner.values() + world.stateCount());
+    report.policy.resize(world.stateCount());
+    if (options.backup == Backup::Optimal) {
+        greedyPolicy(view, report.values.data(), options.gamma, report.policy.data());
+    } else {
+        // An evaluated policy is the policy itself: the given masks, or every available action.
+        for (StateId s = 0; s < world.stateCount(); ++s) {
+            const ActionMask available = availableActions(view, s);
+            report.policy[s] = options.backup == Backup::GivenPolicy ? (options.policy[s] & available) : available;
+        }
+    }
+    report.cycle = cycleOf(world, report.policy.data(), world.start);
+    return report;
+}
+
+CycleReport cycleOf(const World& world, const ActionMask* policy, StateId from) {
+    std::vector<StateId> next(world.stateCount() * kActionCount);
+    std::vector<Value> reward(next.size());
+    buildDeterministicModel(world.view(), next.data(), reward.data());
+    const DeterministicModel model = {world.stateCount(), next.data(), reward.data()};
+    CycleReport report;
+    report.cycle = findPolicyCycle(model, policy, from);
+    if (report.cycle.found) {
+        report.states.resize(report.cycle.length);
+        std::vector<uint8_t> actions(report.cycle.length);
+        listPolicyCycle(model, policy, report.cycle, report.states.data(), actions.data(), report.cycle.length);
+        report.actions.assign(actions.begin(), actions.end());
+    }
+    return report;
+}
+
+namespace {
+// JSON has no NaN or infinity; a diverged value is reported as null rather than an invalid document.
+QJsonValue number(Value v) { return isFiniteValue(v) ? QJsonValue(static_cast<double>(v)) : QJsonValue(); }
+}  // namespace
+
+QJsonObject policyJson(const World& world, const Value* values, const ActionMask* policy, const CycleReport& cycle) {
+    QJsonArray valueRows, policyRows, tieRows;
+    for (int r = 0; r < world.rows; ++r) {
+        QJsonArray valueRow, policyRow, tieRow;
+        for (int c = 0; c < world.cols; ++c) {
+            const StateId s = world.stateAt(r, c);
+            const bool wall = world.cells[s] == CellKind::Wall;
+            valueRow.append(wall ? QJsonValue() : number(values[s]));
+            const int first = firstAction(policy[s]);
+            policyRow.append(first < 0 ? QJsonValue() : QJsonValue(QString::fromLatin1(actionName(first))));
+            QJsonArray ties;
+            for (int a = 0; a < kActionCount; ++a)
+                if (hasAction(policy[s], a)) ties.append(QString::fromLatin1(actionName(a)));
+            tieRow.append(ties);
+        }
+        valueRows.append(valueRow);
+        policyRows.append(policyRow);
+        tieRows.append(tieRow);
+    }
+    QJsonObject out;
+    out["values"] = valueRows;
+    out["policy"] = policyRows;
+    out["ties"] = tieRows;
+    if (cycle.cycle.found) {
+        QJsonArray states, actions;
+        for (StateId s : cycle.states) states.append(QJsonArray{s / world.cols, s % world.cols});
+        for (int a : cycle.actions) actions.append(QString::fromLatin1(actionName(a)));
+        QJsonObject c;
+        c["states"] = states;
+        c["actions"] = actions;
+        c["length"] = cycle.cycle.length;
+        c["lead_in"] = cycle.cycle.leadIn;
+        c["total_reward"] = number(cycle.cycle.totalReward);
+        c["average_reward"] = number(cycle.cycle.averageReward);
+        out["cycle"] = c;
+    } else {
+        out["cycle"] = QJsonValue();
+    }
+    return out;
+}
+
+QJsonObject planJson(const World& world, const PlanReport& report) {
+    QJsonObject out = policyJson(world, report.values.data(), report.policy.data(), report.cycle);
+    out["sweeps"] = report.sweeps;
+    out["residual"] = number(report.residual);
+    out["span"] = number(report.span);
+    out["stop"] = QString::fromLatin1(stopReasonName(report.stop));
+    return out;
+}
+
+}  // namespace crawlerlab

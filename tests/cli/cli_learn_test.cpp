@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QTemporaryDir>
+
+#include "cli_runner.h"
+
+using crawlerlab::testing::runCli;
+
+TEST(CliLearn, OnlineValueIterationLearnsTheOptimalFlatGait) {
+    const auto r = runCli({"learn", "crawler:flat", "--algorithm", "valueiteration", "--gamma", "0.95", "--epsilon",
+                           "0.1", "--steps", "3000", "--seed", "3", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_NEAR(r.json()["cycle"].toObject()["average_reward"].toDouble(), 0.4, 1e-6);
+    EXPECT_EQ(r.json()["steps"].toInt(), 3000);
+}
+
+TEST(CliLearn, PrintsProgressAndTheLearnedCycle) {
+    const auto r = runCli({"learn", "preset:flat", "--gamma", "0.95", "--steps", "2000", "--seed", "3"});
+    ASSERT_EQ(r.exitCode, 0);
+    EXPECT_EQ(r.out.count("step "), 10) << "a progress line every tenth of the run";
+    EXPECT_TRUE(r.out.contains("learned cycle: 10 steps, average reward 0.4000")) << r.out.toStdString();
+}
+
+TEST(CliLearn, SameSeedGivesTheSameRunAndAnotherSeedAnother) {
+    const QStringList args = {"learn", "preset:flat", "--steps", "300", "--json", "--seed"};
+    const auto a = runCli(args + QStringList{"5"}), b = runCli(args + QStringList{"5"}), c = runCli(args + QStringList{"6"});
+    EXPECT_EQ(a.out, b.out);
+    EXPECT_NE(a.out, c.out);
+}
+
+TEST(CliLearn, QLearningReachesTheCliffGoalByTheShortestPath) {
+    const auto r = runCli({"learn", "preset:cliff", "--algorithm", "qlearning", "--episodes", "500", "--alpha", "0.5",
+                           "--gamma", "1", "--epsilon", "0.1", "--seed", "1", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json()["episodes"].toInt(), 500);
+    // Follow the greedy policy from the start (3,0): Q-learning learns the edge path of 13 moves.
+    const QJsonArray policy = r.json()["policy"].toArray();
+    int row = 3, col = 0, moves = 0;
+    while (!(row == 3 && col == 11) && moves < 100) {
+        const QString a = policy[row].toArray()[col].toString();
+        row += a == "up" ? -1 : a == "down" ? 1 : 0;
+        col += a == "left" ? -1 : a == "right" ? 1 : 0;
+        ASSERT_FALSE(row == 3 && col > 0 && col < 11) << "fell off the cliff";
+        ++moves;
+    }
+    EXPECT_EQ(moves, 13);
+}
+
+TEST(CliLearn, CsvHasOneRowPerStepWithRunningTotals) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("run.csv");
+    const auto r = runCli({"learn", "preset:flat", "--steps", "250", "--csv", path, "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(f.readAll()).trimmed().split('\n');
+    ASSERT_EQ(lines.size(), 251);
+    EXPECT_EQ(lines[0], "step,row,col,action,reward,cumulative_reward,moving_average");
+    double cumulative = 0;
+    for (int i = 1; i < lines.size(); ++i) {
+        const QStringList f = lines[i].split(',');
+        ASSERT_EQ(f.size(), 7);
+        EXPECT_EQ(f[0].toInt(), i);
+        cumulative += f[4].toDouble();
+        EXPECT_NEAR(f[5].toDouble(), cumulative, 1e-6);
+    }
+}
+
+TEST(CliLearn, SarsaRunsOnAnEpisodicWorld) {
+    const auto r = runCli({"learn", "preset:windy", "--algorithm", "sarsa", "--episodes", "200", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json()["episodes"].toInt(), 200);
+}
