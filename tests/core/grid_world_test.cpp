@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/grid_world.h"
+#include "core/sampling.h"
 #include "test_worlds.h"
 
 using namespace crawlerlab::core;
@@ -130,4 +131,29 @@ TEST(GridWorld, OnlyWorldsWithoutSlipWindJumpsAndCliffsArePlain) {
     w.world.slip = 0.1f;
     EXPECT_FALSE(isPlainDeterministic(w.world));
     EXPECT_FALSE(isPlainDeterministic(crawlerlab::testing::makeCliff().world));
+}
+
+
+TEST(GridWorld, SampledTransitionsFollowTheOutcomeProbabilities) {
+    auto w = makeWorld({"...", ".S.", "..."}, EdgeRule::Bounce);
+    w.world.slip = 0.2f;
+    Rng rng(12);
+    int up = 0, left = 0, right = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const StateId n = sampleTransition(w.world, w.at(1, 1), Up, rng).next;
+        up += n == w.at(0, 1);
+        left += n == w.at(1, 0);
+        right += n == w.at(1, 2);
+    }
+    EXPECT_EQ(up + left + right, 20000);
+    EXPECT_NEAR(up / 20000.0, 0.8, 0.012);
+    EXPECT_NEAR(left / 20000.0, 0.1, 0.009);
+    EXPECT_EQ(sampleTransition(w.world, w.at(1, 1), Up, rng).reward, 0);
+}
+
+TEST(GridWorld, DeterministicTransitionsDrawNoRandomNumber) {
+    auto w = makeWorld({"S.."});
+    Rng a(5), b(5);
+    sampleTransition(w.world, 0, Right, a);
+    EXPECT_EQ(a.next(), b.next());
 }
