@@ -1,1 +1,22 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: CrawlerLab developers
+# Google Benchmark programs. Each links one main (ratio_main.cpp) that prints,
+# after the console table, every rate as a ratio against a baseline measured
+# in the same run: the build machines are shared, absolute rates drift.
+find_package(benchmark 1.7 REQUIRED)
 
+add_library(crawlerlab_bench_main STATIC ratio_main.cpp)
+target_link_libraries(crawlerlab_bench_main PUBLIC benchmark::benchmark)
+
+function(crawlerlab_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE crawlerlab_bench_main crawlerlab_core)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  # -O2, not the Release default -O3: the figures should not hinge on
+  # aggressive unrolling in the harness. Target options come after
+  # CMAKE_CXX_FLAGS_<CONFIG> on the command line, so this one wins.
+  target_compile_options(${name} PRIVATE -O2 -Wall -Wextra)
+endfunction()
+
+crawlerlab_add_bench(crawlerlab_bench_sweep sweep_bench.cpp read_baseline_bench.cpp)
+crawlerlab_add_bench(crawlerlab_bench_agents online_vi_bench.cpp q_learning_bench.cpp rng_baseline_bench.cpp)

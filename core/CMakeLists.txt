@@ -13,7 +13,8 @@ set(CRAWLERLAB_CORE_SOURCES
     exploration.cpp
     online_value_iteration.cpp
     q_learning.cpp
-    sampling.cpp)
+    sampling.cpp
+    open_grid_sweep.cpp)
 list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(CRAWLERLAB_CORE_SOURCES ${CRAWLERLAB_CORE_SOURCES} PARENT_SCOPE)
 

@@ -28,12 +28,31 @@ const Jump* jumpFrom(const GridWorld& w, StateId s) {
     return nullptr;
 }
 
+namespace {
+// The cell next to `s` (at row r, column c) in direction `action`, or
+// kNoState off the grid or into a wall. Taking r and c from the caller saves
+// the division that rowOf()/colOf() cost on every step.
+inline StateId adjacent(const GridWorld& w, StateId s, int32_t r, int32_t c, int action) {
+    StateId n;
+    switch (action) {
+    case Up: n = r > 0 ? s - w.cols : kNoState; break;
+    case Down: n = r + 1 < w.rows ? s + w.cols : kNoState; break;
+    case Left: n = c > 0 ? s - 1 : kNoState; break;
+    default: n = c + 1 < w.cols ? s + 1 : kNoState; break;
+    }
+    return n == kNoState || isWall(w, n) ? kNoState : n;
+}
+
+inline void split(const GridWorld& w, StateId s, int32_t* r, int32_t* c) {
+    *r = s / w.cols;
+    *c = s - *r * w.cols;
+}
+}  // namespace
+
 StateId neighbour(const GridWorld& w, StateId s, int action) {
-    const int32_t r = rowOf(w, s) + actionRowDelta(action);
-    const int32_t c = colOf(w, s) + actionColDelta(action);
-    if (r < 0 || r >= w.rows || c < 0 || c >= w.cols) return kNoState;
-    const StateId n = r * w.cols + c;
-    return isWall(w, n) ? kNoState : n;
+    int32_t r, c;
+    split(w, s, &r, &c);
+    return adjacent(w, s, r, c, action);
 }
 
 ActionMask availableActions(const GridWorld& w, StateId s) {
@@ -41,20 +60,22 @@ ActionMask availableActions(const GridWorld& w, StateId s) {
     const CellKind kind = cellKind(w, s);
     if (kind == CellKind::Wall || kind == CellKind::Terminal) return 0;
     if (w.edges == EdgeRule::Bounce) return 0xF;
+    int32_t r, c;
+    split(w, s, &r, &c);
     ActionMask mask = 0;
     for (int a = 0; a < kActionCount; ++a)
-        if (neighbour(w, s, a) != kNoState) mask |= actionBit(a);
+        if (adjacent(w, s, r, c, a) != kNoState) mask |= actionBit(a);
     return mask;
 }
 
 namespace {
 // Rules 3 to 5 for a move that goes in `direction`: blocked moves stay,
 // then wind pushes up, then a cliff sends the agent to the start.
-StateId landing(const GridWorld& w, StateId s, int direction) {
-    StateId at = neighbour(w, s, direction);
+StateId landing(const GridWorld& w, StateId s, int32_t r, int32_t c, int direction) {
+    StateId at = adjacent(w, s, r, c, direction);
     if (at == kNoState) at = s;
     if (w.wind) {
-        const int push = w.wind[colOf(w, s)];
+        const int push = w.wind[c];
         for (int i = 0; i < push; ++i) {
             const StateId up = neighbour(w, at, Up);
             if (up == kNoState) break;
@@ -81,14 +102,16 @@ int transitionOutcomes(const GridWorld& w, StateId s, int action, Outcome out[kM
         out[0].reward = j->reward;
         return 1;
     }
+    int32_t r, c;
+    split(w, s, &r, &c);
     int count = 0;
     const Value straight = 1 - w.slip;
-    if (straight > 0) out[count++] = resolve(w, s, action, landing(w, s, action), straight);
+    if (straight > 0) out[count++] = resolve(w, s, action, landing(w, s, r, c, action), straight);
     if (w.slip > 0) {
         int side[2];
         perpendicularActions(action, side);
         for (int k = 0; k < 2; ++k) {
-            const Outcome o = resolve(w, s, action, landing(w, s, side[k]), w.slip / 2);
+            const Outcome o = resolve(w, s, action, landing(w, s, r, c, side[k]), w.slip / 2);
             int same = -1;
             for (int i = 0; i < count; ++i)
                 if (out[i].next == o.next && out[i].reward == o.reward) same = i;
@@ -102,15 +125,18 @@ int transitionOutcomes(const GridWorld& w, StateId s, int action, Outcome out[kM
 }
 
 Outcome intendedOutcome(const GridWorld& w, StateId s, int action) {
-    if (!hasAction(availableActions(w, s), action)) {
-        Outcome none = {kNoState, 0, 0};
-        return none;
-    }
     if (const Jump* j = jumpFrom(w, s)) {
         Outcome o = {j->to, 1, j->reward};
         return o;
     }
-    return resolve(w, s, action, landing(w, s, action), 1);
+    Outcome none = {kNoState, 0, 0};
+    const CellKind kind = cellKind(w, s);
+    if (kind == CellKind::Wall || kind == CellKind::Terminal || action < 0 || action >= kActionCount) return none;
+    // Only the action taken is checked: this is the environment step of every learner.
+    int32_t r, c;
+    split(w, s, &r, &c);
+    if (w.edges == EdgeRule::Block && adjacent(w, s, r, c, action) == kNoState) return none;
+    return resolve(w, s, action, landing(w, s, r, c, action), 1);
 }
 
 bool isPlainDeterministic(const GridWorld& w) {

@@ -39,10 +39,6 @@ int actionFromName(const char* name) {
     return -1;
 }
 
-int actionRowDelta(int action) { return action == Up ? -1 : action == Down ? 1 : 0; }
-
-int actionColDelta(int action) { return action == Left ? -1 : action == Right ? 1 : 0; }
-
 void perpendicularActions(int action, int out[2]) {
     if (action == Up || action == Down) {
         out[0] = Left;

@@ -44,9 +44,9 @@ const char* actionName(int action);
 /** Parses an action name; returns -1 if it is not one. */
 int actionFromName(const char* name);
 
-/** Row and column deltas of an action (row 0 is the top). */
-int actionRowDelta(int action);
-int actionColDelta(int action);
+/** Row and column deltas of an action (row 0 is the top). Inline: every grid step uses them. */
+inline int actionRowDelta(int action) { return action == Up ? -1 : action == Down ? 1 : 0; }
+inline int actionColDelta(int action) { return action == Left ? -1 : action == Right ? 1 : 0; }
 
 /** The two actions perpendicular to `action` (where a slip goes). */
 void perpendicularActions(int action, int out[2]);

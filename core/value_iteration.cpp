@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "core/value_iteration.h"
 
+#include "core/open_grid_sweep.h"
+
 namespace crawlerlab {
 namespace core {
 
@@ -46,45 +48,95 @@ struct Tally {
     }
 };
 
-// The optimal backup on a world without slip, wind, jumps or cliffs, written
-// row by row so that large grids run at memory speed: no outcome lists, no
-// division, neighbours found by index arithmetic.
+// The optimal backup of one cell of a world without slip, wind, jumps or
+// cliffs: neighbours by index arithmetic, no outcome lists, no division.
+template <bool HasArrive>
+inline void plainCell(const GridWorld& w, Value gamma, const Value* from, Value* to, int32_t r, int32_t c,
+                      Tally& tally) {
+    const int32_t cols = w.cols;
+    const StateId s = r * cols + c;
+    const CellKind kind = w.cells[s];
+    if (kind == CellKind::Wall) return;
+    const Value before = from[s];
+    Value best = 0;
+    bool any = false;
+    if (kind != CellKind::Terminal) {
+        const StateId next[kActionCount] = {r > 0 ? s - cols : kNoState, r + 1 < w.rows ? s + cols : kNoState,
+                                            c > 0 ? s - 1 : kNoState, c + 1 < cols ? s + 1 : kNoState};
+        const Value* reward = w.rewards + s * kActionCount;
+        for (int a = 0; a < kActionCount; ++a) {
+            StateId n = next[a];
+            if (n == kNoState || w.cells[n] == CellKind::Wall) {
+                if (w.edges != EdgeRule::Bounce) continue;
+                n = s;
+            }
+            Value q = reward[a] + gamma * from[n];
+            if (HasArrive) q += w.arrive[n];
+            if (!any || q > best) best = q;
+            any = true;
+        }
+    }
+    to[s] = best;
+    tally.add(before, best);
+}
+
 template <bool HasArrive>
 SweepStats sweepPlain(const GridWorld& w, Value gamma, const Value* from, Value* to) {
     Tally tally;
-    const int32_t cols = w.cols;
-    const bool bounce = w.edges == EdgeRule::Bounce;
-    const CellKind* cells = w.cells;
-    const Value* arrive = w.arrive;
-    for (int32_t r = 0; r < w.rows; ++r) {
-        for (int32_t c = 0; c < cols; ++c) {
-            const StateId s = r * cols + c;
-            const CellKind kind = cells[s];
-            if (kind == CellKind::Wall) continue;
-            const Value before = from[s];
-            Value best = 0;
-            bool any = false;
-            if (kind != CellKind::Terminal) {
-                const StateId next[kActionCount] = {r > 0 ? s - cols : kNoState, r + 1 < w.rows ? s + cols : kNoState,
-                                                    c > 0 ? s - 1 : kNoState, c + 1 < cols ? s + 1 : kNoState};
-                const Value* reward = w.rewards + s * kActionCount;
-                for (int a = 0; a < kActionCount; ++a) {
-                    StateId n = next[a];
-                    if (n == kNoState || cells[n] == CellKind::Wall) {
-                        if (!bounce) continue;
-                        n = s;
-                    }
-                    Value q = reward[a] + gamma * from[n];
-                    if (HasArrive) q += arrive[n];
-                    if (!any || q > best) best = q;
-                    any = true;
-                }
-            }
-            to[s] = best;
-            tally.add(before, best);
-        }
-    }
+    for (int32_t r = 0; r < w.rows; ++r)
+        for (int32_t c = 0; c < w.cols; ++c) plainCell<HasArrive>(w, gamma, from, to, r, c, tally);
     return tally.stats();
+}
+
+// A synchronous sweep of an open grid: border cells one by one, the interior
+// rows by the vectorised loop of open_grid_sweep.cpp, the tallies merged.
+SweepStats sweepOpen(const GridWorld& w, Value gamma, const Value* from, Value* to) {
+    Tally border;
+    detail::InteriorTally inner;
+    const int32_t rows = w.rows, cols = w.cols;
+    for (int32_t c = 0; c < cols; ++c) plainCell<false>(w, gamma, from, to, 0, c, border);
+    for (int32_t r = 1; r < rows - 1; ++r) {
+        const StateId s = r * cols;
+        plainCell<false>(w, gamma, from, to, r, 0, border);
+        detail::sweepInteriorRow(w.rewards + s * kActionCount, from + s, to + s, cols, gamma, inner);
+        plainCell<false>(w, gamma, from, to, r, cols - 1, border);
+    }
+    for (int32_t c = 0; c < cols; ++c) plainCell<false>(w, gamma, from, to, rows - 1, c, border);
+    SweepStats stats = border.stats();
+    if (!inner.any) return stats;
+    Value lowest, highest, largest;
+    detail::interiorExtremes(inner, &lowest, &highest, &largest);
+    lowest = minValue(lowest, border.lowest);
+    highest = maxValue(highest, border.highest);
+    stats.residual = maxValue(border.residual, maxValue(highest, -lowest));
+    stats.span = highest - lowest;
+    stats.largest = maxValue(border.largest, largest);
+    stats.finite = border.finite && isFiniteValue(largest);
+    return stats;
+}
+
+enum class Shape : uint8_t { General, Plain, Open };
+
+// One pass over the cells decides which sweep fits: Open (no walls,
+// terminals, arrivals), Plain (deterministic, no cliffs) or General.
+Shape shapeOf(const GridWorld& w) {
+    if (!w.cells || !w.rewards || w.slip != 0 || w.jumpCount != 0) return Shape::General;
+    if (w.wind)
+        for (int32_t c = 0; c < w.cols; ++c)
+            if (w.wind[c] != 0) return Shape::General;
+    // No early exit and byte-wide flags: the compiler vectorises this scan,
+    // which matters because it runs before every sweep of a large grid.
+    const uint8_t* kinds = reinterpret_cast<const uint8_t*>(w.cells);
+    uint8_t cliff = 0, blocked = 0;
+    for (StateId s = 0; s < stateCount(w); ++s) {
+        const uint8_t k = kinds[s];
+        cliff |= static_cast<uint8_t>(k == static_cast<uint8_t>(CellKind::Cliff));
+        blocked |= static_cast<uint8_t>((k == static_cast<uint8_t>(CellKind::Wall)) |
+                                        (k == static_cast<uint8_t>(CellKind::Terminal)));
+    }
+    if (cliff) return Shape::General;
+    const bool open = !blocked && w.arrive == nullptr && w.rows >= 3 && w.cols >= 3;
+    return open ? Shape::Open : Shape::Plain;
 }
 
 }  // namespace
@@ -102,9 +154,17 @@ SweepStats sweepReference(const GridWorld& w, const SweepConfig& config, const V
 }
 
 SweepStats sweep(const GridWorld& w, const SweepConfig& config, const Value* from, Value* to) {
-    if (config.backup == Backup::Optimal && w.cells && w.rewards && isPlainDeterministic(w))
+    if (config.backup != Backup::Optimal) return sweepReference(w, config, from, to);
+    switch (shapeOf(w)) {
+    case Shape::Open:
+        // In place, each cell reads its left neighbour written just before: a serial chain, so only
+        // synchronous sweeps take the vectorised interior.
+        if (from != to) return sweepOpen(w, config.gamma, from, to);
+        return sweepPlain<false>(w, config.gamma, from, to);
+    case Shape::Plain:
         return w.arrive ? sweepPlain<true>(w, config.gamma, from, to) : sweepPlain<false>(w, config.gamma, from, to);
-    return sweepReference(w, config, from, to);
+    default: return sweepReference(w, config, from, to);
+    }
 }
 
 ValueIterationPlanner::ValueIterationPlanner(const GridWorld& world, const PlannerOptions& options, Value* first,
@@ -122,14 +182,16 @@ void ValueIterationPlanner::reset() {
     span_ = 0;
     stop_ = StopReason::None;
     bestResidual_ = 0;
+    haveBaseline_ = false;
     sweepsSinceImprovement_ = 0;
 }
 
 void ValueIterationPlanner::setOptions(const PlannerOptions& options) {
     options_ = options;
     stop_ = StopReason::None;
+    // New options make a new problem: progress is measured afresh from the next sweep.
     sweepsSinceImprovement_ = 0;
-    bestResidual_ = 0;
+    haveBaseline_ = false;
 }
 
 StopReason ValueIterationPlanner::step() {
@@ -158,8 +220,9 @@ StopReason ValueIterationPlanner::step() {
     // Progress check: a residual that stops shrinking means either float
     // precision is exhausted (gamma < 1 is a contraction) or, with gamma = 1,
     // a cycle with nonzero gain keeps pumping value in.
-    if (sweeps_ == 1 || residual_ < bestResidual_ * 0.999f) {
+    if (!haveBaseline_ || residual_ < bestResidual_ * 0.999f) {
         bestResidual_ = residual_;
+        haveBaseline_ = true;
         sweepsSinceImprovement_ = 0;
     } else if (++sweepsSinceImprovement_ > stateCount(world_) + 2) {
         if (options_.gamma < 1 && residual_ <= 1e-5f * maxValue(1, stats.largest))

@@ -91,6 +91,7 @@ private:
     Value span_;
     StopReason stop_;
     Value bestResidual_;
+    bool haveBaseline_;
     int32_t sweepsSinceImprovement_;
 };
 

@@ -2,8 +2,12 @@
 # The SDK: plugin API and runtime over core/, with Qt Core. Shared, so the
 # application and every plugin use one copy of it.
 add_library(crawlerlab_sdk SHARED
+    planning.cpp
     world.cpp
-    world_file.cpp)
+    world_file.cpp
+    world_json_read.cpp
+    world_parse.cpp
+    world_write.cpp)
 add_library(CrawlerLab::sdk ALIAS crawlerlab_sdk)
 set_target_properties(crawlerlab_sdk PROPERTIES EXPORT_NAME sdk OUTPUT_NAME crawlerlab-sdk)
 target_compile_definitions(crawlerlab_sdk PRIVATE CRAWLERLAB_SDK_LIBRARY)

@@ -92,6 +92,30 @@ TEST(ValueIteration, FastPathEqualsTheReferenceSweepOnRandomPlainWorlds) {
     }
 }
 
+TEST(ValueIteration, VectorisedOpenGridSweepEqualsTheReferenceBitForBit) {
+    // No walls, terminals or arrivals: synchronous sweeps take the vectorised interior path.
+    for (uint32_t seed = 1; seed <= 12; ++seed) {
+        const int rows = 3 + static_cast<int>(seed % 5), cols = 3 + static_cast<int>(seed * 7 % 23);
+        OwnedWorld w = makeWorld(std::vector<std::string>(rows, std::string(cols, '.')),
+                                 seed % 2 ? EdgeRule::Block : EdgeRule::Bounce);
+        Rng rng(seed);
+        for (Value& r : w.rewards) r = (static_cast<Value>(rng.below(2001)) - 1000) / 256;
+        const SweepConfig config = {0.95f, Backup::Optimal, nullptr};
+        std::vector<Value> a(w.cells.size(), 0), b = a, c = a, d = a;
+        for (int k = 0; k < 12; ++k) {
+            const SweepStats fast = sweep(w.world, config, a.data(), b.data());
+            const SweepStats reference = sweepReference(w.world, config, c.data(), d.data());
+            ASSERT_EQ(b, d) << "seed " << seed << " sweep " << k;
+            ASSERT_EQ(fast.residual, reference.residual);
+            ASSERT_EQ(fast.span, reference.span);
+            ASSERT_EQ(fast.largest, reference.largest);
+            ASSERT_EQ(fast.finite, reference.finite);
+            a.swap(b);
+            c.swap(d);
+        }
+    }
+}
+
 TEST(ValueIteration, ResidualAndSpanOfTheFirstSweepMatchAHandComputation) {
     // 1x3, block edges: R(0,right) = 2, R(1,left) = -1, R(1,right) = 4, R(2,left) = 0.
     auto w = makeWorld({"S.."});
