@@ -23,6 +23,8 @@ set(CMAKE_AUTOMOC ON)
 
 add_subdirectory(core)
 add_subdirectory(sdk)
+include(${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake)
+add_subdirectory(plugins)
 add_subdirectory(app)
 
 if(CRAWLERLAB_BUILD_TESTS)

@@ -20,3 +20,10 @@ endfunction()
 
 crawlerlab_add_bench(crawlerlab_bench_sweep sweep_bench.cpp read_baseline_bench.cpp)
 crawlerlab_add_bench(crawlerlab_bench_agents online_vi_bench.cpp q_learning_bench.cpp rng_baseline_bench.cpp)
+
+# The runner against a bare loop over the same plugins: the SDK's overhead per step.
+crawlerlab_add_bench(crawlerlab_bench_runner runner_bench.cpp)
+target_link_libraries(crawlerlab_bench_runner PRIVATE crawlerlab_sdk)
+target_compile_definitions(crawlerlab_bench_runner PRIVATE CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+add_dependencies(crawlerlab_bench_runner crawlerlab_gridworld crawlerlab_valueiteration)
+crawlerlab_add_bench(crawlerlab_bench_sample_efficiency sample_efficiency_bench.cpp)

@@ -14,7 +14,10 @@ set(CRAWLERLAB_CORE_SOURCES
     online_value_iteration.cpp
     q_learning.cpp
     sampling.cpp
-    open_grid_sweep.cpp)
+    open_grid_sweep.cpp
+    crawler_geometry.cpp
+    crawler_surface.cpp
+    crawler_kinematics.cpp)
 list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(CRAWLERLAB_CORE_SOURCES ${CRAWLERLAB_CORE_SOURCES} PARENT_SCOPE)
 

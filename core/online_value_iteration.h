@@ -16,6 +16,21 @@ struct OnlineValueIterationOptions {
     EpsilonSchedule epsilon;
     /** In place, as Algorithm 1's loop writes V(s) while it sweeps. */
     bool inPlace = true;
+    /**
+     * The action-selection rule on r(s,a) + gamma V(delta(s,a)); the default
+     * is epsilon-greedy with `epsilon`, exactly Algorithm 1. Counter and VDBE
+     * need storage (setExplorationStorage()). For VDBE the value difference
+     * of a step on (s,a) is |V(s) after the step's sweep - V(s) before the
+     * reward was stored|: the agent has no Q table, and V(s) is the value of
+     * the state the step learned in.
+     */
+    ExplorationOptions exploration;
+    /**
+     * Optimistic initial values: r(s,a) of every available (s,a) not yet
+     * visited, so that planning draws the agent to try it (0 = Algorithm 1's
+     * r = 0). Replaced by the observed reward on the first visit.
+     */
+    Value initialReward = 0;
 };
 
 class OnlineValueIteration {
@@ -29,13 +44,31 @@ public:
     OnlineValueIteration(StateId states, const StateId* next, Value* rewards, Value* values, ActionMask* visited,
                          Value* scratch = nullptr);
 
-    /** Lines 1-2: V = 0, r = 0, nothing visited, step count 0. */
+    /**
+     * Lines 1-2: V = 0, r = 0 (r = initialReward where an action is
+     * available), nothing visited, step count 0, exploration storage reset.
+     */
     void reset();
 
-    void setOptions(const OnlineValueIterationOptions& options) { options_ = options; }
+    /**
+     * New options. A changed `initialReward` is written into r(s,a) of every
+     * available, not yet visited (s,a); a changed `exploration.vdbeInitialEpsilon`
+     * into epsilon(s) of every state not yet visited. Nothing else is touched.
+     */
+    void setOptions(const OnlineValueIterationOptions& options);
+
+    /**
+     * Caller-owned storage for the counter rule (states*4 counts) and VDBE
+     * (states epsilons); either may be null. Resets that storage.
+     */
+    void setExplorationStorage(const ExplorationStorage& storage);
+    const Explorer& explorer() const { return explorer_; }
     const OnlineValueIterationOptions& options() const { return options_; }
 
-    /** Lines 5-10: epsilon-greedy on r(s,a) + gamma V(delta(s,a)). -1 in a dead end. */
+    /**
+     * Lines 5-10: epsilon-greedy on r(s,a) + gamma V(delta(s,a)), or the rule
+     * of `options().exploration`. -1 in a dead end.
+     */
     int act(StateId s, Rng& rng);
 
     /** Lines 12-16: store r(s,a), then one sweep over all states. Returns the sweep's residual. */
@@ -62,6 +95,7 @@ private:
     Value* scratch_;
     OnlineValueIterationOptions options_;
     int32_t steps_;
+    Explorer explorer_;
 };
 
 }  // namespace core

@@ -6,7 +6,14 @@ namespace crawlerlab {
 namespace core {
 
 QLearning::QLearning(StateId states, Value* q, ActionMask* visited)
-    : states_(states), q_(q), visited_(visited), steps_(0), pendingState_(kNoState), pendingAction_(-1) {
+    : states_(states),
+      q_(q),
+      visited_(visited),
+      steps_(0),
+      pendingState_(kNoState),
+      pendingAction_(-1),
+      actedState_(kNoState),
+      actedAvailable_(0) {
     reset();
 }
 
@@ -15,14 +22,17 @@ void QLearning::reset() {
     for (StateId s = 0; s < states_; ++s) visited_[s] = 0;
     steps_ = 0;
     pendingState_ = kNoState;
+    explorer_.reset(options_.exploration);
 }
 
 int QLearning::act(StateId s, ActionMask available, Rng& rng) {
+    actedState_ = s;
+    actedAvailable_ = available;
     if (s == pendingState_ && hasAction(available, pendingAction_)) {
         pendingState_ = kNoState;
         return pendingAction_;
     }
-    return epsilonGreedyAction(q_ + s * kActionCount, available, epsilonNow(), rng);
+    return explorer_.choose(options_.exploration, s, q_ + s * kActionCount, available, steps_, epsilonNow(), rng);
 }
 
 Value QLearning::stateValue(StateId s, ActionMask available) const {
@@ -43,7 +53,8 @@ Value QLearning::learn(StateId s, int action, Value reward, StateId next, Action
     Value future = 0;
     if (!terminal && nextAvailable != 0) {
         if (options_.sarsa) {
-            pendingAction_ = epsilonGreedyAction(q_ + next * kActionCount, nextAvailable, epsilonNow(), rng);
+            pendingAction_ = explorer_.choose(options_.exploration, next, q_ + next * kActionCount, nextAvailable,
+                                              steps_, epsilonNow(), rng);
             pendingState_ = next;
             future = q_[next * kActionCount + pendingAction_];
         } else {
@@ -53,6 +64,10 @@ Value QLearning::learn(StateId s, int action, Value reward, StateId next, Action
     Value& q = q_[s * kActionCount + action];
     const Value error = reward + options_.gamma * future - q;
     q += options_.alpha * error;
+    // VDBE's delta = 1/|A(s)|. learn() is not told A(s): it is the mask of
+    // the act() that chose this action, or else the actions tried in s so far.
+    const ActionMask actions = s == actedState_ ? actedAvailable_ : visited_[s];
+    explorer_.observe(options_.exploration, s, action, actions, options_.alpha * error);
     return error;
 }
 

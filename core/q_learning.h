@@ -18,6 +18,13 @@ struct QLearningOptions {
     bool sarsa = false;
     /** Q(s,a) after reset(); a high value explores optimistically. */
     Value initialValue = 0;
+    /**
+     * The action-selection rule on Q(s, .); the default is epsilon-greedy
+     * with `epsilon`. Counter and VDBE need storage (setExplorationStorage()).
+     * VDBE's value difference is |Q_{t+1}(s,a) - Q_t(s,a)| = |alpha * TD error|
+     * (Tokic 2010).
+     */
+    ExplorationOptions exploration;
 };
 
 class QLearning {
@@ -28,10 +35,19 @@ public:
     void reset();
 
     void setOptions(const QLearningOptions& options) { options_ = options; }
+
+    /**
+     * Caller-owned storage for the counter rule (states*4 counts) and VDBE
+     * (states epsilons); either may be null. Resets that storage.
+     */
+    void setExplorationStorage(const ExplorationStorage& storage) {
+        explorer_.attach(states_, storage, options_.exploration);
+    }
+    const Explorer& explorer() const { return explorer_; }
     const QLearningOptions& options() const { return options_; }
 
     /**
-     * Epsilon-greedy on Q(s, .). For SARSA, the action already chosen for
+     * Epsilon-greedy on Q(s, .), or the rule of `options().exploration`. For SARSA, the action already chosen for
      * this state by learn() is returned, so the update used the action taken.
      */
     int act(StateId s, ActionMask available, Rng& rng);
@@ -65,6 +81,9 @@ private:
     int32_t steps_;
     StateId pendingState_;
     int pendingAction_;
+    Explorer explorer_;
+    StateId actedState_;  ///< the state of the last act(), whose actions were `actedAvailable_`
+    ActionMask actedAvailable_;
 };
 
 }  // namespace core

@@ -24,3 +24,18 @@ foreach(f ${preset_files})
   set_source_files_properties(${PROJECT_SOURCE_DIR}/worlds/${f} PROPERTIES QT_RESOURCE_ALIAS ${f})
 endforeach()
 qt_add_resources(crawlerlab_sdk crawlerlab_presets PREFIX /crawlerlab/worlds FILES ${preset_paths})
+
+# The plugin API: interfaces, parameter descriptions and the registry.
+target_sources(crawlerlab_sdk PRIVATE
+    plugin/agent.h
+    plugin/environment.h
+    plugin/parameter.cpp
+    plugin/parameter.h
+    plugin/plugin_api.h
+    plugin/registry.cpp
+    plugin/registry.h
+    runner/metric_log.cpp
+    runner/metric_log.h
+    runner/runner.cpp
+    runner/runner.h
+    runner/runner_worker.cpp)

@@ -8,4 +8,7 @@ crawlerlab_add_test(core_tests
     policy_cycle_test.cpp
     online_value_iteration_test.cpp
     q_learning_test.cpp
+    exploration_rules_test.cpp
+    crawler_kinematics_test.cpp
+    crawler_surface_test.cpp
   LIBS crawlerlab_core)

@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: MIT
+# The in-tree plugins, each a thin adapter from core/ to the sdk interfaces.
+add_subdirectory(gridworld)
+add_subdirectory(valueiteration)
+add_subdirectory(qlearning)

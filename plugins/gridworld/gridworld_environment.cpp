@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "gridworld_environment.h"
+
+#include "core/sampling.h"
+
+namespace crawlerlab {
+
+namespace {
+// The world's randomness is a stream apart from the agent's, derived from the same seed the way
+// crawlerlab-cli learn derives it, so a run through the plugins repeats a run of the CLI exactly.
+const uint32_t kWorldStreamSalt = 0x5bd1e995u;
+}  // namespace
+
+GridWorldEnvironment::GridWorldEnvironment(World world) : world_(std::move(world)), view_(world_.view()) {
+    seed(1);
+}
+
+core::ActionMask GridWorldEnvironment::availableActions(core::StateId state) const {
+    if (state < 0 || state >= world_.stateCount()) return 0;
+    return core::availableActions(view_, state);
+}
+
+StepResult GridWorldEnvironment::step(core::StateId state, int action) {
+    StepResult result;
+    if (state < 0 || state >= world_.stateCount() || action < 0 || action >= core::kActionCount) return result;
+    const core::Outcome outcome = core::sampleTransition(view_, state, action, rng_);
+    result.next = outcome.next;
+    if (outcome.next == core::kNoState) return result;
+    result.reward = outcome.reward;
+    result.terminal = core::isTerminal(view_, outcome.next);
+    return result;
+}
+
+void GridWorldEnvironment::seed(uint32_t seed) {
+    rng_.reseed(seed ^ kWorldStreamSalt);
+}
+
+}  // namespace crawlerlab

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The runner's thread: waits for commands, runs steps between them, and
+// publishes snapshots at a bounded rate.
+#include <chrono>
+#include <exception>
+
+#include "sdk/runner/runner.h"
+
+namespace crawlerlab {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+// 16 Ki rows are 768 KB: handed to the shared log at least that often, so the
+// rows the worker writes stay in cache; snapshots still go out at most ~30/s.
+const size_t kRowsPerHandOver = 16384;
+}  // namespace
+
+void Runner::workerLoop() {
+    for (;;) {
+        std::deque<std::function<void(Environment&, Agent&)>> tasks;
+        long long budget;
+        bool continuous;
+        int delayMs;
+        unsigned seen;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            wake_.wait(lock, [this] { return quit_ || hasWorkLocked() || busy_; });
+            if (quit_) return;
+            tasks.swap(tasks_);
+            budget = budget_;
+            continuous = continuous_;
+            delayMs = delayMs_;
+            seen = generation_.load();
+        }
+        for (auto& task : tasks)
+            if (environment_ && agent_) task(*environment_, *agent_);
+
+        long long done = 0;
+        bool failed = false;
+        if (environment_ && agent_) {
+            auto lastPublish = Clock::now();
+            const auto interval = std::chrono::milliseconds(options_.publishIntervalMs);
+            while ((continuous || done < budget) && generation_.load(std::memory_order_relaxed) == seen) {
+                if (!doStep()) {
+                    failed = true;
+                    break;
+                }
+                ++done;
+                // Reading the clock costs more than a tabular step, so only every 64th step at full speed.
+                if ((delayMs > 0 || (done & 63) == 0) && Clock::now() - lastPublish >= interval) {
+                    publish(true);
+                    lastPublish = Clock::now();
+                } else if (log_.rowCount() >= kRowsPerHandOver) {
+                    std::lock_guard<std::mutex> lock(publishMutex_);
+                    log_.moveRowsTo(sharedLog_);
+                }
+                if (delayMs > 0) {
+                    std::unique_lock<std::mutex> lock(mutex_);
+                    wake_.wait_for(lock, std::chrono::milliseconds(delayMs),
+                                   [this, seen] { return quit_ || generation_.load() != seen; });
+                }
+            }
+        }
+
+        bool nowIdle;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            budget_ = budget_ > done ? budget_ - done : 0;
+            if (failed || !environment_ || !agent_) {
+                budget_ = 0;
+                continuous_ = false;
+            }
+            nowIdle = !hasWorkLocked();
+        }
+        if (nowIdle) {
+            publish(false);
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                // A command may have arrived while publishing; then the loop goes on.
+                if (hasWorkLocked()) continue;
+                busy_ = false;
+            }
+            idle_.notify_all();
+            emit becameIdle();
+        }
+    }
+}
+
+bool Runner::doStep() {
+    try {
+        const int action = agent_->act(state_);
+        if (action < 0) {
+            // A dead end: the episode is over without an action.
+            agent_->endEpisode();
+            log_.endEpisode();
+            state_ = environment_->reset();
+            episodeSteps_ = 0;
+            if (environment_->availableActions(state_) == 0) {
+                fail(tr("the start state has no action to take"));
+                return false;
+            }
+            return true;
+        }
+        const StepResult result = environment_->step(state_, action);
+        if (result.next == core::kNoState) {
+            fail(tr("the agent chose %1 in state %2, which is not available there")
+                     .arg(QString::fromLatin1(core::actionName(action)))
+                     .arg(state_));
+            return false;
+        }
+        if (!core::isFiniteValue(result.reward)) {
+            fail(tr("the environment returned a reward that is not a number (step %1)").arg(log_.steps() + 1));
+            return false;
+        }
+        Transition t;
+        t.state = state_;
+        t.action = action;
+        t.reward = result.reward;
+        t.next = result.next;
+        t.terminal = result.terminal;
+        agent_->learn(t);
+        const StepInfo info = agent_->stepInfo();
+        log_.addStep(state_, action, result.reward, info.epsilon, info.residual);
+        if (!core::isFiniteValue(info.residual)) {
+            fail(tr("the agent's values are no longer finite (NaN or infinity) after step %1").arg(log_.steps()));
+            return false;
+        }
+        ++episodeSteps_;
+        // A dead end (no action in `next`) shows at the next act(), which returns -1.
+        if (result.terminal || (options_.episodeStepLimit > 0 && episodeSteps_ >= options_.episodeStepLimit)) {
+            agent_->endEpisode();
+            log_.endEpisode();
+            state_ = environment_->reset();
+            episodeSteps_ = 0;
+        } else {
+            state_ = result.next;
+        }
+        return true;
+    } catch (const std::exception& e) {
+        fail(tr("a plugin threw an exception: %1").arg(QString::fromLocal8Bit(e.what())));
+    } catch (...) {
+        fail(tr("a plugin threw an unknown exception"));
+    }
+    return false;
+}
+
+void Runner::publish(bool running) {
+    RunSnapshot s;
+    try {
+        s.agent = agent_ ? agent_->snapshot() : AgentSnapshot();
+    } catch (...) {
+        // Reported by the next step's failure if it persists; a snapshot must never kill the thread.
+    }
+    s.state = state_;
+    s.steps = log_.steps();
+    s.episodes = static_cast<long long>(log_.episodes().size());
+    s.cumulative = log_.cumulative();
+    s.movingAverage = log_.movingAverage();
+    s.running = running;
+    std::lock_guard<std::mutex> lock(publishMutex_);
+    s.failure = published_.failure;
+    published_ = std::move(s);
+    log_.moveRowsTo(sharedLog_);
+    emit published();
+}
+
+void Runner::fail(const QString& message) {
+    {
+        std::lock_guard<std::mutex> lock(publishMutex_);
+        published_.failure = message;
+    }
+    emit failed(message);
+}
+
+}  // namespace crawlerlab

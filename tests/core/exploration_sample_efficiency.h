@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Sample efficiency of the exploration rules (issue 10): how many learning
+// steps the online value-iteration agent (Algorithm 1) or Q-learning needs
+// until the greedy policy's cycle from the start, followed through the true
+// world, first pays the optimal average reward. Shared by the GoogleTest
+// that guards the claim and by bench/sample_efficiency_bench.cpp that prints
+// the table in docs/performance.md.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "core/online_value_iteration.h"
+#include "core/policy_cycle.h"
+#include "core/q_learning.h"
+#include "test_worlds.h"
+
+namespace crawlerlab::testing {
+
+/** Steps in which a run counts as having found the gait for the "within" share. */
+constexpr int kSampleEfficiencyWindow = 1000;
+
+/** The paper's two surfaces at gamma 0.95 and their optimal gaits (average reward of the cycle). */
+struct GaitWorld {
+    const char* name;
+    core::Value lowRowScale;  ///< makeFlat(1) is flat, makeFlat(2) is rough
+    core::Value optimalAverage;
+};
+inline const GaitWorld kFlatGait = {"flat", 1.0f, 0.4f};
+inline const GaitWorld kRoughGait = {"rough", 2.0f, 4.0f / 7.0f};
+constexpr core::Value kGaitGamma = 0.95f;
+
+/** The true model of a world: delta and r, as buildDeterministicModel() gives them. */
+struct TrueModel {
+    std::vector<core::StateId> next;
+    std::vector<core::Value> reward;
+    core::DeterministicModel model;
+    explicit TrueModel(const core::GridWorld& w) : next(core::stateCount(w) * core::kActionCount), reward(next.size()) {
+        core::buildDeterministicModel(w, next.data(), reward.data());
+        model = {core::stateCount(w), next.data(), reward.data()};
+    }
+};
+
+inline bool reachesGait(const core::PolicyCycle& c, core::Value target) {
+    return c.found && c.averageReward >= target - 1e-4f;
+}
+
+/**
+ * Steps of the online agent with `options` until the greedy cycle of its
+ * belief, with the true rewards, first reaches `world.optimalAverage`; -1 if
+ * not within `limit`. The gait is checked after every learn().
+ */
+inline int onlineStepsToGait(const GaitWorld& world, const core::OnlineValueIterationOptions& options, uint32_t seed,
+                             int limit = kSampleEfficiencyWindow) {
+    OwnedWorld w = makeFlat(world.lowRowScale);
+    const TrueModel truth(w.world);
+    const core::StateId n = core::stateCount(w.world);
+    std::vector<core::Value> rewards(n * core::kActionCount), values(n), epsilons(n);
+    std::vector<core::ActionMask> visited(n), policy(n);
+    std::vector<uint16_t> counts(n * core::kActionCount);
+    core::OnlineValueIteration agent(n, truth.next.data(), rewards.data(), values.data(), visited.data());
+    agent.setOptions(options);
+    agent.setExplorationStorage({counts.data(), epsilons.data()});
+    agent.reset();
+    core::Rng rng(seed);
+    core::StateId s = w.world.start;
+    for (int t = 1; t <= limit; ++t) {
+        const int a = agent.act(s, rng);
+        const core::StateId i = s * core::kActionCount + a;
+        agent.learn(s, a, truth.reward[i]);
+        s = truth.next[i];
+        const core::PolicyCycle c = core::greedyCycleIn(agent.model(), agent.values(), options.gamma, truth.model,
+                                                        w.world.start, policy.data());
+        if (reachesGait(c, world.optimalAverage)) return t;
+    }
+    return -1;
+}
+
+/**
+ * The same for Q-learning: the greedy policy of Q (first tied action), its
+ * cycle followed through the true model.
+ */
+inline int qLearningStepsToGait(const GaitWorld& world, const core::QLearningOptions& options, uint32_t seed,
+                                int limit = kSampleEfficiencyWindow) {
+    OwnedWorld w = makeFlat(world.lowRowScale);
+    const TrueModel truth(w.world);
+    const core::StateId n = core::stateCount(w.world);
+    std::vector<core::Value> q(n * core::kActionCount), epsilons(n);
+    std::vector<core::ActionMask> visited(n), policy(n), available(n);
+    std::vector<uint16_t> counts(n * core::kActionCount);
+    for (core::StateId s = 0; s < n; ++s) available[s] = core::modelActions(truth.model, s);
+    core::QLearning agent(n, q.data(), visited.data());
+    agent.setOptions(options);
+    agent.setExplorationStorage({counts.data(), epsilons.data()});
+    agent.reset();
+    core::Rng rng(seed);
+    core::StateId s = w.world.start;
+    for (int t = 1; t <= limit; ++t) {
+        const int a = agent.act(s, available[s], rng);
+        const core::StateId i = s * core::kActionCount + a;
+        const core::StateId next = truth.next[i];
+        agent.learn(s, a, truth.reward[i], next, available[next], false, rng);
+        s = next;
+        for (core::StateId k = 0; k < n; ++k) policy[k] = agent.greedy(k, available[k]);
+        if (reachesGait(core::findPolicyCycle(truth.model, policy.data(), w.world.start), world.optimalAverage))
+            return t;
+    }
+    return -1;
+}
+
+/** Median, 90th percentile (nearest rank) and the share within the window, over seeds; -1 = not reached. */
+struct SampleEfficiency {
+    double median = 0;        ///< steps; a run that never got there counts as infinitely long
+    int percentile90 = 0;     ///< steps, nearest rank; -1 when more than 10 % never got there
+    int worst = 0;            ///< the slowest run; -1 when one never got there
+    double withinWindow = 0;  ///< share of the seeds that got there within kSampleEfficiencyWindow steps
+};
+
+inline SampleEfficiency summarise(std::vector<int> steps) {
+    const int never = 1 << 30;
+    for (int& s : steps)
+        if (s < 0) s = never;
+    std::sort(steps.begin(), steps.end());
+    SampleEfficiency e;
+    const size_t n = steps.size();
+    const int upper = steps[n / 2], lower = n % 2 ? upper : steps[n / 2 - 1];
+    e.median = upper >= never ? -1 : 0.5 * (static_cast<double>(lower) + upper);
+    const size_t rank = (n * 9 + 9) / 10;  // ceil(0.9 n)
+    e.percentile90 = steps[rank - 1] >= never ? -1 : steps[rank - 1];
+    e.worst = steps.back() >= never ? -1 : steps.back();
+    e.withinWindow = static_cast<double>(std::count_if(steps.begin(), steps.end(),
+                                                       [](int s) { return s <= kSampleEfficiencyWindow; })) /
+                     static_cast<double>(n);
+    return e;
+}
+
+constexpr uint32_t kSampleEfficiencySeeds = 100;  ///< seeds 1..100
+
+template <typename Run>
+SampleEfficiency measureSeeds(Run run) {
+    std::vector<int> steps;
+    for (uint32_t seed = 1; seed <= kSampleEfficiencySeeds; ++seed) steps.push_back(run(seed));
+    return summarise(steps);
+}
+
+/**
+ * The online agent's rules as measured in docs/performance.md, with the
+ * parameters tuned on seeds 101-200 (the table reports seeds 1-100).
+ */
+struct OnlineRuleSetup {
+    const char* name;
+    core::OnlineValueIterationOptions options;
+};
+
+inline core::OnlineValueIterationOptions gaitOptions() {
+    core::OnlineValueIterationOptions o;
+    o.gamma = kGaitGamma;
+    return o;
+}
+
+/** The paper's setting: epsilon-greedy, epsilon 0.1 (the default rule). */
+inline core::OnlineValueIterationOptions paperEpsilonGreedy() {
+    core::OnlineValueIterationOptions o = gaitOptions();
+    o.epsilon.start = 0.1f;
+    return o;
+}
+
+/** The best rule found: counter-based, c = 2.5, with optimistic initial rewards r0 = 0.2. */
+inline core::OnlineValueIterationOptions bestOnlineRule() {
+    core::OnlineValueIterationOptions o = gaitOptions();
+    o.exploration.rule = core::ExplorationRule::Counter;
+    o.exploration.counterBonus = 2.5f;
+    o.initialReward = 0.2f;
+    return o;
+}
+
+inline std::vector<OnlineRuleSetup> onlineRuleSetups() {
+    std::vector<OnlineRuleSetup> rules;
+    rules.push_back({"epsilon-greedy, eps 0.1 (paper)", paperEpsilonGreedy()});
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.epsilon = {1.0f, 0.0f, core::DecayKind::Exponential, 0.995f, 0};
+        rules.push_back({"epsilon-greedy, eps 1 * 0.995^t", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.epsilon.start = 0.3f;
+        rules.push_back({"epsilon-greedy, eps 0.3", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Softmax;
+        o.exploration.temperature.start = 1.0f;
+        rules.push_back({"softmax, T 1", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Softmax;
+        o.exploration.temperature = {5.0f, 0.05f, core::DecayKind::Exponential, 0.998f, 0};
+        rules.push_back({"softmax, T 5 * 0.998^t (>= 0.05)", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Counter;
+        o.exploration.counterBonus = 4.0f;
+        rules.push_back({"counter, c 4", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Vdbe;
+        o.exploration.vdbeSigma = 0.03f;
+        rules.push_back({"VDBE, sigma 0.03", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.epsilon.start = 0;
+        o.initialReward = 2.0f;
+        rules.push_back({"optimistic r0 2, greedy", o});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Softmax;
+        o.exploration.temperature.start = 1.0f;
+        o.initialReward = 0.5f;
+        rules.push_back({"softmax T 1 + optimistic r0 0.5", o});
+    }
+    rules.push_back({"counter c 2.5 + optimistic r0 0.2 (best)", bestOnlineRule()});
+    return rules;
+}
+
+struct QRuleSetup {
+    const char* name;
+    core::QLearningOptions options;
+};
+
+/** Q-learning (alpha 0.5, gamma 0.95) with each rule; parameters taken over from the online agent, not tuned. */
+inline std::vector<QRuleSetup> qLearningRuleSetups() {
+    core::QLearningOptions base;
+    base.alpha = 0.5f;
+    base.gamma = kGaitGamma;
+    std::vector<QRuleSetup> rules;
+    rules.push_back({"epsilon-greedy, eps 0.1", base});
+    {
+        core::QLearningOptions o = base;
+        o.exploration.rule = core::ExplorationRule::Softmax;
+        o.exploration.temperature.start = 1.0f;
+        rules.push_back({"softmax, T 1", o});
+    }
+    {
+        core::QLearningOptions o = base;
+        o.exploration.rule = core::ExplorationRule::Counter;
+        o.exploration.counterBonus = 4.0f;
+        rules.push_back({"counter, c 4", o});
+    }
+    {
+        core::QLearningOptions o = base;
+        o.exploration.rule = core::ExplorationRule::Vdbe;
+        o.exploration.vdbeSigma = 0.03f;
+        rules.push_back({"VDBE, sigma 0.03", o});
+    }
+    {
+        core::QLearningOptions o = base;
+        o.epsilon.start = 0;
+        o.initialValue = 40.0f;  // 2 / (1 - gamma): the largest reward forever
+        rules.push_back({"optimistic Q0 40, greedy", o});
+    }
+    return rules;
+}
+
+}  // namespace crawlerlab::testing

@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# The plugin API: parameters, the registry against good and deliberately broken
+# plugins, and learning through the in-tree plugins.
+
+# The broken plugins live in a folder of their own, so only the tests point the registry at them.
+set(test_plugin_dir ${CMAKE_CURRENT_BINARY_DIR}/test-plugins)
+
+add_library(crawlerlab_test_not_a_plugin MODULE broken/not_a_plugin.cpp)
+set_target_properties(crawlerlab_test_not_a_plugin PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${test_plugin_dir})
+set(test_plugins crawlerlab_test_not_a_plugin)
+foreach(kind good wrong_iid api_mismatch null_factory throwing missing_symbol duplicate_id)
+  crawlerlab_add_plugin(crawlerlab_test_${kind}
+    SOURCES broken/${kind}_plugin.cpp broken/${kind}.json broken/fake_agent.h
+    OUTPUT_DIRECTORY ${test_plugin_dir})
+  list(APPEND test_plugins crawlerlab_test_${kind})
+endforeach()
+
+crawlerlab_add_test(plugin_tests
+  SOURCES
+    parameter_test.cpp
+    registry_test.cpp
+    plugin_learning_test.cpp
+    runner_test.cpp
+    plugin_test_support.h
+  LIBS crawlerlab_sdk)
+target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${test_plugin_dir}"
+                                                CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+add_dependencies(plugin_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning ${test_plugins})
+
+add_test(NAME plugins.HelperRejectsUnknownArguments
+         COMMAND ${CMAKE_COMMAND} -DHELPER=${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/helper_rejects_unknown_arguments.cmake)
+set_tests_properties(plugins.HelperRejectsUnknownArguments PROPERTIES
+                     PASS_REGULAR_EXPRESSION "crawlerlab_add_plugin\\(misspelt\\): unknown arguments SOURCE")
