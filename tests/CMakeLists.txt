@@ -19,8 +19,8 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(sdk)
-add_subdirectory(cli)
 add_subdirectory(plugins)
+add_subdirectory(cli)
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

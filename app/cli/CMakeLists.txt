@@ -4,8 +4,11 @@ add_executable(crawlerlab-cli
     arguments.cpp
     solve_command.cpp
     learn_command.cpp
-    learning_loop.cpp
+    plugin_setup.cpp
+    plugins_command.cpp
     world_text.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk)
+# learn runs on the plugins, so building the CLI builds them.
+add_dependencies(crawlerlab-cli crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)
 target_compile_options(crawlerlab-cli PRIVATE -Wall -Wextra)
 install(TARGETS crawlerlab-cli RUNTIME DESTINATION bin)

@@ -10,6 +10,7 @@ namespace crawlerlab::cli {
 int solveCommand(const QStringList& args);
 int evaluateCommand(const QStringList& args);
 int learnCommand(const QStringList& args);
+int pluginsCommand(const QStringList& args);
 
 /** Prints `text` to stdout / stderr as UTF-8. */
 void out(const QString& text);

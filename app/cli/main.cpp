@@ -16,9 +16,10 @@ const char* const kUsage =
     "  crawlerlab-cli solve    WORLD [--gamma G] [--sweep sync|inplace] [--theta T] [--max-sweeps N] [--json]\n"
     "  crawlerlab-cli evaluate WORLD [--policy random|FILE] [--gamma G] [--sweep sync|inplace] [--theta T]\n"
     "                          [--max-sweeps N] [--json]\n"
-    "  crawlerlab-cli learn    WORLD|crawler[:PRESET] --algorithm valueiteration|qlearning|sarsa\n"
+    "  crawlerlab-cli learn    WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE\n"
     "                          [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]\n"
-    "                          [--csv FILE] [--json] [--quiet]\n"
+    "                          [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]\n"
+    "  crawlerlab-cli plugins  [--json]\n"
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n";
 }  // namespace
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
         if (command == "solve") return solveCommand(args);
         if (command == "evaluate") return evaluateCommand(args);
         if (command == "learn") return learnCommand(args);
-        err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate or learn)\n").arg(command));
+        if (command == "plugins") return pluginsCommand(args);
+        err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate, learn or plugins)\n").arg(command));
         return 2;
     } catch (const UsageError& e) {
         err(QString("crawlerlab-cli %1: %2\n").arg(command, QString::fromStdString(e.what())));

@@ -95,6 +95,20 @@ void PluginRegistry::scan() {
     }
 }
 
+PluginRecord PluginRegistry::scanFile(const QString& path) {
+    const QFileInfo info(path);
+    const QString file = info.canonicalFilePath();
+    if (file.isEmpty()) {
+        PluginRecord missing;
+        missing.file = path;
+        missing.status = QStringLiteral("failed");
+        missing.reason = QStringLiteral("no such file");
+        return missing;
+    }
+    if (!recordForFile(file)) inspect(file);
+    return *recordForFile(file);
+}
+
 void PluginRegistry::inspect(const QString& file) {
     auto entry = std::make_unique<Entry>();
     PluginRecord& r = entry->record;

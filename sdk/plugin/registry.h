@@ -61,6 +61,13 @@ public:
      */
     void scan();
 
+    /**
+     * Inspects one plugin file outside the search folders (`--algorithm
+     * PLUGIN-FILE`); returns its record (failed with the reason when it is no
+     * plugin). A file already seen is not loaded twice.
+     */
+    PluginRecord scanFile(const QString& file);
+
     /** Every file looked at, loaded or failed, in the order found. */
     QList<PluginRecord> records() const;
     /** The record of `file` (absolute path), or null. */

@@ -76,6 +76,17 @@ void Runner::run(long long steps) {
     wake_.notify_all();
 }
 
+void Runner::runEpisodes(long long episodes) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        // The worker owns the log; the target is relative to what it has done when it next looks.
+        episodeTarget_ = -episodes;
+        busy_ = true;
+        ++generation_;
+    }
+    wake_.notify_all();
+}
+
 void Runner::runContinuously(int delayMs) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -101,6 +112,7 @@ void Runner::pause() {
         std::lock_guard<std::mutex> lock(mutex_);
         budget_ = 0;
         continuous_ = false;
+        episodeTarget_ = 0;
         ++generation_;
     }
     wake_.notify_all();

@@ -63,6 +63,9 @@ public:
     void run(long long steps);
     void step() { run(1); }
 
+    /** Runs at full speed until `episodes` more episodes have ended (or pause()). */
+    void runEpisodes(long long episodes);
+
     /** Runs until pause(): `delayMs` between steps, 0 for full speed. */
     void runContinuously(int delayMs);
 
@@ -82,6 +85,12 @@ public:
      * changed while learning runs, world edits). Runs even while idle.
      */
     void post(std::function<void(Environment&, Agent&)> task);
+
+    /**
+     * The environment, for reading its model (e.g. the true rewards a learned
+     * cycle is measured with). Only while the runner is idle; null before setup().
+     */
+    const Environment* environment() const { return environment_.get(); }
 
     /** The last published snapshot. */
     RunSnapshot snapshot() const;
@@ -103,7 +112,7 @@ private:
     bool doStep();
     void publish(bool running);
     void fail(const QString& message);
-    bool hasWorkLocked() const { return continuous_ || budget_ > 0 || !tasks_.empty(); }
+    bool hasWorkLocked() const { return continuous_ || budget_ > 0 || episodeTarget_ != 0 || !tasks_.empty(); }
 
     std::unique_ptr<Environment> environment_;
     std::unique_ptr<Agent> agent_;
@@ -121,6 +130,7 @@ private:
     long long budget_ = 0;
     bool continuous_ = false;
     int delayMs_ = 0;
+    long long episodeTarget_ = 0;  ///< run until the log has this many episodes; 0 for none
     bool busy_ = false;
     bool quit_ = false;
     std::atomic<unsigned> generation_{0};  ///< bumped by every command; checked between steps

@@ -21,7 +21,7 @@ const size_t kRowsPerHandOver = 16384;
 void Runner::workerLoop() {
     for (;;) {
         std::deque<std::function<void(Environment&, Agent&)>> tasks;
-        long long budget;
+        long long budget, episodeTarget;
         bool continuous;
         int delayMs;
         unsigned seen;
@@ -30,6 +30,10 @@ void Runner::workerLoop() {
             wake_.wait(lock, [this] { return quit_ || hasWorkLocked() || busy_; });
             if (quit_) return;
             tasks.swap(tasks_);
+            // A negative target is a request for that many more episodes than there are now.
+            if (episodeTarget_ < 0)
+                episodeTarget_ = static_cast<long long>(log_.episodes().size()) - episodeTarget_;
+            episodeTarget = episodeTarget_;
             budget = budget_;
             continuous = continuous_;
             delayMs = delayMs_;
@@ -43,7 +47,11 @@ void Runner::workerLoop() {
         if (environment_ && agent_) {
             auto lastPublish = Clock::now();
             const auto interval = std::chrono::milliseconds(options_.publishIntervalMs);
-            while ((continuous || done < budget) && generation_.load(std::memory_order_relaxed) == seen) {
+            const auto episodesLeft = [&] {
+                return episodeTarget > 0 && static_cast<long long>(log_.episodes().size()) < episodeTarget;
+            };
+            while ((continuous || done < budget || episodesLeft()) &&
+                   generation_.load(std::memory_order_relaxed) == seen) {
                 if (!doStep()) {
                     failed = true;
                     break;
@@ -69,9 +77,12 @@ void Runner::workerLoop() {
         {
             std::lock_guard<std::mutex> lock(mutex_);
             budget_ = budget_ > done ? budget_ - done : 0;
+            if (episodeTarget_ > 0 && static_cast<long long>(log_.episodes().size()) >= episodeTarget_)
+                episodeTarget_ = 0;
             if (failed || !environment_ || !agent_) {
                 budget_ = 0;
                 continuous_ = false;
+                episodeTarget_ = 0;
             }
             nowIdle = !hasWorkLocked();
         }

@@ -3,6 +3,10 @@ crawlerlab_add_test(cli_tests
   SOURCES
     cli_solve_test.cpp
     cli_learn_test.cpp
+    cli_plugins_test.cpp
     cli_runner.h
   LIBS Qt6::Core)
 add_dependencies(cli_tests crawlerlab-cli)
+target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins")
+add_dependencies(cli_tests crawlerlab_test_good crawlerlab_test_wrong_iid crawlerlab_test_api_mismatch
+                 crawlerlab_test_null_factory crawlerlab_test_not_a_plugin)

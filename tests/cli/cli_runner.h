@@ -18,8 +18,13 @@ struct CliResult {
     QJsonObject json() const { return QJsonDocument::fromJson(out.toUtf8()).object(); }
 };
 
-inline CliResult runCli(const QStringList& args) {
+inline CliResult runCli(const QStringList& args, const QStringList& environment = {}) {
     QProcess p;
+    if (!environment.isEmpty()) {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const QString& pair : environment) env.insert(pair.section('=', 0, 0), pair.section('=', 1));
+        p.setProcessEnvironment(env);
+    }
     p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"), args);
     p.waitForFinished(120000);
     CliResult r;

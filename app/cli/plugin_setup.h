@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// From a command line to plugins: the registry, the environment for WORLD and
+// the agent for --algorithm, with the options turned into plugin parameters.
+#include <memory>
+
+#include "arguments.h"
+#include "sdk/plugin/registry.h"
+
+namespace crawlerlab::cli {
+
+struct LearningSetup {
+    std::unique_ptr<Environment> environment;
+    std::unique_ptr<Agent> agent;
+    bool episodic = false;  ///< the world has terminal cells
+};
+
+class PluginSetup {
+public:
+    /** Scans the default plugin folders (next to the executable, the user's, CRAWLERLAB_PLUGIN_PATH). */
+    PluginSetup();
+
+    PluginRegistry& registry() { return registry_; }
+
+    /**
+     * The environment for the WORLD argument and the agent for --algorithm
+     * (an id, "sarsa" for the qlearning plugin's SARSA variant, or a plugin
+     * file), both seeded with `seed`. --gamma, --epsilon, --alpha and --set
+     * key=value,... become agent parameters. Throws UsageError.
+     */
+    LearningSetup learningSetup(const Arguments& arguments, uint32_t seed);
+
+private:
+    PluginRegistry registry_;
+};
+
+}  // namespace crawlerlab::cli
