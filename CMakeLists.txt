@@ -6,6 +6,7 @@ project(CrawlerLab VERSION 0.1.0 DESCRIPTION "A reinforcement-learning lab aroun
 option(CRAWLERLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CRAWLERLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRAWLERLAB_AVR_CHECK "Compile core/ for the ATmega32 with avr-g++ (needs gcc-avr)" ON)
+option(CRAWLERLAB_BUILD_FIRMWARE "Build the ATmega32 firmware and the virtual crawler (needs gcc-avr, libsimavr-dev)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +20,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+# Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets)
 set(CMAKE_AUTOMOC ON)
 
 add_subdirectory(core)
@@ -26,6 +30,24 @@ add_subdirectory(sdk)
 include(${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake)
 add_subdirectory(plugins)
 add_subdirectory(app)
+
+# `cmake --install`: the CLI with its plugins, and the SDK as a CMake package (find_package(CrawlerLab):
+# CrawlerLab::core, CrawlerLab::sdk and crawlerlab_add_plugin()) for out-of-tree plugins.
+include(CMakePackageConfigHelpers)
+set(CRAWLERLAB_INSTALL_CMAKEDIR lib/cmake/CrawlerLab)
+# The Qt modules the sdk's interface links (Core, Gui, ...) are what the package must find_dependency().
+get_target_property(sdk_interface crawlerlab_sdk INTERFACE_LINK_LIBRARIES)
+list(FILTER sdk_interface INCLUDE REGEX "^Qt6::")
+list(TRANSFORM sdk_interface REPLACE "^Qt6::" "")
+set(CRAWLERLAB_QT_COMPONENTS Core ${sdk_interface})
+list(REMOVE_DUPLICATES CRAWLERLAB_QT_COMPONENTS)
+install(EXPORT CrawlerLabTargets NAMESPACE CrawlerLab:: DESTINATION ${CRAWLERLAB_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/CrawlerLabConfig.cmake.in ${PROJECT_BINARY_DIR}/CrawlerLabConfig.cmake
+                              INSTALL_DESTINATION ${CRAWLERLAB_INSTALL_CMAKEDIR})
+# 0.x: a new minor version may change the SDK.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/CrawlerLabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/CrawlerLabConfig.cmake ${PROJECT_BINARY_DIR}/CrawlerLabConfigVersion.cmake
+              cmake/CrawlerLabPlugin.cmake DESTINATION ${CRAWLERLAB_INSTALL_CMAKEDIR})
 
 if(CRAWLERLAB_BUILD_TESTS)
   enable_testing()

@@ -18,6 +18,16 @@ set(CRAWLERLAB_CORE_SOURCES
     crawler_geometry.cpp
     crawler_surface.cpp
     crawler_kinematics.cpp)
+# The robot link's codec (docs/protocol.md), shared by the firmware and the host.
+list(APPEND CRAWLERLAB_CORE_SOURCES
+    protocol/wire.cpp
+    protocol/frame_decoder.cpp
+    protocol/messages.cpp
+    protocol/message_builders.cpp
+    protocol/table_transfer.cpp
+    protocol/duplicate_filter.cpp)
+# Algorithm 1 and Q-learning in the robot's fixed-point form (the firmware's learners).
+list(APPEND CRAWLERLAB_CORE_SOURCES compact_learning.cpp)
 list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(CRAWLERLAB_CORE_SOURCES ${CRAWLERLAB_CORE_SOURCES} PARENT_SCOPE)
 
@@ -33,3 +43,8 @@ target_link_libraries(crawlerlab_core PUBLIC m)
 if(CRAWLERLAB_AVR_CHECK)
   include(${PROJECT_SOURCE_DIR}/cmake/AvrCheck.cmake)
 endif()
+
+# Installed for out-of-tree plugins: the library in the CrawlerLabTargets export set, the headers under
+# include/crawlerlab/core so that `#include "core/q_learning.h"` reads the same in and out of the tree.
+install(TARGETS crawlerlab_core EXPORT CrawlerLabTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/crawlerlab/core FILES_MATCHING PATTERN "*.h")

@@ -33,16 +33,17 @@ ActionMask bestActions(const Value q[kActionCount], ActionMask available) {
     return ties;
 }
 
-int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng) {
+int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, TieBreak tie) {
     const ActionMask ties = bestActions(q, available);
-    // A single best action needs no random number; ties draw one.
-    return actionCount(ties) == 1 ? firstAction(ties) : rng.pickAction(ties);
+    // A single best action needs no random number; random ties draw one.
+    if (tie == TieBreak::FirstInOrder || actionCount(ties) == 1) return firstAction(ties);
+    return rng.pickAction(ties);
 }
 
-int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng) {
+int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng, TieBreak tie) {
     if (available == 0) return -1;
     if (rng.uniform() < epsilon) return rng.pickAction(available);
-    return greedyAction(q, available, rng);
+    return greedyAction(q, available, rng, tie);
 }
 
 bool softmaxProbabilities(const Value q[kActionCount], ActionMask available, Value temperature, Value p[kActionCount]) {
@@ -94,14 +95,14 @@ int softmaxAction(const Value q[kActionCount], ActionMask available, Value tempe
 }
 
 int counterAction(const Value q[kActionCount], ActionMask available, const uint16_t counts[kActionCount], Value bonus,
-                  Rng& rng) {
+                  Rng& rng, TieBreak tie) {
     if (available == 0) return -1;
     Value score[kActionCount];
     for (int a = 0; a < kActionCount; ++a) {
         const Value n = counts ? static_cast<Value>(counts[a]) : 0;
         score[a] = q[a] + bonus / sqrtf(1 + n);
     }
-    return greedyAction(score, available, rng);
+    return greedyAction(score, available, rng, tie);
 }
 
 Value vdbeEpsilonUpdate(Value epsilon, Value valueDifference, Value sigma, int actionsInState) {
@@ -144,10 +145,11 @@ int Explorer::choose(const ExplorationOptions& options, StateId s, const Value q
     case ExplorationRule::Counter: {
         const bool haveCounts = storage_.counts && s >= 0 && s < states_;
         return counterAction(q, available, haveCounts ? storage_.counts + s * kActionCount : nullptr,
-                             options.counterBonus, rng);
+                             options.counterBonus, rng, options.tieBreak);
     }
-    case ExplorationRule::Vdbe: return epsilonGreedyAction(q, available, stateEpsilon(s, epsilon), rng);
-    default: return epsilonGreedyAction(q, available, epsilon, rng);
+    case ExplorationRule::Vdbe:
+        return epsilonGreedyAction(q, available, stateEpsilon(s, epsilon), rng, options.tieBreak);
+    default: return epsilonGreedyAction(q, available, epsilon, rng, options.tieBreak);
     }
 }
 

@@ -27,11 +27,18 @@ struct EpsilonSchedule {
     Value at(int32_t t) const;
 };
 
+/** How an agent chooses among tied greedy actions. */
+enum class TieBreak : uint8_t {
+    Random,       ///< uniformly at random with the agent's seeded Rng (the default)
+    FirstInOrder  ///< the first in the order up, down, left, right: a microcontroller's `if (q > best)` loop
+};
+
 /**
- * The greedy action among `available` by `q`, ties broken uniformly at random
- * (the documented, seeded tie rule for agents). -1 when nothing is available.
+ * The greedy action among `available` by `q`, ties broken by `tie` (by
+ * default uniformly at random: the documented, seeded tie rule for agents).
+ * -1 when nothing is available.
  */
-int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng);
+int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, TieBreak tie = TieBreak::Random);
 
 /** The tied-best actions of `q` among `available`. */
 ActionMask bestActions(const Value q[kActionCount], ActionMask available);
@@ -41,7 +48,8 @@ ActionMask bestActions(const Value q[kActionCount], ActionMask available);
  * greedyAction(). Always draws one uniform number first, so the stream of
  * random numbers does not depend on the values.
  */
-int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng);
+int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng,
+                        TieBreak tie = TieBreak::Random);
 
 // ---------------------------------------------------------------------------
 // Exploration rules beyond epsilon-greedy (issue 10). The paper names
@@ -71,6 +79,8 @@ struct ExplorationOptions {
     Value vdbeSigma = 1.0f;
     /** VDBE: epsilon(s) of a state never learned in (Tokic 2010 starts at 1: explore everywhere at first). */
     Value vdbeInitialEpsilon = 1.0f;
+    /** Among tied greedy actions (epsilon-greedy, VDBE and the counter rule). */
+    TieBreak tieBreak = TieBreak::Random;
 };
 
 /**
@@ -103,7 +113,7 @@ int softmaxAction(const Value q[kActionCount], ActionMask available, Value tempe
  * negative.
  */
 int counterAction(const Value q[kActionCount], ActionMask available, const uint16_t counts[kActionCount], Value bonus,
-                  Rng& rng);
+                  Rng& rng, TieBreak tie = TieBreak::Random);
 
 /**
  * The VDBE step of Tokic (2010), "Adaptive epsilon-greedy exploration in

@@ -3,3 +3,4 @@
 add_subdirectory(gridworld)
 add_subdirectory(valueiteration)
 add_subdirectory(qlearning)
+add_subdirectory(crawler_robot)

@@ -14,6 +14,8 @@ target_compile_definitions(crawlerlab_sdk PRIVATE CRAWLERLAB_SDK_LIBRARY)
 target_include_directories(crawlerlab_sdk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:include/crawlerlab>)
 target_link_libraries(crawlerlab_sdk PUBLIC crawlerlab_core Qt6::Core)
+# Qt Gui for the crawler painter (QPainter), shared by the GUI's robot view and crawlerlab-cli render.
+target_link_libraries(crawlerlab_sdk PUBLIC Qt6::Gui)
 target_compile_options(crawlerlab_sdk PRIVATE -Wall -Wextra)
 
 # The presets travel inside the library, so "preset:NAME" works wherever it is installed.
@@ -38,4 +40,15 @@ target_sources(crawlerlab_sdk PRIVATE
     runner/metric_log.h
     runner/runner.cpp
     runner/runner.h
-    runner/runner_worker.cpp)
+    runner/runner_worker.cpp
+    plugin/environment_animation.h
+    painting/crawler_painter.cpp
+    painting/crawler_painter.h)
+
+# Installed for out-of-tree plugins (docs/plugin-tutorial.md): the library in the CrawlerLabTargets export
+# set, the headers of sdk/, sdk/plugin/ and sdk/runner/ under include/crawlerlab/sdk, so that
+# `#include "sdk/plugin/agent.h"` reads the same in and out of the tree. The headers need C++17.
+target_compile_features(crawlerlab_sdk PUBLIC cxx_std_17)
+install(TARGETS crawlerlab_sdk EXPORT CrawlerLabTargets LIBRARY DESTINATION lib ARCHIVE DESTINATION lib
+        RUNTIME DESTINATION bin)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/crawlerlab/sdk FILES_MATCHING PATTERN "*.h")

@@ -21,6 +21,8 @@ add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
 add_subdirectory(cli)
+add_subdirectory(install)
+add_subdirectory(crawler)
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

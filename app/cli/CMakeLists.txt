@@ -6,9 +6,14 @@ add_executable(crawlerlab-cli
     learn_command.cpp
     plugin_setup.cpp
     plugins_command.cpp
+    render_command.cpp
+    tabulate_command.cpp
     world_text.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk)
 # learn runs on the plugins, so building the CLI builds them.
 add_dependencies(crawlerlab-cli crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)
+add_dependencies(crawlerlab-cli crawlerlab_crawler crawlerlab_crawler_table)
 target_compile_options(crawlerlab-cli PRIVATE -Wall -Wextra)
 install(TARGETS crawlerlab-cli RUNTIME DESTINATION bin)
+# The installed CLI finds the installed libcrawlerlab-sdk.so in ../lib (and its plugins in ../lib/crawlerlab/plugins).
+set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

@@ -11,6 +11,9 @@ int solveCommand(const QStringList& args);
 int evaluateCommand(const QStringList& args);
 int learnCommand(const QStringList& args);
 int pluginsCommand(const QStringList& args);
+int tabulateCommand(const QStringList& args);
+/** `render` paints with QPainter, so it makes its own QGuiApplication: main() hands it the raw command line. */
+int renderMain(int argc, char** argv);
 
 /** Prints `text` to stdout / stderr as UTF-8. */
 void out(const QString& text);

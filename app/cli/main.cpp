@@ -4,6 +4,7 @@
 // crawlerlab-cli: every result the GUI shows, headless (DESIGN.md, "Command line").
 #include <QCoreApplication>
 #include <cstdio>
+#include <cstring>
 
 #include "arguments.h"
 #include "commands.h"
@@ -20,6 +21,10 @@ const char* const kUsage =
     "                          [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]\n"
     "                          [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]\n"
     "  crawlerlab-cli plugins  [--json]\n"
+    "  crawlerlab-cli render   crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]\n"
+    "                          [--frames-per-step K] [--size WxH] [--seed S]\n"
+    "  crawlerlab-cli tabulate WORLD --out FILE\n"
+    "crawler:carpet, table, snow and cs188 are the kinematic crawler; crawler:flat and rough its reward table.\n"
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n";
 }  // namespace
@@ -36,6 +41,7 @@ void err(const QString& text) {
 }  // namespace crawlerlab::cli
 
 int main(int argc, char** argv) {
+    if (argc > 1 && std::strcmp(argv[1], "render") == 0) return renderMain(argc, argv);  // needs a QGuiApplication
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("crawlerlab-cli");
     QStringList args = QCoreApplication::arguments().mid(1);
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
         if (command == "evaluate") return evaluateCommand(args);
         if (command == "learn") return learnCommand(args);
         if (command == "plugins") return pluginsCommand(args);
+        if (command == "tabulate") return tabulateCommand(args);
         err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate, learn or plugins)\n").arg(command));
         return 2;
     } catch (const UsageError& e) {

@@ -9,11 +9,23 @@
 namespace crawlerlab::cli {
 
 namespace {
-// "crawler" and "crawler:NAME" are the reward-table crawler on a surface preset (flat by default).
-QString worldSource(const QString& arg) {
-    if (arg == "crawler") return "preset:flat";
-    if (arg.startsWith("crawler:")) return "preset:" + arg.mid(8);
-    return arg;
+// Which environment plugin a WORLD argument names, and with what parameters: "crawler:carpet|table|snow|cs188"
+// is the kinematic crawler on that surface; "crawler" and "crawler:NAME" otherwise the reward-table crawler on a
+// preset (flat by default, the paper's Figures 9 and 10); anything else a world file or preset for gridworld.
+struct EnvironmentChoice {
+    QString plugin;
+    ParameterSet parameters;
+};
+
+EnvironmentChoice environmentChoice(const QString& arg) {
+    static const QStringList kKinematicSurfaces = {"carpet", "table", "snow", "cs188"};
+    if (arg == "crawler") return {"crawler-table", {{"table", "flat"}}};
+    if (arg.startsWith("crawler:")) {
+        const QString name = arg.mid(8);
+        if (kKinematicSurfaces.contains(name)) return {"crawler", {{"surface", name}}};
+        return {"crawler-table", {{"table", name == "flat" || name == "rough" ? name : "preset:" + name}}};
+    }
+    return {"gridworld", {{"world", arg}}};
 }
 
 bool describes(const ParameterDescriptions& descriptions, const QString& key) {
@@ -46,12 +58,9 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
         parameters["variant"] = "sarsa";
     }
     AgentPlugin* agentPlugin = registry_.agentPlugin(id);
-    if (!agentPlugin || registry_.environmentPlugin("gridworld") == nullptr) {
-        if (!agentPlugin)
-            throw UsageError(QString("--algorithm: unknown algorithm \"%1\" (loaded: %2; see crawlerlab-cli plugins)")
-                                 .arg(id, registry_.agentIds().join(", ")));
-        throw UsageError("the gridworld environment plugin is not loaded (see crawlerlab-cli plugins)");
-    }
+    if (!agentPlugin)
+        throw UsageError(QString("--algorithm: unknown algorithm \"%1\" (loaded: %2; see crawlerlab-cli plugins)")
+                             .arg(id, registry_.agentIds().join(", ")));
     const ParameterDescriptions described = agentPlugin->parameters();
     for (const char* key : {"gamma", "epsilon", "alpha"}) {
         if (!a.has(key)) continue;
@@ -66,13 +75,23 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
     setup.agent = agentPlugin->create(parameters, &error);
     if (!setup.agent) throw UsageError(QString("--algorithm %1: %2").arg(id, error));
     setup.agent->seed(seed);
-    const ParameterSet world = {{"world", worldSource(a.positional()[0])}};
-    setup.environment = registry_.environmentPlugin("gridworld")->create(world, &error);
-    if (!setup.environment) throw UsageError(error);
-    setup.environment->seed(seed);
+    setup.environment = environment(a.positional()[0], seed);
     const World* model = setup.environment->model();
     for (core::CellKind k : model->cells) setup.episodic = setup.episodic || k == core::CellKind::Terminal;
     return setup;
+}
+
+std::unique_ptr<Environment> PluginSetup::environment(const QString& world, uint32_t seed) {
+    const EnvironmentChoice choice = environmentChoice(world);
+    EnvironmentPlugin* plugin = registry_.environmentPlugin(choice.plugin);
+    if (!plugin)
+        throw UsageError(
+            QString("the %1 environment plugin is not loaded (see crawlerlab-cli plugins)").arg(choice.plugin));
+    QString error;
+    std::unique_ptr<Environment> environment = plugin->create(choice.parameters, &error);
+    if (!environment) throw UsageError(error);
+    environment->seed(seed);
+    return environment;
 }
 
 }  // namespace crawlerlab::cli

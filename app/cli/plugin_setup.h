@@ -32,6 +32,13 @@ public:
      */
     LearningSetup learningSetup(const Arguments& arguments, uint32_t seed);
 
+    /**
+     * The environment for a WORLD argument, seeded: a world file or preset:NAME (gridworld),
+     * crawler:carpet|table|snow|cs188 (the kinematic crawler), crawler[:flat|rough] (the reward-table
+     * crawler). Throws UsageError.
+     */
+    std::unique_ptr<Environment> environment(const QString& world, uint32_t seed);
+
 private:
     PluginRegistry registry_;
 };

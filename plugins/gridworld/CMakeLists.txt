@@ -5,4 +5,5 @@ crawlerlab_add_plugin(crawlerlab_gridworld
     gridworld_environment.h
     gridworld_plugin.cpp
     gridworld_plugin.h
-    plugin.json)
+    plugin.json
+  INSTALL)

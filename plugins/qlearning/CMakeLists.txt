@@ -5,4 +5,5 @@ crawlerlab_add_plugin(crawlerlab_qlearning
     q_learning_agent.h
     q_learning_plugin.cpp
     q_learning_plugin.h
-    plugin.json)
+    plugin.json
+  INSTALL)

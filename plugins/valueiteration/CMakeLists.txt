@@ -5,4 +5,5 @@ crawlerlab_add_plugin(crawlerlab_valueiteration
     value_iteration_agent.h
     value_iteration_plugin.cpp
     value_iteration_plugin.h
-    plugin.json)
+    plugin.json
+  INSTALL)

@@ -3,9 +3,10 @@
 #include "value_iteration_agent.h"
 
 #include "core/deterministic_model.h"
-#include "sdk/world.h"
 
 namespace crawlerlab {
+
+using namespace core;
 
 ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
     return {
@@ -13,20 +14,51 @@ ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
                                    QStringLiteral("Weight of future rewards; the paper's flat surface needs 0.95 "
                                                   "for the optimal gait")),
         ParameterDescription::real(QStringLiteral("epsilon"), QStringLiteral("Exploration ε"), 0.1, 0, 1,
-                                   QStringLiteral("Probability of a random action instead of the greedy one")),
-        ParameterDescription::choice(QStringLiteral("mode"), QStringLiteral("Mode"), {QStringLiteral("online")},
-                                     QStringLiteral("online"),
-                                     QStringLiteral("online: Algorithm 1, learn R(s,a), one sweep per action")),
+                                   QStringLiteral("Probability of a random action instead of the greedy one "
+                                                  "(online mode only)")),
+        ParameterDescription::choice(
+            QStringLiteral("mode"), QStringLiteral("Mode"),
+            {QStringLiteral("online"), QStringLiteral("planner"), QStringLiteral("evaluation")},
+            QStringLiteral("online"),
+            QStringLiteral("online: Algorithm 1, learn R(s,a), one sweep per action; "
+                           "planner: one sweep of the known model per step, act greedily; "
+                           "evaluation: one sweep evaluating the random policy per step, "
+                           "act uniformly at random")),
+        ParameterDescription::choice(QStringLiteral("sweep"), QStringLiteral("Sweep"),
+                                     {QStringLiteral("sync"), QStringLiteral("inplace")}, QStringLiteral("sync"),
+                                     QStringLiteral("planner and evaluation: sync reads the previous sweep's values "
+                                                    "(Jacobi), inplace the values already updated (Gauss-Seidel)")),
+        ParameterDescription::real(QStringLiteral("theta"), QStringLiteral("Threshold θ"), 1e-4, 0, 1,
+                                   QStringLiteral("planner and evaluation: no more sweeps once the Bellman residual "
+                                                  "falls under θ")),
     };
 }
 
 bool ValueIterationAgent::setParameters(const ParameterSet& parameters, QString* error) {
     const std::optional<ParameterSet> p = resolveParameters(parameterDescriptions(), parameters, error);
     if (!p) return false;
-    options_.gamma = static_cast<core::Value>(p->value(QStringLiteral("gamma")).toDouble());
-    options_.epsilon.start = static_cast<core::Value>(p->value(QStringLiteral("epsilon")).toDouble());
+    options_.gamma = static_cast<Value>(p->value(QStringLiteral("gamma")).toDouble());
+    options_.epsilon.start = static_cast<Value>(p->value(QStringLiteral("epsilon")).toDouble());
+    const QString mode = p->value(QStringLiteral("mode")).toString();
+    mode_ = mode == QLatin1String("planner")      ? Mode::Planner
+            : mode == QLatin1String("evaluation") ? Mode::Evaluation
+                                                  : Mode::Online;
+    sweepMode_ = p->value(QStringLiteral("sweep")).toString() == QLatin1String("inplace") ? SweepMode::InPlace
+                                                                                          : SweepMode::Synchronous;
+    theta_ = static_cast<Value>(p->value(QStringLiteral("theta")).toDouble());
     if (online_) online_->setOptions(options_);
+    // A changed gamma or theta is a new problem: the planner sweeps again from its current values.
+    if (planner_) planner_->setOptions(plannerOptions());
     return true;
+}
+
+PlannerOptions ValueIterationAgent::plannerOptions() const {
+    PlannerOptions options;
+    options.gamma = options_.gamma;
+    options.mode = sweepMode_;
+    options.backup = mode_ == Mode::Evaluation ? Backup::RandomPolicy : Backup::Optimal;
+    options.theta = theta_;
+    return options;
 }
 
 bool ValueIterationAgent::reset(const EnvironmentInfo& environment, QString* error) {
@@ -34,54 +66,115 @@ bool ValueIterationAgent::reset(const EnvironmentInfo& environment, QString* err
         if (error) *error = QStringLiteral("value iteration needs an environment with a model (the moves δ(s,a))");
         return false;
     }
-    const core::StateId states = environment.model->stateCount();
-    next_.assign(states * core::kActionCount, core::kNoState);
-    rewards_.assign(next_.size(), 0);
-    values_.assign(states, 0);
-    visited_.assign(states, 0);
-    // Algorithm 1 knows the moves but not the rewards: the model's reward table is built and thrown away.
-    std::vector<core::Value> knownRewards(next_.size());
-    core::buildDeterministicModel(environment.model->view(), next_.data(), knownRewards.data());
-    online_ = std::make_unique<core::OnlineValueIteration>(states, next_.data(), rewards_.data(), values_.data(),
-                                                           visited_.data());
-    online_->setOptions(options_);
+    online_.reset();
+    planner_.reset();
+    // A copy: the planner's view points into it, and world edits must not move it under a sweep.
+    world_ = *environment.model;
+    values_.assign(world_.stateCount(), 0);
+    if (mode_ == Mode::Online)
+        resetOnline();
+    else
+        resetPlanner();
     rng_.reseed(seed_);
     residual_ = 0;
+    steps_ = 0;
     return true;
 }
 
-int ValueIterationAgent::act(core::StateId state) {
-    if (!online_ || state < 0 || state >= static_cast<core::StateId>(values_.size())) return -1;
-    return online_->act(state, rng_);
+void ValueIterationAgent::resetOnline() {
+    const StateId states = world_.stateCount();
+    next_.assign(states * kActionCount, kNoState);
+    rewards_.assign(next_.size(), 0);
+    visited_.assign(states, 0);
+    // Algorithm 1 knows the moves but not the rewards: the model's reward table is built and thrown away.
+    std::vector<Value> knownRewards(next_.size());
+    buildDeterministicModel(world_.view(), next_.data(), knownRewards.data());
+    online_ =
+        std::make_unique<OnlineValueIteration>(states, next_.data(), rewards_.data(), values_.data(), visited_.data());
+    online_->setOptions(options_);
+}
+
+void ValueIterationAgent::resetPlanner() {
+    // The second buffer is kept even for in-place sweeps, so the sweep kind can change between sweeps.
+    secondValues_.assign(values_.size(), 0);
+    next_.clear();
+    rewards_.clear();
+    visited_.clear();
+    planner_ =
+        std::make_unique<ValueIterationPlanner>(world_.view(), plannerOptions(), values_.data(), secondValues_.data());
+}
+
+int ValueIterationAgent::act(StateId state) {
+    if (!inRange(state)) return -1;
+    if (online_) return online_->act(state, rng_);
+    if (planning()) return actPlanning(state);
+    return -1;
+}
+
+int ValueIterationAgent::actPlanning(StateId state) {
+    const GridWorld view = world_.view();
+    if (mode_ == Mode::Evaluation) return rng_.pickAction(availableActions(view, state));
+    // Greedy on the current V, the tie broken by the seeded rng (the documented tie rule for agents).
+    return rng_.pickAction(greedyActions(view, planner_->values(), options_.gamma, state));
 }
 
 void ValueIterationAgent::learn(const Transition& transition) {
-    if (!online_ || transition.action < 0 || transition.state < 0 ||
-        transition.state >= static_cast<core::StateId>(values_.size()))
+    if (planning()) {
+        // The planner ignores the experience: it knows the model. A stopped planner (converged, diverging)
+        // is left alone, as the GUI's "next iteration" of a converged planner changes nothing.
+        ++steps_;
+        if (planner_->stop() == StopReason::None) planner_->step();
+        residual_ = planner_->residual();
         return;
+    }
+    if (!online_ || transition.action < 0 || !inRange(transition.state)) return;
     residual_ = online_->learn(transition.state, transition.action, transition.reward);
 }
 
 StepInfo ValueIterationAgent::stepInfo() const {
     StepInfo info;
-    if (!online_) return info;
-    info.epsilon = online_->epsilonNow();
     info.residual = residual_;
+    // The random policy of evaluation explores always, the planner never.
+    if (online_) info.epsilon = online_->epsilonNow();
+    if (planning()) info.epsilon = mode_ == Mode::Evaluation ? 1 : 0;
     return info;
 }
 
 AgentSnapshot ValueIterationAgent::snapshot() const {
+    if (planning()) return planningSnapshot();
     AgentSnapshot s;
     if (!online_) return s;
     s.values = values_;
     s.rewards = rewards_;
     s.visited = visited_;
     s.policy.resize(values_.size());
-    for (core::StateId state = 0; state < static_cast<core::StateId>(values_.size()); ++state)
+    for (StateId state = 0; state < static_cast<StateId>(values_.size()); ++state)
         s.policy[state] = online_->greedy(state);
     s.epsilon = online_->epsilonNow();
     s.bellmanResidual = residual_;
     s.steps = online_->steps();
+    return s;
+}
+
+AgentSnapshot ValueIterationAgent::planningSnapshot() const {
+    AgentSnapshot s;
+    const GridWorld view = world_.view();
+    const StateId states = world_.stateCount();
+    const Value* values = planner_->values();
+    s.values.assign(values, values + states);
+    s.policy.resize(states);
+    s.q.assign(states * kActionCount, 0);
+    for (StateId state = 0; state < states; ++state) {
+        const ActionMask available = availableActions(view, state);
+        // An evaluated policy is the policy itself: every available action, equally likely.
+        s.policy[state] = mode_ == Mode::Evaluation ? available : greedyActions(view, values, options_.gamma, state);
+        for (int a = 0; a < kActionCount; ++a)
+            if (hasAction(available, a))
+                s.q[state * kActionCount + a] = actionValue(view, values, options_.gamma, state, a);
+    }
+    s.epsilon = stepInfo().epsilon;
+    s.bellmanResidual = residual_;
+    s.steps = steps_;
     return s;
 }
 

@@ -8,7 +8,10 @@
 
 namespace crawlerlab {
 
-/** The "valueiteration" agent plugin: Algorithm 1 of the paper, as the robot runs it. */
+/**
+ * The "valueiteration" agent plugin: Algorithm 1 of the paper as the robot runs it (mode online), the planner
+ * on the known model (mode planner) and policy evaluation of the random policy (mode evaluation).
+ */
 class ValueIterationPlugin : public QObject, public AgentPlugin {
     Q_OBJECT
     Q_PLUGIN_METADATA(IID CRAWLERLAB_AGENT_PLUGIN_IID FILE "plugin.json")
@@ -16,7 +19,7 @@ class ValueIterationPlugin : public QObject, public AgentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("valueiteration"); }
-    QString name() const override { return QStringLiteral("Value iteration (Algorithm 1, online)"); }
+    QString name() const override { return QStringLiteral("Value iteration (online, planner, evaluation)"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Agent> create(const ParameterSet& parameters, QString* error) const override;
 };

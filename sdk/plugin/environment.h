@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "core/types.h"
+#include "sdk/plugin/environment_animation.h"
 #include "sdk/plugin/parameter.h"
 #include "sdk/plugin/plugin_api.h"
 
@@ -55,6 +56,12 @@ public:
      * null when the environment has none (a real robot). Owned by the environment.
      */
     virtual const World* model() const { return nullptr; }
+
+    /**
+     * Poses for a robot view (sdk/plugin/environment_animation.h); null when the
+     * environment has no body to draw. Owned by the environment.
+     */
+    virtual const EnvironmentAnimation* animation() const { return nullptr; }
 };
 
 /** The factory a plugin exports: one per environment kind. */

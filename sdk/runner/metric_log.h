@@ -32,7 +32,10 @@ struct EpisodeMetrics {
 
 class CRAWLERLAB_SDK_EXPORT MetricLog {
 public:
-    /** `window`: steps in the moving average; `capacity`: step rows kept (older ones are dropped). */
+    /**
+     * `window`: steps in the moving average; `capacity`: at least this many of the newest step rows are
+     * kept, older ones are dropped in whole batches.
+     */
     explicit MetricLog(int window = 50, long long capacity = 100000);
 
     void clear();

@@ -24,8 +24,8 @@ struct RunnerOptions {
     long long episodeStepLimit = 0;  ///< an episode is cut off after this many steps; 0: never (a crawler)
     int movingAverageWindow = 50;
     int publishIntervalMs = 33;          ///< at most ~30 snapshots per second while running
-    /// Step rows kept (a ring: the newest are kept). 100000 rows are 4.8 MB; storing every step of a long
-    /// full-speed run would cost more in page faults than learning does.
+    /// At least this many of the newest step rows are kept (older ones go in whole batches). 100000 rows
+    /// are 4.8 MB; storing every step of a long full-speed run would cost more in page faults than learning.
     long long metricCapacity = 100000;
 };
 

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// Links every core algorithm into one ATmega32 program so that avr-size
-// reports what the robot would carry. Volatile sinks keep the optimiser from
-// discarding the work.
+// Links the core algorithms the robot runs (planning, Algorithm 1,
+// Q-learning, exploration) into one ATmega32 program so that avr-size reports
+// what the robot would carry. Volatile sinks keep the optimiser from
+// discarding the work. The crawler kinematics are compiled for the AVR too
+// (cmake/AvrCheck.cmake compiles every core source) but not linked here: the
+// virtual robot runs them on the host, and with them the program would nearly
+// fill the 32 KB of flash.
 #include "core/online_value_iteration.h"
 #include "core/policy_cycle.h"
 #include "core/q_learning.h"

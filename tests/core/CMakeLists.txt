@@ -11,4 +11,8 @@ crawlerlab_add_test(core_tests
     exploration_rules_test.cpp
     crawler_kinematics_test.cpp
     crawler_surface_test.cpp
+    protocol_codec_test.cpp
+    protocol_messages_test.cpp
+    protocol_vectors_test.cpp
+    protocol_noise_test.cpp
   LIBS crawlerlab_core)

@@ -21,11 +21,13 @@ crawlerlab_add_test(plugin_tests
     registry_test.cpp
     plugin_learning_test.cpp
     runner_test.cpp
+    value_iteration_modes_test.cpp
     plugin_test_support.h
   LIBS crawlerlab_sdk)
 target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${test_plugin_dir}"
                                                 CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(plugin_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning ${test_plugins})
+add_dependencies(plugin_tests crawlerlab_crawler crawlerlab_crawler_table)
 
 add_test(NAME plugins.HelperRejectsUnknownArguments
          COMMAND ${CMAKE_COMMAND} -DHELPER=${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake

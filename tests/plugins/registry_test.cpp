@@ -29,11 +29,11 @@ protected:
 };
 }  // namespace
 
-TEST(PluginRegistry, LoadsTheThreeInTreePlugins) {
+TEST(PluginRegistry, LoadsTheFiveInTreePlugins) {
     const auto registry = scannedRegistry({inTreePluginDir()});
     EXPECT_EQ(registry->agentIds(), QStringList({"qlearning", "valueiteration"}));
-    EXPECT_EQ(registry->environmentIds(), QStringList({"gridworld"}));
-    ASSERT_EQ(registry->records().size(), 3);
+    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld"}));
+    ASSERT_EQ(registry->records().size(), 5);
     for (const PluginRecord& r : registry->records()) {
         EXPECT_TRUE(r.loaded()) << r.file.toStdString() << ": " << r.reason.toStdString();
         EXPECT_TRUE(r.reason.isEmpty());
@@ -42,7 +42,7 @@ TEST(PluginRegistry, LoadsTheThreeInTreePlugins) {
     }
     EXPECT_EQ(registry->environmentPlugin("gridworld")->name(), "Grid world");
     EXPECT_EQ(registry->agentPlugin("gridworld"), nullptr);
-    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 3);
+    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 5) << "gamma, epsilon, mode, sweep, theta";
 }
 
 TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
@@ -61,7 +61,7 @@ TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
 TEST(PluginRegistry, ScanningAgainAddsNothingTwice) {
     const auto registry = scannedRegistry({inTreePluginDir(), inTreePluginDir()});
     registry->scan();
-    EXPECT_EQ(registry->records().size(), 3);
+    EXPECT_EQ(registry->records().size(), 5);
 }
 
 TEST_F(BrokenPlugins, AFileThatIsNotAPluginIsReportedAsSuch) {
@@ -114,10 +114,10 @@ TEST_F(BrokenPlugins, ADuplicateIdLosesToThePluginFoundFirst) {
 
 TEST_F(BrokenPlugins, TheGoodPluginsStillLoad) {
     EXPECT_EQ(registry->agentIds(), QStringList({"qlearning", "valueiteration", "test-good"}));
-    EXPECT_EQ(registry->environmentIds(), QStringList({"gridworld"}));
+    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld"}));
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_good").loaded());
-    // In-tree 3, test folder 8: every file is listed, loaded or not.
-    EXPECT_EQ(registry->records().size(), 11);
+    // In-tree 5, test folder 8: every file is listed, loaded or not.
+    EXPECT_EQ(registry->records().size(), 13);
     int failed = 0;
     for (const PluginRecord& r : registry->records()) failed += r.loaded() ? 0 : 1;
     EXPECT_EQ(failed, 7);

@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <chrono>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <thread>
@@ -122,7 +123,9 @@ TEST(Runner, PausingAndResumingAtRandomTimesLosesAndRepeatsNoStep) {
     Runner runner;
     QString error;
     const ParameterSet p = {{"gamma", 0.95}, {"epsilon", 0.1}};
-    ASSERT_TRUE(runner.setup(s.environment("preset:flat", 7), s.agent("valueiteration", p, 7), {}, &error));
+    RunnerOptions keepEveryRow;
+    keepEveryRow.metricCapacity = std::numeric_limits<long long>::max();
+    ASSERT_TRUE(runner.setup(s.environment("preset:flat", 7), s.agent("valueiteration", p, 7), keepEveryRow, &error));
     std::mt19937 timing(42);
     for (int round = 0; round < 25; ++round) {
         if (round % 3 == 0)
@@ -139,6 +142,24 @@ TEST(Runner, PausingAndResumingAtRandomTimesLosesAndRepeatsNoStep) {
     auto agent = s.agent("valueiteration", p, 7);
     const std::vector<Step> direct = directRun(*env, *agent, static_cast<long long>(logged.size()));
     for (size_t i = 0; i < logged.size(); ++i) ASSERT_EQ(logged[i], direct[i]) << "step " << i + 1;
+}
+
+TEST(Runner, TheLogKeepsTheNewestRowsUpToItsCapacity) {
+    Plugins s;
+    Runner runner;
+    QString error;
+    RunnerOptions small;
+    small.metricCapacity = 1000;
+    ASSERT_TRUE(runner.setup(s.environment("preset:flat", 1), s.agent("valueiteration", {}, 1), small, &error));
+    runner.run(5000);
+    ASSERT_TRUE(runner.waitForIdle(20000));
+    const MetricLog log = runner.metrics();
+    EXPECT_EQ(log.steps(), 5000);
+    ASSERT_GE(log.rowCount(), 1000u);
+    const std::vector<StepMetrics> rows = log.stepRows();
+    EXPECT_EQ(rows.back().step, 5000);
+    for (size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i].step, rows[i - 1].step + 1);
+    EXPECT_EQ(log.stepsAfter(4990).size(), 10u);
 }
 
 TEST(Runner, EpisodesEndInTerminalsAndTheLogSumsUp) {

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// `render`: value iteration solves a crawler environment's model, the robot follows the greedy gait from
+// the start, and the painter draws every step as interpolated PNG frames (and optionally a contact sheet
+// of one round of the cycle), headless.
+#include <QDir>
+#include <QGuiApplication>
+#include <QImage>
+#include <QPainter>
+#include <QSaveFile>
+#include <QTextStream>
+#include <memory>
+
+#include "arguments.h"
+#include "commands.h"
+#include "plugin_setup.h"
+#include "sdk/painting/crawler_painter.h"
+#include "sdk/planning.h"
+#include "world_text.h"
+
+namespace crawlerlab::cli {
+
+using namespace core;
+
+namespace {
+const QSet<QString> kRenderOptions = {"frames", "steps", "gamma", "frames-per-step", "size", "sheet", "seed"};
+
+QSize parseSize(const QString& text) {
+    const QStringList parts = text.split('x');
+    bool okW = false, okH = false;
+    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
+    const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+    if (!okW || !okH || w < 64 || h < 48 || w > 8192 || h > 8192)
+        throw UsageError(QString("--size: expected WxH between 64x48 and 8192x8192, got \"%1\"").arg(text));
+    return QSize(w, h);
+}
+
+QString cellText(const World& world, StateId s) { return QString("(%1,%2)").arg(s / world.cols).arg(s % world.cols); }
+
+QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString& caption) {
+    QImage image(size, QImage::Format_RGB32);
+    QPainter painter(&image);
+    CrawlerPainter::paint(painter, scene, QRectF(QPointF(0, 0), QSizeF(size)), caption);
+    return image;
+}
+
+void savePng(const QImage& image, const QString& path) {
+    if (!image.save(path, "PNG")) throw UsageError(QString("cannot write %1").arg(path));
+}
+
+// One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).
+void writeSheet(const QString& path, const World& world, const EnvironmentAnimation& animation,
+                const CycleReport& cycle, const QSize& tile, const QString& title) {
+    const int n = static_cast<int>(cycle.states.size());
+    const int columns = std::min(n, 5), rows = (n + columns - 1) / columns;
+    QImage sheet(tile.width() * columns, tile.height() * rows, QImage::Format_RGB32);
+    sheet.fill(Qt::white);
+    QPainter painter(&sheet);
+    double bodyX = 0;
+    for (int i = 0; i < n; ++i) {
+        const StateId s = cycle.states[i];
+        const int a = cycle.actions[i];
+        const QRectF target(QPointF((i % columns) * tile.width(), (i / columns) * tile.height()), QSizeF(tile));
+        CrawlerPainter::paint(painter, animation.scene(s, a, bodyX, 0.5), target,
+                              QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s),
+                                                                                             actionName(a)));
+        bodyX += animation.displacement(s, a);
+    }
+    painter.end();
+    savePng(sheet, path);
+}
+
+// The greedy gait from the start, `perStep` frames per step (t = 0, 1/K, ...), and frames.csv saying what
+// each frame shows: the state, the move, and where the model has the tip and whether it touches the ground.
+void writeFrames(const QString& dir, Environment& environment, const PlanReport& plan, int steps, int perStep,
+                 const QSize& size, const QString& title) {
+    const World& world = *environment.model();
+    const EnvironmentAnimation& animation = *environment.animation();
+    if (!QDir().mkpath(dir)) throw UsageError(QString("--frames: cannot create %1").arg(dir));
+    QSaveFile manifest(QDir(dir).filePath("frames.csv"));
+    if (!manifest.open(QIODevice::WriteOnly | QIODevice::Text))
+        throw UsageError(QString("--frames: %1").arg(manifest.errorString()));
+    QTextStream csv(&manifest);
+    csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
+    StateId s = environment.reset();
+    double bodyX = 0;
+    int frame = 0;
+    for (int step = 0; step < steps; ++step) {
+        const int action = firstAction(plan.policy[s]);
+        if (action < 0) break;
+        for (int k = 0; k < perStep; ++k) {
+            const double t = static_cast<double>(k) / perStep;
+            const CrawlerScene scene = animation.scene(s, action, bodyX, t);
+            const QString caption = QString("%1  step %2/%3  %4 %5")
+                                        .arg(title)
+                                        .arg(step + 1)
+                                        .arg(steps)
+                                        .arg(cellText(world, s), actionName(action));
+            const QString name = QString("frame-%1.png").arg(++frame, 4, 10, QChar('0'));
+            savePng(paintedScene(scene, size, caption), QDir(dir).filePath(name));
+            csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ','
+                << actionName(action) << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ','
+                << scene.pose.tip.z << ',' << (scene.pose.contact ? 1 : 0) << '\n';
+        }
+        bodyX += animation.displacement(s, action);
+        s = environment.step(s, action).next;
+    }
+    csv.flush();
+    if (!manifest.commit()) throw UsageError(QString("--frames: %1").arg(manifest.errorString()));
+    out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
+}
+}  // namespace
+
+int renderCommand(const QStringList& args) {
+    const Arguments a(args, kRenderOptions, {});
+    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD, e.g. crawler:carpet");
+    if (!a.has("frames") && !a.has("sheet")) throw UsageError("give --frames DIR and/or --sheet FILE");
+    const int steps = static_cast<int>(a.integer("steps", 40, 1, 100000));
+    const int perStep = static_cast<int>(a.integer("frames-per-step", 4, 1, 240));
+    const QSize size = parseSize(a.text("size", "640x360"));
+    PlannerOptions planner;
+    planner.gamma = static_cast<Value>(a.number("gamma", 0.9, 1e-9, 0.999999));
+
+    PluginSetup plugins;
+    const QString source = a.positional()[0];
+    std::unique_ptr<Environment> environment =
+        plugins.environment(source, static_cast<uint32_t>(a.integer("seed", 1, 0, 4294967295LL)));
+    const EnvironmentAnimation* animation = environment->animation();
+    if (!animation || !environment->model())
+        throw UsageError(QString("%1 has no robot to draw (try crawler:carpet, table, snow or cs188)").arg(source));
+    const World& world = *environment->model();
+    const PlanReport plan = planWorld(world, planner);
+    if (!plan.cycle.cycle.found) throw UsageError(QString("%1: the greedy policy has no cycle").arg(source));
+    const QString title = source.mid(source.indexOf(':') + 1);
+
+    if (a.has("sheet")) writeSheet(a.text("sheet"), world, *animation, plan.cycle, size, title);
+    if (a.has("frames")) writeFrames(a.text("frames"), *environment, plan, steps, perStep, size, title);
+    out(QString("gait (gamma %1): %2\n").arg(planner.gamma).arg(cycleText(world, plan.cycle)));
+    return 0;
+}
+
+int renderMain(int argc, char** argv) {
+    // Text needs a QGuiApplication; without a display the offscreen platform serves, unless the user chose one.
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
+    QGuiApplication::setApplicationName("crawlerlab-cli");
+    try {
+        return renderCommand(QGuiApplication::arguments().mid(2));
+    } catch (const UsageError& e) {
+        err(QString("crawlerlab-cli render: %1\n").arg(QString::fromStdString(e.what())));
+        return 2;
+    }
+}
+
+}  // namespace crawlerlab::cli

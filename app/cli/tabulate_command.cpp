@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// `tabulate`: the model of an environment as a world file. For the kinematic crawler that is the expected
+// reward R(s,a) of every joint move on its surface, so the reward editor shows what the surface "feels like"
+// to the robot, and students can compare it with the paper's hand-made tables (flat, rough).
+#include <cmath>
+
+#include "arguments.h"
+#include "commands.h"
+#include "plugin_setup.h"
+#include "sdk/world_file.h"
+
+namespace crawlerlab::cli {
+
+int tabulateCommand(const QStringList& args) {
+    const Arguments a(args, {"out"}, {});
+    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD, e.g. crawler:snow");
+    if (!a.has("out")) throw UsageError("--out FILE is required (a *.world.json)");
+    PluginSetup plugins;
+    const std::unique_ptr<Environment> environment = plugins.environment(a.positional()[0], 1);
+    const World* model = environment->model();
+    if (!model) throw UsageError(QString("%1 has no model to tabulate").arg(a.positional()[0]));
+    QString error;
+    if (!saveWorld(*model, a.text("out"), &error)) throw UsageError(error);
+
+    int pairs = 0;
+    core::Value largest = 0;
+    for (core::StateId s = 0; s < model->stateCount(); ++s) {
+        const core::ActionMask available = environment->availableActions(s);
+        pairs += core::actionCount(available);
+        for (int action = 0; action < core::kActionCount; ++action)
+            if (core::hasAction(available, action))
+                largest = std::max(largest, std::fabs(model->rewards[s * core::kActionCount + action]));
+    }
+    out(QString("%1: %2 x %3 states, %4 (state, action) pairs, largest |R(s,a)| %5, written to %6\n")
+            .arg(model->name).arg(model->rows).arg(model->cols).arg(pairs).arg(largest, 0, 'f', 3).arg(a.text("out")));
+    return 0;
+}
+
+}  // namespace crawlerlab::cli

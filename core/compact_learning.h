@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Algorithm 1 and Q-learning in the robot's compact form: the same methods as
+// online_value_iteration.h and q_learning.h, but sized for the ATmega32's
+// 2 KB of SRAM. delta(s, a) is computed from row and column (the crawler's
+// grid with blocked joint limits) instead of being stored; rewards are int16
+// encoder counts, V is int32 Q16.16 and Q int16 with 6 fraction bits; gamma,
+// epsilon and alpha are Q1.15 as on the wire (docs/protocol.md). A 5x5 grid
+// needs 300 bytes for R and V instead of 1 KB of floats and StateIds. No
+// floating point anywhere, so a sweep is integer arithmetic on 16x16 products.
+#include "core/rng.h"
+
+namespace crawlerlab {
+namespace core {
+
+/** The robot's grid: rows x cols joint positions, actions blocked at the joint limits. */
+struct CompactGrid {
+    uint8_t rows;
+    uint8_t cols;
+
+    uint16_t states() const { return static_cast<uint16_t>(rows) * cols; }
+};
+
+const int16_t kCompactNoState = -1;
+
+/** delta(s, a): the cell one action away, or kCompactNoState at a joint limit. */
+int16_t compactNext(const CompactGrid& grid, uint16_t s, int action);
+
+/** The actions of `s` that stay within the joint limits. */
+ActionMask compactAvailable(const CompactGrid& grid, uint16_t s);
+
+/** Q16.16 one, and the Q1.15 range of a uniform draw for epsilon. */
+const int32_t kFixedOne = 65536;
+const uint32_t kQ15Range = 32768;
+
+/** Own limits: avr-libc's <stdint.h> hides INT32_MIN from C++ without __STDC_LIMIT_MACROS. */
+const int32_t kInt32Min = -2147483647 - 1;
+const int32_t kInt32Max = 2147483647;
+const int16_t kInt16Min = -32768;
+const int16_t kInt16Max = 32767;
+
+/** Fraction bits of the compact Q table: Q(s,a) = q / 64, range +-512 counts. */
+const int kQFractionBits = 6;
+
+/**
+ * floor(v * q / 32768) for q in Q1.15 (0..0x8000), exact, from two 16x16 products (no 64-bit multiply, which
+ * avr-gcc makes a slow library call).
+ */
+int32_t mulQ15(int32_t v, uint16_t q);
+
+/** a + b, saturated to the int32 range. */
+int32_t addSaturated(int32_t a, int32_t b);
+
+/**
+ * Epsilon-greedy on the action values `q` (any fixed-point scale) among `available`: with probability
+ * epsilon (Q1.15) a uniformly random available action, else a greedy one with ties broken at random.
+ * Always draws one number first, as epsilonGreedyAction() does. -1 when nothing is available.
+ */
+int compactEpsilonGreedy(const int32_t q[kActionCount], ActionMask available, uint16_t epsilonQ15, Rng& rng);
+
+/**
+ * Algorithm 1 ("value iteration on robot") over caller-owned tables: `rewards` (states * 4 int16 counts,
+ * index s * 4 + a) and `values` (states, Q16.16).
+ */
+class CompactValueIteration {
+public:
+    CompactValueIteration(CompactGrid grid, int16_t* rewards, int32_t* values)
+        : grid_(grid), rewards_(rewards), values_(values) {}
+
+    /** Lines 1-2: V = 0, r = 0. */
+    void reset();
+
+    /** r(s, a) + gamma V(delta(s, a)) in Q16.16 for every action; returns the available ones. */
+    ActionMask actionValues(uint16_t s, uint16_t gammaQ15, int32_t q[kActionCount]) const;
+
+    /** Lines 5-10: epsilon-greedy on r(s,a) + gamma V(delta(s,a)). */
+    int act(uint16_t s, uint16_t gammaQ15, uint16_t epsilonQ15, Rng& rng) const;
+
+    /** Lines 12-16: store r(s,a), then one in-place sweep. */
+    void learn(uint16_t s, int action, int16_t reward, uint16_t gammaQ15);
+
+    /**
+     * One in-place sweep over all states in index order (V(s) = max_a r(s,a) + gamma V(delta(s,a))); returns
+     * the largest change of a value (Q16.16).
+     */
+    int32_t sweep(uint16_t gammaQ15);
+
+    const CompactGrid& grid() const { return grid_; }
+
+private:
+    CompactGrid grid_;
+    int16_t* rewards_;
+    int32_t* values_;
+};
+
+/** Q-learning (Watkins 1989) on a caller-owned int16 table (states * 4, Q = q / 2^kQFractionBits). */
+class CompactQLearning {
+public:
+    CompactQLearning(CompactGrid grid, int16_t* q) : grid_(grid), q_(q) {}
+
+    void reset();
+
+    int act(uint16_t s, uint16_t epsilonQ15, Rng& rng) const;
+
+    /** Q(s,a) += alpha (r + gamma max_a' Q(s',a') - Q(s,a)), saturated to int16. */
+    void learn(uint16_t s, int action, int16_t reward, uint16_t next, uint16_t alphaQ15, uint16_t gammaQ15);
+
+    /** max over the available actions of Q(s, .), in the table's scale. */
+    int32_t stateValue(uint16_t s) const;
+
+private:
+    CompactGrid grid_;
+    int16_t* q_;
+};
+
+}  // namespace core
+}  // namespace crawlerlab

@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "core/protocol/messages.h"
+
+namespace crawlerlab {
+namespace core {
+namespace protocol {
+namespace {
+
+/** Which member of Message a (type, direction) pair carries. */
+enum class Kind : uint8_t {
+    Invalid, Empty, Hello, Status, Range, Begin, Chunk, Table, Parameter, Counter, Enabled, Action, Algorithm,
+    Step, Error
+};
+
+const uint8_t kHelloSize = 13, kStatusSize = 18, kRangeSize = 5, kBeginSize = 5, kChunkHeaderSize = 3,
+              kStepSize = 15, kErrorSize = 3;
+
+Kind payloadKind(MessageType type, uint8_t flags) {
+    const bool response = (flags & FlagResponse) != 0;
+    const bool unsolicited = (flags & FlagUnsolicited) != 0;
+    if (static_cast<uint8_t>(type) == 0 || static_cast<uint8_t>(type) > kLastMessageType) return Kind::Invalid;
+    // Telemetry is the only unsolicited frame, and it is never anything else.
+    if (unsolicited || type == MessageType::Telemetry) {
+        return unsolicited && !response && type == MessageType::Telemetry ? Kind::Step : Kind::Invalid;
+    }
+    // Only a table read answers in several frames.
+    if ((flags & FlagMore) != 0 && (type != MessageType::ReadTable || (flags & FlagNak) != 0)) return Kind::Invalid;
+    if ((flags & FlagNak) != 0) return Kind::Error;
+    if (response) {
+        switch (type) {
+        case MessageType::Hello: return Kind::Hello;
+        case MessageType::GetStatus: return Kind::Status;
+        case MessageType::ReadTable: return Kind::Chunk;
+        case MessageType::ReadCounter: return Kind::Counter;
+        case MessageType::RemoteStep: return Kind::Step;
+        default: return Kind::Empty;
+        }
+    }
+    switch (type) {
+    case MessageType::ReadTable: return Kind::Range;
+    case MessageType::WriteTableBegin: return Kind::Begin;
+    case MessageType::WriteTableChunk: return Kind::Chunk;
+    case MessageType::WriteTableCommit: return Kind::Table;
+    case MessageType::SetGamma:
+    case MessageType::SetEpsilon:
+    case MessageType::SetAlpha: return Kind::Parameter;
+    case MessageType::SetTelemetry: return Kind::Enabled;
+    case MessageType::RemoteStep: return Kind::Action;
+    case MessageType::SetAlgorithm: return Kind::Algorithm;
+    default: return Kind::Empty;
+    }
+}
+
+/** The fixed payload size of a kind; chunks (variable) are checked separately. */
+uint8_t fixedSize(Kind kind) {
+    switch (kind) {
+    case Kind::Hello: return kHelloSize;
+    case Kind::Status: return kStatusSize;
+    case Kind::Range: return kRangeSize;
+    case Kind::Begin: return kBeginSize;
+    case Kind::Table:
+    case Kind::Enabled:
+    case Kind::Action:
+    case Kind::Algorithm: return 1;
+    case Kind::Parameter: return 2;
+    case Kind::Counter: return 4;
+    case Kind::Step: return kStepSize;
+    case Kind::Error: return kErrorSize;
+    default: return 0;
+    }
+}
+
+void parseStep(const uint8_t* p, StepReport& s) {
+    s.step = readU32(p);
+    s.state = readU16(p + 4);
+    s.action = p[6];
+    s.nextState = readU16(p + 7);
+    s.reward = readI16(p + 9);
+    s.counter = readI32(p + 11);
+}
+
+void writeStep(FrameWriter& w, const StepReport& s) {
+    w.putU32(s.step);
+    w.putU16(s.state);
+    w.put(s.action);
+    w.putU16(s.nextState);
+    w.putU16(static_cast<uint16_t>(s.reward));
+    w.putU32(static_cast<uint32_t>(s.counter));
+}
+
+}  // namespace
+
+uint8_t tableElementSize(uint8_t table) {
+    return table == static_cast<uint8_t>(TableId::Rewards) ? 2
+         : table <= static_cast<uint8_t>(TableId::QValues) ? 4 : 0;
+}
+
+Status parseMessage(const FrameView& frame, Message& out) {
+    const MessageType type = static_cast<MessageType>(frame.header.type);
+    const Kind kind = payloadKind(type, frame.header.flags);
+    if (kind == Kind::Invalid) return static_cast<uint8_t>(type) > kLastMessageType || frame.header.type == 0
+                                          ? Status::UnknownType : Status::BadFlags;
+    const uint8_t* p = frame.payload;
+    const uint8_t n = frame.payloadLength;
+    if (kind == Kind::Chunk ? n <= kChunkHeaderSize : n != fixedSize(kind)) return Status::BadLength;
+    out = makeMessage(type, frame.header.seq, frame.header.flags);
+    switch (kind) {
+    case Kind::Hello:
+        out.hello = HelloInfo{p[0], p[1], p[2], p[3], p[4], p[5], readU16(p + 6), p[8], p[9], p[10], p[11]};
+        // p[12] is reserved (zero) so that the layout has room for one more encoding without a version bump.
+        break;
+    case Kind::Status:
+        out.status = StatusInfo{p[0], p[1], readU16(p + 2), readU16(p + 4), readU16(p + 6), readI32(p + 8),
+                                readU32(p + 12), readU16(p + 16)};
+        if (out.status.algorithm > 1 || out.status.gamma > kQ15One || out.status.epsilon > kQ15One ||
+            out.status.alpha > kQ15One)
+            return Status::OutOfRange;
+        break;
+    case Kind::Range:
+        out.range = TableRange{p[0], readU16(p + 1), readU16(p + 3)};
+        if (tableElementSize(p[0]) == 0 || out.range.count == 0) return Status::OutOfRange;
+        break;
+    case Kind::Begin:
+        out.begin = TableBegin{p[0], readU16(p + 1), readU16(p + 3)};
+        if (tableElementSize(p[0]) == 0 || out.begin.count == 0) return Status::OutOfRange;
+        break;
+    case Kind::Chunk: {
+        const uint8_t size = tableElementSize(p[0]);
+        if (size == 0) return Status::OutOfRange;
+        const uint8_t bytes = static_cast<uint8_t>(n - kChunkHeaderSize);
+        if (bytes % size != 0) return Status::BadLength;
+        out.chunk = TableChunk{p[0], readU16(p + 1), static_cast<uint16_t>(bytes / size), p + kChunkHeaderSize};
+        break;
+    }
+    case Kind::Table:
+        out.table = p[0];
+        if (tableElementSize(p[0]) == 0) return Status::OutOfRange;
+        break;
+    case Kind::Parameter:
+        out.parameter = readU16(p);
+        if (out.parameter > kQ15One) return Status::OutOfRange;
+        break;
+    case Kind::Counter: out.counter = readI32(p); break;
+    case Kind::Enabled:
+        out.enabled = p[0];
+        if (p[0] > 1) return Status::OutOfRange;
+        break;
+    case Kind::Action:
+        out.action = p[0];
+        if (p[0] > 3) return Status::OutOfRange;
+        break;
+    case Kind::Algorithm:
+        out.algorithm = p[0];
+        if (p[0] > 1) return Status::OutOfRange;
+        break;
+    case Kind::Step:
+        parseStep(p, out.step);
+        if (out.step.action > 3) return Status::OutOfRange;
+        break;
+    case Kind::Error:
+        out.error = ErrorReport{p[0], readU16(p + 1)};
+        if (p[0] == 0 || p[0] > static_cast<uint8_t>(ErrorCode::BadVersion)) return Status::OutOfRange;
+        break;
+    default: break;
+    }
+    return Status::Ok;
+}
+
+size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
+    const Kind kind = payloadKind(m.type, m.flags);
+    if (kind == Kind::Invalid || (m.flags & ~kKnownFlags) != 0) return 0;
+    FrameWriter w(out, capacity);
+    w.begin(FrameHeader{static_cast<uint8_t>(m.type), m.seq, m.flags});
+    switch (kind) {
+    case Kind::Hello: {
+        const HelloInfo& h = m.hello;
+        const uint8_t bytes[] = {h.protocolVersion, h.firmwareMajor, h.firmwareMinor, h.firmwarePatch, h.rows, h.cols};
+        w.put(bytes, sizeof bytes);
+        w.putU16(h.capabilities);
+        const uint8_t more[] = {h.maxPayload, h.rewardEncoding, h.valueEncoding, h.parameterEncoding, 0};
+        w.put(more, sizeof more);
+        break;
+    }
+    case Kind::Status:
+        w.put(m.status.mode);
+        w.put(m.status.algorithm);
+        w.putU16(m.status.gamma);
+        w.putU16(m.status.epsilon);
+        w.putU16(m.status.alpha);
+        w.putU32(static_cast<uint32_t>(m.status.counter));
+        w.putU32(m.status.steps);
+        w.putU16(m.status.state);
+        break;
+    case Kind::Range:
+        w.put(m.range.table);
+        w.putU16(m.range.offset);
+        w.putU16(m.range.count);
+        break;
+    case Kind::Begin:
+        w.put(m.begin.table);
+        w.putU16(m.begin.count);
+        w.putU16(m.begin.crc);
+        break;
+    case Kind::Chunk: {
+        const size_t bytes = static_cast<size_t>(m.chunk.count) * tableElementSize(m.chunk.table);
+        if (bytes == 0 || bytes + kChunkHeaderSize > kMaxPayload) return 0;
+        w.put(m.chunk.table);
+        w.putU16(m.chunk.offset);
+        w.put(m.chunk.data, bytes);
+        break;
+    }
+    case Kind::Table: w.put(m.table); break;
+    case Kind::Parameter: w.putU16(m.parameter); break;
+    case Kind::Counter: w.putU32(static_cast<uint32_t>(m.counter)); break;
+    case Kind::Enabled: w.put(m.enabled); break;
+    case Kind::Action: w.put(m.action); break;
+    case Kind::Algorithm: w.put(m.algorithm); break;
+    case Kind::Step: writeStep(w, m.step); break;
+    case Kind::Error:
+        w.put(m.error.code);
+        w.putU16(m.error.detail);
+        break;
+    default: break;
+    }
+    return w.finish();
+}
+
+}  // namespace protocol
+}  // namespace core
+}  // namespace crawlerlab

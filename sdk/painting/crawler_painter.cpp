@@ -1,0 +1,175 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "sdk/painting/crawler_painter.h"
+
+#include <QFont>
+#include <QPainterPath>
+#include <QPen>
+#include <cmath>
+
+namespace crawlerlab {
+
+namespace {
+const QColor kSky(246, 248, 252);
+const QColor kCarpet(176, 112, 82);
+const QColor kTable(214, 178, 122);
+const QColor kHardGround(120, 112, 104);
+const QColor kSnow(226, 236, 248);
+const QColor kSnowLine(120, 160, 210);
+const QColor kBody(70, 110, 160);
+const QColor kWheel(40, 40, 40);
+const QColor kArm(230, 140, 30);
+const QColor kHand(60, 150, 80);
+const QColor kJoint(30, 30, 30);
+const QColor kText(20, 20, 20);
+
+QPointF mapped(const QTransform& view, core::Point p) { return view.map(QPointF(p.x, p.z)); }
+
+QColor groundColour(core::SurfaceKind kind) {
+    switch (kind) {
+    case core::SurfaceKind::Carpet: return kCarpet;
+    case core::SurfaceKind::Table: return kTable;
+    case core::SurfaceKind::Snow: return kHardGround;
+    }
+    return kCarpet;
+}
+
+// Tick spacing on the ground: 1, 2 or 5 times a power of ten, about a third of the robot's extent, so the
+// ticks scroll visibly as the body moves while the camera follows it.
+double tickSpacing(double extent) {
+    const double rough = extent / 3;
+    const double decade = std::pow(10.0, std::floor(std::log10(rough)));
+    for (double m : {1.0, 2.0, 5.0})
+        if (m * decade >= rough) return m * decade;
+    return 10 * decade;
+}
+
+// A point given in the body frame (origin at the rear wheels' ground point), placed with the pose's tilt.
+QPointF bodyPoint(const core::CrawlerPose& pose, const QTransform& view, double bx, double bz) {
+    const double length = std::hypot(pose.frontBottom.x - pose.rearWheel.x, pose.frontBottom.z - pose.rearWheel.z);
+    const double ux = length > 0 ? (pose.frontBottom.x - pose.rearWheel.x) / length : 1;
+    const double uz = length > 0 ? (pose.frontBottom.z - pose.rearWheel.z) / length : 0;
+    return view.map(QPointF(pose.rearWheel.x + bx * ux - bz * uz, pose.rearWheel.z + bx * uz + bz * ux));
+}
+}  // namespace
+
+QTransform CrawlerPainter::worldToView(const CrawlerScene& scene, const QRectF& target) {
+    const double extent = scene.extent > 0 ? scene.extent : 1;
+    const double scale = std::min(target.width() / (1.5 * extent), target.height() / (1.1 * extent));
+    const double originX = target.left() + 0.2 * target.width() - scene.pose.bodyX * scale;
+    const double originY = target.top() + 0.7 * target.height();
+    return QTransform(scale, 0, 0, -scale, originX, originY);
+}
+
+void CrawlerPainter::paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
+                           const QString& caption) {
+    painter.save();
+    painter.setClipRect(target);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.fillRect(target, kSky);
+    const QTransform view = worldToView(scene, target);
+    const double pixelsPerUnit = view.m11();
+    paintGround(painter, scene, target, view);
+    paintBody(painter, scene, view, pixelsPerUnit);
+    paintArm(painter, scene, view, pixelsPerUnit);
+    paintCounter(painter, scene, target, caption);
+    painter.restore();
+}
+
+void CrawlerPainter::paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
+                                 const QTransform& view) {
+    const double groundY = view.map(QPointF(0, scene.groundZ())).y();
+    painter.fillRect(QRectF(target.left(), groundY, target.width(), target.bottom() - groundY),
+                     groundColour(scene.surface));
+    if (scene.surface == core::SurfaceKind::Snow) {
+        // The wheels ride on the snow; the tip sinks through it to the hard ground below.
+        const double snowY = view.map(QPointF(0, 0)).y();
+        painter.fillRect(QRectF(target.left(), snowY, target.width(), groundY - snowY), kSnow);
+        painter.setPen(QPen(kSnowLine, 1.5, Qt::DashLine));
+        painter.drawLine(QPointF(target.left(), snowY), QPointF(target.right(), snowY));
+    }
+    painter.setPen(QPen(kJoint, 2));
+    painter.drawLine(QPointF(target.left(), groundY), QPointF(target.right(), groundY));
+
+    // Distance ticks, so the travel shows although the camera follows the body.
+    const double spacing = tickSpacing(scene.extent);
+    const QTransform inverse = view.inverted();
+    const double firstX = std::floor(inverse.map(target.topLeft()).x() / spacing) * spacing;
+    const double lastX = inverse.map(target.topRight()).x();
+    QFont font = painter.font();
+    font.setPixelSize(std::max(9, static_cast<int>(target.height() / 30)));
+    painter.setFont(font);
+    for (double x = firstX; x <= lastX; x += spacing) {
+        const double px = view.map(QPointF(x, 0)).x();
+        painter.setPen(QPen(kJoint, 1));
+        painter.drawLine(QPointF(px, groundY), QPointF(px, groundY + 6));
+        painter.setPen(Qt::white);
+        painter.drawText(QPointF(px + 3, groundY + 6 + font.pixelSize()), QString::number(x, 'f', 0));
+    }
+}
+
+void CrawlerPainter::paintBody(QPainter& painter, const CrawlerScene& scene, const QTransform& view,
+                               double pixelsPerUnit) {
+    const core::CrawlerPose& p = scene.pose;
+    QPolygonF outline;
+    outline << mapped(view, p.rearWheel) << mapped(view, p.frontBottom) << mapped(view, p.frontTop)
+            << mapped(view, p.rearTop);
+    painter.setPen(QPen(kJoint, 1.5));
+    painter.setBrush(kBody);
+    painter.drawPolygon(outline);
+
+    // Wheels at the bottom corners: the body rests on both until the tip pushes its nose up about the rear one.
+    const double radius = 0.2 * scene.bodyHeight;
+    const double length = std::hypot(p.frontBottom.x - p.rearWheel.x, p.frontBottom.z - p.rearWheel.z);
+    painter.setBrush(kWheel);
+    for (double along : {0.0, length}) {
+        const QPointF centre = bodyPoint(p, view, along, radius);
+        painter.drawEllipse(centre, radius * pixelsPerUnit, radius * pixelsPerUnit);
+    }
+}
+
+void CrawlerPainter::paintArm(QPainter& painter, const CrawlerScene& scene, const QTransform& view,
+                              double pixelsPerUnit) {
+    const core::CrawlerPose& p = scene.pose;
+    const double width = std::max(3.0, 0.06 * scene.bodyHeight * pixelsPerUnit);
+    painter.setPen(QPen(kArm, width, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(mapped(view, p.mount), mapped(view, p.elbow));
+    painter.setPen(QPen(kHand, width, Qt::SolidLine, Qt::RoundCap));
+    painter.drawLine(mapped(view, p.elbow), mapped(view, p.tip));
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(kJoint);
+    for (const core::Point& joint : {p.mount, p.elbow}) painter.drawEllipse(mapped(view, joint), width, width);
+
+    const QPointF tip = mapped(view, p.tip);
+    if (p.contact) {
+        // The contact point: drawn solid, without blending, so its colour is exact in the middle.
+        const double radius = std::max(5.0, 0.12 * scene.bodyHeight * pixelsPerUnit);
+        painter.setBrush(contactColour());
+        painter.setPen(QPen(kJoint, 1));
+        painter.drawEllipse(tip, radius, radius);
+    } else {
+        painter.setBrush(Qt::white);
+        painter.setPen(QPen(kJoint, 1.5));
+        painter.drawEllipse(tip, width * 0.8, width * 0.8);
+    }
+}
+
+void CrawlerPainter::paintCounter(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
+                                  const QString& caption) {
+    QFont font = painter.font();
+    font.setPixelSize(std::max(10, static_cast<int>(target.height() / 20)));
+    font.setBold(true);
+    painter.setFont(font);
+    painter.setPen(kText);
+    const QRectF box = target.adjusted(10, 8, -10, -8);
+    // + 0.0 turns a rounded -0 into 0: a counter never shows "-0".
+    const double distance = std::round(scene.distance * 10) / 10 + 0.0, counts = std::round(scene.counts) + 0.0;
+    painter.drawText(box, Qt::AlignLeft | Qt::AlignTop,
+                     QString("distance %1   counts %2").arg(distance, 0, 'f', 1).arg(counts, 0, 'f', 0));
+    if (caption.isEmpty()) return;
+    font.setBold(false);
+    painter.setFont(font);
+    painter.drawText(box.adjusted(0, font.pixelSize() * 1.4, 0, 0), Qt::AlignLeft | Qt::AlignTop, caption);
+}
+
+}  // namespace crawlerlab

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Draws a CrawlerScene in the paper's x-z projection: the ground (and the
+// snow line in snow), the body on its wheels, both arm links, the tip with
+// its contact highlight, and the distance counter. One painter for the GUI's
+// robot view and for headless PNG frames (crawlerlab-cli render).
+#include <QColor>
+#include <QPainter>
+#include <QRectF>
+#include <QString>
+#include <QTransform>
+
+#include "sdk/plugin/environment_animation.h"
+#include "sdk/sdk_export.h"
+
+namespace crawlerlab {
+
+class CRAWLERLAB_SDK_EXPORT CrawlerPainter {
+public:
+    /**
+     * The colour of the grounded tip's highlight. Nothing else is painted in
+     * it, so a test (or a student) can find the contact by its pixels.
+     */
+    static QColor contactColour() { return QColor(255, 0, 170); }
+
+    /**
+     * World (x forward, z up) to the pixels of `target`. The camera follows
+     * the body: its rear wheels sit a fifth of the way in, the wheels' ground
+     * level at 70% of the height, and the scale fits 1.5 extents across and
+     * 1.1 extents up; a smaller target only scales the picture.
+     */
+    static QTransform worldToView(const CrawlerScene& scene, const QRectF& target);
+
+    /** Paints `scene` into `target`; `caption` (e.g. the surface and the step) goes under the counter. */
+    static void paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
+                      const QString& caption = QString());
+
+private:
+    static void paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QTransform& view);
+    static void paintBody(QPainter& painter, const CrawlerScene& scene, const QTransform& view, double pixelsPerUnit);
+    static void paintArm(QPainter& painter, const CrawlerScene& scene, const QTransform& view, double pixelsPerUnit);
+    static void paintCounter(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
+                             const QString& caption);
+};
+
+}  // namespace crawlerlab
