@@ -12,12 +12,12 @@ reps=${1:-5}
 min_time=${2:-0.2}
 
 cmake -S "$root" -B "$build" -G Ninja -DCRAWLERLAB_BUILD_TESTS=OFF >/dev/null
-# Only the benchmark targets: the GUI and plugins are not needed to measure core.
-ninja -C "$build" -j2 crawlerlab_bench_sweep crawlerlab_bench_agents >/dev/null
+# Only the benchmark targets (and the plugins the runner benchmark loads), not the GUI.
+ninja -C "$build" -j2 crawlerlab_bench_sweep crawlerlab_bench_agents crawlerlab_bench_runner >/dev/null
 
 echo "nproc: $(nproc)"
 echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ //')"
-for program in crawlerlab_bench_sweep crawlerlab_bench_agents; do
+for program in crawlerlab_bench_sweep crawlerlab_bench_agents crawlerlab_bench_runner; do
     echo
     echo "## $program"
     # Random interleaving puts repetition k of every benchmark in one round,
