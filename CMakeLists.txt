@@ -23,6 +23,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 # Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Charts Svg)
 set(CMAKE_AUTOMOC ON)
 
 add_subdirectory(core)
@@ -30,6 +31,9 @@ add_subdirectory(sdk)
 include(${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake)
 add_subdirectory(plugins)
 add_subdirectory(app)
+if(CRAWLERLAB_BUILD_FIRMWARE)
+  add_subdirectory(firmware)
+endif()
 
 # `cmake --install`: the CLI with its plugins, and the SDK as a CMake package (find_package(CrawlerLab):
 # CrawlerLab::core, CrawlerLab::sdk and crawlerlab_add_plugin()) for out-of-tree plugins.

@@ -1,2 +1,4 @@
 # SPDX-License-Identifier: MIT
+add_subdirectory(charts)
 add_subdirectory(cli)
+add_subdirectory(gui)

@@ -27,3 +27,14 @@ target_link_libraries(crawlerlab_bench_runner PRIVATE crawlerlab_sdk)
 target_compile_definitions(crawlerlab_bench_runner PRIVATE CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(crawlerlab_bench_runner crawlerlab_gridworld crawlerlab_valueiteration)
 crawlerlab_add_bench(crawlerlab_bench_sample_efficiency sample_efficiency_bench.cpp)
+
+# The neural V-function's trainers: time per epoch and epochs to an error, backprop as the baseline of RPROP.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+crawlerlab_add_bench(crawlerlab_bench_nnapprox nnapprox_bench.cpp)
+target_link_libraries(crawlerlab_bench_nnapprox PRIVATE crawlerlab_nnapprox_math)
+
+# Issue 6: a 100-seed x 5-value experiment on 1 and 2 threads against a bare loop over the same plugins.
+crawlerlab_add_bench(crawlerlab_bench_experiment experiment_bench.cpp)
+target_link_libraries(crawlerlab_bench_experiment PRIVATE crawlerlab_experiment)
+target_compile_definitions(crawlerlab_bench_experiment PRIVATE CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+add_dependencies(crawlerlab_bench_experiment crawlerlab_gridworld crawlerlab_valueiteration)

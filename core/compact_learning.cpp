@@ -24,23 +24,6 @@ ActionMask compactAvailable(const CompactGrid& grid, uint16_t s) {
     return mask;
 }
 
-int32_t mulQ15(int32_t v, uint16_t q) {
-    // v = hi * 2^16 + lo with hi signed and lo unsigned, so v * q / 2^15 = 2 hi q + lo q / 2^15 and only
-    // the second term needs flooring. Both are 16 x 16 -> 32 bit products (__mulhisi3 on the AVR).
-    const int16_t hi = static_cast<int16_t>(v >> 16);
-    const uint16_t lo = static_cast<uint16_t>(v);
-    const int32_t high = static_cast<int32_t>(hi) * static_cast<int32_t>(q);
-    const uint32_t low = static_cast<uint32_t>(lo) * static_cast<uint32_t>(q);
-    return high * 2 + static_cast<int32_t>(low >> 15);
-}
-
-int32_t addSaturated(int32_t a, int32_t b) {
-    const int32_t sum = static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b));
-    // Overflow happened iff both operands have the same sign and the sum the other one.
-    if (((a ^ sum) & (b ^ sum)) < 0) return a < 0 ? kInt32Min : kInt32Max;
-    return sum;
-}
-
 int compactEpsilonGreedy(const int32_t q[kActionCount], ActionMask available, uint16_t epsilonQ15, Rng& rng) {
     if (available == 0) return -1;
     const uint32_t draw = rng.below(kQ15Range);
@@ -91,34 +74,71 @@ void CompactValueIteration::learn(uint16_t s, int action, int16_t reward, uint16
     sweep(gammaQ15);
 }
 
+namespace {
+// |V| stays below 2^29 and |r| below 2^13 counts, so r * 2^16 + gamma V never leaves the int32 range: the
+// sweep adds without per-action saturation and clamps once per state.
+const int32_t kValueLimit = int32_t(1) << 29;
+
+// mulQ15 in a function of its own: inlined into the sweep's loop, avr-gcc 5.4 loses the 16 x 16 -> 32 bit
+// widening and calls the 32-bit __mulsi3 instead (four times dearer); on its own it keeps __mulhisi3.
+__attribute__((noinline)) int32_t gammaTimes(int32_t v, uint16_t gammaQ15) { return mulQ15(v, gammaQ15); }
+
+inline int32_t clampValue(int32_t v) { return v > kValueLimit ? kValueLimit : v < -kValueLimit ? -kValueLimit : v; }
+
+// r * 2^16 as a 16-bit shift (byte moves): avr-gcc 5.4 turns the multiply into a __mulsi3 call (~100 cycles).
+inline int32_t rewardFixed(int16_t r) {
+    const int16_t limited = r > 8191 ? 8191 : r < -8191 ? -8191 : r;
+    return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint16_t>(limited)) << 16);
+}
+}  // namespace
+
 int32_t CompactValueIteration::sweep(uint16_t gammaQ15) {
-    // Row and column are carried along instead of divided out of s: the inner loop is then four neighbour
-    // tests, one multiply each, and no division (a 16-bit division costs ~200 cycles on the AVR).
+    // gamma V(s') is what every action of a neighbour needs: computed once per value, not once per action,
+    // in three rolling rows (the row above, already updated; this row, updated up to the current cell; the
+    // row below, not yet). That halves the multiplies, the AVR's dearest operation here. Row and column are
+    // carried along instead of divided out of s (a 16-bit division costs ~200 cycles).
+    const uint8_t rows = grid_.rows, cols = grid_.cols;
+    int32_t buffers[3][kCompactMaxCols];
+    int32_t* above = buffers[0];
+    int32_t* here = buffers[1];
+    int32_t* below = buffers[2];
+    for (uint8_t c = 0; c < cols; ++c) here[c] = gammaTimes(values_[c], gammaQ15);
+    if (rows > 1)
+        for (uint8_t c = 0; c < cols; ++c) below[c] = gammaTimes(values_[cols + c], gammaQ15);
     int32_t residual = 0;
     uint16_t s = 0;
-    const uint8_t cols = grid_.cols;
-    for (uint8_t row = 0; row < grid_.rows; ++row) {
+    for (uint8_t row = 0; row < rows; ++row) {
+        const bool hasAbove = row > 0, hasBelow = row + 1 < rows;
         for (uint8_t col = 0; col < cols; ++col, ++s) {
             const int16_t* r = rewards_ + s * kActionCount;
             int32_t best = kInt32Min;
-            if (row > 0) best = addSaturated(int32_t(r[Up]) * kFixedOne, mulQ15(values_[s - cols], gammaQ15));
-            if (row + 1 < grid_.rows) {
-                const int32_t q = addSaturated(int32_t(r[Down]) * kFixedOne, mulQ15(values_[s + cols], gammaQ15));
+            if (hasAbove) best = rewardFixed(r[Up]) + above[col];
+            if (hasBelow) {
+                const int32_t q = rewardFixed(r[Down]) + below[col];
                 if (q > best) best = q;
             }
             if (col > 0) {
-                const int32_t q = addSaturated(int32_t(r[Left]) * kFixedOne, mulQ15(values_[s - 1], gammaQ15));
+                const int32_t q = rewardFixed(r[Left]) + here[col - 1];
                 if (q > best) best = q;
             }
             if (col + 1 < cols) {
-                const int32_t q = addSaturated(int32_t(r[Right]) * kFixedOne, mulQ15(values_[s + 1], gammaQ15));
+                const int32_t q = rewardFixed(r[Right]) + here[col + 1];
                 if (q > best) best = q;
             }
             if (best == kInt32Min) continue;  // a 1x1 grid: no action at all
+            best = clampValue(best);
             const int32_t change = best > values_[s] ? best - values_[s] : values_[s] - best;
             if (change > residual) residual = change;
             values_[s] = best;
+            here[col] = gammaTimes(best, gammaQ15);
         }
+        // Roll the rows: this one becomes the row above, the row below this one, and the next is read fresh.
+        int32_t* done = above;
+        above = here;
+        here = below;
+        below = done;
+        if (row + 2 < rows)
+            for (uint8_t c = 0; c < cols; ++c) below[c] = gammaTimes(values_[(row + 2) * cols + c], gammaQ15);
     }
     return residual;
 }

@@ -16,6 +16,9 @@ namespace crawlerlab {
 namespace core {
 
 /** The robot's grid: rows x cols joint positions, actions blocked at the joint limits. */
+/** The widest grid the compact learners take: the sweep keeps three rows of gamma V on the stack. */
+const uint8_t kCompactMaxCols = 10;
+
 struct CompactGrid {
     uint8_t rows;
     uint8_t cols;
@@ -45,13 +48,28 @@ const int16_t kInt16Max = 32767;
 const int kQFractionBits = 6;
 
 /**
- * floor(v * q / 32768) for q in Q1.15 (0..0x8000), exact, from two 16x16 products (no 64-bit multiply, which
- * avr-gcc makes a slow library call).
+ * floor(v * q / 32768) for q in Q1.15 (0..0x8000), exact, from two 16 x 16 -> 32 bit products: avr-gcc turns
+ * these into __mulhisi3 / __umulhisi3 (about 20 cycles), where a 32 x 32 multiply is a __mulsi3 call and a
+ * 64-bit one far slower. Inline: the sweep calls it once per (state, action).
  */
-int32_t mulQ15(int32_t v, uint16_t q);
+inline int32_t mulQ15(int32_t v, uint16_t q) {
+    if (q >= 0x8000) return v;  // 1.0 (q above it is not a Q1.15 value the wire allows)
+    // v = hi * 2^16 + lo with hi signed and lo unsigned, so v q / 2^15 = 2 hi q + lo q / 2^15, and only the
+    // second term needs flooring. q < 2^15 fits an int16, so both products are plain 16 x 16 -> 32 bit ones.
+    const int16_t hi = static_cast<int16_t>(v >> 16);
+    const uint16_t lo = static_cast<uint16_t>(v);
+    const int32_t high = static_cast<int32_t>(hi) * static_cast<int16_t>(q);
+    const uint32_t low = static_cast<uint32_t>(lo) * q;  // < 2^31, so low << 1 fits: >> 16 is a byte move
+    return high * 2 + static_cast<int32_t>((low << 1) >> 16);
+}
 
 /** a + b, saturated to the int32 range. */
-int32_t addSaturated(int32_t a, int32_t b);
+inline int32_t addSaturated(int32_t a, int32_t b) {
+    const int32_t sum = static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b));
+    // Overflow happened iff both operands have the same sign and the sum the other one.
+    if (((a ^ sum) & (b ^ sum)) < 0) return a < 0 ? kInt32Min : kInt32Max;
+    return sum;
+}
 
 /**
  * Epsilon-greedy on the action values `q` (any fixed-point scale) among `available`: with probability

@@ -52,3 +52,4 @@ target_compile_features(crawlerlab_sdk PUBLIC cxx_std_17)
 install(TARGETS crawlerlab_sdk EXPORT CrawlerLabTargets LIBRARY DESTINATION lib ARCHIVE DESTINATION lib
         RUNTIME DESTINATION bin)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/crawlerlab/sdk FILES_MATCHING PATTERN "*.h")
+add_subdirectory(experiment)

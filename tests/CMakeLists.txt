@@ -20,9 +20,13 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
+add_subdirectory(nnapprox)
 add_subdirectory(cli)
 add_subdirectory(install)
 add_subdirectory(crawler)
+add_subdirectory(experiment)
+add_subdirectory(gui)
+add_subdirectory(firmware)
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

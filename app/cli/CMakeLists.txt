@@ -9,6 +9,9 @@ add_executable(crawlerlab-cli
     render_command.cpp
     tabulate_command.cpp
     world_text.cpp)
+# experiment: seeds x values on a thread pool, charts exported offscreen.
+target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)
+target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk)
 # learn runs on the plugins, so building the CLI builds them.
 add_dependencies(crawlerlab-cli crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)

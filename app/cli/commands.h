@@ -14,6 +14,8 @@ int pluginsCommand(const QStringList& args);
 int tabulateCommand(const QStringList& args);
 /** `render` paints with QPainter, so it makes its own QGuiApplication: main() hands it the raw command line. */
 int renderMain(int argc, char** argv);
+/** `experiment` draws Qt Charts, which need a QApplication: main() hands it the raw command line. */
+int experimentMain(int argc, char** argv);
 
 /** Prints `text` to stdout / stderr as UTF-8. */
 void out(const QString& text);

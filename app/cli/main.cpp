@@ -24,6 +24,7 @@ const char* const kUsage =
     "  crawlerlab-cli render   crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]\n"
     "                          [--frames-per-step K] [--size WxH] [--seed S]\n"
     "  crawlerlab-cli tabulate WORLD --out FILE\n"
+    "  crawlerlab-cli experiment FILE --out DIR [--threads N] [--size WxH] [--quiet]\n"
     "crawler:carpet, table, snow and cs188 are the kinematic crawler; crawler:flat and rough its reward table.\n"
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n";
@@ -42,6 +43,7 @@ void err(const QString& text) {
 
 int main(int argc, char** argv) {
     if (argc > 1 && std::strcmp(argv[1], "render") == 0) return renderMain(argc, argv);  // needs a QGuiApplication
+    if (argc > 1 && std::strcmp(argv[1], "experiment") == 0) return experimentMain(argc, argv);  // a QApplication
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("crawlerlab-cli");
     QStringList args = QCoreApplication::arguments().mid(1);
@@ -56,7 +58,7 @@ int main(int argc, char** argv) {
         if (command == "learn") return learnCommand(args);
         if (command == "plugins") return pluginsCommand(args);
         if (command == "tabulate") return tabulateCommand(args);
-        err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate, learn or plugins)\n").arg(command));
+        err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate, learn, plugins, render, tabulate or experiment)\n").arg(command));
         return 2;
     } catch (const UsageError& e) {
         err(QString("crawlerlab-cli %1: %2\n").arg(command, QString::fromStdString(e.what())));

@@ -32,6 +32,20 @@ StepResult GridWorldEnvironment::step(core::StateId state, int action) {
     return result;
 }
 
+bool GridWorldEnvironment::replaceModel(const World& world, QString* error) {
+    const size_t states = static_cast<size_t>(world.rows) * static_cast<size_t>(world.cols);
+    // A world whose tables do not match its size would make step() read past them: refused, nothing changes.
+    if (world.rows <= 0 || world.cols <= 0 || world.cells.size() != states ||
+        world.rewards.size() != states * core::kActionCount || (!world.arrive.empty() && world.arrive.size() != states) ||
+        world.start < 0 || world.start >= world.stateCount()) {
+        if (error) *error = QStringLiteral("the new world's tables do not match its size");
+        return false;
+    }
+    world_ = world;
+    view_ = world_.view();
+    return true;
+}
+
 void GridWorldEnvironment::seed(uint32_t seed) {
     rng_.reseed(seed ^ kWorldStreamSalt);
 }

@@ -23,10 +23,12 @@ public:
     StepResult step(core::StateId state, int action) override;
     void seed(uint32_t seed) override;
     const World* model() const override { return &world_; }
+    /** Takes the edited world (any size); the caller resets the run when the size changed. */
+    bool replaceModel(const World& world, QString* error) override;
 
 private:
     World world_;
-    core::GridWorld view_;  // points into world_, which never changes size
+    core::GridWorld view_;  // points into world_; rebuilt by replaceModel()
     core::Rng rng_;
 };
 

@@ -2,10 +2,14 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "q_learning_agent.h"
 
+#include "plugins/valueiteration/exploration_parameters.h"
+
+#include <algorithm>
+
 namespace crawlerlab {
 
 ParameterDescriptions QLearningAgent::parameterDescriptions() {
-    return {
+    ParameterDescriptions descriptions = {
         ParameterDescription::real(QStringLiteral("alpha"), QStringLiteral("Learning rate α"), 0.5, 0, 1,
                                    QStringLiteral("Step size of each update of Q(s,a)")),
         ParameterDescription::real(QStringLiteral("gamma"), QStringLiteral("Discount γ"), 0.9, 0, 1,
@@ -18,6 +22,12 @@ ParameterDescriptions QLearningAgent::parameterDescriptions() {
                                      QStringLiteral("qlearning: target max Q(s',·) (off-policy); "
                                                     "sarsa: target Q(s',a') of the next action taken (on-policy)")),
     };
+    descriptions += exploration_parameters::descriptions();
+    descriptions += ParameterDescription::real(
+        QStringLiteral("initial_value"), QStringLiteral("Initial value Q₀"), 0, -1e6, 1e6,
+        QStringLiteral("Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the "
+                       "next reset)"));
+    return descriptions;
 }
 
 bool QLearningAgent::setParameters(const ParameterSet& parameters, QString* error) {
@@ -27,6 +37,8 @@ bool QLearningAgent::setParameters(const ParameterSet& parameters, QString* erro
     options_.gamma = static_cast<core::Value>(p->value(QStringLiteral("gamma")).toDouble());
     options_.epsilon.start = static_cast<core::Value>(p->value(QStringLiteral("epsilon")).toDouble());
     options_.sarsa = p->value(QStringLiteral("variant")).toString() == QLatin1String("sarsa");
+    exploration_parameters::apply(*p, options_.epsilon, options_.exploration);
+    options_.initialValue = static_cast<core::Value>(p->value(QStringLiteral("initial_value")).toDouble());
     if (learner_) learner_->setOptions(options_);
     return true;
 }
@@ -41,6 +53,11 @@ bool QLearningAgent::reset(const EnvironmentInfo& environment, QString* error) {
     visited_.assign(environment.stateCount(), 0);
     learner_ = std::make_unique<core::QLearning>(environment.stateCount(), q_.data(), visited_.data());
     learner_->setOptions(options_);
+    // The counter rule's n(s,a) and VDBE's epsilon(s), attached whatever the rule so a rule changed between
+    // steps finds its storage.
+    counts_.assign(q_.size(), 0);
+    stateEpsilon_.assign(visited_.size(), 0);
+    learner_->setExplorationStorage({counts_.data(), stateEpsilon_.data()});
     // reset() again now the options are set: Q starts at the options' initial value.
     learner_->reset();
     rng_.reseed(seed_);
@@ -88,6 +105,17 @@ AgentSnapshot QLearningAgent::snapshot() const {
     s.bellmanResidual = lastError_ < 0 ? -lastError_ : lastError_;
     s.steps = learner_->steps();
     return s;
+}
+
+bool QLearningAgent::restore(const AgentSnapshot& snapshot, QString* error) {
+    if (!learner_ || snapshot.q.size() != q_.size() || snapshot.visited.size() != visited_.size()) {
+        if (error) *error = QStringLiteral("the saved Q table is for another number of states");
+        return false;
+    }
+    // Copied into the buffers core::QLearning points at: they must not move.
+    std::copy(snapshot.q.begin(), snapshot.q.end(), q_.begin());
+    std::copy(snapshot.visited.begin(), snapshot.visited.end(), visited_.begin());
+    return true;
 }
 
 }  // namespace crawlerlab

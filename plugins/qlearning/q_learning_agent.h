@@ -24,6 +24,8 @@ public:
     StepInfo stepInfo() const override;
     bool setParameters(const ParameterSet& parameters, QString* error) override;
     void seed(uint32_t seed) override { seed_ = seed; }
+    /** A session file's Q and visited marks, into the tables of reset(). */
+    bool restore(const AgentSnapshot& snapshot, QString* error) override;
 
 private:
     bool inRange(core::StateId state) const {
@@ -36,6 +38,8 @@ private:
     EnvironmentInfo environment_;
     std::vector<core::Value> q_;
     std::vector<core::ActionMask> visited_;
+    std::vector<uint16_t> counts_;           ///< the counter rule's n(s,a)
+    std::vector<core::Value> stateEpsilon_;  ///< VDBE's epsilon(s)
     std::unique_ptr<core::QLearning> learner_;
     core::Value lastError_ = 0;
 };

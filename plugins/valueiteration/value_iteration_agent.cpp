@@ -2,14 +2,17 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "value_iteration_agent.h"
 
+#include <algorithm>
+
 #include "core/deterministic_model.h"
+#include "exploration_parameters.h"
 
 namespace crawlerlab {
 
 using namespace core;
 
 ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
-    return {
+    ParameterDescriptions descriptions = {
         ParameterDescription::real(QStringLiteral("gamma"), QStringLiteral("Discount γ"), 0.9, 0, 1,
                                    QStringLiteral("Weight of future rewards; the paper's flat surface needs 0.95 "
                                                   "for the optimal gait")),
@@ -32,6 +35,13 @@ ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
                                    QStringLiteral("planner and evaluation: no more sweeps once the Bellman residual "
                                                   "falls under θ")),
     };
+    // Online mode only: how Algorithm 1 chooses its action, and its optimistic initial rewards.
+    descriptions += exploration_parameters::descriptions();
+    descriptions += ParameterDescription::real(
+        QStringLiteral("initial_reward"), QStringLiteral("Initial reward r₀"), 0, -1e6, 1e6,
+        QStringLiteral("online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and "
+                       "draws the agent to try it (Algorithm 1 has 0)"));
+    return descriptions;
 }
 
 bool ValueIterationAgent::setParameters(const ParameterSet& parameters, QString* error) {
@@ -39,6 +49,8 @@ bool ValueIterationAgent::setParameters(const ParameterSet& parameters, QString*
     if (!p) return false;
     options_.gamma = static_cast<Value>(p->value(QStringLiteral("gamma")).toDouble());
     options_.epsilon.start = static_cast<Value>(p->value(QStringLiteral("epsilon")).toDouble());
+    exploration_parameters::apply(*p, options_.epsilon, options_.exploration);
+    options_.initialReward = static_cast<Value>(p->value(QStringLiteral("initial_reward")).toDouble());
     const QString mode = p->value(QStringLiteral("mode")).toString();
     mode_ = mode == QLatin1String("planner")      ? Mode::Planner
             : mode == QLatin1String("evaluation") ? Mode::Evaluation
@@ -92,6 +104,11 @@ void ValueIterationAgent::resetOnline() {
     online_ =
         std::make_unique<OnlineValueIteration>(states, next_.data(), rewards_.data(), values_.data(), visited_.data());
     online_->setOptions(options_);
+    // The counter rule's n(s,a) and VDBE's epsilon(s) live here, next to the tables; attached whatever the rule,
+    // so that a rule changed between steps finds its storage.
+    counts_.assign(next_.size(), 0);
+    stateEpsilon_.assign(states, 0);
+    online_->setExplorationStorage({counts_.data(), stateEpsilon_.data()});
 }
 
 void ValueIterationAgent::resetPlanner() {
@@ -176,6 +193,26 @@ AgentSnapshot ValueIterationAgent::planningSnapshot() const {
     s.bellmanResidual = residual_;
     s.steps = steps_;
     return s;
+}
+
+bool ValueIterationAgent::restore(const AgentSnapshot& snapshot, QString* error) {
+    if (snapshot.values.size() != values_.size() || (!online_ && !planning())) {
+        if (error) *error = QStringLiteral("the saved values are for another number of states");
+        return false;
+    }
+    if (online_ && (snapshot.rewards.size() != rewards_.size() || snapshot.visited.size() != visited_.size())) {
+        if (error) *error = QStringLiteral("the saved tables lack the learned rewards or visited marks");
+        return false;
+    }
+    // Copied into the buffers the learners point at: they must not move.
+    std::copy(snapshot.values.begin(), snapshot.values.end(), values_.begin());
+    if (online_) {
+        std::copy(snapshot.rewards.begin(), snapshot.rewards.end(), rewards_.begin());
+        std::copy(snapshot.visited.begin(), snapshot.visited.end(), visited_.begin());
+    } else if (secondValues_.size() == values_.size()) {
+        std::copy(snapshot.values.begin(), snapshot.values.end(), secondValues_.begin());
+    }
+    return true;
 }
 
 }  // namespace crawlerlab

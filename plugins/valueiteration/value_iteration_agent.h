@@ -25,7 +25,10 @@ public:
 
     static ParameterDescriptions parameterDescriptions();
 
-    /** The mode and sweep kind change at the next reset(); gamma, epsilon and theta at once. */
+    /**
+     * The mode and sweep kind change at the next reset(); gamma, epsilon, theta and the exploration parameters at
+     * once (a new initial_reward is written into the moves not yet tried).
+     */
     bool setParameters(const ParameterSet& parameters, QString* error) override;
     bool reset(const EnvironmentInfo& environment, QString* error) override;
     int act(core::StateId state) override;
@@ -33,6 +36,8 @@ public:
     AgentSnapshot snapshot() const override;
     StepInfo stepInfo() const override;
     void seed(uint32_t seed) override { seed_ = seed; }
+    /** A session file's V (all modes), learned R and visited marks (online), into the tables of reset(). */
+    bool restore(const AgentSnapshot& snapshot, QString* error) override;
 
 private:
     bool planning() const { return planner_ != nullptr; }
@@ -54,6 +59,8 @@ private:
     std::vector<core::StateId> next_;
     std::vector<core::Value> rewards_, values_, secondValues_;
     std::vector<core::ActionMask> visited_;
+    std::vector<uint16_t> counts_;           ///< online: the counter rule's n(s,a)
+    std::vector<core::Value> stateEpsilon_;  ///< online: VDBE's epsilon(s)
     std::unique_ptr<core::OnlineValueIteration> online_;
     std::unique_ptr<core::ValueIterationPlanner> planner_;
     core::Value residual_ = 0;

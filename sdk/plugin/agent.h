@@ -92,6 +92,17 @@ public:
 
     /** Seeds the agent's randomness; takes effect at the next reset(). */
     virtual void seed(uint32_t seed) = 0;
+
+    /**
+     * Takes back the learned tables of `snapshot` (V, learned R, Q, visited; as saved in a session
+     * file) after reset() on an environment of the same size. The default cannot: returns false and
+     * the agent keeps what it has.
+     */
+    virtual bool restore(const AgentSnapshot& snapshot, QString* error) {
+        (void)snapshot;
+        (void)error;
+        return false;
+    }
 };
 
 /** The factory a plugin exports: one per algorithm. */

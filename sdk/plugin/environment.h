@@ -62,6 +62,17 @@ public:
      * environment has no body to draw. Owned by the environment.
      */
     virtual const EnvironmentAnimation* animation() const { return nullptr; }
+
+    /**
+     * Replaces the model by `world` (the reward editor's edits, applied between two steps
+     * through Runner::post). Returns false, leaving the environment as it was, when the
+     * environment cannot take a new world (the default: a robot, a kinematic simulation).
+     */
+    virtual bool replaceModel(const World& world, QString* error) {
+        (void)world;
+        (void)error;
+        return false;
+    }
 };
 
 /** The factory a plugin exports: one per environment kind. */

@@ -325,13 +325,23 @@ TEST(SampleEfficiency, BestRuleFindsTheGaitFastOnEverySeed) {
     const SampleEfficiency rough =
         measureSeeds([&](uint32_t seed) { return onlineStepsToGait(kRoughGait, best, seed); });
     std::printf(
-        "best rule (counter c 2.5, r0 0.2): flat median %.1f p90 %d worst %d; rough median %.1f p90 %d "
+        "best rule (counter c 3, r0 0.3, first ties): flat median %.1f p90 %d worst %d; rough median %.1f p90 %d "
         "worst %d\n",
         flat.median, flat.percentile90, flat.worst, rough.median, rough.percentile90, rough.worst);
     EXPECT_EQ(flat.withinWindow, 1.0);
     EXPECT_EQ(rough.withinWindow, 1.0);
+    EXPECT_LE(flat.median, 66);
     EXPECT_LE(rough.median, 66);
-    // Issue 10 asks for <= 66 on flat too; the best rule measures 69 there (see docs/performance.md).
-    // This bound guards today's figure and is to be tightened to 66 when a rule gets there.
-    EXPECT_LE(flat.median, 69);
+}
+
+TEST(SampleEfficiency, BestRuleWithFirstTiesIsTheSameRunForEverySeed) {
+    // Why the best rule's figures are one run, not a sample (docs/performance.md): with first-in-order ties the
+    // counter rule never draws a random number, so the seed cannot change what it does.
+    using namespace crawlerlab::testing;
+    const OnlineValueIterationOptions best = bestOnlineRule();
+    for (const GaitWorld* world : {&kFlatGait, &kRoughGait}) {
+        const int first = onlineStepsToGait(*world, best, 1);
+        for (uint32_t seed : {2u, 17u, 101u, 4000000000u})
+            EXPECT_EQ(onlineStepsToGait(*world, best, seed), first) << world->name << ", seed " << seed;
+    }
 }

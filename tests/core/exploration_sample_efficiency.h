@@ -12,9 +12,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/crawler_kinematics.h"
 #include "core/online_value_iteration.h"
 #include "core/policy_cycle.h"
 #include "core/q_learning.h"
+#include "core/value_iteration.h"
 #include "test_worlds.h"
 
 namespace crawlerlab::testing {
@@ -48,15 +50,56 @@ inline bool reachesGait(const core::PolicyCycle& c, core::Value target) {
 }
 
 /**
- * Steps of the online agent with `options` until the greedy cycle of its
- * belief, with the true rewards, first reaches `world.optimalAverage`; -1 if
- * not within `limit`. The gait is checked after every learn().
+ * The CS188 crawler preset (core::cs188Crawler()) as a gait problem: the world is crawlerGridWorld() over the
+ * expected rewards of tabulateCrawlerRewards() (the preset's exact encoder and carpet make every move's reward
+ * exactly its expectation, so learning from the table is learning from the crawler). gamma 0.9, CS188's and
+ * the crawler race's; the optimal average is the one of the cycle that core's planner's greedy policy, solved
+ * to theta 1e-6, reaches from the start.
  */
-inline int onlineStepsToGait(const GaitWorld& world, const core::OnlineValueIterationOptions& options, uint32_t seed,
-                             int limit = kSampleEfficiencyWindow) {
-    OwnedWorld w = makeFlat(world.lowRowScale);
-    const TrueModel truth(w.world);
-    const core::StateId n = core::stateCount(w.world);
+struct CrawlerGait {
+    const char* name;
+    core::Value gamma;
+    std::vector<core::Value> rewards;
+    core::GridWorld world;
+    core::Value optimalAverage;
+};
+constexpr core::Value kCs188Gamma = 0.9f;
+
+inline const CrawlerGait& cs188Gait() {
+    static const CrawlerGait gait = [] {
+        const core::CrawlerConfig config = core::cs188Crawler();
+        CrawlerGait g{"CS188 crawler", kCs188Gamma, std::vector<core::Value>(core::stateCount(config) * core::kActionCount),
+                      {}, 0};
+        core::tabulateCrawlerRewards(config, g.rewards.data());
+        g.world = core::crawlerGridWorld(config, g.rewards.data());
+        const core::StateId n = core::stateCount(g.world);
+        std::vector<core::Value> first(n, 0), second(n, 0);
+        core::PlannerOptions options;
+        options.gamma = g.gamma;
+        options.theta = 1e-6f;
+        core::ValueIterationPlanner planner(g.world, options, first.data(), second.data());
+        planner.run();
+        std::vector<core::StateId> next(n * core::kActionCount);
+        std::vector<core::Value> reward(next.size());
+        core::buildDeterministicModel(g.world, next.data(), reward.data());
+        const core::DeterministicModel truth = {n, next.data(), reward.data()};
+        std::vector<core::ActionMask> policy(n);
+        g.optimalAverage =
+            core::greedyCycleIn(truth, planner.values(), g.gamma, truth, g.world.start, policy.data()).averageReward;
+        return g;
+    }();
+    return gait;
+}
+
+/**
+ * Steps of the online agent with `options` on `world` until the greedy cycle of its belief, with the true
+ * rewards, first reaches `optimalAverage`; -1 if not within `limit`. The gait is checked after every learn().
+ */
+inline int onlineStepsToGaitIn(const core::GridWorld& world, core::Value optimalAverage,
+                               const core::OnlineValueIterationOptions& options, uint32_t seed,
+                               int limit = kSampleEfficiencyWindow) {
+    const TrueModel truth(world);
+    const core::StateId n = core::stateCount(world);
     std::vector<core::Value> rewards(n * core::kActionCount), values(n), epsilons(n);
     std::vector<core::ActionMask> visited(n), policy(n);
     std::vector<uint16_t> counts(n * core::kActionCount);
@@ -65,28 +108,42 @@ inline int onlineStepsToGait(const GaitWorld& world, const core::OnlineValueIter
     agent.setExplorationStorage({counts.data(), epsilons.data()});
     agent.reset();
     core::Rng rng(seed);
-    core::StateId s = w.world.start;
+    core::StateId s = world.start;
     for (int t = 1; t <= limit; ++t) {
         const int a = agent.act(s, rng);
         const core::StateId i = s * core::kActionCount + a;
         agent.learn(s, a, truth.reward[i]);
         s = truth.next[i];
         const core::PolicyCycle c = core::greedyCycleIn(agent.model(), agent.values(), options.gamma, truth.model,
-                                                        w.world.start, policy.data());
-        if (reachesGait(c, world.optimalAverage)) return t;
+                                                        world.start, policy.data());
+        if (reachesGait(c, optimalAverage)) return t;
     }
     return -1;
+}
+
+/** onlineStepsToGaitIn() on the paper's `flat` or `rough`. */
+inline int onlineStepsToGait(const GaitWorld& world, const core::OnlineValueIterationOptions& options, uint32_t seed,
+                             int limit = kSampleEfficiencyWindow) {
+    const OwnedWorld w = makeFlat(world.lowRowScale);
+    return onlineStepsToGaitIn(w.world, world.optimalAverage, options, seed, limit);
+}
+
+/** onlineStepsToGaitIn() on the CS188 crawler, with `options` at the crawler's gamma. */
+inline int onlineStepsToGait(const CrawlerGait& crawler, core::OnlineValueIterationOptions options, uint32_t seed,
+                             int limit = kSampleEfficiencyWindow) {
+    options.gamma = crawler.gamma;
+    return onlineStepsToGaitIn(crawler.world, crawler.optimalAverage, options, seed, limit);
 }
 
 /**
  * The same for Q-learning: the greedy policy of Q (first tied action), its
  * cycle followed through the true model.
  */
-inline int qLearningStepsToGait(const GaitWorld& world, const core::QLearningOptions& options, uint32_t seed,
-                                int limit = kSampleEfficiencyWindow) {
-    OwnedWorld w = makeFlat(world.lowRowScale);
-    const TrueModel truth(w.world);
-    const core::StateId n = core::stateCount(w.world);
+inline int qLearningStepsToGaitIn(const core::GridWorld& world, core::Value optimalAverage,
+                                  const core::QLearningOptions& options, uint32_t seed,
+                                  int limit = kSampleEfficiencyWindow) {
+    const TrueModel truth(world);
+    const core::StateId n = core::stateCount(world);
     std::vector<core::Value> q(n * core::kActionCount), epsilons(n);
     std::vector<core::ActionMask> visited(n), policy(n), available(n);
     std::vector<uint16_t> counts(n * core::kActionCount);
@@ -96,7 +153,7 @@ inline int qLearningStepsToGait(const GaitWorld& world, const core::QLearningOpt
     agent.setExplorationStorage({counts.data(), epsilons.data()});
     agent.reset();
     core::Rng rng(seed);
-    core::StateId s = w.world.start;
+    core::StateId s = world.start;
     for (int t = 1; t <= limit; ++t) {
         const int a = agent.act(s, available[s], rng);
         const core::StateId i = s * core::kActionCount + a;
@@ -104,10 +161,21 @@ inline int qLearningStepsToGait(const GaitWorld& world, const core::QLearningOpt
         agent.learn(s, a, truth.reward[i], next, available[next], false, rng);
         s = next;
         for (core::StateId k = 0; k < n; ++k) policy[k] = agent.greedy(k, available[k]);
-        if (reachesGait(core::findPolicyCycle(truth.model, policy.data(), w.world.start), world.optimalAverage))
-            return t;
+        if (reachesGait(core::findPolicyCycle(truth.model, policy.data(), world.start), optimalAverage)) return t;
     }
     return -1;
+}
+
+inline int qLearningStepsToGait(const GaitWorld& world, const core::QLearningOptions& options, uint32_t seed,
+                                int limit = kSampleEfficiencyWindow) {
+    const OwnedWorld w = makeFlat(world.lowRowScale);
+    return qLearningStepsToGaitIn(w.world, world.optimalAverage, options, seed, limit);
+}
+
+inline int qLearningStepsToGait(const CrawlerGait& crawler, core::QLearningOptions options, uint32_t seed,
+                                int limit = kSampleEfficiencyWindow) {
+    options.gamma = crawler.gamma;
+    return qLearningStepsToGaitIn(crawler.world, crawler.optimalAverage, options, seed, limit);
 }
 
 /** Median, 90th percentile (nearest rank) and the share within the window, over seeds; -1 = not reached. */
@@ -167,12 +235,32 @@ inline core::OnlineValueIterationOptions paperEpsilonGreedy() {
     return o;
 }
 
-/** The best rule found: counter-based, c = 2.5, with optimistic initial rewards r0 = 0.2. */
+/**
+ * The best rule found: counter-based, c = 3, with optimistic initial rewards r0 = 0.3 and the first tied action
+ * (TieBreak::FirstInOrder). With first-in-order ties the counter rule draws no random number at all: the run is
+ * the same for every seed, so the seeds 101-200 it was tuned on say nothing about seeds 1-100. It was chosen as
+ * the middle of the (c, r0) region in which flat and rough both stay at 60 / <= 43 steps (docs/performance.md).
+ */
 inline core::OnlineValueIterationOptions bestOnlineRule() {
+    core::OnlineValueIterationOptions o = gaitOptions();
+    o.exploration.rule = core::ExplorationRule::Counter;
+    o.exploration.counterBonus = 3.0f;
+    o.exploration.tieBreak = core::TieBreak::FirstInOrder;
+    o.initialReward = 0.3f;
+    return o;
+}
+
+/** The best rule with seeded random ties: counter-based, c = 2.5, optimistic initial rewards r0 = 0.2. */
+inline core::OnlineValueIterationOptions bestRandomTieRule() {
     core::OnlineValueIterationOptions o = gaitOptions();
     o.exploration.rule = core::ExplorationRule::Counter;
     o.exploration.counterBonus = 2.5f;
     o.initialReward = 0.2f;
+    return o;
+}
+
+inline core::OnlineValueIterationOptions firstTies(core::OnlineValueIterationOptions o) {
+    o.exploration.tieBreak = core::TieBreak::FirstInOrder;
     return o;
 }
 
@@ -226,7 +314,31 @@ inline std::vector<OnlineRuleSetup> onlineRuleSetups() {
         o.initialReward = 0.5f;
         rules.push_back({"softmax T 1 + optimistic r0 0.5", o});
     }
-    rules.push_back({"counter c 2.5 + optimistic r0 0.2 (best)", bestOnlineRule()});
+    rules.push_back({"counter c 2.5 + optimistic r0 0.2", bestRandomTieRule()});
+    // The same rules with the first tied action, as a microcontroller's `if (q > best)` loop chooses.
+    rules.push_back({"epsilon-greedy, eps 0.1, first ties", firstTies(paperEpsilonGreedy())});
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Counter;
+        o.exploration.counterBonus = 4.0f;
+        rules.push_back({"counter, c 4, first ties", firstTies(o)});
+    }
+    {
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.epsilon.start = 0;
+        o.initialReward = 2.0f;
+        rules.push_back({"optimistic r0 2, greedy, first ties", firstTies(o)});
+    }
+    rules.push_back({"counter c 2.5 + optimistic r0 0.2, first ties", firstTies(bestRandomTieRule())});
+    {
+        // The counter bonus is in reward units: CS188's moves pay up to 8.7 per step against flat's 1 and
+        // rough's 2, so c = 10 is the c that keeps the bonus comparable there (not tuned on flat or rough).
+        core::OnlineValueIterationOptions o = gaitOptions();
+        o.exploration.rule = core::ExplorationRule::Counter;
+        o.exploration.counterBonus = 10.0f;
+        rules.push_back({"counter, c 10, first ties", firstTies(o)});
+    }
+    rules.push_back({"counter c 3 + optimistic r0 0.3, first ties (best)", bestOnlineRule()});
     return rules;
 }
 

@@ -22,6 +22,7 @@ crawlerlab_add_test(plugin_tests
     plugin_learning_test.cpp
     runner_test.cpp
     value_iteration_modes_test.cpp
+    exploration_plugin_test.cpp
     plugin_test_support.h
   LIBS crawlerlab_sdk)
 target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${test_plugin_dir}"

@@ -29,11 +29,11 @@ protected:
 };
 }  // namespace
 
-TEST(PluginRegistry, LoadsTheFiveInTreePlugins) {
+TEST(PluginRegistry, LoadsTheSixInTreePlugins) {
     const auto registry = scannedRegistry({inTreePluginDir()});
-    EXPECT_EQ(registry->agentIds(), QStringList({"qlearning", "valueiteration"}));
+    EXPECT_EQ(registry->agentIds(), QStringList({"nnapprox", "qlearning", "valueiteration"}));
     EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld"}));
-    ASSERT_EQ(registry->records().size(), 5);
+    ASSERT_EQ(registry->records().size(), 6);
     for (const PluginRecord& r : registry->records()) {
         EXPECT_TRUE(r.loaded()) << r.file.toStdString() << ": " << r.reason.toStdString();
         EXPECT_TRUE(r.reason.isEmpty());
@@ -42,7 +42,9 @@ TEST(PluginRegistry, LoadsTheFiveInTreePlugins) {
     }
     EXPECT_EQ(registry->environmentPlugin("gridworld")->name(), "Grid world");
     EXPECT_EQ(registry->agentPlugin("gridworld"), nullptr);
-    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 5) << "gamma, epsilon, mode, sweep, theta";
+    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 13)
+        << "gamma, epsilon, mode, sweep, theta, exploration, tie_break, epsilon_decay, epsilon_min, temperature, "
+           "counter_bonus, vdbe_sigma, initial_reward";
 }
 
 TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
@@ -61,7 +63,7 @@ TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
 TEST(PluginRegistry, ScanningAgainAddsNothingTwice) {
     const auto registry = scannedRegistry({inTreePluginDir(), inTreePluginDir()});
     registry->scan();
-    EXPECT_EQ(registry->records().size(), 5);
+    EXPECT_EQ(registry->records().size(), 6);
 }
 
 TEST_F(BrokenPlugins, AFileThatIsNotAPluginIsReportedAsSuch) {
@@ -113,11 +115,11 @@ TEST_F(BrokenPlugins, ADuplicateIdLosesToThePluginFoundFirst) {
 }
 
 TEST_F(BrokenPlugins, TheGoodPluginsStillLoad) {
-    EXPECT_EQ(registry->agentIds(), QStringList({"qlearning", "valueiteration", "test-good"}));
+    EXPECT_EQ(registry->agentIds(), QStringList({"nnapprox", "qlearning", "valueiteration", "test-good"}));
     EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld"}));
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_good").loaded());
-    // In-tree 5, test folder 8: every file is listed, loaded or not.
-    EXPECT_EQ(registry->records().size(), 13);
+    // In-tree 6, test folder 8: every file is listed, loaded or not.
+    EXPECT_EQ(registry->records().size(), 14);
     int failed = 0;
     for (const PluginRecord& r : registry->records()) failed += r.loaded() ? 0 : 1;
     EXPECT_EQ(failed, 7);

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The chart is put in a QGraphicsScene of its own and the scene painted: no QChartView, no window, so
+// the same code works in the CLI on a server and in the GUI's export menu.
+#include "chart_export.h"
+
+#include <QApplication>
+#include <QChart>
+#include <QFileInfo>
+#include <QGraphicsScene>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSvgGenerator>
+#include <functional>
+
+namespace crawlerlab::charts {
+
+namespace {
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("crawlerlab::charts", text);
+}
+
+// Lays the chart out at `size` in a scene, paints it with `paint`, and gives the chart back to its owner.
+void withScene(QChart* chart, const QSize& size, const std::function<void(QGraphicsScene&)>& paint) {
+    QGraphicsScene scene;
+    QGraphicsScene* previous = chart->scene();
+    if (previous) previous->removeItem(chart);
+    scene.addItem(chart);
+    chart->setGeometry(QRectF(QPointF(0, 0), QSizeF(size)));
+    scene.setSceneRect(QRectF(QPointF(0, 0), QSizeF(size)));
+    // The chart lays out its axes and series on posted layout requests.
+    QCoreApplication::processEvents();
+    paint(scene);
+    scene.removeItem(chart);
+    if (previous) previous->addItem(chart);
+}
+
+}  // namespace
+
+void useOffscreenPlatformIfUnset() {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+}
+
+QImage renderChart(QChart* chart, const QSize& size) {
+    QImage image(size, QImage::Format_ARGB32_Premultiplied);
+    image.fill(Qt::white);
+    withScene(chart, size, [&](QGraphicsScene& scene) {
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
+        scene.render(&painter, QRectF(image.rect()), scene.sceneRect());
+    });
+    return image;
+}
+
+bool exportChart(QChart* chart, const QString& path, const QSize& size, QString* error) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    auto fail = [&](const QString& why) {
+        if (error) *error = path + QStringLiteral(": ") + why;
+        return false;
+    };
+    if (suffix == QLatin1String("png")) {
+        if (!renderChart(chart, size).save(path, "PNG")) return fail(tr("cannot write the PNG"));
+        return true;
+    }
+    if (suffix == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setFileName(path);
+        svg.setSize(size);
+        svg.setViewBox(QRect(QPoint(0, 0), size));
+        svg.setTitle(chart->title());
+        withScene(chart, size, [&](QGraphicsScene& scene) {
+            QPainter painter;
+            if (!painter.begin(&svg)) return;
+            scene.render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), scene.sceneRect());
+            painter.end();
+        });
+        if (!QFileInfo(path).isFile() || QFileInfo(path).size() == 0) return fail(tr("cannot write the SVG"));
+        return true;
+    }
+    if (suffix == QLatin1String("pdf")) {
+        QPdfWriter pdf(path);
+        // One page the chart's size, in points, so the PDF is the same picture as the SVG.
+        pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+        pdf.setResolution(72);
+        pdf.setTitle(chart->title());
+        bool painted = false;
+        withScene(chart, size, [&](QGraphicsScene& scene) {
+            QPainter painter;
+            if (!painter.begin(&pdf)) return;
+            scene.render(&painter, QRectF(painter.viewport()), scene.sceneRect());
+            painted = painter.end();
+        });
+        if (!painted) return fail(tr("cannot write the PDF"));
+        return true;
+    }
+    return fail(tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+}
+
+}  // namespace crawlerlab::charts

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include <QAreaSeries>
+#include <QChart>
+#include <QCoreApplication>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QValueAxis>
+#include <algorithm>
+
+#include "experiment_charts.h"
+
+namespace crawlerlab::charts {
+
+namespace {
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("crawlerlab::charts", text);
+}
+
+// Colour-blind-safe (Okabe-Ito), then a few more: a sweep rarely has more than eight values.
+const QColor kPalette[] = {QColor(0, 114, 178),  QColor(213, 94, 0),   QColor(0, 158, 115), QColor(204, 121, 167),
+                           QColor(230, 159, 0),  QColor(86, 180, 233), QColor(0, 0, 0),     QColor(120, 80, 40),
+                           QColor(150, 150, 30), QColor(90, 90, 200)};
+
+}  // namespace
+
+QColor seriesColour(int index) {
+    return kPalette[index % (sizeof kPalette / sizeof kPalette[0])];
+}
+
+QString valueName(const ExperimentSpec& spec, int index) {
+    static const QMap<QString, QString> kSymbols = {{QStringLiteral("gamma"), QStringLiteral("γ")},
+                                                    {QStringLiteral("epsilon"), QStringLiteral("ε")},
+                                                    {QStringLiteral("alpha"), QStringLiteral("α")}};
+    const QString label = spec.valueLabel(index);
+    if (spec.sweepKey.isEmpty() || spec.sweepKey == QLatin1String("algorithm")) return label;
+    return QStringLiteral("%1 = %2").arg(kSymbols.value(spec.sweepKey, spec.sweepKey), label);
+}
+
+QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int maxPoints) {
+    auto* chart = new QChart();
+    const ExperimentSpec& spec = results.spec;
+    chart->setTitle(
+        curve == Curve::MovingAverage
+            ? tr("Reward per step (moving average of %1), mean and 95 % band over %2 seeds")
+                  .arg(spec.window)
+                  .arg(spec.seeds.size())
+            : tr("Average reward of the greedy gait, mean and 95 % band over %1 seeds").arg(spec.seeds.size()));
+    auto* x = new QValueAxis(chart);
+    auto* y = new QValueAxis(chart);
+    x->setTitleText(tr("step"));
+    y->setTitleText(curve == Curve::MovingAverage ? tr("reward per step") : tr("average reward of the cycle"));
+    x->setLabelFormat(QStringLiteral("%d"));
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    double low = 0, high = 0, last = 1;
+    for (size_t v = 0; v < results.values.size(); ++v) {
+        const Band& band =
+            curve == Curve::MovingAverage ? results.values[v].movingAverage : results.values[v].cycleAverage;
+        if (band.steps.empty()) continue;
+        // A few hundred points per line look the same as thousands and keep the SVG and PDF small.
+        const size_t stride = std::max<size_t>(1, band.steps.size() / std::max(1, maxPoints));
+        auto* mean = new QLineSeries(chart);
+        auto* upper = new QLineSeries(chart);
+        auto* lower = new QLineSeries(chart);
+        for (size_t i = 0; i < band.steps.size(); i += stride) {
+            const double step = static_cast<double>(band.steps[i]);
+            mean->append(step, band.mean[i]);
+            upper->append(step, band.upper[i]);
+            lower->append(step, band.lower[i]);
+            low = std::min(low, band.lower[i]);
+            high = std::max(high, band.upper[i]);
+        }
+        last = std::max(last, static_cast<double>(band.steps.back()));
+        const QColor colour = seriesColour(static_cast<int>(v));
+        auto* area = new QAreaSeries(upper, lower);
+        QColor fill = colour;
+        fill.setAlpha(50);
+        area->setBrush(fill);
+        area->setPen(Qt::NoPen);
+        chart->addSeries(area);
+        mean->setName(valueName(spec, static_cast<int>(v)));
+        mean->setPen(QPen(colour, 2.5));
+        chart->addSeries(mean);
+        for (QAbstractSeries* s : {static_cast<QAbstractSeries*>(area), static_cast<QAbstractSeries*>(mean)}) {
+            s->attachAxis(x);
+            s->attachAxis(y);
+        }
+        // The legend names the lines; the bands are explained by the title.
+        for (QLegendMarker* m : chart->legend()->markers(area)) m->setVisible(false);
+    }
+    x->setRange(0, last);
+    const double margin = (high - low) * 0.05 + 1e-9;
+    y->setRange(low - margin, high + margin);
+    y->applyNiceNumbers();
+    chart->legend()->setAlignment(Qt::AlignRight);
+    return chart;
+}
+
+}  // namespace crawlerlab::charts

@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// `experiment FILE --out DIR`: runs an experiment file over its seeds and values on every core and writes
+// what a report needs into DIR: the metrics and summary as CSV and JSON, the charts as PNG, SVG and PDF,
+// and each value's learned policy with V and Q. Prints a progress line and the summary table.
+#include <QApplication>
+#include <QChart>
+#include <QDir>
+#include <csignal>
+#include <memory>
+
+#include "app/charts/chart_export.h"
+#include "app/charts/experiment_charts.h"
+#include "arguments.h"
+#include "commands.h"
+#include "plugin_setup.h"
+#include "sdk/experiment/experiment_export.h"
+#include "sdk/experiment/experiment_runner.h"
+
+namespace crawlerlab::cli {
+
+namespace {
+
+const QSet<QString> kExperimentOptions = {"out", "threads", "size"};
+
+ExperimentRunner* interrupted = nullptr;
+// Ctrl-C stops after the runs under way, and what finished is still written out.
+extern "C" void onInterrupt(int) {
+    if (interrupted) interrupted->cancel();
+}
+
+void check(bool ok, const QString& error) {
+    if (!ok) throw UsageError(error);
+}
+
+QSize chartSize(const Arguments& a) {
+    const QStringList wh = a.text("size", "1000x600").split('x');
+    bool okW = false, okH = false;
+    const int w = wh.value(0).toInt(&okW), h = wh.value(1).toInt(&okH);
+    if (wh.size() != 2 || !okW || !okH || w < 200 || h < 150 || w > 10000 || h > 10000)
+        throw UsageError(
+            QString("--size: expected WxH between 200x150 and 10000x10000, got \"%1\"").arg(a.text("size")));
+    return {w, h};
+}
+
+// The learned policies of the first seed of every value: what a report shows next to the charts.
+void writePolicies(const ExperimentResults& results, PluginRegistry& registry, const QDir& dir) {
+    QString error;
+    std::unique_ptr<Environment> env =
+        registry.environmentPlugin(results.spec.environment)->create(results.spec.environmentParameters, &error);
+    if (!env || !env->model()) return;
+    check(dir.mkpath("policies"), QString("%1: cannot make the folder").arg(dir.filePath("policies")));
+    const size_t seeds = results.spec.seeds.size();
+    for (int v = 0; v < results.spec.valueCount(); ++v) {
+        const RunResult& run = results.runs[v * seeds];
+        if (!run.failure.isEmpty() || run.finalSnapshot.policy.empty()) continue;
+        const QString base = dir.filePath(QString("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));
+        check(writeSnapshotJson(*env->model(), run.finalSnapshot, base + ".json", &error), error);
+        check(writeSnapshotCsv(*env->model(), run.finalSnapshot, base + ".csv", &error), error);
+    }
+}
+
+void writeCharts(const ExperimentResults& results, const QDir& dir, const QSize& size) {
+    const std::pair<const char*, std::unique_ptr<QChart>> charts[] = {
+        {"learning-curve", std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::MovingAverage))},
+        {"gait-curve", std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::CycleAverage))},
+        {"summary", std::unique_ptr<QChart>(charts::summaryBarChart(results))}};
+    QString error;
+    for (const auto& [name, chart] : charts)
+        for (const char* suffix : {".png", ".svg", ".pdf"})
+            check(charts::exportChart(chart.get(), dir.filePath(QString(name) + suffix), size, &error), error);
+}
+
+int experimentCommand(const QStringList& args) {
+    const Arguments a(args, kExperimentOptions, {"quiet"});
+    if (a.positional().size() != 1) throw UsageError("expected exactly one experiment FILE (*.experiment.json)");
+    if (!a.has("out")) throw UsageError("--out DIR is required: the folder the CSVs and charts go to");
+    const int threads = static_cast<int>(a.integer("threads", 0, 1, 1024));
+    const QSize size = chartSize(a);
+    QString error;
+    const std::optional<ExperimentSpec> spec = loadExperiment(a.positional()[0], &error);
+    if (!spec) throw UsageError(error);
+    const QDir dir(a.text("out"));
+    check(QDir().mkpath(dir.path()), QString("--out %1: cannot make the folder").arg(dir.path()));
+
+    PluginSetup plugins;
+    ExperimentRunner runner(plugins.registry());
+    ExperimentOptions options;
+    options.threads = threads;
+    const bool quiet = a.has("quiet");
+    options.progress = [quiet](int done, int total) {
+        // One line per 5 %: readable in a terminal and in a log file alike.
+        if (!quiet && (done == total || done * 20 / total != (done - 1) * 20 / total))
+            err(QString("run %1 of %2\n").arg(done).arg(total));
+    };
+    interrupted = &runner;
+    std::signal(SIGINT, onInterrupt);
+    std::optional<ExperimentResults> results = runner.run(*spec, options, &error);
+    std::signal(SIGINT, SIG_DFL);
+    interrupted = nullptr;
+    if (!results) throw UsageError(QString("%1: %2").arg(a.positional()[0], error));
+    if (results->cancelled) err("\ninterrupted: writing the runs that finished\n");
+
+    check(writeStepMetricsCsv(*results, dir.filePath("steps.csv"), &error), error);
+    if (spec->episodes > 0) check(writeEpisodeMetricsCsv(*results, dir.filePath("episodes.csv"), &error), error);
+    check(writeCurvesCsv(*results, dir.filePath("curves.csv"), &error), error);
+    check(writeSummaryCsv(*results, dir.filePath("summary.csv"), &error), error);
+    check(writeSummaryJson(*results, dir.filePath("summary.json"), &error), error);
+    writePolicies(*results, plugins.registry(), dir);
+    writeCharts(*results, dir, size);
+
+    out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")
+            .arg(spec->name)
+            .arg(spec->runCount())
+            .arg(spec->valueCount())
+            .arg(spec->seeds.size())
+            .arg(results->seconds, 0, 'f', 2));
+    out(summaryTable(*results));
+    out(QString("written to %1\n").arg(QDir::toNativeSeparators(dir.absolutePath())));
+    return results->cancelled ? 130 : 0;
+}
+
+}  // namespace
+
+int experimentMain(int argc, char** argv) {
+    // Qt Charts needs a QApplication; without a display the offscreen platform renders the same charts.
+    charts::useOffscreenPlatformIfUnset();
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("crawlerlab-cli");
+    try {
+        return experimentCommand(QApplication::arguments().mid(2));
+    } catch (const UsageError& e) {
+        err(QString("crawlerlab-cli experiment: %1\n").arg(QString::fromStdString(e.what())));
+        return 2;
+    }
+}
+
+}  // namespace crawlerlab::cli

@@ -1,0 +1,36 @@
+# SPDX-License-Identifier: MIT
+# The crawlerlab GUI. Everything but main() is a static library, so the GUI tests drive the same widgets.
+add_library(crawlerlab_gui STATIC
+    diverging_colour_map.cpp
+    error_banner.cpp
+    learning_session.cpp
+    main_window.cpp
+    main_window_docks.cpp
+    main_window_files.cpp
+    main_window_menus.cpp
+    parameter_editor.cpp
+    robot_view.cpp
+    run_controls.cpp
+    screenshot_writer.cpp
+    session_file.cpp
+    start_options.cpp
+    value_table_painting.cpp
+    value_table_view.cpp
+    world_chooser.cpp
+    world_document.cpp
+    world_edit_command.cpp
+    world_editor_panel.cpp
+    world_grid_editor.cpp
+    world_grid_painting.cpp)
+target_include_directories(crawlerlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_sdk Qt6::Gui Qt6::Widgets)
+target_compile_options(crawlerlab_gui PRIVATE -Wall -Wextra)
+
+add_executable(crawlerlab main.cpp)
+target_link_libraries(crawlerlab PRIVATE crawlerlab_gui)
+target_compile_options(crawlerlab PRIVATE -Wall -Wextra)
+# The default start needs the grid world and value iteration; building the GUI builds the in-tree plugins.
+add_dependencies(crawlerlab crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning crawlerlab_crawler
+                 crawlerlab_crawler_table)
+install(TARGETS crawlerlab RUNTIME DESTINATION bin)
+target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")

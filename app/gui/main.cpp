@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// crawlerlab: the GUI workbench. With no arguments it opens the paper's
+// classroom demo, the simulated crawler on the flat surface with value
+// iteration, ready to press Run.
+#include <QApplication>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "app/gui/learning_session.h"
+#include "app/gui/main_window.h"
+#include "app/gui/screenshot_writer.h"
+#include "app/gui/start_options.h"
+
+int main(int argc, char** argv) {
+    // Screenshots need no display: grab() renders the same on the offscreen platform (docs/images is made so).
+    for (int i = 1; i < argc; ++i)
+        if (std::strncmp(argv[i], "--screenshot", 12) == 0 && !std::getenv("QT_QPA_PLATFORM"))
+            setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    QApplication application(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("CrawlerLab"));
+    QApplication::setApplicationVersion(QStringLiteral(CRAWLERLAB_VERSION));
+    const crawlerlab::gui::StartOptions options = crawlerlab::gui::parseStartOptions(QApplication::arguments());
+
+    crawlerlab::gui::LearningSession session;
+    crawlerlab::gui::MainWindow window(session);
+    window.startDefault(options.world, options.algorithm);
+    if (!options.screenshotDirectory.isEmpty()) {
+        crawlerlab::gui::ScreenshotWriter writer(window);
+        QString error;
+        if (!writer.writeAll(options.screenshotDirectory, &error)) {
+            std::fprintf(stderr, "crawlerlab: %s\n", qPrintable(error));
+            return 1;
+        }
+        for (const QString& file : writer.written()) std::printf("%s\n", qPrintable(file));
+        return 0;
+    }
+    window.resize(1280, 800);
+    window.show();
+    return QApplication::exec();
+}

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "app/gui/session_file.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <cmath>
+
+#include "sdk/world_file.h"
+
+namespace crawlerlab::gui {
+
+namespace {
+const char* const kFormat = "crawlerlab.session";
+const int kVersion = 1;
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("SessionFile", text);
+}
+
+template <typename T>
+QJsonArray toArray(const std::vector<T>& values) {
+    QJsonArray array;
+    for (T v : values) array.append(static_cast<double>(v));
+    return array;
+}
+
+// Reads `key` of `tables` into `out`; a missing key leaves it empty (the agent had no such table).
+template <typename T>
+bool readArray(const QJsonObject& tables, const char* key, std::vector<T>& out, QString* problem) {
+    const QJsonValue value = tables.value(QLatin1String(key));
+    if (value.isUndefined()) return true;
+    if (!value.isArray()) {
+        *problem = tr("tables.%1 must be an array of numbers").arg(QLatin1String(key));
+        return false;
+    }
+    const QJsonArray array = value.toArray();
+    out.clear();
+    for (int i = 0; i < array.size(); ++i) {
+        if (!array[i].isDouble() || !std::isfinite(array[i].toDouble())) {
+            *problem = tr("tables.%1[%2] must be a number").arg(QLatin1String(key)).arg(i);
+            return false;
+        }
+        out.push_back(static_cast<T>(array[i].toDouble()));
+    }
+    return true;
+}
+
+bool readPlugin(const QJsonObject& root, const char* key, QString* id, ParameterSet* parameters, QString* problem) {
+    const QJsonObject part = root.value(QLatin1String(key)).toObject();
+    *id = part.value(QStringLiteral("plugin")).toString();
+    if (id->isEmpty()) {
+        *problem = tr("%1.plugin must name a plugin").arg(QLatin1String(key));
+        return false;
+    }
+    const QJsonValue values = part.value(QStringLiteral("parameters"));
+    if (!values.isUndefined() && !values.isObject()) {
+        *problem = tr("%1.parameters must be an object").arg(QLatin1String(key));
+        return false;
+    }
+    *parameters = values.toObject().toVariantMap();
+    return true;
+}
+}  // namespace
+
+QByteArray sessionToJson(const SessionFile& session) {
+    const SessionChoice& c = session.choice;
+    QJsonObject environment{{QStringLiteral("plugin"), c.environmentId},
+                            {QStringLiteral("parameters"), QJsonObject::fromVariantMap(c.environmentParameters)}};
+    if (c.world) environment[QStringLiteral("world")] = QJsonDocument::fromJson(worldToJson(*c.world)).object();
+    const QJsonObject algorithm{{QStringLiteral("plugin"), c.agentId},
+                                {QStringLiteral("parameters"), QJsonObject::fromVariantMap(c.agentParameters)}};
+    QJsonObject tables;
+    const AgentSnapshot& t = session.tables;
+    if (!t.values.empty()) tables[QStringLiteral("values")] = toArray(t.values);
+    if (!t.rewards.empty()) tables[QStringLiteral("rewards")] = toArray(t.rewards);
+    if (!t.q.empty()) tables[QStringLiteral("q")] = toArray(t.q);
+    if (!t.visited.empty()) tables[QStringLiteral("visited")] = toArray(t.visited);
+    const QJsonObject root{{QStringLiteral("format"), QLatin1String(kFormat)},
+                           {QStringLiteral("version"), kVersion},
+                           {QStringLiteral("environment"), environment},
+                           {QStringLiteral("algorithm"), algorithm},
+                           {QStringLiteral("seed"), static_cast<double>(c.seed)},
+                           {QStringLiteral("steps"), static_cast<double>(session.steps)},
+                           {QStringLiteral("episodes"), static_cast<double>(session.episodes)},
+                           {QStringLiteral("tables"), tables}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+std::optional<SessionFile> parseSession(const QByteArray& json, const QString& source, QString* error) {
+    QString problem;
+    const auto fail = [&](const QString& what) -> std::optional<SessionFile> {
+        if (error) *error = tr("%1: %2").arg(source, what);
+        return std::nullopt;
+    };
+    QJsonParseError parseError;
+    const QJsonDocument document = QJsonDocument::fromJson(json, &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        return fail(tr("not JSON (%1 at offset %2)").arg(parseError.errorString()).arg(parseError.offset));
+    const QJsonObject root = document.object();
+    if (root.value(QStringLiteral("format")).toString() != QLatin1String(kFormat))
+        return fail(tr("format must be \"%1\"").arg(QLatin1String(kFormat)));
+    if (root.value(QStringLiteral("version")).toInt() != kVersion)
+        return fail(tr("version must be %1").arg(kVersion));
+    SessionFile session;
+    SessionChoice& c = session.choice;
+    if (!readPlugin(root, "environment", &c.environmentId, &c.environmentParameters, &problem)) return fail(problem);
+    if (!readPlugin(root, "algorithm", &c.agentId, &c.agentParameters, &problem)) return fail(problem);
+    const QJsonValue world = root.value(QStringLiteral("environment")).toObject().value(QStringLiteral("world"));
+    if (!world.isUndefined()) {
+        QString worldError;
+        c.world = parseWorld(QJsonDocument(world.toObject()).toJson(), source + tr(" (environment.world)"),
+                             &worldError);
+        if (!c.world) {
+            if (error) *error = worldError;
+            return std::nullopt;
+        }
+    }
+    for (const char* key : {"seed", "steps", "episodes"}) {
+        const QJsonValue v = root.value(QLatin1String(key));
+        if (!v.isUndefined() && (!v.isDouble() || v.toDouble() < 0 || v.toDouble() != std::floor(v.toDouble())))
+            return fail(tr("%1 must be a whole number of 0 or more").arg(QLatin1String(key)));
+    }
+    c.seed = static_cast<uint32_t>(root.value(QStringLiteral("seed")).toDouble(1));
+    session.steps = static_cast<long long>(root.value(QStringLiteral("steps")).toDouble());
+    session.episodes = static_cast<long long>(root.value(QStringLiteral("episodes")).toDouble());
+    const QJsonObject tables = root.value(QStringLiteral("tables")).toObject();
+    AgentSnapshot& t = session.tables;
+    if (!readArray(tables, "values", t.values, &problem) || !readArray(tables, "rewards", t.rewards, &problem) ||
+        !readArray(tables, "q", t.q, &problem) || !readArray(tables, "visited", t.visited, &problem))
+        return fail(problem);
+    return session;
+}
+
+std::optional<SessionFile> loadSession(const QString& path, QString* error) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        if (error) *error = tr("%1: cannot read (%2)").arg(path, file.errorString());
+        return std::nullopt;
+    }
+    return parseSession(file.readAll(), path, error);
+}
+
+bool saveSession(const SessionFile& session, const QString& path, QString* error) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(sessionToJson(session)) < 0 || !file.commit()) {
+        if (error) *error = tr("%1: cannot write (%2)").arg(path, file.errorString());
+        return false;
+    }
+    return true;
+}
+
+}  // namespace crawlerlab::gui

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The grid world's "world" parameter as a teacher wants it: the presets by name,
+// the world files opened in this session, and "Open world file…".
+#include <QComboBox>
+
+namespace crawlerlab::gui {
+
+class WorldChooser : public QComboBox {
+    Q_OBJECT
+
+public:
+    explicit WorldChooser(QWidget* parent = nullptr);
+
+    /** Shows `source` ("preset:NAME" or a file path) as chosen, adding a file to the list; emits nothing. */
+    void setCurrentSource(const QString& source);
+    QString currentSource() const { return current_; }
+
+signals:
+    /** The user picked another world (a preset, a listed file, or one from the file dialog). */
+    void worldRequested(const QString& source);
+
+private:
+    void onActivated(int index);
+    int indexOfSource(const QString& source) const;
+
+    QString current_;
+};
+
+}  // namespace crawlerlab::gui

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The robot's learner: Algorithm 1 or Q-learning from core/compact_learning.h
+// over static tables, its parameters, the tables' wire form (docs/protocol.md,
+// "Tables") and their copy in the EEPROM. R and V (Algorithm 1) share their
+// RAM with Q (Q-learning): only one algorithm runs at a time, and a 10x10 grid
+// could not hold both in 2 KB. Switching the algorithm starts it afresh.
+#include "core/compact_learning.h"
+#include "core/protocol/messages.h"
+#include "firmware/app/config.h"
+
+namespace crawlerlab {
+namespace firmware {
+
+struct LearnerParameters {
+    uint16_t gamma;  ///< Q1.15
+    uint16_t epsilon;
+    uint16_t alpha;
+    uint8_t algorithm;  ///< core::protocol::Algorithm
+};
+
+/** EEPROM layout: a header at 0, the saved table after it (docs/hardware.md, "EEPROM"). */
+const uint16_t kEepromHeaderSize = 16;
+const uint16_t kSavedTableBytes = kStates * 4 * sizeof(int16_t);  // R or Q, whichever algorithm runs
+
+class Learner {
+public:
+    Learner();
+
+    /** Lines 1-2 of Algorithm 1 (V = 0, r = 0), or Q = 0; the step count restarts. */
+    void resetTables();
+
+    /** The action for state `s` (epsilon-greedy on the algorithm's action values). */
+    int act(uint16_t s, core::Rng& rng) const;
+
+    /** Learns from one step: stores r(s,a) and sweeps once, or the Q-learning update. */
+    void learn(uint16_t s, int action, int16_t reward, uint16_t next);
+
+    void setAlgorithm(core::protocol::Algorithm algorithm);
+    core::protocol::Algorithm algorithm() const {
+        return static_cast<core::protocol::Algorithm>(parameters_.algorithm);
+    }
+    LearnerParameters& parameters() { return parameters_; }
+    const LearnerParameters& parameters() const { return parameters_; }
+
+    /** Whether `table` exists under the current algorithm (R and V for Algorithm 1, Q for Q-learning). */
+    bool hasTable(uint8_t table) const;
+    /** Elements of a table (R and Q: states * 4, V: states). */
+    static uint16_t tableSize(uint8_t table);
+    /** Writes element `i` of `table` in its little-endian wire encoding; returns its size in bytes. */
+    uint8_t readElement(uint8_t table, uint16_t i, uint8_t* out) const;
+    /** Stores one element given in its wire encoding (Q16.16 values are rounded to the table's scale). */
+    void writeElement(uint8_t table, uint16_t i, const uint8_t* in);
+
+    /** Keeps parameters and the learned table across power-off; V is recomputed from R at load. */
+    void save() const;
+    /** Restores a save of this grid size; false (and nothing changed) when there is none. */
+    bool load();
+
+    /** One sweep, for measuring its cycles (hal_mark around it) and for recomputing V after a load. */
+    int32_t sweep();
+
+    const int16_t* rewards() const { return tables_.vi.rewards; }
+    const int32_t* values() const { return tables_.vi.values; }
+    const int16_t* qTable() const { return tables_.q; }
+
+private:
+    union Tables {
+        struct {
+            int16_t rewards[kStates * 4];  ///< encoder counts, index s * 4 + a
+            int32_t values[kStates];       ///< Q16.16
+        } vi;
+        int16_t q[kStates * 4];  ///< Q / 2^kQFractionBits
+    };
+    Tables tables_;
+    LearnerParameters parameters_;
+    core::CompactValueIteration valueIteration_;
+    core::CompactQLearning qLearning_;
+};
+
+}  // namespace firmware
+}  // namespace crawlerlab

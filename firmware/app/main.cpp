@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+
+// The firmware's entry point on the ATmega32: the paper's main loop, asleep
+// between interrupts when there is nothing to do (the millisecond tick wakes
+// it at least every 1 ms, a received byte at once).
+#include "firmware/app/robot.h"
+#include "firmware/hal/hal.h"
+
+namespace {
+crawlerlab::firmware::Robot robot;  // static: its tables show in avr-size's .bss, not on the stack
+}
+
+int main() {
+    hal_init();
+    robot.begin();
+    for (;;) {
+        if (!robot.poll()) hal_idle();
+    }
+}

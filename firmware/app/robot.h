@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The paper's main loop as a state machine that never blocks on a move:
+// choose an action, move the servos, wait for the move while serving the
+// serial link, count the encoder ticks over the move as the reward, learn
+// (store R, one value-iteration sweep), repeat. poll() is one pass; the AVR's
+// main() calls it forever, host tests call it from their fixtures.
+#include "core/protocol/duplicate_filter.h"
+#include "core/protocol/frame_decoder.h"
+#include "firmware/app/learner.h"
+#include "firmware/app/table_writer.h"
+
+namespace crawlerlab {
+namespace firmware {
+
+class Robot {
+public:
+    Robot();
+
+    /** After hal_init(): restores the EEPROM's tables, puts the joints at the start cell, reads the switches. */
+    void begin();
+
+    /** One pass of the main loop; false when there was nothing to do (the caller may sleep). */
+    bool poll();
+
+    bool walking() const { return walking_; }
+    bool moving() const { return moving_; }
+    uint16_t state() const { return state_; }
+    uint32_t steps() const { return steps_; }
+    /** The distance counter c: encoder ticks since the last ResetCounter (negative when walking backwards). */
+    int32_t counter() const;
+    const Learner& learner() const { return learner_; }
+    const core::protocol::LinkCounters& linkCounters() const { return decoder_.counters(); }
+
+    /** The servo pulse widths of a grid cell (docs/hardware.md, "Servo mapping"). */
+    static uint16_t armPulse(uint16_t cell);
+    static uint16_t handPulse(uint16_t cell);
+    static uint16_t startCell() { return (kRows / 2) * kCols + kCols / 2; }
+
+private:
+    void startMove(int action);
+    void finishMove(uint32_t now);
+    void moveServos(uint16_t cell);
+
+    // The link (robot_link.cpp).
+    bool pollLink();
+    void handleFrame(const core::protocol::FrameView& frame);
+    void execute(const core::protocol::FrameView& frame, const core::protocol::Message& command);
+    void readTable(const core::protocol::Message& command);
+    void reply(const core::protocol::FrameView& command, const core::protocol::Message& response);
+    void acknowledge(const core::protocol::FrameView& command, const core::protocol::Message& m);
+    void nak(const core::protocol::FrameView& command, core::protocol::ErrorCode code, uint16_t detail = 0);
+    size_t send(const core::protocol::Message& message);
+
+    Learner learner_;
+    TableWriter writer_;
+    core::Rng rng_;
+
+    uint16_t state_;
+    uint16_t moveNext_;
+    uint8_t moveAction_;
+    bool walking_, moving_, remoteMove_, telemetry_;
+    uint32_t moveStartMs_;
+    int32_t moveStartTicks_;
+    int32_t counterBase_;
+    uint32_t steps_;
+    uint8_t telemetrySeq_;
+    /** The RemoteStep being executed: its retries are ignored until the move ends and the answer is sent. */
+    core::protocol::FrameView remoteCommand_;
+
+    uint8_t body_[core::protocol::bodySizeFor(kLinkPayload)];
+    uint8_t frame_[core::protocol::wireSizeFor(kLinkPayload)];
+    uint8_t cache_[core::protocol::wireSizeFor(kLinkPayload)];
+    core::protocol::FrameDecoder decoder_;
+    core::protocol::DuplicateFilter duplicates_;
+};
+
+}  // namespace firmware
+}  // namespace crawlerlab

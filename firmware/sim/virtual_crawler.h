@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The virtual crawler: the real firmware ELF runs in simavr (an ATmega32 at
+// 16 MHz) and sees what the robot would see. Servo pulse widths are read from
+// Timer1, the joints follow them at a servo's speed, core's kinematic crawler
+// turns the joint motion into body motion, and the body's travel comes back
+// as encoder pulses on INT0 with a direction level on PD3. The UART is a byte
+// queue in each direction with optional radio noise; main.cpp bridges it to a
+// pseudo-terminal, tests drive it directly.
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/crawler_kinematics.h"
+
+struct avr_t;
+struct avr_irq_t;
+
+namespace crawlerlab {
+namespace firmware {
+
+struct VirtualCrawlerOptions {
+    std::string elf;
+    bool invert = false;           ///< DIP switch 1: the encoder counts backwards
+    bool autostart = false;        ///< DIP switch 2: walk at power-up
+    bool resetLearning = false;    ///< DIP switch 3: ignore the EEPROM's tables
+    double dropRate = 0;           ///< probability that a byte is lost, each direction
+    double corruptRate = 0;        ///< probability that a byte arrives with random bits flipped
+    uint32_t noiseSeed = 1;
+    int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
+    double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
+    double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+};
+
+/** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */
+struct MarkStats {
+    uint64_t count = 0, total = 0, min = 0, max = 0;
+};
+
+class VirtualCrawler {
+public:
+    VirtualCrawler();
+    ~VirtualCrawler();
+    VirtualCrawler(const VirtualCrawler&) = delete;
+    VirtualCrawler& operator=(const VirtualCrawler&) = delete;
+
+    /** Loads the ELF and powers the robot on; false with a message in `error`. */
+    bool start(const VirtualCrawlerOptions& options, std::string& error);
+
+    /** Runs the simulation for `seconds` of simulated time; false if the firmware crashed or stopped. */
+    bool run(double seconds);
+
+    double seconds() const;
+    uint64_t cycles() const;
+
+    /** Queues bytes to the robot's RX pin, sent at 19200 baud (10 bits per byte), noise applied. */
+    void send(const uint8_t* data, size_t length);
+    void send(const std::vector<uint8_t>& data) { send(data.data(), data.size()); }
+    /** Everything the robot transmitted since the last call (noise applied). */
+    std::vector<uint8_t> receive();
+    bool sendQueueEmpty() const { return toRobot_.empty(); }
+
+    double bodyX() const { return bodyX_; }
+    int64_t encoderTicks() const { return emitted_; }
+    double armPulseUs() const { return armTarget_; }
+    double handPulseUs() const { return handTarget_; }
+    const MarkStats& marks() const { return marks_; }
+    void resetMarks() { marks_ = MarkStats(); }
+
+private:
+    static uint64_t onModelTick(avr_t* avr, uint64_t when, void* self);
+    static uint64_t onEncoderEdge(avr_t* avr, uint64_t when, void* self);
+    static uint64_t onUartByte(avr_t* avr, uint64_t when, void* self);
+    static void onUartOutput(avr_irq_t* irq, uint32_t value, void* self);
+    static void onMarkPin(avr_irq_t* irq, uint32_t value, void* self);
+
+    void updateModel();
+    double readPulseUs(int channel) const;
+    bool noisy(uint8_t& byte);
+
+    VirtualCrawlerOptions options_;
+    avr_t* avr_ = nullptr;
+    avr_irq_t* uartInput_ = nullptr;
+    avr_irq_t* encoderPin_ = nullptr;
+    avr_irq_t* directionPin_ = nullptr;
+    core::CrawlerGeometry geometry_;
+    core::Surface surface_;
+    double armUs_ = 1500, handUs_ = 1500, armTarget_ = 1500, handTarget_ = 1500;
+    double bodyX_ = 0;
+    int64_t emitted_ = 0;
+    bool encoderHigh_ = false, encoderScheduled_ = false, uartScheduled_ = false;
+    std::deque<uint8_t> toRobot_;
+    std::vector<uint8_t> fromRobot_;
+    std::mt19937 noise_;
+    uint64_t markStart_ = 0;
+    bool markHigh_ = false;
+    MarkStats marks_;
+};
+
+}  // namespace firmware
+}  // namespace crawlerlab

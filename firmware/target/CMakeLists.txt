@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: MIT
+# The ATmega32 build of the firmware: a project of its own, configured with cmake/avr-toolchain.cmake.
+# The top-level build runs it as an ExternalProject (firmware/CMakeLists.txt); standalone:
+#   cmake -S firmware/target -B build-avr -DCMAKE_TOOLCHAIN_FILE=cmake/avr-toolchain.cmake -G Ninja
+cmake_minimum_required(VERSION 3.25)
+project(CrawlerLabFirmware LANGUAGES C CXX)
+
+set(CRAWLERLAB_FIRMWARE_ROWS 5 CACHE STRING "Grid rows (2..10)")
+set(CRAWLERLAB_FIRMWARE_COLS 5 CACHE STRING "Grid columns (2..10)")
+set(CRAWLERLAB_FIRMWARE_NAME crawlerlab-firmware CACHE STRING "Name of the .elf and .hex")
+get_filename_component(root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+
+# The only parts of core/ the robot carries: the fixed-point learners, the random numbers and the codec.
+set(core_sources types.cpp rng.cpp compact_learning.cpp protocol/wire.cpp protocol/frame_decoder.cpp
+    protocol/messages.cpp protocol/message_builders.cpp protocol/table_transfer.cpp protocol/duplicate_filter.cpp)
+list(TRANSFORM core_sources PREPEND ${root}/core/)
+set(app_sources learner.cpp table_writer.cpp robot.cpp robot_link.cpp main.cpp)
+list(TRANSFORM app_sources PREPEND ${root}/firmware/app/)
+
+add_executable(${CRAWLERLAB_FIRMWARE_NAME} ${core_sources} ${app_sources}
+               ${root}/firmware/hal/avr/hal_avr.cpp ${root}/firmware/hal/avr/mcu_section.c)
+set_target_properties(${CRAWLERLAB_FIRMWARE_NAME} PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON C_STANDARD 11)
+target_include_directories(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE ${root})
+# avr_mcu_section.h (simavr's .mmcu tag) only for the C file that uses it.
+set_source_files_properties(${root}/firmware/hal/avr/mcu_section.c PROPERTIES INCLUDE_DIRECTORIES /usr/include/simavr/avr)
+target_compile_definitions(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE CRAWLER_GRID_ROWS=${CRAWLERLAB_FIRMWARE_ROWS}
+                                                               CRAWLER_GRID_COLS=${CRAWLERLAB_FIRMWARE_COLS})
+target_compile_options(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE -Wall -Wextra -Werror)
+# The sweep runs after every move: -O2 for the learners (inlined 16x16 products, fewer spills) costs a little flash.
+set_source_files_properties(${root}/core/compact_learning.cpp PROPERTIES COMPILE_OPTIONS -O2)
+
+set(elf ${CMAKE_CURRENT_BINARY_DIR}/${CRAWLERLAB_FIRMWARE_NAME}.elf)
+add_custom_command(TARGET ${CRAWLERLAB_FIRMWARE_NAME} POST_BUILD
+    COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom -R .mmcu ${elf} ${CRAWLERLAB_FIRMWARE_NAME}.hex
+    COMMAND ${AVR_SIZE} -C --mcu=atmega32 ${elf}
+    COMMENT "${CRAWLERLAB_FIRMWARE_NAME} (${CRAWLERLAB_FIRMWARE_ROWS}x${CRAWLERLAB_FIRMWARE_COLS}): hex and size"
+    VERBATIM)
+install(FILES ${elf} ${CMAKE_CURRENT_BINARY_DIR}/${CRAWLERLAB_FIRMWARE_NAME}.hex DESTINATION .)

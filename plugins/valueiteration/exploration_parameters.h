@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The exploration rules of core/exploration.h as plugin parameters, shared by the valueiteration and the
+// qlearning plugins (header-only, so each plugin library stays self-contained). The defaults are core's
+// defaults: epsilon-greedy with a constant epsilon and random ties, so a plugin without these keys set
+// behaves exactly as before they existed.
+#include "core/exploration.h"
+#include "sdk/plugin/parameter.h"
+
+namespace crawlerlab {
+namespace exploration_parameters {
+
+/** `exploration`, `tie_break`, `temperature`, `counter_bonus`, `vdbe_sigma`, `epsilon_decay`, `epsilon_min`. */
+inline ParameterDescriptions descriptions() {
+    return {
+        ParameterDescription::choice(
+            QStringLiteral("exploration"), QStringLiteral("Exploration rule"),
+            {QStringLiteral("epsilon-greedy"), QStringLiteral("softmax"), QStringLiteral("counter"),
+             QStringLiteral("vdbe")},
+            QStringLiteral("epsilon-greedy"),
+            QStringLiteral("epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); "
+                           "counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε "
+                           "adapted from value differences (Tokic 2010)")),
+        ParameterDescription::choice(QStringLiteral("tie_break"), QStringLiteral("Ties"),
+                                     {QStringLiteral("random"), QStringLiteral("first")}, QStringLiteral("random"),
+                                     QStringLiteral("among tied greedy actions: random (seeded), or first in the "
+                                                    "order up, down, left, right, as a microcontroller's "
+                                                    "`if (q > best)` loop keeps it")),
+        ParameterDescription::real(QStringLiteral("epsilon_decay"), QStringLiteral("ε decay per step"), 1, 0, 1,
+                                   QStringLiteral("ε(t) = max(ε_min, ε · decay^t); 1 keeps ε constant")),
+        ParameterDescription::real(QStringLiteral("epsilon_min"), QStringLiteral("ε minimum"), 0, 0, 1,
+                                   QStringLiteral("the floor of a decaying ε")),
+        ParameterDescription::real(QStringLiteral("temperature"), QStringLiteral("Softmax temperature T"), 1, 0, 1e6,
+                                   QStringLiteral("softmax: higher explores more; 0 is greedy")),
+        ParameterDescription::real(QStringLiteral("counter_bonus"), QStringLiteral("Counter bonus c"), 1, 0, 1e6,
+                                   QStringLiteral("counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried "
+                                                  "actions")),
+        ParameterDescription::real(QStringLiteral("vdbe_sigma"), QStringLiteral("VDBE σ"), 1, 0, 1e6,
+                                   QStringLiteral("vdbe: inverse sensitivity of ε(s) to the value change of a "
+                                                  "step")),
+    };
+}
+
+/**
+ * Reads the keys of descriptions() from resolved parameters into `epsilon` and `exploration`; `epsilon`'s start
+ * is the plugin's own `epsilon` and is left as it is. A decay of 1 keeps the schedule Constant, so the default
+ * epsilon-greedy is bit for bit the old one.
+ */
+inline void apply(const ParameterSet& p, core::EpsilonSchedule& epsilon, core::ExplorationOptions& exploration) {
+    const auto real = [&](const char* key) { return static_cast<core::Value>(p.value(QLatin1String(key)).toDouble()); };
+    const core::Value decay = real("epsilon_decay");
+    epsilon.kind = decay < 1 ? core::DecayKind::Exponential : core::DecayKind::Constant;
+    epsilon.rate = decay;
+    epsilon.end = real("epsilon_min");
+    const QString rule = p.value(QStringLiteral("exploration")).toString();
+    exploration.rule = rule == QLatin1String("softmax")   ? core::ExplorationRule::Softmax
+                       : rule == QLatin1String("counter") ? core::ExplorationRule::Counter
+                       : rule == QLatin1String("vdbe")    ? core::ExplorationRule::Vdbe
+                                                          : core::ExplorationRule::EpsilonGreedy;
+    exploration.tieBreak = p.value(QStringLiteral("tie_break")).toString() == QLatin1String("first")
+                               ? core::TieBreak::FirstInOrder
+                               : core::TieBreak::Random;
+    exploration.temperature.start = real("temperature");
+    exploration.counterBonus = real("counter_bonus");
+    exploration.vdbeSigma = real("vdbe_sigma");
+}
+
+}  // namespace exploration_parameters
+}  // namespace crawlerlab

@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: CrawlerLab developers
+# Experiments: a spec file, its runs over seeds x values on a thread pool, the results and their CSV/JSON
+# exports. A static library over the sdk: the CLI and the GUI link it; out-of-tree plugins never need it.
+add_library(crawlerlab_experiment STATIC
+    experiment_export.cpp
+    experiment_export.h
+    experiment_results.cpp
+    experiment_results.h
+    experiment_runner.cpp
+    experiment_runner.h
+    experiment_spec.cpp
+    experiment_spec.h)
+target_link_libraries(crawlerlab_experiment PUBLIC crawlerlab_sdk)
+target_compile_options(crawlerlab_experiment PRIVATE -Wall -Wextra)

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The experiment's thread pool: a plain act/step/learn loop per run (the sdk Runner's own thread and
+// snapshot publishing would only cost time here), the same loop and episode rules as Runner::doStep().
+#include "sdk/experiment/experiment_runner.h"
+
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "sdk/planning.h"
+
+namespace crawlerlab {
+
+namespace {
+
+// Reward averages are sums of floats: two gaits closer than this are the same gait.
+const double kSameAverage = 1e-4;
+
+bool episodic(const World& model) {
+    for (core::CellKind k : model.cells)
+        if (k == core::CellKind::Terminal) return true;
+    return false;
+}
+
+// The first measurement from which `same` held until the end; -1 when it did not hold at the end.
+long long settledFrom(const RunResult& r, const std::function<bool(size_t)>& same) {
+    long long from = -1;
+    for (size_t i = r.cycleSteps.size(); i-- > 0;) {
+        if (!same(i)) break;
+        from = r.cycleSteps[i];
+    }
+    return from;
+}
+
+// The world loader's creation is not documented as thread-safe; creating is cheap, learning is not.
+std::mutex createMutex;
+
+}  // namespace
+
+bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
+    auto fail = [error](const QString& key, const QString& what) {
+        if (error) *error = key + QStringLiteral(": ") + what;
+        return false;
+    };
+    EnvironmentPlugin* envPlugin = registry_.environmentPlugin(spec.environment);
+    if (!envPlugin)
+        return fail(QStringLiteral("environment.plugin"),
+                    QStringLiteral("unknown environment \"%1\" (loaded: %2)")
+                        .arg(spec.environment, registry_.environmentIds().join(", ")));
+    QString why;
+    std::unique_ptr<Environment> env = envPlugin->create(spec.environmentParameters, &why);
+    if (!env) return fail(QStringLiteral("environment.parameters"), why);
+    if (spec.seeds.empty()) return fail(QStringLiteral("seeds"), QStringLiteral("no seeds"));
+    for (int v = 0; v < spec.valueCount(); ++v) {
+        const bool sweptAlgorithm = spec.sweepKey == QLatin1String("algorithm");
+        const QString key =
+            spec.sweepKey.isEmpty() ? QStringLiteral("algorithm") : QStringLiteral("sweep.values[%1]").arg(v);
+        AgentPlugin* plugin = registry_.agentPlugin(spec.algorithmFor(v));
+        if (!plugin)
+            return fail(sweptAlgorithm ? key : QStringLiteral("algorithm.plugin"),
+                        QStringLiteral("unknown algorithm \"%1\" (loaded: %2)")
+                            .arg(spec.algorithmFor(v), registry_.agentIds().join(", ")));
+        if (!sweptAlgorithm && !spec.sweepKey.isEmpty()) {
+            bool described = false;
+            for (const ParameterDescription& d : plugin->parameters()) described = described || d.key == spec.sweepKey;
+            if (!described)
+                return fail(
+                    QStringLiteral("sweep.parameter"),
+                    QStringLiteral("the algorithm %1 has no parameter \"%2\"").arg(spec.algorithm, spec.sweepKey));
+        }
+        if (!resolveParameters(plugin->parameters(), spec.algorithmParameters, &why))
+            return fail(QStringLiteral("algorithm.parameters"), why);
+        std::unique_ptr<Agent> agent = plugin->create(spec.algorithmParametersFor(v), &why);
+        if (!agent) return fail(key, why);
+        if (!agent->reset(EnvironmentInfo::of(*env), &why)) return fail(QStringLiteral("algorithm"), why);
+    }
+    return true;
+}
+
+std::optional<ExperimentResults> ExperimentRunner::run(const ExperimentSpec& spec, const ExperimentOptions& options,
+                                                       QString* error) {
+    if (!check(spec, error)) return std::nullopt;
+    const auto started = std::chrono::steady_clock::now();
+    cancelled_ = false;
+
+    // The optimal gait per value: planWorld on the model with the value's own γ.
+    std::vector<double> optimal(spec.valueCount(), 0);
+    QString why;
+    std::unique_ptr<Environment> env =
+        registry_.environmentPlugin(spec.environment)->create(spec.environmentParameters, &why);
+    for (int v = 0; v < spec.valueCount() && env->model(); ++v) {
+        AgentPlugin* plugin = registry_.agentPlugin(spec.algorithmFor(v));
+        const ParameterSet p = *resolveParameters(plugin->parameters(), spec.algorithmParametersFor(v), &why);
+        core::PlannerOptions planner;
+        planner.gamma = static_cast<core::Value>(p.value(QStringLiteral("gamma"), 0.9).toDouble());
+        const PlanReport plan = planWorld(*env->model(), planner);
+        optimal[v] = plan.cycle.cycle.found ? plan.cycle.cycle.averageReward : 0;
+    }
+
+    ExperimentResults results;
+    results.spec = spec;
+    const int total = spec.runCount();
+    const int seeds = static_cast<int>(spec.seeds.size());
+    results.runs.resize(total);
+    std::atomic<int> next{0};
+    int done = 0;
+    std::mutex progressMutex;
+    auto worker = [&]() {
+        for (int j = next++; j < total && !cancelled_; j = next++) {
+            runOne(spec, optimal, j / seeds, spec.seeds[j % seeds], options.keepSnapshots, results.runs[j]);
+            std::lock_guard<std::mutex> lock(progressMutex);
+            ++done;
+            if (options.progress) options.progress(done, total);
+        }
+    };
+    const int threads = std::max(
+        1,
+        std::min(total, options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency())));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();  // the calling thread is one of the pool
+    for (std::thread& t : pool) t.join();
+
+    results.cancelled = cancelled_;
+    summarise(results);
+    results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return results;
+}
+
+void ExperimentRunner::runOne(const ExperimentSpec& spec, const std::vector<double>& optimal, int valueIndex,
+                              uint32_t seed, bool keepSnapshot, RunResult& out) {
+    out.valueIndex = valueIndex;
+    out.seed = seed;
+    out.optimalAverage = optimal[valueIndex];
+    std::unique_ptr<Environment> env;
+    std::unique_ptr<Agent> agent;
+    QString why;
+    {
+        std::lock_guard<std::mutex> lock(createMutex);
+        env = registry_.environmentPlugin(spec.environment)->create(spec.environmentParameters, &why);
+        if (env)
+            agent = registry_.agentPlugin(spec.algorithmFor(valueIndex))
+                        ->create(spec.algorithmParametersFor(valueIndex), &why);
+    }
+    if (!env || !agent) {
+        out.failure = why;
+        return;
+    }
+    env->seed(seed);
+    agent->seed(seed);
+    if (!agent->reset(EnvironmentInfo::of(*env), &why)) {
+        out.failure = why;
+        return;
+    }
+    const World* model = env->model();
+    const long long limit = model && episodic(*model) ? spec.episodeStepLimit : 0;
+    auto measure = [&](long long step) {
+        const AgentSnapshot snap = agent->snapshot();
+        const CycleReport c = model ? cycleOf(*model, snap.policy.data(), model->start) : CycleReport();
+        out.cycleSteps.push_back(step);
+        out.cycleAverages.push_back(c.cycle.found ? c.cycle.averageReward : 0);
+        out.cycleLengths.push_back(c.cycle.found ? c.cycle.length : 0);
+    };
+    if (spec.steps > 0) out.rewards.reserve(spec.steps);
+    core::StateId state = env->reset();
+    long long step = 0, episodeSteps = 0;
+    double episodeReturn = 0;
+    measure(0);
+    auto endEpisode = [&]() {
+        agent->endEpisode();
+        out.episodeLengths.push_back(episodeSteps);
+        out.episodeReturns.push_back(episodeReturn);
+        episodeSteps = 0;
+        episodeReturn = 0;
+        state = env->reset();
+    };
+    try {
+        while (spec.steps > 0 ? step < spec.steps : static_cast<long long>(out.episodeLengths.size()) < spec.episodes) {
+            const int action = agent->act(state);
+            if (action < 0) {
+                if (env->availableActions(env->reset()) == 0) throw std::runtime_error("the start state has no action");
+                endEpisode();
+                continue;
+            }
+            const StepResult r = env->step(state, action);
+            if (r.next == core::kNoState) throw std::runtime_error("the agent chose an action that is not available");
+            agent->learn({state, action, r.reward, r.next, r.terminal});
+            out.rewards.push_back(r.reward);
+            ++step;
+            ++episodeSteps;
+            episodeReturn += r.reward;
+            if (r.terminal || (limit > 0 && episodeSteps >= limit))
+                endEpisode();
+            else
+                state = r.next;
+            if (step % spec.cycleInterval == 0) {
+                measure(step);
+                if (cancelled_) throw std::runtime_error("cancelled");
+            }
+        }
+    } catch (const std::exception& e) {
+        out.failure = QString::fromLocal8Bit(e.what());
+        return;
+    }
+    if (out.cycleSteps.back() != step) measure(step);
+    out.finalAverage = out.cycleAverages.back();
+    out.finalCycleLength = out.cycleLengths.back();
+    out.stepsToOptimal =
+        settledFrom(out, [&](size_t i) { return std::abs(out.cycleAverages[i] - out.optimalAverage) < kSameAverage; });
+    out.stepsToFinal = settledFrom(out, [&](size_t i) {
+        return std::abs(out.cycleAverages[i] - out.finalAverage) < kSameAverage &&
+               out.cycleLengths[i] == out.finalCycleLength;
+    });
+    if (keepSnapshot) out.finalSnapshot = agent->snapshot();
+}
+
+}  // namespace crawlerlab

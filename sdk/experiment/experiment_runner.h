@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Runs every (value, seed) pair of an experiment on a pool of threads. Each run has its own environment
+// and agent from the plugins, seeded by the run's seed only, and writes only its own slot of the results:
+// the numbers are the same whatever the thread count and the order the runs finish in.
+#include <atomic>
+#include <functional>
+#include <optional>
+
+#include "sdk/experiment/experiment_results.h"
+#include "sdk/plugin/registry.h"
+
+namespace crawlerlab {
+
+struct ExperimentOptions {
+    int threads = 0;  ///< 0: one per core (std::thread::hardware_concurrency)
+    /// Called after each finished run with (runs done, runs in all), from a worker thread, one call at a time.
+    std::function<void(int, int)> progress;
+    bool keepSnapshots = true;  ///< keep each run's final AgentSnapshot (the policy/V/Q exports need it)
+};
+
+class ExperimentRunner {
+public:
+    /** `registry` must have scanned its plugins and outlive the runner. */
+    explicit ExperimentRunner(const PluginRegistry& registry) : registry_(registry) {}
+
+    /**
+     * Checks the spec against the plugins (ids and parameters of every value) without running anything.
+     * Returns false and sets `error` naming the key, e.g. "sweep.values[2]: parameter 'gamma': ...".
+     */
+    bool check(const ExperimentSpec& spec, QString* error) const;
+
+    /**
+     * Runs the experiment; blocks until every run is done or cancel() was called (then the results hold the
+     * runs that finished and `cancelled` is set). Returns nothing and sets `error` when check() fails.
+     */
+    std::optional<ExperimentResults> run(const ExperimentSpec& spec, const ExperimentOptions& options, QString* error);
+
+    /** Stops a run() in progress after the runs under way; any thread. */
+    void cancel() { cancelled_ = true; }
+
+private:
+    void runOne(const ExperimentSpec& spec, const std::vector<double>& optimal, int valueIndex, uint32_t seed,
+                bool keepSnapshot, RunResult& out);
+
+    const PluginRegistry& registry_;
+    std::atomic<bool> cancelled_{false};
+};
+
+}  // namespace crawlerlab

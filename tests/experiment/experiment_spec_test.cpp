@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// Experiment files are written by hand: every mistake gives one line that names the key.
+#include <gtest/gtest.h>
+
+#include "experiment_test_support.h"
+
+namespace crawlerlab {
+namespace {
+
+const char* const kGood = R"({
+    "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+    "algorithm": {"plugin": "valueiteration", "parameters": {"epsilon": 0.1}},
+    "steps": 100, "seeds": 3,
+    "sweep": {"parameter": "gamma", "values": [0.5, 0.9]}
+})";
+
+// The error of `json` after replacing `from` with `to` in kGood.
+QString errorOf(const QString& from, const QString& to) {
+    QString text = QString::fromUtf8(kGood);
+    EXPECT_TRUE(text.contains(from)) << from.toStdString();
+    text.replace(from, to);
+    QString error;
+    EXPECT_FALSE(parseExperiment(text.toUtf8(), &error, QStringLiteral("x.experiment.json")).has_value());
+    return error;
+}
+
+TEST(ExperimentSpec, ParsesTheGoodFile) {
+    QString error;
+    const std::optional<ExperimentSpec> spec = parseExperiment(kGood, &error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->environment, "gridworld");
+    EXPECT_EQ(spec->environmentParameters.value("world").toString(), "preset:flat");
+    EXPECT_EQ(spec->steps, 100);
+    EXPECT_EQ(spec->seeds, (std::vector<uint32_t>{1, 2, 3}));
+    EXPECT_EQ(spec->runCount(), 6);
+    EXPECT_EQ(spec->valueLabel(1), "0.9");
+    EXPECT_DOUBLE_EQ(spec->algorithmParametersFor(1).value("gamma").toDouble(), 0.9);
+    EXPECT_DOUBLE_EQ(spec->algorithmParametersFor(1).value("epsilon").toDouble(), 0.1);
+    EXPECT_EQ(spec->metrics, kKnownMetrics);
+}
+
+TEST(ExperimentSpec, SeedsMayBeAList) {
+    QString error;
+    const auto spec =
+        parseExperiment(QString::fromUtf8(kGood).replace("\"seeds\": 3", "\"seeds\": [7, 11]").toUtf8(), &error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->seeds, (std::vector<uint32_t>{7, 11}));
+}
+
+TEST(ExperimentSpec, ErrorsNameTheKey) {
+    EXPECT_EQ(errorOf("\"seeds\": 3", "\"seeds\": \"ten\""),
+              "x.experiment.json: seeds: expected a positive integer or a list of integers, got \"ten\"");
+    EXPECT_EQ(errorOf("\"seeds\": 3", "\"seeds\": [1, -2]"),
+              "x.experiment.json: seeds[1]: expected an integer in [0, 4294967295], got -2");
+    EXPECT_EQ(errorOf("\"steps\": 100", "\"steps\": 0"),
+              "x.experiment.json: steps: expected an integer in [1, 100000000], got 0");
+    EXPECT_EQ(errorOf("\"steps\": 100,", "\"stepz\": 100,"),
+              "x.experiment.json: stepz: unknown key (expected one of name, description, environment, algorithm, "
+              "steps, episodes, episode_step_limit, seeds, sweep, window, cycle_interval, metrics)");
+    EXPECT_EQ(errorOf("[0.5, 0.9]", "[]"),
+              "x.experiment.json: sweep.values: expected a list of 1 to 1000 values, got a list");
+    EXPECT_EQ(errorOf("[0.5, 0.9]", "[0.5, 0.5]"), "x.experiment.json: sweep.values[1]: 0.5 is listed twice");
+    EXPECT_EQ(errorOf("\"parameter\": \"gamma\"", "\"parameter\": 3"),
+              "x.experiment.json: sweep.parameter: expected a parameter name (gamma, epsilon, alpha, ...) or "
+              "\"algorithm\", got 3");
+    EXPECT_EQ(errorOf("\"plugin\": \"gridworld\", ", "\"plugin\": \"gridworld\", \"params\": 1, "),
+              "x.experiment.json: environment.params: unknown key (expected one of plugin, parameters)");
+    EXPECT_EQ(errorOf("\"steps\": 100,", "\"steps\": 100, \"episodes\": 5,"),
+              "x.experiment.json: episodes: give \"steps\" or \"episodes\", not both");
+    EXPECT_EQ(errorOf("\"steps\": 100,", ""), "x.experiment.json: steps: missing (give \"steps\" or \"episodes\")");
+    EXPECT_TRUE(errorOf("}\n}", "}").startsWith("x.experiment.json: not JSON ("));
+}
+
+TEST(ExperimentSpec, PluginErrorsNameTheKey) {
+    ExperimentRunner runner(testing::experimentRegistry());
+    QString error;
+    ExperimentSpec spec = *parseExperiment(kGood, &error);
+    spec.sweepValues[1] = 1.5;
+    EXPECT_FALSE(runner.check(spec, &error));
+    EXPECT_EQ(error, "sweep.values[1]: parameter 'gamma': 1.5 is out of range [0, 1]");
+    spec = *parseExperiment(kGood, &error);
+    spec.sweepKey = "alpha";
+    EXPECT_FALSE(runner.check(spec, &error));
+    EXPECT_EQ(error, "sweep.parameter: the algorithm valueiteration has no parameter \"alpha\"");
+    spec = *parseExperiment(kGood, &error);
+    spec.algorithm = "nosuch";
+    EXPECT_FALSE(runner.check(spec, &error));
+    EXPECT_TRUE(error.startsWith("algorithm.plugin: unknown algorithm \"nosuch\"")) << error.toStdString();
+    spec = *parseExperiment(kGood, &error);
+    spec.environmentParameters["world"] = "preset:nowhere";
+    EXPECT_FALSE(runner.check(spec, &error));
+    EXPECT_TRUE(error.startsWith("environment.parameters: ")) << error.toStdString();
+}
+
+TEST(ExperimentSpec, TheShippedFilesLoadAndCheck) {
+    ExperimentRunner runner(testing::experimentRegistry());
+    for (const char* name : {"gamma", "epsilon"}) {
+        const ExperimentSpec spec = testing::shippedExperiment(QString::fromLatin1(name));
+        QString error;
+        EXPECT_TRUE(runner.check(spec, &error)) << name << ": " << error.toStdString();
+        EXPECT_EQ(spec.seeds.size(), 30u) << name;
+    }
+}
+
+}  // namespace
+}  // namespace crawlerlab

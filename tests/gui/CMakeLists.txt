@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: MIT
+# The GUI driven offscreen: the window, the value table, the run controls, the
+# screenshots, and the responsiveness figures of issue 5 (repaints per second
+# and learning speed at full speed against a headless run).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+
+add_executable(gui_tests
+    gui_test_main.cpp
+    gui_test_support.h
+    main_window_test.cpp
+    run_controls_test.cpp
+    run_failure_test.cpp
+    value_table_view_test.cpp
+    responsiveness_test.cpp
+    screenshot_test.cpp
+    world_editor_test.cpp
+    world_files_test.cpp
+    session_file_test.cpp
+    robot_view_test.cpp)
+target_link_libraries(gui_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test)
+target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+add_dependencies(gui_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning crawlerlab_crawler
+                 crawlerlab_crawler_table)
+# The responsiveness test compares two timed runs: other tests running at the same time would skew it.
+gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" RUN_SERIAL TRUE TIMEOUT 120)

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// A window on the in-tree plugins, started as `crawlerlab` starts with no arguments, shown at 1280x800.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QThread>
+#include <functional>
+#include <memory>
+
+#include "app/gui/learning_session.h"
+#include "app/gui/main_window.h"
+
+namespace crawlerlab::gui::testing {
+
+inline QString inTreePluginDir() {
+    return QStringLiteral(CRAWLERLAB_PLUGIN_DIR);
+}
+
+/** Turns the event loop until `done` or `timeoutMs`; returns `done()`. */
+inline bool processUntil(const std::function<bool()>& done, int timeoutMs) {
+    QElapsedTimer clock;
+    clock.start();
+    while (!done() && clock.elapsed() < timeoutMs) {
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
+        QThread::msleep(2);
+    }
+    return done();
+}
+
+/** Turns the event loop for `ms` milliseconds. */
+inline void processFor(int ms) {
+    processUntil([] { return false; }, ms);
+}
+
+class GuiTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        session = std::make_unique<LearningSession>(QStringList{inTreePluginDir()});
+        ASSERT_TRUE(session->registry().environmentPlugin(QStringLiteral("gridworld")));
+        window = std::make_unique<MainWindow>(*session);
+        ASSERT_TRUE(window->startDefault(QStringLiteral("preset:flat"), QStringLiteral("valueiteration")));
+        window->resize(1280, 800);
+        window->show();
+        QApplication::processEvents();
+    }
+    void TearDown() override {
+        window.reset();
+        session.reset();
+    }
+
+    Runner& runner() { return session->runner(); }
+    /** Waits until the runner is idle and the window has drawn its last snapshot. */
+    void settle() {
+        ASSERT_TRUE(processUntil([this] { return !runner().isRunning(); }, 10000));
+        window->refreshNow();
+        QApplication::processEvents();
+    }
+
+    std::unique_ptr<LearningSession> session;
+    std::unique_ptr<MainWindow> window;
+};
+
+}  // namespace crawlerlab::gui::testing

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The robot view on the kinematic crawler: it repaints, its painted tip is
+// where the environment's own pose puts it, and a grid world gets a note.
+#include <QTest>
+#include <cmath>
+
+#include "app/gui/robot_view.h"
+#include "app/gui/screenshot_writer.h"
+#include "gui_test_support.h"
+#include "sdk/painting/crawler_painter.h"
+
+namespace crawlerlab::gui::testing {
+
+TEST_F(GuiTest, TheRobotViewFollowsTheKinematicCrawlersPose) {
+    ASSERT_TRUE(session->registry().environmentPlugin("crawler"));
+    ASSERT_TRUE(window->chooseCrawler("carpet"));
+    RobotView& view = *window->robotView();
+    ASSERT_TRUE(view.hasAnimation());
+    ScreenshotWriter driver(*window);
+    for (int i = 0; i < 6; ++i) {
+        const long long paints = view.paintCount();
+        driver.runSteps(1);
+        // Let the replayed move finish on screen.
+        processFor(RobotView::moveDurationMs() + 60);
+        EXPECT_GT(view.paintCount(), paints);
+        const RunSnapshot snapshot = runner().snapshot();
+        // The environment's pose of the current state, with the body where the counted reward puts it.
+        const EnvironmentAnimation* animation = session->animation();
+        const CrawlerScene unit = animation->scene(snapshot.state, -1, 1.0, 0);
+        const double bodyX = snapshot.cumulative / (unit.counts / unit.distance);
+        const CrawlerScene expected = animation->scene(snapshot.state, -1, bodyX, 0);
+        const QPointF tip = CrawlerPainter::worldToView(expected, view.rect())
+                                .map(QPointF(expected.pose.tip.x, expected.pose.tip.z));
+        EXPECT_LT(std::hypot(view.paintedTip().x() - tip.x(), view.paintedTip().y() - tip.y()), 1.0)
+            << "step " << snapshot.steps;
+    }
+}
+
+TEST_F(GuiTest, TheRobotViewMovesTheTipDuringAStep) {
+    ASSERT_TRUE(window->chooseCrawler("carpet"));
+    RobotView& view = *window->robotView();
+    ScreenshotWriter driver(*window);
+    QPointF start;
+    bool moved = false;
+    for (int i = 0; i < 4 && !moved; ++i) {
+        processFor(RobotView::moveDurationMs() + 60);
+        start = view.paintedTip();
+        driver.runSteps(1);
+        processFor(RobotView::moveDurationMs() / 3);
+        view.repaint();
+        const QPointF middle = view.paintedTip();
+        moved = std::hypot(middle.x() - start.x(), middle.y() - start.y()) > 0.5;
+    }
+    EXPECT_TRUE(moved);
+}
+
+TEST_F(GuiTest, AGridWorldHasNoRobot) {
+    EXPECT_FALSE(window->robotView()->hasAnimation());
+    EXPECT_FALSE(window->robotView()->grab().isNull());
+}
+
+}  // namespace crawlerlab::gui::testing

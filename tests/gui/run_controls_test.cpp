@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The run controls beyond a single step: Space toggles a timed run, Reset
+// repeats a seeded run exactly, a choice parameter starts learning over, and
+// an episodic world counts its episodes.
+#include "app/gui/run_controls.h"
+
+#include <QAction>
+#include <QSpinBox>
+#include <QTest>
+
+#include "app/gui/parameter_editor.h"
+#include "app/gui/screenshot_writer.h"
+#include "gui_test_support.h"
+
+namespace crawlerlab::gui::testing {
+
+TEST_F(GuiTest, SpaceStartsATimedRunAndSpaceAgainPausesIt) {
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    window->runControls()->setDelayMs(5);
+    QTest::keyClick(window.get(), Qt::Key_Space);
+    ASSERT_TRUE(processUntil([this] { return runner().snapshot().steps >= 3; }, 10000));
+    EXPECT_TRUE(runner().isRunning());
+    EXPECT_TRUE(window->runControls()->pauseAction()->isEnabled());
+    QTest::keyClick(window.get(), Qt::Key_Space);
+    settle();
+    EXPECT_FALSE(runner().isRunning());
+}
+
+TEST_F(GuiTest, ResetWithTheSameSeedRepeatsTheRun) {
+    window->seedBox()->setValue(7);
+    window->runControls()->resetAction()->trigger();
+    ScreenshotWriter driver(*window);
+    driver.runSteps(300);
+    const std::vector<core::Value> first = runner().snapshot().agent.values;
+    window->runControls()->resetAction()->trigger();
+    window->refreshNow();
+    EXPECT_EQ(runner().snapshot().steps, 0);
+    EXPECT_EQ(window->runControls()->stepText(), "Step 0");
+    driver.runSteps(300);
+    EXPECT_EQ(runner().snapshot().agent.values, first);
+    EXPECT_EQ(session->choice().seed, 7u);
+}
+
+TEST_F(GuiTest, AChoiceParameterStartsLearningOver) {
+    ASSERT_TRUE(window->chooseAlgorithm("qlearning"));
+    ScreenshotWriter(*window).runSteps(100);
+    ASSERT_TRUE(window->agentEditor()->editorFor("variant"));
+    window->agentEditor()->setValue("variant", "sarsa");
+    window->refreshNow();
+    EXPECT_EQ(session->choice().agentParameters.value("variant").toString(), "sarsa");
+    EXPECT_EQ(runner().snapshot().steps, 0);
+}
+
+TEST_F(GuiTest, AnEpisodicWorldCountsEpisodes) {
+    ASSERT_TRUE(window->openWorld("preset:cliff"));
+    ASSERT_TRUE(window->chooseAlgorithm("qlearning"));
+    ScreenshotWriter(*window).runSteps(5000);
+    EXPECT_GT(runner().snapshot().episodes, 0);
+    EXPECT_EQ(window->runControls()->episodeText(), QString("Episode %1").arg(runner().snapshot().episodes));
+}
+
+}  // namespace crawlerlab::gui::testing

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// Session files: save a whole setup with its learned tables, reopen it in a
+// new window, compare; a malformed session shows its error and loses nothing.
+#include <QFile>
+#include <QSpinBox>
+#include <QTemporaryDir>
+
+#include "app/gui/error_banner.h"
+#include "app/gui/run_controls.h"
+#include "app/gui/screenshot_writer.h"
+#include "app/gui/session_file.h"
+#include "app/gui/world_document.h"
+#include "gui_test_support.h"
+
+namespace crawlerlab::gui::testing {
+
+TEST_F(GuiTest, ASessionSavedAndReopenedRestoresSetupWorldAndLearnedTables) {
+    window->seedBox()->setValue(5);
+    window->runControls()->resetAction()->trigger();
+    window->worldDocument()->setReward(4, 4, core::Up, 2.5);
+    ScreenshotWriter(*window).runSteps(400);
+    const RunSnapshot before = runner().snapshot();
+    QTemporaryDir dir;
+    const QString path = dir.filePath("lesson.session.json");
+    ASSERT_TRUE(window->saveSessionTo(path)) << window->errorBanner()->message().toStdString();
+
+    LearningSession other(QStringList{inTreePluginDir()});
+    MainWindow reopened(other);
+    ASSERT_TRUE(reopened.startDefault("preset:cliff", "qlearning"));
+    ASSERT_TRUE(reopened.openSession(path)) << reopened.errorBanner()->message().toStdString();
+    EXPECT_EQ(other.choice().environmentId, "gridworld");
+    EXPECT_EQ(other.choice().agentId, "valueiteration");
+    EXPECT_EQ(other.choice().agentParameters, session->choice().agentParameters);
+    EXPECT_EQ(other.choice().seed, 5u);
+    EXPECT_EQ(reopened.seedBox()->value(), 5);
+    ASSERT_TRUE(other.choice().world);
+    EXPECT_FLOAT_EQ(other.model()->reward(4, 4, core::Up), 2.5f);
+    EXPECT_EQ(reopened.worldDocument()->world(), window->worldDocument()->world());
+    const AgentSnapshot tables = other.runner().snapshot().agent;
+    EXPECT_EQ(tables.values, before.agent.values);
+    EXPECT_EQ(tables.rewards, before.agent.rewards);
+    EXPECT_EQ(tables.visited, before.agent.visited);
+    EXPECT_EQ(reopened.runControls()->stepText(), QString("Step %1").arg(before.steps));
+
+    // Saved again from the reopened window: the same file.
+    const QString again = dir.filePath("again.session.json");
+    ASSERT_TRUE(reopened.saveSessionTo(again));
+    QFile a(path), b(again);
+    ASSERT_TRUE(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+    EXPECT_EQ(a.readAll(), b.readAll());
+}
+
+TEST_F(GuiTest, QLearningTablesComeBackFromASession) {
+    ASSERT_TRUE(window->chooseAlgorithm("qlearning"));
+    ScreenshotWriter(*window).runSteps(800);
+    const AgentSnapshot before = runner().snapshot().agent;
+    QTemporaryDir dir;
+    const QString path = dir.filePath("q.session.json");
+    ASSERT_TRUE(window->saveSessionTo(path));
+    window->runControls()->resetAction()->trigger();
+    ASSERT_TRUE(window->openSession(path)) << window->errorBanner()->message().toStdString();
+    EXPECT_EQ(runner().snapshot().agent.q, before.q);
+    EXPECT_EQ(runner().snapshot().agent.visited, before.visited);
+}
+
+TEST_F(GuiTest, AMalformedSessionShowsTheErrorAndLosesNothing) {
+    window->worldDocument()->setReward(0, 0, core::Right, 6);
+    ScreenshotWriter(*window).runSteps(10);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("broken.session.json");
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(R"({"format": "crawlerlab.session", "version": 1, "environment": {"plugin": "gridworld"},
+                  "algorithm": {"plugin": "valueiteration"}, "tables": {"values": [1, "x"]}})");
+    file.close();
+    EXPECT_FALSE(window->openSession(path));
+    EXPECT_TRUE(window->errorBanner()->message().contains("tables.values[1]"))
+        << window->errorBanner()->message().toStdString();
+    EXPECT_EQ(runner().snapshot().steps, 10);
+    EXPECT_TRUE(window->isWindowModified());
+    EXPECT_FLOAT_EQ(session->model()->reward(0, 0, core::Right), 6.0f);
+    EXPECT_FALSE(window->openSession(dir.filePath("missing.session.json")));
+    EXPECT_TRUE(window->errorBanner()->message().contains("missing.session.json"));
+}
+
+TEST(SessionFile, RoundTripsThroughJson) {
+    SessionFile file;
+    file.choice.environmentId = "crawler";
+    file.choice.environmentParameters = {{"surface", "snow"}};
+    file.choice.agentId = "qlearning";
+    file.choice.agentParameters = {{"alpha", 0.25}, {"variant", "sarsa"}};
+    file.choice.seed = 9;
+    file.steps = 123;
+    file.tables.q = {0.1f, -2.5f, 3.0f, 0.0f};
+    file.tables.visited = {5};
+    QString error;
+    const std::optional<SessionFile> back = parseSession(sessionToJson(file), "test", &error);
+    ASSERT_TRUE(back) << error.toStdString();
+    EXPECT_EQ(back->choice.environmentParameters, file.choice.environmentParameters);
+    EXPECT_EQ(back->choice.agentParameters.value("variant"), "sarsa");
+    EXPECT_EQ(back->choice.seed, 9u);
+    EXPECT_EQ(back->steps, 123);
+    EXPECT_EQ(back->tables.q, file.tables.q);
+    EXPECT_EQ(back->tables.visited, file.tables.visited);
+    EXPECT_FALSE(parseSession("[]", "x", &error));
+    EXPECT_TRUE(error.contains("format"));
+}
+
+}  // namespace crawlerlab::gui::testing

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The reward editor: a reward typed in place changes the World and the
+// running environment's model; undo and redo take it back and forth; a brush
+// paints cells and a structural edit starts learning over on the edited world.
+#include <QComboBox>
+#include <QLineEdit>
+#include <QSpinBox>
+#include <QTest>
+#include <QUndoStack>
+
+#include "app/gui/world_document.h"
+#include "app/gui/world_editor_panel.h"
+#include "app/gui/screenshot_writer.h"
+#include "app/gui/world_grid_editor.h"
+#include "gui_test_support.h"
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+// The running environment's own model, read between two steps on the runner's thread.
+World runningModel(Runner& runner) {
+    World model;
+    runner.post([&model](Environment& environment, Agent&) { model = *environment.model(); });
+    runner.waitForIdle();
+    return model;
+}
+}  // namespace
+
+TEST_F(GuiTest, ARewardTypedInPlaceChangesTheRunningWorldAndUndoRedoTakeItBackAndForth) {
+    WorldGridEditor& grid = *window->worldEditor()->grid();
+    const double before = window->worldDocument()->world().reward(1, 2, core::Right);
+    ASSERT_NE(before, 7.5);
+    // Click the right triangle of cell (1, 2), type a number, Enter.
+    QTest::mouseClick(&grid, Qt::LeftButton, {}, grid.slotCentre(1, 2, core::Right).toPoint());
+    EXPECT_EQ(grid.selectedRow(), 1);
+    EXPECT_EQ(grid.selectedCol(), 2);
+    EXPECT_EQ(grid.selectedAction(), int(core::Right));
+    // The first digit opens the in-place editor, which takes the rest.
+    QTest::keyClick(&grid, Qt::Key_7);
+    ASSERT_TRUE(grid.isEditing());
+    QTest::keyClicks(grid.inPlaceEditor(), ".5");
+    QTest::keyClick(grid.inPlaceEditor(), Qt::Key_Return);
+    EXPECT_FALSE(grid.isEditing());
+
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(1, 2, core::Right), 7.5f);
+    EXPECT_TRUE(window->isWindowModified());
+    EXPECT_FLOAT_EQ(session->model()->reward(1, 2, core::Right), 7.5f);
+    EXPECT_FLOAT_EQ(runningModel(runner()).reward(1, 2, core::Right), 7.5f);
+
+    window->worldDocument()->undoStack()->undo();
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(1, 2, core::Right), before);
+    EXPECT_FLOAT_EQ(runningModel(runner()).reward(1, 2, core::Right), before);
+    EXPECT_FALSE(window->isWindowModified());  // back at the loaded world
+
+    window->worldDocument()->undoStack()->redo();
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(1, 2, core::Right), 7.5f);
+    EXPECT_FLOAT_EQ(runningModel(runner()).reward(1, 2, core::Right), 7.5f);
+}
+
+TEST_F(GuiTest, CtrlZAndCtrlShiftZUndoAndRedo) {
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    window->worldDocument()->setReward(0, 0, core::Right, 3);
+    QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(0, 0, core::Right), session->model()->reward(0, 0, 3));
+    EXPECT_NE(window->worldDocument()->world().reward(0, 0, core::Right), 3.0f);
+    QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(0, 0, core::Right), 3.0f);
+}
+
+TEST_F(GuiTest, KeyboardNavigationMovesBetweenCellsAndSlots) {
+    WorldGridEditor& grid = *window->worldEditor()->grid();
+    grid.select(0, 0, core::Up);
+    grid.setFocus();
+    QTest::keyClick(&grid, Qt::Key_Down);
+    QTest::keyClick(&grid, Qt::Key_Right);
+    QTest::keyClick(&grid, Qt::Key_Left, Qt::ControlModifier);
+    EXPECT_EQ(grid.selectedRow(), 1);
+    EXPECT_EQ(grid.selectedCol(), 1);
+    EXPECT_EQ(grid.selectedAction(), int(core::Left));
+    QTest::keyClick(&grid, Qt::Key_Return);
+    ASSERT_TRUE(grid.isEditing());
+    grid.inPlaceEditor()->setText("-2");
+    QTest::keyClick(grid.inPlaceEditor(), Qt::Key_Escape);  // cancelled: nothing changes
+    EXPECT_FALSE(window->worldDocument()->isModified());
+}
+
+TEST_F(GuiTest, AWallBrushIsAStructuralEditThatRestartsOnTheEditedWorld) {
+    ScreenshotWriter(*window).runSteps(20);
+    WorldGridEditor& grid = *window->worldEditor()->grid();
+    grid.setBrush(core::CellKind::Wall);
+    QTest::mouseClick(&grid, Qt::LeftButton, {}, grid.cellRect(4, 4).center().toPoint());
+    EXPECT_EQ(window->worldDocument()->world().cells[24], core::CellKind::Wall);
+    ASSERT_TRUE(session->choice().world);
+    EXPECT_EQ(session->model()->cells[24], core::CellKind::Wall);
+    EXPECT_EQ(runningModel(runner()).cells[24], core::CellKind::Wall);
+    EXPECT_EQ(runner().snapshot().steps, 0);  // learning started over
+
+    window->worldDocument()->resize(6, 7);
+    EXPECT_EQ(session->rows(), 6);
+    EXPECT_EQ(session->cols(), 7);
+    window->worldDocument()->undoStack()->undo();
+    EXPECT_EQ(session->rows(), 5);
+    EXPECT_EQ(session->model()->cells[24], core::CellKind::Wall);
+}
+
+TEST_F(GuiTest, APresetLoadsIntoTheEditorAsOneUndoableEdit) {
+    WorldEditorPanel& panel = *window->worldEditor();
+    panel.presetBox()->setCurrentText("cliff");
+    ASSERT_TRUE(window->worldDocument()->loadPreset("cliff", nullptr));
+    EXPECT_EQ(session->rows(), window->worldDocument()->world().rows);
+    EXPECT_EQ(panel.rowsBox()->value(), window->worldDocument()->world().rows);
+    window->worldDocument()->undoStack()->undo();
+    EXPECT_EQ(session->rows(), 5);
+}
+
+}  // namespace crawlerlab::gui::testing
