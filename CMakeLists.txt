@@ -24,6 +24,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Charts Svg)
+# Qt SerialPort: the robot link (plugins/crawler_robot/link, crawlerlab-cli robot).
+find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
 set(CMAKE_AUTOMOC ON)
 
 add_subdirectory(core)

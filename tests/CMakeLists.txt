@@ -27,6 +27,7 @@ add_subdirectory(crawler)
 add_subdirectory(experiment)
 add_subdirectory(gui)
 add_subdirectory(firmware)
+add_subdirectory(robot)
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

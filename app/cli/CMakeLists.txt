@@ -20,3 +20,6 @@ target_compile_options(crawlerlab-cli PRIVATE -Wall -Wextra)
 install(TARGETS crawlerlab-cli RUNTIME DESTINATION bin)
 # The installed CLI finds the installed libcrawlerlab-sdk.so in ../lib (and its plugins in ../lib/crawlerlab/plugins).
 set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
+# robot: the Crawler over its serial link (docs/robot.md).
+target_sources(crawlerlab-cli PRIVATE robot_command.cpp)
+target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_robot_link)

@@ -12,6 +12,7 @@ int evaluateCommand(const QStringList& args);
 int learnCommand(const QStringList& args);
 int pluginsCommand(const QStringList& args);
 int tabulateCommand(const QStringList& args);
+int robotCommand(const QStringList& args);
 /** `render` paints with QPainter, so it makes its own QGuiApplication: main() hands it the raw command line. */
 int renderMain(int argc, char** argv);
 /** `experiment` draws Qt Charts, which need a QApplication: main() hands it the raw command line. */

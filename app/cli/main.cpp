@@ -25,6 +25,7 @@ const char* const kUsage =
     "                          [--frames-per-step K] [--size WxH] [--seed S]\n"
     "  crawlerlab-cli tabulate WORLD --out FILE\n"
     "  crawlerlab-cli experiment FILE --out DIR [--threads N] [--size WxH] [--quiet]\n"
+    "  crawlerlab-cli robot    --port P COMMAND (hello, status, start, stop, get, put, set, counter, ...)\n"
     "crawler:carpet, table, snow and cs188 are the kinematic crawler; crawler:flat and rough its reward table.\n"
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n";
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
         if (command == "learn") return learnCommand(args);
         if (command == "plugins") return pluginsCommand(args);
         if (command == "tabulate") return tabulateCommand(args);
+        if (command == "robot") return robotCommand(args);
         err(QString("crawlerlab-cli: unknown command \"%1\" (expected solve, evaluate, learn, plugins, render, tabulate or experiment)\n").arg(command));
         return 2;
     } catch (const UsageError& e) {

@@ -20,3 +20,12 @@ crawlerlab_add_plugin(crawlerlab_crawler_table
     ${PROJECT_SOURCE_DIR}/plugins/gridworld/gridworld_environment.h
   INSTALL)
 target_include_directories(crawlerlab_crawler_table PRIVATE ${PROJECT_SOURCE_DIR}/plugins/gridworld)
+
+# The host's end of the robot link (docs/protocol.md, docs/robot.md): the protocol logic over an abstract transport,
+# and the Qt SerialPort transport. Static and position independent, for crawlerlab-cli now and a serial plugin later.
+add_library(crawlerlab_robot_link STATIC
+    link/robot_link.cpp link/robot_link.h link/robot_tables.cpp link/serial_transport.cpp link/serial_transport.h)
+set_target_properties(crawlerlab_robot_link PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(crawlerlab_robot_link PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crawlerlab_robot_link PUBLIC crawlerlab_core Qt6::Core Qt6::SerialPort)
+target_compile_options(crawlerlab_robot_link PRIVATE -Wall -Wextra)

@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "plugins/crawler_robot/link/robot_link.h"
+
+#include <algorithm>
+
+namespace crawlerlab::robot {
+
+namespace {
+const char* const kErrorNames[] = {"?",          "UnknownType", "BadLength",  "OutOfRange",       "Busy",
+                                   "NoTransfer", "OutOfOrder",  "Incomplete", "ChecksumMismatch", "Unsupported",
+                                   "BadVersion"};
+const size_t kFrameWire = 8;  // delimiters, COBS code, header, length, CRC (docs/protocol.md, "Link budget")
+}  // namespace
+
+std::string errorName(uint8_t code) {
+    return code <= 10 ? kErrorNames[code] : "error " + std::to_string(code);
+}
+
+RobotLink::RobotLink(RobotTransport& transport, LinkOptions options)
+    : transport_(transport), options_(options), decoder_(body_, sizeof body_), startMs_(transport.nowMs()) {}
+
+int RobotLink::timeoutMs(size_t commandBytes, size_t responseBytes) const {
+    const double line = 2.0 * static_cast<double>(commandBytes + responseBytes) * 10.0 * 1000.0 / transport_.baudRate();
+    return options_.baseTimeoutMs + static_cast<int>(line);
+}
+
+void RobotLink::onTelemetry(const proto::Message& m) {
+    ++stats_.telemetry;
+    if (lastTelemetrySeq_ >= 0) stats_.telemetryLost += static_cast<uint8_t>(m.seq - lastTelemetrySeq_ - 1);
+    lastTelemetrySeq_ = m.seq;
+    telemetry_.push_back(m.step);
+    if (telemetry_.size() > 1000) telemetry_.pop_front();  // nobody reads them: keep the newest
+}
+
+bool RobotLink::receive(double deadline, const std::function<bool(const proto::Message&)>& accept) {
+    for (;;) {
+        while (pendingAt_ < pending_.size()) {
+            const uint8_t byte = pending_[pendingAt_++];
+            if (!decoder_.push(byte)) continue;
+            proto::Message m;
+            if (proto::parseMessage(decoder_.frame(), m) != proto::Status::Ok) {
+                ++parseErrors_;  // checked but meaningless to us: dropped like a damaged frame
+                continue;
+            }
+            if (m.type == proto::MessageType::Telemetry && (m.flags & proto::FlagUnsolicited)) {
+                onTelemetry(m);
+                if (stopOnTelemetry_) return true;
+                continue;
+            }
+            // The chunk's data lives in the decoder's buffer: `accept` must use it before the next push.
+            if (accept(m)) return true;
+        }
+        pending_.clear();
+        pendingAt_ = 0;
+        const double left = deadline - transport_.nowMs();
+        if (left <= 0) return false;
+        if (!transport_.read(pending_, std::max(1, static_cast<int>(left))))
+            throw LinkError(LinkError::Kind::Disconnected, "disconnected: the serial port went away");
+        stats_.bytesReceived += pending_.size();
+    }
+}
+
+RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t responsePayload) {
+    uint8_t frame[proto::kMaxWireSize];
+    proto::Message current = command;
+    for (;;) {
+        const size_t length = proto::encodeMessage(current, frame, sizeof frame);
+        if (length == 0) throw LinkError(LinkError::Kind::Protocol, "cannot encode the command");
+        const int timeout = timeoutMs(length, responsePayload + kFrameWire);
+        Outcome outcome{proto::makeMessage(current.type, current.seq, 0), 0};
+        bool answered = false;
+        while (!answered) {
+            if (outcome.attempts > options_.retries)
+                throw LinkError(LinkError::Kind::Disconnected,
+                                "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts");
+            if (outcome.attempts > 0) ++stats_.framesRetried;
+            ++outcome.attempts;
+            // A retry is the identical frame: the robot's duplicate filter answers it without executing it twice.
+            if (!transport_.write(frame, length))
+                throw LinkError(LinkError::Kind::Disconnected, "disconnected: the serial port went away");
+            stats_.bytesSent += length;
+            answered = receive(transport_.nowMs() + timeout, [&](const proto::Message& m) {
+                if (!m.isResponse() || m.seq != current.seq || m.type != current.type) return false;  // stale
+                outcome.message = m;
+                return true;
+            });
+        }
+        const proto::Message& r = outcome.message;
+        if (!r.isNak()) return outcome;
+        ++stats_.naks;
+        if (r.error.code != static_cast<uint8_t>(proto::ErrorCode::Busy))
+            throw LinkError(LinkError::Kind::Nak, "the robot refused: " + errorName(r.error.code), r.error.code,
+                            r.error.detail);
+        // The robot cached its Busy answer for this frame: ask again under a new sequence number.
+        receive(transport_.nowMs() + options_.busyDelayMs, [](const proto::Message&) { return false; });
+        current.seq = nextSeq();
+    }
+}
+
+proto::HelloInfo RobotLink::hello() {
+    const Outcome o = transact(proto::makeCommand(proto::MessageType::Hello, nextSeq()), 13);
+    hello_ = o.message.hello;
+    if (hello_.protocolVersion != proto::kProtocolVersion)
+        throw LinkError(LinkError::Kind::Protocol,
+                        "the robot speaks protocol " + std::to_string(hello_.protocolVersion));
+    if (hello_.rewardEncoding != proto::kRewardEncodingInt16Counts ||
+        hello_.valueEncoding != proto::kValueEncodingQ16_16 ||
+        hello_.parameterEncoding != proto::kParameterEncodingQ1_15)
+        throw LinkError(LinkError::Kind::Protocol,
+                        "the robot uses table or parameter encodings this host does not know");
+    chunkPayload_ = std::min<uint16_t>(hello_.maxPayload, proto::kMaxPayload);
+    return hello_;
+}
+
+uint16_t RobotLink::tableSize(proto::TableId table) const {
+    const uint16_t states = static_cast<uint16_t>(hello_.rows * hello_.cols);
+    return table == proto::TableId::Values ? states : static_cast<uint16_t>(states * 4);
+}
+
+proto::StatusInfo RobotLink::status() {
+    return transact(proto::makeCommand(proto::MessageType::GetStatus, nextSeq()), 18).message.status;
+}
+
+void RobotLink::simple(proto::MessageType type) {
+    transact(proto::makeCommand(type, nextSeq()), 0);
+}
+
+void RobotLink::setParameter(proto::MessageType type, uint16_t q15) {
+    proto::Message m = proto::makeSetGamma(nextSeq(), q15);
+    m.type = type;  // the three parameter commands share one layout
+    transact(m, 0);
+}
+
+void RobotLink::setAlgorithm(proto::Algorithm algorithm) {
+    transact(proto::makeSetAlgorithm(nextSeq(), algorithm), 0);
+}
+void RobotLink::setTelemetry(bool enabled) {
+    transact(proto::makeSetTelemetry(nextSeq(), enabled), 0);
+}
+int32_t RobotLink::readCounter() {
+    return transact(proto::makeCommand(proto::MessageType::ReadCounter, nextSeq()), 4).message.counter;
+}
+
+bool RobotLink::nextTelemetry(proto::StepReport& report, int timeoutMs) {
+    if (telemetry_.empty()) {
+        stopOnTelemetry_ = true;
+        try {
+            receive(transport_.nowMs() + timeoutMs, [](const proto::Message&) { return false; });
+        } catch (...) {
+            stopOnTelemetry_ = false;
+            throw;
+        }
+        stopOnTelemetry_ = false;
+    }
+    if (telemetry_.empty()) return false;
+    report = telemetry_.front();
+    telemetry_.pop_front();
+    return true;
+}
+
+LinkStats RobotLink::stats() const {
+    LinkStats s = stats_;
+    const proto::LinkCounters& c = decoder_.counters();
+    s.framesGood = c.framesGood;
+    s.framesBad = c.badCobs + c.tooShort + c.tooLong + c.badCrc + c.badLength + c.badHeader + parseErrors_;
+    s.seconds = (transport_.nowMs() - startMs_) / 1000.0;
+    return s;
+}
+
+}  // namespace crawlerlab::robot

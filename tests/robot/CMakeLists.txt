@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: MIT
+if(NOT CRAWLERLAB_BUILD_FIRMWARE)
+  return()
+endif()
+
+# The host's robot link against the real firmware ELF: in-process on the simulated clock (deterministic), and
+# end to end through crawlerlab-cli robot and crawlerlab-vcrawler on a pseudo-terminal.
+crawlerlab_add_test(robot_link_test
+  SOURCES robot_link_test.cpp robot_cli_test.cpp
+  LIBS crawlerlab_robot_link crawlerlab_vcrawler Qt6::Core)
+target_compile_definitions(robot_link_test PRIVATE
+  CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
+add_dependencies(robot_link_test crawlerlab-vcrawler crawlerlab-cli)
