@@ -1,21 +1,28 @@
 # SPDX-License-Identifier: MIT
 # The crawlerlab GUI. Everything but main() is a static library, so the GUI tests drive the same widgets.
 add_library(crawlerlab_gui STATIC
+    curve_buffer.cpp
     diverging_colour_map.cpp
     error_banner.cpp
+    experiment_dialog.cpp
+    experiment_job.cpp
+    learning_curves_panel.cpp
     learning_session.cpp
     main_window.cpp
     main_window_docks.cpp
     main_window_files.cpp
     main_window_menus.cpp
+    main_window_reports.cpp
     parameter_editor.cpp
     robot_view.cpp
     run_controls.cpp
+    screenshot_reports.cpp
     screenshot_writer.cpp
     session_file.cpp
     start_options.cpp
     value_table_painting.cpp
     value_table_view.cpp
+    widget_export.cpp
     world_chooser.cpp
     world_document.cpp
     world_edit_command.cpp
@@ -24,6 +31,8 @@ add_library(crawlerlab_gui STATIC
     world_grid_painting.cpp)
 target_include_directories(crawlerlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_sdk Qt6::Gui Qt6::Widgets)
+# The learning curves, the experiment dialog and the exports (issue 6).
+target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_charts crawlerlab_experiment Qt6::Charts Qt6::Svg)
 target_compile_options(crawlerlab_gui PRIVATE -Wall -Wextra)
 
 add_executable(crawlerlab main.cpp)

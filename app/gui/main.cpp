@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
     if (!options.screenshotDirectory.isEmpty()) {
         crawlerlab::gui::ScreenshotWriter writer(window);
         QString error;
-        if (!writer.writeAll(options.screenshotDirectory, &error)) {
+        if (!writer.writeAll(options.screenshotDirectory, &error) ||
+            !writer.writeReports(options.screenshotDirectory, &error)) {
             std::fprintf(stderr, "crawlerlab: %s\n", qPrintable(error));
             return 1;
         }

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "app/gui/error_banner.h"
+#include "app/gui/learning_curves_panel.h"
 #include "app/gui/parameter_editor.h"
 #include "app/gui/robot_view.h"
 #include "app/gui/run_controls.h"
@@ -45,6 +46,7 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     splitter->setStretchFactor(1, 1);
     setCentralWidget(splitter);
     buildDocks();
+    buildCurvesDock();
     buildMenus();
 
     connect(&session_, &LearningSession::failed, this, &MainWindow::onRunFailed);
@@ -118,6 +120,7 @@ bool MainWindow::startWith(const SessionChoice& choice) {
     errorBanner_->dismiss();
     // A run on a new world starts counting again; a reopened session sets its offsets after this.
     stepOffset_ = episodeOffset_ = 0;
+    curves_->clear();
     syncDocument();
     showChoice();
     refreshNow();
@@ -272,6 +275,8 @@ void MainWindow::onFrame() {
         showQAction_->setEnabled(valueTable_->hasQ());
         shownSteps_ = snapshot.steps;
     }
+    // The curves take every new metric row; they redraw a few times a second, and at once when the run stops.
+    curves_->pull(session_.runner(), snapshot.steps, snapshot.episodes, !running);
     // The robot's move is interpolated over the frames after its step arrived.
     if (robotView_->isMoving()) robotView_->update();
     if (running != shownRunning_) runControls_->setRunning(running);

@@ -19,6 +19,8 @@ class QSpinBox;
 namespace crawlerlab::gui {
 
 class ErrorBanner;
+class ExperimentDialog;
+class LearningCurvesPanel;
 class ParameterEditor;
 class RobotView;
 class RunControls;
@@ -64,6 +66,19 @@ public:
     RobotView* robotView() const { return robotView_; }
     QDockWidget* editorDock() const { return editorDock_; }
     QDockWidget* robotDock() const { return robotDock_; }
+    LearningCurvesPanel* curves() const { return curves_; }
+    QDockWidget* curvesDock() const { return curvesDock_; }
+
+    /** The Run menu's experiment dialog, made on first use from the current setup (its button takes it again). */
+    ExperimentDialog* experimentDialog();
+    /** File → Export: the value table as PNG, SVG or PDF (by suffix); false and the error shown on failure. */
+    bool exportValueTable(const QString& path);
+    /** The learning curves, one file per chart: `base`-reward.png, ...; `suffix` png, svg or pdf. */
+    bool exportCurves(const QString& base, const QString& suffix);
+    /** The run's metric log, one row per step (and `path` with -episodes.csv for the episodes). */
+    bool exportMetricsCsv(const QString& path);
+    /** The learned policy with V and Q: JSON or CSV by suffix, with sdk/experiment's exporters. */
+    bool exportPolicy(const QString& path);
 
     /** Starts the kinematic crawler on `surface` (carpet, table, snow, cs188) with the current algorithm. */
     bool chooseCrawler(const QString& surface);
@@ -103,6 +118,10 @@ private:
     void buildFileMenu(QMenu* file);
     void buildEditMenu();
     void buildDocks();
+    void buildCurvesDock();
+    void buildExportMenu(QMenu* file);
+    void buildExperimentAction(QMenu* run);
+    bool reportExport(bool ok, const QString& error, const QString& done);
     void syncDocument();
     void onWorldEdited(const World& world, bool structural);
     void updateTitle();
@@ -133,6 +152,9 @@ private:
     RobotView* robotView_ = nullptr;
     QDockWidget* editorDock_ = nullptr;
     QDockWidget* robotDock_ = nullptr;
+    LearningCurvesPanel* curves_ = nullptr;
+    QDockWidget* curvesDock_ = nullptr;
+    ExperimentDialog* experimentDialog_ = nullptr;
     long long stepOffset_ = 0;  ///< a reopened session's steps, added to the counters shown
     long long episodeOffset_ = 0;
     bool fullSpeed_ = false;

@@ -21,6 +21,7 @@ namespace crawlerlab::gui {
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     buildFileMenu(file);
+    buildExportMenu(file);
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
@@ -36,6 +37,7 @@ void MainWindow::buildMenus() {
     connect(runControls_->fullSpeedAction(), &QAction::triggered, this, &MainWindow::runFullSpeed);
     connect(runControls_->pauseAction(), &QAction::triggered, this, &MainWindow::pause);
     connect(runControls_->resetAction(), &QAction::triggered, this, &MainWindow::resetRun);
+    buildExperimentAction(run);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     showQAction_ = view->addAction(tr("Show &Q values"));
@@ -49,6 +51,7 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     view->addAction(editorDock_->toggleViewAction());
     view->addAction(robotDock_->toggleViewAction());
+    view->addAction(curvesDock_->toggleViewAction());
 }
 
 void MainWindow::buildEditMenu() {

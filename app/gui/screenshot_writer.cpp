@@ -20,6 +20,8 @@ namespace crawlerlab::gui {
 namespace {
 // A few thousand steps of Q-learning on the 5x5 crawler: enough for a readable Q table with some pairs untried.
 const long long kQLearningSteps = 4000;
+// Fitted value iteration: one iteration (50 training epochs) per step; 300 settle the flat surface.
+const long long kNetworkIterations = 300;
 // Value iteration on the crawler a few seconds into a lesson at the default delay.
 const long long kEarlySteps = 30;
 // Value iteration on the kinematic crawler (carpet) walks its gait after a few hundred steps.
@@ -111,6 +113,15 @@ bool ScreenshotWriter::writeAll(const QString& directory, QString* error) {
     settle(window_);
     if (!save(*window_.valueTable(), dir.filePath(QStringLiteral("value-table-q.png")), error)) return false;
     window_.valueTable()->setShowQ(false);
+
+    // The neural V-function (nnapprox, fitted value iteration with iRprop+ by default): V comes from the
+    // network, so the table shows what the approximation learned.
+    if (!window_.chooseAlgorithm(QStringLiteral("nnapprox"))) {
+        if (error) *error = QApplication::translate("ScreenshotWriter", "the nnapprox plugin is not loaded");
+        return false;
+    }
+    runSteps(kNetworkIterations);
+    if (!save(*window_.valueTable(), dir.filePath(QStringLiteral("value-table-nnapprox.png")), error)) return false;
     return writeRobot(dir.filePath(QStringLiteral("robot-view.png")), error);
 }
 

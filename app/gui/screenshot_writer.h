@@ -36,7 +36,13 @@ public:
      */
     bool writeAll(const QString& directory, QString* error);
 
-    /** The files writeAll() wrote. */
+    /**
+     * Writes learning-curves.png (the curves dock after a run of the classroom default) and experiment-dialog.png
+     * (Run → Experiment… with a finished γ sweep) into `directory`; false and `error` on failure.
+     */
+    bool writeReports(const QString& directory, QString* error);
+
+    /** The files writeAll() and writeReports() wrote. */
     QStringList written() const { return written_; }
 
 private:

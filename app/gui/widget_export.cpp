@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "app/gui/widget_export.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QImage>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSvgGenerator>
+#include <QTextStream>
+#include <QWidget>
+#include <algorithm>
+
+#include "sdk/runner/metric_log.h"
+
+namespace crawlerlab::gui {
+
+namespace {
+QString tr(const char* text) {
+    return QCoreApplication::translate("crawlerlab::gui::WidgetExport", text);
+}
+
+bool fail(QString* error, const QString& path, const QString& why) {
+    if (error) *error = path + QStringLiteral(": ") + why;
+    return false;
+}
+
+// The widget painted once by `render`, without its window behind it.
+void paint(QWidget& widget, QPaintDevice& device, bool scaleToDevice) {
+    QPainter painter(&device);
+    painter.setRenderHint(QPainter::Antialiasing);
+    if (scaleToDevice) {
+        const double scale = std::min(painter.viewport().width() / double(widget.width()),
+                                      painter.viewport().height() / double(widget.height()));
+        painter.scale(scale, scale);
+    }
+    widget.render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
+}
+}  // namespace
+
+bool exportWidget(QWidget& widget, const QString& path, QString* error) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    const QSize size = widget.size();
+    if (size.isEmpty()) return fail(error, path, tr("the view has no size (is it shown?)"));
+    if (suffix == QLatin1String("png")) {
+        QImage image(size, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::white);
+        paint(widget, image, false);
+        return image.save(path, "PNG") || fail(error, path, tr("cannot write the PNG"));
+    }
+    if (suffix == QLatin1String("svg")) {
+        QSvgGenerator svg;
+        svg.setFileName(path);
+        svg.setSize(size);
+        svg.setViewBox(QRect(QPoint(0, 0), size));
+        paint(widget, svg, false);
+        const QFileInfo written(path);
+        return (written.isFile() && written.size() > 0) || fail(error, path, tr("cannot write the SVG"));
+    }
+    if (suffix == QLatin1String("pdf")) {
+        QPdfWriter pdf(path);
+        // One page the widget's size in points: the same picture as the SVG.
+        pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+        pdf.setResolution(72);
+        paint(widget, pdf, true);
+        const QFileInfo written(path);
+        return (written.isFile() && written.size() > 0) || fail(error, path, tr("cannot write the PDF"));
+    }
+    return fail(error, path, tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+}
+
+bool writeStepLogCsv(const MetricLog& log, const QString& path, QString* error) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) return fail(error, path, file.errorString());
+    QTextStream out(&file);
+    out << "step,state,action,reward,cumulative,moving_average,epsilon,residual\n";
+    for (const StepMetrics& r : log.stepRows())
+        out << r.step << ',' << r.state << ',' << r.action << ',' << r.reward << ',' << r.cumulative << ','
+            << r.movingAverage << ',' << r.epsilon << ',' << r.residual << '\n';
+    out.flush();
+    return file.commit() || fail(error, path, file.errorString());
+}
+
+bool writeEpisodeLogCsv(const MetricLog& log, const QString& path, QString* error) {
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) return fail(error, path, file.errorString());
+    QTextStream out(&file);
+    out << "episode,end_step,length,return\n";
+    for (const EpisodeMetrics& e : log.episodes())
+        out << e.episode << ',' << e.endStep << ',' << e.length << ',' << e.episodeReturn << '\n';
+    out.flush();
+    return file.commit() || fail(error, path, file.errorString());
+}
+
+}  // namespace crawlerlab::gui

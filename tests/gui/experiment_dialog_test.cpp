@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// Issue 6: Run → Experiment… runs a small sweep on a worker thread to the end, or is cancelled, while the
+// GUI's event loop goes on (a QTimer keeps ticking), then shows the band chart and the summary table.
+#include "app/gui/experiment_dialog.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QFile>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include "gui_test_support.h"
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+// Counts the ticks of a 5 ms timer on the GUI thread: the event loop's pulse during a run.
+struct Pulse {
+    Pulse() {
+        QObject::connect(&timer, &QTimer::timeout, [this] { ++ticks; });
+        timer.start(5);
+    }
+    QTimer timer;
+    int ticks = 0;
+};
+}  // namespace
+
+TEST_F(GuiTest, ExperimentDialogRunsASweepWithoutBlockingTheWindow) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 3, 200);
+    QString error;
+    const std::optional<ExperimentSpec> spec = dialog.spec(&error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->runCount(), 6);
+    EXPECT_EQ(spec->environment, session->choice().environmentId);
+    dialog.show();
+    Pulse pulse;
+    ASSERT_TRUE(dialog.start());
+    EXPECT_TRUE(dialog.isRunning());
+    // start() returns at once; the runs go on a worker thread while this thread turns its event loop.
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 60000));
+    EXPECT_GT(pulse.ticks, 0);
+    ASSERT_TRUE(dialog.results());
+    const ExperimentResults& results = *dialog.results();
+    EXPECT_FALSE(results.cancelled);
+    ASSERT_EQ(results.runs.size(), 6u);
+    for (const RunResult& run : results.runs) {
+        EXPECT_TRUE(run.failure.isEmpty()) << run.failure.toStdString();
+        EXPECT_EQ(run.rewards.size(), 200u);
+    }
+    EXPECT_EQ(dialog.progressBar()->value(), 6);
+    EXPECT_EQ(dialog.progressBar()->maximum(), 6);
+    ASSERT_EQ(dialog.summaryTable()->rowCount(), 2);
+    EXPECT_TRUE(dialog.summaryTable()->item(0, 0)->text().contains(QStringLiteral("0.8")));
+    EXPECT_EQ(dialog.summaryTable()->item(1, 1)->text(), QStringLiteral("3"));
+    ASSERT_TRUE(dialog.chartView()->chart());
+    EXPECT_GE(dialog.chartView()->chart()->series().size(), 4);  // a band and a mean per value
+
+    // Export results…: crawlerlab-cli experiment's files.
+    QTemporaryDir dir;
+    ASSERT_TRUE(dialog.exportResults(dir.path(), &error)) << error.toStdString();
+    for (const char* name : {"steps.csv", "episodes.csv", "curves.csv", "summary.csv", "summary.json",
+                             "learning-curve.png", "gait-curve.svg", "summary.pdf"})
+        EXPECT_TRUE(QFileInfo(dir.filePath(QString::fromLatin1(name))).size() > 0) << name;
+    QFile steps(dir.filePath(QStringLiteral("steps.csv")));
+    ASSERT_TRUE(steps.open(QIODevice::ReadOnly));
+    EXPECT_EQ(steps.readAll().trimmed().split('\n').size(), 1 + 6 * 200);
+}
+
+TEST_F(GuiTest, ExperimentDialogCanBeCancelled) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    // Long enough that it cannot end by itself before the cancel.
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 3, 5000000);
+    Pulse pulse;
+    ASSERT_TRUE(dialog.start());
+    processFor(100);
+    EXPECT_TRUE(dialog.isRunning());
+    dialog.cancel();
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
+    EXPECT_GT(pulse.ticks, 5);
+    ASSERT_TRUE(dialog.results());
+    EXPECT_TRUE(dialog.results()->cancelled);
+    // The dialog can run again after a cancel.
+    dialog.setSweep(QStringLiteral("epsilon"), QStringLiteral("0, 0.1"), 3, 200);
+    ASSERT_TRUE(dialog.start());
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 60000));
+    ASSERT_TRUE(dialog.results());
+    EXPECT_FALSE(dialog.results()->cancelled);
+}
+
+TEST_F(GuiTest, ExperimentDialogOpensTheShippedFilesAndRejectsBadValues) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    ASSERT_TRUE(dialog.loadFile(QStringLiteral(CRAWLERLAB_SOURCE_DIR "/experiments/gamma.experiment.json")));
+    QString error;
+    std::optional<ExperimentSpec> spec = dialog.spec(&error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->sweepKey, QStringLiteral("gamma"));
+    EXPECT_EQ(spec->sweepValues.size(), 5);
+    EXPECT_EQ(spec->seeds.size(), 30u);
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.9, high"), 2, 100);
+    EXPECT_FALSE(dialog.spec(&error));
+    EXPECT_TRUE(error.contains(QStringLiteral("high")));
+    EXPECT_FALSE(dialog.loadFile(QStringLiteral("/nonexistent.experiment.json")));
+}
+
+TEST_F(GuiTest, RunMenuOpensTheExperimentDialogAndFileMenuHasTheExports) {
+    QAction* experiment = nullptr;
+    QStringList exports;
+    for (QAction* menu : window->menuBar()->actions()) {
+        if (!menu->menu()) continue;
+        for (QAction* action : menu->menu()->actions()) {
+            if (action->text() == QStringLiteral("&Experiment…")) experiment = action;
+            if (action->menu() && action->text() == QStringLiteral("&Export…"))
+                for (QAction* item : action->menu()->actions())
+                    if (!item->isSeparator()) exports.append(item->text());
+        }
+    }
+    ASSERT_TRUE(experiment);
+    experiment->trigger();
+    QApplication::processEvents();
+    EXPECT_TRUE(window->experimentDialog()->isVisible());
+    EXPECT_EQ(exports.size(), 4) << exports.join(QStringLiteral(", ")).toStdString();
+}
+
+}  // namespace crawlerlab::gui::testing

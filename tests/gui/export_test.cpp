@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// Issue 6: File → Export writes the learning curves and the value table as PNG, SVG and PDF that read back,
+// the metric log as CSV, and the policy with V and Q as JSON and CSV; and the user guide's screenshots of them.
+#include <QChart>
+#include <QChartView>
+#include <QDockWidget>
+#include <QFile>
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QPainter>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+
+#include "app/gui/experiment_dialog.h"
+#include "app/gui/learning_curves_panel.h"
+#include "app/gui/screenshot_writer.h"
+#include "gui_test_support.h"
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+void expectReadable(const QString& path) {
+    SCOPED_TRACE(path.toStdString());
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = file.readAll();
+    ASSERT_GT(bytes.size(), 100);
+    if (path.endsWith(QLatin1String(".png"))) {
+        QImage image;
+        EXPECT_TRUE(image.load(path));
+        EXPECT_GT(image.width(), 100);
+    } else if (path.endsWith(QLatin1String(".svg"))) {
+        QSvgRenderer svg(path);
+        ASSERT_TRUE(svg.isValid());
+        // Rendered back, it is a picture, not an empty page.
+        QImage image(svg.defaultSize(), QImage::Format_ARGB32);
+        image.fill(Qt::white);
+        QPainter painter(&image);
+        svg.render(&painter);
+        painter.end();
+        int inked = 0;
+        for (int y = 0; y < image.height(); y += 3)
+            for (int x = 0; x < image.width(); x += 3) inked += image.pixelColor(x, y).lightness() < 200;
+        EXPECT_GT(inked, 50);
+        if (qEnvironmentVariableIsSet("GUI3_KEEP")) image.save(path + QStringLiteral(".png"));
+    } else {
+        EXPECT_TRUE(bytes.startsWith("%PDF"));
+        EXPECT_TRUE(bytes.trimmed().endsWith("%%EOF"));
+    }
+}
+}  // namespace
+
+TEST_F(GuiTest, ChartsAndTheValueTableExportToPngSvgAndPdf) {
+    window->curvesDock()->show();
+    runner().run(3000);
+    settle();
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    for (const char* suffix : {"png", "svg", "pdf"}) {
+        ASSERT_TRUE(window->exportCurves(dir.filePath(QStringLiteral("curves")), QString::fromLatin1(suffix)));
+        for (int c = 0; c < LearningCurvesPanel::ChartCount; ++c)
+            expectReadable(
+                dir.filePath(QStringLiteral("curves-%1.%2")
+                                 .arg(LearningCurvesPanel::chartKey(LearningCurvesPanel::Chart(c)), suffix)));
+        const QString table = dir.filePath(QStringLiteral("table.") + suffix);
+        ASSERT_TRUE(window->exportValueTable(table));
+        expectReadable(table);
+    }
+    // The reward chart's PNG shows its line: some pixels in the series' blue.
+    QImage png(dir.filePath(QStringLiteral("curves-reward.png")));
+    int blue = 0;
+    for (int y = 0; y < png.height(); y += 2)
+        for (int x = 0; x < png.width(); x += 2) {
+            const QColor c = png.pixelColor(x, y);
+            blue += c.blue() > 150 && c.red() < 60 && c.green() > 80 && c.green() < 150;
+        }
+    EXPECT_GT(blue, 20);
+    // The charts go back to their views after an export, drawn as before.
+    QApplication::processEvents();
+    const QImage shown = window->curves()->view(LearningCurvesPanel::Reward)->grab().toImage();
+    int shownBlue = 0;
+    for (int y = 0; y < shown.height(); ++y)
+        for (int x = 0; x < shown.width(); ++x) {
+            const QColor c = shown.pixelColor(x, y);
+            shownBlue += c.blue() > 150 && c.red() < 60 && c.green() > 80 && c.green() < 150;
+        }
+    EXPECT_GT(shownBlue, 20);
+    EXPECT_EQ(window->curves()->chart(LearningCurvesPanel::Reward)->scene(),
+              window->curves()->view(LearningCurvesPanel::Reward)->scene());
+    if (qEnvironmentVariableIsSet("GUI3_KEEP")) {
+        dir.setAutoRemove(false);
+        shown.save(dir.filePath(QStringLiteral("shown.png")));
+        std::printf("kept %s\n", qPrintable(dir.path()));
+    }
+    EXPECT_FALSE(window->exportValueTable(dir.filePath(QStringLiteral("table.bmpx"))));
+}
+
+TEST_F(GuiTest, MetricsAndPolicyExportToCsvAndJson) {
+    runner().run(500);
+    settle();
+    QTemporaryDir dir;
+    const QString metrics = dir.filePath(QStringLiteral("metrics.csv"));
+    ASSERT_TRUE(window->exportMetricsCsv(metrics));
+    QFile file(metrics);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = file.readAll().trimmed().split('\n');
+    ASSERT_EQ(lines.size(), 501);
+    EXPECT_TRUE(lines[0].startsWith("step,state,action,reward,cumulative"));
+    EXPECT_TRUE(lines[1].startsWith("1,"));
+    EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("metrics-episodes.csv"))));
+
+    const QString json = dir.filePath(QStringLiteral("policy.json"));
+    ASSERT_TRUE(window->exportPolicy(json));
+    QFile jsonFile(json);
+    ASSERT_TRUE(jsonFile.open(QIODevice::ReadOnly));
+    const QJsonObject policy = QJsonDocument::fromJson(jsonFile.readAll()).object();
+    EXPECT_TRUE(policy.contains(QStringLiteral("policy")));
+    const QString csv = dir.filePath(QStringLiteral("policy.csv"));
+    ASSERT_TRUE(window->exportPolicy(csv));
+    QFile csvFile(csv);
+    ASSERT_TRUE(csvFile.open(QIODevice::ReadOnly));
+    EXPECT_EQ(csvFile.readAll().trimmed().split('\n').size(), 26);  // header and the 25 cells of the 5x5 crawler
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+TEST_F(GuiTest, ReportScreenshotsShowTheCurvesAndAFinishedExperiment) {
+    QTemporaryDir dir;
+    ScreenshotWriter writer(*window);
+    QString error;
+    ASSERT_TRUE(writer.writeReports(dir.path(), &error)) << error.toStdString();
+    ASSERT_EQ(writer.written().size(), 2);
+    for (const QString& path : writer.written()) expectReadable(path);
+    const QImage curves(dir.filePath(QStringLiteral("learning-curves.png")));
+    EXPECT_GT(curves.width(), 1000);  // the dock spans the window
+    ASSERT_TRUE(window->experimentDialog()->results());
+    EXPECT_EQ(window->experimentDialog()->results()->runs.size(), 50u);
+}
+
+}  // namespace crawlerlab::gui::testing
