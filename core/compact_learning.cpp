@@ -42,7 +42,28 @@ int compactEpsilonGreedy(const int32_t q[kActionCount], ActionMask available, ui
     return actionCount(best) == 1 ? firstAction(best) : rng.pickAction(best);
 }
 
+namespace {
+// |V| stays below 2^29 and |r| below 2^13 counts, so r * 2^16 + gamma V never leaves the int32 range: the
+// sweep adds without per-action saturation and clamps once per state.
+const int32_t kValueLimit = int32_t(1) << 29;
+
+// mulQ15 out of line, for all but the cached sweep's loop: inlined into the rolling rows' loop avr-gcc 5.4 runs
+// out of registers and spills (and with the portable mulQ15 loses the 16 x 16 -> 32 bit widening and calls
+// __mulsi3), and every inlined copy of the AVR multiply costs 90 bytes of flash. The cached sweep's loop has
+// fewer values live and inlines it.
+__attribute__((noinline)) int32_t gammaTimes(int32_t v, uint16_t gammaQ15) { return mulQ15(v, gammaQ15); }
+
+inline int32_t clampValue(int32_t v) { return v > kValueLimit ? kValueLimit : v < -kValueLimit ? -kValueLimit : v; }
+
+// r * 2^16 as a 16-bit shift (byte moves): avr-gcc 5.4 turns the multiply into a __mulsi3 call (~100 cycles).
+inline int32_t rewardFixed(int16_t r) {
+    const int16_t limited = r > 8191 ? 8191 : r < -8191 ? -8191 : r;
+    return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint16_t>(limited)) << 16);
+}
+}  // namespace
+
 void CompactValueIteration::reset() {
+    cacheValid_ = false;
     const uint16_t n = grid_.states();
     for (uint16_t s = 0; s < n; ++s) {
         values_[s] = 0;
@@ -58,7 +79,7 @@ ActionMask CompactValueIteration::actionValues(uint16_t s, uint16_t gammaQ15, in
         if (next == kCompactNoState) continue;
         available |= actionBit(a);
         q[a] = addSaturated(static_cast<int32_t>(rewards_[s * kActionCount + a]) * kFixedOne,
-                            mulQ15(values_[next], gammaQ15));
+                            gammaTimes(values_[next], gammaQ15));
     }
     return available;
 }
@@ -74,25 +95,56 @@ void CompactValueIteration::learn(uint16_t s, int action, int16_t reward, uint16
     sweep(gammaQ15);
 }
 
-namespace {
-// |V| stays below 2^29 and |r| below 2^13 counts, so r * 2^16 + gamma V never leaves the int32 range: the
-// sweep adds without per-action saturation and clamps once per state.
-const int32_t kValueLimit = int32_t(1) << 29;
-
-// mulQ15 in a function of its own: inlined into the sweep's loop, avr-gcc 5.4 loses the 16 x 16 -> 32 bit
-// widening and calls the 32-bit __mulsi3 instead (four times dearer); on its own it keeps __mulhisi3.
-__attribute__((noinline)) int32_t gammaTimes(int32_t v, uint16_t gammaQ15) { return mulQ15(v, gammaQ15); }
-
-inline int32_t clampValue(int32_t v) { return v > kValueLimit ? kValueLimit : v < -kValueLimit ? -kValueLimit : v; }
-
-// r * 2^16 as a 16-bit shift (byte moves): avr-gcc 5.4 turns the multiply into a __mulsi3 call (~100 cycles).
-inline int32_t rewardFixed(int16_t r) {
-    const int16_t limited = r > 8191 ? 8191 : r < -8191 ? -8191 : r;
-    return static_cast<int32_t>(static_cast<uint32_t>(static_cast<uint16_t>(limited)) << 16);
-}
-}  // namespace
 
 int32_t CompactValueIteration::sweep(uint16_t gammaQ15) {
+    return gammaValues_ ? sweepCached(gammaQ15) : sweepRollingRows(gammaQ15);
+}
+
+int32_t CompactValueIteration::sweepCached(uint16_t gammaQ15) {
+    const uint16_t n = grid_.states();
+    if (!cacheValid_ || gammaOfCache_ != gammaQ15) {
+        for (uint16_t s = 0; s < n; ++s) gammaValues_[s] = gammaTimes(values_[s], gammaQ15);
+        gammaOfCache_ = gammaQ15;
+        cacheValid_ = true;
+    }
+    // The same in-place sweep as the rolling rows, reading gamma V(s') from the table: the neighbours before s
+    // in index order already hold their new values, those after it their old ones. Pointers walk along with s
+    // (indexing would recompute s * 4 and s * 2 per access), and the row's neighbours are cols entries away.
+    const uint8_t rows = grid_.rows, cols = grid_.cols;
+    const int16_t* r = rewards_;
+    int32_t* v = values_;
+    int32_t* g = gammaValues_;
+    int32_t residual = 0;
+    for (uint8_t row = 0; row < rows; ++row) {
+        const bool hasAbove = row > 0, hasBelow = row + 1 < rows;
+        for (uint8_t col = 0; col < cols; ++col, r += kActionCount, ++v, ++g) {
+            int32_t best = kInt32Min;
+            if (hasAbove) best = rewardFixed(r[Up]) + g[-static_cast<int16_t>(cols)];
+            if (hasBelow) {
+                const int32_t q = rewardFixed(r[Down]) + g[cols];
+                if (q > best) best = q;
+            }
+            if (col > 0) {
+                const int32_t q = rewardFixed(r[Left]) + g[-1];
+                if (q > best) best = q;
+            }
+            if (col + 1 < cols) {
+                const int32_t q = rewardFixed(r[Right]) + g[1];
+                if (q > best) best = q;
+            }
+            if (best == kInt32Min) continue;  // a 1x1 grid: no action at all
+            best = clampValue(best);
+            const int32_t old = *v;
+            const int32_t change = best > old ? best - old : old - best;
+            if (change > residual) residual = change;
+            *v = best;
+            *g = mulQ15(best, gammaQ15);
+        }
+    }
+    return residual;
+}
+
+int32_t CompactValueIteration::sweepRollingRows(uint16_t gammaQ15) {
     // gamma V(s') is what every action of a neighbour needs: computed once per value, not once per action,
     // in three rolling rows (the row above, already updated; this row, updated up to the current cell; the
     // row below, not yet). That halves the multiplies, the AVR's dearest operation here. Row and column are
@@ -170,8 +222,8 @@ int32_t CompactQLearning::stateValue(uint16_t s) const {
 void CompactQLearning::learn(uint16_t s, int action, int16_t reward, uint16_t next, uint16_t alphaQ15,
                              uint16_t gammaQ15) {
     int16_t& q = q_[s * kActionCount + action];
-    const int32_t target = int32_t(reward) * (1 << kQFractionBits) + mulQ15(stateValue(next), gammaQ15);
-    const int32_t updated = int32_t(q) + mulQ15(target - q, alphaQ15);
+    const int32_t target = int32_t(reward) * (1 << kQFractionBits) + gammaTimes(stateValue(next), gammaQ15);
+    const int32_t updated = int32_t(q) + gammaTimes(target - q, alphaQ15);
     q = static_cast<int16_t>(updated > kInt16Max ? kInt16Max : updated < kInt16Min ? kInt16Min : updated);
 }
 

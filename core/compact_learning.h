@@ -48,11 +48,11 @@ const int16_t kInt16Max = 32767;
 const int kQFractionBits = 6;
 
 /**
- * floor(v * q / 32768) for q in Q1.15 (0..0x8000), exact, from two 16 x 16 -> 32 bit products: avr-gcc turns
- * these into __mulhisi3 / __umulhisi3 (about 20 cycles), where a 32 x 32 multiply is a __mulsi3 call and a
- * 64-bit one far slower. Inline: the sweep calls it once per (state, action).
+ * floor(v * q / 32768) for q in Q1.15 (0..0x8000), exact. On the AVR a hand-scheduled 32 x 16 multiply from
+ * eight 8 x 8 hardware MULs (about 50 cycles, inlinable); elsewhere, and as the reference, two 16 x 16 -> 32 bit
+ * products (avr-gcc 5.4 calls __mulhisi3 / __umulhisi3 for those, and __mulsi3 when it loses the widening).
  */
-inline int32_t mulQ15(int32_t v, uint16_t q) {
+inline int32_t mulQ15Portable(int32_t v, uint16_t q) {
     if (q >= 0x8000) return v;  // 1.0 (q above it is not a Q1.15 value the wire allows)
     // v = hi * 2^16 + lo with hi signed and lo unsigned, so v q / 2^15 = 2 hi q + lo q / 2^15, and only the
     // second term needs flooring. q < 2^15 fits an int16, so both products are plain 16 x 16 -> 32 bit ones.
@@ -61,6 +61,60 @@ inline int32_t mulQ15(int32_t v, uint16_t q) {
     const int32_t high = static_cast<int32_t>(hi) * static_cast<int16_t>(q);
     const uint32_t low = static_cast<uint32_t>(lo) * q;  // < 2^31, so low << 1 fits: >> 16 is a byte move
     return high * 2 + static_cast<int32_t>((low << 1) >> 16);
+}
+
+inline int32_t mulQ15(int32_t v, uint16_t q) {
+#if defined(__AVR__) && defined(__AVR_HAVE_MUL__)
+    if (q >= 0x8000) return v;
+    // floor(v q / 2^15) = bytes 2..5 of the 48-bit product v * 2q (2q < 2^16). v is multiplied as unsigned,
+    // then 2q * 2^32 taken off when v is negative (v = u - 2^32). Byte 0 of the product is dropped, byte 1 kept
+    // only for its carry into byte 2. r1 is the MUL result, so the zero is a register of our own.
+    const uint16_t q2 = static_cast<uint16_t>(q << 1);
+    int32_t result;
+    uint8_t carryByte, zero;
+    asm("clr %[z]\n\t"
+        "mul %B[v], %B[q]\n\t"
+        "movw %A[r], r0\n\t"  // bytes 2, 3
+        "mul %D[v], %B[q]\n\t"
+        "movw %C[r], r0\n\t"  // bytes 4, 5
+        "mul %A[v], %A[q]\n\t"
+        "mov %[c], r1\n\t"  // byte 1
+        "mul %C[v], %A[q]\n\t"  // bytes 2, 3
+        "add %A[r], r0\n\t"
+        "adc %B[r], r1\n\t"
+        "adc %C[r], %[z]\n\t"
+        "adc %D[r], %[z]\n\t"
+        "mul %A[v], %B[q]\n\t"  // bytes 1, 2
+        "add %[c], r0\n\t"
+        "adc %A[r], r1\n\t"
+        "adc %B[r], %[z]\n\t"
+        "adc %C[r], %[z]\n\t"
+        "adc %D[r], %[z]\n\t"
+        "mul %B[v], %A[q]\n\t"  // bytes 1, 2
+        "add %[c], r0\n\t"
+        "adc %A[r], r1\n\t"
+        "adc %B[r], %[z]\n\t"
+        "adc %C[r], %[z]\n\t"
+        "adc %D[r], %[z]\n\t"
+        "mul %C[v], %B[q]\n\t"  // bytes 3, 4
+        "add %B[r], r0\n\t"
+        "adc %C[r], r1\n\t"
+        "adc %D[r], %[z]\n\t"
+        "mul %D[v], %A[q]\n\t"  // bytes 3, 4
+        "add %B[r], r0\n\t"
+        "adc %C[r], r1\n\t"
+        "adc %D[r], %[z]\n\t"
+        "sbrs %D[v], 7\n\t"
+        "rjmp 1f\n\t"
+        "sub %C[r], %A[q]\n\t"  // v < 0: minus 2q * 2^32
+        "sbc %D[r], %B[q]\n\t"
+        "1: clr __zero_reg__"
+        : [r] "=&r"(result), [c] "=&r"(carryByte), [z] "=&r"(zero)
+        : [v] "r"(v), [q] "r"(q2));
+    return result;
+#else
+    return mulQ15Portable(v, q);
+#endif
 }
 
 /** a + b, saturated to the int32 range. */
@@ -85,7 +139,24 @@ int compactEpsilonGreedy(const int32_t q[kActionCount], ActionMask available, ui
 class CompactValueIteration {
 public:
     CompactValueIteration(CompactGrid grid, int16_t* rewards, int32_t* values)
-        : grid_(grid), rewards_(rewards), values_(values) {}
+        : grid_(grid), rewards_(rewards), values_(values), gammaValues_(nullptr), gammaOfCache_(0),
+          cacheValid_(false) {}
+
+    /**
+     * Optional: `table` (states int32) holds gamma V(s) for every state between sweeps, so a sweep multiplies
+     * once per state (its new value) instead of about twice with the rolling rows. 4 bytes per state, which a
+     * 5x5 robot can spare and a 10x10 one cannot. nullptr goes back to the rolling rows.
+     */
+    void useGammaValues(int32_t* table) {
+        gammaValues_ = table;
+        cacheValid_ = false;
+    }
+
+    /**
+     * Call after writing V other than through this class (a table write, a cleared table): the next sweep
+     * recomputes gamma V. A change of gamma is noticed by the sweep itself.
+     */
+    void invalidateGammaValues() { cacheValid_ = false; }
 
     /** Lines 1-2: V = 0, r = 0. */
     void reset();
@@ -105,12 +176,22 @@ public:
      */
     int32_t sweep(uint16_t gammaQ15);
 
+    /**
+     * sweep() with the gamma V table (useGammaValues) or with three rolling rows of gamma V on the stack. Its
+     * own entry points so that a build which knows its choice at compile time links only one of them.
+     */
+    int32_t sweepCached(uint16_t gammaQ15);
+    int32_t sweepRollingRows(uint16_t gammaQ15);
+
     const CompactGrid& grid() const { return grid_; }
 
 private:
     CompactGrid grid_;
     int16_t* rewards_;
     int32_t* values_;
+    int32_t* gammaValues_;
+    uint16_t gammaOfCache_;
+    bool cacheValid_;
 };
 
 /** Q-learning (Watkins 1989) on a caller-owned int16 table (states * 4, Q = q / 2^kQFractionBits). */

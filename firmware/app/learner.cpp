@@ -31,6 +31,7 @@ Learner::Learner()
     : parameters_{kDefaultGamma, kDefaultEpsilon, kDefaultAlpha, static_cast<uint8_t>(proto::Algorithm::ValueIteration)},
       valueIteration_(kGrid, tables_.vi.rewards, tables_.vi.values),
       qLearning_(kGrid, tables_.q) {
+    if (kGammaValueTable) valueIteration_.useGammaValues(tables_.vi.gammaValues);
     resetTables();
 }
 
@@ -38,6 +39,7 @@ void Learner::resetTables() {
     // Clears the whole union: R and V, or Q.
     uint8_t* bytes = reinterpret_cast<uint8_t*>(&tables_);
     for (uint16_t i = 0; i < sizeof tables_; ++i) bytes[i] = 0;
+    valueIteration_.invalidateGammaValues();  // Q-learning shares the bytes; the next sweep recomputes gamma V
 }
 
 int Learner::act(uint16_t s, core::Rng& rng) const {
@@ -56,7 +58,9 @@ void Learner::learn(uint16_t s, int action, int16_t reward, uint16_t next) {
 
 int32_t Learner::sweep() {
     hal_mark(true);
-    const int32_t residual = valueIteration_.sweep(parameters_.gamma);
+    // The variant named, not sweep()'s run-time choice, so the linker drops the other one (about 700 bytes).
+    const int32_t residual = kGammaValueTable ? valueIteration_.sweepCached(parameters_.gamma)
+                                              : valueIteration_.sweepRollingRows(parameters_.gamma);
     hal_mark(false);
     return residual;
 }
@@ -89,7 +93,10 @@ uint8_t Learner::readElement(uint8_t table, uint16_t i, uint8_t* out) const {
 void Learner::writeElement(uint8_t table, uint16_t i, const uint8_t* in) {
     switch (static_cast<proto::TableId>(table)) {
     case proto::TableId::Rewards: tables_.vi.rewards[i] = proto::readI16(in); break;
-    case proto::TableId::Values: tables_.vi.values[i] = proto::readI32(in); break;
+    case proto::TableId::Values:
+        tables_.vi.values[i] = proto::readI32(in);
+        valueIteration_.invalidateGammaValues();  // gamma V(i) no longer matches
+        break;
     default: {
         const int32_t q = (proto::readI32(in) + (1L << (kQWireShift - 1))) >> kQWireShift;  // round to nearest
         tables_.q[i] = static_cast<int16_t>(q > core::kInt16Max ? core::kInt16Max : q < core::kInt16Min ? core::kInt16Min : q);

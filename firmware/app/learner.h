@@ -21,6 +21,12 @@ struct LearnerParameters {
     uint8_t algorithm;  ///< core::protocol::Algorithm
 };
 
+/**
+ * Whether the sweep keeps gamma V in a table of its own (4 bytes per state, core::CompactValueIteration::
+ * useGammaValues): about a third of a 5x5 sweep's cycles for 100 bytes, but a 10x10 grid has no 400 bytes to spare.
+ */
+const bool kGammaValueTable = kStates <= 49;
+
 /** EEPROM layout: a header at 0, the saved table after it (docs/hardware.md, "EEPROM"). */
 const uint16_t kEepromHeaderSize = 16;
 const uint16_t kSavedTableBytes = kStates * 4 * sizeof(int16_t);  // R or Q, whichever algorithm runs
@@ -71,6 +77,7 @@ private:
         struct {
             int16_t rewards[kStates * 4];  ///< encoder counts, index s * 4 + a
             int32_t values[kStates];       ///< Q16.16
+            int32_t gammaValues[kGammaValueTable ? kStates : 1];  ///< gamma V, kept in step with V by the sweep
         } vi;
         int16_t q[kStates * 4];  ///< Q / 2^kQFractionBits
     };

@@ -29,3 +29,14 @@ set_target_properties(crawlerlab_robot_link PROPERTIES POSITION_INDEPENDENT_CODE
 target_include_directories(crawlerlab_robot_link PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_robot_link PUBLIC crawlerlab_core Qt6::Core Qt6::SerialPort)
 target_compile_options(crawlerlab_robot_link PRIVATE -Wall -Wextra)
+
+# Remote mode (docs/robot.md): the robot over its serial link as an environment, for any agent plugin.
+crawlerlab_add_plugin(crawlerlab_serial_crawler
+  SOURCES
+    serial_crawler_environment.cpp
+    serial_crawler_environment.h
+    serial_crawler_plugin.cpp
+    serial_crawler_plugin.h
+    serial_crawler.json
+  LIBS crawlerlab_robot_link
+  INSTALL)

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/compact_learning.h"
@@ -90,6 +91,44 @@ TEST(CompactLearning, SweepsMatchCoresFloatAlgorithmOne) {
             for (int a = 0; a < 4; ++a)
                 if (hasAction(available, a) && a != best && std::fabs(q[a] - q[best]) / 65536.0 < margin) nearTie = true;
             if (!nearTie) EXPECT_TRUE(hasAction(greedy, best)) << "state " << s;
+        }
+    }
+}
+
+TEST(CompactLearning, GammaValueTableSweepsExactlyAsTheRollingRows) {
+    // The firmware's 5x5 build keeps gamma V in a table between sweeps: bit for bit the same V and residuals as
+    // the rolling rows, across gamma changes, resets and V written from outside (which invalidate the table).
+    for (const CompactGrid grid : {CompactGrid{1, 1}, CompactGrid{2, 2}, CompactGrid{5, 5}, CompactGrid{5, 6},
+                                   CompactGrid{7, 3}, CompactGrid{10, 10}}) {
+        const int states = grid.states();
+        std::vector<int16_t> r(states * 4);
+        std::vector<int32_t> rolling(states), cached(states), gammaValues(states);
+        CompactValueIteration a(grid, r.data(), rolling.data());
+        CompactValueIteration b(grid, r.data(), cached.data());
+        b.useGammaValues(gammaValues.data());
+        a.reset();
+        b.reset();
+        Rng rng(17);
+        uint16_t gamma = 29491;
+        for (int step = 0; step < 600; ++step) {
+            const uint16_t s = static_cast<uint16_t>(rng.below(states));
+            const ActionMask available = compactAvailable(grid, s);
+            if (available != 0) r[s * 4 + rng.pickAction(available)] = static_cast<int16_t>(int(rng.below(61)) - 30);
+            if (step % 97 == 0) gamma = static_cast<uint16_t>(rng.below(0x8000));
+            if (step % 131 == 0) {
+                const int32_t written = static_cast<int32_t>(rng.next() >> 4) - (1 << 27);
+                rolling[s] = written;
+                cached[s] = written;
+                b.invalidateGammaValues();
+            }
+            if (step == 300) {
+                a.reset();
+                b.reset();
+            }
+            const std::string where = std::to_string(grid.rows) + "x" + std::to_string(grid.cols) + " step " +
+                                      std::to_string(step);
+            ASSERT_EQ(a.sweepRollingRows(gamma), b.sweep(gamma)) << where;
+            ASSERT_EQ(rolling, cached) << where;
         }
     }
 }

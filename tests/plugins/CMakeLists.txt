@@ -35,3 +35,4 @@ add_test(NAME plugins.HelperRejectsUnknownArguments
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/helper_rejects_unknown_arguments.cmake)
 set_tests_properties(plugins.HelperRejectsUnknownArguments PROPERTIES
                      PASS_REGULAR_EXPRESSION "crawlerlab_add_plugin\\(misspelt\\): unknown arguments SOURCE")
+add_dependencies(plugin_tests crawlerlab_serial_crawler)

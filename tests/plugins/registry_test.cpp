@@ -29,11 +29,11 @@ protected:
 };
 }  // namespace
 
-TEST(PluginRegistry, LoadsTheSixInTreePlugins) {
+TEST(PluginRegistry, LoadsTheSevenInTreePlugins) {
     const auto registry = scannedRegistry({inTreePluginDir()});
     EXPECT_EQ(registry->agentIds(), QStringList({"nnapprox", "qlearning", "valueiteration"}));
-    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld"}));
-    ASSERT_EQ(registry->records().size(), 6);
+    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler"}));
+    ASSERT_EQ(registry->records().size(), 7);
     for (const PluginRecord& r : registry->records()) {
         EXPECT_TRUE(r.loaded()) << r.file.toStdString() << ": " << r.reason.toStdString();
         EXPECT_TRUE(r.reason.isEmpty());
@@ -63,7 +63,7 @@ TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
 TEST(PluginRegistry, ScanningAgainAddsNothingTwice) {
     const auto registry = scannedRegistry({inTreePluginDir(), inTreePluginDir()});
     registry->scan();
-    EXPECT_EQ(registry->records().size(), 6);
+    EXPECT_EQ(registry->records().size(), 7);
 }
 
 TEST_F(BrokenPlugins, AFileThatIsNotAPluginIsReportedAsSuch) {
@@ -116,10 +116,10 @@ TEST_F(BrokenPlugins, ADuplicateIdLosesToThePluginFoundFirst) {
 
 TEST_F(BrokenPlugins, TheGoodPluginsStillLoad) {
     EXPECT_EQ(registry->agentIds(), QStringList({"nnapprox", "qlearning", "valueiteration", "test-good"}));
-    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld"}));
+    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler"}));
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_good").loaded());
-    // In-tree 6, test folder 8: every file is listed, loaded or not.
-    EXPECT_EQ(registry->records().size(), 14);
+    // In-tree 7, test folder 8: every file is listed, loaded or not.
+    EXPECT_EQ(registry->records().size(), 15);
     int failed = 0;
     for (const PluginRecord& r : registry->records()) failed += r.loaded() ? 0 : 1;
     EXPECT_EQ(failed, 7);

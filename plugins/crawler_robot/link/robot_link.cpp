@@ -61,13 +61,13 @@ bool RobotLink::receive(double deadline, const std::function<bool(const proto::M
     }
 }
 
-RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t responsePayload) {
+RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t responsePayload, int extraTimeoutMs) {
     uint8_t frame[proto::kMaxWireSize];
     proto::Message current = command;
     for (;;) {
         const size_t length = proto::encodeMessage(current, frame, sizeof frame);
         if (length == 0) throw LinkError(LinkError::Kind::Protocol, "cannot encode the command");
-        const int timeout = timeoutMs(length, responsePayload + kFrameWire);
+        const int timeout = timeoutMs(length, responsePayload + kFrameWire) + extraTimeoutMs;
         Outcome outcome{proto::makeMessage(current.type, current.seq, 0), 0};
         bool answered = false;
         while (!answered) {
@@ -140,6 +140,10 @@ void RobotLink::setTelemetry(bool enabled) {
 }
 int32_t RobotLink::readCounter() {
     return transact(proto::makeCommand(proto::MessageType::ReadCounter, nextSeq()), 4).message.counter;
+}
+
+proto::StepReport RobotLink::remoteStep(uint8_t action) {
+    return transact(proto::makeRemoteStep(nextSeq(), action), 15, options_.moveTimeoutMs).message.step;
 }
 
 bool RobotLink::nextTelemetry(proto::StepReport& report, int timeoutMs) {

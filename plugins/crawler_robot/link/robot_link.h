@@ -40,6 +40,7 @@ struct LinkOptions {
     int baseTimeoutMs = 100;  ///< plus two line times of command and response
     int retries = 5;          ///< re-sends of an unanswered command before the link counts as lost
     int busyDelayMs = 200;    ///< wait before asking again after a Busy NAK
+    int moveTimeoutMs = 1500; ///< added to a RemoteStep's timeout: the answer comes when the move has ended
 };
 
 struct LinkStats {
@@ -91,6 +92,9 @@ public:
     /** Writes the whole table (Begin with its CRC, chunks, Commit); the robot applies it only if it arrived intact. */
     void writeTable(proto::TableId table, const std::vector<uint8_t>& bytes);
 
+    /** RemoteStep: the robot executes `action` (0..3) and reports state, next state and reward; it does not learn. */
+    proto::StepReport remoteStep(uint8_t action);
+
     /** The next telemetry frame within `timeoutMs`; false if none came. */
     bool nextTelemetry(proto::StepReport& report, int timeoutMs);
 
@@ -101,7 +105,7 @@ private:
         proto::Message message;  ///< the response (a chunk's data is not kept)
         int attempts;
     };
-    Outcome transact(const proto::Message& command, size_t responsePayload);
+    Outcome transact(const proto::Message& command, size_t responsePayload, int extraTimeoutMs = 0);
     int timeoutMs(size_t commandBytes, size_t responseBytes) const;
     /** Receives until `accept` takes a frame or `deadline`; false on timeout. Throws when the port is gone. */
     bool receive(double deadline, const std::function<bool(const proto::Message&)>& accept);
