@@ -14,6 +14,8 @@ add_library(crawlerlab_gui STATIC
     main_window_menus.cpp
     main_window_reports.cpp
     parameter_editor.cpp
+    robot_monitor.cpp
+    robot_panel.cpp
     robot_view.cpp
     run_controls.cpp
     screenshot_reports.cpp
@@ -33,6 +35,8 @@ target_include_directories(crawlerlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_sdk Qt6::Gui Qt6::Widgets)
 # The learning curves, the experiment dialog and the exports (issue 6).
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_charts crawlerlab_experiment Qt6::Charts Qt6::Svg)
+# Monitor mode: the robot panel talks to the robot over the host's robot link (issue 9).
+target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_robot_link)
 target_compile_options(crawlerlab_gui PRIVATE -Wall -Wextra)
 
 add_executable(crawlerlab main.cpp)

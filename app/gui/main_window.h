@@ -22,6 +22,7 @@ class ErrorBanner;
 class ExperimentDialog;
 class LearningCurvesPanel;
 class ParameterEditor;
+class RobotPanel;
 class RobotView;
 class RunControls;
 class ValueTableView;
@@ -66,6 +67,9 @@ public:
     RobotView* robotView() const { return robotView_; }
     QDockWidget* editorDock() const { return editorDock_; }
     QDockWidget* robotDock() const { return robotDock_; }
+    /** Monitor mode: the robot link panel (View → Robot link), hidden at the start. */
+    RobotPanel* robotPanel() const { return robotPanel_; }
+    QDockWidget* robotLinkDock() const { return robotLinkDock_; }
     LearningCurvesPanel* curves() const { return curves_; }
     QDockWidget* curvesDock() const { return curvesDock_; }
 
@@ -152,6 +156,8 @@ private:
     RobotView* robotView_ = nullptr;
     QDockWidget* editorDock_ = nullptr;
     QDockWidget* robotDock_ = nullptr;
+    RobotPanel* robotPanel_ = nullptr;
+    QDockWidget* robotLinkDock_ = nullptr;
     LearningCurvesPanel* curves_ = nullptr;
     QDockWidget* curvesDock_ = nullptr;
     ExperimentDialog* experimentDialog_ = nullptr;

@@ -7,7 +7,9 @@
 #include <QStatusBar>
 
 #include "app/gui/main_window.h"
+#include "app/gui/robot_panel.h"
 #include "app/gui/robot_view.h"
+#include "app/gui/value_table_view.h"
 #include "app/gui/world_document.h"
 #include "app/gui/world_editor_panel.h"
 
@@ -29,6 +31,21 @@ void MainWindow::buildDocks() {
     robotDock_->setWidget(robotView_);
     addDockWidget(Qt::RightDockWidgetArea, robotDock_);
     resizeDocks({editorDock_, robotDock_}, {520, 240}, Qt::Vertical);
+    // Monitor mode (issue 9): the robot learns on board, the panel shows its V and R in the value table.
+    robotPanel_ = new RobotPanel(this);
+    robotPanel_->setValueTable(valueTable_);
+    robotPanel_->setWorldSource([this] { return session_.model(); });
+    robotPanel_->setValueSource([this] {
+        const std::vector<core::Value> v = session_.runner().snapshot().agent.values;
+        return std::vector<double>(v.begin(), v.end());
+    });
+    robotLinkDock_ = new QDockWidget(tr("Robot link"), this);
+    robotLinkDock_->setObjectName(QStringLiteral("robotLinkDock"));
+    robotLinkDock_->setWidget(robotPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, robotLinkDock_);
+    tabifyDockWidget(robotDock_, robotLinkDock_);
+    robotLinkDock_->hide();
+    connect(robotPanel_, &RobotPanel::message, this, [this](const QString& text) { statusBar()->showMessage(text); });
     resizeDocks({editorDock_}, {470}, Qt::Horizontal);
     connect(document_, &WorldDocument::edited, this, &MainWindow::onWorldEdited);
     connect(document_, &WorldDocument::modifiedChanged, this, &MainWindow::updateTitle);

@@ -51,6 +51,7 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     view->addAction(editorDock_->toggleViewAction());
     view->addAction(robotDock_->toggleViewAction());
+    view->addAction(robotLinkDock_->toggleViewAction());
     view->addAction(curvesDock_->toggleViewAction());
 }
 

@@ -23,8 +23,14 @@ add_executable(gui_tests
 target_link_libraries(gui_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test Qt6::Svg)
 target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+# Monitor mode against the virtual crawler (issue 9): compiled only where the virtual crawler is built.
+if(CRAWLERLAB_BUILD_FIRMWARE)
+  target_sources(gui_tests PRIVATE robot_panel_test.cpp)
+  target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
+  add_dependencies(gui_tests crawlerlab-vcrawler)
+endif()
 add_dependencies(gui_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning crawlerlab_crawler
-                 crawlerlab_crawler_table)
+                 crawlerlab_crawler_table crawlerlab_nnapprox)
 # The responsiveness test compares two timed runs: other tests running at the same time would skew it.
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" RUN_SERIAL TRUE TIMEOUT 120)

@@ -1,0 +1,265 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "app/gui/robot_monitor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/protocol/messages.h"
+#include "core/protocol/wire.h"
+#include "plugins/crawler_robot/link/serial_transport.h"
+
+namespace crawlerlab::gui {
+
+namespace proto = robot::proto;
+
+/** What lives on the link's thread: the port and the link over it. Only that thread touches it. */
+struct RobotMonitor::Worker {
+    std::unique_ptr<robot::SerialTransport> transport;
+    std::unique_ptr<robot::RobotLink> link;
+    void close() {
+        link.reset();
+        if (transport) transport->close();
+        transport.reset();
+    }
+};
+
+namespace {
+
+uint16_t toQ15(double x) {
+    return static_cast<uint16_t>(std::lround(std::clamp(x, 0.0, 1.0) * 32768.0));
+}
+
+}  // namespace
+
+RobotMonitor::RobotMonitor(QObject* parent) : QObject(parent), worker_(std::make_shared<Worker>()) {
+    context_ = new QObject;
+    context_->moveToThread(&thread_);
+    thread_.setObjectName(QStringLiteral("robot link"));
+    thread_.start();
+}
+
+RobotMonitor::~RobotMonitor() {
+    // The port is closed on its own thread, then the thread ends; a command still running finishes first.
+    QMetaObject::invokeMethod(
+        context_,
+        [worker = worker_] {
+            worker->close();
+            QThread::currentThread()->quit();
+        },
+        Qt::QueuedConnection);
+    thread_.wait();
+    delete context_;
+}
+
+void RobotMonitor::post(const QString& what, std::function<void(robot::RobotLink&)> job, std::function<void()> done) {
+    ++pending_;
+    QMetaObject::invokeMethod(
+        context_,
+        [this, worker = worker_, what, job = std::move(job), done = std::move(done)] {
+            QString error;
+            bool lost = false;
+            robot::LinkStats stats;
+            if (!worker->link) {
+                error = tr("not connected");
+            } else {
+                try {
+                    job(*worker->link);
+                } catch (const robot::LinkError& e) {
+                    error = QString::fromStdString(e.what());
+                    lost = e.kind == robot::LinkError::Kind::Disconnected;
+                } catch (const std::exception& e) {
+                    error = QString::fromStdString(e.what());
+                }
+                stats = worker->link->stats();
+                if (lost) worker->close();
+            }
+            QMetaObject::invokeMethod(
+                this, [this, stats, lost, error, done, what] { finish(stats, lost, error, done, what); },
+                Qt::QueuedConnection);
+        },
+        Qt::QueuedConnection);
+}
+
+void RobotMonitor::finish(const robot::LinkStats& stats, bool lost, const QString& error,
+                          const std::function<void()>& done, const QString& what) {
+    --pending_;
+    if (connected_) {
+        stats_ = stats;
+        emit statsUpdated();
+    }
+    if (!error.isEmpty()) {
+        if (lost && connected_) {
+            connected_ = false;
+            emit connectionChanged(false);
+        }
+        emit commandFailed(tr("%1 failed: %2").arg(what, error));
+        return;
+    }
+    if (done) done();
+}
+
+void RobotMonitor::connectTo(const QString& port, int baud) {
+    ++pending_;
+    auto hello = std::make_shared<proto::HelloInfo>();
+    QMetaObject::invokeMethod(
+        context_,
+        [this, worker = worker_, port, baud, hello] {
+            worker->close();
+            QString error;
+            robot::LinkStats stats;
+            auto transport = std::make_unique<robot::SerialTransport>();
+            if (!transport->open(port, baud)) {
+                error = transport->error();
+            } else {
+                auto link = std::make_unique<robot::RobotLink>(*transport);
+                try {
+                    *hello = link->hello();
+                    stats = link->stats();
+                    worker->transport = std::move(transport);
+                    worker->link = std::move(link);
+                } catch (const std::exception& e) {
+                    error = QString::fromStdString(e.what());
+                }
+            }
+            QMetaObject::invokeMethod(
+                this,
+                [this, hello, stats, error] {
+                    --pending_;
+                    if (!error.isEmpty()) {
+                        emit commandFailed(tr("Connecting failed: %1").arg(error));
+                        return;
+                    }
+                    info_ = *hello;
+                    stats_ = stats;
+                    hasStatus_ = false;
+                    connected_ = true;
+                    emit connectionChanged(true);
+                    emit statsUpdated();
+                    refresh();
+                },
+                Qt::QueuedConnection);
+        },
+        Qt::QueuedConnection);
+}
+
+void RobotMonitor::disconnectFrom() {
+    QMetaObject::invokeMethod(
+        context_, [worker = worker_] { worker->close(); }, Qt::QueuedConnection);
+    if (connected_) {
+        connected_ = false;
+        emit connectionChanged(false);
+    }
+}
+
+void RobotMonitor::startWalking() {
+    post(
+        tr("Start walking"), [](robot::RobotLink& l) { l.simple(proto::MessageType::StartWalking); },
+        [this] {
+            emit commandDone(tr("Walking started"));
+            refresh();
+        });
+}
+
+void RobotMonitor::stopWalking() {
+    post(
+        tr("Stop walking"), [](robot::RobotLink& l) { l.simple(proto::MessageType::StopWalking); },
+        [this] {
+            emit commandDone(tr("Walking stopped"));
+            refresh();
+        });
+}
+
+void RobotMonitor::resetCounter() {
+    post(
+        tr("Reset counter"), [](robot::RobotLink& l) { l.simple(proto::MessageType::ResetCounter); },
+        [this] {
+            emit commandDone(tr("Counter reset"));
+            readCounter();
+        });
+}
+
+void RobotMonitor::readCounter() {
+    auto value = std::make_shared<int32_t>(0);
+    post(
+        tr("Read counter"), [value](robot::RobotLink& l) { *value = l.readCounter(); },
+        [this, value] {
+            counter_ = *value;
+            ++counterReads_;
+            emit counterUpdated(counter_);
+        });
+}
+
+void RobotMonitor::refresh() {
+    auto status = std::make_shared<proto::StatusInfo>();
+    post(
+        tr("Status"), [status](robot::RobotLink& l) { *status = l.status(); },
+        [this, status] {
+            status_ = *status;
+            hasStatus_ = true;
+            emit statusUpdated();
+        });
+    readCounter();
+}
+
+void RobotMonitor::downloadTables() {
+    auto r = std::make_shared<std::vector<uint8_t>>();
+    auto v = std::make_shared<std::vector<uint8_t>>();
+    post(
+        tr("Download"),
+        [r, v](robot::RobotLink& l) {
+            *r = l.readTable(proto::TableId::Rewards);
+            *v = l.readTable(proto::TableId::Values);
+        },
+        [this, r, v] {
+            rewards_.clear();
+            values_.clear();
+            for (size_t i = 0; i + 1 < r->size(); i += 2) rewards_.push_back(proto::readI16(&(*r)[i]));
+            for (size_t i = 0; i + 3 < v->size(); i += 4) values_.push_back(proto::readI32(&(*v)[i]) / 65536.0);
+            emit commandDone(tr("R and V downloaded"));
+            emit tablesDownloaded();
+        });
+}
+
+void RobotMonitor::uploadTables(const std::vector<int16_t>& rewards, const std::vector<double>& values) {
+    std::vector<uint8_t> r(rewards.size() * 2), v(values.size() * 4);
+    for (size_t i = 0; i < rewards.size(); ++i) proto::writeU16(&r[i * 2], static_cast<uint16_t>(rewards[i]));
+    for (size_t i = 0; i < values.size(); ++i)
+        proto::writeU32(&v[i * 4], static_cast<uint32_t>(static_cast<int32_t>(std::llround(values[i] * 65536.0))));
+    post(
+        tr("Upload"),
+        [r, v](robot::RobotLink& l) {
+            if (!r.empty()) l.writeTable(proto::TableId::Rewards, r);
+            if (!v.empty()) l.writeTable(proto::TableId::Values, v);
+        },
+        [this] { emit commandDone(tr("Tables uploaded")); });
+}
+
+void RobotMonitor::setGamma(double gamma) {
+    post(
+        tr("Set γ"), [q = toQ15(gamma)](robot::RobotLink& l) { l.setParameter(proto::MessageType::SetGamma, q); },
+        [this] {
+            emit commandDone(tr("γ set"));
+            refresh();
+        });
+}
+
+void RobotMonitor::setEpsilon(double epsilon) {
+    post(
+        tr("Set ε"), [q = toQ15(epsilon)](robot::RobotLink& l) { l.setParameter(proto::MessageType::SetEpsilon, q); },
+        [this] {
+            emit commandDone(tr("ε set"));
+            refresh();
+        });
+}
+
+void RobotMonitor::setAlgorithm(proto::Algorithm algorithm) {
+    post(
+        tr("Set algorithm"), [algorithm](robot::RobotLink& l) { l.setAlgorithm(algorithm); },
+        [this] {
+            emit commandDone(tr("Algorithm set"));
+            refresh();
+        });
+}
+
+}  // namespace crawlerlab::gui

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The robot link for the GUI's monitor mode: a RobotLink over a serial port
+// (or pseudo-terminal) on a worker thread of its own. Every command is queued
+// there and its result comes back as a signal, so a slow radio, retries or a
+// vanished robot never block the window. The latest hello, status, counter,
+// tables and link statistics are kept here for the panel to show.
+#include <QObject>
+#include <QString>
+#include <QThread>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "plugins/crawler_robot/link/robot_link.h"
+
+namespace crawlerlab::gui {
+
+class RobotMonitor : public QObject {
+    Q_OBJECT
+
+public:
+    explicit RobotMonitor(QObject* parent = nullptr);
+    ~RobotMonitor() override;
+
+    /** Opens `port` at `baud` and says hello; connectionChanged(true) or commandFailed() follows. */
+    void connectTo(const QString& port, int baud);
+    void disconnectFrom();
+
+    void startWalking();
+    void stopWalking();
+    void resetCounter();
+    void readCounter();
+    /** Status and counter: what the panel's timer asks every two seconds. */
+    void refresh();
+    /** R and V; tablesDownloaded() follows. */
+    void downloadTables();
+    /** Writes R (encoder counts, states*4) and V (states); an empty vector is not written. */
+    void uploadTables(const std::vector<int16_t>& rewards, const std::vector<double>& values);
+    void setGamma(double gamma);
+    void setEpsilon(double epsilon);
+    void setAlgorithm(robot::proto::Algorithm algorithm);
+
+    bool isConnected() const { return connected_; }
+    /** Commands queued or running on the link's thread. */
+    int pending() const { return pending_; }
+    const robot::proto::HelloInfo& info() const { return info_; }
+    const robot::proto::StatusInfo& status() const { return status_; }
+    bool hasStatus() const { return hasStatus_; }
+    int32_t counter() const { return counter_; }
+    long long counterReads() const { return counterReads_; }
+    const robot::LinkStats& stats() const { return stats_; }
+    /** The last download: R in encoder counts (states*4) and V (states), empty before the first. */
+    const std::vector<int16_t>& rewards() const { return rewards_; }
+    const std::vector<double>& values() const { return values_; }
+
+signals:
+    void connectionChanged(bool connected);
+    void statusUpdated();
+    void counterUpdated(int counter);
+    void tablesDownloaded();
+    void statsUpdated();
+    /** A command completed ("Walking started", ...). */
+    void commandDone(const QString& message);
+    void commandFailed(const QString& message);
+
+private:
+    struct Worker;
+    /** Runs `job` on the link's thread with the open link; `done` runs on this object's thread afterwards. */
+    void post(const QString& what, std::function<void(robot::RobotLink&)> job, std::function<void()> done = {});
+    void finish(const robot::LinkStats& stats, bool lost, const QString& error, const std::function<void()>& done,
+                const QString& what);
+
+    QThread thread_;
+    QObject* context_ = nullptr;  ///< lives on thread_: the queued jobs run in its thread
+    std::shared_ptr<Worker> worker_;
+    bool connected_ = false;
+    int pending_ = 0;
+    robot::proto::HelloInfo info_{};
+    robot::proto::StatusInfo status_{};
+    bool hasStatus_ = false;
+    int32_t counter_ = 0;
+    long long counterReads_ = 0;
+    robot::LinkStats stats_;
+    std::vector<int16_t> rewards_;
+    std::vector<double> values_;
+};
+
+}  // namespace crawlerlab::gui

@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "app/gui/robot_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSerialPortInfo>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "app/gui/value_table_view.h"
+#include "core/bellman.h"
+
+namespace crawlerlab::gui {
+
+namespace proto = robot::proto;
+
+RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+
+    auto* connection = new QGroupBox(tr("Connection"), this);
+    auto* form = new QFormLayout(connection);
+    port_ = new QComboBox(connection);
+    port_->setEditable(true);
+    port_->setToolTip(tr("A serial port, or any path such as the virtual crawler's pseudo-terminal"));
+    for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) port_->addItem(info.systemLocation());
+    baud_ = new QComboBox(connection);
+    for (int rate : {9600, 19200, 38400, 57600, 115200}) baud_->addItem(QString::number(rate), rate);
+    baud_->setCurrentIndex(1);
+    connect_ = new QPushButton(tr("Connect"), connection);
+    disconnect_ = new QPushButton(tr("Disconnect"), connection);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(connect_);
+    buttons->addWidget(disconnect_);
+    connection_ = new QLabel(connection);
+    form->addRow(tr("Port"), port_);
+    form->addRow(tr("Baud"), baud_);
+    form->addRow(buttons);
+    form->addRow(connection_);
+    layout->addWidget(connection);
+
+    commands_ = new QGroupBox(tr("Robot"), this);
+    auto* grid = new QGridLayout(commands_);
+    auto button = [this](const QString& text, int row, int col, auto slot) {
+        auto* b = new QPushButton(text, commands_);
+        static_cast<QGridLayout*>(commands_->layout())->addWidget(b, row, col);
+        connect(b, &QPushButton::clicked, this, slot);
+        return b;
+    };
+    button(tr("Start walking"), 0, 0, [this] { monitor_.startWalking(); });
+    button(tr("Stop walking"), 0, 1, [this] { monitor_.stopWalking(); });
+    button(tr("Download R and V"), 1, 0, [this] { downloadTables(); });
+    button(tr("Read counter"), 1, 1, [this] { monitor_.readCounter(); });
+    button(tr("Upload R"), 2, 0, [this] { uploadRewards(); });
+    button(tr("Upload V"), 2, 1, [this] { uploadValues(); });
+    button(tr("Reset counter"), 3, 1, [this] { monitor_.resetCounter(); });
+    gamma_ = new QDoubleSpinBox(commands_);
+    gamma_->setRange(0, 1);
+    gamma_->setDecimals(3);
+    gamma_->setSingleStep(0.05);
+    gamma_->setValue(0.9);
+    grid->addWidget(new QLabel(tr("γ"), commands_), 4, 0);
+    grid->addWidget(gamma_, 4, 1);
+    button(tr("Set γ"), 4, 2, [this] { monitor_.setGamma(gamma_->value()); });
+    epsilon_ = new QDoubleSpinBox(commands_);
+    epsilon_->setRange(0, 1);
+    epsilon_->setDecimals(3);
+    epsilon_->setSingleStep(0.05);
+    epsilon_->setValue(0.1);
+    grid->addWidget(new QLabel(tr("ε"), commands_), 5, 0);
+    grid->addWidget(epsilon_, 5, 1);
+    button(tr("Set ε"), 5, 2, [this] { monitor_.setEpsilon(epsilon_->value()); });
+    algorithm_ = new QComboBox(commands_);
+    algorithm_->addItem(tr("Value iteration"), static_cast<int>(proto::Algorithm::ValueIteration));
+    algorithm_->addItem(tr("Q-learning"), static_cast<int>(proto::Algorithm::QLearning));
+    grid->addWidget(new QLabel(tr("Algorithm"), commands_), 6, 0);
+    grid->addWidget(algorithm_, 6, 1);
+    button(tr("Set"), 6, 2,
+           [this] { monitor_.setAlgorithm(static_cast<proto::Algorithm>(algorithm_->currentData().toInt())); });
+    layout->addWidget(commands_);
+
+    status_ = new QLabel(this);
+    status_->setWordWrap(true);
+    statistics_ = new QLabel(this);
+    statistics_->setWordWrap(true);
+    message_ = new QLabel(this);
+    message_->setWordWrap(true);
+    layout->addWidget(status_);
+    layout->addWidget(statistics_);
+    layout->addWidget(message_);
+    layout->addStretch(1);
+
+    connect(connect_, &QPushButton::clicked, this, &RobotPanel::connectToPort);
+    connect(disconnect_, &QPushButton::clicked, this, &RobotPanel::disconnectFromPort);
+    connect(&monitor_, &RobotMonitor::connectionChanged, this, &RobotPanel::updateConnection);
+    connect(&monitor_, &RobotMonitor::statusUpdated, this, &RobotPanel::updateStatus);
+    connect(&monitor_, &RobotMonitor::counterUpdated, this, &RobotPanel::updateStatus);
+    connect(&monitor_, &RobotMonitor::statsUpdated, this, &RobotPanel::updateStatistics);
+    connect(&monitor_, &RobotMonitor::tablesDownloaded, this, &RobotPanel::showTables);
+    connect(&monitor_, &RobotMonitor::commandDone, this, [this](const QString& text) {
+        message_->setText(text);
+        emit message(text);
+    });
+    connect(&monitor_, &RobotMonitor::commandFailed, this, [this](const QString& text) {
+        message_->setText(text);
+        emit message(text);
+    });
+    // Status and counter every two seconds; a lost link is opened again. Skipped while commands are queued.
+    refreshTimer_.setInterval(2000);
+    connect(&refreshTimer_, &QTimer::timeout, this, [this] {
+        if (monitor_.pending() > 0) return;
+        if (monitor_.isConnected())
+            monitor_.refresh();
+        else if (!wantedPort_.isEmpty())
+            monitor_.connectTo(wantedPort_, wantedBaud_);
+    });
+    refreshTimer_.start();
+    updateConnection(false);
+}
+
+void RobotPanel::setRefreshInterval(int ms) {
+    if (ms <= 0) {
+        refreshTimer_.stop();
+        return;
+    }
+    refreshTimer_.start(ms);
+}
+
+QString RobotPanel::statusLine() const {
+    if (!monitor_.isConnected()) return tr("disconnected");
+    const proto::HelloInfo& h = monitor_.info();
+    return tr("connected: firmware %1.%2, %3x%4").arg(h.firmwareMajor).arg(h.firmwareMinor).arg(h.rows).arg(h.cols);
+}
+
+QString RobotPanel::statisticsText() const {
+    const robot::LinkStats& s = monitor_.stats();
+    return tr("Link: frames good %1, bad %2, retried %3; %4 bytes/s")
+        .arg(s.framesGood)
+        .arg(s.framesBad)
+        .arg(s.framesRetried)
+        .arg(s.bytesPerSecond(), 0, 'f', 0);
+}
+
+void RobotPanel::connectToPort() {
+    const QString port = port_->currentText().trimmed();
+    if (port.isEmpty()) {
+        message_->setText(tr("Choose a port or type a path"));
+        return;
+    }
+    wantedPort_ = port;
+    wantedBaud_ = baud_->currentData().toInt();
+    message_->setText(tr("Connecting to %1…").arg(port));
+    monitor_.connectTo(wantedPort_, wantedBaud_);
+}
+
+void RobotPanel::disconnectFromPort() {
+    wantedPort_.clear();
+    monitor_.disconnectFrom();
+}
+
+void RobotPanel::downloadTables() {
+    monitor_.downloadTables();
+}
+
+void RobotPanel::uploadRewards() {
+    const proto::HelloInfo& h = monitor_.info();
+    const World* world = worldSource_ ? worldSource_() : nullptr;
+    if (!monitor_.isConnected() || !world || world->rows != h.rows || world->cols != h.cols) {
+        message_->setText(
+            tr("Upload R needs a connected robot and a world of its grid (%1x%2)").arg(h.rows).arg(h.cols));
+        return;
+    }
+    std::vector<int16_t> rewards;
+    for (core::Value r : world->rewards)
+        rewards.push_back(static_cast<int16_t>(std::clamp<long>(std::lround(r), INT16_MIN, INT16_MAX)));
+    monitor_.uploadTables(rewards, {});
+}
+
+void RobotPanel::uploadValues() {
+    const proto::HelloInfo& h = monitor_.info();
+    const std::vector<double> values = valueSource_ ? valueSource_() : std::vector<double>();
+    if (!monitor_.isConnected() || values.empty() || values.size() != static_cast<size_t>(h.rows * h.cols)) {
+        message_->setText(
+            tr("Upload V needs a connected robot and values of its grid (%1x%2)").arg(h.rows).arg(h.cols));
+        return;
+    }
+    monitor_.uploadTables({}, values);
+}
+
+void RobotPanel::updateConnection(bool connected) {
+    connection_->setText(statusLine());
+    connect_->setEnabled(!connected);
+    disconnect_->setEnabled(connected || !wantedPort_.isEmpty());
+    commands_->setEnabled(connected);
+    if (!connected) status_->clear();
+    updateStatistics();
+}
+
+void RobotPanel::updateStatus() {
+    connection_->setText(statusLine());
+    if (!monitor_.hasStatus()) return;
+    const proto::StatusInfo& s = monitor_.status();
+    const QString algorithm =
+        s.algorithm == static_cast<uint8_t>(proto::Algorithm::QLearning) ? tr("Q-learning") : tr("value iteration");
+    status_->setText(tr("%1, %2; γ %3, ε %4; steps %5, state %6; counter c = %7")
+                         .arg((s.mode & proto::ModeWalking) ? tr("walking") : tr("standing"), algorithm)
+                         .arg(s.gamma / 32768.0, 0, 'f', 3)
+                         .arg(s.epsilon / 32768.0, 0, 'f', 3)
+                         .arg(s.steps)
+                         .arg(s.state)
+                         .arg(monitor_.counter()));
+}
+
+void RobotPanel::updateStatistics() {
+    statistics_->setText(statisticsText());
+}
+
+void RobotPanel::showTables() {
+    const proto::HelloInfo& h = monitor_.info();
+    const int states = h.rows * h.cols;
+    const std::vector<int16_t>& r = monitor_.rewards();
+    const std::vector<double>& v = monitor_.values();
+    if (states <= 0 || r.size() != static_cast<size_t>(states * core::kActionCount) ||
+        v.size() != static_cast<size_t>(states))
+        return;
+    // The robot's grid with blocked edges and its learned R (encoder counts): the policy is greedy on R + γV.
+    robotWorld_ = World::blank(h.rows, h.cols);
+    robotWorld_.name = tr("Robot");
+    robotWorld_.edges = core::EdgeRule::Block;
+    for (size_t i = 0; i < r.size(); ++i) robotWorld_.rewards[i] = r[i];
+    const double gamma = monitor_.hasStatus() ? monitor_.status().gamma / 32768.0 : gamma_->value();
+    RunSnapshot snapshot;
+    snapshot.agent.values.assign(v.begin(), v.end());
+    snapshot.agent.rewards.assign(robotWorld_.rewards.begin(), robotWorld_.rewards.end());
+    snapshot.agent.policy.assign(states, 0);
+    const core::GridWorld view = robotWorld_.view();
+    core::greedyPolicy(view, snapshot.agent.values.data(), gamma, snapshot.agent.policy.data());
+    if (monitor_.hasStatus()) {
+        snapshot.state = monitor_.status().state < states ? monitor_.status().state : 0;
+        snapshot.steps = monitor_.status().steps;
+        robotWorld_.start = snapshot.state;
+    } else {
+        snapshot.state = 0;
+    }
+    if (valueTable_) valueTable_->showSnapshot(snapshot, &robotWorld_, h.rows, h.cols);
+}
+
+}  // namespace crawlerlab::gui
