@@ -11,6 +11,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../plugins/agent_on_grid_world.h"
 #include "sdk/planning.h"
 #include "sdk/plugin/registry.h"
 #include "sdk/world.h"
@@ -20,43 +21,9 @@ using namespace crawlerlab::core;
 
 namespace {
 
-class NnApproxPlugin : public ::testing::Test {
+class NnApproxPlugin : public crawlerlab::testing::AgentOnGridWorld {
 protected:
-    void SetUp() override {
-        registry = std::make_unique<PluginRegistry>();
-        registry->setSearchPaths({QStringLiteral(CRAWLERLAB_PLUGIN_DIR)});
-        registry->scan();
-        ASSERT_NE(registry->environmentPlugin("gridworld"), nullptr);
-        ASSERT_NE(registry->agentPlugin("nnapprox"), nullptr);
-    }
-
-    void start(const QString& world, const ParameterSet& parameters, uint32_t seed = 1) {
-        QString error;
-        environment = registry->environmentPlugin("gridworld")->create({{"world", world}}, &error);
-        ASSERT_NE(environment, nullptr) << error.toStdString();
-        agent = registry->agentPlugin("nnapprox")->create(parameters, &error);
-        ASSERT_NE(agent, nullptr) << error.toStdString();
-        agent->seed(seed);
-        environment->seed(seed);
-        ASSERT_TRUE(agent->reset(EnvironmentInfo::of(*environment), &error)) << error.toStdString();
-        state = environment->reset();
-    }
-
-    // The runner's loop: act, step, learn.
-    void run(int steps) {
-        for (int t = 0; t < steps; ++t) {
-            const int a = agent->act(state);
-            ASSERT_TRUE(hasAction(environment->availableActions(state), a)) << "step " << t;
-            const StepResult r = environment->step(state, a);
-            agent->learn({state, a, r.reward, r.next, r.terminal});
-            if (r.terminal || environment->availableActions(r.next) == 0) {
-                agent->endEpisode();
-                state = environment->reset();
-            } else {
-                state = r.next;
-            }
-        }
-    }
+    NnApproxPlugin() : AgentOnGridWorld("nnapprox") {}
 
     PlanReport tabular(Value gamma) const {
         PlannerOptions options;
@@ -64,11 +31,6 @@ protected:
         options.theta = 1e-6f;
         return planWorld(*environment->model(), options);
     }
-
-    std::unique_ptr<PluginRegistry> registry;
-    std::unique_ptr<Environment> environment;
-    std::unique_ptr<Agent> agent;
-    StateId state = kNoState;
 };
 
 // The cycle of the network's greedy policy from the start.

@@ -24,6 +24,7 @@ crawlerlab_add_test(plugin_tests
     value_iteration_modes_test.cpp
     exploration_plugin_test.cpp
     plugin_test_support.h
+    agent_on_grid_world.h
   LIBS crawlerlab_sdk)
 target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${test_plugin_dir}"
                                                 CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")

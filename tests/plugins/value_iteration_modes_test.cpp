@@ -10,52 +10,17 @@
 
 #include "core/policy_cycle.h"
 #include "core/value_iteration.h"
-#include "plugin_test_support.h"
+#include "agent_on_grid_world.h"
 #include "sdk/world.h"
 
 using namespace crawlerlab;
 using namespace crawlerlab::core;
-using crawlerlab::testing::inTreePluginDir;
-using crawlerlab::testing::scannedRegistry;
 
 namespace {
 
-class ValueIterationModes : public ::testing::Test {
+class ValueIterationModes : public crawlerlab::testing::AgentOnGridWorld {
 protected:
-    void SetUp() override {
-        registry = scannedRegistry({inTreePluginDir()});
-        ASSERT_NE(registry->environmentPlugin("gridworld"), nullptr);
-        ASSERT_NE(registry->agentPlugin("valueiteration"), nullptr);
-    }
-
-    // A valueiteration agent, reset on a fresh gridworld environment of `world`.
-    void start(const QString& world, const ParameterSet& parameters, uint32_t seed = 1) {
-        QString error;
-        environment = registry->environmentPlugin("gridworld")->create({{"world", world}}, &error);
-        ASSERT_NE(environment, nullptr) << error.toStdString();
-        agent = registry->agentPlugin("valueiteration")->create(parameters, &error);
-        ASSERT_NE(agent, nullptr) << error.toStdString();
-        agent->seed(seed);
-        environment->seed(seed);
-        ASSERT_TRUE(agent->reset(EnvironmentInfo::of(*environment), &error)) << error.toStdString();
-        state = environment->reset();
-    }
-
-    // `steps` turns of the act / step / learn loop, as the runner drives it.
-    void run(int steps) {
-        for (int t = 0; t < steps; ++t) {
-            const int a = agent->act(state);
-            ASSERT_TRUE(hasAction(environment->availableActions(state), a)) << "step " << t;
-            const StepResult r = environment->step(state, a);
-            agent->learn({state, a, r.reward, r.next, r.terminal});
-            if (r.terminal || environment->availableActions(r.next) == 0) {
-                agent->endEpisode();
-                state = environment->reset();
-            } else {
-                state = r.next;
-            }
-        }
-    }
+    ValueIterationModes() : AgentOnGridWorld("valueiteration") {}
 
     // core's planner on the environment's model, `sweeps` sweeps (or until it stops).
     std::vector<Value> corePlanner(const PlannerOptions& options, int sweeps, Value* residual = nullptr) {
@@ -67,11 +32,6 @@ protected:
         if (residual) *residual = planner.residual();
         return std::vector<Value>(planner.values(), planner.values() + world.stateCount());
     }
-
-    std::unique_ptr<PluginRegistry> registry;
-    std::unique_ptr<Environment> environment;
-    std::unique_ptr<Agent> agent;
-    StateId state = kNoState;
 };
 
 PlannerOptions optimalPlanner(Value gamma, SweepMode mode) {
