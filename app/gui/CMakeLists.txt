@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The crawlerlab GUI. Everything but main() is a static library, so the GUI tests drive the same widgets.
 add_library(crawlerlab_gui STATIC
+    counter_chart.cpp
     curve_buffer.cpp
     diverging_colour_map.cpp
     error_banner.cpp

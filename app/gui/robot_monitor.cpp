@@ -152,31 +152,38 @@ void RobotMonitor::disconnectFrom() {
     }
 }
 
-void RobotMonitor::startWalking() {
+void RobotMonitor::simpleCommand(proto::MessageType type, const QString& what, const QString& done,
+                                 bool refreshAfter) {
     post(
-        tr("Start walking"), [](robot::RobotLink& l) { l.simple(proto::MessageType::StartWalking); },
-        [this] {
-            emit commandDone(tr("Walking started"));
-            refresh();
+        what, [type](robot::RobotLink& l) { l.simple(type); },
+        [this, done, refreshAfter] {
+            emit commandDone(done);
+            if (refreshAfter)
+                refresh();
+            else
+                readCounter();
         });
+}
+
+void RobotMonitor::startWalking() {
+    simpleCommand(proto::MessageType::StartWalking, tr("Start walking"), tr("Walking started"), true);
 }
 
 void RobotMonitor::stopWalking() {
-    post(
-        tr("Stop walking"), [](robot::RobotLink& l) { l.simple(proto::MessageType::StopWalking); },
-        [this] {
-            emit commandDone(tr("Walking stopped"));
-            refresh();
-        });
+    simpleCommand(proto::MessageType::StopWalking, tr("Stop walking"), tr("Walking stopped"), true);
 }
 
 void RobotMonitor::resetCounter() {
-    post(
-        tr("Reset counter"), [](robot::RobotLink& l) { l.simple(proto::MessageType::ResetCounter); },
-        [this] {
-            emit commandDone(tr("Counter reset"));
-            readCounter();
-        });
+    simpleCommand(proto::MessageType::ResetCounter, tr("Reset counter"), tr("Counter reset"), false);
+}
+
+void RobotMonitor::resetLearning() {
+    simpleCommand(proto::MessageType::ResetLearning, tr("Reset learning"), tr("Learning reset: R and V cleared"),
+                  true);
+}
+
+void RobotMonitor::saveToEeprom() {
+    simpleCommand(proto::MessageType::SaveToEeprom, tr("Save to EEPROM"), tr("Saved in the robot's EEPROM"), false);
 }
 
 void RobotMonitor::readCounter() {
@@ -235,22 +242,25 @@ void RobotMonitor::uploadTables(const std::vector<int16_t>& rewards, const std::
         [this] { emit commandDone(tr("Tables uploaded")); });
 }
 
-void RobotMonitor::setGamma(double gamma) {
+void RobotMonitor::setParameter(proto::MessageType type, double value, const QString& what, const QString& done) {
     post(
-        tr("Set γ"), [q = toQ15(gamma)](robot::RobotLink& l) { l.setParameter(proto::MessageType::SetGamma, q); },
-        [this] {
-            emit commandDone(tr("γ set"));
+        what, [type, q = toQ15(value)](robot::RobotLink& l) { l.setParameter(type, q); },
+        [this, done] {
+            emit commandDone(done);
             refresh();
         });
 }
 
+void RobotMonitor::setGamma(double gamma) {
+    setParameter(proto::MessageType::SetGamma, gamma, tr("Set γ"), tr("γ set"));
+}
+
 void RobotMonitor::setEpsilon(double epsilon) {
-    post(
-        tr("Set ε"), [q = toQ15(epsilon)](robot::RobotLink& l) { l.setParameter(proto::MessageType::SetEpsilon, q); },
-        [this] {
-            emit commandDone(tr("ε set"));
-            refresh();
-        });
+    setParameter(proto::MessageType::SetEpsilon, epsilon, tr("Set ε"), tr("ε set"));
+}
+
+void RobotMonitor::setAlpha(double alpha) {
+    setParameter(proto::MessageType::SetAlpha, alpha, tr("Set α"), tr("α set"));
 }
 
 void RobotMonitor::setAlgorithm(proto::Algorithm algorithm) {
@@ -259,6 +269,37 @@ void RobotMonitor::setAlgorithm(proto::Algorithm algorithm) {
         [this] {
             emit commandDone(tr("Algorithm set"));
             refresh();
+        });
+}
+
+void RobotMonitor::setTelemetry(bool enabled) {
+    post(
+        enabled ? tr("Telemetry on") : tr("Telemetry off"),
+        [enabled](robot::RobotLink& l) { l.setTelemetry(enabled); },
+        [this, enabled] {
+            emit commandDone(enabled ? tr("Telemetry on") : tr("Telemetry off"));
+            refresh();
+        });
+}
+
+void RobotMonitor::pollTelemetry() {
+    // A short wait per frame: the robot sends one per step (~40 per second on the virtual crawler at full
+    // speed), so a poll every quarter second drains them while leaving the link free for commands.
+    constexpr int kWaitMs = 30;
+    constexpr size_t kMaxPerPoll = 400;
+    auto steps = std::make_shared<std::vector<proto::StepReport>>();
+    post(
+        tr("Telemetry"),
+        [steps](robot::RobotLink& l) {
+            proto::StepReport report;
+            while (steps->size() < kMaxPerPoll && l.nextTelemetry(report, kWaitMs)) steps->push_back(report);
+        },
+        [this, steps] {
+            if (steps->empty()) return;
+            counter_ = steps->back().counter;
+            status_.steps = steps->back().step + 1;  // the status line follows the robot between refreshes
+            status_.state = steps->back().nextState;
+            emit telemetryReceived(*steps);
         });
 }
 

@@ -6,7 +6,8 @@
 // (or pseudo-terminal) on a worker thread of its own. Every command is queued
 // there and its result comes back as a signal, so a slow radio, retries or a
 // vanished robot never block the window. The latest hello, status, counter,
-// tables and link statistics are kept here for the panel to show.
+// tables and link statistics are kept here for the panel to show; telemetry
+// frames (one per step the robot learns) are collected by pollTelemetry().
 #include <QObject>
 #include <QString>
 #include <QThread>
@@ -32,6 +33,10 @@ public:
     void startWalking();
     void stopWalking();
     void resetCounter();
+    /** Clears the robot's learned R and V (or Q) and its step count. */
+    void resetLearning();
+    /** Stores the robot's tables and parameters in its EEPROM, so they survive switching it off. */
+    void saveToEeprom();
     void readCounter();
     /** Status and counter: what the panel's timer asks every two seconds. */
     void refresh();
@@ -41,7 +46,13 @@ public:
     void uploadTables(const std::vector<int16_t>& rewards, const std::vector<double>& values);
     void setGamma(double gamma);
     void setEpsilon(double epsilon);
+    /** Q-learning's learning rate. */
+    void setAlpha(double alpha);
     void setAlgorithm(robot::proto::Algorithm algorithm);
+    /** Asks the robot to send (or stop sending) a telemetry frame after every step. */
+    void setTelemetry(bool enabled);
+    /** Collects the telemetry frames that arrived; telemetryReceived() follows if there were any. */
+    void pollTelemetry();
 
     bool isConnected() const { return connected_; }
     /** Commands queued or running on the link's thread. */
@@ -62,12 +73,17 @@ signals:
     void counterUpdated(int counter);
     void tablesDownloaded();
     void statsUpdated();
+    /** The robot's steps since the last poll, oldest first. */
+    void telemetryReceived(const std::vector<robot::proto::StepReport>& steps);
     /** A command completed ("Walking started", ...). */
     void commandDone(const QString& message);
     void commandFailed(const QString& message);
 
 private:
     struct Worker;
+    /** A command the robot answers with an empty ACK; `refreshAfter` asks for status and counter then. */
+    void simpleCommand(robot::proto::MessageType type, const QString& what, const QString& done, bool refreshAfter);
+    void setParameter(robot::proto::MessageType type, double value, const QString& what, const QString& done);
     /** Runs `job` on the link's thread with the open link; `done` runs on this object's thread afterwards. */
     void post(const QString& what, std::function<void(robot::RobotLink&)> job, std::function<void()> done = {});
     void finish(const robot::LinkStats& stats, bool lost, const QString& error, const std::function<void()>& done,

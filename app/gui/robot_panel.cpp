@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/robot_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -14,6 +15,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "app/gui/counter_chart.h"
 #include "app/gui/value_table_view.h"
 #include "core/bellman.h"
 
@@ -59,7 +61,9 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     button(tr("Read counter"), 1, 1, [this] { monitor_.readCounter(); });
     button(tr("Upload R"), 2, 0, [this] { uploadRewards(); });
     button(tr("Upload V"), 2, 1, [this] { uploadValues(); });
+    button(tr("Reset learning"), 3, 0, [this] { monitor_.resetLearning(); });
     button(tr("Reset counter"), 3, 1, [this] { monitor_.resetCounter(); });
+    button(tr("Save to EEPROM"), 3, 2, [this] { monitor_.saveToEeprom(); });
     gamma_ = new QDoubleSpinBox(commands_);
     gamma_->setRange(0, 1);
     gamma_->setDecimals(3);
@@ -76,13 +80,29 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(new QLabel(tr("ε"), commands_), 5, 0);
     grid->addWidget(epsilon_, 5, 1);
     button(tr("Set ε"), 5, 2, [this] { monitor_.setEpsilon(epsilon_->value()); });
+    alpha_ = new QDoubleSpinBox(commands_);
+    alpha_->setRange(0, 1);
+    alpha_->setDecimals(3);
+    alpha_->setSingleStep(0.05);
+    alpha_->setValue(0.5);
+    alpha_->setToolTip(tr("The learning rate of the robot's Q-learning"));
+    grid->addWidget(new QLabel(tr("α"), commands_), 6, 0);
+    grid->addWidget(alpha_, 6, 1);
+    button(tr("Set α"), 6, 2, [this] { monitor_.setAlpha(alpha_->value()); });
     algorithm_ = new QComboBox(commands_);
     algorithm_->addItem(tr("Value iteration"), static_cast<int>(proto::Algorithm::ValueIteration));
     algorithm_->addItem(tr("Q-learning"), static_cast<int>(proto::Algorithm::QLearning));
-    grid->addWidget(new QLabel(tr("Algorithm"), commands_), 6, 0);
-    grid->addWidget(algorithm_, 6, 1);
-    button(tr("Set"), 6, 2,
+    grid->addWidget(new QLabel(tr("Algorithm"), commands_), 7, 0);
+    grid->addWidget(algorithm_, 7, 1);
+    button(tr("Set"), 7, 2,
            [this] { monitor_.setAlgorithm(static_cast<proto::Algorithm>(algorithm_->currentData().toInt())); });
+    telemetry_ = new QCheckBox(tr("Telemetry: every step"), commands_);
+    telemetry_->setToolTip(tr("The robot reports each step: the chart of c and the shown R follow it live"));
+    telemetry_->setChecked(true);
+    grid->addWidget(telemetry_, 8, 0, 1, 3);
+    autoDownload_ = new QCheckBox(tr("Download R and V every refresh"), commands_);
+    autoDownload_->setToolTip(tr("Keeps the value table on the robot's current V and R"));
+    grid->addWidget(autoDownload_, 9, 0, 1, 3);
     layout->addWidget(commands_);
 
     status_ = new QLabel(this);
@@ -94,13 +114,21 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(status_);
     layout->addWidget(statistics_);
     layout->addWidget(message_);
-    layout->addStretch(1);
+    chart_ = new CounterChart(this);
+    layout->addWidget(chart_, 1);
 
     connect(connect_, &QPushButton::clicked, this, &RobotPanel::connectToPort);
     connect(disconnect_, &QPushButton::clicked, this, &RobotPanel::disconnectFromPort);
     connect(&monitor_, &RobotMonitor::connectionChanged, this, &RobotPanel::updateConnection);
     connect(&monitor_, &RobotMonitor::statusUpdated, this, &RobotPanel::updateStatus);
-    connect(&monitor_, &RobotMonitor::counterUpdated, this, &RobotPanel::updateStatus);
+    connect(&monitor_, &RobotMonitor::counterUpdated, this, [this](int counter) {
+        addCounterPoint(counter);
+        updateStatus();
+    });
+    connect(&monitor_, &RobotMonitor::telemetryReceived, this, &RobotPanel::onTelemetry);
+    connect(telemetry_, &QCheckBox::toggled, this, [this](bool on) {
+        if (monitor_.isConnected()) monitor_.setTelemetry(on);
+    });
     connect(&monitor_, &RobotMonitor::statsUpdated, this, &RobotPanel::updateStatistics);
     connect(&monitor_, &RobotMonitor::tablesDownloaded, this, &RobotPanel::showTables);
     connect(&monitor_, &RobotMonitor::commandDone, this, [this](const QString& text) {
@@ -111,16 +139,15 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
         message_->setText(text);
         emit message(text);
     });
-    // Status and counter every two seconds; a lost link is opened again. Skipped while commands are queued.
     refreshTimer_.setInterval(2000);
-    connect(&refreshTimer_, &QTimer::timeout, this, [this] {
-        if (monitor_.pending() > 0) return;
-        if (monitor_.isConnected())
-            monitor_.refresh();
-        else if (!wantedPort_.isEmpty())
-            monitor_.connectTo(wantedPort_, wantedBaud_);
-    });
+    connect(&refreshTimer_, &QTimer::timeout, this, &RobotPanel::onTick);
     refreshTimer_.start();
+    telemetryTimer_.setInterval(250);
+    connect(&telemetryTimer_, &QTimer::timeout, this, [this] {
+        if (monitor_.isConnected() && telemetry_->isChecked() && monitor_.pending() == 0) monitor_.pollTelemetry();
+    });
+    telemetryTimer_.start();
+    clock_.start();
     updateConnection(false);
 }
 
@@ -155,8 +182,54 @@ void RobotPanel::connectToPort() {
     }
     wantedPort_ = port;
     wantedBaud_ = baud_->currentData().toInt();
+    chart_->clear();
+    clock_.restart();
     message_->setText(tr("Connecting to %1…").arg(port));
     monitor_.connectTo(wantedPort_, wantedBaud_);
+}
+
+void RobotPanel::onTick() {
+    // Status and counter (and the tables, if asked) every two seconds; a lost link is opened again.
+    // Skipped while commands are queued, so a slow radio never piles up work.
+    if (monitor_.pending() > 0) return;
+    if (monitor_.isConnected()) {
+        monitor_.refresh();
+        if (autoDownload_->isChecked()) monitor_.downloadTables();
+    } else if (!wantedPort_.isEmpty()) {
+        monitor_.connectTo(wantedPort_, wantedBaud_);
+    }
+}
+
+void RobotPanel::addCounterPoint(int counter) {
+    chart_->addPoint(clock_.elapsed() / 1000.0, counter);
+}
+
+void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
+    telemetrySteps_ += static_cast<long long>(steps.size());
+    // The frames of one poll arrived within its quarter second: one point per step, the last at now.
+    const double now = clock_.elapsed() / 1000.0;
+    const double spacing = 0.25 / static_cast<double>(steps.size());
+    const int states = robotWorld_.rows * robotWorld_.cols;
+    const bool learnsR = !monitor_.hasStatus() ||
+                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
+    for (size_t i = 0; i < steps.size(); ++i) {
+        const proto::StepReport& step = steps[i];
+        chart_->addPoint(now - spacing * static_cast<double>(steps.size() - 1 - i), step.counter);
+        // Algorithm 1 stores the reward it just measured as R(s, a) (line 12): the shown R follows it.
+        if (hasRobotTables_ && learnsR && step.state < states && step.action < core::kActionCount)
+            robotWorld_.rewards[static_cast<size_t>(step.state) * core::kActionCount + step.action] = step.reward;
+    }
+    if (hasRobotTables_) paintRobotTables(steps.back().nextState, steps.back().step + 1);
+    updateStatus();
+    // A lost frame (a gap in the telemetry's sequence numbers: radio noise, or a robot faster than the port is
+    // read) leaves a reward the panel never saw: the tables are downloaded again rather than shown wrong.
+    const uint64_t lost = monitor_.stats().telemetryLost;
+    if (lost > telemetryLostSeen_ && hasRobotTables_) {
+        message_->setText(tr("%n telemetry frame(s) lost: downloading R and V again", nullptr,
+                             static_cast<int>(lost - telemetryLostSeen_)));
+        monitor_.downloadTables();
+    }
+    telemetryLostSeen_ = lost;
 }
 
 void RobotPanel::disconnectFromPort() {
@@ -199,6 +272,8 @@ void RobotPanel::updateConnection(bool connected) {
     disconnect_->setEnabled(connected || !wantedPort_.isEmpty());
     commands_->setEnabled(connected);
     if (!connected) status_->clear();
+    // A robot that was switched off (or a virtual crawler started again) has forgotten the telemetry switch.
+    if (connected && telemetry_->isChecked()) monitor_.setTelemetry(true);
     updateStatistics();
 }
 
@@ -208,10 +283,11 @@ void RobotPanel::updateStatus() {
     const proto::StatusInfo& s = monitor_.status();
     const QString algorithm =
         s.algorithm == static_cast<uint8_t>(proto::Algorithm::QLearning) ? tr("Q-learning") : tr("value iteration");
-    status_->setText(tr("%1, %2; γ %3, ε %4; steps %5, state %6; counter c = %7")
+    status_->setText(tr("%1, %2; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8")
                          .arg((s.mode & proto::ModeWalking) ? tr("walking") : tr("standing"), algorithm)
                          .arg(s.gamma / 32768.0, 0, 'f', 3)
                          .arg(s.epsilon / 32768.0, 0, 'f', 3)
+                         .arg(s.alpha / 32768.0, 0, 'f', 3)
                          .arg(s.steps)
                          .arg(s.state)
                          .arg(monitor_.counter()));
@@ -234,21 +310,27 @@ void RobotPanel::showTables() {
     robotWorld_.name = tr("Robot");
     robotWorld_.edges = core::EdgeRule::Block;
     for (size_t i = 0; i < r.size(); ++i) robotWorld_.rewards[i] = r[i];
+    robotValues_ = v;
+    hasRobotTables_ = true;
+    if (monitor_.hasStatus())
+        paintRobotTables(monitor_.status().state, monitor_.status().steps);
+    else
+        paintRobotTables(0, 0);
+}
+
+void RobotPanel::paintRobotTables(int state, long long steps) {
+    const int states = robotWorld_.rows * robotWorld_.cols;
     const double gamma = monitor_.hasStatus() ? monitor_.status().gamma / 32768.0 : gamma_->value();
     RunSnapshot snapshot;
-    snapshot.agent.values.assign(v.begin(), v.end());
+    snapshot.agent.values.assign(robotValues_.begin(), robotValues_.end());
     snapshot.agent.rewards.assign(robotWorld_.rewards.begin(), robotWorld_.rewards.end());
     snapshot.agent.policy.assign(states, 0);
     const core::GridWorld view = robotWorld_.view();
     core::greedyPolicy(view, snapshot.agent.values.data(), gamma, snapshot.agent.policy.data());
-    if (monitor_.hasStatus()) {
-        snapshot.state = monitor_.status().state < states ? monitor_.status().state : 0;
-        snapshot.steps = monitor_.status().steps;
-        robotWorld_.start = snapshot.state;
-    } else {
-        snapshot.state = 0;
-    }
-    if (valueTable_) valueTable_->showSnapshot(snapshot, &robotWorld_, h.rows, h.cols);
+    snapshot.state = state >= 0 && state < states ? state : 0;
+    snapshot.steps = steps;
+    robotWorld_.start = snapshot.state;
+    if (valueTable_) valueTable_->showSnapshot(snapshot, &robotWorld_, robotWorld_.rows, robotWorld_.cols);
 }
 
 }  // namespace crawlerlab::gui

@@ -6,7 +6,10 @@
 // connects to it over its radio (a serial port or a pseudo-terminal), sends
 // every command of the protocol, shows the link statistics, refreshes status
 // and counter every two seconds, and shows the downloaded V and R in the value
-// table with the greedy policy from R + γV on the robot's grid.
+// table with the greedy policy from R + γV on the robot's grid. With telemetry
+// on, every step the robot takes moves the chart of c and writes the reward it
+// measured into the shown R; with auto-download, V and R follow periodically.
+#include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
 #include <functional>
@@ -14,6 +17,7 @@
 #include "app/gui/robot_monitor.h"
 #include "sdk/world.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -21,6 +25,7 @@ class QPushButton;
 
 namespace crawlerlab::gui {
 
+class CounterChart;
 class ValueTableView;
 
 class RobotPanel : public QWidget {
@@ -45,6 +50,11 @@ public:
     const World& robotWorld() const { return robotWorld_; }
     /** The refresh period; 0 stops it. */
     void setRefreshInterval(int ms);
+    QCheckBox* telemetryBox() const { return telemetry_; }
+    QCheckBox* autoDownloadBox() const { return autoDownload_; }
+    CounterChart* counterChart() const { return chart_; }
+    /** Telemetry frames received since the panel was made. */
+    long long telemetrySteps() const { return telemetrySteps_; }
 
 public slots:
     void connectToPort();
@@ -62,9 +72,16 @@ private:
     void updateStatus();
     void updateStatistics();
     void showTables();
+    /** The value table: the robot's V, the shown R, the robot at `state`, after `steps`. */
+    void paintRobotTables(int state, long long steps);
+    void onTick();
+    void onTelemetry(const std::vector<robot::proto::StepReport>& steps);
+    void addCounterPoint(int counter);
 
     RobotMonitor monitor_;
     QTimer refreshTimer_;
+    QTimer telemetryTimer_;  ///< drains the telemetry frames a few times a second
+    QElapsedTimer clock_;    ///< the chart's time axis
     ValueTableView* valueTable_ = nullptr;
     std::function<const World*()> worldSource_;
     std::function<std::vector<double>()> valueSource_;
@@ -79,8 +96,16 @@ private:
     QLabel* message_ = nullptr;
     QDoubleSpinBox* gamma_ = nullptr;
     QDoubleSpinBox* epsilon_ = nullptr;
+    QDoubleSpinBox* alpha_ = nullptr;
     QComboBox* algorithm_ = nullptr;
     QWidget* commands_ = nullptr;
+    QCheckBox* telemetry_ = nullptr;
+    QCheckBox* autoDownload_ = nullptr;
+    CounterChart* chart_ = nullptr;
+    long long telemetrySteps_ = 0;
+    uint64_t telemetryLostSeen_ = 0;
+    bool hasRobotTables_ = false;  ///< robotWorld_ holds a download that telemetry may update
+    std::vector<double> robotValues_;
     QString wantedPort_;  ///< reconnected to while the link is lost
     int wantedBaud_ = 19200;
 };

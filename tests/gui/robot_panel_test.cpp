@@ -4,9 +4,12 @@
 // Monitor mode end to end: the robot panel connects to crawlerlab-vcrawler on
 // a pseudo-terminal, the virtual robot learns on board (--autostart, full
 // speed) while the panel downloads its V and R into the value table and reads
-// the growing counter. CRAWLERLAB_ROBOT_SCREENSHOT=PATH also saves the panel.
+// the growing counter; telemetry moves the chart of c and the shown R; a robot
+// killed in the middle of a download comes back without a restart.
+// CRAWLERLAB_ROBOT_SCREENSHOT=PATH also saves the panel (after the telemetry test).
 #include "app/gui/robot_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -14,6 +17,9 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "app/gui/counter_chart.h"
+#include "app/gui/main_window.h"
+#include "app/gui/run_controls.h"
 #include "app/gui/value_table_view.h"
 #include "gui_test_support.h"
 
@@ -26,9 +32,26 @@ protected:
         GuiTest::SetUp();
         port = dir.filePath(QStringLiteral("crawler0"));
         crawler.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        crawler.start(QStringLiteral(CRAWLERLAB_VCRAWLER), {QStringLiteral("--pty"), port, QStringLiteral("--speed"),
-                                                            QStringLiteral("max"), QStringLiteral("--autostart")});
+    }
+    /** The virtual crawler walking and learning from the start, at full speed or in real time (19200 baud). */
+    void startCrawler(bool realTime = false) {
+        QStringList args{QStringLiteral("--pty"), port, QStringLiteral("--autostart")};
+        if (!realTime) args << QStringLiteral("--speed") << QStringLiteral("max");
+        crawler.start(QStringLiteral(CRAWLERLAB_VCRAWLER), args);
         ASSERT_TRUE(processUntil([this] { return QFileInfo::exists(port); }, 20000));
+    }
+    /** The panel in its dock, connected to the virtual crawler, nothing queued. */
+    RobotPanel* connectPanel() {
+        window->pause();
+        settle();
+        RobotPanel* panel = window->robotPanel();
+        window->robotLinkDock()->show();
+        window->robotLinkDock()->raise();
+        panel->portBox()->setEditText(port);
+        panel->connectToPort();
+        EXPECT_TRUE(processUntil([&] { return panel->monitor().isConnected(); }, 20000));
+        EXPECT_TRUE(processUntil([&] { return panel->monitor().pending() == 0; }, 20000));
+        return panel;
     }
     void TearDown() override {
         GuiTest::TearDown();
@@ -42,6 +65,7 @@ protected:
 };
 
 TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
+    startCrawler();
     window->pause();
     settle();
     RobotPanel* panel = window->robotPanel();
@@ -72,7 +96,11 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     // Download V and R: the value table shows the robot's values on its 5x5 grid with the greedy cycle.
     const QImage before = window->valueTable()->grab().toImage();
     bool downloaded = false;
-    QObject::connect(&monitor, &RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
+    std::vector<core::Value> shownAtDownload;  // telemetry goes on changing the shown R afterwards
+    QObject::connect(&monitor, &RobotMonitor::tablesDownloaded, [&] {
+        downloaded = true;
+        shownAtDownload = panel->robotWorld().rewards;
+    });
     panel->downloadTables();
     ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
     ASSERT_EQ(monitor.values().size(), 25u);
@@ -83,8 +111,8 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     EXPECT_TRUE(nonZeroV);
     EXPECT_TRUE(nonZeroR);
     EXPECT_EQ(panel->robotWorld().rows, 5);
-    for (size_t i = 0; i < monitor.rewards().size(); ++i)
-        EXPECT_EQ(panel->robotWorld().rewards[i], monitor.rewards()[i]);
+    ASSERT_EQ(shownAtDownload.size(), monitor.rewards().size());
+    for (size_t i = 0; i < monitor.rewards().size(); ++i) EXPECT_EQ(shownAtDownload[i], monitor.rewards()[i]);
     QApplication::processEvents();
     EXPECT_NE(window->valueTable()->grab().toImage(), before);
     EXPECT_TRUE(window->valueTable()->caption().contains(QStringLiteral("Policy cycle")) ||
@@ -94,19 +122,114 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     EXPECT_GT(stats.framesGood, 4u);
     EXPECT_TRUE(panel->statisticsText().contains(QStringLiteral("frames good")));
 
-    const QByteArray shot = qgetenv("CRAWLERLAB_ROBOT_SCREENSHOT");
-    if (!shot.isEmpty()) {
-        processFor(300);
-        EXPECT_TRUE(window->robotLinkDock()->grab().save(QString::fromLocal8Bit(shot), "PNG"));
-        EXPECT_TRUE(window->grab().save(QString::fromLocal8Bit(shot) + QStringLiteral(".window.png"), "PNG"));
-    }
-
     // Killing the virtual crawler leaves the panel running and showing "disconnected".
     crawler.kill();
     crawler.waitForFinished(10000);
     monitor.readCounter();
     ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
     EXPECT_EQ(panel->statusLine(), QStringLiteral("disconnected"));
+}
+
+TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
+    // In real time, as on the robot's radio: at full speed the virtual crawler outruns the port between polls
+    // and the pseudo-terminal drops frames (the panel then downloads again; telemetryLost counts them).
+    startCrawler(/*realTime=*/true);
+    RobotPanel* panel = connectPanel();
+    RobotMonitor& monitor = panel->monitor();
+    ASSERT_TRUE(panel->telemetryBox()->isChecked()) << "telemetry is on by default";
+    std::vector<robot::proto::StepReport> received;
+    QObject::connect(&monitor, &RobotMonitor::telemetryReceived,
+                     [&](const std::vector<robot::proto::StepReport>& steps) {
+                         received.insert(received.end(), steps.begin(), steps.end());
+                     });
+
+    // The robot reports every step: the chart follows c, one point per step.
+    ASSERT_TRUE(processUntil([&] { return received.size() >= 30; }, 20000));
+    EXPECT_GE(panel->counterChart()->pointCount(), 30);
+    EXPECT_EQ(panel->telemetrySteps(), static_cast<long long>(received.size()));
+    for (size_t i = 1; i < received.size(); ++i) EXPECT_EQ(received[i].step, received[i - 1].step + 1);
+    ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
+                             20000));
+
+    // After a download, telemetry writes each measured reward into the shown R, as Algorithm 1 does on board.
+    // From a cleared R (stopped, so no step is under way), a second download after some walking must find
+    // exactly the table the panel kept up to date.
+    auto waitIdle = [&] { return processUntil([&] { return monitor.pending() == 0; }, 20000); };
+    monitor.stopWalking();
+    ASSERT_TRUE(waitIdle());
+    processFor(600);  // the last step's frame
+    monitor.resetLearning();
+    bool downloaded = false;
+    QObject::connect(&monitor, &RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
+    panel->downloadTables();
+    ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
+    for (int16_t r : monitor.rewards()) ASSERT_EQ(r, 0) << "Reset learning clears R";
+    monitor.startWalking();
+    const size_t before = received.size();
+    ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
+    monitor.stopWalking();
+    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
+                                          !(monitor.status().mode & robot::proto::ModeWalking); },
+                             20000));
+    processFor(600);
+    const std::vector<core::Value> shown = panel->robotWorld().rewards;
+    int changed = 0;
+    for (core::Value r : shown) changed += r != 0;
+    EXPECT_GT(changed, 0) << "telemetry wrote measured rewards into the shown R";
+    EXPECT_EQ(monitor.stats().telemetryLost, 0u);
+    downloaded = false;
+    panel->downloadTables();
+    ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
+    ASSERT_EQ(monitor.rewards().size(), shown.size());
+    for (size_t i = 0; i < shown.size(); ++i) EXPECT_EQ(shown[i], monitor.rewards()[i]) << "R entry " << i;
+    monitor.readCounter();
+    ASSERT_TRUE(waitIdle());
+    EXPECT_EQ(panel->counterChart()->lastCounter(), monitor.counter());
+
+    const QByteArray shot = qgetenv("CRAWLERLAB_ROBOT_SCREENSHOT");
+    if (!shot.isEmpty()) {
+        monitor.startWalking();
+        processFor(8000);  // the chart shows the walk, the pause, and learning from a cleared R
+        EXPECT_TRUE(window->robotLinkDock()->grab().save(QString::fromLocal8Bit(shot), "PNG"));
+        EXPECT_TRUE(window->grab().save(QString::fromLocal8Bit(shot) + QStringLiteral(".window.png"), "PNG"));
+    }
+}
+
+TEST_F(RobotPanelTest, KillingTheRobotMidDownloadShowsDisconnectedAndItReconnectsWhenItComesBack) {
+    startCrawler(/*realTime=*/true);  // a download takes about 190 ms at 19200 baud: long enough to cut
+    RobotPanel* panel = connectPanel();
+    RobotMonitor& monitor = panel->monitor();
+    QStringList failures;
+    QObject::connect(&monitor, &RobotMonitor::commandFailed, [&](const QString& text) { failures << text; });
+    bool downloaded = false;
+    QObject::connect(&monitor, &RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
+
+    panel->downloadTables();
+    processFor(60);
+    ASSERT_GT(monitor.pending(), 0) << "the download is still under way";
+    crawler.kill();
+    crawler.waitForFinished(10000);
+    ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
+    EXPECT_FALSE(downloaded);
+    EXPECT_EQ(panel->statusLine(), QStringLiteral("disconnected"));
+    EXPECT_TRUE(failures.join('\n').contains(QStringLiteral("Download failed: disconnected")))
+        << failures.join('\n').toStdString();
+
+    // The window goes on working meanwhile: the simulation steps.
+    const long long steps = runner().snapshot().steps;
+    window->runControls()->nextAction()->trigger();
+    settle();
+    EXPECT_EQ(runner().snapshot().steps, steps + 1);
+
+    // The robot comes back on the same port: the panel, retrying every two seconds, connects by itself.
+    startCrawler(/*realTime=*/true);
+    ASSERT_TRUE(processUntil([&] { return monitor.isConnected(); }, 30000));
+    EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("connected: firmware ")));
+    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0; }, 20000));
+    panel->downloadTables();
+    ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
+    EXPECT_EQ(monitor.rewards().size(), 100u);
+    EXPECT_EQ(monitor.values().size(), 25u);
 }
 
 }  // namespace
