@@ -47,14 +47,15 @@ QSize chartSize(const Arguments& a) {
 // The learned policies of the first seed of every value: what a report shows next to the charts.
 void writePolicies(const ExperimentResults& results, PluginRegistry& registry, const QDir& dir) {
     QString error;
-    std::unique_ptr<Environment> env =
-        registry.environmentPlugin(results.spec.environment)->create(results.spec.environmentParameters, &error);
-    if (!env || !env->model()) return;
     check(dir.mkpath("policies"), QString("%1: cannot make the folder").arg(dir.filePath("policies")));
     const size_t seeds = results.spec.seeds.size();
     for (int v = 0; v < results.spec.valueCount(); ++v) {
         const RunResult& run = results.runs[v * seeds];
         if (!run.failure.isEmpty() || run.finalSnapshot.policy.empty()) continue;
+        // Each value's own environment: an environment sweep changes the grid.
+        const std::unique_ptr<Environment> env = registry.environmentPlugin(results.spec.environmentFor(v))
+                                                     ->create(results.spec.environmentParametersFor(v), &error);
+        if (!env || !env->model()) continue;
         const QString base = dir.filePath(QString("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));
         check(writeSnapshotJson(*env->model(), run.finalSnapshot, base + ".json", &error), error);
         check(writeSnapshotCsv(*env->model(), run.finalSnapshot, base + ".csv", &error), error);

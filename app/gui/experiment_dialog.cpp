@@ -48,6 +48,7 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
     key_->addItem(tr("algorithm (plugin ids)"), QStringLiteral("algorithm"));
     key_->addItem(tr("nothing (seeds only)"), QString());
     values_ = new QLineEdit(QStringLiteral("0.5, 0.8, 0.9, 0.95, 0.99"), this);
+    values_->setObjectName(QStringLiteral("sweepValues"));
     values_->setToolTip(tr("A comma-separated list: numbers, or plugin ids when the algorithm is swept"));
     seeds_ = new QSpinBox(this);
     seeds_->setRange(1, 1000);
@@ -109,6 +110,8 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
         if (!path.isEmpty()) loadFile(path);
     });
     connect(current, &QPushButton::clicked, this, &ExperimentDialog::currentSetupRequested);
+    connect(key_, &QComboBox::currentIndexChanged, this,
+            [this] { values_->setReadOnly(key_->currentData().toString().startsWith(QLatin1String("environment"))); });
     connect(run_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancel_, &QPushButton::clicked, this, &ExperimentDialog::cancel);
     connect(export_, &QPushButton::clicked, this, [this] {
@@ -131,11 +134,16 @@ ExperimentDialog::~ExperimentDialog() = default;
 void ExperimentDialog::setSetup(const ExperimentSpec& base, const QString& source) {
     base_ = base;
     source_->setText(source);
+    // An environment sweep cannot be typed as a comma list: it is offered as the file has it, read-only.
+    for (int i = key_->count(); i-- > 0;)
+        if (key_->itemData(i).toString().startsWith(QLatin1String("environment"))) key_->removeItem(i);
+    if (base.sweepsEnvironment()) key_->insertItem(0, tr("%1 (as in the file)").arg(base.sweepKey), base.sweepKey);
     const int index = key_->findData(base.sweepKey);
     if (index >= 0) key_->setCurrentIndex(index);
     QStringList values;
-    for (const QVariant& v : base.sweepValues) values.append(v.toString());
+    for (int v = 0; v < base.sweepValues.size(); ++v) values.append(base.valueLabel(v));
     if (!values.isEmpty()) values_->setText(values.join(QStringLiteral(", ")));
+    values_->setReadOnly(base.sweepsEnvironment());
     if (!base.seeds.empty()) seeds_->setValue(static_cast<int>(base.seeds.size()));
     if (base.steps > 0) steps_->setValue(static_cast<int>(std::min<long long>(base.steps, steps_->maximum())));
     steps_->setEnabled(base.episodes == 0);
@@ -162,8 +170,13 @@ void ExperimentDialog::setSweep(const QString& key, const QString& values, int s
 std::optional<ExperimentSpec> ExperimentDialog::spec(QString* error) const {
     ExperimentSpec spec = base_;
     spec.sweepKey = key_->currentData().toString();
-    spec.sweepValues.clear();
-    if (!spec.sweepKey.isEmpty()) {
+    const bool fileSweep = base_.sweepsEnvironment() && spec.sweepKey == base_.sweepKey;
+    if (!fileSweep) {
+        spec.sweepValues.clear();
+        spec.sweepEnvironments.clear();
+        spec.sweepLabels.clear();
+    }
+    if (!spec.sweepKey.isEmpty() && !fileSweep) {
         for (const QString& part : values_->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
             const QString text = part.trimmed();
             bool ok = true;

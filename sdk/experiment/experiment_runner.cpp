@@ -44,14 +44,33 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
         if (error) *error = key + QStringLiteral(": ") + what;
         return false;
     };
-    EnvironmentPlugin* envPlugin = registry_.environmentPlugin(spec.environment);
-    if (!envPlugin)
-        return fail(QStringLiteral("environment.plugin"),
-                    QStringLiteral("unknown environment \"%1\" (loaded: %2)")
-                        .arg(spec.environment, registry_.environmentIds().join(", ")));
+    // The environment of every value: the swept one's key names where it went wrong.
+    std::vector<std::unique_ptr<Environment>> environments;
+    const int environmentCount = spec.sweepsEnvironment() ? spec.valueCount() : 1;
+    for (int v = 0; v < environmentCount; ++v) {
+        const bool swept = spec.sweepsEnvironment();
+        const QString where = swept ? QStringLiteral("sweep.values[%1]").arg(v) : QStringLiteral("environment");
+        const QString id = spec.environmentFor(v);
+        EnvironmentPlugin* envPlugin = registry_.environmentPlugin(id);
+        if (!envPlugin)
+            return fail(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
+                                                                               : QStringLiteral("environment.plugin"),
+                        QStringLiteral("unknown environment \"%1\" (loaded: %2)")
+                            .arg(id, registry_.environmentIds().join(", ")));
+        if (spec.sweepKey.startsWith(QLatin1String("environment."))) {
+            const QString key = spec.sweepKey.mid(int(qstrlen("environment.")));
+            bool described = false;
+            for (const ParameterDescription& d : envPlugin->parameters()) described = described || d.key == key;
+            if (!described)
+                return fail(QStringLiteral("sweep.parameter"),
+                            QStringLiteral("the environment %1 has no parameter \"%2\"").arg(id, key));
+        }
+        QString why;
+        std::unique_ptr<Environment> env = envPlugin->create(spec.environmentParametersFor(v), &why);
+        if (!env) return fail(swept ? where : QStringLiteral("environment.parameters"), why);
+        environments.push_back(std::move(env));
+    }
     QString why;
-    std::unique_ptr<Environment> env = envPlugin->create(spec.environmentParameters, &why);
-    if (!env) return fail(QStringLiteral("environment.parameters"), why);
     if (spec.seeds.empty()) return fail(QStringLiteral("seeds"), QStringLiteral("no seeds"));
     for (int v = 0; v < spec.valueCount(); ++v) {
         const bool sweptAlgorithm = spec.sweepKey == QLatin1String("algorithm");
@@ -62,7 +81,7 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
             return fail(sweptAlgorithm ? key : QStringLiteral("algorithm.plugin"),
                         QStringLiteral("unknown algorithm \"%1\" (loaded: %2)")
                             .arg(spec.algorithmFor(v), registry_.agentIds().join(", ")));
-        if (!sweptAlgorithm && !spec.sweepKey.isEmpty()) {
+        if (!sweptAlgorithm && !spec.sweepKey.isEmpty() && !spec.sweepsEnvironment()) {
             bool described = false;
             for (const ParameterDescription& d : plugin->parameters()) described = described || d.key == spec.sweepKey;
             if (!described)
@@ -74,7 +93,8 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
             return fail(QStringLiteral("algorithm.parameters"), why);
         std::unique_ptr<Agent> agent = plugin->create(spec.algorithmParametersFor(v), &why);
         if (!agent) return fail(key, why);
-        if (!agent->reset(EnvironmentInfo::of(*env), &why)) return fail(QStringLiteral("algorithm"), why);
+        const Environment& env = *environments[spec.sweepsEnvironment() ? v : 0];
+        if (!agent->reset(EnvironmentInfo::of(env), &why)) return fail(QStringLiteral("algorithm"), why);
     }
     return true;
 }
@@ -85,12 +105,13 @@ std::optional<ExperimentResults> ExperimentRunner::run(const ExperimentSpec& spe
     const auto started = std::chrono::steady_clock::now();
     cancelled_ = false;
 
-    // The optimal gait per value: planWorld on the model with the value's own γ.
+    // The optimal gait per value: planWorld on the value's environment model with the value's own γ.
     std::vector<double> optimal(spec.valueCount(), 0);
     QString why;
-    std::unique_ptr<Environment> env =
-        registry_.environmentPlugin(spec.environment)->create(spec.environmentParameters, &why);
-    for (int v = 0; v < spec.valueCount() && env->model(); ++v) {
+    for (int v = 0; v < spec.valueCount(); ++v) {
+        std::unique_ptr<Environment> env =
+            registry_.environmentPlugin(spec.environmentFor(v))->create(spec.environmentParametersFor(v), &why);
+        if (!env || !env->model()) continue;
         AgentPlugin* plugin = registry_.agentPlugin(spec.algorithmFor(v));
         const ParameterSet p = *resolveParameters(plugin->parameters(), spec.algorithmParametersFor(v), &why);
         core::PlannerOptions planner;
@@ -139,7 +160,8 @@ void ExperimentRunner::runOne(const ExperimentSpec& spec, const std::vector<doub
     QString why;
     {
         std::lock_guard<std::mutex> lock(createMutex);
-        env = registry_.environmentPlugin(spec.environment)->create(spec.environmentParameters, &why);
+        env = registry_.environmentPlugin(spec.environmentFor(valueIndex))
+                  ->create(spec.environmentParametersFor(valueIndex), &why);
         if (env)
             agent = registry_.agentPlugin(spec.algorithmFor(valueIndex))
                         ->create(spec.algorithmParametersFor(valueIndex), &why);

@@ -5,6 +5,7 @@
 // world files: a misspelt "seed" would otherwise silently run the default.
 #include "sdk/experiment/experiment_spec.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -30,6 +31,26 @@ QString describe(const QJsonValue& v) {
     if (v.isArray()) return QStringLiteral("a list");
     if (v.isObject()) return QStringLiteral("an object");
     return QStringLiteral("nothing");
+}
+
+// What the results call a swept environment value: a world file by its name, without folder and suffix.
+QString labelOf(const QString& value) {
+    if (!value.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)) return value;
+    QString name = QFileInfo(value).fileName();
+    for (const char* suffix : {".world.json", ".json"})
+        if (name.endsWith(QLatin1String(suffix), Qt::CaseInsensitive)) return name.chopped(int(qstrlen(suffix)));
+    return name;
+}
+
+// A relative world file path, read from `dir` when the file is there (else left for the working folder).
+void resolvePaths(ParameterSet& parameters, const QDir& dir) {
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+        const QString text = it.value().toString();
+        if (it.value().typeId() != QMetaType::QString || !text.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ||
+            text.startsWith(QLatin1String("preset:")) || QFileInfo(text).isAbsolute())
+            continue;
+        if (QFileInfo::exists(dir.filePath(text))) it.value() = QDir::cleanPath(dir.absoluteFilePath(text));
+    }
 }
 
 struct Parser {
@@ -105,17 +126,19 @@ struct Parser {
         if (!onlyKeys(o, {QStringLiteral("parameter"), QStringLiteral("values")}, QStringLiteral("sweep")))
             return false;
         const QJsonValue key = o.value(QLatin1String("parameter"));
-        if (!key.isString() || key.toString().isEmpty())
-            return fail(
-                QStringLiteral("sweep.parameter"),
-                QStringLiteral("expected a parameter name (gamma, epsilon, alpha, ...) or \"algorithm\", got ") +
-                    describe(key));
+        if (!key.isString() || key.toString().isEmpty() || key.toString() == QLatin1String("environment."))
+            return fail(QStringLiteral("sweep.parameter"),
+                        QStringLiteral("expected a parameter name (gamma, epsilon, alpha, ...), \"algorithm\", "
+                                       "\"environment\" or \"environment.KEY\", got ") +
+                            describe(key));
         const QJsonValue values = o.value(QLatin1String("values"));
         if (!values.isArray() || values.toArray().isEmpty() || values.toArray().size() > kMaxValues)
             return fail(QStringLiteral("sweep.values"),
                         QStringLiteral("expected a list of 1 to %1 values, got ").arg(kMaxValues) + describe(values));
         spec.sweepKey = key.toString();
         const QJsonArray list = values.toArray();
+        if (spec.sweepKey == QLatin1String("environment")) return environments(list, spec);
+        const bool environmentKey = spec.sweepKey.startsWith(QLatin1String("environment."));
         for (int i = 0; i < list.size(); ++i) {
             const bool ok = spec.sweepKey == QLatin1String("algorithm")
                                 ? list[i].isString()
@@ -129,6 +152,43 @@ struct Parser {
                 return fail(QStringLiteral("sweep.values[%1]").arg(i),
                             QStringLiteral("%1 is listed twice").arg(describe(list[i])));
             spec.sweepValues.append(list[i].toVariant());
+            if (environmentKey) {
+                const QString label = labelOf(list[i].toVariant().toString());
+                if (spec.sweepLabels.contains(label))
+                    return fail(QStringLiteral("sweep.values[%1]").arg(i),
+                                QStringLiteral("two values are both called \"%1\"").arg(label));
+                spec.sweepLabels.append(label);
+            }
+        }
+        return true;
+    }
+    // "environment": [{"label": ..., "plugin": ID, "parameters": {...}}, ...]
+    bool environments(const QJsonArray& list, ExperimentSpec& spec) {
+        for (int i = 0; i < list.size(); ++i) {
+            const QString key = QStringLiteral("sweep.values[%1]").arg(i);
+            if (!list[i].isObject())
+                return fail(key, QStringLiteral("expected {\"label\": NAME, \"plugin\": ID, \"parameters\": {...}}, "
+                                                "got ") +
+                                     describe(list[i]));
+            const QJsonObject o = list[i].toObject();
+            if (!onlyKeys(o, {QStringLiteral("label"), QStringLiteral("plugin"), QStringLiteral("parameters")}, key))
+                return false;
+            EnvironmentChoice choice;
+            QJsonObject pluginPart = o;
+            pluginPart.remove(QStringLiteral("label"));
+            if (!plugin(QJsonObject{{key, pluginPart}}, key, choice.plugin, choice.parameters)) return false;
+            if (choice.plugin.isEmpty())
+                return fail(key + QStringLiteral(".plugin"), QStringLiteral("missing (an environment plugin id)"));
+            const QJsonValue label = o.value(QLatin1String("label"));
+            if (!label.isUndefined() && (!label.isString() || label.toString().isEmpty()))
+                return fail(key + QStringLiteral(".label"), QStringLiteral("expected a name, got ") + describe(label));
+            choice.label = label.isString() ? label.toString() : choice.plugin;
+            if (spec.sweepValues.contains(choice.label))
+                return fail(
+                    key + QStringLiteral(".label"),
+                    QStringLiteral("\"%1\" is used twice (give each environment its own \"label\")").arg(choice.label));
+            spec.sweepValues.append(choice.label);
+            spec.sweepEnvironments.push_back(choice);
         }
         return true;
     }
@@ -156,7 +216,27 @@ struct Parser {
 
 QString ExperimentSpec::valueLabel(int index) const {
     if (sweepKey.isEmpty()) return algorithm;
+    if (index < sweepLabels.size()) return sweepLabels[index];
     return sweepValues.value(index).toString();
+}
+
+bool ExperimentSpec::sweepsEnvironment() const {
+    return sweepKey == QLatin1String("environment") || sweepKey.startsWith(QLatin1String("environment."));
+}
+
+QString ExperimentSpec::environmentFor(int index) const {
+    if (sweepKey == QLatin1String("environment") && static_cast<size_t>(index) < sweepEnvironments.size())
+        return sweepEnvironments[index].plugin;
+    return environment;
+}
+
+ParameterSet ExperimentSpec::environmentParametersFor(int index) const {
+    if (sweepKey == QLatin1String("environment") && static_cast<size_t>(index) < sweepEnvironments.size())
+        return sweepEnvironments[index].parameters;
+    ParameterSet p = environmentParameters;
+    if (sweepKey.startsWith(QLatin1String("environment.")))
+        p[sweepKey.mid(int(qstrlen("environment.")))] = sweepValues.value(index);
+    return p;
 }
 
 QString ExperimentSpec::algorithmFor(int index) const {
@@ -165,7 +245,8 @@ QString ExperimentSpec::algorithmFor(int index) const {
 
 ParameterSet ExperimentSpec::algorithmParametersFor(int index) const {
     ParameterSet p = algorithmParameters;
-    if (!sweepKey.isEmpty() && sweepKey != QLatin1String("algorithm")) p[sweepKey] = sweepValues.value(index);
+    if (!sweepKey.isEmpty() && sweepKey != QLatin1String("algorithm") && !sweepsEnvironment())
+        p[sweepKey] = sweepValues.value(index);
     return p;
 }
 
@@ -221,7 +302,18 @@ std::optional<ExperimentSpec> loadExperiment(const QString& path, QString* error
         if (error) *error = path + QStringLiteral(": ") + file.errorString();
         return std::nullopt;
     }
-    return parseExperiment(file.readAll(), error, path);
+    std::optional<ExperimentSpec> spec = parseExperiment(file.readAll(), error, path);
+    if (!spec) return spec;
+    const QDir dir = QFileInfo(path).absoluteDir();
+    resolvePaths(spec->environmentParameters, dir);
+    for (EnvironmentChoice& choice : spec->sweepEnvironments) resolvePaths(choice.parameters, dir);
+    if (spec->sweepKey.startsWith(QLatin1String("environment."))) {
+        ParameterSet values;
+        for (int i = 0; i < spec->sweepValues.size(); ++i) values[QString::number(i)] = spec->sweepValues[i];
+        resolvePaths(values, dir);
+        for (int i = 0; i < spec->sweepValues.size(); ++i) spec->sweepValues[i] = values[QString::number(i)];
+    }
+    return spec;
 }
 
 }  // namespace crawlerlab

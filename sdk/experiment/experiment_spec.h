@@ -18,6 +18,13 @@
 
 namespace crawlerlab {
 
+/** One environment of an "environment" sweep: a plugin with its parameters, shown as `label`. */
+struct EnvironmentChoice {
+    QString label;
+    QString plugin;
+    ParameterSet parameters;
+};
+
 struct ExperimentSpec {
     QString name;
     QString description;
@@ -29,10 +36,16 @@ struct ExperimentSpec {
     long long episodes = 0;              ///< episodes per run (episodic worlds); 0 when `steps` is given
     long long episodeStepLimit = 10000;  ///< an episode is cut off after this many steps
     std::vector<uint32_t> seeds;
-    /// The swept key: an algorithm parameter ("gamma", "epsilon", "alpha", ...) or "algorithm" (plugin ids).
-    /// Empty when nothing is swept: then there is one value, labelled with the algorithm id.
+    /// The swept key: an algorithm parameter ("gamma", "epsilon", "alpha", ...), "algorithm" (plugin ids),
+    /// "environment.KEY" (an environment parameter, e.g. "environment.table") or "environment" (whole
+    /// environments, in sweepEnvironments). Empty when nothing is swept: then there is one value, labelled
+    /// with the algorithm id.
     QString sweepKey;
-    QVariantList sweepValues;
+    QVariantList sweepValues;                          ///< for "environment", the labels of sweepEnvironments
+    std::vector<EnvironmentChoice> sweepEnvironments;  ///< only for an "environment" sweep
+    /// What the results call each value when it is not the value's text (a world file's name without its
+    /// folder and ".world.json"); empty, or one per value.
+    QStringList sweepLabels;
     int window = 50;         ///< steps in the moving average of the reward
     int cycleInterval = 20;  ///< the greedy cycle is measured every this many steps
     QStringList metrics;     ///< what the summary reports (kKnownMetrics); all when the file names none
@@ -45,6 +58,11 @@ struct ExperimentSpec {
     /** The algorithm id and its parameters for value `index` (the swept key set). */
     QString algorithmFor(int index) const;
     ParameterSet algorithmParametersFor(int index) const;
+    /** The environment plugin id and its parameters for value `index`. */
+    QString environmentFor(int index) const;
+    ParameterSet environmentParametersFor(int index) const;
+    /** Whether the sweep changes the environment ("environment" or "environment.KEY") rather than the agent. */
+    bool sweepsEnvironment() const;
 };
 
 /** The summary metrics an experiment file may name in "metrics". */
@@ -57,7 +75,11 @@ extern const QStringList kKnownMetrics;
 std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* error,
                                               const QString& source = QString());
 
-/** Reads and parses `path`; the error starts with the file name. */
+/**
+ * Reads and parses `path`; the error starts with the file name. A relative world file path (a text ending in
+ * ".json") among the environment parameters or the swept environment values is read from the experiment
+ * file's folder when the file is there, so an experiment and the reward tables it uses travel together.
+ */
 std::optional<ExperimentSpec> loadExperiment(const QString& path, QString* error);
 
 }  // namespace crawlerlab

@@ -12,6 +12,7 @@ add_executable(experiment_tests
 target_link_libraries(experiment_tests PRIVATE crawlerlab_charts Qt6::Svg GTest::gtest)
 target_compile_definitions(experiment_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
-add_dependencies(experiment_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)
+add_dependencies(experiment_tests crawlerlab_gridworld crawlerlab_crawler crawlerlab_crawler_table crawlerlab_valueiteration
+                 crawlerlab_qlearning)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

@@ -63,8 +63,8 @@ TEST(ExperimentSpec, ErrorsNameTheKey) {
               "x.experiment.json: sweep.values: expected a list of 1 to 1000 values, got a list");
     EXPECT_EQ(errorOf("[0.5, 0.9]", "[0.5, 0.5]"), "x.experiment.json: sweep.values[1]: 0.5 is listed twice");
     EXPECT_EQ(errorOf("\"parameter\": \"gamma\"", "\"parameter\": 3"),
-              "x.experiment.json: sweep.parameter: expected a parameter name (gamma, epsilon, alpha, ...) or "
-              "\"algorithm\", got 3");
+              "x.experiment.json: sweep.parameter: expected a parameter name (gamma, epsilon, alpha, ...), "
+              "\"algorithm\", \"environment\" or \"environment.KEY\", got 3");
     EXPECT_EQ(errorOf("\"plugin\": \"gridworld\", ", "\"plugin\": \"gridworld\", \"params\": 1, "),
               "x.experiment.json: environment.params: unknown key (expected one of plugin, parameters)");
     EXPECT_EQ(errorOf("\"steps\": 100,", "\"steps\": 100, \"episodes\": 5,"),
@@ -96,12 +96,104 @@ TEST(ExperimentSpec, PluginErrorsNameTheKey) {
 
 TEST(ExperimentSpec, TheShippedFilesLoadAndCheck) {
     ExperimentRunner runner(testing::experimentRegistry());
-    for (const char* name : {"gamma", "epsilon"}) {
+    for (const char* name : {"gamma", "epsilon", "surfaces", "models", "design"}) {
         const ExperimentSpec spec = testing::shippedExperiment(QString::fromLatin1(name));
         QString error;
         EXPECT_TRUE(runner.check(spec, &error)) << name << ": " << error.toStdString();
-        EXPECT_EQ(spec.seeds.size(), 30u) << name;
+        EXPECT_GE(spec.seeds.size(), 20u) << name;
     }
+}
+
+const char* const kTables = R"({
+    "environment": {"plugin": "crawler-table", "parameters": {"table": "flat"}},
+    "algorithm": {"plugin": "valueiteration", "parameters": {"gamma": 0.95}},
+    "steps": 100, "seeds": 2,
+    "sweep": {"parameter": "environment.table", "values": ["flat", "rough", "my/designed.world.json"]}
+})";
+
+TEST(ExperimentSpec, AnEnvironmentParameterSweepSetsTheEnvironmentNotTheAgent) {
+    QString error;
+    const std::optional<ExperimentSpec> spec = parseExperiment(kTables, &error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_TRUE(spec->sweepsEnvironment());
+    EXPECT_EQ(spec->valueCount(), 3);
+    EXPECT_EQ(spec->environmentFor(1), "crawler-table");
+    EXPECT_EQ(spec->environmentParametersFor(1).value("table").toString(), "rough");
+    EXPECT_FALSE(spec->algorithmParametersFor(1).contains("table"));
+    EXPECT_FALSE(spec->algorithmParametersFor(1).contains("environment.table"));
+    EXPECT_DOUBLE_EQ(spec->algorithmParametersFor(1).value("gamma").toDouble(), 0.95);
+    // A world file is called by its name: the results' labels become file names (policies/LABEL-seedS.json).
+    EXPECT_EQ(spec->valueLabel(0), "flat");
+    EXPECT_EQ(spec->valueLabel(2), "designed");
+
+    ExperimentSpec bad = *spec;
+    bad.sweepKey = "environment.tabel";
+    ExperimentRunner runner(testing::experimentRegistry());
+    EXPECT_FALSE(runner.check(bad, &error));
+    EXPECT_EQ(error, "sweep.parameter: the environment crawler-table has no parameter \"tabel\"");
+    EXPECT_FALSE(runner.check(*spec, &error)) << "my/designed.world.json does not exist";
+    EXPECT_TRUE(error.startsWith("sweep.values[2]: ")) << error.toStdString();
+}
+
+TEST(ExperimentSpec, AnEnvironmentSweepComparesPlugins) {
+    const QString text = QString::fromUtf8(kTables).replace(
+        R"("parameter": "environment.table", "values": ["flat", "rough", "my/designed.world.json"])",
+        R"("parameter": "environment", "values": [
+            {"label": "table", "plugin": "crawler-table", "parameters": {"table": "flat"}},
+            {"plugin": "crawler", "parameters": {"surface": "snow"}}])");
+    QString error;
+    const std::optional<ExperimentSpec> spec = parseExperiment(text.toUtf8(), &error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->valueCount(), 2);
+    EXPECT_EQ(spec->valueLabel(0), "table");
+    EXPECT_EQ(spec->valueLabel(1), "crawler");  // the plugin id when no label is given
+    EXPECT_EQ(spec->environmentFor(1), "crawler");
+    EXPECT_EQ(spec->environmentParametersFor(1).value("surface").toString(), "snow");
+    EXPECT_FALSE(spec->environmentParametersFor(1).contains("table"));
+    ExperimentRunner runner(testing::experimentRegistry());
+    EXPECT_TRUE(runner.check(*spec, &error)) << error.toStdString();
+    const ExperimentResults results = testing::runExperiment(*spec, 1);
+    ASSERT_EQ(results.values.size(), 2u);
+    EXPECT_EQ(results.runs[2].rewards.size(), 100u);
+    // Each value is planned on its own environment: flat's 0.4 gait, and the snow crawler's 2.334
+    // (docs/crawler.md, "Learned gaits", at γ 0.9; more at 0.95 is allowed, never less).
+    EXPECT_NEAR(results.values[0].optimalAverage, 0.4, 1e-4);
+    EXPECT_GT(results.values[1].optimalAverage, 2.3);
+
+    ExperimentSpec unknown = *spec;
+    unknown.sweepEnvironments[1].plugin = "nosuch";
+    EXPECT_FALSE(runner.check(unknown, &error));
+    EXPECT_TRUE(error.startsWith("sweep.values[1].plugin: unknown environment \"nosuch\"")) << error.toStdString();
+}
+
+TEST(ExperimentSpec, EnvironmentSweepErrorsNameTheValue) {
+    auto errorOfSweep = [](const QString& sweep) {
+        QString text = QString::fromUtf8(kTables);
+        text.replace(R"({"parameter": "environment.table", "values": ["flat", "rough", "my/designed.world.json"]})",
+                     sweep);
+        QString error;
+        EXPECT_FALSE(parseExperiment(text.toUtf8(), &error).has_value()) << sweep.toStdString();
+        return error;
+    };
+    EXPECT_EQ(errorOfSweep(R"({"parameter": "environment", "values": ["flat"]})"),
+              "sweep.values[0]: expected {\"label\": NAME, \"plugin\": ID, \"parameters\": {...}}, got \"flat\"");
+    EXPECT_EQ(errorOfSweep(R"({"parameter": "environment", "values": [{"parameters": {}}]})"),
+              "sweep.values[0].plugin: missing (an environment plugin id)");
+    EXPECT_EQ(errorOfSweep(R"({"parameter": "environment", "values": [{"plugin": "crawler"}, {"plugin": "crawler"}]})"),
+              "sweep.values[1].label: \"crawler\" is used twice (give each environment its own \"label\")");
+    EXPECT_EQ(errorOfSweep(R"({"parameter": "environment", "values": [{"plugin": "crawler", "surface": "snow"}]})"),
+              "sweep.values[0].surface: unknown key (expected one of label, plugin, parameters)");
+    EXPECT_EQ(errorOfSweep(R"({"parameter": "environment.table", "values": ["a/x.world.json", "b/x.world.json"]})"),
+              "sweep.values[1]: two values are both called \"x\"");
+}
+
+TEST(ExperimentSpec, WorldFilesAreReadFromTheExperimentsFolder) {
+    // design.experiment.json names "slippery-table.world.json", which lies beside it, not in the working folder.
+    const ExperimentSpec spec = testing::shippedExperiment(QStringLiteral("design"));
+    EXPECT_EQ(spec.environmentParametersFor(1).value("table").toString(),
+              QStringLiteral(CRAWLERLAB_SOURCE_DIR "/experiments/slippery-table.world.json"));
+    EXPECT_EQ(spec.environmentParametersFor(0).value("table").toString(), "flat");
+    EXPECT_EQ(spec.valueLabel(1), "slippery-table");
 }
 
 }  // namespace

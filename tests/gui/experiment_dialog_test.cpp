@@ -7,8 +7,10 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QProgressBar>
@@ -108,6 +110,39 @@ TEST_F(GuiTest, ExperimentDialogOpensTheShippedFilesAndRejectsBadValues) {
     EXPECT_FALSE(dialog.spec(&error));
     EXPECT_TRUE(error.contains(QStringLiteral("high")));
     EXPECT_FALSE(dialog.loadFile(QStringLiteral("/nonexistent.experiment.json")));
+}
+
+TEST_F(GuiTest, ExperimentDialogKeepsAFilesEnvironmentSweep) {
+    // The form cannot type whole environments as a comma list: the file's sweep is kept as it is.
+    ExperimentDialog& dialog = *window->experimentDialog();
+    ASSERT_TRUE(dialog.loadFile(QStringLiteral(CRAWLERLAB_SOURCE_DIR "/experiments/models.experiment.json")));
+    QString error;
+    std::optional<ExperimentSpec> spec = dialog.spec(&error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->sweepKey, QStringLiteral("environment"));
+    ASSERT_EQ(spec->sweepEnvironments.size(), 2u);
+    EXPECT_EQ(spec->environmentFor(1), QStringLiteral("crawler"));
+    auto* values = dialog.findChild<QLineEdit*>(QStringLiteral("sweepValues"));
+    ASSERT_TRUE(values);
+    EXPECT_TRUE(values->isReadOnly());
+    EXPECT_EQ(values->text(), QStringLiteral("reward-table, kinematic"));
+    // Choosing γ instead sweeps γ on the file's base environment.
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.9, 0.95"), 2, 100);
+    EXPECT_FALSE(values->isReadOnly());
+    spec = dialog.spec(&error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->sweepKey, QStringLiteral("gamma"));
+    EXPECT_TRUE(spec->sweepEnvironments.empty());
+    EXPECT_FALSE(spec->sweepsEnvironment());
+    EXPECT_EQ(spec->environmentFor(1), QStringLiteral("crawler-table"));
+    // A file without an environment sweep no longer offers it.
+    ASSERT_TRUE(dialog.loadFile(QStringLiteral(CRAWLERLAB_SOURCE_DIR "/experiments/gamma.experiment.json")));
+    for (const QComboBox* box : dialog.findChildren<QComboBox*>())
+        EXPECT_LT(box->findData(QStringLiteral("environment")), 0);
+    spec = dialog.spec(&error);
+    ASSERT_TRUE(spec) << error.toStdString();
+    EXPECT_EQ(spec->sweepKey, QStringLiteral("gamma"));
+    EXPECT_FALSE(values->isReadOnly());
 }
 
 TEST_F(GuiTest, RunMenuOpensTheExperimentDialogAndFileMenuHasTheExports) {
