@@ -10,3 +10,12 @@ add_dependencies(cli_tests crawlerlab-cli)
 target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins")
 add_dependencies(cli_tests crawlerlab_test_good crawlerlab_test_wrong_iid crawlerlab_test_api_mismatch
                  crawlerlab_test_null_factory crawlerlab_test_not_a_plugin)
+
+# The classroom exercises (docs/exercises.md): each runs a shipped experiment file with the real CLI.
+crawlerlab_add_test(cli_exercise_tests
+  SOURCES
+    cli_exercises_test.cpp
+    cli_runner.h
+  LIBS Qt6::Core)
+add_dependencies(cli_exercise_tests crawlerlab-cli crawlerlab_gridworld crawlerlab_crawler crawlerlab_crawler_table
+                 crawlerlab_valueiteration)
