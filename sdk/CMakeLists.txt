@@ -36,6 +36,7 @@ target_sources(crawlerlab_sdk PRIVATE
     plugin/plugin_api.h
     plugin/registry.cpp
     plugin/registry.h
+    plugin/run_stopped.h
     runner/metric_log.cpp
     runner/metric_log.h
     runner/runner.cpp

@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
 crawlerlab_add_plugin(crawlerlab_valueiteration
   SOURCES
+    divergence.cpp
+    divergence.h
     value_iteration_agent.cpp
     value_iteration_agent.h
     exploration_parameters.h

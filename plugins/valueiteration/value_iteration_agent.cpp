@@ -5,7 +5,9 @@
 #include <algorithm>
 
 #include "core/deterministic_model.h"
+#include "divergence.h"
 #include "exploration_parameters.h"
+#include "sdk/plugin/run_stopped.h"
 
 namespace crawlerlab {
 
@@ -142,10 +144,20 @@ void ValueIterationAgent::learn(const Transition& transition) {
         ++steps_;
         if (planner_->stop() == StopReason::None) planner_->step();
         residual_ = planner_->residual();
+        // The planner's own test (core/value_iteration.h): at γ = 1 the residual stops shrinking.
+        if (planner_->stop() == StopReason::Diverging) {
+            const Value* v = planner_->values();
+            throw RunStopped(
+                divergence::message(options_.gamma, std::vector<Value>(v, v + world_.stateCount()), residual_)
+                    .toUtf8()
+                    .constData());
+        }
         return;
     }
     if (!online_ || transition.action < 0 || !inRange(transition.state)) return;
     residual_ = online_->learn(transition.state, transition.action, transition.reward);
+    if (options_.gamma >= 1 && divergence::onlineValuesUnbounded(values_, rewards_, options_.initialReward))
+        throw RunStopped(divergence::message(options_.gamma, values_, residual_).toUtf8().constData());
 }
 
 StepInfo ValueIterationAgent::stepInfo() const {

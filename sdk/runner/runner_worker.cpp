@@ -6,6 +6,7 @@
 #include <chrono>
 #include <exception>
 
+#include "sdk/plugin/run_stopped.h"
 #include "sdk/runner/runner.h"
 
 namespace crawlerlab {
@@ -17,6 +18,8 @@ namespace {
 // rows the worker writes stay in cache; snapshots still go out at most ~30/s.
 const size_t kRowsPerHandOver = 16384;
 }  // namespace
+
+RunStopped::~RunStopped() = default;
 
 void Runner::workerLoop() {
     for (;;) {
@@ -150,6 +153,8 @@ bool Runner::doStep() {
             state_ = result.next;
         }
         return true;
+    } catch (const RunStopped& e) {
+        fail(QString::fromUtf8(e.what()));
     } catch (const std::exception& e) {
         fail(tr("a plugin threw an exception: %1").arg(QString::fromLocal8Bit(e.what())));
     } catch (...) {

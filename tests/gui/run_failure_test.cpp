@@ -4,9 +4,12 @@
 // A student's plugin that throws in the middle of a run: the run stops, the
 // window shows the message and keeps working.
 #include <QAction>
+#include <QDoubleSpinBox>
+#include <limits>
 #include <stdexcept>
 
 #include "app/gui/error_banner.h"
+#include "app/gui/parameter_editor.h"
 #include "app/gui/run_controls.h"
 #include "gui_test_support.h"
 
@@ -41,6 +44,28 @@ private:
     int states_ = 0;
     long long steps_ = 0;
 };
+
+// A student's agent whose values turn NaN after 30 steps (a division by a zero count, say).
+class NaNAgent : public ThrowingAgent {
+public:
+    int act(core::StateId state) override {
+        ++steps_;
+        return core::firstAction(available_(state));
+    }
+    bool reset(const EnvironmentInfo& environment, QString* error) override {
+        available_ = environment.availableActions;
+        return ThrowingAgent::reset(environment, error);  // its snapshot: V = 0 for every state
+    }
+    StepInfo stepInfo() const override {
+        StepInfo info;
+        if (steps_ > 30) info.residual = std::numeric_limits<float>::quiet_NaN();
+        return info;
+    }
+
+private:
+    std::function<core::ActionMask(core::StateId)> available_;
+    long long steps_ = 0;
+};
 }  // namespace
 
 TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
@@ -64,6 +89,54 @@ TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
     settle();
     EXPECT_EQ(runner().snapshot().steps, 1);
     EXPECT_TRUE(runner().snapshot().failure.isEmpty());
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+TEST_F(GuiTest, NaNFromAPluginStopsTheRunAndShowsTheMessage) {
+    QString error;
+    std::unique_ptr<Environment> environment =
+        session->registry().environmentPlugin("gridworld")->create({{"world", "preset:flat"}}, &error);
+    ASSERT_TRUE(environment) << error.toStdString();
+    ASSERT_TRUE(runner().setup(std::move(environment), std::make_unique<NaNAgent>(), {}, &error));
+    window->runControls()->fullSpeedAction()->trigger();
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 10000));
+    EXPECT_EQ(window->errorBanner()->message(),
+              "The run stopped: the agent's values are no longer finite (NaN or infinity) after step 31");
+    settle();
+    EXPECT_EQ(runner().snapshot().steps, 31);
+    EXPECT_TRUE(window->runControls()->fullSpeedAction()->isEnabled());
+}
+
+// The student turns γ up to 1 on the flat surface, as the paper's classroom does with the slider.
+TEST_F(GuiTest, GammaOneOnTheFlatSurfaceStopsTheRunAndSaysTheValuesDiverge) {
+    auto* gamma = qobject_cast<QDoubleSpinBox*>(window->agentEditor()->editorFor("gamma"));
+    ASSERT_NE(gamma, nullptr);
+    gamma->setValue(1.0);
+    window->runControls()->fullSpeedAction()->trigger();
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
+    const QString message = window->errorBanner()->message();
+    EXPECT_TRUE(message.startsWith(QString::fromUtf8(
+        "The run stopped: values diverge: γ = 1 and a cycle with positive reward, so V grows without bound")))
+        << message.toStdString();
+    EXPECT_TRUE(message.endsWith(QString::fromUtf8("choose γ below 1"))) << message.toStdString();
+    settle();
+    EXPECT_FALSE(runner().isRunning());
+}
+
+TEST_F(GuiTest, GammaOneInThePlannerStopsTheRunAndSaysTheValuesDiverge) {
+    SessionChoice choice = session->choice();
+    choice.agentParameters["gamma"] = 1.0;
+    choice.agentParameters["mode"] = "planner";
+    ASSERT_TRUE(window->startWith(choice));
+    window->runControls()->fullSpeedAction()->trigger();
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
+    EXPECT_TRUE(window->errorBanner()->message().contains(QString::fromUtf8("values diverge: γ = 1")))
+        << window->errorBanner()->message().toStdString();
+    settle();
+    EXPECT_LT(runner().snapshot().steps, 200);
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -22,6 +22,7 @@ crawlerlab_add_test(plugin_tests
     plugin_learning_test.cpp
     runner_test.cpp
     value_iteration_modes_test.cpp
+    value_iteration_divergence_test.cpp
     exploration_plugin_test.cpp
     plugin_test_support.h
     agent_on_grid_world.h
