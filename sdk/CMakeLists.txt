@@ -2,6 +2,7 @@
 # The SDK: plugin API and runtime over core/, with Qt Core. Shared, so the
 # application and every plugin use one copy of it.
 add_library(crawlerlab_sdk SHARED
+    atomic_save.cpp
     planning.cpp
     world.cpp
     world_file.cpp

@@ -8,7 +8,8 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
+
+#include "sdk/atomic_save.h"
 
 namespace crawlerlab {
 
@@ -85,14 +86,9 @@ bool saveWorld(const World& world, const QString& path, QString* error) {
                                               "(is the start on a wall, terminal or cliff cell?)"));
         return false;
     }
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        setError(error, path + QStringLiteral(": cannot write: ") + file.errorString());
-        return false;
-    }
-    if (file.write(text) != text.size() || !file.commit()) {
-        setError(error, path + QStringLiteral(": cannot write: ") + file.errorString());
-        file.cancelWriting();
+    QString reason;
+    if (!writeFileAtomically(path, text, &reason)) {
+        setError(error, path + QStringLiteral(": cannot write: ") + reason);
         return false;
     }
     if (error) error->clear();

@@ -6,6 +6,7 @@
 #include "chart_export.h"
 
 #include <QApplication>
+#include <QBuffer>
 #include <QChart>
 #include <QFileInfo>
 #include <QGraphicsScene>
@@ -14,6 +15,8 @@
 #include <QPdfWriter>
 #include <QSvgGenerator>
 #include <functional>
+
+#include "sdk/atomic_save.h"
 
 namespace crawlerlab::charts {
 
@@ -61,13 +64,21 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
         if (error) *error = path + QStringLiteral(": ") + why;
         return false;
     };
+    // Painted into memory first, so that a full disk cannot leave half a picture in place of the old one.
+    auto save = [&](const QByteArray& data) {
+        QString reason;
+        return writeFileAtomically(path, data, &reason) || fail(reason);
+    };
     if (suffix == QLatin1String("png")) {
-        if (!renderChart(chart, size).save(path, "PNG")) return fail(tr("cannot write the PNG"));
-        return true;
+        QBuffer png;
+        png.open(QIODevice::WriteOnly);
+        if (!renderChart(chart, size).save(&png, "PNG")) return fail(tr("cannot encode the PNG"));
+        return save(png.data());
     }
     if (suffix == QLatin1String("svg")) {
         QSvgGenerator svg;
-        svg.setFileName(path);
+        QBuffer text;
+        svg.setOutputDevice(&text);
         svg.setSize(size);
         svg.setViewBox(QRect(QPoint(0, 0), size));
         svg.setTitle(chart->title());
@@ -77,11 +88,13 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
             scene.render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), scene.sceneRect());
             painter.end();
         });
-        if (!QFileInfo(path).isFile() || QFileInfo(path).size() == 0) return fail(tr("cannot write the SVG"));
-        return true;
+        if (text.data().isEmpty()) return fail(tr("cannot paint the SVG"));
+        return save(text.data());
     }
     if (suffix == QLatin1String("pdf")) {
-        QPdfWriter pdf(path);
+        QBuffer bytes;
+        bytes.open(QIODevice::WriteOnly);
+        QPdfWriter pdf(&bytes);
         // One page the chart's size, in points, so the PDF is the same picture as the SVG.
         pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
@@ -94,8 +107,8 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
             scene.render(&painter, QRectF(painter.viewport()), scene.sceneRect());
             painted = painter.end();
         });
-        if (!painted) return fail(tr("cannot write the PDF"));
-        return true;
+        if (!painted) return fail(tr("cannot paint the PDF"));
+        return save(bytes.data());
     }
     return fail(tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
 }

@@ -6,12 +6,12 @@
 // row per step.
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QTextStream>
 
 #include "arguments.h"
 #include "commands.h"
 #include "plugin_setup.h"
+#include "sdk/atomic_save.h"
 #include "sdk/runner/runner.h"
 #include "world_text.h"
 
@@ -34,16 +34,15 @@ QString progressLine(const RunSnapshot& s, const World& world) {
 }
 
 void writeCsv(const QString& path, const MetricLog& log, const World& world) {
-    QSaveFile csv(path);
-    if (!csv.open(QIODevice::WriteOnly | QIODevice::Text))
-        throw UsageError(QString("--csv %1: %2").arg(path, csv.errorString()));
-    QTextStream out(&csv);
+    QByteArray text;
+    QTextStream out(&text, QIODevice::WriteOnly);
     out << "step,row,col,action,reward,cumulative_reward,moving_average\n";
     for (const StepMetrics& m : log.stepRows())
         out << m.step << ',' << m.state / world.cols << ',' << m.state % world.cols << ',' << actionName(m.action)
             << ',' << m.reward << ',' << m.cumulative << ',' << m.movingAverage << '\n';
     out.flush();
-    if (!csv.commit()) throw UsageError(QString("--csv %1: %2").arg(path, csv.errorString()));
+    QString reason;
+    if (!writeFileAtomically(path, text, &reason)) throw UsageError(QString("--csv %1: %2").arg(path, reason));
 }
 }  // namespace
 

@@ -4,17 +4,18 @@
 // `render`: value iteration solves a crawler environment's model, the robot follows the greedy gait from
 // the start, and the painter draws every step as interpolated PNG frames (and optionally a contact sheet
 // of one round of the cycle), headless.
+#include <QBuffer>
 #include <QDir>
 #include <QGuiApplication>
 #include <QImage>
 #include <QPainter>
-#include <QSaveFile>
 #include <QTextStream>
 #include <memory>
 
 #include "arguments.h"
 #include "commands.h"
 #include "plugin_setup.h"
+#include "sdk/atomic_save.h"
 #include "sdk/painting/crawler_painter.h"
 #include "sdk/planning.h"
 #include "world_text.h"
@@ -46,7 +47,12 @@ QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString&
 }
 
 void savePng(const QImage& image, const QString& path) {
-    if (!image.save(path, "PNG")) throw UsageError(QString("cannot write %1").arg(path));
+    QBuffer png;
+    png.open(QIODevice::WriteOnly);
+    if (!image.save(&png, "PNG")) throw UsageError(QString("cannot encode %1").arg(path));
+    QString reason;
+    if (!writeFileAtomically(path, png.data(), &reason))
+        throw UsageError(QString("cannot write %1: %2").arg(path, reason));
 }
 
 // One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).
@@ -78,10 +84,8 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
     if (!QDir().mkpath(dir)) throw UsageError(QString("--frames: cannot create %1").arg(dir));
-    QSaveFile manifest(QDir(dir).filePath("frames.csv"));
-    if (!manifest.open(QIODevice::WriteOnly | QIODevice::Text))
-        throw UsageError(QString("--frames: %1").arg(manifest.errorString()));
-    QTextStream csv(&manifest);
+    QByteArray manifest;
+    QTextStream csv(&manifest, QIODevice::WriteOnly);
     csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
     StateId s = environment.reset();
     double bodyX = 0;
@@ -107,7 +111,9 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
         s = environment.step(s, action).next;
     }
     csv.flush();
-    if (!manifest.commit()) throw UsageError(QString("--frames: %1").arg(manifest.errorString()));
+    QString reason;
+    if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
+        throw UsageError(QString("--frames: %1: %2").arg(QDir(dir).filePath("frames.csv"), reason));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
 }  // namespace

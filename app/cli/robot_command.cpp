@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "plugins/crawler_robot/link/robot_link.h"
 #include "plugins/crawler_robot/link/serial_transport.h"
+#include "sdk/atomic_save.h"
 
 namespace crawlerlab::cli {
 
@@ -184,9 +185,9 @@ int run(RobotLink& link, const Arguments& a) {
         const std::vector<uint8_t> v = link.readTable(proto::TableId::Values);
         const QJsonObject tables = tablesJson(h, r, v);
         if (a.has("out")) {
-            QFile file(a.text("out"));
-            if (!file.open(QIODevice::WriteOnly)) throw UsageError(QString("cannot write %1").arg(a.text("out")));
-            file.write(QJsonDocument(tables).toJson());
+            QString reason;
+            if (!writeFileAtomically(a.text("out"), QJsonDocument(tables).toJson(), &reason))
+                throw UsageError(QString("cannot write %1: %2").arg(a.text("out"), reason));
         }
         report(json, tables, tablesText(h, r, v), link);
     } else if (command == "put") {

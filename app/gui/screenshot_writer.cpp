@@ -3,6 +3,7 @@
 #include "app/gui/screenshot_writer.h"
 
 #include <QApplication>
+#include <QBuffer>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QPixmap>
@@ -14,6 +15,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/robot_view.h"
 #include "app/gui/value_table_view.h"
+#include "sdk/atomic_save.h"
 
 namespace crawlerlab::gui {
 
@@ -73,8 +75,12 @@ void ScreenshotWriter::runSteps(long long steps) {
 
 bool ScreenshotWriter::save(QWidget& widget, const QString& path, QString* error) {
     QApplication::processEvents();
-    if (!widget.grab().save(path, "PNG")) {
+    QBuffer png;
+    png.open(QIODevice::WriteOnly);
+    QString reason;
+    if (!widget.grab().save(&png, "PNG") || !writeFileAtomically(path, png.data(), &reason)) {
         if (error) *error = QApplication::translate("ScreenshotWriter", "cannot write %1").arg(path);
+        if (error && !reason.isEmpty()) *error += QStringLiteral(": ") + reason;
         return false;
     }
     written_.append(path);

@@ -7,9 +7,9 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <cmath>
 
+#include "sdk/atomic_save.h"
 #include "sdk/world_file.h"
 
 namespace crawlerlab::gui {
@@ -146,9 +146,9 @@ std::optional<SessionFile> loadSession(const QString& path, QString* error) {
 }
 
 bool saveSession(const SessionFile& session, const QString& path, QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(sessionToJson(session)) < 0 || !file.commit()) {
-        if (error) *error = tr("%1: cannot write (%2)").arg(path, file.errorString());
+    QString reason;
+    if (!writeFileAtomically(path, sessionToJson(session), &reason)) {
+        if (error) *error = tr("%1: cannot write (%2)").arg(path, reason);
         return false;
     }
     return true;

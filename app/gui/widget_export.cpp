@@ -2,18 +2,19 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/widget_export.h"
 
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QImage>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QTextStream>
 #include <QWidget>
 #include <algorithm>
 
+#include "sdk/atomic_save.h"
 #include "sdk/runner/metric_log.h"
 
 namespace crawlerlab::gui {
@@ -39,6 +40,11 @@ void paint(QWidget& widget, QPaintDevice& device, bool scaleToDevice) {
     }
     widget.render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
 }
+bool save(const QByteArray& bytes, const QString& path, QString* error) {
+    QString reason;
+    return writeFileAtomically(path, bytes, &reason) || fail(error, path, reason);
+}
+
 }  // namespace
 
 bool exportWidget(QWidget& widget, const QString& path, QString* error) {
@@ -49,51 +55,55 @@ bool exportWidget(QWidget& widget, const QString& path, QString* error) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         image.fill(Qt::white);
         paint(widget, image, false);
-        return image.save(path, "PNG") || fail(error, path, tr("cannot write the PNG"));
+        QBuffer png;
+        png.open(QIODevice::WriteOnly);
+        if (!image.save(&png, "PNG")) return fail(error, path, tr("cannot encode the PNG"));
+        return save(png.data(), path, error);
     }
     if (suffix == QLatin1String("svg")) {
         QSvgGenerator svg;
-        svg.setFileName(path);
+        QBuffer text;
+        svg.setOutputDevice(&text);
         svg.setSize(size);
         svg.setViewBox(QRect(QPoint(0, 0), size));
         paint(widget, svg, false);
-        const QFileInfo written(path);
-        return (written.isFile() && written.size() > 0) || fail(error, path, tr("cannot write the SVG"));
+        if (text.data().isEmpty()) return fail(error, path, tr("cannot paint the SVG"));
+        return save(text.data(), path, error);
     }
     if (suffix == QLatin1String("pdf")) {
-        QPdfWriter pdf(path);
+        QBuffer bytes;
+        bytes.open(QIODevice::WriteOnly);
+        QPdfWriter pdf(&bytes);
         // One page the widget's size in points: the same picture as the SVG.
         pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
         pdf.setResolution(72);
         paint(widget, pdf, true);
-        const QFileInfo written(path);
-        return (written.isFile() && written.size() > 0) || fail(error, path, tr("cannot write the PDF"));
+        if (bytes.data().isEmpty()) return fail(error, path, tr("cannot paint the PDF"));
+        return save(bytes.data(), path, error);
     }
     return fail(error, path, tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
 }
 
 bool writeStepLogCsv(const MetricLog& log, const QString& path, QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) return fail(error, path, file.errorString());
-    QTextStream out(&file);
+    QByteArray text;
+    QTextStream out(&text, QIODevice::WriteOnly);
     out << "step,state,action,reward,cumulative,moving_average,epsilon,residual\n";
     for (const StepMetrics& r : log.stepRows())
         out << r.step << ',' << r.state << ',' << r.action << ',' << r.reward << ',' << r.cumulative << ','
             << r.movingAverage << ',' << r.epsilon << ',' << r.residual << '\n';
     out.flush();
-    return file.commit() || fail(error, path, file.errorString());
+    return save(text, path, error);
 }
 
 bool writeEpisodeLogCsv(const MetricLog& log, const QString& path, QString* error) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) return fail(error, path, file.errorString());
-    QTextStream out(&file);
+    QByteArray text;
+    QTextStream out(&text, QIODevice::WriteOnly);
     out << "episode,end_step,length,return\n";
     for (const EpisodeMetrics& e : log.episodes())
         out << e.episode << ',' << e.endStep << ',' << e.length << ',' << e.episodeReturn << '\n';
     out.flush();
-    return file.commit() || fail(error, path, file.errorString());
+    return save(text, path, error);
 }
 
 }  // namespace crawlerlab::gui

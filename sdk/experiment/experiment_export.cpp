@@ -2,29 +2,27 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "sdk/experiment/experiment_export.h"
 
+#include <QIODevice>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 #include <QTextStream>
 
+#include "sdk/atomic_save.h"
 #include "sdk/planning.h"
 
 namespace crawlerlab {
 
 namespace {
 
-// Writes through QSaveFile, so a failed export never leaves half a file behind.
+// Written into memory first and then atomically (sdk/atomic_save.h): a failed export never leaves half a file.
 bool writeFile(const QString& path, QString* error, const std::function<void(QTextStream&)>& body) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        if (error) *error = path + QStringLiteral(": ") + file.errorString();
-        return false;
-    }
-    QTextStream out(&file);
+    QByteArray text;
+    QTextStream out(&text, QIODevice::WriteOnly);
     body(out);
     out.flush();
-    if (!file.commit()) {
-        if (error) *error = path + QStringLiteral(": ") + file.errorString();
+    QString reason;
+    if (!writeFileAtomically(path, text, &reason)) {
+        if (error) *error = path + QStringLiteral(": ") + reason;
         return false;
     }
     return true;

@@ -5,6 +5,7 @@ crawlerlab_add_test(sdk_world_tests
     world_parse_errors_test.cpp
     world_robustness_test.cpp
     world_save_test.cpp
+    atomic_save_test.cpp
     world_presets_test.cpp
     world_oracle_paper_test.cpp
     world_oracle_books_test.cpp

@@ -3,16 +3,13 @@
 //
 // worldToJson() and saveWorld(): every preset survives a round trip, and a
 // failed save leaves the old file as it was.
-#include <linux/capability.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <cstdio>
 #include <limits>
 
+#include "tests/support/file_faults.h"
 #include "world_test_support.h"
 
 namespace crawlerlab {
@@ -80,19 +77,6 @@ TEST(WorldFileSave, SaveIntoMissingDirectoryFailsWithAMessage) {
     EXPECT_TRUE(error.startsWith(path + QStringLiteral(": cannot write: "))) << error.toStdString();
 }
 
-// Root ignores directory permissions; drop that privilege so the test means the same for everyone.
-bool dropFileOverridePrivileges() {
-    if (geteuid() != 0) return true;
-    __user_cap_header_struct header = {_LINUX_CAPABILITY_VERSION_3, 0};
-    __user_cap_data_struct data[2] = {};
-    if (syscall(SYS_capget, &header, data) != 0) return false;
-    for (int cap : {CAP_DAC_OVERRIDE, CAP_DAC_READ_SEARCH, CAP_FOWNER}) {
-        data[cap / 32].effective &= ~(1u << (cap % 32));
-        data[cap / 32].permitted &= ~(1u << (cap % 32));
-    }
-    return syscall(SYS_capset, &header, data) == 0;
-}
-
 TEST(WorldFileSave, SaveIntoReadOnlyDirectoryFailsAndKeepsTheOldFile) {
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
@@ -103,7 +87,7 @@ TEST(WorldFileSave, SaveIntoReadOnlyDirectoryFailsAndKeepsTheOldFile) {
     // In a child process, so that giving up privileges does not affect the other tests.
     EXPECT_EXIT(
         {
-            if (!dropFileOverridePrivileges()) _exit(3);
+            if (!testing::dropFileOverridePrivileges()) _exit(3);
             QString message;
             const bool saved = saveWorld(testing::preset("rough"), path, &message);
             fprintf(stderr, "%s\n", qPrintable(message));
@@ -114,6 +98,30 @@ TEST(WorldFileSave, SaveIntoReadOnlyDirectoryFailsAndKeepsTheOldFile) {
     const std::optional<World> still = loadWorld(path, &error);
     ASSERT_TRUE(still.has_value()) << error.toStdString();
     EXPECT_TRUE(*still == testing::preset("flat")) << "the old file is intact";
+}
+
+// A full disk: the world's text is a few kilobytes, the disk takes 64 bytes of it.
+TEST(WorldFileSave, SaveOntoAFullDiskFailsSaysWhyAndKeepsTheOldFile) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("old.world.json"));
+    QString error;
+    ASSERT_TRUE(saveWorld(testing::preset("flat"), path, &error)) << error.toStdString();
+    ASSERT_GT(worldToJson(testing::preset("rough")).size(), 64);
+    EXPECT_EXIT(
+        {
+            if (!testing::simulateFullDiskAfter(64)) _exit(3);
+            QString message;
+            const bool saved = saveWorld(testing::preset("rough"), path, &message);
+            testing::endFullDisk();
+            fprintf(stderr, "%s\n", qPrintable(message));
+            _exit(saved ? 1 : 0);
+        },
+        ::testing::ExitedWithCode(0), "old.world.json: cannot write: File too large");
+    const std::optional<World> still = loadWorld(path, &error);
+    ASSERT_TRUE(still.has_value()) << error.toStdString();
+    EXPECT_TRUE(*still == testing::preset("flat")) << "the old file is intact";
+    EXPECT_EQ(testing::filesIn(dir.path()), QStringList{QStringLiteral("old.world.json")}) << "no temporary file left";
 }
 
 }  // namespace

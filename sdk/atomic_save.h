@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Every file CrawlerLab writes (worlds, sessions, exports, charts, CLI output)
+// goes through writeFileAtomically(): the new content in a temporary file next
+// to the old one, renamed over it only once every byte is on disk.
+#include <QByteArray>
+#include <QString>
+
+#include "sdk/sdk_export.h"
+
+namespace crawlerlab {
+
+/**
+ * Writes `data` to `path` atomically. On failure the old file (if any) is left
+ * exactly as it was, no temporary file remains, and `reason` gets the system's
+ * words for what went wrong ("No space left on device", "File too large",
+ * "Permission denied"); `reason` is cleared on success.
+ */
+CRAWLERLAB_SDK_EXPORT bool writeFileAtomically(const QString& path, const QByteArray& data, QString* reason);
+
+}  // namespace crawlerlab

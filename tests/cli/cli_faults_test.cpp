@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// crawlerlab-cli when things go wrong outside the program: a full disk under
+// its output files (the old file stays, stderr says why, exit code 2), and a
+// learning run whose values diverge at γ = 1.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+
+#include <QFile>
+#include <QProcess>
+#include <QTemporaryDir>
+
+#include "cli_runner.h"
+
+namespace crawlerlab::testing {
+namespace {
+
+// crawlerlab-cli on a disk that is full after 1 KB of any file (RLIMIT_FSIZE; SIGXFSZ ignored, so the write fails
+// with EFBIG instead of killing the program); set in the child between fork and exec.
+CliResult runCliOnAFullDisk(const QStringList& args) {
+    QProcess p;
+    p.setChildProcessModifier([] {
+        signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit = {1024, 1024};
+        setrlimit(RLIMIT_FSIZE, &limit);
+    });
+    p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"), args);
+    p.waitForFinished(120000);
+    CliResult r;
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+QByteArray contentOf(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+TEST(CliFaults, ACsvOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("run.csv");
+    ASSERT_EQ(runCli({"learn", "preset:flat", "--steps", "10", "--csv", path, "--quiet"}).exitCode, 0);
+    const QByteArray old = contentOf(path);
+    ASSERT_LT(old.size(), 1024);
+    // 250 steps are about 6 KB of CSV.
+    const auto r = runCliOnAFullDisk({"learn", "preset:flat", "--steps", "250", "--csv", path, "--quiet"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QString("--csv %1: File too large").arg(path))) << r.err.toStdString();
+    EXPECT_EQ(contentOf(path), old);
+}
+
+TEST(CliFaults, AWorldOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("table.world.json");
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("{\"old\": true}\n");
+    file.close();
+    const auto r = runCliOnAFullDisk({"tabulate", "crawler:snow", "--out", path});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QString("%1: cannot write: File too large").arg(path))) << r.err.toStdString();
+    EXPECT_EQ(contentOf(path), QByteArray("{\"old\": true}\n"));
+}
+
+TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
+    const auto r = runCli(
+        {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1", "--steps", "100000", "--quiet"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(
+        r.err.contains(QString::fromUtf8("the run stopped: values diverge: γ = 1 and a cycle with positive "
+                                         "reward")))
+        << r.err.toStdString();
+}
+
+}  // namespace
+}  // namespace crawlerlab::testing

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// writeFileAtomically(), which every save goes through: a full disk or a
+// read-only folder leaves the old file as it was and says why. Plain QSaveFile
+// with write() and commit() fails the small-file case on Qt 6.4.2: commit()
+// returns true and leaves the first 100 bytes in place of the old file.
+#include "sdk/atomic_save.h"
+
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <cstdio>
+
+#include "tests/support/file_faults.h"
+
+namespace crawlerlab {
+namespace {
+
+QByteArray contentOf(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray("(unreadable)");
+}
+
+// Bytes that are not all alike, so that a misplaced chunk would show.
+QByteArray pattern(int size) {
+    QByteArray bytes(size, '\0');
+    for (int i = 0; i < size; ++i) bytes[i] = static_cast<char>('a' + (i * 7919LL) % 26);
+    return bytes;
+}
+
+TEST(AtomicSave, WritesEveryByteAndReplacesTheOldFile) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("out.bin"));
+    QString reason = QStringLiteral("stale");
+    ASSERT_TRUE(writeFileAtomically(path, "old\n", &reason));
+    EXPECT_TRUE(reason.isEmpty());
+    const QByteArray big = pattern(1 << 20);
+    ASSERT_TRUE(writeFileAtomically(path, big, &reason)) << reason.toStdString();
+    EXPECT_EQ(contentOf(path), big);
+    EXPECT_EQ(testing::filesIn(dir.path()), QStringList{QStringLiteral("out.bin")});
+}
+
+// `size` bytes onto a disk that takes `room`; the child exits 0 if the save failed with "File too large".
+void expectFullDiskKeepsTheOldFile(int size, rlim_t room) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("out.bin"));
+    ASSERT_TRUE(writeFileAtomically(path, "old\n", nullptr));
+    EXPECT_EXIT(
+        {
+            if (!testing::simulateFullDiskAfter(room)) _exit(3);
+            QString reason;
+            const bool saved = writeFileAtomically(path, pattern(size), &reason);
+            testing::endFullDisk();
+            fprintf(stderr, "reason: %s\n", qPrintable(reason));
+            _exit(saved ? 1 : 0);
+        },
+        ::testing::ExitedWithCode(0), "reason: File too large");
+    EXPECT_EQ(contentOf(path), QByteArray("old\n"));
+    EXPECT_EQ(testing::filesIn(dir.path()), QStringList{QStringLiteral("out.bin")}) << "no temporary file left";
+}
+
+TEST(AtomicSave, ASmallFileOnAFullDiskKeepsTheOldOneAndSaysWhy) {
+    expectFullDiskKeepsTheOldFile(1000, 100);  // below QFileDevice's 16 KB buffer: the error comes at the flush
+}
+
+TEST(AtomicSave, ALargeFileOnAFullDiskKeepsTheOldOneAndSaysWhy) {
+    expectFullDiskKeepsTheOldFile(1 << 20, 64 * 1024);  // past the buffer: a short write with no error
+}
+
+TEST(AtomicSave, AReadOnlyFolderKeepsTheOldFileAndSaysWhy) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("out.bin"));
+    ASSERT_TRUE(writeFileAtomically(path, "old\n", nullptr));
+    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner);
+    EXPECT_EXIT(
+        {
+            if (!testing::dropFileOverridePrivileges()) _exit(3);
+            QString reason;
+            const bool saved = writeFileAtomically(path, "new\n", &reason);
+            fprintf(stderr, "reason: %s\n", qPrintable(reason));
+            _exit(saved ? 1 : 0);
+        },
+        ::testing::ExitedWithCode(0), "reason: .*Permission denied");
+    QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    EXPECT_EQ(contentOf(path), QByteArray("old\n"));
+}
+
+}  // namespace
+}  // namespace crawlerlab
