@@ -12,6 +12,7 @@ add_library(crawlerlab_gui STATIC
     main_window_docks.cpp
     main_window_files.cpp
     main_window_menus.cpp
+    main_window_recovery.cpp
     main_window_reports.cpp
     parameter_editor.cpp
     robot_monitor.cpp
@@ -25,6 +26,7 @@ add_library(crawlerlab_gui STATIC
     value_table_painting.cpp
     value_table_view.cpp
     widget_export.cpp
+    world_autosave.cpp
     world_chooser.cpp
     world_document.cpp
     world_edit_command.cpp

@@ -5,6 +5,7 @@
 // classroom demo, the simulated crawler on the flat surface with value
 // iteration, ready to press Run.
 #include <QApplication>
+#include <QTimer>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,5 +41,7 @@ int main(int argc, char** argv) {
     }
     window.resize(1280, 800);
     window.show();
+    // Edits autosaved by a session that crashed: asked once the window is up.
+    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     return QApplication::exec();
 }

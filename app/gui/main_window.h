@@ -27,6 +27,7 @@ class RobotView;
 class RunControls;
 class ValueTableView;
 class WorldChooser;
+class WorldAutosave;
 class WorldDocument;
 class WorldEditorPanel;
 struct SessionFile;
@@ -105,6 +106,15 @@ public:
     /** The session as it would be saved now. */
     SessionFile currentSession() const;
 
+    /** Autosave of unsaved world edits (app/gui/world_autosave.h). */
+    WorldAutosave* autosave() const { return autosave_; }
+    enum class RecoveryChoice { Ask, Recover, Discard };
+    /**
+     * If a session that did not close normally left an autosave, asks whether to recover it (or takes
+     * `choice`, for tests). Recovered, the world opens with its original file as unsaved edits; true then.
+     */
+    bool offerRecovery(RecoveryChoice choice = RecoveryChoice::Ask);
+
 public slots:
     void nextStep();
     void runTimed();
@@ -152,6 +162,7 @@ private:
     RunControls* runControls_ = nullptr;
     QAction* showQAction_ = nullptr;
     WorldDocument* document_ = nullptr;
+    WorldAutosave* autosave_ = nullptr;
     WorldEditorPanel* editorPanel_ = nullptr;
     RobotView* robotView_ = nullptr;
     QDockWidget* editorDock_ = nullptr;

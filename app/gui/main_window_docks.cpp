@@ -10,6 +10,7 @@
 #include "app/gui/robot_panel.h"
 #include "app/gui/robot_view.h"
 #include "app/gui/value_table_view.h"
+#include "app/gui/world_autosave.h"
 #include "app/gui/world_document.h"
 #include "app/gui/world_editor_panel.h"
 
@@ -50,6 +51,14 @@ void MainWindow::buildDocks() {
     connect(document_, &WorldDocument::edited, this, &MainWindow::onWorldEdited);
     connect(document_, &WorldDocument::modifiedChanged, this, &MainWindow::updateTitle);
     connect(editorPanel_, &WorldEditorPanel::errorOccurred, this, &MainWindow::showError);
+    autosave_ = new WorldAutosave(
+        *document_,
+        [this] {
+            return AutosaveOrigin{session_.choice().environmentId,
+                                  session_.choice().environmentParameters.value(worldKey()).toString()};
+        },
+        this);
+    connect(autosave_, &WorldAutosave::failed, this, [this](const QString& text) { statusBar()->showMessage(text); });
 }
 
 QString MainWindow::worldKey() const {

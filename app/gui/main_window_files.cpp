@@ -15,6 +15,7 @@
 #include "app/gui/error_banner.h"
 #include "app/gui/main_window.h"
 #include "app/gui/session_file.h"
+#include "app/gui/world_autosave.h"
 #include "app/gui/world_chooser.h"
 #include "app/gui/world_document.h"
 
@@ -159,10 +160,13 @@ bool MainWindow::openSession(const QString& path) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (maybeKeepEdits())
+    if (maybeKeepEdits()) {
+        // A normal close: nothing is left to recover (the edits were saved or given up).
+        autosave_->remove();
         event->accept();
-    else
+    } else {
         event->ignore();
+    }
 }
 
 }  // namespace crawlerlab::gui

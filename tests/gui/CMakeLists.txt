@@ -15,6 +15,7 @@ add_executable(gui_tests
     screenshot_test.cpp
     world_editor_test.cpp
     world_files_test.cpp
+    autosave_test.cpp
     save_failure_test.cpp
     session_file_test.cpp
     robot_view_test.cpp

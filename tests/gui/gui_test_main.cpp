@@ -7,11 +7,19 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QStandardPaths>
 #include <cstdlib>
+
+#include "gui_test_support.h"
 
 int main(int argc, char** argv) {
     if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
     QApplication application(argc, argv);
+    // Autosaves of the test windows go to ~/.qttest, never into the user's own folder.
+    QStandardPaths::setTestModeEnabled(true);
+    // The crashing session of autosave_test.cpp: this binary started again, killed by the test.
+    if (const char* folder = std::getenv("CRAWLERLAB_TEST_EDIT_UNTIL_KILLED"))
+        return crawlerlab::gui::testing::editUntilKilled(QString::fromLocal8Bit(folder));
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

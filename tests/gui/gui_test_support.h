@@ -64,4 +64,10 @@ protected:
     std::unique_ptr<MainWindow> window;
 };
 
+/**
+ * The crashing session of the autosave test, run in a process of its own (autosave_test.cpp): edits the
+ * world file `folder`/crashed.world.json, autosaves into `folder`/autosave, and waits to be killed.
+ */
+int editUntilKilled(const QString& folder);
+
 }  // namespace crawlerlab::gui::testing
