@@ -2,6 +2,7 @@
 # The SDK: plugin API and runtime over core/, with Qt Core. Shared, so the
 # application and every plugin use one copy of it.
 add_library(crawlerlab_sdk SHARED
+    atomic_save.cpp
     planning.cpp
     world.cpp
     world_file.cpp
@@ -36,6 +37,7 @@ target_sources(crawlerlab_sdk PRIVATE
     plugin/plugin_api.h
     plugin/registry.cpp
     plugin/registry.h
+    plugin/run_stopped.h
     runner/metric_log.cpp
     runner/metric_log.h
     runner/runner.cpp
