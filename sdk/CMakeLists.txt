@@ -45,6 +45,23 @@ target_sources(crawlerlab_sdk PRIVATE
     painting/crawler_painter.cpp
     painting/crawler_painter.h)
 
+# The translations (translations/*.ts, docs/user-guide.md "Translating CrawlerLab"): compiled by lrelease at
+# build time and embedded under :/crawlerlab/i18n, so the GUI, the CLI and the plugins find them installed or not.
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+target_sources(crawlerlab_sdk PRIVATE translation.cpp translation.h)
+file(GLOB ts_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/crawlerlab_*.ts)
+qt_add_lrelease(crawlerlab_sdk TS_FILES ${ts_files} QM_FILES_OUTPUT_VARIABLE qm_files)
+qt_add_resources(crawlerlab_sdk crawlerlab_translations PREFIX /crawlerlab/i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+                 FILES ${qm_files})
+# `cmake --build build --target crawlerlab_lupdate` refreshes the .ts files from the sources; the test
+# translations.GermanIsComplete runs the same lupdate on a copy. -I: lupdate must read the headers to see
+# that MainWindow is crawlerlab::gui::MainWindow, the context tr() uses at run time.
+set(CRAWLERLAB_LUPDATE_ARGS -I ${PROJECT_SOURCE_DIR} -locations relative -no-obsolete
+    ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/sdk ${PROJECT_SOURCE_DIR}/plugins
+    CACHE INTERNAL "lupdate's options and inputs")
+add_custom_target(crawlerlab_lupdate COMMAND Qt6::lupdate ${CRAWLERLAB_LUPDATE_ARGS} -ts ${ts_files}
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} VERBATIM)
+
 # Installed for out-of-tree plugins (docs/plugin-tutorial.md): the library in the CrawlerLabTargets export
 # set, the headers of sdk/, sdk/plugin/ and sdk/runner/ under include/crawlerlab/sdk, so that
 # `#include "sdk/plugin/agent.h"` reads the same in and out of the tree. The headers need C++17.

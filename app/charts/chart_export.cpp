@@ -19,9 +19,10 @@ namespace crawlerlab::charts {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("crawlerlab::charts", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::charts").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(crawlerlab::charts)
+};
 
 // Lays the chart out at `size` in a scene, paints it with `paint`, and gives the chart back to its owner.
 void withScene(QChart* chart, const QSize& size, const std::function<void(QGraphicsScene&)>& paint) {
@@ -62,7 +63,7 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
         return false;
     };
     if (suffix == QLatin1String("png")) {
-        if (!renderChart(chart, size).save(path, "PNG")) return fail(tr("cannot write the PNG"));
+        if (!renderChart(chart, size).save(path, "PNG")) return fail(Text::tr("cannot write the PNG"));
         return true;
     }
     if (suffix == QLatin1String("svg")) {
@@ -77,7 +78,7 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
             scene.render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), scene.sceneRect());
             painter.end();
         });
-        if (!QFileInfo(path).isFile() || QFileInfo(path).size() == 0) return fail(tr("cannot write the SVG"));
+        if (!QFileInfo(path).isFile() || QFileInfo(path).size() == 0) return fail(Text::tr("cannot write the SVG"));
         return true;
     }
     if (suffix == QLatin1String("pdf")) {
@@ -94,10 +95,10 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
             scene.render(&painter, QRectF(painter.viewport()), scene.sceneRect());
             painted = painter.end();
         });
-        if (!painted) return fail(tr("cannot write the PDF"));
+        if (!painted) return fail(Text::tr("cannot write the PDF"));
         return true;
     }
-    return fail(tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+    return fail(Text::tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
 }
 
 }  // namespace crawlerlab::charts

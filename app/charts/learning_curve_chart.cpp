@@ -14,9 +14,10 @@ namespace crawlerlab::charts {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("crawlerlab::charts", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::charts").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(crawlerlab::charts)
+};
 
 // Colour-blind-safe (Okabe-Ito), then a few more: a sweep rarely has more than eight values.
 const QColor kPalette[] = {QColor(0, 114, 178),  QColor(213, 94, 0),   QColor(0, 158, 115), QColor(204, 121, 167),
@@ -43,14 +44,14 @@ QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int ma
     const ExperimentSpec& spec = results.spec;
     chart->setTitle(
         curve == Curve::MovingAverage
-            ? tr("Reward per step (moving average of %1), mean and 95 % band over %2 seeds")
+            ? Text::tr("Reward per step (moving average of %1), mean and 95 % band over %2 seeds")
                   .arg(spec.window)
                   .arg(spec.seeds.size())
-            : tr("Average reward of the greedy gait, mean and 95 % band over %1 seeds").arg(spec.seeds.size()));
+            : Text::tr("Average reward of the greedy gait, mean and 95 % band over %1 seeds").arg(spec.seeds.size()));
     auto* x = new QValueAxis(chart);
     auto* y = new QValueAxis(chart);
-    x->setTitleText(tr("step"));
-    y->setTitleText(curve == Curve::MovingAverage ? tr("reward per step") : tr("average reward of the cycle"));
+    x->setTitleText(Text::tr("step"));
+    y->setTitleText(curve == Curve::MovingAverage ? Text::tr("reward per step") : Text::tr("average reward of the cycle"));
     x->setLabelFormat(QStringLiteral("%d"));
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);

@@ -13,18 +13,19 @@
 namespace crawlerlab::charts {
 
 namespace {
-QString tr(const char* text) {
-    return QCoreApplication::translate("crawlerlab::charts", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::charts").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(crawlerlab::charts)
+};
 }  // namespace
 
 QChart* summaryBarChart(const ExperimentResults& results) {
     auto* chart = new QChart();
-    chart->setTitle(tr("Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum")
+    chart->setTitle(Text::tr("Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum")
                         .arg(results.spec.seeds.size()));
     // Bars of the first two palette colours, so the learned and the optimal gait read apart at a glance.
-    auto* learned = new QBarSet(tr("learned (mean)"));
-    auto* optimal = new QBarSet(tr("optimal for this value"));
+    auto* learned = new QBarSet(Text::tr("learned (mean)"));
+    auto* optimal = new QBarSet(Text::tr("optimal for this value"));
     learned->setColor(seriesColour(0));
     optimal->setColor(seriesColour(1));
     QStringList categories;
@@ -43,7 +44,7 @@ QChart* summaryBarChart(const ExperimentResults& results) {
     auto* x = new QBarCategoryAxis(chart);
     x->append(categories);
     auto* y = new QValueAxis(chart);
-    y->setTitleText(tr("average reward per step"));
+    y->setTitleText(Text::tr("average reward per step"));
     y->setRange(0, high > 0 ? high * 1.1 : 1);
     y->applyNiceNumbers();
     chart->addAxis(x, Qt::AlignBottom);

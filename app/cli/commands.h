@@ -19,6 +19,12 @@ int renderMain(int argc, char** argv);
 int experimentMain(int argc, char** argv);
 
 /** Prints `text` to stdout / stderr as UTF-8. */
+/**
+ * Installs the translations of `--language CODE` (taken off the command line by main()), else of the system
+ * locale; call right after the application object exists. False, with the message printed, for an unknown code.
+ */
+bool applyLanguage();
+
 void out(const QString& text);
 void err(const QString& text);
 

@@ -128,6 +128,7 @@ int experimentMain(int argc, char** argv) {
     charts::useOffscreenPlatformIfUnset();
     QApplication app(argc, argv);
     QApplication::setApplicationName("crawlerlab-cli");
+    if (!applyLanguage()) return 2;
     try {
         return experimentCommand(QApplication::arguments().mid(2));
     } catch (const UsageError& e) {

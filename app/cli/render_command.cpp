@@ -145,6 +145,7 @@ int renderMain(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName("crawlerlab-cli");
+    if (!applyLanguage()) return 2;
     try {
         return renderCommand(QGuiApplication::arguments().mid(2));
     } catch (const UsageError& e) {

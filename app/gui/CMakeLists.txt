@@ -6,6 +6,7 @@ add_library(crawlerlab_gui STATIC
     error_banner.cpp
     experiment_dialog.cpp
     experiment_job.cpp
+    language_menu.cpp
     learning_curves_panel.cpp
     learning_session.cpp
     main_window.cpp

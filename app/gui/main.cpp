@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "app/gui/language_menu.h"
 #include "app/gui/learning_session.h"
 #include "app/gui/main_window.h"
 #include "app/gui/screenshot_writer.h"
 #include "app/gui/start_options.h"
+#include "sdk/translation.h"
 
 int main(int argc, char** argv) {
     // Screenshots need no display: grab() renders the same on the offscreen platform (docs/images is made so).
@@ -22,6 +24,14 @@ int main(int argc, char** argv) {
     QApplication application(argc, argv);
     QApplication::setApplicationName(QStringLiteral("CrawlerLab"));
     QApplication::setApplicationVersion(QStringLiteral(CRAWLERLAB_VERSION));
+    // --language, else View > Language's stored choice, else the system's language.
+    QString language = crawlerlab::gui::languageArgument(QApplication::arguments());
+    if (language.isEmpty()) language = crawlerlab::gui::storedLanguage();
+    QString languageError;
+    if (crawlerlab::installTranslations(language, &languageError).isEmpty()) {
+        std::fprintf(stderr, "crawlerlab: %s\n", qPrintable(languageError));
+        return 2;
+    }
     const crawlerlab::gui::StartOptions options = crawlerlab::gui::parseStartOptions(QApplication::arguments());
 
     crawlerlab::gui::LearningSession session;

@@ -11,6 +11,7 @@
 #include <QSpinBox>
 #include <QStatusBar>
 
+#include "app/gui/language_menu.h"
 #include "app/gui/main_window.h"
 #include "app/gui/run_controls.h"
 #include "app/gui/value_table_view.h"
@@ -53,6 +54,8 @@ void MainWindow::buildMenus() {
     view->addAction(robotDock_->toggleViewAction());
     view->addAction(robotLinkDock_->toggleViewAction());
     view->addAction(curvesDock_->toggleViewAction());
+    view->addSeparator();
+    view->addMenu(createLanguageMenu(view, [this](const QString& when) { statusBar()->showMessage(when); }));
 }
 
 void MainWindow::buildEditMenu() {

@@ -18,9 +18,10 @@ namespace {
 const char* const kFormat = "crawlerlab.session";
 const int kVersion = 1;
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("SessionFile", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::gui").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(SessionFile)
+};
 
 template <typename T>
 QJsonArray toArray(const std::vector<T>& values) {
@@ -35,14 +36,14 @@ bool readArray(const QJsonObject& tables, const char* key, std::vector<T>& out, 
     const QJsonValue value = tables.value(QLatin1String(key));
     if (value.isUndefined()) return true;
     if (!value.isArray()) {
-        *problem = tr("tables.%1 must be an array of numbers").arg(QLatin1String(key));
+        *problem = Text::tr("tables.%1 must be an array of numbers").arg(QLatin1String(key));
         return false;
     }
     const QJsonArray array = value.toArray();
     out.clear();
     for (int i = 0; i < array.size(); ++i) {
         if (!array[i].isDouble() || !std::isfinite(array[i].toDouble())) {
-            *problem = tr("tables.%1[%2] must be a number").arg(QLatin1String(key)).arg(i);
+            *problem = Text::tr("tables.%1[%2] must be a number").arg(QLatin1String(key)).arg(i);
             return false;
         }
         out.push_back(static_cast<T>(array[i].toDouble()));
@@ -54,12 +55,12 @@ bool readPlugin(const QJsonObject& root, const char* key, QString* id, Parameter
     const QJsonObject part = root.value(QLatin1String(key)).toObject();
     *id = part.value(QStringLiteral("plugin")).toString();
     if (id->isEmpty()) {
-        *problem = tr("%1.plugin must name a plugin").arg(QLatin1String(key));
+        *problem = Text::tr("%1.plugin must name a plugin").arg(QLatin1String(key));
         return false;
     }
     const QJsonValue values = part.value(QStringLiteral("parameters"));
     if (!values.isUndefined() && !values.isObject()) {
-        *problem = tr("%1.parameters must be an object").arg(QLatin1String(key));
+        *problem = Text::tr("%1.parameters must be an object").arg(QLatin1String(key));
         return false;
     }
     *parameters = values.toObject().toVariantMap();
@@ -94,18 +95,18 @@ QByteArray sessionToJson(const SessionFile& session) {
 std::optional<SessionFile> parseSession(const QByteArray& json, const QString& source, QString* error) {
     QString problem;
     const auto fail = [&](const QString& what) -> std::optional<SessionFile> {
-        if (error) *error = tr("%1: %2").arg(source, what);
+        if (error) *error = Text::tr("%1: %2").arg(source, what);
         return std::nullopt;
     };
     QJsonParseError parseError;
     const QJsonDocument document = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError)
-        return fail(tr("not JSON (%1 at offset %2)").arg(parseError.errorString()).arg(parseError.offset));
+        return fail(Text::tr("not JSON (%1 at offset %2)").arg(parseError.errorString()).arg(parseError.offset));
     const QJsonObject root = document.object();
     if (root.value(QStringLiteral("format")).toString() != QLatin1String(kFormat))
-        return fail(tr("format must be \"%1\"").arg(QLatin1String(kFormat)));
+        return fail(Text::tr("format must be \"%1\"").arg(QLatin1String(kFormat)));
     if (root.value(QStringLiteral("version")).toInt() != kVersion)
-        return fail(tr("version must be %1").arg(kVersion));
+        return fail(Text::tr("version must be %1").arg(kVersion));
     SessionFile session;
     SessionChoice& c = session.choice;
     if (!readPlugin(root, "environment", &c.environmentId, &c.environmentParameters, &problem)) return fail(problem);
@@ -113,7 +114,7 @@ std::optional<SessionFile> parseSession(const QByteArray& json, const QString& s
     const QJsonValue world = root.value(QStringLiteral("environment")).toObject().value(QStringLiteral("world"));
     if (!world.isUndefined()) {
         QString worldError;
-        c.world = parseWorld(QJsonDocument(world.toObject()).toJson(), source + tr(" (environment.world)"),
+        c.world = parseWorld(QJsonDocument(world.toObject()).toJson(), source + Text::tr(" (environment.world)"),
                              &worldError);
         if (!c.world) {
             if (error) *error = worldError;
@@ -123,7 +124,7 @@ std::optional<SessionFile> parseSession(const QByteArray& json, const QString& s
     for (const char* key : {"seed", "steps", "episodes"}) {
         const QJsonValue v = root.value(QLatin1String(key));
         if (!v.isUndefined() && (!v.isDouble() || v.toDouble() < 0 || v.toDouble() != std::floor(v.toDouble())))
-            return fail(tr("%1 must be a whole number of 0 or more").arg(QLatin1String(key)));
+            return fail(Text::tr("%1 must be a whole number of 0 or more").arg(QLatin1String(key)));
     }
     c.seed = static_cast<uint32_t>(root.value(QStringLiteral("seed")).toDouble(1));
     session.steps = static_cast<long long>(root.value(QStringLiteral("steps")).toDouble());
@@ -139,7 +140,7 @@ std::optional<SessionFile> parseSession(const QByteArray& json, const QString& s
 std::optional<SessionFile> loadSession(const QString& path, QString* error) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = tr("%1: cannot read (%2)").arg(path, file.errorString());
+        if (error) *error = Text::tr("%1: cannot read (%2)").arg(path, file.errorString());
         return std::nullopt;
     }
     return parseSession(file.readAll(), path, error);
@@ -148,7 +149,7 @@ std::optional<SessionFile> loadSession(const QString& path, QString* error) {
 bool saveSession(const SessionFile& session, const QString& path, QString* error) {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(sessionToJson(session)) < 0 || !file.commit()) {
-        if (error) *error = tr("%1: cannot write (%2)").arg(path, file.errorString());
+        if (error) *error = Text::tr("%1: cannot write (%2)").arg(path, file.errorString());
         return false;
     }
     return true;

@@ -22,6 +22,14 @@ QString worldSource(const QString& world) {
 }
 }  // namespace
 
+QString languageArgument(const QStringList& arguments) {
+    for (int i = 1; i < arguments.size(); ++i) {
+        if (arguments[i] == QLatin1String("--language") && i + 1 < arguments.size()) return arguments[i + 1];
+        if (arguments[i].startsWith(QLatin1String("--language="))) return arguments[i].mid(11);
+    }
+    return {};
+}
+
 StartOptions parseStartOptions(const QStringList& arguments) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -44,13 +52,20 @@ StartOptions parseStartOptions(const QStringList& arguments) {
         QStringLiteral("screenshot"),
         QCoreApplication::translate("StartOptions", "Save screenshots of the window and views into DIR, then quit."),
         QStringLiteral("DIR"));
-    parser.addOptions({world, algorithm, screenshot});
+    const QCommandLineOption language(
+        QStringLiteral("language"),
+        QCoreApplication::translate("StartOptions",
+                                    "The language of the window: de or en (default: the one chosen in View > "
+                                    "Language, else the system's)."),
+        QStringLiteral("CODE"));
+    parser.addOptions({world, algorithm, screenshot, language});
     parser.process(arguments);
 
     StartOptions options;
     if (parser.isSet(world)) options.world = worldSource(parser.value(world));
     if (parser.isSet(algorithm)) options.algorithm = parser.value(algorithm);
     options.screenshotDirectory = parser.value(screenshot);
+    options.language = parser.value(language);
     return options;
 }
 

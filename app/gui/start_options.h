@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// `crawlerlab [--world W] [--algorithm ID] [--screenshot DIR]`.
+// `crawlerlab [--world W] [--algorithm ID] [--language CODE] [--screenshot DIR]`.
 #include <QString>
 #include <QStringList>
 
@@ -12,7 +12,15 @@ struct StartOptions {
     QString world = QStringLiteral("preset:flat");  ///< a world file or preset:NAME ("crawler" and "flat" also work)
     QString algorithm = QStringLiteral("valueiteration");
     QString screenshotDirectory;  ///< when set: save the screenshots there and quit
+    QString language;             ///< "de", "en"; empty: the stored choice, else the system's language
 };
+
+/**
+ * The value of `--language CODE` or `--language=CODE` in `arguments`, empty
+ * without one. Read before the translations are installed, so that the full
+ * parse (and its --help) already speaks the chosen language.
+ */
+QString languageArgument(const QStringList& arguments);
 
 /**
  * Reads the options from `arguments` (argv, program name first). Prints help,

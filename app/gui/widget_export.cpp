@@ -19,9 +19,10 @@
 namespace crawlerlab::gui {
 
 namespace {
-QString tr(const char* text) {
-    return QCoreApplication::translate("crawlerlab::gui::WidgetExport", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::gui").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(crawlerlab::gui::WidgetExport)
+};
 
 bool fail(QString* error, const QString& path, const QString& why) {
     if (error) *error = path + QStringLiteral(": ") + why;
@@ -44,12 +45,12 @@ void paint(QWidget& widget, QPaintDevice& device, bool scaleToDevice) {
 bool exportWidget(QWidget& widget, const QString& path, QString* error) {
     const QString suffix = QFileInfo(path).suffix().toLower();
     const QSize size = widget.size();
-    if (size.isEmpty()) return fail(error, path, tr("the view has no size (is it shown?)"));
+    if (size.isEmpty()) return fail(error, path, Text::tr("the view has no size (is it shown?)"));
     if (suffix == QLatin1String("png")) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         image.fill(Qt::white);
         paint(widget, image, false);
-        return image.save(path, "PNG") || fail(error, path, tr("cannot write the PNG"));
+        return image.save(path, "PNG") || fail(error, path, Text::tr("cannot write the PNG"));
     }
     if (suffix == QLatin1String("svg")) {
         QSvgGenerator svg;
@@ -58,7 +59,7 @@ bool exportWidget(QWidget& widget, const QString& path, QString* error) {
         svg.setViewBox(QRect(QPoint(0, 0), size));
         paint(widget, svg, false);
         const QFileInfo written(path);
-        return (written.isFile() && written.size() > 0) || fail(error, path, tr("cannot write the SVG"));
+        return (written.isFile() && written.size() > 0) || fail(error, path, Text::tr("cannot write the SVG"));
     }
     if (suffix == QLatin1String("pdf")) {
         QPdfWriter pdf(path);
@@ -68,9 +69,9 @@ bool exportWidget(QWidget& widget, const QString& path, QString* error) {
         pdf.setResolution(72);
         paint(widget, pdf, true);
         const QFileInfo written(path);
-        return (written.isFile() && written.size() > 0) || fail(error, path, tr("cannot write the PDF"));
+        return (written.isFile() && written.size() > 0) || fail(error, path, Text::tr("cannot write the PDF"));
     }
-    return fail(error, path, tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+    return fail(error, path, Text::tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
 }
 
 bool writeStepLogCsv(const MetricLog& log, const QString& path, QString* error) {

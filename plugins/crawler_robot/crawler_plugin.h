@@ -19,7 +19,7 @@ class CrawlerPlugin : public QObject, public EnvironmentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("crawler"); }
-    QString name() const override { return QStringLiteral("Kinematic crawler"); }
+    QString name() const override { return tr("Kinematic crawler"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Environment> create(const ParameterSet& parameters, QString* error) const override;
 

@@ -18,7 +18,7 @@ class CrawlerTablePlugin : public QObject, public EnvironmentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("crawler-table"); }
-    QString name() const override { return QStringLiteral("Reward-table crawler"); }
+    QString name() const override { return tr("Reward-table crawler"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Environment> create(const ParameterSet& parameters, QString* error) const override;
 };

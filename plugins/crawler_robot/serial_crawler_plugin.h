@@ -17,7 +17,7 @@ class SerialCrawlerPlugin : public QObject, public EnvironmentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("serial-crawler"); }
-    QString name() const override { return QStringLiteral("Crawler robot (serial link)"); }
+    QString name() const override { return tr("Crawler robot (serial link)"); }
     ParameterDescriptions parameters() const override;
     /** Opens the port and says Hello; null with "PORT: what failed" when it cannot. */
     std::unique_ptr<Environment> create(const ParameterSet& parameters, QString* error) const override;

@@ -16,7 +16,7 @@ class GridWorldPlugin : public QObject, public EnvironmentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("gridworld"); }
-    QString name() const override { return QStringLiteral("Grid world"); }
+    QString name() const override { return tr("Grid world"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Environment> create(const ParameterSet& parameters, QString* error) const override;
 };

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "nnapprox_agent.h"
 
+#include <QCoreApplication>
 #include <QRegularExpression>
 #include <limits>
 
@@ -13,47 +14,71 @@ using namespace core;
 
 namespace {
 
+// `label` and `help` are marked with QT_TRANSLATE_NOOP("NnApproxAgent", ...) where these are called.
+QString translated(const char* text) {
+    return QCoreApplication::translate("NnApproxAgent", text);
+}
+
 ParameterDescription real(const char* key, const char* label, double value, double lo, double hi, const char* help) {
-    return ParameterDescription::real(QString::fromUtf8(key), QString::fromUtf8(label), value, lo, hi,
-                                      QString::fromUtf8(help));
+    return ParameterDescription::real(QString::fromUtf8(key), translated(label), value, lo, hi, translated(help));
 }
 
 ParameterDescription choice(const char* key, const char* label, const QStringList& choices, const char* value,
                             const char* help) {
-    return ParameterDescription::choice(QString::fromUtf8(key), QString::fromUtf8(label), choices,
-                                        QString::fromUtf8(value), QString::fromUtf8(help));
+    return ParameterDescription::choice(QString::fromUtf8(key), translated(label), choices, QString::fromUtf8(value),
+                                        translated(help));
 }
 
 }  // namespace
 
 ParameterDescriptions NnApproxAgent::parameterDescriptions() {
     return {
-        choice("mode", "Mode", {"fitted", "online"}, "fitted",
-               "fitted: one iteration of fitted value iteration on the known model per step, act greedily; "
-               "online: Algorithm 1 with the network for the table, learn R(s,a), one iteration per action"),
-        real("gamma", "Discount γ", 0.95, 0, 1, "Weight of future rewards; the flat surface needs 0.95"),
-        real("epsilon", "Exploration ε", 0.1, 0, 1, "online: probability of a random action instead of the greedy one"),
-        ParameterDescription::text(QStringLiteral("hidden"), QStringLiteral("Hidden layers"), QStringLiteral("16"),
-                                   QStringLiteral("Units per hidden layer, e.g. 16 or 16,16 (on the command line "
-                                                  "16x16); empty for a linear network")),
-        choice("activation", "Hidden units", {"tanh", "logistic"}, "tanh",
-               "The hidden layers' activation function; the output is linear"),
-        choice("encoding", "State encoding", {"onehot", "rbf", "scaled"}, "onehot",
-               "onehot: one input per cell; rbf: a Gaussian centred on every cell; "
-               "scaled: (row, col) mapped onto [-1, 1]"),
-        real("rbf_width", "RBF width", 1.0, 0.05, 100, "rbf: the Gaussians' standard deviation, in cells"),
-        choice("trainer", "Training", {"irprop+", "irprop-", "backprop"}, "irprop+",
-               "irprop+ / irprop-: resilient propagation (Riedmiller & Braun 1992; Igel & Hüsken 2000); "
-               "backprop: gradient descent with momentum"),
-        real("learning_rate", "Learning rate η", 0.05, 0, 10, "backprop: step along the negative gradient"),
-        real("momentum", "Momentum α", 0.9, 0, 0.999, "backprop: share of the previous weight change kept"),
-        ParameterDescription::integer(QStringLiteral("epochs"), QStringLiteral("Epochs per iteration"), 50, 1,
-                                      100000, QStringLiteral("Full-batch training epochs on each iteration's targets")),
-        real("eta_plus", "RPROP η+", 1.2, 1, 10, "RPROP: step-size growth while a gradient keeps its sign"),
-        real("eta_minus", "RPROP η−", 0.5, 0, 1, "RPROP: step-size shrink when a gradient changes sign"),
-        real("delta0", "RPROP Δ0", 0.1, 1e-9, 1000, "RPROP: initial step size of every weight"),
-        real("delta_max", "RPROP Δmax", 50, 1e-9, 1e6, "RPROP: largest step size"),
-        real("delta_min", "RPROP Δmin", 1e-6, 0, 1, "RPROP: smallest step size"),
+        choice("mode", QT_TRANSLATE_NOOP("NnApproxAgent", "Mode"), {"fitted", "online"}, "fitted",
+               QT_TRANSLATE_NOOP(
+                   "NnApproxAgent",
+                   "fitted: one iteration of fitted value iteration on the known model per step, act greedily; "
+                   "online: Algorithm 1 with the network for the table, learn R(s,a), one iteration per action")),
+        real("gamma", QT_TRANSLATE_NOOP("NnApproxAgent", "Discount γ"), 0.95, 0, 1,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "Weight of future rewards; the flat surface needs 0.95")),
+        real("epsilon", QT_TRANSLATE_NOOP("NnApproxAgent", "Exploration ε"), 0.1, 0, 1,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "online: probability of a random action instead of the greedy one")),
+        ParameterDescription::text(
+            QStringLiteral("hidden"), QCoreApplication::translate("NnApproxAgent", "Hidden layers"),
+            QStringLiteral("16"),
+            QCoreApplication::translate("NnApproxAgent",
+                                        "Units per hidden layer, e.g. 16 or 16,16 (on the command line "
+                                        "16x16); empty for a linear network")),
+        choice("activation", QT_TRANSLATE_NOOP("NnApproxAgent", "Hidden units"), {"tanh", "logistic"}, "tanh",
+               QT_TRANSLATE_NOOP("NnApproxAgent", "The hidden layers' activation function; the output is linear")),
+        choice("encoding", QT_TRANSLATE_NOOP("NnApproxAgent", "State encoding"), {"onehot", "rbf", "scaled"}, "onehot",
+               QT_TRANSLATE_NOOP("NnApproxAgent",
+                                 "onehot: one input per cell; rbf: a Gaussian centred on every cell; "
+                                 "scaled: (row, col) mapped onto [-1, 1]")),
+        real("rbf_width", QT_TRANSLATE_NOOP("NnApproxAgent", "RBF width"), 1.0, 0.05, 100,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "rbf: the Gaussians' standard deviation, in cells")),
+        choice(
+            "trainer", QT_TRANSLATE_NOOP("NnApproxAgent", "Training"), {"irprop+", "irprop-", "backprop"}, "irprop+",
+            QT_TRANSLATE_NOOP("NnApproxAgent",
+                              "irprop+ / irprop-: resilient propagation (Riedmiller & Braun 1992; Igel & Hüsken 2000); "
+                              "backprop: gradient descent with momentum")),
+        real("learning_rate", QT_TRANSLATE_NOOP("NnApproxAgent", "Learning rate η"), 0.05, 0, 10,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "backprop: step along the negative gradient")),
+        real("momentum", QT_TRANSLATE_NOOP("NnApproxAgent", "Momentum α"), 0.9, 0, 0.999,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "backprop: share of the previous weight change kept")),
+        ParameterDescription::integer(
+            QStringLiteral("epochs"), QCoreApplication::translate("NnApproxAgent", "Epochs per iteration"), 50, 1,
+            100000,
+            QCoreApplication::translate("NnApproxAgent", "Full-batch training epochs on each iteration's targets")),
+        real("eta_plus", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP η+"), 1.2, 1, 10,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: step-size growth while a gradient keeps its sign")),
+        real("eta_minus", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP η−"), 0.5, 0, 1,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: step-size shrink when a gradient changes sign")),
+        real("delta0", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP Δ0"), 0.1, 1e-9, 1000,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: initial step size of every weight")),
+        real("delta_max", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP Δmax"), 50, 1e-9, 1e6,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: largest step size")),
+        real("delta_min", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP Δmin"), 1e-6, 0, 1,
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: smallest step size")),
     };
 }
 
@@ -65,8 +90,9 @@ bool NnApproxAgent::parseHidden(const QString& text, std::vector<int>* sizes, QS
         const int units = part.toInt(&ok);
         if (!ok || units < 1 || units > 1024 || sizes->size() >= 8) {
             if (error)
-                *error = QStringLiteral("parameter 'hidden': \"%1\" is not a list of up to 8 layer sizes "
-                                        "in [1, 1024], e.g. 16 or 16,16")
+                *error = QStringLiteral(
+                             "parameter 'hidden': \"%1\" is not a list of up to 8 layer sizes "
+                             "in [1, 1024], e.g. 16 or 16,16")
                              .arg(text);
             return false;
         }
@@ -98,7 +124,7 @@ bool NnApproxAgent::setParameters(const ParameterSet& parameters, QString* error
                                                                  : Encoding::OneHot;
     network_.encoding.rbfWidth = number("rbf_width");
     const QString trainer = text("trainer");
-    trainer_.kind = trainer == QLatin1String("backprop")   ? TrainerKind::Backprop
+    trainer_.kind = trainer == QLatin1String("backprop")  ? TrainerKind::Backprop
                     : trainer == QLatin1String("irprop-") ? TrainerKind::IRpropMinus
                                                           : TrainerKind::IRpropPlus;
     trainer_.learningRate = number("learning_rate");

@@ -2,31 +2,39 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "q_learning_agent.h"
 
-#include "plugins/valueiteration/exploration_parameters.h"
-
+#include <QCoreApplication>
 #include <algorithm>
+
+#include "plugins/valueiteration/exploration_parameters.h"
 
 namespace crawlerlab {
 
 ParameterDescriptions QLearningAgent::parameterDescriptions() {
     ParameterDescriptions descriptions = {
-        ParameterDescription::real(QStringLiteral("alpha"), QStringLiteral("Learning rate α"), 0.5, 0, 1,
-                                   QStringLiteral("Step size of each update of Q(s,a)")),
-        ParameterDescription::real(QStringLiteral("gamma"), QStringLiteral("Discount γ"), 0.9, 0, 1,
-                                   QStringLiteral("Weight of future rewards")),
-        ParameterDescription::real(QStringLiteral("epsilon"), QStringLiteral("Exploration ε"), 0.1, 0, 1,
-                                   QStringLiteral("Probability of a random action instead of the greedy one")),
-        ParameterDescription::choice(QStringLiteral("variant"), QStringLiteral("Variant"),
-                                     {QStringLiteral("qlearning"), QStringLiteral("sarsa")},
-                                     QStringLiteral("qlearning"),
-                                     QStringLiteral("qlearning: target max Q(s',·) (off-policy); "
-                                                    "sarsa: target Q(s',a') of the next action taken (on-policy)")),
+        ParameterDescription::real(QStringLiteral("alpha"),
+                                   QCoreApplication::translate("QLearningAgent", "Learning rate α"), 0.5, 0, 1,
+                                   QCoreApplication::translate("QLearningAgent", "Step size of each update of Q(s,a)")),
+        ParameterDescription::real(QStringLiteral("gamma"), QCoreApplication::translate("QLearningAgent", "Discount γ"),
+                                   0.9, 0, 1,
+                                   QCoreApplication::translate("QLearningAgent", "Weight of future rewards")),
+        ParameterDescription::real(
+            QStringLiteral("epsilon"), QCoreApplication::translate("QLearningAgent", "Exploration ε"), 0.1, 0, 1,
+            QCoreApplication::translate("QLearningAgent", "Probability of a random action instead of the greedy one")),
+        ParameterDescription::choice(
+            QStringLiteral("variant"), QCoreApplication::translate("QLearningAgent", "Variant"),
+            {QStringLiteral("qlearning"), QStringLiteral("sarsa")}, QStringLiteral("qlearning"),
+            QCoreApplication::translate("QLearningAgent",
+                                        "qlearning: target max Q(s',·) (off-policy); "
+                                        "sarsa: target Q(s',a') of the next action taken (on-policy)")),
     };
     descriptions += exploration_parameters::descriptions();
     descriptions += ParameterDescription::real(
-        QStringLiteral("initial_value"), QStringLiteral("Initial value Q₀"), 0, -1e6, 1e6,
-        QStringLiteral("Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the "
-                       "next reset)"));
+        QStringLiteral("initial_value"), QCoreApplication::translate("QLearningAgent", "Initial value Q₀"), 0, -1e6,
+        1e6,
+        QCoreApplication::translate(
+            "QLearningAgent",
+            "Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the "
+            "next reset)"));
     return descriptions;
 }
 

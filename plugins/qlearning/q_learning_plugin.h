@@ -16,7 +16,7 @@ class QLearningPlugin : public QObject, public AgentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("qlearning"); }
-    QString name() const override { return QStringLiteral("Q-learning / SARSA"); }
+    QString name() const override { return tr("Q-learning / SARSA"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Agent> create(const ParameterSet& parameters, QString* error) const override;
 };

@@ -6,6 +6,8 @@
 // qlearning plugins (header-only, so each plugin library stays self-contained). The defaults are core's
 // defaults: epsilon-greedy with a constant epsilon and random ties, so a plugin without these keys set
 // behaves exactly as before they existed.
+#include <QCoreApplication>
+
 #include "core/exploration.h"
 #include "sdk/plugin/parameter.h"
 
@@ -16,30 +18,44 @@ namespace exploration_parameters {
 inline ParameterDescriptions descriptions() {
     return {
         ParameterDescription::choice(
-            QStringLiteral("exploration"), QStringLiteral("Exploration rule"),
+            QStringLiteral("exploration"), QCoreApplication::translate("ExplorationParameters", "Exploration rule"),
             {QStringLiteral("epsilon-greedy"), QStringLiteral("softmax"), QStringLiteral("counter"),
              QStringLiteral("vdbe")},
             QStringLiteral("epsilon-greedy"),
-            QStringLiteral("epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); "
-                           "counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε "
-                           "adapted from value differences (Tokic 2010)")),
-        ParameterDescription::choice(QStringLiteral("tie_break"), QStringLiteral("Ties"),
-                                     {QStringLiteral("random"), QStringLiteral("first")}, QStringLiteral("random"),
-                                     QStringLiteral("among tied greedy actions: random (seeded), or first in the "
-                                                    "order up, down, left, right, as a microcontroller's "
-                                                    "`if (q > best)` loop keeps it")),
-        ParameterDescription::real(QStringLiteral("epsilon_decay"), QStringLiteral("ε decay per step"), 1, 0, 1,
-                                   QStringLiteral("ε(t) = max(ε_min, ε · decay^t); 1 keeps ε constant")),
-        ParameterDescription::real(QStringLiteral("epsilon_min"), QStringLiteral("ε minimum"), 0, 0, 1,
-                                   QStringLiteral("the floor of a decaying ε")),
-        ParameterDescription::real(QStringLiteral("temperature"), QStringLiteral("Softmax temperature T"), 1, 0, 1e6,
-                                   QStringLiteral("softmax: higher explores more; 0 is greedy")),
-        ParameterDescription::real(QStringLiteral("counter_bonus"), QStringLiteral("Counter bonus c"), 1, 0, 1e6,
-                                   QStringLiteral("counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried "
-                                                  "actions")),
-        ParameterDescription::real(QStringLiteral("vdbe_sigma"), QStringLiteral("VDBE σ"), 1, 0, 1e6,
-                                   QStringLiteral("vdbe: inverse sensitivity of ε(s) to the value change of a "
-                                                  "step")),
+            QCoreApplication::translate(
+                "ExplorationParameters",
+                "epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); "
+                "counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε "
+                "adapted from value differences (Tokic 2010)")),
+        ParameterDescription::choice(
+            QStringLiteral("tie_break"), QCoreApplication::translate("ExplorationParameters", "Ties"),
+            {QStringLiteral("random"), QStringLiteral("first")}, QStringLiteral("random"),
+            QCoreApplication::translate("ExplorationParameters",
+                                        "among tied greedy actions: random (seeded), or first in the "
+                                        "order up, down, left, right, as a microcontroller's "
+                                        "`if (q > best)` loop keeps it")),
+        ParameterDescription::real(
+            QStringLiteral("epsilon_decay"), QCoreApplication::translate("ExplorationParameters", "ε decay per step"),
+            1, 0, 1,
+            QCoreApplication::translate("ExplorationParameters", "ε(t) = max(ε_min, ε · decay^t); 1 keeps ε constant")),
+        ParameterDescription::real(QStringLiteral("epsilon_min"),
+                                   QCoreApplication::translate("ExplorationParameters", "ε minimum"), 0, 0, 1,
+                                   QCoreApplication::translate("ExplorationParameters", "the floor of a decaying ε")),
+        ParameterDescription::real(
+            QStringLiteral("temperature"),
+            QCoreApplication::translate("ExplorationParameters", "Softmax temperature T"), 1, 0, 1e6,
+            QCoreApplication::translate("ExplorationParameters", "softmax: higher explores more; 0 is greedy")),
+        ParameterDescription::real(
+            QStringLiteral("counter_bonus"), QCoreApplication::translate("ExplorationParameters", "Counter bonus c"), 1,
+            0, 1e6,
+            QCoreApplication::translate("ExplorationParameters",
+                                        "counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried "
+                                        "actions")),
+        ParameterDescription::real(
+            QStringLiteral("vdbe_sigma"), QCoreApplication::translate("ExplorationParameters", "VDBE σ"), 1, 0, 1e6,
+            QCoreApplication::translate("ExplorationParameters",
+                                        "vdbe: inverse sensitivity of ε(s) to the value change of a "
+                                        "step")),
     };
 }
 

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "value_iteration_agent.h"
 
+#include <QCoreApplication>
 #include <algorithm>
 
 #include "core/deterministic_model.h"
@@ -13,34 +14,46 @@ using namespace core;
 
 ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
     ParameterDescriptions descriptions = {
-        ParameterDescription::real(QStringLiteral("gamma"), QStringLiteral("Discount γ"), 0.9, 0, 1,
-                                   QStringLiteral("Weight of future rewards; the paper's flat surface needs 0.95 "
-                                                  "for the optimal gait")),
-        ParameterDescription::real(QStringLiteral("epsilon"), QStringLiteral("Exploration ε"), 0.1, 0, 1,
-                                   QStringLiteral("Probability of a random action instead of the greedy one "
-                                                  "(online mode only)")),
+        ParameterDescription::real(
+            QStringLiteral("gamma"), QCoreApplication::translate("ValueIterationAgent", "Discount γ"), 0.9, 0, 1,
+            QCoreApplication::translate("ValueIterationAgent",
+                                        "Weight of future rewards; the paper's flat surface needs 0.95 "
+                                        "for the optimal gait")),
+        ParameterDescription::real(
+            QStringLiteral("epsilon"), QCoreApplication::translate("ValueIterationAgent", "Exploration ε"), 0.1, 0, 1,
+            QCoreApplication::translate("ValueIterationAgent",
+                                        "Probability of a random action instead of the greedy one "
+                                        "(online mode only)")),
         ParameterDescription::choice(
-            QStringLiteral("mode"), QStringLiteral("Mode"),
+            QStringLiteral("mode"), QCoreApplication::translate("ValueIterationAgent", "Mode"),
             {QStringLiteral("online"), QStringLiteral("planner"), QStringLiteral("evaluation")},
             QStringLiteral("online"),
-            QStringLiteral("online: Algorithm 1, learn R(s,a), one sweep per action; "
-                           "planner: one sweep of the known model per step, act greedily; "
-                           "evaluation: one sweep evaluating the random policy per step, "
-                           "act uniformly at random")),
-        ParameterDescription::choice(QStringLiteral("sweep"), QStringLiteral("Sweep"),
-                                     {QStringLiteral("sync"), QStringLiteral("inplace")}, QStringLiteral("sync"),
-                                     QStringLiteral("planner and evaluation: sync reads the previous sweep's values "
-                                                    "(Jacobi), inplace the values already updated (Gauss-Seidel)")),
-        ParameterDescription::real(QStringLiteral("theta"), QStringLiteral("Threshold θ"), 1e-4, 0, 1,
-                                   QStringLiteral("planner and evaluation: no more sweeps once the Bellman residual "
-                                                  "falls under θ")),
+            QCoreApplication::translate("ValueIterationAgent",
+                                        "online: Algorithm 1, learn R(s,a), one sweep per action; "
+                                        "planner: one sweep of the known model per step, act greedily; "
+                                        "evaluation: one sweep evaluating the random policy per step, "
+                                        "act uniformly at random")),
+        ParameterDescription::choice(
+            QStringLiteral("sweep"), QCoreApplication::translate("ValueIterationAgent", "Sweep"),
+            {QStringLiteral("sync"), QStringLiteral("inplace")}, QStringLiteral("sync"),
+            QCoreApplication::translate("ValueIterationAgent",
+                                        "planner and evaluation: sync reads the previous sweep's values "
+                                        "(Jacobi), inplace the values already updated (Gauss-Seidel)")),
+        ParameterDescription::real(
+            QStringLiteral("theta"), QCoreApplication::translate("ValueIterationAgent", "Threshold θ"), 1e-4, 0, 1,
+            QCoreApplication::translate("ValueIterationAgent",
+                                        "planner and evaluation: no more sweeps once the Bellman residual "
+                                        "falls under θ")),
     };
     // Online mode only: how Algorithm 1 chooses its action, and its optimistic initial rewards.
     descriptions += exploration_parameters::descriptions();
     descriptions += ParameterDescription::real(
-        QStringLiteral("initial_reward"), QStringLiteral("Initial reward r₀"), 0, -1e6, 1e6,
-        QStringLiteral("online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and "
-                       "draws the agent to try it (Algorithm 1 has 0)"));
+        QStringLiteral("initial_reward"), QCoreApplication::translate("ValueIterationAgent", "Initial reward r₀"), 0,
+        -1e6, 1e6,
+        QCoreApplication::translate(
+            "ValueIterationAgent",
+            "online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and "
+            "draws the agent to try it (Algorithm 1 has 0)"));
     return descriptions;
 }
 

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "sdk/plugin/parameter.h"
 
+#include <QCoreApplication>
 #include <QtNumeric>
 #include <algorithm>
 
@@ -28,24 +29,27 @@ bool fail(QString* error, const QString& message) {
 // Text from the command line and typed values from the GUI both end up here; QVariant::toDouble() alone
 // would accept "" or "abc" as 0, so the conversion is checked.
 bool convert(const ParameterDescription& d, const QVariant& raw, QVariant* out, QString* error) {
-    const QString where = QStringLiteral("parameter '%1'").arg(d.key);
+    const QString where = QCoreApplication::translate("Parameter", "parameter '%1'").arg(d.key);
     const QString shown = raw.toString();
     bool ok = false;
     switch (d.type) {
     case ParameterType::Real: {
         const double v = raw.toDouble(&ok);
-        if (!ok || !qIsFinite(v)) return fail(error, QStringLiteral("%1: '%2' is not a number").arg(where, shown));
+        if (!ok || !qIsFinite(v))
+            return fail(error, QCoreApplication::translate("Parameter", "%1: '%2' is not a number").arg(where, shown));
         if ((d.minimum.isValid() && v < d.minimum.toDouble()) || (d.maximum.isValid() && v > d.maximum.toDouble()))
-            return fail(error, QStringLiteral("%1: %2 is out of range [%3, %4]")
+            return fail(error, QCoreApplication::translate("Parameter", "%1: %2 is out of range [%3, %4]")
                                    .arg(where, shown, d.minimum.toString(), d.maximum.toString()));
         *out = v;
         return true;
     }
     case ParameterType::Integer: {
         const qlonglong v = raw.toLongLong(&ok);
-        if (!ok) return fail(error, QStringLiteral("%1: '%2' is not an integer").arg(where, shown));
+        if (!ok)
+            return fail(error,
+                        QCoreApplication::translate("Parameter", "%1: '%2' is not an integer").arg(where, shown));
         if ((d.minimum.isValid() && v < d.minimum.toLongLong()) || (d.maximum.isValid() && v > d.maximum.toLongLong()))
-            return fail(error, QStringLiteral("%1: %2 is out of range [%3, %4]")
+            return fail(error, QCoreApplication::translate("Parameter", "%1: %2 is out of range [%3, %4]")
                                    .arg(where, shown, d.minimum.toString(), d.maximum.toString()));
         *out = v;
         return true;
@@ -61,17 +65,19 @@ bool convert(const ParameterDescription& d, const QVariant& raw, QVariant* out, 
         else if (t == QLatin1String("false") || t == QLatin1String("0") || t == QLatin1String("no"))
             *out = false;
         else
-            return fail(error, QStringLiteral("%1: '%2' is not true or false").arg(where, shown));
+            return fail(error,
+                        QCoreApplication::translate("Parameter", "%1: '%2' is not true or false").arg(where, shown));
         return true;
     }
     case ParameterType::Choice:
         if (!d.choices.contains(shown))
-            return fail(error, QStringLiteral("%1: '%2' is not one of %3").arg(where, shown, d.choices.join(", ")));
+            return fail(error, QCoreApplication::translate("Parameter", "%1: '%2' is not one of %3")
+                                   .arg(where, shown, d.choices.join(", ")));
         *out = shown;
         return true;
     case ParameterType::Text: *out = shown; return true;
     }
-    return fail(error, QStringLiteral("%1: unknown parameter type").arg(where));
+    return fail(error, QCoreApplication::translate("Parameter", "%1: unknown parameter type").arg(where));
 }
 
 }  // namespace
@@ -134,7 +140,8 @@ std::optional<ParameterSet> resolveParameters(const ParameterDescriptions& descr
         if (!described) {
             QStringList keys;
             for (const ParameterDescription& d : descriptions) keys << d.key;
-            fail(error, QStringLiteral("unknown parameter '%1' (known: %2)").arg(it.key(), keys.join(", ")));
+            fail(error, QCoreApplication::translate("Parameter", "unknown parameter '%1' (known: %2)")
+                            .arg(it.key(), keys.join(", ")));
             return std::nullopt;
         }
     }

@@ -4,6 +4,7 @@ crawlerlab_add_test(cli_tests
     cli_solve_test.cpp
     cli_learn_test.cpp
     cli_plugins_test.cpp
+    cli_language_test.cpp
     cli_runner.h
   LIBS Qt6::Core)
 add_dependencies(cli_tests crawlerlab-cli)

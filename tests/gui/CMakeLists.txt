@@ -19,7 +19,8 @@ add_executable(gui_tests
     robot_view_test.cpp
     learning_curves_test.cpp
     experiment_dialog_test.cpp
-    export_test.cpp)
+    export_test.cpp
+    language_test.cpp)
 target_link_libraries(gui_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test Qt6::Svg)
 target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")

@@ -1,0 +1,2408 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>CrawlerLabCli</name>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+18"/>
+        <source>usage:
+  crawlerlab-cli solve    WORLD [--gamma G] [--sweep sync|inplace] [--theta T] [--max-sweeps N] [--json]
+  crawlerlab-cli evaluate WORLD [--policy random|FILE] [--gamma G] [--sweep sync|inplace] [--theta T]
+                          [--max-sweeps N] [--json]
+  crawlerlab-cli learn    WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE
+                          [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
+                          [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]
+  crawlerlab-cli plugins  [--json]
+  crawlerlab-cli render   crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]
+                          [--frames-per-step K] [--size WxH] [--seed S]
+  crawlerlab-cli tabulate WORLD --out FILE
+  crawlerlab-cli experiment FILE --out DIR [--threads N] [--size WxH] [--quiet]
+  crawlerlab-cli robot    --port P COMMAND (hello, status, start, stop, get, put, set, counter, ...)
+crawler:carpet, table, snow and cs188 are the kinematic crawler; crawler:flat and rough its reward table.
+WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,
+aima-4x3, frozenlake-4x4, frozenlake-8x8).
+--language de|en, anywhere on the line, chooses the language (default: the system&apos;s).
+</source>
+        <translation>Aufruf:
+  crawlerlab-cli solve    WELT [--gamma G] [--sweep sync|inplace] [--theta T] [--max-sweeps N] [--json]
+  crawlerlab-cli evaluate WELT [--policy random|DATEI] [--gamma G] [--sweep sync|inplace] [--theta T]
+                          [--max-sweeps N] [--json]
+  crawlerlab-cli learn    WELT|crawler[:PRESET] --algorithm ID|PLUGIN-DATEI
+                          [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
+                          [--set SCHLÜSSEL=WERT,...] [--csv DATEI] [--window W] [--json] [--quiet]
+  crawlerlab-cli plugins  [--json]
+  crawlerlab-cli render   crawler:UNTERGRUND --frames VERZ [--sheet DATEI] [--steps N] [--gamma G]
+                          [--frames-per-step K] [--size BxH] [--seed S]
+  crawlerlab-cli tabulate WELT --out DATEI
+  crawlerlab-cli experiment DATEI --out VERZ [--threads N] [--size BxH] [--quiet]
+  crawlerlab-cli robot    --port P BEFEHL (hello, status, start, stop, get, put, set, counter, ...)
+crawler:carpet, table, snow und cs188 sind der kinematische Crawler; crawler:flat und rough seine Belohnungstabelle.
+WELT ist eine *.world.json-Datei oder preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,
+aima-4x3, frozenlake-4x4, frozenlake-8x8).
+--language de|en, an beliebiger Stelle der Zeile, wählt die Sprache (Vorgabe: die des Systems).
+</translation>
+    </message>
+    <message>
+        <location line="+77"/>
+        <source>crawlerlab-cli: unknown command &quot;%1&quot; (expected solve, evaluate, learn, plugins, render, tabulate or experiment)
+</source>
+        <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: solve, evaluate, learn, plugins, render, tabulate oder experiment)
+</translation>
+    </message>
+</context>
+<context>
+    <name>ExplorationParameters</name>
+    <message>
+        <location filename="../plugins/valueiteration/exploration_parameters.h" line="+21"/>
+        <source>Exploration rule</source>
+        <translation>Erkundungsregel</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010)</source>
+        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst aus Wertdifferenzen (Tokic 2010)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Ties</source>
+        <translation>Gleichstände</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>among tied greedy actions: random (seeded), or first in the order up, down, left, right, as a microcontroller&apos;s `if (q &gt; best)` loop keeps it</source>
+        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Seed) oder die erste in der Reihenfolge oben, unten, links, rechts, so wie die Schleife `if (q &gt; best)` eines Mikrocontrollers sie behält</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>ε decay per step</source>
+        <translation>ε-Abnahme pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ε(t) = max(ε_min, ε · decay^t); 1 keeps ε constant</source>
+        <translation>ε(t) = max(ε_min, ε · decay^t); 1 hält ε konstant</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ε minimum</source>
+        <translation>ε-Minimum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the floor of a decaying ε</source>
+        <translation>die Untergrenze eines abnehmenden ε</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Softmax temperature T</source>
+        <translation>Softmax-Temperatur T</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>softmax: higher explores more; 0 is greedy</source>
+        <translation>softmax: höher erkundet mehr; 0 ist gierig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Counter bonus c</source>
+        <translation>Zählerbonus c</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried actions</source>
+        <translation>counter: Gewicht des Bonus c/√(1 + n(s,a)) selten versuchter Aktionen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>VDBE σ</source>
+        <translation>VDBE σ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vdbe: inverse sensitivity of ε(s) to the value change of a step</source>
+        <translation>vdbe: inverse Empfindlichkeit von ε(s) gegenüber der Wertänderung eines Schritts</translation>
+    </message>
+</context>
+<context>
+    <name>LanguageMenu</name>
+    <message>
+        <location filename="../app/gui/language_menu.cpp" line="+46"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Applies at the next start of CrawlerLab</source>
+        <translation>Gilt ab dem nächsten Start von CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The language changes at the next start of CrawlerLab.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von CrawlerLab.</translation>
+    </message>
+</context>
+<context>
+    <name>NnApproxAgent</name>
+    <message>
+        <location filename="../plugins/nnapprox/nnapprox_agent.cpp" line="+36"/>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>fitted: one iteration of fitted value iteration on the known model per step, act greedily; online: Algorithm 1 with the network for the table, learn R(s,a), one iteration per action</source>
+        <translation>fitted: pro Schritt eine Iteration der angepassten Wertiteration (fitted value iteration) auf dem bekannten Modell, gierig handeln; online: Algorithmus 1 mit dem Netz statt der Tabelle, R(s,a) lernen, eine Iteration pro Aktion</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Discount γ</source>
+        <translation>Diskontfaktor γ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of future rewards; the flat surface needs 0.95</source>
+        <translation>Gewicht künftiger Belohnungen; der flache Untergrund braucht 0,95</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exploration ε</source>
+        <translation>Erkundung ε</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>online: probability of a random action instead of the greedy one</source>
+        <translation>online: Wahrscheinlichkeit einer zufälligen statt der gierigen Aktion</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Hidden layers</source>
+        <translation>Verborgene Schichten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Units per hidden layer, e.g. 16 or 16,16 (on the command line 16x16); empty for a linear network</source>
+        <translation>Neuronen pro verborgener Schicht, z. B. 16 oder 16,16 (auf der Kommandozeile 16x16); leer für ein lineares Netz</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Hidden units</source>
+        <translation>Verborgene Neuronen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The hidden layers&apos; activation function; the output is linear</source>
+        <translation>Die Aktivierungsfunktion der verborgenen Schichten; die Ausgabe ist linear</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>State encoding</source>
+        <translation>Zustandskodierung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>onehot: one input per cell; rbf: a Gaussian centred on every cell; scaled: (row, col) mapped onto [-1, 1]</source>
+        <translation>onehot: ein Eingang pro Zelle; rbf: eine Gaußglocke um jede Zelle; scaled: (Zeile, Spalte) auf [-1, 1] abgebildet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>RBF width</source>
+        <translation>RBF-Breite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rbf: the Gaussians&apos; standard deviation, in cells</source>
+        <translation>rbf: die Standardabweichung der Gaußglocken, in Zellen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Training</source>
+        <translation>Training</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>irprop+ / irprop-: resilient propagation (Riedmiller &amp; Braun 1992; Igel &amp; Hüsken 2000); backprop: gradient descent with momentum</source>
+        <translation>irprop+ / irprop-: Resilient Propagation (Riedmiller &amp; Braun 1992; Igel &amp; Hüsken 2000); backprop: Gradientenabstieg mit Momentum</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Learning rate η</source>
+        <translation>Lernrate η</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>backprop: step along the negative gradient</source>
+        <translation>backprop: Schritt entlang des negativen Gradienten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Momentum α</source>
+        <translation>Momentum α</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>backprop: share of the previous weight change kept</source>
+        <translation>backprop: beibehaltener Anteil der vorigen Gewichtsänderung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Epochs per iteration</source>
+        <translation>Epochen pro Iteration</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Full-batch training epochs on each iteration&apos;s targets</source>
+        <translation>Trainingsepochen (voller Batch) auf den Zielwerten jeder Iteration</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP η+</source>
+        <translation>RPROP η+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP: step-size growth while a gradient keeps its sign</source>
+        <translation>RPROP: Wachstum der Schrittweite, solange ein Gradient sein Vorzeichen behält</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP η−</source>
+        <translation>RPROP η−</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP: step-size shrink when a gradient changes sign</source>
+        <translation>RPROP: Verkleinerung der Schrittweite, wenn ein Gradient das Vorzeichen wechselt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP Δ0</source>
+        <translation>RPROP Δ0</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP: initial step size of every weight</source>
+        <translation>RPROP: anfängliche Schrittweite jedes Gewichts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP Δmax</source>
+        <translation>RPROP Δmax</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP: largest step size</source>
+        <translation>RPROP: größte Schrittweite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP Δmin</source>
+        <translation>RPROP Δmin</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RPROP: smallest step size</source>
+        <translation>RPROP: kleinste Schrittweite</translation>
+    </message>
+</context>
+<context>
+    <name>Parameter</name>
+    <message>
+        <location filename="../sdk/plugin/parameter.cpp" line="+32"/>
+        <source>parameter &apos;%1&apos;</source>
+        <translation>Parameter &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1: &apos;%2&apos; ist keine Zahl</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+11"/>
+        <source>%1: %2 is out of range [%3, %4]</source>
+        <translation>%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>%1: &apos;%2&apos; is not an integer</source>
+        <translation>%1: &apos;%2&apos; ist keine ganze Zahl</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>%1: &apos;%2&apos; is not true or false</source>
+        <translation>%1: &apos;%2&apos; ist weder true noch false</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: &apos;%2&apos; is not one of %3</source>
+        <translation>%1: &apos;%2&apos; ist keiner von %3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: unknown parameter type</source>
+        <translation>%1: unbekannter Parametertyp</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+</context>
+<context>
+    <name>QLearningAgent</name>
+    <message>
+        <location filename="../plugins/qlearning/q_learning_agent.cpp" line="+15"/>
+        <source>Learning rate α</source>
+        <translation>Lernrate α</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step size of each update of Q(s,a)</source>
+        <translation>Schrittweite jeder Aktualisierung von Q(s,a)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Discount γ</source>
+        <translation>Diskontfaktor γ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Weight of future rewards</source>
+        <translation>Gewicht künftiger Belohnungen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exploration ε</source>
+        <translation>Erkundung ε</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Probability of a random action instead of the greedy one</source>
+        <translation>Wahrscheinlichkeit einer zufälligen statt der gierigen Aktion</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Variant</source>
+        <translation>Variante</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>qlearning: target max Q(s&apos;,·) (off-policy); sarsa: target Q(s&apos;,a&apos;) of the next action taken (on-policy)</source>
+        <translation>qlearning: Ziel max Q(s&apos;,·) (off-policy); sarsa: Ziel Q(s&apos;,a&apos;) der als Nächstes gewählten Aktion (on-policy)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Initial value Q₀</source>
+        <translation>Anfangswert Q₀</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the next reset)</source>
+        <translation>Q(s,a) zu Beginn; über den zu lernenden Werten ist er optimistisch (wirkt ab dem nächsten Zurücksetzen)</translation>
+    </message>
+</context>
+<context>
+    <name>ScreenshotWriter</name>
+    <message>
+        <location filename="../app/gui/screenshot_reports.cpp" line="+23"/>
+        <location filename="../app/gui/screenshot_writer.cpp" line="+86"/>
+        <source>cannot create %1</source>
+        <translation>%1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the classroom default does not start</source>
+        <translation>die Unterrichtsvorgabe startet nicht</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>the experiment does not start</source>
+        <translation>das Experiment startet nicht</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/screenshot_writer.cpp" line="-9"/>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>the qlearning plugin is not loaded</source>
+        <translation>das Plugin qlearning ist nicht geladen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>the nnapprox plugin is not loaded</source>
+        <translation>das Plugin nnapprox ist nicht geladen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>the crawler plugin is not loaded</source>
+        <translation>das Plugin crawler ist nicht geladen</translation>
+    </message>
+</context>
+<context>
+    <name>SessionFile</name>
+    <message>
+        <location filename="../app/gui/session_file.cpp" line="+39"/>
+        <source>tables.%1 must be an array of numbers</source>
+        <translation>tables.%1 muss ein Array von Zahlen sein</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>tables.%1[%2] must be a number</source>
+        <translation>tables.%1[%2] muss eine Zahl sein</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1.plugin must name a plugin</source>
+        <translation>%1.plugin muss ein Plugin nennen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1.parameters must be an object</source>
+        <translation>%1.parameters muss ein Objekt sein</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>not JSON (%1 at offset %2)</source>
+        <translation>kein JSON (%1 bei Offset %2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>format must be &quot;%1&quot;</source>
+        <translation>format muss „%1“ sein</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>version must be %1</source>
+        <translation>version muss %1 sein</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> (environment.world)</source>
+        <translation> (environment.world)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 must be a whole number of 0 or more</source>
+        <translation>%1 muss eine ganze Zahl ab 0 sein</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>%1: cannot read (%2)</source>
+        <translation>%1: kann nicht gelesen werden (%2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: cannot write (%2)</source>
+        <translation>%1: kann nicht geschrieben werden (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>StartOptions</name>
+    <message>
+        <location filename="../app/gui/start_options.cpp" line="+36"/>
+        <source>The CrawlerLab workbench: value tables and policies of reinforcement learning on grid worlds and the Crawler.</source>
+        <translation>Die CrawlerLab-Werkbank: Wertetabellen und Strategien des bestärkenden Lernens auf Gitterwelten und dem Crawler.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The world: a *.world.json file, preset:NAME, or crawler:carpet|table|snow|cs188 for the kinematic crawler (default preset:flat).</source>
+        <translation>Die Welt: eine *.world.json-Datei, preset:NAME oder crawler:carpet|table|snow|cs188 für den kinematischen Crawler (Vorgabe preset:flat).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The algorithm plugin&apos;s id (default valueiteration).</source>
+        <translation>Die Kennung des Algorithmus-Plugins (Vorgabe valueiteration).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Save screenshots of the window and views into DIR, then quit.</source>
+        <translation>Bildschirmfotos des Fensters und der Ansichten in DIR speichern, dann beenden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The language of the window: de or en (default: the one chosen in View &gt; Language, else the system&apos;s).</source>
+        <translation>Die Sprache des Fensters: de oder en (Vorgabe: die unter Ansicht &gt; Sprache gewählte, sonst die des Systems).</translation>
+    </message>
+</context>
+<context>
+    <name>Translation</name>
+    <message>
+        <location filename="../sdk/translation.cpp" line="+61"/>
+        <source>no translation for language &apos;%1&apos; (available: %2)</source>
+        <translation>keine Übersetzung für die Sprache &apos;%1&apos; (verfügbar: %2)</translation>
+    </message>
+</context>
+<context>
+    <name>ValueIterationAgent</name>
+    <message>
+        <location filename="../plugins/valueiteration/value_iteration_agent.cpp" line="+18"/>
+        <source>Discount γ</source>
+        <translation>Diskontfaktor γ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Weight of future rewards; the paper&apos;s flat surface needs 0.95 for the optimal gait</source>
+        <translation>Gewicht künftiger Belohnungen; der flache Untergrund des Artikels braucht 0,95 für die optimale Gangart</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exploration ε</source>
+        <translation>Erkundung ε</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Probability of a random action instead of the greedy one (online mode only)</source>
+        <translation>Wahrscheinlichkeit einer zufälligen statt der gierigen Aktion (nur im Modus online)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Mode</source>
+        <translation>Modus</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>online: Algorithm 1, learn R(s,a), one sweep per action; planner: one sweep of the known model per step, act greedily; evaluation: one sweep evaluating the random policy per step, act uniformly at random</source>
+        <translation>online: Algorithmus 1, R(s,a) lernen, ein Durchlauf pro Aktion; planner: pro Schritt ein Durchlauf über das bekannte Modell, gierig handeln; evaluation: pro Schritt ein Durchlauf, der die Zufallsstrategie bewertet, gleichverteilt zufällig handeln</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Sweep</source>
+        <translation>Durchlauf</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>planner and evaluation: sync reads the previous sweep&apos;s values (Jacobi), inplace the values already updated (Gauss-Seidel)</source>
+        <translation>planner und evaluation: sync liest die Werte des vorigen Durchlaufs (Jacobi), inplace die bereits aktualisierten Werte (Gauß-Seidel)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Threshold θ</source>
+        <translation>Schwelle θ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>planner and evaluation: no more sweeps once the Bellman residual falls under θ</source>
+        <translation>planner und evaluation: keine weiteren Durchläufe, sobald das Bellman-Residuum unter θ fällt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Initial reward r₀</source>
+        <translation>Anfangsbelohnung r₀</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and draws the agent to try it (Algorithm 1 has 0)</source>
+        <translation>Modus online: r(s,a) jedes noch nicht versuchten Zugs; über den Belohnungen ist sie optimistisch und lockt den Agenten, den Zug zu versuchen (Algorithmus 1 hat 0)</translation>
+    </message>
+</context>
+<context>
+    <name>WorldDocument</name>
+    <message>
+        <location filename="../app/gui/world_document.cpp" line="+14"/>
+        <source>up</source>
+        <translation>oben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>down</source>
+        <translation>unten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::CrawlerPlugin</name>
+    <message>
+        <location filename="../plugins/crawler_robot/crawler_plugin.cpp" line="+21"/>
+        <source>Surface</source>
+        <translation>Untergrund</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>carpet grips; table slips outside its friction cone; snow drags a tip below the snow line; cs188 is UC Berkeley&apos;s crawler (carpet, one straight chord per move)</source>
+        <translation>carpet greift; table rutscht außerhalb seines Reibungskegels; snow bremst eine Spitze unter der Schneegrenze; cs188 ist der Crawler der UC Berkeley (Teppich, eine gerade Sehne pro Zug)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Arm buckets (rows)</source>
+        <translation>Armstufen (Zeilen)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Positions of the upper joint q_y</source>
+        <translation>Stellungen des oberen Gelenks q_y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hand buckets (columns)</source>
+        <translation>Handstufen (Spalten)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Positions of the lower joint q_x</source>
+        <translation>Stellungen des unteren Gelenks q_x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Arm length</source>
+        <translation>Armlänge</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Upper link, in CS188 units (pixels)</source>
+        <translation>Oberes Glied, in CS188-Einheiten (Pixel)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hand length</source>
+        <translation>Handlänge</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Lower link, in CS188 units (pixels)</source>
+        <translation>Unteres Glied, in CS188-Einheiten (Pixel)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Encoder counts per unit</source>
+        <translation>Encoder-Zählschritte pro Einheit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The reward is the body&apos;s travel times this</source>
+        <translation>Die Belohnung ist der Weg des Körpers mal diesem Wert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Whole encoder ticks</source>
+        <translation>Ganze Encoder-Schritte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The counter changes by whole ticks, as a real encoder does</source>
+        <translation>Der Zähler ändert sich in ganzen Schritten, wie bei einem echten Encoder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Encoder noise (counts)</source>
+        <translation>Encoder-Rauschen (Zählschritte)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard deviation of zero-mean noise added to each step&apos;s count</source>
+        <translation>Standardabweichung des mittelwertfreien Rauschens auf dem Zählwert jedes Schritts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sub-steps per move</source>
+        <translation>Teilschritte pro Zug</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Straight sub-moves per joint move; 0: 1 for cs188, 8 for the surfaces</source>
+        <translation>Gerade Teilbewegungen pro Gelenkzug; 0: 1 für cs188, 8 für die Untergründe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Table slip</source>
+        <translation>Tisch-Schlupf</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Table: fraction of the stroke a slipping tip loses</source>
+        <translation>Tisch: Anteil des Hubs, den eine rutschende Spitze verliert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Table friction angle (rad)</source>
+        <translation>Tisch-Reibungswinkel (rad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Table: half-angle of the friction cone, atan(mu)</source>
+        <translation>Tisch: halber Öffnungswinkel des Reibungskegels, atan(mu)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Snow depth</source>
+        <translation>Schneetiefe</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Snow: how far the tip sinks to the hard ground</source>
+        <translation>Schnee: wie tief die Spitze bis zum festen Boden einsinkt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Snow drag</source>
+        <translation>Schneewiderstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Snow: fraction of the tip&apos;s travel through the snow that drags the body back</source>
+        <translation>Schnee: Anteil des Wegs der Spitze durch den Schnee, der den Körper zurückzieht</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Kinematic crawler (CS188 preset)</source>
+        <translation>Kinematischer Crawler (CS188-Vorgabe)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Kinematic crawler (%1)</source>
+        <translation>Kinematischer Crawler (%1)</translation>
+    </message>
+    <message>
+        <location filename="../plugins/crawler_robot/crawler_plugin.h" line="+22"/>
+        <source>Kinematic crawler</source>
+        <translation>Kinematischer Crawler</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::CrawlerTablePlugin</name>
+    <message>
+        <location filename="../plugins/crawler_robot/crawler_table_plugin.cpp" line="+12"/>
+        <source>Reward table</source>
+        <translation>Belohnungstabelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>flat or rough (the paper&apos;s Figures 9 and 10), preset:NAME, or a world file (*.world.json), e.g. one written by crawlerlab-cli tabulate</source>
+        <translation>flat oder rough (Abbildungen 9 und 10 des Artikels), preset:NAME oder eine Weltdatei (*.world.json), z. B. eine von crawlerlab-cli tabulate geschriebene</translation>
+    </message>
+    <message>
+        <location filename="../plugins/crawler_robot/crawler_table_plugin.h" line="+21"/>
+        <source>Reward-table crawler</source>
+        <translation>Crawler mit Belohnungstabelle</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::GridWorldPlugin</name>
+    <message>
+        <location filename="../plugins/gridworld/gridworld_plugin.cpp" line="+12"/>
+        <source>World</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A world file (*.world.json) or preset:NAME, one of: %1</source>
+        <translation>Eine Weltdatei (*.world.json) oder preset:NAME, eines von: %1</translation>
+    </message>
+    <message>
+        <location filename="../plugins/gridworld/gridworld_plugin.h" line="+19"/>
+        <source>Grid world</source>
+        <translation>Gitterwelt</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::NnApproxPlugin</name>
+    <message>
+        <location filename="../plugins/nnapprox/nnapprox_plugin.h" line="+22"/>
+        <source>Neural V-function (backpropagation, RPROP)</source>
+        <translation>Neuronale Wertfunktion V (Backpropagation, RPROP)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::QLearningPlugin</name>
+    <message>
+        <location filename="../plugins/qlearning/q_learning_plugin.h" line="+19"/>
+        <source>Q-learning / SARSA</source>
+        <translation>Q-Learning / SARSA</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::Runner</name>
+    <message>
+        <location filename="../sdk/runner/runner_worker.cpp" line="+113"/>
+        <source>the start state has no action to take</source>
+        <translation>der Startzustand hat keine ausführbare Aktion</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>the agent chose %1 in state %2, which is not available there</source>
+        <translation>der Agent wählte %1 im Zustand %2, wo diese Aktion nicht verfügbar ist</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the environment returned a reward that is not a number (step %1)</source>
+        <translation>die Umgebung lieferte eine Belohnung, die keine Zahl ist (Schritt %1)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>the agent&apos;s values are no longer finite (NaN or infinity) after step %1</source>
+        <translation>die Werte des Agenten sind nach Schritt %1 nicht mehr endlich (NaN oder unendlich)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>a plugin threw an exception: %1</source>
+        <translation>ein Plugin hat eine Ausnahme geworfen: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>a plugin threw an unknown exception</source>
+        <translation>ein Plugin hat eine unbekannte Ausnahme geworfen</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::SerialCrawlerPlugin</name>
+    <message>
+        <location filename="../plugins/crawler_robot/serial_crawler_plugin.cpp" line="+10"/>
+        <source>Serial port</source>
+        <translation>Serielle Schnittstelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a port name (ttyUSB0, COM3) or any path, e.g. the virtual crawler&apos;s pseudo-terminal</source>
+        <translation>ein Schnittstellenname (ttyUSB0, COM3) oder ein beliebiger Pfad, z. B. das Pseudo-Terminal des virtuellen Crawlers</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Baud rate</source>
+        <translation>Baudrate</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the radio&apos;s line rate, 8N1</source>
+        <translation>die Leitungsrate des Funkmoduls, 8N1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Retries</source>
+        <translation>Wiederholungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>re-sends of an unanswered command before the link counts as lost</source>
+        <translation>erneute Sendungen eines unbeantworteten Befehls, bevor die Verbindung als verloren gilt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Timeout (ms)</source>
+        <translation>Zeitlimit (ms)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the base answer timeout, plus two line times of the frames</source>
+        <translation>das Grund-Zeitlimit für eine Antwort, plus zwei Leitungszeiten der Rahmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reconnect (ms)</source>
+        <translation>Neu verbinden (ms)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>after a lost link, how long a step keeps trying (a Hello every second) before it reports the loss</source>
+        <translation>wie lange ein Schritt nach verlorener Verbindung weiterversucht (jede Sekunde ein Hello), bevor er den Verlust meldet</translation>
+    </message>
+    <message>
+        <location filename="../plugins/crawler_robot/serial_crawler_plugin.h" line="+20"/>
+        <source>Crawler robot (serial link)</source>
+        <translation>Crawler-Roboter (serielle Verbindung)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::ValueIterationPlugin</name>
+    <message>
+        <location filename="../plugins/valueiteration/value_iteration_plugin.h" line="+22"/>
+        <source>Value iteration (online, planner, evaluation)</source>
+        <translation>Wertiteration (online, Planer, Bewertung)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::charts</name>
+    <message>
+        <location filename="../app/charts/chart_export.cpp" line="+66"/>
+        <source>cannot write the PNG</source>
+        <translation>das PNG kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>cannot write the SVG</source>
+        <translation>das SVG kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>cannot write the PDF</source>
+        <translation>das PDF kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>unknown chart format &quot;%1&quot; (expected .png, .svg or .pdf)</source>
+        <translation>unbekanntes Diagrammformat „%1“ (erwartet: .png, .svg oder .pdf)</translation>
+    </message>
+    <message>
+        <location filename="../app/charts/learning_curve_chart.cpp" line="+47"/>
+        <source>Reward per step (moving average of %1), mean and 95 % band over %2 seeds</source>
+        <translation>Belohnung pro Schritt (gleitender Mittelwert über %1), Mittelwert und 95-%-Band über %2 Seeds</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Average reward of the greedy gait, mean and 95 % band over %1 seeds</source>
+        <translation>Mittlere Belohnung der gierigen Gangart, Mittelwert und 95-%-Band über %1 Seeds</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>reward per step</source>
+        <translation>Belohnung pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>average reward of the cycle</source>
+        <translation>mittlere Belohnung des Zyklus</translation>
+    </message>
+    <message>
+        <location filename="../app/charts/summary_chart.cpp" line="+24"/>
+        <source>Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum</source>
+        <translation>Gangart am Ende: mittlere Belohnung des gierigen Zyklus (Mittelwert über %1 Seeds) und das Optimum</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>learned (mean)</source>
+        <translation>gelernt (Mittelwert)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>optimal for this value</source>
+        <translation>optimal für diesen Wert</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>average reward per step</source>
+        <translation>mittlere Belohnung pro Schritt</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ErrorBanner</name>
+    <message>
+        <location filename="../app/gui/error_banner.cpp" line="+19"/>
+        <source>Dismiss</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hide this message</source>
+        <translation>Diese Meldung ausblenden</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ExperimentDialog</name>
+    <message>
+        <location filename="../app/gui/experiment_dialog.cpp" line="+39"/>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Open experiment file…</source>
+        <translation>Experimentdatei öffnen…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Use the window&apos;s setup</source>
+        <translation>Aufbau des Fensters verwenden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>γ (gamma)</source>
+        <translation>γ (Gamma)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ε (epsilon)</source>
+        <translation>ε (Epsilon)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>α (alpha)</source>
+        <translation>α (Alpha)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>algorithm (plugin ids)</source>
+        <translation>Algorithmus (Plugin-Kennungen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing (seeds only)</source>
+        <translation>nichts (nur Seeds)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A comma-separated list: numbers, or plugin ids when the algorithm is swept</source>
+        <translation>Eine durch Kommas getrennte Liste: Zahlen oder, wenn der Algorithmus variiert wird, Plugin-Kennungen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Setup</source>
+        <translation>Aufbau</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Sweep</source>
+        <translation>Durchlauf</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Values</source>
+        <translation>Werte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seeds</source>
+        <translation>Seeds</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Steps per run</source>
+        <translation>Schritte pro Lauf</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Run</source>
+        <translation>&amp;Starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Export results…</source>
+        <translation>Ergebnisse &amp;exportieren…</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Median steps to the optimal gait</source>
+        <translation>Median der Schritte bis zur optimalen Gangart</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reached it</source>
+        <translation>Erreicht</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Final average reward (95 % CI)</source>
+        <translation>Mittlere Endbelohnung (95-%-KI)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Final moving average</source>
+        <translation>Gleitender Mittelwert am Ende</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Open experiment</source>
+        <translation>Experiment öffnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Experiments (*.experiment.json);;All files (*)</source>
+        <translation>Experimente (*.experiment.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export the results into</source>
+        <translation>Ergebnisse exportieren nach</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 of %2 runs done</source>
+        <translation>%1 von %2 Läufen fertig</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Values: &quot;%1&quot; is not a number</source>
+        <translation>Werte: „%1“ ist keine Zahl</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Values: give at least one value, separated by commas</source>
+        <translation>Werte: mindestens einen Wert angeben, durch Kommas getrennt</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Running %1 runs on the machine&apos;s cores…</source>
+        <translation>%1 Läufe laufen auf den Kernen des Rechners…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Cancelling after the runs under way…</source>
+        <translation>Abbruch nach den laufenden Läufen…</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Cancelled: the chart and the table show the runs that ended</source>
+        <translation>Abgebrochen: Diagramm und Tabelle zeigen die beendeten Läufe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Done: %1 runs in %2 s</source>
+        <translation>Fertig: %1 Läufe in %2 s</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>not reached</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2 – %3)</source>
+        <translation>%1 (%2 – %3)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Run an experiment first</source>
+        <translation>Zuerst ein Experiment starten</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: cannot make the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Exported to %1</source>
+        <translation>Exportiert nach %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b00020&apos;&gt;%1&lt;/span&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ExperimentJob</name>
+    <message>
+        <location filename="../app/gui/experiment_job.cpp" line="+19"/>
+        <source>an experiment is running</source>
+        <translation>ein Experiment läuft</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::LearningCurvesPanel</name>
+    <message>
+        <location filename="../app/gui/learning_curves_panel.cpp" line="+61"/>
+        <source>Reward per step (moving average) by step</source>
+        <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cumulative reward (distance) by step</source>
+        <translation>Kumulierte Belohnung (Strecke) nach Schritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Episode return and length</source>
+        <translation>Return und Länge der Episoden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bellman residual by step (log scale)</source>
+        <translation>Bellman-Residuum nach Schritten (logarithmisch)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exploration rate ε by step</source>
+        <translation>Erkundungsrate ε nach Schritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>return</source>
+        <translation>Return</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>length</source>
+        <translation>Länge</translation>
+    </message>
+    <message>
+        <location line="+112"/>
+        <source>Episode return (left) and length (right) by episode</source>
+        <translation>Return (links) und Länge (rechts) je Episode</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Episodes: none, a continuing task</source>
+        <translation>Episoden: keine, eine fortlaufende Aufgabe</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::LearningSession</name>
+    <message>
+        <location filename="../app/gui/learning_session.cpp" line="+36"/>
+        <source>The environment plugin &quot;%1&quot; is not loaded</source>
+        <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The algorithm plugin &quot;%1&quot; is not loaded</source>
+        <translation>Das Algorithmus-Plugin „%1“ ist nicht geladen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The environment &quot;%1&quot; cannot take an edited world</source>
+        <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
+    </message>
+    <message>
+        <location line="+61"/>
+        <source>This environment cannot take an edited world</source>
+        <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>The algorithm &quot;%1&quot; cannot take learned tables back</source>
+        <translation>Der Algorithmus „%1“ kann gelernte Tabellen nicht zurücknehmen</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::MainWindow</name>
+    <message>
+        <location filename="../app/gui/main_window.cpp" line="+34"/>
+        <source>CrawlerLab</source>
+        <translation>CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>Choose a world and an algorithm</source>
+        <translation>Welt und Algorithmus wählen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Environment</source>
+        <translation>Umgebung</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Kind</source>
+        <translation>Art</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+12"/>
+        <source>Algorithm</source>
+        <translation>Algorithmus</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Seed of the agent&apos;s and the world&apos;s random numbers; applies at the next Reset, and the same seed repeats the same run</source>
+        <translation>Seed der Zufallszahlen von Agent und Welt; gilt ab dem nächsten Zurücksetzen, und derselbe Seed wiederholt denselben Lauf</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>Ready: the simulated crawler on the flat surface with value iteration, γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space).</source>
+        <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>World %1 loaded: learning starts over</source>
+        <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Unknown algorithm &quot;%1&quot; (loaded: %2)</source>
+        <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Algorithm: %1</source>
+        <translation>Algorithmus: %1</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>
+The window starts with γ = 0.95: on the flat surface the paper&apos;s γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
+        <translation>
+Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9 des Artikels eine langsamere 8-Schritt-Gangart (0,375 pro Schritt).</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 = %2: learning starts over</source>
+        <translation>%1 = %2: das Lernen beginnt von vorn</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 = %2: applies from the next step</source>
+        <translation>%1 = %2: gilt ab dem nächsten Schritt</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Environment changed: learning starts over</source>
+        <translation>Umgebung geändert: das Lernen beginnt von vorn</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The run stopped: %1</source>
+        <translation>Der Lauf wurde angehalten: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main_window_docks.cpp" line="+21"/>
+        <source>Reward and world editor</source>
+        <translation>Belohnungs- und Welteditor</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Robot link</source>
+        <translation>Roboterverbindung</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Session world</source>
+        <translation>Welt der Sitzung</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>This environment computes its rewards itself (shown here read-only). Save it as a world file and open that to edit it.</source>
+        <translation>Diese Umgebung berechnet ihre Belohnungen selbst (hier nur lesbar). Als Weltdatei speichern und diese öffnen, um sie zu bearbeiten.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>World changed: learning starts over on the edited world</source>
+        <translation>Welt geändert: das Lernen beginnt auf der bearbeiteten Welt von vorn</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reward changed: applies from the next step; what was learned stays</source>
+        <translation>Belohnung geändert: gilt ab dem nächsten Schritt; das Gelernte bleibt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>untitled world</source>
+        <translation>unbenannte Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1[*] — CrawlerLab</source>
+        <translation>%1[*] — CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The kinematic crawler on %1: watch it in the Robot view</source>
+        <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main_window_files.cpp" line="+29"/>
+        <source>&amp;Open world file…</source>
+        <translation>Weltdatei ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open world file</source>
+        <translation>Weltdatei öffnen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>World files (%1 *.json);;All files (*)</source>
+        <translation>Weltdateien (%1 *.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Save world</source>
+        <translation>Welt &amp;speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save world &amp;as…</source>
+        <translation>Welt speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open s&amp;ession…</source>
+        <translation>S&amp;itzung öffnen…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open session</source>
+        <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sessions (%1);;All files (*)</source>
+        <translation>Sitzungen (%1);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save sess&amp;ion…</source>
+        <translation>Sitzung spei&amp;chern…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save session</source>
+        <translation>Sitzung speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sessions (%1)</source>
+        <translation>Sitzungen (%1)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Unsaved world edits</source>
+        <translation>Ungespeicherte Änderungen an der Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The world has edits that are not saved. Save them before they are lost?</source>
+        <translation>Die Welt hat nicht gespeicherte Änderungen. Vor dem Verlust speichern?</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>World saved to %1</source>
+        <translation>Welt gespeichert in %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Save world</source>
+        <translation>Welt speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World files (%1)</source>
+        <translation>Weltdateien (%1)</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Session saved to %1</source>
+        <translation>Sitzung gespeichert in %1</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>%1: the setup is restored, but not the learned tables: %2</source>
+        <translation>%1: der Aufbau ist wiederhergestellt, die gelernten Tabellen nicht: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Session %1 reopened at step %2</source>
+        <translation>Sitzung %1 bei Schritt %2 wieder geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main_window_menus.cpp" line="+23"/>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Run</source>
+        <translation>&amp;Lauf</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show &amp;Q values</source>
+        <translation>&amp;Q-Werte zeigen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Four wedges per cell with Q(s,a), for algorithms that learn Q (Q-learning)</source>
+        <translation>Vier Keile pro Zelle mit Q(s,a), für Algorithmen, die Q lernen (Q-Learning)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Running with %1 ms between steps</source>
+        <translation>Läuft mit %1 ms zwischen den Schritten</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Running at full speed</source>
+        <translation>Läuft mit voller Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Reset with seed %1: learning starts over</source>
+        <translation>Zurückgesetzt mit Seed %1: das Lernen beginnt von vorn</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main_window_reports.cpp" line="+26"/>
+        <source>Learning curves</source>
+        <translation>Lernkurven</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>&amp;Export…</source>
+        <translation>&amp;Exportieren…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Value table…</source>
+        <translation>&amp;Wertetabelle…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the value table</source>
+        <translation>Wertetabelle exportieren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Learning curves…</source>
+        <translation>&amp;Lernkurven…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export the learning curves</source>
+        <translation>Lernkurven exportieren</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&amp;Metrics (CSV)…</source>
+        <translation>&amp;Messwerte (CSV)…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the metrics</source>
+        <translation>Messwerte exportieren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Policy, V and Q…</source>
+        <translation>&amp;Strategie, V und Q…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the policy, V and Q</source>
+        <translation>Strategie, V und Q exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>JSON (*.json);;CSV (*.csv)</source>
+        <translation>JSON (*.json);;CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Experiment…</source>
+        <translation>&amp;Experiment…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sweep one parameter over values × seeds on every core, with mean and 95 % band</source>
+        <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>The current setup: %1 with %2</source>
+        <translation>Der aktuelle Aufbau: %1 mit %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The current setup: %1 (%2) with %3</source>
+        <translation>Der aktuelle Aufbau: %1 (%2) mit %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (the world as saved, without the unsaved edits)</source>
+        <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Value table exported to %1</source>
+        <translation>Wertetabelle exportiert nach %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Learning curves exported to %1-*.%2</source>
+        <translation>Lernkurven exportiert nach %1-*.%2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Metrics exported to %1 and %2</source>
+        <translation>Messwerte exportiert nach %1 und %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: this environment has no grid model to export</source>
+        <translation>%1: diese Umgebung hat kein Gittermodell zum Exportieren</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Policy, V and Q exported to %1</source>
+        <translation>Strategie, V und Q exportiert nach %1</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::RobotMonitor</name>
+    <message>
+        <location filename="../app/gui/robot_monitor.cpp" line="+64"/>
+        <source>not connected</source>
+        <translation>nicht verbunden</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>%1 failed: %2</source>
+        <translation>%1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Connecting failed: %1</source>
+        <translation>Verbinden fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Start walking</source>
+        <translation>Laufen starten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Walking started</source>
+        <translation>Laufen gestartet</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stop walking</source>
+        <translation>Laufen anhalten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Walking stopped</source>
+        <translation>Laufen angehalten</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Reset counter</source>
+        <translation>Zähler zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Counter reset</source>
+        <translation>Zähler zurückgesetzt</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Read counter</source>
+        <translation>Zähler lesen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Download</source>
+        <translation>Herunterladen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>R and V downloaded</source>
+        <translation>R und V heruntergeladen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Upload</source>
+        <translation>Hochladen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Tables uploaded</source>
+        <translation>Tabellen hochgeladen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Set γ</source>
+        <translation>γ setzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>γ set</source>
+        <translation>γ gesetzt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Set ε</source>
+        <translation>ε setzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ε set</source>
+        <translation>ε gesetzt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Set algorithm</source>
+        <translation>Algorithmus setzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Algorithm set</source>
+        <translation>Algorithmus gesetzt</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::RobotPanel</name>
+    <message>
+        <location filename="../app/gui/robot_panel.cpp" line="+27"/>
+        <source>Connection</source>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A serial port, or any path such as the virtual crawler&apos;s pseudo-terminal</source>
+        <translation>Eine serielle Schnittstelle oder ein beliebiger Pfad wie das Pseudo-Terminal des virtuellen Crawlers</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Disconnect</source>
+        <translation>Trennen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Port</source>
+        <translation>Schnittstelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+186"/>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="-178"/>
+        <source>Start walking</source>
+        <translation>Laufen starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stop walking</source>
+        <translation>Laufen anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Download R and V</source>
+        <translation>R und V herunterladen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Read counter</source>
+        <translation>Zähler lesen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Upload R</source>
+        <translation>R hochladen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Upload V</source>
+        <translation>V hochladen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset counter</source>
+        <translation>Zähler zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>γ</source>
+        <translation>γ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set γ</source>
+        <translation>γ setzen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>ε</source>
+        <translation>ε</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set ε</source>
+        <translation>ε setzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Value iteration</source>
+        <translation>Wertiteration</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+129"/>
+        <source>Q-learning</source>
+        <translation>Q-Learning</translation>
+    </message>
+    <message>
+        <location line="-128"/>
+        <source>Algorithm</source>
+        <translation>Algorithmus</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set</source>
+        <translation>Setzen</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>disconnected</source>
+        <translation>getrennt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>connected: firmware %1.%2, %3x%4</source>
+        <translation>verbunden: Firmware %1.%2, %3x%4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Link: frames good %1, bad %2, retried %3; %4 bytes/s</source>
+        <translation>Verbindung: Rahmen gut %1, fehlerhaft %2, wiederholt %3; %4 Byte/s</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Choose a port or type a path</source>
+        <translation>Eine Schnittstelle wählen oder einen Pfad eingeben</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Connecting to %1…</source>
+        <translation>Verbinde mit %1…</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Upload R needs a connected robot and a world of its grid (%1x%2)</source>
+        <translation>R hochladen braucht einen verbundenen Roboter und eine Welt mit seinem Gitter (%1x%2)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Upload V needs a connected robot and values of its grid (%1x%2)</source>
+        <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>value iteration</source>
+        <translation>Wertiteration</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, %2; γ %3, ε %4; steps %5, state %6; counter c = %7</source>
+        <translation>%1, %2; γ %3, ε %4; Schritte %5, Zustand %6; Zähler c = %7</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>walking</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>standing</source>
+        <translation>steht</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::RobotView</name>
+    <message>
+        <location filename="../app/gui/robot_view.cpp" line="+26"/>
+        <source>The crawler in side view (x forward, z up): body, arm, hand and the tip (magenta when it touches the ground and pushes). The counter shows the distance travelled.</source>
+        <translation>Der Crawler in Seitenansicht (x vorwärts, z aufwärts): Körper, Arm, Hand und die Spitze (magenta, wenn sie den Boden berührt und schiebt). Der Zähler zeigt die zurückgelegte Strecke.</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>This environment has no robot to draw. Choose the kinematic crawler (Environment: Kinematic crawler) to watch it move.</source>
+        <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Den kinematischen Crawler wählen (Umgebung: Kinematischer Crawler), um ihm zuzusehen.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::RunControls</name>
+    <message>
+        <location filename="../app/gui/run_controls.cpp" line="+20"/>
+        <source>&amp;Next iteration</source>
+        <translation>&amp;Nächste Iteration</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>One learning step (one action and one sweep)</source>
+        <translation>Ein Lernschritt (eine Aktion und ein Durchlauf)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Run</source>
+        <translation>&amp;Starten</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Run with the delay set on the slider; Space again pauses</source>
+        <translation>Mit der am Schieberegler eingestellten Verzögerung laufen; erneut Leertaste hält an</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Full speed</source>
+        <translation>&amp;Volle Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Run as fast as the computer can</source>
+        <translation>So schnell laufen, wie der Rechner kann</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stop after the step in progress</source>
+        <translation>Nach dem laufenden Schritt anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rese&amp;t</source>
+        <translation>&amp;Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Forget what was learned and start over with the seed</source>
+        <translation>Das Gelernte vergessen und mit dem Seed von vorn beginnen</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Delay</source>
+        <translation>Verzögerung</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Pause between two steps of a timed run, 0 to 1000 ms</source>
+        <translation>Pause zwischen zwei Schritten eines getakteten Laufs, 0 bis 1000 ms</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+2"/>
+        <location line="+3"/>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Episode %1</source>
+        <translation>Episode %1</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ValueTableView</name>
+    <message>
+        <location filename="../app/gui/value_table_view.cpp" line="+29"/>
+        <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
+        <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (bernsteinfarbener Rahmen).</translation>
+    </message>
+    <message>
+        <location line="+38"/>
+        <source>No run yet</source>
+        <translation>Noch kein Lauf</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No model of this environment: the policy cycle cannot be computed</source>
+        <translation>Kein Modell dieser Umgebung: der Strategiezyklus kann nicht berechnet werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No policy yet</source>
+        <translation>Noch keine Strategie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The greedy path from the current state ends: no policy cycle</source>
+        <translation>Der gierige Pfad ab dem aktuellen Zustand endet: kein Strategiezyklus</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Policy cycle ⊙: %n steps, average reward %1 per step</source>
+        <translation>
+            <numerusform>Strategiezyklus ⊙: %n Schritt, mittlere Belohnung %1 pro Schritt</numerusform>
+            <numerusform>Strategiezyklus ⊙: %n Schritte, mittlere Belohnung %1 pro Schritt</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+103"/>
+        <source>Q(s,a) per wedge · heavy outline: greedy · hatched: not tried yet · amber: current state</source>
+        <translation>Q(s,a) pro Keil · kräftiger Rand: gierig · schraffiert: noch nicht versucht · bernsteinfarben: aktueller Zustand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>V(s) · arrows: greedy actions (ties all shown) · dashed, hollow head: not tried yet · amber: current state</source>
+        <translation>V(s) · Pfeile: gierige Aktionen (alle Gleichstände gezeigt) · gestrichelt, hohle Spitze: noch nicht versucht · bernsteinfarben: aktueller Zustand</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::WidgetExport</name>
+    <message>
+        <location filename="../app/gui/widget_export.cpp" line="+48"/>
+        <source>the view has no size (is it shown?)</source>
+        <translation>die Ansicht hat keine Größe (wird sie angezeigt?)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>cannot write the PNG</source>
+        <translation>das PNG kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>cannot write the SVG</source>
+        <translation>das SVG kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>cannot write the PDF</source>
+        <translation>das PDF kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>unknown format &quot;%1&quot; (expected .png, .svg or .pdf)</source>
+        <translation>unbekanntes Format „%1“ (erwartet: .png, .svg oder .pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::WorldChooser</name>
+    <message>
+        <location filename="../app/gui/world_chooser.cpp" line="+20"/>
+        <source>Open world file…</source>
+        <translation>Weltdatei öffnen…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The grid world: a preset (flat and rough are the paper&apos;s crawler surfaces) or a world file (*.world.json)</source>
+        <translation>Die Gitterwelt: eine Vorgabe (flat und rough sind die Crawler-Untergründe des Artikels) oder eine Weltdatei (*.world.json)</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Open world file</source>
+        <translation>Weltdatei öffnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World files (*.world.json *.json);;All files (*)</source>
+        <translation>Weltdateien (*.world.json *.json);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::WorldDocument</name>
+    <message>
+        <location filename="../app/gui/world_document.cpp" line="+7"/>
+        <source>free</source>
+        <translation>frei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>wall</source>
+        <translation>Wand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>terminal</source>
+        <translation>Endzustand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cliff</source>
+        <translation>Klippe</translation>
+    </message>
+    <message>
+        <location line="+80"/>
+        <source>Reward %1 of (%2, %3) = %4</source>
+        <translation>Belohnung %1 von (%2, %3) = %4</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Cell (%1, %2) made %3</source>
+        <translation>Zelle (%1, %2) wird %3</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Arrival reward of (%1, %2) = %3</source>
+        <translation>Ankunftsbelohnung von (%1, %2) = %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Size %1 x %2</source>
+        <translation>Größe %1 x %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Slip = %1</source>
+        <translation>Rutschen = %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Edges block</source>
+        <translation>Ränder sperren</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Edges bounce</source>
+        <translation>Ränder prallen ab</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Preset %1</source>
+        <translation>Vorgabe %1</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::WorldEditorPanel</name>
+    <message>
+        <location filename="../app/gui/world_editor_panel.cpp" line="+59"/>
+        <source>Rewards</source>
+        <translation>Belohnungen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Click a triangle to edit the reward of that action</source>
+        <translation>Ein Dreieck anklicken, um die Belohnung dieser Aktion zu bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Free</source>
+        <translation>Frei</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint free cells</source>
+        <translation>Freie Zellen malen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wall</source>
+        <translation>Wand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint walls: no move goes into them</source>
+        <translation>Wände malen: kein Zug führt hinein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move the start cell</source>
+        <translation>Die Startzelle verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Terminal</source>
+        <translation>Endzustand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint terminals: arriving ends the episode</source>
+        <translation>Endzustände malen: Ankunft beendet die Episode</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cliff</source>
+        <translation>Klippe</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Paint cliffs: arriving sends the agent back to the start</source>
+        <translation>Klippen malen: Ankunft schickt den Agenten zurück zum Start</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Probability that a move goes sideways instead</source>
+        <translation>Wahrscheinlichkeit, dass ein Zug stattdessen seitwärts geht</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Block (not an action)</source>
+        <translation>Sperren (keine Aktion)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bounce (stay in place)</source>
+        <translation>Abprallen (an Ort und Stelle bleiben)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paid on arriving in the selected cell, on top of the move&apos;s reward</source>
+        <translation>Wird bei Ankunft in der gewählten Zelle zusätzlich zur Belohnung des Zugs gezahlt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a preset</source>
+        <translation>Eine Vorgabe wählen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Load preset</source>
+        <translation>Vorgabe laden</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Size (rows x cols)</source>
+        <translation>Größe (Zeilen x Spalten)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Slip</source>
+        <translation>Rutschen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edges</source>
+        <translation>Ränder</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Arrival reward</source>
+        <translation>Ankunftsbelohnung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Preset</source>
+        <translation>Vorgabe</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::WorldGridEditor</name>
+    <message>
+        <location filename="../app/gui/world_grid_editor.cpp" line="+25"/>
+        <source>R(s,a): click a cell&apos;s up, down, left or right triangle and type a number (Enter applies, Esc cancels). Arrow keys move between cells, Ctrl+arrow picks the triangle of that direction.</source>
+        <translation>R(s,a): das obere, untere, linke oder rechte Dreieck einer Zelle anklicken und eine Zahl eingeben (Eingabetaste übernimmt, Esc bricht ab). Pfeiltasten wechseln die Zelle, Strg+Pfeil wählt das Dreieck dieser Richtung.</translation>
+    </message>
+</context>
+</TS>
