@@ -5,6 +5,7 @@
 // as Qt resources (sdk/CMakeLists.txt embeds worlds/*.world.json).
 #include "sdk/world_file.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -28,21 +29,23 @@ void setError(QString* error, const QString& text) {
 std::optional<World> readFile(const QString& path, const QString& source, QString* error) {
     const QFileInfo info(path);
     if (info.isDir()) {
-        setError(error, source + QStringLiteral(": cannot read: it is a directory, not a world file"));
+        setError(error, source + QCoreApplication::translate("WorldFile",
+                                                             ": cannot read: it is a directory, not a world file"));
         return std::nullopt;
     }
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, source + QStringLiteral(": cannot read: ") + file.errorString());
+        setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + file.errorString());
         return std::nullopt;
     }
     if (file.size() > kMaxFileSize) {
-        setError(error, source + QStringLiteral(": cannot read: the file is larger than 256 MB"));
+        setError(error,
+                 source + QCoreApplication::translate("WorldFile", ": cannot read: the file is larger than 256 MB"));
         return std::nullopt;
     }
     const QByteArray text = file.readAll();
     if (file.error() != QFileDevice::NoError) {
-        setError(error, source + QStringLiteral(": cannot read: ") + file.errorString());
+        setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + file.errorString());
         return std::nullopt;
     }
     return parseWorld(text, source, error);
@@ -63,7 +66,7 @@ std::optional<World> loadWorld(const QString& pathOrPreset, QString* error) {
     const QString name = pathOrPreset.mid(static_cast<int>(qstrlen(kPresetPrefix)));
     const QStringList known = presetNames();
     if (!known.contains(name)) {
-        setError(error, pathOrPreset + QStringLiteral(": unknown preset (known presets: ") +
+        setError(error, pathOrPreset + QCoreApplication::translate("WorldFile", ": unknown preset (known presets: ") +
                             known.join(QStringLiteral(", ")) + QLatin1Char(')'));
         return std::nullopt;
     }
@@ -77,21 +80,22 @@ bool saveWorld(const World& world, const QString& path, QString* error) {
     QString invalid;
     const std::optional<World> reread = parseWorld(text, path, &invalid);
     if (!reread) {
-        setError(error, QStringLiteral("not saved: ") + invalid);
+        setError(error, QCoreApplication::translate("WorldFile", "not saved: ") + invalid);
         return false;
     }
     if (*reread != world) {
-        setError(error, path + QStringLiteral(": not saved: the format cannot express this world exactly "
-                                              "(is the start on a wall, terminal or cliff cell?)"));
+        setError(error, path + QCoreApplication::translate("WorldFile",
+                                                           ": not saved: the format cannot express this world exactly "
+                                                           "(is the start on a wall, terminal or cliff cell?)"));
         return false;
     }
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly)) {
-        setError(error, path + QStringLiteral(": cannot write: ") + file.errorString());
+        setError(error, path + QCoreApplication::translate("WorldFile", ": cannot write: ") + file.errorString());
         return false;
     }
     if (file.write(text) != text.size() || !file.commit()) {
-        setError(error, path + QStringLiteral(": cannot write: ") + file.errorString());
+        setError(error, path + QCoreApplication::translate("WorldFile", ": cannot write: ") + file.errorString());
         file.cancelWriting();
         return false;
     }

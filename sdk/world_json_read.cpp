@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "sdk/world_json_read.h"
 
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <cmath>
 #include <limits>
@@ -19,7 +20,7 @@ QString printable(const QString& text) {
 
 QString describe(const QJsonValue& v) {
     switch (v.type()) {
-    case QJsonValue::Undefined: return QStringLiteral("nothing (the key is missing)");
+    case QJsonValue::Undefined: return QCoreApplication::translate("WorldFile", "nothing (the key is missing)");
     case QJsonValue::Null: return QStringLiteral("null");
     case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     case QJsonValue::Double: return QString::number(v.toDouble(), 'g', QLocale::FloatingPointShortest);
@@ -34,16 +35,16 @@ QString describe(const QJsonValue& v) {
         if (a.size() <= 4) {
             QStringList parts;
             for (const QJsonValue& e : a) {
-                if (!e.isDouble()) return QStringLiteral("an array");
+                if (!e.isDouble()) return QCoreApplication::translate("WorldFile", "an array");
                 parts << describe(e);
             }
             return QLatin1Char('[') + parts.join(QLatin1Char(',')) + QLatin1Char(']');
         }
-        return QStringLiteral("an array of %1").arg(a.size());
+        return QCoreApplication::translate("WorldFile", "an array of %1").arg(a.size());
     }
-    case QJsonValue::Object: return QStringLiteral("an object");
+    case QJsonValue::Object: return QCoreApplication::translate("WorldFile", "an object");
     }
-    return QStringLiteral("something else");
+    return QCoreApplication::translate("WorldFile", "something else");
 }
 
 bool isInteger(const QJsonValue& v) {
@@ -65,7 +66,7 @@ QString lineAndColumn(const QByteArray& json, int offset) {
             ++column;
         }
     }
-    return QStringLiteral("line %1, column %2").arg(line).arg(column);
+    return QCoreApplication::translate("WorldFile", "line %1, column %2").arg(line).arg(column);
 }
 
 bool Reader::fail(const QString& path, const QString& message) {
@@ -78,42 +79,53 @@ bool Reader::fail(const QString& path, const QString& message) {
 }
 
 bool Reader::number(const QJsonValue& v, const QString& path, core::Value* out) {
-    if (!v.isDouble()) return fail(path, QStringLiteral("expected a number, got ") + describe(v));
+    if (!v.isDouble())
+        return fail(path, QCoreApplication::translate("WorldFile", "expected a number, got ") + describe(v));
     const double d = v.toDouble();
     if (!std::isfinite(d) || std::fabs(d) > std::numeric_limits<core::Value>::max())
-        return fail(path, QStringLiteral("expected a finite number (at most 3.4e38 in size), got ") + describe(v));
+        return fail(
+            path, QCoreApplication::translate("WorldFile", "expected a finite number (at most 3.4e38 in size), got ") +
+                      describe(v));
     *out = static_cast<core::Value>(d);
     return true;
 }
 
 bool Reader::integer(const QJsonValue& v, const QString& path, int low, int high, int* out) {
     if (!isInteger(v) || v.toDouble() < low || v.toDouble() > high)
-        return fail(path,
-                    QStringLiteral("expected an integer from %1 to %2, got %3").arg(low).arg(high).arg(describe(v)));
+        return fail(path, QCoreApplication::translate("WorldFile", "expected an integer from %1 to %2, got %3")
+                              .arg(low)
+                              .arg(high)
+                              .arg(describe(v)));
     *out = static_cast<int>(v.toDouble());
     return true;
 }
 
 bool Reader::expectRows(const QJsonValue& v, const QString& path, int rows, const QString& what) {
     if (!v.isArray())
-        return fail(path, QStringLiteral("expected an array of %1 rows (%2), got %3").arg(rows).arg(what, describe(v)));
+        return fail(path, QCoreApplication::translate("WorldFile", "expected an array of %1 rows (%2), got %3")
+                              .arg(rows)
+                              .arg(what, describe(v)));
     const auto size = v.toArray().size();
-    if (size != rows) return fail(path, QStringLiteral("expected %1 rows, got %2").arg(rows).arg(size));
+    if (size != rows)
+        return fail(path, QCoreApplication::translate("WorldFile", "expected %1 rows, got %2").arg(rows).arg(size));
     return true;
 }
 
 bool Reader::matrix(const QJsonValue& v, const QString& path, int rows, int cols, core::Value* out, int stride) {
-    if (!expectRows(v, path, rows, QStringLiteral("arrays of numbers"))) return false;
+    if (!expectRows(v, path, rows, QCoreApplication::translate("WorldFile", "arrays of numbers"))) return false;
     const QJsonArray m = v.toArray();
     for (int r = 0; r < rows; ++r) {
         const QString rowPath = path + QStringLiteral("[%1]").arg(r);
         const QJsonValue row = m[r];
         if (!row.isArray())
-            return fail(rowPath,
-                        QStringLiteral("expected an array of %1 numbers, got %2").arg(cols).arg(describe(row)));
+            return fail(rowPath, QCoreApplication::translate("WorldFile", "expected an array of %1 numbers, got %2")
+                                     .arg(cols)
+                                     .arg(describe(row)));
         const QJsonArray values = row.toArray();
         if (values.size() != cols)
-            return fail(rowPath, QStringLiteral("expected %1 columns, got %2").arg(cols).arg(values.size()));
+            return fail(
+                rowPath,
+                QCoreApplication::translate("WorldFile", "expected %1 columns, got %2").arg(cols).arg(values.size()));
         for (int c = 0; c < cols; ++c)
             if (!number(values[c], rowPath + QStringLiteral("[%1]").arg(c), out + (r * cols + c) * stride))
                 return false;
@@ -125,7 +137,8 @@ bool Reader::knownKeys(const QJsonObject& object, const QString& prefix, const Q
     for (auto it = object.begin(); it != object.end(); ++it)
         if (!known.contains(it.key()))
             return fail(prefix + printable(it.key()),
-                        QStringLiteral("unknown key (expected one of %1)").arg(known.join(QStringLiteral(", "))));
+                        QCoreApplication::translate("WorldFile", "unknown key (expected one of %1)")
+                            .arg(known.join(QStringLiteral(", "))));
     return true;
 }
 

@@ -5,6 +5,7 @@
 // files by hand, so every error is one line that names the key, the row and
 // column of the bad value, and what was expected; unknown keys are errors
 // because a misspelt key would otherwise be silently ignored.
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -30,10 +31,13 @@ bool readMap(Reader& rd, const QJsonObject& root, World& w) {
         for (int r = 0; r < w.rows; ++r) {
             const QString path = QStringLiteral("map[%1]").arg(r);
             if (!lines[r].isString())
-                return rd.fail(path, QStringLiteral("expected a string, got ") + describe(lines[r]));
+                return rd.fail(
+                    path, QCoreApplication::translate("WorldFile", "expected a string, got ") + describe(lines[r]));
             const QList<uint> line = lines[r].toString().toUcs4();
             if (line.size() != w.cols)
-                return rd.fail(path, QStringLiteral("expected %1 cells, got %2").arg(w.cols).arg(line.size()));
+                return rd.fail(
+                    path,
+                    QCoreApplication::translate("WorldFile", "expected %1 cells, got %2").arg(w.cols).arg(line.size()));
             for (int c = 0; c < w.cols; ++c) {
                 const core::StateId s = w.stateAt(r, c);
                 switch (line[c]) {
@@ -44,7 +48,8 @@ bool readMap(Reader& rd, const QJsonObject& root, World& w) {
                 case 'S':
                     if (starts++ > 0)
                         return rd.fail(QStringLiteral("map[%1][%2]").arg(r).arg(c),
-                                       QStringLiteral("a second start cell 'S' (the first is at [%1,%2])")
+                                       QCoreApplication::translate("WorldFile",
+                                                                   "a second start cell 'S' (the first is at [%1,%2])")
                                            .arg(w.start / w.cols)
                                            .arg(w.start % w.cols));
                     w.cells[s] = core::CellKind::Start;
@@ -53,15 +58,16 @@ bool readMap(Reader& rd, const QJsonObject& root, World& w) {
                 default:
                     return rd.fail(
                         QStringLiteral("map[%1][%2]").arg(r).arg(c),
-                        QStringLiteral("unknown cell '%1' (expected one of . # S T C)")
+                        QCoreApplication::translate("WorldFile", "unknown cell '%1' (expected one of . # S T C)")
                             .arg(printable(QString::fromUcs4(reinterpret_cast<const char32_t*>(&line[c]), 1))));
                 }
             }
         }
     }
     if (starts == 0 && w.cells[0] == core::CellKind::Wall)
-        return rd.fail(QStringLiteral("map"),
-                       QStringLiteral("no start cell 'S', and the default start [0,0] is a wall"));
+        return rd.fail(
+            QStringLiteral("map"),
+            QCoreApplication::translate("WorldFile", "no start cell 'S', and the default start [0,0] is a wall"));
     return true;
 }
 
@@ -73,15 +79,17 @@ bool readEdgesAndSlip(Reader& rd, const QJsonObject& root, World& w) {
         else if (edges == QJsonValue(QStringLiteral("bounce")))
             w.edges = core::EdgeRule::Bounce;
         else
-            return rd.fail(QStringLiteral("edges"),
-                           QStringLiteral("expected \"block\" or \"bounce\", got ") + describe(edges));
+            return rd.fail(
+                QStringLiteral("edges"),
+                QCoreApplication::translate("WorldFile", "expected \"block\" or \"bounce\", got ") + describe(edges));
     }
     const QJsonValue slip = root.value(QLatin1String("slip"));
     if (!slip.isUndefined()) {
         if (!rd.number(slip, QStringLiteral("slip"), &w.slip)) return false;
         if (!(w.slip >= 0 && w.slip <= 1))
-            return rd.fail(QStringLiteral("slip"),
-                           QStringLiteral("expected a probability from 0 to 1, got ") + describe(slip));
+            return rd.fail(
+                QStringLiteral("slip"),
+                QCoreApplication::translate("WorldFile", "expected a probability from 0 to 1, got ") + describe(slip));
     }
     return true;
 }
@@ -91,7 +99,8 @@ bool readRewards(Reader& rd, const QJsonObject& root, World& w) {
     if (rewards.isUndefined()) return true;
     if (!rewards.isObject())
         return rd.fail(QStringLiteral("rewards"),
-                       QStringLiteral("expected an object with up, down, left, right, got ") + describe(rewards));
+                       QCoreApplication::translate("WorldFile", "expected an object with up, down, left, right, got ") +
+                           describe(rewards));
     const QJsonObject table = rewards.toObject();
     const QStringList actions = {QStringLiteral("up"), QStringLiteral("down"), QStringLiteral("left"),
                                  QStringLiteral("right")};
@@ -109,13 +118,17 @@ bool readRewards(Reader& rd, const QJsonObject& root, World& w) {
 bool readCell(Reader& rd, const QJsonValue& v, const QString& path, const World& w, core::StateId* out) {
     const QJsonArray pair = v.toArray();
     if (!v.isArray() || pair.size() != 2 || !isInteger(pair[0]) || !isInteger(pair[1]))
-        return rd.fail(path, QStringLiteral("expected a cell [row, col], got ") + describe(v));
+        return rd.fail(path,
+                       QCoreApplication::translate("WorldFile", "expected a cell [row, col], got ") + describe(v));
     const double r = pair[0].toDouble(), c = pair[1].toDouble();
     if (r < 0 || r >= w.rows || c < 0 || c >= w.cols)
-        return rd.fail(path, QStringLiteral("cell %1 is off the %2x%3 grid").arg(describe(v)).arg(w.rows).arg(w.cols));
+        return rd.fail(path, QCoreApplication::translate("WorldFile", "cell %1 is off the %2x%3 grid")
+                                 .arg(describe(v))
+                                 .arg(w.rows)
+                                 .arg(w.cols));
     *out = w.stateAt(static_cast<int>(r), static_cast<int>(c));
     if (w.cells[*out] == core::CellKind::Wall)
-        return rd.fail(path, QStringLiteral("cell %1 is a wall").arg(describe(v)));
+        return rd.fail(path, QCoreApplication::translate("WorldFile", "cell %1 is a wall").arg(describe(v)));
     return true;
 }
 
@@ -123,19 +136,23 @@ bool readJumps(Reader& rd, const QJsonObject& root, World& w) {
     const QJsonValue jumps = root.value(QLatin1String("jumps"));
     if (jumps.isUndefined()) return true;
     if (!jumps.isArray())
-        return rd.fail(QStringLiteral("jumps"), QStringLiteral("expected an array, got ") + describe(jumps));
+        return rd.fail(QStringLiteral("jumps"),
+                       QCoreApplication::translate("WorldFile", "expected an array, got ") + describe(jumps));
     const QJsonArray list = jumps.toArray();
     const QStringList keys = {QStringLiteral("from"), QStringLiteral("to"), QStringLiteral("reward")};
     for (int i = 0; i < list.size(); ++i) {
         const QString path = QStringLiteral("jumps[%1]").arg(i);
         if (!list[i].isObject())
-            return rd.fail(path, QStringLiteral("expected an object {from, to, reward}, got ") + describe(list[i]));
+            return rd.fail(path,
+                           QCoreApplication::translate("WorldFile", "expected an object {from, to, reward}, got ") +
+                               describe(list[i]));
         const QJsonObject j = list[i].toObject();
         if (!rd.knownKeys(j, path + QLatin1Char('.'), keys)) return false;
         core::Jump jump = {0, 0, 0};
         for (const QString& key : {QStringLiteral("from"), QStringLiteral("to")})
             if (!j.contains(key))
-                return rd.fail(path + QLatin1Char('.') + key, QStringLiteral("missing (expected a cell [row, col])"));
+                return rd.fail(path + QLatin1Char('.') + key,
+                               QCoreApplication::translate("WorldFile", "missing (expected a cell [row, col])"));
         if (!readCell(rd, j.value(QLatin1String("from")), path + QStringLiteral(".from"), w, &jump.from)) return false;
         if (!readCell(rd, j.value(QLatin1String("to")), path + QStringLiteral(".to"), w, &jump.to)) return false;
         if (j.contains(QLatin1String("reward")) &&
@@ -144,7 +161,7 @@ bool readJumps(Reader& rd, const QJsonObject& root, World& w) {
         for (size_t k = 0; k < w.jumps.size(); ++k)
             if (w.jumps[k].from == jump.from)
                 return rd.fail(path + QStringLiteral(".from"),
-                               QStringLiteral("jumps[%1] already leaves this cell").arg(k));
+                               QCoreApplication::translate("WorldFile", "jumps[%1] already leaves this cell").arg(k));
         w.jumps.push_back(jump);
     }
     return true;
@@ -155,11 +172,13 @@ bool readWind(Reader& rd, const QJsonObject& root, World& w) {
     if (wind.isUndefined()) return true;
     if (!wind.isArray())
         return rd.fail(QStringLiteral("wind"),
-                       QStringLiteral("expected an array of %1 integers, got ").arg(w.cols) + describe(wind));
+                       QCoreApplication::translate("WorldFile", "expected an array of %1 integers, got ").arg(w.cols) +
+                           describe(wind));
     const QJsonArray list = wind.toArray();
     if (list.size() != w.cols)
-        return rd.fail(QStringLiteral("wind"),
-                       QStringLiteral("expected %1 columns, got %2").arg(w.cols).arg(list.size()));
+        return rd.fail(
+            QStringLiteral("wind"),
+            QCoreApplication::translate("WorldFile", "expected %1 columns, got %2").arg(w.cols).arg(list.size()));
     w.wind.resize(static_cast<size_t>(w.cols));
     for (int c = 0; c < w.cols; ++c) {
         int push = 0;
@@ -172,7 +191,9 @@ bool readWind(Reader& rd, const QJsonObject& root, World& w) {
 bool readText(Reader& rd, const QJsonObject& root, const char* key, QString* out) {
     const QJsonValue v = root.value(QLatin1String(key));
     if (v.isUndefined()) return true;
-    if (!v.isString()) return rd.fail(QLatin1String(key), QStringLiteral("expected a string, got ") + describe(v));
+    if (!v.isString())
+        return rd.fail(QLatin1String(key),
+                       QCoreApplication::translate("WorldFile", "expected a string, got ") + describe(v));
     *out = v.toString();
     return true;
 }
@@ -180,12 +201,14 @@ bool readText(Reader& rd, const QJsonObject& root, const char* key, QString* out
 bool readWorld(Reader& rd, const QJsonObject& root, World& w) {
     const QJsonValue format = root.value(QLatin1String("format"));
     if (format != QJsonValue(QStringLiteral("crawlerlab.world")))
-        return rd.fail(QStringLiteral("format"),
-                       QStringLiteral("expected \"crawlerlab.world\", got ") + describe(format));
+        return rd.fail(
+            QStringLiteral("format"),
+            QCoreApplication::translate("WorldFile", "expected \"crawlerlab.world\", got ") + describe(format));
     const QJsonValue version = root.value(QLatin1String("version"));
     if (!isInteger(version) || version.toDouble() != 1)
         return rd.fail(QStringLiteral("version"),
-                       QStringLiteral("expected 1 (the only version there is), got ") + describe(version));
+                       QCoreApplication::translate("WorldFile", "expected 1 (the only version there is), got ") +
+                           describe(version));
     const QStringList keys = {"format", "version", "name",    "description", "rows",  "cols", "map",
                               "edges",  "slip",    "rewards", "arrive",      "jumps", "wind"};
     if (!rd.knownKeys(root, QString(), keys)) return false;
@@ -210,16 +233,19 @@ std::optional<World> parseWorld(const QByteArray& json, const QString& source, Q
     World w;
     bool ok = false;
     if (json.trimmed().isEmpty()) {
-        rd.fail(QString(), QStringLiteral("the file is empty (expected a JSON object)"));
+        rd.fail(QString(), QCoreApplication::translate("WorldFile", "the file is empty (expected a JSON object)"));
     } else {
         QJsonParseError parseError;
         const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
         if (parseError.error != QJsonParseError::NoError) {
             rd.fail(lineAndColumn(json, parseError.offset),
-                    QStringLiteral("invalid JSON: ") + parseError.errorString());
+                    QCoreApplication::translate("WorldFile", "invalid JSON: ") + parseError.errorString());
         } else if (!doc.isObject()) {
-            rd.fail(QString(), QStringLiteral("expected a JSON object {\"format\": \"crawlerlab.world\", ...}, got ") +
-                                   (doc.isArray() ? QStringLiteral("an array") : QStringLiteral("a single value")));
+            rd.fail(QString(),
+                    QCoreApplication::translate(
+                        "WorldFile", "expected a JSON object {\"format\": \"crawlerlab.world\", ...}, got ") +
+                        (doc.isArray() ? QCoreApplication::translate("WorldFile", "an array")
+                                       : QCoreApplication::translate("WorldFile", "a single value")));
         } else {
             ok = readWorld(rd, doc.object(), w);
         }

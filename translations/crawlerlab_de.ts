@@ -51,6 +51,112 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
     </message>
 </context>
 <context>
+    <name>ExperimentSpec</name>
+    <message>
+        <location filename="../sdk/experiment/experiment_spec.cpp" line="+31"/>
+        <source>a list</source>
+        <translation>eine Liste</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>unknown key (expected one of %1)</source>
+        <translation>unbekannter Schlüssel (erwartet: einer von %1)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>expected an integer in [%1, %2], got %3</source>
+        <translation>erwartet: eine ganze Zahl in [%1, %2], erhalten: %3</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>missing (expected {&quot;plugin&quot;: ID, &quot;parameters&quot;: {...}})</source>
+        <translation>fehlt (erwartet: {&quot;plugin&quot;: ID, &quot;parameters&quot;: {...}})</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+12"/>
+        <location line="+36"/>
+        <source>expected an object, got </source>
+        <translation>erwartet: ein Objekt, erhalten: </translation>
+    </message>
+    <message>
+        <location line="-42"/>
+        <location line="+68"/>
+        <source>expected a plugin id, got </source>
+        <translation>erwartet: eine Plugin-Kennung, erhalten: </translation>
+    </message>
+    <message>
+        <location line="-55"/>
+        <source>expected a positive integer or a list of integers, got </source>
+        <translation>erwartet: eine positive ganze Zahl oder eine Liste ganzer Zahlen, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>missing (e.g. 30, or [1, 2, 3])</source>
+        <translation>fehlt (z. B. 30 oder [1, 2, 3])</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>expected an integer in [0, 4294967295], got </source>
+        <translation>erwartet: eine ganze Zahl in [0, 4294967295], erhalten: </translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>expected a parameter name (gamma, epsilon, alpha, ...) or &quot;algorithm&quot;, got </source>
+        <translation>erwartet: ein Parametername (gamma, epsilon, alpha, ...) oder &quot;algorithm&quot;, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected a list of 1 to %1 values, got </source>
+        <translation>erwartet: eine Liste von 1 bis %1 Werten, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>expected a value, got </source>
+        <translation>erwartet: ein Wert, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is listed twice</source>
+        <translation>%1 steht doppelt in der Liste</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>expected a list of names, got </source>
+        <translation>erwartet: eine Liste von Namen, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>unknown metric %1 (expected one of %2)</source>
+        <translation>unbekannte Messgröße %1 (erwartet: eine von %2)</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>not JSON (%1 at offset %2)</source>
+        <translation>kein JSON (%1 bei Offset %2)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>expected a JSON object at the top</source>
+        <translation>erwartet: ein JSON-Objekt auf oberster Ebene</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>give &quot;steps&quot; or &quot;episodes&quot;, not both</source>
+        <translation>&quot;steps&quot; oder &quot;episodes&quot; angeben, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>missing (give &quot;steps&quot; or &quot;episodes&quot;)</source>
+        <translation>fehlt (&quot;steps&quot; oder &quot;episodes&quot; angeben)</translation>
+    </message>
+</context>
+<context>
     <name>ExplorationParameters</name>
     <message>
         <location filename="../plugins/valueiteration/exploration_parameters.h" line="+21"/>
@@ -631,6 +737,234 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
     </message>
 </context>
 <context>
+    <name>WorldFile</name>
+    <message>
+        <location filename="../sdk/world_file.cpp" line="+32"/>
+        <source>: cannot read: it is a directory, not a world file</source>
+        <translation>: kann nicht gelesen werden: das ist ein Verzeichnis, keine Weltdatei</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+10"/>
+        <source>: cannot read: </source>
+        <translation>: kann nicht gelesen werden: </translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>: cannot read: the file is larger than 256 MB</source>
+        <translation>: kann nicht gelesen werden: die Datei ist größer als 256 MB</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>: unknown preset (known presets: </source>
+        <translation>: unbekannte Vorgabe (bekannte Vorgaben: </translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>not saved: </source>
+        <translation>nicht gespeichert: </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>: not saved: the format cannot express this world exactly (is the start on a wall, terminal or cliff cell?)</source>
+        <translation>: nicht gespeichert: das Format kann diese Welt nicht genau ausdrücken (liegt der Start auf einer Wand-, End- oder Klippenzelle?)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+4"/>
+        <source>: cannot write: </source>
+        <translation>: kann nicht geschrieben werden: </translation>
+    </message>
+    <message>
+        <location filename="../sdk/world_json_read.cpp" line="+23"/>
+        <source>nothing (the key is missing)</source>
+        <translation>nichts (der Schlüssel fehlt)</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location filename="../sdk/world_parse.cpp" line="+247"/>
+        <source>an array</source>
+        <translation>ein Array</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>an array of %1</source>
+        <translation>ein Array mit %1 Elementen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>something else</source>
+        <translation>etwas anderes</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>line %1, column %2</source>
+        <translation>Zeile %1, Spalte %2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>expected a number, got </source>
+        <translation>erwartet: eine Zahl, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>expected a finite number (at most 3.4e38 in size), got </source>
+        <translation>erwartet: eine endliche Zahl (höchstens 3.4e38 groß), erhalten: </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected an integer from %1 to %2, got %3</source>
+        <translation>erwartet: eine ganze Zahl von %1 bis %2, erhalten: %3</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>expected an array of %1 rows (%2), got %3</source>
+        <translation>erwartet: ein Array mit %1 Zeilen (%2), erhalten: %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>expected %1 rows, got %2</source>
+        <translation>erwartet: %1 Zeilen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>arrays of numbers</source>
+        <translation>Arrays von Zahlen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected an array of %1 numbers, got %2</source>
+        <translation>erwartet: ein Array mit %1 Zahlen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location filename="../sdk/world_parse.cpp" line="-66"/>
+        <source>expected %1 columns, got %2</source>
+        <translation>erwartet: %1 Spalten, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>unknown key (expected one of %1)</source>
+        <translation>unbekannter Schlüssel (erwartet: einer von %1)</translation>
+    </message>
+    <message>
+        <location filename="../sdk/world_parse.cpp" line="-146"/>
+        <location line="+161"/>
+        <source>expected a string, got </source>
+        <translation>erwartet: eine Zeichenkette, erhalten: </translation>
+    </message>
+    <message>
+        <location line="-156"/>
+        <source>expected %1 cells, got %2</source>
+        <translation>erwartet: %1 Zellen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>a second start cell &apos;S&apos; (the first is at [%1,%2])</source>
+        <translation>eine zweite Startzelle &apos;S&apos; (die erste liegt bei [%1,%2])</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>unknown cell &apos;%1&apos; (expected one of . # S T C)</source>
+        <translation>unbekannte Zelle &apos;%1&apos; (erwartet: eines von . # S T C)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>no start cell &apos;S&apos;, and the default start [0,0] is a wall</source>
+        <translation>keine Startzelle &apos;S&apos;, und der vorgegebene Start [0,0] ist eine Wand</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>expected &quot;block&quot; or &quot;bounce&quot;, got </source>
+        <translation>erwartet: &quot;block&quot; oder &quot;bounce&quot;, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected a probability from 0 to 1, got </source>
+        <translation>erwartet: eine Wahrscheinlichkeit von 0 bis 1, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>expected an object with up, down, left, right, got </source>
+        <translation>erwartet: ein Objekt mit up, down, left, right, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>expected a cell [row, col], got </source>
+        <translation>erwartet: eine Zelle [Zeile, Spalte], erhalten: </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>cell %1 is off the %2x%3 grid</source>
+        <translation>Zelle %1 liegt außerhalb des %2x%3-Gitters</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>cell %1 is a wall</source>
+        <translation>Zelle %1 ist eine Wand</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>expected an array, got </source>
+        <translation>erwartet: ein Array, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected an object {from, to, reward}, got </source>
+        <translation>erwartet: ein Objekt {from, to, reward}, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>missing (expected a cell [row, col])</source>
+        <translation>fehlt (erwartet: eine Zelle [Zeile, Spalte])</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>jumps[%1] already leaves this cell</source>
+        <translation>jumps[%1] verlässt diese Zelle bereits</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>expected an array of %1 integers, got </source>
+        <translation>erwartet: ein Array mit %1 ganzen Zahlen, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>expected &quot;crawlerlab.world&quot;, got </source>
+        <translation>erwartet: &quot;crawlerlab.world&quot;, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>expected 1 (the only version there is), got </source>
+        <translation>erwartet: 1 (die einzige Version, die es gibt), erhalten: </translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>the file is empty (expected a JSON object)</source>
+        <translation>die Datei ist leer (erwartet: ein JSON-Objekt)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>invalid JSON: </source>
+        <translation>ungültiges JSON: </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>expected a JSON object {&quot;format&quot;: &quot;crawlerlab.world&quot;, ...}, got </source>
+        <translation>erwartet: ein JSON-Objekt {&quot;format&quot;: &quot;crawlerlab.world&quot;, ...}, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a single value</source>
+        <translation>ein einzelner Wert</translation>
+    </message>
+</context>
+<context>
     <name>crawlerlab::CrawlerPlugin</name>
     <message>
         <location filename="../plugins/crawler_robot/crawler_plugin.cpp" line="+21"/>
@@ -1065,7 +1399,7 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
     <message>
         <location line="+5"/>
         <source>Sweep</source>
-        <translation>Durchlauf</translation>
+        <translation>Variierter Parameter</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -48,3 +48,5 @@ add_dependencies(crawlerlab crawlerlab_gridworld crawlerlab_valueiteration crawl
                  crawlerlab_crawler_table)
 install(TARGETS crawlerlab RUNTIME DESTINATION bin)
 target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
+# The installed window finds the installed libcrawlerlab-sdk.so in ../lib, as crawlerlab-cli does.
+set_target_properties(crawlerlab PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

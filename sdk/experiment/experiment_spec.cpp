@@ -5,6 +5,7 @@
 // world files: a misspelt "seed" would otherwise silently run the default.
 #include "sdk/experiment/experiment_spec.h"
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -27,8 +28,8 @@ QString describe(const QJsonValue& v) {
     if (v.isDouble()) return QString::number(v.toDouble());
     if (v.isBool()) return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     if (v.isNull()) return QStringLiteral("null");
-    if (v.isArray()) return QStringLiteral("a list");
-    if (v.isObject()) return QStringLiteral("an object");
+    if (v.isArray()) return QCoreApplication::translate("ExperimentSpec", "a list");
+    if (v.isObject()) return QCoreApplication::translate("ExperimentSpec", "an object");
     return QStringLiteral("nothing");
 }
 
@@ -42,7 +43,8 @@ struct Parser {
         for (auto it = o.begin(); it != o.end(); ++it)
             if (!keys.contains(it.key()))
                 return fail(where.isEmpty() ? it.key() : where + '.' + it.key(),
-                            QStringLiteral("unknown key (expected one of %1)").arg(keys.join(QStringLiteral(", "))));
+                            QCoreApplication::translate("ExperimentSpec", "unknown key (expected one of %1)")
+                                .arg(keys.join(QStringLiteral(", "))));
         return true;
     }
     bool integer(const QJsonObject& o, const QString& key, long long min, long long max, long long& into) {
@@ -50,8 +52,10 @@ struct Parser {
         if (v.isUndefined()) return true;
         const double d = v.toDouble(-1);
         if (!v.isDouble() || d != static_cast<double>(static_cast<long long>(d)) || d < min || d > max)
-            return fail(key,
-                        QStringLiteral("expected an integer in [%1, %2], got %3").arg(min).arg(max).arg(describe(v)));
+            return fail(key, QCoreApplication::translate("ExperimentSpec", "expected an integer in [%1, %2], got %3")
+                                 .arg(min)
+                                 .arg(max)
+                                 .arg(describe(v)));
         into = static_cast<long long>(d);
         return true;
     }
@@ -59,25 +63,32 @@ struct Parser {
     bool plugin(const QJsonObject& root, const QString& key, QString& id, ParameterSet& parameters) {
         const QJsonValue v = root.value(key);
         if (v.isUndefined())
-            return fail(key, QStringLiteral("missing (expected {\"plugin\": ID, \"parameters\": {...}})"));
-        if (!v.isObject()) return fail(key, QStringLiteral("expected an object, got ") + describe(v));
+            return fail(key, QCoreApplication::translate("ExperimentSpec",
+                                                         "missing (expected {\"plugin\": ID, \"parameters\": {...}})"));
+        if (!v.isObject())
+            return fail(key, QCoreApplication::translate("ExperimentSpec", "expected an object, got ") + describe(v));
         const QJsonObject o = v.toObject();
         if (!onlyKeys(o, {QStringLiteral("plugin"), QStringLiteral("parameters")}, key)) return false;
         const QJsonValue p = o.value(QLatin1String("plugin"));
         if (!p.isUndefined() && (!p.isString() || p.toString().isEmpty()))
-            return fail(key + QStringLiteral(".plugin"), QStringLiteral("expected a plugin id, got ") + describe(p));
+            return fail(key + QStringLiteral(".plugin"),
+                        QCoreApplication::translate("ExperimentSpec", "expected a plugin id, got ") + describe(p));
         if (p.isString()) id = p.toString();
         const QJsonValue ps = o.value(QLatin1String("parameters"));
         if (ps.isUndefined()) return true;
         if (!ps.isObject())
-            return fail(key + QStringLiteral(".parameters"), QStringLiteral("expected an object, got ") + describe(ps));
+            return fail(key + QStringLiteral(".parameters"),
+                        QCoreApplication::translate("ExperimentSpec", "expected an object, got ") + describe(ps));
         parameters = ps.toObject().toVariantMap();
         return true;
     }
     bool seeds(const QJsonObject& root, std::vector<uint32_t>& into) {
         const QJsonValue v = root.value(QLatin1String("seeds"));
-        const QString expected = QStringLiteral("expected a positive integer or a list of integers, got ");
-        if (v.isUndefined()) return fail(QStringLiteral("seeds"), QStringLiteral("missing (e.g. 30, or [1, 2, 3])"));
+        const QString expected =
+            QCoreApplication::translate("ExperimentSpec", "expected a positive integer or a list of integers, got ");
+        if (v.isUndefined())
+            return fail(QStringLiteral("seeds"),
+                        QCoreApplication::translate("ExperimentSpec", "missing (e.g. 30, or [1, 2, 3])"));
         if (v.isDouble()) {
             const double n = v.toDouble();
             if (n < 1 || n > kMaxSeeds || n != static_cast<int>(n))
@@ -90,8 +101,10 @@ struct Parser {
         for (int i = 0; i < list.size(); ++i) {
             const double s = list[i].toDouble(-1);
             if (!list[i].isDouble() || s < 0 || s > 4294967295.0 || s != static_cast<double>(static_cast<uint32_t>(s)))
-                return fail(QStringLiteral("seeds[%1]").arg(i),
-                            QStringLiteral("expected an integer in [0, 4294967295], got ") + describe(list[i]));
+                return fail(
+                    QStringLiteral("seeds[%1]").arg(i),
+                    QCoreApplication::translate("ExperimentSpec", "expected an integer in [0, 4294967295], got ") +
+                        describe(list[i]));
             into.push_back(static_cast<uint32_t>(s));
         }
         return true;
@@ -100,7 +113,8 @@ struct Parser {
         const QJsonValue v = root.value(QLatin1String("sweep"));
         if (v.isUndefined() || v.isNull()) return true;
         if (!v.isObject())
-            return fail(QStringLiteral("sweep"), QStringLiteral("expected an object, got ") + describe(v));
+            return fail(QStringLiteral("sweep"),
+                        QCoreApplication::translate("ExperimentSpec", "expected an object, got ") + describe(v));
         const QJsonObject o = v.toObject();
         if (!onlyKeys(o, {QStringLiteral("parameter"), QStringLiteral("values")}, QStringLiteral("sweep")))
             return false;
@@ -108,12 +122,15 @@ struct Parser {
         if (!key.isString() || key.toString().isEmpty())
             return fail(
                 QStringLiteral("sweep.parameter"),
-                QStringLiteral("expected a parameter name (gamma, epsilon, alpha, ...) or \"algorithm\", got ") +
+                QCoreApplication::translate(
+                    "ExperimentSpec", "expected a parameter name (gamma, epsilon, alpha, ...) or \"algorithm\", got ") +
                     describe(key));
         const QJsonValue values = o.value(QLatin1String("values"));
         if (!values.isArray() || values.toArray().isEmpty() || values.toArray().size() > kMaxValues)
             return fail(QStringLiteral("sweep.values"),
-                        QStringLiteral("expected a list of 1 to %1 values, got ").arg(kMaxValues) + describe(values));
+                        QCoreApplication::translate("ExperimentSpec", "expected a list of 1 to %1 values, got ")
+                                .arg(kMaxValues) +
+                            describe(values));
         spec.sweepKey = key.toString();
         const QJsonArray list = values.toArray();
         for (int i = 0; i < list.size(); ++i) {
@@ -122,12 +139,13 @@ struct Parser {
                                 : (list[i].isDouble() || list[i].isString() || list[i].isBool());
             if (!ok)
                 return fail(QStringLiteral("sweep.values[%1]").arg(i),
-                            (spec.sweepKey == QLatin1String("algorithm") ? QStringLiteral("expected a plugin id, got ")
-                                                                         : QStringLiteral("expected a value, got ")) +
+                            (spec.sweepKey == QLatin1String("algorithm")
+                                 ? QCoreApplication::translate("ExperimentSpec", "expected a plugin id, got ")
+                                 : QCoreApplication::translate("ExperimentSpec", "expected a value, got ")) +
                                 describe(list[i]));
             if (spec.sweepValues.contains(list[i].toVariant()))
                 return fail(QStringLiteral("sweep.values[%1]").arg(i),
-                            QStringLiteral("%1 is listed twice").arg(describe(list[i])));
+                            QCoreApplication::translate("ExperimentSpec", "%1 is listed twice").arg(describe(list[i])));
             spec.sweepValues.append(list[i].toVariant());
         }
         return true;
@@ -139,12 +157,13 @@ struct Parser {
             return true;
         }
         if (!v.isArray())
-            return fail(QStringLiteral("metrics"), QStringLiteral("expected a list of names, got ") + describe(v));
+            return fail(QStringLiteral("metrics"),
+                        QCoreApplication::translate("ExperimentSpec", "expected a list of names, got ") + describe(v));
         const QJsonArray list = v.toArray();
         for (int i = 0; i < list.size(); ++i) {
             if (!kKnownMetrics.contains(list[i].toString()))
                 return fail(QStringLiteral("metrics[%1]").arg(i),
-                            QStringLiteral("unknown metric %1 (expected one of %2)")
+                            QCoreApplication::translate("ExperimentSpec", "unknown metric %1 (expected one of %2)")
                                 .arg(describe(list[i]), kKnownMetrics.join(QStringLiteral(", "))));
             into.append(list[i].toString());
         }
@@ -176,10 +195,11 @@ std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* e
     if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
         if (error)
             *error =
-                prefix +
-                (doc.isNull()
-                     ? QStringLiteral("not JSON (%1 at offset %2)").arg(parseError.errorString()).arg(parseError.offset)
-                     : QStringLiteral("expected a JSON object at the top"));
+                prefix + (doc.isNull()
+                              ? QCoreApplication::translate("ExperimentSpec", "not JSON (%1 at offset %2)")
+                                    .arg(parseError.errorString())
+                                    .arg(parseError.offset)
+                              : QCoreApplication::translate("ExperimentSpec", "expected a JSON object at the top"));
         return std::nullopt;
     }
     const QJsonObject root = doc.object();
@@ -188,24 +208,27 @@ std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* e
     spec.name = root.value(QLatin1String("name")).toString(QFileInfo(source).baseName());
     spec.description = root.value(QLatin1String("description")).toString();
     long long window = spec.window, interval = spec.cycleInterval;
-    const bool ok = p.onlyKeys(root,
-                               {QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("environment"),
-                                QStringLiteral("algorithm"), QStringLiteral("steps"), QStringLiteral("episodes"),
-                                QStringLiteral("episode_step_limit"), QStringLiteral("seeds"), QStringLiteral("sweep"),
-                                QStringLiteral("window"), QStringLiteral("cycle_interval"), QStringLiteral("metrics")},
-                               QString()) &&
-                    p.plugin(root, QStringLiteral("environment"), spec.environment, spec.environmentParameters) &&
-                    p.plugin(root, QStringLiteral("algorithm"), spec.algorithm, spec.algorithmParameters) &&
-                    p.integer(root, QStringLiteral("steps"), 1, 100000000LL, spec.steps) &&
-                    p.integer(root, QStringLiteral("episodes"), 1, 10000000LL, spec.episodes) &&
-                    p.integer(root, QStringLiteral("episode_step_limit"), 1, 100000000LL, spec.episodeStepLimit) &&
-                    p.integer(root, QStringLiteral("window"), 1, 1000000, window) &&
-                    p.integer(root, QStringLiteral("cycle_interval"), 1, 1000000, interval) &&
-                    p.seeds(root, spec.seeds) && p.sweep(root, spec) && p.metrics(root, spec.metrics) &&
-                    (spec.steps == 0 || spec.episodes == 0 ||
-                     p.fail(QStringLiteral("episodes"), QStringLiteral("give \"steps\" or \"episodes\", not both"))) &&
-                    (spec.steps > 0 || spec.episodes > 0 ||
-                     p.fail(QStringLiteral("steps"), QStringLiteral("missing (give \"steps\" or \"episodes\")")));
+    const bool ok =
+        p.onlyKeys(root,
+                   {QStringLiteral("name"), QStringLiteral("description"), QStringLiteral("environment"),
+                    QStringLiteral("algorithm"), QStringLiteral("steps"), QStringLiteral("episodes"),
+                    QStringLiteral("episode_step_limit"), QStringLiteral("seeds"), QStringLiteral("sweep"),
+                    QStringLiteral("window"), QStringLiteral("cycle_interval"), QStringLiteral("metrics")},
+                   QString()) &&
+        p.plugin(root, QStringLiteral("environment"), spec.environment, spec.environmentParameters) &&
+        p.plugin(root, QStringLiteral("algorithm"), spec.algorithm, spec.algorithmParameters) &&
+        p.integer(root, QStringLiteral("steps"), 1, 100000000LL, spec.steps) &&
+        p.integer(root, QStringLiteral("episodes"), 1, 10000000LL, spec.episodes) &&
+        p.integer(root, QStringLiteral("episode_step_limit"), 1, 100000000LL, spec.episodeStepLimit) &&
+        p.integer(root, QStringLiteral("window"), 1, 1000000, window) &&
+        p.integer(root, QStringLiteral("cycle_interval"), 1, 1000000, interval) && p.seeds(root, spec.seeds) &&
+        p.sweep(root, spec) && p.metrics(root, spec.metrics) &&
+        (spec.steps == 0 || spec.episodes == 0 ||
+         p.fail(QStringLiteral("episodes"),
+                QCoreApplication::translate("ExperimentSpec", "give \"steps\" or \"episodes\", not both"))) &&
+        (spec.steps > 0 || spec.episodes > 0 ||
+         p.fail(QStringLiteral("steps"),
+                QCoreApplication::translate("ExperimentSpec", "missing (give \"steps\" or \"episodes\")")));
     if (!ok) {
         if (error) *error = prefix + p.error;
         return std::nullopt;

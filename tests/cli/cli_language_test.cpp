@@ -47,6 +47,12 @@ TEST(CliLanguage, GermanReachesTheSdksParameterMessages) {
     EXPECT_TRUE(english.err.contains("parameter 'gamma': 1.5 is out of range [0, 1]")) << english.err.toStdString();
 }
 
+TEST(CliLanguage, GermanReachesTheWorldFileMessages) {
+    const auto r = runCli({"solve", "preset:nope", "--language", "de"}, locale("C.UTF-8"));
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("preset:nope: unbekannte Vorgabe (bekannte Vorgaben: aima-4x3,")) << r.err.toStdString();
+}
+
 TEST(CliLanguage, AnUnknownLanguageIsAUsageError) {
     const auto r = runCli({"--language", "fr", "plugins"}, locale("C.UTF-8"));
     EXPECT_EQ(r.exitCode, 2);
