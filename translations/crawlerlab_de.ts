@@ -4,7 +4,7 @@
 <context>
     <name>CrawlerLabCli</name>
     <message>
-        <location filename="../app/cli/main.cpp" line="+18"/>
+        <location filename="../app/cli/main.cpp" line="+17"/>
         <source>usage:
   crawlerlab-cli solve    WORLD [--gamma G] [--sweep sync|inplace] [--theta T] [--max-sweeps N] [--json]
   crawlerlab-cli evaluate WORLD [--policy random|FILE] [--gamma G] [--sweep sync|inplace] [--theta T]
@@ -48,6 +48,255 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
 </source>
         <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: solve, evaluate, learn, plugins, render, tabulate oder experiment)
 </translation>
+    </message>
+    <message>
+        <location filename="../app/cli/arguments.cpp" line="+30"/>
+        <source>option --%1 needs a value</source>
+        <translation>Option --%1 braucht einen Wert</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>unknown option --%1</source>
+        <translation>unbekannte Option --%1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>--%1: expected a number, got &quot;%2&quot;</source>
+        <translation>--%1: erwartet: eine Zahl, erhalten: „%2“</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+16"/>
+        <source>--%1: %2 is out of range [%3, %4]</source>
+        <translation>--%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
+    </message>
+    <message>
+        <location line="-3"/>
+        <source>--%1: expected a whole number, got &quot;%2&quot;</source>
+        <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/experiment_command.cpp" line="+43"/>
+        <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
+        <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: cannot make the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>expected exactly one experiment FILE (*.experiment.json)</source>
+        <translation>erwartet: genau eine Experiment-DATEI (*.experiment.json)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--out DIR is required: the folder the CSVs and charts go to</source>
+        <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>--out %1: cannot make the folder</source>
+        <translation>--out %1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location filename="../app/cli/solve_command.cpp" line="+38"/>
+        <location line="+4"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/learn_command.cpp" line="+40"/>
+        <location line="+8"/>
+        <source>--csv %1: %2</source>
+        <translation>--csv %1: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected exactly one WORLD (a file, preset:NAME or crawler:NAME)</source>
+        <translation>erwartet: genau eine WELT (eine Datei, preset:NAME oder crawler:NAME)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>give --steps or --episodes, not both</source>
+        <translation>--steps oder --episodes angeben, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>the run stopped: %1</source>
+        <translation>der Lauf wurde angehalten: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/plugin_setup.cpp" line="+44"/>
+        <source>--set: expected key=value, got &quot;%1&quot;</source>
+        <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <location line="+24"/>
+        <source>--algorithm %1: %2</source>
+        <translation>--algorithm %1: %2</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <source>--%1: the algorithm %2 has no parameter %1</source>
+        <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>the %1 environment plugin is not loaded (see crawlerlab-cli plugins)</source>
+        <translation>das Umgebungs-Plugin %1 ist nicht geladen (siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/plugins_command.cpp" line="+19"/>
+        <source>plugins takes no arguments</source>
+        <translation>plugins nimmt keine Argumente</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/render_command.cpp" line="+37"/>
+        <source>--size: expected WxH between 64x48 and 8192x8192, got &quot;%1&quot;</source>
+        <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <location filename="../app/cli/robot_command.cpp" line="+201"/>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>--frames: cannot create %1</source>
+        <translation>--frames: %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+28"/>
+        <source>--frames: %1</source>
+        <translation>--frames: %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>expected exactly one WORLD, e.g. crawler:carpet</source>
+        <translation>erwartet: genau eine WELT, z. B. crawler:carpet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>give --frames DIR and/or --sheet FILE</source>
+        <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1 has no robot to draw (try crawler:carpet, table, snow or cs188)</source>
+        <translation>%1 hat keinen Roboter zum Zeichnen (crawler:carpet, table, snow oder cs188 versuchen)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: the greedy policy has no cycle</source>
+        <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/robot_command.cpp" line="-109"/>
+        <source>the file has %1 elements of a table, the robot %2</source>
+        <translation>die Datei hat %1 Tabellenelemente, der Roboter %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>a reward is not an int16</source>
+        <translation>eine Belohnung ist kein int16</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>a value is outside +-32768</source>
+        <translation>ein Wert liegt außerhalb von +-32768</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>set: unknown parameter &quot;%1&quot; (gamma, epsilon, alpha or algorithm)</source>
+        <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>set wants a name and a value</source>
+        <translation>set braucht einen Namen und einen Wert</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
+        <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 wants a number in [0, 1]</source>
+        <translation>%1 braucht eine Zahl in [0, 1]</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>put wants a file (as written by get --out)</source>
+        <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>cannot read %1</source>
+        <translation>%1 kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the file has no rewards or values</source>
+        <translation>die Datei hat weder Belohnungen noch Werte</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>unknown robot command &quot;%1&quot;
+%2</source>
+        <translation>unbekannter Roboterbefehl „%1“
+%2</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/solve_command.cpp" line="-15"/>
+        <source>--sweep: expected sync or inplace, got &quot;%1&quot;</source>
+        <translation>--sweep: erwartet: sync oder inplace, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1: policy: expected %2 rows, got %3</source>
+        <translation>%1: policy: erwartet: %2 Zeilen, erhalten: %3</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: policy[%2]: expected %3 columns</source>
+        <translation>%1: policy[%2]: erwartet: %3 Spalten</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: policy[%2][%3]: expected up, down, left, right or null</source>
+        <translation>%1: policy[%2][%3]: erwartet: up, down, left, right oder null</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>expected exactly one WORLD (a file or preset:NAME)</source>
+        <translation>erwartet: genau eine WELT (eine Datei oder preset:NAME)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--policy belongs to evaluate</source>
+        <translation>--policy gehört zu evaluate</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/tabulate_command.cpp" line="+20"/>
+        <source>expected exactly one WORLD, e.g. crawler:snow</source>
+        <translation>erwartet: genau eine WELT, z. B. crawler:snow</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--out FILE is required (a *.world.json)</source>
+        <translation>--out DATEI ist nötig (eine *.world.json)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 has no model to tabulate</source>
+        <translation>%1 hat kein Modell zum Tabellieren</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "arguments.h"
 
+#include <QCoreApplication>
 #include <cmath>
 
 namespace crawlerlab::cli {
@@ -24,12 +25,14 @@ Arguments::Arguments(const QStringList& args, const QSet<QString>& valued, const
             flags_.insert(name);
         } else if (valued.contains(name)) {
             if (!inlineValue) {
-                if (i + 1 >= args.size()) throw UsageError(QString("option --%1 needs a value").arg(name));
+                if (i + 1 >= args.size())
+                    throw UsageError(
+                        QCoreApplication::translate("CrawlerLabCli", "option --%1 needs a value").arg(name));
                 value = args[++i];
             }
             values_[name] = value;
         } else {
-            throw UsageError(QString("unknown option --%1").arg(name));
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "unknown option --%1").arg(name));
         }
     }
 }
@@ -43,9 +46,14 @@ double Arguments::number(const QString& option, double fallback, double low, dou
     bool ok = false;
     const double v = values_[option].toDouble(&ok);
     if (!ok || !std::isfinite(v))
-        throw UsageError(QString("--%1: expected a number, got \"%2\"").arg(option, values_[option]));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a number, got \"%2\"")
+                             .arg(option, values_[option]));
     if (v < low || v > high)
-        throw UsageError(QString("--%1: %2 is out of range [%3, %4]").arg(option).arg(v).arg(low).arg(high));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: %2 is out of range [%3, %4]")
+                             .arg(option)
+                             .arg(v)
+                             .arg(low)
+                             .arg(high));
     return v;
 }
 
@@ -53,9 +61,15 @@ long long Arguments::integer(const QString& option, long long fallback, long lon
     if (!values_.contains(option)) return fallback;
     bool ok = false;
     const long long v = values_[option].toLongLong(&ok);
-    if (!ok) throw UsageError(QString("--%1: expected a whole number, got \"%2\"").arg(option, values_[option]));
+    if (!ok)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a whole number, got \"%2\"")
+                             .arg(option, values_[option]));
     if (v < low || v > high)
-        throw UsageError(QString("--%1: %2 is out of range [%3, %4]").arg(option).arg(v).arg(low).arg(high));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: %2 is out of range [%3, %4]")
+                             .arg(option)
+                             .arg(v)
+                             .arg(low)
+                             .arg(high));
     return v;
 }
 

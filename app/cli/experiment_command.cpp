@@ -6,6 +6,7 @@
 // and each value's learned policy with V and Q. Prints a progress line and the summary table.
 #include <QApplication>
 #include <QChart>
+#include <QCoreApplication>
 #include <QDir>
 #include <csignal>
 #include <memory>
@@ -39,8 +40,9 @@ QSize chartSize(const Arguments& a) {
     bool okW = false, okH = false;
     const int w = wh.value(0).toInt(&okW), h = wh.value(1).toInt(&okH);
     if (wh.size() != 2 || !okW || !okH || w < 200 || h < 150 || w > 10000 || h > 10000)
-        throw UsageError(
-            QString("--size: expected WxH between 200x150 and 10000x10000, got \"%1\"").arg(a.text("size")));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--size: expected WxH between 200x150 and 10000x10000, got \"%1\"")
+                             .arg(a.text("size")));
     return {w, h};
 }
 
@@ -50,7 +52,8 @@ void writePolicies(const ExperimentResults& results, PluginRegistry& registry, c
     std::unique_ptr<Environment> env =
         registry.environmentPlugin(results.spec.environment)->create(results.spec.environmentParameters, &error);
     if (!env || !env->model()) return;
-    check(dir.mkpath("policies"), QString("%1: cannot make the folder").arg(dir.filePath("policies")));
+    check(dir.mkpath("policies"),
+          QCoreApplication::translate("CrawlerLabCli", "%1: cannot make the folder").arg(dir.filePath("policies")));
     const size_t seeds = results.spec.seeds.size();
     for (int v = 0; v < results.spec.valueCount(); ++v) {
         const RunResult& run = results.runs[v * seeds];
@@ -74,15 +77,20 @@ void writeCharts(const ExperimentResults& results, const QDir& dir, const QSize&
 
 int experimentCommand(const QStringList& args) {
     const Arguments a(args, kExperimentOptions, {"quiet"});
-    if (a.positional().size() != 1) throw UsageError("expected exactly one experiment FILE (*.experiment.json)");
-    if (!a.has("out")) throw UsageError("--out DIR is required: the folder the CSVs and charts go to");
+    if (a.positional().size() != 1)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "expected exactly one experiment FILE (*.experiment.json)"));
+    if (!a.has("out"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--out DIR is required: the folder the CSVs and charts go to"));
     const int threads = static_cast<int>(a.integer("threads", 0, 1, 1024));
     const QSize size = chartSize(a);
     QString error;
     const std::optional<ExperimentSpec> spec = loadExperiment(a.positional()[0], &error);
     if (!spec) throw UsageError(error);
     const QDir dir(a.text("out"));
-    check(QDir().mkpath(dir.path()), QString("--out %1: cannot make the folder").arg(dir.path()));
+    check(QDir().mkpath(dir.path()),
+          QCoreApplication::translate("CrawlerLabCli", "--out %1: cannot make the folder").arg(dir.path()));
 
     PluginSetup plugins;
     ExperimentRunner runner(plugins.registry());
@@ -99,7 +107,8 @@ int experimentCommand(const QStringList& args) {
     std::optional<ExperimentResults> results = runner.run(*spec, options, &error);
     std::signal(SIGINT, SIG_DFL);
     interrupted = nullptr;
-    if (!results) throw UsageError(QString("%1: %2").arg(a.positional()[0], error));
+    if (!results)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(a.positional()[0], error));
     if (results->cancelled) err("\ninterrupted: writing the runs that finished\n");
 
     check(writeStepMetricsCsv(*results, dir.filePath("steps.csv"), &error), error);

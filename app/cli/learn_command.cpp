@@ -4,6 +4,7 @@
 // `learn`: an algorithm plugin learns on an environment plugin through the
 // sdk Runner, printing its progress and the learned cycle; optionally one CSV
 // row per step.
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QSaveFile>
@@ -20,8 +21,8 @@ namespace crawlerlab::cli {
 using namespace core;
 
 namespace {
-const QSet<QString> kLearnOptions = {"algorithm", "steps", "episodes", "epsilon", "alpha", "gamma",
-                                     "seed",      "csv",   "window",   "set"};
+const QSet<QString> kLearnOptions = {"algorithm", "steps", "episodes", "epsilon", "alpha",
+                                     "gamma",     "seed",  "csv",      "window",  "set"};
 
 QString progressLine(const RunSnapshot& s, const World& world) {
     const CycleReport c = cycleOf(world, s.agent.policy.data(), world.start);
@@ -36,21 +37,25 @@ QString progressLine(const RunSnapshot& s, const World& world) {
 void writeCsv(const QString& path, const MetricLog& log, const World& world) {
     QSaveFile csv(path);
     if (!csv.open(QIODevice::WriteOnly | QIODevice::Text))
-        throw UsageError(QString("--csv %1: %2").arg(path, csv.errorString()));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--csv %1: %2").arg(path, csv.errorString()));
     QTextStream out(&csv);
     out << "step,row,col,action,reward,cumulative_reward,moving_average\n";
     for (const StepMetrics& m : log.stepRows())
         out << m.step << ',' << m.state / world.cols << ',' << m.state % world.cols << ',' << actionName(m.action)
             << ',' << m.reward << ',' << m.cumulative << ',' << m.movingAverage << '\n';
     out.flush();
-    if (!csv.commit()) throw UsageError(QString("--csv %1: %2").arg(path, csv.errorString()));
+    if (!csv.commit())
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--csv %1: %2").arg(path, csv.errorString()));
 }
 }  // namespace
 
 int learnCommand(const QStringList& args) {
     const Arguments a(args, kLearnOptions, {"json", "quiet"});
-    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD (a file, preset:NAME or crawler:NAME)");
-    if (a.has("steps") && a.has("episodes")) throw UsageError("give --steps or --episodes, not both");
+    if (a.positional().size() != 1)
+        throw UsageError(QCoreApplication::translate(
+            "CrawlerLabCli", "expected exactly one WORLD (a file, preset:NAME or crawler:NAME)"));
+    if (a.has("steps") && a.has("episodes"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "give --steps or --episodes, not both"));
     const long long steps = a.integer("steps", 1000, 1, 1000000000LL);
     const long long episodes = a.integer("episodes", 0, 1, 100000000LL);
     const uint32_t seed = static_cast<uint32_t>(a.integer("seed", 1, 0, 4294967295LL));
@@ -81,7 +86,8 @@ int learnCommand(const QStringList& args) {
         }
         runner.waitForIdle();
         const RunSnapshot s = runner.snapshot();
-        if (!s.failure.isEmpty()) throw UsageError(QString("the run stopped: %1").arg(s.failure));
+        if (!s.failure.isEmpty())
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1").arg(s.failure));
         if (!quiet) out(progressLine(s, world));
     }
     const RunSnapshot s = runner.snapshot();

@@ -7,10 +7,9 @@
 #include <cstring>
 #include <string>
 
-#include "sdk/translation.h"
-
 #include "arguments.h"
 #include "commands.h"
+#include "sdk/translation.h"
 
 using namespace crawlerlab::cli;
 
@@ -92,8 +91,9 @@ int main(int argc, char** argv) {
         if (command == "plugins") return pluginsCommand(args);
         if (command == "tabulate") return tabulateCommand(args);
         if (command == "robot") return robotCommand(args);
-        err(QCoreApplication::translate("CrawlerLabCli", "crawlerlab-cli: unknown command \"%1\" (expected solve, "
-                                                         "evaluate, learn, plugins, render, tabulate or experiment)\n")
+        err(QCoreApplication::translate("CrawlerLabCli",
+                                        "crawlerlab-cli: unknown command \"%1\" (expected solve, "
+                                        "evaluate, learn, plugins, render, tabulate or experiment)\n")
                 .arg(command));
         return 2;
     } catch (const UsageError& e) {

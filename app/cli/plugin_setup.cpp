@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "plugin_setup.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 
 #include "sdk/world.h"
@@ -38,20 +39,25 @@ bool describes(const ParameterDescriptions& descriptions, const QString& key) {
 void addSetOption(const QString& text, ParameterSet& parameters) {
     for (const QString& pair : text.split(',', Qt::SkipEmptyParts)) {
         const int eq = pair.indexOf('=');
-        if (eq <= 0) throw UsageError(QString("--set: expected key=value, got \"%1\"").arg(pair));
+        if (eq <= 0)
+            throw UsageError(
+                QCoreApplication::translate("CrawlerLabCli", "--set: expected key=value, got \"%1\"").arg(pair));
         parameters[pair.left(eq).trimmed()] = pair.mid(eq + 1).trimmed();
     }
 }
 }  // namespace
 
-PluginSetup::PluginSetup() { registry_.scan(); }
+PluginSetup::PluginSetup() {
+    registry_.scan();
+}
 
 LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
     QString id = a.text("algorithm", "valueiteration");
     ParameterSet parameters;
     if (QFileInfo(id).isFile()) {
         const PluginRecord record = registry_.scanFile(id);
-        if (!record.loaded()) throw UsageError(QString("--algorithm %1: %2").arg(id, record.reason));
+        if (!record.loaded())
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(id, record.reason));
         id = record.id;
     } else if (id == "sarsa" && !registry_.agentPlugin(id)) {
         id = "qlearning";
@@ -65,7 +71,8 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
     for (const char* key : {"gamma", "epsilon", "alpha"}) {
         if (!a.has(key)) continue;
         if (!describes(described, key))
-            throw UsageError(QString("--%1: the algorithm %2 has no parameter %1").arg(key, id));
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: the algorithm %2 has no parameter %1")
+                                 .arg(key, id));
         parameters[key] = a.text(key);
     }
     if (a.has("set")) addSetOption(a.text("set"), parameters);
@@ -73,7 +80,8 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
     LearningSetup setup;
     QString error;
     setup.agent = agentPlugin->create(parameters, &error);
-    if (!setup.agent) throw UsageError(QString("--algorithm %1: %2").arg(id, error));
+    if (!setup.agent)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(id, error));
     setup.agent->seed(seed);
     setup.environment = environment(a.positional()[0], seed);
     const World* model = setup.environment->model();
@@ -85,8 +93,9 @@ std::unique_ptr<Environment> PluginSetup::environment(const QString& world, uint
     const EnvironmentChoice choice = environmentChoice(world);
     EnvironmentPlugin* plugin = registry_.environmentPlugin(choice.plugin);
     if (!plugin)
-        throw UsageError(
-            QString("the %1 environment plugin is not loaded (see crawlerlab-cli plugins)").arg(choice.plugin));
+        throw UsageError(QCoreApplication::translate(
+                             "CrawlerLabCli", "the %1 environment plugin is not loaded (see crawlerlab-cli plugins)")
+                             .arg(choice.plugin));
     QString error;
     std::unique_ptr<Environment> environment = plugin->create(choice.parameters, &error);
     if (!environment) throw UsageError(error);

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // `plugins`: every plugin file found, with its id, kind, version and whether it loaded (and why not).
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -14,14 +15,20 @@ namespace crawlerlab::cli {
 
 int pluginsCommand(const QStringList& args) {
     const Arguments a(args, {}, {"json"});
-    if (!a.positional().isEmpty()) throw UsageError("plugins takes no arguments");
+    if (!a.positional().isEmpty())
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "plugins takes no arguments"));
     PluginSetup plugins;
     const QList<PluginRecord> records = plugins.registry().records();
     if (a.has("json")) {
         QJsonArray list;
         for (const PluginRecord& r : records)
-            list.append(QJsonObject{{"id", r.id}, {"kind", r.kind}, {"name", r.name}, {"version", r.version},
-                                    {"file", r.file}, {"status", r.status}, {"reason", r.reason}});
+            list.append(QJsonObject{{"id", r.id},
+                                    {"kind", r.kind},
+                                    {"name", r.name},
+                                    {"version", r.version},
+                                    {"file", r.file},
+                                    {"status", r.status},
+                                    {"reason", r.reason}});
         out(QString::fromUtf8(QJsonDocument(QJsonObject{{"plugins", list}}).toJson(QJsonDocument::Compact)) + "\n");
         return 0;
     }

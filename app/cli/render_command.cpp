@@ -4,6 +4,7 @@
 // `render`: value iteration solves a crawler environment's model, the robot follows the greedy gait from
 // the start, and the painter draws every step as interpolated PNG frames (and optionally a contact sheet
 // of one round of the cycle), headless.
+#include <QCoreApplication>
 #include <QDir>
 #include <QGuiApplication>
 #include <QImage>
@@ -32,11 +33,15 @@ QSize parseSize(const QString& text) {
     const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
     const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
     if (!okW || !okH || w < 64 || h < 48 || w > 8192 || h > 8192)
-        throw UsageError(QString("--size: expected WxH between 64x48 and 8192x8192, got \"%1\"").arg(text));
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "--size: expected WxH between 64x48 and 8192x8192, got \"%1\"")
+                .arg(text));
     return QSize(w, h);
 }
 
-QString cellText(const World& world, StateId s) { return QString("(%1,%2)").arg(s / world.cols).arg(s % world.cols); }
+QString cellText(const World& world, StateId s) {
+    return QString("(%1,%2)").arg(s / world.cols).arg(s % world.cols);
+}
 
 QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString& caption) {
     QImage image(size, QImage::Format_RGB32);
@@ -46,7 +51,8 @@ QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString&
 }
 
 void savePng(const QImage& image, const QString& path) {
-    if (!image.save(path, "PNG")) throw UsageError(QString("cannot write %1").arg(path));
+    if (!image.save(path, "PNG"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1").arg(path));
 }
 
 // One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).
@@ -62,9 +68,9 @@ void writeSheet(const QString& path, const World& world, const EnvironmentAnimat
         const StateId s = cycle.states[i];
         const int a = cycle.actions[i];
         const QRectF target(QPointF((i % columns) * tile.width(), (i / columns) * tile.height()), QSizeF(tile));
-        CrawlerPainter::paint(painter, animation.scene(s, a, bodyX, 0.5), target,
-                              QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s),
-                                                                                             actionName(a)));
+        CrawlerPainter::paint(
+            painter, animation.scene(s, a, bodyX, 0.5), target,
+            QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s), actionName(a)));
         bodyX += animation.displacement(s, a);
     }
     painter.end();
@@ -77,10 +83,11 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                  const QSize& size, const QString& title) {
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
-    if (!QDir().mkpath(dir)) throw UsageError(QString("--frames: cannot create %1").arg(dir));
+    if (!QDir().mkpath(dir))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
     QSaveFile manifest(QDir(dir).filePath("frames.csv"));
     if (!manifest.open(QIODevice::WriteOnly | QIODevice::Text))
-        throw UsageError(QString("--frames: %1").arg(manifest.errorString()));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1").arg(manifest.errorString()));
     QTextStream csv(&manifest);
     csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
     StateId s = environment.reset();
@@ -99,23 +106,27 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                                         .arg(cellText(world, s), actionName(action));
             const QString name = QString("frame-%1.png").arg(++frame, 4, 10, QChar('0'));
             savePng(paintedScene(scene, size, caption), QDir(dir).filePath(name));
-            csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ','
-                << actionName(action) << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ','
-                << scene.pose.tip.z << ',' << (scene.pose.contact ? 1 : 0) << '\n';
+            csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ',' << actionName(action)
+                << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ',' << scene.pose.tip.z << ','
+                << (scene.pose.contact ? 1 : 0) << '\n';
         }
         bodyX += animation.displacement(s, action);
         s = environment.step(s, action).next;
     }
     csv.flush();
-    if (!manifest.commit()) throw UsageError(QString("--frames: %1").arg(manifest.errorString()));
+    if (!manifest.commit())
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1").arg(manifest.errorString()));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
 }  // namespace
 
 int renderCommand(const QStringList& args) {
     const Arguments a(args, kRenderOptions, {});
-    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD, e.g. crawler:carpet");
-    if (!a.has("frames") && !a.has("sheet")) throw UsageError("give --frames DIR and/or --sheet FILE");
+    if (a.positional().size() != 1)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:carpet"));
+    if (!a.has("frames") && !a.has("sheet"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "give --frames DIR and/or --sheet FILE"));
     const int steps = static_cast<int>(a.integer("steps", 40, 1, 100000));
     const int perStep = static_cast<int>(a.integer("frames-per-step", 4, 1, 240));
     const QSize size = parseSize(a.text("size", "640x360"));
@@ -128,10 +139,14 @@ int renderCommand(const QStringList& args) {
         plugins.environment(source, static_cast<uint32_t>(a.integer("seed", 1, 0, 4294967295LL)));
     const EnvironmentAnimation* animation = environment->animation();
     if (!animation || !environment->model())
-        throw UsageError(QString("%1 has no robot to draw (try crawler:carpet, table, snow or cs188)").arg(source));
+        throw UsageError(QCoreApplication::translate(
+                             "CrawlerLabCli", "%1 has no robot to draw (try crawler:carpet, table, snow or cs188)")
+                             .arg(source));
     const World& world = *environment->model();
     const PlanReport plan = planWorld(world, planner);
-    if (!plan.cycle.cycle.found) throw UsageError(QString("%1: the greedy policy has no cycle").arg(source));
+    if (!plan.cycle.cycle.found)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "%1: the greedy policy has no cycle").arg(source));
     const QString title = source.mid(source.indexOf(':') + 1);
 
     if (a.has("sheet")) writeSheet(a.text("sheet"), world, *animation, plan.cycle, size, title);

@@ -3,6 +3,7 @@
 //
 // `robot`: the Crawler (or the virtual crawler) over its serial link, one command per run. Every run starts a
 // session with Hello and ends with the link statistics on stderr, so a noisy radio shows in every output.
+#include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -87,15 +88,20 @@ QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, con
 
 std::vector<uint8_t> tableFromJson(const QJsonArray& list, proto::TableId table, size_t count) {
     if (static_cast<size_t>(list.size()) != count)
-        throw UsageError(QString("the file has %1 elements of a table, the robot %2").arg(list.size()).arg(count));
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "the file has %1 elements of a table, the robot %2")
+                .arg(list.size())
+                .arg(count));
     std::vector<uint8_t> bytes(count * proto::tableElementSize(static_cast<uint8_t>(table)));
     for (size_t i = 0; i < count; ++i) {
         const double x = list[static_cast<int>(i)].toDouble();
         if (table == proto::TableId::Rewards) {
-            if (x < -32768 || x > 32767 || x != std::floor(x)) throw UsageError("a reward is not an int16");
+            if (x < -32768 || x > 32767 || x != std::floor(x))
+                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "a reward is not an int16"));
             proto::writeU16(&bytes[i * 2], static_cast<uint16_t>(static_cast<int16_t>(x)));
         } else {
-            if (std::fabs(x) >= 32768) throw UsageError("a value is outside +-32768");
+            if (std::fabs(x) >= 32768)
+                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "a value is outside +-32768"));
             proto::writeU32(&bytes[i * 4], static_cast<uint32_t>(static_cast<int32_t>(std::llround(x * 65536.0))));
         }
     }
@@ -106,7 +112,9 @@ proto::MessageType parameterType(const QString& name) {
     if (name == "gamma") return proto::MessageType::SetGamma;
     if (name == "epsilon") return proto::MessageType::SetEpsilon;
     if (name == "alpha") return proto::MessageType::SetAlpha;
-    throw UsageError(QString("set: unknown parameter \"%1\" (gamma, epsilon, alpha or algorithm)").arg(name));
+    throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                 "set: unknown parameter \"%1\" (gamma, epsilon, alpha or algorithm)")
+                         .arg(name));
 }
 
 void report(bool json, const QJsonObject& object, const QString& text, RobotLink& link) {
@@ -144,17 +152,21 @@ int run(RobotLink& link, const Arguments& a) {
                link);
     } else if (command == "status" || command == "set") {
         if (command == "set") {
-            if (p.size() != 3) throw UsageError("set wants a name and a value");
+            if (p.size() != 3)
+                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "set wants a name and a value"));
             if (p[1] == "algorithm") {
                 const QString v = p[2];
                 const bool q = v == "qlearning" || v == "q" || v == "1";
                 if (!q && v != "value-iteration" && v != "vi" && v != "0")
-                    throw UsageError("algorithm is value-iteration (vi, 0) or qlearning (q, 1)");
+                    throw UsageError(QCoreApplication::translate(
+                        "CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
                 link.setAlgorithm(q ? proto::Algorithm::QLearning : proto::Algorithm::ValueIteration);
             } else {
                 bool ok = false;
                 const double x = p[2].toDouble(&ok);
-                if (!ok || x < 0 || x > 1) throw UsageError(QString("%1 wants a number in [0, 1]").arg(p[1]));
+                if (!ok || x < 0 || x > 1)
+                    throw UsageError(
+                        QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1]").arg(p[1]));
                 link.setParameter(parameterType(p[1]), proto::toQ15(static_cast<float>(x)));
             }
         }
@@ -185,16 +197,21 @@ int run(RobotLink& link, const Arguments& a) {
         const QJsonObject tables = tablesJson(h, r, v);
         if (a.has("out")) {
             QFile file(a.text("out"));
-            if (!file.open(QIODevice::WriteOnly)) throw UsageError(QString("cannot write %1").arg(a.text("out")));
+            if (!file.open(QIODevice::WriteOnly))
+                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1").arg(a.text("out")));
             file.write(QJsonDocument(tables).toJson());
         }
         report(json, tables, tablesText(h, r, v), link);
     } else if (command == "put") {
-        if (p.size() != 2) throw UsageError("put wants a file (as written by get --out)");
+        if (p.size() != 2)
+            throw UsageError(
+                QCoreApplication::translate("CrawlerLabCli", "put wants a file (as written by get --out)"));
         QFile file(p[1]);
-        if (!file.open(QIODevice::ReadOnly)) throw UsageError(QString("cannot read %1").arg(p[1]));
+        if (!file.open(QIODevice::ReadOnly))
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot read %1").arg(p[1]));
         const QJsonObject o = QJsonDocument::fromJson(file.readAll()).object();
-        if (!o.contains("rewards") && !o.contains("values")) throw UsageError("the file has no rewards or values");
+        if (!o.contains("rewards") && !o.contains("values"))
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "the file has no rewards or values"));
         const size_t states = static_cast<size_t>(h.rows) * h.cols;
         if (o.contains("rewards"))
             link.writeTable(proto::TableId::Rewards,
@@ -230,7 +247,8 @@ int run(RobotLink& link, const Arguments& a) {
         }
         link.setTelemetry(false);
     } else {
-        throw UsageError(QString("unknown robot command \"%1\"\n%2").arg(command, kRobotUsage));
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "unknown robot command \"%1\"\n%2").arg(command, kRobotUsage));
     }
     return 0;
 }

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // `solve` (value iteration as a planner) and `evaluate` (policy evaluation).
+#include <QCoreApplication>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -22,7 +23,8 @@ PlannerOptions plannerOptions(const Arguments& a) {
     o.gamma = static_cast<Value>(a.number("gamma", 0.9, 1e-9, 1));
     const QString sweep = a.text("sweep", "sync");
     if (sweep != "sync" && sweep != "inplace")
-        throw UsageError(QString("--sweep: expected sync or inplace, got \"%1\"").arg(sweep));
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "--sweep: expected sync or inplace, got \"%1\"").arg(sweep));
     o.mode = sweep == "inplace" ? SweepMode::InPlace : SweepMode::Synchronous;
     o.theta = static_cast<Value>(a.number("theta", 1e-4, 0, 1e6));
     o.maxSweeps = static_cast<int32_t>(a.integer("max-sweeps", 100000, 1, 100000000));
@@ -32,23 +34,35 @@ PlannerOptions plannerOptions(const Arguments& a) {
 // Reads a policy written by `solve --json` (or by hand): {"policy": rows x cols of action names or null}.
 std::vector<ActionMask> readPolicy(const QString& path, const World& world) {
     QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) throw UsageError(QString("%1: %2").arg(path, file.errorString()));
+    if (!file.open(QIODevice::ReadOnly))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(path, file.errorString()));
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
-    if (doc.isNull()) throw UsageError(QString("%1: %2").arg(path, parseError.errorString()));
+    if (doc.isNull())
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(path, parseError.errorString()));
     const QJsonArray rows = doc.object().value("policy").toArray();
     if (rows.size() != world.rows)
-        throw UsageError(QString("%1: policy: expected %2 rows, got %3").arg(path).arg(world.rows).arg(rows.size()));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: policy: expected %2 rows, got %3")
+                             .arg(path)
+                             .arg(world.rows)
+                             .arg(rows.size()));
     std::vector<ActionMask> policy(world.stateCount(), 0);
     for (int r = 0; r < world.rows; ++r) {
         const QJsonArray row = rows[r].toArray();
         if (row.size() != world.cols)
-            throw UsageError(QString("%1: policy[%2]: expected %3 columns").arg(path).arg(r).arg(world.cols));
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: policy[%2]: expected %3 columns")
+                                 .arg(path)
+                                 .arg(r)
+                                 .arg(world.cols));
         for (int c = 0; c < world.cols; ++c) {
             if (row[c].isNull()) continue;
             const int a = actionFromName(row[c].toString().toLatin1().constData());
             if (a < 0)
-                throw UsageError(QString("%1: policy[%2][%3]: expected up, down, left, right or null").arg(path).arg(r).arg(c));
+                throw UsageError(QCoreApplication::translate(
+                                     "CrawlerLabCli", "%1: policy[%2][%3]: expected up, down, left, right or null")
+                                     .arg(path)
+                                     .arg(r)
+                                     .arg(c));
             policy[world.stateAt(r, c)] = actionBit(a);
         }
     }
@@ -57,8 +71,11 @@ std::vector<ActionMask> readPolicy(const QString& path, const World& world) {
 
 int plan(const QStringList& args, bool evaluate) {
     const Arguments a(args, kPlanOptions, {"json"});
-    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD (a file or preset:NAME)");
-    if (!evaluate && a.has("policy")) throw UsageError("--policy belongs to evaluate");
+    if (a.positional().size() != 1)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD (a file or preset:NAME)"));
+    if (!evaluate && a.has("policy"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--policy belongs to evaluate"));
     const World world = loadWorldOrThrow(a.positional()[0]);
     PlannerOptions o = plannerOptions(a);
     std::vector<ActionMask> given;
@@ -91,8 +108,12 @@ int plan(const QStringList& args, bool evaluate) {
 }
 }  // namespace
 
-int solveCommand(const QStringList& args) { return plan(args, false); }
+int solveCommand(const QStringList& args) {
+    return plan(args, false);
+}
 
-int evaluateCommand(const QStringList& args) { return plan(args, true); }
+int evaluateCommand(const QStringList& args) {
+    return plan(args, true);
+}
 
 }  // namespace crawlerlab::cli

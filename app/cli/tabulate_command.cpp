@@ -4,6 +4,7 @@
 // `tabulate`: the model of an environment as a world file. For the kinematic crawler that is the expected
 // reward R(s,a) of every joint move on its surface, so the reward editor shows what the surface "feels like"
 // to the robot, and students can compare it with the paper's hand-made tables (flat, rough).
+#include <QCoreApplication>
 #include <cmath>
 
 #include "arguments.h"
@@ -15,12 +16,16 @@ namespace crawlerlab::cli {
 
 int tabulateCommand(const QStringList& args) {
     const Arguments a(args, {"out"}, {});
-    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD, e.g. crawler:snow");
-    if (!a.has("out")) throw UsageError("--out FILE is required (a *.world.json)");
+    if (a.positional().size() != 1)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:snow"));
+    if (!a.has("out"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--out FILE is required (a *.world.json)"));
     PluginSetup plugins;
     const std::unique_ptr<Environment> environment = plugins.environment(a.positional()[0], 1);
     const World* model = environment->model();
-    if (!model) throw UsageError(QString("%1 has no model to tabulate").arg(a.positional()[0]));
+    if (!model)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "%1 has no model to tabulate").arg(a.positional()[0]));
     QString error;
     if (!saveWorld(*model, a.text("out"), &error)) throw UsageError(error);
 
@@ -34,7 +39,12 @@ int tabulateCommand(const QStringList& args) {
                 largest = std::max(largest, std::fabs(model->rewards[s * core::kActionCount + action]));
     }
     out(QString("%1: %2 x %3 states, %4 (state, action) pairs, largest |R(s,a)| %5, written to %6\n")
-            .arg(model->name).arg(model->rows).arg(model->cols).arg(pairs).arg(largest, 0, 'f', 3).arg(a.text("out")));
+            .arg(model->name)
+            .arg(model->rows)
+            .arg(model->cols)
+            .arg(pairs)
+            .arg(largest, 0, 'f', 3)
+            .arg(a.text("out")));
     return 0;
 }
 
