@@ -51,7 +51,8 @@ QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int ma
     auto* x = new QValueAxis(chart);
     auto* y = new QValueAxis(chart);
     x->setTitleText(Text::tr("step"));
-    y->setTitleText(curve == Curve::MovingAverage ? Text::tr("reward per step") : Text::tr("average reward of the cycle"));
+    y->setTitleText(curve == Curve::MovingAverage ? Text::tr("reward per step")
+                                                  : Text::tr("average reward of the cycle"));
     x->setLabelFormat(QStringLiteral("%d"));
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);

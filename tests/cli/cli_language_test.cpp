@@ -17,7 +17,8 @@ QStringList locale(const QString& lang, const QString& language = QString()) {
 }  // namespace
 
 TEST(CliLanguage, GermanHelpWithTheOptionAnywhere) {
-    for (const QStringList& args : {QStringList{"--language", "de", "--help"}, QStringList{"--help", "--language=de"}}) {
+    for (const QStringList& args :
+         {QStringList{"--language", "de", "--help"}, QStringList{"--help", "--language=de"}}) {
         const auto r = runCli(args, locale("C.UTF-8"));
         EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
         EXPECT_TRUE(r.out.startsWith("Aufruf:\n")) << r.out.toStdString();
@@ -36,14 +37,13 @@ TEST(CliLanguage, FollowsTheSystemLanguageAndFallsBackToEnglish) {
 }
 
 TEST(CliLanguage, GermanReachesTheSdksParameterMessages) {
-    const auto r = runCli({"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1.5", "--steps", "1",
-                           "--language", "de"},
-                          locale("C.UTF-8"));
+    const auto r = runCli(
+        {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1.5", "--steps", "1", "--language", "de"},
+        locale("C.UTF-8"));
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.err.contains("Parameter 'gamma': 1.5 liegt außerhalb des Bereichs [0, 1]")) << r.err.toStdString();
-    const auto english = runCli({"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1.5", "--steps",
-                                 "1"},
-                                locale("C.UTF-8"));
+    const auto english = runCli(
+        {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1.5", "--steps", "1"}, locale("C.UTF-8"));
     EXPECT_TRUE(english.err.contains("parameter 'gamma': 1.5 is out of range [0, 1]")) << english.err.toStdString();
 }
 
