@@ -22,9 +22,10 @@ namespace crawlerlab::charts {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("crawlerlab::charts", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::charts").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(crawlerlab::charts)
+};
 
 // Lays the chart out at `size` in a scene, paints it with `paint`, and gives the chart back to its owner.
 void withScene(QChart* chart, const QSize& size, const std::function<void(QGraphicsScene&)>& paint) {
@@ -72,7 +73,7 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
     if (suffix == QLatin1String("png")) {
         QBuffer png;
         png.open(QIODevice::WriteOnly);
-        if (!renderChart(chart, size).save(&png, "PNG")) return fail(tr("cannot encode the PNG"));
+        if (!renderChart(chart, size).save(&png, "PNG")) return fail(Text::tr("cannot encode the PNG"));
         return save(png.data());
     }
     if (suffix == QLatin1String("svg")) {
@@ -88,7 +89,7 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
             scene.render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), scene.sceneRect());
             painter.end();
         });
-        if (text.data().isEmpty()) return fail(tr("cannot paint the SVG"));
+        if (text.data().isEmpty()) return fail(Text::tr("cannot paint the SVG"));
         return save(text.data());
     }
     if (suffix == QLatin1String("pdf")) {
@@ -107,10 +108,10 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
             scene.render(&painter, QRectF(painter.viewport()), scene.sceneRect());
             painted = painter.end();
         });
-        if (!painted) return fail(tr("cannot paint the PDF"));
+        if (!painted) return fail(Text::tr("cannot paint the PDF"));
         return save(bytes.data());
     }
-    return fail(tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+    return fail(Text::tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
 }
 
 }  // namespace crawlerlab::charts

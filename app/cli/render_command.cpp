@@ -5,6 +5,7 @@
 // the start, and the painter draws every step as interpolated PNG frames (and optionally a contact sheet
 // of one round of the cycle), headless.
 #include <QBuffer>
+#include <QCoreApplication>
 #include <QDir>
 #include <QGuiApplication>
 #include <QImage>
@@ -33,11 +34,15 @@ QSize parseSize(const QString& text) {
     const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
     const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
     if (!okW || !okH || w < 64 || h < 48 || w > 8192 || h > 8192)
-        throw UsageError(QString("--size: expected WxH between 64x48 and 8192x8192, got \"%1\"").arg(text));
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "--size: expected WxH between 64x48 and 8192x8192, got \"%1\"")
+                .arg(text));
     return QSize(w, h);
 }
 
-QString cellText(const World& world, StateId s) { return QString("(%1,%2)").arg(s / world.cols).arg(s % world.cols); }
+QString cellText(const World& world, StateId s) {
+    return QString("(%1,%2)").arg(s / world.cols).arg(s % world.cols);
+}
 
 QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString& caption) {
     QImage image(size, QImage::Format_RGB32);
@@ -49,10 +54,10 @@ QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString&
 void savePng(const QImage& image, const QString& path) {
     QBuffer png;
     png.open(QIODevice::WriteOnly);
-    if (!image.save(&png, "PNG")) throw UsageError(QString("cannot encode %1").arg(path));
+    if (!image.save(&png, "PNG")) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot encode %1").arg(path));
     QString reason;
     if (!writeFileAtomically(path, png.data(), &reason))
-        throw UsageError(QString("cannot write %1: %2").arg(path, reason));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(path, reason));
 }
 
 // One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).
@@ -68,9 +73,9 @@ void writeSheet(const QString& path, const World& world, const EnvironmentAnimat
         const StateId s = cycle.states[i];
         const int a = cycle.actions[i];
         const QRectF target(QPointF((i % columns) * tile.width(), (i / columns) * tile.height()), QSizeF(tile));
-        CrawlerPainter::paint(painter, animation.scene(s, a, bodyX, 0.5), target,
-                              QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s),
-                                                                                             actionName(a)));
+        CrawlerPainter::paint(
+            painter, animation.scene(s, a, bodyX, 0.5), target,
+            QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s), actionName(a)));
         bodyX += animation.displacement(s, a);
     }
     painter.end();
@@ -83,7 +88,7 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                  const QSize& size, const QString& title) {
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
-    if (!QDir().mkpath(dir)) throw UsageError(QString("--frames: cannot create %1").arg(dir));
+    if (!QDir().mkpath(dir)) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
     QByteArray manifest;
     QTextStream csv(&manifest, QIODevice::WriteOnly);
     csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
@@ -103,9 +108,9 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                                         .arg(cellText(world, s), actionName(action));
             const QString name = QString("frame-%1.png").arg(++frame, 4, 10, QChar('0'));
             savePng(paintedScene(scene, size, caption), QDir(dir).filePath(name));
-            csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ','
-                << actionName(action) << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ','
-                << scene.pose.tip.z << ',' << (scene.pose.contact ? 1 : 0) << '\n';
+            csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ',' << actionName(action)
+                << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ',' << scene.pose.tip.z << ','
+                << (scene.pose.contact ? 1 : 0) << '\n';
         }
         bodyX += animation.displacement(s, action);
         s = environment.step(s, action).next;
@@ -113,15 +118,18 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
     csv.flush();
     QString reason;
     if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
-        throw UsageError(QString("--frames: %1: %2").arg(QDir(dir).filePath("frames.csv"), reason));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2").arg(QDir(dir).filePath("frames.csv"), reason));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
 }  // namespace
 
 int renderCommand(const QStringList& args) {
     const Arguments a(args, kRenderOptions, {});
-    if (a.positional().size() != 1) throw UsageError("expected exactly one WORLD, e.g. crawler:carpet");
-    if (!a.has("frames") && !a.has("sheet")) throw UsageError("give --frames DIR and/or --sheet FILE");
+    if (a.positional().size() != 1)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:carpet"));
+    if (!a.has("frames") && !a.has("sheet"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "give --frames DIR and/or --sheet FILE"));
     const int steps = static_cast<int>(a.integer("steps", 40, 1, 100000));
     const int perStep = static_cast<int>(a.integer("frames-per-step", 4, 1, 240));
     const QSize size = parseSize(a.text("size", "640x360"));
@@ -134,10 +142,14 @@ int renderCommand(const QStringList& args) {
         plugins.environment(source, static_cast<uint32_t>(a.integer("seed", 1, 0, 4294967295LL)));
     const EnvironmentAnimation* animation = environment->animation();
     if (!animation || !environment->model())
-        throw UsageError(QString("%1 has no robot to draw (try crawler:carpet, table, snow or cs188)").arg(source));
+        throw UsageError(QCoreApplication::translate(
+                             "CrawlerLabCli", "%1 has no robot to draw (try crawler:carpet, table, snow or cs188)")
+                             .arg(source));
     const World& world = *environment->model();
     const PlanReport plan = planWorld(world, planner);
-    if (!plan.cycle.cycle.found) throw UsageError(QString("%1: the greedy policy has no cycle").arg(source));
+    if (!plan.cycle.cycle.found)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "%1: the greedy policy has no cycle").arg(source));
     const QString title = source.mid(source.indexOf(':') + 1);
 
     if (a.has("sheet")) writeSheet(a.text("sheet"), world, *animation, plan.cycle, size, title);
@@ -151,6 +163,7 @@ int renderMain(int argc, char** argv) {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     QGuiApplication app(argc, argv);
     QGuiApplication::setApplicationName("crawlerlab-cli");
+    if (!applyLanguage()) return 2;
     try {
         return renderCommand(QGuiApplication::arguments().mid(2));
     } catch (const UsageError& e) {

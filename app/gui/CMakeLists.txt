@@ -7,6 +7,7 @@ add_library(crawlerlab_gui STATIC
     error_banner.cpp
     experiment_dialog.cpp
     experiment_job.cpp
+    language_menu.cpp
     learning_curves_panel.cpp
     learning_session.cpp
     main_window.cpp
@@ -50,3 +51,5 @@ add_dependencies(crawlerlab crawlerlab_gridworld crawlerlab_valueiteration crawl
                  crawlerlab_crawler_table)
 install(TARGETS crawlerlab RUNTIME DESTINATION bin)
 target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
+# The installed window finds the installed libcrawlerlab-sdk.so in ../lib, as crawlerlab-cli does.
+set_target_properties(crawlerlab PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")

@@ -20,9 +20,10 @@
 namespace crawlerlab::gui {
 
 namespace {
-QString tr(const char* text) {
-    return QCoreApplication::translate("crawlerlab::gui::WidgetExport", text);
-}
+// A class for lupdate to see the context of the tr() calls below (a free tr() would be "crawlerlab::gui").
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(crawlerlab::gui::WidgetExport)
+};
 
 bool fail(QString* error, const QString& path, const QString& why) {
     if (error) *error = path + QStringLiteral(": ") + why;
@@ -50,14 +51,14 @@ bool save(const QByteArray& bytes, const QString& path, QString* error) {
 bool exportWidget(QWidget& widget, const QString& path, QString* error) {
     const QString suffix = QFileInfo(path).suffix().toLower();
     const QSize size = widget.size();
-    if (size.isEmpty()) return fail(error, path, tr("the view has no size (is it shown?)"));
+    if (size.isEmpty()) return fail(error, path, Text::tr("the view has no size (is it shown?)"));
     if (suffix == QLatin1String("png")) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         image.fill(Qt::white);
         paint(widget, image, false);
         QBuffer png;
         png.open(QIODevice::WriteOnly);
-        if (!image.save(&png, "PNG")) return fail(error, path, tr("cannot encode the PNG"));
+        if (!image.save(&png, "PNG")) return fail(error, path, Text::tr("cannot encode the PNG"));
         return save(png.data(), path, error);
     }
     if (suffix == QLatin1String("svg")) {
@@ -67,7 +68,7 @@ bool exportWidget(QWidget& widget, const QString& path, QString* error) {
         svg.setSize(size);
         svg.setViewBox(QRect(QPoint(0, 0), size));
         paint(widget, svg, false);
-        if (text.data().isEmpty()) return fail(error, path, tr("cannot paint the SVG"));
+        if (text.data().isEmpty()) return fail(error, path, Text::tr("cannot paint the SVG"));
         return save(text.data(), path, error);
     }
     if (suffix == QLatin1String("pdf")) {
@@ -79,10 +80,10 @@ bool exportWidget(QWidget& widget, const QString& path, QString* error) {
         pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
         pdf.setResolution(72);
         paint(widget, pdf, true);
-        if (bytes.data().isEmpty()) return fail(error, path, tr("cannot paint the PDF"));
+        if (bytes.data().isEmpty()) return fail(error, path, Text::tr("cannot paint the PDF"));
         return save(bytes.data(), path, error);
     }
-    return fail(error, path, tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+    return fail(error, path, Text::tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
 }
 
 bool writeStepLogCsv(const MetricLog& log, const QString& path, QString* error) {
