@@ -1,4 +1,11 @@
 # SPDX-License-Identifier: MIT
+# Session files on their own, with Qt Core and the sdk only: the session fuzz target (fuzz/) links the same
+# parser without any widget.
+add_library(crawlerlab_session_file STATIC session_choice.h session_file.cpp session_file.h)
+target_include_directories(crawlerlab_session_file PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crawlerlab_session_file PUBLIC crawlerlab_sdk Qt6::Core)
+target_compile_options(crawlerlab_session_file PRIVATE -Wall -Wextra)
+
 # The crawlerlab GUI. Everything but main() is a static library, so the GUI tests drive the same widgets.
 add_library(crawlerlab_gui STATIC
     curve_buffer.cpp
@@ -20,7 +27,6 @@ add_library(crawlerlab_gui STATIC
     run_controls.cpp
     screenshot_reports.cpp
     screenshot_writer.cpp
-    session_file.cpp
     start_options.cpp
     value_table_painting.cpp
     value_table_view.cpp
@@ -32,7 +38,7 @@ add_library(crawlerlab_gui STATIC
     world_grid_editor.cpp
     world_grid_painting.cpp)
 target_include_directories(crawlerlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_sdk Qt6::Gui Qt6::Widgets)
+target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_sdk crawlerlab_session_file Qt6::Gui Qt6::Widgets)
 # The learning curves, the experiment dialog and the exports (issue 6).
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_charts crawlerlab_experiment Qt6::Charts Qt6::Svg)
 # Monitor mode: the robot panel talks to the robot over the host's robot link (issue 9).

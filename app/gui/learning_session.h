@@ -11,22 +11,12 @@
 #include <memory>
 #include <optional>
 
+#include "app/gui/session_choice.h"
 #include "sdk/plugin/registry.h"
 #include "sdk/runner/runner.h"
 #include "sdk/world.h"
 
 namespace crawlerlab::gui {
-
-/** Everything a run is built from. */
-struct SessionChoice {
-    QString environmentId = QStringLiteral("gridworld");
-    ParameterSet environmentParameters;
-    QString agentId = QStringLiteral("valueiteration");
-    ParameterSet agentParameters;
-    uint32_t seed = 1;
-    /** The reward editor's world, replacing the one the parameters name; none when not edited. */
-    std::optional<World> world;
-};
 
 class LearningSession : public QObject {
     Q_OBJECT

@@ -8,8 +8,10 @@
 // step and episode counters, and the learned tables (V, learned R, Q, visited).
 #include <QByteArray>
 #include <QString>
+#include <optional>
 
-#include "app/gui/learning_session.h"
+#include "app/gui/session_choice.h"
+#include "sdk/plugin/agent.h"
 
 namespace crawlerlab::gui {
 
