@@ -7,6 +7,7 @@ option(CRAWLERLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CRAWLERLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRAWLERLAB_AVR_CHECK "Compile core/ for the ATmega32 with avr-g++ (needs gcc-avr)" ON)
 option(CRAWLERLAB_BUILD_FIRMWARE "Build the ATmega32 firmware and the virtual crawler (needs gcc-avr, libsimavr-dev)" ON)
+option(CRAWLERLAB_FUZZ "Build only the libFuzzer targets in fuzz/ (with clang++-14; scripts/fuzz.sh, docs/testing.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +21,12 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+# The fuzz build is small and separate (build-fuzz/): core/, the sdk's world files, the session file parser
+# and the fuzz targets, all with clang's sanitizers; nothing else.
+if(CRAWLERLAB_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 # Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets)

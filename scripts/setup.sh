@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
   socat xvfb xauth python3
+  clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()

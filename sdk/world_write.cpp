@@ -16,8 +16,9 @@ namespace {
 
 QByteArray number(core::Value v) {
     if (!core::isFiniteValue(v)) return QByteArrayLiteral("null");  // not a world; parseWorld() will say so
-    // Whole numbers as integers: 'g' with few digits would write 10 as 1e+01.
-    if (v == static_cast<core::Value>(static_cast<qint64>(v)) && v > -1e9f && v < 1e9f)
+    // Whole numbers as integers: 'g' with few digits would write 10 as 1e+01. The range test comes first:
+    // converting a float beyond qint64 (a reward of 9.3e18 is a valid one) is undefined behaviour.
+    if (v > -1e9f && v < 1e9f && v == static_cast<core::Value>(static_cast<qint64>(v)))
         return QByteArray::number(static_cast<qint64>(v));
     for (int digits = 1; digits < 9; ++digits) {
         const QByteArray text = QByteArray::number(static_cast<double>(v), 'g', digits);

@@ -28,6 +28,7 @@ add_subdirectory(experiment)
 add_subdirectory(gui)
 add_subdirectory(firmware)
 add_subdirectory(robot)
+add_subdirectory(fuzz)
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

@@ -9,6 +9,7 @@
 #include <QJsonObject>
 #include <QSaveFile>
 #include <cmath>
+#include <limits>
 
 #include "sdk/world_file.h"
 
@@ -29,6 +30,21 @@ QJsonArray toArray(const std::vector<T>& values) {
     return array;
 }
 
+// What a table element must be to save and reload as the same value: a finite number within float range
+// for V, R and Q (converting a larger double to float is undefined), a set of the four actions for visited.
+bool fits(double v, core::Value*) {
+    return std::isfinite(v) && std::fabs(v) <= std::numeric_limits<core::Value>::max();
+}
+bool fits(double v, core::ActionMask*) {
+    return v >= 0 && v <= 15 && v == std::floor(v);
+}
+QString expected(core::Value*) {
+    return tr("a number (at most 3.4e38 in size)");
+}
+QString expected(core::ActionMask*) {
+    return tr("a whole number from 0 to 15 (a set of actions)");
+}
+
 // Reads `key` of `tables` into `out`; a missing key leaves it empty (the agent had no such table).
 template <typename T>
 bool readArray(const QJsonObject& tables, const char* key, std::vector<T>& out, QString* problem) {
@@ -41,11 +57,24 @@ bool readArray(const QJsonObject& tables, const char* key, std::vector<T>& out, 
     const QJsonArray array = value.toArray();
     out.clear();
     for (int i = 0; i < array.size(); ++i) {
-        if (!array[i].isDouble() || !std::isfinite(array[i].toDouble())) {
-            *problem = tr("tables.%1[%2] must be a number").arg(QLatin1String(key)).arg(i);
+        if (!array[i].isDouble() || !fits(array[i].toDouble(), static_cast<T*>(nullptr))) {
+            *problem =
+                tr("tables.%1[%2] must be %3").arg(QLatin1String(key)).arg(i).arg(expected(static_cast<T*>(nullptr)));
             return false;
         }
         out.push_back(static_cast<T>(array[i].toDouble()));
+    }
+    return true;
+}
+
+// Reads a whole number from 0 to `max` (the field's range; a larger double does not convert), or `fallback`.
+bool readWhole(const QJsonObject& root, const char* key, double max, double fallback, double* out, QString* problem) {
+    const QJsonValue v = root.value(QLatin1String(key));
+    *out = v.isUndefined() ? fallback : v.toDouble();
+    if (v.isUndefined()) return true;
+    if (!v.isDouble() || !(*out >= 0 && *out <= max) || *out != std::floor(*out)) {
+        *problem = tr("%1 must be a whole number from 0 to %2").arg(QLatin1String(key)).arg(max, 0, 'f', 0);
+        return false;
     }
     return true;
 }
@@ -120,14 +149,16 @@ std::optional<SessionFile> parseSession(const QByteArray& json, const QString& s
             return std::nullopt;
         }
     }
-    for (const char* key : {"seed", "steps", "episodes"}) {
-        const QJsonValue v = root.value(QLatin1String(key));
-        if (!v.isUndefined() && (!v.isDouble() || v.toDouble() < 0 || v.toDouble() != std::floor(v.toDouble())))
-            return fail(tr("%1 must be a whole number of 0 or more").arg(QLatin1String(key)));
-    }
-    c.seed = static_cast<uint32_t>(root.value(QStringLiteral("seed")).toDouble(1));
-    session.steps = static_cast<long long>(root.value(QStringLiteral("steps")).toDouble());
-    session.episodes = static_cast<long long>(root.value(QStringLiteral("episodes")).toDouble());
+    // Counters up to 2^53, the largest whole numbers a JSON number keeps exactly.
+    const double maxCounter = 9007199254740992.0;
+    double seed = 1, steps = 0, episodes = 0;
+    if (!readWhole(root, "seed", std::numeric_limits<uint32_t>::max(), 1, &seed, &problem) ||
+        !readWhole(root, "steps", maxCounter, 0, &steps, &problem) ||
+        !readWhole(root, "episodes", maxCounter, 0, &episodes, &problem))
+        return fail(problem);
+    c.seed = static_cast<uint32_t>(seed);
+    session.steps = static_cast<long long>(steps);
+    session.episodes = static_cast<long long>(episodes);
     const QJsonObject tables = root.value(QStringLiteral("tables")).toObject();
     AgentSnapshot& t = session.tables;
     if (!readArray(tables, "values", t.values, &problem) || !readArray(tables, "rewards", t.rewards, &problem) ||
