@@ -806,17 +806,32 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
 <context>
     <name>SessionFile</name>
     <message>
-        <location filename="../app/gui/session_file.cpp" line="+39"/>
+        <location filename="../app/gui/session_file.cpp" line="+55"/>
         <source>tables.%1 must be an array of numbers</source>
         <translation>tables.%1 muss ein Array von Zahlen sein</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>tables.%1[%2] must be a number</source>
-        <translation>tables.%1[%2] muss eine Zahl sein</translation>
+        <location line="-12"/>
+        <source>a number (at most 3.4e38 in size)</source>
+        <translation>eine Zahl (höchstens 3,4e38 groß)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+3"/>
+        <source>a whole number from 0 to 15 (a set of actions)</source>
+        <translation>eine ganze Zahl von 0 bis 15 (eine Menge von Aktionen)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>tables.%1[%2] must be %3</source>
+        <translation>tables.%1[%2] muss %3 sein</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1 must be a whole number from 0 to %2</source>
+        <translation>%1 muss eine ganze Zahl von 0 bis %2 sein</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>%1.plugin must name a plugin</source>
         <translation>%1.plugin muss ein Plugin nennen</translation>
     </message>
@@ -851,12 +866,7 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
         <translation> (environment.world)</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>%1 must be a whole number of 0 or more</source>
-        <translation>%1 muss eine ganze Zahl ab 0 sein</translation>
-    </message>
-    <message>
-        <location line="+16"/>
+        <location line="+28"/>
         <source>%1: cannot read (%2)</source>
         <translation>%1: kann nicht gelesen werden (%2)</translation>
     </message>
