@@ -91,13 +91,18 @@ QWidget* MainWindow::buildSettingsPanel() {
     seed_->setToolTip(
         tr("Seed of the agent's and the world's random numbers; applies at the next Reset, "
            "and the same seed repeats the same run"));
+    // Long plugin names must not squeeze the labels: the boxes may be narrower than their longest item.
+    for (QComboBox* box : {environmentBox_, algorithmBox_}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(12);
+    }
     agentLayout->addRow(tr("Algorithm"), algorithmBox_);
     agentLayout->addRow(agentEditor_);
     agentLayout->addRow(tr("Seed"), seed_);
     layout->addWidget(environmentGroup);
     layout->addWidget(agentGroup);
     layout->addStretch(1);
-    panel->setMinimumWidth(300);
+    panel->setMinimumWidth(340);
     panel->setMaximumWidth(420);
 
     connect(environmentBox_, &QComboBox::activated, this,
