@@ -26,13 +26,7 @@ CliResult runCliOnAFullDisk(const QStringList& args) {
         const rlimit limit = {1024, 1024};
         setrlimit(RLIMIT_FSIZE, &limit);
     });
-    p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"), args);
-    p.waitForFinished(120000);
-    CliResult r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    return runCliIn(p, args);
 }
 
 QByteArray contentOf(const QString& path) {

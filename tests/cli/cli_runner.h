@@ -18,13 +18,8 @@ struct CliResult {
     QJsonObject json() const { return QJsonDocument::fromJson(out.toUtf8()).object(); }
 };
 
-inline CliResult runCli(const QStringList& args, const QStringList& environment = {}) {
-    QProcess p;
-    if (!environment.isEmpty()) {
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        for (const QString& pair : environment) env.insert(pair.section('=', 0, 0), pair.section('=', 1));
-        p.setProcessEnvironment(env);
-    }
+/** Runs crawlerlab-cli in `p` (set up by the caller: environment, child modifier) and collects its result. */
+inline CliResult runCliIn(QProcess& p, const QStringList& args) {
     p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"), args);
     p.waitForFinished(120000);
     CliResult r;
@@ -32,6 +27,16 @@ inline CliResult runCli(const QStringList& args, const QStringList& environment 
     r.out = QString::fromUtf8(p.readAllStandardOutput());
     r.err = QString::fromUtf8(p.readAllStandardError());
     return r;
+}
+
+inline CliResult runCli(const QStringList& args, const QStringList& environment = {}) {
+    QProcess p;
+    if (!environment.isEmpty()) {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        for (const QString& pair : environment) env.insert(pair.section('=', 0, 0), pair.section('=', 1));
+        p.setProcessEnvironment(env);
+    }
+    return runCliIn(p, args);
 }
 
 }  // namespace crawlerlab::testing
