@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
+#include <cstdlib>
+
 #include <cmath>
 
 extern "C" {
@@ -29,6 +31,24 @@ const uint16_t kTccr1a = 0x4F, kTccr1b = 0x4E, kOcr1aL = 0x4A, kOcr1bL = 0x48;
 const uint8_t kCom1a1 = 1 << 7, kCom1b1 = 1 << 5;
 const double kPrescaler[8] = {0, 1, 8, 64, 256, 1024, 0, 0};
 
+// What elf_read_firmware() mallocs into an elf_firmware_t is the caller's: simavr has no function to free it,
+// and avr_load_firmware() copies the flash, EEPROM and fuses into the MCU and keeps no pointer to them or to
+// the symbols. Without this, every start leaked the image (LeakSanitizer, scripts/sanitize.sh).
+struct ElfImage {
+    elf_firmware_t firmware = {};
+    ElfImage() = default;
+    ElfImage(const ElfImage&) = delete;
+    ElfImage& operator=(const ElfImage&) = delete;
+    ~ElfImage() {
+        std::free(firmware.flash);
+        std::free(firmware.eeprom);
+        std::free(firmware.fuse);
+        std::free(firmware.lockbits);
+        for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i) std::free(firmware.symbol[i]);
+        std::free(firmware.symbol);
+    }
+};
+
 }  // namespace
 
 VirtualCrawler::VirtualCrawler() : geometry_(core::cs188Crawler().geometry), surface_(core::carpetSurface()) {}
@@ -42,7 +62,8 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     noise_.seed(options.noiseSeed);
     geometry_.rows = options.rows;
     geometry_.cols = options.cols;
-    elf_firmware_t firmware = {};
+    ElfImage image;
+    elf_firmware_t& firmware = image.firmware;
     if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
         error = "cannot read the firmware " + options.elf;
         return false;
