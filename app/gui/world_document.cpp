@@ -81,6 +81,13 @@ WorldDocument::WorldDocument(QObject* parent) : QObject(parent) {
     connect(&stack_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
+WorldDocument::~WorldDocument() {
+    // ~QUndoStack clears the stack, which emits cleanChanged for a modified world. Relayed, it would reach
+    // listeners in the middle of their own destruction: the main window owns this document, so its slot
+    // would run on a MainWindow already destroyed down to its QWidget base (found by UBSan).
+    disconnect(&stack_, nullptr, this, nullptr);
+}
+
 void WorldDocument::load(const World& world, const QString& path) {
     const bool wasModified = isModified();
     stack_.clear();

@@ -17,6 +17,8 @@ class WorldDocument : public QObject {
 
 public:
     explicit WorldDocument(QObject* parent = nullptr);
+    /** Without a last modifiedChanged(): being destroyed is not a change a listener should act on. */
+    ~WorldDocument() override;
 
     const World& world() const { return world_; }
     /** The world file this world was loaded from or saved to; empty for a preset or a new world. */

@@ -4,8 +4,11 @@
 // The reward editor: a reward typed in place changes the World and the
 // running environment's model; undo and redo take it back and forth; a brush
 // paints cells and a structural edit starts learning over on the edited world.
+#include <memory>
+
 #include <QComboBox>
 #include <QLineEdit>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
 #include <QUndoStack>
@@ -57,6 +60,18 @@ TEST_F(GuiTest, ARewardTypedInPlaceChangesTheRunningWorldAndUndoRedoTakeItBackAn
     window->worldDocument()->undoStack()->redo();
     EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(1, 2, core::Right), 7.5f);
     EXPECT_FLOAT_EQ(runningModel(runner()).reward(1, 2, core::Right), 7.5f);
+}
+
+// The window owns its document: a modifiedChanged() sent from ~WorldDocument reached MainWindow::updateTitle
+// on a window already destroyed down to QWidget (UBSan's downcast report in every test that left an edit).
+TEST(WorldDocumentLifetime, DestroyingAModifiedDocumentSendsNoLastModifiedChanged) {
+    auto document = std::make_unique<WorldDocument>();
+    QString error;
+    ASSERT_TRUE(document->loadPreset(QStringLiteral("cliff"), &error)) << error.toStdString();
+    ASSERT_TRUE(document->isModified());
+    QSignalSpy spy(document.get(), &WorldDocument::modifiedChanged);
+    document.reset();
+    EXPECT_EQ(spy.count(), 0);
 }
 
 TEST_F(GuiTest, CtrlZAndCtrlShiftZUndoAndRedo) {
