@@ -7,6 +7,7 @@ option(CRAWLERLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(CRAWLERLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRAWLERLAB_AVR_CHECK "Compile core/ for the ATmega32 with avr-g++ (needs gcc-avr)" ON)
 option(CRAWLERLAB_BUILD_FIRMWARE "Build the ATmega32 firmware and the virtual crawler (needs gcc-avr, libsimavr-dev)" ON)
+option(CRAWLERLAB_SANITIZE "Build every host target with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +28,10 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Charts Svg)
 # Qt SerialPort: the robot link (plugins/crawler_robot/link, crawlerlab-cli robot).
 find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
 set(CMAKE_AUTOMOC ON)
+
+if(CRAWLERLAB_SANITIZE)
+  include(${PROJECT_SOURCE_DIR}/cmake/Sanitizers.cmake)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(sdk)

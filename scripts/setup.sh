@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-l10n-tools
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev

@@ -56,6 +56,10 @@ foreach(pair "MAKE_PROGRAM;CMAKE_MAKE_PROGRAM" "CXX_COMPILER;CMAKE_CXX_COMPILER"
     list(APPEND configure_args -D${to}=${${from}})
   endif()
 endforeach()
+# CXX_FLAGS (the sanitizer build's flags, or empty): compile and link the template with them.
+if(CXX_FLAGS)
+  list(APPEND configure_args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_MODULE_LINKER_FLAGS=${CXX_FLAGS}")
+endif()
 run_step("configure the template" ignored ${CMAKE_COMMAND} ${configure_args})
 file(STRINGS ${plugin_build}/CMakeCache.txt found_dir REGEX "^CrawlerLab_DIR:")
 if(NOT found_dir STREQUAL "CrawlerLab_DIR:PATH=${prefix}/lib/cmake/CrawlerLab")
