@@ -40,6 +40,7 @@ if(CRAWLERLAB_SANITIZE)
   include(${PROJECT_SOURCE_DIR}/cmake/Sanitizers.cmake)
 endif()
 
+include(${PROJECT_SOURCE_DIR}/cmake/PrecompiledHeaders.cmake)
 add_subdirectory(core)
 add_subdirectory(sdk)
 include(${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake)

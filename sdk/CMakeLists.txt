@@ -17,6 +17,7 @@ target_include_directories(crawlerlab_sdk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 target_link_libraries(crawlerlab_sdk PUBLIC crawlerlab_core Qt6::Core)
 # Qt Gui for the crawler painter (QPainter), shared by the GUI's robot view and crawlerlab-cli render.
 target_link_libraries(crawlerlab_sdk PUBLIC Qt6::Gui)
+crawlerlab_precompile(crawlerlab_sdk CORE)
 target_compile_options(crawlerlab_sdk PRIVATE -Wall -Wextra)
 
 # The presets travel inside the library, so "preset:NAME" works wherever it is installed.

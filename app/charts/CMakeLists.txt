@@ -10,4 +10,5 @@ add_library(crawlerlab_charts STATIC
     summary_chart.cpp)
 target_include_directories(crawlerlab_charts PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_charts PUBLIC crawlerlab_experiment Qt6::Charts Qt6::Widgets PRIVATE Qt6::Svg)
+crawlerlab_precompile(crawlerlab_charts WIDGETS)
 target_compile_options(crawlerlab_charts PRIVATE -Wall -Wextra)

@@ -23,3 +23,4 @@ set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/../lib")
 # robot: the Crawler over its serial link (docs/robot.md).
 target_sources(crawlerlab-cli PRIVATE robot_command.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_robot_link)
+crawlerlab_precompile(crawlerlab-cli CORE)

@@ -43,6 +43,7 @@ add_library(crawlerlab_gui STATIC
     world_grid_painting.cpp)
 target_include_directories(crawlerlab_gui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_sdk crawlerlab_session_file Qt6::Gui Qt6::Widgets)
+crawlerlab_precompile(crawlerlab_gui WIDGETS)
 # The learning curves, the experiment dialog and the exports (issue 6).
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_charts crawlerlab_experiment Qt6::Charts Qt6::Svg)
 # Monitor mode: the robot panel talks to the robot over the host's robot link (issue 9).

@@ -28,6 +28,7 @@ add_library(crawlerlab_robot_link STATIC
 set_target_properties(crawlerlab_robot_link PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(crawlerlab_robot_link PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_robot_link PUBLIC crawlerlab_core Qt6::Core Qt6::SerialPort)
+crawlerlab_precompile(crawlerlab_robot_link CORE)
 target_compile_options(crawlerlab_robot_link PRIVATE -Wall -Wextra)
 
 # Remote mode (docs/robot.md): the robot over its serial link as an environment, for any agent plugin.

@@ -12,4 +12,5 @@ add_library(crawlerlab_experiment STATIC
     experiment_spec.cpp
     experiment_spec.h)
 target_link_libraries(crawlerlab_experiment PUBLIC crawlerlab_sdk)
+crawlerlab_precompile(crawlerlab_experiment CORE)
 target_compile_options(crawlerlab_experiment PRIVATE -Wall -Wextra)

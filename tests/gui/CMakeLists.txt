@@ -24,6 +24,7 @@ add_executable(gui_tests
     export_test.cpp
     language_test.cpp)
 target_link_libraries(gui_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test Qt6::Svg)
+crawlerlab_precompile(gui_tests WIDGETS GTEST)
 target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 # Monitor mode against the virtual crawler (issue 9): compiled only where the virtual crawler is built.

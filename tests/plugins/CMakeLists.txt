@@ -27,6 +27,7 @@ crawlerlab_add_test(plugin_tests
     plugin_test_support.h
     agent_on_grid_world.h
   LIBS crawlerlab_sdk)
+crawlerlab_precompile(plugin_tests CORE GTEST)
 target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${test_plugin_dir}"
                                                 CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(plugin_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning ${test_plugins})
