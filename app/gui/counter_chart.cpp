@@ -13,8 +13,10 @@ namespace {
 constexpr int kMaxPoints = 3000;
 }  // namespace
 
-CounterChart::CounterChart(QWidget* parent) : QChartView(parent) {
-    auto* chart = new QChart;
+// The view is made with its chart: QChartView(parent) would make a default chart of its own, which setChart()
+// releases without deleting (a leak LeakSanitizer reports for every window).
+CounterChart::CounterChart(QWidget* parent) : QChartView(new QChart, parent) {
+    QChart* chart = this->chart();
     chart->legend()->hide();
     chart->setTitle(tr("Counter c"));
     chart->setMargins(QMargins(2, 2, 2, 2));
@@ -29,7 +31,6 @@ CounterChart::CounterChart(QWidget* parent) : QChartView(parent) {
     chart->addAxis(counter_, Qt::AlignLeft);
     series_->attachAxis(time_);
     series_->attachAxis(counter_);
-    setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumHeight(160);
     clear();
