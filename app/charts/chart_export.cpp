@@ -96,10 +96,7 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
         QBuffer bytes;
         bytes.open(QIODevice::WriteOnly);
         QPdfWriter pdf(&bytes);
-        // One page the chart's size, in points, so the PDF is the same picture as the SVG.
-        pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
-        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-        pdf.setResolution(72);
+        setOnePagePdf(pdf, size);
         pdf.setTitle(chart->title());
         bool painted = false;
         withScene(chart, size, [&](QGraphicsScene& scene) {
@@ -112,6 +109,12 @@ bool exportChart(QChart* chart, const QString& path, const QSize& size, QString*
         return save(bytes.data());
     }
     return fail(Text::tr("unknown chart format \"%1\" (expected .png, .svg or .pdf)").arg(suffix));
+}
+
+void setOnePagePdf(QPdfWriter& pdf, const QSize& size) {
+    pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
+    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+    pdf.setResolution(72);
 }
 
 }  // namespace crawlerlab::charts

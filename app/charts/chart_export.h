@@ -11,6 +11,7 @@
 
 QT_BEGIN_NAMESPACE
 class QChart;
+class QPdfWriter;
 QT_END_NAMESPACE
 
 namespace crawlerlab::charts {
@@ -26,5 +27,8 @@ QImage renderChart(QChart* chart, const QSize& size);
  * ("PATH: reason") when it cannot.
  */
 bool exportChart(QChart* chart, const QString& path, const QSize& size, QString* error);
+
+/** One page of `size` in points, no margins, 72 dpi: a PDF that is the same picture as the SVG of that size. */
+void setOnePagePdf(QPdfWriter& pdf, const QSize& size);
 
 }  // namespace crawlerlab::charts

@@ -6,7 +6,6 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QImage>
-#include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSvgGenerator>
@@ -14,6 +13,7 @@
 #include <QWidget>
 #include <algorithm>
 
+#include "app/charts/chart_export.h"
 #include "sdk/atomic_save.h"
 #include "sdk/runner/metric_log.h"
 
@@ -75,10 +75,7 @@ bool exportWidget(QWidget& widget, const QString& path, QString* error) {
         QBuffer bytes;
         bytes.open(QIODevice::WriteOnly);
         QPdfWriter pdf(&bytes);
-        // One page the widget's size in points: the same picture as the SVG.
-        pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
-        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-        pdf.setResolution(72);
+        charts::setOnePagePdf(pdf, size);
         paint(widget, pdf, true);
         if (bytes.data().isEmpty()) return fail(error, path, Text::tr("cannot paint the PDF"));
         return save(bytes.data(), path, error);
