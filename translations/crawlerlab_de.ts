@@ -1537,7 +1537,7 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
         <translation>das SVG kann nicht gezeichnet werden</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+16"/>
         <source>cannot paint the PDF</source>
         <translation>das PDF kann nicht gezeichnet werden</translation>
     </message>
@@ -1595,7 +1595,7 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
 <context>
     <name>crawlerlab::gui::CounterChart</name>
     <message>
-        <location filename="../app/gui/counter_chart.cpp" line="+19"/>
+        <location filename="../app/gui/counter_chart.cpp" line="+21"/>
         <source>Counter c</source>
         <translation>Zähler c</translation>
     </message>
@@ -1944,17 +1944,17 @@ aima-4x3, frozenlake-4x4, frozenlake-8x8).
     </message>
     <message>
         <location line="+3"/>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
     <message>
-        <location line="-2"/>
+        <location line="-7"/>
         <source>Seed of the agent&apos;s and the world&apos;s random numbers; applies at the next Reset, and the same seed repeats the same run</source>
         <translation>Seed der Zufallszahlen von Agent und Welt; gilt ab dem nächsten Zurücksetzen, und derselbe Seed wiederholt denselben Lauf</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+9"/>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
@@ -2574,12 +2574,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+5"/>
-        <location line="+260"/>
+        <location line="+251"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-252"/>
+        <location line="-243"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2624,42 +2624,32 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Im EEPROM speichern</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
+        <source>Set %1</source>
+        <translation>%1 setzen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>γ</source>
         <translation>γ</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Set γ</source>
-        <translation>γ setzen</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+1"/>
         <source>ε</source>
         <translation>ε</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Set ε</source>
-        <translation>ε setzen</translation>
-    </message>
-    <message>
-        <location line="+6"/>
         <source>The learning rate of the robot&apos;s Q-learning</source>
         <translation>Die Lernrate des Q-Learnings auf dem Roboter</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-1"/>
         <source>α</source>
         <translation>α</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Set α</source>
-        <translation>α setzen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -2930,7 +2920,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>das SVG kann nicht gezeichnet werden</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+9"/>
         <source>cannot paint the PDF</source>
         <translation>das PDF kann nicht gezeichnet werden</translation>
     </message>
@@ -3004,7 +2994,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Klippe</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+87"/>
         <source>Reward %1 of (%2, %3) = %4</source>
         <translation>Belohnung %1 von (%2, %3) = %4</translation>
     </message>
