@@ -16,31 +16,10 @@
 #include <QThread>
 
 #include "tests/cli/cli_runner.h"
+#include "tests/robot/virtual_crawler_process.h"
 
 namespace crawlerlab::testing {
 namespace {
-
-class VirtualCrawlerProcess {
-public:
-    explicit VirtualCrawlerProcess(const QStringList& extra) {
-        port = dir.filePath("crawler0");
-        process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        process.start(CRAWLERLAB_VCRAWLER, QStringList{"--pty", port} + extra);
-        QElapsedTimer t;
-        t.start();
-        while (!QFileInfo::exists(port) && t.elapsed() < 20000) QThread::msleep(20);
-    }
-    ~VirtualCrawlerProcess() { stop(); }
-    bool ready() const { return QFileInfo::exists(port); }
-    void stop() {
-        if (process.state() == QProcess::NotRunning) return;
-        process.kill();
-        process.waitForFinished(10000);
-    }
-    QTemporaryDir dir;
-    QString port;
-    QProcess process;
-};
 
 CliResult robot(const QString& port, const QStringList& args, const QStringList& link = {"--timeout", "400"}) {
     return runCli(QStringList{"robot", "--port", port} + link + args);
@@ -60,8 +39,8 @@ void writeJson(const QString& path, const QJsonObject& o) {
 }
 
 TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
-    VirtualCrawlerProcess crawler({"--speed", "max"});
-    ASSERT_TRUE(crawler.ready());
+    VirtualCrawler crawler({"--speed", "max"});
+    ASSERT_TRUE(crawler.start());
     const QString port = crawler.port;
     CliResult r = robot(port, {"hello", "--json"});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
@@ -109,8 +88,8 @@ TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
 }
 
 TEST(RobotCli, OnANoisyRadioEveryCommandCompletesAndTheStatisticsShowTheLosses) {
-    VirtualCrawlerProcess crawler({"--speed", "max", "--drop", "0.01", "--corrupt", "0.01", "--seed", "3"});
-    ASSERT_TRUE(crawler.ready());
+    VirtualCrawler crawler({"--speed", "max", "--drop", "0.01", "--corrupt", "0.01", "--seed", "3"});
+    ASSERT_TRUE(crawler.start());
     // Each loss costs a timeout, so this one is short; at full speed the virtual crawler answers far within it.
     const QStringList link{"--timeout", "200", "--retries", "30"};
     const QString file = crawler.dir.filePath("tables.json");
@@ -137,8 +116,8 @@ TEST(RobotCli, OnANoisyRadioEveryCommandCompletesAndTheStatisticsShowTheLosses) 
 
 TEST(RobotCli, KillingTheVirtualCrawlerMidTransferSaysDisconnected) {
     // A tenth of real time stretches the upload to seconds, so the kill lands inside it.
-    VirtualCrawlerProcess crawler({"--speed", "0.1"});
-    ASSERT_TRUE(crawler.ready());
+    VirtualCrawler crawler({"--speed", "0.1"});
+    ASSERT_TRUE(crawler.start());
     const QString file = crawler.dir.filePath("tables.json");
     writeJson(file, tablesWithRewards(1));
     QProcess cli;

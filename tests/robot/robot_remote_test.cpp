@@ -16,39 +16,12 @@
 #include <numeric>
 
 #include "plugins/crawler_robot/serial_crawler_environment.h"
+#include "tests/robot/virtual_crawler_process.h"
 #include "sdk/plugin/registry.h"
 #include "sdk/runner/runner.h"
 
 namespace crawlerlab::testing {
 namespace {
-
-/** crawlerlab-vcrawler on `port` (a symlink to its pseudo-terminal); start() again after stop() reuses the path. */
-class VirtualCrawler {
-public:
-    explicit VirtualCrawler(QStringList extra) : extra_(std::move(extra)) { port = dir.filePath("crawler0"); }
-    ~VirtualCrawler() { stop(); }
-    bool start() {
-        QFile::remove(port);
-        process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        process.start(CRAWLERLAB_VCRAWLER, QStringList{"--pty", port} + extra_);
-        QElapsedTimer t;
-        t.start();
-        while (!QFileInfo::exists(port) && t.elapsed() < 20000) QThread::msleep(20);
-        QThread::msleep(300);  // the firmware boots: bytes before that are lost (a retry covers it anyway)
-        return QFileInfo::exists(port);
-    }
-    void stop() {
-        if (process.state() == QProcess::NotRunning) return;
-        process.kill();
-        process.waitForFinished(10000);
-    }
-    QTemporaryDir dir;
-    QString port;
-    QProcess process;
-
-private:
-    QStringList extra_;
-};
 
 std::unique_ptr<PluginRegistry> registry() {
     auto r = std::make_unique<PluginRegistry>();
