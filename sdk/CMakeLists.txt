@@ -4,6 +4,7 @@
 include(GNUInstallDirs)
 add_library(crawlerlab_sdk SHARED
     atomic_save.cpp
+    number_text.cpp
     planning.cpp
     world.cpp
     world_file.cpp

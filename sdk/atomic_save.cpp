@@ -10,11 +10,51 @@
 // written or the system says why not, and only then committed.
 #include "sdk/atomic_save.h"
 
+#include <sys/stat.h>
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QSaveFile>
+#include <QStringList>
+#include <cerrno>
+#include <cstring>
 
 namespace crawlerlab {
 
+namespace {
+// Writes every byte of `data` to an open file, retrying short writes; false with the system's reason.
+bool writeAll(QFileDevice& file, const QByteArray& data, QString* reason) {
+    qint64 written = 0;
+    while (written < data.size()) {
+        const qint64 n = file.write(data.constData() + written, data.size() - written);
+        // The retry after a short write is what makes the system name the reason (ENOSPC, EFBIG).
+        if (n <= 0) {
+            if (reason) *reason = file.errorString();
+            return false;
+        }
+        written += n;
+    }
+    return true;
+}
+
+// A device or a pipe (/dev/null, /dev/stdout, a FIFO a script reads) is written into, as a shell's `>` would:
+// renaming a temporary file over it would replace the device node itself (as root) with a plain file.
+bool writeIntoSpecialFile(const QString& path, const QByteArray& data, QString* reason) {
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
+        if (reason) *reason = file.errorString();
+        return false;
+    }
+    if (!writeAll(file, data, reason)) return false;
+    if (reason) reason->clear();
+    return true;
+}
+}  // namespace
+
 bool writeFileAtomically(const QString& path, const QByteArray& data, QString* reason) {
+    const QFileInfo existing(path);
+    if (existing.exists() && !existing.isFile() && !existing.isDir()) return writeIntoSpecialFile(path, data, reason);
     QSaveFile file(path);
     const auto fail = [&](const QString& why) {
         if (reason) *reason = why;
@@ -22,18 +62,33 @@ bool writeFileAtomically(const QString& path, const QByteArray& data, QString* r
         return false;
     };
     if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) return fail(file.errorString());
-    qint64 written = 0;
-    while (written < data.size()) {
-        const qint64 n = file.write(data.constData() + written, data.size() - written);
-        // The retry after a short write is what makes the system name the reason (ENOSPC, EFBIG).
-        if (n <= 0) return fail(file.errorString());
-        written += n;
-    }
+    QString why;
+    if (!writeAll(file, data, &why)) return fail(why);
     if (!file.commit()) {
         if (reason) *reason = file.errorString();
         return false;
     }
     if (reason) reason->clear();
+    return true;
+}
+
+bool makeFolder(const QString& path, QString* error) {
+    const QFileInfo target(path);
+    if (target.isDir()) return true;
+    // QDir::mkpath does not say why it failed, so each missing folder is made here, from the top down, and the
+    // first that cannot be made names the reason.
+    QStringList missing;
+    for (QFileInfo at(QDir::cleanPath(target.absoluteFilePath())); !at.exists() && !at.isRoot();
+         at = QFileInfo(at.absolutePath()))
+        missing.prepend(at.absoluteFilePath());
+    if (missing.isEmpty()) missing << target.absoluteFilePath();  // exists, but is not a folder
+    for (const QString& folder : missing) {
+        if (::mkdir(QFile::encodeName(folder).constData(), 0777) == 0 || (errno == EEXIST && QFileInfo(folder).isDir()))
+            continue;
+        const int why = errno == EEXIST ? ENOTDIR : errno;  // a file stands where the folder should be
+        if (error) *error = path + QStringLiteral(": ") + QString::fromLocal8Bit(std::strerror(why));
+        return false;
+    }
     return true;
 }
 

@@ -4,7 +4,8 @@
 
 // Every file CrawlerLab writes (worlds, sessions, exports, charts, CLI output)
 // goes through writeFileAtomically(): the new content in a temporary file next
-// to the old one, renamed over it only once every byte is on disk.
+// to the old one, renamed over it only once every byte is on disk. A path that
+// names a device or a pipe (/dev/null, a FIFO) is written into instead.
 #include <QByteArray>
 #include <QString>
 
@@ -19,5 +20,11 @@ namespace crawlerlab {
  * "Permission denied"); `reason` is cleared on success.
  */
 CRAWLERLAB_SDK_EXPORT bool writeFileAtomically(const QString& path, const QByteArray& data, QString* reason);
+
+/**
+ * Makes the folder `path` and any missing parents. False with `error` "PATH: reason", the system's words for
+ * the first folder that could not be made ("Read-only file system", "Permission denied", "Not a directory").
+ */
+CRAWLERLAB_SDK_EXPORT bool makeFolder(const QString& path, QString* error);
 
 }  // namespace crawlerlab

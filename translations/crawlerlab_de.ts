@@ -88,12 +88,27 @@
     </message>
     <message>
         <location line="+16"/>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-25"/>
+        <source>--algorithm %1: this plugin is an environment, not an algorithm (see crawlerlab-cli plugins)</source>
+        <translation>--algorithm %1: dieses Plugin ist eine Umgebung, kein Algorithmus (siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>--algorithm %1: no such file</source>
+        <translation>--algorithm %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--algorithm: unknown algorithm &quot;%1&quot; (loaded: %2; see crawlerlab-cli plugins)</source>
+        <translation>--algorithm: unbekannter Algorithmus „%1“ (geladen: %2; siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>--%1: the algorithm %2 has no parameter %1</source>
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
@@ -108,28 +123,27 @@
         <translation>plugins nimmt keine Argumente</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+38"/>
+        <location filename="../app/cli/render_command.cpp" line="+36"/>
         <source>--size: expected WxH between 64x48 and 8192x8192, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+13"/>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+32"/>
         <source>--frames: cannot create %1</source>
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="-34"/>
-        <source>cannot encode %1</source>
-        <translation>%1 kann nicht kodiert werden</translation>
-    </message>
-    <message>
-        <location line="+3"/>
         <location filename="../app/cli/robot_command.cpp" line="+202"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location filename="../app/cli/render_command.cpp" line="+32"/>
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
@@ -144,7 +158,12 @@
         <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+2"/>
+        <source>--sheet %1: give a .png, .svg or .pdf file</source>
+        <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 has no robot to draw (try crawler:carpet, table, snow or cs188)</source>
         <translation>%1 hat keinen Roboter zum Zeichnen (crawler:carpet, table, snow oder cs188 versuchen)</translation>
     </message>
@@ -269,10 +288,10 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE
+        <source>WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]</source>
-        <translation>WELT|crawler[:PRESET] --algorithm ID|PLUGIN-DATEI
+        <translation>WELT|crawler[:PRESET] [--algorithm ID|PLUGIN-DATEI]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set SCHLÜSSEL=WERT,...] [--csv DATEI] [--window W] [--json] [--quiet]</translation>
     </message>
@@ -335,6 +354,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <source>crawlerlab-cli: unknown command &quot;%1&quot; (expected %2)
 </source>
         <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: %2)
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+95"/>
+        <source>crawlerlab-cli: --language needs a language, e.g. --language de
+</source>
+        <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
 </translation>
     </message>
 </context>
@@ -2248,7 +2274,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The current setup: %1 with %2</source>
         <translation>Der aktuelle Aufbau: %1 mit %2</translation>
     </message>
@@ -2258,7 +2284,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der aktuelle Aufbau: %1 (%2) mit %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>

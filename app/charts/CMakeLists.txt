@@ -6,6 +6,8 @@
 add_library(crawlerlab_charts STATIC
     chart_export.cpp
     chart_export.h
+    experiment_report.cpp
+    experiment_report.h
     experiment_charts.h
     learning_curve_chart.cpp
     summary_chart.cpp)

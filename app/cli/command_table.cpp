@@ -23,7 +23,7 @@ const Command kCommands[] = {
      Application::Core, evaluateCommand},
     {"learn",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
-                       "WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE\n"
+                       "WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]\n"
                        "[--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]\n"
                        "[--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]"),
      Application::Core, learnCommand},

@@ -4,20 +4,17 @@
 // `experiment FILE --out DIR`: runs an experiment file over its seeds and values on every core and writes
 // what a report needs into DIR: the metrics and summary as CSV and JSON, the charts as PNG, SVG and PDF,
 // and each value's learned policy with V and Q. Prints a progress line and the summary table.
-#include <QApplication>
-#include <QChart>
 #include <QCoreApplication>
 #include <QDir>
 #include <csignal>
-#include <memory>
 
-#include "app/charts/chart_export.h"
-#include "app/charts/experiment_charts.h"
+#include "app/charts/experiment_report.h"
 #include "app/experiment/experiment_export.h"
 #include "app/experiment/experiment_runner.h"
 #include "arguments.h"
 #include "commands.h"
 #include "plugin_setup.h"
+#include "sdk/atomic_save.h"
 
 namespace crawlerlab::cli {
 
@@ -46,36 +43,6 @@ QSize chartSize(const Arguments& a) {
     return {w, h};
 }
 
-// The learned policies of the first seed of every value: what a report shows next to the charts.
-void writePolicies(const ExperimentResults& results, PluginRegistry& registry, const QDir& dir) {
-    QString error;
-    check(dir.mkpath("policies"),
-          QCoreApplication::translate("CrawlerLabCli", "%1: cannot make the folder").arg(dir.filePath("policies")));
-    const size_t seeds = results.spec.seeds.size();
-    for (int v = 0; v < results.spec.valueCount(); ++v) {
-        const RunResult& run = results.runs[v * seeds];
-        if (!run.failure.isEmpty() || run.finalSnapshot.policy.empty()) continue;
-        // Each value's own environment: an environment sweep changes the grid.
-        const std::unique_ptr<Environment> env = registry.environmentPlugin(results.spec.environmentFor(v))
-                                                     ->create(results.spec.environmentParametersFor(v), &error);
-        if (!env || !env->model()) continue;
-        const QString base = dir.filePath(QString("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));
-        check(writeSnapshotJson(*env->model(), run.finalSnapshot, base + ".json", &error), error);
-        check(writeSnapshotCsv(*env->model(), run.finalSnapshot, base + ".csv", &error), error);
-    }
-}
-
-void writeCharts(const ExperimentResults& results, const QDir& dir, const QSize& size) {
-    const std::pair<const char*, std::unique_ptr<QChart>> charts[] = {
-        {"learning-curve", std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::MovingAverage))},
-        {"gait-curve", std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::CycleAverage))},
-        {"summary", std::unique_ptr<QChart>(charts::summaryBarChart(results))}};
-    QString error;
-    for (const auto& [name, chart] : charts)
-        for (const char* suffix : {".png", ".svg", ".pdf"})
-            check(charts::exportChart(chart.get(), dir.filePath(QString(name) + suffix), size, &error), error);
-}
-
 }  // namespace
 
 int experimentCommand(const QStringList& args) {
@@ -92,8 +59,7 @@ int experimentCommand(const QStringList& args) {
     const std::optional<ExperimentSpec> spec = loadExperiment(a.positional()[0], &error);
     if (!spec) throw UsageError(error);
     const QDir dir(a.text("out"));
-    check(QDir().mkpath(dir.path()),
-          QCoreApplication::translate("CrawlerLabCli", "--out %1: cannot make the folder").arg(dir.path()));
+    if (!makeFolder(dir.path(), &error)) throw UsageError(QStringLiteral("--out ") + error);
 
     PluginSetup plugins;
     ExperimentRunner runner(plugins.registry());
@@ -122,14 +88,7 @@ int experimentCommand(const QStringList& args) {
                     .arg(run.failure) +
                 "\n");
 
-    check(writeStepMetricsCsv(*results, dir.filePath("steps.csv"), &error), error);
-    if (spec->episodes > 0) check(writeEpisodeMetricsCsv(*results, dir.filePath("episodes.csv"), &error), error);
-    check(writeCyclesCsv(*results, dir.filePath("cycles.csv"), &error), error);
-    check(writeCurvesCsv(*results, dir.filePath("curves.csv"), &error), error);
-    check(writeSummaryCsv(*results, dir.filePath("summary.csv"), &error), error);
-    check(writeSummaryJson(*results, dir.filePath("summary.json"), &error), error);
-    writePolicies(*results, plugins.registry(), dir);
-    writeCharts(*results, dir, size);
+    check(writeExperimentReport(*results, plugins.registry(), dir.path(), size, &error), error);
 
     out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")
             .arg(spec->name)

@@ -18,14 +18,18 @@
 using namespace crawlerlab::cli;
 
 namespace {
-std::string chosenLanguage;  // --language's value, empty for the system's language
+std::string chosenLanguage;         // --language's value, empty for the system's language
+bool languageWithoutValue = false;  // a trailing --language, reported once translations can be chosen
 
 // Takes `--language CODE` / `--language=CODE` off argv wherever it stands, so the commands never see it.
 void takeLanguageOption(int& argc, char** argv) {
     int kept = 1;
     for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--language") == 0 && i + 1 < argc) {
-            chosenLanguage = argv[++i];
+        if (std::strcmp(argv[i], "--language") == 0) {
+            if (i + 1 < argc)
+                chosenLanguage = argv[++i];
+            else
+                languageWithoutValue = true;
         } else if (std::strncmp(argv[i], "--language=", 11) == 0) {
             chosenLanguage = argv[i] + 11;
         } else {
@@ -70,26 +74,42 @@ std::unique_ptr<QCoreApplication> makeApplication(Application kind, int& argc, c
     return app;
 }
 
-bool asksForHelp(const QStringList& args) {
-    return args.contains(QStringLiteral("--help")) || args.contains(QStringLiteral("-h"));
+bool isHelpOption(const char* arg) {
+    return std::strcmp(arg, "--help") == 0 || std::strcmp(arg, "-h") == 0;
+}
+
+// Help after a command: printed without the GUI platform the command itself may need (no display, no charts).
+bool asksForCommandHelp(int argc, char** argv) {
+    for (int i = 2; i < argc; ++i)
+        if (isHelpOption(argv[i])) return true;
+    return false;
 }
 
 int main(int argc, char** argv) {
     takeLanguageOption(argc, argv);
     const Command* command = argc > 1 ? findCommand(QString::fromLocal8Bit(argv[1])) : nullptr;
-    const auto app = makeApplication(command ? command->application : Application::Core, argc, argv);
+    const bool commandHelp = command && asksForCommandHelp(argc, argv);
+    const auto app = makeApplication(command && !commandHelp ? command->application : Application::Core, argc, argv);
     if (!applyLanguage()) return 2;
+    if (languageWithoutValue) {
+        err(QCoreApplication::translate("CrawlerLabCli",
+                                        "crawlerlab-cli: --language needs a language, e.g. "
+                                        "--language de\n"));
+        return 2;
+    }
     QStringList args = QCoreApplication::arguments().mid(1);
+    if (args.size() == 2 && args[0] == "help") args = {args[1], QStringLiteral("--help")};  // help COMMAND
     if (args.isEmpty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         out(usageText());
         return args.isEmpty() ? 2 : 0;
     }
     const QString name = args.takeFirst();
+    command = findCommand(name);
     if (!command) {
         err(unknownCommandMessage(name));
         return 2;
     }
-    if (asksForHelp(args)) {
+    if (commandHelp || args.contains(QStringLiteral("--help")) || args.contains(QStringLiteral("-h"))) {
         out(commandUsage(*command));
         return 0;
     }

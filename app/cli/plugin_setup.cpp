@@ -64,8 +64,17 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
         parameters["variant"] = "sarsa";
     }
     AgentPlugin* agentPlugin = registry_.agentPlugin(id);
+    if (!agentPlugin && registry_.environmentPlugin(id))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--algorithm %1: this plugin is an environment, not an "
+                                                     "algorithm (see crawlerlab-cli plugins)")
+                             .arg(id));
+    if (!agentPlugin && (id.contains('/') || id.endsWith(QStringLiteral(".so"))))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: no such file").arg(id));
     if (!agentPlugin)
-        throw UsageError(QString("--algorithm: unknown algorithm \"%1\" (loaded: %2; see crawlerlab-cli plugins)")
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--algorithm: unknown algorithm \"%1\" (loaded: %2; see "
+                                                     "crawlerlab-cli plugins)")
                              .arg(id, registry_.agentIds().join(", ")));
     const ParameterDescriptions described = agentPlugin->parameters();
     for (const char* key : {"gamma", "epsilon", "alpha"}) {

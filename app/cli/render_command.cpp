@@ -3,16 +3,14 @@
 //
 // `render`: value iteration solves a crawler environment's model, the robot follows the greedy gait from
 // the start, and the painter draws every step as interpolated PNG frames (and optionally a contact sheet
-// of one round of the cycle), headless.
-#include <QBuffer>
+// of one round of the cycle, PNG, SVG or PDF), headless.
 #include <QCoreApplication>
 #include <QDir>
-#include <QGuiApplication>
-#include <QImage>
 #include <QPainter>
 #include <QTextStream>
 #include <memory>
 
+#include "app/export/picture_export.h"
 #include "arguments.h"
 #include "commands.h"
 #include "plugin_setup.h"
@@ -44,20 +42,11 @@ QString cellText(const World& world, StateId s) {
     return QString("(%1,%2)").arg(s / world.cols).arg(s % world.cols);
 }
 
-QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString& caption) {
-    QImage image(size, QImage::Format_RGB32);
-    QPainter painter(&image);
-    CrawlerPainter::paint(painter, scene, QRectF(QPointF(0, 0), QSizeF(size)), caption);
-    return image;
-}
-
-void savePng(const QImage& image, const QString& path) {
-    QBuffer png;
-    png.open(QIODevice::WriteOnly);
-    if (!image.save(&png, "PNG")) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot encode %1").arg(path));
-    QString reason;
-    if (!writeFileAtomically(path, png.data(), &reason))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(path, reason));
+// Every picture goes through the one exporter, so a sheet is PNG, SVG or PDF by its suffix, saved atomically.
+void savePicture(const QString& path, const QSize& size, const PaintPicture& paint, const QString& title) {
+    QString error;
+    if (!exportPicture(path, size, paint, &error, title))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1").arg(error));
 }
 
 // One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).
@@ -65,21 +54,25 @@ void writeSheet(const QString& path, const World& world, const EnvironmentAnimat
                 const CycleReport& cycle, const QSize& tile, const QString& title) {
     const int n = static_cast<int>(cycle.states.size());
     const int columns = std::min(n, 5), rows = (n + columns - 1) / columns;
-    QImage sheet(tile.width() * columns, tile.height() * rows, QImage::Format_RGB32);
-    sheet.fill(Qt::white);
-    QPainter painter(&sheet);
-    double bodyX = 0;
-    for (int i = 0; i < n; ++i) {
-        const StateId s = cycle.states[i];
-        const int a = cycle.actions[i];
-        const QRectF target(QPointF((i % columns) * tile.width(), (i / columns) * tile.height()), QSizeF(tile));
-        CrawlerPainter::paint(
-            painter, animation.scene(s, a, bodyX, 0.5), target,
-            QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s), actionName(a)));
-        bodyX += animation.displacement(s, a);
-    }
-    painter.end();
-    savePng(sheet, path);
+    const QSize sheet(tile.width() * columns, tile.height() * rows);
+    savePicture(
+        path, sheet,
+        [&](QPainter& painter, const QRectF& target) {
+            painter.fillRect(target, Qt::white);
+            painter.translate(target.topLeft());
+            painter.scale(target.width() / sheet.width(), target.height() / sheet.height());
+            double bodyX = 0;
+            for (int i = 0; i < n; ++i) {
+                const StateId s = cycle.states[i];
+                const int a = cycle.actions[i];
+                const QRectF cell(QPointF((i % columns) * tile.width(), (i / columns) * tile.height()), QSizeF(tile));
+                CrawlerPainter::paint(
+                    painter, animation.scene(s, a, bodyX, 0.5), cell,
+                    QString("%1  %2/%3  %4 %5").arg(title).arg(i + 1).arg(n).arg(cellText(world, s), actionName(a)));
+                bodyX += animation.displacement(s, a);
+            }
+        },
+        title);
 }
 
 // The greedy gait from the start, `perStep` frames per step (t = 0, 1/K, ...), and frames.csv saying what
@@ -88,7 +81,8 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                  const QSize& size, const QString& title) {
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
-    if (!QDir().mkpath(dir)) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
+    if (!QDir().mkpath(dir))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
     QByteArray manifest;
     QTextStream csv(&manifest, QIODevice::WriteOnly);
     csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
@@ -107,7 +101,12 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                                         .arg(steps)
                                         .arg(cellText(world, s), actionName(action));
             const QString name = QString("frame-%1.png").arg(++frame, 4, 10, QChar('0'));
-            savePng(paintedScene(scene, size, caption), QDir(dir).filePath(name));
+            savePicture(
+                QDir(dir).filePath(name), size,
+                [&](QPainter& painter, const QRectF& target) {
+                    CrawlerPainter::paint(painter, scene, target, caption);
+                },
+                caption);
             csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ',' << actionName(action)
                 << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ',' << scene.pose.tip.z << ','
                 << (scene.pose.contact ? 1 : 0) << '\n';
@@ -118,7 +117,8 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
     csv.flush();
     QString reason;
     if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2").arg(QDir(dir).filePath("frames.csv"), reason));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2")
+                             .arg(QDir(dir).filePath("frames.csv"), reason));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
 }  // namespace
@@ -130,6 +130,9 @@ int renderCommand(const QStringList& args) {
             QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:carpet"));
     if (!a.has("frames") && !a.has("sheet"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "give --frames DIR and/or --sheet FILE"));
+    if (a.has("sheet") && pictureFormatOf(a.text("sheet")) == PictureFormat::Unknown)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--sheet %1: give a .png, .svg or .pdf file")
+                             .arg(a.text("sheet")));
     const int steps = static_cast<int>(a.integer("steps", 40, 1, 100000));
     const int perStep = static_cast<int>(a.integer("frames-per-step", 4, 1, 240));
     const QSize size = parseSize(a.text("size", "640x360"));

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "sdk/atomic_save.h"
+#include "sdk/number_text.h"
 
 namespace crawlerlab {
 
@@ -39,14 +40,16 @@ void StepLogCsv::add(const MetricLog& log, int cols, const QStringList& leadingF
     QTextStream out(&text_, QIODevice::WriteOnly | QIODevice::Append);
     if (rows_ == LogRows::Episodes) {
         for (const EpisodeMetrics& e : log.episodes())
-            out << leading << e.episode << ',' << e.endStep << ',' << e.length << ',' << e.episodeReturn << '\n';
+            out << leading << e.episode << ',' << e.endStep << ',' << e.length << ',' << shortestText(e.episodeReturn)
+                << '\n';
         return;
     }
     const int width = std::max(1, cols);
     log.forEachStep([&](const StepMetrics& r) {
         out << leading << r.step << ',' << r.state / width << ',' << r.state % width << ','
-            << core::actionName(r.action) << ',' << r.reward << ',' << r.cumulative << ',' << r.movingAverage << ','
-            << r.epsilon << ',' << r.residual << '\n';
+            << core::actionName(r.action) << ',' << shortestText(r.reward) << ',' << shortestText(r.cumulative) << ','
+            << shortestText(r.movingAverage) << ',' << shortestText(r.epsilon) << ',' << shortestText(r.residual)
+            << '\n';
     });
 }
 

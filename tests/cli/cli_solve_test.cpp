@@ -122,3 +122,20 @@ TEST(CliCommands, EveryCommandIsInTheUsageInItsOwnHelpAndInTheUnknownCommandMess
                 << line.toStdString();
     }
 }
+
+// Help is text only: it needs no display even for the commands that draw (render, experiment), `help COMMAND`
+// is the command's own help, and an option that lost its value says so.
+TEST(CliCommands, HelpNeedsNoDisplayAndHelpCommandIsTheCommandsHelp) {
+    for (const QString& command : {QStringLiteral("render"), QStringLiteral("experiment")}) {
+        const auto help = runCli({command, "--help"}, {"QT_QPA_PLATFORM=xcb", "DISPLAY=:4711"});
+        EXPECT_EQ(help.exitCode, 0) << command.toStdString() << ": " << help.err.toStdString();
+        EXPECT_TRUE(help.out.startsWith("usage: crawlerlab-cli " + command + " ")) << help.out.toStdString();
+        EXPECT_EQ(runCli({"help", command}).out, runCli({command, "--help"}).out) << command.toStdString();
+    }
+    const auto language = runCli({"solve", "preset:flat", "--language"});
+    EXPECT_EQ(language.exitCode, 2);
+    EXPECT_TRUE(language.err.contains("--language needs a language")) << language.err.toStdString();
+    const auto missing = runCli({"learn", "preset:flat", "--algorithm", "/no/such/plugin.so"});
+    EXPECT_EQ(missing.exitCode, 2);
+    EXPECT_TRUE(missing.err.contains("/no/such/plugin.so: no such file")) << missing.err.toStdString();
+}

@@ -120,7 +120,38 @@ TEST(CrawlerRender, TheFramesShowTheTipOnTheGroundExactlyWhereTheModelSaysItIs) 
     for (size_t i = 0; i < frames.size(); ++i) {
         const QList<QByteArray> cells = lines[static_cast<int>(i) + 1].split(',');
         EXPECT_EQ(cells[2].toInt() * crawler->cols() + cells[3].toInt(), frames[i].state) << "frame " << i + 1;
-        EXPECT_EQ(cells[9].toInt() == 1, crawler->animation()->scene(frames[i].state, frames[i].action,
-                                                                      frames[i].bodyX, frames[i].t).pose.contact);
+        EXPECT_EQ(
+            cells[9].toInt() == 1,
+            crawler->animation()->scene(frames[i].state, frames[i].action, frames[i].bodyX, frames[i].t).pose.contact);
     }
+}
+
+// The contact sheet goes through the one picture exporter: the format follows the suffix, a suffix it cannot
+// write is a usage error before any work, and the PNG has one tile per step of the cycle.
+TEST(CrawlerRender, TheSheetIsWrittenInTheFormatItsSuffixNames) {
+    QTemporaryDir dir;
+    const auto render = [&](const QString& sheet) {
+        QProcess cli;
+        cli.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"),
+                  {"render", "crawler:carpet", "--sheet", dir.filePath(sheet), "--size", "160x90"});
+        EXPECT_TRUE(cli.waitForFinished(60000));
+        return std::make_pair(cli.exitCode(), QString::fromUtf8(cli.readAllStandardError()));
+    };
+    const auto head = [&](const QString& sheet, int n) {
+        QFile file(dir.filePath(sheet));
+        return file.open(QIODevice::ReadOnly) ? file.read(n) : QByteArray();
+    };
+    ASSERT_EQ(render("sheet.png").first, 0);
+    const QImage png(dir.filePath("sheet.png"));
+    ASSERT_FALSE(png.isNull());
+    EXPECT_EQ(png.height() % 90, 0);
+    EXPECT_EQ(png.width() % 160, 0);
+    ASSERT_EQ(render("sheet.svg").first, 0);
+    EXPECT_TRUE(head("sheet.svg", 400).contains("<svg"));
+    ASSERT_EQ(render("sheet.PDF").first, 0);
+    EXPECT_EQ(head("sheet.PDF", 5), QByteArray("%PDF-"));
+    const auto [code, error] = render("sheet.bmp");
+    EXPECT_EQ(code, 2);
+    EXPECT_TRUE(error.contains("sheet.bmp")) << error.toStdString();
+    EXPECT_FALSE(QFile::exists(dir.filePath("sheet.bmp")));
 }

@@ -8,6 +8,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -71,6 +72,8 @@ TEST_F(GuiTest, ExperimentDialogRunsASweepWithoutBlockingTheWindow) {
     for (const char* name : {"steps.csv", "episodes.csv", "cycles.csv", "curves.csv", "summary.csv", "summary.json",
                              "learning-curve.png", "gait-curve.svg", "summary.pdf"})
         EXPECT_TRUE(QFileInfo(dir.filePath(QString::fromLatin1(name))).size() > 0) << name;
+    // One policy per value (JSON and CSV), as the CLI writes them.
+    EXPECT_EQ(QDir(dir.filePath(QStringLiteral("policies"))).entryList(QDir::Files).size(), 2 * 2);
     QFile steps(dir.filePath(QStringLiteral("steps.csv")));
     ASSERT_TRUE(steps.open(QIODevice::ReadOnly));
     EXPECT_EQ(steps.readAll().trimmed().split('\n').size(), 1 + 6 * 200);

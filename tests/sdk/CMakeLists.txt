@@ -6,6 +6,7 @@ crawlerlab_add_test(sdk_world_tests
     world_robustness_test.cpp
     world_save_test.cpp
     atomic_save_test.cpp
+    number_text_test.cpp
     world_presets_test.cpp
     world_oracle_paper_test.cpp
     world_oracle_books_test.cpp

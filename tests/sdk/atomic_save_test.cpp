@@ -8,10 +8,15 @@
 #include "sdk/atomic_save.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
 
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <cstdio>
+#include <future>
 
 #include "tests/support/file_faults.h"
 
@@ -86,6 +91,43 @@ TEST(AtomicSave, AReadOnlyFolderKeepsTheOldFileAndSaysWhy) {
         ::testing::ExitedWithCode(0), "reason: .*Permission denied");
     QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
     EXPECT_EQ(contentOf(path), QByteArray("old\n"));
+}
+
+// A FIFO (what a script reading the CSV as it comes would give) and a device node are written into, not
+// replaced by a plain file: as root, renaming over /dev/null would replace the device itself.
+TEST(AtomicSave, APipeOrADeviceIsWrittenIntoAndStaysWhatItWas) {
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath(QStringLiteral("pipe"));
+    ASSERT_EQ(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    std::future<QByteArray> read = std::async(std::launch::async, [&] { return contentOf(fifo); });
+    QString reason;
+    EXPECT_TRUE(writeFileAtomically(fifo, pattern(100000), &reason)) << reason.toStdString();
+    EXPECT_EQ(read.get(), pattern(100000));
+    EXPECT_FALSE(QFileInfo(fifo).isFile());
+    struct stat status {};
+    ASSERT_EQ(stat(QFile::encodeName(fifo).constData(), &status), 0);
+    EXPECT_TRUE(S_ISFIFO(status.st_mode));
+    // A copy of /dev/null's node where this user may make one (root, as in CI), so the real one is never at risk.
+    const QString null = dir.filePath(QStringLiteral("null"));
+    if (mknod(QFile::encodeName(null).constData(), S_IFCHR | 0666, makedev(1, 3)) == 0) {
+        EXPECT_TRUE(writeFileAtomically(null, "rows\n", &reason)) << reason.toStdString();
+        ASSERT_EQ(stat(QFile::encodeName(null).constData(), &status), 0);
+        EXPECT_TRUE(S_ISCHR(status.st_mode));
+    }
+}
+
+// An output folder that cannot be made says why in the system's words, not just "cannot make the folder".
+TEST(AtomicSave, AFolderThatCannotBeMadeSaysWhy) {
+    QTemporaryDir dir;
+    QString error;
+    ASSERT_TRUE(makeFolder(dir.filePath(QStringLiteral("a/b/c")), &error)) << error.toStdString();
+    EXPECT_TRUE(QFileInfo(dir.filePath(QStringLiteral("a/b/c"))).isDir());
+    EXPECT_TRUE(makeFolder(dir.filePath(QStringLiteral("a/b/c")), &error));  // already there
+    ASSERT_TRUE(writeFileAtomically(dir.filePath(QStringLiteral("file")), "x", &error));
+    EXPECT_FALSE(makeFolder(dir.filePath(QStringLiteral("file")), &error));
+    EXPECT_EQ(error, dir.filePath(QStringLiteral("file")) + QStringLiteral(": Not a directory"));
+    EXPECT_FALSE(makeFolder(dir.filePath(QStringLiteral("file/sub")), &error));
+    EXPECT_EQ(error, dir.filePath(QStringLiteral("file/sub")) + QStringLiteral(": Not a directory"));
 }
 
 }  // namespace

@@ -21,9 +21,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
-#include "app/charts/chart_export.h"
 #include "app/charts/experiment_charts.h"
-#include "app/experiment/experiment_export.h"
+#include "app/charts/experiment_report.h"
 #include "app/gui/reports/experiment_job.h"
 
 namespace crawlerlab::gui {
@@ -35,7 +34,7 @@ QString number(double value, int digits = 3) {
 }  // namespace
 
 ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* parent)
-    : QDialog(parent), job_(std::make_unique<ExperimentJob>(registry)) {
+    : QDialog(parent), registry_(registry), job_(std::make_unique<ExperimentJob>(registry)) {
     setWindowTitle(tr("Experiment"));
     source_ = new QLabel(this);
     source_->setWordWrap(true);
@@ -272,30 +271,8 @@ bool ExperimentDialog::exportResults(const QString& directory, QString* error) {
         if (error) *error = tr("Run an experiment first");
         return false;
     }
-    const ExperimentResults& r = *results();
-    const QDir dir(directory);
-    if (!QDir().mkpath(directory)) {
-        if (error) *error = tr("%1: cannot make the folder").arg(directory);
-        return false;
-    }
-    if (!writeStepMetricsCsv(r, dir.filePath(QStringLiteral("steps.csv")), error) ||
-        !writeEpisodeMetricsCsv(r, dir.filePath(QStringLiteral("episodes.csv")), error) ||
-        !writeCyclesCsv(r, dir.filePath(QStringLiteral("cycles.csv")), error) ||
-        !writeCurvesCsv(r, dir.filePath(QStringLiteral("curves.csv")), error) ||
-        !writeSummaryCsv(r, dir.filePath(QStringLiteral("summary.csv")), error) ||
-        !writeSummaryJson(r, dir.filePath(QStringLiteral("summary.json")), error))
-        return false;
-    // The charts crawlerlab-cli writes, under the same names.
-    const std::pair<QString, std::unique_ptr<QChart>> exported[] = {
-        {QStringLiteral("learning-curve"),
-         std::unique_ptr<QChart>(charts::learningCurveChart(r, charts::Curve::MovingAverage))},
-        {QStringLiteral("gait-curve"),
-         std::unique_ptr<QChart>(charts::learningCurveChart(r, charts::Curve::CycleAverage))},
-        {QStringLiteral("summary"), std::unique_ptr<QChart>(charts::summaryBarChart(r))}};
-    for (const auto& [name, chart] : exported)
-        for (const char* suffix : {".png", ".svg", ".pdf"})
-            if (!charts::exportChart(chart.get(), dir.filePath(name + QLatin1String(suffix)), QSize(1000, 620), error))
-                return false;
+    // The files crawlerlab-cli experiment writes, under the same names, at its default chart size.
+    if (!writeExperimentReport(*results(), registry_, directory, QSize(1000, 600), error)) return false;
     status_->setText(tr("Exported to %1").arg(directory));
     return true;
 }

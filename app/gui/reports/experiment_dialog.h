@@ -52,7 +52,7 @@ public:
     /** The last finished experiment's results (a cancelled one's too). */
     const std::optional<ExperimentResults>& results() const;
 
-    /** The results' CSVs, JSON summary and charts (PNG, SVG, PDF) into `directory`. */
+    /** The results' files, the same as `crawlerlab-cli experiment` writes (writeExperimentReport()). */
     bool exportResults(const QString& directory, QString* error);
 
     QProgressBar* progressBar() const { return progress_; }
@@ -71,6 +71,7 @@ private:
     void showError(const QString& message);
     void updateButtons();
 
+    const PluginRegistry& registry_;
     std::unique_ptr<ExperimentJob> job_;
     ExperimentSpec base_;
     QLabel* source_ = nullptr;

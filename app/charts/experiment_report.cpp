@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "app/charts/experiment_report.h"
+
+#include <QChart>
+#include <QDir>
+#include <memory>
+
+#include "app/charts/chart_export.h"
+#include "app/charts/experiment_charts.h"
+#include "app/experiment/experiment_export.h"
+#include "sdk/atomic_save.h"
+#include "sdk/plugin/registry.h"
+
+namespace crawlerlab {
+
+namespace {
+// The learned policies of the first seed of every value: what a report shows next to the charts.
+bool writePolicies(const ExperimentResults& results, const PluginRegistry& registry, const QDir& dir, QString* error) {
+    if (!makeFolder(dir.filePath(QStringLiteral("policies")), error)) return false;
+    const size_t seeds = results.spec.seeds.size();
+    for (int v = 0; v < results.spec.valueCount(); ++v) {
+        const RunResult& run = results.runs[v * seeds];
+        if (!run.failure.isEmpty() || run.finalSnapshot.policy.empty()) continue;
+        // Each value's own environment: an environment sweep changes the grid.
+        EnvironmentPlugin* plugin = registry.environmentPlugin(results.spec.environmentFor(v));
+        QString ignored;
+        const std::unique_ptr<Environment> env =
+            plugin ? plugin->create(results.spec.environmentParametersFor(v), &ignored) : nullptr;
+        if (!env || !env->model()) continue;
+        const QString base =
+            dir.filePath(QStringLiteral("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));
+        if (!writeSnapshotJson(*env->model(), run.finalSnapshot, base + QStringLiteral(".json"), error) ||
+            !writeSnapshotCsv(*env->model(), run.finalSnapshot, base + QStringLiteral(".csv"), error))
+            return false;
+    }
+    return true;
+}
+
+bool writeCharts(const ExperimentResults& results, const QDir& dir, const QSize& size, QString* error) {
+    const std::pair<QString, std::unique_ptr<QChart>> exported[] = {
+        {QStringLiteral("learning-curve"),
+         std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::MovingAverage))},
+        {QStringLiteral("gait-curve"),
+         std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::CycleAverage))},
+        {QStringLiteral("summary"), std::unique_ptr<QChart>(charts::summaryBarChart(results))}};
+    for (const auto& [name, chart] : exported)
+        for (const char* suffix : {".png", ".svg", ".pdf"})
+            if (!charts::exportChart(chart.get(), dir.filePath(name + QLatin1String(suffix)), size, error))
+                return false;
+    return true;
+}
+}  // namespace
+
+bool writeExperimentReport(const ExperimentResults& results, const PluginRegistry& registry, const QString& directory,
+                           const QSize& chartSize, QString* error) {
+    if (!makeFolder(directory, error)) return false;
+    const QDir dir(directory);
+    const auto file = [&](const char* name) { return dir.filePath(QLatin1String(name)); };
+    return writeStepMetricsCsv(results, file("steps.csv"), error) &&
+           writeEpisodeMetricsCsv(results, file("episodes.csv"), error) &&
+           writeCyclesCsv(results, file("cycles.csv"), error) && writeCurvesCsv(results, file("curves.csv"), error) &&
+           writeSummaryCsv(results, file("summary.csv"), error) &&
+           writeSummaryJson(results, file("summary.json"), error) && writePolicies(results, registry, dir, error) &&
+           writeCharts(results, dir, chartSize, error);
+}
+
+}  // namespace crawlerlab

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Numbers as the shortest text that reads back to the same value: a float reward 0.4 is "0.4", not
+// "0.400000006" (its double widening) or "0.4" rounded from six digits of a large sum ("-1.03199e+06").
+// Ordinary magnitudes are written without an exponent (100000, 0.001), very large or small ones with one
+// (1e+30); NaN and infinities as nan, inf, -inf. Independent of the locale: always a decimal point.
+#include <QString>
+
+#include "sdk/sdk_export.h"
+
+namespace crawlerlab {
+
+CRAWLERLAB_SDK_EXPORT QString shortestText(double value);
+CRAWLERLAB_SDK_EXPORT QString shortestText(float value);
+
+}  // namespace crawlerlab
