@@ -27,6 +27,10 @@ list(APPEND CRAWLERLAB_CORE_SOURCES
     protocol/message_builders.cpp
     protocol/table_transfer.cpp
     protocol/duplicate_filter.cpp)
+# Dynamixel Protocol 1.0, the laboratory crawler's servo bus (its firmware and the simulated AX-12s).
+list(APPEND CRAWLERLAB_CORE_SOURCES
+    dynamixel/dynamixel_packet.cpp
+    dynamixel/dynamixel_parser.cpp)
 # Algorithm 1 and Q-learning in the robot's fixed-point form (the firmware's learners).
 list(APPEND CRAWLERLAB_CORE_SOURCES compact_learning.cpp)
 list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)

@@ -1,14 +1,25 @@
 # SPDX-License-Identifier: MIT
 # The robot firmware in the host build:
-# - the ATmega32 images, built by avr-gcc with cmake/avr-toolchain.cmake as ExternalProjects of firmware/target:
-#   crawlerlab-firmware.elf/.hex (5x5, the default robot) and crawlerlab-firmware-10x10.elf/.hex (the largest grid);
-# - crawlerlab_firmware_host: the same firmware logic on the fake HAL, for tests/firmware;
+# - the images, built by avr-gcc with cmake/avr-toolchain.cmake as ExternalProjects of firmware/target: for the
+#   prototype's ATmega32 crawlerlab-firmware.elf/.hex (5x5, the default robot) and crawlerlab-firmware-10x10
+#   (the largest grid), for the laboratory crawler's ATmega644P crawlerlab-firmware-lab and
+#   crawlerlab-firmware-lab-10x10;
+# - crawlerlab_firmware_host and crawlerlab_firmware_lab_host: the same firmware logic on the fake HAL, for
+#   tests/firmware;
 # - crawlerlab-vcrawler (firmware/sim): the virtual crawler running the real ELF in simavr.
 include(ExternalProject)
 
 set(CRAWLERLAB_FIRMWARE_DIR ${PROJECT_BINARY_DIR}/firmware)
 
-function(crawlerlab_add_firmware name rows cols)
+# crawlerlab_add_firmware(name rows cols board): board is prototype (ATmega32) or lab (ATmega644P).
+function(crawlerlab_add_firmware name rows cols board)
+  if(board STREQUAL "lab")
+    set(mcu atmega644p)
+  elseif(board STREQUAL "prototype")
+    set(mcu atmega32)
+  else()
+    message(FATAL_ERROR "crawlerlab_add_firmware: board is prototype or lab, not ${board}")
+  endif()
   set(dir ${CRAWLERLAB_FIRMWARE_DIR}/${name})
   ExternalProject_Add(${name}
     SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/target
@@ -16,7 +27,7 @@ function(crawlerlab_add_firmware name rows cols)
     CMAKE_GENERATOR ${CMAKE_GENERATOR}
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
                -DCMAKE_BUILD_TYPE=MinSizeRel -DCRAWLERLAB_FIRMWARE_ROWS=${rows} -DCRAWLERLAB_FIRMWARE_COLS=${cols}
-               -DCRAWLERLAB_FIRMWARE_NAME=${name}
+               -DCRAWLERLAB_FIRMWARE_NAME=${name} -DCRAWLERLAB_FIRMWARE_BOARD=${board} -DAVR_MCU=${mcu}
                # The robot's image has always been built warning-free; it stays so whatever the host build says.
                -DCRAWLERLAB_WERROR=ON
     # The sub-build tracks its own sources; always entering it is how edits in firmware/ or core/ rebuild it.
@@ -26,17 +37,29 @@ function(crawlerlab_add_firmware name rows cols)
     USES_TERMINAL_BUILD ON)
 endfunction()
 
-crawlerlab_add_firmware(crawlerlab-firmware 5 5)
-crawlerlab_add_firmware(crawlerlab-firmware-10x10 10 10)
+crawlerlab_add_firmware(crawlerlab-firmware 5 5 prototype)
+crawlerlab_add_firmware(crawlerlab-firmware-10x10 10 10 prototype)
+crawlerlab_add_firmware(crawlerlab-firmware-lab 5 5 lab)
+crawlerlab_add_firmware(crawlerlab-firmware-lab-10x10 10 10 lab)
 set(CRAWLERLAB_FIRMWARE_ELF ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware/crawlerlab-firmware.elf
     CACHE INTERNAL "The 5x5 firmware image")
 set(CRAWLERLAB_FIRMWARE_10X10_ELF ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware-10x10/crawlerlab-firmware-10x10.elf
     CACHE INTERNAL "The 10x10 firmware image")
+set(CRAWLERLAB_FIRMWARE_LAB_ELF ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware-lab/crawlerlab-firmware-lab.elf
+    CACHE INTERNAL "The lab robot's 5x5 firmware image")
+set(CRAWLERLAB_FIRMWARE_LAB_10X10_ELF
+    ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware-lab-10x10/crawlerlab-firmware-lab-10x10.elf
+    CACHE INTERNAL "The lab robot's 10x10 firmware image")
 
-# The firmware's logic on the host, over the fake HAL (5x5 like the default robot).
-add_library(crawlerlab_firmware_host STATIC
-    app/learner.cpp app/table_writer.cpp app/robot.cpp app/robot_link.cpp hal/fake/fake_hal.cpp)
-target_include_directories(crawlerlab_firmware_host PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crawlerlab_firmware_host PUBLIC crawlerlab_core)
+# The firmware's logic on the host, over the fake HAL (5x5 like the default robot): the prototype's and the lab
+# board's, which differ in their joints (firmware/app/joints.h).
+set(firmware_logic app/learner.cpp app/table_writer.cpp app/robot.cpp app/robot_link.cpp hal/fake/fake_hal.cpp)
+add_library(crawlerlab_firmware_host STATIC ${firmware_logic} app/pwm_joints.cpp)
+add_library(crawlerlab_firmware_lab_host STATIC ${firmware_logic} app/servo_joints.cpp app/bus_exchange.cpp)
+target_compile_definitions(crawlerlab_firmware_lab_host PUBLIC CRAWLER_LAB_BOARD=1)
+foreach(lib crawlerlab_firmware_host crawlerlab_firmware_lab_host)
+  target_include_directories(${lib} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${lib} PUBLIC crawlerlab_core)
+endforeach()
 
 add_subdirectory(sim)

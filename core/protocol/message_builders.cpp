@@ -8,10 +8,12 @@ namespace protocol {
 
 Message makeMessage(MessageType type, uint8_t seq, uint8_t flags) {
     Message m;
+    // Every byte zero, whichever payload member is the largest: no uninitialised bytes in any view.
+    uint8_t* bytes = reinterpret_cast<uint8_t*>(&m);
+    for (size_t i = 0; i < sizeof m; ++i) bytes[i] = 0;
     m.type = type;
     m.seq = seq;
     m.flags = flags;
-    m.step = StepReport{0, 0, 0, 0, 0, 0};  // the largest member: no uninitialised bytes in any view
     return m;
 }
 
@@ -110,6 +112,18 @@ Message makeStepReply(uint8_t seq, const StepReport& report) {
 Message makeTelemetry(uint8_t seq, const StepReport& report) {
     Message m = makeMessage(MessageType::Telemetry, seq, FlagUnsolicited);
     m.step = report;
+    return m;
+}
+
+Message makeServoStatusReply(uint8_t seq, const ServoStatusInfo& status) {
+    Message m = makeMessage(MessageType::GetServoStatus, seq, FlagResponse);
+    m.servos = status;
+    return m;
+}
+
+Message makeServoFaultReport(uint8_t seq, const ServoStatusInfo& status) {
+    Message m = makeMessage(MessageType::GetServoStatus, seq, FlagUnsolicited);
+    m.servos = status;
     return m;
 }
 

@@ -10,19 +10,22 @@ namespace {
 /** Which member of Message a (type, direction) pair carries. */
 enum class Kind : uint8_t {
     Invalid, Empty, Hello, Status, Range, Begin, Chunk, Table, Parameter, Counter, Enabled, Action, Algorithm,
-    Step, Error
+    Step, Error, Servos
 };
 
-const uint8_t kHelloSize = 13, kStatusSize = 18, kRangeSize = 5, kBeginSize = 5, kChunkHeaderSize = 3,
-              kStepSize = 15, kErrorSize = 3;
+// A Hello of the prototype has 13 bytes; one more, the robot kind, follows from robots that have another kind.
+const uint8_t kHelloSize = 13, kHelloWithKindSize = 14, kStatusSize = 18, kRangeSize = 5, kBeginSize = 5,
+              kChunkHeaderSize = 3, kStepSize = 15, kErrorSize = 3, kServoStatusHeaderSize = 11;
 
 Kind payloadKind(MessageType type, uint8_t flags) {
     const bool response = (flags & FlagResponse) != 0;
     const bool unsolicited = (flags & FlagUnsolicited) != 0;
-    if (static_cast<uint8_t>(type) == 0 || static_cast<uint8_t>(type) > kLastMessageType) return Kind::Invalid;
-    // Telemetry is the only unsolicited frame, and it is never anything else.
+    if (!isKnownMessageType(static_cast<uint8_t>(type))) return Kind::Invalid;
+    // Unsolicited frames are telemetry and fault reports; telemetry is never anything else.
     if (unsolicited || type == MessageType::Telemetry) {
-        return unsolicited && !response && type == MessageType::Telemetry ? Kind::Step : Kind::Invalid;
+        if (!unsolicited || response) return Kind::Invalid;
+        return type == MessageType::Telemetry ? Kind::Step
+             : type == MessageType::GetServoStatus ? Kind::Servos : Kind::Invalid;
     }
     // Only a table read answers in several frames.
     if ((flags & FlagMore) != 0 && (type != MessageType::ReadTable || (flags & FlagNak) != 0)) return Kind::Invalid;
@@ -34,6 +37,7 @@ Kind payloadKind(MessageType type, uint8_t flags) {
         case MessageType::ReadTable: return Kind::Chunk;
         case MessageType::ReadCounter: return Kind::Counter;
         case MessageType::RemoteStep: return Kind::Step;
+        case MessageType::GetServoStatus: return Kind::Servos;
         default: return Kind::Empty;
         }
     }
@@ -80,6 +84,23 @@ void parseStep(const uint8_t* p, StepReport& s) {
     s.counter = readI32(p + 11);
 }
 
+Status parseServoStatus(const uint8_t* p, uint8_t n, ServoStatusInfo& out) {
+    out = ServoStatusInfo{p[0], p[1], readU16(p + 2), readU16(p + 4), readU16(p + 6), p[8], p[9], p[10],
+                          p + kServoStatusHeaderSize};
+    if (n != kServoStatusHeaderSize + out.count * kServoReadingSize) return Status::BadLength;
+    if (out.layout != kServoStatusLayout || out.count > kMaxServos || out.lastFault > kLastServoFaultKind ||
+        (out.lastFaultError & 0x80) != 0)
+        return Status::OutOfRange;
+    for (uint8_t i = 0; i < out.count; ++i) {
+        const ServoReading r = servoReading(out, i);
+        const int16_t load = r.load < 0 ? static_cast<int16_t>(-r.load) : r.load;
+        if ((r.error & 0x80) != 0 || (r.flags & ~(ServoAnswering | ServoTorqueOn | ServoMoving)) != 0 ||
+            r.position > 1023 || load > 1023)
+            return Status::OutOfRange;
+    }
+    return Status::Ok;
+}
+
 void writeStep(FrameWriter& w, const StepReport& s) {
     w.putU32(s.step);
     w.putU16(s.state);
@@ -91,6 +112,25 @@ void writeStep(FrameWriter& w, const StepReport& s) {
 
 }  // namespace
 
+bool isKnownMessageType(uint8_t type) {
+    return type != 0 && type <= kLastMessageType && type != 0x14 && type != 0x15;
+}
+
+ServoReading servoReading(const ServoStatusInfo& status, uint8_t i) {
+    const uint8_t* p = status.readings + i * kServoReadingSize;
+    return ServoReading{p[0], p[1], p[2], readU16(p + 3), readI16(p + 5), p[7], p[8]};
+}
+
+void writeServoReading(uint8_t* out, const ServoReading& r) {
+    out[0] = r.id;
+    out[1] = r.error;
+    out[2] = r.flags;
+    writeU16(out + 3, r.position);
+    writeU16(out + 5, static_cast<uint16_t>(r.load));
+    out[7] = r.voltage;
+    out[8] = r.temperature;
+}
+
 uint8_t tableElementSize(uint8_t table) {
     return table == static_cast<uint8_t>(TableId::Rewards) ? 2
          : table <= static_cast<uint8_t>(TableId::QValues) ? 4 : 0;
@@ -99,16 +139,23 @@ uint8_t tableElementSize(uint8_t table) {
 Status parseMessage(const FrameView& frame, Message& out) {
     const MessageType type = static_cast<MessageType>(frame.header.type);
     const Kind kind = payloadKind(type, frame.header.flags);
-    if (kind == Kind::Invalid) return static_cast<uint8_t>(type) > kLastMessageType || frame.header.type == 0
-                                          ? Status::UnknownType : Status::BadFlags;
+    if (kind == Kind::Invalid)
+        return isKnownMessageType(frame.header.type) ? Status::BadFlags : Status::UnknownType;
     const uint8_t* p = frame.payload;
     const uint8_t n = frame.payloadLength;
-    if (kind == Kind::Chunk ? n <= kChunkHeaderSize : n != fixedSize(kind)) return Status::BadLength;
+    const bool sizeFits = kind == Kind::Chunk    ? n > kChunkHeaderSize
+                        : kind == Kind::Servos ? n >= kServoStatusHeaderSize
+                        : kind == Kind::Hello  ? n == kHelloSize || n == kHelloWithKindSize
+                                               : n == fixedSize(kind);
+    if (!sizeFits) return Status::BadLength;
     out = makeMessage(type, frame.header.seq, frame.header.flags);
     switch (kind) {
     case Kind::Hello:
-        out.hello = HelloInfo{p[0], p[1], p[2], p[3], p[4], p[5], readU16(p + 6), p[8], p[9], p[10], p[11]};
+        out.hello = HelloInfo{p[0], p[1], p[2], p[3], p[4], p[5], readU16(p + 6), p[8], p[9], p[10], p[11],
+                              n == kHelloWithKindSize ? p[13] : static_cast<uint8_t>(RobotKind::Prototype)};
         // p[12] is reserved (zero) so that the layout has room for one more encoding without a version bump.
+        // The prototype is the robot without a kind byte: a kind byte of 0 would be a second spelling of it.
+        if (n == kHelloWithKindSize && p[13] == static_cast<uint8_t>(RobotKind::Prototype)) return Status::OutOfRange;
         break;
     case Kind::Status:
         out.status = StatusInfo{p[0], p[1], readU16(p + 2), readU16(p + 4), readU16(p + 6), readI32(p + 8),
@@ -160,8 +207,9 @@ Status parseMessage(const FrameView& frame, Message& out) {
         break;
     case Kind::Error:
         out.error = ErrorReport{p[0], readU16(p + 1)};
-        if (p[0] == 0 || p[0] > static_cast<uint8_t>(ErrorCode::BadVersion)) return Status::OutOfRange;
+        if (p[0] == 0 || p[0] > kLastErrorCode) return Status::OutOfRange;
         break;
+    case Kind::Servos: return parseServoStatus(p, n, out.servos);
     default: break;
     }
     return Status::Ok;
@@ -180,6 +228,7 @@ size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
         w.putU16(h.capabilities);
         const uint8_t more[] = {h.maxPayload, h.rewardEncoding, h.valueEncoding, h.parameterEncoding, 0};
         w.put(more, sizeof more);
+        if (h.robotKind != static_cast<uint8_t>(RobotKind::Prototype)) w.put(h.robotKind);
         break;
     }
     case Kind::Status:
@@ -221,6 +270,20 @@ size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
         w.put(m.error.code);
         w.putU16(m.error.detail);
         break;
+    case Kind::Servos: {
+        const ServoStatusInfo& s = m.servos;
+        if (s.count > kMaxServos) return 0;
+        w.put(s.layout);
+        w.put(s.count);
+        w.putU16(s.faults);
+        w.putU16(s.timeouts);
+        w.putU16(s.retries);
+        w.put(s.lastFault);
+        w.put(s.lastFaultServo);
+        w.put(s.lastFaultError);
+        w.put(s.readings, size_t{s.count} * kServoReadingSize);
+        break;
+    }
     default: break;
     }
     return w.finish();

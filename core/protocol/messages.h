@@ -32,8 +32,13 @@ enum class MessageType : uint8_t {
     SetAlgorithm = 0x11,
     ResetLearning = 0x12,
     SaveToEeprom = 0x13,
+    // 0x14 and 0x15 are assigned to the exploration rules; this codec does not know them yet.
+    GetServoStatus = 0x16,
 };
-const uint8_t kLastMessageType = 0x13;
+const uint8_t kLastMessageType = 0x16;
+
+/** Whether `type` is a message this codec knows (1..kLastMessageType has gaps for types not implemented). */
+bool isKnownMessageType(uint8_t type);
 
 /** The robot's tables. R holds int16 rewards in encoder counts; V and Q hold Q16.16 values. */
 enum class TableId : uint8_t { Rewards = 0, Values = 1, QValues = 2 };
@@ -50,6 +55,13 @@ enum Capability : uint16_t {
     CapTelemetry = 0x0004,
     CapRemoteStepping = 0x0008,
     CapEeprom = 0x0010,
+    CapServoBus = 0x0040,  ///< servos on a bus that report back (the lab robot's AX-12s): GetServoStatus
+};
+
+/** Which robot answers: the Hello's optional last byte (absent: the prototype). */
+enum class RobotKind : uint8_t {
+    Prototype = 0,  ///< the ATmega32 crawler with hobby servos (never sent: a 13-byte Hello means it)
+    Lab = 1,        ///< the laboratory crawler: ATmega644P, AX-12 servo bus, belt encoder
 };
 
 /** Encoding identifiers in HelloInfo, so that a later firmware can change them and the host notices. */
@@ -69,7 +81,9 @@ enum class ErrorCode : uint8_t {
     ChecksumMismatch = 8,
     Unsupported = 9,   ///< the firmware lacks the capability
     BadVersion = 10,   ///< the command's protocol version is not the robot's
+    ServoFault = 11,   ///< a move ended in a servo fault (lab robot); detail: ServoFaultKind << 8 | servo ID
 };
+const uint8_t kLastErrorCode = 11;
 
 struct HelloInfo {
     uint8_t protocolVersion;
@@ -78,6 +92,7 @@ struct HelloInfo {
     uint16_t capabilities;
     uint8_t maxPayload;
     uint8_t rewardEncoding, valueEncoding, parameterEncoding;
+    uint8_t robotKind;  ///< RobotKind; Prototype when the Hello has no robot-kind byte
 };
 
 /** Bits of StatusInfo::mode. */
@@ -124,6 +139,55 @@ struct StepReport {
     int32_t counter;
 };
 
+/** Why a move of the lab robot's servos did not complete (docs/protocol.md, "Servo status"). */
+enum class ServoFaultKind : uint8_t {
+    None = 0,
+    NoAnswer = 1,    ///< a servo did not answer after every retry
+    Overload = 2,    ///< a servo reported the overload error: the load exceeded its torque
+    Stalled = 3,     ///< a servo stopped short of its goal, or the move took too long
+    ServoError = 4,  ///< a servo reported another error bit (voltage, temperature, angle, range, instruction)
+};
+const uint8_t kLastServoFaultKind = 4;
+
+/** Bits of ServoReading::flags. */
+enum ServoFlag : uint8_t { ServoAnswering = 0x01, ServoTorqueOn = 0x02, ServoMoving = 0x04 };
+
+/** One servo as the robot last read it; 9 bytes on the wire. */
+struct ServoReading {
+    uint8_t id;
+    uint8_t error;        ///< its last status packet's error byte (core/dynamixel StatusError bits)
+    uint8_t flags;        ///< ServoFlag bits
+    uint16_t position;    ///< 0..1023 over 0..300 degrees
+    int16_t load;         ///< -1023..1023, 0.1 % of the maximum torque, clockwise negative
+    uint8_t voltage;      ///< 0.1 V
+    uint8_t temperature;  ///< degrees Celsius
+};
+const uint8_t kServoReadingSize = 9;
+const uint8_t kMaxServos = 4;
+/** The layout of the GetServoStatus payload this codec reads and writes. */
+const uint8_t kServoStatusLayout = 1;
+
+/**
+ * The GetServoStatus response (and, unsolicited, the robot's report of a fault): the bus counters, the last
+ * fault and `count` readings, which stay in their wire form in `readings` (owned by the frame or the sender).
+ */
+struct ServoStatusInfo {
+    uint8_t layout;  ///< kServoStatusLayout
+    uint8_t count;   ///< servos, at most kMaxServos
+    uint16_t faults;    ///< moves that ended in a fault since power-on
+    uint16_t timeouts;  ///< servo answers that did not come in time
+    uint16_t retries;   ///< bus transactions sent again
+    uint8_t lastFault;  ///< ServoFaultKind
+    uint8_t lastFaultServo;
+    uint8_t lastFaultError;  ///< the servo's error byte with the fault
+    const uint8_t* readings;  ///< count * kServoReadingSize bytes
+};
+
+/** Reading `i` of a servo status. */
+ServoReading servoReading(const ServoStatusInfo& status, uint8_t i);
+/** Writes a reading in its wire form (kServoReadingSize bytes), for the robot's ServoStatusInfo::readings. */
+void writeServoReading(uint8_t* out, const ServoReading& reading);
+
 struct ErrorReport {
     uint8_t code;  ///< ErrorCode
     uint16_t detail;
@@ -151,6 +215,7 @@ struct Message {
         uint8_t algorithm;  ///< SetAlgorithm
         StepReport step;    ///< Telemetry, RemoteStep response
         ErrorReport error;  ///< any NAK
+        ServoStatusInfo servos;  ///< GetServoStatus response, or unsolicited (a fault report)
     };
 
     bool isResponse() const { return (flags & FlagResponse) != 0; }
@@ -197,6 +262,9 @@ Message makeCounterReply(uint8_t seq, int32_t counter);
 Message makeStepReply(uint8_t seq, const StepReport& report);
 /** An unsolicited telemetry frame; `seq` is the robot's own telemetry count (mod 256) to reveal losses. */
 Message makeTelemetry(uint8_t seq, const StepReport& report);
+Message makeServoStatusReply(uint8_t seq, const ServoStatusInfo& status);
+/** The robot's unsolicited report of a servo fault; `seq` is its own count of such reports (mod 256). */
+Message makeServoFaultReport(uint8_t seq, const ServoStatusInfo& status);
 
 /** Fixed-point conversions of the wire encodings. */
 const uint16_t kQ15One = 0x8000;

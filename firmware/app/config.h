@@ -13,6 +13,11 @@
 #ifndef CRAWLER_GRID_COLS
 #define CRAWLER_GRID_COLS 5
 #endif
+// The board: 0 the prototype (ATmega32, hobby servos on PWM), 1 the laboratory crawler (ATmega644P, AX-12s on
+// the servo bus). CMake sets it for the lab images and the lab's host library.
+#ifndef CRAWLER_LAB_BOARD
+#define CRAWLER_LAB_BOARD 0
+#endif
 
 namespace crawlerlab {
 namespace firmware {
@@ -24,11 +29,14 @@ static_assert(kRows >= 2 && kCols >= 2 && kRows <= 10 && kCols <= 10, "grids fro
 
 const uint8_t kFirmwareMajor = 0, kFirmwareMinor = 3, kFirmwarePatch = 1;
 
+const bool kLabBoard = CRAWLER_LAB_BOARD != 0;
+
 /**
- * The payload limit announced in the hello: the protocol's minimum. With 2 KB of SRAM the receive body,
- * the transmit frame and the retry cache then cost 216 bytes, which leaves a 10x10 grid room for its stack.
+ * The payload limit announced in the hello. The prototype's is the protocol's minimum: with 2 KB of SRAM the
+ * receive body, the transmit frame and the retry cache then cost 216 bytes, which leaves a 10x10 grid room for
+ * its stack. The lab board's 4 KB take the protocol's maximum (fewer frames per table, docs/protocol.md).
  */
-const uint8_t kLinkPayload = 64;
+const uint8_t kLinkPayload = kLabBoard ? 128 : 64;
 
 /**
  * How long one move of the servos takes before its encoder ticks are counted: a hobby servo turns

@@ -13,12 +13,6 @@ namespace {
 
 const core::CompactGrid kGrid = {kRows, kCols};
 
-uint16_t pulseFor(uint8_t index, uint8_t buckets) {
-    // Bucket 0 at 1.0 ms, the last at 2.0 ms: the servo's full travel split evenly.
-    const uint16_t span = HAL_SERVO_MAX_US - HAL_SERVO_MIN_US;
-    return static_cast<uint16_t>(HAL_SERVO_MIN_US + (static_cast<uint32_t>(span) * index) / (buckets - 1));
-}
-
 int16_t saturate16(int32_t v) {
     return static_cast<int16_t>(v > core::kInt16Max ? core::kInt16Max : v < core::kInt16Min ? core::kInt16Min : v);
 }
@@ -34,7 +28,8 @@ Robot::Robot()
       moving_(false),
       remoteMove_(false),
       telemetry_(false),
-      moveStartMs_(0),
+      exploreNext_(false),
+      faultSeq_(0),
       moveStartTicks_(0),
       counterBase_(0),
       steps_(0),
@@ -43,37 +38,39 @@ Robot::Robot()
       decoder_(body_, sizeof body_),
       duplicates_(cache_, sizeof cache_) {}
 
-uint16_t Robot::armPulse(uint16_t cell) { return pulseFor(static_cast<uint8_t>(cell / kCols), kRows); }
-uint16_t Robot::handPulse(uint16_t cell) { return pulseFor(static_cast<uint8_t>(cell % kCols), kCols); }
-
 void Robot::begin() {
     const uint8_t switches = hal_dip_switches();
     if (!(switches & HAL_DIP_RESET_LEARNING)) learner_.load();
     counterBase_ = hal_encoder_count();
-    moveServos(state_);
+    joints_.begin(state_, hal_millis());
     walking_ = (switches & HAL_DIP_AUTOSTART) != 0;
 }
 
 int32_t Robot::counter() const { return hal_encoder_count() - counterBase_; }
 
-void Robot::moveServos(uint16_t cell) {
-    hal_servo_set(HAL_SERVO_ARM, armPulse(cell));
-    hal_servo_set(HAL_SERVO_HAND, handPulse(cell));
-}
-
 bool Robot::poll() {
     bool busy = pollLink();
     const uint32_t now = hal_millis();
-    if (moving_) {
-        if (now - moveStartMs_ >= kMoveMs) {
+    const MoveProgress progress = joints_.poll(now);
+    if (progress == MoveProgress::Fault) {
+        onFault();
+        busy = true;
+    } else if (moving_) {
+        if (progress == MoveProgress::Done) {
             finishMove(now);
             busy = true;
         }
-    } else if (walking_) {
-        startMove(learner_.act(state_, rng_));  // lines 5-10 of Algorithm 1
+    } else if (walking_ && joints_.ready()) {
+        startMove(exploreNext_ ? explore() : learner_.act(state_, rng_));  // lines 5-10 of Algorithm 1
         busy = true;
     }
     return busy;
+}
+
+int Robot::explore() {
+    // A uniformly random available action, as an exploration step of epsilon-greedy would take.
+    exploreNext_ = false;
+    return rng_.pickAction(core::compactAvailable(kGrid, state_));
 }
 
 void Robot::startMove(int action) {
@@ -81,9 +78,31 @@ void Robot::startMove(int action) {
     moveAction_ = static_cast<uint8_t>(action);
     moveNext_ = next == core::kCompactNoState ? state_ : static_cast<uint16_t>(next);  // a blocked remote move
     moveStartTicks_ = hal_encoder_count();
-    moveStartMs_ = hal_millis();
     moving_ = true;
-    moveServos(moveNext_);  // line 11: a_t executed
+    joints_.start(moveNext_, hal_millis());  // line 11: a_t executed
+}
+
+void Robot::onFault() {
+#if CRAWLER_LAB_BOARD
+    // The joints recover on their own (firmware/app/servo_joints.h) and go back to the cell of state_; the move
+    // is not learned from: what the encoder counted while a servo failed is not the action's reward.
+    exploreNext_ = true;
+    const JointFault& f = joints_.lastFault();
+    if (moving_) {
+        moving_ = false;
+        if (remoteMove_) {
+            remoteMove_ = false;
+            reply(remoteCommand_, proto::makeNak(proto::MessageType::RemoteStep, remoteCommand_.header.seq,
+                                                 proto::ErrorCode::ServoFault,
+                                                 static_cast<uint16_t>((f.kind << 8) | f.servo)));
+        }
+    }
+    if (telemetry_) {
+        proto::ServoStatusInfo status;
+        joints_.status(status);
+        send(proto::makeServoFaultReport(faultSeq_++, status));
+    }
+#endif
 }
 
 void Robot::finishMove(uint32_t) {

@@ -6,9 +6,12 @@
 // choose an action, move the servos, wait for the move while serving the
 // serial link, count the encoder ticks over the move as the reward, learn
 // (store R, one value-iteration sweep), repeat. poll() is one pass; the AVR's
-// main() calls it forever, host tests call it from their fixtures.
+// main() calls it forever, host tests call it from their fixtures. The joints
+// are the board's (firmware/app/joints.h): on the lab board a move can end in
+// a servo fault, which is reported and not learned from.
 #include "core/protocol/duplicate_filter.h"
 #include "core/protocol/frame_decoder.h"
+#include "firmware/app/joints.h"
 #include "firmware/app/learner.h"
 #include "firmware/app/table_writer.h"
 
@@ -32,17 +35,16 @@ public:
     /** The distance counter c: encoder ticks since the last ResetCounter (negative when walking backwards). */
     int32_t counter() const;
     const Learner& learner() const { return learner_; }
+    const Joints& joints() const { return joints_; }
     const core::protocol::LinkCounters& linkCounters() const { return decoder_.counters(); }
 
-    /** The servo pulse widths of a grid cell (docs/hardware.md, "Servo mapping"). */
-    static uint16_t armPulse(uint16_t cell);
-    static uint16_t handPulse(uint16_t cell);
     static uint16_t startCell() { return (kRows / 2) * kCols + kCols / 2; }
 
 private:
     void startMove(int action);
     void finishMove(uint32_t now);
-    void moveServos(uint16_t cell);
+    void onFault();
+    int explore();
 
     // The link (robot_link.cpp).
     bool pollLink();
@@ -56,13 +58,15 @@ private:
 
     Learner learner_;
     TableWriter writer_;
+    Joints joints_;
     core::Rng rng_;
 
     uint16_t state_;
     uint16_t moveNext_;
     uint8_t moveAction_;
     bool walking_, moving_, remoteMove_, telemetry_;
-    uint32_t moveStartMs_;
+    bool exploreNext_;  ///< the move after a fault is a random one: a move that always stalls must not trap it
+    uint8_t faultSeq_;  ///< the robot's count of fault reports, their sequence number
     int32_t moveStartTicks_;
     int32_t counterBase_;
     uint32_t steps_;

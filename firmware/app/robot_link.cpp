@@ -88,12 +88,16 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     switch (m.type) {
     case MessageType::Hello: {
         duplicates_.forget();  // a new session: no old command may match as a retry
-        const proto::HelloInfo info = {proto::kProtocolVersion, kFirmwareMajor, kFirmwareMinor, kFirmwarePatch,
-                                       kRows, kCols,
-                                       proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
-                                           proto::CapRemoteStepping | proto::CapEeprom,
-                                       kLinkPayload, proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
-                                       proto::kParameterEncodingQ1_15};
+        const uint16_t capabilities = proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
+                                      proto::CapRemoteStepping | proto::CapEeprom |
+                                      (kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0);
+        const proto::RobotKind kind = kLabBoard ? proto::RobotKind::Lab : proto::RobotKind::Prototype;
+        const proto::HelloInfo info = {proto::kProtocolVersion,        kFirmwareMajor,
+                                       kFirmwareMinor,                 kFirmwarePatch,
+                                       kRows,                          kCols,
+                                       capabilities,                   kLinkPayload,
+                                       proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
+                                       proto::kParameterEncodingQ1_15, static_cast<uint8_t>(kind)};
         reply(frame, proto::makeHelloReply(m.seq, info));
         break;
     }
@@ -151,7 +155,8 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         acknowledge(frame, m);
         break;
     case MessageType::RemoteStep:
-        if (walking_ || moving_) return nak(frame, proto::ErrorCode::Busy);
+        // Busy also while the lab robot's servos recover from a fault: the host asks again after a while.
+        if (walking_ || moving_ || !joints_.ready()) return nak(frame, proto::ErrorCode::Busy);
         remoteCommand_ = frame;
         remoteMove_ = true;
         startMove(m.action);
@@ -169,6 +174,16 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         learner_.save();
         acknowledge(frame, m);
         break;
+    case MessageType::GetServoStatus: {
+#if CRAWLER_LAB_BOARD
+        proto::ServoStatusInfo status;
+        joints_.status(status);
+        reply(frame, proto::makeServoStatusReply(m.seq, status));
+#else
+        nak(frame, proto::ErrorCode::Unsupported);  // hobby servos say nothing back
+#endif
+        break;
+    }
     default: nak(frame, proto::ErrorCode::UnknownType); break;
     }
 }

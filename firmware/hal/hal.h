@@ -4,9 +4,10 @@
 
 // The firmware's only view of the hardware (QMK's platforms/timer.h idea):
 // a tiny C API. firmware/hal/avr/ implements it with the ATmega32's registers
-// and ISRs; firmware/hal/fake/ with variables that host tests set. Nothing
-// above this seam knows a register name, so the robot's logic compiles
-// unchanged for the host and is tested there.
+// and ISRs, firmware/hal/avr_lab/ with the laboratory board's ATmega644P (and
+// its servo bus, hal/servo_bus.h); firmware/hal/fake/ with variables that host
+// tests set. Nothing above this seam knows a register name, so the robot's
+// logic compiles unchanged for the host and is tested there.
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -14,7 +15,7 @@
 extern "C" {
 #endif
 
-/** The two servos: OC1A drives the arm joint (grid rows), OC1B the hand joint (grid columns). */
+/** The prototype's two servos: OC1A drives the arm joint (grid rows), OC1B the hand joint (grid columns). */
 enum { HAL_SERVO_ARM = 0, HAL_SERVO_HAND = 1 };
 
 /** Servo pulse limits in microseconds (standard hobby servos; 1.5 ms is the centre). */
@@ -27,8 +28,12 @@ enum {
     HAL_DIP_RESET_LEARNING = 0x04,  ///< switch 3: ignore the tables saved in the EEPROM at power-up
 };
 
-/** Size of the EEPROM (ATmega32: 1024 bytes). */
+/** Size of the EEPROM (ATmega32: 1024 bytes; the lab board's ATmega644P: 2048). */
+#if defined(CRAWLER_LAB_BOARD) && CRAWLER_LAB_BOARD
+enum { HAL_EEPROM_SIZE = 2048 };
+#else
 enum { HAL_EEPROM_SIZE = 1024 };
+#endif
 
 /** Sets up timers, servo PWM, encoder interrupt, UART and switches, then enables interrupts. */
 void hal_init(void);
@@ -36,7 +41,7 @@ void hal_init(void);
 /** Milliseconds since hal_init(), wrapping after 49 days. */
 uint32_t hal_millis(void);
 
-/** Commands a servo pulse width (clamped to HAL_SERVO_MIN_US..HAL_SERVO_MAX_US). */
+/** Commands a servo pulse width (clamped to HAL_SERVO_MIN_US..HAL_SERVO_MAX_US); the prototype board. */
 void hal_servo_set(uint8_t servo, uint16_t pulse_us);
 
 /** The encoder's signed tick count since hal_init(): up when the wheel turns forward. */

@@ -4,12 +4,20 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr simavrparts)
 find_package(Threads REQUIRED)
 
-add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp)
+# The simulated AX-12 and the lab crawler's joint loads, without simavr: the firmware's host tests put the same
+# servos on the fake HAL's bus.
+add_library(crawlerlab_ax12_sim STATIC ax12_servo.cpp lab_crawler_load.cpp)
+target_include_directories(crawlerlab_ax12_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(crawlerlab_ax12_sim PUBLIC crawlerlab_core)
+
+add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp lab_servo_bus.cpp)
 target_include_directories(crawlerlab_vcrawler PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(crawlerlab_vcrawler PUBLIC crawlerlab_core PkgConfig::SIMAVR Threads::Threads)
+target_link_libraries(crawlerlab_vcrawler PUBLIC crawlerlab_ax12_sim crawlerlab_core PkgConfig::SIMAVR Threads::Threads)
 # The firmware must exist before anything runs it.
-add_dependencies(crawlerlab_vcrawler crawlerlab-firmware crawlerlab-firmware-10x10)
+add_dependencies(crawlerlab_vcrawler crawlerlab-firmware crawlerlab-firmware-10x10 crawlerlab-firmware-lab
+                 crawlerlab-firmware-lab-10x10)
 
 add_executable(crawlerlab-vcrawler main.cpp)
 target_link_libraries(crawlerlab-vcrawler PRIVATE crawlerlab_vcrawler util)
-target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}")
+target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}"
+                                                       CRAWLERLAB_LAB_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_ELF}")

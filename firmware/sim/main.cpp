@@ -3,8 +3,9 @@
 
 // crawlerlab-vcrawler: the virtual crawler on a pseudo-terminal, so that
 // CrawlerLab (or any serial program) connects to it exactly as to the robot.
-//   crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--speed realtime|max|FACTOR]
-//                       [--drop P] [--corrupt P] [--seed N] [--seconds N] [--grid RxC] [--report]
+//   crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert] [--autostart]
+//                       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]
+//                       [--grid RxC] [--payload KG] [--report]
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
@@ -18,10 +19,12 @@
 #include <string>
 #include <thread>
 
+#include "firmware/sim/lab_servo_bus.h"
 #include "firmware/sim/virtual_crawler.h"
 
 using crawlerlab::firmware::VirtualCrawler;
 using crawlerlab::firmware::VirtualCrawlerOptions;
+using crawlerlab::firmware::VirtualRobot;
 
 namespace {
 
@@ -31,9 +34,9 @@ void onSignal(int) { stopRequested = 1; }
 int usage(const char* message) {
     std::fprintf(stderr,
                  "crawlerlab-vcrawler: %s\n"
-                 "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
-                 "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
-                 "       [--grid RxC] [--report]\n",
+                 "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert] [--autostart]\n"
+                 "       [--reset-learning] [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N]\n"
+                 "       [--seconds N] [--grid RxC] [--payload KG] [--report]\n",
                  message);
     return 2;
 }
@@ -64,7 +67,6 @@ int openBridge(const std::string& link, int& slave) {
 
 int main(int argc, char** argv) {
     VirtualCrawlerOptions options;
-    options.elf = CRAWLERLAB_DEFAULT_FIRMWARE;
     std::string link;
     double speed = 1;  // 0 = as fast as possible
     double seconds = 0;
@@ -73,7 +75,15 @@ int main(int argc, char** argv) {
         const std::string arg = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
         const char* v = nullptr;
-        if (arg == "--invert") options.invert = true;
+        if (arg == "--robot" && (v = value())) {
+            if (std::strcmp(v, "lab") == 0) options.robot = VirtualRobot::Lab;
+            else if (std::strcmp(v, "prototype") != 0) return usage("--robot wants prototype or lab");
+        } else if (arg == "--payload" && (v = value())) {
+            char* end = nullptr;
+            options.masses.payloadKg = std::strtod(v, &end);
+            if (end == v || *end != 0 || !(options.masses.payloadKg >= 0 && options.masses.payloadKg <= 20))
+                return usage("--payload wants a mass in kg from 0 to 20");
+        } else if (arg == "--invert") options.invert = true;
         else if (arg == "--autostart") options.autostart = true;
         else if (arg == "--reset-learning") options.resetLearning = true;
         else if (arg == "--report") report = true;
@@ -92,6 +102,8 @@ int main(int argc, char** argv) {
             return usage(("unknown or incomplete argument " + arg).c_str());
         }
     }
+    if (options.elf.empty())
+        options.elf = options.robot == VirtualRobot::Lab ? CRAWLERLAB_LAB_FIRMWARE : CRAWLERLAB_DEFAULT_FIRMWARE;
     VirtualCrawler crawler;
     std::string error;
     if (!crawler.start(options, error)) return usage(error.c_str());
@@ -132,6 +144,13 @@ int main(int argc, char** argv) {
                     crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
                     static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
                     m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
+        if (crawlerlab::firmware::LabServoBus* bus = crawler.servoBus()) {
+            const auto& b = bus->stats();
+            std::printf("servo bus: %llu bytes to the servos, %llu back in %llu answers, %.0f us of line time\n",
+                        static_cast<unsigned long long>(b.bytesToServos),
+                        static_cast<unsigned long long>(b.bytesFromServos), static_cast<unsigned long long>(b.answers),
+                        b.busyMicroseconds);
+        }
     }
     if (!link.empty()) unlink(link.c_str());
     close(master);

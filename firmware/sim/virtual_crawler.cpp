@@ -2,9 +2,11 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
+#include <cmath>
 #include <cstdlib>
 
-#include <cmath>
+#include "firmware/app/lab_joint_map.h"
+#include "firmware/sim/lab_servo_bus.h"
 
 extern "C" {
 #include <avr_extint.h>
@@ -68,9 +70,11 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
         error = "cannot read the firmware " + options.elf;
         return false;
     }
-    avr_ = avr_make_mcu_by_name("atmega32");
+    const bool lab = options.robot == VirtualRobot::Lab;
+    const char* mcu = lab ? "atmega644p" : "atmega32";
+    avr_ = avr_make_mcu_by_name(mcu);
     if (!avr_) {
-        error = "simavr has no atmega32 core";
+        error = std::string("simavr has no ") + mcu + " core";
         return false;
     }
     avr_init(avr_);
@@ -90,18 +94,23 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     uartInput_ = avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), onUartOutput, this);
 
-    // Pin map (docs/hardware.md): encoder A on INT0 = PD2, direction (encoder B) on PD3, DIP switches on
-    // PA0-PA2 closed to ground (on = low), the firmware's measurement pin PB0.
-    encoderPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN2);
-    directionPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN3);
+    // Pin map (docs/hardware.md): encoder A on INT0 = PD2, direction (encoder B) on PD3 (the lab board: A on PB2,
+    // B on PB1, since USART1 has PD2/PD3), DIP switches on PA0-PA2 closed to ground (on = low), the firmware's
+    // measurement pin PB0.
+    const char encoderPort = lab ? 'B' : 'D';
+    const int encoderA = 2, encoderB = lab ? 1 : 3;  // PB2 / PD2
+    encoderPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(encoderPort), IOPORT_IRQ_PIN0 + encoderA);
+    directionPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(encoderPort), IOPORT_IRQ_PIN0 + encoderB);
     // The firmware turns on the pull-ups of these inputs; simavr then reads the port's "external" levels
     // (what the wiring drives), not the pull-ups, where they are set.
     const uint8_t dip = static_cast<uint8_t>((options.invert ? 0 : 1) | (options.autostart ? 0 : 2) |
                                              (options.resetLearning ? 0 : 4));
     avr_ioport_external_t switches = {'A', 0x07, dip};
     avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('A'), &switches);
-    avr_ioport_external_t encoder = {'D', (1 << 2) | (1 << 3), 1 << 3};
-    avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('D'), &encoder);
+    avr_ioport_external_t encoder = {static_cast<unsigned long>(encoderPort),
+                                     static_cast<unsigned long>((1 << encoderA) | (1 << encoderB)),
+                                     static_cast<unsigned long>(1 << encoderB)};
+    avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL(encoderPort), &encoder);
     // simavr polls a low INT0/INT1 pin for the "low level" mode, the reset value of ISC, and keeps polling after
     // the firmware selects the rising edge: an endless interrupt storm. Plain edges are all the robot uses.
     avr_extint_set_strict_lvl_trig(avr_, 0, 0);
@@ -110,6 +119,7 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     for (int i = 0; i < 3; ++i)
         avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('A'), IOPORT_IRQ_PIN0 + i), (dip >> i) & 1);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN0), onMarkPin, this);
+    if (lab) bus_.reset(new LabServoBus(avr_, kClock, options.servos));
 
     avr_cycle_timer_register(avr_, kModelPeriod, onModelTick, this);
     return true;
@@ -206,29 +216,56 @@ uint64_t VirtualCrawler::onModelTick(avr_t*, uint64_t when, void* param) {
     return when + kModelPeriod;
 }
 
+void VirtualCrawler::jointFractions(double& arm, double& hand) {
+    if (bus_) {
+        // AX-12 positions to joint angles: the lab firmware's first and last cell positions are the joint ranges'
+        // ends (firmware/app/lab_joint_map.h).
+        arm = (bus_->servo(0).position() - kArmPositionMin) / (kArmPositionMax - kArmPositionMin);
+        hand = (bus_->servo(1).position() - kHandPositionMin) / (kHandPositionMax - kHandPositionMin);
+    } else {
+        // Pulse width to joint angle: 1.0 ms is the first bucket's angle, 2.0 ms the last one's
+        // (docs/hardware.md, "Servo mapping").
+        arm = (armUs_ - 1000) / 1000;
+        hand = (handUs_ - 1000) / 1000;
+    }
+    arm = std::fmin(1, std::fmax(0, arm));
+    hand = std::fmin(1, std::fmax(0, hand));
+}
+
 void VirtualCrawler::updateModel() {
-    // Servo speed model: each joint slews towards its commanded pulse width at a constant rate.
-    const double arm = readPulseUs(0), hand = readPulseUs(1);
-    if (arm > 0) armTarget_ = arm;
-    if (hand > 0) handTarget_ = hand;
-    const double step = options_.servoSpeed * kModelPeriod / kClock;
-    auto slew = [step](double& at, double target) {
-        at += std::fabs(target - at) <= step ? target - at : (target > at ? step : -step);
-    };
-    // Pulse width to joint angle: 1.0 ms is the first bucket's angle, 2.0 ms the last one's
-    // (docs/hardware.md, "Servo mapping"); between them the joint is anywhere, not just on the grid.
-    auto angles = [this](double armUs, double handUs) {
-        const double a = std::fmin(1, std::fmax(0, (armUs - 1000) / 1000));
-        const double h = std::fmin(1, std::fmax(0, (handUs - 1000) / 1000));
+    // Between grid cells the joints are anywhere, not just on the grid.
+    auto angles = [this]() {
+        double a, h;
+        jointFractions(a, h);
         return core::JointAngles{static_cast<core::Value>(geometry_.armMin + a * (geometry_.armMax - geometry_.armMin)),
                                  static_cast<core::Value>(geometry_.handMin + h * (geometry_.handMax - geometry_.handMin))};
     };
-    const core::JointAngles before = angles(armUs_, handUs_);
-    slew(armUs_, armTarget_);
-    slew(handUs_, handTarget_);
-    const core::JointAngles after = angles(armUs_, handUs_);
+    const core::JointAngles before = angles();
+    const double seconds = static_cast<double>(kModelPeriod) / kClock;
+    if (bus_) {
+        // The AX-12s move under what the crawler's kinematics load them with; the joint angle's direction is the
+        // servo position's (both grow together). The loads per radian are torques on the horn.
+        loads_ = labCrawlerLoads(geometry_, surface_, options_.masses, before,
+                                 lastDisplacement_ > 0 ? 1 : lastDisplacement_ < 0 ? -1 : 0);
+        const double loads[LabServoBus::kServos] = {loads_.armNm, loads_.handNm};
+        bus_->update(seconds, loads);
+    } else {
+        // Servo speed model: each joint slews towards its commanded pulse width at a constant rate.
+        const double arm = readPulseUs(0), hand = readPulseUs(1);
+        if (arm > 0) armTarget_ = arm;
+        if (hand > 0) handTarget_ = hand;
+        const double step = options_.servoSpeed * seconds;
+        auto slew = [step](double& at, double target) {
+            at += std::fabs(target - at) <= step ? target - at : (target > at ? step : -step);
+        };
+        slew(armUs_, armTarget_);
+        slew(handUs_, handTarget_);
+    }
+    const core::JointAngles after = angles();
+    lastDisplacement_ = 0;
     if (before.arm != after.arm || before.hand != after.hand)
-        bodyX_ += core::subMoveDisplacement(geometry_, surface_, before, after);
+        lastDisplacement_ = core::subMoveDisplacement(geometry_, surface_, before, after);
+    bodyX_ += lastDisplacement_;
 }
 
 uint64_t VirtualCrawler::onEncoderEdge(avr_t*, uint64_t when, void* param) {

@@ -9,13 +9,22 @@
 // as encoder pulses on INT0 with a direction level on PD3. The UART is a byte
 // queue in each direction with optional radio noise; main.cpp bridges it to a
 // pseudo-terminal, tests drive it directly.
+//
+// The laboratory crawler (VirtualRobot::Lab) runs the lab image on an
+// ATmega644P: its joints are two simulated AX-12s on USART1 (lab_servo_bus.h)
+// that carry the load of the crawler's kinematics (lab_crawler_load.h), and
+// its belt encoder pulses PB2 (a pin-change interrupt) with the direction on
+// PB1.
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/crawler_kinematics.h"
+#include "firmware/sim/ax12_servo.h"
+#include "firmware/sim/lab_crawler_load.h"
 
 struct avr_t;
 struct avr_irq_t;
@@ -23,7 +32,12 @@ struct avr_irq_t;
 namespace crawlerlab {
 namespace firmware {
 
+class LabServoBus;
+
+enum class VirtualRobot { Prototype, Lab };
+
 struct VirtualCrawlerOptions {
+    VirtualRobot robot = VirtualRobot::Prototype;
     std::string elf;
     bool invert = false;           ///< DIP switch 1: the encoder counts backwards
     bool autostart = false;        ///< DIP switch 2: walk at power-up
@@ -34,6 +48,8 @@ struct VirtualCrawlerOptions {
     int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
     double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
     double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    LabCrawlerMasses masses;       ///< the lab crawler's masses, for its servos' loads
+    Ax12Physics servos;            ///< the lab crawler's AX-12s
 };
 
 /** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */
@@ -65,6 +81,10 @@ public:
     bool sendQueueEmpty() const { return toRobot_.empty(); }
 
     double bodyX() const { return bodyX_; }
+    /** The lab crawler's servo bus; null for the prototype. */
+    LabServoBus* servoBus() { return bus_.get(); }
+    /** The loads on the lab crawler's joints at the last model tick. */
+    const JointLoads& loads() const { return loads_; }
     int64_t encoderTicks() const { return emitted_; }
     double armPulseUs() const { return armTarget_; }
     double handPulseUs() const { return handTarget_; }
@@ -79,6 +99,8 @@ private:
     static void onMarkPin(avr_irq_t* irq, uint32_t value, void* self);
 
     void updateModel();
+    /** The joints' positions as fractions of their grid range (0 the first row or column, 1 the last). */
+    void jointFractions(double& arm, double& hand);
     double readPulseUs(int channel) const;
     bool noisy(uint8_t& byte);
 
@@ -91,6 +113,9 @@ private:
     core::Surface surface_;
     double armUs_ = 1500, handUs_ = 1500, armTarget_ = 1500, handTarget_ = 1500;
     double bodyX_ = 0;
+    double lastDisplacement_ = 0;
+    std::unique_ptr<LabServoBus> bus_;
+    JointLoads loads_{0, 0, false};
     int64_t emitted_ = 0;
     bool encoderHigh_ = false, encoderScheduled_ = false, uartScheduled_ = false;
     std::deque<uint8_t> toRobot_;

@@ -8,6 +8,9 @@ project(CrawlerLabFirmware LANGUAGES C CXX)
 set(CRAWLERLAB_FIRMWARE_ROWS 5 CACHE STRING "Grid rows (2..10)")
 set(CRAWLERLAB_FIRMWARE_COLS 5 CACHE STRING "Grid columns (2..10)")
 set(CRAWLERLAB_FIRMWARE_NAME crawlerlab-firmware CACHE STRING "Name of the .elf and .hex")
+# prototype: the ATmega32 board with hobby servos; lab: the laboratory crawler's ATmega644P with the AX-12 bus
+# (configure the lab board with -DAVR_MCU=atmega644p as well).
+set(CRAWLERLAB_FIRMWARE_BOARD prototype CACHE STRING "prototype or lab")
 get_filename_component(root ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 
 # The same warning flags as the host build (cmake/Warnings.cmake), and core/ as the library the host links too,
@@ -22,22 +25,36 @@ set_target_properties(crawlerlab_core PROPERTIES CXX_EXTENSIONS ON)
 set_source_files_properties(${root}/core/compact_learning.cpp TARGET_DIRECTORY crawlerlab_core
                             PROPERTIES COMPILE_OPTIONS -O2)
 set(app_sources learner.cpp table_writer.cpp robot.cpp robot_link.cpp main.cpp)
+if(CRAWLERLAB_FIRMWARE_BOARD STREQUAL "lab")
+  if(NOT AVR_MCU STREQUAL "atmega644p")
+    message(FATAL_ERROR "the lab board is an ATmega644P: configure with -DAVR_MCU=atmega644p")
+  endif()
+  list(APPEND app_sources servo_joints.cpp bus_exchange.cpp)
+  set(hal_sources ${root}/firmware/hal/avr_lab/hal_avr_lab.cpp ${root}/firmware/hal/avr_lab/servo_bus_avr_lab.cpp)
+  set(lab_board 1)
+elseif(CRAWLERLAB_FIRMWARE_BOARD STREQUAL "prototype")
+  list(APPEND app_sources pwm_joints.cpp)
+  set(hal_sources ${root}/firmware/hal/avr/hal_avr.cpp)
+  set(lab_board 0)
+else()
+  message(FATAL_ERROR "CRAWLERLAB_FIRMWARE_BOARD is prototype or lab, not ${CRAWLERLAB_FIRMWARE_BOARD}")
+endif()
 list(TRANSFORM app_sources PREPEND ${root}/firmware/app/)
 
-add_executable(${CRAWLERLAB_FIRMWARE_NAME} ${app_sources}
-               ${root}/firmware/hal/avr/hal_avr.cpp ${root}/firmware/hal/avr/mcu_section.c)
+add_executable(${CRAWLERLAB_FIRMWARE_NAME} ${app_sources} ${hal_sources} ${root}/firmware/hal/avr/mcu_section.c)
 set_target_properties(${CRAWLERLAB_FIRMWARE_NAME} PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON C_STANDARD 11)
 target_include_directories(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE ${root})
 # avr_mcu_section.h (simavr's .mmcu tag) only for the C file that uses it.
 set_source_files_properties(${root}/firmware/hal/avr/mcu_section.c PROPERTIES INCLUDE_DIRECTORIES /usr/include/simavr/avr)
 target_compile_definitions(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE CRAWLER_GRID_ROWS=${CRAWLERLAB_FIRMWARE_ROWS}
-                                                               CRAWLER_GRID_COLS=${CRAWLERLAB_FIRMWARE_COLS})
+                                                               CRAWLER_GRID_COLS=${CRAWLERLAB_FIRMWARE_COLS}
+                                                               CRAWLER_LAB_BOARD=${lab_board})
 target_link_libraries(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE crawlerlab_core)
 
 set(elf ${CMAKE_CURRENT_BINARY_DIR}/${CRAWLERLAB_FIRMWARE_NAME}.elf)
 add_custom_command(TARGET ${CRAWLERLAB_FIRMWARE_NAME} POST_BUILD
     COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom -R .mmcu ${elf} ${CRAWLERLAB_FIRMWARE_NAME}.hex
-    COMMAND ${AVR_SIZE} -C --mcu=atmega32 ${elf}
+    COMMAND ${AVR_SIZE} -C --mcu=${AVR_MCU} ${elf}
     COMMENT "${CRAWLERLAB_FIRMWARE_NAME} (${CRAWLERLAB_FIRMWARE_ROWS}x${CRAWLERLAB_FIRMWARE_COLS}): hex and size"
     VERBATIM)
 install(FILES ${elf} ${CMAKE_CURRENT_BINARY_DIR}/${CRAWLERLAB_FIRMWARE_NAME}.hex DESTINATION .)

@@ -15,4 +15,6 @@ crawlerlab_add_test(core_tests
     protocol_messages_test.cpp
     protocol_vectors_test.cpp
     protocol_noise_test.cpp
+    dynamixel_packet_test.cpp
+    dynamixel_parser_test.cpp
   LIBS crawlerlab_core)

@@ -34,6 +34,9 @@ Status roundTrip(const Message& m, std::string& decoded) {
 }
 
 const uint8_t kValues[] = {0, 0, 1, 0, 0x00, 0x80, 0xFE, 0xFF, 0x12, 0x34, 0x56, 0x78};
+// Two servo readings in their wire form: ID, error, flags, position, load, voltage, temperature.
+const uint8_t kReadings[] = {1, 0x00, 0x03, 0x00, 0x02, 0x2C, 0x01, 111, 31,
+                             2, 0x20, 0x05, 0xFF, 0x03, 0x01, 0xFC, 108, 45};
 
 std::vector<Message> everyMessage() {
     const StepReport step{123456, 24, 3, 23, -5, -99999};
@@ -48,9 +51,14 @@ std::vector<Message> everyMessage() {
             makeSetTelemetry(15, true), makeTelemetry(16, step), makeRemoteStep(17, 3), makeStepReply(17, step),
             makeSetAlgorithm(18, Algorithm::QLearning), makeCommand(MessageType::ResetLearning, 19),
             makeCommand(MessageType::SaveToEeprom, 20),
-            makeHelloReply(1, HelloInfo{1, 2, 3, 4, 10, 10, 0x1F, 64, 1, 1, 1}),
+            makeHelloReply(1, HelloInfo{1, 2, 3, 4, 10, 10, 0x1F, 64, 1, 1, 1, 0}),
             makeStatusReply(2, StatusInfo{ModeWalking, 1, 29491, 3277, 8192, 77, 1000000, 99}),
-            makeNak(MessageType::WriteTableChunk, 7, ErrorCode::OutOfOrder, 15)};
+            makeNak(MessageType::WriteTableChunk, 7, ErrorCode::OutOfOrder, 15),
+            makeCommand(MessageType::GetServoStatus, 21),
+            makeServoStatusReply(21, ServoStatusInfo{kServoStatusLayout, 2, 3, 4, 5, 2, 2, 0x20, kReadings}),
+            makeServoFaultReport(7, ServoStatusInfo{kServoStatusLayout, 2, 1, 0, 0, 1, 1, 0, kReadings}),
+            makeHelloReply(1, HelloInfo{1, 0, 3, 1, 5, 5, 0x5F, 128, 1, 1, 1, uint8_t(RobotKind::Lab)}),
+            makeNak(MessageType::RemoteStep, 17, ErrorCode::ServoFault, 0x0202)};
 }
 
 }  // namespace
@@ -63,7 +71,10 @@ TEST(ProtocolMessages, EveryMessageTypeRoundTripsThroughTheWire) {
         EXPECT_EQ(decoded, describe(m));
         seen[static_cast<int>(m.type)] = true;
     }
-    for (int t = 1; t <= kLastMessageType; ++t) EXPECT_TRUE(seen[t]) << typeNames()[t];
+    for (int t = 1; t <= kLastMessageType; ++t) {
+        if (!isKnownMessageType(static_cast<uint8_t>(t))) continue;
+        EXPECT_TRUE(seen[t]) << typeNames()[t];
+    }
 }
 
 TEST(ProtocolMessages, AWrongPayloadLengthIsRejected) {

@@ -22,7 +22,10 @@ inline const char* const* typeNames() {
                                         "StopWalking", "ReadTable",      "WriteTableBegin", "WriteTableChunk",
                                         "WriteTableCommit", "SetGamma",  "SetEpsilon",      "SetAlpha",
                                         "ReadCounter", "ResetCounter",   "SetTelemetry",    "Telemetry",
-                                        "RemoteStep",  "SetAlgorithm",   "ResetLearning",   "SaveToEeprom"};
+                                        "RemoteStep",  "SetAlgorithm",   "ResetLearning",   "SaveToEeprom",
+                                        // 0x14 and 0x15 are assigned but not known to this codec yet
+                                        "",            "",               "GetServoStatus"};
+    static_assert(sizeof names / sizeof names[0] == kLastMessageType + 1, "a name for every type");
     return names;
 }
 
@@ -30,13 +33,14 @@ inline const char* const* typeNames() {
 inline std::string payloadName(MessageType type, uint8_t flags) {
     if (flags & FlagNak) return "error";
     if (type == MessageType::Telemetry) return "step";
-    if (flags & FlagResponse) {
+    if (flags & (FlagResponse | FlagUnsolicited)) {
         switch (type) {
         case MessageType::Hello: return "hello";
         case MessageType::GetStatus: return "status";
         case MessageType::ReadTable: return "chunk";
         case MessageType::ReadCounter: return "counter";
         case MessageType::RemoteStep: return "step";
+        case MessageType::GetServoStatus: return "servos";
         default: return "";
         }
     }
@@ -87,6 +91,13 @@ inline std::string describe(const Message& m) {
           << " cols=" << int(h.cols) << " caps=" << h.capabilities << " max_payload=" << int(h.maxPayload)
           << " reward_enc=" << int(h.rewardEncoding) << " value_enc=" << int(h.valueEncoding)
           << " param_enc=" << int(h.parameterEncoding);
+        if (h.robotKind != 0) s << " robot_kind=" << int(h.robotKind);  // absent from the prototype's hello
+    } else if (kind == "servos") {
+        const ServoStatusInfo& v = m.servos;
+        s << " layout=" << int(v.layout) << " count=" << int(v.count) << " faults=" << v.faults
+          << " timeouts=" << v.timeouts << " retries=" << v.retries << " last_fault=" << int(v.lastFault)
+          << " last_fault_servo=" << int(v.lastFaultServo) << " last_fault_error=" << int(v.lastFaultError)
+          << " readings=" << toHex(v.readings, size_t{v.count} * kServoReadingSize);
     } else if (kind == "status") {
         const StatusInfo& t = m.status;
         s << " mode=" << int(t.mode) << " algorithm=" << int(t.algorithm) << " gamma=" << t.gamma
@@ -140,7 +151,13 @@ inline Message buildMessage(const std::string& text, std::vector<uint8_t>& stora
         m.hello = HelloInfo{uint8_t(n("protocol")), uint8_t(n("fw_major")), uint8_t(n("fw_minor")),
                             uint8_t(n("fw_patch")), uint8_t(n("rows")),     uint8_t(n("cols")),
                             uint16_t(n("caps")),    uint8_t(n("max_payload")), uint8_t(n("reward_enc")),
-                            uint8_t(n("value_enc")), uint8_t(n("param_enc"))};
+                            uint8_t(n("value_enc")), uint8_t(n("param_enc")),
+                            uint8_t(f.count("robot_kind") ? n("robot_kind") : 0)};
+    } else if (kind == "servos") {
+        storage = fromHex(f.at("readings"));
+        m.servos = ServoStatusInfo{uint8_t(n("layout")),    uint8_t(n("count")),     uint16_t(n("faults")),
+                                   uint16_t(n("timeouts")), uint16_t(n("retries")),  uint8_t(n("last_fault")),
+                                   uint8_t(n("last_fault_servo")), uint8_t(n("last_fault_error")), storage.data()};
     } else if (kind == "status") {
         m.status = StatusInfo{uint8_t(n("mode")),     uint8_t(n("algorithm")), uint16_t(n("gamma")),
                               uint16_t(n("epsilon")), uint16_t(n("alpha")),    int32_t(n("counter")),

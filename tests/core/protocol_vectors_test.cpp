@@ -44,6 +44,7 @@ TEST(ProtocolVectors, FileListsAVectorForEveryMessageType) {
     const std::vector<Vector> vectors = loadVectors();
     ASSERT_GE(vectors.size(), 30u);
     for (int type = 1; type <= kLastMessageType; ++type) {
+        if (!isKnownMessageType(static_cast<uint8_t>(type))) continue;
         bool found = false;
         for (const Vector& v : vectors)
             found = found || v.fields.find(std::string("type=") + typeNames()[type] + " ") == 0;

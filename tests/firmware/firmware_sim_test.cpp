@@ -120,6 +120,8 @@ TEST(FirmwareProtocol, TheFirmwareInSimavrAnswersEveryCommandVector) {
             EXPECT_EQ(m.error.detail, 0);
         } else if (v.name == "write_rewards_commit") {
             EXPECT_EQ(m.error.code, static_cast<uint8_t>(proto::ErrorCode::Incomplete));
+        } else if (v.name == "getServoStatus_command") {  // hobby servos say nothing back
+            EXPECT_EQ(m.error.code, static_cast<uint8_t>(proto::ErrorCode::Unsupported));
         } else {
             EXPECT_FALSE(m.isNak()) << v.name << " code " << int(m.error.code);
         }

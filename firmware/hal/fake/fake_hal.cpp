@@ -16,6 +16,7 @@ struct FakeRobot {
     uint8_t dip = 0;
     uint16_t servo[2] = {1500, 1500};
     std::deque<uint8_t> rx, tx;
+    std::deque<uint8_t> busOut, busIn;
     // A real transmit ring is small; a bounded one here lets tests see the firmware wait for it.
     size_t txCapacity = 4096;
     uint8_t eeprom[HAL_EEPROM_SIZE];
@@ -50,6 +51,17 @@ size_t takeUart(uint8_t* out, size_t capacity) {
 }
 
 size_t pendingUartOutput() { return robot.tx.size(); }
+
+size_t takeBus(uint8_t* out, size_t capacity) {
+    size_t n = 0;
+    while (n < capacity && !robot.busOut.empty()) {
+        out[n++] = robot.busOut.front();
+        robot.busOut.pop_front();
+    }
+    return n;
+}
+
+void feedBus(const uint8_t* data, size_t length) { robot.busIn.insert(robot.busIn.end(), data, data + length); }
 uint16_t servoPulse(uint8_t servo) { return robot.servo[servo & 1]; }
 uint8_t* eeprom() { return robot.eeprom; }
 uint32_t markCount() { return robot.marks; }
@@ -105,5 +117,23 @@ void hal_mark(bool active) {
 
 // The fake's time only moves when the test says so; waiting would hang.
 void hal_idle(void) {}
+
+bool hal_bus_send(const uint8_t* data, uint8_t length) {
+    if (length == 0 || length > HAL_BUS_MAX_PACKET) return false;
+    robot.busOut.insert(robot.busOut.end(), data, data + length);
+    return true;
+}
+
+// The packet is on the line at once: the test's servos see it at the next tick.
+bool hal_bus_sending(void) { return false; }
+
+bool hal_bus_read(uint8_t* byte) {
+    if (robot.busIn.empty()) return false;
+    *byte = robot.busIn.front();
+    robot.busIn.pop_front();
+    return true;
+}
+
+void hal_bus_discard_input(void) { robot.busIn.clear(); }
 
 }  // extern "C"

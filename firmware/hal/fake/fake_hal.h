@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "firmware/hal/hal.h"
+#include "firmware/hal/servo_bus.h"
 
 namespace crawlerlab {
 namespace firmware {
@@ -27,6 +28,11 @@ size_t takeUart(uint8_t* out, size_t capacity);
 size_t pendingUartOutput();
 
 uint16_t servoPulse(uint8_t servo);
+
+/** The lab board's servo bus: bytes the firmware sent since the last call (a packet leaves at once). */
+size_t takeBus(uint8_t* out, size_t capacity);
+/** Bytes the servos answered, for the firmware to read. */
+void feedBus(const uint8_t* data, size_t length);
 uint8_t* eeprom();
 /** How often hal_mark(true) was called (sweeps measured). */
 uint32_t markCount();

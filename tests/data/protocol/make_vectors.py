@@ -16,7 +16,7 @@ RESPONSE, NAK, MORE, UNSOLICITED = 0x01, 0x02, 0x04, 0x08
 TYPES = {"Hello": 1, "GetStatus": 2, "StartWalking": 3, "StopWalking": 4, "ReadTable": 5, "WriteTableBegin": 6,
          "WriteTableChunk": 7, "WriteTableCommit": 8, "SetGamma": 9, "SetEpsilon": 10, "SetAlpha": 11,
          "ReadCounter": 12, "ResetCounter": 13, "SetTelemetry": 14, "Telemetry": 15, "RemoteStep": 16,
-         "SetAlgorithm": 17, "ResetLearning": 18, "SaveToEeprom": 19}
+         "SetAlgorithm": 17, "ResetLearning": 18, "SaveToEeprom": 19, "GetServoStatus": 22}
 
 
 def crc16(data: bytes) -> int:
@@ -104,6 +104,32 @@ vector("telemetry", "Telemetry", 200, UNSOLICITED, struct.pack("<IHBHhi", 1000, 
 vector("nak_out_of_order", "WriteTableChunk", 13, RESPONSE | NAK, struct.pack("<BH", 6, 60), code=6, detail=60)
 vector("nak_out_of_range", "SetGamma", 15, RESPONSE | NAK, struct.pack("<BH", 3, 1), code=3, detail=1)
 vector("nak_busy", "RemoteStep", 19, RESPONSE | NAK, struct.pack("<BH", 4, 0), code=4, detail=0)
+
+# The laboratory crawler (Hello revision 2, docs/protocol.md "Robot kind" and "Servo status").
+vector("getServoStatus_command", "GetServoStatus", 21, 0, b"")
+lab_hello = bytes([1, 0, 3, 1, 5, 5]) + struct.pack("<H", 0x5F) + bytes([128, 1, 1, 1, 0]) + bytes([1])
+vector("hello_reply_lab", "Hello", 1, RESPONSE, lab_hello,
+       protocol=1, fw_major=0, fw_minor=3, fw_patch=1, rows=5, cols=5, caps=0x5F, max_payload=128, reward_enc=1,
+       value_enc=1, param_enc=1, robot_kind=1)
+
+
+def reading(servo_id, error, flags, position, load, decivolts, celsius):
+    return struct.pack("<BBBHhBB", servo_id, error, flags, position, load, decivolts, celsius)
+
+
+# Arm at rest holding 30.0 % counter-clockwise; hand moving, overloaded, pushing 100 % clockwise.
+readings = reading(1, 0x00, 0x03, 512, 300, 111, 31) + reading(2, 0x20, 0x07, 1023, -1023, 108, 45)
+servo_header = struct.pack("<BBHHHBBB", 1, 2, 3, 4, 5, 2, 2, 0x20)
+vector("servo_status_reply", "GetServoStatus", 21, RESPONSE, servo_header + readings,
+       layout=1, count=2, faults=3, timeouts=4, retries=5, last_fault=2, last_fault_servo=2, last_fault_error=32,
+       readings=readings.hex())
+fault_header = struct.pack("<BBHHHBBB", 1, 2, 1, 0, 0, 1, 1, 0)
+vector("servo_fault_report", "GetServoStatus", 7, UNSOLICITED, fault_header + readings,
+       layout=1, count=2, faults=1, timeouts=0, retries=0, last_fault=1, last_fault_servo=1, last_fault_error=0,
+       readings=readings.hex())
+vector("nak_servo_status_unsupported", "GetServoStatus", 21, RESPONSE | NAK, struct.pack("<BH", 9, 0), code=9,
+       detail=0)
+vector("nak_servo_fault", "RemoteStep", 19, RESPONSE | NAK, struct.pack("<BH", 11, 0x0202), code=11, detail=0x0202)
 
 print("# SPDX-License-Identifier: MIT")
 print("# Robot link test vectors (docs/protocol.md), written by make_vectors.py; do not edit by hand.")

@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// The prototype's joints: two hobby servos on Timer1's PWM outputs. A servo
+// says nothing back, so a move is given the time a servo needs (kMoveMs).
+#include "firmware/app/move_progress.h"
+
+namespace crawlerlab {
+namespace firmware {
+
+class PwmJoints {
+public:
+    PwmJoints() : startMs_(0), moving_(false) {}
+
+    void begin(uint16_t cell, uint32_t now);
+    void start(uint16_t cell, uint32_t now);
+    MoveProgress poll(uint32_t now);
+    bool ready() const { return true; }
+
+    /** The servo pulse widths of a grid cell (docs/hardware.md, "Servo mapping"). */
+    static uint16_t armPulse(uint16_t cell);
+    static uint16_t handPulse(uint16_t cell);
+
+private:
+    static void set(uint16_t cell);
+    uint32_t startMs_;
+    bool moving_;
+};
+
+}  // namespace firmware
+}  // namespace crawlerlab
