@@ -34,9 +34,10 @@ struct Setting {
 const Setting kSettings[] = {
     {ax12::StatusReturnLevel, 1, {1, 0, 0, 0}},  // answer PING and READ only: a WRITE costs no bus time back
     {ax12::ReturnDelayTime, 1, {kServoReturnDelay, 0, 0, 0}},
-    // Compliance margins as from the factory (1), slopes 8 instead of 32: the servo keeps full torque closer to
-    // its goal, so a move settles in a few milliseconds instead of tens (a light crawler, no need to be soft).
-    {ax12::CwComplianceMargin, 4, {1, 1, 8, 8}},
+    // Compliance margins as from the factory (1), slopes 4 instead of 32: inside its slope the servo's torque falls
+    // off with the distance to the goal, so a slope of 32 units makes the last 10 degrees of every move a slow
+    // creep of some 25 ms, 4 units about 7 ms (the crawler is light, and a stiff joint is what it needs).
+    {ax12::CwComplianceMargin, 4, {1, 1, 4, 4}},
     {ax12::MovingSpeed, 2, {0, 0}},        // 0: as fast as the servo can
     {ax12::TorqueLimit, 2, {0xFF, 0x03}},  // 1023, which also undoes an alarm shutdown's 0
     {ax12::TorqueEnable, 1, {1, 0, 0, 0}},
@@ -66,7 +67,7 @@ ServoJoints::ServoJoints()
       faults_(0) {
     for (uint8_t k = 0; k < kServos; ++k) {
         goal_[k] = position_[k] = goalRead_[k] = progressPosition_[k] = 0;
-        moving_[k] = fresh_[k] = false;
+        moving_[k] = fresh_[k] = stopped_[k] = false;
         progressMs_[k] = 0;
         const proto::ServoReading r = {kIds[k], 0, 0, 0, 0, 0, 0};
         proto::writeServoReading(readings_ + k * proto::kServoReadingSize, r);
@@ -168,7 +169,9 @@ MoveProgress ServoJoints::fault(uint8_t kind, uint8_t k, uint8_t error, uint32_t
 }
 
 bool ServoJoints::arrived(uint8_t k) const {
-    return fresh_[k] && !moving_[k] && goalRead_[k] == goal_[k] &&
+    // Stopped: MOVING = 0, or no speed at all. A loaded AX-12 stops a unit or two short of its goal, inside its
+    // compliance slope where its torque no longer beats the load, and keeps MOVING = 1 there.
+    return fresh_[k] && (!moving_[k] || stopped_[k]) && goalRead_[k] == goal_[k] &&
            distance(position_[k], goal_[k]) <= kServoGoalTolerance;
 }
 
@@ -179,6 +182,7 @@ bool ServoJoints::takeReading(uint8_t k, uint32_t) {
     goalRead_[k] = dxl::word(a);
     const uint16_t torqueLimit = dxl::word(a + 4);
     position_[k] = dxl::word(a + 6);
+    stopped_[k] = (dxl::word(a + 8) & 0x3FF) == 0;
     moving_[k] = a[16] != 0;
     fresh_[k] = true;
     const proto::ServoReading r = {

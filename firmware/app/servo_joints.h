@@ -6,7 +6,7 @@
 // hand ID 2). A move sends both goal positions in one SYNC_WRITE, so both
 // servos start together, then reads both servos every few milliseconds until
 // each reports MOVING = 0 at its goal: the move takes as long as the servos
-// need, not a fixed time. A servo that does not answer, reports an error bit
+// need, not a fixed time (stopped: MOVING = 0 or Present Speed 0). A servo that does not answer, reports an error bit
 // or stops short of its goal ends the move as a fault; the joints then wait
 // for both servos to answer a PING, configure them again (which also restores
 // the torque an alarm shutdown took) and move back to the last cell reached.
@@ -25,7 +25,7 @@ const uint16_t kServoStallMs = 200;
 const uint8_t kServoProgressUnits = 2;
 /** A move that lasts longer has failed, whatever the servos say. */
 const uint16_t kServoMoveTimeoutMs = 1500;
-/** Arrived: within this many position units (0.29 degrees each) of the goal and MOVING = 0. */
+/** Arrived: within this many position units (0.29 degrees each) of the goal and stopped. */
 const uint8_t kServoGoalTolerance = 4;
 /** After a fault, the servos are asked again this often until both answer. */
 const uint16_t kServoRecoverMs = 100;
@@ -80,7 +80,8 @@ private:
     uint16_t position_[kServos];
     uint16_t goalRead_[kServos];
     bool moving_[kServos];
-    bool fresh_[kServos];  ///< read since the move started
+    bool stopped_[kServos];  ///< Present Speed 0
+    bool fresh_[kServos];    ///< read since the move started
     uint16_t progressPosition_[kServos];
     uint32_t progressMs_[kServos];
     uint8_t readings_[kServos * core::protocol::kServoReadingSize];

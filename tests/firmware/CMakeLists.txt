@@ -8,6 +8,11 @@ crawlerlab_add_test(firmware_logic_test
   SOURCES compact_learning_test.cpp firmware_logic_test.cpp
   LIBS crawlerlab_firmware_host)
 
+# The lab board's logic on the fake HAL with two simulated AX-12s on its bus.
+crawlerlab_add_test(lab_firmware_test
+  SOURCES lab_firmware_test.cpp ax12_servo_test.cpp
+  LIBS crawlerlab_firmware_lab_host crawlerlab_ax12_sim)
+
 # The real ELF in simavr: the protocol vectors, learning to crawl, the invert switch, garbage, the sweep's cycles.
 crawlerlab_add_test(firmware_sim_test
   SOURCES firmware_sim_test.cpp
@@ -16,3 +21,11 @@ target_compile_definitions(firmware_sim_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_10X10_ELF="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
   CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
 add_dependencies(firmware_sim_test crawlerlab-vcrawler)
+
+# The lab image in simavr on the virtual lab crawler (two simulated AX-12s on USART1).
+crawlerlab_add_test(lab_sim_test
+  SOURCES lab_sim_test.cpp
+  LIBS crawlerlab_vcrawler)
+target_compile_definitions(lab_sim_test PRIVATE
+  CRAWLERLAB_FIRMWARE_LAB_ELF="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
+  CRAWLERLAB_FIRMWARE_LAB_10X10_ELF="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")

@@ -16,7 +16,7 @@ namespace proto = crawlerlab::core::protocol;
 
 struct Reply {
     proto::Message message;
-    std::vector<uint8_t> data;  ///< a chunk's element bytes
+    std::vector<uint8_t> data;  ///< a chunk's element bytes, a servo status's readings
 };
 
 inline std::vector<uint8_t> encode(const proto::Message& m) {
@@ -40,6 +40,12 @@ public:
                 const proto::TableChunk& c = r.message.chunk;
                 r.data.assign(c.data, c.data + c.count * proto::tableElementSize(c.table));
                 r.message.chunk.data = nullptr;
+            }
+            if (r.message.type == proto::MessageType::GetServoStatus && !r.message.isNak() &&
+                (r.message.isResponse() || (r.message.flags & proto::FlagUnsolicited))) {
+                const proto::ServoStatusInfo& v = r.message.servos;
+                r.data.assign(v.readings, v.readings + v.count * proto::kServoReadingSize);
+                r.message.servos.readings = nullptr;  // it pointed into the decoder's buffer; use data
             }
             out.push_back(r);
         }
