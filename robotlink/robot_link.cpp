@@ -9,12 +9,12 @@ namespace crawlerlab::robot {
 namespace {
 const char* const kErrorNames[] = {"?",          "UnknownType", "BadLength",  "OutOfRange",       "Busy",
                                    "NoTransfer", "OutOfOrder",  "Incomplete", "ChecksumMismatch", "Unsupported",
-                                   "BadVersion"};
+                                   "BadVersion", "ServoFault"};
 const size_t kFrameWire = 8;  // delimiters, COBS code, header, length, CRC (docs/protocol.md, "Link budget")
 }  // namespace
 
 std::string errorName(uint8_t code) {
-    return code <= 10 ? kErrorNames[code] : "error " + std::to_string(code);
+    return code <= proto::kLastErrorCode ? kErrorNames[code] : "error " + std::to_string(code);
 }
 
 RobotLink::RobotLink(RobotTransport& transport, LinkOptions options)
@@ -33,6 +33,12 @@ void RobotLink::onTelemetry(const proto::Message& m) {
     if (telemetry_.size() > 1000) telemetry_.pop_front();  // nobody reads them: keep the newest
 }
 
+void RobotLink::onServoFault(const proto::Message& m) {
+    ++stats_.servoFaults;
+    servoFaults_.push_back(servoStatusFrom(m.servos));  // its readings are still in the decoder's buffer
+    if (servoFaults_.size() > 100) servoFaults_.pop_front();
+}
+
 bool RobotLink::receive(double deadline, const std::function<bool(const proto::Message&)>& accept) {
     for (;;) {
         while (pendingAt_ < pending_.size()) {
@@ -46,6 +52,10 @@ bool RobotLink::receive(double deadline, const std::function<bool(const proto::M
             if (m.type == proto::MessageType::Telemetry && (m.flags & proto::FlagUnsolicited)) {
                 onTelemetry(m);
                 if (stopOnTelemetry_) return true;
+                continue;
+            }
+            if (m.type == proto::MessageType::GetServoStatus && (m.flags & proto::FlagUnsolicited)) {
+                onServoFault(m);
                 continue;
             }
             // The chunk's data lives in the decoder's buffer: `accept` must use it before the next push.
@@ -89,6 +99,11 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
         const proto::Message& r = outcome.message;
         if (!r.isNak()) return outcome;
         ++stats_.naks;
+        if (r.error.code == static_cast<uint8_t>(proto::ErrorCode::ServoFault))
+            throw LinkError(LinkError::Kind::Nak,
+                            "servo fault: " + describeServoFault(static_cast<uint8_t>(r.error.detail >> 8),
+                                                                 static_cast<uint8_t>(r.error.detail & 0xFF)),
+                            r.error.code, r.error.detail);
         if (r.error.code != static_cast<uint8_t>(proto::ErrorCode::Busy))
             throw LinkError(LinkError::Kind::Nak, "the robot refused: " + errorName(r.error.code), r.error.code,
                             r.error.detail);
@@ -99,7 +114,7 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
 }
 
 proto::HelloInfo RobotLink::hello() {
-    const Outcome o = transact(proto::makeCommand(proto::MessageType::Hello, nextSeq()), 13);
+    const Outcome o = transact(proto::makeCommand(proto::MessageType::Hello, nextSeq()), 14);
     hello_ = o.message.hello;
     if (hello_.protocolVersion != proto::kProtocolVersion)
         throw LinkError(LinkError::Kind::Protocol,
@@ -160,6 +175,20 @@ bool RobotLink::nextTelemetry(proto::StepReport& report, int timeoutMs) {
     if (telemetry_.empty()) return false;
     report = telemetry_.front();
     telemetry_.pop_front();
+    return true;
+}
+
+ServoStatus RobotLink::servoStatus() {
+    const Outcome o = transact(proto::makeCommand(proto::MessageType::GetServoStatus, nextSeq()),
+                               11 + proto::kMaxServos * proto::kServoReadingSize);
+    // The readings point into the decoder's buffer, which nothing has overwritten since the answer.
+    return servoStatusFrom(o.message.servos);
+}
+
+bool RobotLink::nextServoFault(ServoStatus& report) {
+    if (servoFaults_.empty()) return false;
+    report = servoFaults_.front();
+    servoFaults_.pop_front();
     return true;
 }
 

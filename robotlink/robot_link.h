@@ -16,6 +16,7 @@
 
 #include "core/protocol/frame_decoder.h"
 #include "core/protocol/table_transfer.h"
+#include "robotlink/servo_status.h"
 
 namespace crawlerlab::robot {
 
@@ -50,6 +51,7 @@ struct LinkStats {
     uint64_t naks = 0;
     uint64_t telemetry = 0;      ///< telemetry frames received
     uint64_t telemetryLost = 0;  ///< gaps in the telemetry's own sequence numbers
+    uint64_t servoFaults = 0;    ///< the lab robot's fault reports received
     uint64_t bytesSent = 0, bytesReceived = 0;
     double seconds = 0;  ///< since the link was made
     double bytesPerSecond() const { return seconds > 0 ? (bytesSent + bytesReceived) / seconds : 0; }
@@ -98,6 +100,11 @@ public:
     /** The next telemetry frame within `timeoutMs`; false if none came. */
     bool nextTelemetry(proto::StepReport& report, int timeoutMs);
 
+    /** The lab robot's servos (GetServoStatus); the prototype refuses it (a NAK Unsupported, as a LinkError). */
+    ServoStatus servoStatus();
+    /** A fault report the robot sent on its own (with telemetry on) since the last call; false if none. */
+    bool nextServoFault(ServoStatus& report);
+
     LinkStats stats() const;
 
 private:
@@ -110,6 +117,7 @@ private:
     /** Receives until `accept` takes a frame or `deadline`; false on timeout. Throws when the port is gone. */
     bool receive(double deadline, const std::function<bool(const proto::Message&)>& accept);
     void onTelemetry(const proto::Message& m);
+    void onServoFault(const proto::Message& m);
     uint8_t nextSeq() { return seq_++; }
     void adapt(int attempts);
 
@@ -122,6 +130,7 @@ private:
     std::vector<uint8_t> pending_;  ///< bytes read but not yet decoded (after the frame a wait was waiting for)
     size_t pendingAt_ = 0;
     std::deque<proto::StepReport> telemetry_;
+    std::deque<ServoStatus> servoFaults_;
     int lastTelemetrySeq_ = -1;
     bool stopOnTelemetry_ = false;  ///< receive() returns at a telemetry frame (nextTelemetry)
     int cleanTransfers_ = 0;

@@ -41,7 +41,7 @@ const Command kCommands[] = {
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"
                        "COMMAND: hello, status, start, stop, get [--out FILE], put FILE,\n"
                        "set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-                       "monitor [--seconds N]"),
+                       "monitor [--seconds N], servos"),
      Application::Core, robotCommand},
 };
 

@@ -8,10 +8,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 #include <cmath>
 
 #include "arguments.h"
 #include "commands.h"
+#include "robot_servos.h"
 #include "robotlink/robot_link.h"
 #include "robotlink/serial_transport.h"
 #include "sdk/atomic_save.h"
@@ -27,7 +29,7 @@ using robot::RobotLink;
 const char* const kRobotUsage =
     "robot --port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND, COMMAND one of hello, status, start,\n"
     "stop, get [--out FILE], put FILE, set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-    "monitor [--seconds N]";
+    "monitor [--seconds N], servos";
 
 QJsonObject statsJson(const robot::LinkStats& s) {
     return {{"frames_good", double(s.framesGood)},
@@ -140,8 +142,10 @@ int run(RobotLink& link, const Arguments& a) {
                 {"rows", h.rows},
                 {"cols", h.cols},
                 {"capabilities", h.capabilities},
-                {"max_payload", h.maxPayload}},
-               QString("robot: protocol %1, firmware %2.%3.%4, grid %5x%6, capabilities 0x%7, max payload %8\n")
+                {"max_payload", h.maxPayload},
+                {"robot_kind", QString::fromStdString(robot::robotKindName(h.robotKind))}},
+               QString("robot: protocol %1, firmware %2.%3.%4, grid %5x%6, capabilities 0x%7, max payload %8, "
+                       "kind %9\n")
                    .arg(h.protocolVersion)
                    .arg(h.firmwareMajor)
                    .arg(h.firmwareMinor)
@@ -149,7 +153,8 @@ int run(RobotLink& link, const Arguments& a) {
                    .arg(h.rows)
                    .arg(h.cols)
                    .arg(h.capabilities, 4, 16, QChar('0'))
-                   .arg(h.maxPayload),
+                   .arg(h.maxPayload)
+                   .arg(QString::fromStdString(robot::robotKindName(h.robotKind))),
                link);
     } else if (command == "status" || command == "set") {
         if (command == "set") {
@@ -220,6 +225,14 @@ int run(RobotLink& link, const Arguments& a) {
             link.writeTable(proto::TableId::Values,
                             tableFromJson(o["values"].toArray(), proto::TableId::Values, states));
         report(json, {{"ok", true}}, "put: ok\n", link);
+    } else if (command == "servos") {
+        if (!(h.capabilities & proto::CapServoBus))
+            throw LinkError(LinkError::Kind::Nak,
+                            "servos: this robot (" + robot::robotKindName(h.robotKind) +
+                                ") has no servo bus: its hobby servos say nothing back",
+                            static_cast<uint8_t>(proto::ErrorCode::Unsupported));
+        const robot::ServoStatus s = link.servoStatus();
+        report(json, servosJson(s), servosText(s), link);
     } else if (command == "monitor") {
         const double seconds = a.number("seconds", 10, 0, 1e6);
         link.setTelemetry(true);
@@ -227,8 +240,15 @@ int run(RobotLink& link, const Arguments& a) {
         clock.start();
         proto::StepReport s;
         while (clock.elapsed() < seconds * 1000) {
-            if (!link.nextTelemetry(s, static_cast<int>(std::max<qint64>(1, seconds * 1000 - clock.elapsed()))))
-                continue;
+            // A lab robot's fault reports come while it makes no steps: wait in short slices to print them.
+            const bool step = link.nextTelemetry(
+                s, static_cast<int>(std::clamp<qint64>(seconds * 1000 - clock.elapsed(), 1, 200)));
+            for (robot::ServoStatus fault; link.nextServoFault(fault);)
+                out(json ? QString::fromUtf8(QJsonDocument(QJsonObject{{"servo_fault", servosJson(fault)}})
+                                                 .toJson(QJsonDocument::Compact)) +
+                               "\n"
+                         : servoFaultLine(fault));
+            if (!step) continue;
             out(json ? QString::fromUtf8(QJsonDocument(QJsonObject{{"step", double(s.step)},
                                                                    {"state", s.state},
                                                                    {"action", s.action},

@@ -11,37 +11,14 @@
 #include <cstdio>
 
 #include "firmware/sim/virtual_crawler.h"
+#include "tests/robot/sim_transport.h"
 
 namespace crawlerlab::robot {
 namespace {
 
 using firmware::VirtualCrawler;
 
-class SimTransport : public RobotTransport {
-public:
-    explicit SimTransport(VirtualCrawler& crawler) : crawler_(crawler) {}
-    bool write(const uint8_t* data, size_t length) override {
-        crawler_.send(data, length);
-        return alive;
-    }
-    bool read(std::vector<uint8_t>& out, int timeoutMs) override {
-        const double until = crawler_.seconds() + timeoutMs / 1000.0;
-        while (alive && crawler_.seconds() < until) {
-            if (!crawler_.run(0.001)) return false;
-            const std::vector<uint8_t> bytes = crawler_.receive();
-            if (!bytes.empty()) {
-                out.insert(out.end(), bytes.begin(), bytes.end());
-                return true;
-            }
-        }
-        return alive;
-    }
-    double nowMs() const override { return crawler_.seconds() * 1000.0; }
-    bool alive = true;
-
-private:
-    VirtualCrawler& crawler_;
-};
+using crawlerlab::robot::testing::SimTransport;
 
 struct Robot {
     explicit Robot(double drop = 0, double corrupt = 0) {
