@@ -36,14 +36,11 @@ void PwmJoints::begin(uint16_t cell, uint32_t) {
 
 void PwmJoints::start(uint16_t cell, uint32_t now) {
     startMs_ = now;
-    moving_ = true;
     set(cell);
 }
 
 MoveProgress PwmJoints::poll(uint32_t now) {
-    if (!moving_ || now - startMs_ < kMoveMs) return MoveProgress::Moving;
-    moving_ = false;
-    return MoveProgress::Done;
+    return now - startMs_ < kMoveMs ? MoveProgress::Moving : MoveProgress::Done;
 }
 
 }  // namespace firmware

@@ -4,6 +4,8 @@
 
 // The prototype's joints: two hobby servos on Timer1's PWM outputs. A servo
 // says nothing back, so a move is given the time a servo needs (kMoveMs).
+// poll() says Done from then on until the next start: the robot only asks while a move is under way (every
+// byte of SRAM counts on the 10x10 prototype).
 #include "firmware/app/move_progress.h"
 
 namespace crawlerlab {
@@ -11,7 +13,7 @@ namespace firmware {
 
 class PwmJoints {
 public:
-    PwmJoints() : startMs_(0), moving_(false) {}
+    PwmJoints() : startMs_(0) {}
 
     void begin(uint16_t cell, uint32_t now);
     void start(uint16_t cell, uint32_t now);
@@ -25,7 +27,6 @@ public:
 private:
     static void set(uint16_t cell);
     uint32_t startMs_;
-    bool moving_;
 };
 
 }  // namespace firmware

@@ -28,8 +28,10 @@ Robot::Robot()
       moving_(false),
       remoteMove_(false),
       telemetry_(false),
+#if CRAWLER_LAB_BOARD
       exploreNext_(false),
       faultSeq_(0),
+#endif
       moveStartTicks_(0),
       counterBase_(0),
       steps_(0),
@@ -61,16 +63,21 @@ bool Robot::poll() {
             busy = true;
         }
     } else if (walking_ && joints_.ready()) {
-        startMove(exploreNext_ ? explore() : learner_.act(state_, rng_));  // lines 5-10 of Algorithm 1
+        startMove(nextAction());  // lines 5-10 of Algorithm 1
         busy = true;
     }
     return busy;
 }
 
-int Robot::explore() {
-    // A uniformly random available action, as an exploration step of epsilon-greedy would take.
-    exploreNext_ = false;
-    return rng_.pickAction(core::compactAvailable(kGrid, state_));
+int Robot::nextAction() {
+#if CRAWLER_LAB_BOARD
+    if (exploreNext_) {
+        // After a fault a uniformly random available action, as an exploration step of epsilon-greedy would take.
+        exploreNext_ = false;
+        return rng_.pickAction(core::compactAvailable(kGrid, state_));
+    }
+#endif
+    return learner_.act(state_, rng_);
 }
 
 void Robot::startMove(int action) {

@@ -44,7 +44,7 @@ private:
     void startMove(int action);
     void finishMove(uint32_t now);
     void onFault();
-    int explore();
+    int nextAction();
 
     // The link (robot_link.cpp).
     bool pollLink();
@@ -65,8 +65,10 @@ private:
     uint16_t moveNext_;
     uint8_t moveAction_;
     bool walking_, moving_, remoteMove_, telemetry_;
+#if CRAWLER_LAB_BOARD
     bool exploreNext_;  ///< the move after a fault is a random one: a move that always stalls must not trap it
     uint8_t faultSeq_;  ///< the robot's count of fault reports, their sequence number
+#endif
     int32_t moveStartTicks_;
     int32_t counterBase_;
     uint32_t steps_;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "firmware/app/lab_joint_map.h"
 #include "firmware/sim/lab_servo_bus.h"
@@ -82,6 +83,8 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     firmware.frequency = kClock;
     avr_load_firmware(avr_, &firmware);
     avr_->frequency = kClock;
+    flashBytes_ = firmware.flashsize;
+    paintStack(firmware);
     // simavr's default sleep callback usleep()s through the firmware's idle time; simulated time should jump
     // instead (main.cpp throttles to the wall clock itself).
     avr_->sleep = [](avr_t*, avr_cycle_count_t) {};
@@ -123,6 +126,21 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
 
     avr_cycle_timer_register(avr_, kModelPeriod, onModelTick, this);
     return true;
+}
+
+void VirtualCrawler::paintStack(const elf_firmware_t& firmware) {
+    // Everything between the end of .bss and RAMEND is the stack's (the firmware allocates nothing): paint it
+    // before the first instruction, and the deepest byte the stack has overwritten shows its high-water mark.
+    for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
+        if (std::strcmp(firmware.symbol[i]->symbol, "__bss_end") == 0) stackFloor_ = firmware.symbol[i]->addr & 0xFFFF;
+    for (uint32_t a = stackFloor_; stackFloor_ != 0 && a <= avr_->ramend; ++a) avr_->data[a] = kStackPaint;
+}
+
+int VirtualCrawler::stackHeadroom() const {
+    if (stackFloor_ == 0) return -1;
+    int free = 0;
+    while (stackFloor_ + free <= avr_->ramend && avr_->data[stackFloor_ + free] == kStackPaint) ++free;
+    return free;
 }
 
 bool VirtualCrawler::run(double seconds) {

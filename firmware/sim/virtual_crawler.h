@@ -28,6 +28,7 @@
 
 struct avr_t;
 struct avr_irq_t;
+struct elf_firmware_t;
 
 namespace crawlerlab {
 namespace firmware {
@@ -89,6 +90,13 @@ public:
     double armPulseUs() const { return armTarget_; }
     double handPulseUs() const { return handTarget_; }
     const MarkStats& marks() const { return marks_; }
+    /**
+     * Bytes of SRAM between the end of .bss and the deepest the stack has reached so far (its high-water mark,
+     * from the SRAM painted at power-on); -1 when the ELF has no __bss_end symbol.
+     */
+    int stackHeadroom() const;
+    /** The image's flash bytes (.text and .data), as simavr loaded them. */
+    uint32_t flashBytes() const { return flashBytes_; }
     void resetMarks() { marks_ = MarkStats(); }
 
 private:
@@ -99,6 +107,7 @@ private:
     static void onMarkPin(avr_irq_t* irq, uint32_t value, void* self);
 
     void updateModel();
+    void paintStack(const elf_firmware_t& firmware);
     /** The joints' positions as fractions of their grid range (0 the first row or column, 1 the last). */
     void jointFractions(double& arm, double& hand);
     double readPulseUs(int channel) const;
@@ -124,6 +133,9 @@ private:
     uint64_t markStart_ = 0;
     bool markHigh_ = false;
     MarkStats marks_;
+    static const uint8_t kStackPaint = 0xA5;
+    uint16_t stackFloor_ = 0;
+    uint32_t flashBytes_ = 0;
 };
 
 }  // namespace firmware

@@ -21,6 +21,9 @@ link_libraries(crawlerlab_warnings)
 add_subdirectory(${root}/core ${CMAKE_CURRENT_BINARY_DIR}/core)
 # avr-g++ takes gnu++14 (its newest complete standard) for inline assembly.
 set_target_properties(crawlerlab_core PROPERTIES CXX_EXTENSIONS ON)
+# avr-gcc turns switches into lookup tables (CSWTCH) that it copies into SRAM at start-up: 48 bytes of the codec's
+# payload kinds and sizes that the 10x10 prototype's stack needs more. Plain compare chains cost a little flash.
+target_compile_options(crawlerlab_core PRIVATE -fno-tree-switch-conversion)
 # The sweep runs after every move: -O2 for the learners (inlined 16x16 products, fewer spills) costs a little flash.
 set_source_files_properties(${root}/core/compact_learning.cpp TARGET_DIRECTORY crawlerlab_core
                             PROPERTIES COMPILE_OPTIONS -O2)

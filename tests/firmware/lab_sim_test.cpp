@@ -234,4 +234,46 @@ TEST(VirtualLabCrawler, AStalledServoIsReportedItsMovesAreNotLearnedAndTheRobotR
     EXPECT_EQ(crawler.servoBus()->servo(0).word(crawlerlab::core::ax12::TorqueLimit), 1023) << "torque given back";
 }
 
+TEST(VirtualLabCrawler, EveryImageFitsItsMcuWithStackToSpare) {
+    struct Image {
+        const char* name;
+        const char* elf;
+        VirtualRobot robot;
+        int rows;
+        uint32_t flash, sram;  // the MCU's
+    };
+    const Image images[] = {
+        {"prototype 5x5", CRAWLERLAB_FIRMWARE_ELF, VirtualRobot::Prototype, 5, 32768, 2048},
+        {"prototype 10x10", CRAWLERLAB_FIRMWARE_10X10_ELF, VirtualRobot::Prototype, 10, 32768, 2048},
+        {"lab 5x5", CRAWLERLAB_FIRMWARE_LAB_ELF, VirtualRobot::Lab, 5, 65536, 4096},
+        {"lab 10x10", CRAWLERLAB_FIRMWARE_LAB_10X10_ELF, VirtualRobot::Lab, 10, 65536, 4096},
+    };
+    for (const Image& image : images) {
+        VirtualCrawler crawler;
+        VirtualCrawlerOptions o = labOptions(true);
+        o.robot = image.robot;
+        o.elf = image.elf;
+        o.rows = o.cols = image.rows;
+        std::string error;
+        ASSERT_TRUE(crawler.start(o, error)) << error;
+        ASSERT_TRUE(crawler.run(10));
+        // The deepest call chains: a whole table read in chunks, the status replies.
+        firmware_test::ReplyDecoder host;
+        const uint16_t rewards = static_cast<uint16_t>(image.rows * image.rows * 4);
+        exchange(crawler, host, proto::makeReadTable(nextSeq(), proto::TableId::Rewards, 0, rewards));
+        exchange(crawler, host, proto::makeCommand(proto::MessageType::GetServoStatus, nextSeq()));
+        exchange(crawler, host, proto::makeCommand(proto::MessageType::GetStatus, nextSeq()));
+        ASSERT_TRUE(crawler.run(5));
+        const auto& m = crawler.marks();
+        ASSERT_GT(m.count, 20u);
+        std::printf("%s: flash %u B of %u; stack headroom %d B (its high-water mark after 15 s); sweep cycles min "
+                    "%llu mean %.0f max %llu\n",
+                    image.name, crawler.flashBytes(), image.flash, crawler.stackHeadroom(),
+                    (unsigned long long)m.min, double(m.total) / m.count, (unsigned long long)m.max);
+        EXPECT_LE(crawler.flashBytes(), image.flash) << image.name;
+        EXPECT_GE(crawler.stackHeadroom(), 64) << image.name;
+        EXPECT_LT(crawler.stackHeadroom(), int(image.sram)) << image.name << ": the paint was read";
+    }
+}
+
 }  // namespace
