@@ -3,6 +3,7 @@
 #   world_file_fuzzer    parseWorld() on arbitrary bytes, as loadWorld() parses a file's contents
 #   session_file_fuzzer  parseSession() on arbitrary bytes, as the GUI's File > Open session does
 #   protocol_fuzzer      arbitrary bytes through both ends of the robot link's codec (core/protocol)
+#   dynamixel_fuzzer     arbitrary bytes on the AX-12 bus through the Protocol 1.0 parser (core/dynamixel)
 # Everything here, core/ included, is compiled with coverage instrumentation, AddressSanitizer and
 # UndefinedBehaviorSanitizer; any sanitizer report aborts, so libFuzzer counts it as a crash. Qt itself is
 # Debian's gcc-built library and is not instrumented.
@@ -37,6 +38,7 @@ crawlerlab_add_fuzzer(world_file_fuzzer crawlerlab_sdk)
 crawlerlab_add_fuzzer(session_file_fuzzer crawlerlab_session_file)
 crawlerlab_add_fuzzer(protocol_fuzzer crawlerlab_core)
 target_sources(protocol_fuzzer PRIVATE protocol_fuzz_checks.cpp protocol_fuzz_checks.h)
+crawlerlab_add_fuzzer(dynamixel_fuzzer crawlerlab_core)
 
 # Writes the protocol seed corpus (fuzz/corpus/protocol): a valid frame of every message type and direction
 # and a few damaged ones. Run again after a protocol change: build-fuzz/bin/protocol_seeds fuzz/corpus/protocol

@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// The three fuzz targets as plain functions: libFuzzer calls them through
+// The four fuzz targets as plain functions: libFuzzer calls them through
 // LLVMFuzzerTestOneInput, the GoogleTest suite (tests/fuzz) over the seed
 // corpora and the regression inputs. A failed check prints what and aborts.
 #include <cstddef>
@@ -13,6 +13,7 @@ namespace crawlerlab::fuzz {
 void worldFileOneInput(const uint8_t* data, size_t size);
 void sessionFileOneInput(const uint8_t* data, size_t size);
 void protocolOneInput(const uint8_t* data, size_t size);
+void dynamixelOneInput(const uint8_t* data, size_t size);
 
 }  // namespace crawlerlab::fuzz
 

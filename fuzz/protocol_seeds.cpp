@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
     bool ok = true;
     // Every command, with a valid payload where it has one.
     for (uint8_t t = 1; t <= proto::kLastMessageType; ++t) {
+        if (!proto::isKnownMessageType(t)) continue;  // a number assigned to a message not implemented yet
         const MessageType type = static_cast<MessageType>(t);
         proto::Message m = proto::makeCommand(type, t);
         const uint8_t data[8] = {1, 2, 3, 4, 5, 6, 7, 8};
@@ -104,8 +105,17 @@ int main(int argc, char** argv) {
     ok &= write(dir, "nak-out-of-order",
                 encode(proto::makeNak(MessageType::WriteTableChunk, 9, proto::ErrorCode::OutOfOrder, 48)));
     ok &= write(dir, "nak-bad-version", encode(proto::makeNak(MessageType::Hello, 1, proto::ErrorCode::BadVersion)));
-    const proto::HelloInfo hello = {1, 0, 3, 1, 5, 5, 0x1F, 64, 1, 1, 1};
+    const proto::HelloInfo hello = {1, 0, 3, 1, 5, 5, 0x1F, 64, 1, 1, 1, uint8_t(proto::RobotKind::Prototype)};
     ok &= write(dir, "reply-hello", encode(proto::makeHelloReply(1, hello)));
+    const proto::HelloInfo lab = {1, 0, 4, 0, 10, 10, 0x5F, 64, 1, 1, 1, uint8_t(proto::RobotKind::Lab)};
+    ok &= write(dir, "reply-hello-lab", encode(proto::makeHelloReply(1, lab)));
+    // The lab robot's two AX-12s, the second one silent after a stall.
+    uint8_t readings[2 * proto::kServoReadingSize];
+    proto::writeServoReading(readings, {1, 0, proto::ServoAnswering | proto::ServoTorqueOn, 512, -230, 121, 38});
+    proto::writeServoReading(readings + proto::kServoReadingSize, {2, 0x20, 0, 300, 1023, 119, 41});
+    const proto::ServoStatusInfo servos = {proto::kServoStatusLayout, 2, 3, 7, 12, 3, 2, 0x20, readings};
+    ok &= write(dir, "reply-servo-status", encode(proto::makeServoStatusReply(3, servos)));
+    ok &= write(dir, "servo-fault-report", encode(proto::makeServoFaultReport(4, servos)));
     const proto::StatusInfo status = {
         proto::ModeWalking | proto::ModeTelemetry, 1, 0x7333, 0x0CCD, 0x4000, -1234, 56789, 12};
     ok &= write(dir, "reply-status", encode(proto::makeStatusReply(2, status)));

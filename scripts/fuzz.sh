@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 seconds=${1:-30}
-read -r -a targets <<< "${FUZZ_TARGETS:-world_file session_file protocol}"
+read -r -a targets <<< "${FUZZ_TARGETS:-world_file session_file protocol dynamixel}"
 build_dir=${FUZZ_BUILD_DIR:-build-fuzz}
 
 launcher=()
@@ -32,7 +32,7 @@ status=0
 for t in "${targets[@]}"; do
   fuzzer="$build_dir/bin/${t}_fuzzer"
   if [ ! -x "$fuzzer" ]; then
-    echo "fuzz: unknown target '$t' (known: world_file session_file protocol)" >&2
+    echo "fuzz: unknown target '$t' (known: world_file session_file protocol dynamixel)" >&2
     exit 2
   fi
   work="$scratch/$t"

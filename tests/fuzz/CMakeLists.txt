@@ -10,5 +10,6 @@ crawlerlab_add_test(fuzz_regression_tests
     ${PROJECT_SOURCE_DIR}/fuzz/session_file_fuzzer.cpp
     ${PROJECT_SOURCE_DIR}/fuzz/protocol_fuzzer.cpp
     ${PROJECT_SOURCE_DIR}/fuzz/protocol_fuzz_checks.cpp
+    ${PROJECT_SOURCE_DIR}/fuzz/dynamixel_fuzzer.cpp
   LIBS crawlerlab_sdk crawlerlab_session_file crawlerlab_core Qt6::Core)
 target_compile_definitions(fuzz_regression_tests PRIVATE CRAWLERLAB_FUZZ_NO_ENTRY)

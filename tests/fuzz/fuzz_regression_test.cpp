@@ -59,6 +59,10 @@ TEST(FuzzRegressions, EveryProtocolInputPassesTheProtocolTargetsChecks) {
     EXPECT_GE(runInputs(QStringLiteral("protocol"), protocolOneInput), 50);
 }
 
+TEST(FuzzRegressions, EveryServoBusInputPassesTheDynamixelTargetsChecks) {
+    EXPECT_GE(runInputs(QStringLiteral("dynamixel"), dynamixelOneInput), 9);
+}
+
 // Found by the session fuzzer: worldToJson() converted a float reward to qint64 before checking its range.
 TEST(FuzzRegressions, ARewardBeyondTheInt64RangeSavesAndReloadsExactly) {
     QString error;
