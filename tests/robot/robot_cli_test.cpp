@@ -87,6 +87,51 @@ TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
     EXPECT_EQ(robot(port, {"set", "gamma", "2"}).exitCode, 2);
 }
 
+TEST(RobotCli, TheLabTwinAnswersAsTheLabRobotAndShowsItsServos) {
+    VirtualCrawler crawler({"--robot", "lab", "--speed", "max"});
+    ASSERT_TRUE(crawler.start());
+    const QString port = crawler.port;
+    CliResult r = robot(port, {"hello", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json()["robot_kind"].toString(), "lab");
+    EXPECT_EQ(r.json()["capabilities"].toInt() & 0x0040, 0x0040) << "the servo bus";
+    EXPECT_EQ(robot(port, {"start"}).exitCode, 0);
+    r = robot(port, {"monitor", "--seconds", "1.5"});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_GE(r.out.count("\nstep ") + (r.out.startsWith("step ") ? 1 : 0), 3) << r.out.toStdString();
+    EXPECT_EQ(robot(port, {"stop"}).exitCode, 0);
+    r = robot(port, {"get", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json()["rewards"].toArray().size(), 100);
+    r = robot(port, {"servos", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonArray servos = r.json()["servos"].toArray();
+    ASSERT_EQ(servos.size(), 2);
+    for (const QJsonValue& v : servos) {
+        const QJsonObject s = v.toObject();
+        EXPECT_TRUE(s["answering"].toBool());
+        // The AX-12's data: 9 to 12 V, 0 to 300 degrees; a servo that has just walked is above freezing.
+        EXPECT_GE(s["volts"].toDouble(), 9.0);
+        EXPECT_LE(s["volts"].toDouble(), 12.0);
+        EXPECT_GE(s["degrees"].toDouble(), 0.0);
+        EXPECT_LE(s["degrees"].toDouble(), 300.0);
+        EXPECT_GT(s["celsius"].toInt(), 0);
+    }
+    EXPECT_EQ(servos[0].toObject()["name"].toString(), "arm");
+    EXPECT_EQ(servos[1].toObject()["name"].toString(), "hand");
+    EXPECT_EQ(r.json()["faults"].toInt(), 0);
+    r = robot(port, {"servos"});
+    EXPECT_TRUE(r.out.contains("arm (ID 1)")) << r.out.toStdString();
+}
+
+TEST(RobotCli, ThePrototypeHasNoServosToShow) {
+    VirtualCrawler crawler({"--speed", "max"});
+    ASSERT_TRUE(crawler.start());
+    const CliResult r = robot(crawler.port, {"servos"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("no servo bus")) << r.err.toStdString();
+}
+
 TEST(RobotCli, OnANoisyRadioEveryCommandCompletesAndTheStatisticsShowTheLosses) {
     VirtualCrawler crawler({"--speed", "max", "--drop", "0.01", "--corrupt", "0.01", "--seed", "3"});
     ASSERT_TRUE(crawler.start());
