@@ -131,6 +131,7 @@ void RobotMonitor::connectTo(const QString& port, int baud) {
                     info_ = *hello;
                     stats_ = stats;
                     hasStatus_ = false;
+                    servoStatus_ = ServoStatus();
                     connected_ = true;
                     emit connectionChanged(true);
                     emit statsUpdated();
@@ -203,6 +204,17 @@ void RobotMonitor::refresh() {
             emit statusUpdated();
         });
     readCounter();
+    if (hasServoBus()) readServos();
+}
+
+void RobotMonitor::readServos() {
+    auto servos = std::make_shared<ServoStatus>();
+    post(
+        tr("Servo status"), [servos](RobotLink& l) { *servos = l.servoStatus(); },
+        [this, servos] {
+            servoStatus_ = *servos;
+            emit servosUpdated();
+        });
 }
 
 void RobotMonitor::downloadTables() {
@@ -283,13 +295,21 @@ void RobotMonitor::pollTelemetry() {
     constexpr int kWaitMs = 30;
     constexpr size_t kMaxPerPoll = 400;
     auto steps = std::make_shared<std::vector<proto::StepReport>>();
+    auto faults = std::make_shared<std::vector<ServoStatus>>();
     post(
         tr("Telemetry"),
-        [steps](RobotLink& l) {
+        [steps, faults](RobotLink& l) {
             proto::StepReport report;
             while (steps->size() < kMaxPerPoll && l.nextTelemetry(report, kWaitMs)) steps->push_back(report);
+            // The robot sends its fault reports between the steps' telemetry; the link keeps them apart.
+            for (ServoStatus fault; l.nextServoFault(fault);) faults->push_back(fault);
         },
-        [this, steps] {
+        [this, steps, faults] {
+            for (const ServoStatus& fault : *faults) {
+                servoStatus_ = fault;
+                emit servosUpdated();
+                emit servoFaultReported();
+            }
             if (steps->empty()) return;
             counter_ = steps->back().counter;
             status_.steps = steps->back().step + 1;  // the status line follows the robot between refreshes

@@ -51,8 +51,13 @@ public:
     void setAlgorithm(proto::Algorithm algorithm);
     /** Asks the robot to send (or stop sending) a telemetry frame after every step. */
     void setTelemetry(bool enabled);
-    /** Collects the telemetry frames that arrived; telemetryReceived() follows if there were any. */
+    /**
+     * Collects the telemetry frames that arrived; telemetryReceived() follows if there were any, and
+     * servoFaultReported() for each fault report of the lab robot among them.
+     */
     void pollTelemetry();
+    /** The lab robot's servos (GetServoStatus); servosUpdated() follows. refresh() asks too, on such a robot. */
+    void readServos();
 
     bool isConnected() const { return connected_; }
     /** Commands queued or running on the link's thread. */
@@ -63,6 +68,10 @@ public:
     int32_t counter() const { return counter_; }
     long long counterReads() const { return counterReads_; }
     const LinkStats& stats() const { return stats_; }
+    /** Whether the robot reports its servos (the lab robot's AX-12 bus: the Hello's CapServoBus). */
+    bool hasServoBus() const { return connected_ && (info_.capabilities & proto::CapServoBus) != 0; }
+    /** The servos as last read or reported; empty before the first read. */
+    const ServoStatus& servoStatus() const { return servoStatus_; }
     /** The last download: R in encoder counts (states*4) and V (states), empty before the first. */
     const std::vector<int16_t>& rewards() const { return rewards_; }
     const std::vector<double>& values() const { return values_; }
@@ -75,6 +84,9 @@ signals:
     void statsUpdated();
     /** The robot's steps since the last poll, oldest first. */
     void telemetryReceived(const std::vector<proto::StepReport>& steps);
+    void servosUpdated();
+    /** The lab robot stopped a move because of a servo: servoStatus() holds its report (the last fault). */
+    void servoFaultReported();
     /** A command completed ("Walking started", ...). */
     void commandDone(const QString& message);
     void commandFailed(const QString& message);
@@ -102,6 +114,7 @@ private:
     LinkStats stats_;
     std::vector<int16_t> rewards_;
     std::vector<double> values_;
+    ServoStatus servoStatus_;
 };
 
 }  // namespace crawlerlab::robot

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "robotlink/servo_status.h"
 
+#include "core/dynamixel/ax12_control_table.h"
 #include "core/dynamixel/dynamixel_packet.h"
 
 namespace crawlerlab::robot {
@@ -16,6 +17,14 @@ ServoStatus servoStatusFrom(const proto::ServoStatusInfo& info) {
     s.lastFaultError = info.lastFaultError;
     for (uint8_t i = 0; i < info.count && info.readings; ++i) s.servos.push_back(proto::servoReading(info, i));
     return s;
+}
+
+double servoDegrees(uint16_t position) {
+    return position * static_cast<double>(core::ax12::kPositionRangeDegrees) / (core::ax12::kPositionMax + 1);
+}
+
+double servoLoadPercent(int16_t load) {
+    return load / 10.23;
 }
 
 std::string robotKindName(uint8_t kind) {

@@ -28,6 +28,11 @@ struct ServoStatus {
 /** Copies a parsed GetServoStatus (its readings still in the frame's buffer) into a ServoStatus. */
 ServoStatus servoStatusFrom(const proto::ServoStatusInfo& info);
 
+/** An AX-12 position (0..1023 over 0..300 degrees) in degrees. */
+double servoDegrees(uint16_t position);
+/** A Present Load (-1023..1023, counter-clockwise positive) in percent of the maximum torque. */
+double servoLoadPercent(int16_t load);
+
 /** "prototype", "lab", or "kind N" for a kind this host does not know. */
 std::string robotKindName(uint8_t kind);
 /** "none", "no answer", "overload", "stalled", "servo error". */

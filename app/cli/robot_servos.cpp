@@ -4,8 +4,6 @@
 
 #include <QJsonArray>
 
-#include "core/dynamixel/ax12_control_table.h"
-
 namespace crawlerlab::cli {
 
 namespace {
@@ -14,11 +12,6 @@ namespace proto = core::protocol;
 
 QString fromStd(const std::string& s) {
     return QString::fromStdString(s);
-}
-
-// An AX-12 position is 0..1023 over 0..300 degrees.
-double degrees(uint16_t position) {
-    return position * static_cast<double>(core::ax12::kPositionRangeDegrees) / (core::ax12::kPositionMax + 1);
 }
 
 }  // namespace
@@ -32,8 +25,8 @@ QJsonObject servosJson(const robot::ServoStatus& s) {
                                   {"torque", (r.flags & proto::ServoTorqueOn) != 0},
                                   {"moving", (r.flags & proto::ServoMoving) != 0},
                                   {"position", r.position},
-                                  {"degrees", degrees(r.position)},
-                                  {"load_percent", r.load / 10.23},
+                                  {"degrees", robot::servoDegrees(r.position)},
+                                  {"load_percent", robot::servoLoadPercent(r.load)},
                                   {"volts", r.voltage / 10.0},
                                   {"celsius", r.temperature},
                                   {"error", r.error},
@@ -50,7 +43,6 @@ QJsonObject servosJson(const robot::ServoStatus& s) {
 QString servosText(const robot::ServoStatus& s) {
     QString text;
     for (const proto::ServoReading& r : s.servos) {
-        // Present Load: 0.1 % of the maximum torque, counter-clockwise positive.
         text += QString("%1 (ID %2): %3, position %4 (%5 deg), load %6 %, %7 V, %8 C")
                     .arg(fromStd(robot::servoName(r.id)))
                     .arg(r.id)
@@ -58,8 +50,8 @@ QString servosText(const robot::ServoStatus& s) {
                          : (r.flags & proto::ServoTorqueOn) ? (r.flags & proto::ServoMoving ? "moving" : "holding")
                                                             : "torque off")
                     .arg(r.position)
-                    .arg(degrees(r.position), 0, 'f', 1)
-                    .arg(r.load / 10.23, 0, 'f', 1)
+                    .arg(robot::servoDegrees(r.position), 0, 'f', 1)
+                    .arg(robot::servoLoadPercent(r.load), 0, 'f', 1)
                     .arg(r.voltage / 10.0, 0, 'f', 1)
                     .arg(r.temperature);
         if (r.error) text += QString(", error %1").arg(fromStd(robot::servoErrorNames(r.error)));

@@ -5,7 +5,8 @@
 // a pseudo-terminal, the virtual robot learns on board (--autostart, full
 // speed) while the panel downloads its V and R into the value table and reads
 // the growing counter; telemetry moves the chart of c and the shown R; a robot
-// killed in the middle of a download comes back without a restart.
+// killed in the middle of a download comes back without a restart. The lab
+// robot's twin (--robot lab) shows its servos, and a stall under a heavy load.
 // CRAWLERLAB_ROBOT_SCREENSHOT=PATH also saves the panel (after the telemetry test).
 #include "app/gui/robot/robot_panel.h"
 
@@ -14,10 +15,15 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QImage>
+#include <QLineEdit>
 #include <QProcess>
+#include <QPushButton>
+#include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTest>
 
 #include "app/gui/robot/counter_chart.h"
+#include "app/gui/robot/servo_view.h"
 #include "app/gui/run/run_commands.h"
 #include "app/gui/run/run_controls.h"
 #include "app/gui/run/value_table_view.h"
@@ -35,8 +41,8 @@ protected:
         crawler.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     }
     /** The virtual crawler walking and learning from the start, at full speed or in real time (19200 baud). */
-    void startCrawler(bool realTime = false) {
-        QStringList args{QStringLiteral("--pty"), port, QStringLiteral("--autostart")};
+    void startCrawler(bool realTime = false, const QStringList& extra = {}) {
+        QStringList args = QStringList{QStringLiteral("--pty"), port, QStringLiteral("--autostart")} + extra;
         if (!realTime) args << QStringLiteral("--speed") << QStringLiteral("max");
         crawler.start(QStringLiteral(CRAWLERLAB_VCRAWLER), args);
         ASSERT_TRUE(processUntil([this] { return QFileInfo::exists(port); }, 20000));
@@ -82,6 +88,7 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("connected: firmware ")))
         << panel->statusLine().toStdString();
     EXPECT_TRUE(panel->statusLine().endsWith(QStringLiteral(", 5x5")));
+    EXPECT_FALSE(panel->servoView()->isVisibleTo(panel)) << "the prototype's hobby servos report nothing";
 
     // The counter grows between two reads: the robot walks and learns on board.
     ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.counterReads() > 0; }, 20000));
@@ -149,8 +156,8 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     EXPECT_GE(panel->counterChart()->pointCount(), 30);
     EXPECT_EQ(panel->telemetrySteps(), static_cast<long long>(received.size()));
     for (size_t i = 1; i < received.size(); ++i) EXPECT_EQ(received[i].step, received[i - 1].step + 1);
-    ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
-                             20000));
+    ASSERT_TRUE(processUntil(
+        [&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); }, 20000));
 
     // After a download, telemetry writes each measured reward into the shown R, as Algorithm 1 does on board.
     // From a cleared R (stopped, so no step is under way), a second download after some walking must find
@@ -169,9 +176,12 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     const size_t before = received.size();
     ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
     monitor.stopWalking();
-    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
-                                          !(monitor.status().mode & robot::proto::ModeWalking); },
-                             20000));
+    ASSERT_TRUE(processUntil(
+        [&] {
+            return monitor.pending() == 0 && monitor.hasStatus() &&
+                   !(monitor.status().mode & robot::proto::ModeWalking);
+        },
+        20000));
     processFor(600);
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;
@@ -231,6 +241,68 @@ TEST_F(RobotPanelTest, KillingTheRobotMidDownloadShowsDisconnectedAndItReconnect
     ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
     EXPECT_EQ(monitor.rewards().size(), 100u);
     EXPECT_EQ(monitor.values().size(), 25u);
+}
+
+TEST_F(RobotPanelTest, TheLabRobotsServosShowAndAStallUnderAHeavyLoadIsReported) {
+    // 20 kg on the body: more than the AX-12s' holding torque lifts on some moves (firmware/sim/lab_crawler_load.h).
+    startCrawler(/*realTime=*/true,
+                 {QStringLiteral("--robot"), QStringLiteral("lab"), QStringLiteral("--payload"), QStringLiteral("20")});
+    window->runCommands()->pause();
+    settle();
+    RobotPanel* panel = window->robotPanel();
+    window->robotLinkDock()->show();
+    window->robotLinkDock()->raise();
+    robot::RobotMonitor& monitor = panel->monitor();
+    QStringList messages;
+    QObject::connect(panel, &RobotPanel::message, [&](const QString& text) { messages << text; });
+    // As a user would: type the port, click Connect.
+    QLineEdit* portEdit = panel->portBox()->lineEdit();
+    portEdit->clear();
+    QTest::keyClicks(portEdit, port);
+    QPushButton* connect = nullptr;
+    for (QPushButton* b : panel->findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Connect")) connect = b;
+    ASSERT_TRUE(connect);
+    QTest::mouseClick(connect, Qt::LeftButton);
+    ASSERT_TRUE(processUntil([&] { return monitor.isConnected(); }, 20000));
+    EXPECT_TRUE(panel->statusLine().endsWith(QStringLiteral(", 5x5, lab robot"))) << panel->statusLine().toStdString();
+
+    // The refresh after the Hello reads both servos: their rows show the AX-12s' readings.
+    ServoView* view = panel->servoView();
+    EXPECT_TRUE(view->isVisibleTo(panel));
+    QTableWidget* table = view->table();
+    ASSERT_TRUE(processUntil([&] { return table->rowCount() == 2; }, 20000));
+    EXPECT_EQ(table->item(0, ServoView::ServoColumn)->text(), QStringLiteral("Arm (ID 1)"));
+    EXPECT_EQ(table->item(1, ServoView::ServoColumn)->text(), QStringLiteral("Hand (ID 2)"));
+    const robot::ServoStatus& status = monitor.servoStatus();
+    ASSERT_EQ(status.servos.size(), 2u);
+    for (int row = 0; row < 2; ++row) {
+        const robot::proto::ServoReading& r = status.servos[static_cast<size_t>(row)];
+        // What the cells say is the reading, in the AX-12's units (0.1 V; 0..1023 over 0..300 degrees).
+        EXPECT_EQ(table->item(row, ServoView::VoltageColumn)->text(), QString::number(r.voltage / 10.0, 'f', 1) + " V");
+        EXPECT_EQ(table->item(row, ServoView::TemperatureColumn)->text(), QString::number(r.temperature) + " °C");
+        EXPECT_GE(r.voltage, 90);  // the AX-12's supply range, 9 to 12 V
+        EXPECT_LE(r.voltage, 120);
+        EXPECT_GT(r.temperature, 0);
+        EXPECT_TRUE(r.flags & robot::proto::ServoAnswering);
+    }
+
+    // Walking with the load, a move stalls: the robot reports it, the panel says so and shows the last fault.
+    ASSERT_TRUE(processUntil([&] { return monitor.servoStatus().faults > 0; }, 30000));
+    ASSERT_TRUE(processUntil([&] { return messages.join('\n').contains(QStringLiteral("Servo fault: ")); }, 5000))
+        << messages.join('\n').toStdString();
+    EXPECT_TRUE(messages.join('\n').contains(QStringLiteral("the move is not learned from")));
+    EXPECT_TRUE(view->countersText().contains(QStringLiteral("last fault: "))) << view->countersText().toStdString();
+    // The robot walks on (it recovers on its own): its step count still grows.
+    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus(); }, 20000));
+    const uint32_t steps = monitor.status().steps;
+    processFor(2500);
+    EXPECT_GT(monitor.status().steps, steps);
+
+    const QByteArray shot = qgetenv("CRAWLERLAB_ROBOT_SCREENSHOT");
+    if (!shot.isEmpty()) {
+        EXPECT_TRUE(window->robotLinkDock()->grab().save(QString::fromLocal8Bit(shot) + ".lab.png"));
+    }
 }
 
 }  // namespace

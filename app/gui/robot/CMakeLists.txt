@@ -7,6 +7,8 @@ add_library(crawlerlab_gui_robot STATIC
     robot_panel.cpp
     robot_panel.h
     robot_view.cpp
-    robot_view.h)
+    robot_view.h
+    servo_view.cpp
+    servo_view.h)
 target_link_libraries(crawlerlab_gui_robot PUBLIC crawlerlab_gui_run crawlerlab_robotlink crawlerlab_painting Qt6::Widgets Qt6::Charts)
 crawlerlab_precompile_from(crawlerlab_gui_robot crawlerlab_gui_world)

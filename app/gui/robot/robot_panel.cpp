@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "app/gui/robot/counter_chart.h"
+#include "app/gui/robot/servo_view.h"
 #include "app/gui/run/value_table_view.h"
 #include "core/bellman.h"
 
@@ -96,6 +97,10 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(autoDownload_, 9, 0, 1, 3);
     layout->addWidget(commands_);
 
+    servos_ = new ServoView(this);
+    servos_->hide();
+    layout->addWidget(servos_);
+
     status_ = new QLabel(this);
     status_->setWordWrap(true);
     statistics_ = new QLabel(this);
@@ -121,6 +126,9 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
         if (monitor_.isConnected()) monitor_.setTelemetry(on);
     });
     connect(&monitor_, &robot::RobotMonitor::statsUpdated, this, &RobotPanel::updateStatistics);
+    connect(&monitor_, &robot::RobotMonitor::servosUpdated, this,
+            [this] { servos_->showStatus(monitor_.servoStatus()); });
+    connect(&monitor_, &robot::RobotMonitor::servoFaultReported, this, &RobotPanel::onServoFault);
     connect(&monitor_, &robot::RobotMonitor::tablesDownloaded, this, &RobotPanel::showTables);
     connect(&monitor_, &robot::RobotMonitor::commandDone, this, [this](const QString& text) {
         message_->setText(text);
@@ -153,7 +161,10 @@ void RobotPanel::setRefreshInterval(int ms) {
 QString RobotPanel::statusLine() const {
     if (!monitor_.isConnected()) return tr("disconnected");
     const proto::HelloInfo& h = monitor_.info();
-    return tr("connected: firmware %1.%2, %3x%4").arg(h.firmwareMajor).arg(h.firmwareMinor).arg(h.rows).arg(h.cols);
+    const QString line =
+        tr("connected: firmware %1.%2, %3x%4").arg(h.firmwareMajor).arg(h.firmwareMinor).arg(h.rows).arg(h.cols);
+    if (h.robotKind == static_cast<uint8_t>(proto::RobotKind::Lab)) return tr("%1, lab robot").arg(line);
+    return line;
 }
 
 QString RobotPanel::statisticsText() const {
@@ -201,8 +212,8 @@ void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
     const double now = clock_.elapsed() / 1000.0;
     const double spacing = 0.25 / static_cast<double>(steps.size());
     const int states = robotWorld_.rows * robotWorld_.cols;
-    const bool learnsR = !monitor_.hasStatus() ||
-                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
+    const bool learnsR =
+        !monitor_.hasStatus() || monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
     for (size_t i = 0; i < steps.size(); ++i) {
         const proto::StepReport& step = steps[i];
         chart_->addPoint(now - spacing * static_cast<double>(steps.size() - 1 - i), step.counter);
@@ -221,6 +232,14 @@ void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
         monitor_.downloadTables();
     }
     telemetryLostSeen_ = lost;
+}
+
+void RobotPanel::onServoFault() {
+    const robot::ServoStatus& s = monitor_.servoStatus();
+    const QString text = tr("Servo fault: %1; the move is not learned from")
+                             .arg(ServoView::describeFault(s.lastFault, s.lastFaultServo, s.lastFaultError));
+    message_->setText(text);
+    emit message(text);
 }
 
 void RobotPanel::disconnectFromPort() {
@@ -263,6 +282,13 @@ void RobotPanel::updateConnection(bool connected) {
     disconnect_->setEnabled(connected || !wantedPort_.isEmpty());
     commands_->setEnabled(connected);
     if (!connected) status_->clear();
+    // The servos stay shown (greyed with the panel's other robot commands) while a lost lab robot is reconnected.
+    // The monitor's refresh after the Hello reads them.
+    if (connected) {
+        servos_->setVisible(monitor_.hasServoBus());
+        servos_->clear();
+    }
+    servos_->setEnabled(connected);
     // A robot that was switched off (or a virtual crawler started again) has forgotten the telemetry switch.
     if (connected && telemetry_->isChecked()) monitor_.setTelemetry(true);
     updateStatistics();

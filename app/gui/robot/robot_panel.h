@@ -9,6 +9,8 @@
 // table with the greedy policy from R + γV on the robot's grid. With telemetry
 // on, every step the robot takes moves the chart of c and writes the reward it
 // measured into the shown R; with auto-download, V and R follow periodically.
+// On the lab robot (a servo bus in its Hello) the refresh also reads its
+// servos, and a fault it reports shows at once.
 #include <QElapsedTimer>
 #include <QTimer>
 #include <QWidget>
@@ -26,6 +28,7 @@ class QPushButton;
 namespace crawlerlab::gui {
 
 class CounterChart;
+class ServoView;
 class ValueTableView;
 
 class RobotPanel : public QWidget {
@@ -43,7 +46,7 @@ public:
 
     robot::RobotMonitor& monitor() { return monitor_; }
     QComboBox* portBox() const { return port_; }
-    /** "connected: firmware 1.0, 5x5" or "disconnected". */
+    /** "connected: firmware 1.0, 5x5" (", lab robot" for the lab robot) or "disconnected". */
     QString statusLine() const;
     QString statisticsText() const;
     /** The world built from the downloaded R (blocked edges), on which the value table draws the robot's V. */
@@ -53,6 +56,8 @@ public:
     QCheckBox* telemetryBox() const { return telemetry_; }
     QCheckBox* autoDownloadBox() const { return autoDownload_; }
     CounterChart* counterChart() const { return chart_; }
+    /** The lab robot's servos; hidden unless the robot has a servo bus. */
+    ServoView* servoView() const { return servos_; }
     /** Telemetry frames received since the panel was made. */
     long long telemetrySteps() const { return telemetrySteps_; }
 
@@ -77,6 +82,7 @@ private:
     void onTick();
     void onTelemetry(const std::vector<robot::proto::StepReport>& steps);
     void addCounterPoint(int counter);
+    void onServoFault();
 
     robot::RobotMonitor monitor_;
     QTimer refreshTimer_;
@@ -102,6 +108,7 @@ private:
     QCheckBox* telemetry_ = nullptr;
     QCheckBox* autoDownload_ = nullptr;
     CounterChart* chart_ = nullptr;
+    ServoView* servos_ = nullptr;
     long long telemetrySteps_ = 0;
     uint64_t telemetryLostSeen_ = 0;
     bool hasRobotTables_ = false;  ///< robotWorld_ holds a download that telemetry may update
