@@ -2048,7 +2048,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+23"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+24"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -2063,7 +2063,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Roboterverbindung</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+33"/>
         <source>Session world</source>
         <translation>Welt der Sitzung</translation>
     </message>
@@ -2615,12 +2615,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Servos</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Servo</source>
-        <translation>Servo</translation>
-    </message>
-    <message>
-        <location line="+0"/>
+        <location line="+3"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
@@ -2721,7 +2716,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Befehl</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -2731,12 +2726,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>No servo status yet</source>
         <translation>Noch kein Servostatus</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>not answering</source>
         <translation>antwortet nicht</translation>
     </message>
@@ -2781,7 +2776,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>%1 °C</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+20"/>
         <source>Faults %1, bus timeouts %2, retries %3</source>
         <translation>Fehler %1, Bus-Zeitüberschreitungen %2, Wiederholungen %3</translation>
     </message>

@@ -267,20 +267,20 @@ TEST_F(RobotPanelTest, TheLabRobotsServosShowAndAStallUnderAHeavyLoadIsReported)
     ASSERT_TRUE(processUntil([&] { return monitor.isConnected(); }, 20000));
     EXPECT_TRUE(panel->statusLine().endsWith(QStringLiteral(", 5x5, lab robot"))) << panel->statusLine().toStdString();
 
-    // The refresh after the Hello reads both servos: their rows show the AX-12s' readings.
+    // The refresh after the Hello reads both servos: their columns show the AX-12s' readings.
     ServoView* view = panel->servoView();
     EXPECT_TRUE(view->isVisibleTo(panel));
     QTableWidget* table = view->table();
-    ASSERT_TRUE(processUntil([&] { return table->rowCount() == 2; }, 20000));
-    EXPECT_EQ(table->item(0, ServoView::ServoColumn)->text(), QStringLiteral("Arm (ID 1)"));
-    EXPECT_EQ(table->item(1, ServoView::ServoColumn)->text(), QStringLiteral("Hand (ID 2)"));
+    ASSERT_TRUE(processUntil([&] { return table->columnCount() == 2; }, 20000));
+    EXPECT_EQ(table->horizontalHeaderItem(0)->text(), QStringLiteral("Arm (ID 1)"));
+    EXPECT_EQ(table->horizontalHeaderItem(1)->text(), QStringLiteral("Hand (ID 2)"));
     const robot::ServoStatus& status = monitor.servoStatus();
     ASSERT_EQ(status.servos.size(), 2u);
-    for (int row = 0; row < 2; ++row) {
-        const robot::proto::ServoReading& r = status.servos[static_cast<size_t>(row)];
+    for (int servo = 0; servo < 2; ++servo) {
+        const robot::proto::ServoReading& r = status.servos[static_cast<size_t>(servo)];
         // What the cells say is the reading, in the AX-12's units (0.1 V; 0..1023 over 0..300 degrees).
-        EXPECT_EQ(table->item(row, ServoView::VoltageColumn)->text(), QString::number(r.voltage / 10.0, 'f', 1) + " V");
-        EXPECT_EQ(table->item(row, ServoView::TemperatureColumn)->text(), QString::number(r.temperature) + " °C");
+        EXPECT_EQ(table->item(ServoView::VoltageRow, servo)->text(), QString::number(r.voltage / 10.0, 'f', 1) + " V");
+        EXPECT_EQ(table->item(ServoView::TemperatureRow, servo)->text(), QString::number(r.temperature) + " °C");
         EXPECT_GE(r.voltage, 90);  // the AX-12's supply range, 9 to 12 V
         EXPECT_LE(r.voltage, 120);
         EXPECT_GT(r.temperature, 0);

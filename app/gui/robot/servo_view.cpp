@@ -16,16 +16,15 @@ namespace dxl = core::dynamixel;
 
 ServoView::ServoView(QWidget* parent) : QGroupBox(tr("Servos"), parent) {
     auto* layout = new QVBoxLayout(this);
-    table_ = new QTableWidget(0, Columns, this);
-    table_->setHorizontalHeaderLabels(
-        {tr("Servo"), tr("Position"), tr("Load"), tr("Voltage"), tr("Temperature"), tr("State")});
-    table_->verticalHeader()->hide();
+    table_ = new QTableWidget(Rows, 0, this);
+    table_->setVerticalHeaderLabels({tr("Position"), tr("Load"), tr("Voltage"), tr("Temperature"), tr("State")});
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
     table_->setFocusPolicy(Qt::NoFocus);
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->setToolTip(tr("Load: percent of the maximum torque, counter-clockwise positive"));
     counters_ = new QLabel(this);
     counters_->setWordWrap(true);
@@ -65,6 +64,9 @@ QString ServoView::errorNames(uint8_t error) {
 }
 
 QString ServoView::describeFault(uint8_t kind, uint8_t servo, uint8_t error) {
+    // An overload fault is the servo's overload bit: it is not named twice.
+    if (kind == static_cast<uint8_t>(proto::ServoFaultKind::Overload))
+        error &= static_cast<uint8_t>(~dxl::ErrorOverload);
     const QString bits = errorNames(error);
     const QString text = tr("%1: %2").arg(servoName(servo), faultName(kind));
     return bits.isEmpty() ? text : tr("%1 (%2)").arg(text, bits);
@@ -75,23 +77,31 @@ QString ServoView::countersText() const {
 }
 
 void ServoView::clear() {
-    table_->setRowCount(0);
+    table_->setColumnCount(0);
+    fitHeight();
     counters_->setText(tr("No servo status yet"));
 }
 
+void ServoView::fitHeight() {
+    // Tall enough for every row without a scroll bar: the panel around it scrolls instead.
+    int height = table_->horizontalHeader()->sizeHint().height() + 2 * table_->frameWidth();
+    for (int row = 0; row < table_->rowCount(); ++row) height += table_->verticalHeader()->sectionSize(row);
+    table_->setFixedHeight(height);
+}
+
 void ServoView::showStatus(const robot::ServoStatus& status) {
-    table_->setRowCount(static_cast<int>(status.servos.size()));
+    table_->setColumnCount(static_cast<int>(status.servos.size()));
     const QColor alarm(200, 0, 0);
-    for (int row = 0; row < table_->rowCount(); ++row) {
-        const proto::ServoReading& r = status.servos[static_cast<size_t>(row)];
+    for (int column = 0; column < table_->columnCount(); ++column) {
+        const proto::ServoReading& r = status.servos[static_cast<size_t>(column)];
         const bool answering = (r.flags & proto::ServoAnswering) != 0;
         QString state = !answering                          ? tr("not answering")
                         : !(r.flags & proto::ServoTorqueOn) ? tr("torque off")
                         : (r.flags & proto::ServoMoving)    ? tr("moving")
                                                             : tr("holding");
         if (r.error) state = tr("%1, error: %2").arg(state, errorNames(r.error));
-        const QString cells[Columns] = {
-            servoName(r.id),
+        table_->setHorizontalHeaderItem(column, new QTableWidgetItem(servoName(r.id)));
+        const QString cells[Rows] = {
             tr("%1°").arg(robot::servoDegrees(r.position), 0, 'f', 1),
             tr("%1 %").arg(robot::servoLoadPercent(r.load), 0, 'f', 1),
             tr("%1 V").arg(r.voltage / 10.0, 0, 'f', 1),
@@ -99,26 +109,21 @@ void ServoView::showStatus(const robot::ServoStatus& status) {
             state,
         };
         // What the servo flags as its error is drawn in red where it shows.
-        const bool flagged[Columns] = {false,
-                                       (r.error & dxl::ErrorAngleLimit) != 0,
-                                       (r.error & dxl::ErrorOverload) != 0,
-                                       (r.error & dxl::ErrorInputVoltage) != 0,
-                                       (r.error & dxl::ErrorOverheating) != 0,
-                                       !answering || r.error != 0};
-        for (int c = 0; c < Columns; ++c) {
-            auto* item = new QTableWidgetItem(cells[c]);
-            if (c != ServoColumn && c != StateColumn) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            if (flagged[c]) item->setForeground(alarm);
-            // A servo that does not answer shows its last reading, greyed.
-            if (!answering && c != StateColumn)
+        const bool flagged[Rows] = {(r.error & dxl::ErrorAngleLimit) != 0, (r.error & dxl::ErrorOverload) != 0,
+                                    (r.error & dxl::ErrorInputVoltage) != 0, (r.error & dxl::ErrorOverheating) != 0,
+                                    !answering || r.error != 0};
+        for (int row = 0; row < Rows; ++row) {
+            auto* item = new QTableWidgetItem(cells[row]);
+            item->setTextAlignment(Qt::AlignCenter);
+            item->setToolTip(cells[row]);
+            if (flagged[row])
+                item->setForeground(alarm);
+            else if (!answering)  // a servo that does not answer shows its last reading, greyed
                 item->setForeground(table_->palette().color(QPalette::Disabled, QPalette::Text));
-            table_->setItem(row, c, item);
+            table_->setItem(row, column, item);
         }
     }
-    // Tall enough for every servo without a scroll bar.
-    int height = table_->horizontalHeader()->height() + 2 * table_->frameWidth();
-    for (int row = 0; row < table_->rowCount(); ++row) height += table_->rowHeight(row);
-    table_->setFixedHeight(height);
+    fitHeight();
     QString counters =
         tr("Faults %1, bus timeouts %2, retries %3").arg(status.faults).arg(status.timeouts).arg(status.retries);
     if (status.lastFault)

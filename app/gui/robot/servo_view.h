@@ -21,8 +21,8 @@ class ServoView : public QGroupBox {
     Q_OBJECT
 
 public:
-    /** The table's columns. */
-    enum Column { ServoColumn, PositionColumn, LoadColumn, VoltageColumn, TemperatureColumn, StateColumn, Columns };
+    /** The table's rows; each servo is a column (the dock is narrow). */
+    enum Row { PositionRow, LoadRow, VoltageRow, TemperatureRow, StateRow, Rows };
 
     explicit ServoView(QWidget* parent = nullptr);
 
@@ -43,6 +43,8 @@ public:
     static QString describeFault(uint8_t kind, uint8_t servo, uint8_t error);
 
 private:
+    void fitHeight();
+
     QTableWidget* table_ = nullptr;
     QLabel* counters_ = nullptr;
 };

@@ -4,6 +4,7 @@
 // The window's docks: the reward and world editor, whose edits go to the
 // running world, and the robot view; and the title that shows unsaved edits.
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QStatusBar>
 
 #include "app/gui/robot/robot_panel.h"
@@ -43,7 +44,12 @@ void MainWindow::buildDocks() {
     });
     robotLinkDock_ = new QDockWidget(tr("Robot link"), this);
     robotLinkDock_->setObjectName(QStringLiteral("robotLinkDock"));
-    robotLinkDock_->setWidget(robotPanel_);
+    // The panel scrolls: with the lab robot's servos it is taller than a 768-pixel screen leaves the dock.
+    auto* robotLinkScroll = new QScrollArea(robotLinkDock_);
+    robotLinkScroll->setWidget(robotPanel_);
+    robotLinkScroll->setWidgetResizable(true);
+    robotLinkScroll->setFrameShape(QFrame::NoFrame);
+    robotLinkDock_->setWidget(robotLinkScroll);
     addDockWidget(Qt::RightDockWidgetArea, robotLinkDock_);
     tabifyDockWidget(robotDock_, robotLinkDock_);
     robotLinkDock_->hide();
@@ -71,10 +77,10 @@ void MainWindow::syncDocument() {
     document_->load(model ? *model : World(), isWorldFileSource(source) ? source : QString());
     if (choice.world) document_->edit(*choice.world, tr("Session world"));
     const bool editable = session_.isWorldEditable();
-    editorPanel_->setEditable(
-        editable, editable ? QString()
-                           : tr("This environment computes its rewards itself (shown here read-only). "
-                                "Save it as a world file and open that to edit it."));
+    editorPanel_->setEditable(editable, editable
+                                            ? QString()
+                                            : tr("This environment computes its rewards itself (shown here read-only). "
+                                                 "Save it as a world file and open that to edit it."));
     updateTitle();
 }
 
@@ -101,9 +107,9 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
 
 void MainWindow::updateTitle() {
     const QString path = document_->path();
-    const QString name = !path.isEmpty() ? path.section(QLatin1Char('/'), -1)
-                                         : !document_->world().name.isEmpty() ? document_->world().name
-                                                                              : tr("untitled world");
+    const QString name = !path.isEmpty()                      ? path.section(QLatin1Char('/'), -1)
+                         : !document_->world().name.isEmpty() ? document_->world().name
+                                                              : tr("untitled world");
     setWindowTitle(tr("%1[*] — CrawlerLab").arg(name));
     setWindowModified(document_->isModified());
 }
