@@ -156,8 +156,8 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     EXPECT_GE(panel->counterChart()->pointCount(), 30);
     EXPECT_EQ(panel->telemetrySteps(), static_cast<long long>(received.size()));
     for (size_t i = 1; i < received.size(); ++i) EXPECT_EQ(received[i].step, received[i - 1].step + 1);
-    ASSERT_TRUE(processUntil(
-        [&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); }, 20000));
+    ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
+                             20000));
 
     // After a download, telemetry writes each measured reward into the shown R, as Algorithm 1 does on board.
     // From a cleared R (stopped, so no step is under way), a second download after some walking must find
@@ -176,12 +176,9 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     const size_t before = received.size();
     ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
     monitor.stopWalking();
-    ASSERT_TRUE(processUntil(
-        [&] {
-            return monitor.pending() == 0 && monitor.hasStatus() &&
-                   !(monitor.status().mode & robot::proto::ModeWalking);
-        },
-        20000));
+    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
+                                          !(monitor.status().mode & robot::proto::ModeWalking); },
+                             20000));
     processFor(600);
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;

@@ -212,8 +212,8 @@ void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
     const double now = clock_.elapsed() / 1000.0;
     const double spacing = 0.25 / static_cast<double>(steps.size());
     const int states = robotWorld_.rows * robotWorld_.cols;
-    const bool learnsR =
-        !monitor_.hasStatus() || monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
+    const bool learnsR = !monitor_.hasStatus() ||
+                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
     for (size_t i = 0; i < steps.size(); ++i) {
         const proto::StepReport& step = steps[i];
         chart_->addPoint(now - spacing * static_cast<double>(steps.size() - 1 - i), step.counter);

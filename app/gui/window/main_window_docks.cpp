@@ -77,10 +77,10 @@ void MainWindow::syncDocument() {
     document_->load(model ? *model : World(), isWorldFileSource(source) ? source : QString());
     if (choice.world) document_->edit(*choice.world, tr("Session world"));
     const bool editable = session_.isWorldEditable();
-    editorPanel_->setEditable(editable, editable
-                                            ? QString()
-                                            : tr("This environment computes its rewards itself (shown here read-only). "
-                                                 "Save it as a world file and open that to edit it."));
+    editorPanel_->setEditable(
+        editable, editable ? QString()
+                           : tr("This environment computes its rewards itself (shown here read-only). "
+                                "Save it as a world file and open that to edit it."));
     updateTitle();
 }
 
@@ -107,9 +107,9 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
 
 void MainWindow::updateTitle() {
     const QString path = document_->path();
-    const QString name = !path.isEmpty()                      ? path.section(QLatin1Char('/'), -1)
-                         : !document_->world().name.isEmpty() ? document_->world().name
-                                                              : tr("untitled world");
+    const QString name = !path.isEmpty() ? path.section(QLatin1Char('/'), -1)
+                                         : !document_->world().name.isEmpty() ? document_->world().name
+                                                                              : tr("untitled world");
     setWindowTitle(tr("%1[*] — CrawlerLab").arg(name));
     setWindowModified(document_->isModified());
 }
