@@ -93,9 +93,8 @@ Status parseServoStatus(const uint8_t* p, uint8_t n, ServoStatusInfo& out) {
         return Status::OutOfRange;
     for (uint8_t i = 0; i < out.count; ++i) {
         const ServoReading r = servoReading(out, i);
-        const int16_t load = r.load < 0 ? static_cast<int16_t>(-r.load) : r.load;
         if ((r.error & 0x80) != 0 || (r.flags & ~(ServoAnswering | ServoTorqueOn | ServoMoving)) != 0 ||
-            r.position > 1023 || load > 1023)
+            r.position > 1023 || r.load > 1023 || r.load < -1023)
             return Status::OutOfRange;
     }
     return Status::Ok;

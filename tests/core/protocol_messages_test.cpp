@@ -97,6 +97,13 @@ TEST(ProtocolMessages, ValuesOutsideTheirRangeAreRejected) {
     EXPECT_EQ(roundTrip(makeRemoteStep(1, 4), decoded), Status::OutOfRange);
     EXPECT_EQ(roundTrip(makeReadTable(1, static_cast<TableId>(3), 0, 1), decoded), Status::OutOfRange);
     EXPECT_EQ(roundTrip(makeReadTable(1, TableId::Rewards, 0, 0), decoded), Status::OutOfRange);
+    // A Present Load beyond +-1023, the most negative int16 too (its magnitude does not fit an int16).
+    for (uint16_t load : {uint16_t(1024), uint16_t(0xFC00), uint16_t(0x8000)}) {
+        const uint8_t reading[kServoReadingSize] = {1,          0,   ServoAnswering, 0x00, 0x02, uint8_t(load),
+                                                    uint8_t(load >> 8), 110, 30};
+        const ServoStatusInfo status{kServoStatusLayout, 1, 0, 0, 0, 0, 0, 0, reading};
+        EXPECT_EQ(roundTrip(makeServoStatusReply(1, status), decoded), Status::OutOfRange) << load;
+    }
 }
 
 TEST(ProtocolMessages, AFlagCombinationWithoutMeaningIsNotEncoded) {
