@@ -20,4 +20,6 @@ add_dependencies(crawlerlab_vcrawler crawlerlab-firmware crawlerlab-firmware-10x
 add_executable(crawlerlab-vcrawler main.cpp)
 target_link_libraries(crawlerlab-vcrawler PRIVATE crawlerlab_vcrawler util)
 target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}"
-                                                       CRAWLERLAB_LAB_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_ELF}")
+                                                       CRAWLERLAB_10X10_FIRMWARE="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
+                                                       CRAWLERLAB_LAB_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
+                                                       CRAWLERLAB_LAB_10X10_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")

@@ -102,8 +102,16 @@ int main(int argc, char** argv) {
             return usage(("unknown or incomplete argument " + arg).c_str());
         }
     }
-    if (options.elf.empty())
-        options.elf = options.robot == VirtualRobot::Lab ? CRAWLERLAB_LAB_FIRMWARE : CRAWLERLAB_DEFAULT_FIRMWARE;
+    if (options.elf.empty()) {
+        // The built images are 5x5 and 10x10; another grid needs its own build (firmware/README.md).
+        const bool lab = options.robot == VirtualRobot::Lab;
+        if (options.rows == 5 && options.cols == 5)
+            options.elf = lab ? CRAWLERLAB_LAB_FIRMWARE : CRAWLERLAB_DEFAULT_FIRMWARE;
+        else if (options.rows == 10 && options.cols == 10)
+            options.elf = lab ? CRAWLERLAB_LAB_10X10_FIRMWARE : CRAWLERLAB_10X10_FIRMWARE;
+        else
+            return usage("no image is built for that grid: build one (firmware/README.md) and give it with --elf");
+    }
     VirtualCrawler crawler;
     std::string error;
     if (!crawler.start(options, error)) return usage(error.c_str());

@@ -73,6 +73,16 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     }
     const bool lab = options.robot == VirtualRobot::Lab;
     const char* mcu = lab ? "atmega644p" : "atmega32";
+    // The other robot's image would run on the wrong pins and registers and do nothing. The linker drops the
+    // .mmcu section, but the vector table tells the MCUs apart: the ATmega32 has 21 vectors, the 644P 31.
+    bool has644Vectors = false;
+    for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
+        has644Vectors |= std::strcmp(firmware.symbol[i]->symbol, "__vector_30") == 0;
+    if (firmware.symbol && has644Vectors != lab) {
+        error = options.elf + " is an image for the " + (lab ? "atmega32" : "atmega644p") + ", not for the " +
+                (lab ? "lab robot's " : "prototype's ") + mcu;
+        return false;
+    }
     avr_ = avr_make_mcu_by_name(mcu);
     if (!avr_) {
         error = std::string("simavr has no ") + mcu + " core";

@@ -90,6 +90,21 @@ std::string vectorBytes(const std::string& name) {
     return "";
 }
 
+TEST(VirtualLabCrawler, AnImageForTheOtherRobotIsRefusedWithItsMcu) {
+    for (bool lab : {true, false}) {
+        VirtualCrawler crawler;
+        VirtualCrawlerOptions o = labOptions(false);
+        o.robot = lab ? VirtualRobot::Lab : VirtualRobot::Prototype;
+        o.elf = lab ? CRAWLERLAB_FIRMWARE_ELF : CRAWLERLAB_FIRMWARE_LAB_ELF;
+        std::string error;
+        EXPECT_FALSE(crawler.start(o, error));
+        EXPECT_NE(error.find(lab ? "is an image for the atmega32, not for the lab robot's atmega644p"
+                                 : "is an image for the atmega644p, not for the prototype's atmega32"),
+                  std::string::npos)
+            << error;
+    }
+}
+
 TEST(VirtualLabCrawler, TheLabImageAnswersAsTheLabRobot) {
     VirtualCrawler crawler;
     std::string error;
