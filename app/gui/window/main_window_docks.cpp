@@ -4,6 +4,7 @@
 // The window's docks: the reward and world editor, whose edits go to the
 // running world, and the robot view; and the title that shows unsaved edits.
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QStatusBar>
 
 #include "app/gui/robot/robot_panel.h"
@@ -43,7 +44,12 @@ void MainWindow::buildDocks() {
     });
     robotLinkDock_ = new QDockWidget(tr("Robot link"), this);
     robotLinkDock_->setObjectName(QStringLiteral("robotLinkDock"));
-    robotLinkDock_->setWidget(robotPanel_);
+    // The panel scrolls: with the lab robot's servos it is taller than a 768-pixel screen leaves the dock.
+    auto* robotLinkScroll = new QScrollArea(robotLinkDock_);
+    robotLinkScroll->setWidget(robotPanel_);
+    robotLinkScroll->setWidgetResizable(true);
+    robotLinkScroll->setFrameShape(QFrame::NoFrame);
+    robotLinkDock_->setWidget(robotLinkScroll);
     addDockWidget(Qt::RightDockWidgetArea, robotLinkDock_);
     tabifyDockWidget(robotDock_, robotLinkDock_);
     robotLinkDock_->hide();
