@@ -38,3 +38,14 @@ crawlerlab_add_bench(crawlerlab_bench_experiment experiment_bench.cpp)
 target_link_libraries(crawlerlab_bench_experiment PRIVATE crawlerlab_experiment)
 target_compile_definitions(crawlerlab_bench_experiment PRIVATE CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(crawlerlab_bench_experiment crawlerlab_gridworld crawlerlab_valueiteration)
+
+# A Python agent (the template's Q-learning) through the runner against a plain Python loop over the crawlerlab
+# module's environment with the same agent class.
+if(CRAWLERLAB_PYTHON)
+  crawlerlab_add_bench(crawlerlab_bench_python python_agent_bench.cpp)
+  target_link_libraries(crawlerlab_bench_python PRIVATE crawlerlab_sdk Python3::Python)
+  target_compile_definitions(crawlerlab_bench_python PRIVATE
+      CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins" CRAWLERLAB_PYTHON_DIR="${PROJECT_BINARY_DIR}/python"
+      CRAWLERLAB_TEMPLATE="${PROJECT_SOURCE_DIR}/templates/python-agent/q_learning_agent.py")
+  add_dependencies(crawlerlab_bench_python crawlerlab_gridworld crawlerlab_python_agent crawlerlab_python)
+endif()

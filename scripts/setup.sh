@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
   socat xvfb xauth python3
+  python3-dev pybind11-dev python3-numpy python3-pytest  # the crawlerlab Python module and the python plugin
   clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
 
@@ -41,6 +42,8 @@ if command -v ccache >/dev/null; then
 fi
 # Warnings are errors (cmake/Warnings.cmake): this is the build the tests run on, with the one compiler that
 # Debian 12 ships, so a new warning fails the test command. CRAWLERLAB_WERROR=OFF turns it off.
+# Debian's python3, for which the packages above install numpy and pytest: not another python3 earlier in PATH
+# (pyenv, a virtual environment without them).
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${launcher[@]}" \
-      -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" ${CMAKE_ARGS:-}
+      -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" -DPython3_EXECUTABLE=/usr/bin/python3 ${CMAKE_ARGS:-}
 cmake --build "$build_dir" -j "$(nproc)"

@@ -17,8 +17,10 @@ set_target_properties(crawlerlab_sdk PROPERTIES EXPORT_NAME sdk OUTPUT_NAME craw
                                                 VERSION ${PROJECT_VERSION}
                                                 SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_definitions(crawlerlab_sdk PRIVATE CRAWLERLAB_SDK_LIBRARY
-    # Where an installed executable finds the installed plugins (GNUInstallDirs, the top-level CMakeLists.txt).
-    CRAWLERLAB_BINDIR_TO_PLUGINDIR="${CRAWLERLAB_BINDIR_TO_PLUGINDIR}")
+    # Where an installed executable, or a program that has only this library (Python), finds the installed
+    # plugins (GNUInstallDirs, the top-level CMakeLists.txt).
+    CRAWLERLAB_BINDIR_TO_PLUGINDIR="${CRAWLERLAB_BINDIR_TO_PLUGINDIR}"
+    CRAWLERLAB_LIBDIR_TO_PLUGINDIR="${CRAWLERLAB_LIBDIR_TO_PLUGINDIR}")
 target_link_libraries(crawlerlab_sdk PUBLIC crawlerlab_core Qt6::Core)
 crawlerlab_precompile(crawlerlab_sdk CORE)
 
@@ -39,9 +41,12 @@ target_sources(crawlerlab_sdk PRIVATE
     plugin/parameter.cpp
     plugin/parameter.h
     plugin/plugin_api.h
+    plugin/plugin_choice.cpp
+    plugin/plugin_choice.h
     plugin/registry.cpp
     plugin/registry.h
     plugin/run_stopped.h
+    plugin/script_agent.h
     runner/metric_log.cpp
     runner/metric_log.h
     runner/runner.cpp

@@ -31,6 +31,9 @@ add_subdirectory(robot)
 add_subdirectory(translations)
 add_subdirectory(fuzz)
 add_subdirectory(architecture)
+if(CRAWLERLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

@@ -3,32 +3,13 @@
 #include "plugin_setup.h"
 
 #include <QCoreApplication>
-#include <QFileInfo>
 
+#include "sdk/plugin/plugin_choice.h"
 #include "sdk/world.h"
 
 namespace crawlerlab::cli {
 
 namespace {
-// Which environment plugin a WORLD argument names, and with what parameters: "crawler:carpet|table|snow|cs188"
-// is the kinematic crawler on that surface; "crawler" and "crawler:NAME" otherwise the reward-table crawler on a
-// preset (flat by default, the paper's Figures 9 and 10); anything else a world file or preset for gridworld.
-struct EnvironmentChoice {
-    QString plugin;
-    ParameterSet parameters;
-};
-
-EnvironmentChoice environmentChoice(const QString& arg) {
-    static const QStringList kKinematicSurfaces = {"carpet", "table", "snow", "cs188"};
-    if (arg == "crawler") return {"crawler-table", {{"table", "flat"}}};
-    if (arg.startsWith("crawler:")) {
-        const QString name = arg.mid(8);
-        if (kKinematicSurfaces.contains(name)) return {"crawler", {{"surface", name}}};
-        return {"crawler-table", {{"table", name == "flat" || name == "rough" ? name : "preset:" + name}}};
-    }
-    return {"gridworld", {{"world", arg}}};
-}
-
 bool describes(const ParameterDescriptions& descriptions, const QString& key) {
     for (const ParameterDescription& d : descriptions)
         if (d.key == key) return true;
@@ -52,27 +33,23 @@ PluginSetup::PluginSetup() {
 }
 
 LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
-    QString id = a.text("algorithm", "valueiteration");
-    ParameterSet parameters;
-    if (QFileInfo(id).isFile()) {
-        const PluginRecord record = registry_.scanFile(id);
-        if (!record.loaded())
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(id, record.reason));
-        id = record.id;
-    } else if (id == "sarsa" && !registry_.agentPlugin(id)) {
-        id = "qlearning";
-        parameters["variant"] = "sarsa";
-    }
-    AgentPlugin* agentPlugin = registry_.agentPlugin(id);
+    const QString algorithm = a.text("algorithm", "valueiteration");
+    const AgentChoice choice = agentChoice(registry_, algorithm);
+    if (!choice.error.isEmpty())
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(algorithm, choice.error));
+    AgentPlugin* agentPlugin = choice.plugin;
+    const QString& id = choice.id;
     if (!agentPlugin)
         throw UsageError(QString("--algorithm: unknown algorithm \"%1\" (loaded: %2; see crawlerlab-cli plugins)")
                              .arg(id, registry_.agentIds().join(", ")));
-    const ParameterDescriptions described = agentPlugin->parameters();
+    ParameterSet parameters = choice.parameters;
+    const ParameterDescriptions& described = choice.descriptions;
     for (const char* key : {"gamma", "epsilon", "alpha"}) {
         if (!a.has(key)) continue;
         if (!describes(described, key))
             throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: the algorithm %2 has no parameter %1")
-                                 .arg(key, id));
+                                 .arg(key, algorithm));
         parameters[key] = a.text(key);
     }
     if (a.has("set")) addSetOption(a.text("set"), parameters);
@@ -81,7 +58,7 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
     QString error;
     setup.agent = agentPlugin->create(parameters, &error);
     if (!setup.agent)
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(id, error));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(algorithm, error));
     setup.agent->seed(seed);
     setup.environment = environment(a.positional()[0], seed);
     const World* model = setup.environment->model();
@@ -90,7 +67,7 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
 }
 
 std::unique_ptr<Environment> PluginSetup::environment(const QString& world, uint32_t seed) {
-    const EnvironmentChoice choice = environmentChoice(world);
+    const EnvironmentChoice choice = crawlerlab::environmentChoice(world);
     EnvironmentPlugin* plugin = registry_.environmentPlugin(choice.plugin);
     if (!plugin)
         throw UsageError(QCoreApplication::translate(

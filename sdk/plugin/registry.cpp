@@ -12,6 +12,12 @@
 #include <algorithm>
 #include <exception>
 
+#include "sdk/plugin/script_agent.h"
+
+#if defined(Q_OS_UNIX)
+#include <dlfcn.h>
+#endif
+
 namespace crawlerlab {
 
 struct PluginRegistry::Entry {
@@ -21,6 +27,7 @@ struct PluginRegistry::Entry {
     std::unique_ptr<QPluginLoader> loader;
     AgentPlugin* agent = nullptr;
     EnvironmentPlugin* environment = nullptr;
+    ScriptAgentPlugin* script = nullptr;  ///< an agent plugin that runs script files, or null
 };
 
 namespace {
@@ -50,6 +57,17 @@ QString tryCreate(const Factory* factory, const QString& metadataId) {
     }
 }
 
+// The folder this SDK library was loaded from, or empty: a program without an application object (a Python
+// process that imported the crawlerlab module) finds the installed plugins relative to the library instead.
+QString sdkLibraryFolder() {
+#if defined(Q_OS_UNIX)
+    Dl_info info;
+    if (dladdr(reinterpret_cast<void*>(&sdkLibraryFolder), &info) && info.dli_fname)
+        return QFileInfo(QString::fromLocal8Bit(info.dli_fname)).absolutePath();
+#endif
+    return QString();
+}
+
 }  // namespace
 
 PluginRegistry::PluginRegistry() : searchPaths_(defaultSearchPaths()) {}
@@ -63,6 +81,11 @@ QStringList PluginRegistry::defaultSearchPaths() {
         const QString appDir = QCoreApplication::applicationDirPath();
         folders << appDir << appDir + QStringLiteral("/plugins")
                 << QDir::cleanPath(appDir + QStringLiteral("/" CRAWLERLAB_BINDIR_TO_PLUGINDIR));
+    }
+    const QString libraryDir = sdkLibraryFolder();
+    if (!libraryDir.isEmpty()) {
+        const QString installed = QDir::cleanPath(libraryDir + QStringLiteral("/" CRAWLERLAB_LIBDIR_TO_PLUGINDIR));
+        if (!folders.contains(installed)) folders << installed;
     }
     const QString appData = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
     if (!appData.isEmpty()) folders << appData + QStringLiteral("/plugins");
@@ -163,6 +186,7 @@ void PluginRegistry::inspect(const QString& file) {
     QString problem;
     if (r.kind == QLatin1String("agent")) {
         entry->agent = qobject_cast<AgentPlugin*>(root);
+        entry->script = qobject_cast<ScriptAgentPlugin*>(root);
         problem =
             entry->agent ? tryCreate(entry->agent, r.id) : QStringLiteral("the plugin object is not an AgentPlugin");
     } else {
@@ -173,6 +197,7 @@ void PluginRegistry::inspect(const QString& file) {
     if (!problem.isEmpty()) {
         entry->agent = nullptr;
         entry->environment = nullptr;
+        entry->script = nullptr;
         return failWith(problem);
     }
     r.status = QStringLiteral("loaded");
@@ -215,6 +240,18 @@ AgentPlugin* PluginRegistry::agentPlugin(const QString& id) const {
     for (const auto& e : entries_)
         if (e->agent && e->record.id == id) return e->agent;
     return nullptr;
+}
+
+ScriptAgentPlugin* PluginRegistry::scriptAgentPlugin(const QString& id) const {
+    for (const auto& e : entries_)
+        if (e->script && e->record.id == id) return e->script;
+    return nullptr;
+}
+
+QString PluginRegistry::scriptAgentPluginFor(const QString& file) const {
+    for (const auto& e : entries_)
+        if (e->script && e->script->runs(file)) return e->record.id;
+    return QString();
 }
 
 EnvironmentPlugin* PluginRegistry::environmentPlugin(const QString& id) const {

@@ -20,6 +20,8 @@ class QPluginLoader;
 
 namespace crawlerlab {
 
+class ScriptAgentPlugin;
+
 /** What the registry found in one file; what `crawlerlab-cli plugins` prints. */
 struct CRAWLERLAB_SDK_EXPORT PluginRecord {
     QString id;    ///< from plugin.json; empty when the metadata had none
@@ -42,10 +44,11 @@ public:
 
     /**
      * The folders searched by default, in order: the executable's folder, its
-     * `plugins/` subfolder and the installed plugin folder (`../lib/crawlerlab/plugins`), the user's plugin
-     * folder (AppDataLocation + "/plugins"), then every entry of the
-     * ':'-separated CRAWLERLAB_PLUGIN_PATH. Folders that do not exist are kept;
-     * scan() skips them.
+     * `plugins/` subfolder and the installed plugin folder (`../lib/crawlerlab/plugins`), the installed
+     * plugin folder beside this SDK library (`crawlerlab/plugins` next to libcrawlerlab-sdk.so, for a
+     * program without an application object, e.g. Python), the user's plugin folder (AppDataLocation +
+     * "/plugins"), then every entry of the ':'-separated CRAWLERLAB_PLUGIN_PATH. Folders that do not exist
+     * are kept; scan() skips them.
      */
     static QStringList defaultSearchPaths();
 
@@ -78,6 +81,10 @@ public:
     /** The loaded plugin with `id`, or null. Owned by the registry; valid while it lives. */
     AgentPlugin* agentPlugin(const QString& id) const;
     EnvironmentPlugin* environmentPlugin(const QString& id) const;
+    /** The script interface of the loaded agent plugin `id` (sdk/plugin/script_agent.h), or null. */
+    ScriptAgentPlugin* scriptAgentPlugin(const QString& id) const;
+    /** The id of the loaded agent plugin that runs the script `file` (e.g. "python" for a .py), or empty. */
+    QString scriptAgentPluginFor(const QString& file) const;
 
 private:
     struct Entry;

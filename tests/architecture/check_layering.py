@@ -19,9 +19,10 @@ RULES = [
     ("robotlink/", ["core/", "sdk/", "robotlink/"]),
     ("plugins/", ["core/", "sdk/", "robotlink/", "{own}"]),
     ("app/", ["core/", "sdk/", "robotlink/", "app/"]),
+    ("python/", ["core/", "sdk/", "robotlink/", "python/"]),
     ("firmware/", ["core/", "firmware/"]),
     ("fuzz/", ["core/", "sdk/", "robotlink/", "app/", "fuzz/"]),
-    ("bench/", ["core/", "sdk/", "robotlink/", "plugins/", "app/", "bench/", "firmware/"]),
+    ("bench/", ["core/", "sdk/", "robotlink/", "plugins/", "app/", "python/", "bench/", "firmware/"]),
     ("templates/", ["core/", "sdk/"]),
     ("tests/", None),  # tests may include anything
 ]

@@ -17,6 +17,7 @@ FILES = {
     "app/gui/w.cpp": '#include "app/charts/c.h"\n#include "robotlink/l.h"\n',
     "tests/t.cpp": '#include "plugins/one/p.h"\n#include "app/gui/w.h"\n',
     "bench/b.cpp": '#include "plugins/one/p.h"\n',
+    "python/bindings/m.cpp": '#include "sdk/s.h"\n#include "robotlink/l.h"\n#include "python/bindings/b.h"\n',
     # forbidden, one per rule
     "core/bad.cpp": '#include "sdk/s.h"\n',
     "sdk/bad.cpp": '#include "app/gui/w.h"\n',
@@ -25,6 +26,9 @@ FILES = {
     "bench/bad.cpp": '#include "tests/t.h"\n',
     "firmware/app/bad.cpp": '#include "sdk/s.h"\n',
     "robotlink/bad.cpp": '#include "app/gui/w.h"\n',
+    "python/bindings/bad.cpp": '#include "plugins/one/p.h"\n',
+    "python/bindings/bad_app.cpp": '#include "app/cli/c.h"\n',
+    "sdk/bad_python.cpp": '#include "python/bindings/b.h"\n',
 }
 for name, text in FILES.items():
     path = work / name

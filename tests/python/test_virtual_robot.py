@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: CrawlerLab developers
+"""The serial-crawler plugin from Python: the virtual robot (crawlerlab-vcrawler) as a Gymnasium-style environment,
+and a Python agent driving it through the runner in remote mode (docs/robot.md, docs/python.md)."""
+from numbers import Real
+
+import numpy as np
+import pytest
+
+import crawlerlab
+from conftest import TEMPLATE
+
+
+def test_the_robot_follows_the_env_contract(virtual_crawler):
+    env = crawlerlab.make("serial-crawler", port=virtual_crawler)
+    assert (env.rows, env.cols) == (5, 5) and env.world is None, "the grid comes from Hello; a robot has no model"
+    assert env.max_episode_steps is None
+    observation, info = env.reset(seed=1)
+    assert observation in env.observation_space and isinstance(info, dict)
+    moved = 0.0
+    for _ in range(20):
+        observation, reward, terminated, truncated, info = env.step(env.action_space.sample(info["action_mask"]))
+        assert observation in env.observation_space and isinstance(reward, Real)
+        assert (terminated, truncated) == (False, False), "the crawler's task never ends"
+        moved += abs(reward)
+    assert moved > 0, "the encoder counted the moves"
+    env.close()
+
+
+def test_a_python_agent_learns_on_the_robot_in_remote_mode(virtual_crawler):
+    result = crawlerlab.learn("serial-crawler", TEMPLATE, environment={"port": virtual_crawler}, steps=600,
+                              gamma=0.9, alpha=0.5, epsilon=0.2)
+    assert result.steps == 600 and result.cycle is None
+    rewards = result.curves.reward
+    # Q-learning on the robot (docs/robot.md): the last 200 steps gain more per step than the first 200.
+    assert np.mean(rewards[-200:]) > np.mean(rewards[:200])
+
+
+def test_a_port_without_a_robot_is_named_in_the_error():
+    with pytest.raises(ValueError, match="/nonexistent/tty"):
+        crawlerlab.make("serial-crawler", port="/nonexistent/tty")
