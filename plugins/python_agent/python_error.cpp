@@ -34,15 +34,18 @@ QString whereOf(const py::object& traceback, const QString& scriptFile) {
 QString describe(const py::object& type, const py::object& value, const py::object& traceback,
                  const QString& scriptFile) {
     const QString name = text(type.attr("__name__"));
-    const QString message = value.is_none() ? QString() : text(value);
+    QString message = value.is_none() ? QString() : text(value);
     QString where;
-    // A SyntaxError happens before any frame of the file runs: its position is in the exception itself.
+    // A SyntaxError happens before any frame of the file runs: its position is in the exception itself (and its
+    // text repeats it: "expected ':' (my_agent.py, line 2)", so the message alone is taken).
     if (PyErr_GivenExceptionMatches(type.ptr(), PyExc_SyntaxError) && py::hasattr(value, "filename") &&
-        !value.attr("filename").is_none())
+        !value.attr("filename").is_none()) {
         where = QStringLiteral("%1, line %2").arg(QFileInfo(text(value.attr("filename"))).fileName(),
                                                   text(value.attr("lineno")));
-    else
+        if (py::hasattr(value, "msg")) message = text(value.attr("msg"));
+    } else {
         where = whereOf(traceback, scriptFile);
+    }
     QString summary = message.isEmpty() ? name : name + QStringLiteral(": ") + message;
     if (!where.isEmpty()) summary = where + QStringLiteral(": ") + summary;
     const py::list lines = py::module_::import("traceback").attr("format_exception")(type, value, traceback);

@@ -26,9 +26,14 @@ add_executable(gui_tests
     language_test.cpp
     controllers_test.cpp
     picture_export_test.cpp)
+if(CRAWLERLAB_PYTHON)
+  target_sources(gui_tests PRIVATE python_agent_gui_test.cpp)
+  add_dependencies(gui_tests crawlerlab_python_agent)
+endif()
 target_link_libraries(gui_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test Qt6::Svg)
 crawlerlab_precompile(gui_tests WIDGETS GTEST)
 target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             CRAWLERLAB_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                              CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 # Monitor mode against the virtual crawler: compiled only where the virtual crawler is built.
 if(CRAWLERLAB_BUILD_FIRMWARE)

@@ -69,12 +69,15 @@ TEST(PythonAgentRunner, HoldsTheGilOnlyWhileItCallsPython) {
 TEST(PythonAgentRunner, TwoPythonAgentsLearnAtOnceExactlyAsEachDoesAlone) {
     const auto agent = [](uint32_t seed) { return pythonAgent(templateAgent(), {{"epsilon", 0.2}}, seed); };
     const long long steps = 20000;
+    // Episodes of 10000 steps, as runThroughRunner() cuts them: the second one starts at the start cell again.
+    RunnerOptions options;
+    options.episodeStepLimit = 10000;
     const RunSnapshot aloneOne = runThroughRunner(gridWorld("preset:flat", 1), agent(1), steps);
     const RunSnapshot aloneTwo = runThroughRunner(gridWorld("preset:flat", 2), agent(2), steps);
     Runner one, two;
     QString error;
-    ASSERT_TRUE(one.setup(gridWorld("preset:flat", 1), agent(1), {}, &error)) << error.toStdString();
-    ASSERT_TRUE(two.setup(gridWorld("preset:flat", 2), agent(2), {}, &error)) << error.toStdString();
+    ASSERT_TRUE(one.setup(gridWorld("preset:flat", 1), agent(1), options, &error)) << error.toStdString();
+    ASSERT_TRUE(two.setup(gridWorld("preset:flat", 2), agent(2), options, &error)) << error.toStdString();
     one.run(steps);
     two.run(steps);
     one.waitForIdle();
@@ -82,5 +85,9 @@ TEST(PythonAgentRunner, TwoPythonAgentsLearnAtOnceExactlyAsEachDoesAlone) {
     EXPECT_EQ(one.snapshot().agent.q, aloneOne.agent.q);
     EXPECT_EQ(two.snapshot().agent.q, aloneTwo.agent.q);
     EXPECT_NE(aloneOne.agent.q, aloneTwo.agent.q) << "two seeds, two runs";
+    EXPECT_EQ(aloneOne.steps, steps);
+    EXPECT_EQ(one.snapshot().steps, steps);
+    EXPECT_EQ(two.snapshot().steps, steps);
     EXPECT_EQ(one.snapshot().cumulative, aloneOne.cumulative);
+    EXPECT_EQ(two.snapshot().cumulative, aloneTwo.cumulative);
 }

@@ -12,6 +12,8 @@ add_library(crawlerlab_gui_run STATIC
     run_controls.h
     run_commands.cpp
     run_commands.h
+    script_chooser.cpp
+    script_chooser.h
     setup_panel.cpp
     setup_panel.h
     value_table_view.cpp

@@ -20,6 +20,7 @@ class PluginRegistry;
 namespace crawlerlab::gui {
 
 class ParameterEditor;
+class ScriptChooser;
 class WorldChooser;
 
 class SetupPanel : public QWidget {
@@ -32,15 +33,23 @@ public:
     WorldChooser* worldChooser() const { return worldChooser_; }
     ParameterEditor* environmentEditor() const { return environmentEditor_; }
     ParameterEditor* agentEditor() const { return agentEditor_; }
+    /** The script row of an algorithm that runs one (the python plugin); hidden for the others. */
+    ScriptChooser* scriptChooser() const { return scriptChooser_; }
     /** The seed the next Reset applies. */
     QSpinBox* seedBox() const { return seed_; }
 
-    /** Shows `choice`: its plugins, their parameters and its world; emits nothing. */
-    void showChoice(const SessionChoice& choice);
+    /**
+     * Shows `choice`: its plugins, their parameters and its world; `agentDescriptions` are the algorithm's
+     * parameters (for a script, those the script describes). Emits nothing.
+     */
+    void showChoice(const SessionChoice& choice, const ParameterDescriptions& agentDescriptions);
 
 signals:
     void environmentChosen(const QString& environmentId);
     void algorithmChosen(const QString& agentId);
+    /** A script for the algorithm was chosen (Choose…), or the one in use should be read again (Reload). */
+    void scriptChosen(const QString& file);
+    void scriptReloadRequested();
     void worldRequested(const QString& source);
     void agentParameterChanged(const QString& key, const QVariant& value);
     void environmentParametersChanged();
@@ -52,6 +61,8 @@ private:
     WorldChooser* worldChooser_;
     ParameterEditor* environmentEditor_;
     ParameterEditor* agentEditor_;
+    ScriptChooser* scriptChooser_;
+    QWidget* scriptLabel_;
     QSpinBox* seed_;
 };
 

@@ -4,6 +4,8 @@
 
 #include <utility>
 
+#include "sdk/plugin/script_agent.h"
+
 namespace crawlerlab::gui {
 
 namespace {
@@ -53,6 +55,14 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
         if (error && error->isEmpty()) *error = tr("The environment \"%1\" cannot take an edited world").arg(choice.environmentId);
         return false;
     }
+    // A script's parameters are its own: read from the file now, as the agent will read it.
+    ParameterDescriptions agentDescriptions = agentPlugin->parameters();
+    const QString script = choice.agentParameters.value(QLatin1String(scriptFileKey())).toString();
+    if (ScriptAgentPlugin* scripts = registry_.scriptAgentPlugin(choice.agentId); scripts && !script.isEmpty()) {
+        const std::optional<ParameterDescriptions> described = scripts->scriptParameters(script, error);
+        if (!described) return false;
+        agentDescriptions = *described;
+    }
     std::unique_ptr<Agent> agent = agentPlugin->create(choice.agentParameters, error);
     if (!agent) return false;
     environment->seed(choice.seed);
@@ -83,6 +93,7 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
         return false;
     }
     choice_ = choice;
+    agentDescriptions_ = agentDescriptions;
     model_ = std::move(model);
     animation_ = animation;
     worldEditable_ = editable;
@@ -105,9 +116,8 @@ bool LearningSession::restart(QString* error) {
 }
 
 bool LearningSession::applyAgentParameters(const ParameterSet& parameters, QString* error) {
-    AgentPlugin* plugin = registry_.agentPlugin(choice_.agentId);
-    if (!plugin) return false;
-    const std::optional<ParameterSet> resolved = resolveParameters(plugin->parameters(), parameters, error);
+    if (!registry_.agentPlugin(choice_.agentId)) return false;
+    const std::optional<ParameterSet> resolved = resolveParameters(agentDescriptions_, parameters, error);
     if (!resolved) return false;
     choice_.agentParameters = *resolved;
     const ParameterSet values = *resolved;

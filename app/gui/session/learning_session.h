@@ -41,6 +41,11 @@ public:
     bool restart(QString* error);
 
     const SessionChoice& choice() const { return choice_; }
+    /**
+     * The parameters of the algorithm in use: its plugin's, or for a plugin that runs scripts (the python
+     * plugin), its own and those its script describes, as read at start().
+     */
+    const ParameterDescriptions& agentDescriptions() const { return agentDescriptions_; }
     bool isStarted() const { return started_; }
 
     /** The grid of the environment in use. */
@@ -94,6 +99,7 @@ private:
     PluginRegistry registry_;
     std::unique_ptr<Runner> runner_;
     SessionChoice choice_;
+    ParameterDescriptions agentDescriptions_;
     std::optional<World> model_;
     const EnvironmentAnimation* animation_ = nullptr;
     bool worldEditable_ = false;

@@ -2,9 +2,9 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// A one-line error shown inside the window, above the value table. Unlike a
-// message box it does not block: a run in a classroom keeps its window, and
-// the tests can read the message without closing a dialog.
+// An error shown inside the window, above the value table. Unlike a message box it does not block: a run in a
+// classroom keeps its window, and the tests can read the message without closing a dialog. The first line is the
+// message; more lines (a Python agent's traceback) are shown below it as they are, in a fixed-width font.
 #include <QFrame>
 
 class QLabel;
@@ -17,15 +17,18 @@ class ErrorBanner : public QFrame {
 public:
     explicit ErrorBanner(QWidget* parent = nullptr);
 
-    /** Shows `message` (one line, e.g. the world loader's error) until dismissed or replaced. */
+    /** Shows `message` (e.g. the world loader's error, or a summary and a traceback) until dismissed or replaced. */
     void showError(const QString& message);
     void dismiss();
 
-    /** The message shown; empty when hidden. */
+    /** The message shown, every line; empty when hidden. */
     QString message() const;
+    /** The lines after the first (a traceback), as shown; empty when there are none. */
+    QString details() const;
 
 private:
     QLabel* text_;
+    QLabel* details_;
 };
 
 }  // namespace crawlerlab::gui

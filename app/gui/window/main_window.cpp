@@ -3,6 +3,7 @@
 #include "app/gui/window/main_window.h"
 
 #include <QAction>
+#include <QFileInfo>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
@@ -13,10 +14,12 @@
 #include "app/gui/run/parameter_editor.h"
 #include "app/gui/run/run_commands.h"
 #include "app/gui/run/run_controls.h"
+#include "app/gui/run/script_chooser.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/error_banner.h"
 #include "app/gui/world/world_files.h"
+#include "sdk/plugin/script_agent.h"
 
 namespace crawlerlab::gui {
 
@@ -25,6 +28,13 @@ namespace {
 // at least 30 times a second. A frame of the 5x5 table costs about a millisecond.
 const int kFrameIntervalMs = 25;
 const QString kWorldKey = QStringLiteral("world");
+
+// `defaults`, with the values `kept` has for the same keys.
+ParameterSet withValuesOf(ParameterSet defaults, const ParameterSet& kept) {
+    for (auto it = defaults.begin(); it != defaults.end(); ++it)
+        if (kept.contains(it.key())) it.value() = kept.value(it.key());
+    return defaults;
+}
 }  // namespace
 
 MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(parent), session_(session) {
@@ -51,6 +61,8 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
 
     connect(setupPanel_, &SetupPanel::environmentChosen, this, &MainWindow::chooseEnvironment);
     connect(setupPanel_, &SetupPanel::algorithmChosen, this, &MainWindow::chooseAlgorithm);
+    connect(setupPanel_, &SetupPanel::scriptChosen, this, &MainWindow::chooseScript);
+    connect(setupPanel_, &SetupPanel::scriptReloadRequested, this, &MainWindow::reloadScript);
     connect(setupPanel_, &SetupPanel::worldRequested, this, &MainWindow::openWorld);
     connect(setupPanel_, &SetupPanel::agentParameterChanged, this, &MainWindow::onAgentParameterChanged);
     connect(setupPanel_, &SetupPanel::environmentParametersChanged, this, &MainWindow::onEnvironmentParameterChanged);
@@ -96,7 +108,17 @@ bool MainWindow::startDefault(const QString& world, const QString& algorithmId) 
             tr("Ready: the simulated crawler on the flat surface with value iteration, "
                "γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space)."));
     bool ok = started;
-    if (algorithmId != choice.agentId) ok = chooseAlgorithm(algorithmId) && ok;
+    // `crawlerlab --algorithm my_agent.py`: the script plugin that runs such a file, with this file.
+    const QString runner = session_.registry().scriptAgentPluginFor(algorithmId);
+    if (!runner.isEmpty() && QFileInfo(algorithmId).isFile()) {
+        SessionChoice script = session_.choice();
+        script.agentId = runner;
+        script.agentParameters = classroomAgentDefaults(*session_.registry().agentPlugin(runner));
+        script.agentParameters[QLatin1String(scriptFileKey())] = QFileInfo(algorithmId).absoluteFilePath();
+        ok = startWith(script) && ok;
+    } else if (algorithmId != choice.agentId) {
+        ok = chooseAlgorithm(algorithmId) && ok;
+    }
     static const QStringList kKinematicSurfaces = {"carpet", "table", "snow", "cs188"};
     if (world.startsWith(QLatin1String("crawler:")) && kKinematicSurfaces.contains(world.mid(8)))
         ok = chooseCrawler(world.mid(8)) && ok;
@@ -132,8 +154,47 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
     SessionChoice choice = session_.choice();
     choice.agentId = agentId;
     choice.agentParameters = classroomAgentDefaults(*plugin);
+    if (session_.registry().scriptAgentPlugin(agentId)) {
+        // Without its file such an algorithm cannot start: the file comes first.
+        const QString file = ScriptChooser::askForFile(this, QString());
+        if (file.isEmpty()) {
+            showChoice();
+            return false;
+        }
+        choice.agentParameters[QLatin1String(scriptFileKey())] = file;
+    }
     if (!startWith(choice)) return false;
     statusBar()->showMessage(tr("Algorithm: %1").arg(plugin->name()));
+    return true;
+}
+
+bool MainWindow::chooseScript(const QString& file) {
+    SessionChoice choice = session_.choice();
+    const QString fileKey = QLatin1String(scriptFileKey());
+    // The script's own parameters start at its defaults; the plugin's (the time limit) stay as they were.
+    choice.agentParameters = withValuesOf(classroomAgentDefaults(*session_.registry().agentPlugin(choice.agentId)),
+                                          choice.agentParameters);
+    choice.agentParameters[fileKey] = file;
+    if (!startWith(choice)) return false;
+    statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(file).fileName()));
+    return true;
+}
+
+bool MainWindow::reloadScript() {
+    SessionChoice choice = session_.choice();
+    ScriptAgentPlugin* scripts = session_.registry().scriptAgentPlugin(choice.agentId);
+    const QString file = choice.agentParameters.value(QLatin1String(scriptFileKey())).toString();
+    if (!scripts || file.isEmpty()) return false;
+    // The edited file may describe other parameters now: the values of those it still has are kept.
+    QString error;
+    const std::optional<ParameterDescriptions> described = scripts->scriptParameters(file, &error);
+    if (!described) {
+        showError(error);
+        return false;
+    }
+    choice.agentParameters = withValuesOf(defaultParameters(*described), choice.agentParameters);
+    if (!startWith(choice)) return false;
+    statusBar()->showMessage(tr("%1 reloaded: learning starts over").arg(QFileInfo(file).fileName()));
     return true;
 }
 
@@ -150,7 +211,7 @@ bool MainWindow::chooseEnvironment(const QString& environmentId) {
 }
 
 void MainWindow::showChoice() {
-    setupPanel_->showChoice(session_.choice());
+    setupPanel_->showChoice(session_.choice(), session_.agentDescriptions());
     shownSteps_ = -1;
 }
 
@@ -172,9 +233,7 @@ void MainWindow::onAgentParameterChanged(const QString& key, const QVariant& val
 }
 
 bool MainWindow::restartsLearning(const QString& agentKey) const {
-    const AgentPlugin* plugin = session_.registry().agentPlugin(session_.choice().agentId);
-    if (!plugin) return true;
-    for (const ParameterDescription& d : plugin->parameters())
+    for (const ParameterDescription& d : session_.agentDescriptions())
         if (d.key == agentKey) return d.type == ParameterType::Choice || d.type == ParameterType::Text;
     return true;
 }

@@ -48,7 +48,12 @@ public:
     bool startDefault(const QString& world, const QString& algorithmId);
     /** Loads a world file or "preset:NAME" into the grid world; an error is shown and changes nothing. */
     bool openWorld(const QString& source);
+    /** Switches to `agentId`; an algorithm that runs scripts (the python plugin) first asks for its file. */
     bool chooseAlgorithm(const QString& agentId);
+    /** Runs the script `file` with the current script algorithm (the python plugin), its parameters' defaults. */
+    bool chooseScript(const QString& file);
+    /** Reads the script in use again (after the student edited it) and starts learning over. */
+    bool reloadScript();
     bool chooseEnvironment(const QString& environmentId);
     /** Starts the kinematic crawler on `surface` (carpet, table, snow, cs188) with the current algorithm. */
     bool chooseCrawler(const QString& surface);

@@ -46,7 +46,7 @@ StartOptions parseStartOptions(const QStringList& arguments) {
         QStringLiteral("W"));
     const QCommandLineOption algorithm(
         QStringLiteral("algorithm"),
-        QCoreApplication::translate("StartOptions", "The algorithm plugin's id (default valueiteration)."),
+        QCoreApplication::translate("StartOptions", "The algorithm plugin's id (default valueiteration), or a Python agent's .py file."),
         QStringLiteral("ID"));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),

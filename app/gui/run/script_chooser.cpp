@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "app/gui/run/script_chooser.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+
+namespace crawlerlab::gui {
+
+ScriptChooser::ScriptChooser(QWidget* parent) : QWidget(parent) {
+    name_ = new QLineEdit(this);
+    name_->setObjectName(QStringLiteral("scriptFile"));
+    name_->setReadOnly(true);
+    name_->setPlaceholderText(tr("no file chosen"));
+    choose_ = new QPushButton(tr("Choose…"), this);
+    choose_->setObjectName(QStringLiteral("chooseScript"));
+    choose_->setToolTip(tr("The .py file whose class Agent learns (docs/python.md)"));
+    reload_ = new QPushButton(tr("Reload"), this);
+    reload_->setObjectName(QStringLiteral("reloadScript"));
+    reload_->setToolTip(tr("Read the file again after editing it; learning starts over"));
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(name_, 1);
+    layout->addWidget(choose_);
+    layout->addWidget(reload_);
+    connect(choose_, &QPushButton::clicked, this, &ScriptChooser::choose);
+    connect(reload_, &QPushButton::clicked, this, &ScriptChooser::reloadRequested);
+    setFile(QString());
+}
+
+void ScriptChooser::setFile(const QString& file) {
+    file_ = file;
+    name_->setText(QFileInfo(file).fileName());
+    name_->setToolTip(file);
+    reload_->setEnabled(!file.isEmpty());
+}
+
+void ScriptChooser::choose() {
+    const QString file = askForFile(this, file_);
+    if (!file.isEmpty()) emit fileChosen(file);
+}
+
+QString ScriptChooser::askForFile(QWidget* parent, const QString& current) {
+    const QString folder = current.isEmpty() ? QString() : QFileInfo(current).absolutePath();
+    return QFileDialog::getOpenFileName(parent, tr("Choose a Python agent"), folder,
+                                        tr("Python agents (*.py);;All files (*)"));
+}
+
+}  // namespace crawlerlab::gui

@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// A Python agent in the workbench, driven as a student drives it, with keys and clicks: choosing the "Python
+// agent" algorithm asks for the file; its parameters appear in the editor; Reload picks up an edited file; an
+// exception shows the traceback in the error banner and the window goes on. The banner's picture is saved
+// (python-agent-banner.png in this test's build folder) for a person to look at.
+#include <QClipboard>
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QImage>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include "app/gui/run/parameter_editor.h"
+#include "app/gui/run/script_chooser.h"
+#include "app/gui/run/setup_panel.h"
+#include "app/gui/window/error_banner.h"
+#include "gui_test_support.h"
+#include "sdk/plugin/script_agent.h"
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+
+QString sourceFile(const char* path) {
+    return QStringLiteral(CRAWLERLAB_SOURCE_DIR "/") + QLatin1String(path);
+}
+
+// When the file dialog opens, pastes `file` into its name field (Ctrl+V) and presses Enter, as a person would.
+// Pasting, not typing: typed letter by letter, every folder on the way ("/", "/work", ...) gets selected in the
+// dialog's list, and Enter would open the first of them instead of the file. A dialog that stays open is closed
+// and reported, so that a failure never leaves the test waiting.
+void answerTheFileDialogWith(const QString& file) {
+    auto* poll = new QTimer;
+    QObject::connect(poll, &QTimer::timeout, poll, [poll, file] {
+        auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        poll->stop();
+        poll->deleteLater();
+        auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+        if (!name) {
+            ADD_FAILURE() << "the file dialog has no name field";
+            dialog->reject();
+            return;
+        }
+        QApplication::clipboard()->setText(file);
+        QTest::keyClick(name, Qt::Key_V, Qt::ControlModifier);
+        QTest::keyClick(name, Qt::Key_Return);
+        if (dialog->isVisible()) {
+            ADD_FAILURE() << "the file dialog did not take " << file.toStdString();
+            dialog->reject();
+        }
+    });
+    poll->start(20);
+}
+
+void writeAgent(const QString& path, const QByteArray& values, const QByteArray& parameters) {
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write("class Agent:\n    parameters = " + parameters +
+               "\n"
+               "    def __init__(self, info, **given): self.info = info\n"
+               "    def act(self, s): return self.info.actions(s)[0]\n"
+               "    def learn(self, *t): pass\n"
+               "    def values(self): return [" + values + "] * self.info.states\n"
+               "    def policy(self): return [[] for s in range(self.info.states)]\n");
+}
+
+class PythonAgentGui : public GuiTest {
+protected:
+    QComboBox* algorithmBox() { return window->setupPanel()->findChild<QComboBox*>(QStringLiteral("algorithmBox")); }
+    ScriptChooser* chooser() { return window->setupPanel()->scriptChooser(); }
+    QString chosenFile() const {
+        return session->choice().agentParameters.value(QLatin1String(scriptFileKey())).toString();
+    }
+    // Selects the Python agent in the algorithm box with the arrow keys; the dialog that opens gets `file`.
+    void choosePythonAgentWith(const QString& file) {
+        QComboBox* box = algorithmBox();
+        ASSERT_NE(box, nullptr);
+        const int python = box->findData(QStringLiteral("python"));
+        ASSERT_GE(python, 0);
+        box->setFocus();
+        answerTheFileDialogWith(file);
+        while (box->currentIndex() != python)
+            QTest::keyClick(box, box->currentIndex() > python ? Qt::Key_Up : Qt::Key_Down);
+        processFor(50);
+    }
+    // Choose…, then the dialog.
+    void chooseFile(const QString& file) {
+        answerTheFileDialogWith(file);
+        QTest::mouseClick(chooser()->chooseButton(), Qt::LeftButton);
+        processFor(50);
+    }
+    // The run shortcuts need the window active again after the file dialog.
+    void activate() {
+        window->activateWindow();
+        ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    }
+    // One N per step, each after the last has finished: Next is disabled while a step runs.
+    void runSteps(int steps) {
+        activate();
+        for (int i = 0; i < steps; ++i) {
+            QTest::keyClick(window.get(), Qt::Key_N);
+            settle();
+        }
+    }
+};
+
+}  // namespace
+
+TEST_F(PythonAgentGui, ChoosingThePythonAgentAsksForItsFileAndShowsItsParameters) {
+    EXPECT_TRUE(chooser()->isHidden()) << "no file row for a compiled algorithm";
+    const QString agent = sourceFile("templates/python-agent/q_learning_agent.py");
+    choosePythonAgentWith(agent);
+    EXPECT_EQ(session->choice().agentId, "python");
+    EXPECT_EQ(chosenFile(), agent);
+    EXPECT_FALSE(chooser()->isHidden());
+    EXPECT_EQ(chooser()->findChild<QLineEdit*>(QStringLiteral("scriptFile"))->text(), "q_learning_agent.py");
+    ParameterEditor* editor = window->setupPanel()->agentEditor();
+    for (const char* key : {"alpha", "gamma", "epsilon", "time_limit"}) EXPECT_NE(editor->editorFor(key), nullptr) << key;
+    EXPECT_EQ(editor->editorFor("file"), nullptr) << "the file has its own row";
+    runSteps(20);
+    EXPECT_EQ(runner().snapshot().steps, 20);
+    EXPECT_TRUE(runner().snapshot().failure.isEmpty());
+}
+
+TEST_F(PythonAgentGui, ReloadPicksUpTheEditedFileWithoutRestartingTheProgram) {
+    const QTemporaryDir dir;
+    const QString file = dir.filePath("student_agent.py");
+    writeAgent(file, "1.0", "{'rate': 0.5}");
+    choosePythonAgentWith(file);
+    ASSERT_EQ(chosenFile(), file);
+    runSteps(3);
+    EXPECT_EQ(runner().snapshot().agent.values.at(0), 1.0f);
+    EXPECT_EQ(window->setupPanel()->agentEditor()->editorFor("depth"), nullptr);
+    // The student edits the file: another value, a new parameter.
+    writeAgent(file, "2.0", "{'rate': 0.5, 'depth': 3}");
+    QTest::mouseClick(chooser()->reloadButton(), Qt::LeftButton);
+    processFor(50);
+    EXPECT_NE(window->setupPanel()->agentEditor()->editorFor("depth"), nullptr);
+    EXPECT_EQ(runner().snapshot().steps, 0) << "learning starts over";
+    runSteps(3);
+    EXPECT_EQ(runner().snapshot().agent.values.at(0), 2.0f);
+}
+
+TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn) {
+    choosePythonAgentWith(sourceFile("tests/python/agents/throwing_agent.py"));
+    activate();
+    QTest::keyClick(window.get(), Qt::Key_Space);  // Run
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
+    settle();
+    ErrorBanner* banner = window->errorBanner();
+    const QString first = banner->message().section('\n', 0, 0);
+    EXPECT_EQ(first.toStdString(),
+              "The run stopped: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+    EXPECT_TRUE(banner->details().startsWith("Traceback (most recent call last):")) << banner->details().toStdString();
+    EXPECT_TRUE(banner->details().contains("throwing_agent.py\", line 17, in learn"));
+    auto* details = banner->findChild<QLabel*>(QStringLiteral("errorDetails"));
+    ASSERT_NE(details, nullptr);
+    EXPECT_TRUE(details->isVisible());
+    // The picture a person looks at: the banner with its traceback, above the value table.
+    const QImage picture = window->grab().toImage();
+    picture.save(QDir(QStringLiteral(CRAWLERLAB_BINARY_DIR "/tests/gui")).filePath("python-agent-banner.png"));
+    const QPoint inside = banner->mapTo(window.get(), QPoint(4, banner->height() / 2));
+    EXPECT_EQ(picture.pixelColor(inside * picture.devicePixelRatio()), QColor(0xfd, 0xe2, 0xe1));
+
+    // Not fatal: the template, chosen next, learns in the same window, and the banner goes.
+    chooseFile(sourceFile("templates/python-agent/q_learning_agent.py"));
+    EXPECT_TRUE(banner->message().isEmpty());
+    runSteps(30);
+    EXPECT_EQ(runner().snapshot().steps, 30);
+    EXPECT_TRUE(runner().snapshot().failure.isEmpty());
+}
+
+TEST_F(PythonAgentGui, AFileWithASyntaxErrorIsReportedAndTheRunningAgentStays) {
+    const QString good = sourceFile("templates/python-agent/q_learning_agent.py");
+    choosePythonAgentWith(good);
+    const QTemporaryDir dir;
+    const QString broken = dir.filePath("broken.py");
+    QFile file(broken);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("class Agent:\n    def act(self, state)\n        return 0\n");
+    file.close();
+    chooseFile(broken);
+    EXPECT_EQ(window->errorBanner()->message().section('\n', 0, 0).toStdString(),
+              "broken.py, line 2: SyntaxError: expected ':'");
+    EXPECT_EQ(chosenFile(), good) << "the previous agent goes on";
+    runSteps(5);
+    EXPECT_EQ(runner().snapshot().steps, 5);
+}
+
+}  // namespace crawlerlab::gui::testing
