@@ -42,7 +42,8 @@ void deleteSource(PyObject* capsule) {
 // info.actions(state): a plain C function (METH_O) rather than a pybind11 one, since a tabular agent calls it
 // once or twice per step.
 PyObject* availableActions(PyObject* capsule, PyObject* argument) {
-    const auto& source = *static_cast<std::shared_ptr<PythonAgent::ActionSource>*>(PyCapsule_GetPointer(capsule, kCapsule));
+    const auto& source =
+        *static_cast<std::shared_ptr<PythonAgent::ActionSource>*>(PyCapsule_GetPointer(capsule, kCapsule));
     if (PyBool_Check(argument) || !PyIndex_Check(argument))
         return PyErr_Format(PyExc_TypeError, "info.actions(state): the state must be an int, not %s",
                             Py_TYPE(argument)->tp_name);
@@ -66,7 +67,28 @@ PyMethodDef kActionsMethod = {"actions", availableActions, METH_O,
                               "actions(state) -> the list of actions available in state (0 up, 1 down, 2 left, "
                               "3 right); empty in a terminal or a dead end"};
 
-QString fileName(const QString& file) { return QFileInfo(file).fileName(); }
+QString fileName(const QString& file) {
+    return QFileInfo(file).fileName();
+}
+
+// "my_agent.py, line 12": where `method` is defined. A wrong result has no traceback, and the method's def is
+// where the student looks; a method without Python code (a builtin) gives the agent's file only.
+QString definedAt(PyObject* method, const QString& file) {
+    QString where = fileName(file);
+    if (PyObject* code = PyObject_GetAttrString(method, "__code__")) {
+        PyObject* path = PyObject_GetAttrString(code, "co_filename");
+        PyObject* line = PyObject_GetAttrString(code, "co_firstlineno");
+        const char* utf8 = path && PyUnicode_Check(path) ? PyUnicode_AsUTF8(path) : nullptr;
+        const long number = line ? PyLong_AsLong(line) : 0;
+        if (utf8 && number > 0)
+            where = QStringLiteral("%1, line %2").arg(fileName(QString::fromUtf8(utf8))).arg(number);
+        Py_XDECREF(path);
+        Py_XDECREF(line);
+        Py_DECREF(code);
+    }
+    if (PyErr_Occurred()) PyErr_Clear();
+    return where;
+}
 
 }  // namespace
 
@@ -98,8 +120,9 @@ bool PythonAgent::reset(const EnvironmentInfo& environment, QString* error) {
         return false;
     };
     if (file_.isEmpty())
-        return failWith(QStringLiteral("the python plugin has no file: name the agent's .py file (the parameter "
-                                       "'file', or --algorithm my_agent.py)"));
+        return failWith(
+            QStringLiteral("the python plugin has no file: name the agent's .py file (the parameter "
+                           "'file', or --algorithm my_agent.py)"));
     if (!ensureInterpreter(error)) return false;
     if (!watch_ || watch_->limitSeconds() != timeLimit_) watch_ = std::make_unique<CallWatch>(timeLimit_);
     releasePython();
@@ -182,8 +205,8 @@ void PythonAgent::failCall(const QString& call) const {
     throw RunStopped(described.toUtf8().constData());
 }
 
-void PythonAgent::failResult(const QString& call, const QString& why) const {
-    throw RunStopped(QStringLiteral("%1: %2 %3").arg(fileName(file_), call, why).toUtf8().constData());
+void PythonAgent::failResult(const py::object& method, const QString& call, const QString& why) const {
+    throw RunStopped(QStringLiteral("%1: %2 %3").arg(definedAt(method.ptr(), file_), call, why).toUtf8().constData());
 }
 
 int PythonAgent::act(core::StateId state) {
@@ -201,7 +224,7 @@ int PythonAgent::act(core::StateId state) {
     QString why;
     const std::optional<int> action = actionFrom(result, &why);
     Py_DECREF(result);
-    if (!action) failResult(QStringLiteral("Agent.act(%1)").arg(state), why);
+    if (!action) failResult(methods_->act, QStringLiteral("Agent.act(%1)").arg(state), why);
     return *action;
 }
 
@@ -228,7 +251,7 @@ void PythonAgent::learn(const Transition& t) {
     QString why;
     const std::optional<double> residual = residualFrom(result, &why);
     Py_DECREF(result);
-    if (!residual) failResult(call(), why);
+    if (!residual) failResult(methods_->learn, call(), why);
     residual_ = static_cast<core::Value>(*residual);
     ++steps_;
     // Read here, in the GIL this call already holds, rather than in stepInfo() right after.
@@ -284,7 +307,9 @@ AgentSnapshot PythonAgent::snapshot() const {
         QString why;
         const bool ok = convert(result, &why);
         Py_DECREF(result);
-        if (!ok) pendingFailure_ = QStringLiteral("%1: Agent.%2() %3").arg(fileName(file_), QLatin1String(name), why);
+        if (!ok)
+            pendingFailure_ =
+                QStringLiteral("%1: Agent.%2() %3").arg(definedAt(method.ptr(), file_), QLatin1String(name), why);
         return ok;
     };
     const size_t n = static_cast<size_t>(states);
@@ -340,7 +365,8 @@ bool PythonAgent::setParameters(const ParameterSet& parameters, QString* error) 
             if (d.key == QLatin1String(scriptFileKey()) || d.key == QLatin1String("time_limit")) continue;
             if (before.value(d.key) == values_.value(d.key)) continue;
             const py::str name(d.key.toStdString());
-            if (py::hasattr(methods_->agent, name)) py::setattr(methods_->agent, name, pythonValue(d, values_.value(d.key)));
+            if (py::hasattr(methods_->agent, name))
+                py::setattr(methods_->agent, name, pythonValue(d, values_.value(d.key)));
         }
     } catch (py::error_already_set& e) {
         if (error) *error = describePythonError(e, file_);

@@ -36,8 +36,8 @@ private:
     struct Methods;
     /** Throws RunStopped with the Python error being raised, as a call of `method`. */
     [[noreturn]] void failCall(const QString& call) const;
-    /** Throws RunStopped: `call` returned the wrong thing (`why`). */
-    [[noreturn]] void failResult(const QString& call, const QString& why) const;
+    /** Throws RunStopped: `call` of `method` returned the wrong thing (`why`), naming where `method` is defined. */
+    [[noreturn]] void failResult(const pybind11::object& method, const QString& call, const QString& why) const;
     void releasePython();
 
     ParameterDescriptions descriptions_;

@@ -67,7 +67,9 @@ void writeAgent(const QString& path, const QByteArray& values, const QByteArray&
                "    def __init__(self, info, **given): self.info = info\n"
                "    def act(self, s): return self.info.actions(s)[0]\n"
                "    def learn(self, *t): pass\n"
-               "    def values(self): return [" + values + "] * self.info.states\n"
+               "    def values(self): return [" +
+               values +
+               "] * self.info.states\n"
                "    def policy(self): return [[] for s in range(self.info.states)]\n");
 }
 
@@ -122,7 +124,8 @@ TEST_F(PythonAgentGui, ChoosingThePythonAgentAsksForItsFileAndShowsItsParameters
     EXPECT_FALSE(chooser()->isHidden());
     EXPECT_EQ(chooser()->findChild<QLineEdit*>(QStringLiteral("scriptFile"))->text(), "q_learning_agent.py");
     ParameterEditor* editor = window->setupPanel()->agentEditor();
-    for (const char* key : {"alpha", "gamma", "epsilon", "time_limit"}) EXPECT_NE(editor->editorFor(key), nullptr) << key;
+    for (const char* key : {"alpha", "gamma", "epsilon", "time_limit"})
+        EXPECT_NE(editor->editorFor(key), nullptr) << key;
     EXPECT_EQ(editor->editorFor("file"), nullptr) << "the file has its own row";
     runSteps(20);
     EXPECT_EQ(runner().snapshot().steps, 20);

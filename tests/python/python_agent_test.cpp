@@ -65,9 +65,11 @@ TEST(PythonAgentPlugin, MistakesInAFileAreReportedWithWhatAndWhere) {
         EXPECT_FALSE(plugins().scriptAgentPlugin("python")->scriptParameters(file, &error));
         return error.toStdString();
     };
-    const QByteArray methods = "    def act(self, s): return 0\n    def learn(self, *t): pass\n    def q(self): return []\n";
+    const QByteArray methods =
+        "    def act(self, s): return 0\n    def learn(self, *t): pass\n    def q(self): return []\n";
     EXPECT_EQ(errorFor("x = 1\n"), "student.py defines no class Agent (the class the python plugin runs)");
-    EXPECT_EQ(errorFor("class Agent:\n    def act(self, s): return 0\n"), "student.py: class Agent has no method learn()");
+    EXPECT_EQ(errorFor("class Agent:\n    def act(self, s): return 0\n"),
+              "student.py: class Agent has no method learn()");
     EXPECT_EQ(errorFor("class Agent:\n    def act(self, s): return 0\n    def learn(self, *t): pass\n"),
               "student.py: class Agent needs q(), or values() and policy(), for the views to show what it learned");
     EXPECT_EQ(errorFor("class Agent:\n    parameters = {'alpha': {'default': 0.5, 'maximum': 1}}\n" + methods),
@@ -87,9 +89,9 @@ TEST(PythonAgentPlugin, MistakesInAFileAreReportedWithWhatAndWhere) {
 }
 
 TEST(PythonAgent, ReceivesItsParametersItsInfoAndTheProcesssOwnInterpreter) {
-    auto agent = pythonAgent(agentFile("recorder_agent.py"),
-                             {{"rate", "0.5"}, {"count", "7"}, {"greedy", "true"}, {"name", "abc"}, {"variant", "sarsa"}},
-                             9);
+    auto agent =
+        pythonAgent(agentFile("recorder_agent.py"),
+                    {{"rate", "0.5"}, {"count", "7"}, {"greedy", "true"}, {"name", "abc"}, {"variant", "sarsa"}}, 9);
     ASSERT_TRUE(agent);
     const RunSnapshot s = runThroughRunner(gridWorld("preset:flat"), std::move(agent), 10);
     ASSERT_TRUE(s.failure.isEmpty()) << s.failure.toStdString();
@@ -110,9 +112,9 @@ TEST(PythonAgent, ReceivesItsParametersItsInfoAndTheProcesssOwnInterpreter) {
 }
 
 TEST(PythonAgent, TheTemplateLearnsTheCliffsOptimalPathThroughTheRunner) {
-    const RunSnapshot s = runThroughRunner(
-        gridWorld("preset:cliff"), pythonAgent(templateAgent(), {{"gamma", 1.0}, {"alpha", 0.5}, {"epsilon", 0.1}}),
-        0, 500);
+    const RunSnapshot s =
+        runThroughRunner(gridWorld("preset:cliff"),
+                         pythonAgent(templateAgent(), {{"gamma", 1.0}, {"alpha", 0.5}, {"epsilon", 0.1}}), 0, 500);
     ASSERT_TRUE(s.failure.isEmpty()) << s.failure.toStdString();
     EXPECT_EQ(s.episodes, 500);
     // The optimal path, by the planner at γ = 1 (a second method): its value from the start is the return the
@@ -148,9 +150,11 @@ TEST(PythonAgent, AnExceptionStopsTheRunWithTheFileAndLineAndTheRunnerGoesOn) {
     runner.waitForIdle();
     const RunSnapshot s = runner.snapshot();
     const QStringList lines = s.failure.split('\n');
-    EXPECT_EQ(lines.value(0).toStdString(), "throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+    EXPECT_EQ(lines.value(0).toStdString(),
+              "throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
     EXPECT_TRUE(s.failure.contains("Traceback (most recent call last):")) << s.failure.toStdString();
-    EXPECT_TRUE(s.failure.contains(QStringLiteral("throwing_agent.py\", line 17, in learn"))) << s.failure.toStdString();
+    EXPECT_TRUE(s.failure.contains(QStringLiteral("throwing_agent.py\", line 17, in learn")))
+        << s.failure.toStdString();
     EXPECT_EQ(s.steps, 4) << "the 5th learn() raised: that step was not taken";
     // Not fatal: the same runner takes another agent and learns.
     ASSERT_TRUE(runner.setup(gridWorld("preset:flat"), pythonAgent(agentFile("recorder_agent.py")), {}, &error));
@@ -160,19 +164,21 @@ TEST(PythonAgent, AnExceptionStopsTheRunWithTheFileAndLineAndTheRunnerGoesOn) {
     EXPECT_EQ(runner.snapshot().steps, 50);
 }
 
-TEST(PythonAgent, WrongTypesStopTheRunNamingTheCallAndWhatCameBack) {
+TEST(PythonAgent, WrongTypesStopTheRunNamingTheMethodsLineTheCallAndWhatCameBack) {
     const auto failureOf = [](const char* mistake) {
-        const RunSnapshot s = runThroughRunner(gridWorld("preset:flat"),
-                                               pythonAgent(agentFile("wrong_type_agent.py"), {{"mistake", mistake}}), 20);
+        const RunSnapshot s = runThroughRunner(
+            gridWorld("preset:flat"), pythonAgent(agentFile("wrong_type_agent.py"), {{"mistake", mistake}}), 20);
         return s.failure.toStdString();
     };
-    EXPECT_EQ(failureOf("act"),
-              "wrong_type_agent.py: Agent.act(0) returned 'up' (str); expected an action 0 (up), 1 (down), 2 (left) "
-              "or 3 (right), or None when the state has none");
-    EXPECT_EQ(failureOf("learn"),
-              "wrong_type_agent.py: Agent.learn(0, 1, 0, 5, False) returned [0.0] (list); expected None or a number "
-              "(its TD error, charted as the residual)");
-    EXPECT_EQ(failureOf("values"), "wrong_type_agent.py: Agent.values() returned 24 numbers; expected 25");
+    EXPECT_EQ(
+        failureOf("act"),
+        "wrong_type_agent.py, line 13: Agent.act(0) returned 'up' (str); expected an action 0 (up), 1 (down), 2 (left) "
+        "or 3 (right), or None when the state has none");
+    EXPECT_EQ(
+        failureOf("learn"),
+        "wrong_type_agent.py, line 16: Agent.learn(0, 1, 0, 5, False) returned [0.0] (list); expected None or a number "
+        "(its TD error, charted as the residual)");
+    EXPECT_EQ(failureOf("values"), "wrong_type_agent.py, line 19: Agent.values() returned 24 numbers; expected 25");
     EXPECT_EQ(failureOf("none"), "");
 }
 
@@ -185,11 +191,12 @@ TEST(PythonAgent, AnEndlessLoopIsStoppedAtTheTimeLimitShowingWhereItWas) {
     runner.waitForIdle();
     const RunSnapshot s = runner.snapshot();
     const std::string first = s.failure.section('\n', 0, 0).toStdString();
-    EXPECT_TRUE(QRegularExpression(QStringLiteral("^slow_agent\\.py: Agent\\.act\\(\\d+\\) did not return within 0\\.2 s "
-                                                  "\\(the python plugin's time_limit\\); it was stopped at "
-                                                  "slow_agent\\.py, line 1[3-6], in act: CallTimeLimitExceeded$"))
-                    .match(QString::fromStdString(first))
-                    .hasMatch())
+    EXPECT_TRUE(
+        QRegularExpression(QStringLiteral("^slow_agent\\.py: Agent\\.act\\(\\d+\\) did not return within 0\\.2 s "
+                                          "\\(the python plugin's time_limit\\); it was stopped at "
+                                          "slow_agent\\.py, line 1[3-6], in act: CallTimeLimitExceeded$"))
+            .match(QString::fromStdString(first))
+            .hasMatch())
         << first;
     EXPECT_EQ(s.steps, 2) << "the third act() never returned";
     ASSERT_TRUE(runner.setup(gridWorld("preset:flat"), pythonAgent(agentFile("recorder_agent.py")), {}, &error));
