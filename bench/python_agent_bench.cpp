@@ -129,7 +129,7 @@ void BM_PlainPythonLoopBaseline(benchmark::State& state) {
     PyGILState_Release(gil);
 }
 
-BENCHMARK(BM_PlainPythonLoopBaseline)->MeasureProcessCPUTime()->UseRealTime();
-BENCHMARK(BM_PythonAgentThroughRunner)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_PlainPythonLoopBaseline)->MeasureProcessCPUTime();
+BENCHMARK(BM_PythonAgentThroughRunner)->MeasureProcessCPUTime();
 
 }  // namespace
