@@ -82,13 +82,13 @@
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+44"/>
+        <location filename="../app/cli/plugin_setup.cpp" line="+25"/>
         <source>--set: expected key=value, got &quot;%1&quot;</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <location line="+24"/>
+        <location line="+15"/>
+        <location line="+21"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
@@ -926,8 +926,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+6"/>
-        <source>The algorithm plugin&apos;s id (default valueiteration).</source>
-        <translation>Die Kennung des Algorithmus-Plugins (Vorgabe valueiteration).</translation>
+        <source>The algorithm plugin&apos;s id (default valueiteration), or a Python agent&apos;s .py file.</source>
+        <translation>Die Kennung des Algorithmus-Plugins (Vorgabe valueiteration) oder die .py-Datei eines Python-Agenten.</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1485,6 +1485,39 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
 </context>
 <context>
+    <name>crawlerlab::PythonAgentPlugin</name>
+    <message>
+        <location filename="../plugins/python_agent/python_agent_plugin.cpp" line="+20"/>
+        <source>Python file</source>
+        <translation>Python-Datei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The .py file whose class Agent learns (docs/python.md)</source>
+        <translation>Die .py-Datei, deren Klasse Agent lernt (docs/python.md)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time limit per call (s)</source>
+        <translation>Zeitlimit pro Aufruf (s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A call into the agent (act, learn, ...) that takes longer is stopped, and the run with it, showing where the code was</source>
+        <translation>Ein Aufruf des Agenten (act, learn, ...), der länger dauert, wird abgebrochen und mit ihm der Lauf; die Meldung zeigt, wo der Code stand</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1: Agent.parameters[&apos;%2&apos;]: &apos;%2&apos; is the python plugin&apos;s own parameter; choose another name</source>
+        <translation>%1: Agent.parameters[&apos;%2&apos;]: &apos;%2&apos; ist ein Parameter des Python-Plugins selbst; bitte einen anderen Namen wählen</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_agent_plugin.h" line="+24"/>
+        <source>Python agent</source>
+        <translation>Python-Agent</translation>
+    </message>
+</context>
+<context>
     <name>crawlerlab::QLearningPlugin</name>
     <message>
         <location filename="../plugins/qlearning/q_learning_plugin.h" line="+19"/>
@@ -1660,7 +1693,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::ErrorBanner</name>
     <message>
-        <location filename="../app/gui/window/error_banner.cpp" line="+19"/>
+        <location filename="../app/gui/window/error_banner.cpp" line="+28"/>
         <source>Dismiss</source>
         <translation>Schließen</translation>
     </message>
@@ -1970,7 +2003,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::LearningSession</name>
     <message>
-        <location filename="../app/gui/session/learning_session.cpp" line="+36"/>
+        <location filename="../app/gui/session/learning_session.cpp" line="+38"/>
         <source>The environment plugin &quot;%1&quot; is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -1985,7 +2018,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+76"/>
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -1998,12 +2031,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+31"/>
+        <location filename="../app/gui/window/main_window.cpp" line="+41"/>
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -2013,7 +2046,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+34"/>
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -2023,9 +2056,19 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+18"/>
         <source>Algorithm: %1</source>
         <translation>Algorithmus: %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Python agent %1: learning starts</source>
+        <translation>Python-Agent %1: das Lernen beginnt</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1 reloaded: learning starts over</source>
+        <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
         <location line="+27"/>
@@ -2038,7 +2081,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>%1 = %2: gilt ab dem nächsten Schritt</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+13"/>
         <source>Environment changed: learning starts over</source>
         <translation>Umgebung geändert: das Lernen beginnt von vorn</translation>
     </message>
@@ -2248,7 +2291,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The current setup: %1 with %2</source>
         <translation>Der aktuelle Aufbau: %1 mit %2</translation>
     </message>
@@ -2258,7 +2301,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der aktuelle Aufbau: %1 (%2) mit %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>
@@ -2598,6 +2641,44 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
 </context>
 <context>
+    <name>crawlerlab::gui::ScriptChooser</name>
+    <message>
+        <location filename="../app/gui/run/script_chooser.cpp" line="+17"/>
+        <source>no file chosen</source>
+        <translation>keine Datei gewählt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose…</source>
+        <translation>Wählen…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The .py file whose class Agent learns (docs/python.md)</source>
+        <translation>Die .py-Datei, deren Klasse Agent lernt (docs/python.md)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reload</source>
+        <translation>Neu laden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Read the file again after editing it; learning starts over</source>
+        <translation>Die Datei nach dem Bearbeiten neu einlesen; das Lernen beginnt von vorn</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Choose a Python agent</source>
+        <translation>Einen Python-Agenten wählen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Python agents (*.py);;All files (*)</source>
+        <translation>Python-Agenten (*.py);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
     <name>crawlerlab::gui::SessionFiles</name>
     <message>
         <location filename="../app/gui/session/session_files.cpp" line="+40"/>
@@ -2638,12 +2719,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::SetupPanel</name>
     <message>
-        <location filename="../app/gui/run/setup_panel.cpp" line="+24"/>
+        <location filename="../app/gui/run/setup_panel.cpp" line="+26"/>
         <source>Environment</source>
         <translation>Umgebung</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
@@ -2654,7 +2735,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+3"/>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -2664,12 +2745,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Seed der Zufallszahlen von Agent und Welt; gilt ab dem nächsten Zurücksetzen, und derselbe Seed wiederholt denselben Lauf</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+39"/>
         <source>
 The window starts with γ = 0.95: on the flat surface the paper&apos;s γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>

@@ -32,9 +32,9 @@ QString sourceFile(const char* path) {
 }
 
 // When the file dialog opens, pastes `file` into its name field (Ctrl+V) and presses Enter, as a person would.
-// Pasting, not typing: typed letter by letter, every folder on the way ("/", "/work", ...) gets selected in the
-// dialog's list, and Enter would open the first of them instead of the file. A dialog that stays open is closed
-// and reported, so that a failure never leaves the test waiting.
+// Pasting, not typing: the offscreen platform gives the dialog no keyboard focus, and without it Qt's dialog
+// leaves every folder typed on the way ("/", "/work", ...) selected, so Enter would open "/". A dialog that stays
+// open is closed and reported, so that a failure never leaves the test waiting.
 void answerTheFileDialogWith(const QString& file) {
     auto* poll = new QTimer;
     QObject::connect(poll, &QTimer::timeout, poll, [poll, file] {
