@@ -1693,7 +1693,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::ErrorBanner</name>
     <message>
-        <location filename="../app/gui/window/error_banner.cpp" line="+28"/>
+        <location filename="../app/gui/window/error_banner.cpp" line="+30"/>
         <source>Dismiss</source>
         <translation>Schließen</translation>
     </message>
@@ -2046,7 +2046,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+36"/>
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -2061,7 +2061,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-49"/>
+        <location line="+61"/>
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
@@ -2086,7 +2087,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Umgebung geändert: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>The run stopped: %1</source>
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
@@ -2648,7 +2649,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>keine Datei gewählt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Choose…</source>
         <translation>Wählen…</translation>
     </message>

@@ -12,6 +12,7 @@
 #include <QImage>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -153,6 +154,7 @@ TEST_F(PythonAgentGui, ReloadPicksUpTheEditedFileWithoutRestartingTheProgram) {
 
 TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn) {
     choosePythonAgentWith(sourceFile("tests/python/agents/throwing_agent.py"));
+    const int narrowest = window->minimumSizeHint().width();
     activate();
     QTest::keyClick(window.get(), Qt::Key_Space);  // Run
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
@@ -166,6 +168,14 @@ TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn
     auto* details = banner->findChild<QLabel*>(QStringLiteral("errorDetails"));
     ASSERT_NE(details, nullptr);
     EXPECT_TRUE(details->isVisible());
+    EXPECT_EQ(window->statusBar()->currentMessage(), first) << "one line in the status bar";
+    // On a classroom projector's 1024x768 the traceback's long lines wrap instead of widening the window (which
+    // a screen that small then cuts, line numbers first).
+    EXPECT_LE(window->minimumSizeHint().width(), narrowest);
+    window->resize(1024, 768);
+    settle();
+    EXPECT_LE(details->heightForWidth(details->width()), details->height());
+    EXPECT_LE(details->geometry().right(), banner->contentsRect().right());
     // The picture a person looks at: the banner with its traceback, above the value table.
     const QImage picture = window->grab().toImage();
     picture.save(QDir(QStringLiteral(CRAWLERLAB_BINARY_DIR "/tests/gui")).filePath("python-agent-banner.png"));

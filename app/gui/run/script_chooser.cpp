@@ -15,6 +15,8 @@ ScriptChooser::ScriptChooser(QWidget* parent) : QWidget(parent) {
     name_->setObjectName(QStringLiteral("scriptFile"));
     name_->setReadOnly(true);
     name_->setPlaceholderText(tr("no file chosen"));
+    // Room for a name like "q_learning_agent.py", so that the panel does not cut it to its last letters.
+    name_->setMinimumWidth(name_->fontMetrics().horizontalAdvance(QStringLiteral("q_learning_agent.py")) + 12);
     choose_ = new QPushButton(tr("Choose…"), this);
     choose_->setObjectName(QStringLiteral("chooseScript"));
     choose_->setToolTip(tr("The .py file whose class Agent learns (docs/python.md)"));

@@ -19,8 +19,10 @@ ErrorBanner::ErrorBanner(QWidget* parent) : QFrame(parent), text_(new QLabel(thi
                        "#errorBanner QLabel#errorDetails { font-weight: normal; }"));
     text_->setWordWrap(true);
     text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    // A traceback keeps its lines and indentation: plain text, fixed width, selectable for copying.
+    // A traceback keeps its lines and indentation: plain text, fixed width, selectable for copying. A long line
+    // wraps rather than being cut, since its end is the line number ("...agent.py", line 17, in learn").
     details_->setTextFormat(Qt::PlainText);
+    details_->setWordWrap(true);
     details_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     details_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     details_->hide();

@@ -116,6 +116,8 @@ bool MainWindow::startDefault(const QString& world, const QString& algorithmId) 
         script.agentParameters = classroomAgentDefaults(*session_.registry().agentPlugin(runner));
         script.agentParameters[QLatin1String(scriptFileKey())] = QFileInfo(algorithmId).absoluteFilePath();
         ok = startWith(script) && ok;
+        // The ready message above names value iteration; this one the agent that runs.
+        if (ok) statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(algorithmId).fileName()));
     } else if (algorithmId != choice.agentId) {
         ok = chooseAlgorithm(algorithmId) && ok;
     }
@@ -172,8 +174,8 @@ bool MainWindow::chooseScript(const QString& file) {
     SessionChoice choice = session_.choice();
     const QString fileKey = QLatin1String(scriptFileKey());
     // The script's own parameters start at its defaults; the plugin's (the time limit) stay as they were.
-    choice.agentParameters = withValuesOf(classroomAgentDefaults(*session_.registry().agentPlugin(choice.agentId)),
-                                          choice.agentParameters);
+    choice.agentParameters =
+        withValuesOf(classroomAgentDefaults(*session_.registry().agentPlugin(choice.agentId)), choice.agentParameters);
     choice.agentParameters[fileKey] = file;
     if (!startWith(choice)) return false;
     statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(file).fileName()));
@@ -247,7 +249,8 @@ void MainWindow::onEnvironmentParameterChanged() {
 
 void MainWindow::showError(const QString& message) {
     errorBanner_->showError(message);
-    statusBar()->showMessage(message);
+    // The status bar has one line: the summary; a traceback below it is the banner's.
+    statusBar()->showMessage(message.section(QLatin1Char('\n'), 0, 0));
 }
 
 void MainWindow::showStatus(const QString& message) {
