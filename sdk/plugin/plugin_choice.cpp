@@ -50,6 +50,10 @@ AgentChoice agentChoice(PluginRegistry& registry, const QString& algorithm) {
             return choice;
         }
         choice.id = record.id;
+    } else if (algorithm.endsWith(QLatin1String(".py")) && !registry.agentPlugin(algorithm)) {
+        // A student's mistyped file name: say so, rather than "unknown algorithm" with the list of plugins.
+        choice.error = QStringLiteral("%1: no such file").arg(algorithm);
+        return choice;
     } else if (algorithm == QLatin1String("sarsa") && !registry.agentPlugin(algorithm)) {
         choice.id = QStringLiteral("qlearning");
         choice.parameters[QStringLiteral("variant")] = QStringLiteral("sarsa");

@@ -104,6 +104,8 @@ def test_the_cli_reports_each_mistake_on_stderr_and_exits_2():
     assert code == 2 and "did not return within 0.2 s" in err and "slow_agent.py, line 1" in err
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "wrong_type_agent.py")
     assert code == 2 and "wrong_type_agent.py, line 13: Agent.act(0) returned 'up' (str)" in err
+    code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "no_such_agent.py")
+    assert code == 2 and "no_such_agent.py: no such file" in err
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "recorder_agent.py", "--alpha", 0.5)
     assert code == 2 and "--alpha: the algorithm" in err and "has no parameter alpha" in err
 
