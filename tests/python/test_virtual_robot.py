@@ -28,12 +28,14 @@ def test_the_robot_follows_the_env_contract(virtual_crawler):
 
 
 def test_a_python_agent_learns_on_the_robot_in_remote_mode(virtual_crawler):
-    result = crawlerlab.learn("serial-crawler", TEMPLATE, environment={"port": virtual_crawler}, steps=600,
+    result = crawlerlab.learn("serial-crawler", TEMPLATE, environment={"port": virtual_crawler}, steps=1500,
                               gamma=0.9, alpha=0.5, epsilon=0.2)
-    assert result.steps == 600 and result.cycle is None
+    assert result.steps == 1500 and result.cycle is None
     rewards = result.curves.reward
-    # Q-learning on the robot (docs/robot.md): the last 200 steps gain more per step than the first 200.
-    assert np.mean(rewards[-200:]) > np.mean(rewards[:200])
+    # Q-learning on the robot (docs/robot.md): the last 300 steps gain more per step than the first 300. After
+    # 600 steps (200 against 200) it sometimes had not learned yet; after 1500, seeds 1-4 gave 2.9-5.3 per step
+    # at the end against 0.1-1.6 at the start.
+    assert np.mean(rewards[-300:]) > np.mean(rewards[:300])
 
 
 def test_a_port_without_a_robot_is_named_in_the_error():
