@@ -14,11 +14,16 @@ from conftest import AGENTS, TEMPLATE, cli_json, run_cli
 
 def greedy_path(result, spec):
     """The states and rewards of following the learned greedy policy from the start, at most 50 steps."""
+    return greedy_path_of(result.policy, spec)
+
+
+def greedy_path_of(policy, spec):
+    """The states and rewards of following `policy` (a rows x cols array of actions) from the start."""
     env = crawlerlab.make(spec)
     state, _ = env.reset(seed=1)
     path, rewards = [state], []
     for _ in range(50):
-        state, reward, terminated, truncated, _ = env.step(int(result.policy.flat[state]))
+        state, reward, terminated, truncated, _ = env.step(int(policy.flat[state]))
         path.append(state)
         rewards.append(reward)
         if terminated:
@@ -32,6 +37,17 @@ def test_the_template_learns_the_cliffs_optimal_path():
     path, rewards = greedy_path(result, "preset:cliff")
     # Up from the start, along the cliff's edge, down into the goal: 13 steps of -1, the planner's value at γ = 1.
     assert len(rewards) == 13 and sum(rewards) == crawlerlab.solve("preset:cliff", gamma=1).values[3, 0] == -13
+    assert all(divmod(s, 12)[0] == 2 for s in path[1:-1])
+
+
+def test_the_template_learns_the_cliffs_optimal_path_through_the_cli():
+    learned = cli_json("learn", "preset:cliff", "--algorithm", TEMPLATE, "--episodes", 500, "--gamma", 1,
+                       "--alpha", 0.5, "--epsilon", 0.1)
+    assert learned["episodes"] == 500
+    names = list(crawlerlab.ACTION_NAMES)
+    policy = np.array([[names.index(a) if a else -1 for a in row] for row in learned["policy"]])
+    path, rewards = greedy_path_of(policy, "preset:cliff")
+    assert len(rewards) == 13 and sum(rewards) == -13, "up, along the cliff's edge, down into the goal"
     assert all(divmod(s, 12)[0] == 2 for s in path[1:-1])
 
 
