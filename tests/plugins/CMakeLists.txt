@@ -38,6 +38,10 @@ target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${te
                                                 CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(plugin_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning ${test_plugins})
 add_dependencies(plugin_tests crawlerlab_crawler crawlerlab_crawler_table)
+if(CRAWLERLAB_PYTHON)
+  target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_WITH_PYTHON_AGENT)
+  add_dependencies(plugin_tests crawlerlab_python_agent)
+endif()
 
 add_test(NAME plugins.HelperRejectsUnknownArguments
          COMMAND ${CMAKE_COMMAND} -DHELPER=${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake

@@ -14,6 +14,15 @@ using crawlerlab::testing::scannedRegistry;
 using crawlerlab::testing::testPluginDir;
 
 namespace {
+// The python agent plugin is built when CRAWLERLAB_PYTHON is on (the default); the other in-tree plugins always.
+#ifdef CRAWLERLAB_WITH_PYTHON_AGENT
+const QStringList kInTreeAgents = {"nnapprox", "python", "qlearning", "valueiteration"};
+#else
+const QStringList kInTreeAgents = {"nnapprox", "qlearning", "valueiteration"};
+#endif
+// The agents and the four environments: crawler, crawler-table, gridworld, serial-crawler.
+const qsizetype kInTreePlugins = kInTreeAgents.size() + 4;
+
 // The record of the test plugin built from `target` (e.g. "crawlerlab_test_throwing").
 PluginRecord recordOf(const PluginRegistry& registry, const QString& target) {
     for (const PluginRecord& r : registry.records())
@@ -29,11 +38,11 @@ protected:
 };
 }  // namespace
 
-TEST(PluginRegistry, LoadsTheSevenInTreePlugins) {
+TEST(PluginRegistry, LoadsEveryInTreePlugin) {
     const auto registry = scannedRegistry({inTreePluginDir()});
-    EXPECT_EQ(registry->agentIds(), QStringList({"nnapprox", "qlearning", "valueiteration"}));
+    EXPECT_EQ(registry->agentIds(), kInTreeAgents);
     EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler"}));
-    ASSERT_EQ(registry->records().size(), 7);
+    ASSERT_EQ(registry->records().size(), kInTreePlugins);
     for (const PluginRecord& r : registry->records()) {
         EXPECT_TRUE(r.loaded()) << r.file.toStdString() << ": " << r.reason.toStdString();
         EXPECT_TRUE(r.reason.isEmpty());
@@ -63,7 +72,7 @@ TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
 TEST(PluginRegistry, ScanningAgainAddsNothingTwice) {
     const auto registry = scannedRegistry({inTreePluginDir(), inTreePluginDir()});
     registry->scan();
-    EXPECT_EQ(registry->records().size(), 7);
+    EXPECT_EQ(registry->records().size(), kInTreePlugins);
 }
 
 TEST_F(BrokenPlugins, AFileThatIsNotAPluginIsReportedAsSuch) {
@@ -115,13 +124,12 @@ TEST_F(BrokenPlugins, ADuplicateIdLosesToThePluginFoundFirst) {
 }
 
 TEST_F(BrokenPlugins, TheGoodPluginsStillLoad) {
-    EXPECT_EQ(registry->agentIds(),
-              QStringList({"nnapprox", "qlearning", "valueiteration", "test-faulty", "test-good"}));
+    EXPECT_EQ(registry->agentIds(), kInTreeAgents + QStringList({"test-faulty", "test-good"}));
     EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler"}));
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_good").loaded());
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_faulty").loaded());
-    // In-tree 7, test folder 9: every file is listed, loaded or not.
-    EXPECT_EQ(registry->records().size(), 16);
+    // The in-tree plugins and the test folder's 9: every file is listed, loaded or not.
+    EXPECT_EQ(registry->records().size(), kInTreePlugins + 9);
     int failed = 0;
     for (const PluginRecord& r : registry->records()) failed += r.loaded() ? 0 : 1;
     EXPECT_EQ(failed, 7);
