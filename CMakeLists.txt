@@ -53,6 +53,13 @@ if(CRAWLERLAB_SANITIZE)
 endif()
 
 include(${PROJECT_SOURCE_DIR}/cmake/PrecompiledHeaders.cmake)
+if(CRAWLERLAB_PYTHON AND CRAWLERLAB_SANITIZE)
+  # Debian's python3 and libpython are not built with AddressSanitizer: a sanitized _crawlerlab cannot be imported
+  # into python3 (the ASan runtime must be loaded first), and the interpreter's own allocations, kept until exit,
+  # would be LeakSanitizer reports in every test that embeds it (docs/sanitizers.md). The normal build tests them.
+  message(STATUS "CRAWLERLAB_SANITIZE: the Python module and the python agent plugin are not built")
+  set(CRAWLERLAB_PYTHON OFF)
+endif()
 if(CRAWLERLAB_PYTHON)
   # One interpreter for the module, the plugin, their tests and benchmarks. Python3_EXECUTABLE chooses it
   # (scripts/setup.sh names Debian's /usr/bin/python3, whose numpy and pytest the setup installs).
