@@ -20,6 +20,7 @@ FILES = {
     "app/gui/window/m.cpp": '#include "app/gui/reports/e.h"\n#include "app/gui/robot/r.h"\n',
     "tests/t.cpp": '#include "plugins/one/p.h"\n#include "app/gui/w.h"\n',
     "bench/b.cpp": '#include "plugins/one/p.h"\n',
+    "python/bindings/m.cpp": '#include "sdk/s.h"\n#include "robotlink/l.h"\n#include "python/bindings/b.h"\n',
     # forbidden, one per rule
     "core/bad.cpp": '#include "sdk/s.h"\n',
     "sdk/bad.cpp": '#include "app/gui/w.h"\n',
@@ -28,6 +29,9 @@ FILES = {
     "bench/bad.cpp": '#include "tests/t.h"\n',
     "firmware/app/bad.cpp": '#include "sdk/s.h"\n',
     "robotlink/bad.cpp": '#include "app/gui/w.h"\n',
+    "python/bindings/bad.cpp": '#include "plugins/one/p.h"\n',
+    "python/bindings/bad_app.cpp": '#include "app/cli/c.h"\n',
+    "sdk/bad_python.cpp": '#include "python/bindings/b.h"\n',
     "app/gui/world/bad.cpp": '#include "app/gui/run/v.h"\n',
     "app/gui/robot/bad.cpp": '#include "app/gui/reports/e.h"\n',
     # forbidden, written so that a line-by-line pattern would miss them
