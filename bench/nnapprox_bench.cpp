@@ -33,7 +33,7 @@ std::vector<core::Value> optimalValues(const core::GridWorld& world) {
     options.gamma = 0.95f;
     options.theta = 1e-6f;
     std::vector<core::Value> first(core::stateCount(world), 0), second(first.size(), 0);
-    core::ValueIterationPlanner planner(world, options, first.data(), second.data());
+    core::ValueIterationPlanner planner(world, options, first.data(), second.data(), nullptr);  // γ < 1
     while (planner.step() == core::StopReason::None) {
     }
     return std::vector<core::Value>(planner.values(), planner.values() + first.size());

@@ -77,7 +77,7 @@ inline const CrawlerGait& cs188Gait() {
         core::PlannerOptions options;
         options.gamma = g.gamma;
         options.theta = 1e-6f;
-        core::ValueIterationPlanner planner(g.world, options, first.data(), second.data());
+        core::ValueIterationPlanner planner(g.world, options, first.data(), second.data(), nullptr);  // γ < 1
         planner.run();
         std::vector<core::StateId> next(n * core::kActionCount);
         std::vector<core::Value> reward(next.size());

@@ -9,6 +9,7 @@ set(CRAWLERLAB_CORE_SOURCES
     best_actions.cpp
     bellman.cpp
     value_iteration.cpp
+    divergence_proof.cpp
     deterministic_model.cpp
     policy_cycle.cpp
     exploration.cpp

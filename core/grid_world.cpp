@@ -15,6 +15,9 @@ WorldError validateWorld(const GridWorld& w) {
         const Jump& j = w.jumps[i];
         if (j.from < 0 || j.from >= n || j.to < 0 || j.to >= n) return WorldError::BadJump;
         if (isWall(w, j.from) || isWall(w, j.to) || !isFiniteValue(j.reward)) return WorldError::BadJump;
+        // An episode ends in a terminal: nothing leaves it, so a jump from one would mean different things to a
+        // planner (actions and a value) and to a learner (the episode is over).
+        if (isTerminal(w, j.from)) return WorldError::BadJump;
     }
     if (w.wind)
         for (int32_t c = 0; c < w.cols; ++c)

@@ -168,8 +168,8 @@ SweepStats sweep(const GridWorld& w, const SweepConfig& config, const Value* fro
 }
 
 ValueIterationPlanner::ValueIterationPlanner(const GridWorld& world, const PlannerOptions& options, Value* first,
-                                             Value* second)
-    : world_(world), options_(options), current_(first), other_(second) {
+                                             Value* second, uint8_t* marks)
+    : world_(world), options_(options), current_(first), other_(second), marks_(marks), divergence_(0) {
     reset();
 }
 
@@ -181,6 +181,7 @@ void ValueIterationPlanner::reset() {
     residual_ = 0;
     span_ = 0;
     stop_ = StopReason::None;
+    divergence_ = 0;
     bestResidual_ = 0;
     haveBaseline_ = false;
     sweepsSinceImprovement_ = 0;
@@ -214,20 +215,33 @@ StopReason ValueIterationPlanner::step() {
     residual_ = stats.residual;
     span_ = stats.span;
 
-    if (!stats.finite || stats.largest > 1e30f) return stop_ = StopReason::Diverging;
-    if (residual_ < options_.theta) return stop_ = StopReason::Converged;
+    // Overflow: at γ < 1 only rewards near the float range get there (V is at most max|r| / (1 - γ)).
+    if (!stats.finite) {
+        divergence_ = 0;
+        return stop_ = StopReason::Diverging;
+    }
+    if (residual_ <= options_.theta) return stop_ = StopReason::Converged;
 
-    // Progress check: a residual that stops shrinking means either float
-    // precision is exhausted (gamma < 1 is a contraction) or, with gamma = 1,
-    // a cycle with nonzero gain keeps pumping value in.
+    // At γ = 1 only a proof stops the run as diverging (core/divergence_proof.h); it costs a few sweeps, so it is
+    // looked for after sweeps 1, 2, 4, ... and then every 1024th: at most twice as many sweeps as needed.
+    if (options_.gamma >= 1 && marks_ && ((sweeps_ & (sweeps_ - 1)) == 0 || (sweeps_ & 1023) == 0)) {
+        const Value* previous = inPlace ? nullptr : other_;
+        const Divergence d = provenDivergence(world_, options_.backup, options_.policy, current_, previous, marks_);
+        if (d != Divergence::None) {
+            divergence_ = d == Divergence::Grows ? 1 : -1;
+            return stop_ = StopReason::Diverging;
+        }
+    }
+
+    // Float precision: the residual stays within a few ulps of the largest value (2^-23 relative) and no longer
+    // shrinks; more sweeps would only move values by their rounding.
     if (!haveBaseline_ || residual_ < bestResidual_ * 0.999f) {
         bestResidual_ = residual_;
         haveBaseline_ = true;
         sweepsSinceImprovement_ = 0;
-    } else if (++sweepsSinceImprovement_ > stateCount(world_) + 2) {
-        if (options_.gamma < 1 && residual_ <= 1e-5f * maxValue(1, stats.largest))
-            return stop_ = StopReason::Converged;
-        if (options_.gamma >= 1) return stop_ = StopReason::Diverging;
+    } else if (++sweepsSinceImprovement_ >= kStallSweeps &&
+               residual_ <= 8.0f / 8388608.0f * maxValue(1, stats.largest)) {
+        return stop_ = StopReason::Converged;
     }
     if (sweeps_ >= options_.maxSweeps) return stop_ = StopReason::MaxSweeps;
     return stop_ = StopReason::None;

@@ -6,6 +6,7 @@
 // or in-place (Gauss-Seidel) sweeps, the Bellman residual, the span, and a
 // stop reason. Policy evaluation is the same machinery with another backup.
 #include "core/bellman.h"
+#include "core/divergence_proof.h"
 
 namespace crawlerlab {
 namespace core {
@@ -46,20 +47,30 @@ struct PlannerOptions {
     SweepMode mode = SweepMode::Synchronous;
     Backup backup = Backup::Optimal;
     const ActionMask* policy = nullptr;
-    Value theta = 1e-4f;        ///< converged when the residual falls under it
+    Value theta = 1e-4f;         ///< converged when the residual is at most this
     int32_t maxSweeps = 100000;  ///< stop reason max-sweeps after this many
 };
 
 /**
- * Sweeps on demand ("next iteration") or until it stops. With gamma = 1 a
- * world with a positive cycle never converges: when the residual has not
- * improved for longer than any shortest path can take (the number of
- * states), the planner stops with StopReason::Diverging instead of looping.
+ * Sweeps on demand ("next iteration") or until it stops (docs/cli.md, "When the sweeps stop"):
+ *  - converged: the residual is at most theta, or it stays within a few float ulps of the values for
+ *    kStallSweeps sweeps (float precision is exhausted; at γ = 1 planWorld goes on in double precision);
+ *  - diverging: a value is no longer finite, or, at γ = 1, provenDivergence() proves that the values grow or
+ *    fall without bound (checked after sweeps 1, 2, 4, 8, ... and then every 1024th);
+ *  - max-sweeps.
+ * A residual that stops shrinking is never taken for divergence: slow chains and float precision do that too.
  */
 class ValueIterationPlanner {
 public:
-    /** `second` may be null for in-place sweeps; both hold rows*cols values. */
-    ValueIterationPlanner(const GridWorld& world, const PlannerOptions& options, Value* first, Value* second);
+    /** Sweeps without improvement, at float precision, after which the values count as converged. */
+    static const int32_t kStallSweeps = 64;
+
+    /**
+     * `second` may be null for in-place sweeps; both hold rows*cols values. `marks` holds rows*cols bytes of
+     * scratch for the divergence proof at γ = 1; without it (null) a diverging run ends at the sweep limit.
+     */
+    ValueIterationPlanner(const GridWorld& world, const PlannerOptions& options, Value* first, Value* second,
+                          uint8_t* marks);
 
     /** V = 0, no sweeps yet. */
     void reset();
@@ -79,6 +90,8 @@ public:
     Value residual() const { return residual_; }
     Value span() const { return span_; }
     StopReason stop() const { return stop_; }
+    /** For StopReason::Diverging: whether the values grow (+1) or fall (-1) without bound; 0 when they overflowed. */
+    int32_t divergence() const { return divergence_; }
     const PlannerOptions& options() const { return options_; }
 
 private:
@@ -86,6 +99,8 @@ private:
     PlannerOptions options_;
     Value* current_;
     Value* other_;
+    uint8_t* marks_;
+    int32_t divergence_;
     int32_t sweeps_;
     Value residual_;
     Value span_;

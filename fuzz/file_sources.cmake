@@ -3,6 +3,8 @@
 # compile themselves, instrumented, instead of linking the sdk and GUI libraries. One list for both.
 set(CRAWLERLAB_FUZZ_FILE_SOURCES
     ${PROJECT_SOURCE_DIR}/sdk/atomic_save.cpp
+    ${PROJECT_SOURCE_DIR}/sdk/input_file.cpp
+    ${PROJECT_SOURCE_DIR}/sdk/json_duplicate_keys.cpp
     ${PROJECT_SOURCE_DIR}/sdk/world.cpp
     ${PROJECT_SOURCE_DIR}/sdk/world_file.cpp
     ${PROJECT_SOURCE_DIR}/sdk/world_json_read.cpp

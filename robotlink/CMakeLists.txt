@@ -11,7 +11,9 @@ add_library(crawlerlab_robotlink STATIC
     robot_monitor.h
     robot_tables.cpp
     serial_transport.cpp
-    serial_transport.h)
+    serial_transport.h
+    table_json.cpp
+    table_json.h)
 set_target_properties(crawlerlab_robotlink PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(crawlerlab_robotlink PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_robotlink PUBLIC crawlerlab_core Qt6::Core Qt6::SerialPort)

@@ -8,6 +8,7 @@
 #include "core/protocol/messages.h"
 #include "core/protocol/wire.h"
 #include "robotlink/serial_transport.h"
+#include "robotlink/table_json.h"
 
 namespace crawlerlab::robot {
 
@@ -21,14 +22,6 @@ struct RobotMonitor::Worker {
         transport.reset();
     }
 };
-
-namespace {
-
-uint16_t toQ15(double x) {
-    return static_cast<uint16_t>(std::lround(std::clamp(x, 0.0, 1.0) * 32768.0));
-}
-
-}  // namespace
 
 RobotMonitor::RobotMonitor(QObject* parent) : QObject(parent), worker_(std::make_shared<Worker>()) {
     context_ = new QObject;
@@ -227,8 +220,18 @@ void RobotMonitor::downloadTables() {
 void RobotMonitor::uploadTables(const std::vector<int16_t>& rewards, const std::vector<double>& values) {
     std::vector<uint8_t> r(rewards.size() * 2), v(values.size() * 4);
     for (size_t i = 0; i < rewards.size(); ++i) proto::writeU16(&r[i * 2], static_cast<uint16_t>(rewards[i]));
-    for (size_t i = 0; i < values.size(); ++i)
-        proto::writeU32(&v[i * 4], static_cast<uint32_t>(static_cast<int32_t>(std::llround(values[i] * 65536.0))));
+    for (size_t i = 0; i < values.size(); ++i) {
+        // A value the robot cannot hold is refused, never wrapped into another one.
+        const std::optional<int32_t> q16 = valueToQ16(values[i]);
+        if (!q16) {
+            emit commandFailed(
+                tr("Upload failed: V of state %1 is %2, outside what the robot holds (-32768 to 32767.99998)")
+                    .arg(i)
+                    .arg(values[i]));
+            return;
+        }
+        proto::writeU32(&v[i * 4], static_cast<uint32_t>(*q16));
+    }
     post(
         tr("Upload"),
         [r, v](RobotLink& l) {
@@ -239,8 +242,14 @@ void RobotMonitor::uploadTables(const std::vector<int16_t>& rewards, const std::
 }
 
 void RobotMonitor::setParameter(proto::MessageType type, double value, const QString& what, const QString& done) {
+    QString why;
+    const std::optional<uint16_t> q15 = parameterToQ15(value, &why);
+    if (!q15) {
+        emit commandFailed(tr("%1 failed: %2").arg(what, why));
+        return;
+    }
     post(
-        what, [type, q = toQ15(value)](RobotLink& l) { l.setParameter(type, q); },
+        what, [type, q = *q15](RobotLink& l) { l.setParameter(type, q); },
         [this, done] {
             emit commandDone(done);
             refresh();

@@ -4,6 +4,8 @@
 include(GNUInstallDirs)
 add_library(crawlerlab_sdk SHARED
     atomic_save.cpp
+    input_file.cpp
+    json_duplicate_keys.cpp
     planning.cpp
     world.cpp
     world_file.cpp
@@ -39,6 +41,8 @@ target_sources(crawlerlab_sdk PRIVATE
     plugin/parameter.cpp
     plugin/parameter.h
     plugin/plugin_api.h
+    plugin/plugin_factory.cpp
+    plugin/plugin_factory.h
     plugin/registry.cpp
     plugin/registry.h
     plugin/run_stopped.h
@@ -50,6 +54,7 @@ target_sources(crawlerlab_sdk PRIVATE
     runner/step_log_csv.cpp
     runner/step_log_csv.h
     runner/stepper.cpp
+    runner/stepper_between.cpp
     runner/stepper.h
     plugin/environment_animation.h)
 

@@ -3,21 +3,110 @@
 #include "sdk/planning.h"
 
 #include <QJsonArray>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace crawlerlab {
 
 using namespace core;
 
+namespace {
+
+struct Refinement {
+    int sweeps = 0;
+    double residual = 0, span = 0;
+    bool converged = false;
+};
+
+// At γ = 1 float sweeps can settle far from the fixed point: a chain that takes T steps to end amplifies the
+// rounding of each backup (half an ulp, 0.002 at |V| = 65 000) up to T times, so the cliff's random walk
+// (T = 65 375) rests 16 away from its true value. The same backups in double precision, from where the float
+// sweeps stopped, take the values the rest of the way: until the residual is at most θ (or at double
+// precision), within `budget` sweeps.
+Refinement refineInDouble(const GridWorld& w, const PlannerOptions& o, std::vector<Value>& values, int budget) {
+    const StateId n = stateCount(w);
+    std::vector<double> v(values.begin(), values.end()), next(v.size());
+    const bool inPlace = o.mode == SweepMode::InPlace;
+    Refinement r;
+    double best = 0;
+    int sinceImprovement = 0;
+    while (r.sweeps < budget) {
+        double residual = 0, lowest = 0, highest = 0, largest = 0;
+        bool first = true;
+        std::vector<double>& to = inPlace ? v : next;
+        for (StateId s = 0; s < n; ++s) {
+            if (isWall(w, s)) {
+                to[s] = 0;
+                continue;
+            }
+            ActionMask actions = availableActions(w, s);
+            if (o.backup == Backup::GivenPolicy) actions &= o.policy[s];
+            double value = 0, sum = 0;
+            bool any = false;
+            for (int a = 0; a < kActionCount; ++a) {
+                if (!hasAction(actions, a)) continue;
+                Outcome out[kMaxOutcomes];
+                const int count = transitionOutcomes(w, s, a, out);
+                double q = 0;
+                for (int i = 0; i < count; ++i)
+                    q += double(out[i].probability) * (double(out[i].reward) + double(o.gamma) * v[out[i].next]);
+                if (!any || q > value) value = q;
+                sum += q;
+                any = true;
+            }
+            if (any && o.backup != Backup::Optimal) value = sum / actionCount(actions);
+            const double d = value - v[s];
+            lowest = first ? d : std::min(lowest, d);
+            highest = first ? d : std::max(highest, d);
+            first = false;
+            residual = std::max(residual, std::fabs(d));
+            largest = std::max(largest, std::fabs(value));
+            to[s] = value;
+        }
+        if (!inPlace) v.swap(next);
+        ++r.sweeps;
+        r.residual = residual;
+        r.span = highest - lowest;
+        if (residual <= o.theta) {
+            r.converged = true;
+            break;
+        }
+        if (r.sweeps == 1 || residual < best * 0.999) {
+            best = residual;
+            sinceImprovement = 0;
+        } else if (++sinceImprovement >= ValueIterationPlanner::kStallSweeps &&
+                   residual <= 16 * std::numeric_limits<double>::epsilon() * std::max(1.0, largest)) {
+            r.converged = true;
+            break;
+        }
+    }
+    for (StateId s = 0; s < n; ++s) values[s] = static_cast<Value>(v[s]);
+    return r;
+}
+
+}  // namespace
+
 PlanReport planWorld(const World& world, const PlannerOptions& options) {
     const GridWorld view = world.view();
     PlanReport report;
     std::vector<Value> first(world.stateCount(), 0), second(world.stateCount(), 0);
-    ValueIterationPlanner planner(view, options, first.data(), second.data());
+    std::vector<uint8_t> marks(world.stateCount(), 0);
+    ValueIterationPlanner planner(view, options, first.data(), second.data(), marks.data());
     report.stop = planner.run();
     report.sweeps = planner.sweeps();
     report.residual = planner.residual();
     report.span = planner.span();
+    report.divergence = planner.divergence();
     report.values.assign(planner.values(), planner.values() + world.stateCount());
+    if (options.gamma >= 1 && report.stop == StopReason::Converged) {
+        const Refinement r =
+            refineInDouble(view, options, report.values, std::max(1, options.maxSweeps - report.sweeps));
+        report.sweeps += r.sweeps;
+        report.residual = static_cast<Value>(r.residual);
+        report.span = static_cast<Value>(r.span);
+        report.stop = r.converged ? StopReason::Converged : StopReason::MaxSweeps;
+    }
     report.policy.resize(world.stateCount());
     if (options.backup == Backup::Optimal) {
         greedyPolicy(view, report.values.data(), options.gamma, report.policy.data());

@@ -27,10 +27,15 @@ struct PlanReport {
     core::Value residual = 0;
     core::Value span = 0;
     core::StopReason stop = core::StopReason::None;
-    CycleReport cycle;  ///< from the start, following the first tied action
+    int32_t divergence = 0;  ///< diverging: +1 the values grow, -1 they fall, 0 they overflowed the float range
+    CycleReport cycle;       ///< from the start, following the first tied action
 };
 
-/** Solves (Backup::Optimal) or evaluates a policy on `world` until a stop reason. */
+/**
+ * Solves (Backup::Optimal) or evaluates a policy on `world` until a stop reason (docs/cli.md, "When the sweeps
+ * stop"). At γ = 1 the float sweeps' converged values are taken on in double precision until the residual is at
+ * most θ: the sweeps and residual reported include those.
+ */
 CRAWLERLAB_SDK_EXPORT PlanReport planWorld(const World& world, const core::PlannerOptions& options);
 
 /** The cycle of `policy` from `from`, with the world's intended rewards. */

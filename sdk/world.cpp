@@ -31,6 +31,13 @@ core::GridWorld World::view() const {
     return g;
 }
 
+bool World::endsEpisodes() const {
+    const core::GridWorld g = view();
+    for (core::StateId s = 0; s < stateCount(); ++s)
+        if (!core::isWall(g, s) && core::availableActions(g, s) == 0) return true;  // terminals have none either
+    return false;
+}
+
 namespace {
 
 // The start is the `start` field; a Start cell moves like a free one, so

@@ -34,6 +34,9 @@ public:
     core::GridWorld view() const;
 
     int stateCount() const { return rows * cols; }
+
+    /** Whether an episode can end anywhere: a terminal cell, or a dead end (a cell with no action). */
+    bool endsEpisodes() const;
     core::StateId stateAt(int row, int col) const { return row * cols + col; }
     core::Value& reward(int row, int col, int action) { return rewards[(row * cols + col) * core::kActionCount + action]; }
     core::Value reward(int row, int col, int action) const {

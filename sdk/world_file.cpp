@@ -7,10 +7,9 @@
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QFile>
-#include <QFileInfo>
 
 #include "sdk/atomic_save.h"
+#include "sdk/input_file.h"
 
 namespace crawlerlab {
 
@@ -28,28 +27,13 @@ void setError(QString* error, const QString& text) {
 }
 
 std::optional<World> readFile(const QString& path, const QString& source, QString* error) {
-    const QFileInfo info(path);
-    if (info.isDir()) {
-        setError(error, source + QCoreApplication::translate("WorldFile",
-                                                             ": cannot read: it is a directory, not a world file"));
+    QString reason;
+    const std::optional<QByteArray> text = readInputFile(path, kMaxFileSize, &reason);
+    if (!text) {
+        setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + reason);
         return std::nullopt;
     }
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + file.errorString());
-        return std::nullopt;
-    }
-    if (file.size() > kMaxFileSize) {
-        setError(error,
-                 source + QCoreApplication::translate("WorldFile", ": cannot read: the file is larger than 256 MB"));
-        return std::nullopt;
-    }
-    const QByteArray text = file.readAll();
-    if (file.error() != QFileDevice::NoError) {
-        setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + file.errorString());
-        return std::nullopt;
-    }
-    return parseWorld(text, source, error);
+    return parseWorld(*text, source, error);
 }
 
 }  // namespace

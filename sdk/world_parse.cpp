@@ -11,6 +11,7 @@
 #include <QJsonObject>
 #include <QJsonParseError>
 
+#include "sdk/json_duplicate_keys.h"
 #include "sdk/world_file.h"
 #include "sdk/world_json_read.h"
 
@@ -154,6 +155,13 @@ bool readJumps(Reader& rd, const QJsonObject& root, World& w) {
                 return rd.fail(path + QLatin1Char('.') + key,
                                QCoreApplication::translate("WorldFile", "missing (expected a cell [row, col])"));
         if (!readCell(rd, j.value(QLatin1String("from")), path + QStringLiteral(".from"), w, &jump.from)) return false;
+        // An episode ends in a terminal: nothing leaves it (docs/world-format.md, "The transition rule").
+        if (w.cells[jump.from] == core::CellKind::Terminal)
+            return rd.fail(path + QStringLiteral(".from"),
+                           QCoreApplication::translate("WorldFile",
+                                                       "cell %1 is a terminal: an episode ends there, so no jump "
+                                                       "can leave it")
+                               .arg(describe(j.value(QLatin1String("from")))));
         if (!readCell(rd, j.value(QLatin1String("to")), path + QStringLiteral(".to"), w, &jump.to)) return false;
         if (j.contains(QLatin1String("reward")) &&
             !rd.number(j.value(QLatin1String("reward")), path + QStringLiteral(".reward"), &jump.reward))
@@ -246,6 +254,10 @@ std::optional<World> parseWorld(const QByteArray& json, const QString& source, Q
                         "WorldFile", "expected a JSON object {\"format\": \"crawlerlab.world\", ...}, got ") +
                         (doc.isArray() ? QCoreApplication::translate("WorldFile", "an array")
                                        : QCoreApplication::translate("WorldFile", "a single value")));
+        } else if (const QString repeated = firstDuplicateKey(json); !repeated.isEmpty()) {
+            // QJsonDocument kept the last of the two without a word; a repeated key is as suspect as an unknown one.
+            rd.fail(printable(repeated),
+                    QCoreApplication::translate("WorldFile", "the key appears twice (a key may be given only once)"));
         } else {
             ok = readWorld(rd, doc.object(), w);
         }

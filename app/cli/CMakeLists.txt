@@ -9,6 +9,7 @@ add_executable(crawlerlab-cli
     plugins_command.cpp
     render_command.cpp
     tabulate_command.cpp
+    terminal_text.cpp
     world_text.cpp)
 # experiment: seeds x values on a thread pool, charts exported offscreen.
 target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)

@@ -3,6 +3,7 @@
 #include "arguments.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <cmath>
 
 namespace crawlerlab::cli {
@@ -48,12 +49,11 @@ double Arguments::number(const QString& option, double fallback, double low, dou
     if (!ok || !std::isfinite(v))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a number, got \"%2\"")
                              .arg(option, values_[option]));
+    // Shortest round-trip digits: 1.0000001 must not print as 1, which would look in range.
+    const auto shortest = [](double x) { return QString::number(x, 'g', QLocale::FloatingPointShortest); };
     if (v < low || v > high)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: %2 is out of range [%3, %4]")
-                             .arg(option)
-                             .arg(v)
-                             .arg(low)
-                             .arg(high));
+                             .arg(option, shortest(v), shortest(low), shortest(high)));
     return v;
 }
 

@@ -18,6 +18,8 @@
 #include "arguments.h"
 #include "commands.h"
 #include "plugin_setup.h"
+#include "sdk/plugin/plugin_factory.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -56,8 +58,9 @@ void writePolicies(const ExperimentResults& results, PluginRegistry& registry, c
         const RunResult& run = results.runs[v * seeds];
         if (!run.failure.isEmpty() || run.finalSnapshot.policy.empty()) continue;
         // Each value's own environment: an environment sweep changes the grid.
-        const std::unique_ptr<Environment> env = registry.environmentPlugin(results.spec.environmentFor(v))
-                                                     ->create(results.spec.environmentParametersFor(v), &error);
+        const std::unique_ptr<Environment> env = createEnvironment(
+            *registry.environmentPlugin(results.spec.environmentFor(v)), results.spec.environmentFor(v),
+            results.spec.environmentParametersFor(v), run.seed, &error);
         if (!env || !env->model()) continue;
         const QString base = dir.filePath(QString("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));
         check(writeSnapshotJson(*env->model(), run.finalSnapshot, base + ".json", &error), error);
@@ -114,13 +117,25 @@ int experimentCommand(const QStringList& args) {
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(a.positional()[0], error));
     if (results->cancelled) err("\ninterrupted: writing the runs that finished\n");
     // A run a plugin stopped is left out of the summary; say which and why, in the words `learn` uses.
-    for (const RunResult& run : results->runs)
-        if (!run.failure.isEmpty() && !results->cancelled)
+    int stopped = 0;
+    if (!results->cancelled)
+        for (const RunResult& run : results->runs) {
+            if (run.failure.isEmpty()) continue;
+            ++stopped;
             err(QCoreApplication::translate("CrawlerLabCli", "%1, seed %2: the run stopped: %3")
-                    .arg(spec->valueLabel(run.valueIndex))
+                    .arg(displayText(spec->valueLabel(run.valueIndex)))
                     .arg(run.seed)
                     .arg(run.failure) +
                 "\n");
+        }
+    const int total = spec->runCount();
+    // With every run stopped there is nothing to summarise: a table of zeros would look like a result.
+    if (stopped == total)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "%1: all %2 runs stopped (see above); nothing "
+                                                     "was written")
+                             .arg(a.positional()[0])
+                             .arg(total));
 
     check(writeStepMetricsCsv(*results, dir.filePath("steps.csv"), &error), error);
     if (spec->episodes > 0) check(writeEpisodeMetricsCsv(*results, dir.filePath("episodes.csv"), &error), error);
@@ -132,14 +147,22 @@ int experimentCommand(const QStringList& args) {
     writeCharts(*results, dir, size);
 
     out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")
-            .arg(spec->name)
-            .arg(spec->runCount())
+            .arg(displayText(spec->name))
+            .arg(total)
             .arg(spec->valueCount())
             .arg(spec->seeds.size())
             .arg(results->seconds, 0, 'f', 2));
     out(summaryTable(*results));
     out(QString("written to %1\n").arg(QDir::toNativeSeparators(dir.absolutePath())));
-    return results->cancelled ? 130 : 0;
+    if (results->cancelled) return 130;
+    if (stopped == 0) return 0;
+    // Some runs failed: the results are written, but a script must not take them for a complete experiment.
+    err(QCoreApplication::translate("CrawlerLabCli",
+                                    "crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out "
+                                    "of the summary\n")
+            .arg(stopped)
+            .arg(total));
+    return 2;
 }
 
 }  // namespace crawlerlab::cli

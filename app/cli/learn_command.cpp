@@ -20,6 +20,9 @@ namespace crawlerlab::cli {
 using namespace core;
 
 namespace {
+// docs/cli.md, `learn`: an episode that has not ended after this many steps starts again at the start cell.
+const long long kEpisodeStepLimit = 10000;
+
 const QSet<QString> kLearnOptions = {"algorithm", "steps", "episodes", "epsilon", "alpha",
                                      "gamma",     "seed",  "csv",      "window",  "set"};
 
@@ -50,11 +53,19 @@ int learnCommand(const QStringList& args) {
     PluginSetup plugins;
     LearningSetup setup = plugins.learningSetup(a, seed);
     const World world = *setup.environment->model();
+    // Counting episodes where none can end would never stop.
+    if (episodes > 0 && !world.endsEpisodes())
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--episodes: %1 has no terminal cell and no dead end, so an "
+                                                     "episode never ends; use --steps N")
+                             .arg(a.positional()[0]));
 
     RunnerOptions options;
     options.movingAverageWindow = static_cast<int>(a.integer("window", 50, 1, 1000000));
-    // Episodic worlds cut an episode that wanders too long; the crawler's task never ends.
-    options.episodeStepLimit = setup.episodic ? 10000 : 0;
+    // Episodic worlds, and every run counted in episodes, cut an episode that wanders too long; the crawler's
+    // task never ends.
+    options.episodeStepLimit = setup.episodic || episodes > 0 ? kEpisodeStepLimit : 0;
+    options.names = setup.names;
     // The CSV has every step, so the log must keep them all.
     options.metricCapacity = a.has("csv") ? std::numeric_limits<long long>::max() : options.metricCapacity;
     Runner runner;

@@ -14,6 +14,7 @@
 #include "command_table.h"
 #include "commands.h"
 #include "sdk/translation.h"
+#include "terminal_text.h"
 
 using namespace crawlerlab::cli;
 
@@ -45,12 +46,13 @@ bool applyLanguage() {
     return false;
 }
 
+// Everything printed goes through here: no control character from a file or a plugin reaches the terminal.
 void out(const QString& text) {
-    std::fputs(text.toUtf8().constData(), stdout);
+    std::fputs(terminalText(text).toUtf8().constData(), stdout);
     std::fflush(stdout);
 }
 void err(const QString& text) {
-    std::fputs(text.toUtf8().constData(), stderr);
+    std::fputs(terminalText(text).toUtf8().constData(), stderr);
     std::fflush(stderr);
 }
 }  // namespace crawlerlab::cli

@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
+#include "sdk/plugin/plugin_factory.h"
 #include "sdk/world.h"
 
 namespace crawlerlab::cli {
@@ -79,12 +80,16 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
 
     LearningSetup setup;
     QString error;
-    setup.agent = agentPlugin->create(parameters, &error);
+    setup.agent = createAgent(*agentPlugin, id, parameters, seed, &error);
     if (!setup.agent)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(id, error));
-    setup.agent->seed(seed);
+    setup.names.agent = id;
+    setup.names.environment = environmentChoice(a.positional()[0]).plugin;
     setup.environment = environment(a.positional()[0], seed);
     const World* model = setup.environment->model();
+    if (!model)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: the environment has no model to show")
+                             .arg(a.positional()[0]));
     for (core::CellKind k : model->cells) setup.episodic = setup.episodic || k == core::CellKind::Terminal;
     return setup;
 }
@@ -97,9 +102,9 @@ std::unique_ptr<Environment> PluginSetup::environment(const QString& world, uint
                              "CrawlerLabCli", "the %1 environment plugin is not loaded (see crawlerlab-cli plugins)")
                              .arg(choice.plugin));
     QString error;
-    std::unique_ptr<Environment> environment = plugin->create(choice.parameters, &error);
+    std::unique_ptr<Environment> environment =
+        createEnvironment(*plugin, choice.plugin, choice.parameters, seed, &error);
     if (!environment) throw UsageError(error);
-    environment->seed(seed);
     return environment;
 }
 

@@ -8,6 +8,7 @@
 
 #include "arguments.h"
 #include "sdk/plugin/registry.h"
+#include "sdk/runner/stepper.h"
 
 namespace crawlerlab::cli {
 
@@ -15,6 +16,7 @@ struct LearningSetup {
     std::unique_ptr<Environment> environment;
     std::unique_ptr<Agent> agent;
     bool episodic = false;  ///< the world has terminal cells
+    PluginNames names;      ///< the plugins' ids, for the run's messages
 };
 
 class PluginSetup {

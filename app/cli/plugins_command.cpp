@@ -10,6 +10,7 @@
 #include "arguments.h"
 #include "commands.h"
 #include "plugin_setup.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -35,12 +36,12 @@ int pluginsCommand(const QStringList& args) {
     out(QString("%1 %2 %3 %4 %5\n").arg("id", -16).arg("kind", -12).arg("version", -9).arg("status", -8).arg("file"));
     for (const PluginRecord& r : records) {
         out(QString("%1 %2 %3 %4 %5\n")
-                .arg(r.id.isEmpty() ? QString("-") : r.id, -16)
-                .arg(r.kind.isEmpty() ? QString("-") : r.kind, -12)
-                .arg(r.version.isEmpty() ? QString("-") : r.version, -9)
+                .arg(r.id.isEmpty() ? QString("-") : displayText(r.id), -16)
+                .arg(r.kind.isEmpty() ? QString("-") : displayText(r.kind), -12)
+                .arg(r.version.isEmpty() ? QString("-") : displayText(r.version), -9)
                 .arg(r.status, -8)
-                .arg(r.file));
-        if (!r.loaded()) out(QString("    reason: %1\n").arg(r.reason));
+                .arg(displayText(r.file)));
+        if (!r.loaded()) out(QString("    reason: %1\n").arg(displayText(r.reason)));
     }
     return 0;
 }

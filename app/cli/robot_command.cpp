@@ -9,12 +9,17 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <cmath>
+#include <cstring>
+#include <optional>
 
 #include "arguments.h"
 #include "commands.h"
 #include "robotlink/robot_link.h"
 #include "robotlink/serial_transport.h"
+#include "robotlink/table_json.h"
 #include "sdk/atomic_save.h"
+#include "sdk/input_file.h"
+#include "sdk/json_duplicate_keys.h"
 
 namespace crawlerlab::cli {
 
@@ -57,20 +62,6 @@ QJsonObject statusJson(const proto::StatusInfo& s) {
             {"state", s.state}};
 }
 
-// Tables as JSON: rewards are integers (encoder counts), values doubles; Q16.16 fits a double exactly, so a table
-// written by `get` goes back by `put` bit for bit (core's float conversion would round it).
-QJsonObject tablesJson(const proto::HelloInfo& h, const std::vector<uint8_t>& r, const std::vector<uint8_t>& v) {
-    QJsonArray rewards, values;
-    for (size_t i = 0; i + 1 < r.size(); i += 2) rewards.append(proto::readI16(&r[i]));
-    for (size_t i = 0; i + 3 < v.size(); i += 4) values.append(proto::readI32(&v[i]) / 65536.0);
-    return {{"rows", h.rows},
-            {"cols", h.cols},
-            {"rewards", rewards},
-            {"values", values},
-            {"rewards_crc", proto::crc16(r.data(), r.size())},
-            {"values_crc", proto::crc16(v.data(), v.size())}};
-}
-
 QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, const std::vector<uint8_t>& v) {
     QString text = QString("R (encoder counts per move: up down left right), %1x%2\n").arg(h.rows).arg(h.cols);
     for (int s = 0; s < h.rows * h.cols; ++s) {
@@ -87,26 +78,89 @@ QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, con
     return text;
 }
 
-std::vector<uint8_t> tableFromJson(const QJsonArray& list, proto::TableId table, size_t count) {
-    if (static_cast<size_t>(list.size()) != count)
-        throw UsageError(
-            QCoreApplication::translate("CrawlerLabCli", "the file has %1 elements of a table, the robot %2")
-                .arg(list.size())
-                .arg(count));
-    std::vector<uint8_t> bytes(count * proto::tableElementSize(static_cast<uint8_t>(table)));
-    for (size_t i = 0; i < count; ++i) {
-        const double x = list[static_cast<int>(i)].toDouble();
-        if (table == proto::TableId::Rewards) {
-            if (x < -32768 || x > 32767 || x != std::floor(x))
-                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "a reward is not an int16"));
-            proto::writeU16(&bytes[i * 2], static_cast<uint16_t>(static_cast<int16_t>(x)));
-        } else {
-            if (std::fabs(x) >= 32768)
-                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "a value is outside +-32768"));
-            proto::writeU32(&bytes[i * 4], static_cast<uint32_t>(static_cast<int32_t>(std::llround(x * 65536.0))));
-        }
+// A table file for `put` (docs/robot.md): read and checked before the port is opened, so a bad file never
+// reaches the robot; its size is checked against the robot's grid after the Hello.
+struct TableFile {
+    QString path;
+    int rows = 0, cols = 0;  ///< 0 when the file does not say
+    std::optional<std::vector<uint8_t>> rewards, values;
+};
+
+// A table file is a few kilobytes; anything this large is not one.
+const qint64 kMaxTableFileSize = 4 * 1024 * 1024;
+
+TableFile readTableFile(const QString& path) {
+    const auto fail = [&](const QString& what) {
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "put %1: %2").arg(path, what));
+    };
+    TableFile t;
+    t.path = path;
+    QString reason;
+    const std::optional<QByteArray> text = readInputFile(path, kMaxTableFileSize, &reason);
+    if (!text) fail(reason);
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
+    if (doc.isNull()) fail(parseError.errorString());
+    if (!doc.isObject())
+        fail(QCoreApplication::translate("CrawlerLabCli", "expected a JSON object, as get --out writes"));
+    if (const QString repeated = firstDuplicateKey(*text); !repeated.isEmpty())
+        fail(QCoreApplication::translate("CrawlerLabCli", "%1: the key appears twice").arg(repeated));
+    const QJsonObject o = doc.object();
+    for (const char* key : {"rows", "cols"}) {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined()) continue;
+        const double d = v.toDouble(-1);
+        if (!v.isDouble() || d < 1 || d > 255 || d != std::floor(d))
+            fail(QCoreApplication::translate("CrawlerLabCli", "%1: expected a whole number from 1 to 255").arg(key));
+        (std::strcmp(key, "rows") == 0 ? t.rows : t.cols) = static_cast<int>(d);
     }
-    return bytes;
+    if (!o.contains("rewards") && !o.contains("values"))
+        fail(QCoreApplication::translate("CrawlerLabCli", "the file has no rewards or values"));
+    if (o.contains("rewards") &&
+        !(t.rewards = robot::tableFromJson(o["rewards"], proto::TableId::Rewards, t.cols, &reason)))
+        fail(reason);
+    if (o.contains("values") &&
+        !(t.values = robot::tableFromJson(o["values"], proto::TableId::Values, t.cols, &reason)))
+        fail(reason);
+    return t;
+}
+
+// The file's tables must be the robot's size.
+void checkAgainstRobot(const TableFile& t, const proto::HelloInfo& h) {
+    if ((t.rows != 0 && t.rows != h.rows) || (t.cols != 0 && t.cols != h.cols))
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "put %1: the file is for a %2x%3 grid, the robot has %4x%5")
+                .arg(t.path)
+                .arg(t.rows)
+                .arg(t.cols)
+                .arg(h.rows)
+                .arg(h.cols));
+    const size_t states = static_cast<size_t>(h.rows) * h.cols;
+    const auto check = [&](const std::optional<std::vector<uint8_t>>& table, const char* key, size_t count,
+                           size_t size) {
+        if (table && table->size() != count * size)
+            throw UsageError(QCoreApplication::translate(
+                                 "CrawlerLabCli", "put %1: %2: the file has %3 elements, the robot's %4x%5 grid %6")
+                                 .arg(t.path, QLatin1String(key))
+                                 .arg(table->size() / size)
+                                 .arg(h.rows)
+                                 .arg(h.cols)
+                                 .arg(count));
+    };
+    check(t.rewards, "rewards", states * 4, 2);
+    check(t.values, "values", states, 4);
+}
+
+// `set NAME VALUE`'s value as Q1.15: a number in [0, 1]; "nan", "inf" or text are refused, not sent as 0.
+uint16_t parameterValue(const QString& name, const QString& text) {
+    bool ok = false;
+    const double x = text.toDouble(&ok);
+    QString why;
+    const std::optional<uint16_t> q15 = ok ? robot::parameterToQ15(x, &why) : std::nullopt;
+    if (!q15)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1], got \"%2\"").arg(name, text));
+    return *q15;
 }
 
 proto::MessageType parameterType(const QString& name) {
@@ -128,7 +182,7 @@ void report(bool json, const QJsonObject& object, const QString& text, RobotLink
     }
 }
 
-int run(RobotLink& link, const Arguments& a) {
+int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put) {
     const QStringList& p = a.positional();
     const QString command = p[0];
     const bool json = a.has("json");
@@ -163,12 +217,7 @@ int run(RobotLink& link, const Arguments& a) {
                         "CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
                 link.setAlgorithm(q ? proto::Algorithm::QLearning : proto::Algorithm::ValueIteration);
             } else {
-                bool ok = false;
-                const double x = p[2].toDouble(&ok);
-                if (!ok || x < 0 || x > 1)
-                    throw UsageError(
-                        QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1]").arg(p[1]));
-                link.setParameter(parameterType(p[1]), proto::toQ15(static_cast<float>(x)));
+                link.setParameter(parameterType(p[1]), parameterValue(p[1], p[2]));
             }
         }
         // `set` reads the parameters back: what the robot reports is what it applied.
@@ -195,7 +244,7 @@ int run(RobotLink& link, const Arguments& a) {
     } else if (command == "get") {
         const std::vector<uint8_t> r = link.readTable(proto::TableId::Rewards);
         const std::vector<uint8_t> v = link.readTable(proto::TableId::Values);
-        const QJsonObject tables = tablesJson(h, r, v);
+        const QJsonObject tables = robot::tablesToJson(h.rows, h.cols, r, v);
         if (a.has("out")) {
             QString reason;
             if (!writeFileAtomically(a.text("out"), QJsonDocument(tables).toJson(), &reason))
@@ -203,22 +252,10 @@ int run(RobotLink& link, const Arguments& a) {
         }
         report(json, tables, tablesText(h, r, v), link);
     } else if (command == "put") {
-        if (p.size() != 2)
-            throw UsageError(
-                QCoreApplication::translate("CrawlerLabCli", "put wants a file (as written by get --out)"));
-        QFile file(p[1]);
-        if (!file.open(QIODevice::ReadOnly))
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot read %1").arg(p[1]));
-        const QJsonObject o = QJsonDocument::fromJson(file.readAll()).object();
-        if (!o.contains("rewards") && !o.contains("values"))
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "the file has no rewards or values"));
-        const size_t states = static_cast<size_t>(h.rows) * h.cols;
-        if (o.contains("rewards"))
-            link.writeTable(proto::TableId::Rewards,
-                            tableFromJson(o["rewards"].toArray(), proto::TableId::Rewards, states * 4));
-        if (o.contains("values"))
-            link.writeTable(proto::TableId::Values,
-                            tableFromJson(o["values"].toArray(), proto::TableId::Values, states));
+        const TableFile& t = *put;
+        checkAgainstRobot(t, h);
+        if (t.rewards) link.writeTable(proto::TableId::Rewards, *t.rewards);
+        if (t.values) link.writeTable(proto::TableId::Values, *t.values);
         report(json, {{"ok", true}}, "put: ok\n", link);
     } else if (command == "monitor") {
         const double seconds = a.number("seconds", 10, 0, 1e6);
@@ -261,6 +298,19 @@ int robotCommand(const QStringList& args) {
     robot::LinkOptions options;
     options.retries = static_cast<int>(a.integer("retries", options.retries, 0, 1000));
     options.baseTimeoutMs = static_cast<int>(a.integer("timeout", options.baseTimeoutMs, 1, 60000));
+    // What can be checked without the robot is checked first: a bad value or file never reaches it.
+    const QStringList& p = a.positional();
+    std::optional<TableFile> put;
+    if (p[0] == "set" && p.size() == 3 && p[1] != "algorithm") {
+        parameterType(p[1]);
+        parameterValue(p[1], p[2]);
+    }
+    if (p[0] == "put") {
+        if (p.size() != 2)
+            throw UsageError(
+                QCoreApplication::translate("CrawlerLabCli", "put wants a file (as written by get --out)"));
+        put = readTableFile(p[1]);
+    }
     robot::SerialTransport transport;
     if (!transport.open(a.text("port"), static_cast<int>(a.integer("baud", 19200, 300, 4000000)))) {
         err(QString("crawlerlab-cli robot: %1\n").arg(transport.error()));
@@ -269,7 +319,7 @@ int robotCommand(const QStringList& args) {
     RobotLink link(transport, options);
     int status = 1;
     try {
-        status = run(link, a);
+        status = run(link, a, put);
     } catch (const LinkError& e) {
         err(QString("crawlerlab-cli robot: %1\n").arg(QString::fromStdString(e.what())));
     }

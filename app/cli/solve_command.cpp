@@ -9,6 +9,9 @@
 
 #include "arguments.h"
 #include "commands.h"
+#include "sdk/input_file.h"
+#include "sdk/json_duplicate_keys.h"
+#include "terminal_text.h"
 #include "world_text.h"
 
 namespace crawlerlab::cli {
@@ -20,7 +23,8 @@ const QSet<QString> kPlanOptions = {"gamma", "sweep", "theta", "max-sweeps", "po
 
 PlannerOptions plannerOptions(const Arguments& a) {
     PlannerOptions o;
-    o.gamma = static_cast<Value>(a.number("gamma", 0.9, 1e-9, 1));
+    // γ = 0 is as learn takes it: V(s) is the best immediate reward.
+    o.gamma = static_cast<Value>(a.number("gamma", 0.9, 0, 1));
     const QString sweep = a.text("sweep", "sync");
     if (sweep != "sync" && sweep != "inplace")
         throw UsageError(
@@ -31,39 +35,67 @@ PlannerOptions plannerOptions(const Arguments& a) {
     return o;
 }
 
-// Reads a policy written by `solve --json` (or by hand): {"policy": rows x cols of action names or null}.
+// A policy file is rows x cols of short names: 64 MB is more than a 1024 x 1024 world's.
+const qint64 kMaxPolicySize = 64 * 1024 * 1024;
+
+QString availableText(ActionMask mask) {
+    QStringList names;
+    for (int a = 0; a < kActionCount; ++a)
+        if (hasAction(mask, a)) names << QString::fromLatin1(actionName(a));
+    return names.isEmpty() ? QCoreApplication::translate("CrawlerLabCli", "none") : names.join(", ");
+}
+
+// Reads a policy written by `solve --json` (or by hand): {"policy": rows x cols of action names or null}. Every
+// cell names one of its available actions, or null where it has none: a policy that takes an action a cell does
+// not have, or none where it has some, is not a policy of this world.
 std::vector<ActionMask> readPolicy(const QString& path, const World& world) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(path, file.errorString()));
+    const auto fail = [&](const QString& where, const QString& what) {
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2: %3").arg(path, where, what));
+    };
+    QString reason;
+    const std::optional<QByteArray> text = readInputFile(path, kMaxPolicySize, &reason);
+    if (!text) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(path, reason));
     QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
+    const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
     if (doc.isNull())
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(path, parseError.errorString()));
+    if (const QString repeated = firstDuplicateKey(*text); !repeated.isEmpty())
+        fail(repeated, QCoreApplication::translate("CrawlerLabCli", "the key appears twice"));
     const QJsonArray rows = doc.object().value("policy").toArray();
     if (rows.size() != world.rows)
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: policy: expected %2 rows, got %3")
-                             .arg(path)
-                             .arg(world.rows)
-                             .arg(rows.size()));
+        fail("policy",
+             QCoreApplication::translate("CrawlerLabCli", "expected %1 rows, got %2").arg(world.rows).arg(rows.size()));
+    const GridWorld view = world.view();
     std::vector<ActionMask> policy(world.stateCount(), 0);
     for (int r = 0; r < world.rows; ++r) {
         const QJsonArray row = rows[r].toArray();
         if (row.size() != world.cols)
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: policy[%2]: expected %3 columns")
-                                 .arg(path)
-                                 .arg(r)
-                                 .arg(world.cols));
+            fail(QString("policy[%1]").arg(r),
+                 QCoreApplication::translate("CrawlerLabCli", "expected %1 columns").arg(world.cols));
         for (int c = 0; c < world.cols; ++c) {
-            if (row[c].isNull()) continue;
-            const int a = actionFromName(row[c].toString().toLatin1().constData());
+            const QString cell = QString("policy[%1][%2]").arg(r).arg(c);
+            const StateId s = world.stateAt(r, c);
+            const ActionMask available = availableActions(view, s);
+            if (row[c].isNull()) {
+                if (available != 0)
+                    fail(cell, QCoreApplication::translate("CrawlerLabCli",
+                                                           "null, but cell (%1,%2) has actions (%3): name one")
+                                   .arg(r)
+                                   .arg(c)
+                                   .arg(availableText(available)));
+                continue;
+            }
+            const int a = row[c].isString() ? actionFromName(row[c].toString().toLatin1().constData()) : -1;
             if (a < 0)
-                throw UsageError(QCoreApplication::translate(
-                                     "CrawlerLabCli", "%1: policy[%2][%3]: expected up, down, left, right or null")
-                                     .arg(path)
-                                     .arg(r)
-                                     .arg(c));
-            policy[world.stateAt(r, c)] = actionBit(a);
+                fail(cell, QCoreApplication::translate("CrawlerLabCli", "expected up, down, left, right or null"));
+            if (!hasAction(available, a))
+                fail(cell,
+                     QCoreApplication::translate("CrawlerLabCli", "%1 is not available in cell (%2,%3) (available: %4)")
+                         .arg(QString::fromLatin1(actionName(a)))
+                         .arg(r)
+                         .arg(c)
+                         .arg(availableText(available)));
+            policy[s] = actionBit(a);
         }
     }
     return policy;
@@ -94,7 +126,7 @@ int plan(const QStringList& args, bool evaluate) {
         out(QString::fromUtf8(QJsonDocument(planJson(world, report)).toJson(QJsonDocument::Compact)) + "\n");
     } else {
         out(QString("%1: %2 after %3 sweeps (gamma %4, %5), residual %6\n")
-                .arg(world.name.isEmpty() ? a.positional()[0] : world.name)
+                .arg(displayText(world.name.isEmpty() ? a.positional()[0] : world.name))
                 .arg(stopReasonName(report.stop))
                 .arg(report.sweeps)
                 .arg(o.gamma)

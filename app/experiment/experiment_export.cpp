@@ -138,7 +138,12 @@ QString summaryTable(const ExperimentResults& results) {
                        .arg(QStringLiteral("median steps"), 12)
                        .arg(QStringLiteral("settled at"), 10)
                        .arg(QStringLiteral("final average (95% CI)"));
-    for (const ValueSummary& v : results.values)
+    for (const ValueSummary& v : results.values) {
+        // A value whose runs all stopped has no numbers: a row of zeros would read like a result.
+        if (v.runs == 0) {
+            text += QStringLiteral("%1  %2  every run stopped\n").arg(v.label, -12).arg(v.optimalAverage, 8, 'f', 4);
+            continue;
+        }
         text += QStringLiteral("%1  %2  %3  %4  %5  %6 [%7, %8]\n")
                     .arg(v.label, -12)
                     .arg(v.optimalAverage, 8, 'f', 4)
@@ -148,6 +153,7 @@ QString summaryTable(const ExperimentResults& results) {
                     .arg(v.finalMean, 0, 'f', 4)
                     .arg(v.finalLower, 0, 'f', 4)
                     .arg(v.finalUpper, 0, 'f', 4);
+    }
     return text;
 }
 

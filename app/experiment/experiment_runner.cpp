@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "sdk/planning.h"
+#include "sdk/plugin/plugin_factory.h"
 #include "sdk/runner/stepper.h"
 
 namespace crawlerlab {
@@ -70,8 +71,16 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
                             QStringLiteral("the environment %1 has no parameter \"%2\"").arg(id, key));
         }
         QString why;
-        std::unique_ptr<Environment> env = envPlugin->create(spec.environmentParametersFor(v), &why);
+        std::unique_ptr<Environment> env = createEnvironment(*envPlugin, id, spec.environmentParametersFor(v), 1, &why);
         if (!env) return fail(swept ? where : QStringLiteral("environment.parameters"), why);
+        // Counting episodes where none can end would never stop.
+        const World* model = env->model();
+        if (spec.episodes > 0 && model && !model->endsEpisodes())
+            return fail(QStringLiteral("episodes"),
+                        QCoreApplication::translate("crawlerlab::ExperimentRunner",
+                                                    "the environment %1 has no terminal cell and no dead end, so an "
+                                                    "episode never ends; give \"steps\"")
+                            .arg(id));
         environments.push_back(std::move(env));
     }
     QString why;
@@ -95,10 +104,16 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
         }
         if (!resolveParameters(plugin->parameters(), spec.algorithmParameters, &why))
             return fail(QStringLiteral("algorithm.parameters"), why);
-        std::unique_ptr<Agent> agent = plugin->create(spec.algorithmParametersFor(v), &why);
+        std::unique_ptr<Agent> agent =
+            createAgent(*plugin, spec.algorithmFor(v), spec.algorithmParametersFor(v), 1, &why);
         if (!agent) return fail(key, why);
-        const Environment& env = *environments[spec.sweepsEnvironment() ? v : 0];
-        if (!agent->reset(EnvironmentInfo::of(env), &why)) return fail(QStringLiteral("algorithm"), why);
+        // Whether the agent takes the environment: the run's own start, guarded (a reset that throws is named).
+        Environment& env = *environments[spec.sweepsEnvironment() ? v : 0];
+        Stepper stepper;
+        stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v)});
+        AgentSnapshot snapshot;
+        if (!stepper.begin(&why)) return fail(QStringLiteral("algorithm"), why);
+        if (!stepper.snapshot(snapshot)) return fail(QStringLiteral("algorithm"), stepper.failure());
     }
     return true;
 }
@@ -114,7 +129,8 @@ std::optional<ExperimentResults> ExperimentRunner::run(const ExperimentSpec& spe
     QString why;
     for (int v = 0; v < spec.valueCount(); ++v) {
         std::unique_ptr<Environment> env =
-            registry_.environmentPlugin(spec.environmentFor(v))->create(spec.environmentParametersFor(v), &why);
+            createEnvironment(*registry_.environmentPlugin(spec.environmentFor(v)), spec.environmentFor(v),
+                              spec.environmentParametersFor(v), 1, &why);
         if (!env || !env->model()) continue;
         AgentPlugin* plugin = registry_.agentPlugin(spec.algorithmFor(v));
         const ParameterSet p = *resolveParameters(plugin->parameters(), spec.algorithmParametersFor(v), &why);
@@ -164,21 +180,23 @@ void ExperimentRunner::runOne(const ExperimentSpec& spec, const std::vector<doub
     QString why;
     {
         std::lock_guard<std::mutex> lock(createMutex);
-        env = registry_.environmentPlugin(spec.environmentFor(valueIndex))
-                  ->create(spec.environmentParametersFor(valueIndex), &why);
+        env = createEnvironment(*registry_.environmentPlugin(spec.environmentFor(valueIndex)),
+                                spec.environmentFor(valueIndex), spec.environmentParametersFor(valueIndex), seed, &why);
         if (env)
-            agent = registry_.agentPlugin(spec.algorithmFor(valueIndex))
-                        ->create(spec.algorithmParametersFor(valueIndex), &why);
+            agent = createAgent(*registry_.agentPlugin(spec.algorithmFor(valueIndex)), spec.algorithmFor(valueIndex),
+                                spec.algorithmParametersFor(valueIndex), seed, &why);
     }
     if (!env || !agent) {
         out.failure = why;
         return;
     }
-    env->seed(seed);
-    agent->seed(seed);
     const World* model = env->model();
     Stepper stepper;
-    stepper.attach(*env, *agent, model && episodic(*model) ? spec.episodeStepLimit : 0);
+    // Episodic worlds, and every run counted in episodes, cut an episode off at the limit: an episode that can
+    // never end (an environment without a model, a terminal out of reach) still ends.
+    const bool limited = spec.episodes > 0 || (model && episodic(*model));
+    stepper.attach(*env, *agent, limited ? spec.episodeStepLimit : 0,
+                   {spec.algorithmFor(valueIndex), spec.environmentFor(valueIndex)});
     if (!stepper.begin(&why)) {
         out.failure = why;
         return;

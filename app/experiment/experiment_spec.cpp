@@ -12,6 +12,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
+
+#include "sdk/input_file.h"
+#include "sdk/json_duplicate_keys.h"
 
 namespace crawlerlab {
 
@@ -22,6 +26,8 @@ const QStringList kKnownMetrics = {QStringLiteral("steps_to_optimal"), QStringLi
 namespace {
 
 const int kMaxSeeds = 100000;
+// Experiment files are a page of JSON; anything this large is not one.
+const qint64 kMaxFileSize = 16 * 1024 * 1024;
 const int kMaxValues = 1000;
 
 QString describe(const QJsonValue& v) {
@@ -126,7 +132,17 @@ struct Parser {
                     QStringLiteral("seeds[%1]").arg(i),
                     QCoreApplication::translate("ExperimentSpec", "expected an integer in [0, 4294967295], got ") +
                         describe(list[i]));
-            into.push_back(static_cast<uint32_t>(s));
+            // The same seed twice is the same run twice: it would count as two independent samples.
+            const auto seed = static_cast<uint32_t>(s);
+            const auto earlier = std::find(into.begin(), into.end(), seed);
+            if (earlier != into.end())
+                return fail(QStringLiteral("seeds[%1]").arg(i),
+                            QCoreApplication::translate("ExperimentSpec",
+                                                        "%1 is listed twice (also seeds[%2]): the "
+                                                        "same seed gives the same run")
+                                .arg(seed)
+                                .arg(earlier - into.begin()));
+            into.push_back(seed);
         }
         return true;
     }
@@ -283,6 +299,14 @@ std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* e
                               : QCoreApplication::translate("ExperimentSpec", "expected a JSON object at the top"));
         return std::nullopt;
     }
+    if (const QString repeated = firstDuplicateKey(json); !repeated.isEmpty()) {
+        // QJsonDocument kept the last of the two without a word; a repeated key is as suspect as an unknown one.
+        if (error)
+            *error =
+                prefix + repeated + QStringLiteral(": ") +
+                QCoreApplication::translate("ExperimentSpec", "the key appears twice (a key may be given only once)");
+        return std::nullopt;
+    }
     const QJsonObject root = doc.object();
     Parser p;
     ExperimentSpec spec;
@@ -320,12 +344,13 @@ std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* e
 }
 
 std::optional<ExperimentSpec> loadExperiment(const QString& path, QString* error) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = path + QStringLiteral(": ") + file.errorString();
+    QString reason;
+    const std::optional<QByteArray> text = readInputFile(path, kMaxFileSize, &reason);
+    if (!text) {
+        if (error) *error = path + QStringLiteral(": ") + reason;
         return std::nullopt;
     }
-    std::optional<ExperimentSpec> spec = parseExperiment(file.readAll(), error, path);
+    std::optional<ExperimentSpec> spec = parseExperiment(*text, error, path);
     if (!spec) return spec;
     const QDir dir = QFileInfo(path).absoluteDir();
     resolvePaths(spec->environmentParameters, dir);

@@ -4,6 +4,8 @@
 
 #include <utility>
 
+#include "sdk/plugin/plugin_factory.h"
+
 namespace crawlerlab::gui {
 
 namespace {
@@ -41,22 +43,25 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
         if (error) *error = tr("The algorithm plugin \"%1\" is not loaded").arg(choice.agentId);
         return false;
     }
-    std::unique_ptr<Environment> environment = environmentPlugin->create(choice.environmentParameters, error);
+    std::unique_ptr<Environment> environment =
+        createEnvironment(*environmentPlugin, choice.environmentId, choice.environmentParameters, choice.seed, error);
     if (!environment) return false;
-    // Probed with its own model: an environment that takes it back takes edited worlds too.
+    std::unique_ptr<Agent> agent =
+        createAgent(*agentPlugin, choice.agentId, choice.agentParameters, choice.seed, error);
+    if (!agent) return false;
+    // Probed with its own model: an environment that takes it back takes edited worlds too. Through a stepper,
+    // so that a plugin that throws here is named like one that throws while learning.
+    Stepper probe;
+    probe.attach(*environment, *agent, 0, {choice.agentId, choice.environmentId});
     bool editable = false;
     if (const World* own = environment->model()) {
         const World copy = *own;
-        editable = environment->replaceModel(copy, nullptr);
+        editable = probe.replaceModel(copy, nullptr);
     }
-    if (choice.world && !environment->replaceModel(*choice.world, error)) {
+    if (choice.world && !probe.replaceModel(*choice.world, error)) {
         if (error && error->isEmpty()) *error = tr("The environment \"%1\" cannot take an edited world").arg(choice.environmentId);
         return false;
     }
-    std::unique_ptr<Agent> agent = agentPlugin->create(choice.agentParameters, error);
-    if (!agent) return false;
-    environment->seed(choice.seed);
-    agent->seed(choice.seed);
 
     // The model is copied so the views can read it while the runner owns the environment.
     const int rows = environment->rows(), cols = environment->cols();
@@ -67,6 +72,7 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
     // An episodic world restarts after reaching a terminal; a step limit keeps a trapped agent from
     // looping forever. The crawler never ends an episode.
     if (hasTerminal(environment->model())) options.episodeStepLimit = 1000;
+    options.names = {choice.agentId, choice.environmentId};
     // As often as the window redraws (every 25 ms), so most frames get a fresh snapshot.
     options.publishIntervalMs = 25;
     if (!runner_->setup(std::move(environment), std::move(agent), options, error)) {
@@ -104,7 +110,7 @@ bool LearningSession::applyAgentParameters(const ParameterSet& parameters, QStri
     if (!resolved) return false;
     choice_.agentParameters = *resolved;
     const ParameterSet values = *resolved;
-    runner_->post([values](Environment&, Agent& agent) { agent.setParameters(values, nullptr); });
+    runner_->post([values](Stepper& stepper) { stepper.setParameters(values, nullptr); });
     return true;
 }
 
@@ -125,8 +131,8 @@ bool LearningSession::applyWorldEdit(const World& world, bool structural, bool* 
     // The planners copy the model at reset(); the online learners keep their tables and meet the new rewards.
     const QString mode = choice_.agentParameters.value(QStringLiteral("mode")).toString();
     const bool replans = !mode.isEmpty() && mode != QLatin1String("online");
-    runner_->post([world, replans](Environment& environment, Agent& agent) {
-        if (environment.replaceModel(world, nullptr) && replans) agent.reset(EnvironmentInfo::of(environment), nullptr);
+    runner_->post([world, replans](Stepper& stepper) {
+        if (stepper.replaceModel(world, nullptr) && replans) stepper.resetAgent(nullptr);
     });
     return true;
 }
@@ -140,7 +146,7 @@ bool LearningSession::restoreTables(const AgentSnapshot& tables, QString* error)
     auto result = std::make_shared<std::pair<bool, QString>>(false, QString());
     runner_->pause();
     runner_->waitForIdle();
-    runner_->post([tables, result](Environment&, Agent& agent) { result->first = agent.restore(tables, &result->second); });
+    runner_->post([tables, result](Stepper& stepper) { result->first = stepper.restore(tables, &result->second); });
     runner_->waitForIdle();
     if (!result->first && error)
         *error = result->second.isEmpty() ? tr("The algorithm \"%1\" cannot take learned tables back").arg(choice_.agentId)

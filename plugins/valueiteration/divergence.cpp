@@ -17,18 +17,21 @@ bool onlineValuesUnbounded(const std::vector<core::Value>& values, const std::ve
     return false;
 }
 
-QString message(core::Value gamma, const std::vector<core::Value>& values, core::Value growth) {
+int direction(const std::vector<core::Value>& values) {
     double highest = 0, lowest = 0;
-    bool finite = true;
     for (core::Value v : values) {
-        finite = finite && std::isfinite(v);
+        if (!std::isfinite(v)) return 0;
         highest = std::max(highest, double(v));
         lowest = std::min(lowest, double(v));
     }
-    if (gamma < 1 || !finite)
+    return highest >= -lowest ? 1 : -1;
+}
+
+QString message(core::Value gamma, int direction, core::Value growth) {
+    if (gamma < 1 || direction == 0)
         return QStringLiteral("values diverge: they are no longer finite numbers (γ = %1)").arg(double(gamma));
     // Up: a cycle pumps reward in. Down: every way on (the only way, or the random policy's) loses reward forever.
-    const bool up = highest >= -lowest;
+    const bool up = direction > 0;
     return QStringLiteral(
                "values diverge: γ = 1 and a cycle with %1 reward, so V %2 without bound "
                "(the last sweep changed it by up to %3); choose γ below 1")

@@ -24,11 +24,14 @@ namespace crawlerlab::divergence {
 bool onlineValuesUnbounded(const std::vector<core::Value>& values, const std::vector<core::Value>& rewards,
                            core::Value initialReward);
 
+/** Which way online values went: +1 up, -1 down, 0 when one is no longer a finite number. */
+int direction(const std::vector<core::Value>& values);
+
 /**
  * The run's last words, e.g. "values diverge: γ = 1 and a cycle with positive reward, so V grows
- * without bound (the last sweep changed it by up to 1); choose γ below 1". `growth` is the last
- * sweep's residual, the largest change of one V(s).
+ * without bound (the last sweep changed it by up to 1); choose γ below 1". `direction` is +1 (grows),
+ * -1 (falls) or 0 (no longer finite numbers); `growth` is the last sweep's residual.
  */
-QString message(core::Value gamma, const std::vector<core::Value>& values, core::Value growth);
+QString message(core::Value gamma, int direction, core::Value growth);
 
 }  // namespace crawlerlab::divergence

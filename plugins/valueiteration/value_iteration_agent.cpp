@@ -129,11 +129,12 @@ void ValueIterationAgent::resetOnline() {
 void ValueIterationAgent::resetPlanner() {
     // The second buffer is kept even for in-place sweeps, so the sweep kind can change between sweeps.
     secondValues_.assign(values_.size(), 0);
+    divergenceMarks_.assign(values_.size(), 0);
     next_.clear();
     rewards_.clear();
     visited_.clear();
-    planner_ =
-        std::make_unique<ValueIterationPlanner>(world_.view(), plannerOptions(), values_.data(), secondValues_.data());
+    planner_ = std::make_unique<ValueIterationPlanner>(world_.view(), plannerOptions(), values_.data(),
+                                                       secondValues_.data(), divergenceMarks_.data());
 }
 
 int ValueIterationAgent::act(StateId state) {
@@ -157,20 +158,17 @@ void ValueIterationAgent::learn(const Transition& transition) {
         ++steps_;
         if (planner_->stop() == StopReason::None) planner_->step();
         residual_ = planner_->residual();
-        // The planner's own test (core/value_iteration.h): at γ = 1 the residual stops shrinking.
-        if (planner_->stop() == StopReason::Diverging) {
-            const Value* v = planner_->values();
+        // The planner's own proof (core/divergence_proof.h), or values that are no longer finite.
+        if (planner_->stop() == StopReason::Diverging)
             throw RunStopped(
-                divergence::message(options_.gamma, std::vector<Value>(v, v + world_.stateCount()), residual_)
-                    .toUtf8()
-                    .constData());
-        }
+                divergence::message(options_.gamma, planner_->divergence(), residual_).toUtf8().constData());
         return;
     }
     if (!online_ || transition.action < 0 || !inRange(transition.state)) return;
     residual_ = online_->learn(transition.state, transition.action, transition.reward);
     if (options_.gamma >= 1 && divergence::onlineValuesUnbounded(values_, rewards_, options_.initialReward))
-        throw RunStopped(divergence::message(options_.gamma, values_, residual_).toUtf8().constData());
+        throw RunStopped(
+            divergence::message(options_.gamma, divergence::direction(values_), residual_).toUtf8().constData());
 }
 
 StepInfo ValueIterationAgent::stepInfo() const {

@@ -58,6 +58,7 @@ private:
     World world_;
     std::vector<core::StateId> next_;
     std::vector<core::Value> rewards_, values_, secondValues_;
+    std::vector<uint8_t> divergenceMarks_;  ///< the planner's scratch for its divergence proof at γ = 1
     std::vector<core::ActionMask> visited_;
     std::vector<uint16_t> counts_;           ///< online: the counter rule's n(s,a)
     std::vector<core::Value> stateEpsilon_;  ///< online: VDBE's epsilon(s)

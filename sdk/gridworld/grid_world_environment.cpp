@@ -41,6 +41,11 @@ bool GridWorldEnvironment::replaceModel(const World& world, QString* error) {
         if (error) *error = QStringLiteral("the new world's tables do not match its size");
         return false;
     }
+    // What a world file could not hold either (a jump off the grid or from a terminal, a slip beyond 1, ...).
+    if (core::validateWorld(world.view()) != core::WorldError::None) {
+        if (error) *error = QStringLiteral("the new world is not valid (docs/world-format.md)");
+        return false;
+    }
     world_ = world;
     view_ = world_.view();
     return true;

@@ -35,18 +35,22 @@ QString kindForIid(const QString& iid) {
 // better to say so in the list than when a student starts a run.
 template <typename Factory>
 QString tryCreate(const Factory* factory, const QString& metadataId) {
-    // The metadata id is what the registry was judged by; the object must agree, or lookups would lie.
-    if (factory->id() != metadataId)
-        return QStringLiteral("id() returns '%1' but plugin.json says '%2'").arg(factory->id(), metadataId);
+    const char* call = "id";  // the call that threw, for the reason
     try {
+        // The metadata id is what the registry was judged by; the object must agree, or lookups would lie.
+        const QString id = factory->id();
+        if (id != metadataId) return QStringLiteral("id() returns '%1' but plugin.json says '%2'").arg(id, metadataId);
+        call = "parameters";
+        const ParameterSet defaults = defaultParameters(factory->parameters());
+        call = "create";
         QString error;
-        const auto object = factory->create(defaultParameters(factory->parameters()), &error);
+        const auto object = factory->create(defaults, &error);
         if (!object) return QStringLiteral("create() returned null%1").arg(error.isEmpty() ? QString() : ": " + error);
         return QString();
     } catch (const std::exception& e) {
-        return QStringLiteral("create() threw: %1").arg(QString::fromLocal8Bit(e.what()));
+        return QStringLiteral("%1() threw: %2").arg(QLatin1String(call), QString::fromLocal8Bit(e.what()));
     } catch (...) {
-        return QStringLiteral("create() threw an unknown exception");
+        return QStringLiteral("%1() threw an unknown exception").arg(QLatin1String(call));
     }
 }
 

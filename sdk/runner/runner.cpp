@@ -40,12 +40,13 @@ bool Runner::setup(std::unique_ptr<Environment> environment, std::unique_ptr<Age
         sharedLog_ = MetricLog(options.movingAverageWindow, options.metricCapacity);
         published_ = RunSnapshot();
     }
-    stepper_.attach(*environment_, *agent_, options.episodeStepLimit);
-    if (!stepper_.begin(error)) {
+    stepper_.attach(*environment_, *agent_, options.episodeStepLimit, options.names);
+    // A broken snapshot would reach every view: the first one is taken now, and a failure refuses the setup.
+    if (!stepper_.begin(error) || !publish(false)) {
+        if (error && !stepper_.failure().isEmpty()) *error = stepper_.failure();
         agent_.reset();
         return false;
     }
-    publish(false);
     return true;
 }
 
@@ -61,8 +62,9 @@ bool Runner::reset(QString* error) {
         sharedLog_.clear();
         published_.failure.clear();
     }
-    publish(false);
-    return true;
+    if (publish(false)) return true;
+    if (error) *error = stepper_.failure();
+    return false;
 }
 
 void Runner::run(long long steps) {
@@ -117,7 +119,7 @@ void Runner::pause() {
     wake_.notify_all();
 }
 
-void Runner::post(std::function<void(Environment&, Agent&)> task) {
+void Runner::post(std::function<void(Stepper&)> task) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         tasks_.push_back(std::move(task));

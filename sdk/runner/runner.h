@@ -29,6 +29,7 @@ struct RunnerOptions {
     /// At least this many of the newest step rows are kept (older ones go in whole batches). 100000 rows
     /// are 4.8 MB; storing every step of a long full-speed run would cost more in page faults than learning.
     long long metricCapacity = 100000;
+    PluginNames names;  ///< the plugins' ids, for the failure messages
 };
 
 /** A consistent copy of the run, taken by the runner between two steps. */
@@ -53,7 +54,8 @@ public:
     /**
      * Takes over `environment` and `agent`, resets both and clears the log.
      * Waits until the runner is idle first. Returns false and sets `error`
-     * when the agent refuses the environment.
+     * when the agent refuses the environment or a plugin fails at the start
+     * (its reset or its first snapshot).
      */
     bool setup(std::unique_ptr<Environment> environment, std::unique_ptr<Agent> agent, const RunnerOptions& options,
                QString* error);
@@ -84,9 +86,11 @@ public:
 
     /**
      * Runs `task` on the runner's thread between two steps (parameters
-     * changed while learning runs, world edits). Runs even while idle.
+     * changed while learning runs, world edits). Runs even while idle. The task
+     * reaches the plugins through the stepper's guarded calls: a plugin that
+     * throws there stops the run like a failed step (failed() is emitted).
      */
-    void post(std::function<void(Environment&, Agent&)> task);
+    void post(std::function<void(Stepper&)> task);
 
     /**
      * The environment, for reading its model (e.g. the true rewards a learned
@@ -111,7 +115,8 @@ signals:
 
 private:
     void workerLoop();
-    void publish(bool running);
+    /** False when the agent's snapshot failed (the stepper's failure says why); the last good one stays. */
+    bool publish(bool running);
     void fail(const QString& message);
     bool hasWorkLocked() const { return continuous_ || budget_ > 0 || episodeTarget_ != 0 || !tasks_.empty(); }
 
@@ -126,7 +131,7 @@ private:
     // Commands, under mutex_.
     mutable std::mutex mutex_;
     std::condition_variable wake_, idle_;
-    std::deque<std::function<void(Environment&, Agent&)>> tasks_;
+    std::deque<std::function<void(Stepper&)>> tasks_;
     long long budget_ = 0;
     bool continuous_ = false;
     int delayMs_ = 0;

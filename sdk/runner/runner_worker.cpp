@@ -19,7 +19,7 @@ const size_t kRowsPerHandOver = 16384;
 
 void Runner::workerLoop() {
     for (;;) {
-        std::deque<std::function<void(Environment&, Agent&)>> tasks;
+        std::deque<std::function<void(Stepper&)>> tasks;
         long long budget, episodeTarget;
         bool continuous;
         int delayMs;
@@ -37,12 +37,20 @@ void Runner::workerLoop() {
             delayMs = delayMs_;
             seen = generation_.load();
         }
-        for (auto& task : tasks)
-            if (environment_ && agent_) task(*environment_, *agent_);
-
         long long done = 0;
         bool failed = false;
-        if (environment_ && agent_) {
+        // A task's plugin call that throws stops the run as a failed step would; the tasks after it still run
+        // (they are the GUI's edits, each guarded on its own).
+        for (auto& task : tasks) {
+            if (!environment_ || !agent_) continue;
+            stepper_.clearFailure();
+            task(stepper_);
+            if (!stepper_.failure().isEmpty()) {
+                fail(stepper_.failure());
+                failed = true;
+            }
+        }
+        if (environment_ && agent_ && !failed) {
             auto lastPublish = Clock::now();
             const auto interval = std::chrono::milliseconds(options_.publishIntervalMs);
             const auto episodesLeft = [&] {
@@ -58,7 +66,11 @@ void Runner::workerLoop() {
                 ++done;
                 // Reading the clock costs more than a tabular step, so only every 64th step at full speed.
                 if ((delayMs > 0 || (done & 63) == 0) && Clock::now() - lastPublish >= interval) {
-                    publish(true);
+                    if (!publish(true)) {
+                        fail(stepper_.failure());
+                        failed = true;
+                        break;
+                    }
                     lastPublish = Clock::now();
                 } else if (log_.rowCount() >= kRowsPerHandOver) {
                     std::lock_guard<std::mutex> lock(publishMutex_);
@@ -86,7 +98,7 @@ void Runner::workerLoop() {
             nowIdle = !hasWorkLocked();
         }
         if (nowIdle) {
-            publish(false);
+            if (!publish(false) && !failed) fail(stepper_.failure());
             {
                 std::lock_guard<std::mutex> lock(mutex_);
                 // A command may have arrived while publishing; then the loop goes on.
@@ -99,10 +111,10 @@ void Runner::workerLoop() {
     }
 }
 
-void Runner::publish(bool running) {
+bool Runner::publish(bool running) {
     RunSnapshot s;
-    // A snapshot that throws is reported by the next step's failure if it persists; it never kills the thread.
-    if (agent_) stepper_.snapshot(s.agent);
+    // A snapshot that throws or does not fit the grid is never published: the views keep the last good one.
+    const bool good = !agent_ || stepper_.snapshot(s.agent);
     s.state = stepper_.state();
     s.steps = log_.steps();
     s.episodes = static_cast<long long>(log_.episodes().size());
@@ -111,9 +123,11 @@ void Runner::publish(bool running) {
     s.running = running;
     std::lock_guard<std::mutex> lock(publishMutex_);
     s.failure = published_.failure;
+    if (!good) s.agent = std::move(published_.agent);
     published_ = std::move(s);
     log_.moveRowsTo(sharedLog_);
     emit published();
+    return good;
 }
 
 void Runner::fail(const QString& message) {

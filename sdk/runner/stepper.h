@@ -6,6 +6,10 @@
 // terminal, the episode step limit, a dead end). Every loop in CrawlerLab goes through it — the Runner on its
 // thread (the GUI and `crawlerlab-cli learn`), each run of an experiment, the benchmarks — so a plugin that
 // misbehaves stops each of them with the same words. It owns no thread and no objects: it borrows the pair.
+//
+// Every call into a plugin goes through here and is checked: an exception, an action that is not one or is not
+// available, a state outside the grid, a reward or value that is not a number, a snapshot whose tables do not
+// fit the grid. Each failure is one line naming where (the step), which plugin and what it did.
 #include <QCoreApplication>
 #include <QString>
 
@@ -18,13 +22,19 @@ namespace crawlerlab {
 struct StepReport {
     enum class Status : unsigned char {
         Learned,  ///< a transition was taken, learned and logged
-        DeadEnd,  ///< act() had no action: the episode ended without a step, the environment was reset
+        DeadEnd,  ///< the state had no action: the episode ended without a step, the environment was reset
         Failed,   ///< a plugin failed; Stepper::failure() says how, and the run must stop
     };
     Status status = Status::Failed;
     bool episodeEnded = false;  ///< an episode ended with this call: its row is the log's last episode
     Transition transition;      ///< what was learned (Learned only)
     StepInfo info;              ///< what the agent reported after learning (Learned only)
+};
+
+/** The plugins' ids, for the messages ("the agent qlearning ..."); empty ones are left out. */
+struct PluginNames {
+    QString agent;
+    QString environment;
 };
 
 class CRAWLERLAB_SDK_EXPORT Stepper {
@@ -37,11 +47,12 @@ public:
      * Works on `environment` and `agent` from now on (they must outlive their use here). An episode is cut
      * off after `episodeStepLimit` steps; 0 for never (the crawler's task has no end).
      */
-    void attach(Environment& environment, Agent& agent, long long episodeStepLimit);
+    void attach(Environment& environment, Agent& agent, long long episodeStepLimit, const PluginNames& names = {});
 
     /**
      * Prepares the agent for the environment (Agent::reset) and puts the environment at its start.
-     * Returns false and sets `error` when the agent refuses the environment.
+     * Returns false and sets `error` when the agent refuses the environment or a plugin fails (then
+     * failure() says the same).
      */
     bool begin(QString* error);
 
@@ -50,26 +61,64 @@ public:
 
     /**
      * The agent's snapshot, for views and measurements between steps. Returns false and sets failure() when
-     * the agent throws.
+     * the agent throws or its tables do not fit the grid; `out` is then left empty.
      */
     bool snapshot(AgentSnapshot& out);
+
+    // Between two steps (the Runner's posted tasks): the plugin calls a view or an editor makes, guarded the
+    // same way. Each returns false when the plugin refuses (its reason in `error`) or fails (failure() says
+    // how, and the run must stop).
+
+    /** Agent::setParameters. */
+    bool setParameters(const ParameterSet& parameters, QString* error);
+    /** Agent::restore, after which the agent goes on from the tables of `snapshot`. */
+    bool restore(const AgentSnapshot& snapshot, QString* error);
+    /** Environment::replaceModel (a world edit); the episode goes on where it is. */
+    bool replaceModel(const World& world, QString* error);
+    /** Agent::reset alone: the agent plans again on the environment as it is now; the episode goes on. */
+    bool resetAgent(QString* error);
+
+    /** The environment, for reading (its model); only between steps. */
+    const Environment& environment() const { return *environment_; }
 
     /** Where the next action will be taken. */
     core::StateId state() const { return state_; }
     long long episodeSteps() const { return episodeSteps_; }
 
-    /** Why the last step() or snapshot() failed, one line for the student. */
+    /** Why the last call failed, one line for the student; empty while all is well. */
     const QString& failure() const { return failure_; }
+    /** Forgets the last failure: the Runner calls this before each posted task, to see whether it failed. */
+    void clearFailure() { failure_.clear(); }
 
 private:
-    void endEpisode(MetricLog& log);
+    /** Which plugin call is under way: the message says who threw, in what. */
+    struct Call {
+        bool agent = true;
+        const char* function = "";
+    };
     StepReport failed(const QString& message);
+    bool failBetween(const QString& message, QString* error);
+    bool endEpisode(MetricLog& log);
+    QString where() const;
+    QString agentName() const;
+    QString environmentName() const;
+    QString stateName(core::StateId state) const;
+    QString messageOfCurrentException() const;
+    QString checkSnapshot(const AgentSnapshot& snapshot) const;
+    bool startEpisode();
 
     Environment* environment_ = nullptr;
     Agent* agent_ = nullptr;
+    PluginNames names_;
     long long episodeStepLimit_ = 0;
     core::StateId state_ = core::kNoState;
     long long episodeSteps_ = 0;
+    long long stepsLogged_ = 0;  ///< the log's steps after the last step: "after step N" between steps
+    bool inStep_ = false;        ///< the message says "step N" (during step()) or "after step N"
+    bool beginning_ = false;     ///< during begin(): "at the start"
+    int states_ = 0;             ///< rows * cols once begin() succeeded; 0 before
+    int cols_ = 0;
+    Call call_;
     QString failure_;
 };
 

@@ -20,6 +20,7 @@ const int kRows = 5, kCols = 5, kStates = kRows * kCols;
 CellKind cells[kStates];
 Value rewards[kStates * kActionCount];
 Value valuesA[kStates], valuesB[kStates];
+uint8_t marks[kStates];
 StateId next[kStates * kActionCount];
 // One table serves as the model's rewards, the learned rewards and Q in turn:
 // 32-bit StateIds and floats make 5x5 tables 400 bytes each on a 2 KB part.
@@ -35,7 +36,7 @@ int main() {
     if (validateWorld(world) != WorldError::None) return 1;
 
     PlannerOptions options;
-    ValueIterationPlanner planner(world, options, valuesA, valuesB);
+    ValueIterationPlanner planner(world, options, valuesA, valuesB, marks);
     planner.run();
     greedyPolicy(world, planner.values(), options.gamma, policy);
 

@@ -5,6 +5,8 @@ crawlerlab_add_test(cli_tests
     cli_learn_test.cpp
     cli_plugins_test.cpp
     cli_faults_test.cpp
+    cli_robustness_test.cpp
+    cli_robot_input_test.cpp
     cli_language_test.cpp
     cli_runner.h
   LIBS Qt6::Core)
@@ -12,7 +14,8 @@ add_dependencies(cli_tests crawlerlab-cli)
 target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins")
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_tests crawlerlab_test_good crawlerlab_test_wrong_iid crawlerlab_test_api_mismatch
-                 crawlerlab_test_null_factory crawlerlab_test_not_a_plugin crawlerlab_test_faulty)
+                 crawlerlab_test_null_factory crawlerlab_test_not_a_plugin crawlerlab_test_faulty
+                 crawlerlab_test_faulty_environment)
 
 # The classroom exercises (docs/exercises.md): each runs a shipped experiment file with the real CLI.
 crawlerlab_add_test(cli_exercise_tests

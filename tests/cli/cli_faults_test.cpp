@@ -10,6 +10,7 @@
 
 #include <QFile>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include "cli_runner.h"
@@ -65,13 +66,14 @@ TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
     const auto r = runCli(
         {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1", "--steps", "100000", "--quiet"});
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_TRUE(
-        r.err.contains(QString::fromUtf8("the run stopped: values diverge: γ = 1 and a cycle with positive "
-                                         "reward")))
+    // The step is named: the online values left their bound at γ = 1 there.
+    EXPECT_TRUE(r.err.contains(QRegularExpression(
+        QString::fromUtf8("the run stopped: step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
         << r.err.toStdString();
 }
 
-// The same words as the GUI's runner and an experiment give for this plugin (fault_cases.h).
+// The same words as the GUI's runner and an experiment give for this plugin (fault_cases.h); a fault before the
+// first step refuses the run instead of stopping it. Never a crash or an abort: always exit code 2.
 TEST(CliFaults, AFaultyAgentStopsLearningWithTheMessageEveryFrontEndGives) {
     const QString plugin = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
     for (const FaultCase& c : kFaultCases) {
@@ -79,7 +81,8 @@ TEST(CliFaults, AFaultyAgentStopsLearningWithTheMessageEveryFrontEndGives) {
                                QString("fault=%1,after=%2").arg(c.name).arg(c.goodSteps), "--steps", "100", "--quiet"},
                               {"LANGUAGE=en"});
         EXPECT_EQ(r.exitCode, 2) << c.name;
-        EXPECT_EQ(r.err.toStdString(), std::string("crawlerlab-cli learn: the run stopped: ") + c.message + "\n");
+        EXPECT_EQ(r.err.toStdString(),
+                  std::string("crawlerlab-cli learn: ") + (c.atSetup ? "" : "the run stopped: ") + c.message + "\n");
     }
 }
 
@@ -98,6 +101,15 @@ TEST(CliFaults, AnExperimentWithAFaultyAgentNamesEachStoppedRunWithTheSameMessag
         f.close();
         const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
                               {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
+        // Every run failed: the command fails too.
+        EXPECT_EQ(r.exitCode, 2) << c.name;
+        if (c.atSetup) {
+            // The last line (Qt may warn about its runtime folder before it).
+            EXPECT_TRUE(r.err.endsWith(
+                QString("crawlerlab-cli experiment: %1: algorithm: %2\n").arg(file, QString::fromUtf8(c.message))))
+                << r.err.toStdString();
+            continue;
+        }
         for (int seed : {1, 2})
             EXPECT_TRUE(r.err.contains(QString("test-faulty, seed %1: the run stopped: %2\n").arg(seed).arg(c.message)))
                 << r.err.toStdString();

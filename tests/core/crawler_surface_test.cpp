@@ -45,7 +45,7 @@ Gait learnedGait(const CrawlerConfig& c) {
     PlannerOptions options;
     options.gamma = 0.9f;
     options.theta = 1e-6f;
-    ValueIterationPlanner planner(world, options, a.data(), b.data());
+    ValueIterationPlanner planner(world, options, a.data(), b.data(), nullptr);  // γ < 1
     EXPECT_EQ(planner.run(), StopReason::Converged);
     greedyPolicy(world, planner.values(), options.gamma, policy.data());
     buildDeterministicModel(world, next.data(), modelReward.data());

@@ -125,6 +125,17 @@ TEST(GridWorld, ValidationRejectsBrokenStructure) {
     EXPECT_EQ(validateWorld(w.world), WorldError::BadJump);
 }
 
+// An episode ends in a terminal: a jump leaving one would give it actions for a planner and none for a learner.
+TEST(GridWorld, ValidationRejectsAJumpFromATerminal) {
+    auto w = makeWorld({"S.", ".T"});
+    w.jumps.push_back({w.at(0, 1), w.at(1, 0), 1});
+    w.refresh();
+    EXPECT_EQ(validateWorld(w.world), WorldError::None);
+    w.jumps.push_back({w.at(1, 1), w.at(0, 0), 1});
+    w.refresh();
+    EXPECT_EQ(validateWorld(w.world), WorldError::BadJump);
+}
+
 TEST(GridWorld, OnlyWorldsWithoutSlipWindJumpsAndCliffsArePlain) {
     auto w = makeWorld({"S.", ".."});
     EXPECT_TRUE(isPlainDeterministic(w.world));

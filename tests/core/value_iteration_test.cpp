@@ -17,6 +17,7 @@ using crawlerlab::testing::OwnedWorld;
 namespace {
 struct Solved {
     std::vector<Value> a, b;
+    std::vector<uint8_t> marks;
     StopReason stop;
     int32_t sweeps;
     const Value* values;
@@ -26,11 +27,12 @@ Solved solve(const GridWorld& w, Value gamma, SweepMode mode = SweepMode::Synchr
     Solved s;
     s.a.assign(stateCount(w), 0);
     s.b.assign(stateCount(w), 0);
+    s.marks.assign(stateCount(w), 0);
     PlannerOptions o;
     o.gamma = gamma;
     o.mode = mode;
     o.maxSweeps = maxSweeps;
-    ValueIterationPlanner planner(w, o, s.a.data(), s.b.data());
+    ValueIterationPlanner planner(w, o, s.a.data(), s.b.data(), s.marks.data());
     s.stop = planner.run();
     s.sweeps = planner.sweeps();
     s.values = planner.values();
@@ -205,7 +207,8 @@ TEST(ValueIteration, PolicyEvaluationOfAGivenPolicyMatchesTheClosedForm) {
     o.backup = Backup::GivenPolicy;
     o.policy = policy;
     o.theta = 1e-7f;
-    ValueIterationPlanner p(w.world, o, a.data(), b.data());
+    std::vector<uint8_t> marks(a.size());
+    ValueIterationPlanner p(w.world, o, a.data(), b.data(), marks.data());
     EXPECT_EQ(p.run(), StopReason::Converged);
     EXPECT_NEAR(p.values()[0], 1 / (1 - 0.25), 1e-5);
     EXPECT_NEAR(p.values()[1], 0.5 / (1 - 0.25), 1e-5);

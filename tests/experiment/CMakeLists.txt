@@ -15,6 +15,6 @@ target_compile_definitions(experiment_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PRO
                                                     CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins"
                                                     CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins")
 add_dependencies(experiment_tests crawlerlab_gridworld crawlerlab_crawler crawlerlab_crawler_table crawlerlab_valueiteration
-                 crawlerlab_qlearning crawlerlab_test_faulty)
+                 crawlerlab_qlearning crawlerlab_test_faulty crawlerlab_test_faulty_environment)
 gtest_discover_tests(experiment_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)

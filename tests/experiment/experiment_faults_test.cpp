@@ -21,6 +21,23 @@ const PluginRegistry& registryWithTheTestPlugins() {
     return *registry;
 }
 
+std::optional<ExperimentResults> runExperiment(const QByteArray& file, QString* error) {
+    const std::optional<ExperimentSpec> spec = parseExperiment(file, error);
+    EXPECT_TRUE(spec) << error->toStdString();
+    if (!spec) return std::nullopt;
+    ExperimentRunner runner(registryWithTheTestPlugins());
+    ExperimentOptions options;
+    options.threads = 2;
+    return runner.run(*spec, options, error);
+}
+
+void expectEveryRunStopped(const std::optional<ExperimentResults>& results, const char* message, const char* name) {
+    ASSERT_EQ(results->runs.size(), 2u);
+    for (const RunResult& run : results->runs) EXPECT_EQ(run.failure.toStdString(), message) << name;
+    ASSERT_EQ(results->values.size(), 1u);
+    EXPECT_EQ(results->values[0].runs, 0) << name;
+}
+
 TEST(ExperimentFaults, AFaultyAgentStopsEveryRunWithTheMessageEveryFrontEndGives) {
     for (const testing::FaultCase& c : testing::kFaultCases) {
         // The experiment file a student would write around the broken plugin.
@@ -35,17 +52,39 @@ TEST(ExperimentFaults, AFaultyAgentStopsEveryRunWithTheMessageEveryFrontEndGives
                                     .arg(c.goodSteps)
                                     .toUtf8();
         QString error;
-        const std::optional<ExperimentSpec> spec = parseExperiment(file, &error);
-        ASSERT_TRUE(spec) << error.toStdString();
-        ExperimentRunner runner(registryWithTheTestPlugins());
-        ExperimentOptions options;
-        options.threads = 2;
-        const std::optional<ExperimentResults> results = runner.run(*spec, options, &error);
+        const std::optional<ExperimentResults> results = runExperiment(file, &error);
+        if (c.atSetup) {
+            // The check before any run refuses the experiment, naming the key.
+            EXPECT_FALSE(results) << c.name;
+            EXPECT_EQ(error.toStdString(), std::string("algorithm: ") + c.message);
+            continue;
+        }
         ASSERT_TRUE(results) << error.toStdString();
-        ASSERT_EQ(results->runs.size(), 2u);
-        for (const RunResult& run : results->runs) EXPECT_EQ(run.failure.toStdString(), c.message) << c.name;
-        ASSERT_EQ(results->values.size(), 1u);
-        EXPECT_EQ(results->values[0].runs, 0) << c.name;
+        expectEveryRunStopped(results, c.message, c.name);
+    }
+}
+
+TEST(ExperimentFaults, AFaultyEnvironmentStopsEveryRunWithTheMessageTheRunnerGives) {
+    for (const testing::EnvironmentFaultCase& c : testing::kEnvironmentFaultCases) {
+        const QByteArray file = QStringLiteral(R"({
+            "name": "faulty",
+            "environment": {"plugin": "test-faulty-environment", "parameters": {"fault": "%1", "after": %2}},
+            "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "throw", "after": 1000000000}},
+            "steps": 100,
+            "seeds": [1, 2]
+        })")
+                                    .arg(QString::fromLatin1(c.name))
+                                    .arg(c.goodSteps)
+                                    .toUtf8();
+        QString error;
+        const std::optional<ExperimentResults> results = runExperiment(file, &error);
+        if (c.atSetup) {
+            EXPECT_FALSE(results) << c.name;
+            EXPECT_EQ(error.toStdString(), std::string("algorithm: ") + c.message);
+            continue;
+        }
+        ASSERT_TRUE(results) << error.toStdString();
+        expectEveryRunStopped(results, c.message, c.name);
     }
 }
 

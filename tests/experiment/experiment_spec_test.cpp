@@ -41,6 +41,20 @@ TEST(ExperimentSpec, ParsesTheGoodFile) {
     EXPECT_EQ(spec->metrics, kKnownMetrics);
 }
 
+// The same seed twice is the same run twice: two samples that are one.
+TEST(ExperimentSpec, ASeedListedTwiceIsAnError) {
+    EXPECT_EQ(errorOf("\"seeds\": 3", "\"seeds\": [4, 9, 4]"),
+              "x.experiment.json: seeds[2]: 4 is listed twice (also seeds[0]): the same seed gives the same run");
+}
+
+// A JSON reader keeps the last of two equal keys without a word: refused like an unknown key, wherever it is.
+TEST(ExperimentSpec, AKeyGivenTwiceIsAnError) {
+    EXPECT_EQ(errorOf("\"steps\": 100,", "\"steps\": 100, \"steps\": 5,"),
+              "x.experiment.json: steps: the key appears twice (a key may be given only once)");
+    EXPECT_EQ(errorOf("{\"epsilon\": 0.1}", "{\"epsilon\": 0.1, \"epsilon\": 0.3}"),
+              "x.experiment.json: algorithm.parameters.epsilon: the key appears twice (a key may be given only once)");
+}
+
 TEST(ExperimentSpec, SeedsMayBeAList) {
     QString error;
     const auto spec =

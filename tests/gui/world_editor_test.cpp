@@ -25,7 +25,7 @@ namespace {
 // The running environment's own model, read between two steps on the runner's thread.
 World runningModel(Runner& runner) {
     World model;
-    runner.post([&model](Environment& environment, Agent&) { model = *environment.model(); });
+    runner.post([&model](Stepper& stepper) { model = *stepper.environment().model(); });
     runner.waitForIdle();
     return model;
 }

@@ -27,7 +27,7 @@ inline std::vector<core::Value> optimalValues(const World& world, core::Value ga
     options.gamma = gamma;
     options.theta = 1e-6f;
     std::vector<core::Value> first(world.stateCount(), 0), second(world.stateCount(), 0);
-    core::ValueIterationPlanner planner(world.view(), options, first.data(), second.data());
+    core::ValueIterationPlanner planner(world.view(), options, first.data(), second.data(), nullptr);  // γ < 1
     while (planner.step() == core::StopReason::None) {
     }
     return std::vector<core::Value>(planner.values(), planner.values() + world.stateCount());

@@ -19,6 +19,11 @@ crawlerlab_add_plugin(crawlerlab_test_faulty
   SOURCES broken/faulty_plugin.cpp broken/faulty.json broken/faulty_agent.h broken/fault_cases.h
   OUTPUT_DIRECTORY ${test_plugin_dir})
 list(APPEND test_plugins crawlerlab_test_faulty)
+crawlerlab_add_plugin(crawlerlab_test_faulty_environment
+  SOURCES broken/faulty_environment_plugin.cpp broken/faulty_environment.json broken/faulty_environment.h
+          broken/fault_cases.h
+  OUTPUT_DIRECTORY ${test_plugin_dir})
+list(APPEND test_plugins crawlerlab_test_faulty_environment)
 
 crawlerlab_add_test(plugin_tests
   SOURCES
@@ -26,6 +31,7 @@ crawlerlab_add_test(plugin_tests
     registry_test.cpp
     plugin_learning_test.cpp
     runner_test.cpp
+    runner_faults_test.cpp
     step_log_csv_test.cpp
     value_iteration_modes_test.cpp
     value_iteration_divergence_test.cpp

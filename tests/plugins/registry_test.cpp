@@ -117,11 +117,13 @@ TEST_F(BrokenPlugins, ADuplicateIdLosesToThePluginFoundFirst) {
 TEST_F(BrokenPlugins, TheGoodPluginsStillLoad) {
     EXPECT_EQ(registry->agentIds(),
               QStringList({"nnapprox", "qlearning", "valueiteration", "test-faulty", "test-good"}));
-    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler"}));
+    EXPECT_EQ(registry->environmentIds(),
+              QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler", "test-faulty-environment"}));
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_good").loaded());
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_faulty").loaded());
-    // In-tree 7, test folder 9: every file is listed, loaded or not.
-    EXPECT_EQ(registry->records().size(), 16);
+    EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_faulty_environment").loaded());
+    // In-tree 7, test folder 10: every file is listed, loaded or not.
+    EXPECT_EQ(registry->records().size(), 17);
     int failed = 0;
     for (const PluginRecord& r : registry->records()) failed += r.loaded() ? 0 : 1;
     EXPECT_EQ(failed, 7);

@@ -11,13 +11,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "broken/fault_cases.h"
-#include "broken/faulty_agent.h"
 #include "plugin_test_support.h"
 
 using namespace crawlerlab;
-using crawlerlab::testing::Fault;
-using crawlerlab::testing::FaultyAgent;
 
 namespace {
 struct Plugins {
@@ -183,9 +179,9 @@ TEST(Runner, PostedTasksRunBetweenStepsAndChangeParametersWhileRunning) {
         runner.setup(s.environment("preset:flat", 1), s.agent("valueiteration", {{"epsilon", 0.1}}, 1), {}, &error));
     runner.runContinuously(0);
     bool applied = false;
-    runner.post([&applied](Environment&, Agent& agent) {
+    runner.post([&applied](Stepper& stepper) {
         QString e;
-        applied = agent.setParameters({{"epsilon", 0.5}}, &e);
+        applied = stepper.setParameters({{"epsilon", 0.5}}, &e);
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     runner.pause();
@@ -207,63 +203,4 @@ TEST(Runner, ResetStartsOverWithTheSameResults) {
     runner.run(300);
     ASSERT_TRUE(runner.waitForIdle(20000));
     EXPECT_EQ(loggedSteps(runner).size(), first.size());
-}
-
-TEST(Runner, APluginThatThrowsEndsTheRunWithAMessage) {
-    Plugins s;
-    Runner runner;
-    QString error;
-    ASSERT_TRUE(
-        runner.setup(s.environment("preset:flat", 1), std::make_unique<FaultyAgent>(Fault::Throw, 10), {}, &error));
-    runner.run(100);
-    ASSERT_TRUE(runner.waitForIdle(20000));
-    EXPECT_EQ(runner.metrics().steps(), 10);
-    EXPECT_TRUE(runner.snapshot().failure.contains("student bug in act()")) << runner.snapshot().failure.toStdString();
-}
-
-TEST(Runner, NaNFromAPluginEndsTheRunWithAMessage) {
-    Plugins s;
-    Runner runner;
-    QString error;
-    ASSERT_TRUE(runner.setup(s.environment("preset:flat", 1), std::make_unique<FaultyAgent>(Fault::NaNResidual, 5), {},
-                             &error));
-    runner.runContinuously(0);
-    ASSERT_TRUE(runner.waitForIdle(20000));
-    EXPECT_EQ(runner.metrics().steps(), 6);
-    EXPECT_TRUE(runner.snapshot().failure.contains("NaN")) << runner.snapshot().failure.toStdString();
-}
-
-TEST(Runner, AnUnavailableActionEndsTheRunWithAMessage) {
-    Plugins s;
-    Runner runner;
-    QString error;
-    ASSERT_TRUE(runner.setup(s.environment("preset:flat", 1),
-                             std::make_unique<FaultyAgent>(Fault::UnavailableAction, 0), {}, &error));
-    runner.run(10);
-    ASSERT_TRUE(runner.waitForIdle(20000));
-    EXPECT_EQ(runner.metrics().steps(), 0);
-    EXPECT_TRUE(runner.snapshot().failure.contains("not available")) << runner.snapshot().failure.toStdString();
-}
-
-// The GUI's LearningSession hands the plugins to this Runner and shows its failure as it is; the CLI's learn
-// command and experiments are tested with the same plugin and the same expected words (tests/cli,
-// tests/experiment).
-TEST(Runner, TheFaultyPluginStopsTheRunWithTheSameMessageAsTheCliAndExperiments) {
-    Plugins s;
-    const auto broken = crawlerlab::testing::scannedRegistry({crawlerlab::testing::testPluginDir()});
-    AgentPlugin* faulty = broken->agentPlugin("test-faulty");
-    ASSERT_TRUE(faulty);
-    for (const crawlerlab::testing::FaultCase& c : crawlerlab::testing::kFaultCases) {
-        QString error;
-        std::unique_ptr<Agent> agent = faulty->create({{"fault", c.name}, {"after", c.goodSteps}}, &error);
-        ASSERT_TRUE(agent) << error.toStdString();
-        Runner runner;
-        QStringList signalled;
-        QObject::connect(&runner, &Runner::failed, [&](const QString& message) { signalled << message; });
-        ASSERT_TRUE(runner.setup(s.environment("preset:flat", 1), std::move(agent), {}, &error));
-        runner.run(100);
-        ASSERT_TRUE(runner.waitForIdle(20000));
-        EXPECT_EQ(runner.snapshot().failure.toStdString(), c.message) << c.name;
-        EXPECT_EQ(signalled, QStringList{QString::fromUtf8(c.message)}) << c.name;
-    }
 }

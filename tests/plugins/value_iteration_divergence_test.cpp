@@ -7,6 +7,7 @@
 // Example 4.1: terminals, -1 a move) the same runs go on.
 #include <gtest/gtest.h>
 
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include "plugin_test_support.h"
@@ -39,9 +40,17 @@ DivergenceRun runValueIteration(const QString& world, const QString& mode, doubl
 
 const char kExpected[] = "values diverge: γ = 1 and a cycle with positive reward, so V grows without bound";
 
+// The message names the step at which the run stopped, then says why.
+bool stoppedWith(const QString& failure, const char* expected) {
+    return QRegularExpression(QStringLiteral("^step [0-9]+: ") +
+                              QRegularExpression::escape(QString::fromUtf8(expected)))
+        .match(failure)
+        .hasMatch();
+}
+
 TEST(ValueIterationDivergence, OnlineAtGammaOneOnFlatEndsTheRunWithAMessage) {
     const DivergenceRun run = runValueIteration("preset:flat", "online", 1, 100000);
-    EXPECT_TRUE(run.failure.startsWith(QString::fromUtf8(kExpected))) << run.failure.toStdString();
+    EXPECT_TRUE(stoppedWith(run.failure, kExpected)) << run.failure.toStdString();
     EXPECT_TRUE(run.failure.endsWith("choose γ below 1")) << run.failure.toStdString();
     // Within a few hundred steps of finding the gait (the bound is 2 · 25 states · reward 1), not at step 100 000.
     EXPECT_LT(run.steps, 2000);
@@ -49,8 +58,9 @@ TEST(ValueIterationDivergence, OnlineAtGammaOneOnFlatEndsTheRunWithAMessage) {
 
 TEST(ValueIterationDivergence, PlannerAtGammaOneOnFlatEndsTheRunWithAMessage) {
     const DivergenceRun run = runValueIteration("preset:flat", "planner", 1, 100000);
-    EXPECT_TRUE(run.failure.startsWith(QString::fromUtf8(kExpected))) << run.failure.toStdString();
-    // The planner gives up once the residual has not shrunk for longer than the 25 states.
+    EXPECT_TRUE(stoppedWith(run.failure, kExpected)) << run.failure.toStdString();
+    // The planner proves it once the greedy policy holds the gait, a cycle with reward 4 in 10 moves: it looks
+    // after sweeps 1, 2, 4, ..., so within twice the sweeps that takes.
     EXPECT_LT(run.steps, 200);
 }
 
@@ -63,8 +73,10 @@ TEST(ValueIterationDivergence, AWorldWithoutEndAndOnlyCostsSaysTheValuesFall) {
     QString error;
     ASSERT_TRUE(saveWorld(endless, path, &error)) << error.toStdString();
     const DivergenceRun run = runValueIteration(path, "planner", 1, 100000);
-    EXPECT_EQ(run.failure, QString::fromUtf8("values diverge: γ = 1 and a cycle with negative reward, so V falls "
-                                             "without bound (the last sweep changed it by up to 1); choose γ below 1"));
+    // Proved at the first sweep: every action of every state loses 1, and nothing leaves the four states.
+    EXPECT_EQ(run.failure, QString::fromUtf8("step 1: values diverge: γ = 1 and a cycle with negative reward, so V "
+                                             "falls without bound (the last sweep changed it by up to 1); choose γ "
+                                             "below 1"));
 }
 
 TEST(ValueIterationDivergence, BelowGammaOneTheSameRunsGoOn) {

@@ -26,7 +26,8 @@ protected:
     std::vector<Value> corePlanner(const PlannerOptions& options, int sweeps, Value* residual = nullptr) {
         const World& world = *environment->model();
         std::vector<Value> first(world.stateCount(), 0), second(world.stateCount(), 0);
-        ValueIterationPlanner planner(world.view(), options, first.data(), second.data());
+        std::vector<uint8_t> marks(world.stateCount(), 0);
+        ValueIterationPlanner planner(world.view(), options, first.data(), second.data(), marks.data());
         for (int k = 0; k < sweeps && planner.step() == StopReason::None; ++k) {
         }
         if (residual) *residual = planner.residual();

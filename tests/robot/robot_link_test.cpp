@@ -8,9 +8,14 @@
 
 #include <gtest/gtest.h>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "firmware/sim/virtual_crawler.h"
+#include "robotlink/table_json.h"
 
 namespace crawlerlab::robot {
 namespace {
@@ -170,6 +175,60 @@ TEST(RobotLink, ASilentRobotIsReportedDisconnected) {
         EXPECT_EQ(e.kind, LinkError::Kind::Disconnected);
         EXPECT_NE(std::string(e.what()).find("disconnected"), std::string::npos);
     }
+}
+
+// NaN passes a plain range check: it must not reach the robot as γ = 0.
+TEST(RobotTables, AParameterIsANumberInZeroToOne) {
+    QString why;
+    EXPECT_EQ(parameterToQ15(0, &why), 0);
+    EXPECT_EQ(parameterToQ15(0.5, &why), 16384);
+    EXPECT_EQ(parameterToQ15(1, &why), 32768);
+    for (double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -0.001, 1.001})
+        EXPECT_FALSE(parameterToQ15(bad, &why)) << bad;
+}
+
+TEST(RobotTables, AValueIsHeldOnlyInsideQ16Point16) {
+    EXPECT_EQ(valueToQ16(-32768), std::numeric_limits<int32_t>::min());
+    EXPECT_EQ(valueToQ16(2147483647 / 65536.0), std::numeric_limits<int32_t>::max());
+    EXPECT_EQ(valueToQ16(1 / 65536.0), 1);
+    EXPECT_EQ(valueToQ16(0.7 / 65536.0), 1);  // the nearer step
+    EXPECT_FALSE(valueToQ16(32767.9999999));  // 2^31 after rounding: it wrapped to -32768 once
+    EXPECT_FALSE(valueToQ16(-32768.00001));
+    EXPECT_FALSE(valueToQ16(std::nan("")));
+}
+
+// `get --out` then `put`: the JSON a download writes goes back to the robot bit for bit, at every extreme it holds.
+TEST(RobotTables, EveryTableTheRobotHoldsGoesToJsonAndBackBitForBit) {
+    Robot robot;
+    ASSERT_TRUE(robot.started);
+    RobotLink link(robot.transport);
+    const proto::HelloInfo h = link.hello();
+    std::vector<uint8_t> r(link.tableSize(proto::TableId::Rewards) * 2), v(link.tableSize(proto::TableId::Values) * 4);
+    const int16_t rewards[] = {std::numeric_limits<int16_t>::min(), std::numeric_limits<int16_t>::max(), 0, -1, 1};
+    const int32_t values[] = {std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(), 0, -1, 1};
+    for (size_t i = 0; i < r.size() / 2; ++i) proto::writeU16(&r[i * 2], static_cast<uint16_t>(rewards[i % 5]));
+    for (size_t i = 0; i < v.size() / 4; ++i)
+        proto::writeU32(&v[i * 4], static_cast<uint32_t>(values[i % 5] - int32_t(i)));
+    proto::writeU32(&v[0], static_cast<uint32_t>(std::numeric_limits<int32_t>::min()));
+    link.writeTable(proto::TableId::Rewards, r);
+    link.writeTable(proto::TableId::Values, v);
+    const std::vector<uint8_t> readR = link.readTable(proto::TableId::Rewards),
+                               readV = link.readTable(proto::TableId::Values);
+    ASSERT_EQ(readR, r);
+    ASSERT_EQ(readV, v);
+    // As a file: the text get --out writes, read back as put reads it.
+    const QByteArray text = QJsonDocument(tablesToJson(h.rows, h.cols, readR, readV)).toJson();
+    const QJsonObject file = QJsonDocument::fromJson(text).object();
+    QString why;
+    const auto backR = tableFromJson(file["rewards"], proto::TableId::Rewards, h.cols, &why);
+    ASSERT_TRUE(backR) << why.toStdString();
+    const auto backV = tableFromJson(file["values"], proto::TableId::Values, h.cols, &why);
+    ASSERT_TRUE(backV) << why.toStdString();
+    EXPECT_EQ(*backR, r);
+    EXPECT_EQ(*backV, v);
+    EXPECT_EQ(file["values"].toArray()[0].toDouble(), -32768.0);
+    link.writeTable(proto::TableId::Values, *backV);
+    EXPECT_EQ(link.readTable(proto::TableId::Values), v);
 }
 
 }  // namespace

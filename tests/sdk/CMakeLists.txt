@@ -9,4 +9,6 @@ crawlerlab_add_test(sdk_world_tests
     world_presets_test.cpp
     world_oracle_paper_test.cpp
     world_oracle_books_test.cpp
+    world_gamma_one_test.cpp
+    input_file_test.cpp
   LIBS crawlerlab_sdk)

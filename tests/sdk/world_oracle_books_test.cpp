@@ -62,8 +62,9 @@ TEST(WorldOracleBooks, SuttonFigure41RandomPolicyConvergesWithGamma1) {
 TEST(WorldOracleBooks, ChangingOptionsBetweenSweepsStillConverges) {
     const World w = preset("sutton-4.1");
     std::vector<core::Value> first(16), second(16);
+    std::vector<uint8_t> marks(16);
     const core::PlannerOptions o = randomPolicy(1.0f, 1e-4f);
-    core::ValueIterationPlanner planner(w.view(), o, first.data(), second.data());
+    core::ValueIterationPlanner planner(w.view(), o, first.data(), second.data(), marks.data());
     for (int k = 0; k < 20; ++k) planner.step();
     planner.setOptions(o);  // as the GUI does when a slider moves between "next iteration" clicks
     EXPECT_EQ(planner.run(), core::StopReason::Converged);

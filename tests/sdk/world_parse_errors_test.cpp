@@ -47,6 +47,24 @@ TEST(WorldFileErrors, MisspeltTopLevelKeyIsAnError) {
                                "map, edges, slip, rewards, arrive, jumps, wind)"));
 }
 
+// A JSON reader keeps the last of two equal keys without a word; the loader refuses them like unknown keys.
+TEST(WorldFileErrors, AKeyGivenTwiceIsAnError) {
+    expectError("duplicate_key.world.json",
+                QStringLiteral("rows: the key appears twice (a key may be given only once)"));
+    expectError("duplicate_reward_action.world.json",
+                QStringLiteral("rewards.right: the key appears twice (a key may be given only once)"));
+    // "\u0074o" is "to" written with an escape: the same key.
+    expectError("duplicate_jump_key.world.json",
+                QStringLiteral("jumps[1].to: the key appears twice (a key may be given only once)"));
+}
+
+// The episode ends in a terminal, so nothing may leave it: a planner and a learner would disagree on the jump.
+TEST(WorldFileErrors, AJumpFromATerminalIsAnError) {
+    expectError("jump_from_terminal.world.json",
+                QStringLiteral("jumps[1].from: cell [0,2] is a terminal: an episode ends there, so no jump can leave "
+                               "it"));
+}
+
 TEST(WorldFileErrors, UnknownActionInsideRewardsIsAnError) {
     expectError("unknown_reward_action.world.json",
                 QStringLiteral("rewards.jump: unknown key (expected one of up, down, left, right)"));
@@ -153,8 +171,7 @@ TEST(WorldFileErrors, MissingFileSaysWhyItCannotBeRead) {
 TEST(WorldFileErrors, DirectoryIsNotAWorldFile) {
     QString error;
     EXPECT_FALSE(loadWorld(dataPath(""), &error).has_value());
-    EXPECT_TRUE(error.endsWith(QLatin1String(": cannot read: it is a directory, not a world file")))
-        << error.toStdString();
+    EXPECT_TRUE(error.endsWith(QLatin1String(": cannot read: it is a directory, not a file"))) << error.toStdString();
 }
 
 TEST(WorldFileErrors, UnknownPresetListsTheKnownOnes) {

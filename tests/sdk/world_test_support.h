@@ -42,7 +42,8 @@ inline Solution solve(const World& w, core::PlannerOptions options) {
     Solution out;
     out.values.assign(static_cast<size_t>(w.stateCount()), 0);
     std::vector<core::Value> other(out.values.size(), 0);
-    core::ValueIterationPlanner planner(w.view(), options, out.values.data(), other.data());
+    std::vector<uint8_t> marks(out.values.size(), 0);
+    core::ValueIterationPlanner planner(w.view(), options, out.values.data(), other.data(), marks.data());
     out.stop = planner.run();
     out.sweeps = planner.sweeps();
     // The planner swaps its two buffers after every synchronous sweep.

@@ -2,11 +2,15 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// The ways the test-faulty agent (faulty_agent.h) breaks, and what every front end must say when it breaks
-// on preset:flat: the GUI's runner (tests/plugins), `crawlerlab-cli learn` (tests/cli) and an experiment
-// (tests/experiment) expect these same words. Derived by hand: the agent starts in the start cell (row 0,
-// column 0: state 0), where up and left lead off the grid, so up is the first action it can pick wrongly;
-// the NaN comes with the first step after the good ones; an exception is reported with its what().
+// The ways the test-faulty agent (faulty_agent.h) and the test-faulty-environment (faulty_environment.h) break,
+// and what every front end must say when they do: the GUI's runner (tests/plugins), `crawlerlab-cli learn`
+// (tests/cli) and an experiment (tests/experiment) expect these same words.
+//
+// Derived by hand. The agent, until it breaks, takes each state's first available action (up, down, left,
+// right). On preset:flat (5 x 5, edges block) it starts in state 0 (row 0, column 0), where only down and right
+// are available, so it goes down to state 5 (row 1, column 0), where up, down and right are, so it goes up
+// again: the odd steps are taken in state 0, the even ones in state 5. Step N is the (N)th call of act(); a
+// fault "after K" good steps therefore shows at step K + 1. Up is the first action state 0 does not have.
 
 namespace crawlerlab::testing {
 
@@ -14,12 +18,65 @@ struct FaultCase {
     const char* name;  ///< the plugin's "fault" parameter
     int goodSteps;     ///< the plugin's "after" parameter: act() calls before it breaks
     const char* message;
+    /// The fault shows before the first step (the agent's reset or its first snapshot): the Runner's setup, the
+    /// CLI's start and an experiment's check refuse the run with the message, instead of stopping it.
+    bool atSetup;
 };
 
 inline const FaultCase kFaultCases[] = {
-    {"throw", 10, "a plugin threw an exception: student bug in act()"},
-    {"nan-residual", 5, "the agent's values are no longer finite (NaN or infinity) after step 6"},
-    {"unavailable-action", 0, "the agent chose up in state 0, which is not available there"},
+    {"throw", 10, "step 11: the agent test-faulty threw an exception in act(): student bug in act()", false},
+    {"nan-residual", 5, "step 6: the values of the agent test-faulty are no longer finite (NaN or infinity)", false},
+    {"unavailable-action", 0,
+     "step 1: the agent test-faulty chose up in state 0 (row 0, column 0), which is not available there", false},
+    {"no-action", 3,
+     "step 4: the agent test-faulty chose no action in state 5 (row 1, column 0), which has actions (up, down, "
+     "right)",
+     false},
+    {"not-an-action", 2,
+     "step 3: the agent test-faulty chose action 7 in state 0 (row 0, column 0), which is none of up, down, left, "
+     "right (0 to 3)",
+     false},
+    {"throw-in-learn", 4, "step 5: the agent test-faulty threw an exception in learn(): student bug in learn()", false},
+    {"throw-in-reset", 0, "at the start: the agent test-faulty threw an exception in reset(): student bug in reset()",
+     true},
+    {"throw-in-snapshot", 0,
+     "before the first step: the agent test-faulty threw an exception in snapshot(): student bug in snapshot()", true},
+    {"empty-snapshot", 0,
+     "before the first step: the snapshot of the agent test-faulty has 0 entries in values, "
+     "expected 25",
+     true},
+    {"short-snapshot", 0,
+     "before the first step: the snapshot of the agent test-faulty has 24 entries in policy, expected 25", true},
+};
+
+/** The faults of test-faulty-environment, on its 1 x 4 corridor with the good test-faulty agent. */
+struct EnvironmentFaultCase {
+    const char* name;  ///< the environment's "fault" parameter
+    int goodSteps;     ///< its "after" parameter: step() calls before it breaks
+    const char* message;
+    bool atSetup;
+};
+
+// The corridor's states are 0 to 3, left and right (edges block), so the agent goes right from state 0 and left
+// (its first action) from state 1: the odd steps in state 0, the even ones in state 1.
+inline const EnvironmentFaultCase kEnvironmentFaultCases[] = {
+    {"step-throws", 3,
+     "step 4: the environment test-faulty-environment threw an exception in step(): student bug in step()", false},
+    {"next-off-grid", 3,
+     "step 4: the environment test-faulty-environment went to state 4 after left in state 1 (row 0, column 1), "
+     "outside its 4 states",
+     false},
+    {"nan-reward", 2,
+     "step 3: the environment test-faulty-environment returned a reward that is not a number for right in state 0 "
+     "(row 0, column 0)",
+     false},
+    {"refuses-listed-action", 1,
+     "step 2: the environment test-faulty-environment refused left in state 1 (row 0, column 1), which it lists "
+     "as available",
+     false},
+    {"reset-off-grid", 0,
+     "at the start: the environment test-faulty-environment started an episode in state -5, outside its 4 states",
+     true},
 };
 
 }  // namespace crawlerlab::testing

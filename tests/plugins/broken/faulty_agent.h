@@ -2,10 +2,11 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// An agent that breaks the way a student's agent does, after some good steps: its act() throws, its act()
-// picks an action the state does not have, or its values turn NaN. The plugin test-faulty (faulty_plugin.cpp)
-// makes it from parameters, so the GUI's runner, `crawlerlab-cli learn` and an experiment all load the same
-// broken agent; the runner tests make it directly. Until it breaks it takes each state's first action.
+// An agent that breaks the way a student's agent does, after some good steps: its act() throws, picks an action
+// the state does not have (or none, or one that is not an action), its learn() throws, its values turn NaN, or
+// its reset() or snapshot() break from the start. The plugin test-faulty (faulty_plugin.cpp) makes it from
+// parameters, so the GUI's runner, `crawlerlab-cli learn` and an experiment all load the same broken agent; the
+// runner tests make it directly. Until it breaks it takes each state's first action.
 #include <limits>
 #include <stdexcept>
 
@@ -13,32 +14,55 @@
 
 namespace crawlerlab::testing {
 
-enum class Fault { Throw, NaNResidual, UnavailableAction };
+enum class Fault {
+    Throw,
+    NaNResidual,
+    UnavailableAction,
+    NoAction,
+    NotAnAction,
+    ThrowInLearn,
+    ThrowInReset,
+    ThrowInSnapshot,
+    EmptySnapshot,
+    ShortSnapshot,
+};
 
 class FaultyAgent : public Agent {
 public:
     FaultyAgent(Fault fault, long long goodSteps) : fault_(fault), goodSteps_(goodSteps) {}
 
     bool reset(const EnvironmentInfo& info, QString*) override {
+        if (fault_ == Fault::ThrowInReset) throw std::runtime_error("student bug in reset()");
         info_ = info;
         acts_ = 0;
+        learns_ = 0;
         return true;
     }
     int act(core::StateId s) override {
         const core::ActionMask available = info_.availableActions(s);
-        if (++acts_ <= goodSteps_ || fault_ == Fault::NaNResidual) return core::firstAction(available);
-        if (fault_ == Fault::Throw) throw std::runtime_error("student bug in act()");
-        for (int a = 0; a < core::kActionCount; ++a)
-            if (!core::hasAction(available, a)) return a;
-        return core::firstAction(available);
+        if (++acts_ <= goodSteps_) return core::firstAction(available);
+        switch (fault_) {
+        case Fault::Throw: throw std::runtime_error("student bug in act()");
+        case Fault::NoAction: return -1;
+        case Fault::NotAnAction: return 7;
+        case Fault::UnavailableAction:
+            for (int a = 0; a < core::kActionCount; ++a)
+                if (!core::hasAction(available, a)) return a;
+            return core::firstAction(available);
+        default: return core::firstAction(available);
+        }
     }
-    void learn(const Transition&) override {}
+    void learn(const Transition&) override {
+        if (++learns_ > goodSteps_ && fault_ == Fault::ThrowInLearn) throw std::runtime_error("student bug in learn()");
+    }
     StepInfo stepInfo() const override {
         StepInfo i;
         if (acts_ > goodSteps_ && fault_ == Fault::NaNResidual) i.residual = std::numeric_limits<float>::quiet_NaN();
         return i;
     }
     AgentSnapshot snapshot() const override {
+        if (fault_ == Fault::ThrowInSnapshot) throw std::runtime_error("student bug in snapshot()");
+        if (fault_ == Fault::EmptySnapshot) return {};
         // A policy for the experiment's greedy-cycle measurements: what act() takes while it is good.
         AgentSnapshot s;
         s.values.assign(info_.stateCount(), 0);
@@ -46,6 +70,7 @@ public:
             const int first = core::firstAction(info_.availableActions(state));
             s.policy.push_back(first < 0 ? core::ActionMask(0) : core::actionBit(first));
         }
+        if (fault_ == Fault::ShortSnapshot) s.policy.pop_back();
         return s;
     }
     bool setParameters(const ParameterSet&, QString*) override { return true; }
@@ -55,13 +80,25 @@ private:
     Fault fault_;
     long long goodSteps_;
     long long acts_ = 0;
+    long long learns_ = 0;
     EnvironmentInfo info_;
 };
 
 /** The fault named by the plugin's "fault" parameter (fault_cases.h lists the names). */
 inline Fault faultNamed(const QString& name) {
-    if (name == QLatin1String("nan-residual")) return Fault::NaNResidual;
-    if (name == QLatin1String("unavailable-action")) return Fault::UnavailableAction;
+    static const std::pair<const char*, Fault> kNames[] = {
+        {"nan-residual", Fault::NaNResidual},
+        {"unavailable-action", Fault::UnavailableAction},
+        {"no-action", Fault::NoAction},
+        {"not-an-action", Fault::NotAnAction},
+        {"throw-in-learn", Fault::ThrowInLearn},
+        {"throw-in-reset", Fault::ThrowInReset},
+        {"throw-in-snapshot", Fault::ThrowInSnapshot},
+        {"empty-snapshot", Fault::EmptySnapshot},
+        {"short-snapshot", Fault::ShortSnapshot},
+    };
+    for (const auto& [text, fault] : kNames)
+        if (name == QLatin1String(text)) return fault;
     return Fault::Throw;
 }
 

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#pragma once
+
+// Text from files and plugins (a world's name, an experiment's labels, a plugin's name) on the terminal: a
+// control character in it would move the cursor, change colours or split a line, and a bidirectional override
+// would reorder what follows. Such characters are shown as escapes instead.
+#include <QString>
+
+namespace crawlerlab::cli {
+
+/** `text` with every control or bidirectional formatting character, line breaks too, written as \xHH or \uHHHH. */
+QString displayText(const QString& text);
+
+/** The same for a whole message: its line breaks and tabs stay, every other such character is escaped. */
+QString terminalText(const QString& text);
+
+}  // namespace crawlerlab::cli

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The Stepper's plugin calls between two steps: the snapshot the views and measurements read, and what the
+// GUI changes while a run goes on (parameters, learned tables, the world). Guarded like a step.
+#include "sdk/runner/stepper.h"
+
+namespace crawlerlab {
+
+QString Stepper::checkSnapshot(const AgentSnapshot& s) const {
+    const size_t states = static_cast<size_t>(states_);
+    const auto wrong = [&](const char* table, size_t size, const QString& expected) {
+        return tr("%1: the snapshot of %2 has %3 entries in %4, expected %5")
+            .arg(where(), agentName())
+            .arg(size)
+            .arg(QString::fromLatin1(table), expected);
+    };
+    if (s.values.size() != states) return wrong("values", s.values.size(), QString::number(states));
+    if (s.policy.size() != states) return wrong("policy", s.policy.size(), QString::number(states));
+    // The optional tables: none, or one entry per state (and action).
+    const QString perAction = tr("0 or %1").arg(states * core::kActionCount);
+    if (!s.q.empty() && s.q.size() != states * core::kActionCount) return wrong("q", s.q.size(), perAction);
+    if (!s.rewards.empty() && s.rewards.size() != states * core::kActionCount)
+        return wrong("rewards", s.rewards.size(), perAction);
+    if (!s.visited.empty() && s.visited.size() != states)
+        return wrong("visited", s.visited.size(), tr("0 or %1").arg(states));
+    return QString();
+}
+
+bool Stepper::snapshot(AgentSnapshot& out) {
+    if (states_ == 0) {
+        out = AgentSnapshot();
+        return failBetween(tr("%1: the run has not begun").arg(where()), nullptr);
+    }
+    try {
+        call_ = {true, "snapshot"};
+        out = agent_->snapshot();
+        const QString problem = checkSnapshot(out);
+        if (problem.isEmpty()) return true;
+        failure_ = problem;
+    } catch (...) {
+        failure_ = messageOfCurrentException();
+    }
+    // Views index the tables by state: a snapshot that does not fit is never handed on.
+    out = AgentSnapshot();
+    return false;
+}
+
+bool Stepper::setParameters(const ParameterSet& parameters, QString* error) {
+    try {
+        call_ = {true, "setParameters"};
+        return agent_->setParameters(parameters, error);
+    } catch (...) {
+        return failBetween(messageOfCurrentException(), error);
+    }
+}
+
+bool Stepper::restore(const AgentSnapshot& snapshot, QString* error) {
+    try {
+        call_ = {true, "restore"};
+        return agent_->restore(snapshot, error);
+    } catch (...) {
+        return failBetween(messageOfCurrentException(), error);
+    }
+}
+
+bool Stepper::resetAgent(QString* error) {
+    try {
+        call_ = {false, "model"};
+        const EnvironmentInfo info = EnvironmentInfo::of(*environment_);
+        call_ = {true, "reset"};
+        return agent_->reset(info, error);
+    } catch (...) {
+        return failBetween(messageOfCurrentException(), error);
+    }
+}
+
+bool Stepper::replaceModel(const World& world, QString* error) {
+    try {
+        call_ = {false, "replaceModel"};
+        if (!environment_->replaceModel(world, error)) return false;
+        call_ = {false, "rows"};
+        const int rows = environment_->rows();
+        call_ = {false, "cols"};
+        const int cols = environment_->cols();
+        // A new size is a new run (the agent's tables are per state): the episode starts over.
+        if (rows * cols != states_ || cols != cols_) {
+            if (rows <= 0 || cols <= 0 || static_cast<long long>(rows) * cols > (1 << 26))
+                return failBetween(
+                    tr("%1: %2 has a grid of %3 x %4 states").arg(where(), environmentName()).arg(rows).arg(cols),
+                    error);
+            states_ = rows * cols;
+            cols_ = cols;
+            if (!startEpisode()) return failBetween(failure_, error);
+        }
+        return true;
+    } catch (...) {
+        return failBetween(messageOfCurrentException(), error);
+    }
+}
+
+}  // namespace crawlerlab
