@@ -38,6 +38,34 @@ int usage(const char* message) {
     return 2;
 }
 
+/**
+ * Removes `link` when this process ends, however it ends: a child waits on a pipe whose only writer is this
+ * process, so the pipe's end of file comes with our exit, even a SIGKILL. A killed robot's port must vanish,
+ * as an unplugged robot's /dev/ttyUSB0 does: Linux hands the freed pseudo-terminal's number to the next program
+ * that asks, and a host reconnecting through a stale link would talk to that program's robot instead.
+ */
+bool removeLinkAtExit(const std::string& link, const char* target) {
+    int fds[2];
+    if (pipe(fds) != 0) return false;
+    const pid_t child = fork();
+    if (child < 0) return false;
+    if (child == 0) {
+        // Only the pipe's reading end stays open here: the pseudo-terminal must close when the parent dies, and
+        // whoever reads the parent's output sees its end when the parent ends.
+        for (int fd = 0; fd < 1024; ++fd)
+            if (fd != fds[0]) close(fd);
+        char byte;
+        while (read(fds[0], &byte, 1) != 0) {
+        }
+        // A crawler started again on the same path has made its own link: leave that one.
+        char now[128] = {};
+        if (readlink(link.c_str(), now, sizeof now - 1) > 0 && std::strcmp(now, target) == 0) unlink(link.c_str());
+        _exit(0);  // no atexit handlers (the sanitizers' leak check belongs to the parent)
+    }
+    close(fds[0]);  // the writing end stays open, unused, until this process ends
+    return true;
+}
+
 /** A raw pseudo-terminal pair; the slave's name gets a symlink at `link`. -1 on failure. */
 int openBridge(const std::string& link, int& slave) {
     int master = -1;
@@ -54,6 +82,10 @@ int openBridge(const std::string& link, int& slave) {
             std::perror("symlink");
             return -1;
         }
+    }
+    if (!link.empty() && !removeLinkAtExit(link, name)) {
+        std::perror("fork");
+        return -1;
     }
     std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ",
                  link.c_str());

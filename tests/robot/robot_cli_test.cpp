@@ -125,7 +125,7 @@ TEST(RobotCli, KillingTheVirtualCrawlerMidTransferSaysDisconnected) {
               {"robot", "--port", crawler.port, "--timeout", "1000", "put", file});
     ASSERT_TRUE(cli.waitForStarted(10000));
     ASSERT_FALSE(cli.waitForFinished(1000)) << "the upload ended before the kill";
-    crawler.stop();
+    ASSERT_TRUE(crawler.stop());
     QElapsedTimer t;
     t.start();
     ASSERT_TRUE(cli.waitForFinished(40000)) << "the CLI hangs";
@@ -134,6 +134,28 @@ TEST(RobotCli, KillingTheVirtualCrawlerMidTransferSaysDisconnected) {
     const QString err = QString::fromUtf8(cli.readAllStandardError());
     EXPECT_TRUE(err.contains("disconnected")) << err.toStdString();
     std::printf("disconnected reported %.1f s after the kill\n", t.elapsed() / 1000.0);
+}
+
+// Linux gives a freed pseudo-terminal's number to the next program that asks for one: a link left behind by a
+// killed crawler leads to the next crawler (another test's, beside this one), which answers for the dead robot.
+// The killed crawler's port goes with it, so a host reconnecting on that path finds nothing.
+TEST(RobotCli, AKilledVirtualCrawlersPortVanishesAndLeadsToNoOtherRobot) {
+    VirtualCrawler dead({"--speed", "max"});
+    ASSERT_TRUE(dead.start());
+    dead.process.kill();  // SIGKILL: the crawler itself cannot clean up
+    ASSERT_TRUE(dead.process.waitForFinished(10000));
+    VirtualCrawler next({"--speed", "max"});
+    ASSERT_TRUE(next.start());
+    QElapsedTimer t;
+    t.start();
+    while (VirtualCrawler::present(dead.port) && t.elapsed() < 10000) QThread::msleep(5);
+    EXPECT_FALSE(VirtualCrawler::present(dead.port))
+        << "-> " << QFileInfo(dead.port).symLinkTarget().toStdString() << ", the next crawler is at "
+        << QFileInfo(next.port).symLinkTarget().toStdString();
+    const CliResult r = robot(dead.port, {"hello"});
+    EXPECT_EQ(r.exitCode, 1) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains("cannot open")) << r.err.toStdString();
+    EXPECT_EQ(robot(next.port, {"hello"}).exitCode, 0);
 }
 
 }  // namespace

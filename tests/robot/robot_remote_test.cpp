@@ -106,7 +106,7 @@ TEST(RobotRemote, KillingTheRobotSaysDisconnectedAndItReconnectsOnTheSamePath) {
     const int action = core::firstAction(robot.availableActions(s));
     EXPECT_NE(robot.step(s, action).next, core::kNoState);
 
-    crawler.stop();
+    ASSERT_TRUE(crawler.stop()) << "the killed crawler's port is still there";
     EXPECT_THROW(robot.step(s, action), std::runtime_error);
     EXPECT_TRUE(robot.lastError().contains("disconnected")) << robot.lastError().toStdString();
     EXPECT_TRUE(robot.name().contains("disconnected")) << robot.name().toStdString();
@@ -139,8 +139,9 @@ TEST(RobotRemote, ALostLinkStopsTheRunnerWithAMessage) {
     ASSERT_TRUE(crawler.start());
     auto plugins = registry();
     QString error;
-    std::unique_ptr<Environment> environment = plugins->environmentPlugin("serial-crawler")->create(
-        {{"port", crawler.port}, {"timeout_ms", 200}, {"retries", 2}, {"reconnect_ms", 1000}}, &error);
+    std::unique_ptr<Environment> environment =
+        plugins->environmentPlugin("serial-crawler")
+            ->create({{"port", crawler.port}, {"timeout_ms", 200}, {"retries", 2}, {"reconnect_ms", 1000}}, &error);
     ASSERT_NE(environment, nullptr) << error.toStdString();
     std::unique_ptr<Agent> agent = plugins->agentPlugin("qlearning")->create({}, &error);
     Runner runner;
@@ -148,7 +149,7 @@ TEST(RobotRemote, ALostLinkStopsTheRunnerWithAMessage) {
     runner.run(5);
     ASSERT_TRUE(runner.waitForIdle(30000));
     EXPECT_TRUE(runner.snapshot().failure.isEmpty()) << runner.snapshot().failure.toStdString();
-    crawler.stop();
+    ASSERT_TRUE(crawler.stop()) << "the killed crawler's port is still there";
     runner.run(5);
     ASSERT_TRUE(runner.waitForIdle(30000));
     EXPECT_TRUE(runner.snapshot().failure.contains("disconnected")) << runner.snapshot().failure.toStdString();
