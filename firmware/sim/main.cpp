@@ -10,6 +10,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -55,8 +56,9 @@ bool removeLinkAtExit(const std::string& link, const char* target) {
         for (int fd = 0; fd < 1024; ++fd)
             if (fd != fds[0]) close(fd);
         char byte;
-        while (read(fds[0], &byte, 1) != 0) {
-        }
+        ssize_t n;
+        do n = read(fds[0], &byte, 1);
+        while (n > 0 || (n < 0 && errno == EINTR));
         // A crawler started again on the same path has made its own link: leave that one.
         char now[128] = {};
         if (readlink(link.c_str(), now, sizeof now - 1) > 0 && std::strcmp(now, target) == 0) unlink(link.c_str());

@@ -143,12 +143,21 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
                      [&](const std::vector<robot::proto::StepReport>& steps) {
                          received.insert(received.end(), steps.begin(), steps.end());
                      });
+    // The panel may have polled telemetry while it connected, before `received` listened: count from here.
+    const long long stepsBefore = panel->telemetrySteps();
+
+    // A gap means frames were lost on the way; what failed meanwhile (a command given up as lost) says where.
+    QStringList failures;
+    QObject::connect(&monitor, &robot::RobotMonitor::commandFailed, [&](const QString& text) { failures << text; });
 
     // The robot reports every step: the chart follows c, one point per step.
     ASSERT_TRUE(processUntil([&] { return received.size() >= 30; }, 20000));
     EXPECT_GE(panel->counterChart()->pointCount(), 30);
-    EXPECT_EQ(panel->telemetrySteps(), static_cast<long long>(received.size()));
-    for (size_t i = 1; i < received.size(); ++i) EXPECT_EQ(received[i].step, received[i - 1].step + 1);
+    EXPECT_EQ(panel->telemetrySteps() - stepsBefore, static_cast<long long>(received.size()));
+    for (size_t i = 1; i < received.size(); ++i)
+        EXPECT_EQ(received[i].step, received[i - 1].step + 1)
+            << "frame " << i << "; retried " << monitor.stats().framesRetried << "; failed: "
+            << failures.join(QStringLiteral(" | ")).toStdString();
     ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
                              20000));
 
