@@ -68,6 +68,10 @@ std::optional<QByteArray> readAtMost(QIODevice& device, qint64 limit, QString* r
 }
 
 std::optional<QByteArray> readInputFile(const QString& path, qint64 limit, QString* reason) {
+    if (path.isEmpty()) {  // before QFile, which would also print a warning of its own
+        setReason(reason, QCoreApplication::translate("InputFile", "no file is named (the path is empty)"));
+        return std::nullopt;
+    }
     if (QFileInfo(path).isDir()) {
         setReason(reason, QCoreApplication::translate("InputFile", "it is a directory, not a file"));
         return std::nullopt;

@@ -28,7 +28,9 @@ void setError(QString* error, const QString& text) {
 
 std::optional<World> readFile(const QString& path, const QString& source, QString* error) {
     QString reason;
-    const std::optional<QByteArray> text = readInputFile(path, kMaxFileSize, &reason);
+    // "-" is standard input, read with the same bound (a pipe has no size to check beforehand).
+    const std::optional<QByteArray> text = path == QLatin1String("-") ? readStandardInput(kMaxFileSize, &reason)
+                                                                       : readInputFile(path, kMaxFileSize, &reason);
     if (!text) {
         setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + reason);
         return std::nullopt;

@@ -77,6 +77,22 @@ TEST(CliRobustness, SolveRefusesADeviceAndAFifoAtOnce) {
     EXPECT_LT(t.elapsed(), 30000);
 }
 
+// "-" is standard input: a world piped in is solved like the file; an empty name is refused in one line.
+TEST(CliRobustness, AWorldComesFromStandardInputAsFromItsFile) {
+    const QString file = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/worlds/sutton-3.5.world.json");
+    const auto fromFile = runCli({"solve", file, "--json"}, kEnglish);
+    ASSERT_EQ(fromFile.exitCode, 0) << fromFile.err.toStdString();
+    QProcess p;
+    p.setStandardInputFile(file);
+    const auto piped = runCliIn(p, {"solve", "-", "--json"});
+    ASSERT_EQ(piped.exitCode, 0) << piped.err.toStdString();
+    EXPECT_EQ(piped.json()["policy"], fromFile.json()["policy"]);
+    EXPECT_EQ(piped.json()["policy"].toArray().size(), 5);
+    const auto empty = runCli({"solve", ""}, kEnglish);
+    EXPECT_EQ(empty.exitCode, 2);
+    EXPECT_EQ(empty.err, "crawlerlab-cli solve: : cannot read: no file is named (the path is empty)\n");
+}
+
 TEST(CliRobustness, APolicyTakingAnActionACellDoesNotHaveNamesTheCell) {
     QTemporaryDir dir;
     const auto solved = runCli({"solve", "preset:flat", "--gamma", "0.95", "--json"});

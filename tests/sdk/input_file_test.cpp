@@ -89,6 +89,8 @@ TEST(InputFile, ARegularFileIsReadWhole) {
     EXPECT_FALSE(readInputFile(file.fileName(), 199999, &reason));
     EXPECT_FALSE(readInputFile(dir.filePath("missing"), 10, &reason));
     EXPECT_FALSE(reason.isEmpty());
+    EXPECT_FALSE(readInputFile(QString(), 10, &reason));
+    EXPECT_EQ(reason, "no file is named (the path is empty)");
 }
 
 }  // namespace
