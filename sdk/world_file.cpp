@@ -30,7 +30,7 @@ std::optional<World> readFile(const QString& path, const QString& source, QStrin
     QString reason;
     // "-" is standard input, read with the same bound (a pipe has no size to check beforehand).
     const std::optional<QByteArray> text = path == QLatin1String("-") ? readStandardInput(kMaxFileSize, &reason)
-                                                                       : readInputFile(path, kMaxFileSize, &reason);
+                                                                      : readInputFile(path, kMaxFileSize, &reason);
     if (!text) {
         setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + reason);
         return std::nullopt;

@@ -4,7 +4,7 @@
 <context>
     <name>CrawlerLabCli</name>
     <message>
-        <location filename="../app/cli/arguments.cpp" line="+30"/>
+        <location filename="../app/cli/arguments.cpp" line="+31"/>
         <source>option --%1 needs a value</source>
         <translation>Option --%1 braucht einen Wert</translation>
     </message>
@@ -19,8 +19,8 @@
         <translation>--%1: erwartet: eine Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+16"/>
+        <location line="+5"/>
+        <location line="+13"/>
         <source>--%1: %2 is out of range [%3, %4]</source>
         <translation>--%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
     </message>
@@ -30,7 +30,7 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+43"/>
+        <location filename="../app/cli/experiment_command.cpp" line="+45"/>
         <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
@@ -40,7 +40,7 @@
         <translation>%1: der Ordner kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+33"/>
         <source>expected exactly one experiment FILE (*.experiment.json)</source>
         <translation>erwartet: genau eine Experiment-DATEI (*.experiment.json)</translation>
     </message>
@@ -56,18 +56,30 @@
     </message>
     <message>
         <location line="+18"/>
-        <location filename="../app/cli/solve_command.cpp" line="+38"/>
+        <location filename="../app/cli/solve_command.cpp" line="+57"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>%1, seed %2: the run stopped: %3</source>
         <translation>%1, Seed %2: der Lauf wurde angehalten: %3</translation>
     </message>
     <message>
-        <location filename="../app/cli/learn_command.cpp" line="+41"/>
+        <location line="+9"/>
+        <source>%1: all %2 runs stopped (see above); nothing was written</source>
+        <translation>%1: alle %2 Läufe wurden angehalten (siehe oben); nichts wurde geschrieben</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out of the summary
+</source>
+        <translation>crawlerlab-cli experiment: %1 von %2 Läufen wurden angehalten (siehe oben) und fehlen in der Zusammenfassung
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/learn_command.cpp" line="+44"/>
         <source>expected exactly one WORLD (a file, preset:NAME or crawler:NAME)</source>
         <translation>erwartet: genau eine WELT (eine Datei, preset:NAME oder crawler:NAME)</translation>
     </message>
@@ -77,12 +89,17 @@
         <translation>--steps oder --episodes angeben, nicht beides</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+11"/>
+        <source>--episodes: %1 has no terminal cell and no dead end, so an episode never ends; use --steps N</source>
+        <translation>--episodes: %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; nimm --steps N</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>the run stopped: %1</source>
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+44"/>
+        <location filename="../app/cli/plugin_setup.cpp" line="+45"/>
         <source>--set: expected key=value, got &quot;%1&quot;</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
@@ -98,12 +115,17 @@
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+16"/>
+        <source>%1: the environment has no model to show</source>
+        <translation>%1: die Umgebung hat kein Modell, das sich zeigen ließe</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>the %1 environment plugin is not loaded (see crawlerlab-cli plugins)</source>
         <translation>das Umgebungs-Plugin %1 ist nicht geladen (siehe crawlerlab-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugins_command.cpp" line="+19"/>
+        <location filename="../app/cli/plugins_command.cpp" line="+20"/>
         <source>plugins takes no arguments</source>
         <translation>plugins nimmt keine Argumente</translation>
     </message>
@@ -124,7 +146,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../app/cli/robot_command.cpp" line="+202"/>
+        <location filename="../app/cli/robot_command.cpp" line="+253"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -154,81 +176,116 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-109"/>
-        <source>the file has %1 elements of a table, the robot %2</source>
-        <translation>die Datei hat %1 Tabellenelemente, der Roboter %2</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>a reward is not an int16</source>
-        <translation>eine Belohnung ist kein int16</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>a value is outside +-32768</source>
-        <translation>ein Wert liegt außerhalb von +-32768</translation>
+        <location filename="../app/cli/robot_command.cpp" line="-159"/>
+        <source>put %1: %2</source>
+        <translation>put %1: %2</translation>
     </message>
     <message>
         <location line="+11"/>
+        <source>expected a JSON object, as get --out writes</source>
+        <translation>erwartet: ein JSON-Objekt, wie get --out es schreibt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the key appears twice</source>
+        <translation>%1: der Schlüssel kommt zweimal vor</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: expected a whole number from 1 to 255</source>
+        <translation>%1: erwartet: eine ganze Zahl von 1 bis 255</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>put %1: the file is for a %2x%3 grid, the robot has %4x%5</source>
+        <translation>put %1: die Datei ist für ein %2x%3-Raster, der Roboter hat %4x%5</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>put %1: %2: the file has %3 elements, the robot&apos;s %4x%5 grid %6</source>
+        <translation>put %1: %2: die Datei hat %3 Elemente, das %4x%5-Raster des Roboters %6</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>%1 wants a number in [0, 1], got &quot;%2&quot;</source>
+        <translation>%1 braucht eine Zahl in [0, 1], erhalten: „%2“</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>set: unknown parameter &quot;%1&quot; (gamma, epsilon, alpha or algorithm)</source>
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+48"/>
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-39"/>
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1 wants a number in [0, 1]</source>
-        <translation>%1 braucht eine Zahl in [0, 1]</translation>
-    </message>
-    <message>
-        <location line="+38"/>
+        <location line="+138"/>
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>cannot read %1</source>
-        <translation>%1 kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-199"/>
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+172"/>
         <source>unknown robot command &quot;%1&quot;
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
 %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/solve_command.cpp" line="-15"/>
+        <location filename="../app/cli/solve_command.cpp" line="-30"/>
         <source>--sweep: expected sync or inplace, got &quot;%1&quot;</source>
         <translation>--sweep: erwartet: sync oder inplace, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+18"/>
-        <source>%1: policy: expected %2 rows, got %3</source>
-        <translation>%1: policy: erwartet: %2 Zeilen, erhalten: %3</translation>
+        <location line="+14"/>
+        <source>none</source>
+        <translation>keine</translation>
     </message>
     <message>
         <location line="+8"/>
-        <source>%1: policy[%2]: expected %3 columns</source>
-        <translation>%1: policy[%2]: erwartet: %3 Spalten</translation>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1: policy[%2][%3]: expected up, down, left, right or null</source>
-        <translation>%1: policy[%2][%3]: erwartet: up, down, left, right oder null</translation>
+        <location line="+10"/>
+        <source>the key appears twice</source>
+        <translation>der Schlüssel kommt zweimal vor</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>expected %1 rows, got %2</source>
+        <translation>erwartet: %1 Zeilen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected %1 columns</source>
+        <translation>erwartet: %1 Spalten</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>null, but cell (%1,%2) has actions (%3): name one</source>
+        <translation>null, aber Zelle (%1,%2) hat Aktionen (%3): nenne eine</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>expected up, down, left, right or null</source>
+        <translation>erwartet: up, down, left, right oder null</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is not available in cell (%2,%3) (available: %4)</source>
+        <translation>%1 ist in Zelle (%2,%3) nicht verfügbar (verfügbar: %4)</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -341,7 +398,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>ExperimentSpec</name>
     <message>
-        <location filename="../app/experiment/experiment_spec.cpp" line="+32"/>
+        <location filename="../app/experiment/experiment_spec.cpp" line="+38"/>
         <source>a list</source>
         <translation>eine Liste</translation>
     </message>
@@ -368,18 +425,18 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     <message>
         <location line="+3"/>
         <location line="+12"/>
-        <location line="+36"/>
+        <location line="+46"/>
         <source>expected an object, got </source>
         <translation>erwartet: ein Objekt, erhalten: </translation>
     </message>
     <message>
-        <location line="-42"/>
-        <location line="+70"/>
+        <location line="-52"/>
+        <location line="+80"/>
         <source>expected a plugin id, got </source>
         <translation>erwartet: eine Plugin-Kennung, erhalten: </translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-67"/>
         <source>expected a positive integer or a list of integers, got </source>
         <translation>erwartet: eine positive ganze Zahl oder eine Liste ganzer Zahlen, erhalten: </translation>
     </message>
@@ -394,7 +451,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>erwartet: eine ganze Zahl in [0, 4294967295], erhalten: </translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+7"/>
+        <source>%1 is listed twice (also seeds[%2]): the same seed gives the same run</source>
+        <translation>%1 steht zweimal in der Liste (auch seeds[%2]): derselbe Seed ergibt denselben Lauf</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>expected a parameter name (gamma, epsilon, alpha, ...), &quot;algorithm&quot;, &quot;environment&quot; or &quot;environment.KEY&quot;, got </source>
         <translation>erwartet ein Parametername (gamma, epsilon, alpha, ...), &quot;algorithm&quot;, &quot;environment&quot; oder &quot;environment.KEY&quot;, gefunden: </translation>
     </message>
@@ -432,6 +494,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+3"/>
         <source>expected a JSON object at the top</source>
         <translation>erwartet: ein JSON-Objekt auf oberster Ebene</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the key appears twice (a key may be given only once)</source>
+        <translation>der Schlüssel kommt zweimal vor (ein Schlüssel darf nur einmal angegeben werden)</translation>
     </message>
     <message>
         <location line="+26"/>
@@ -515,6 +582,44 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+1"/>
         <source>vdbe: inverse sensitivity of ε(s) to the value change of a step</source>
         <translation>vdbe: inverse Empfindlichkeit von ε(s) gegenüber der Wertänderung eines Schritts</translation>
+    </message>
+</context>
+<context>
+    <name>InputFile</name>
+    <message>
+        <location filename="../sdk/input_file.cpp" line="+38"/>
+        <source>%1 MB</source>
+        <translation>%1 MB</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 KB</source>
+        <translation>%1 KB</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 bytes</source>
+        <translation>%1 Bytes</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>it is larger than %1</source>
+        <translation>sie ist größer als %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no file is named (the path is empty)</source>
+        <translation>keine Datei genannt (der Pfad ist leer)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>it is a directory, not a file</source>
+        <translation>das ist ein Verzeichnis, keine Datei</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>it is a device or a pipe, not a regular file</source>
+        <translation>das ist ein Gerät oder eine Pipe, keine gewöhnliche Datei</translation>
     </message>
 </context>
 <context>
@@ -748,6 +853,59 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
 </context>
 <context>
+    <name>PluginFactory</name>
+    <message>
+        <location filename="../sdk/plugin/plugin_factory.cpp" line="+18"/>
+        <source>%1 threw an exception in %2(): %3</source>
+        <translation>%1 hat in %2() eine Ausnahme geworfen: %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 threw an unknown exception in %2()</source>
+        <translation>%1 hat in %2() eine unbekannte Ausnahme geworfen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>its model is %1 x %2, its grid %3 x %4</source>
+        <translation>ihr Modell ist %1 x %2, ihr Raster %3 x %4</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>its model&apos;s tables do not match its %1 x %2 grid</source>
+        <translation>die Tabellen ihres Modells passen nicht zu ihrem %1 x %2-Raster</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>its model&apos;s start is off its grid</source>
+        <translation>der Start ihres Modells liegt außerhalb ihres Rasters</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>its model has a jump off its grid</source>
+        <translation>ihr Modell hat einen Sprung aus dem Raster hinaus</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the algorithm plugin %1</source>
+        <translation>das Algorithmus-Plugin %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>the environment plugin %1</source>
+        <translation>das Umgebungs-Plugin %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 made a grid of %2 x %3 states</source>
+        <translation>%1 hat ein Raster aus %2 x %3 Zuständen erzeugt</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 made an environment that does not fit together: %2</source>
+        <translation>%1 hat eine Umgebung erzeugt, die nicht zusammenpasst: %2</translation>
+    </message>
+</context>
+<context>
     <name>QLearningAgent</name>
     <message>
         <location filename="../plugins/qlearning/q_learning_agent.cpp" line="+15"/>
@@ -798,6 +956,59 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+2"/>
         <source>Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the next reset)</source>
         <translation>Q(s,a) zu Beginn; über den zu lernenden Werten ist er optimistisch (wirkt ab dem nächsten Zurücksetzen)</translation>
+    </message>
+</context>
+<context>
+    <name>RobotTables</name>
+    <message>
+        <location filename="../robotlink/table_json.cpp" line="+29"/>
+        <source>a list</source>
+        <translation>eine Liste</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected a number in [0, 1], got %1</source>
+        <translation>erwartet: eine Zahl in [0, 1], erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>%1: expected a list of numbers, got %2</source>
+        <translation>%1: erwartet: eine Liste von Zahlen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source> (row %1, column %2, %3)</source>
+        <translation> (Zeile %1, Spalte %2, %3)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> (row %1, column %2)</source>
+        <translation> (Zeile %1, Spalte %2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected a number, got %1</source>
+        <translation>erwartet: eine Zahl, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 is not a whole number of encoder counts from -32768 to 32767</source>
+        <translation>%1 ist keine ganze Zahl von Encoder-Schritten von -32768 bis 32767</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 is outside what the robot holds, -32768 to %2</source>
+        <translation>%1 liegt außerhalb dessen, was der Roboter speichern kann, -32768 bis %2</translation>
     </message>
 </context>
 <context>
@@ -1037,23 +1248,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>WorldFile</name>
     <message>
-        <location filename="../sdk/world_file.cpp" line="+33"/>
-        <source>: cannot read: it is a directory, not a world file</source>
-        <translation>: kann nicht gelesen werden: das ist ein Verzeichnis, keine Weltdatei</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <location line="+10"/>
+        <location filename="../sdk/world_file.cpp" line="+35"/>
         <source>: cannot read: </source>
         <translation>: kann nicht gelesen werden: </translation>
     </message>
     <message>
-        <location line="-5"/>
-        <source>: cannot read: the file is larger than 256 MB</source>
-        <translation>: kann nicht gelesen werden: die Datei ist größer als 256 MB</translation>
-    </message>
-    <message>
-        <location line="+26"/>
+        <location line="+21"/>
         <source>: unknown preset (known presets: </source>
         <translation>: unbekannte Vorgabe (bekannte Vorgaben: </translation>
     </message>
@@ -1079,7 +1279,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+15"/>
-        <location filename="../sdk/world_parse.cpp" line="+247"/>
+        <location filename="../sdk/world_parse.cpp" line="+255"/>
         <source>an array</source>
         <translation>ein Array</translation>
     </message>
@@ -1150,13 +1350,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>unbekannter Schlüssel (erwartet: einer von %1)</translation>
     </message>
     <message>
-        <location filename="../sdk/world_parse.cpp" line="-146"/>
-        <location line="+161"/>
+        <location filename="../sdk/world_parse.cpp" line="-153"/>
+        <location line="+168"/>
         <source>expected a string, got </source>
         <translation>erwartet: eine Zeichenkette, erhalten: </translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-163"/>
         <source>expected %1 cells, got %2</source>
         <translation>erwartet: %1 Zellen, erhalten: %2</translation>
     </message>
@@ -1221,7 +1421,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>fehlt (erwartet: eine Zelle [Zeile, Spalte])</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
+        <source>cell %1 is a terminal: an episode ends there, so no jump can leave it</source>
+        <translation>Zelle %1 ist eine Endzelle: dort endet eine Episode, also kann kein Sprung von ihr ausgehen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>jumps[%1] already leaves this cell</source>
         <translation>jumps[%1] verlässt diese Zelle bereits</translation>
     </message>
@@ -1259,6 +1464,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+3"/>
         <source>a single value</source>
         <translation>ein einzelner Wert</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the key appears twice (a key may be given only once)</source>
+        <translation>der Schlüssel kommt zweimal vor (ein Schlüssel darf nur einmal angegeben werden)</translation>
     </message>
 </context>
 <context>
@@ -1430,7 +1640,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::ExperimentRunner</name>
     <message>
-        <location filename="../app/experiment/experiment_runner.cpp" line="+208"/>
+        <location filename="../app/experiment/experiment_runner.cpp" line="+80"/>
+        <source>the environment %1 has no terminal cell and no dead end, so an episode never ends; give &quot;steps&quot;</source>
+        <translation>die Umgebung %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; gib "steps" an</translation>
+    </message>
+    <message>
+        <location line="+146"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -1553,34 +1768,141 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+20"/>
-        <source>a plugin threw an exception: %1</source>
-        <translation>ein Plugin hat eine Ausnahme geworfen: %1</translation>
+        <location filename="../sdk/runner/stepper.cpp" line="+45"/>
+        <source>the agent</source>
+        <translation>der Agent</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>a plugin threw an unknown exception</source>
-        <translation>ein Plugin hat eine unbekannte Ausnahme geworfen</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>the start state has no action to take</source>
-        <translation>der Startzustand hat keine ausführbare Aktion</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>the agent chose %1 in state %2, which is not available there</source>
-        <translation>der Agent wählte %1 im Zustand %2, wo diese Aktion nicht verfügbar ist</translation>
+        <location line="+0"/>
+        <source>the agent %1</source>
+        <translation>der Agent %1</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>the environment returned a reward that is not a number (step %1)</source>
-        <translation>die Umgebung lieferte eine Belohnung, die keine Zahl ist (Schritt %1)</translation>
+        <source>the environment</source>
+        <translation>die Umgebung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the environment %1</source>
+        <translation>die Umgebung %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>at the start</source>
+        <translation>beim Start</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>after step %1</source>
+        <translation>nach Schritt %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>before the first step</source>
+        <translation>vor dem ersten Schritt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>state %1</source>
+        <translation>Zustand %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>state %1 (row %2, column %3)</source>
+        <translation>Zustand %1 (Zeile %2, Spalte %3)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2 threw an exception in %3(): %4</source>
+        <translation>%1: %2 hat in %3() eine Ausnahme geworfen: %4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 threw an unknown exception in %3()</source>
+        <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location filename="../sdk/runner/stepper_between.cpp" line="+90"/>
+        <source>%1: %2 has a grid of %3 x %4 states</source>
+        <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>%1: %2 started an episode in state %3, outside its %4 states</source>
+        <translation>%1: %2 hat eine Episode im Zustand %3 begonnen, außerhalb ihrer %4 Zustände</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: the run has not begun (%2 refused or failed at the start)</source>
+        <translation>%1: der Lauf hat nicht begonnen (%2 hat beim Start abgelehnt oder ist gescheitert)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: %2 chose no action in %3, which has actions (%4)</source>
+        <translation>%1: %2 hat in %3 keine Aktion gewählt, obwohl es dort Aktionen gibt (%4)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: the start %2 has no action to take</source>
+        <translation>%1: der Start %2 hat keine ausführbare Aktion</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2 chose action %3 in %4, which is none of up, down, left, right (0 to 3)</source>
+        <translation>%1: %2 hat in %4 die Aktion %3 gewählt, die keine von up, down, left, right (0 bis 3) ist</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2 chose %3 in %4, which is not available there</source>
+        <translation>%1: %2 hat in %4 %3 gewählt, was dort nicht verfügbar ist</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2 refused %3 in %4, which it lists as available</source>
+        <translation>%1: %2 hat %3 in %4 abgelehnt, obwohl sie es als verfügbar angibt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 went to state %3 after %4 in %5, outside its %6 states</source>
+        <translation>%1: %2 ging nach %4 in %5 in den Zustand %3, außerhalb ihrer %6 Zustände</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: %2 returned a reward that is not a number for %3 in %4</source>
+        <translation>%1: %2 lieferte für %3 in %4 eine Belohnung, die keine Zahl ist</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: the values of %2 are no longer finite (NaN or infinity)</source>
+        <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
+    </message>
+    <message>
+        <location filename="../sdk/runner/stepper_between.cpp" line="-77"/>
+        <source>%1: the snapshot of %2 has %3 entries in %4, expected %5</source>
+        <translation>%1: der Schnappschuss von %2 hat %3 Einträge in %4, erwartet: %5</translation>
     </message>
     <message>
         <location line="+8"/>
-        <source>the agent&apos;s values are no longer finite (NaN or infinity) after step %1</source>
-        <translation>die Werte des Agenten sind nach Schritt %1 nicht mehr endlich (NaN oder unendlich)</translation>
+        <location line="+5"/>
+        <source>0 or %1</source>
+        <translation>0 oder %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: the run has not begun</source>
+        <translation>%1: der Lauf hat nicht begonnen</translation>
     </message>
 </context>
 <context>
@@ -1970,7 +2292,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::LearningSession</name>
     <message>
-        <location filename="../app/gui/session/learning_session.cpp" line="+36"/>
+        <location filename="../app/gui/session/learning_session.cpp" line="+38"/>
         <source>The environment plugin &quot;%1&quot; is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -1980,12 +2302,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Das Algorithmus-Plugin „%1“ ist nicht geladen</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+19"/>
         <source>The environment &quot;%1&quot; cannot take an edited world</source>
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+65"/>
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -2248,7 +2570,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The current setup: %1 with %2</source>
         <translation>Der aktuelle Aufbau: %1 mit %2</translation>
     </message>
@@ -2258,7 +2580,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der aktuelle Aufbau: %1 (%2) mit %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>
@@ -3070,17 +3392,18 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::robot::RobotMonitor</name>
     <message>
-        <location filename="../robotlink/robot_monitor.cpp" line="+62"/>
+        <location filename="../robotlink/robot_monitor.cpp" line="+55"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
         <location line="+32"/>
+        <location line="+161"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="-127"/>
         <source>Connecting failed: %1</source>
         <translation>Verbinden fehlgeschlagen: %1</translation>
     </message>
@@ -3155,7 +3478,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>R und V heruntergeladen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
+        <source>Upload failed: V of state %1 is %2, outside what the robot holds (-32768 to 32767.99998)</source>
+        <translation>Hochladen fehlgeschlagen: V von Zustand %1 ist %2, außerhalb dessen, was der Roboter speichern kann (-32768 bis 32767.99998)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Upload</source>
         <translation>Hochladen</translation>
     </message>
@@ -3165,7 +3493,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Tabellen hochgeladen</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+19"/>
         <source>Set γ</source>
         <translation>γ setzen</translation>
     </message>

@@ -172,6 +172,13 @@ proto::MessageType parameterType(const QString& name) {
                          .arg(name));
 }
 
+proto::Algorithm algorithmValue(const QString& v) {
+    if (v == "qlearning" || v == "q" || v == "1") return proto::Algorithm::QLearning;
+    if (v == "value-iteration" || v == "vi" || v == "0") return proto::Algorithm::ValueIteration;
+    throw UsageError(
+        QCoreApplication::translate("CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
+}
+
 void report(bool json, const QJsonObject& object, const QString& text, RobotLink& link) {
     if (json) {
         QJsonObject o = object;
@@ -210,12 +217,7 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
             if (p.size() != 3)
                 throw UsageError(QCoreApplication::translate("CrawlerLabCli", "set wants a name and a value"));
             if (p[1] == "algorithm") {
-                const QString v = p[2];
-                const bool q = v == "qlearning" || v == "q" || v == "1";
-                if (!q && v != "value-iteration" && v != "vi" && v != "0")
-                    throw UsageError(QCoreApplication::translate(
-                        "CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
-                link.setAlgorithm(q ? proto::Algorithm::QLearning : proto::Algorithm::ValueIteration);
+                link.setAlgorithm(algorithmValue(p[2]));
             } else {
                 link.setParameter(parameterType(p[1]), parameterValue(p[1], p[2]));
             }
@@ -301,9 +303,13 @@ int robotCommand(const QStringList& args) {
     // What can be checked without the robot is checked first: a bad value or file never reaches it.
     const QStringList& p = a.positional();
     std::optional<TableFile> put;
-    if (p[0] == "set" && p.size() == 3 && p[1] != "algorithm") {
-        parameterType(p[1]);
-        parameterValue(p[1], p[2]);
+    if (p[0] == "set" && p.size() == 3) {
+        if (p[1] == "algorithm") {
+            algorithmValue(p[2]);
+        } else {
+            parameterType(p[1]);
+            parameterValue(p[1], p[2]);
+        }
     }
     if (p[0] == "put") {
         if (p.size() != 2)

@@ -34,8 +34,16 @@ TEST(CliRobotInput, ParametersThatAreNotNumbersInZeroToOneAreRefused) {
         EXPECT_EQ(r.exitCode, 2) << name.toStdString() << " " << text.toStdString();
         EXPECT_EQ(r.err, QString("crawlerlab-cli robot: %1 wants a number in [0, 1], got \"%2\"\n").arg(name, text));
     }
+    // So is an algorithm the robot does not have, and a parameter it does not have.
+    auto r = robot({"set", "algorithm", "sarsa"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err, "crawlerlab-cli robot: algorithm is value-iteration (vi, 0) or qlearning (q, 1)\n");
+    r = robot({"set", "beta", "0.5"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err, "crawlerlab-cli robot: set: unknown parameter \"beta\" (gamma, epsilon, alpha or algorithm)\n");
     // A good value gets as far as the port.
     EXPECT_EQ(robot({"set", "alpha", "0.5"}).exitCode, 1);
+    EXPECT_EQ(robot({"set", "algorithm", "q"}).exitCode, 1);
 }
 
 // A 5 x 5 robot's tables, with one element replaced.

@@ -156,8 +156,8 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     EXPECT_EQ(panel->telemetrySteps() - stepsBefore, static_cast<long long>(received.size()));
     for (size_t i = 1; i < received.size(); ++i)
         EXPECT_EQ(received[i].step, received[i - 1].step + 1)
-            << "frame " << i << "; retried " << monitor.stats().framesRetried << "; failed: "
-            << failures.join(QStringLiteral(" | ")).toStdString();
+            << "frame " << i << "; retried " << monitor.stats().framesRetried
+            << "; failed: " << failures.join(QStringLiteral(" | ")).toStdString();
     ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
                              20000));
 

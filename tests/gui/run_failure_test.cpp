@@ -5,6 +5,7 @@
 // window shows the message and keeps working.
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QRegularExpression>
 #include <limits>
 #include <stdexcept>
 
@@ -104,8 +105,9 @@ TEST_F(GuiTest, NaNFromAPluginStopsTheRunAndShowsTheMessage) {
     ASSERT_TRUE(runner().setup(std::move(environment), std::make_unique<NaNAgent>(), {}, &error));
     window->runControls()->fullSpeedAction()->trigger();
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 10000));
-    EXPECT_EQ(window->errorBanner()->message(),
-              "The run stopped: the agent's values are no longer finite (NaN or infinity) after step 31");
+    // The stepper's words, the same as the CLI's and an experiment's: where (the step), who, what.
+    EXPECT_EQ(window->errorBanner()->message().toStdString(),
+              "The run stopped: step 31: the values of the agent are no longer finite (NaN or infinity)");
     settle();
     EXPECT_EQ(runner().snapshot().steps, 31);
     EXPECT_TRUE(window->runControls()->fullSpeedAction()->isEnabled());
@@ -119,8 +121,10 @@ TEST_F(GuiTest, GammaOneOnTheFlatSurfaceStopsTheRunAndSaysTheValuesDiverge) {
     window->runControls()->fullSpeedAction()->trigger();
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
     const QString message = window->errorBanner()->message();
-    EXPECT_TRUE(message.startsWith(QString::fromUtf8(
-        "The run stopped: values diverge: γ = 1 and a cycle with positive reward, so V grows without bound")))
+    // The step the proof came at, then the plugin's own words.
+    EXPECT_TRUE(message.contains(
+        QRegularExpression(QString::fromUtf8("^The run stopped: step \\d+: values diverge: γ = 1 and a cycle with "
+                                             "positive reward, so V grows without bound"))))
         << message.toStdString();
     EXPECT_TRUE(message.endsWith(QString::fromUtf8("choose γ below 1"))) << message.toStdString();
     settle();
