@@ -6,6 +6,7 @@ add_library(crawlerlab_sdk SHARED
     atomic_save.cpp
     input_file.cpp
     json_duplicate_keys.cpp
+    number_text.cpp
     planning.cpp
     world.cpp
     world_file.cpp

@@ -30,17 +30,12 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+45"/>
+        <location filename="../app/cli/experiment_command.cpp" line="+41"/>
         <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+33"/>
+        <location line="+12"/>
         <source>expected exactly one experiment FILE (*.experiment.json)</source>
         <translation>erwartet: genau eine Experiment-DATEI (*.experiment.json)</translation>
     </message>
@@ -50,12 +45,19 @@
         <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>--out %1: cannot make the folder</source>
-        <translation>--out %1: der Ordner kann nicht angelegt werden</translation>
+        <location line="+43"/>
+        <source>%1: all %2 runs stopped (see above); nothing was written</source>
+        <translation>%1: alle %2 Läufe wurden angehalten (siehe oben); nichts wurde geschrieben</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
+        <source>crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out of the summary
+</source>
+        <translation>crawlerlab-cli experiment: %1 von %2 Läufen wurden angehalten (siehe oben) und fehlen in der Zusammenfassung
+</translation>
+    </message>
+    <message>
+        <location line="-36"/>
         <location filename="../app/cli/solve_command.cpp" line="+57"/>
         <location line="+4"/>
         <source>%1: %2</source>
@@ -65,18 +67,6 @@
         <location line="+8"/>
         <source>%1, seed %2: the run stopped: %3</source>
         <translation>%1, Seed %2: der Lauf wurde angehalten: %3</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>%1: all %2 runs stopped (see above); nothing was written</source>
-        <translation>%1: alle %2 Läufe wurden angehalten (siehe oben); nichts wurde geschrieben</translation>
-    </message>
-    <message>
-        <location line="+26"/>
-        <source>crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out of the summary
-</source>
-        <translation>crawlerlab-cli experiment: %1 von %2 Läufen wurden angehalten (siehe oben) und fehlen in der Zusammenfassung
-</translation>
     </message>
     <message>
         <location filename="../app/cli/learn_command.cpp" line="+44"/>
@@ -105,12 +95,27 @@
     </message>
     <message>
         <location line="+16"/>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-25"/>
+        <source>--algorithm %1: this plugin is an environment, not an algorithm (see crawlerlab-cli plugins)</source>
+        <translation>--algorithm %1: dieses Plugin ist eine Umgebung, kein Algorithmus (siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>--algorithm %1: no such file</source>
+        <translation>--algorithm %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--algorithm: unknown algorithm &quot;%1&quot; (loaded: %2; see crawlerlab-cli plugins)</source>
+        <translation>--algorithm: unbekannter Algorithmus „%1“ (geladen: %2; siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>--%1: the algorithm %2 has no parameter %1</source>
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
@@ -130,33 +135,32 @@
         <translation>plugins nimmt keine Argumente</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+38"/>
+        <location filename="../app/cli/render_command.cpp" line="+36"/>
         <source>--size: expected WxH between 64x48 and 8192x8192, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+13"/>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>--frames: cannot create %1</source>
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="-34"/>
-        <source>cannot encode %1</source>
-        <translation>%1 kann nicht kodiert werden</translation>
-    </message>
-    <message>
-        <location line="+3"/>
         <location filename="../app/cli/robot_command.cpp" line="+253"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location filename="../app/cli/render_command.cpp" line="+35"/>
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>expected exactly one WORLD, e.g. crawler:carpet</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:carpet</translation>
     </message>
@@ -166,7 +170,12 @@
         <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+2"/>
+        <source>--sheet %1: give a .png, .svg or .pdf file</source>
+        <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 has no robot to draw (try crawler:carpet, table, snow or cs188)</source>
         <translation>%1 hat keinen Roboter zum Zeichnen (crawler:carpet, table, snow oder cs188 versuchen)</translation>
     </message>
@@ -326,10 +335,10 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE
+        <source>WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]</source>
-        <translation>WELT|crawler[:PRESET] --algorithm ID|PLUGIN-DATEI
+        <translation>WELT|crawler[:PRESET] [--algorithm ID|PLUGIN-DATEI]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set SCHLÜSSEL=WERT,...] [--csv DATEI] [--window W] [--json] [--quiet]</translation>
     </message>
@@ -392,6 +401,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <source>crawlerlab-cli: unknown command &quot;%1&quot; (expected %2)
 </source>
         <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: %2)
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+97"/>
+        <source>crawlerlab-cli: --language needs a language, e.g. --language de
+</source>
+        <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
 </translation>
     </message>
 </context>
@@ -1995,7 +2011,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::ExperimentDialog</name>
     <message>
-        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+39"/>
+        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+38"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
@@ -2190,12 +2206,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Zuerst ein Experiment starten</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+21"/>
+        <location line="+5"/>
         <source>Exported to %1</source>
         <translation>Exportiert nach %1</translation>
     </message>
