@@ -165,9 +165,28 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     // From a cleared R (stopped, so no step is under way), a second download after some walking must find
     // exactly the table the panel kept up to date.
     auto waitIdle = [&] { return processUntil([&] { return monitor.pending() == 0; }, 20000); };
+    // The move under way when walking stops still ends, is learned from and reported. Waiting a fixed time for
+    // its frame loses under load; settled is when the robot's own step count, read twice a while apart, stays
+    // the same and the last frame received is that step's.
+    auto telemetrySettled = [&] {
+        long long previous = -1;
+        for (int reads = 0; reads < 40; ++reads) {
+            long long robotSteps = -1;
+            const QMetaObject::Connection c = QObject::connect(&monitor, &robot::RobotMonitor::statusUpdated,
+                                                               [&] { robotSteps = monitor.status().steps; });
+            monitor.refresh();
+            const bool read = processUntil([&] { return robotSteps >= 0 && monitor.pending() == 0; }, 20000);
+            QObject::disconnect(c);
+            if (!read) return false;
+            if (robotSteps == previous && !received.empty() && received.back().step + 1 == robotSteps) return true;
+            previous = robotSteps;
+            processFor(400);
+        }
+        return false;
+    };
     monitor.stopWalking();
     ASSERT_TRUE(waitIdle());
-    processFor(600);  // the last step's frame
+    ASSERT_TRUE(telemetrySettled());
     monitor.resetLearning();
     bool downloaded = false;
     QObject::connect(&monitor, &robot::RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
@@ -181,7 +200,7 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
                                           !(monitor.status().mode & robot::proto::ModeWalking); },
                              20000));
-    processFor(600);
+    ASSERT_TRUE(telemetrySettled());
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;
     for (core::Value r : shown) changed += r != 0;
