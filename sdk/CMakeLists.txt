@@ -4,6 +4,8 @@
 include(GNUInstallDirs)
 add_library(crawlerlab_sdk SHARED
     atomic_save.cpp
+    input_file.cpp
+    json_duplicate_keys.cpp
     number_text.cpp
     planning.cpp
     world.cpp
@@ -44,6 +46,8 @@ target_sources(crawlerlab_sdk PRIVATE
     plugin/plugin_api.h
     plugin/plugin_choice.cpp
     plugin/plugin_choice.h
+    plugin/plugin_factory.cpp
+    plugin/plugin_factory.h
     plugin/registry.cpp
     plugin/registry.h
     plugin/run_stopped.h
@@ -56,6 +60,7 @@ target_sources(crawlerlab_sdk PRIVATE
     runner/step_log_csv.cpp
     runner/step_log_csv.h
     runner/stepper.cpp
+    runner/stepper_between.cpp
     runner/stepper.h
     plugin/environment_animation.h)
 

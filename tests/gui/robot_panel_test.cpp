@@ -150,12 +150,21 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
                      [&](const std::vector<robot::proto::StepReport>& steps) {
                          received.insert(received.end(), steps.begin(), steps.end());
                      });
+    // The panel may have polled telemetry while it connected, before `received` listened: count from here.
+    const long long stepsBefore = panel->telemetrySteps();
+
+    // A gap means frames were lost on the way; what failed meanwhile (a command given up as lost) says where.
+    QStringList failures;
+    QObject::connect(&monitor, &robot::RobotMonitor::commandFailed, [&](const QString& text) { failures << text; });
 
     // The robot reports every step: the chart follows c, one point per step.
     ASSERT_TRUE(processUntil([&] { return received.size() >= 30; }, 20000));
     EXPECT_GE(panel->counterChart()->pointCount(), 30);
-    EXPECT_EQ(panel->telemetrySteps(), static_cast<long long>(received.size()));
-    for (size_t i = 1; i < received.size(); ++i) EXPECT_EQ(received[i].step, received[i - 1].step + 1);
+    EXPECT_EQ(panel->telemetrySteps() - stepsBefore, static_cast<long long>(received.size()));
+    for (size_t i = 1; i < received.size(); ++i)
+        EXPECT_EQ(received[i].step, received[i - 1].step + 1)
+            << "frame " << i << "; retried " << monitor.stats().framesRetried
+            << "; failed: " << failures.join(QStringLiteral(" | ")).toStdString();
     ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
                              20000));
 
@@ -163,9 +172,28 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     // From a cleared R (stopped, so no step is under way), a second download after some walking must find
     // exactly the table the panel kept up to date.
     auto waitIdle = [&] { return processUntil([&] { return monitor.pending() == 0; }, 20000); };
+    // The move under way when walking stops still ends, is learned from and reported. Waiting a fixed time for
+    // its frame loses under load; settled is when the robot's own step count, read twice a while apart, stays
+    // the same and the last frame received is that step's.
+    auto telemetrySettled = [&] {
+        long long previous = -1;
+        for (int reads = 0; reads < 40; ++reads) {
+            long long robotSteps = -1;
+            const QMetaObject::Connection c = QObject::connect(&monitor, &robot::RobotMonitor::statusUpdated,
+                                                               [&] { robotSteps = monitor.status().steps; });
+            monitor.refresh();
+            const bool read = processUntil([&] { return robotSteps >= 0 && monitor.pending() == 0; }, 20000);
+            QObject::disconnect(c);
+            if (!read) return false;
+            if (robotSteps == previous && !received.empty() && received.back().step + 1 == robotSteps) return true;
+            previous = robotSteps;
+            processFor(400);
+        }
+        return false;
+    };
     monitor.stopWalking();
     ASSERT_TRUE(waitIdle());
-    processFor(600);  // the last step's frame
+    ASSERT_TRUE(telemetrySettled());
     monitor.resetLearning();
     bool downloaded = false;
     QObject::connect(&monitor, &robot::RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
@@ -179,7 +207,7 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
                                           !(monitor.status().mode & robot::proto::ModeWalking); },
                              20000));
-    processFor(600);
+    ASSERT_TRUE(telemetrySettled());
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;
     for (core::Value r : shown) changed += r != 0;

@@ -125,11 +125,13 @@ TEST_F(BrokenPlugins, ADuplicateIdLosesToThePluginFoundFirst) {
 
 TEST_F(BrokenPlugins, TheGoodPluginsStillLoad) {
     EXPECT_EQ(registry->agentIds(), kInTreeAgents + QStringList({"test-faulty", "test-good"}));
-    EXPECT_EQ(registry->environmentIds(), QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler"}));
+    EXPECT_EQ(registry->environmentIds(),
+              QStringList({"crawler", "crawler-table", "gridworld", "serial-crawler", "test-faulty-environment"}));
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_good").loaded());
     EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_faulty").loaded());
-    // The in-tree plugins and the test folder's 9: every file is listed, loaded or not.
-    EXPECT_EQ(registry->records().size(), kInTreePlugins + 9);
+    EXPECT_TRUE(recordOf(*registry, "crawlerlab_test_faulty_environment").loaded());
+    // The in-tree plugins and the test folder's 10: every file is listed, loaded or not.
+    EXPECT_EQ(registry->records().size(), kInTreePlugins + 10);
     int failed = 0;
     for (const PluginRecord& r : registry->records()) failed += r.loaded() ? 0 : 1;
     EXPECT_EQ(failed, 7);
