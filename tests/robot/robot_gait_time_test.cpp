@@ -47,7 +47,7 @@ struct CarpetGait {
         core::PlannerOptions options;
         options.gamma = kRobotGamma;
         options.theta = 1e-6f;
-        core::ValueIterationPlanner planner(world, options, a.data(), b.data());
+        core::ValueIterationPlanner planner(world, options, a.data(), b.data(), nullptr);  // gamma < 1
         planner.run();
         const bench::TrueModel truth(world);
         std::vector<core::ActionMask> policy(25);
