@@ -58,7 +58,7 @@ for name, text in FILES.items():
     path.write_text(text, encoding="utf-8")
 for header in ["core/b.h", "sdk/s.h", "sdk/t.h", "plugins/one/p.h", "plugins/one/local.h", "robotlink/l.h",
                "app/charts/c.h", "app/gui/w.h", "app/gui/world/d.h", "app/gui/run/v.h", "app/gui/reports/e.h",
-               "app/gui/robot/r.h", "tests/t.h", "app/cli/fine.h"]:
+               "app/gui/robot/r.h", "tests/t.h", "app/cli/fine.h", "app/cli/c.h", "python/bindings/b.h"]:
     (work / header).parent.mkdir(parents=True, exist_ok=True)
     (work / header).touch()
 result = subprocess.run([sys.executable, checker, str(work)], capture_output=True, text=True)
