@@ -334,8 +334,8 @@ AgentSnapshot PythonAgent::snapshot() const {
             if (masks) policy = std::move(*masks);
             return bool(masks);
         });
-    // A failure shows at the next act(); the views meanwhile keep the zeros.
-    if (!ok) return s;
+    // The runner reports a failed final snapshot; a failed one between steps shows at the next act().
+    if (!ok) throw RunStopped(pendingFailure_.toUtf8().constData());
     // Without values() or policy(), both come from Q with the one tie rule (core/best_actions.h).
     for (core::StateId state = 0; state < states && !q.empty(); ++state) {
         const core::Value* qs = &q[static_cast<size_t>(state) * core::kActionCount];

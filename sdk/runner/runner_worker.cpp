@@ -101,18 +101,27 @@ void Runner::workerLoop() {
 
 void Runner::publish(bool running) {
     RunSnapshot s;
-    // A snapshot that throws is reported by the next step's failure if it persists; it never kills the thread.
-    if (agent_) stepper_.snapshot(s.agent);
+    // A snapshot that throws never kills the thread, and the views keep the last good one. Between steps the
+    // next step's failure reports it if it persists; the snapshot taken when the runner goes idle is the run's
+    // result, so its failure is the run's (a Python agent's q() raising after the last step), unless the run
+    // failed already: the first failure is the one to see.
+    const bool taken = !agent_ || stepper_.snapshot(s.agent);
     s.state = stepper_.state();
     s.steps = log_.steps();
     s.episodes = static_cast<long long>(log_.episodes().size());
     s.cumulative = log_.cumulative();
     s.movingAverage = log_.movingAverage();
     s.running = running;
-    std::lock_guard<std::mutex> lock(publishMutex_);
-    s.failure = published_.failure;
-    published_ = std::move(s);
-    log_.moveRowsTo(sharedLog_);
+    bool snapshotFailed = false;
+    {
+        std::lock_guard<std::mutex> lock(publishMutex_);
+        if (!taken) s.agent = std::move(published_.agent);
+        snapshotFailed = !taken && !running && published_.failure.isEmpty();
+        s.failure = snapshotFailed ? stepper_.failure() : published_.failure;
+        published_ = std::move(s);
+        log_.moveRowsTo(sharedLog_);
+    }
+    if (snapshotFailed) emit failed(stepper_.failure());
     emit published();
 }
 

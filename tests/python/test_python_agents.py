@@ -79,6 +79,16 @@ def test_an_exception_is_raised_with_the_traceback_and_python_goes_on():
     assert crawlerlab.learn("preset:flat", "qlearning", steps=100).steps == 100
 
 
+def test_an_exception_in_the_final_snapshot_is_raised_too():
+    # q() is first called after the last step, when the runner takes the run's result.
+    with pytest.raises(crawlerlab.RunStopped, match=r"^late_failing_agent\.py, line 2\d, in q: RuntimeError: q\(\) "
+                                                    r"after 20 steps"):
+        crawlerlab.learn("preset:flat", AGENTS / "late_failing_agent.py", steps=20, after=20)
+    assert crawlerlab.learn("preset:flat", AGENTS / "late_failing_agent.py", steps=19, after=20).q.min() == 1
+    code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "late_failing_agent.py", "--steps", 20)
+    assert code == 2 and "late_failing_agent.py, line 2" in err and "q() after 20 steps" in err
+
+
 def test_an_endless_loop_is_stopped_at_the_time_limit_and_python_goes_on():
     with pytest.raises(crawlerlab.RunStopped, match=r"did not return within 0\.2 s .*slow_agent\.py, line 1[3-6], in act"):
         crawlerlab.learn("preset:flat", AGENTS / "slow_agent.py", steps=100, time_limit=0.2)
