@@ -28,6 +28,12 @@ std::string moduleName(const QFileInfo& info) {
     return ("_crawlerlab_agent_" + stem).toStdString();
 }
 
+// The plugin's own modules are the standard library's: imported before the student's folder goes on sys.path,
+// so that a random.py or traceback.py there (or the agent file itself, named so) cannot stand in for them.
+void importPluginModules() {
+    for (const char* name : {"random", "traceback", "types"}) (void)py::module_::import(name);
+}
+
 // A student's helper modules next to the agent file import as they would when the file runs as a script.
 void addFolderToPath(const QString& folder) {
     py::list path = py::module_::import("sys").attr("path");
@@ -73,6 +79,7 @@ std::optional<PythonScript> PythonScript::load(const QString& path, CallWatch& w
     PythonScript script;
     script.file = info.absoluteFilePath();
     try {
+        importPluginModules();
         addFolderToPath(info.absolutePath());
         const std::string name = moduleName(info);
         py::object module = py::module_::import("types").attr("ModuleType")(name);
