@@ -19,6 +19,8 @@ crawlerlab_add_plugin(crawlerlab_python_agent
     python_script.h
     python_values.cpp
     python_values.h
+    script_folder.cpp
+    script_folder.h
     script_parameters.cpp
     script_parameters.h
     plugin.json

@@ -7,6 +7,7 @@
 #include <QRegularExpression>
 
 #include "python_error.h"
+#include "script_folder.h"
 #include "script_parameters.h"
 
 namespace crawlerlab::python {
@@ -31,14 +32,7 @@ std::string moduleName(const QFileInfo& info) {
 // The plugin's own modules are the standard library's: imported before the student's folder goes on sys.path,
 // so that a random.py or traceback.py there (or the agent file itself, named so) cannot stand in for them.
 void importPluginModules() {
-    for (const char* name : {"random", "traceback", "types"}) (void)py::module_::import(name);
-}
-
-// A student's helper modules next to the agent file import as they would when the file runs as a script.
-void addFolderToPath(const QString& folder) {
-    py::list path = py::module_::import("sys").attr("path");
-    const py::str entry(folder.toStdString());
-    if (!path.contains(entry)) path.insert(0, entry);
+    for (const char* name : {"importlib", "random", "traceback", "types"}) (void)py::module_::import(name);
 }
 
 bool hasMethod(const py::object& cls, const char* name) {
@@ -80,7 +74,7 @@ std::optional<PythonScript> PythonScript::load(const QString& path, CallWatch& w
     script.file = info.absoluteFilePath();
     try {
         importPluginModules();
-        addFolderToPath(info.absolutePath());
+        prepareScriptFolder(info.absolutePath());
         const std::string name = moduleName(info);
         py::object module = py::module_::import("types").attr("ModuleType")(name);
         module.attr("__file__") = script.file.toStdString();

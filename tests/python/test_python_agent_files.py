@@ -1,8 +1,11 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: CrawlerLab developers
-"""An agent's file and the files beside it: their names cannot stand in for the plugin's own modules. Through the
-CLI, whose interpreter has imported nothing yet (this process has the standard library's random already)."""
+"""An agent's file and the files beside it: their names cannot stand in for the plugin's own modules (through the
+CLI, whose interpreter has imported nothing yet; this process has the standard library's random already), and its
+helper modules are read again at every load, from its own folder."""
 import shutil
+
+import crawlerlab
 
 from conftest import AGENTS, TEMPLATE, run_cli
 
@@ -21,3 +24,39 @@ def test_a_random_py_and_a_traceback_py_beside_the_agent_change_nothing(tmp_path
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", tmp_path / "agent.py", "--steps", 100)
     assert code == 2 and err.startswith("crawlerlab-cli learn: the run stopped: agent.py, line 20, in update: "
                                         "ZeroDivisionError: division by zero\nTraceback"), err
+
+
+HELPER_AGENT = """
+import helper
+
+
+class Agent:
+    def __init__(self, info):
+        self.info = info
+
+    def act(self, state):
+        return self.info.actions(state)[0]
+
+    def learn(self, state, action, reward, next_state, terminal):
+        pass
+
+    def q(self):
+        return [helper.VALUE] * (self.info.states * 4)
+"""
+
+
+def test_each_load_reads_the_helpers_beside_the_agent_again(tmp_path):
+    def learned(folder):
+        return set(crawlerlab.learn("preset:flat", tmp_path / folder / "agent.py", steps=5).q.flat)
+
+    for folder in ("first", "second"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "agent.py").write_text(HELPER_AGENT)
+    (tmp_path / "first" / "helper.py").write_text("VALUE = 1\n")
+    (tmp_path / "second" / "helper").mkdir()  # a package this time
+    (tmp_path / "second" / "helper" / "__init__.py").write_text("VALUE = 3\n")
+    assert learned("first") == {1}
+    (tmp_path / "first" / "helper.py").write_text("VALUE = 22\n")  # as an edit before Reload
+    assert learned("first") == {22}
+    assert learned("second") == {3}, "the second folder's own helper, not the first one's"
+    assert learned("first") == {22}
