@@ -38,6 +38,9 @@ bool initialise(QString* error) {
     // The program's own signal handling stays: Ctrl-C still ends the CLI, and the GUI keeps its handlers.
     config.install_signal_handlers = 0;
     config.parse_argv = 0;
+    // A crash in an agent's code (ctypes, an extension module) prints the Python traceback of every thread on
+    // stderr, so that the student sees the file and line, before the program dies of the signal as it would.
+    config.faulthandler = 1;
     PyStatus status = PyConfig_SetString(&config, &config.program_name, L"crawlerlab");
     if (!PyStatus_Exception(status)) status = Py_InitializeFromConfig(&config);
     PyConfig_Clear(&config);

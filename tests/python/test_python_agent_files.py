@@ -3,11 +3,14 @@
 """An agent's file and the files beside it: their names cannot stand in for the plugin's own modules (through the
 CLI, whose interpreter has imported nothing yet; this process has the standard library's random already), and its
 helper modules are read again at every load, from its own folder."""
+import resource
 import shutil
+import signal
+import subprocess
 
 import crawlerlab
 
-from conftest import AGENTS, TEMPLATE, run_cli
+from conftest import AGENTS, CLI, TEMPLATE, run_cli
 
 
 def test_an_agent_named_random_py_learns(tmp_path):
@@ -60,3 +63,32 @@ def test_each_load_reads_the_helpers_beside_the_agent_again(tmp_path):
     assert learned("first") == {22}
     assert learned("second") == {3}, "the second folder's own helper, not the first one's"
     assert learned("first") == {22}
+
+
+CRASHING_AGENT = """import ctypes
+
+
+class Agent:
+    def __init__(self, info):
+        self.info = info
+
+    def act(self, state):
+        return ctypes.string_at(0)  # reads address 0
+
+    def learn(self, state, action, reward, next_state, terminal):
+        pass
+
+    def q(self):
+        return [0.0] * (self.info.states * 4)
+"""
+
+
+def test_a_crash_in_the_agents_code_names_its_file_and_line(tmp_path):
+    agent = tmp_path / "crashing_agent.py"
+    agent.write_text(CRASHING_AGENT)
+    limit_core = lambda: resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # noqa: E731 (no core file)
+    result = subprocess.run([str(CLI), "learn", "preset:flat", "--algorithm", str(agent), "--steps", "5"],
+                            capture_output=True, text=True, timeout=60, preexec_fn=limit_core)
+    assert result.returncode == -signal.SIGSEGV, result.stderr
+    assert "Fatal Python error: Segmentation fault" in result.stderr
+    assert f'File "{agent}", line 9 in act' in result.stderr, result.stderr
