@@ -81,7 +81,7 @@ def test_an_exception_is_raised_with_the_traceback_and_python_goes_on():
 
 def test_an_exception_in_the_final_snapshot_is_raised_too():
     # q() is first called after the last step, when the runner takes the run's result.
-    with pytest.raises(crawlerlab.RunStopped, match=r"^late_failing_agent\.py, line 2\d, in q: RuntimeError: q\(\) "
+    with pytest.raises(crawlerlab.RunStopped, match=r"^after step 20: late_failing_agent\.py, line 2\d, in q: RuntimeError: q\(\) "
                                                     r"after 20 steps"):
         crawlerlab.learn("preset:flat", AGENTS / "late_failing_agent.py", steps=20, after=20)
     assert crawlerlab.learn("preset:flat", AGENTS / "late_failing_agent.py", steps=19, after=20).q.min() == 1
