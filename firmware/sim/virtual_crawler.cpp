@@ -106,6 +106,12 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
     uartInput_ = avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), onUartOutput, this);
+    // simavr hands the firmware one byte of its receive FIFO per byte time of its own UART model, which can fall
+    // behind this bridge's line rate, and drops whatever arrives while the FIFO is full: on the lab image a long
+    // burst overran it and lost the frame after it. So the bridge also obeys the UART's flow control (XOFF when
+    // the FIFO is full, XON when it has room), as a host with RTS/CTS would.
+    avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF), onUartXoff, this);
+    avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON), onUartXon, this);
 
     // Pin map (docs/hardware.md): encoder A on INT0 = PD2, direction (encoder B) on PD3 (the lab board: A on PB2,
     // B on PB1, since USART1 has PD2/PD3), DIP switches on PA0-PA2 closed to ground (on = low), the firmware's
@@ -192,13 +198,26 @@ std::vector<uint8_t> VirtualCrawler::receive() {
 
 uint64_t VirtualCrawler::onUartByte(avr_t*, uint64_t when, void* param) {
     auto* self = static_cast<VirtualCrawler*>(param);
-    if (self->toRobot_.empty()) {
-        self->uartScheduled_ = false;
+    if (self->toRobot_.empty() || self->uartFull_) {
+        self->uartScheduled_ = false;  // onUartXon resumes
         return 0;
     }
     avr_raise_irq(self->uartInput_, self->toRobot_.front());
     self->toRobot_.pop_front();
     return when + kUartByteCycles;
+}
+
+void VirtualCrawler::onUartXoff(avr_irq_t*, uint32_t, void* param) {
+    static_cast<VirtualCrawler*>(param)->uartFull_ = true;
+}
+
+void VirtualCrawler::onUartXon(avr_irq_t*, uint32_t, void* param) {
+    auto* self = static_cast<VirtualCrawler*>(param);
+    self->uartFull_ = false;
+    if (!self->uartScheduled_ && !self->toRobot_.empty()) {
+        self->uartScheduled_ = true;
+        avr_cycle_timer_register(self->avr_, kUartByteCycles, onUartByte, self);
+    }
 }
 
 void VirtualCrawler::onUartOutput(avr_irq_t*, uint32_t value, void* param) {

@@ -104,6 +104,8 @@ private:
     static uint64_t onEncoderEdge(avr_t* avr, uint64_t when, void* self);
     static uint64_t onUartByte(avr_t* avr, uint64_t when, void* self);
     static void onUartOutput(avr_irq_t* irq, uint32_t value, void* self);
+    static void onUartXoff(avr_irq_t* irq, uint32_t value, void* self);
+    static void onUartXon(avr_irq_t* irq, uint32_t value, void* self);
     static void onMarkPin(avr_irq_t* irq, uint32_t value, void* self);
 
     void updateModel();
@@ -127,6 +129,7 @@ private:
     JointLoads loads_{0, 0, false};
     int64_t emitted_ = 0;
     bool encoderHigh_ = false, encoderScheduled_ = false, uartScheduled_ = false;
+    bool uartFull_ = false;  ///< simavr's receive FIFO is full (XOFF): hold the bytes until XON
     std::deque<uint8_t> toRobot_;
     std::vector<uint8_t> fromRobot_;
     std::mt19937 noise_;

@@ -159,6 +159,24 @@ proto::ServoStatusInfo servoStatus(VirtualCrawler& crawler, firmware_test::Reply
     return s;
 }
 
+TEST(VirtualLabCrawler, AFrameAfterALongBurstOfGarbageIsAnswered) {
+    // More line noise than simavr's receive FIFO holds: the bridge must wait for the USART instead of overrunning
+    // it, or the frame after the burst is lost.
+    VirtualCrawler crawler;
+    std::string error;
+    ASSERT_TRUE(crawler.start(labOptions(false), error)) << error;
+    ASSERT_TRUE(crawler.run(0.2));
+    for (uint8_t fill : {uint8_t(0xFF), uint8_t(0x00)}) {
+        const std::vector<uint8_t> burst(1000, fill);
+        crawler.send(burst.data(), burst.size());
+        firmware_test::ReplyDecoder host;
+        const uint8_t seq = nextSeq();
+        const auto replies = exchange(crawler, host, proto::makeCommand(proto::MessageType::GetServoStatus, seq));
+        EXPECT_NE(find(replies, proto::MessageType::GetServoStatus, proto::FlagResponse), nullptr)
+            << "after 1000 bytes of 0x" << std::hex << int(fill);
+    }
+}
+
 TEST(VirtualLabCrawler, TheLabImageLearnsTheCarpetGaitFasterThanRealTime) {
     VirtualCrawler crawler;
     std::string error;
