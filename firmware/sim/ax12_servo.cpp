@@ -246,7 +246,9 @@ void Ax12Servo::execute(const dxl::Packet& p, double us) {
     case dxl::Instruction::SyncWrite: {
         if (!broadcast || p.count < 2) return;
         const uint8_t address = p.parameters[0], length = p.parameters[1];
-        for (size_t at = 2; length > 0 && at + length < size_t{p.count} + 1; at += length + 1)
+        // Each entry is its ID and `length` data bytes (e-Manual, "Sync Write"): one cut short by the packet's end
+        // is ignored, as its last byte would be the checksum.
+        for (size_t at = 2; length > 0 && at + length < size_t{p.count}; at += length + 1)
             if (p.parameters[at] == id()) write(address, p.parameters + at + 1, length);
         return;  // never answered
     }

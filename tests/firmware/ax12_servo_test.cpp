@@ -107,6 +107,18 @@ TEST(Ax12Servo, TheManualsSyncWriteSetsGoalAndSpeedOfBothServos) {
     EXPECT_EQ(b.word(ax12::MovingSpeed), 0x360);
 }
 
+TEST(Ax12Servo, ASyncWriteEntryCutShortIsIgnored) {
+    // Goal Position (2 bytes) for ID 2 = 0x0100, then ID 1 with one byte only: its second byte would be the
+    // checksum 0x03 (the packet's checksum is hand-computed: ~(FE+09+83+1E+02+02+00+01+01+4E) = 0x03).
+    Ax12Servo one(1), two(2);
+    const uint16_t before = one.word(ax12::GoalPosition);
+    const Bytes sync = {0xFF, 0xFF, 0xFE, 0x09, 0x83, 0x1E, 0x02, 0x02, 0x00, 0x01, 0x01, 0x4E, 0x03};
+    EXPECT_TRUE(ask(one, sync).empty());
+    EXPECT_TRUE(ask(two, sync).empty());
+    EXPECT_EQ(one.word(ax12::GoalPosition), before);
+    EXPECT_EQ(two.word(ax12::GoalPosition), 0x0100);
+}
+
 TEST(Ax12Servo, TheStatusReturnLevelDecidesWhatIsAnswered) {
     Ax12Servo s(3);
     EXPECT_EQ(ask(s, write(3, ax12::Led, {1})).size(), 6u);  // level 2 from the factory: a write is answered
