@@ -32,7 +32,12 @@ std::string robotKindName(uint8_t kind) {
     case proto::RobotKind::Prototype: return "prototype";
     case proto::RobotKind::Lab: return "lab";
     }
-    return "kind " + std::to_string(kind);
+    return std::to_string(kind) + " (unknown)";
+}
+
+bool isKnownRobotKind(uint8_t kind) {
+    return kind == static_cast<uint8_t>(proto::RobotKind::Prototype) ||
+           kind == static_cast<uint8_t>(proto::RobotKind::Lab);
 }
 
 std::string servoFaultName(uint8_t kind) {

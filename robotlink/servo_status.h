@@ -33,8 +33,10 @@ double servoDegrees(uint16_t position);
 /** A Present Load (-1023..1023, counter-clockwise positive) in percent of the maximum torque. */
 double servoLoadPercent(int16_t load);
 
-/** "prototype", "lab", or "kind N" for a kind this host does not know. */
+/** "prototype", "lab", or "N (unknown)" for a kind this host does not know. */
 std::string robotKindName(uint8_t kind);
+/** Whether robotKindName() has a name for `kind`. */
+bool isKnownRobotKind(uint8_t kind);
 /** "none", "no answer", "overload", "stalled", "servo error". */
 std::string servoFaultName(uint8_t kind);
 /** The error bits' names joined by ", " ("overload, overheating"); "" for none. */

@@ -143,7 +143,10 @@ int run(RobotLink& link, const Arguments& a) {
                 {"cols", h.cols},
                 {"capabilities", h.capabilities},
                 {"max_payload", h.maxPayload},
-                {"robot_kind", QString::fromStdString(robot::robotKindName(h.robotKind))}},
+                // A kind this host does not know is its number: a script can still tell one robot from another.
+                {"robot_kind", robot::isKnownRobotKind(h.robotKind)
+                                   ? QJsonValue(QString::fromStdString(robot::robotKindName(h.robotKind)))
+                                   : QJsonValue(h.robotKind)}},
                QString("robot: protocol %1, firmware %2.%3.%4, grid %5x%6, capabilities 0x%7, max payload %8, "
                        "kind %9\n")
                    .arg(h.protocolVersion)
