@@ -229,11 +229,15 @@ int run(RobotLink& link, const Arguments& a) {
                             tableFromJson(o["values"].toArray(), proto::TableId::Values, states));
         report(json, {{"ok", true}}, "put: ok\n", link);
     } else if (command == "servos") {
-        if (!(h.capabilities & proto::CapServoBus))
+        if (!(h.capabilities & proto::CapServoBus)) {
+            // Only the prototype has servos that cannot answer; another robot runs firmware that does not ask.
+            const bool prototype = h.robotKind == static_cast<uint8_t>(proto::RobotKind::Prototype);
             throw LinkError(LinkError::Kind::Nak,
                             "servos: this robot (" + robot::robotKindName(h.robotKind) +
-                                ") has no servo bus: its hobby servos say nothing back",
+                                (prototype ? ") has no servo bus: its hobby servos say nothing back"
+                                           : ") does not report its servos (firmware without capability 0x0040)"),
                             static_cast<uint8_t>(proto::ErrorCode::Unsupported));
+        }
         const robot::ServoStatus s = link.servoStatus();
         report(json, servosJson(s), servosText(s), link);
     } else if (command == "monitor") {

@@ -38,5 +38,15 @@ TEST(RobotCliReplies, AnUnknownRobotKindIsShownAsItsNumber) {
     EXPECT_FALSE(r.out.contains("kind kind")) << r.out.toStdString();
 }
 
+TEST(RobotCliReplies, ALabRobotWithoutTheServoCapabilityIsNotTakenForThePrototype) {
+    FakeRobot fake(helloOnly(static_cast<uint8_t>(proto::RobotKind::Lab), 0x005f & ~proto::CapServoBus));
+    ASSERT_FALSE(fake.port.isEmpty());
+    const CliResult r = robot(fake.port, {"servos"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("this robot (lab) does not report its servos (firmware without capability 0x0040)"))
+        << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains("hobby servos")) << r.err.toStdString();
+}
+
 }  // namespace
 }  // namespace crawlerlab::testing
