@@ -65,9 +65,16 @@ std::string servoName(uint8_t id) {
     return id == 1 ? "arm" : id == 2 ? "hand" : "servo " + std::to_string(id);
 }
 
+uint8_t servoErrorsBesideFault(uint8_t kind, uint8_t error) {
+    // An overload fault is the servo's overload bit: it is not named twice.
+    if (kind == static_cast<uint8_t>(proto::ServoFaultKind::Overload))
+        error &= static_cast<uint8_t>(~core::dynamixel::ErrorOverload);
+    return error;
+}
+
 std::string describeServoFault(uint8_t kind, uint8_t servo, uint8_t error) {
     std::string text = servoName(servo) + " (ID " + std::to_string(servo) + "): " + servoFaultName(kind);
-    const std::string bits = servoErrorNames(error);
+    const std::string bits = servoErrorNames(servoErrorsBesideFault(kind, error));
     if (!bits.empty()) text += " (" + bits + ")";
     return text;
 }

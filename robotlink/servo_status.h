@@ -41,7 +41,12 @@ bool isKnownRobotKind(uint8_t kind);
 std::string servoFaultName(uint8_t kind);
 /** The error bits' names joined by ", " ("overload, overheating"); "" for none. */
 std::string servoErrorNames(uint8_t error);
-/** "hand (ID 2): overload", the fault of a NAK ServoFault's detail or a status's last fault. */
+/** The error bits a fault's description names besides the fault (an overload fault's overload bit is the fault). */
+uint8_t servoErrorsBesideFault(uint8_t kind, uint8_t error);
+/**
+ * "hand (ID 2): overload", the fault of a NAK ServoFault's detail or a status's last fault, with the error bits
+ * servoErrorsBesideFault() leaves: "hand (ID 2): overload (overheating)".
+ */
 std::string describeServoFault(uint8_t kind, uint8_t servo, uint8_t error = 0);
 /** "arm" for ID 1, "hand" for ID 2 (the lab crawler's wiring), else "servo N". */
 std::string servoName(uint8_t id);

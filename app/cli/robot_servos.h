@@ -12,7 +12,7 @@ namespace crawlerlab::cli {
 
 QJsonObject servosJson(const robot::ServoStatus& status);
 QString servosText(const robot::ServoStatus& status);
-/** One line for a fault report the robot sent on its own ("servo fault: hand (ID 2): overload (overload)"). */
+/** One line for a fault report the robot sent on its own ("servo fault: hand (ID 2): overload"). */
 QString servoFaultLine(const robot::ServoStatus& report);
 
 }  // namespace crawlerlab::cli

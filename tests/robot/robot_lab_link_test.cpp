@@ -7,6 +7,7 @@
 // and a fault report the robot sends on its own reaches the host.
 #include <gtest/gtest.h>
 
+#include "core/dynamixel/dynamixel_packet.h"
 #include "firmware/sim/lab_servo_bus.h"
 #include "robotlink/robot_link.h"
 #include "tests/robot/sim_transport.h"
@@ -17,6 +18,7 @@ namespace {
 using crawlerlab::robot::testing::SimTransport;
 using firmware::VirtualCrawler;
 using firmware::VirtualRobot;
+namespace dxl = core::dynamixel;
 
 struct Robot {
     explicit Robot(VirtualRobot kind) {
@@ -98,7 +100,10 @@ TEST(RobotLabLink, AFaultTheRobotReportsReachesTheHostAndARemoteStepNamesIt) {
     }
     ASSERT_TRUE(reported);
     EXPECT_EQ(describeServoFault(report.lastFault, report.lastFaultServo, report.lastFaultError),
-              "hand (ID 2): overload (overload)");
+              "hand (ID 2): overload")
+        << "the fault is the overload bit: not named twice";
+    EXPECT_EQ(describeServoFault(report.lastFault, 1, dxl::ErrorOverload | dxl::ErrorOverheating),
+              "arm (ID 1): overload (overheating)");
     EXPECT_GE(link.stats().servoFaults, 1u);
     lab.crawler.servoBus()->resist(1, 0);
     lab.crawler.run(1);

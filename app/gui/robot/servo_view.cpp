@@ -64,10 +64,7 @@ QString ServoView::errorNames(uint8_t error) {
 }
 
 QString ServoView::describeFault(uint8_t kind, uint8_t servo, uint8_t error) {
-    // An overload fault is the servo's overload bit: it is not named twice.
-    if (kind == static_cast<uint8_t>(proto::ServoFaultKind::Overload))
-        error &= static_cast<uint8_t>(~dxl::ErrorOverload);
-    const QString bits = errorNames(error);
+    const QString bits = errorNames(robot::servoErrorsBesideFault(kind, error));
     const QString text = tr("%1: %2").arg(servoName(servo), faultName(kind));
     return bits.isEmpty() ? text : tr("%1 (%2)").arg(text, bits);
 }

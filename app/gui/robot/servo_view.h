@@ -39,7 +39,7 @@ public:
     static QString faultName(uint8_t kind);
     /** The error bits' names, translated, joined by ", "; empty for none. */
     static QString errorNames(uint8_t error);
-    /** "Hand (ID 2): overload (overload)", translated. */
+    /** "Hand (ID 2): overload (overheating)", translated; the fault's own bit is left out (servoErrorsBesideFault). */
     static QString describeFault(uint8_t kind, uint8_t servo, uint8_t error);
 
 private:
