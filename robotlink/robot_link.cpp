@@ -11,6 +11,16 @@ const char* const kErrorNames[] = {"?",          "UnknownType", "BadLength",  "O
                                    "NoTransfer", "OutOfOrder",  "Incomplete", "ChecksumMismatch", "Unsupported",
                                    "BadVersion", "ServoFault"};
 const size_t kFrameWire = 8;  // delimiters, COBS code, header, length, CRC (docs/protocol.md, "Link budget")
+
+/** Why parseMessage() refused a frame that passed the wire's checks. */
+std::string malformedReason(proto::Status status) {
+    switch (status) {
+    case proto::Status::UnknownType: return "unknown message type";
+    case proto::Status::BadLength: return "wrong payload length";
+    case proto::Status::OutOfRange: return "a field out of range";
+    default: return "status " + std::to_string(static_cast<int>(status));
+    }
+}
 }  // namespace
 
 std::string errorName(uint8_t code) {
@@ -45,8 +55,13 @@ bool RobotLink::receive(double deadline, const std::function<bool(const proto::M
             const uint8_t byte = pending_[pendingAt_++];
             if (!decoder_.push(byte)) continue;
             proto::Message m;
-            if (proto::parseMessage(decoder_.frame(), m) != proto::Status::Ok) {
-                ++parseErrors_;  // checked but meaningless to us: dropped like a damaged frame
+            const proto::Status parsed = proto::parseMessage(decoder_.frame(), m);
+            if (parsed != proto::Status::Ok) {
+                ++parseErrors_;  // checked but meaningless to us: dropped like a damaged frame, and remembered
+                if (decoder_.frame().header.flags & proto::FlagResponse) {
+                    malformedHeader_ = decoder_.frame().header;
+                    malformedStatus_ = parsed;
+                }
                 continue;
             }
             if (m.type == proto::MessageType::Telemetry && (m.flags & proto::FlagUnsolicited)) {
@@ -79,11 +94,20 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
         if (length == 0) throw LinkError(LinkError::Kind::Protocol, "cannot encode the command");
         const int timeout = timeoutMs(length, responsePayload + kFrameWire) + extraTimeoutMs;
         Outcome outcome{proto::makeMessage(current.type, current.seq, 0), 0};
+        malformedStatus_ = proto::Status::Ok;
         bool answered = false;
         while (!answered) {
-            if (outcome.attempts > options_.retries)
+            if (outcome.attempts > options_.retries) {
+                // A robot that answers what this host cannot read is not silent: say which.
+                if (malformedStatus_ != proto::Status::Ok && malformedHeader_.seq == current.seq &&
+                    malformedHeader_.type == static_cast<uint8_t>(current.type))
+                    throw LinkError(LinkError::Kind::Protocol,
+                                    "malformed reply (" + malformedReason(malformedStatus_) + ") to message type " +
+                                        std::to_string(static_cast<int>(current.type)) + " after " +
+                                        std::to_string(outcome.attempts) + " attempts");
                 throw LinkError(LinkError::Kind::Disconnected,
                                 "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts");
+            }
             if (outcome.attempts > 0) ++stats_.framesRetried;
             ++outcome.attempts;
             // A retry is the identical frame: the robot's duplicate filter answers it without executing it twice.

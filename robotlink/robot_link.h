@@ -135,6 +135,9 @@ private:
     bool stopOnTelemetry_ = false;  ///< receive() returns at a telemetry frame (nextTelemetry)
     int cleanTransfers_ = 0;
     uint64_t parseErrors_ = 0;
+    /** The last response that passed the wire's checks and failed its layout (status Ok: none since cleared). */
+    proto::FrameHeader malformedHeader_{};
+    proto::Status malformedStatus_ = proto::Status::Ok;
     // Shrinks after a retry and grows after clean transfers: on a noisy radio short frames get through.
     uint16_t chunkPayload_ = proto::kMinPayload;
     LinkStats stats_;

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/protocol/wire.h"
 #include "tests/firmware/firmware_test_support.h"
 
 namespace crawlerlab::testing {
@@ -52,6 +53,28 @@ public:
     static std::vector<uint8_t> hello(uint8_t seq, uint8_t kind, uint16_t capabilities) {
         firmware_test::proto::HelloInfo h{1, 0, 3, 1, 5, 5, capabilities, 128, 1, 1, 1, kind};
         return firmware_test::encode(firmware_test::proto::makeHelloReply(seq, h));
+    }
+
+    /**
+     * `frame` (a whole wire frame) with payload byte `at` set to `value` and its CRC made right again: a frame
+     * that passes every check of the wire and fails only its message's layout.
+     */
+    static std::vector<uint8_t> withPayloadByte(const std::vector<uint8_t>& frame, size_t at, uint8_t value) {
+        namespace proto = firmware_test::proto;
+        uint8_t body[proto::kMaxBodySize];
+        size_t n = 0;
+        if (proto::cobsDecode(frame.data() + 1, frame.size() - 2, body, sizeof body, n) != proto::Status::Ok) return {};
+        body[3 + at] = value;  // after the header: type, sequence number, flags
+        const uint16_t crc = proto::crc16(body, n - 2);
+        body[n - 2] = static_cast<uint8_t>(crc & 0xFF);
+        body[n - 1] = static_cast<uint8_t>(crc >> 8);
+        std::vector<uint8_t> out(proto::kMaxWireSize);
+        size_t written = 0;
+        proto::cobsEncode(body, n, out.data() + 1, out.size() - 2, written);
+        out[0] = 0;
+        out[written + 1] = 0;
+        out.resize(written + 2);
+        return out;
     }
 
 private:

@@ -48,5 +48,19 @@ TEST(RobotCliReplies, ALabRobotWithoutTheServoCapabilityIsNotTakenForThePrototyp
     EXPECT_FALSE(r.err.contains("hobby servos")) << r.err.toStdString();
 }
 
+TEST(RobotCliReplies, AMalformedReplyIsReportedAsSuchNotAsSilence) {
+    // A Hello with a kind byte of 0 (the prototype sends no kind byte): checked on the wire, refused by its layout.
+    FakeRobot fake([](const proto::Message& m) {
+        return m.type == proto::MessageType::Hello ? FakeRobot::withPayloadByte(FakeRobot::hello(m.seq, 1, 0x5f), 13, 0)
+                                                   : std::vector<uint8_t>{};
+    });
+    ASSERT_FALSE(fake.port.isEmpty());
+    const CliResult r = robot(fake.port, {"hello"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("malformed reply")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("out of range")) << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains("no answer")) << r.err.toStdString();
+}
+
 }  // namespace
 }  // namespace crawlerlab::testing
