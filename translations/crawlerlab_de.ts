@@ -88,12 +88,27 @@
     </message>
     <message>
         <location line="+16"/>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-25"/>
+        <source>--algorithm %1: this plugin is an environment, not an algorithm (see crawlerlab-cli plugins)</source>
+        <translation>--algorithm %1: dieses Plugin ist eine Umgebung, kein Algorithmus (siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>--algorithm %1: no such file</source>
+        <translation>--algorithm %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--algorithm: unknown algorithm &quot;%1&quot; (loaded: %2; see crawlerlab-cli plugins)</source>
+        <translation>--algorithm: unbekannter Algorithmus „%1“ (geladen: %2; siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>--%1: the algorithm %2 has no parameter %1</source>
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
@@ -108,28 +123,27 @@
         <translation>plugins nimmt keine Argumente</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+38"/>
+        <location filename="../app/cli/render_command.cpp" line="+36"/>
         <source>--size: expected WxH between 64x48 and 8192x8192, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+13"/>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+32"/>
         <source>--frames: cannot create %1</source>
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="-34"/>
-        <source>cannot encode %1</source>
-        <translation>%1 kann nicht kodiert werden</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <location filename="../app/cli/robot_command.cpp" line="+207"/>
+        <location filename="../app/cli/robot_command.cpp" line="+202"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location filename="../app/cli/render_command.cpp" line="+32"/>
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
@@ -144,7 +158,12 @@
         <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+2"/>
+        <source>--sheet %1: give a .png, .svg or .pdf file</source>
+        <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 has no robot to draw (try crawler:carpet, table, snow or cs188)</source>
         <translation>%1 hat keinen Roboter zum Zeichnen (crawler:carpet, table, snow oder cs188 versuchen)</translation>
     </message>
@@ -154,7 +173,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-112"/>
+        <location filename="../app/cli/robot_command.cpp" line="-109"/>
         <source>the file has %1 elements of a table, the robot %2</source>
         <translation>die Datei hat %1 Tabellenelemente, der Roboter %2</translation>
     </message>
@@ -174,7 +193,7 @@
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+41"/>
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
@@ -204,7 +223,7 @@
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+37"/>
         <source>unknown robot command &quot;%1&quot;
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
@@ -269,10 +288,10 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE
+        <source>WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]</source>
-        <translation>WELT|crawler[:PRESET] --algorithm ID|PLUGIN-DATEI
+        <translation>WELT|crawler[:PRESET] [--algorithm ID|PLUGIN-DATEI]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set SCHLÜSSEL=WERT,...] [--csv DATEI] [--window W] [--json] [--quiet]</translation>
     </message>
@@ -303,11 +322,11 @@
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
 set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,
-monitor [--seconds N], servos</source>
+monitor [--seconds N]</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
 set gamma|epsilon|alpha|algorithm WERT, counter, reset-counter,
-monitor [--seconds N], servos</translation>
+monitor [--seconds N]</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -335,6 +354,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <source>crawlerlab-cli: unknown command &quot;%1&quot; (expected %2)
 </source>
         <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: %2)
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+95"/>
+        <source>crawlerlab-cli: --language needs a language, e.g. --language de
+</source>
+        <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
 </translation>
     </message>
 </context>
@@ -2048,7 +2074,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+24"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+23"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -2063,7 +2089,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Roboterverbindung</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+28"/>
         <source>Session world</source>
         <translation>Welt der Sitzung</translation>
     </message>
@@ -2266,7 +2292,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+30"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+29"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -2297,12 +2323,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+5"/>
-        <location line="+276"/>
+        <location line="+251"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-268"/>
+        <location line="-243"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2378,12 +2404,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+1"/>
-        <location line="+216"/>
+        <location line="+191"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-215"/>
+        <location line="-190"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -2413,22 +2439,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+59"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>connected: firmware %1.%2, %3x%4</source>
         <translation>verbunden: Firmware %1.%2, %3x%4</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>%1, lab robot</source>
-        <translation>%1, Laborroboter</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Link: frames good %1, bad %2, retried %3; %4 bytes/s</source>
         <translation>Verbindung: Rahmen gut %1, fehlerhaft %2, wiederholt %3; %4 Byte/s</translation>
     </message>
@@ -2451,12 +2472,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         </translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>Servo fault: %1; the move is not learned from</source>
-        <translation>Servofehler: %1; aus diesem Zug wird nicht gelernt</translation>
-    </message>
-    <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Upload R needs a connected robot and a world of its grid (%1x%2)</source>
         <translation>R hochladen braucht einen verbundenen Roboter und eine Welt mit seinem Gitter (%1x%2)</translation>
     </message>
@@ -2466,7 +2482,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+22"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -2605,185 +2621,6 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+1"/>
         <source>Episode %1</source>
         <translation>Episode %1</translation>
-    </message>
-</context>
-<context>
-    <name>crawlerlab::gui::ServoView</name>
-    <message>
-        <location filename="../app/gui/robot/servo_view.cpp" line="+17"/>
-        <source>Servos</source>
-        <translation>Servos</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Position</source>
-        <translation>Position</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Load</source>
-        <translation>Last</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Voltage</source>
-        <translation>Spannung</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Temperature</source>
-        <translation>Temperatur</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>State</source>
-        <translation>Zustand</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Load: percent of the maximum torque, counter-clockwise positive</source>
-        <translation>Last: Prozent des maximalen Drehmoments, gegen den Uhrzeigersinn positiv</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Arm (ID %1)</source>
-        <translation>Arm (ID %1)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Hand (ID %1)</source>
-        <translation>Hand (ID %1)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Servo %1</source>
-        <translation>Servo %1</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>no answer</source>
-        <translation>keine Antwort</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+14"/>
-        <source>overload</source>
-        <translation>Überlast</translation>
-    </message>
-    <message>
-        <location line="-13"/>
-        <source>stalled</source>
-        <translation>blockiert</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>servo error</source>
-        <translation>Servofehler</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>fault %1</source>
-        <translation>Fehler %1</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>input voltage</source>
-        <translation>Eingangsspannung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>angle limit</source>
-        <translation>Winkelgrenze</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>overheating</source>
-        <translation>Überhitzung</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>range</source>
-        <translation>Wertebereich</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>checksum</source>
-        <translation>Prüfsumme</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>instruction</source>
-        <translation>Befehl</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>No servo status yet</source>
-        <translation>Noch kein Servostatus</translation>
-    </message>
-    <message>
-        <location line="+16"/>
-        <source>not answering</source>
-        <translation>antwortet nicht</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>torque off</source>
-        <translation>Drehmoment aus</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>moving</source>
-        <translation>bewegt sich</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>holding</source>
-        <translation>hält</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1, error: %2</source>
-        <translation>%1, Fehler: %2</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>%1°</source>
-        <translation>%1°</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 %</source>
-        <translation>%1 %</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 V</source>
-        <translation>%1 V</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 °C</source>
-        <translation>%1 °C</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>Faults %1, bus timeouts %2, retries %3</source>
-        <translation>Fehler %1, Bus-Zeitüberschreitungen %2, Wiederholungen %3</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>%1; last fault: %2</source>
-        <translation>%1; letzter Fehler: %2</translation>
     </message>
 </context>
 <context>
@@ -3274,7 +3111,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Verbinden fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+38"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -3335,11 +3172,6 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+13"/>
-        <source>Servo status</source>
-        <translation>Servostatus</translation>
-    </message>
-    <message>
-        <location line="+11"/>
         <source>Download</source>
         <translation>Herunterladen</translation>
     </message>
@@ -3411,7 +3243,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Telemetrie aus</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>Telemetry</source>
         <translation>Telemetrie</translation>
     </message>
