@@ -30,17 +30,12 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+43"/>
+        <location filename="../app/cli/experiment_command.cpp" line="+40"/>
         <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+32"/>
+        <location line="+12"/>
         <source>expected exactly one experiment FILE (*.experiment.json)</source>
         <translation>erwartet: genau eine Experiment-DATEI (*.experiment.json)</translation>
     </message>
@@ -50,12 +45,7 @@
         <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>--out %1: cannot make the folder</source>
-        <translation>--out %1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+18"/>
+        <location line="+26"/>
         <location filename="../app/cli/solve_command.cpp" line="+38"/>
         <location line="+4"/>
         <source>%1: %2</source>
@@ -133,22 +123,22 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+36"/>
         <source>--frames: cannot create %1</source>
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+202"/>
+        <location filename="../app/cli/robot_command.cpp" line="+210"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+32"/>
+        <location filename="../app/cli/render_command.cpp" line="+35"/>
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>expected exactly one WORLD, e.g. crawler:carpet</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:carpet</translation>
     </message>
@@ -173,7 +163,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-109"/>
+        <location filename="../app/cli/robot_command.cpp" line="-115"/>
         <source>the file has %1 elements of a table, the robot %2</source>
         <translation>die Datei hat %1 Tabellenelemente, der Roboter %2</translation>
     </message>
@@ -193,7 +183,7 @@
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+47"/>
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
@@ -223,7 +213,7 @@
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+56"/>
         <source>unknown robot command &quot;%1&quot;
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
@@ -322,11 +312,11 @@
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
 set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,
-monitor [--seconds N]</source>
+monitor [--seconds N], servos</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
 set gamma|epsilon|alpha|algorithm WERT, counter, reset-counter,
-monitor [--seconds N]</translation>
+monitor [--seconds N], servos</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -1699,7 +1689,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::ExperimentDialog</name>
     <message>
-        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+39"/>
+        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+38"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
@@ -1894,12 +1884,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Zuerst ein Experiment starten</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+21"/>
+        <location line="+5"/>
         <source>Exported to %1</source>
         <translation>Exportiert nach %1</translation>
     </message>
@@ -2074,7 +2059,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+23"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+24"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -2089,7 +2074,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Roboterverbindung</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+33"/>
         <source>Session world</source>
         <translation>Welt der Sitzung</translation>
     </message>
@@ -2292,7 +2277,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+29"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+30"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -2323,12 +2308,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+5"/>
-        <location line="+251"/>
+        <location line="+276"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-243"/>
+        <location line="-268"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2404,12 +2389,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+1"/>
-        <location line="+191"/>
+        <location line="+216"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-190"/>
+        <location line="-215"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -2439,17 +2424,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+66"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>connected: firmware %1.%2, %3x%4</source>
         <translation>verbunden: Firmware %1.%2, %3x%4</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
+        <source>%1, lab robot</source>
+        <translation>%1, Laborroboter</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Link: frames good %1, bad %2, retried %3; %4 bytes/s</source>
         <translation>Verbindung: Rahmen gut %1, fehlerhaft %2, wiederholt %3; %4 Byte/s</translation>
     </message>
@@ -2472,7 +2462,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+9"/>
+        <source>Servo fault: %1; the move is not learned from</source>
+        <translation>Servofehler: %1; aus diesem Zug wird nicht gelernt</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Upload R needs a connected robot and a world of its grid (%1x%2)</source>
         <translation>R hochladen braucht einen verbundenen Roboter und eine Welt mit seinem Gitter (%1x%2)</translation>
     </message>
@@ -2482,7 +2477,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+29"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -2621,6 +2616,185 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+1"/>
         <source>Episode %1</source>
         <translation>Episode %1</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ServoView</name>
+    <message>
+        <location filename="../app/gui/robot/servo_view.cpp" line="+17"/>
+        <source>Servos</source>
+        <translation>Servos</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Load</source>
+        <translation>Last</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Voltage</source>
+        <translation>Spannung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Temperature</source>
+        <translation>Temperatur</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Load: percent of the maximum torque, counter-clockwise positive</source>
+        <translation>Last: Prozent des maximalen Drehmoments, gegen den Uhrzeigersinn positiv</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Arm (ID %1)</source>
+        <translation>Arm (ID %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hand (ID %1)</source>
+        <translation>Hand (ID %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Servo %1</source>
+        <translation>Servo %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no answer</source>
+        <translation>keine Antwort</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+14"/>
+        <source>overload</source>
+        <translation>Überlast</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>stalled</source>
+        <translation>blockiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>servo error</source>
+        <translation>Servofehler</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fault %1</source>
+        <translation>Fehler %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>input voltage</source>
+        <translation>Eingangsspannung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>angle limit</source>
+        <translation>Winkelgrenze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>overheating</source>
+        <translation>Überhitzung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>range</source>
+        <translation>Wertebereich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>checksum</source>
+        <translation>Prüfsumme</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>instruction</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No servo status yet</source>
+        <translation>Noch kein Servostatus</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>not answering</source>
+        <translation>antwortet nicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>torque off</source>
+        <translation>Drehmoment aus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>moving</source>
+        <translation>bewegt sich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>holding</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, error: %2</source>
+        <translation>%1, Fehler: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 V</source>
+        <translation>%1 V</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 °C</source>
+        <translation>%1 °C</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Faults %1, bus timeouts %2, retries %3</source>
+        <translation>Fehler %1, Bus-Zeitüberschreitungen %2, Wiederholungen %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1; last fault: %2</source>
+        <translation>%1; letzter Fehler: %2</translation>
     </message>
 </context>
 <context>
@@ -3111,7 +3285,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Verbinden fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -3172,6 +3346,11 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+13"/>
+        <source>Servo status</source>
+        <translation>Servostatus</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Download</source>
         <translation>Herunterladen</translation>
     </message>
@@ -3243,7 +3422,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Telemetrie aus</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Telemetry</source>
         <translation>Telemetrie</translation>
     </message>
