@@ -140,7 +140,7 @@
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+258"/>
+        <location filename="../app/cli/robot_command.cpp" line="+261"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -175,7 +175,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-162"/>
+        <location filename="../app/cli/robot_command.cpp" line="-165"/>
         <source>put %1: %2</source>
         <translation>put %1: %2</translation>
     </message>
@@ -215,27 +215,27 @@
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+54"/>
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="-45"/>
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+156"/>
+        <location line="+163"/>
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="-217"/>
+        <location line="-224"/>
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+190"/>
+        <location line="+197"/>
         <source>unknown robot command &quot;%1&quot;
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
@@ -3139,7 +3139,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Befehl</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+6"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>

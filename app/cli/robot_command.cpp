@@ -204,7 +204,10 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
                 {"cols", h.cols},
                 {"capabilities", h.capabilities},
                 {"max_payload", h.maxPayload},
-                {"robot_kind", QString::fromStdString(robot::robotKindName(h.robotKind))}},
+                // A kind this host does not know is its number: a script can still tell one robot from another.
+                {"robot_kind", robot::isKnownRobotKind(h.robotKind)
+                                   ? QJsonValue(QString::fromStdString(robot::robotKindName(h.robotKind)))
+                                   : QJsonValue(h.robotKind)}},
                QString("robot: protocol %1, firmware %2.%3.%4, grid %5x%6, capabilities 0x%7, max payload %8, "
                        "kind %9\n")
                    .arg(h.protocolVersion)
@@ -265,11 +268,15 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
         if (t.values) link.writeTable(proto::TableId::Values, *t.values);
         report(json, {{"ok", true}}, "put: ok\n", link);
     } else if (command == "servos") {
-        if (!(h.capabilities & proto::CapServoBus))
+        if (!(h.capabilities & proto::CapServoBus)) {
+            // Only the prototype has servos that cannot answer; another robot runs firmware that does not ask.
+            const bool prototype = h.robotKind == static_cast<uint8_t>(proto::RobotKind::Prototype);
             throw LinkError(LinkError::Kind::Nak,
                             "servos: this robot (" + robot::robotKindName(h.robotKind) +
-                                ") has no servo bus: its hobby servos say nothing back",
+                                (prototype ? ") has no servo bus: its hobby servos say nothing back"
+                                           : ") does not report its servos (firmware without capability 0x0040)"),
                             static_cast<uint8_t>(proto::ErrorCode::Unsupported));
+        }
         const robot::ServoStatus s = link.servoStatus();
         report(json, servosJson(s), servosText(s), link);
     } else if (command == "monitor") {
