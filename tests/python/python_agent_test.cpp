@@ -178,8 +178,9 @@ TEST(PythonAgent, WrongTypesStopTheRunNamingTheMethodsLineTheCallAndWhatCameBack
               "step 1: wrong_type_agent.py, line 16: Agent.learn(0, 1, 0, 5, False) returned [0.0] (list); expected "
               "None or a number "
               "(its TD error, charted as the residual)");
-    EXPECT_EQ(failureOf("values"),
-              "step 1: wrong_type_agent.py, line 19: Agent.values() returned 24 numbers; expected 25");
+    EXPECT_EQ(
+        failureOf("values"),
+        "setup: before the first step: wrong_type_agent.py, line 19: Agent.values() returned 24 numbers; expected 25");
     EXPECT_EQ(failureOf("none"), "");
 }
 
