@@ -185,7 +185,8 @@ TEST(RobotTables, EveryTableTheRobotHoldsGoesToJsonAndBackBitForBit) {
     const int32_t values[] = {std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(), 0, -1, 1};
     for (size_t i = 0; i < r.size() / 2; ++i) proto::writeU16(&r[i * 2], static_cast<uint16_t>(rewards[i % 5]));
     for (size_t i = 0; i < v.size() / 4; ++i)
-        proto::writeU32(&v[i * 4], static_cast<uint32_t>(values[i % 5] - int32_t(i)));
+        // In unsigned arithmetic, which wraps: int32 min minus i would overflow.
+        proto::writeU32(&v[i * 4], static_cast<uint32_t>(values[i % 5]) - static_cast<uint32_t>(i));
     proto::writeU32(&v[0], static_cast<uint32_t>(std::numeric_limits<int32_t>::min()));
     link.writeTable(proto::TableId::Rewards, r);
     link.writeTable(proto::TableId::Values, v);
