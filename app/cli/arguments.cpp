@@ -3,8 +3,9 @@
 #include "arguments.h"
 
 #include <QCoreApplication>
-#include <QLocale>
 #include <cmath>
+
+#include "sdk/number_text.h"
 
 namespace crawlerlab::cli {
 
@@ -50,10 +51,9 @@ double Arguments::number(const QString& option, double fallback, double low, dou
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a number, got \"%2\"")
                              .arg(option, values_[option]));
     // Shortest round-trip digits: 1.0000001 must not print as 1, which would look in range.
-    const auto shortest = [](double x) { return QString::number(x, 'g', QLocale::FloatingPointShortest); };
     if (v < low || v > high)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: %2 is out of range [%3, %4]")
-                             .arg(option, shortest(v), shortest(low), shortest(high)));
+                             .arg(option, shortestText(v), shortestText(low), shortestText(high)));
     return v;
 }
 
