@@ -11,8 +11,11 @@ include(ExternalProject)
 
 set(CRAWLERLAB_FIRMWARE_DIR ${PROJECT_BINARY_DIR}/firmware)
 
-# crawlerlab_add_firmware(name rows cols board): board is prototype (ATmega32) or lab (ATmega644P).
+# crawlerlab_add_firmware(name rows cols board [HAL_CHECKS]): board is prototype (ATmega32) or lab (ATmega644P);
+# HAL_CHECKS also builds the HAL's test images (firmware/target/CMakeLists.txt) as ${name}-uart-echo.elf and
+# ${name}-q15-multiply.elf.
 function(crawlerlab_add_firmware name rows cols board)
+  cmake_parse_arguments(F "HAL_CHECKS" "" "" ${ARGN})
   if(board STREQUAL "lab")
     set(mcu atmega644p)
   elseif(board STREQUAL "prototype")
@@ -21,6 +24,10 @@ function(crawlerlab_add_firmware name rows cols board)
     message(FATAL_ERROR "crawlerlab_add_firmware: board is prototype or lab, not ${board}")
   endif()
   set(dir ${CRAWLERLAB_FIRMWARE_DIR}/${name})
+  set(byproducts ${dir}/${name}.elf ${dir}/${name}.hex)
+  if(F_HAL_CHECKS)
+    list(APPEND byproducts ${dir}/${name}-uart-echo.elf ${dir}/${name}-q15-multiply.elf)
+  endif()
   ExternalProject_Add(${name}
     SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/target
     BINARY_DIR ${dir}
@@ -28,18 +35,19 @@ function(crawlerlab_add_firmware name rows cols board)
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
                -DCMAKE_BUILD_TYPE=MinSizeRel -DCRAWLERLAB_FIRMWARE_ROWS=${rows} -DCRAWLERLAB_FIRMWARE_COLS=${cols}
                -DCRAWLERLAB_FIRMWARE_NAME=${name} -DCRAWLERLAB_FIRMWARE_BOARD=${board} -DAVR_MCU=${mcu}
+               -DCRAWLERLAB_FIRMWARE_HAL_CHECKS=${F_HAL_CHECKS}
                # The robot's image has always been built warning-free; it stays so whatever the host build says.
                -DCRAWLERLAB_WERROR=ON
     # The sub-build tracks its own sources; always entering it is how edits in firmware/ or core/ rebuild it.
     BUILD_ALWAYS ON
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${dir}/${name}.elf ${dir}/${name}.hex
+    BUILD_BYPRODUCTS ${byproducts}
     USES_TERMINAL_BUILD ON)
 endfunction()
 
-crawlerlab_add_firmware(crawlerlab-firmware 5 5 prototype)
+crawlerlab_add_firmware(crawlerlab-firmware 5 5 prototype HAL_CHECKS)
 crawlerlab_add_firmware(crawlerlab-firmware-10x10 10 10 prototype)
-crawlerlab_add_firmware(crawlerlab-firmware-lab 5 5 lab)
+crawlerlab_add_firmware(crawlerlab-firmware-lab 5 5 lab HAL_CHECKS)
 crawlerlab_add_firmware(crawlerlab-firmware-lab-10x10 10 10 lab)
 set(CRAWLERLAB_FIRMWARE_ELF ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware/crawlerlab-firmware.elf
     CACHE INTERNAL "The 5x5 firmware image")
@@ -50,6 +58,11 @@ set(CRAWLERLAB_FIRMWARE_LAB_ELF ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware-l
 set(CRAWLERLAB_FIRMWARE_LAB_10X10_ELF
     ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware-lab-10x10/crawlerlab-firmware-lab-10x10.elf
     CACHE INTERNAL "The lab robot's 10x10 firmware image")
+# The HAL's test images (tests/firmware/avr) of each board: append -uart-echo.elf or -q15-multiply.elf.
+set(CRAWLERLAB_HAL_CHECKS_PROTOTYPE ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware/crawlerlab-firmware
+    CACHE INTERNAL "The prototype HAL's test images, without the image's suffix")
+set(CRAWLERLAB_HAL_CHECKS_LAB ${CRAWLERLAB_FIRMWARE_DIR}/crawlerlab-firmware-lab/crawlerlab-firmware-lab
+    CACHE INTERNAL "The lab HAL's test images, without the image's suffix")
 
 # The firmware's logic on the host, over the fake HAL (5x5 like the default robot): the prototype's and the lab
 # board's, which differ in their joints (firmware/app/joints.h).

@@ -61,3 +61,17 @@ add_custom_command(TARGET ${CRAWLERLAB_FIRMWARE_NAME} POST_BUILD
     COMMENT "${CRAWLERLAB_FIRMWARE_NAME} (${CRAWLERLAB_FIRMWARE_ROWS}x${CRAWLERLAB_FIRMWARE_COLS}): hex and size"
     VERBATIM)
 install(FILES ${elf} ${CMAKE_CURRENT_BINARY_DIR}/${CRAWLERLAB_FIRMWARE_NAME}.hex DESTINATION .)
+
+# The HAL's test images (tests/firmware/avr), linked from this board's HAL sources, where the top-level build asks
+# for them (one configuration per board): the UART echo for the ring flood, the Q1.15 multiply check.
+if(CRAWLERLAB_FIRMWARE_HAL_CHECKS)
+  foreach(check uart_echo q15_multiply)
+    string(REPLACE "_" "-" suffix ${check})
+    set(image ${CRAWLERLAB_FIRMWARE_NAME}-${suffix})
+    add_executable(${image} ${root}/tests/firmware/avr/${check}.cpp ${hal_sources} ${root}/firmware/hal/avr/mcu_section.c)
+    set_target_properties(${image} PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON C_STANDARD 11)
+    target_include_directories(${image} PRIVATE ${root})
+    target_compile_definitions(${image} PRIVATE CRAWLER_LAB_BOARD=${lab_board})
+    target_link_libraries(${image} PRIVATE crawlerlab_core)
+  endforeach()
+endif()

@@ -30,3 +30,21 @@ target_compile_definitions(lab_sim_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_10X10_ELF="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
   CRAWLERLAB_FIRMWARE_LAB_ELF="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
   CRAWLERLAB_FIRMWARE_LAB_10X10_ELF="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")
+
+# The HALs' own test images (tests/firmware/avr) in simavr: both boards' UART rings flooded both ways for a
+# simulated minute, and core's assembly Q1.15 multiply against the portable one and an exact reference.
+crawlerlab_add_test(hal_sim_test
+  SOURCES hal_sim_test.cpp
+  LIBS crawlerlab_vcrawler)
+target_compile_definitions(hal_sim_test PRIVATE
+  CRAWLERLAB_HAL_CHECKS_PROTOTYPE="${CRAWLERLAB_HAL_CHECKS_PROTOTYPE}"
+  CRAWLERLAB_HAL_CHECKS_LAB="${CRAWLERLAB_HAL_CHECKS_LAB}")
+
+# Every robot image's rings store (and load) the element before the index the other side reads, in its code.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(AVR_NM avr-nm REQUIRED)
+find_program(AVR_OBJDUMP avr-objdump REQUIRED)
+add_test(NAME firmware.RingsPublishTheElementBeforeTheIndex
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_ring_order.py ${AVR_NM} ${AVR_OBJDUMP}
+                 ${CRAWLERLAB_FIRMWARE_ELF} ${CRAWLERLAB_FIRMWARE_10X10_ELF} ${CRAWLERLAB_FIRMWARE_LAB_ELF}
+                 ${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF})

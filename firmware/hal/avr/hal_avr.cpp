@@ -8,18 +8,17 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
+#include <util/atomic.h>
 
+#include "firmware/hal/byte_ring.h"
 #include "firmware/hal/hal.h"
 
 namespace {
 
-// Ring buffers between the USART ISRs and the main loop. Power-of-two sizes so that the index wrap is a mask;
-// 8-bit indices are read and written atomically by the AVR, so head and tail need no locking.
-const uint8_t kRxSize = 64;  // 33 ms of line time at 19200 baud: longer than a 10x10 sweep
-const uint8_t kTxSize = 32;  // the main loop waits when it is full, the UDRE ISR drains it
-uint8_t rxRing[kRxSize];
-uint8_t txRing[kTxSize];
-volatile uint8_t rxHead, rxTail, txHead, txTail;
+// The USART's rings (hal/byte_ring.h): the receive ISR fills rxRing, the main loop fills txRing and the UDRE
+// ISR drains it.
+ByteRing<64> rxRing;  // 33 ms of line time at 19200 baud: longer than a 10x10 sweep
+ByteRing<32> txRing;  // the main loop waits when it is full
 volatile uint16_t rxOverruns;
 
 volatile uint32_t millisCount;
@@ -36,7 +35,9 @@ const uint8_t kDipMask = (1 << PA0) | (1 << PA1) | (1 << PA2);
 
 // Millisecond tick: Timer2 in CTC mode, 16 MHz / 64 / 250 = 1 kHz. (Timer0 would do on the chip, but simavr 1.6
 // models the ATmega32's Timer0 like the ATmega8's, without CTC or a compare interrupt.)
-ISR(TIMER2_COMP_vect) { millisCount = millisCount + 1; }
+ISR(TIMER2_COMP_vect) {
+    millisCount = millisCount + 1;
+}
 
 // Encoder channel A on INT0 (PD2), rising edge; channel B on PD3 gives the direction at that edge
 // (quadrature: B leads A when the wheel turns forward).
@@ -49,22 +50,15 @@ ISR(INT0_vect) {
 
 ISR(USART_RXC_vect) {
     const uint8_t byte = UDR;  // reading UDR clears RXC (section "USART", "Receive Complete Flag")
-    const uint8_t next = (rxHead + 1) & (kRxSize - 1);
-    if (next == rxTail) {
-        rxOverruns = rxOverruns + 1;  // full: drop the byte, the frame's CRC reports the loss
-        return;
-    }
-    rxRing[rxHead] = byte;
-    rxHead = next;
+    if (!rxRing.push(byte)) rxOverruns = rxOverruns + 1;  // full: the byte is lost, the frame's CRC says so
 }
 
 ISR(USART_UDRE_vect) {
-    if (txHead == txTail) {
+    uint8_t byte;
+    if (txRing.pop(&byte))
+        UDR = byte;
+    else
         UCSRB &= ~(1 << UDRIE);  // nothing left: stop the "data register empty" interrupt
-        return;
-    }
-    UDR = txRing[txTail];
-    txTail = (txTail + 1) & (kTxSize - 1);
 }
 
 extern "C" {
@@ -114,10 +108,10 @@ void hal_init(void) {
 }
 
 uint32_t hal_millis(void) {
-    const uint8_t sreg = SREG;  // a 32-bit read is four instructions: keep the tick ISR out of it
-    cli();
-    const uint32_t now = millisCount;
-    SREG = sreg;
+    uint32_t now;  // four loads, which the tick ISR must not come between
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        now = millisCount;
+    }
     return now;
 }
 
@@ -128,20 +122,19 @@ void hal_servo_set(uint8_t servo, uint16_t pulse_us) {
     // OCR1x are double-buffered in fast PWM (updated at BOTTOM), so a new pulse never cuts one short.
     // The 16-bit write goes through the TEMP register and must not be interrupted (section "Accessing
     // 16-bit Registers"); no ISR here touches Timer1, but be safe.
-    const uint8_t sreg = SREG;
-    cli();
-    if (servo == HAL_SERVO_ARM)
-        OCR1A = counts;
-    else
-        OCR1B = counts;
-    SREG = sreg;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        if (servo == HAL_SERVO_ARM)
+            OCR1A = counts;
+        else
+            OCR1B = counts;
+    }
 }
 
 int32_t hal_encoder_count(void) {
-    const uint8_t sreg = SREG;
-    cli();
-    const int32_t count = encoderCount;
-    SREG = sreg;
+    int32_t count;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        count = encoderCount;
+    }
     return count;
 }
 
@@ -150,26 +143,20 @@ uint8_t hal_dip_switches(void) {
 }
 
 bool hal_uart_read(uint8_t* byte) {
-    if (rxHead == rxTail) return false;
-    *byte = rxRing[rxTail];
-    rxTail = (rxTail + 1) & (kRxSize - 1);
-    return true;
+    return rxRing.pop(byte);
 }
 
 bool hal_uart_write(uint8_t byte) {
-    const uint8_t next = (txHead + 1) & (kTxSize - 1);
-    if (next == txTail) return false;
-    txRing[txHead] = byte;
-    txHead = next;
+    if (!txRing.push(byte)) return false;
     UCSRB |= (1 << UDRIE);  // (re)start the transmitter interrupt
     return true;
 }
 
 uint16_t hal_uart_overruns(void) {
-    const uint8_t sreg = SREG;
-    cli();
-    const uint16_t n = rxOverruns;
-    SREG = sreg;
+    uint16_t n;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        n = rxOverruns;
+    }
     return n;
 }
 
@@ -188,6 +175,8 @@ void hal_mark(bool active) {
         PORTB &= ~(1 << PB0);
 }
 
-void hal_idle(void) { sleep_mode(); }
+void hal_idle(void) {
+    sleep_mode();
+}
 
 }  // extern "C"

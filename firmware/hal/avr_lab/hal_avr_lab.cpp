@@ -11,18 +11,16 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
+#include <util/atomic.h>
 
+#include "firmware/hal/byte_ring.h"
 #include "firmware/hal/hal.h"
 
 namespace {
 
-// Ring buffers between the radio's USART0 ISRs and the main loop, as on the prototype: power-of-two sizes,
-// 8-bit indices that the AVR reads and writes atomically. The 4 KB leave room for a larger receive ring.
-const uint8_t kRxSize = 128;  // 67 ms of line time at 19200 baud
-const uint8_t kTxSize = 64;
-uint8_t rxRing[kRxSize];
-uint8_t txRing[kTxSize];
-volatile uint8_t rxHead, rxTail, txHead, txTail;
+// The radio's USART0 rings (hal/byte_ring.h), as on the prototype; the 4 KB leave room for larger ones.
+ByteRing<128> rxRing;  // 67 ms of line time at 19200 baud
+ByteRing<64> txRing;
 volatile uint16_t rxOverruns;
 
 volatile uint32_t millisCount;
@@ -59,22 +57,15 @@ ISR(PCINT1_vect) {
 
 ISR(USART0_RX_vect) {
     const uint8_t byte = UDR0;  // reading UDR0 clears RXC0 ("Receive Complete Flag and Interrupt")
-    const uint8_t next = (rxHead + 1) & (kRxSize - 1);
-    if (next == rxTail) {
-        rxOverruns = rxOverruns + 1;  // full: drop the byte, the frame's CRC reports the loss
-        return;
-    }
-    rxRing[rxHead] = byte;
-    rxHead = next;
+    if (!rxRing.push(byte)) rxOverruns = rxOverruns + 1;  // full: the byte is lost, the frame's CRC says so
 }
 
 ISR(USART0_UDRE_vect) {
-    if (txHead == txTail) {
+    uint8_t byte;
+    if (txRing.pop(&byte))
+        UDR0 = byte;
+    else
         UCSR0B &= ~(1 << UDRIE0);  // nothing left: stop the "data register empty" interrupt
-        return;
-    }
-    UDR0 = txRing[txTail];
-    txTail = (txTail + 1) & (kTxSize - 1);
 }
 
 // The servo bus's USART1 (servo_bus_avr_lab.cpp).
@@ -120,10 +111,10 @@ void hal_init(void) {
 }
 
 uint32_t hal_millis(void) {
-    const uint8_t sreg = SREG;  // a 32-bit read is four instructions: keep the tick ISR out of it
-    cli();
-    const uint32_t now = millisCount;
-    SREG = sreg;
+    uint32_t now;  // four loads, which the tick ISR must not come between
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        now = millisCount;
+    }
     return now;
 }
 
@@ -131,10 +122,10 @@ uint32_t hal_millis(void) {
 void hal_servo_set(uint8_t, uint16_t) {}
 
 int32_t hal_encoder_count(void) {
-    const uint8_t sreg = SREG;
-    cli();
-    const int32_t count = encoderCount;
-    SREG = sreg;
+    int32_t count;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        count = encoderCount;
+    }
     return count;
 }
 
@@ -143,26 +134,20 @@ uint8_t hal_dip_switches(void) {
 }
 
 bool hal_uart_read(uint8_t* byte) {
-    if (rxHead == rxTail) return false;
-    *byte = rxRing[rxTail];
-    rxTail = (rxTail + 1) & (kRxSize - 1);
-    return true;
+    return rxRing.pop(byte);
 }
 
 bool hal_uart_write(uint8_t byte) {
-    const uint8_t next = (txHead + 1) & (kTxSize - 1);
-    if (next == txTail) return false;
-    txRing[txHead] = byte;
-    txHead = next;
+    if (!txRing.push(byte)) return false;
     UCSR0B |= (1 << UDRIE0);  // (re)start the transmitter interrupt
     return true;
 }
 
 uint16_t hal_uart_overruns(void) {
-    const uint8_t sreg = SREG;
-    cli();
-    const uint16_t n = rxOverruns;
-    SREG = sreg;
+    uint16_t n;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        n = rxOverruns;
+    }
     return n;
 }
 

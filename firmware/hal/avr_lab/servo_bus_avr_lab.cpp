@@ -7,6 +7,7 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
+#include "firmware/hal/byte_ring.h"
 #include "firmware/hal/servo_bus.h"
 
 namespace {
@@ -14,9 +15,7 @@ namespace {
 const uint8_t kDirection = 1 << PD6;
 
 // Answers are at most 23 bytes (a 17-byte read); a packet out at most HAL_BUS_MAX_PACKET.
-const uint8_t kRxSize = 32;
-uint8_t rxRing[kRxSize];
-volatile uint8_t rxHead, rxTail;
+ByteRing<32> rxRing;
 uint8_t txBuffer[HAL_BUS_MAX_PACKET];
 volatile uint8_t txNext, txLength;
 volatile bool sending;
@@ -24,11 +23,7 @@ volatile bool sending;
 }  // namespace
 
 ISR(USART1_RX_vect) {
-    const uint8_t byte = UDR1;
-    const uint8_t next = (rxHead + 1) & (kRxSize - 1);
-    if (next == rxTail) return;  // full: the answer is lost, its exchange times out and is retried
-    rxRing[rxHead] = byte;
-    rxHead = next;
+    rxRing.push(UDR1);  // false when full: the answer is lost, its exchange times out and is retried
 }
 
 ISR(USART1_UDRE_vect) {
@@ -82,14 +77,11 @@ bool hal_bus_sending(void) {
 }
 
 bool hal_bus_read(uint8_t* byte) {
-    if (rxHead == rxTail) return false;
-    *byte = rxRing[rxTail];
-    rxTail = (rxTail + 1) & (kRxSize - 1);
-    return true;
+    return rxRing.pop(byte);
 }
 
 void hal_bus_discard_input(void) {
-    rxTail = rxHead;
+    rxRing.discard();
 }
 
 }  // extern "C"
