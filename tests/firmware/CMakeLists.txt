@@ -32,9 +32,10 @@ target_compile_definitions(lab_sim_test PRIVATE
   CRAWLERLAB_FIRMWARE_LAB_10X10_ELF="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")
 
 # The HALs' own test images (tests/firmware/avr) in simavr: both boards' UART rings flooded both ways for a
-# simulated minute, and core's assembly Q1.15 multiply against the portable one and an exact reference.
+# simulated minute, and core's assembly Q1.15 multiply against the portable one and an exact reference; and the
+# ring itself (firmware/hal/byte_ring.h) on the host.
 crawlerlab_add_test(hal_sim_test
-  SOURCES hal_sim_test.cpp
+  SOURCES hal_sim_test.cpp byte_ring_test.cpp
   LIBS crawlerlab_vcrawler)
 target_compile_definitions(hal_sim_test PRIVATE
   CRAWLERLAB_HAL_CHECKS_PROTOTYPE="${CRAWLERLAB_HAL_CHECKS_PROTOTYPE}"
