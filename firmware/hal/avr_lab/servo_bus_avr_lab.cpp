@@ -16,7 +16,9 @@ const uint8_t kDirection = 1 << PD6;
 
 // Answers are at most 23 bytes (a 17-byte read); a packet out at most HAL_BUS_MAX_PACKET.
 ByteRing<32> rxRing;
-uint8_t txBuffer[HAL_BUS_MAX_PACKET];
+// Volatile like the ring (hal/byte_ring.h) and for the same reason: the packet's bytes must be stored before the
+// volatile stores below that start the UDRE ISR reading them.
+volatile uint8_t txBuffer[HAL_BUS_MAX_PACKET];
 volatile uint8_t txNext, txLength;
 volatile bool sending;
 
@@ -67,7 +69,9 @@ bool hal_bus_send(const uint8_t* data, uint8_t length) {
     txLength = length;
     sending = true;
     PORTD |= kDirection;
-    UCSR1A |= (1 << TXC1);  // writing one clears an old transmit-complete flag
+    // Writing one clears an old transmit-complete flag. A plain write, not |=: FE1, DOR1 and UPE1 must be written
+    // zero ("UCSRnA"), and U2X1 and MPCM1 are zero as hal_bus_init() set them.
+    UCSR1A = (1 << TXC1);
     UCSR1B |= (1 << UDRIE1);
     return true;
 }
