@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 
-// The HAL on the ATmega32 at 16 MHz. The only file that knows register names
-// and ISRs. Section numbers refer to the ATmega32(L) datasheet, Atmel
-// doc2503 (rev. 2503Q-AVR-02/11). Pin map: docs/hardware.md.
-#include <avr/eeprom.h>
+// The HAL on the ATmega32 at 16 MHz. With hal_avr_shared.cpp (EEPROM, the
+// measurement pin, sleep: the same on the lab board) the only code that knows
+// register names and ISRs. Section numbers refer to the ATmega32(L) datasheet,
+// Atmel doc2503 (rev. 2503Q-AVR-02/11). Pin map: docs/hardware.md.
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
@@ -158,25 +158,6 @@ uint16_t hal_uart_overruns(void) {
         n = rxOverruns;
     }
     return n;
-}
-
-void hal_eeprom_read(uint16_t address, void* data, uint16_t length) {
-    eeprom_read_block(data, reinterpret_cast<const void*>(address), length);
-}
-
-void hal_eeprom_write(uint16_t address, const void* data, uint16_t length) {
-    eeprom_update_block(data, reinterpret_cast<void*>(address), length);
-}
-
-void hal_mark(bool active) {
-    if (active)
-        PORTB |= (1 << PB0);
-    else
-        PORTB &= ~(1 << PB0);
-}
-
-void hal_idle(void) {
-    sleep_mode();
 }
 
 }  // extern "C"

@@ -2,12 +2,11 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 
 // The HAL on the laboratory crawler's board: an ATmega644P at 16 MHz (pin-compatible with the ATmega32, two
-// USARTs, 4 KB SRAM, 2 KB EEPROM). With servo_bus_avr_lab.cpp the only code of that image that knows register
-// names and ISRs. Sections and tables are those of the ATmega164P/324P/644P datasheet, Atmel 8011O-AVR-07/10.
+// USARTs, 4 KB SRAM, 2 KB EEPROM). With servo_bus_avr_lab.cpp and the prototype's hal/avr/hal_avr_shared.cpp
+// (EEPROM, the measurement pin, sleep) the only code of that image that knows register names and ISRs. Sections and tables are those of the ATmega164P/324P/644P datasheet, Atmel 8011O-AVR-07/10.
 // Pin map: docs/hardware.md, "The laboratory crawler". What differs from the prototype's HAL (hal/avr/):
 // USART1 on PD2/PD3 is the servo bus, so the encoder moves to PB2/PB1 and a pin-change interrupt; the registers
 // have the 644P's names (UDR0, TCCR2A, OCR2A, TIMSK2, ...).
-#include <avr/eeprom.h>
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
@@ -149,25 +148,6 @@ uint16_t hal_uart_overruns(void) {
         n = rxOverruns;
     }
     return n;
-}
-
-void hal_eeprom_read(uint16_t address, void* data, uint16_t length) {
-    eeprom_read_block(data, reinterpret_cast<const void*>(address), length);
-}
-
-void hal_eeprom_write(uint16_t address, const void* data, uint16_t length) {
-    eeprom_update_block(data, reinterpret_cast<void*>(address), length);
-}
-
-void hal_mark(bool active) {
-    if (active)
-        PORTB |= (1 << PB0);
-    else
-        PORTB &= ~(1 << PB0);
-}
-
-void hal_idle(void) {
-    sleep_mode();
 }
 
 }  // extern "C"
