@@ -9,6 +9,7 @@ option(CRAWLERLAB_AVR_CHECK "Compile core/ for the ATmega32 with avr-g++ (needs 
 option(CRAWLERLAB_BUILD_FIRMWARE "Build the ATmega32 firmware and the virtual crawler (needs gcc-avr, libsimavr-dev)" ON)
 option(CRAWLERLAB_FUZZ "Build only the libFuzzer targets in fuzz/ (with clang++-14; scripts/fuzz.sh, docs/testing.md)" OFF)
 option(CRAWLERLAB_SANITIZE "Build every host target with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+option(CRAWLERLAB_BUILD_GUI "Build the crawlerlab workbench (Qt Widgets, Charts, Svg); OFF: core, SDK, plugins, CLI, firmware and the virtual crawler only" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,12 +24,19 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 # Where `cmake --install` puts things (GNUInstallDirs: lib/ or Debian's lib/<multiarch>/ under /usr), and the
-# same places relative to the executables, for their RPATH and for the plugin registry.
+# same places relative to the executables, for their RPATH, for the plugin registry and for the firmware images
+# the virtual crawler runs and crawlerlab-cli flashes.
 include(GNUInstallDirs)
+# The documentation goes where Debian keeps a package's: share/doc/PACKAGE, lowercase (GNUInstallDirs' DOCDIR
+# would be share/doc/CrawlerLab, after the project's name).
+set(CRAWLERLAB_INSTALL_DOCDIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/crawlerlab)
 set(CRAWLERLAB_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/crawlerlab/plugins)
+# The robot's images are AVR code, the same on every host: lib/, not the multiarch libdir.
+set(CRAWLERLAB_INSTALL_FIRMWAREDIR lib/crawlerlab/firmware)
 file(RELATIVE_PATH CRAWLERLAB_BINDIR_TO_LIBDIR /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 file(RELATIVE_PATH CRAWLERLAB_BINDIR_TO_PLUGINDIR /${CMAKE_INSTALL_BINDIR} /${CRAWLERLAB_INSTALL_PLUGINDIR})
 file(RELATIVE_PATH CRAWLERLAB_PLUGINDIR_TO_LIBDIR /${CRAWLERLAB_INSTALL_PLUGINDIR} /${CMAKE_INSTALL_LIBDIR})
+file(RELATIVE_PATH CRAWLERLAB_BINDIR_TO_FIRMWAREDIR /${CMAKE_INSTALL_BINDIR} /${CRAWLERLAB_INSTALL_FIRMWAREDIR})
 # Every target below links the warning flags (cmake/Warnings.cmake); only in the build tree, never exported.
 include(${PROJECT_SOURCE_DIR}/cmake/Warnings.cmake)
 link_libraries($<BUILD_INTERFACE:crawlerlab_warnings>)
@@ -38,10 +46,13 @@ if(CRAWLERLAB_FUZZ)
   add_subdirectory(fuzz)
   return()
 endif()
-# Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Charts Svg)
+# Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget), for the GUI and crawlerlab-cli render.
+# Without the GUI it is optional: crawlerlab-cli then has no render.
+if(CRAWLERLAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Svg)
+else()
+  find_package(Qt6 6.4 COMPONENTS Gui)
+endif()
 # Qt SerialPort: the robot link (robotlink/: crawlerlab-cli robot, the robot panel, the serial-crawler plugin).
 find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
 set(CMAKE_AUTOMOC ON)
@@ -86,3 +97,5 @@ endif()
 if(CRAWLERLAB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The desktop entry, icons, MIME types, AppStream metadata, man pages, documentation and the Debian package.
+add_subdirectory(packaging)

@@ -24,6 +24,8 @@ function(crawlerlab_add_firmware name rows cols)
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${dir}/${name}.elf ${dir}/${name}.hex
     USES_TERMINAL_BUILD ON)
+  # Every image is installed: the virtual crawler runs the .elf, crawlerlab-cli robot flash writes the .hex.
+  install(FILES ${dir}/${name}.elf ${dir}/${name}.hex DESTINATION ${CRAWLERLAB_INSTALL_FIRMWAREDIR})
 endfunction()
 
 crawlerlab_add_firmware(crawlerlab-firmware 5 5)

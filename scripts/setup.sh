@@ -41,6 +41,9 @@ if command -v ccache >/dev/null; then
 fi
 # Warnings are errors (cmake/Warnings.cmake): this is the build the tests run on, with the one compiler that
 # Debian 12 ships, so a new warning fails the test command. CRAWLERLAB_WERROR=OFF turns it off.
+# The prefix is Debian's, so that the libdir is the multiarch one and the build can be packaged
+# (packaging/debian_package.cmake); the tests install into folders of their own, never into /usr.
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${launcher[@]}" \
+      -DCMAKE_INSTALL_PREFIX=/usr \
       -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" ${CMAKE_ARGS:-}
 cmake --build "$build_dir" -j "$(nproc)"

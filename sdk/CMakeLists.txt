@@ -82,6 +82,6 @@ install(TARGETS crawlerlab_sdk EXPORT CrawlerLabTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crawlerlab)
 # The static libraries beside it, which the in-tree targets link and the installed SDK does not carry.
 add_subdirectory(gridworld)
-if(NOT CRAWLERLAB_FUZZ)  # the fuzz build has Qt Core only
+if(TARGET Qt6::Gui)  # the fuzz build has Qt Core only, a build without the GUI perhaps no Qt Gui
   add_subdirectory(painting)
 endif()

@@ -315,13 +315,13 @@ monitor [--seconds N]</translation>
 WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,
 aima-4x3, frozenlake-4x4, frozenlake-8x8).
 --language de|en, anywhere on the line, chooses the language (default: the system&apos;s).
-crawlerlab-cli COMMAND --help shows one command&apos;s usage.
+crawlerlab-cli COMMAND --help shows one command&apos;s usage; crawlerlab-cli --version the version.
 </source>
         <translation>crawler:carpet, table, snow und cs188 sind der kinematische Crawler; crawler:flat und rough seine Belohnungstabelle.
 WELT ist eine *.world.json-Datei oder preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,
 aima-4x3, frozenlake-4x4, frozenlake-8x8).
 --language de|en, an beliebiger Stelle der Zeile, wählt die Sprache (Vorgabe: die des Systems).
-crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
+crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --version die Version.
 </translation>
     </message>
     <message>

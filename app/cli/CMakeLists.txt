@@ -14,6 +14,7 @@ add_executable(crawlerlab-cli
 target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk crawlerlab_painting)
+target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
 # learn runs on the plugins, so building the CLI builds them.
 add_dependencies(crawlerlab-cli crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)
 add_dependencies(crawlerlab-cli crawlerlab_crawler crawlerlab_crawler_table)

@@ -51,7 +51,7 @@ const char* const kUsageFooter = QT_TRANSLATE_NOOP(
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n"
     "--language de|en, anywhere on the line, chooses the language (default: the system's).\n"
-    "crawlerlab-cli COMMAND --help shows one command's usage.\n");
+    "crawlerlab-cli COMMAND --help shows one command's usage; crawlerlab-cli --version the version.\n");
 
 // The translation of a text marked with QT_TRANSLATE_NOOP("CrawlerLabCli", ...) above.
 QString translated(const char* text) {

@@ -84,6 +84,10 @@ int main(int argc, char** argv) {
         out(usageText());
         return args.isEmpty() ? 2 : 0;
     }
+    if (args[0] == "--version") {
+        out(QStringLiteral("crawlerlab-cli " CRAWLERLAB_VERSION "\n"));
+        return 0;
+    }
     const QString name = args.takeFirst();
     if (!command) {
         err(unknownCommandMessage(name));

@@ -12,4 +12,7 @@ add_dependencies(crawlerlab_vcrawler crawlerlab-firmware crawlerlab-firmware-10x
 
 add_executable(crawlerlab-vcrawler main.cpp)
 target_link_libraries(crawlerlab-vcrawler PRIVATE crawlerlab_vcrawler util)
-target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}")
+# The default image: the installed one, found from the program's own folder, else the build's.
+target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}"
+    CRAWLERLAB_BINDIR_TO_FIRMWAREDIR="${CRAWLERLAB_BINDIR_TO_FIRMWAREDIR}" CRAWLERLAB_VERSION="${PROJECT_VERSION}")
+install(TARGETS crawlerlab-vcrawler RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

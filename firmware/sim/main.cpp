@@ -3,14 +3,16 @@
 
 // crawlerlab-vcrawler: the virtual crawler on a pseudo-terminal, so that
 // CrawlerLab (or any serial program) connects to it exactly as to the robot.
-//   crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--speed realtime|max|FACTOR]
-//                       [--drop P] [--corrupt P] [--seed N] [--seconds N] [--grid RxC] [--report]
+// CrawlerLab (or any serial program) connects to it exactly as to the robot. `--help` tells the options; the
+// manual page is made from it.
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -26,16 +28,71 @@ using crawlerlab::firmware::VirtualCrawlerOptions;
 namespace {
 
 volatile std::sig_atomic_t stopRequested = 0;
-void onSignal(int) { stopRequested = 1; }
+void onSignal(int) {
+    stopRequested = 1;
+}
 
-int usage(const char* message) {
-    std::fprintf(stderr,
-                 "crawlerlab-vcrawler: %s\n"
-                 "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
-                 "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
-                 "       [--grid RxC] [--report]\n",
-                 message);
+const char* const kUsage =
+    "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
+    "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
+    "       [--grid RxC] [--report]\n";
+
+const char* const kHelp =
+    "The Crawler robot's firmware running in a simulated ATmega32 (simavr), with the kinematic crawler as its\n"
+    "body, behind a pseudo-terminal that crawlerlab-cli robot, the workbench or any serial program opens like\n"
+    "the robot's radio link.\n"
+    "\n"
+    "Options:\n"
+    "  --elf FILE        the firmware image to run (default: the installed 5x5 image, else the build's)\n"
+    "  --pty PATH        a symlink at PATH to the pseudo-terminal (default: only printed on stderr)\n"
+    "  --invert          the servos turn the other way round\n"
+    "  --autostart       the robot starts learning at power-on\n"
+    "  --reset-learning  the robot forgets what its EEPROM holds\n"
+    "  --speed S         realtime (default), max, or a factor of real time greater than 0\n"
+    "  --drop P          probability in [0, 1] that the radio loses a byte, each direction\n"
+    "  --corrupt P       probability in [0, 1] that a byte arrives with bits flipped\n"
+    "  --seed N          the seed of the radio's noise (0 to 4294967295, default 1)\n"
+    "  --seconds N       stop after N simulated seconds (default: run until SIGINT or SIGTERM)\n"
+    "  --grid RxC        the firmware's grid, 2x2 to 10x10 (default 5x5)\n"
+    "  --report          print the simulated time, the encoder and the sweeps' timing at the end\n"
+    "  --help            print this help and exit\n"
+    "  --version         print the version and exit\n"
+    "\n"
+    "Exit status: 0 when stopped, 1 when the firmware stopped or crashed or the terminal could not be opened,\n"
+    "2 for a bad command line.\n";
+
+int usage(const std::string& message) {
+    std::fprintf(stderr, "crawlerlab-vcrawler: %s\n%s", message.c_str(), kUsage);
     return 2;
+}
+
+/** `text` as a number in [low, high], the whole of it; false for anything else (empty, trailing text, NaN). */
+bool parseNumber(const char* text, double low, double high, double& value) {
+    char* end = nullptr;
+    errno = 0;
+    const double parsed = std::strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE || !(parsed >= low && parsed <= high)) return false;
+    value = parsed;
+    return true;
+}
+
+/**
+ * The firmware image the robot runs by default: the installed one beside the program (bin/ ->
+ * CRAWLERLAB_BINDIR_TO_FIRMWAREDIR), so that a package or an install needs no --elf; else the one of the build
+ * this program comes from.
+ */
+std::string defaultFirmware() {
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n > 0) {
+        self[n] = '\0';
+        std::string dir(self);
+        dir.erase(dir.find_last_of('/'));
+        const std::string installed = dir + "/" CRAWLERLAB_BINDIR_TO_FIRMWAREDIR "/crawlerlab-firmware.elf";
+        char resolved[4096];
+        if (access(installed.c_str(), R_OK) == 0 && realpath(installed.c_str(), resolved)) return resolved;
+    }
+    return CRAWLERLAB_DEFAULT_FIRMWARE;
 }
 
 /** A raw pseudo-terminal pair; the slave's name gets a symlink at `link`. -1 on failure. */
@@ -55,8 +112,7 @@ int openBridge(const std::string& link, int& slave) {
             return -1;
         }
     }
-    std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ",
-                 link.c_str());
+    std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ", link.c_str());
     return master;
 }
 
@@ -64,40 +120,79 @@ int openBridge(const std::string& link, int& slave) {
 
 int main(int argc, char** argv) {
     VirtualCrawlerOptions options;
-    options.elf = CRAWLERLAB_DEFAULT_FIRMWARE;
+    options.elf = defaultFirmware();
     std::string link;
     double speed = 1;  // 0 = as fast as possible
     double seconds = 0;
     bool report = false;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
-        auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-        const char* v = nullptr;
-        if (arg == "--invert") options.invert = true;
-        else if (arg == "--autostart") options.autostart = true;
-        else if (arg == "--reset-learning") options.resetLearning = true;
-        else if (arg == "--report") report = true;
-        else if (arg == "--elf" && (v = value())) options.elf = v;
-        else if (arg == "--pty" && (v = value())) link = v;
-        else if (arg == "--drop" && (v = value())) options.dropRate = std::atof(v);
-        else if (arg == "--corrupt" && (v = value())) options.corruptRate = std::atof(v);
-        else if (arg == "--seed" && (v = value())) options.noiseSeed = static_cast<uint32_t>(std::atol(v));
-        else if (arg == "--seconds" && (v = value())) seconds = std::atof(v);
-        else if (arg == "--grid" && (v = value())) {
-            if (std::sscanf(v, "%dx%d", &options.rows, &options.cols) != 2) return usage("--grid wants RxC");
-        } else if (arg == "--speed" && (v = value())) {
-            speed = std::strcmp(v, "max") == 0 ? 0 : std::strcmp(v, "realtime") == 0 ? 1 : std::atof(v);
-            if (speed < 0) return usage("--speed wants realtime, max or a positive factor");
-        } else {
-            return usage(("unknown or incomplete argument " + arg).c_str());
+        if (arg == "--help" || arg == "-h") {
+            std::printf("%s\n%s", kUsage, kHelp);
+            return 0;
+        }
+        if (arg == "--version") {
+            std::printf("crawlerlab-vcrawler " CRAWLERLAB_VERSION "\n");
+            return 0;
+        }
+        if (arg == "--invert")
+            options.invert = true;
+        else if (arg == "--autostart")
+            options.autostart = true;
+        else if (arg == "--reset-learning")
+            options.resetLearning = true;
+        else if (arg == "--report")
+            report = true;
+        else if (arg.rfind("--", 0) != 0 || i + 1 >= argc)
+            return usage("unknown or incomplete argument " + arg);
+        else {
+            const char* v = argv[++i];
+            double number = 0;
+            const std::string bad = arg + " " + v + ": ";
+            if (arg == "--elf")
+                options.elf = v;
+            else if (arg == "--pty")
+                link = v;
+            else if (arg == "--drop" || arg == "--corrupt") {
+                if (!parseNumber(v, 0, 1, number)) return usage(bad + "wants a probability from 0 to 1");
+                (arg == "--drop" ? options.dropRate : options.corruptRate) = number;
+            } else if (arg == "--seed") {
+                if (!parseNumber(v, 0, 4294967295.0, number) || number != std::floor(number))
+                    return usage(bad + "wants a whole number from 0 to 4294967295");
+                options.noiseSeed = static_cast<uint32_t>(number);
+            } else if (arg == "--seconds") {
+                if (!parseNumber(v, 0, 1e9, number)) return usage(bad + "wants seconds from 0 to 1e9");
+                seconds = number;
+            } else if (arg == "--grid") {
+                char tail = 0;
+                if (std::sscanf(v, "%dx%d%c", &options.rows, &options.cols, &tail) != 2 || options.rows < 2 ||
+                    options.rows > 10 || options.cols < 2 || options.cols > 10)
+                    return usage(bad + "wants RxC, each from 2 to 10");
+            } else if (arg == "--speed") {
+                if (std::strcmp(v, "max") == 0)
+                    speed = 0;
+                else if (std::strcmp(v, "realtime") == 0)
+                    speed = 1;
+                else if (!parseNumber(v, 1e-6, 1e6, speed))
+                    return usage(bad + "wants realtime, max or a factor from 1e-6 to 1e6");
+            } else {
+                return usage("unknown argument " + arg);
+            }
         }
     }
     VirtualCrawler crawler;
     std::string error;
-    if (!crawler.start(options, error)) return usage(error.c_str());
+    if (!crawler.start(options, error)) {
+        std::fprintf(stderr, "crawlerlab-vcrawler: %s\n", error.c_str());
+        return 1;
+    }
+    std::fprintf(stderr, "crawlerlab-vcrawler: firmware %s\n", options.elf.c_str());
     int slave = -1;
     const int master = openBridge(link, slave);
-    if (master < 0) return usage("cannot open a pseudo-terminal");
+    if (master < 0) {
+        std::fprintf(stderr, "crawlerlab-vcrawler: cannot open a pseudo-terminal\n");
+        return 1;
+    }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
 
@@ -128,10 +223,11 @@ int main(int argc, char** argv) {
     }
     if (report) {
         const auto& m = crawler.marks();
-        std::printf("simulated %.3f s; encoder %lld ticks; body x %.1f; sweeps %llu, cycles min %llu mean %.0f max %llu\n",
-                    crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
-                    static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
-                    m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
+        std::printf(
+            "simulated %.3f s; encoder %lld ticks; body x %.1f; sweeps %llu, cycles min %llu mean %.0f max %llu\n",
+            crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
+            static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
+            m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
     }
     if (!link.empty()) unlink(link.c_str());
     close(master);

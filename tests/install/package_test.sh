@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: CrawlerLab developers
+#
+# The Debian package as a user gets it (docs/packaging.md): CPack builds it from this build, `dpkg -x` unpacks it
+# into a scratch root, and every program runs from there, with nothing of the build tree on its paths:
+#  1. the package's control fields: the runtime packages it depends on, and the files it must hold;
+#  2. crawlerlab-cli --version, and `solve preset:sutton-3.5` gives Sutton and Barto's v* (Figure 3.5: 24.4 in
+#     A, 22.0 beside it) with the plugins loaded from the root;
+#  3. the workbench offscreen: --version, and --screenshot writes PNG pictures;
+#  4. crawlerlab-vcrawler runs the installed firmware and answers Hello over its pseudo-terminal with the
+#     version that firmware/app/config.h names;
+#  5. the student template builds against the installed SDK and the installed CLI loads it;
+#  6. appstreamcli validate, desktop-file-validate and lintian (no error) on what was packaged.
+# usage: package_test.sh BUILD_DIR SOURCE_DIR WORK_DIR VERSION LIBDIR GENERATOR CXX_COMPILER QT_DIR
+set -euo pipefail
+build=$1 source=$2 work=$3 version=$4 libdir=$5 generator=$6 cxx=$7 qt_dir=$8
+
+fail() { echo "package test: FAIL: $*" >&2; exit 1; }
+step() { echo "== $* ($(date +%T))"; }
+vcrawler_pid=""
+cleanup() { if [ -n "$vcrawler_pid" ]; then kill "$vcrawler_pid" 2>/dev/null || true; fi; }
+trap cleanup EXIT
+
+rm -rf "$work"
+mkdir -p "$work/data" "$work/shots" "$work/runtime"
+chmod 700 "$work/runtime"
+root=$work/root
+# Nothing from the user or the build: the plugin search path and the user's own plugin folder are the root's.
+unset CRAWLERLAB_PLUGIN_PATH LD_LIBRARY_PATH
+export XDG_DATA_HOME=$work/data XDG_CONFIG_HOME=$work/data XDG_RUNTIME_DIR=$work/runtime LANGUAGE=en LC_ALL=C.UTF-8
+
+step "cpack"
+cpack --config "$build/CPackConfig.cmake" -B "$work/package" >"$work/cpack.log" 2>&1 ||
+  { cat "$work/cpack.log"; fail "cpack"; }
+deb=$(ls "$work"/package/crawlerlab_"$version"-*_*.deb)
+[ -f "$deb" ] || fail "no crawlerlab_${version}-*.deb in $work/package"
+
+step "1. control fields and contents of $(basename "$deb")"
+depends=$(dpkg-deb -f "$deb" Depends)
+echo "Depends: $depends"
+for needed in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6svg6 libqt6serialport6 libsimavr2 libc6; do
+  [[ ", $depends," == *", $needed "* ]] || fail "Depends lacks $needed: $depends"
+done
+dpkg -x "$deb" "$root"
+for file in usr/bin/crawlerlab usr/bin/crawlerlab-cli usr/bin/crawlerlab-vcrawler \
+            usr/lib/crawlerlab/firmware/crawlerlab-firmware.hex usr/lib/crawlerlab/firmware/crawlerlab-firmware.elf \
+            usr/lib/crawlerlab/firmware/crawlerlab-firmware-10x10.hex \
+            "usr/$libdir/cmake/CrawlerLab/CrawlerLabConfig.cmake" usr/include/crawlerlab/sdk/plugin/agent.h \
+            usr/share/crawlerlab/templates/agent-plugin/CMakeLists.txt \
+            usr/share/man/man1/crawlerlab.1.gz usr/share/man/man1/crawlerlab-cli.1.gz \
+            usr/share/man/man1/crawlerlab-vcrawler.1.gz usr/share/applications/org.crawlerlab.CrawlerLab.desktop \
+            usr/share/icons/hicolor/scalable/apps/org.crawlerlab.CrawlerLab.svg \
+            usr/share/icons/hicolor/48x48/apps/org.crawlerlab.CrawlerLab.png usr/share/mime/packages/crawlerlab.xml \
+            usr/share/doc/crawlerlab/copyright usr/share/doc/crawlerlab/changelog.Debian.gz; do
+  [ -s "$root/$file" ] || fail "the package has no $file"
+done
+cli=$root/usr/bin/crawlerlab-cli
+# The programs find the SDK library of the root through their RUNPATH, not one of the build.
+sdk=$(realpath -m "$(ldd "$cli" | awk '/libcrawlerlab-sdk/ {print $3}')")
+[[ "$sdk" == "$root/usr/$libdir/"* ]] || fail "crawlerlab-cli loads the SDK from '$sdk', not from the root"
+
+step "2. crawlerlab-cli"
+[ "$("$cli" --version)" = "crawlerlab-cli $version" ] || fail "crawlerlab-cli --version: $("$cli" --version)"
+"$cli" plugins --json >"$work/plugins.json"
+python3 - "$work/plugins.json" "$root/usr/$libdir/crawlerlab/plugins/" <<'EOF'
+import json, sys
+plugins = json.load(open(sys.argv[1]))["plugins"]
+loaded = {p["id"]: p["file"] for p in plugins if p["status"] == "loaded"}
+for wanted in ("gridworld", "valueiteration", "qlearning", "crawler"):
+    if not loaded.get(wanted, "").startswith(sys.argv[2]):
+        sys.exit(f"{wanted} is not loaded from {sys.argv[2]}: {plugins}")
+EOF
+"$cli" solve preset:sutton-3.5 --gamma 0.9 --json >"$work/solve.json"
+python3 - "$work/solve.json" <<'EOF'
+import json, sys
+values = json.load(open(sys.argv[1]))["values"]
+# Sutton and Barto (2018), Figure 3.5: v* of the gridworld with A and B, top row 22.0 24.4 22.0 19.4 17.5.
+for col, expected in enumerate((22.0, 24.4, 22.0, 19.4, 17.5)):
+    if abs(values[0][col] - expected) > 0.05:
+        sys.exit(f"v*(0,{col}) = {values[0][col]}, the book has {expected}")
+EOF
+
+step "3. the workbench offscreen"
+gui=$root/usr/bin/crawlerlab
+[ "$(QT_QPA_PLATFORM=offscreen "$gui" --version)" = "CrawlerLab $version" ] || fail "crawlerlab --version"
+QT_QPA_PLATFORM=offscreen "$gui" --screenshot "$work/shots" >"$work/shots.txt" 2>"$work/shots.log" ||
+  fail "crawlerlab --screenshot: $(cat "$work/shots.txt" "$work/shots.log")"
+window=$work/shots/main-window.png
+[ -s "$window" ] || fail "no $window among: $(cat "$work/shots.txt")"
+[ "$(head -c 8 "$window" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$window is no PNG"
+
+step "4. the virtual robot with the installed firmware"
+link=$work/robot
+"$root/usr/bin/crawlerlab-vcrawler" --pty "$link" 2>"$work/vcrawler.log" &
+vcrawler_pid=$!
+for _ in $(seq 100); do [ -e "$link" ] && break; sleep 0.05; done
+[ -e "$link" ] || fail "crawlerlab-vcrawler made no $link: $(cat "$work/vcrawler.log")"
+grep -q "firmware $root/usr/lib/crawlerlab/firmware/crawlerlab-firmware.elf" "$work/vcrawler.log" ||
+  fail "crawlerlab-vcrawler does not run the installed firmware: $(cat "$work/vcrawler.log")"
+"$cli" robot --port "$link" --json hello >"$work/hello.json" 2>"$work/hello.log" ||
+  fail "robot hello: $(cat "$work/hello.log")"
+firmware=$(sed -n 's/.*kFirmwareMajor = \([0-9]*\), kFirmwareMinor = \([0-9]*\), kFirmwarePatch = \([0-9]*\);.*/\1.\2.\3/p' \
+           "$source/firmware/app/config.h")
+python3 - "$work/hello.json" "$firmware" <<'EOF'
+import json, sys
+hello = json.loads(open(sys.argv[1]).read())
+if hello["firmware"] != sys.argv[2] or (hello["rows"], hello["cols"]) != (5, 5):
+    sys.exit(f"Hello says {hello}, expected firmware {sys.argv[2]} on a 5x5 grid")
+EOF
+kill "$vcrawler_pid"
+wait "$vcrawler_pid" || fail "crawlerlab-vcrawler did not stop cleanly on SIGTERM: $(cat "$work/vcrawler.log")"
+vcrawler_pid=""
+
+step "5. the student template against the installed SDK"
+template=$work/template
+cmake -S "$root/usr/share/crawlerlab/templates/agent-plugin" -B "$template" -G "$generator" \
+      -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DQt6_DIR="$qt_dir" -DCMAKE_PREFIX_PATH="$root/usr" \
+      -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/template.log" 2>&1 || { cat "$work/template.log"; fail "configure"; }
+grep -qx "CrawlerLab_DIR:PATH=$root/usr/$libdir/cmake/CrawlerLab" "$template/CMakeCache.txt" ||
+  fail "the template found CrawlerLab elsewhere: $(grep CrawlerLab_DIR "$template/CMakeCache.txt")"
+cmake --build "$template" >>"$work/template.log" 2>&1 || { cat "$work/template.log"; fail "build the template"; }
+CRAWLERLAB_PLUGIN_PATH=$template "$cli" plugins --json >"$work/template-plugins.json"
+python3 - "$work/template-plugins.json" "$template/" <<'EOF'
+import json, sys
+plugins = json.load(open(sys.argv[1]))["plugins"]
+if not any(p["id"] == "expected-sarsa" and p["status"] == "loaded" and p["file"].startswith(sys.argv[2])
+           for p in plugins):
+    sys.exit(f"the template's expected-sarsa is not loaded from {sys.argv[2]}: {plugins}")
+EOF
+
+step "6. appstreamcli, desktop-file-validate, lintian"
+appstreamcli validate --no-net "$root/usr/share/metainfo/org.crawlerlab.CrawlerLab.metainfo.xml"
+desktop-file-validate "$root/usr/share/applications/org.crawlerlab.CrawlerLab.desktop"
+# --fail-on error: warnings are reported, errors fail (packaging/debian/lintian-overrides says why each is not one).
+status=0
+lintian --fail-on error --no-cfg "$deb" >"$work/lintian.log" 2>&1 || status=$?
+grep -v "running with root privileges" "$work/lintian.log" || true
+[ "$status" -eq 0 ] || fail "lintian reports errors ($status)"
+echo "package test: passed"
