@@ -6,13 +6,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Each is used; README.md ("What the build needs") says what for.
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-l10n-tools
   qt6-tools-dev qt6-translations-l10n
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
-  socat xvfb xauth python3
+  python3
+  help2man                                  # the manual pages, from each program's --help
+  dpkg-dev file lintian appstream desktop-file-utils  # the Debian package and its checks
   clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
 

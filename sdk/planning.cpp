@@ -3,6 +3,7 @@
 #include "sdk/planning.h"
 
 #include <QJsonArray>
+#include <charconv>
 
 namespace crawlerlab {
 
@@ -49,8 +50,18 @@ CycleReport cycleOf(const World& world, const ActionMask* policy, StateId from) 
 }
 
 namespace {
-// JSON has no NaN or infinity; a diverged value is reported as null rather than an invalid document.
-QJsonValue number(Value v) { return isFiniteValue(v) ? QJsonValue(static_cast<double>(v)) : QJsonValue(); }
+// JSON has no NaN or infinity; a diverged value is reported as null rather than an invalid document. A value is
+// a float: it goes out as the shortest decimal that reads back to that float (0.4, not the 0.4000000059604645 of
+// its exact double), and reading that decimal back as a float gives the same bits.
+QJsonValue number(Value v) {
+    if (!isFiniteValue(v)) return QJsonValue();
+    char text[32];
+    // to_chars and from_chars, unlike printf and strtod, ignore the locale (a German one writes "0,4").
+    const std::to_chars_result written = std::to_chars(text, text + sizeof text, v);
+    double shortest = v;
+    std::from_chars(text, written.ptr, shortest);
+    return QJsonValue(shortest);
+}
 }  // namespace
 
 QJsonObject policyJson(const World& world, const Value* values, const ActionMask* policy, const CycleReport& cycle) {

@@ -17,6 +17,14 @@ struct UsageError : std::runtime_error {
     explicit UsageError(const QString& message) : std::runtime_error(message.toStdString()) {}
 };
 
+/**
+ * Thrown when a well-formed command cannot complete: an output that cannot be written, a run that a plugin or
+ * the stepper stopped. main() prints the message and exits 1 (docs/cli.md, "Exit codes").
+ */
+struct RunFailure : std::runtime_error {
+    explicit RunFailure(const QString& message) : std::runtime_error(message.toStdString()) {}
+};
+
 class Arguments {
 public:
     /** `valued` options take a value, `flags` do not. */

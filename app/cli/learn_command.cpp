@@ -61,6 +61,9 @@ int learnCommand(const QStringList& args) {
     QString error;
     if (!runner.setup(std::move(setup.environment), std::move(setup.agent), options, &error)) throw UsageError(error);
 
+    // `--csv -`: the CSV is the whole of standard output; everything else the command prints goes to standard error.
+    const bool csvToStdout = a.text("csv") == QLatin1String("-");
+    void (*const print)(const QString&) = csvToStdout ? err : out;
     // Ten chunks, a progress line after each.
     for (int chunk = 1; chunk <= 10; ++chunk) {
         if (episodes > 0) {
@@ -73,16 +76,18 @@ int learnCommand(const QStringList& args) {
         runner.waitForIdle();
         const RunSnapshot s = runner.snapshot();
         if (!s.failure.isEmpty())
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1").arg(s.failure));
-        if (!quiet) out(progressLine(s, world));
+            throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1").arg(s.failure));
+        if (!quiet) print(progressLine(s, world));
     }
     const RunSnapshot s = runner.snapshot();
     const MetricLog log = runner.metrics();
     if (a.has("csv")) {
         StepLogCsv csv(LogRows::Steps);
         csv.add(log, world.cols);
-        if (!csv.save(a.text("csv"), &error))
-            throw UsageError(QStringLiteral("--csv ") + error);  // "--csv PATH: reason"
+        if (csvToStdout)
+            out(QString::fromUtf8(csv.text()));
+        else if (!csv.save(a.text("csv"), &error))
+            throw RunFailure(QStringLiteral("--csv ") + error);  // "--csv PATH: reason"
     }
 
     const CycleReport cycle = cycleOf(world, s.agent.policy.data(), world.start);
@@ -91,14 +96,14 @@ int learnCommand(const QStringList& args) {
         o["steps"] = s.steps;
         o["episodes"] = s.episodes;
         o["total_reward"] = s.cumulative;
-        out(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + "\n");
+        print(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + "\n");
     } else {
-        if (!a.has("quiet")) out(valueTableText(world, s.agent.values.data(), s.agent.policy.data()));
-        out(QString("after %1 steps (%2 episodes), total reward %3\nlearned cycle: %4\n")
-                .arg(s.steps)
-                .arg(s.episodes)
-                .arg(s.cumulative, 0, 'f', 3)
-                .arg(cycleText(world, cycle)));
+        if (!a.has("quiet")) print(valueTableText(world, s.agent.values.data(), s.agent.policy.data()));
+        print(QString("after %1 steps (%2 episodes), total reward %3\nlearned cycle: %4\n")
+                  .arg(s.steps)
+                  .arg(s.episodes)
+                  .arg(s.cumulative, 0, 'f', 3)
+                  .arg(cycleText(world, cycle)));
     }
     return 0;
 }

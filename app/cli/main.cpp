@@ -102,5 +102,8 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
         return 2;
+    } catch (const RunFailure& e) {
+        err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
+        return 1;
     }
 }

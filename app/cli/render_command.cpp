@@ -54,10 +54,11 @@ QImage paintedScene(const CrawlerScene& scene, const QSize& size, const QString&
 void savePng(const QImage& image, const QString& path) {
     QBuffer png;
     png.open(QIODevice::WriteOnly);
-    if (!image.save(&png, "PNG")) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot encode %1").arg(path));
+    if (!image.save(&png, "PNG"))
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "cannot encode %1").arg(path));
     QString reason;
     if (!writeFileAtomically(path, png.data(), &reason))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(path, reason));
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(path, reason));
 }
 
 // One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).
@@ -88,7 +89,8 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                  const QSize& size, const QString& title) {
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
-    if (!QDir().mkpath(dir)) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
+    if (!QDir().mkpath(dir))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
     QByteArray manifest;
     QTextStream csv(&manifest, QIODevice::WriteOnly);
     csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
@@ -118,7 +120,8 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
     csv.flush();
     QString reason;
     if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2").arg(QDir(dir).filePath("frames.csv"), reason));
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2")
+                             .arg(QDir(dir).filePath("frames.csv"), reason));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
 }  // namespace

@@ -199,7 +199,8 @@ int run(RobotLink& link, const Arguments& a) {
         if (a.has("out")) {
             QString reason;
             if (!writeFileAtomically(a.text("out"), QJsonDocument(tables).toJson(), &reason))
-                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(a.text("out"), reason));
+                throw RunFailure(
+                    QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(a.text("out"), reason));
         }
         report(json, tables, tablesText(h, r, v), link);
     } else if (command == "put") {

@@ -27,7 +27,12 @@ int tabulateCommand(const QStringList& args) {
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "%1 has no model to tabulate").arg(a.positional()[0]));
     QString error;
-    if (!saveWorld(*model, a.text("out"), &error)) throw UsageError(error);
+    // `--out -`: the world file is the whole of standard output, and the summary goes to standard error.
+    const bool toStdout = a.text("out") == QLatin1String("-");
+    if (toStdout)
+        out(QString::fromUtf8(worldToJson(*model)));
+    else if (!saveWorld(*model, a.text("out"), &error))
+        throw RunFailure(error);
 
     int pairs = 0;
     core::Value largest = 0;
@@ -38,13 +43,13 @@ int tabulateCommand(const QStringList& args) {
             if (core::hasAction(available, action))
                 largest = std::max(largest, std::fabs(model->rewards[s * core::kActionCount + action]));
     }
-    out(QString("%1: %2 x %3 states, %4 (state, action) pairs, largest |R(s,a)| %5, written to %6\n")
-            .arg(model->name)
-            .arg(model->rows)
-            .arg(model->cols)
-            .arg(pairs)
-            .arg(largest, 0, 'f', 3)
-            .arg(a.text("out")));
+    (toStdout ? err : out)(QString("%1: %2 x %3 states, %4 (state, action) pairs, largest |R(s,a)| %5, written to %6\n")
+                               .arg(model->name)
+                               .arg(model->rows)
+                               .arg(model->cols)
+                               .arg(pairs)
+                               .arg(largest, 0, 'f', 3)
+                               .arg(a.text("out")));
     return 0;
 }
 

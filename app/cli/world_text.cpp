@@ -2,6 +2,9 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "world_text.h"
 
+#include <QFile>
+#include <cstdio>
+
 #include "arguments.h"
 #include "sdk/world_file.h"
 
@@ -54,7 +57,15 @@ QString cycleText(const World& world, const CycleReport& cycle) {
 
 World loadWorldOrThrow(const QString& pathOrPreset) {
     QString error;
-    std::optional<World> world = loadWorld(pathOrPreset, &error);
+    std::optional<World> world;
+    if (pathOrPreset == QLatin1String("-")) {
+        // `-`: the world file on standard input, so that a pipe can feed it; messages name "stdin".
+        QFile in;
+        if (!in.open(stdin, QIODevice::ReadOnly)) throw UsageError(QStringLiteral("-: cannot read standard input"));
+        world = parseWorld(in.readAll(), QStringLiteral("stdin"), &error);
+    } else {
+        world = loadWorld(pathOrPreset, &error);
+    }
     if (!world) throw UsageError(error);
     return *world;
 }

@@ -16,7 +16,7 @@ QString valueTableText(const World& world, const core::Value* values, const core
 /** "10 steps, average reward 0.400: (1,0) right (1,1) right ..." or "no cycle ...". */
 QString cycleText(const World& world, const CycleReport& cycle);
 
-/** Loads WORLD (path or preset:NAME); throws UsageError with the loader's message. */
+/** Loads WORLD (path, preset:NAME, or `-` for standard input); throws UsageError with the loader's message. */
 World loadWorldOrThrow(const QString& pathOrPreset);
 
 }  // namespace crawlerlab::cli

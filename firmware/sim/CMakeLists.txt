@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The virtual crawler: libsimavr runs the firmware ELF, core's kinematic crawler plays the body.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr simavrparts)
+pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
 find_package(Threads REQUIRED)
 
 add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp)

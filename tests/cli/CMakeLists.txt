@@ -22,3 +22,20 @@ crawlerlab_add_test(cli_exercise_tests
   LIBS Qt6::Core)
 add_dependencies(cli_exercise_tests crawlerlab-cli crawlerlab_gridworld crawlerlab_crawler crawlerlab_crawler_table
                  crawlerlab_valueiteration)
+
+# The conventions of every program: --version, exit codes, `-`, JSON numbers, crawlerlab-vcrawler's options and
+# the manual pages (which the sanitizer build does not make: packaging/CMakeLists.txt).
+if(TARGET crawlerlab AND TARGET crawlerlab-vcrawler)
+  crawlerlab_add_test(cli_convention_tests
+    SOURCES
+      cli_conventions_test.cpp
+      cli_runner.h
+    LIBS Qt6::Core)
+  add_dependencies(cli_convention_tests crawlerlab-cli crawlerlab crawlerlab-vcrawler crawlerlab_gridworld
+                   crawlerlab_valueiteration crawlerlab_crawler crawlerlab_crawler_table)
+  target_compile_definitions(cli_convention_tests PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
+  if(NOT CRAWLERLAB_SANITIZE)
+    add_dependencies(cli_convention_tests crawlerlab_man_pages)
+    target_compile_definitions(cli_convention_tests PRIVATE CRAWLERLAB_MAN_PAGES=1)
+  endif()
+endif()

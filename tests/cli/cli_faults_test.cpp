@@ -43,7 +43,7 @@ TEST(CliFaults, ACsvOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
     ASSERT_LT(old.size(), 1024);
     // 250 steps are about 6 KB of CSV.
     const auto r = runCliOnAFullDisk({"learn", "preset:flat", "--steps", "250", "--csv", path, "--quiet"});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QString("--csv %1: File too large").arg(path))) << r.err.toStdString();
     EXPECT_EQ(contentOf(path), old);
 }
@@ -56,7 +56,7 @@ TEST(CliFaults, AWorldOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
     file.write("{\"old\": true}\n");
     file.close();
     const auto r = runCliOnAFullDisk({"tabulate", "crawler:snow", "--out", path});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QString("%1: cannot write: File too large").arg(path))) << r.err.toStdString();
     EXPECT_EQ(contentOf(path), QByteArray("{\"old\": true}\n"));
 }
@@ -64,7 +64,7 @@ TEST(CliFaults, AWorldOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
 TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
     const auto r = runCli(
         {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1", "--steps", "100000", "--quiet"});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(
         r.err.contains(QString::fromUtf8("the run stopped: values diverge: γ = 1 and a cycle with positive "
                                          "reward")))
@@ -78,7 +78,7 @@ TEST(CliFaults, AFaultyAgentStopsLearningWithTheMessageEveryFrontEndGives) {
         const auto r = runCli({"learn", "preset:flat", "--algorithm", plugin, "--set",
                                QString("fault=%1,after=%2").arg(c.name).arg(c.goodSteps), "--steps", "100", "--quiet"},
                               {"LANGUAGE=en"});
-        EXPECT_EQ(r.exitCode, 2) << c.name;
+        EXPECT_EQ(r.exitCode, 1) << c.name;
         EXPECT_EQ(r.err.toStdString(), std::string("crawlerlab-cli learn: the run stopped: ") + c.message + "\n");
     }
 }
