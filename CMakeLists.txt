@@ -47,11 +47,13 @@ if(CRAWLERLAB_FUZZ)
   return()
 endif()
 # Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget), for the GUI and crawlerlab-cli render.
-# Without the GUI it is optional: crawlerlab-cli then has no render.
+# Widgets, Charts and Svg: the workbench, the experiments' charts and the picture exporter; a build without the GUI
+# (for servers and lab machines without a display) has none of them, and crawlerlab-cli experiment writes its
+# data without charts there.
 if(CRAWLERLAB_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Svg)
 else()
-  find_package(Qt6 6.4 COMPONENTS Gui)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 endif()
 # Qt SerialPort: the robot link (robotlink/: crawlerlab-cli robot, the robot panel, the serial-crawler plugin).
 find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)

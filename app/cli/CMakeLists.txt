@@ -12,7 +12,13 @@ add_executable(crawlerlab-cli
     world_text.cpp)
 # experiment: seeds x values on a thread pool, charts exported offscreen.
 target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)
-target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
+# Without the GUI (CRAWLERLAB_BUILD_GUI=OFF) there are no charts: experiment writes its data only.
+if(TARGET crawlerlab_charts)
+  target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
+  target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_CLI_CHARTS=1)
+else()
+  target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_experiment)
+endif()
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk crawlerlab_painting)
 target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
 # learn runs on the plugins, so building the CLI builds them.

@@ -4,15 +4,18 @@
 // `experiment FILE --out DIR`: runs an experiment file over its seeds and values on every core and writes
 // what a report needs into DIR: the metrics and summary as CSV and JSON, the charts as PNG, SVG and PDF,
 // and each value's learned policy with V and Q. Prints a progress line and the summary table.
-#include <QApplication>
-#include <QChart>
 #include <QCoreApplication>
 #include <QDir>
+#include <QSize>
 #include <csignal>
 #include <memory>
 
+#ifdef CRAWLERLAB_CLI_CHARTS
+#include <QChart>
+
 #include "app/charts/chart_export.h"
 #include "app/charts/experiment_charts.h"
+#endif
 #include "app/experiment/experiment_export.h"
 #include "app/experiment/experiment_runner.h"
 #include "arguments.h"
@@ -65,6 +68,7 @@ void writePolicies(const ExperimentResults& results, PluginRegistry& registry, c
     }
 }
 
+#ifdef CRAWLERLAB_CLI_CHARTS
 void writeCharts(const ExperimentResults& results, const QDir& dir, const QSize& size) {
     const std::pair<const char*, std::unique_ptr<QChart>> charts[] = {
         {"learning-curve", std::unique_ptr<QChart>(charts::learningCurveChart(results, charts::Curve::MovingAverage))},
@@ -75,6 +79,7 @@ void writeCharts(const ExperimentResults& results, const QDir& dir, const QSize&
         for (const char* suffix : {".png", ".svg", ".pdf"})
             check(charts::exportChart(chart.get(), dir.filePath(QString(name) + suffix), size, &error), error);
 }
+#endif
 
 }  // namespace
 
@@ -129,7 +134,11 @@ int experimentCommand(const QStringList& args) {
     check(writeSummaryCsv(*results, dir.filePath("summary.csv"), &error), error);
     check(writeSummaryJson(*results, dir.filePath("summary.json"), &error), error);
     writePolicies(*results, plugins.registry(), dir);
+#ifdef CRAWLERLAB_CLI_CHARTS
     writeCharts(*results, dir, size);
+#else
+    (void)size;  // a build without the GUI has no charts (CRAWLERLAB_BUILD_GUI=OFF)
+#endif
 
     out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")
             .arg(spec->name)

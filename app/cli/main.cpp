@@ -2,8 +2,10 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // crawlerlab-cli: every result the GUI shows, headless (docs/cli.md). The commands are in command_table.cpp.
-#include <QApplication>
 #include <QCoreApplication>
+#ifdef CRAWLERLAB_CLI_CHARTS
+#include <QApplication>
+#endif
 #include <QGuiApplication>
 #include <cstdio>
 #include <cstring>
@@ -64,7 +66,11 @@ std::unique_ptr<QCoreApplication> makeApplication(Application kind, int& argc, c
     switch (kind) {
     case Application::Core: app = std::make_unique<QCoreApplication>(argc, argv); break;
     case Application::Gui: app = std::make_unique<QGuiApplication>(argc, argv); break;
+#ifdef CRAWLERLAB_CLI_CHARTS
     case Application::Widgets: app = std::make_unique<QApplication>(argc, argv); break;
+#else
+    case Application::Widgets: app = std::make_unique<QGuiApplication>(argc, argv); break;
+#endif
     }
     QCoreApplication::setApplicationName("crawlerlab-cli");
     return app;
