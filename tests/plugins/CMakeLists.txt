@@ -34,6 +34,8 @@ crawlerlab_add_test(plugin_tests
     agent_on_grid_world.h
   LIBS crawlerlab_sdk)
 crawlerlab_precompile(plugin_tests CORE GTEST)
+# The installed plugin folder as the install rules put it, seen from bin/ (lib/ or Debian's lib/<multiarch>/).
+target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_INSTALLED_PLUGINDIR="../${CMAKE_INSTALL_LIBDIR}/crawlerlab/plugins")
 target_compile_definitions(plugin_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${test_plugin_dir}"
                                                 CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(plugin_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning ${test_plugins})

@@ -137,7 +137,7 @@ TEST(PluginRegistry, FindsThePluginsNextToTheExecutable) {
     const QString appDir = QCoreApplication::applicationDirPath();
     ASSERT_GE(paths.size(), 3);
     EXPECT_EQ(paths.mid(0, 3),
-              QStringList({appDir, appDir + "/plugins", QDir::cleanPath(appDir + "/../lib/crawlerlab/plugins")}));
+              QStringList({appDir, appDir + "/plugins", QDir::cleanPath(appDir + "/" CRAWLERLAB_TEST_INSTALLED_PLUGINDIR)}));
     PluginRegistry registry;
     registry.scan();
     EXPECT_NE(registry.agentPlugin("valueiteration"), nullptr);
