@@ -48,8 +48,7 @@ if(CRAWLERLAB_FUZZ)
 endif()
 # Qt Gui: the SDK's crawler painter (QPainter on QImage or a widget), for the GUI and crawlerlab-cli render.
 # Widgets, Charts and Svg: the workbench, the experiments' charts and the picture exporter; a build without the GUI
-# (for servers and lab machines without a display) has none of them, and crawlerlab-cli experiment writes its
-# data without charts there.
+# (for servers and lab machines without a display) has none of them, and crawlerlab-cli no render or experiment.
 if(CRAWLERLAB_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts Svg)
 else()

@@ -7,17 +7,14 @@ add_executable(crawlerlab-cli
     learn_command.cpp
     plugin_setup.cpp
     plugins_command.cpp
-    render_command.cpp
     tabulate_command.cpp
     world_text.cpp)
-# experiment: seeds x values on a thread pool, charts exported offscreen.
-target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)
-# Without the GUI (CRAWLERLAB_BUILD_GUI=OFF) there are no charts: experiment writes its data only.
+# render (pictures through the exporter, Qt Svg) and experiment (seeds x values on a thread pool, its report with
+# charts, Qt Charts): a build without the GUI (CRAWLERLAB_BUILD_GUI=OFF) has neither library, nor these commands.
 if(TARGET crawlerlab_charts)
+  target_sources(crawlerlab-cli PRIVATE render_command.cpp experiment_command.cpp)
   target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
-  target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_CLI_CHARTS=1)
-else()
-  target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_experiment)
+  target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_CLI_PICTURES=1)
 endif()
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk crawlerlab_painting)
 target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")

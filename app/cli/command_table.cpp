@@ -23,19 +23,23 @@ const Command kCommands[] = {
      Application::Core, evaluateCommand},
     {"learn",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
-                       "WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE\n"
+                       "WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]\n"
                        "[--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]\n"
                        "[--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]"),
      Application::Core, learnCommand},
     {"plugins", QT_TRANSLATE_NOOP("CrawlerLabCli", "[--json]"), Application::Core, pluginsCommand},
+#ifdef CRAWLERLAB_CLI_PICTURES  // not in a build without the GUI (app/cli/CMakeLists.txt)
     {"render",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]\n"
                        "[--frames-per-step K] [--size WxH] [--seed S]"),
      Application::Gui, renderCommand},
+#endif
     {"tabulate", QT_TRANSLATE_NOOP("CrawlerLabCli", "WORLD --out FILE"), Application::Core, tabulateCommand},
+#ifdef CRAWLERLAB_CLI_PICTURES
     {"experiment", QT_TRANSLATE_NOOP("CrawlerLabCli", "FILE --out DIR [--threads N] [--size WxH] [--quiet]"),
      Application::Widgets, experimentCommand},
+#endif
     {"robot",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"

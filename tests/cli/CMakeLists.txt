@@ -14,14 +14,17 @@ target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_tests crawlerlab_test_good crawlerlab_test_wrong_iid crawlerlab_test_api_mismatch
                  crawlerlab_test_null_factory crawlerlab_test_not_a_plugin crawlerlab_test_faulty)
 
-# The classroom exercises (docs/exercises.md): each runs a shipped experiment file with the real CLI.
-crawlerlab_add_test(cli_exercise_tests
-  SOURCES
-    cli_exercises_test.cpp
-    cli_runner.h
-  LIBS Qt6::Core)
-add_dependencies(cli_exercise_tests crawlerlab-cli crawlerlab_gridworld crawlerlab_crawler crawlerlab_crawler_table
-                 crawlerlab_valueiteration)
+# The classroom exercises (docs/exercises.md): each runs a shipped experiment file with the real CLI (whose
+# experiment command needs the charts of a build with the GUI).
+if(TARGET crawlerlab_charts)
+  crawlerlab_add_test(cli_exercise_tests
+    SOURCES
+      cli_exercises_test.cpp
+      cli_runner.h
+    LIBS Qt6::Core)
+  add_dependencies(cli_exercise_tests crawlerlab-cli crawlerlab_gridworld crawlerlab_crawler crawlerlab_crawler_table
+                   crawlerlab_valueiteration)
+endif()
 
 # The conventions of every program: --version, exit codes, `-`, JSON numbers, crawlerlab-vcrawler's options and
 # the manual pages (which the sanitizer build does not make: packaging/CMakeLists.txt).
