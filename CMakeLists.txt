@@ -8,6 +8,7 @@ option(CRAWLERLAB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(CRAWLERLAB_AVR_CHECK "Compile core/ for the ATmega32 with avr-g++ (needs gcc-avr)" ON)
 option(CRAWLERLAB_BUILD_FIRMWARE "Build the ATmega32 firmware and the virtual crawler (needs gcc-avr, libsimavr-dev)" ON)
 option(CRAWLERLAB_FUZZ "Build only the libFuzzer targets in fuzz/ (with clang++-14; scripts/fuzz.sh, docs/testing.md)" OFF)
+option(CRAWLERLAB_PYTHON "Build the crawlerlab Python module (python/) and the python agent plugin (needs python3-dev, pybind11-dev, python3-numpy)" ON)
 option(CRAWLERLAB_SANITIZE "Build every host target with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(CRAWLERLAB_BUILD_GUI "Build the crawlerlab workbench (Qt Widgets, Charts, Svg); OFF: core, SDK, plugins, CLI, firmware and the virtual crawler only" ON)
 
@@ -37,6 +38,7 @@ file(RELATIVE_PATH CRAWLERLAB_BINDIR_TO_LIBDIR /${CMAKE_INSTALL_BINDIR} /${CMAKE
 file(RELATIVE_PATH CRAWLERLAB_BINDIR_TO_PLUGINDIR /${CMAKE_INSTALL_BINDIR} /${CRAWLERLAB_INSTALL_PLUGINDIR})
 file(RELATIVE_PATH CRAWLERLAB_PLUGINDIR_TO_LIBDIR /${CRAWLERLAB_INSTALL_PLUGINDIR} /${CMAKE_INSTALL_LIBDIR})
 file(RELATIVE_PATH CRAWLERLAB_BINDIR_TO_FIRMWAREDIR /${CMAKE_INSTALL_BINDIR} /${CRAWLERLAB_INSTALL_FIRMWAREDIR})
+file(RELATIVE_PATH CRAWLERLAB_LIBDIR_TO_PLUGINDIR /${CMAKE_INSTALL_LIBDIR} /${CRAWLERLAB_INSTALL_PLUGINDIR})
 # Every target below links the warning flags (cmake/Warnings.cmake); only in the build tree, never exported.
 include(${PROJECT_SOURCE_DIR}/cmake/Warnings.cmake)
 link_libraries($<BUILD_INTERFACE:crawlerlab_warnings>)
@@ -63,12 +65,29 @@ if(CRAWLERLAB_SANITIZE)
 endif()
 
 include(${PROJECT_SOURCE_DIR}/cmake/PrecompiledHeaders.cmake)
+if(CRAWLERLAB_PYTHON AND CRAWLERLAB_SANITIZE)
+  # Debian's python3 and libpython are not built with AddressSanitizer: a sanitized _crawlerlab cannot be imported
+  # into python3 (the ASan runtime must be loaded first), and the interpreter's own allocations, kept until exit,
+  # would be LeakSanitizer reports in every test that embeds it (docs/sanitizers.md). The normal build tests them.
+  message(STATUS "CRAWLERLAB_SANITIZE: the Python module and the python agent plugin are not built")
+  set(CRAWLERLAB_PYTHON OFF)
+endif()
+if(CRAWLERLAB_PYTHON)
+  # One interpreter for the module, the plugin, their tests and benchmarks. Python3_EXECUTABLE chooses it
+  # (scripts/setup.sh names Debian's /usr/bin/python3, whose numpy and pytest the setup installs).
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed NumPy)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
 add_subdirectory(core)
 add_subdirectory(sdk)
 add_subdirectory(robotlink)
 include(${PROJECT_SOURCE_DIR}/cmake/CrawlerLabPlugin.cmake)
 add_subdirectory(plugins)
 add_subdirectory(app)
+if(CRAWLERLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 if(CRAWLERLAB_BUILD_FIRMWARE)
   add_subdirectory(firmware)
 endif()

@@ -50,6 +50,13 @@ images with a virtual robot that runs them in a simulator
 # Depends: what dpkg-shlibdeps reads off the programs, the library and the plugins. The SDK library is in the
 # package, so it gets a shlibs file for the plugins that students build against it.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The Python module (python/) is built for this one Python version's ABI and imports numpy: what dpkg-shlibdeps
+# cannot see (lintian: python-package-missing-depends-on-python).
+if(TARGET crawlerlab_python)
+  math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), \
+python3 (<< ${Python3_VERSION_MAJOR}.${next_minor}), python3-numpy")
+endif()
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY "=")
 # The library in the libdir wants the ldconfig trigger (lintian: lacks-ldconfig-trigger). CPack still writes its

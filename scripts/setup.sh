@@ -16,6 +16,8 @@ packages=(
   python3
   help2man                                  # the manual pages, from each program's --help
   dpkg-dev file lintian appstream desktop-file-utils  # the Debian package and its checks
+  xvfb xauth                                # a real X screen for the GUI tests that need a window manager
+  python3-dev pybind11-dev python3-numpy python3-pytest  # the crawlerlab Python module and the python plugin
   clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
 
@@ -46,7 +48,9 @@ fi
 # Debian 12 ships, so a new warning fails the test command. CRAWLERLAB_WERROR=OFF turns it off.
 # The prefix is Debian's, so that the libdir is the multiarch one and the build can be packaged
 # (packaging/debian_package.cmake); the tests install into folders of their own, never into /usr.
+# Debian's python3, for which the packages above install numpy and pytest: not another python3 earlier in PATH
+# (pyenv, a virtual environment without them).
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${launcher[@]}" \
-      -DCMAKE_INSTALL_PREFIX=/usr \
-      -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" ${CMAKE_ARGS:-}
+      -DCMAKE_INSTALL_PREFIX=/usr -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" \
+      -DPython3_EXECUTABLE=/usr/bin/python3 ${CMAKE_ARGS:-}
 cmake --build "$build_dir" -j "$(nproc)"

@@ -39,6 +39,9 @@ if(TARGET crawlerlab_session_file)
   add_subdirectory(fuzz)
 endif()
 add_subdirectory(architecture)
+if(CRAWLERLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CRAWLERLAB_AVR_CHECK)
   # The ATmega32 build is part of ALL; this prints its size in the test log

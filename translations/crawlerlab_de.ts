@@ -4,7 +4,7 @@
 <context>
     <name>CrawlerLabCli</name>
     <message>
-        <location filename="../app/cli/arguments.cpp" line="+30"/>
+        <location filename="../app/cli/arguments.cpp" line="+31"/>
         <source>option --%1 needs a value</source>
         <translation>Option --%1 braucht einen Wert</translation>
     </message>
@@ -19,8 +19,8 @@
         <translation>--%1: erwartet: eine Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+16"/>
+        <location line="+5"/>
+        <location line="+13"/>
         <source>--%1: %2 is out of range [%3, %4]</source>
         <translation>--%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
     </message>
@@ -30,17 +30,12 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+43"/>
+        <location filename="../app/cli/experiment_command.cpp" line="+41"/>
         <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+32"/>
+        <location line="+12"/>
         <source>expected exactly one experiment FILE (*.experiment.json)</source>
         <translation>erwartet: genau eine Experiment-DATEI (*.experiment.json)</translation>
     </message>
@@ -50,24 +45,31 @@
         <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>--out %1: cannot make the folder</source>
-        <translation>--out %1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+18"/>
-        <location filename="../app/cli/solve_command.cpp" line="+38"/>
+        <location line="+26"/>
+        <location filename="../app/cli/solve_command.cpp" line="+57"/>
         <location line="+4"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>%1, seed %2: the run stopped: %3</source>
         <translation>%1, Seed %2: der Lauf wurde angehalten: %3</translation>
     </message>
     <message>
-        <location filename="../app/cli/learn_command.cpp" line="+41"/>
+        <location line="+9"/>
+        <source>%1: all %2 runs stopped (see above); nothing was written</source>
+        <translation>%1: alle %2 Läufe wurden angehalten (siehe oben); nichts wurde geschrieben</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out of the summary
+</source>
+        <translation>crawlerlab-cli experiment: %1 von %2 Läufen wurden angehalten (siehe oben) und fehlen in der Zusammenfassung
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/learn_command.cpp" line="+44"/>
         <source>expected exactly one WORLD (a file, preset:NAME or crawler:NAME)</source>
         <translation>erwartet: genau eine WELT (eine Datei, preset:NAME oder crawler:NAME)</translation>
     </message>
@@ -77,48 +79,48 @@
         <translation>--steps oder --episodes angeben, nicht beides</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+11"/>
+        <source>--episodes: %1 has no terminal cell and no dead end, so an episode never ends; use --steps N</source>
+        <translation>--episodes: %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; nimm --steps N</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>the run stopped: %1</source>
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+44"/>
+        <location filename="../app/cli/plugin_setup.cpp" line="+26"/>
         <source>--set: expected key=value, got &quot;%1&quot;</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <location line="+33"/>
+        <location line="+15"/>
+        <location line="+23"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
     <message>
-        <location line="-25"/>
-        <source>--algorithm %1: this plugin is an environment, not an algorithm (see crawlerlab-cli plugins)</source>
-        <translation>--algorithm %1: dieses Plugin ist eine Umgebung, kein Algorithmus (siehe crawlerlab-cli plugins)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>--algorithm %1: no such file</source>
-        <translation>--algorithm %1: keine solche Datei</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="-19"/>
         <source>--algorithm: unknown algorithm &quot;%1&quot; (loaded: %2; see crawlerlab-cli plugins)</source>
         <translation>--algorithm: unbekannter Algorithmus „%1“ (geladen: %2; siehe crawlerlab-cli plugins)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>--%1: the algorithm %2 has no parameter %1</source>
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+16"/>
+        <source>%1: the environment has no model to show</source>
+        <translation>%1: die Umgebung hat kein Modell, das sich zeigen ließe</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>the %1 environment plugin is not loaded (see crawlerlab-cli plugins)</source>
         <translation>das Umgebungs-Plugin %1 ist nicht geladen (siehe crawlerlab-cli plugins)</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugins_command.cpp" line="+19"/>
+        <location filename="../app/cli/plugins_command.cpp" line="+20"/>
         <source>plugins takes no arguments</source>
         <translation>plugins nimmt keine Argumente</translation>
     </message>
@@ -133,22 +135,22 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+36"/>
         <source>--frames: cannot create %1</source>
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+202"/>
+        <location filename="../app/cli/robot_command.cpp" line="+261"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+32"/>
+        <location filename="../app/cli/render_command.cpp" line="+35"/>
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>expected exactly one WORLD, e.g. crawler:carpet</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:carpet</translation>
     </message>
@@ -173,81 +175,116 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-109"/>
-        <source>the file has %1 elements of a table, the robot %2</source>
-        <translation>die Datei hat %1 Tabellenelemente, der Roboter %2</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>a reward is not an int16</source>
-        <translation>eine Belohnung ist kein int16</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>a value is outside +-32768</source>
-        <translation>ein Wert liegt außerhalb von +-32768</translation>
+        <location filename="../app/cli/robot_command.cpp" line="-165"/>
+        <source>put %1: %2</source>
+        <translation>put %1: %2</translation>
     </message>
     <message>
         <location line="+11"/>
+        <source>expected a JSON object, as get --out writes</source>
+        <translation>erwartet: ein JSON-Objekt, wie get --out es schreibt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the key appears twice</source>
+        <translation>%1: der Schlüssel kommt zweimal vor</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: expected a whole number from 1 to 255</source>
+        <translation>%1: erwartet: eine ganze Zahl von 1 bis 255</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>put %1: the file is for a %2x%3 grid, the robot has %4x%5</source>
+        <translation>put %1: die Datei ist für ein %2x%3-Raster, der Roboter hat %4x%5</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>put %1: %2: the file has %3 elements, the robot&apos;s %4x%5 grid %6</source>
+        <translation>put %1: %2: die Datei hat %3 Elemente, das %4x%5-Raster des Roboters %6</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>%1 wants a number in [0, 1], got &quot;%2&quot;</source>
+        <translation>%1 braucht eine Zahl in [0, 1], erhalten: „%2“</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>set: unknown parameter &quot;%1&quot; (gamma, epsilon, alpha or algorithm)</source>
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+54"/>
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-45"/>
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1 wants a number in [0, 1]</source>
-        <translation>%1 braucht eine Zahl in [0, 1]</translation>
-    </message>
-    <message>
-        <location line="+38"/>
+        <location line="+163"/>
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>cannot read %1</source>
-        <translation>%1 kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="-224"/>
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+197"/>
         <source>unknown robot command &quot;%1&quot;
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
 %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/solve_command.cpp" line="-15"/>
+        <location filename="../app/cli/solve_command.cpp" line="-30"/>
         <source>--sweep: expected sync or inplace, got &quot;%1&quot;</source>
         <translation>--sweep: erwartet: sync oder inplace, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+18"/>
-        <source>%1: policy: expected %2 rows, got %3</source>
-        <translation>%1: policy: erwartet: %2 Zeilen, erhalten: %3</translation>
+        <location line="+14"/>
+        <source>none</source>
+        <translation>keine</translation>
     </message>
     <message>
         <location line="+8"/>
-        <source>%1: policy[%2]: expected %3 columns</source>
-        <translation>%1: policy[%2]: erwartet: %3 Spalten</translation>
+        <source>%1: %2: %3</source>
+        <translation>%1: %2: %3</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>%1: policy[%2][%3]: expected up, down, left, right or null</source>
-        <translation>%1: policy[%2][%3]: erwartet: up, down, left, right oder null</translation>
+        <location line="+10"/>
+        <source>the key appears twice</source>
+        <translation>der Schlüssel kommt zweimal vor</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>expected %1 rows, got %2</source>
+        <translation>erwartet: %1 Zeilen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>expected %1 columns</source>
+        <translation>erwartet: %1 Spalten</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>null, but cell (%1,%2) has actions (%3): name one</source>
+        <translation>null, aber Zelle (%1,%2) hat Aktionen (%3): nenne eine</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>expected up, down, left, right or null</source>
+        <translation>erwartet: up, down, left, right oder null</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is not available in cell (%2,%3) (available: %4)</source>
+        <translation>%1 ist in Zelle (%2,%3) nicht verfügbar (verfügbar: %4)</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -322,11 +359,11 @@
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
 set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,
-monitor [--seconds N]</source>
+monitor [--seconds N], servos</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
 set gamma|epsilon|alpha|algorithm WERT, counter, reset-counter,
-monitor [--seconds N]</translation>
+monitor [--seconds N], servos</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -357,7 +394,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+95"/>
+        <location filename="../app/cli/main.cpp" line="+97"/>
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -367,7 +404,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>ExperimentSpec</name>
     <message>
-        <location filename="../app/experiment/experiment_spec.cpp" line="+32"/>
+        <location filename="../app/experiment/experiment_spec.cpp" line="+38"/>
         <source>a list</source>
         <translation>eine Liste</translation>
     </message>
@@ -394,18 +431,18 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+3"/>
         <location line="+12"/>
-        <location line="+36"/>
+        <location line="+46"/>
         <source>expected an object, got </source>
         <translation>erwartet: ein Objekt, erhalten: </translation>
     </message>
     <message>
-        <location line="-42"/>
-        <location line="+70"/>
+        <location line="-52"/>
+        <location line="+80"/>
         <source>expected a plugin id, got </source>
         <translation>erwartet: eine Plugin-Kennung, erhalten: </translation>
     </message>
     <message>
-        <location line="-57"/>
+        <location line="-67"/>
         <source>expected a positive integer or a list of integers, got </source>
         <translation>erwartet: eine positive ganze Zahl oder eine Liste ganzer Zahlen, erhalten: </translation>
     </message>
@@ -420,7 +457,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>erwartet: eine ganze Zahl in [0, 4294967295], erhalten: </translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+7"/>
+        <source>%1 is listed twice (also seeds[%2]): the same seed gives the same run</source>
+        <translation>%1 steht zweimal in der Liste (auch seeds[%2]): derselbe Seed ergibt denselben Lauf</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>expected a parameter name (gamma, epsilon, alpha, ...), &quot;algorithm&quot;, &quot;environment&quot; or &quot;environment.KEY&quot;, got </source>
         <translation>erwartet ein Parametername (gamma, epsilon, alpha, ...), &quot;algorithm&quot;, &quot;environment&quot; oder &quot;environment.KEY&quot;, gefunden: </translation>
     </message>
@@ -458,6 +500,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+3"/>
         <source>expected a JSON object at the top</source>
         <translation>erwartet: ein JSON-Objekt auf oberster Ebene</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>the key appears twice (a key may be given only once)</source>
+        <translation>der Schlüssel kommt zweimal vor (ein Schlüssel darf nur einmal angegeben werden)</translation>
     </message>
     <message>
         <location line="+26"/>
@@ -541,6 +588,44 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+1"/>
         <source>vdbe: inverse sensitivity of ε(s) to the value change of a step</source>
         <translation>vdbe: inverse Empfindlichkeit von ε(s) gegenüber der Wertänderung eines Schritts</translation>
+    </message>
+</context>
+<context>
+    <name>InputFile</name>
+    <message>
+        <location filename="../sdk/input_file.cpp" line="+38"/>
+        <source>%1 MB</source>
+        <translation>%1 MB</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 KB</source>
+        <translation>%1 KB</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 bytes</source>
+        <translation>%1 Bytes</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>it is larger than %1</source>
+        <translation>sie ist größer als %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>no file is named (the path is empty)</source>
+        <translation>keine Datei genannt (der Pfad ist leer)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>it is a directory, not a file</source>
+        <translation>das ist ein Verzeichnis, keine Datei</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>it is a device or a pipe, not a regular file</source>
+        <translation>das ist ein Gerät oder eine Pipe, keine gewöhnliche Datei</translation>
     </message>
 </context>
 <context>
@@ -774,6 +859,77 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
 </context>
 <context>
+    <name>PluginChoice</name>
+    <message>
+        <location filename="../sdk/plugin/plugin_choice.cpp" line="+45"/>
+        <source>the python agent plugin, which runs .py files, is not loaded</source>
+        <translation>das Python-Agenten-Plugin, das .py-Dateien ausführt, ist nicht geladen</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 is an environment, not an algorithm (an environment is chosen as the world)</source>
+        <translation>%1 ist eine Umgebung, kein Algorithmus (eine Umgebung wird als Welt gewählt)</translation>
+    </message>
+</context>
+<context>
+    <name>PluginFactory</name>
+    <message>
+        <location filename="../sdk/plugin/plugin_factory.cpp" line="+18"/>
+        <source>%1 threw an exception in %2(): %3</source>
+        <translation>%1 hat in %2() eine Ausnahme geworfen: %3</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 threw an unknown exception in %2()</source>
+        <translation>%1 hat in %2() eine unbekannte Ausnahme geworfen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>its model is %1 x %2, its grid %3 x %4</source>
+        <translation>ihr Modell ist %1 x %2, ihr Raster %3 x %4</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>its model&apos;s tables do not match its %1 x %2 grid</source>
+        <translation>die Tabellen ihres Modells passen nicht zu ihrem %1 x %2-Raster</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>its model&apos;s start is off its grid</source>
+        <translation>der Start ihres Modells liegt außerhalb ihres Rasters</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>its model has a jump off its grid</source>
+        <translation>ihr Modell hat einen Sprung aus dem Raster hinaus</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the algorithm plugin %1</source>
+        <translation>das Algorithmus-Plugin %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>the environment plugin %1</source>
+        <translation>das Umgebungs-Plugin %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 made a grid of %2 x %3 states</source>
+        <translation>%1 hat ein Raster aus %2 x %3 Zuständen erzeugt</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 made an environment that does not fit together: %2</source>
+        <translation>%1 hat eine Umgebung erzeugt, die nicht zusammenpasst: %2</translation>
+    </message>
+</context>
+<context>
     <name>QLearningAgent</name>
     <message>
         <location filename="../plugins/qlearning/q_learning_agent.cpp" line="+15"/>
@@ -824,6 +980,59 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+2"/>
         <source>Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the next reset)</source>
         <translation>Q(s,a) zu Beginn; über den zu lernenden Werten ist er optimistisch (wirkt ab dem nächsten Zurücksetzen)</translation>
+    </message>
+</context>
+<context>
+    <name>RobotTables</name>
+    <message>
+        <location filename="../robotlink/table_json.cpp" line="+29"/>
+        <source>a list</source>
+        <translation>eine Liste</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>expected a number in [0, 1], got %1</source>
+        <translation>erwartet: eine Zahl in [0, 1], erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>%1: expected a list of numbers, got %2</source>
+        <translation>%1: erwartet: eine Liste von Zahlen, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source> (row %1, column %2, %3)</source>
+        <translation> (Zeile %1, Spalte %2, %3)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> (row %1, column %2)</source>
+        <translation> (Zeile %1, Spalte %2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>expected a number, got %1</source>
+        <translation>erwartet: eine Zahl, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 is not a whole number of encoder counts from -32768 to 32767</source>
+        <translation>%1 ist keine ganze Zahl von Encoder-Schritten von -32768 bis 32767</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 is outside what the robot holds, -32768 to %2</source>
+        <translation>%1 liegt außerhalb dessen, was der Roboter speichern kann, -32768 bis %2</translation>
     </message>
 </context>
 <context>
@@ -952,8 +1161,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+6"/>
-        <source>The algorithm plugin&apos;s id (default valueiteration).</source>
-        <translation>Die Kennung des Algorithmus-Plugins (Vorgabe valueiteration).</translation>
+        <source>The algorithm plugin&apos;s id (default valueiteration), or a Python agent&apos;s .py file.</source>
+        <translation>Die Kennung des Algorithmus-Plugins (Vorgabe valueiteration) oder die .py-Datei eines Python-Agenten.</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1063,23 +1272,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>WorldFile</name>
     <message>
-        <location filename="../sdk/world_file.cpp" line="+33"/>
-        <source>: cannot read: it is a directory, not a world file</source>
-        <translation>: kann nicht gelesen werden: das ist ein Verzeichnis, keine Weltdatei</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <location line="+10"/>
+        <location filename="../sdk/world_file.cpp" line="+35"/>
         <source>: cannot read: </source>
         <translation>: kann nicht gelesen werden: </translation>
     </message>
     <message>
-        <location line="-5"/>
-        <source>: cannot read: the file is larger than 256 MB</source>
-        <translation>: kann nicht gelesen werden: die Datei ist größer als 256 MB</translation>
-    </message>
-    <message>
-        <location line="+26"/>
+        <location line="+21"/>
         <source>: unknown preset (known presets: </source>
         <translation>: unbekannte Vorgabe (bekannte Vorgaben: </translation>
     </message>
@@ -1105,7 +1303,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+15"/>
-        <location filename="../sdk/world_parse.cpp" line="+247"/>
+        <location filename="../sdk/world_parse.cpp" line="+255"/>
         <source>an array</source>
         <translation>ein Array</translation>
     </message>
@@ -1176,13 +1374,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>unbekannter Schlüssel (erwartet: einer von %1)</translation>
     </message>
     <message>
-        <location filename="../sdk/world_parse.cpp" line="-146"/>
-        <location line="+161"/>
+        <location filename="../sdk/world_parse.cpp" line="-153"/>
+        <location line="+168"/>
         <source>expected a string, got </source>
         <translation>erwartet: eine Zeichenkette, erhalten: </translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-163"/>
         <source>expected %1 cells, got %2</source>
         <translation>erwartet: %1 Zellen, erhalten: %2</translation>
     </message>
@@ -1247,7 +1445,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>fehlt (erwartet: eine Zelle [Zeile, Spalte])</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+5"/>
+        <source>cell %1 is a terminal: an episode ends there, so no jump can leave it</source>
+        <translation>Zelle %1 ist eine Endzelle: dort endet eine Episode, also kann kein Sprung von ihr ausgehen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>jumps[%1] already leaves this cell</source>
         <translation>jumps[%1] verlässt diese Zelle bereits</translation>
     </message>
@@ -1285,6 +1488,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+3"/>
         <source>a single value</source>
         <translation>ein einzelner Wert</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the key appears twice (a key may be given only once)</source>
+        <translation>der Schlüssel kommt zweimal vor (ein Schlüssel darf nur einmal angegeben werden)</translation>
     </message>
 </context>
 <context>
@@ -1456,7 +1664,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::ExperimentRunner</name>
     <message>
-        <location filename="../app/experiment/experiment_runner.cpp" line="+208"/>
+        <location filename="../app/experiment/experiment_runner.cpp" line="+80"/>
+        <source>the environment %1 has no terminal cell and no dead end, so an episode never ends; give &quot;steps&quot;</source>
+        <translation>die Umgebung %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; gib &quot;steps&quot; an</translation>
+    </message>
+    <message>
+        <location line="+146"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -1508,6 +1721,39 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+27"/>
         <source>unknown format &quot;%1&quot; (expected .png, .svg or .pdf)</source>
         <translation>unbekanntes Format „%1“ (erwartet: .png, .svg oder .pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::PythonAgentPlugin</name>
+    <message>
+        <location filename="../plugins/python_agent/python_agent_plugin.cpp" line="+20"/>
+        <source>Python file</source>
+        <translation>Python-Datei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The .py file whose class Agent learns (docs/python.md)</source>
+        <translation>Die .py-Datei, deren Klasse Agent lernt (docs/python.md)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Time limit per call (s)</source>
+        <translation>Zeitlimit pro Aufruf (s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A call into the agent (act, learn, ...) that takes longer is stopped, and the run with it, showing where the code was</source>
+        <translation>Ein Aufruf des Agenten (act, learn, ...), der länger dauert, wird abgebrochen und mit ihm der Lauf; die Meldung zeigt, wo der Code stand</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1: Agent.parameters[&apos;%2&apos;]: &apos;%2&apos; is the python plugin&apos;s own parameter; choose another name</source>
+        <translation>%1: Agent.parameters[&apos;%2&apos;]: &apos;%2&apos; ist ein Parameter des Python-Plugins selbst; bitte einen anderen Namen wählen</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_agent_plugin.h" line="+24"/>
+        <source>Python agent</source>
+        <translation>Python-Agent</translation>
     </message>
 </context>
 <context>
@@ -1579,34 +1825,141 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+20"/>
-        <source>a plugin threw an exception: %1</source>
-        <translation>ein Plugin hat eine Ausnahme geworfen: %1</translation>
+        <location filename="../sdk/runner/stepper.cpp" line="+45"/>
+        <source>the agent</source>
+        <translation>der Agent</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>a plugin threw an unknown exception</source>
-        <translation>ein Plugin hat eine unbekannte Ausnahme geworfen</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>the start state has no action to take</source>
-        <translation>der Startzustand hat keine ausführbare Aktion</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>the agent chose %1 in state %2, which is not available there</source>
-        <translation>der Agent wählte %1 im Zustand %2, wo diese Aktion nicht verfügbar ist</translation>
+        <location line="+0"/>
+        <source>the agent %1</source>
+        <translation>der Agent %1</translation>
     </message>
     <message>
         <location line="+4"/>
-        <source>the environment returned a reward that is not a number (step %1)</source>
-        <translation>die Umgebung lieferte eine Belohnung, die keine Zahl ist (Schritt %1)</translation>
+        <source>the environment</source>
+        <translation>die Umgebung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the environment %1</source>
+        <translation>die Umgebung %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>at the start</source>
+        <translation>beim Start</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>after step %1</source>
+        <translation>nach Schritt %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>before the first step</source>
+        <translation>vor dem ersten Schritt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>state %1</source>
+        <translation>Zustand %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>state %1 (row %2, column %3)</source>
+        <translation>Zustand %1 (Zeile %2, Spalte %3)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2 threw an exception in %3(): %4</source>
+        <translation>%1: %2 hat in %3() eine Ausnahme geworfen: %4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 threw an unknown exception in %3()</source>
+        <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location filename="../sdk/runner/stepper_between.cpp" line="+90"/>
+        <source>%1: %2 has a grid of %3 x %4 states</source>
+        <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>%1: %2 started an episode in state %3, outside its %4 states</source>
+        <translation>%1: %2 hat eine Episode im Zustand %3 begonnen, außerhalb ihrer %4 Zustände</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: the run has not begun (%2 refused or failed at the start)</source>
+        <translation>%1: der Lauf hat nicht begonnen (%2 hat beim Start abgelehnt oder ist gescheitert)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: %2 chose no action in %3, which has actions (%4)</source>
+        <translation>%1: %2 hat in %3 keine Aktion gewählt, obwohl es dort Aktionen gibt (%4)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: the start %2 has no action to take</source>
+        <translation>%1: der Start %2 hat keine ausführbare Aktion</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2 chose action %3 in %4, which is none of up, down, left, right (0 to 3)</source>
+        <translation>%1: %2 hat in %4 die Aktion %3 gewählt, die keine von up, down, left, right (0 bis 3) ist</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2 chose %3 in %4, which is not available there</source>
+        <translation>%1: %2 hat in %4 %3 gewählt, was dort nicht verfügbar ist</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2 refused %3 in %4, which it lists as available</source>
+        <translation>%1: %2 hat %3 in %4 abgelehnt, obwohl sie es als verfügbar angibt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 went to state %3 after %4 in %5, outside its %6 states</source>
+        <translation>%1: %2 ging nach %4 in %5 in den Zustand %3, außerhalb ihrer %6 Zustände</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: %2 returned a reward that is not a number for %3 in %4</source>
+        <translation>%1: %2 lieferte für %3 in %4 eine Belohnung, die keine Zahl ist</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: the values of %2 are no longer finite (NaN or infinity)</source>
+        <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
+    </message>
+    <message>
+        <location filename="../sdk/runner/stepper_between.cpp" line="-77"/>
+        <source>%1: the snapshot of %2 has %3 entries in %4, expected %5</source>
+        <translation>%1: der Schnappschuss von %2 hat %3 Einträge in %4, erwartet: %5</translation>
     </message>
     <message>
         <location line="+8"/>
-        <source>the agent&apos;s values are no longer finite (NaN or infinity) after step %1</source>
-        <translation>die Werte des Agenten sind nach Schritt %1 nicht mehr endlich (NaN oder unendlich)</translation>
+        <location line="+5"/>
+        <source>0 or %1</source>
+        <translation>0 oder %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: the run has not begun</source>
+        <translation>%1: der Lauf hat nicht begonnen</translation>
     </message>
 </context>
 <context>
@@ -1686,7 +2039,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::ErrorBanner</name>
     <message>
-        <location filename="../app/gui/window/error_banner.cpp" line="+19"/>
+        <location filename="../app/gui/window/error_banner.cpp" line="+30"/>
         <source>Dismiss</source>
         <translation>Schließen</translation>
     </message>
@@ -1699,7 +2052,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::ExperimentDialog</name>
     <message>
-        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+39"/>
+        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+38"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
@@ -1894,12 +2247,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Zuerst ein Experiment starten</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+21"/>
+        <location line="+5"/>
         <source>Exported to %1</source>
         <translation>Exportiert nach %1</translation>
     </message>
@@ -1996,7 +2344,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::LearningSession</name>
     <message>
-        <location filename="../app/gui/session/learning_session.cpp" line="+36"/>
+        <location filename="../app/gui/session/learning_session.cpp" line="+39"/>
         <source>The environment plugin &quot;%1&quot; is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -2006,12 +2354,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Das Algorithmus-Plugin „%1“ ist nicht geladen</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+27"/>
         <source>The environment &quot;%1&quot; cannot take an edited world</source>
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+65"/>
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -2024,12 +2372,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+31"/>
+        <location filename="../app/gui/window/main_window.cpp" line="+41"/>
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+34"/>
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -2039,7 +2387,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+12"/>
+        <location line="+61"/>
+        <source>Python agent %1: learning starts</source>
+        <translation>Python-Agent %1: das Lernen beginnt</translation>
+    </message>
+    <message>
+        <location line="-37"/>
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -2049,9 +2403,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+18"/>
         <source>Algorithm: %1</source>
         <translation>Algorithmus: %1</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>%1 reloaded: learning starts over</source>
+        <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
         <location line="+27"/>
@@ -2064,17 +2423,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 = %2: gilt ab dem nächsten Schritt</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+13"/>
         <source>Environment changed: learning starts over</source>
         <translation>Umgebung geändert: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>The run stopped: %1</source>
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+23"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+24"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -2089,7 +2448,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Roboterverbindung</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+33"/>
         <source>Session world</source>
         <translation>Welt der Sitzung</translation>
     </message>
@@ -2292,7 +2651,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+29"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+30"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -2323,12 +2682,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+5"/>
-        <location line="+251"/>
+        <location line="+276"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-243"/>
+        <location line="-268"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2404,12 +2763,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+1"/>
-        <location line="+191"/>
+        <location line="+216"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-190"/>
+        <location line="-215"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -2439,17 +2798,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+66"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>connected: firmware %1.%2, %3x%4</source>
         <translation>verbunden: Firmware %1.%2, %3x%4</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
+        <source>%1, lab robot</source>
+        <translation>%1, Laborroboter</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Link: frames good %1, bad %2, retried %3; %4 bytes/s</source>
         <translation>Verbindung: Rahmen gut %1, fehlerhaft %2, wiederholt %3; %4 Byte/s</translation>
     </message>
@@ -2472,7 +2836,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+9"/>
+        <source>Servo fault: %1; the move is not learned from</source>
+        <translation>Servofehler: %1; aus diesem Zug wird nicht gelernt</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>Upload R needs a connected robot and a world of its grid (%1x%2)</source>
         <translation>R hochladen braucht einen verbundenen Roboter und eine Welt mit seinem Gitter (%1x%2)</translation>
     </message>
@@ -2482,7 +2851,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+29"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -2624,6 +2993,223 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
 </context>
 <context>
+    <name>crawlerlab::gui::ScriptChooser</name>
+    <message>
+        <location filename="../app/gui/run/script_chooser.cpp" line="+17"/>
+        <source>no file chosen</source>
+        <translation>keine Datei gewählt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose…</source>
+        <translation>Wählen…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The .py file whose class Agent learns (docs/python.md)</source>
+        <translation>Die .py-Datei, deren Klasse Agent lernt (docs/python.md)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reload</source>
+        <translation>Neu laden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Read the file again after editing it; learning starts over</source>
+        <translation>Die Datei nach dem Bearbeiten neu einlesen; das Lernen beginnt von vorn</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Choose a Python agent</source>
+        <translation>Einen Python-Agenten wählen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Python agents (*.py);;All files (*)</source>
+        <translation>Python-Agenten (*.py);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ServoView</name>
+    <message>
+        <location filename="../app/gui/robot/servo_view.cpp" line="+17"/>
+        <source>Servos</source>
+        <translation>Servos</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Load</source>
+        <translation>Last</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Voltage</source>
+        <translation>Spannung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Temperature</source>
+        <translation>Temperatur</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Load: percent of the maximum torque, counter-clockwise positive</source>
+        <translation>Last: Prozent des maximalen Drehmoments, gegen den Uhrzeigersinn positiv</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Arm (ID %1)</source>
+        <translation>Arm (ID %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hand (ID %1)</source>
+        <translation>Hand (ID %1)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Servo %1</source>
+        <translation>Servo %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no answer</source>
+        <translation>keine Antwort</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+14"/>
+        <source>overload</source>
+        <translation>Überlast</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>stalled</source>
+        <translation>blockiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>servo error</source>
+        <translation>Servofehler</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fault %1</source>
+        <translation>Fehler %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>input voltage</source>
+        <translation>Eingangsspannung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>angle limit</source>
+        <translation>Winkelgrenze</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>overheating</source>
+        <translation>Überhitzung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>range</source>
+        <translation>Wertebereich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>checksum</source>
+        <translation>Prüfsumme</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>instruction</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No servo status yet</source>
+        <translation>Noch kein Servostatus</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>not answering</source>
+        <translation>antwortet nicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>torque off</source>
+        <translation>Drehmoment aus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>moving</source>
+        <translation>bewegt sich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>holding</source>
+        <translation>hält</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, error: %2</source>
+        <translation>%1, Fehler: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 V</source>
+        <translation>%1 V</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 °C</source>
+        <translation>%1 °C</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Faults %1, bus timeouts %2, retries %3</source>
+        <translation>Fehler %1, Bus-Zeitüberschreitungen %2, Wiederholungen %3</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1; last fault: %2</source>
+        <translation>%1; letzter Fehler: %2</translation>
+    </message>
+</context>
+<context>
     <name>crawlerlab::gui::SessionFiles</name>
     <message>
         <location filename="../app/gui/session/session_files.cpp" line="+40"/>
@@ -2664,12 +3250,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::SetupPanel</name>
     <message>
-        <location filename="../app/gui/run/setup_panel.cpp" line="+24"/>
+        <location filename="../app/gui/run/setup_panel.cpp" line="+26"/>
         <source>Environment</source>
         <translation>Umgebung</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
@@ -2680,7 +3266,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+3"/>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -2690,12 +3276,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Seed der Zufallszahlen von Agent und Welt; gilt ab dem nächsten Zurücksetzen, und derselbe Seed wiederholt denselben Lauf</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+39"/>
         <source>
 The window starts with γ = 0.95: on the flat surface the paper&apos;s γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
@@ -3096,22 +3687,23 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::robot::RobotMonitor</name>
     <message>
-        <location filename="../robotlink/robot_monitor.cpp" line="+62"/>
+        <location filename="../robotlink/robot_monitor.cpp" line="+55"/>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
         <location line="+32"/>
+        <location line="+173"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="-139"/>
         <source>Connecting failed: %1</source>
         <translation>Verbinden fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -3172,6 +3764,11 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+13"/>
+        <source>Servo status</source>
+        <translation>Servostatus</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Download</source>
         <translation>Herunterladen</translation>
     </message>
@@ -3181,7 +3778,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>R und V heruntergeladen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
+        <source>Upload failed: V of state %1 is %2, outside what the robot holds (-32768 to 32767.99998)</source>
+        <translation>Hochladen fehlgeschlagen: V von Zustand %1 ist %2, außerhalb dessen, was der Roboter speichern kann (-32768 bis 32767.99998)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Upload</source>
         <translation>Hochladen</translation>
     </message>
@@ -3191,7 +3793,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Tabellen hochgeladen</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+19"/>
         <source>Set γ</source>
         <translation>γ setzen</translation>
     </message>
@@ -3243,7 +3845,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Telemetrie aus</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Telemetry</source>
         <translation>Telemetrie</translation>
     </message>

@@ -10,6 +10,7 @@
 #include "app/charts/experiment_charts.h"
 #include "app/experiment/experiment_export.h"
 #include "sdk/atomic_save.h"
+#include "sdk/plugin/plugin_factory.h"
 #include "sdk/plugin/registry.h"
 
 namespace crawlerlab {
@@ -25,8 +26,11 @@ bool writePolicies(const ExperimentResults& results, const PluginRegistry& regis
         // Each value's own environment: an environment sweep changes the grid.
         EnvironmentPlugin* plugin = registry.environmentPlugin(results.spec.environmentFor(v));
         QString ignored;
+        // Through the guarded factory, as the runs were made: a plugin that throws here is skipped, not fatal.
         const std::unique_ptr<Environment> env =
-            plugin ? plugin->create(results.spec.environmentParametersFor(v), &ignored) : nullptr;
+            plugin ? createEnvironment(*plugin, results.spec.environmentFor(v),
+                                       results.spec.environmentParametersFor(v), run.seed, &ignored)
+                   : nullptr;
         if (!env || !env->model()) continue;
         const QString base =
             dir.filePath(QStringLiteral("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));

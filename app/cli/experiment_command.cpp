@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "plugin_setup.h"
 #include "sdk/atomic_save.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -80,25 +81,45 @@ int experimentCommand(const QStringList& args) {
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(a.positional()[0], error));
     if (results->cancelled) err("\ninterrupted: writing the runs that finished\n");
     // A run a plugin stopped is left out of the summary; say which and why, in the words `learn` uses.
-    for (const RunResult& run : results->runs)
-        if (!run.failure.isEmpty() && !results->cancelled)
+    int stopped = 0;
+    if (!results->cancelled)
+        for (const RunResult& run : results->runs) {
+            if (run.failure.isEmpty()) continue;
+            ++stopped;
             err(QCoreApplication::translate("CrawlerLabCli", "%1, seed %2: the run stopped: %3")
-                    .arg(spec->valueLabel(run.valueIndex))
+                    .arg(displayText(spec->valueLabel(run.valueIndex)))
                     .arg(run.seed)
                     .arg(run.failure) +
                 "\n");
+        }
+    const int total = spec->runCount();
+    // With every run stopped there is nothing to summarise: a table of zeros would look like a result.
+    if (stopped == total)
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli",
+                                                     "%1: all %2 runs stopped (see above); nothing "
+                                                     "was written")
+                             .arg(a.positional()[0])
+                             .arg(total));
 
     check(writeExperimentReport(*results, plugins.registry(), dir.path(), size, &error), error);
 
     out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")
-            .arg(spec->name)
-            .arg(spec->runCount())
+            .arg(displayText(spec->name))
+            .arg(total)
             .arg(spec->valueCount())
             .arg(spec->seeds.size())
             .arg(results->seconds, 0, 'f', 2));
     out(summaryTable(*results));
     out(QString("written to %1\n").arg(QDir::toNativeSeparators(dir.absolutePath())));
-    return results->cancelled ? 130 : 0;
+    if (results->cancelled) return 130;
+    if (stopped == 0) return 0;
+    // Some runs failed: the results are written, but a script must not take them for a complete experiment.
+    err(QCoreApplication::translate("CrawlerLabCli",
+                                    "crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out "
+                                    "of the summary\n")
+            .arg(stopped)
+            .arg(total));
+    return 1;
 }
 
 }  // namespace crawlerlab::cli

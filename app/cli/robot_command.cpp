@@ -8,13 +8,20 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <optional>
 
 #include "arguments.h"
 #include "commands.h"
+#include "robot_servos.h"
 #include "robotlink/robot_link.h"
 #include "robotlink/serial_transport.h"
+#include "robotlink/table_json.h"
 #include "sdk/atomic_save.h"
+#include "sdk/input_file.h"
+#include "sdk/json_duplicate_keys.h"
 
 namespace crawlerlab::cli {
 
@@ -27,7 +34,7 @@ using robot::RobotLink;
 const char* const kRobotUsage =
     "robot --port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND, COMMAND one of hello, status, start,\n"
     "stop, get [--out FILE], put FILE, set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-    "monitor [--seconds N]";
+    "monitor [--seconds N], servos";
 
 QJsonObject statsJson(const robot::LinkStats& s) {
     return {{"frames_good", double(s.framesGood)},
@@ -57,20 +64,6 @@ QJsonObject statusJson(const proto::StatusInfo& s) {
             {"state", s.state}};
 }
 
-// Tables as JSON: rewards are integers (encoder counts), values doubles; Q16.16 fits a double exactly, so a table
-// written by `get` goes back by `put` bit for bit (core's float conversion would round it).
-QJsonObject tablesJson(const proto::HelloInfo& h, const std::vector<uint8_t>& r, const std::vector<uint8_t>& v) {
-    QJsonArray rewards, values;
-    for (size_t i = 0; i + 1 < r.size(); i += 2) rewards.append(proto::readI16(&r[i]));
-    for (size_t i = 0; i + 3 < v.size(); i += 4) values.append(proto::readI32(&v[i]) / 65536.0);
-    return {{"rows", h.rows},
-            {"cols", h.cols},
-            {"rewards", rewards},
-            {"values", values},
-            {"rewards_crc", proto::crc16(r.data(), r.size())},
-            {"values_crc", proto::crc16(v.data(), v.size())}};
-}
-
 QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, const std::vector<uint8_t>& v) {
     QString text = QString("R (encoder counts per move: up down left right), %1x%2\n").arg(h.rows).arg(h.cols);
     for (int s = 0; s < h.rows * h.cols; ++s) {
@@ -87,26 +80,89 @@ QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, con
     return text;
 }
 
-std::vector<uint8_t> tableFromJson(const QJsonArray& list, proto::TableId table, size_t count) {
-    if (static_cast<size_t>(list.size()) != count)
-        throw UsageError(
-            QCoreApplication::translate("CrawlerLabCli", "the file has %1 elements of a table, the robot %2")
-                .arg(list.size())
-                .arg(count));
-    std::vector<uint8_t> bytes(count * proto::tableElementSize(static_cast<uint8_t>(table)));
-    for (size_t i = 0; i < count; ++i) {
-        const double x = list[static_cast<int>(i)].toDouble();
-        if (table == proto::TableId::Rewards) {
-            if (x < -32768 || x > 32767 || x != std::floor(x))
-                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "a reward is not an int16"));
-            proto::writeU16(&bytes[i * 2], static_cast<uint16_t>(static_cast<int16_t>(x)));
-        } else {
-            if (std::fabs(x) >= 32768)
-                throw UsageError(QCoreApplication::translate("CrawlerLabCli", "a value is outside +-32768"));
-            proto::writeU32(&bytes[i * 4], static_cast<uint32_t>(static_cast<int32_t>(std::llround(x * 65536.0))));
-        }
+// A table file for `put` (docs/robot.md): read and checked before the port is opened, so a bad file never
+// reaches the robot; its size is checked against the robot's grid after the Hello.
+struct TableFile {
+    QString path;
+    int rows = 0, cols = 0;  ///< 0 when the file does not say
+    std::optional<std::vector<uint8_t>> rewards, values;
+};
+
+// A table file is a few kilobytes; anything this large is not one.
+const qint64 kMaxTableFileSize = 4 * 1024 * 1024;
+
+TableFile readTableFile(const QString& path) {
+    const auto fail = [&](const QString& what) {
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "put %1: %2").arg(path, what));
+    };
+    TableFile t;
+    t.path = path;
+    QString reason;
+    const std::optional<QByteArray> text = readInputFile(path, kMaxTableFileSize, &reason);
+    if (!text) fail(reason);
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
+    if (doc.isNull()) fail(parseError.errorString());
+    if (!doc.isObject())
+        fail(QCoreApplication::translate("CrawlerLabCli", "expected a JSON object, as get --out writes"));
+    if (const QString repeated = firstDuplicateKey(*text); !repeated.isEmpty())
+        fail(QCoreApplication::translate("CrawlerLabCli", "%1: the key appears twice").arg(repeated));
+    const QJsonObject o = doc.object();
+    for (const char* key : {"rows", "cols"}) {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined()) continue;
+        const double d = v.toDouble(-1);
+        if (!v.isDouble() || d < 1 || d > 255 || d != std::floor(d))
+            fail(QCoreApplication::translate("CrawlerLabCli", "%1: expected a whole number from 1 to 255").arg(key));
+        (std::strcmp(key, "rows") == 0 ? t.rows : t.cols) = static_cast<int>(d);
     }
-    return bytes;
+    if (!o.contains("rewards") && !o.contains("values"))
+        fail(QCoreApplication::translate("CrawlerLabCli", "the file has no rewards or values"));
+    if (o.contains("rewards") &&
+        !(t.rewards = robot::tableFromJson(o["rewards"], proto::TableId::Rewards, t.cols, &reason)))
+        fail(reason);
+    if (o.contains("values") &&
+        !(t.values = robot::tableFromJson(o["values"], proto::TableId::Values, t.cols, &reason)))
+        fail(reason);
+    return t;
+}
+
+// The file's tables must be the robot's size.
+void checkAgainstRobot(const TableFile& t, const proto::HelloInfo& h) {
+    if ((t.rows != 0 && t.rows != h.rows) || (t.cols != 0 && t.cols != h.cols))
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "put %1: the file is for a %2x%3 grid, the robot has %4x%5")
+                .arg(t.path)
+                .arg(t.rows)
+                .arg(t.cols)
+                .arg(h.rows)
+                .arg(h.cols));
+    const size_t states = static_cast<size_t>(h.rows) * h.cols;
+    const auto check = [&](const std::optional<std::vector<uint8_t>>& table, const char* key, size_t count,
+                           size_t size) {
+        if (table && table->size() != count * size)
+            throw UsageError(QCoreApplication::translate(
+                                 "CrawlerLabCli", "put %1: %2: the file has %3 elements, the robot's %4x%5 grid %6")
+                                 .arg(t.path, QLatin1String(key))
+                                 .arg(table->size() / size)
+                                 .arg(h.rows)
+                                 .arg(h.cols)
+                                 .arg(count));
+    };
+    check(t.rewards, "rewards", states * 4, 2);
+    check(t.values, "values", states, 4);
+}
+
+// `set NAME VALUE`'s value as Q1.15: a number in [0, 1]; "nan", "inf" or text are refused, not sent as 0.
+uint16_t parameterValue(const QString& name, const QString& text) {
+    bool ok = false;
+    const double x = text.toDouble(&ok);
+    QString why;
+    const std::optional<uint16_t> q15 = ok ? robot::parameterToQ15(x, &why) : std::nullopt;
+    if (!q15)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1], got \"%2\"").arg(name, text));
+    return *q15;
 }
 
 proto::MessageType parameterType(const QString& name) {
@@ -116,6 +172,13 @@ proto::MessageType parameterType(const QString& name) {
     throw UsageError(QCoreApplication::translate("CrawlerLabCli",
                                                  "set: unknown parameter \"%1\" (gamma, epsilon, alpha or algorithm)")
                          .arg(name));
+}
+
+proto::Algorithm algorithmValue(const QString& v) {
+    if (v == "qlearning" || v == "q" || v == "1") return proto::Algorithm::QLearning;
+    if (v == "value-iteration" || v == "vi" || v == "0") return proto::Algorithm::ValueIteration;
+    throw UsageError(
+        QCoreApplication::translate("CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
 }
 
 void report(bool json, const QJsonObject& object, const QString& text, RobotLink& link) {
@@ -128,7 +191,7 @@ void report(bool json, const QJsonObject& object, const QString& text, RobotLink
     }
 }
 
-int run(RobotLink& link, const Arguments& a) {
+int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put) {
     const QStringList& p = a.positional();
     const QString command = p[0];
     const bool json = a.has("json");
@@ -140,8 +203,13 @@ int run(RobotLink& link, const Arguments& a) {
                 {"rows", h.rows},
                 {"cols", h.cols},
                 {"capabilities", h.capabilities},
-                {"max_payload", h.maxPayload}},
-               QString("robot: protocol %1, firmware %2.%3.%4, grid %5x%6, capabilities 0x%7, max payload %8\n")
+                {"max_payload", h.maxPayload},
+                // A kind this host does not know is its number: a script can still tell one robot from another.
+                {"robot_kind", robot::isKnownRobotKind(h.robotKind)
+                                   ? QJsonValue(QString::fromStdString(robot::robotKindName(h.robotKind)))
+                                   : QJsonValue(h.robotKind)}},
+               QString("robot: protocol %1, firmware %2.%3.%4, grid %5x%6, capabilities 0x%7, max payload %8, "
+                       "kind %9\n")
                    .arg(h.protocolVersion)
                    .arg(h.firmwareMajor)
                    .arg(h.firmwareMinor)
@@ -149,26 +217,17 @@ int run(RobotLink& link, const Arguments& a) {
                    .arg(h.rows)
                    .arg(h.cols)
                    .arg(h.capabilities, 4, 16, QChar('0'))
-                   .arg(h.maxPayload),
+                   .arg(h.maxPayload)
+                   .arg(QString::fromStdString(robot::robotKindName(h.robotKind))),
                link);
     } else if (command == "status" || command == "set") {
         if (command == "set") {
             if (p.size() != 3)
                 throw UsageError(QCoreApplication::translate("CrawlerLabCli", "set wants a name and a value"));
             if (p[1] == "algorithm") {
-                const QString v = p[2];
-                const bool q = v == "qlearning" || v == "q" || v == "1";
-                if (!q && v != "value-iteration" && v != "vi" && v != "0")
-                    throw UsageError(QCoreApplication::translate(
-                        "CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
-                link.setAlgorithm(q ? proto::Algorithm::QLearning : proto::Algorithm::ValueIteration);
+                link.setAlgorithm(algorithmValue(p[2]));
             } else {
-                bool ok = false;
-                const double x = p[2].toDouble(&ok);
-                if (!ok || x < 0 || x > 1)
-                    throw UsageError(
-                        QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1]").arg(p[1]));
-                link.setParameter(parameterType(p[1]), proto::toQ15(static_cast<float>(x)));
+                link.setParameter(parameterType(p[1]), parameterValue(p[1], p[2]));
             }
         }
         // `set` reads the parameters back: what the robot reports is what it applied.
@@ -195,7 +254,7 @@ int run(RobotLink& link, const Arguments& a) {
     } else if (command == "get") {
         const std::vector<uint8_t> r = link.readTable(proto::TableId::Rewards);
         const std::vector<uint8_t> v = link.readTable(proto::TableId::Values);
-        const QJsonObject tables = tablesJson(h, r, v);
+        const QJsonObject tables = robot::tablesToJson(h.rows, h.cols, r, v);
         if (a.has("out")) {
             QString reason;
             if (!writeFileAtomically(a.text("out"), QJsonDocument(tables).toJson(), &reason))
@@ -204,23 +263,23 @@ int run(RobotLink& link, const Arguments& a) {
         }
         report(json, tables, tablesText(h, r, v), link);
     } else if (command == "put") {
-        if (p.size() != 2)
-            throw UsageError(
-                QCoreApplication::translate("CrawlerLabCli", "put wants a file (as written by get --out)"));
-        QFile file(p[1]);
-        if (!file.open(QIODevice::ReadOnly))
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot read %1").arg(p[1]));
-        const QJsonObject o = QJsonDocument::fromJson(file.readAll()).object();
-        if (!o.contains("rewards") && !o.contains("values"))
-            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "the file has no rewards or values"));
-        const size_t states = static_cast<size_t>(h.rows) * h.cols;
-        if (o.contains("rewards"))
-            link.writeTable(proto::TableId::Rewards,
-                            tableFromJson(o["rewards"].toArray(), proto::TableId::Rewards, states * 4));
-        if (o.contains("values"))
-            link.writeTable(proto::TableId::Values,
-                            tableFromJson(o["values"].toArray(), proto::TableId::Values, states));
+        const TableFile& t = *put;
+        checkAgainstRobot(t, h);
+        if (t.rewards) link.writeTable(proto::TableId::Rewards, *t.rewards);
+        if (t.values) link.writeTable(proto::TableId::Values, *t.values);
         report(json, {{"ok", true}}, "put: ok\n", link);
+    } else if (command == "servos") {
+        if (!(h.capabilities & proto::CapServoBus)) {
+            // Only the prototype has servos that cannot answer; another robot runs firmware that does not ask.
+            const bool prototype = h.robotKind == static_cast<uint8_t>(proto::RobotKind::Prototype);
+            throw LinkError(LinkError::Kind::Nak,
+                            "servos: this robot (" + robot::robotKindName(h.robotKind) +
+                                (prototype ? ") has no servo bus: its hobby servos say nothing back"
+                                           : ") does not report its servos (firmware without capability 0x0040)"),
+                            static_cast<uint8_t>(proto::ErrorCode::Unsupported));
+        }
+        const robot::ServoStatus s = link.servoStatus();
+        report(json, servosJson(s), servosText(s), link);
     } else if (command == "monitor") {
         const double seconds = a.number("seconds", 10, 0, 1e6);
         link.setTelemetry(true);
@@ -228,8 +287,15 @@ int run(RobotLink& link, const Arguments& a) {
         clock.start();
         proto::StepReport s;
         while (clock.elapsed() < seconds * 1000) {
-            if (!link.nextTelemetry(s, static_cast<int>(std::max<qint64>(1, seconds * 1000 - clock.elapsed()))))
-                continue;
+            // A lab robot's fault reports come while it makes no steps: wait in short slices to print them.
+            const bool step = link.nextTelemetry(
+                s, static_cast<int>(std::clamp<qint64>(seconds * 1000 - clock.elapsed(), 1, 200)));
+            for (robot::ServoStatus fault; link.nextServoFault(fault);)
+                out(json ? QString::fromUtf8(QJsonDocument(QJsonObject{{"servo_fault", servosJson(fault)}})
+                                                 .toJson(QJsonDocument::Compact)) +
+                               "\n"
+                         : servoFaultLine(fault));
+            if (!step) continue;
             out(json ? QString::fromUtf8(QJsonDocument(QJsonObject{{"step", double(s.step)},
                                                                    {"state", s.state},
                                                                    {"action", s.action},
@@ -262,6 +328,23 @@ int robotCommand(const QStringList& args) {
     robot::LinkOptions options;
     options.retries = static_cast<int>(a.integer("retries", options.retries, 0, 1000));
     options.baseTimeoutMs = static_cast<int>(a.integer("timeout", options.baseTimeoutMs, 1, 60000));
+    // What can be checked without the robot is checked first: a bad value or file never reaches it.
+    const QStringList& p = a.positional();
+    std::optional<TableFile> put;
+    if (p[0] == "set" && p.size() == 3) {
+        if (p[1] == "algorithm") {
+            algorithmValue(p[2]);
+        } else {
+            parameterType(p[1]);
+            parameterValue(p[1], p[2]);
+        }
+    }
+    if (p[0] == "put") {
+        if (p.size() != 2)
+            throw UsageError(
+                QCoreApplication::translate("CrawlerLabCli", "put wants a file (as written by get --out)"));
+        put = readTableFile(p[1]);
+    }
     robot::SerialTransport transport;
     if (!transport.open(a.text("port"), static_cast<int>(a.integer("baud", 19200, 300, 4000000)))) {
         err(QString("crawlerlab-cli robot: %1\n").arg(transport.error()));
@@ -270,7 +353,7 @@ int robotCommand(const QStringList& args) {
     RobotLink link(transport, options);
     int status = 1;
     try {
-        status = run(link, a);
+        status = run(link, a, put);
     } catch (const LinkError& e) {
         err(QString("crawlerlab-cli robot: %1\n").arg(QString::fromStdString(e.what())));
     }

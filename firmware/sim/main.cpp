@@ -20,10 +20,12 @@
 #include <string>
 #include <thread>
 
+#include "firmware/sim/lab_servo_bus.h"
 #include "firmware/sim/virtual_crawler.h"
 
 using crawlerlab::firmware::VirtualCrawler;
 using crawlerlab::firmware::VirtualCrawlerOptions;
+using crawlerlab::firmware::VirtualRobot;
 
 namespace {
 
@@ -33,9 +35,9 @@ void onSignal(int) {
 }
 
 const char* const kUsage =
-    "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
-    "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
-    "       [--grid RxC] [--report]\n";
+    "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert] [--autostart]\n"
+    "       [--reset-learning] [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N]\n"
+    "       [--seconds N] [--grid RxC] [--payload KG] [--report]\n";
 
 const char* const kHelp =
     "The Crawler robot's firmware running in a simulated ATmega32 (simavr), with the kinematic crawler as its\n"
@@ -43,7 +45,10 @@ const char* const kHelp =
     "the robot's radio link.\n"
     "\n"
     "Options:\n"
-    "  --elf FILE        the firmware image to run (default: the installed 5x5 image, else the build's)\n"
+    "  --robot R         prototype (default: the ATmega32 with two PWM servos) or lab (the ATmega644P with\n"
+    "                    AX-12 servos on a bus)\n"
+    "  --elf FILE        the firmware image to run (default: the robot's installed image for the grid, else\n"
+    "                    the build's; images are built for 5x5 and 10x10)\n"
     "  --pty PATH        a symlink at PATH to the pseudo-terminal (default: only printed on stderr)\n"
     "  --invert          the servos turn the other way round\n"
     "  --autostart       the robot starts learning at power-on\n"
@@ -54,6 +59,7 @@ const char* const kHelp =
     "  --seed N          the seed of the radio's noise (0 to 4294967295, default 1)\n"
     "  --seconds N       stop after N simulated seconds (default: run until SIGINT or SIGTERM)\n"
     "  --grid RxC        the firmware's grid, 2x2 to 10x10 (default 5x5)\n"
+    "  --payload KG      the lab robot's load in kg, 0 to 20\n"
     "  --report          print the simulated time, the encoder and the sweeps' timing at the end\n"
     "  --help            print this help and exit\n"
     "  --version         print the version and exit\n"
@@ -77,22 +83,51 @@ bool parseNumber(const char* text, double low, double high, double& value) {
 }
 
 /**
- * The firmware image the robot runs by default: the installed one beside the program (bin/ ->
- * CRAWLERLAB_BINDIR_TO_FIRMWAREDIR), so that a package or an install needs no --elf; else the one of the build
- * this program comes from.
+ * The firmware image `name` the robot runs by default: the installed one beside the program (bin/ ->
+ * CRAWLERLAB_BINDIR_TO_FIRMWAREDIR), so that a package or an install needs no --elf; else `built`, the one of the
+ * build this program comes from.
  */
-std::string defaultFirmware() {
+std::string defaultFirmware(const std::string& name, const char* built) {
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
     if (n > 0) {
         self[n] = '\0';
         std::string dir(self);
         dir.erase(dir.find_last_of('/'));
-        const std::string installed = dir + "/" CRAWLERLAB_BINDIR_TO_FIRMWAREDIR "/crawlerlab-firmware.elf";
+        const std::string installed = dir + "/" CRAWLERLAB_BINDIR_TO_FIRMWAREDIR "/" + name + ".elf";
         char resolved[4096];
         if (access(installed.c_str(), R_OK) == 0 && realpath(installed.c_str(), resolved)) return resolved;
     }
-    return CRAWLERLAB_DEFAULT_FIRMWARE;
+    return built;
+}
+
+/**
+ * Removes `link` when this process ends, however it ends: a child waits on a pipe whose only writer is this
+ * process, so the pipe's end of file comes with our exit, even a SIGKILL. A killed robot's port must vanish,
+ * as an unplugged robot's /dev/ttyUSB0 does: Linux hands the freed pseudo-terminal's number to the next program
+ * that asks, and a host reconnecting through a stale link would talk to that program's robot instead.
+ */
+bool removeLinkAtExit(const std::string& link, const char* target) {
+    int fds[2];
+    if (pipe(fds) != 0) return false;
+    const pid_t child = fork();
+    if (child < 0) return false;
+    if (child == 0) {
+        // Only the pipe's reading end stays open here: the pseudo-terminal must close when the parent dies, and
+        // whoever reads the parent's output sees its end when the parent ends.
+        for (int fd = 0; fd < 1024; ++fd)
+            if (fd != fds[0]) close(fd);
+        char byte;
+        ssize_t n;
+        do n = read(fds[0], &byte, 1);
+        while (n > 0 || (n < 0 && errno == EINTR));
+        // A crawler started again on the same path has made its own link: leave that one.
+        char now[128] = {};
+        if (readlink(link.c_str(), now, sizeof now - 1) > 0 && std::strcmp(now, target) == 0) unlink(link.c_str());
+        _exit(0);  // no atexit handlers (the sanitizers' leak check belongs to the parent)
+    }
+    close(fds[0]);  // the writing end stays open, unused, until this process ends
+    return true;
 }
 
 /** A raw pseudo-terminal pair; the slave's name gets a symlink at `link`. -1 on failure. */
@@ -112,6 +147,10 @@ int openBridge(const std::string& link, int& slave) {
             return -1;
         }
     }
+    if (!link.empty() && !removeLinkAtExit(link, name)) {
+        std::perror("fork");
+        return -1;
+    }
     std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ", link.c_str());
     return master;
 }
@@ -120,7 +159,6 @@ int openBridge(const std::string& link, int& slave) {
 
 int main(int argc, char** argv) {
     VirtualCrawlerOptions options;
-    options.elf = defaultFirmware();
     std::string link;
     double speed = 1;  // 0 = as fast as possible
     double seconds = 0;
@@ -151,7 +189,17 @@ int main(int argc, char** argv) {
             const std::string bad = arg + " " + v + ": ";
             if (arg == "--elf")
                 options.elf = v;
-            else if (arg == "--pty")
+            else if (arg == "--robot") {
+                if (std::strcmp(v, "lab") == 0)
+                    options.robot = VirtualRobot::Lab;
+                else if (std::strcmp(v, "prototype") == 0)
+                    options.robot = VirtualRobot::Prototype;
+                else
+                    return usage(bad + "wants prototype or lab");
+            } else if (arg == "--payload") {
+                if (!parseNumber(v, 0, 20, options.masses.payloadKg))
+                    return usage(bad + "wants a mass in kg from 0 to 20");
+            } else if (arg == "--pty")
                 link = v;
             else if (arg == "--drop" || arg == "--corrupt") {
                 if (!parseNumber(v, 0, 1, number)) return usage(bad + "wants a probability from 0 to 1");
@@ -179,6 +227,18 @@ int main(int argc, char** argv) {
                 return usage("unknown argument " + arg);
             }
         }
+    }
+    if (options.elf.empty()) {
+        // The built images are 5x5 and 10x10; another grid needs its own build (firmware/README.md).
+        const bool lab = options.robot == VirtualRobot::Lab;
+        if (options.rows == 5 && options.cols == 5)
+            options.elf = lab ? defaultFirmware("crawlerlab-firmware-lab", CRAWLERLAB_LAB_FIRMWARE)
+                              : defaultFirmware("crawlerlab-firmware", CRAWLERLAB_DEFAULT_FIRMWARE);
+        else if (options.rows == 10 && options.cols == 10)
+            options.elf = lab ? defaultFirmware("crawlerlab-firmware-lab-10x10", CRAWLERLAB_LAB_10X10_FIRMWARE)
+                              : defaultFirmware("crawlerlab-firmware-10x10", CRAWLERLAB_10X10_FIRMWARE);
+        else
+            return usage("no image is built for that grid: build one (firmware/README.md) and give it with --elf");
     }
     VirtualCrawler crawler;
     std::string error;
@@ -228,6 +288,13 @@ int main(int argc, char** argv) {
             crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
             static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
             m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
+        if (crawlerlab::firmware::LabServoBus* bus = crawler.servoBus()) {
+            const auto& b = bus->stats();
+            std::printf("servo bus: %llu bytes to the servos, %llu back in %llu answers, %.0f us of line time\n",
+                        static_cast<unsigned long long>(b.bytesToServos),
+                        static_cast<unsigned long long>(b.bytesFromServos), static_cast<unsigned long long>(b.answers),
+                        b.busyMicroseconds);
+        }
     }
     if (!link.empty()) unlink(link.c_str());
     close(master);

@@ -2,9 +2,12 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
-#include <cstdlib>
-
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "firmware/app/lab_joint_map.h"
+#include "firmware/sim/lab_servo_bus.h"
 
 extern "C" {
 #include <avr_extint.h>
@@ -68,9 +71,21 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
         error = "cannot read the firmware " + options.elf;
         return false;
     }
-    avr_ = avr_make_mcu_by_name("atmega32");
+    const bool lab = options.robot == VirtualRobot::Lab;
+    const char* mcu = lab ? "atmega644p" : "atmega32";
+    // The other robot's image would run on the wrong pins and registers and do nothing. The linker drops the
+    // .mmcu section, but the vector table tells the MCUs apart: the ATmega32 has 21 vectors, the 644P 31.
+    bool has644Vectors = false;
+    for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
+        has644Vectors |= std::strcmp(firmware.symbol[i]->symbol, "__vector_30") == 0;
+    if (firmware.symbol && has644Vectors != lab) {
+        error = options.elf + " is an image for the " + (lab ? "atmega32" : "atmega644p") + ", not for the " +
+                (lab ? "lab robot's " : "prototype's ") + mcu;
+        return false;
+    }
+    avr_ = avr_make_mcu_by_name(mcu);
     if (!avr_) {
-        error = "simavr has no atmega32 core";
+        error = std::string("simavr has no ") + mcu + " core";
         return false;
     }
     avr_init(avr_);
@@ -78,6 +93,8 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     firmware.frequency = kClock;
     avr_load_firmware(avr_, &firmware);
     avr_->frequency = kClock;
+    flashBytes_ = firmware.flashsize;
+    paintStack(firmware);
     // simavr's default sleep callback usleep()s through the firmware's idle time; simulated time should jump
     // instead (main.cpp throttles to the wall clock itself).
     avr_->sleep = [](avr_t*, avr_cycle_count_t) {};
@@ -89,19 +106,30 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     avr_ioctl(avr_, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
     uartInput_ = avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), onUartOutput, this);
+    // simavr hands the firmware one byte of its receive FIFO per byte time of its own UART model, which can fall
+    // behind this bridge's line rate, and drops whatever arrives while the FIFO is full: on the lab image a long
+    // burst overran it and lost the frame after it. So the bridge also obeys the UART's flow control (XOFF when
+    // the FIFO is full, XON when it has room), as a host with RTS/CTS would.
+    avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XOFF), onUartXoff, this);
+    avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUT_XON), onUartXon, this);
 
-    // Pin map (docs/hardware.md): encoder A on INT0 = PD2, direction (encoder B) on PD3, DIP switches on
-    // PA0-PA2 closed to ground (on = low), the firmware's measurement pin PB0.
-    encoderPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN2);
-    directionPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN3);
+    // Pin map (docs/hardware.md): encoder A on INT0 = PD2, direction (encoder B) on PD3 (the lab board: A on PB2,
+    // B on PB1, since USART1 has PD2/PD3), DIP switches on PA0-PA2 closed to ground (on = low), the firmware's
+    // measurement pin PB0.
+    const char encoderPort = lab ? 'B' : 'D';
+    const int encoderA = 2, encoderB = lab ? 1 : 3;  // PB2 / PD2
+    encoderPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(encoderPort), IOPORT_IRQ_PIN0 + encoderA);
+    directionPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ(encoderPort), IOPORT_IRQ_PIN0 + encoderB);
     // The firmware turns on the pull-ups of these inputs; simavr then reads the port's "external" levels
     // (what the wiring drives), not the pull-ups, where they are set.
     const uint8_t dip = static_cast<uint8_t>((options.invert ? 0 : 1) | (options.autostart ? 0 : 2) |
                                              (options.resetLearning ? 0 : 4));
     avr_ioport_external_t switches = {'A', 0x07, dip};
     avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('A'), &switches);
-    avr_ioport_external_t encoder = {'D', (1 << 2) | (1 << 3), 1 << 3};
-    avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('D'), &encoder);
+    avr_ioport_external_t encoder = {static_cast<unsigned long>(encoderPort),
+                                     static_cast<unsigned long>((1 << encoderA) | (1 << encoderB)),
+                                     static_cast<unsigned long>(1 << encoderB)};
+    avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL(encoderPort), &encoder);
     // simavr polls a low INT0/INT1 pin for the "low level" mode, the reset value of ISC, and keeps polling after
     // the firmware selects the rising edge: an endless interrupt storm. Plain edges are all the robot uses.
     avr_extint_set_strict_lvl_trig(avr_, 0, 0);
@@ -110,9 +138,25 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     for (int i = 0; i < 3; ++i)
         avr_raise_irq(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('A'), IOPORT_IRQ_PIN0 + i), (dip >> i) & 1);
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN0), onMarkPin, this);
+    if (lab) bus_.reset(new LabServoBus(avr_, kClock, options.servos));
 
     avr_cycle_timer_register(avr_, kModelPeriod, onModelTick, this);
     return true;
+}
+
+void VirtualCrawler::paintStack(const elf_firmware_t& firmware) {
+    // Everything between the end of .bss and RAMEND is the stack's (the firmware allocates nothing): paint it
+    // before the first instruction, and the deepest byte the stack has overwritten shows its high-water mark.
+    for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
+        if (std::strcmp(firmware.symbol[i]->symbol, "__bss_end") == 0) stackFloor_ = firmware.symbol[i]->addr & 0xFFFF;
+    for (uint32_t a = stackFloor_; stackFloor_ != 0 && a <= avr_->ramend; ++a) avr_->data[a] = kStackPaint;
+}
+
+int VirtualCrawler::stackHeadroom() const {
+    if (stackFloor_ == 0) return -1;
+    int free = 0;
+    while (stackFloor_ + free <= avr_->ramend && avr_->data[stackFloor_ + free] == kStackPaint) ++free;
+    return free;
 }
 
 bool VirtualCrawler::run(double seconds) {
@@ -154,13 +198,26 @@ std::vector<uint8_t> VirtualCrawler::receive() {
 
 uint64_t VirtualCrawler::onUartByte(avr_t*, uint64_t when, void* param) {
     auto* self = static_cast<VirtualCrawler*>(param);
-    if (self->toRobot_.empty()) {
-        self->uartScheduled_ = false;
+    if (self->toRobot_.empty() || self->uartFull_) {
+        self->uartScheduled_ = false;  // onUartXon resumes
         return 0;
     }
     avr_raise_irq(self->uartInput_, self->toRobot_.front());
     self->toRobot_.pop_front();
     return when + kUartByteCycles;
+}
+
+void VirtualCrawler::onUartXoff(avr_irq_t*, uint32_t, void* param) {
+    static_cast<VirtualCrawler*>(param)->uartFull_ = true;
+}
+
+void VirtualCrawler::onUartXon(avr_irq_t*, uint32_t, void* param) {
+    auto* self = static_cast<VirtualCrawler*>(param);
+    self->uartFull_ = false;
+    if (!self->uartScheduled_ && !self->toRobot_.empty()) {
+        self->uartScheduled_ = true;
+        avr_cycle_timer_register(self->avr_, kUartByteCycles, onUartByte, self);
+    }
 }
 
 void VirtualCrawler::onUartOutput(avr_irq_t*, uint32_t value, void* param) {
@@ -206,29 +263,56 @@ uint64_t VirtualCrawler::onModelTick(avr_t*, uint64_t when, void* param) {
     return when + kModelPeriod;
 }
 
+void VirtualCrawler::jointFractions(double& arm, double& hand) {
+    if (bus_) {
+        // AX-12 positions to joint angles: the lab firmware's first and last cell positions are the joint ranges'
+        // ends (firmware/app/lab_joint_map.h).
+        arm = (bus_->servo(0).position() - kArmPositionMin) / (kArmPositionMax - kArmPositionMin);
+        hand = (bus_->servo(1).position() - kHandPositionMin) / (kHandPositionMax - kHandPositionMin);
+    } else {
+        // Pulse width to joint angle: 1.0 ms is the first bucket's angle, 2.0 ms the last one's
+        // (docs/hardware.md, "Servo mapping").
+        arm = (armUs_ - 1000) / 1000;
+        hand = (handUs_ - 1000) / 1000;
+    }
+    arm = std::fmin(1, std::fmax(0, arm));
+    hand = std::fmin(1, std::fmax(0, hand));
+}
+
 void VirtualCrawler::updateModel() {
-    // Servo speed model: each joint slews towards its commanded pulse width at a constant rate.
-    const double arm = readPulseUs(0), hand = readPulseUs(1);
-    if (arm > 0) armTarget_ = arm;
-    if (hand > 0) handTarget_ = hand;
-    const double step = options_.servoSpeed * kModelPeriod / kClock;
-    auto slew = [step](double& at, double target) {
-        at += std::fabs(target - at) <= step ? target - at : (target > at ? step : -step);
-    };
-    // Pulse width to joint angle: 1.0 ms is the first bucket's angle, 2.0 ms the last one's
-    // (docs/hardware.md, "Servo mapping"); between them the joint is anywhere, not just on the grid.
-    auto angles = [this](double armUs, double handUs) {
-        const double a = std::fmin(1, std::fmax(0, (armUs - 1000) / 1000));
-        const double h = std::fmin(1, std::fmax(0, (handUs - 1000) / 1000));
+    // Between grid cells the joints are anywhere, not just on the grid.
+    auto angles = [this]() {
+        double a, h;
+        jointFractions(a, h);
         return core::JointAngles{static_cast<core::Value>(geometry_.armMin + a * (geometry_.armMax - geometry_.armMin)),
                                  static_cast<core::Value>(geometry_.handMin + h * (geometry_.handMax - geometry_.handMin))};
     };
-    const core::JointAngles before = angles(armUs_, handUs_);
-    slew(armUs_, armTarget_);
-    slew(handUs_, handTarget_);
-    const core::JointAngles after = angles(armUs_, handUs_);
+    const core::JointAngles before = angles();
+    const double seconds = static_cast<double>(kModelPeriod) / kClock;
+    if (bus_) {
+        // The AX-12s move under what the crawler's kinematics load them with; the joint angle's direction is the
+        // servo position's (both grow together). The loads per radian are torques on the horn.
+        loads_ = labCrawlerLoads(geometry_, surface_, options_.masses, before,
+                                 lastDisplacement_ > 0 ? 1 : lastDisplacement_ < 0 ? -1 : 0);
+        const double loads[LabServoBus::kServos] = {loads_.armNm, loads_.handNm};
+        bus_->update(seconds, loads);
+    } else {
+        // Servo speed model: each joint slews towards its commanded pulse width at a constant rate.
+        const double arm = readPulseUs(0), hand = readPulseUs(1);
+        if (arm > 0) armTarget_ = arm;
+        if (hand > 0) handTarget_ = hand;
+        const double step = options_.servoSpeed * seconds;
+        auto slew = [step](double& at, double target) {
+            at += std::fabs(target - at) <= step ? target - at : (target > at ? step : -step);
+        };
+        slew(armUs_, armTarget_);
+        slew(handUs_, handTarget_);
+    }
+    const core::JointAngles after = angles();
+    lastDisplacement_ = 0;
     if (before.arm != after.arm || before.hand != after.hand)
-        bodyX_ += core::subMoveDisplacement(geometry_, surface_, before, after);
+        lastDisplacement_ = core::subMoveDisplacement(geometry_, surface_, before, after);
+    bodyX_ += lastDisplacement_;
 }
 
 uint64_t VirtualCrawler::onEncoderEdge(avr_t*, uint64_t when, void* param) {

@@ -29,6 +29,7 @@ struct RunnerOptions {
     /// At least this many of the newest step rows are kept (older ones go in whole batches). 100000 rows
     /// are 4.8 MB; storing every step of a long full-speed run would cost more in page faults than learning.
     long long metricCapacity = 100000;
+    PluginNames names;  ///< the plugins' ids, for the failure messages
 };
 
 /** A consistent copy of the run, taken by the runner between two steps. */
@@ -53,10 +54,17 @@ public:
     /**
      * Takes over `environment` and `agent`, resets both and clears the log.
      * Waits until the runner is idle first. Returns false and sets `error`
-     * when the agent refuses the environment.
+     * when the agent refuses the environment or a plugin fails at the start
+     * (its reset or its first snapshot).
      */
     bool setup(std::unique_ptr<Environment> environment, std::unique_ptr<Agent> agent, const RunnerOptions& options,
                QString* error);
+    /**
+     * After a setup() that returned false: true when a plugin failed (threw, or gave a broken first snapshot),
+     * false when the agent refused the environment. The command line tells a run-time failure from a bad choice
+     * of plugins by it.
+     */
+    bool failedAtStart() const { return failedAtStart_; }
 
     /** Forgets what the agent learned and starts over (the same environment and agent). */
     bool reset(QString* error = nullptr);
@@ -84,9 +92,11 @@ public:
 
     /**
      * Runs `task` on the runner's thread between two steps (parameters
-     * changed while learning runs, world edits). Runs even while idle.
+     * changed while learning runs, world edits). Runs even while idle. The task
+     * reaches the plugins through the stepper's guarded calls: a plugin that
+     * throws there stops the run like a failed step (failed() is emitted).
      */
-    void post(std::function<void(Environment&, Agent&)> task);
+    void post(std::function<void(Stepper&)> task);
 
     /**
      * The environment, for reading its model (e.g. the true rewards a learned
@@ -111,7 +121,8 @@ signals:
 
 private:
     void workerLoop();
-    void publish(bool running);
+    /** False when the agent's snapshot failed (the stepper's failure says why); the last good one stays. */
+    bool publish(bool running);
     void fail(const QString& message);
     bool hasWorkLocked() const { return continuous_ || budget_ > 0 || episodeTarget_ != 0 || !tasks_.empty(); }
 
@@ -122,11 +133,12 @@ private:
     // Owned by the worker thread while it runs. log_ holds only the rows not yet published.
     MetricLog log_;
     Stepper stepper_;
+    bool failedAtStart_ = false;
 
     // Commands, under mutex_.
     mutable std::mutex mutex_;
     std::condition_variable wake_, idle_;
-    std::deque<std::function<void(Environment&, Agent&)>> tasks_;
+    std::deque<std::function<void(Stepper&)>> tasks_;
     long long budget_ = 0;
     bool continuous_ = false;
     int delayMs_ = 0;

@@ -39,8 +39,9 @@ deb=$(ls "$work"/package/crawlerlab_"$version"-*_*.deb)
 step "1. control fields and contents of $(basename "$deb")"
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
-for needed in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6svg6 libqt6serialport6 libsimavr2 libc6; do
-  [[ ", $depends," == *", $needed "* ]] || fail "Depends lacks $needed: $depends"
+for needed in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6svg6 libqt6serialport6 libsimavr2 libc6 \
+              python3 python3-numpy; do
+  [[ ", $depends," == *", $needed "* || ", $depends," == *", $needed,"* ]] || fail "Depends lacks $needed: $depends"
 done
 dpkg -x "$deb" "$root"
 for file in usr/bin/crawlerlab usr/bin/crawlerlab-cli usr/bin/crawlerlab-vcrawler \
