@@ -17,7 +17,11 @@ set -euo pipefail
 build=$1 source=$2 work=$3 version=$4 libdir=$5 generator=$6 cxx=$7 qt_dir=$8
 
 fail() { echo "package test: FAIL: $*" >&2; exit 1; }
-step() { echo "== $* ($(date +%T))"; }
+# Each step's start, with the processor time used so far (this shell and its children, user and system).
+step() {
+  times >"$work/times"  # in this shell: its children's user and system time on the last line
+  echo "== $* ($(date +%T); processor time so far, user and system: $(tail -1 "$work/times"))"
+}
 vcrawler_pid=""
 cleanup() { if [ -n "$vcrawler_pid" ]; then kill "$vcrawler_pid" 2>/dev/null || true; fi; }
 trap cleanup EXIT
@@ -115,7 +119,12 @@ vcrawler_pid=""
 
 step "5. the student template against the installed SDK"
 template=$work/template
-cmake -S "$root/usr/share/crawlerlab/templates/agent-plugin" -B "$template" -G "$generator" \
+# Through ccache when there is one (the build's own compiles go through it too): the root is unpacked at the same
+# path every time, so an unchanged SDK and template compile from the cache, and any change to a header, the
+# template or the compiler compiles again. The link against the root's library and the load always happen.
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S "$root/usr/share/crawlerlab/templates/agent-plugin" -B "$template" -G "$generator" "${launcher[@]}" \
       -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" -DQt6_DIR="$qt_dir" -DCMAKE_PREFIX_PATH="$root/usr" \
       -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF >"$work/template.log" 2>&1 || { cat "$work/template.log"; fail "configure"; }
 grep -qx "CrawlerLab_DIR:PATH=$root/usr/$libdir/cmake/CrawlerLab" "$template/CMakeCache.txt" ||
@@ -133,9 +142,15 @@ EOF
 step "6. appstreamcli, desktop-file-validate, lintian"
 appstreamcli validate --no-net "$root/usr/share/metainfo/org.crawlerlab.CrawlerLab.metainfo.xml"
 desktop-file-validate "$root/usr/share/applications/org.crawlerlab.CrawlerLab.desktop"
-# --fail-on error: warnings are reported, errors fail (packaging/debian/lintian-overrides says why each is not one).
+# --fail-on error: errors fail (packaging/debian/lintian-overrides says why each is not one). Only the checks that
+# can report an error run: the tags of severity error that Debian's profile has (the team/ folders are other
+# profiles'), so the warnings' checks cost nothing; docs/packaging.md lists the warnings a full run gives.
+find /usr/share/lintian/tags -path '*/team/*' -prune -o -name '*.tag' -print |
+  xargs grep -l '^Severity: error' | xargs sed -n 's/^Tag: //p' | sort -u >"$work/error-tags.txt"
+[ "$(wc -l <"$work/error-tags.txt")" -gt 100 ] || fail "lintian's error tags not found: $(wc -l <"$work/error-tags.txt")"
 status=0
-lintian --fail-on error --no-cfg "$deb" >"$work/lintian.log" 2>&1 || status=$?
+lintian --fail-on error --no-cfg --tags-from-file "$work/error-tags.txt" "$deb" >"$work/lintian.log" 2>&1 || status=$?
 grep -v "running with root privileges" "$work/lintian.log" || true
 [ "$status" -eq 0 ] || fail "lintian reports errors ($status)"
+step "done"
 echo "package test: passed"
