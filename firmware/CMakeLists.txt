@@ -43,6 +43,8 @@ function(crawlerlab_add_firmware name rows cols board)
     INSTALL_COMMAND ""
     BUILD_BYPRODUCTS ${byproducts}
     USES_TERMINAL_BUILD ON)
+  # Every image is installed: the virtual crawler runs the .elf, crawlerlab-cli robot flash writes the .hex.
+  install(FILES ${dir}/${name}.elf ${dir}/${name}.hex DESTINATION ${CRAWLERLAB_INSTALL_FIRMWAREDIR})
 endfunction()
 
 crawlerlab_add_firmware(crawlerlab-firmware 5 5 prototype HAL_CHECKS)

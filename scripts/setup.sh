@@ -6,13 +6,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# Each is used; README.md ("What the build needs") says what for.
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-l10n-tools
   qt6-tools-dev qt6-translations-l10n
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
-  socat xvfb xauth python3
+  python3
+  help2man                                  # the manual pages, from each program's --help
+  dpkg-dev file lintian appstream desktop-file-utils  # the Debian package and its checks
+  xvfb xauth                                # a real X screen for the GUI tests that need a window manager
   python3-dev pybind11-dev python3-numpy python3-pytest  # the crawlerlab Python module and the python plugin
   clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
@@ -42,8 +46,11 @@ if command -v ccache >/dev/null; then
 fi
 # Warnings are errors (cmake/Warnings.cmake): this is the build the tests run on, with the one compiler that
 # Debian 12 ships, so a new warning fails the test command. CRAWLERLAB_WERROR=OFF turns it off.
+# The prefix is Debian's, so that the libdir is the multiarch one and the build can be packaged
+# (packaging/debian_package.cmake); the tests install into folders of their own, never into /usr.
 # Debian's python3, for which the packages above install numpy and pytest: not another python3 earlier in PATH
 # (pyenv, a virtual environment without them).
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" "${launcher[@]}" \
-      -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" -DPython3_EXECUTABLE=/usr/bin/python3 ${CMAKE_ARGS:-}
+      -DCMAKE_INSTALL_PREFIX=/usr -DCRAWLERLAB_WERROR="${CRAWLERLAB_WERROR:-ON}" \
+      -DPython3_EXECUTABLE=/usr/bin/python3 ${CMAKE_ARGS:-}
 cmake --build "$build_dir" -j "$(nproc)"

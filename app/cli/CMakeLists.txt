@@ -7,14 +7,18 @@ add_executable(crawlerlab-cli
     learn_command.cpp
     plugin_setup.cpp
     plugins_command.cpp
-    render_command.cpp
     tabulate_command.cpp
     terminal_text.cpp
     world_text.cpp)
-# experiment: seeds x values on a thread pool, charts exported offscreen.
-target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)
-target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
+# render (pictures through the exporter, Qt Svg) and experiment (seeds x values on a thread pool, its report with
+# charts, Qt Charts): a build without the GUI (CRAWLERLAB_BUILD_GUI=OFF) has neither library, nor these commands.
+if(TARGET crawlerlab_charts)
+  target_sources(crawlerlab-cli PRIVATE render_command.cpp experiment_command.cpp)
+  target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_charts)
+  target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_CLI_PICTURES=1)
+endif()
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk crawlerlab_painting)
+target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
 # learn runs on the plugins, so building the CLI builds them.
 add_dependencies(crawlerlab-cli crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)
 add_dependencies(crawlerlab-cli crawlerlab_crawler crawlerlab_crawler_table)

@@ -28,14 +28,18 @@ const Command kCommands[] = {
                        "[--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]"),
      Application::Core, learnCommand},
     {"plugins", QT_TRANSLATE_NOOP("CrawlerLabCli", "[--json]"), Application::Core, pluginsCommand},
+#ifdef CRAWLERLAB_CLI_PICTURES  // not in a build without the GUI (app/cli/CMakeLists.txt)
     {"render",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]\n"
                        "[--frames-per-step K] [--size WxH] [--seed S]"),
      Application::Gui, renderCommand},
+#endif
     {"tabulate", QT_TRANSLATE_NOOP("CrawlerLabCli", "WORLD --out FILE"), Application::Core, tabulateCommand},
+#ifdef CRAWLERLAB_CLI_PICTURES
     {"experiment", QT_TRANSLATE_NOOP("CrawlerLabCli", "FILE --out DIR [--threads N] [--size WxH] [--quiet]"),
      Application::Widgets, experimentCommand},
+#endif
     {"robot",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"
@@ -51,7 +55,7 @@ const char* const kUsageFooter = QT_TRANSLATE_NOOP(
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n"
     "--language de|en, anywhere on the line, chooses the language (default: the system's).\n"
-    "crawlerlab-cli COMMAND --help shows one command's usage.\n");
+    "crawlerlab-cli COMMAND --help shows one command's usage; crawlerlab-cli --version the version.\n");
 
 // The translation of a text marked with QT_TRANSLATE_NOOP("CrawlerLabCli", ...) above.
 QString translated(const char* text) {

@@ -2,8 +2,10 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // crawlerlab-cli: every result the GUI shows, headless (docs/cli.md). The commands are in command_table.cpp.
-#include <QApplication>
 #include <QCoreApplication>
+#ifdef CRAWLERLAB_CLI_PICTURES
+#include <QApplication>
+#endif
 #include <QGuiApplication>
 #include <cstdio>
 #include <cstring>
@@ -70,7 +72,11 @@ std::unique_ptr<QCoreApplication> makeApplication(Application kind, int& argc, c
     switch (kind) {
     case Application::Core: app = std::make_unique<QCoreApplication>(argc, argv); break;
     case Application::Gui: app = std::make_unique<QGuiApplication>(argc, argv); break;
+#ifdef CRAWLERLAB_CLI_PICTURES
     case Application::Widgets: app = std::make_unique<QApplication>(argc, argv); break;
+#else
+    case Application::Widgets: app = std::make_unique<QGuiApplication>(argc, argv); break;
+#endif
     }
     QCoreApplication::setApplicationName("crawlerlab-cli");
     return app;
@@ -105,6 +111,10 @@ int main(int argc, char** argv) {
         out(usageText());
         return args.isEmpty() ? 2 : 0;
     }
+    if (args[0] == "--version") {
+        out(QStringLiteral("crawlerlab-cli " CRAWLERLAB_VERSION "\n"));
+        return 0;
+    }
     const QString name = args.takeFirst();
     command = findCommand(name);
     if (!command) {
@@ -120,5 +130,8 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
         err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
         return 2;
+    } catch (const RunFailure& e) {
+        err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
+        return 1;
     }
 }

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The virtual crawler: libsimavr runs the firmware ELF, core's kinematic crawler plays the body.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr simavrparts)
+pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr)
 find_package(Threads REQUIRED)
 
 # The simulated AX-12 and the lab crawler's joint loads, without simavr: the firmware's host tests put the same
@@ -19,7 +19,11 @@ add_dependencies(crawlerlab_vcrawler crawlerlab-firmware crawlerlab-firmware-10x
 
 add_executable(crawlerlab-vcrawler main.cpp)
 target_link_libraries(crawlerlab-vcrawler PRIVATE crawlerlab_vcrawler util)
+# The default images: the installed ones, found from the program's own folder, else the build's.
 target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}"
                                                        CRAWLERLAB_10X10_FIRMWARE="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
                                                        CRAWLERLAB_LAB_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
-                                                       CRAWLERLAB_LAB_10X10_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")
+                                                       CRAWLERLAB_LAB_10X10_FIRMWARE="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}"
+                                                       CRAWLERLAB_BINDIR_TO_FIRMWAREDIR="${CRAWLERLAB_BINDIR_TO_FIRMWAREDIR}"
+                                                       CRAWLERLAB_VERSION="${PROJECT_VERSION}")
+install(TARGETS crawlerlab-vcrawler RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

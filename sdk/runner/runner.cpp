@@ -42,8 +42,10 @@ bool Runner::setup(std::unique_ptr<Environment> environment, std::unique_ptr<Age
     }
     stepper_.attach(*environment_, *agent_, options.episodeStepLimit, options.names);
     // A broken snapshot would reach every view: the first one is taken now, and a failure refuses the setup.
+    failedAtStart_ = false;
     if (!stepper_.begin(error) || !publish(false)) {
-        if (error && !stepper_.failure().isEmpty()) *error = stepper_.failure();
+        failedAtStart_ = !stepper_.failure().isEmpty();
+        if (error && failedAtStart_) *error = stepper_.failure();
         agent_.reset();
         return false;
     }

@@ -59,6 +59,12 @@ public:
      */
     bool setup(std::unique_ptr<Environment> environment, std::unique_ptr<Agent> agent, const RunnerOptions& options,
                QString* error);
+    /**
+     * After a setup() that returned false: true when a plugin failed (threw, or gave a broken first snapshot),
+     * false when the agent refused the environment. The command line tells a run-time failure from a bad choice
+     * of plugins by it.
+     */
+    bool failedAtStart() const { return failedAtStart_; }
 
     /** Forgets what the agent learned and starts over (the same environment and agent). */
     bool reset(QString* error = nullptr);
@@ -127,6 +133,7 @@ private:
     // Owned by the worker thread while it runs. log_ holds only the rows not yet published.
     MetricLog log_;
     Stepper stepper_;
+    bool failedAtStart_ = false;
 
     // Commands, under mutex_.
     mutable std::mutex mutex_;
