@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 add_subdirectory(experiment)
+add_subdirectory(grading)
 add_subdirectory(export)
 add_subdirectory(charts)
 add_subdirectory(cli)

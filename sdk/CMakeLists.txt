@@ -8,6 +8,7 @@ add_library(crawlerlab_sdk SHARED
     json_duplicate_keys.cpp
     number_text.cpp
     planning.cpp
+    random_world.cpp
     world.cpp
     world_file.cpp
     world_json_read.cpp

@@ -21,6 +21,9 @@ add_dependencies(crawlerlab-cli crawlerlab_crawler crawlerlab_crawler_table)
 install(TARGETS crawlerlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The installed CLI finds the installed libcrawlerlab-sdk.so in ../lib (and its plugins in ../lib/crawlerlab/plugins).
 set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/${CRAWLERLAB_BINDIR_TO_LIBDIR}")
+# grade: assignments run against a student's agent, each test in a grade-worker child (docs/grading.md).
+target_sources(crawlerlab-cli PRIVATE grade_command.cpp)
+target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_grading)
 # robot: the Crawler over its serial link (docs/robot.md).
 target_sources(crawlerlab-cli PRIVATE robot_command.cpp robot_servos.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_robotlink)

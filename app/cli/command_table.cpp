@@ -43,6 +43,12 @@ const Command kCommands[] = {
                        "set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
                        "monitor [--seconds N], servos"),
      Application::Core, robotCommand},
+    {"grade",
+     QT_TRANSLATE_NOOP("CrawlerLabCli",
+                       "ASSIGNMENT --algorithm FILE | --submissions DIR [--summary FILE]\n"
+                       "[--json] [--junit FILE]"),
+     Application::Core, gradeCommand},
+    {"grade-worker", "JOB RESULT", Application::Core, gradeWorkerCommand, true},
 };
 
 const char* const kUsageFooter = QT_TRANSLATE_NOOP(
@@ -78,10 +84,12 @@ const Command* findCommand(const QString& name) {
 QString usageText() {
     // The names padded to the longest one, so the synopses line up.
     int width = 0;
-    for (const Command& c : kCommands) width = std::max(width, int(qstrlen(c.name)));
+    for (const Command& c : kCommands)
+        if (!c.hidden) width = std::max(width, int(qstrlen(c.name)));
     QString text = QCoreApplication::translate("CrawlerLabCli", "usage:") + QLatin1Char('\n');
     for (const Command& c : kCommands)
-        text += synopsisLines(c, QStringLiteral("  crawlerlab-cli %1 ").arg(QLatin1String(c.name), -width));
+        if (!c.hidden)
+            text += synopsisLines(c, QStringLiteral("  crawlerlab-cli %1 ").arg(QLatin1String(c.name), -width));
     return text + translated(kUsageFooter);
 }
 
@@ -92,7 +100,8 @@ QString commandUsage(const Command& command) {
 
 QString unknownCommandMessage(const QString& name) {
     QStringList names;
-    for (const Command& c : kCommands) names << QLatin1String(c.name);
+    for (const Command& c : kCommands)
+        if (!c.hidden) names << QLatin1String(c.name);
     return QCoreApplication::translate("CrawlerLabCli", "crawlerlab-cli: unknown command \"%1\" (expected %2)\n")
         .arg(name, names.join(QStringLiteral(", ")));
 }

@@ -24,6 +24,8 @@ struct Command {
     Application application;
     /** Returns the exit code; throws UsageError for a bad command line. */
     int (*run)(const QStringList& args);
+    /** Not in the usage (the grader's worker, which only the grader starts). */
+    bool hidden = false;
 };
 
 /** The command called `name`, or null. */

@@ -17,6 +17,13 @@ int robotCommand(const QStringList& args);
 int renderCommand(const QStringList& args);
 /** `experiment` draws Qt Charts: it runs in a QApplication (command_table.cpp). */
 int experimentCommand(const QStringList& args);
+/** `grade`: an assignment's tests of one agent or a folder of submissions (docs/grading.md). */
+int gradeCommand(const QStringList& args);
+/** The grader's worker: runs one test's job in this process, started by `grade` only. */
+int gradeWorkerCommand(const QStringList& args);
+
+/** The code of --language as given on the command line, empty for the system's language. */
+QString chosenLanguageCode();
 
 /**
  * Installs the translations of `--language CODE` (taken off the command line by main()), else of the system

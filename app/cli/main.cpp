@@ -43,6 +43,10 @@ void takeLanguageOption(int& argc, char** argv) {
 }  // namespace
 
 namespace crawlerlab::cli {
+QString chosenLanguageCode() {
+    return QString::fromStdString(chosenLanguage);
+}
+
 bool applyLanguage() {
     QString error;
     if (!installTranslations(QString::fromStdString(chosenLanguage), &error).isEmpty()) return true;

@@ -12,4 +12,5 @@ crawlerlab_add_test(sdk_world_tests
     world_oracle_books_test.cpp
     world_gamma_one_test.cpp
     input_file_test.cpp
+    random_world_test.cpp
   LIBS crawlerlab_sdk)

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "grader.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+
+#include "grading_checks.h"
+#include "isolated_run.h"
+#include "sdk/number_text.h"
+
+namespace crawlerlab::grading {
+
+namespace {
+
+// As `crawlerlab-cli learn` runs it (docs/cli.md): an episode that wanders this long starts again.
+const long long kEpisodeStepLimit = 10000;
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("Grading", text);
+}
+
+// The world and seed of a failure, and for a world the CLI can name the command that runs the same agent.
+QString reproduction(const GradingTest& t, const QString& algorithm, uint32_t seed) {
+    QString text = tr("world %1, agent seed %2").arg(t.world.text).arg(seed);
+    if (t.world.cliWorld.isEmpty() || (t.steps == 0 && t.episodes == 0)) return text;
+    QString command =
+        QStringLiteral("crawlerlab-cli learn %1 --algorithm %2 --seed %3").arg(t.world.cliWorld, algorithm).arg(seed);
+    command +=
+        t.steps > 0 ? QStringLiteral(" --steps %1").arg(t.steps) : QStringLiteral(" --episodes %1").arg(t.episodes);
+    if (t.gamma) command += QStringLiteral(" --gamma %1").arg(shortestText(*t.gamma));
+    QStringList set;
+    for (auto it = t.parameters.cbegin(); it != t.parameters.cend(); ++it)
+        set << it.key() + QLatin1Char('=') + it.value().toString();
+    if (!set.isEmpty()) command += QStringLiteral(" --set ") + set.join(QLatin1Char(','));
+    return text + QStringLiteral(": ") + command;
+}
+
+}  // namespace
+
+double GradeReport::earned() const {
+    double sum = 0;
+    for (const TestReport& t : tests) sum += t.passed ? t.points : 0;
+    return sum;
+}
+
+double GradeReport::total() const {
+    double sum = 0;
+    for (const TestReport& t : tests) sum += t.points;
+    return sum;
+}
+
+int GradeReport::failures() const {
+    int n = 0;
+    for (const TestReport& t : tests) n += t.passed ? 0 : 1;
+    return n;
+}
+
+GradeReport grade(const Assignment& assignment, const QString& algorithm, const WorkerCommand& worker,
+                  const std::function<void(const TestReport&)>& progress) {
+    GradeReport report;
+    report.assignment = assignment.name;
+    report.submission = algorithm;
+    const QString file = QFileInfo(algorithm).absoluteFilePath();
+    for (const GradingTest& t : assignment.tests) {
+        WorkerJob job;
+        job.world = t.world.world;
+        job.algorithm = file;
+        job.parameters = t.parameters;
+        if (t.gamma) job.parameters[QStringLiteral("gamma")] = shortestText(*t.gamma);
+        job.runs = runRequests(t);
+        job.episodeStepLimit = t.world.world.endsEpisodes() || t.episodes > 0 ? kEpisodeStepLimit : 0;
+        IsolationLimits limits;
+        limits.seconds = t.timeLimit;
+        limits.memoryMb = t.memoryLimitMb;
+        const IsolatedOutcome outcome = runIsolated(worker, job, limits);
+
+        TestReport r;
+        r.name = t.name;
+        r.check = checkName(t.check);
+        r.points = t.points;
+        r.seconds = outcome.seconds;
+        Verdict verdict;
+        if (!outcome.failure.isEmpty()) {
+            verdict.reason = outcome.failure;
+            verdict.seed = t.seeds.front();
+        } else {
+            verdict = judge(t, outcome.runs);
+        }
+        r.passed = verdict.passed;
+        if (!r.passed) {
+            r.reason = verdict.reason;
+            // An allocation that failed under RLIMIT_AS reads as an exception; say which limit it met.
+            if (r.reason.contains(QLatin1String("bad_alloc")) || r.reason.contains(QLatin1String("MemoryError")))
+                r.reason += tr(" (the memory limit is %1 MB)").arg(t.memoryLimitMb);
+            r.reproduce = reproduction(t, algorithm, verdict.seed);
+        }
+        if (progress) progress(r);
+        report.tests.push_back(std::move(r));
+    }
+    return report;
+}
+
+}  // namespace crawlerlab::grading
