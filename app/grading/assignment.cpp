@@ -75,12 +75,13 @@ public:
         return false;
     }
 
-    bool number(const QJsonObject& o, const QString& key, double low, double high, double* out) {
+    bool number(const QJsonObject& o, const QString& key, double low, double high, double* out,
+                const QString& prefix = QString()) {
         const QJsonValue v = o.value(key);
         if (v.isUndefined()) return true;
         if (!v.isDouble() || !std::isfinite(v.toDouble()) || v.toDouble() < low || v.toDouble() > high)
             return fail(
-                key,
+                prefix + key,
                 tr("expected a number from %1 to %2, got %3").arg(shortestText(low), shortestText(high), describe(v)));
         *out = v.toDouble();
         return true;
@@ -168,7 +169,7 @@ bool Reader::randomWorld(const QJsonObject& o, TestWorld* out) {
         !field("terminals", 4096, &spec.terminals) || !field("cliffs", 4096, &spec.cliffs))
         return false;
     double slip = 0;
-    if (!number(o, QStringLiteral("slip"), 0, 1, &slip)) return false;
+    if (!number(o, QStringLiteral("slip"), 0, 1, &slip, p)) return false;
     spec.slip = static_cast<core::Value>(slip);
     const QString problem = randomWorldProblem(spec);
     if (!problem.isEmpty()) return fail(QStringLiteral("world.random"), problem);

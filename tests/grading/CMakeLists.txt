@@ -9,3 +9,27 @@ crawlerlab_add_test(grading_tests
     grading_checks_test.cpp
   LIBS crawlerlab_grading)
 target_include_directories(grading_tests PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Misbehaving C++ plugins, one per fault, in a folder of their own (graded as a folder of submissions).
+set(misbehaving_dir ${CMAKE_CURRENT_BINARY_DIR}/misbehaving-plugins)
+set(misbehaving_plugins)
+set(fault_number 1)
+foreach(fault crashes hangs hogs_memory)
+  crawlerlab_add_plugin(crawlerlab_test_grading_${fault}
+    SOURCES agents/misbehaving_plugin.cpp agents/misbehaving.json OUTPUT_DIRECTORY ${misbehaving_dir})
+  target_compile_definitions(crawlerlab_test_grading_${fault} PRIVATE MISBEHAVIOUR=${fault_number})
+  list(APPEND misbehaving_plugins crawlerlab_test_grading_${fault})
+  math(EXPR fault_number "${fault_number} + 1")
+endforeach()
+
+crawlerlab_add_test(grading_cli_tests
+  SOURCES
+    grading_isolation_test.cpp
+    ../cli/cli_runner.h
+  LIBS Qt6::Core)
+target_include_directories(grading_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_MISBEHAVING_PLUGIN_DIR="${misbehaving_dir}")
+add_dependencies(grading_cli_tests crawlerlab-cli ${misbehaving_plugins})
+if(CRAWLERLAB_PYTHON)
+  add_dependencies(grading_cli_tests crawlerlab_python_agent)
+endif()

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// Isolation: deliberately broken agents, C++ plugins and Python files, graded by the real CLI. A crash, a hang,
+// an exception, a memory blow-up, an output flood or an early exit fails the test that met it, with the reason;
+// garbage on stdout and a forked child change nothing. The grader itself always finishes with its report.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QTemporaryDir>
+
+#include "tests/cli/cli_runner.h"
+
+namespace crawlerlab::testing {
+namespace {
+
+const QString kAssignment = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/data/isolation.assignment.json");
+
+// One JSON report per submission, by the submission's file name.
+QMap<QString, QJsonObject> reportsOf(const CliResult& r) {
+    QMap<QString, QJsonObject> reports;
+    for (const QString& line : r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
+        const QJsonObject o = QJsonDocument::fromJson(line.toUtf8()).object();
+        reports[o.value("submission").toString()] = o;
+    }
+    return reports;
+}
+
+QString firstReason(const QJsonObject& report) {
+    return report.value("tests").toArray().first().toObject().value("reason").toString();
+}
+
+bool processIsGone(qint64 pid) {
+    if (::kill(static_cast<pid_t>(pid), 0) != 0) return true;
+    // Reparented to an init that has not reaped it yet: a zombie runs nothing.
+    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
+    return status.open(QIODevice::ReadOnly) && status.readAll().contains("State:\tZ");
+}
+
+TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
+    const CliResult r = runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_MISBEHAVING_PLUGIN_DIR, "--json"});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    const QMap<QString, QJsonObject> reports = reportsOf(r);
+    ASSERT_EQ(reports.size(), 3) << r.out.toStdString();
+    for (const QJsonObject& report : reports) {
+        EXPECT_EQ(report.value("points").toDouble(), 0);
+        EXPECT_EQ(report.value("max_points").toDouble(), 2);
+    }
+    const QString crash = firstReason(reports.value("libcrawlerlab_test_grading_crashes.so"));
+    EXPECT_TRUE(crash.startsWith(QStringLiteral("the agent's process crashed (signal 11, Segmentation fault)")))
+        << crash.toStdString();
+    EXPECT_EQ(firstReason(reports.value("libcrawlerlab_test_grading_hangs.so")),
+              QStringLiteral("did not finish within the time limit of 3 s"));
+    const QString hog = firstReason(reports.value("libcrawlerlab_test_grading_hogs_memory.so"));
+    EXPECT_TRUE(hog.contains(QStringLiteral("std::bad_alloc"))) << hog.toStdString();
+    EXPECT_TRUE(hog.endsWith(QStringLiteral("(the memory limit is 200 MB)"))) << hog.toStdString();
+}
+
+TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
+    QTemporaryDir dir;
+    const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
+    const CliResult r =
+        runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/agents", "--json"},
+               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    const QMap<QString, QJsonObject> reports = reportsOf(r);
+    ASSERT_EQ(reports.size(), 9) << r.out.toStdString();  // nothing the agents printed got in between the lines
+    EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
+
+    // Well behaved, chatty on stdout, or leaving a child behind: full points.
+    for (const char* good : {"well_behaved.py", "chatty.py", "forks.py"})
+        EXPECT_EQ(reports.value(good).value("points").toDouble(), 2)
+            << good << firstReason(reports.value(good)).toStdString();
+    QFile pids(pidFile);
+    ASSERT_TRUE(pids.open(QIODevice::ReadOnly));
+    const QList<QByteArray> forked = pids.readAll().split('\n');
+    ASSERT_GE(forked.size(), 1);
+    for (const QByteArray& pid : forked)
+        if (!pid.isEmpty()) {
+            EXPECT_TRUE(processIsGone(pid.toLongLong())) << pid.toStdString();
+        }
+
+    const auto reason = [&](const char* file) { return firstReason(reports.value(file)); };
+    EXPECT_TRUE(
+        reason("crashes.py").startsWith(QStringLiteral("the agent's process crashed (signal 11, Segmentation fault)")))
+        << reason("crashes.py").toStdString();
+    EXPECT_TRUE(reason("crashes.py").contains(QStringLiteral("crashes.py\", line 11 in act")))
+        << reason("crashes.py").toStdString();
+    EXPECT_EQ(reason("hangs.py"), QStringLiteral("did not finish within the time limit of 3 s"));
+    EXPECT_TRUE(
+        reason("raises.py").contains(QStringLiteral("raises.py, line 9, in learn: KeyError: \"the student's bug\"")))
+        << reason("raises.py").toStdString();
+    EXPECT_TRUE(reason("hogs_memory.py").contains(QStringLiteral("MemoryError")))
+        << reason("hogs_memory.py").toStdString();
+    EXPECT_TRUE(reason("hogs_memory.py").endsWith(QStringLiteral("(the memory limit is 200 MB)")));
+    // The grader went on after each failure: every submission has its report and its one test.
+    for (const QJsonObject& report : reports) EXPECT_EQ(report.value("tests").toArray().size(), 1);
+    EXPECT_EQ(reason("floods_stderr.py"), QStringLiteral("the agent wrote more than 16 MB of output"));
+    EXPECT_TRUE(reason("exits.py")
+                    .startsWith(QStringLiteral("the agent's process ended (exit code 0) before the test finished")))
+        << reason("exits.py").toStdString();
+}
+
+}  // namespace
+}  // namespace crawlerlab::testing
