@@ -25,11 +25,32 @@ endforeach()
 crawlerlab_add_test(grading_cli_tests
   SOURCES
     grading_isolation_test.cpp
+    grading_assignments_test.cpp
     ../cli/cli_runner.h
   LIBS Qt6::Core)
 target_include_directories(grading_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_MISBEHAVING_PLUGIN_DIR="${misbehaving_dir}")
 add_dependencies(grading_cli_tests crawlerlab-cli ${misbehaving_plugins})
 if(CRAWLERLAB_PYTHON)
+  target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_WITH_PYTHON_AGENT)
   add_dependencies(grading_cli_tests crawlerlab_python_agent)
 endif()
+
+# The planning assignments' solutions: the reference (BUG 0) and its classic mistakes, value iteration and
+# policy evaluation from one source.
+set(solution_dir ${CMAKE_CURRENT_BINARY_DIR}/solutions)
+set(solution_plugins)
+foreach(variant "value_iteration 1 0" "value_iteration_off_by_one 1 1" "value_iteration_gamma_ignored 1 2"
+                "value_iteration_first_tie_only 1 3" "policy_evaluation 0 0" "policy_evaluation_off_by_one 0 1"
+                "policy_evaluation_gamma_ignored 0 2")
+  separate_arguments(variant)
+  list(GET variant 0 name)
+  list(GET variant 1 optimal)
+  list(GET variant 2 bug)
+  crawlerlab_add_plugin(crawlerlab_solution_${name}
+    SOURCES solutions/planner_solution.cpp solutions/planner_solution.json OUTPUT_DIRECTORY ${solution_dir})
+  target_compile_definitions(crawlerlab_solution_${name} PRIVATE VALUE_ITERATION=${optimal} BUG=${bug})
+  list(APPEND solution_plugins crawlerlab_solution_${name})
+endforeach()
+add_dependencies(grading_cli_tests ${solution_plugins})
+target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_SOLUTION_DIR="${solution_dir}")

@@ -33,7 +33,7 @@ QString firstReason(const QJsonObject& report) {
     return report.value("tests").toArray().first().toObject().value("reason").toString();
 }
 
-bool processIsGone(qint64 pid) {
+[[maybe_unused]] bool processIsGone(qint64 pid) {
     if (::kill(static_cast<pid_t>(pid), 0) != 0) return true;
     // Reparented to an init that has not reaped it yet: a zombie runs nothing.
     QFile status(QStringLiteral("/proc/%1/status").arg(pid));
@@ -59,6 +59,7 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(hog.endsWith(QStringLiteral("(the memory limit is 200 MB)"))) << hog.toStdString();
 }
 
+#ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
 TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     QTemporaryDir dir;
     const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
@@ -103,6 +104,8 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
                     .startsWith(QStringLiteral("the agent's process ended (exit code 0) before the test finished")))
         << reason("exits.py").toStdString();
 }
+
+#endif
 
 }  // namespace
 }  // namespace crawlerlab::testing
