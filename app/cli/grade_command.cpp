@@ -21,9 +21,10 @@ using namespace grading;
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("CrawlerLabCli", text);
-}
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(CrawlerLabCli)
+};
 
 bool isAgentFile(const QFileInfo& f) {
     return f.isFile() && (f.suffix() == QLatin1String("py") || f.suffix() == QLatin1String("so"));
@@ -49,8 +50,8 @@ std::vector<Submission> submissionsIn(const QString& folder) {
                 if (isAgentFile(g)) files << g.filePath();
             Submission s{f.fileName(), files.value(0), QString()};
             if (files.size() != 1)
-                s.problem = files.isEmpty() ? tr("no agent file (.py or .so) in the folder")
-                                            : tr("%1 agent files in the folder; expected one").arg(files.size());
+                s.problem = files.isEmpty() ? Text::tr("no agent file (.py or .so) in the folder")
+                                            : Text::tr("%1 agent files in the folder; expected one").arg(files.size());
             out.push_back(s);
         }
     }
@@ -77,10 +78,10 @@ void save(const QString& option, const QString& path, const QByteArray& data) {
 
 int gradeCommand(const QStringList& args) {
     const Arguments a(args, {"algorithm", "submissions", "summary", "junit"}, {"json"});
-    if (a.positional().size() != 1) throw UsageError(tr("expected exactly one ASSIGNMENT file"));
+    if (a.positional().size() != 1) throw UsageError(Text::tr("expected exactly one ASSIGNMENT file"));
     if (a.has("algorithm") == a.has("submissions"))
-        throw UsageError(tr("give --algorithm FILE or --submissions DIR (one of them)"));
-    if (a.has("summary") && !a.has("submissions")) throw UsageError(tr("--summary needs --submissions DIR"));
+        throw UsageError(Text::tr("give --algorithm FILE or --submissions DIR (one of them)"));
+    if (a.has("summary") && !a.has("submissions")) throw UsageError(Text::tr("--summary needs --submissions DIR"));
     QString error;
     const std::optional<Assignment> assignment = loadAssignment(a.positional()[0], &error);
     if (!assignment) throw UsageError(error);
@@ -88,15 +89,15 @@ int gradeCommand(const QStringList& args) {
     std::vector<Submission> submissions;
     if (a.has("algorithm")) {
         const QFileInfo f(a.text("algorithm"));
-        if (!f.isFile()) throw UsageError(tr("--algorithm %1: no such file").arg(a.text("algorithm")));
+        if (!f.isFile()) throw UsageError(Text::tr("--algorithm %1: no such file").arg(a.text("algorithm")));
         submissions.push_back({a.text("algorithm"), a.text("algorithm"), QString()});
     } else {
         if (!QFileInfo(a.text("submissions")).isDir())
-            throw UsageError(tr("--submissions %1: not a folder").arg(a.text("submissions")));
+            throw UsageError(Text::tr("--submissions %1: not a folder").arg(a.text("submissions")));
         submissions = submissionsIn(a.text("submissions"));
         if (submissions.empty())
-            throw UsageError(
-                tr("--submissions %1: no agent files (.py, .so) or student folders in it").arg(a.text("submissions")));
+            throw UsageError(Text::tr("--submissions %1: no agent files (.py, .so) or student folders in it")
+                                 .arg(a.text("submissions")));
     }
 
     WorkerCommand worker{QCoreApplication::applicationFilePath(), {}};

@@ -28,9 +28,10 @@ namespace {
 const qint64 kMaxFileBytes = 16 * 1024 * 1024;
 const int kMaxTests = 1000;
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("Assignment", text);
-}
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(Assignment)
+};
 
 // How an error quotes a value: "x" (shortened), 3.5, true, null, an array, an object.
 QString describe(const QJsonValue& v) {
@@ -43,9 +44,9 @@ QString describe(const QJsonValue& v) {
     case QJsonValue::Double: return shortestText(v.toDouble());
     case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Array: return tr("an array");
-    case QJsonValue::Object: return tr("an object");
-    default: return tr("nothing");
+    case QJsonValue::Array: return Text::tr("an array");
+    case QJsonValue::Object: return Text::tr("an object");
+    default: return Text::tr("nothing");
     }
 }
 
@@ -80,9 +81,8 @@ public:
         const QJsonValue v = o.value(key);
         if (v.isUndefined()) return true;
         if (!v.isDouble() || !std::isfinite(v.toDouble()) || v.toDouble() < low || v.toDouble() > high)
-            return fail(
-                prefix + key,
-                tr("expected a number from %1 to %2, got %3").arg(shortestText(low), shortestText(high), describe(v)));
+            return fail(prefix + key, Text::tr("expected a number from %1 to %2, got %3")
+                                          .arg(shortestText(low), shortestText(high), describe(v)));
         *out = v.toDouble();
         return true;
     }
@@ -90,7 +90,7 @@ public:
     bool integer(const QJsonValue& v, const QString& key, double low, double high, long long* out) {
         const double d = v.toDouble();
         if (!v.isDouble() || d != std::floor(d) || d < low || d > high)
-            return fail(key, tr("expected an integer from %1 to %2, got %3")
+            return fail(key, Text::tr("expected an integer from %1 to %2, got %3")
                                  .arg(shortestText(low), shortestText(high), describe(v)));
         *out = static_cast<long long>(d);
         return true;
@@ -103,7 +103,7 @@ public:
         if (v.isUndefined()) return true;
         if (!v.isString() || !choices.contains(v.toString()))
             return fail(prefix + key,
-                        tr("expected one of %1, got %2").arg(choices.join(QStringLiteral(", ")), describe(v)));
+                        Text::tr("expected one of %1, got %2").arg(choices.join(QStringLiteral(", ")), describe(v)));
         *out = v.toString();
         return true;
     }
@@ -111,9 +111,10 @@ public:
     bool knownKeys(const QJsonObject& o, const QString& prefix, const QStringList& known, const QString& why) {
         for (auto it = o.begin(); it != o.end(); ++it)
             if (!known.contains(it.key()))
-                return fail(
-                    prefix + it.key(),
-                    why.isEmpty() ? tr("unknown key (expected one of %1)").arg(known.join(QStringLiteral(", "))) : why);
+                return fail(prefix + it.key(),
+                            why.isEmpty()
+                                ? Text::tr("unknown key (expected one of %1)").arg(known.join(QStringLiteral(", ")))
+                                : why);
         return true;
     }
 
@@ -133,12 +134,13 @@ bool Reader::world(const QJsonValue& v, TestWorld* out) {
         const QJsonObject o = v.toObject();
         if (!knownKeys(o, QStringLiteral("world."), {"random"}, QString())) return false;
         if (!o.value(QLatin1String("random")).isObject())
-            return fail(QStringLiteral("world.random"), tr("expected an object, got ") + describe(o.value("random")));
+            return fail(QStringLiteral("world.random"),
+                        Text::tr("expected an object, got ") + describe(o.value("random")));
         return randomWorld(o.value(QLatin1String("random")).toObject(), out);
     }
     if (!v.isString() || v.toString().isEmpty())
         return fail(QStringLiteral("world"),
-                    tr("expected preset:NAME, a world file or {\"random\": {...}}, got %1").arg(describe(v)));
+                    Text::tr("expected preset:NAME, a world file or {\"random\": {...}}, got %1").arg(describe(v)));
     const QString text = v.toString();
     const bool preset = text.startsWith(QLatin1String("preset:"));
     const QString path = preset ? text : QDir(folder_).filePath(text);
@@ -162,7 +164,8 @@ bool Reader::randomWorld(const QJsonObject& o, TestWorld* out) {
         *slot = static_cast<int>(n);
         return true;
     };
-    if (!o.contains(QLatin1String("seed"))) return fail(p + QStringLiteral("seed"), tr("missing (the world's seed)"));
+    if (!o.contains(QLatin1String("seed")))
+        return fail(p + QStringLiteral("seed"), Text::tr("missing (the world's seed)"));
     if (!integer(o.value(QLatin1String("seed")), p + QStringLiteral("seed"), 0, 4294967295.0, &n)) return false;
     spec.seed = static_cast<uint32_t>(n);
     if (!field("rows", 64, &spec.rows) || !field("cols", 64, &spec.cols) || !field("walls", 4096, &spec.walls) ||
@@ -181,7 +184,7 @@ bool Reader::randomWorld(const QJsonObject& o, TestWorld* out) {
 
 bool Reader::seeds(const QJsonObject& o, GradingTest* t) {
     if (o.contains(QLatin1String("seed")) && o.contains(QLatin1String("seeds")))
-        return fail(QStringLiteral("seeds"), tr("give seed or seeds, not both"));
+        return fail(QStringLiteral("seeds"), Text::tr("give seed or seeds, not both"));
     long long n = 0;
     if (o.contains(QLatin1String("seed"))) {
         if (!integer(o.value(QLatin1String("seed")), QStringLiteral("seed"), 0, 4294967295.0, &n)) return false;
@@ -196,7 +199,7 @@ bool Reader::seeds(const QJsonObject& o, GradingTest* t) {
         const QJsonArray a = v.toArray();
         if (!v.isArray() || a.isEmpty() || a.size() > 1000)
             return fail(QStringLiteral("seeds"),
-                        tr("expected a count or a list of 1 to 1000 seeds, got %1").arg(describe(v)));
+                        Text::tr("expected a count or a list of 1 to 1000 seeds, got %1").arg(describe(v)));
         t->seeds.clear();
         for (int i = 0; i < a.size(); ++i) {
             if (!integer(a[i], QStringLiteral("seeds[%1]").arg(i), 0, 4294967295.0, &n)) return false;
@@ -214,19 +217,19 @@ bool Reader::seeds(const QJsonObject& o, GradingTest* t) {
 bool Reader::parameters(const QJsonObject& o, GradingTest* t) {
     const QJsonValue v = o.value(QLatin1String("parameters"));
     if (v.isUndefined()) return true;
-    if (!v.isObject()) return fail(QStringLiteral("parameters"), tr("expected an object, got ") + describe(v));
+    if (!v.isObject()) return fail(QStringLiteral("parameters"), Text::tr("expected an object, got ") + describe(v));
     const QJsonObject p = v.toObject();
     for (auto it = p.begin(); it != p.end(); ++it) {
         const QString key = QStringLiteral("parameters.") + it.key();
         if (it.key() == QLatin1String("gamma"))
-            return fail(key, tr("give gamma beside parameters: the planner and the agent share it"));
+            return fail(key, Text::tr("give gamma beside parameters: the planner and the agent share it"));
         switch (it.value().type()) {
         case QJsonValue::Double: t->parameters[it.key()] = shortestText(it.value().toDouble()); break;
         case QJsonValue::String: t->parameters[it.key()] = it.value().toString(); break;
         case QJsonValue::Bool:
             t->parameters[it.key()] = it.value().toBool() ? QStringLiteral("true") : QStringLiteral("false");
             break;
-        default: return fail(key, tr("expected a number, a string or true/false, got ") + describe(it.value()));
+        default: return fail(key, Text::tr("expected a number, a string or true/false, got ") + describe(it.value()));
         }
     }
     return true;
@@ -236,20 +239,20 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
     const QStringList checks = {"values", "policy", "determinism", "learning", "cycle"};
     QString check;
     if (!o.contains(QLatin1String("check")))
-        return fail(QStringLiteral("check"), tr("missing (one of %1)").arg(checks.join(QStringLiteral(", "))));
+        return fail(QStringLiteral("check"), Text::tr("missing (one of %1)").arg(checks.join(QStringLiteral(", "))));
     if (!choice(o, QStringLiteral("check"), checks, &check)) return false;
     t->check = static_cast<CheckKind>(checks.indexOf(check));
     const QStringList own = checkKeys(t->check);
     QStringList known = kCommonKeys + own;
     for (auto it = o.begin(); it != o.end(); ++it)
         if (!known.contains(it.key()))
-            return fail(
-                it.key(),
-                tr("not a key of a %1 test (its keys: %2)").arg(check, (kCommonKeys + own).join(QStringLiteral(", "))));
+            return fail(it.key(), Text::tr("not a key of a %1 test (its keys: %2)")
+                                      .arg(check, (kCommonKeys + own).join(QStringLiteral(", "))));
     if (!number(o, QStringLiteral("points"), 0, 1e6, &t->points)) return false;
     if (!(t->points > 0))
-        return fail(QStringLiteral("points"), tr("expected a number above 0, got %1").arg(describe(o.value("points"))));
-    if (!o.contains(QLatin1String("world"))) return fail(QStringLiteral("world"), tr("missing"));
+        return fail(QStringLiteral("points"),
+                    Text::tr("expected a number above 0, got %1").arg(describe(o.value("points"))));
+    if (!o.contains(QLatin1String("world"))) return fail(QStringLiteral("world"), Text::tr("missing"));
     if (!world(o.value(QLatin1String("world")), &t->world)) return false;
     if (o.contains(QLatin1String("gamma"))) {
         double g = 0;
@@ -259,10 +262,10 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
     const bool plans = t->check == CheckKind::Values || t->check == CheckKind::Policy ||
                        (t->check == CheckKind::Learning && o.value("path") == QJsonValue("optimal")) ||
                        (t->check == CheckKind::Cycle && o.value("min_average_reward") == QJsonValue("optimal"));
-    if (plans && !t->gamma) return fail(QStringLiteral("gamma"), tr("missing (the planner's discount, 0 to 1)"));
+    if (plans && !t->gamma) return fail(QStringLiteral("gamma"), Text::tr("missing (the planner's discount, 0 to 1)"));
     if (!parameters(o, t)) return false;
     if (o.contains(QLatin1String("steps")) && o.contains(QLatin1String("episodes")))
-        return fail(QStringLiteral("episodes"), tr("give steps or episodes, not both"));
+        return fail(QStringLiteral("episodes"), Text::tr("give steps or episodes, not both"));
     if (o.contains(QLatin1String("steps")) &&
         !integer(o.value(QLatin1String("steps")), QStringLiteral("steps"), 0, 1e9, &t->steps))
         return false;
@@ -270,9 +273,9 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
         if (!integer(o.value(QLatin1String("episodes")), QStringLiteral("episodes"), 1, 1e8, &t->episodes))
             return false;
         if (!t->world.world.endsEpisodes())
-            return fail(
-                QStringLiteral("episodes"),
-                tr("%1 has no terminal cell and no dead end, so an episode never ends; use steps").arg(t->world.text));
+            return fail(QStringLiteral("episodes"),
+                        Text::tr("%1 has no terminal cell and no dead end, so an episode never ends; use steps")
+                            .arg(t->world.text));
     }
     if (!seeds(o, t)) return false;
     double d = t->tolerance;
@@ -299,7 +302,7 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
             t->plannerSweeps = static_cast<int>(n);
         }
     } else if (o.contains(QLatin1String("planner"))) {
-        return fail(QStringLiteral("planner"), tr("expected an object, got ") + describe(o.value("planner")));
+        return fail(QStringLiteral("planner"), Text::tr("expected an object, got ") + describe(o.value("planner")));
     }
     QString ties = QStringLiteral("any");
     if (!choice(o, QStringLiteral("ties"), {"any", "all"}, &ties)) return false;
@@ -319,7 +322,8 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
             t->maxReturn = r;
         }
         if (!t->optimalPath && !t->minReturn && !t->maxReturn)
-            return fail(QStringLiteral("path"), tr("a learning test needs path \"optimal\", min_return or max_return"));
+            return fail(QStringLiteral("path"),
+                        Text::tr("a learning test needs path \"optimal\", min_return or max_return"));
     }
     if (t->check == CheckKind::Cycle) {
         const QJsonValue v = o.value(QLatin1String("min_average_reward"));
@@ -329,7 +333,7 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
             t->minAverageReward = v.toDouble();
         } else {
             return fail(QStringLiteral("min_average_reward"),
-                        tr("expected a number or \"optimal\", got %1").arg(describe(v)));
+                        Text::tr("expected a number or \"optimal\", got %1").arg(describe(v)));
         }
     }
     return true;
@@ -359,10 +363,10 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
     if (parseError.error != QJsonParseError::NoError)
         return failed(
             QStringLiteral("%1: %2 (at byte %3)").arg(source, parseError.errorString()).arg(parseError.offset));
-    if (!doc.isObject()) return failed(source + QStringLiteral(": ") + tr("expected a JSON object"));
+    if (!doc.isObject()) return failed(source + QStringLiteral(": ") + Text::tr("expected a JSON object"));
     const QString duplicate = firstDuplicateKey(json);
     if (!duplicate.isEmpty())
-        return failed(source + QStringLiteral(": ") + tr("the key \"%1\" appears twice").arg(duplicate));
+        return failed(source + QStringLiteral(": ") + Text::tr("the key \"%1\" appears twice").arg(duplicate));
     const QJsonObject root = doc.object();
     Reader rd(source, folder);
     if (!rd.knownKeys(root, QString(), {"format", "name", "description", "time_limit", "memory_limit_mb", "tests"},
@@ -370,7 +374,7 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
         return failed(rd.error);
     if (root.value(QLatin1String("format")) != QJsonValue(QStringLiteral("crawlerlab-assignment-1")))
         return failed(source + QStringLiteral(": format: ") +
-                      tr("expected \"crawlerlab-assignment-1\", got %1").arg(describe(root.value("format"))));
+                      Text::tr("expected \"crawlerlab-assignment-1\", got %1").arg(describe(root.value("format"))));
     Assignment a;
     a.file = source;
     a.name = root.value(QLatin1String("name")).toString(QFileInfo(source).completeBaseName());
@@ -382,25 +386,25 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
     const QJsonValue tests = root.value(QLatin1String("tests"));
     if (!tests.isArray() || tests.toArray().isEmpty() || tests.toArray().size() > kMaxTests)
         return failed(source + QStringLiteral(": tests: ") +
-                      tr("expected a list of 1 to %1 tests, got %2").arg(kMaxTests).arg(describe(tests)));
+                      Text::tr("expected a list of 1 to %1 tests, got %2").arg(kMaxTests).arg(describe(tests)));
     QSet<QString> names;
     const QJsonArray list = tests.toArray();
     for (int i = 0; i < list.size(); ++i) {
         rd.where = QStringLiteral("tests[%1]: ").arg(i);
         if (!list[i].isObject()) {
             rd.where.clear();
-            rd.fail(QStringLiteral("tests[%1]").arg(i), tr("expected an object, got ") + describe(list[i]));
+            rd.fail(QStringLiteral("tests[%1]").arg(i), Text::tr("expected an object, got ") + describe(list[i]));
             return failed(rd.error);
         }
         const QJsonObject o = list[i].toObject();
         const QJsonValue name = o.value(QLatin1String("name"));
         if (!name.isString() || name.toString().trimmed().isEmpty()) {
-            rd.fail(QStringLiteral("name"), tr("expected the test's name, got %1").arg(describe(name)));
+            rd.fail(QStringLiteral("name"), Text::tr("expected the test's name, got %1").arg(describe(name)));
             return failed(rd.error);
         }
         rd.where = QStringLiteral("tests[%1] \"%2\": ").arg(i).arg(name.toString());
         if (names.contains(name.toString())) {
-            rd.fail(QStringLiteral("name"), tr("another test has this name; each needs its own"));
+            rd.fail(QStringLiteral("name"), Text::tr("another test has this name; each needs its own"));
             return failed(rd.error);
         }
         names.insert(name.toString());

@@ -13,9 +13,10 @@ namespace crawlerlab::grading {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("Grading", text);
-}
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(Grading)
+};
 
 QString points(double p) {
     return shortestText(p);
@@ -39,16 +40,17 @@ QString indented(const QString& text) {
 }  // namespace
 
 QString reportText(const GradeReport& report) {
-    QString text = tr("%1: grading %2\n").arg(report.assignment, report.submission);
+    QString text = Text::tr("%1: grading %2\n").arg(report.assignment, report.submission);
     for (const TestReport& t : report.tests) {
         text += QStringLiteral("%1  %2/%3  %4\n")
-                    .arg(t.passed ? tr("PASS") : tr("FAIL"), points(t.passed ? t.points : 0), points(t.points), t.name);
+                    .arg(t.passed ? Text::tr("PASS") : Text::tr("FAIL"), points(t.passed ? t.points : 0),
+                         points(t.points), t.name);
         if (t.passed) continue;
         text += indented(t.reason) + QLatin1Char('\n');
-        text += indented(tr("to reproduce: %1").arg(t.reproduce)) + QLatin1Char('\n');
+        text += indented(Text::tr("to reproduce: %1").arg(t.reproduce)) + QLatin1Char('\n');
     }
     const double total = report.total();
-    text += tr("total: %1 of %2 points (%3 %), %4 of %5 tests passed\n")
+    text += Text::tr("total: %1 of %2 points (%3 %), %4 of %5 tests passed\n")
                 .arg(points(report.earned()), points(total))
                 .arg(total > 0 ? 100.0 * report.earned() / total : 0.0, 0, 'f', 1)
                 .arg(static_cast<int>(report.tests.size()) - report.failures())

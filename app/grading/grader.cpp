@@ -16,13 +16,14 @@ namespace {
 // As `crawlerlab-cli learn` runs it (docs/cli.md): an episode that wanders this long starts again.
 const long long kEpisodeStepLimit = 10000;
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("Grading", text);
-}
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(Grading)
+};
 
 // The world and seed of a failure, and for a world the CLI can name the command that runs the same agent.
 QString reproduction(const GradingTest& t, const QString& algorithm, uint32_t seed) {
-    QString text = tr("world %1, agent seed %2").arg(t.world.text).arg(seed);
+    QString text = Text::tr("world %1, agent seed %2").arg(t.world.text).arg(seed);
     if (t.world.cliWorld.isEmpty() || (t.steps == 0 && t.episodes == 0)) return text;
     QString command =
         QStringLiteral("crawlerlab-cli learn %1 --algorithm %2 --seed %3").arg(t.world.cliWorld, algorithm).arg(seed);
@@ -92,7 +93,7 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
             r.reason = verdict.reason;
             // An allocation that failed under RLIMIT_AS reads as an exception; say which limit it met.
             if (r.reason.contains(QLatin1String("bad_alloc")) || r.reason.contains(QLatin1String("MemoryError")))
-                r.reason += tr(" (the memory limit is %1 MB)").arg(t.memoryLimitMb);
+                r.reason += Text::tr(" (the memory limit is %1 MB)").arg(t.memoryLimitMb);
             r.reproduce = reproduction(t, algorithm, verdict.seed);
         }
         if (progress) progress(r);

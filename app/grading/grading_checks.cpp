@@ -13,23 +13,24 @@ namespace crawlerlab::grading {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("Grading", text);
-}
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(Grading)
+};
 
 QString cell(const World& w, core::StateId s) {
     return QStringLiteral("(%1,%2)").arg(s / w.cols).arg(s % w.cols);
 }
 
 QString num(double v) {
-    return std::isfinite(v) ? QString::number(v, 'f', 4) : tr("not a number");
+    return std::isfinite(v) ? QString::number(v, 'f', 4) : Text::tr("not a number");
 }
 
 QString actionNames(int mask) {
     QStringList names;
     for (int a = 0; a < core::kActionCount; ++a)
         if (core::hasAction(static_cast<core::ActionMask>(mask), a)) names << QLatin1String(core::actionName(a));
-    return names.isEmpty() ? tr("none") : names.join(QLatin1Char(' '));
+    return names.isEmpty() ? Text::tr("none") : names.join(QLatin1Char(' '));
 }
 
 PlanReport plan(const World& w, core::Value gamma, core::Backup backup, core::SweepMode sweep, int sweeps,
@@ -48,7 +49,7 @@ PlanReport plan(const World& w, core::Value gamma, core::Backup backup, core::Sw
 QString shapeProblem(const World& w, const RunResult& r) {
     if (r.values.size() != static_cast<size_t>(w.stateCount()) ||
         r.policy.size() != static_cast<size_t>(w.stateCount()))
-        return tr("the agent's tables do not fit the %1x%2 world").arg(w.rows).arg(w.cols);
+        return Text::tr("the agent's tables do not fit the %1x%2 world").arg(w.rows).arg(w.cols);
     return QString();
 }
 
@@ -70,7 +71,7 @@ QString checkValues(const GradingTest& t, const PlanReport& expected, const RunR
     }
     if (wrong == 0) return QString();
     const size_t i = static_cast<size_t>(worst);
-    return tr("V%1 = %2, expected %3 (tolerance %4); %5 of the values are off")
+    return Text::tr("V%1 = %2, expected %3 (tolerance %4); %5 of the values are off")
         .arg(cell(w, worst), num(r.values[i]), num(expected.values[i]), shortestText(t.tolerance))
         .arg(wrong);
 }
@@ -85,9 +86,9 @@ QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunRe
         const core::ActionMask available = core::availableActions(view, s);
         const core::ActionMask listed = static_cast<core::ActionMask>(r.policy[i]);
         if (r.policy[i] < 0 || r.policy[i] > 15 || (listed & ~available))
-            return tr("in %1 the policy takes %2, but only %3 are available")
+            return Text::tr("in %1 the policy takes %2, but only %3 are available")
                 .arg(cell(w, s), actionNames(r.policy[i]), actionNames(available));
-        if (available && !listed) return tr("the policy has no action in %1").arg(cell(w, s));
+        if (available && !listed) return Text::tr("the policy has no action in %1").arg(cell(w, s));
         policy[i] = listed;
         // Each action the agent lists must be worth the optimal value: "ties allowed" means any of them.
         const core::ActionMask best = core::greedyActions(view, optimal.values.data(), gamma, s);
@@ -95,12 +96,12 @@ QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunRe
             if (!core::hasAction(listed, a)) continue;
             const double q = core::actionValue(view, optimal.values.data(), gamma, s, a);
             if (q < optimal.values[i] - t.tolerance)
-                return tr("in %1 the policy takes %2, worth %3; the best is %4 (%5)")
+                return Text::tr("in %1 the policy takes %2, worth %3; the best is %4 (%5)")
                     .arg(cell(w, s), QLatin1String(core::actionName(a)), num(q), num(optimal.values[i]),
                          actionNames(best));
         }
         if (t.allTies && listed != best)
-            return tr("in %1 the policy lists %2; the optimal actions are %3 (every tie is expected)")
+            return Text::tr("in %1 the policy lists %2; the optimal actions are %3 (every tie is expected)")
                 .arg(cell(w, s), actionNames(listed), actionNames(best));
     }
     // The policy's own value, by policy evaluation (the mean over its listed actions), against the optimum.
@@ -109,7 +110,7 @@ QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunRe
         const size_t i = static_cast<size_t>(s);
         if (w.cells[i] == core::CellKind::Wall) continue;
         if (!(own.values[i] >= optimal.values[i] - t.tolerance))
-            return tr("the policy is worth %1 in %2 under policy evaluation; the optimal value is %3")
+            return Text::tr("the policy is worth %1 in %2 under policy evaluation; the optimal value is %3")
                 .arg(num(own.values[i]), cell(w, s), num(optimal.values[i]));
     }
     return QString();
@@ -126,11 +127,11 @@ QString checkPath(const GradingTest& t, const PlanReport* optimal, const RunResu
     std::vector<bool> seen(static_cast<size_t>(w.stateCount()), false);
     while (!core::isTerminal(view, s)) {
         if (seen[static_cast<size_t>(s)])
-            return tr("the greedy path from the start goes round in a loop: %1").arg(path.join(QLatin1Char(' ')));
+            return Text::tr("the greedy path from the start goes round in a loop: %1").arg(path.join(QLatin1Char(' ')));
         seen[static_cast<size_t>(s)] = true;
         const int a = core::firstAction(static_cast<core::ActionMask>(r.policy[static_cast<size_t>(s)]) &
                                         core::availableActions(view, s));
-        if (a < 0) return tr("the greedy path from the start ends in %1 without an action").arg(cell(w, s));
+        if (a < 0) return Text::tr("the greedy path from the start ends in %1 without an action").arg(cell(w, s));
         const core::Outcome o = core::intendedOutcome(view, s, a);
         total += discount * o.reward;
         discount *= gamma;
@@ -138,13 +139,13 @@ QString checkPath(const GradingTest& t, const PlanReport* optimal, const RunResu
         path << QLatin1String(core::actionName(a)) << cell(w, s);
     }
     const QString got =
-        tr("the greedy path from the start returns %1 in %2 steps").arg(num(total)).arg(path.size() / 2);
+        Text::tr("the greedy path from the start returns %1 in %2 steps").arg(num(total)).arg(path.size() / 2);
     if (optimal && total < optimal->values[static_cast<size_t>(w.start)] - t.tolerance)
-        return got + tr("; the optimal return is %1").arg(num(optimal->values[static_cast<size_t>(w.start)]));
+        return got + Text::tr("; the optimal return is %1").arg(num(optimal->values[static_cast<size_t>(w.start)]));
     if (t.minReturn && total < *t.minReturn - t.tolerance)
-        return got + tr("; expected at least %1").arg(num(*t.minReturn));
+        return got + Text::tr("; expected at least %1").arg(num(*t.minReturn));
     if (t.maxReturn && total > *t.maxReturn + t.tolerance)
-        return got + tr("; expected at most %1").arg(num(*t.maxReturn));
+        return got + Text::tr("; expected at most %1").arg(num(*t.maxReturn));
     return QString();
 }
 
@@ -152,24 +153,25 @@ QString checkCycle(const GradingTest& t, double threshold, const RunResult& r) {
     const World& w = t.world.world;
     std::vector<core::ActionMask> policy(r.policy.begin(), r.policy.end());
     const CycleReport c = cycleOf(w, policy.data(), w.start);
-    if (!c.cycle.found) return tr("the greedy policy has no cycle from the start");
+    if (!c.cycle.found) return Text::tr("the greedy policy has no cycle from the start");
     if (c.cycle.averageReward < threshold - t.tolerance)
-        return tr("the greedy cycle (%1 steps) averages %2 reward a step; expected at least %3")
+        return Text::tr("the greedy cycle (%1 steps) averages %2 reward a step; expected at least %3")
             .arg(c.cycle.length)
             .arg(num(c.cycle.averageReward), num(threshold));
     return QString();
 }
 
 QString checkSame(const World& w, const RunResult& a, const RunResult& b) {
-    if (a.actionsDigest != b.actionsDigest || a.steps != b.steps) return tr("the two runs took different actions");
+    if (a.actionsDigest != b.actionsDigest || a.steps != b.steps)
+        return Text::tr("the two runs took different actions");
     for (size_t i = 0; i < a.values.size() && i < b.values.size(); ++i)
         if (!(a.values[i] == b.values[i]) && !(std::isnan(a.values[i]) && std::isnan(b.values[i])))
-            return tr("the two runs end with different values: V%1 = %2 and %3")
+            return Text::tr("the two runs end with different values: V%1 = %2 and %3")
                 .arg(cell(w, static_cast<core::StateId>(i)), num(a.values[i]), num(b.values[i]));
-    if (a.policy != b.policy || a.q.size() != b.q.size()) return tr("the two runs end with different policies");
+    if (a.policy != b.policy || a.q.size() != b.q.size()) return Text::tr("the two runs end with different policies");
     for (size_t i = 0; i < a.q.size(); ++i)
         if (!(a.q[i] == b.q[i]) && !(std::isnan(a.q[i]) && std::isnan(b.q[i])))
-            return tr("the two runs end with different Q values");
+            return Text::tr("the two runs end with different Q values");
     return QString();
 }
 
@@ -229,7 +231,7 @@ Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs) {
         verdict.reason.clear();
         verdict.seed = 0;
     } else if (test.seeds.size() > 1) {
-        verdict.reason = tr("%1 of %2 seeds passed, %3 needed; seed %4: %5")
+        verdict.reason = Text::tr("%1 of %2 seeds passed, %3 needed; seed %4: %5")
                              .arg(passed)
                              .arg(test.seeds.size())
                              .arg(needed)

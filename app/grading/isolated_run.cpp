@@ -20,9 +20,10 @@ namespace crawlerlab::grading {
 
 namespace {
 
-QString tr(const char* text) {
-    return QCoreApplication::translate("Grading", text);
-}
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(Grading)
+};
 
 // The last lines the agent wrote to stderr (a traceback, faulthandler's report of a crash), at most `lines`.
 QString stderrTail(const QString& path, int lines) {
@@ -46,7 +47,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     IsolatedOutcome outcome;
     QTemporaryDir dir;
     if (!dir.isValid()) {
-        outcome.failure = tr("the grader could not make a temporary folder: %1").arg(dir.errorString());
+        outcome.failure = Text::tr("the grader could not make a temporary folder: %1").arg(dir.errorString());
         return outcome;
     }
     const QString jobFile = dir.filePath(QStringLiteral("job.json"));
@@ -55,7 +56,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     {
         QFile f(jobFile);
         if (!f.open(QIODevice::WriteOnly) || f.write(jobToJson(job)) < 0) {
-            outcome.failure = tr("the grader could not write %1: %2").arg(jobFile, f.errorString());
+            outcome.failure = Text::tr("the grader could not write %1: %2").arg(jobFile, f.errorString());
             return outcome;
         }
     }
@@ -83,7 +84,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     clock.start();
     process.start(worker.program, worker.arguments + QStringList{QStringLiteral("grade-worker"), jobFile, resultFile});
     if (!process.waitForStarted(10000)) {
-        outcome.failure = tr("the grader could not start %1: %2").arg(worker.program, process.errorString());
+        outcome.failure = Text::tr("the grader could not start %1: %2").arg(worker.program, process.errorString());
         return outcome;
     }
     const qint64 pid = process.processId();
@@ -95,17 +96,18 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     const QString detail = tail.isEmpty() ? QString() : QStringLiteral("\n") + tail;
 
     if (!finished) {
-        outcome.failure = tr("did not finish within the time limit of %1 s").arg(limits.seconds);
+        outcome.failure = Text::tr("did not finish within the time limit of %1 s").arg(limits.seconds);
         return outcome;
     }
     if (process.exitStatus() == QProcess::CrashExit) {
         const int signal = process.exitCode();
         if (signal == SIGXFSZ)
-            outcome.failure = tr("the agent wrote more than %1 MB of output").arg(limits.outputBytes / (1024 * 1024));
+            outcome.failure =
+                Text::tr("the agent wrote more than %1 MB of output").arg(limits.outputBytes / (1024 * 1024));
         else if (signal == SIGXCPU)
-            outcome.failure = tr("used more than %1 s of processor time").arg(static_cast<long long>(cpu));
+            outcome.failure = Text::tr("used more than %1 s of processor time").arg(static_cast<long long>(cpu));
         else
-            outcome.failure = tr("the agent's process crashed (signal %1, %2)")
+            outcome.failure = Text::tr("the agent's process crashed (signal %1, %2)")
                                   .arg(signal)
                                   .arg(QString::fromLocal8Bit(::strsignal(signal))) +
                               detail;
@@ -120,7 +122,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
             outcome.failure = setupError;
         else
             outcome.failure =
-                tr("the agent's process ended (exit code %1) before the test finished").arg(process.exitCode()) +
+                Text::tr("the agent's process ended (exit code %1) before the test finished").arg(process.exitCode()) +
                 detail;
         return outcome;
     }

@@ -59,6 +59,21 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(hog.endsWith(QStringLiteral("(the memory limit is 200 MB)"))) << hog.toStdString();
 }
 
+TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
+    const CliResult r = runCli({"--language", "de", "grade", kAssignment, "--algorithm",
+                                CRAWLERLAB_MISBEHAVING_PLUGIN_DIR "/libcrawlerlab_test_grading_hogs_memory.so"});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    const QStringList lines = r.out.split(QLatin1Char('\n'));
+    ASSERT_EQ(lines.size(), 6) << r.out.toStdString();
+    EXPECT_EQ(lines[1], QStringLiteral("FEHLGESCHLAGEN  0/2  repeats itself"));
+    // The stepper's message comes from the worker process, which was given the same language.
+    EXPECT_EQ(lines[2],
+              QStringLiteral("      Schritt 1: der Agent test-misbehaving hat in act() eine Ausnahme geworfen: "
+                             "std::bad_alloc (die Speichergrenze ist 200 MB)"));
+    EXPECT_TRUE(lines[3].startsWith(QStringLiteral("      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3")));
+    EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0.0 %), 0 von 1 Tests bestanden"));
+}
+
 #ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
 TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     QTemporaryDir dir;
