@@ -17,3 +17,6 @@ add_library(crawlerlab_grading STATIC
     isolated_run.h)
 target_link_libraries(crawlerlab_grading PUBLIC crawlerlab_sdk crawlerlab_gridworld_environment)
 crawlerlab_precompile(crawlerlab_grading CORE)
+if(CRAWLERLAB_SANITIZE)
+  target_compile_definitions(crawlerlab_grading PRIVATE CRAWLERLAB_SANITIZED_BUILD)
+endif()

@@ -402,6 +402,13 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
             rd.fail(QStringLiteral("name"), Text::tr("expected the test's name, got %1").arg(describe(name)));
             return failed(rd.error);
         }
+        for (const QChar c : name.toString())
+            if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format) {
+                // A name is printed in reports, CSV headers and XML: it must print as it reads.
+                rd.fail(QStringLiteral("name"), Text::tr("the name holds a control or formatting character (U+%1)")
+                                                    .arg(c.unicode(), 4, 16, QLatin1Char('0')));
+                return failed(rd.error);
+            }
         rd.where = QStringLiteral("tests[%1] \"%2\": ").arg(i).arg(name.toString());
         if (names.contains(name.toString())) {
             rd.fail(QStringLiteral("name"), Text::tr("another test has this name; each needs its own"));

@@ -36,6 +36,14 @@ QString stderrTail(const QString& path, int lines) {
     return all.join(QLatin1Char('\n'));
 }
 
+// AddressSanitizer reserves terabytes of address space for its shadow memory, so a sanitized worker cannot start
+// under RLIMIT_AS: the sanitizer build (docs/sanitizers.md) grades without the memory limit.
+#ifdef CRAWLERLAB_SANITIZED_BUILD
+const bool kLimitAddressSpace = false;
+#else
+const bool kLimitAddressSpace = true;
+#endif
+
 // Ends the child's whole process group: the worker and anything the agent forked.
 void killGroup(qint64 pid) {
     if (pid > 0) ::kill(-static_cast<pid_t>(pid), SIGKILL);
@@ -75,7 +83,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
         const struct rlimit fsize = {output, output};
         const struct rlimit core = {0, 0};
         const struct rlimit seconds = {cpu, cpu};
-        ::setrlimit(RLIMIT_AS, &as);
+        if (kLimitAddressSpace) ::setrlimit(RLIMIT_AS, &as);
         ::setrlimit(RLIMIT_FSIZE, &fsize);
         ::setrlimit(RLIMIT_CORE, &core);
         ::setrlimit(RLIMIT_CPU, &seconds);

@@ -30,6 +30,12 @@ crawlerlab_add_test(grading_cli_tests
   LIBS Qt6::Core)
 target_include_directories(grading_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_MISBEHAVING_PLUGIN_DIR="${misbehaving_dir}")
+# Under AddressSanitizer a null dereference is the sanitizer's report and abort, an allocation that fails its
+# own report, and the worker runs without RLIMIT_AS (app/grading): the broken C++ plugins' tests expect the plain
+# build's signals and limits, so the sanitizer build leaves them out.
+if(CRAWLERLAB_SANITIZE)
+  target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_SANITIZED_BUILD)
+endif()
 add_dependencies(grading_cli_tests crawlerlab-cli ${misbehaving_plugins})
 if(CRAWLERLAB_PYTHON)
   target_compile_definitions(grading_cli_tests PRIVATE CRAWLERLAB_WITH_PYTHON_AGENT)

@@ -99,6 +99,8 @@ TEST(GradingAssignment, EveryMistakeNamesTheFileTheTestAndTheKey) {
          R"(a.json: tests[0] "x": parameters.gamma: give gamma beside parameters)"},
         {R"({"name": " ", "check": "values"})", R"(a.json: tests[0]: name: expected the test's name, got " ")"},
         {R"(3)", R"(a.json: tests[0]: expected an object, got 3)"},
+        {"{\"name\": \"a\\u001bb\", \"check\": \"values\"}",
+         R"(a.json: tests[0]: name: the name holds a control or formatting character (U+001b))"},
     };
     for (const auto& [tests, expected] : cases) {
         const QString error = errorOf(tests);

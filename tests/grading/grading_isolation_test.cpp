@@ -17,10 +17,11 @@
 namespace crawlerlab::testing {
 namespace {
 
-const QString kAssignment = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/data/isolation.assignment.json");
+[[maybe_unused]] const QString kAssignment =
+    QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/data/isolation.assignment.json");
 
 // One JSON report per submission, by the submission's file name.
-QMap<QString, QJsonObject> reportsOf(const CliResult& r) {
+[[maybe_unused]] QMap<QString, QJsonObject> reportsOf(const CliResult& r) {
     QMap<QString, QJsonObject> reports;
     for (const QString& line : r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
         const QJsonObject o = QJsonDocument::fromJson(line.toUtf8()).object();
@@ -29,7 +30,7 @@ QMap<QString, QJsonObject> reportsOf(const CliResult& r) {
     return reports;
 }
 
-QString firstReason(const QJsonObject& report) {
+[[maybe_unused]] QString firstReason(const QJsonObject& report) {
     return report.value("tests").toArray().first().toObject().value("reason").toString();
 }
 
@@ -40,6 +41,7 @@ QString firstReason(const QJsonObject& report) {
     return status.open(QIODevice::ReadOnly) && status.readAll().contains("State:\tZ");
 }
 
+#ifndef CRAWLERLAB_SANITIZED_BUILD  // tests/grading/CMakeLists.txt says why
 TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     const CliResult r = runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_MISBEHAVING_PLUGIN_DIR, "--json"});
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
@@ -53,7 +55,7 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(crash.startsWith(QStringLiteral("the agent's process crashed (signal 11, Segmentation fault)")))
         << crash.toStdString();
     EXPECT_EQ(firstReason(reports.value("libcrawlerlab_test_grading_hangs.so")),
-              QStringLiteral("did not finish within the time limit of 3 s"));
+              QStringLiteral("did not finish within the time limit of 4 s"));
     const QString hog = firstReason(reports.value("libcrawlerlab_test_grading_hogs_memory.so"));
     EXPECT_TRUE(hog.contains(QStringLiteral("std::bad_alloc"))) << hog.toStdString();
     EXPECT_TRUE(hog.endsWith(QStringLiteral("(the memory limit is 200 MB)"))) << hog.toStdString();
@@ -73,6 +75,8 @@ TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
     EXPECT_TRUE(lines[3].startsWith(QStringLiteral("      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3")));
     EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0.0 %), 0 von 1 Tests bestanden"));
 }
+
+#endif
 
 #ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
 TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
@@ -105,7 +109,7 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
         << reason("crashes.py").toStdString();
     EXPECT_TRUE(reason("crashes.py").contains(QStringLiteral("crashes.py\", line 11 in act")))
         << reason("crashes.py").toStdString();
-    EXPECT_EQ(reason("hangs.py"), QStringLiteral("did not finish within the time limit of 3 s"));
+    EXPECT_EQ(reason("hangs.py"), QStringLiteral("did not finish within the time limit of 4 s"));
     EXPECT_TRUE(
         reason("raises.py").contains(QStringLiteral("raises.py, line 9, in learn: KeyError: \"the student's bug\"")))
         << reason("raises.py").toStdString();

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: CrawlerLab developers
-"""Keeps every list it makes: the memory limit stops it."""
+"""Asks for a gigabyte at a time and keeps it: the memory limit stops it at the first."""
 from well_behaved import Agent as WellBehaved
 
 
@@ -8,4 +8,4 @@ class Agent(WellBehaved):
     def act(self, state):
         hoard = []
         while True:
-            hoard.append(bytearray(16 * 1024 * 1024))
+            hoard.append(bytearray(1024 * 1024 * 1024))

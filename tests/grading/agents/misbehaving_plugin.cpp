@@ -35,7 +35,7 @@ public:
         for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(50));
 #elif MISBEHAVIOUR == 3
         std::vector<std::vector<char> > hoard;
-        for (;;) hoard.emplace_back(64 * 1024 * 1024, 'x');
+        for (;;) hoard.emplace_back(size_t(1) << 30, 'x');  // a gigabyte at a time
 #endif
         return core::firstAction(environment_.availableActions(state));
     }
