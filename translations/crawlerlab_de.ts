@@ -147,7 +147,12 @@
         <translation>erwartet: der Name des Tests, erhalten: %1</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+6" />
+        <source>the name holds a control or formatting character (U+%1)</source>
+        <translation>der Name enthält ein Steuer- oder Formatierungszeichen (U+%1)</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>another test has this name; each needs its own</source>
         <translation>ein anderer Test hat diesen Namen; jeder braucht einen eigenen</translation>
     </message>
@@ -950,7 +955,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+50" />
+        <location filename="../app/grading/isolated_run.cpp" line="+58" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
