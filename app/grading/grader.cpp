@@ -21,19 +21,29 @@ struct Text {
     Q_DECLARE_TR_FUNCTIONS(Grading)
 };
 
+// A word of a shell command as it can be pasted: quoted when it holds anything but plain path characters.
+QString shellWord(const QString& word) {
+    for (const QChar c : word)
+        if (!(c.isLetterOrNumber() || QStringLiteral("/._-:+=,").contains(c)))
+            return QLatin1Char('\'') + QString(word).replace(QLatin1Char('\''), QStringLiteral("'\\''")) +
+                   QLatin1Char('\'');
+    return word;
+}
+
 // The world and seed of a failure, and for a world the CLI can name the command that runs the same agent.
 QString reproduction(const GradingTest& t, const QString& algorithm, uint32_t seed) {
     QString text = Text::tr("world %1, agent seed %2").arg(t.world.text).arg(seed);
     if (t.world.cliWorld.isEmpty() || (t.steps == 0 && t.episodes == 0)) return text;
-    QString command =
-        QStringLiteral("crawlerlab-cli learn %1 --algorithm %2 --seed %3").arg(t.world.cliWorld, algorithm).arg(seed);
+    QString command = QStringLiteral("crawlerlab-cli learn %1 --algorithm %2 --seed %3")
+                          .arg(shellWord(t.world.cliWorld), shellWord(algorithm))
+                          .arg(seed);
     command +=
         t.steps > 0 ? QStringLiteral(" --steps %1").arg(t.steps) : QStringLiteral(" --episodes %1").arg(t.episodes);
     if (t.gamma) command += QStringLiteral(" --gamma %1").arg(shortestText(*t.gamma));
     QStringList set;
     for (auto it = t.parameters.cbegin(); it != t.parameters.cend(); ++it)
         set << it.key() + QLatin1Char('=') + it.value().toString();
-    if (!set.isEmpty()) command += QStringLiteral(" --set ") + set.join(QLatin1Char(','));
+    if (!set.isEmpty()) command += QStringLiteral(" --set ") + shellWord(set.join(QLatin1Char(',')));
     return text + QStringLiteral(": ") + command;
 }
 

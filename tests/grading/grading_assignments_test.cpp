@@ -161,6 +161,11 @@ TEST(GradingAssignments, SarsaKeepsAwayFromTheEdgeAndQLearningDoesNot) {
     const QJsonObject withMax = gradeOne("sarsa_cliff", pythonSolution("sarsa_with_max"));
     EXPECT_EQ(withMax.value("points").toDouble(), 1);
     EXPECT_EQ(failedTests(withMax), QStringList{"a safe path after 500 episodes"});
+    // The first failing seed, and the command that shows its run.
+    EXPECT_EQ(withMax.value("tests").toArray().first().toObject().value("reproduce").toString(),
+              QStringLiteral("world preset:cliff, agent seed 1: crawlerlab-cli learn preset:cliff --algorithm ") +
+                  pythonSolution("sarsa_with_max") +
+                  QStringLiteral(" --seed 1 --episodes 500 --gamma 1 --set alpha=0.5,epsilon=0.1"));
 }
 
 TEST(GradingAssignments, TheCrawlerNeedsExploration) {
