@@ -24,6 +24,7 @@ add_subdirectory(nnapprox)
 add_subdirectory(cli)
 add_subdirectory(install)
 add_subdirectory(crawler)
+add_subdirectory(grading)
 # The experiments' tests check their charts; a build without the GUI has neither charts nor the workbench.
 if(TARGET crawlerlab_charts)
   add_subdirectory(experiment)
