@@ -1,108 +1,174 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 
-// Sample efficiency of the exploration rules: learning steps until
-// the greedy policy's cycle from the start first reaches the optimal average
-// reward (flat 0.4, rough 4/7 at gamma 0.95; the CS188 crawler preset's at gamma 0.9), over seeds 1-100,
-// for every rule with the online value-iteration agent and with Q-learning. Every benchmark
-// runs once (the figures are step counts, not times); the counters hold the
-// median, the 90th percentile and the share within 1000 steps, and the
-// Markdown table for docs/performance.md is printed at exit.
+// Sample efficiency of the exploration rules: learning steps until the greedy policy's cycle from the start
+// first reaches the optimal average reward, over seeds 1-100, for every rule with the online value-iteration
+// agent and with Q-learning, on every world of bench/gait_problems.h; then the best rule on copies of the worlds
+// with every reward multiplied by a factor. Every benchmark runs once (the figures are step counts, not times);
+// the Markdown tables for docs/performance.md are printed at exit: each cell is median / 90th percentile / share
+// within 1000 steps.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
-#include "bench/sample_efficiency.h"
+#include "bench/exploration_setups.h"
 
 namespace {
 
 namespace core = crawlerlab::core;
 namespace lab = crawlerlab::bench;
 
+std::string steps(double s) {
+    if (s < 0) return "> 1000";
+    char text[32];
+    std::snprintf(text, sizeof text, s == static_cast<int>(s) ? "%.0f" : "%.1f", s);
+    return text;
+}
+
+std::string cell(const lab::SampleEfficiency& e) {
+    char share[16];
+    std::snprintf(share, sizeof share, "%.0f %%", 100 * e.withinWindow);
+    return steps(e.median) + " / " + steps(e.percentile90) + " / " + share;
+}
+
 struct Row {
     std::string agent, rule;
-    lab::SampleEfficiency flat, rough, cs188;
+    std::vector<lab::SampleEfficiency> cells;
+    std::string note;  ///< the scaled rows: how many seeds took exactly as many steps as at x 1
 };
 
 // Printed when the program ends, after Google Benchmark's own table.
-struct Table {
-    std::vector<Row> rows;
-    ~Table() {
-        if (rows.empty()) return;
-        std::printf("\nCS188 crawler: optimal average %.4f per step at gamma %.2f\n", lab::cs188Gait().optimalAverage,
-                    lab::cs188Gait().gamma);
-        std::printf(
-            "\n| agent | rule | flat median | flat p90 | flat <= 1000 | rough median | rough p90 | rough <= 1000 "
-            "| CS188 median | CS188 p90 | CS188 <= 1000 |\n"
-            "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-        for (const Row& r : rows)
-            std::printf("| %s | %s | %s | %s | %.0f %% | %s | %s | %.0f %% | %s | %s | %.0f %% |\n", r.agent.c_str(),
-                        r.rule.c_str(), steps(r.flat.median).c_str(), steps(r.flat.percentile90).c_str(),
-                        100 * r.flat.withinWindow, steps(r.rough.median).c_str(), steps(r.rough.percentile90).c_str(),
-                        100 * r.rough.withinWindow, steps(r.cs188.median).c_str(), steps(r.cs188.percentile90).c_str(),
-                        100 * r.cs188.withinWindow);
+struct Tables {
+    std::vector<Row> small, large, scaled;
+    std::vector<std::string> scaledColumns;
+    ~Tables() {
+        print("5x5: the paper's surfaces and the robot's", lab::gaitProblems().fiveByFive(), small);
+        print("9x13: the crawler plugin's surfaces and CS188", lab::gaitProblems().nineByThirteen(), large);
+        if (scaled.empty()) return;
+        std::printf("\nEvery reward times a factor (the columns), best rule and epsilon-greedy 0.1:\n\n| world | rule |");
+        for (const std::string& c : scaledColumns) std::printf(" %s |", c.c_str());
+        std::printf(" seeds as at x 1 |\n|---|---|");
+        for (size_t i = 0; i <= scaledColumns.size(); ++i) std::printf("---:|");
+        std::printf("\n");
+        for (const Row& r : scaled) {
+            std::printf("| %s | %s |", r.agent.c_str(), r.rule.c_str());
+            for (const lab::SampleEfficiency& e : r.cells) std::printf(" %s |", cell(e).c_str());
+            std::printf(" %s |\n", r.note.c_str());
+        }
     }
-    static std::string steps(double s) {
-        if (s < 0) return "> 1000";
-        char text[32];
-        std::snprintf(text, sizeof text, s == static_cast<int>(s) ? "%.0f" : "%.1f", s);
-        return text;
+    static void print(const char* title, const std::vector<const lab::GaitProblem*>& worlds,
+                      const std::vector<Row>& rows) {
+        if (rows.empty()) return;
+        std::printf("\n%s (optimal average per step:", title);
+        for (const lab::GaitProblem* w : worlds) std::printf(" %s %.4f,", w->name.c_str(), w->optimalAverage);
+        std::printf(")\n\n| agent | rule |");
+        for (const lab::GaitProblem* w : worlds) std::printf(" %s |", w->name.c_str());
+        std::printf("\n|---|---|");
+        for (size_t i = 0; i < worlds.size(); ++i) std::printf("---:|");
+        std::printf("\n");
+        for (const Row& r : rows) {
+            std::printf("| %s | %s |", r.agent.c_str(), r.rule.c_str());
+            for (const lab::SampleEfficiency& e : r.cells) std::printf(" %s |", cell(e).c_str());
+            std::printf("\n");
+        }
     }
 };
-Table table;
+Tables tables;
 
-void report(benchmark::State& state, const char* agent, const char* rule, const lab::SampleEfficiency& flat,
-            const lab::SampleEfficiency& rough, const lab::SampleEfficiency& cs188) {
-    state.counters["flat_median"] = flat.median;
-    state.counters["flat_p90"] = flat.percentile90;
-    state.counters["flat_within"] = flat.withinWindow;
-    state.counters["rough_median"] = rough.median;
-    state.counters["rough_p90"] = rough.percentile90;
-    state.counters["rough_within"] = rough.withinWindow;
-    state.counters["cs188_median"] = cs188.median;
-    state.counters["cs188_p90"] = cs188.percentile90;
-    state.counters["cs188_within"] = cs188.withinWindow;
-    table.rows.push_back({agent, rule, flat, rough, cs188});
+using StepsToGait = std::function<int(const lab::GaitProblem&, uint32_t)>;
+
+void measure(benchmark::State& state, const char* agent, const char* rule, const StepsToGait& run) {
+    Row small{agent, rule, {}}, large{agent, rule, {}};
+    for (auto _ : state) {
+        small.cells.clear();
+        large.cells.clear();
+        for (const lab::GaitProblem* w : lab::gaitProblems().fiveByFive())
+            small.cells.push_back(lab::measureSeeds([&](uint32_t seed) { return run(*w, seed); }));
+        for (const lab::GaitProblem* w : lab::gaitProblems().nineByThirteen())
+            large.cells.push_back(lab::measureSeeds([&](uint32_t seed) { return run(*w, seed); }));
+    }
+    state.counters["flat_median"] = small.cells[0].median;
+    state.counters["rough_median"] = small.cells[1].median;
+    state.counters["cs188_median"] = large.cells.back().median;
+    tables.small.push_back(small);
+    tables.large.push_back(large);
 }
 
-void BM_OnlineRule(benchmark::State& state, lab::OnlineRuleSetup rule) {
-    lab::SampleEfficiency flat, rough, cs188;
-    for (auto _ : state) {
-        flat = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::onlineStepsToGait(lab::kFlatGait, rule.options, seed); });
-        rough = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::onlineStepsToGait(lab::kRoughGait, rule.options, seed); });
-        cs188 = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::onlineStepsToGait(lab::cs188Gait(), rule.options, seed); });
-    }
-    report(state, "online VI", rule.name, flat, rough, cs188);
+// The scale test: the world rebuilt with every reward times each factor; the rule must give the same figures.
+const float kFactors[] = {1, 10, 0.1f, 8, 0.125f};
+
+std::vector<std::unique_ptr<lab::GaitProblem>> scaledCopies(const std::string& world, float factor) {
+    std::vector<std::unique_ptr<lab::GaitProblem>> out;
+    if (world == "flat") out.push_back(lab::paperSurface("flat", 1, factor));
+    if (world == "rough") out.push_back(lab::paperSurface("rough", 2, factor));
+    if (world == "carpet 5x5")
+        out.push_back(lab::tabulatedCrawler(world, core::robotCrawler(5, 5, core::carpetSurface()), factor));
+    if (world == "CS188") out.push_back(lab::tabulatedCrawler(world, core::cs188Crawler(), factor));
+    return out;
 }
 
-void BM_QLearningRule(benchmark::State& state, lab::QRuleSetup rule) {
-    lab::SampleEfficiency flat, rough, cs188;
+void BM_Scaled(benchmark::State& state, std::string world, lab::OnlineRuleSetup rule) {
+    Row row{world, rule.name, {}, {}};
     for (auto _ : state) {
-        flat = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::qLearningStepsToGait(lab::kFlatGait, rule.options, seed); });
-        rough = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::qLearningStepsToGait(lab::kRoughGait, rule.options, seed); });
-        cs188 = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::qLearningStepsToGait(lab::cs188Gait(), rule.options, seed); });
+        row.cells.clear();
+        row.note.clear();
+        std::vector<int> atOne;
+        for (float factor : kFactors) {
+            const auto copies = scaledCopies(world, factor);
+            std::vector<int> perSeed;
+            row.cells.push_back(lab::measureSeeds([&](uint32_t seed) {
+                perSeed.push_back(lab::onlineStepsToGait(*copies[0], rule.options, seed));
+                return perSeed.back();
+            }));
+            if (factor == 1) {
+                atOne = perSeed;
+                continue;
+            }
+            int same = 0;
+            for (size_t i = 0; i < perSeed.size(); ++i) same += perSeed[i] == atOne[i];
+            row.note += (row.note.empty() ? "" : ", ") + std::to_string(same);
+        }
     }
-    report(state, "Q-learning", rule.name, flat, rough, cs188);
+    tables.scaled.push_back(row);
 }
 
 const bool registered = [] {
     for (const lab::OnlineRuleSetup& r : lab::onlineRuleSetups())
-        benchmark::RegisterBenchmark(("BM_SampleEfficiency/online/" + std::string(r.name)).c_str(), BM_OnlineRule, r)
+        benchmark::RegisterBenchmark(("BM_SampleEfficiency/online/" + std::string(r.name)).c_str(),
+                                     [r](benchmark::State& state) {
+                                         measure(state, "online VI", r.name,
+                                                 [&](const lab::GaitProblem& w, uint32_t seed) {
+                                                     return lab::onlineStepsToGait(w, r.options, seed);
+                                                 });
+                                     })
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
     for (const lab::QRuleSetup& r : lab::qLearningRuleSetups())
-        benchmark::RegisterBenchmark(("BM_SampleEfficiency/qlearning/" + std::string(r.name)).c_str(), BM_QLearningRule,
-                                     r)
+        benchmark::RegisterBenchmark(("BM_SampleEfficiency/qlearning/" + std::string(r.name)).c_str(),
+                                     [r](benchmark::State& state) {
+                                         measure(state, "Q-learning", r.name,
+                                                 [&](const lab::GaitProblem& w, uint32_t seed) {
+                                                     return lab::qLearningStepsToGait(w, r.options, seed);
+                                                 });
+                                     })
             ->Iterations(1)
             ->Unit(benchmark::kMillisecond);
+    for (const float f : kFactors) {
+        char name[16];
+        std::snprintf(name, sizeof name, "x %g", f);
+        tables.scaledColumns.push_back(name);
+    }
+    const lab::OnlineRuleSetup scaledRules[] = {{"scale-free counter (best)", lab::bestOnlineRule()},
+                                                {"epsilon-greedy, eps 0.1", lab::paperEpsilonGreedy()}};
+    for (const char* world : {"flat", "rough", "carpet 5x5", "CS188"})
+        for (const lab::OnlineRuleSetup& r : scaledRules)
+            benchmark::RegisterBenchmark(("BM_ScaledRewards/" + std::string(world) + "/" + r.name).c_str(), BM_Scaled,
+                                         std::string(world), r)
+                ->Iterations(1)
+                ->Unit(benchmark::kMillisecond);
     return true;
 }();
 

@@ -27,8 +27,8 @@ list(APPEND CRAWLERLAB_CORE_SOURCES
     protocol/message_builders.cpp
     protocol/table_transfer.cpp
     protocol/duplicate_filter.cpp)
-# Algorithm 1 and Q-learning in the robot's fixed-point form (the firmware's learners).
-list(APPEND CRAWLERLAB_CORE_SOURCES compact_learning.cpp)
+# Algorithm 1, Q-learning and their exploration in the robot's fixed-point form (the firmware's learners).
+list(APPEND CRAWLERLAB_CORE_SOURCES compact_learning.cpp compact_exploration.cpp robot_gait.cpp)
 list(TRANSFORM CRAWLERLAB_CORE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set(CRAWLERLAB_CORE_SOURCES ${CRAWLERLAB_CORE_SOURCES} PARENT_SCOPE)
 

@@ -88,6 +88,16 @@ CrawlerConfig cs188Crawler() {
     return c;
 }
 
+CrawlerConfig robotCrawler(int32_t rows, int32_t cols, const Surface& surface) {
+    CrawlerConfig c = cs188Crawler();
+    c.geometry.rows = rows;
+    c.geometry.cols = cols;
+    c.surface = surface;
+    c.subSteps = kRobotSubSteps;
+    c.start = (rows / 2) * cols + cols / 2;
+    return c;
+}
+
 void resetCrawler(const CrawlerConfig& config, CrawlerState& state) {
     state.cell = config.start;
     state.bodyX = 0;

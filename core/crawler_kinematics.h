@@ -49,6 +49,20 @@ CrawlerEncoder exactEncoder();
  */
 CrawlerConfig cs188Crawler();
 
+/**
+ * Straight sub-moves per grid move that stand for the virtual robot's servos (firmware/sim), which slew
+ * continuously: 64 pieces put touch-down and lift-off within 1/64 of a move of where the slewing tip crosses.
+ */
+const int32_t kRobotSubSteps = 64;
+
+/**
+ * The virtual robot's crawler: the CS188 geometry at the firmware's grid (row r and column c are the servo
+ * pulses 1.0 + r / (rows - 1) ms and 1.0 + c / (cols - 1) ms over the CS188 joint ranges, docs/hardware.md),
+ * start in the middle cell (rows / 2, cols / 2) as the firmware's, `surface`, an exact encoder and
+ * kRobotSubSteps. tabulateCrawlerRewards() of it is the surface the robot walks on, as a table.
+ */
+CrawlerConfig robotCrawler(int32_t rows, int32_t cols, const Surface& surface);
+
 /** The caller-owned state of one simulated crawler. */
 struct CrawlerState {
     StateId cell;

@@ -44,6 +44,14 @@ bool surfaceFromName(const char* name, SurfaceKind* kind) {
     return false;
 }
 
+Surface defaultSurface(SurfaceKind kind) {
+    switch (kind) {
+    case SurfaceKind::Table: return tableSurface();
+    case SurfaceKind::Snow: return snowSurface();
+    default: return carpetSurface();
+    }
+}
+
 Surface carpetSurface() {
     Surface s = {SurfaceKind::Carpet, 0, kHalfPi, 0, 0};
     return s;

@@ -54,6 +54,9 @@ Surface tableSurface(Value slip = 0.75f, Value frictionAngle = 0.35f);
 /** Deep snow; the defaults (depth 12, drag 0.5) are in units of the CS188 geometry. */
 Surface snowSurface(Value depth = 12, Value drag = 0.5f);
 
+/** The surface of `kind` with its defaults above. */
+Surface defaultSurface(SurfaceKind kind);
+
 /** How far below the wheels' level the tip finds ground it can push on. */
 inline Value groundDepth(const Surface& surface) { return surface.kind == SurfaceKind::Snow ? surface.snowDepth : 0; }
 

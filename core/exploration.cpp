@@ -19,17 +19,26 @@ Value EpsilonSchedule::at(int32_t t) const {
     }
 }
 
-int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, TieBreak tie) {
+ExplorationOptions rangeCounterExploration() {
+    ExplorationOptions o;
+    o.rule = ExplorationRule::RangeCounter;
+    o.tieBreak = TieBreak::RepeatLast;
+    return o;
+}
+
+int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, TieBreak tie, int last) {
     const ActionMask ties = bestActions(q, available);
     // A single best action needs no random number; random ties draw one.
     if (tie == TieBreak::FirstInOrder || actionCount(ties) == 1) return firstAction(ties);
+    if (tie == TieBreak::RepeatLast && last >= 0 && hasAction(ties, last)) return last;
     return rng.pickAction(ties);
 }
 
-int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng, TieBreak tie) {
+int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng, TieBreak tie,
+                        int last) {
     if (available == 0) return -1;
     if (rng.uniform() < epsilon) return rng.pickAction(available);
-    return greedyAction(q, available, rng, tie);
+    return greedyAction(q, available, rng, tie, last);
 }
 
 bool softmaxProbabilities(const Value q[kActionCount], ActionMask available, Value temperature, Value p[kActionCount]) {
@@ -81,14 +90,14 @@ int softmaxAction(const Value q[kActionCount], ActionMask available, Value tempe
 }
 
 int counterAction(const Value q[kActionCount], ActionMask available, const uint16_t counts[kActionCount], Value bonus,
-                  Rng& rng, TieBreak tie) {
+                  Rng& rng, TieBreak tie, int last) {
     if (available == 0) return -1;
     Value score[kActionCount];
     for (int a = 0; a < kActionCount; ++a) {
         const Value n = counts ? static_cast<Value>(counts[a]) : 0;
         score[a] = q[a] + bonus / sqrtf(1 + n);
     }
-    return greedyAction(score, available, rng, tie);
+    return greedyAction(score, available, rng, tie, last);
 }
 
 Value vdbeEpsilonUpdate(Value epsilon, Value valueDifference, Value sigma, int actionsInState) {
@@ -107,6 +116,8 @@ void Explorer::attach(StateId states, const ExplorationStorage& storage, const E
 }
 
 void Explorer::reset(const ExplorationOptions& options) {
+    range_.reset();
+    lastAction_ = -1;
     for (StateId s = 0; s < states_; ++s) {
         if (storage_.stateEpsilon) storage_.stateEpsilon[s] = options.vdbeInitialEpsilon;
         if (storage_.counts)
@@ -126,22 +137,25 @@ Value Explorer::stateEpsilon(StateId s, Value fallback) const {
 
 int Explorer::choose(const ExplorationOptions& options, StateId s, const Value q[kActionCount], ActionMask available,
                      int32_t step, Value epsilon, Rng& rng) const {
+    const bool haveCounts = storage_.counts && s >= 0 && s < states_;
+    const uint16_t* counts = haveCounts ? storage_.counts + s * kActionCount : nullptr;
     switch (options.rule) {
     case ExplorationRule::Softmax: return softmaxAction(q, available, options.temperature.at(step), rng);
-    case ExplorationRule::Counter: {
-        const bool haveCounts = storage_.counts && s >= 0 && s < states_;
-        return counterAction(q, available, haveCounts ? storage_.counts + s * kActionCount : nullptr,
-                             options.counterBonus, rng, options.tieBreak);
-    }
+    case ExplorationRule::Counter:
+        return counterAction(q, available, counts, options.counterBonus, rng, options.tieBreak, lastAction_);
+    case ExplorationRule::RangeCounter:
+        return counterAction(q, available, counts, options.rangeBonus * range_.unit(), rng, options.tieBreak,
+                             lastAction_);
     case ExplorationRule::Vdbe:
-        return epsilonGreedyAction(q, available, stateEpsilon(s, epsilon), rng, options.tieBreak);
-    default: return epsilonGreedyAction(q, available, epsilon, rng, options.tieBreak);
+        return epsilonGreedyAction(q, available, stateEpsilon(s, epsilon), rng, options.tieBreak, lastAction_);
+    default: return epsilonGreedyAction(q, available, epsilon, rng, options.tieBreak, lastAction_);
     }
 }
 
 void Explorer::observe(const ExplorationOptions& options, StateId s, int action, ActionMask available,
                        Value valueDifference) {
     if (s < 0 || s >= states_ || action < 0 || action >= kActionCount) return;
+    lastAction_ = action;
     if (storage_.counts) {
         uint16_t& n = storage_.counts[s * kActionCount + action];
         if (n < 0xFFFFu) ++n;
@@ -149,6 +163,11 @@ void Explorer::observe(const ExplorationOptions& options, StateId s, int action,
     if (options.rule == ExplorationRule::Vdbe && storage_.stateEpsilon)
         storage_.stateEpsilon[s] =
             vdbeEpsilonUpdate(storage_.stateEpsilon[s], valueDifference, options.vdbeSigma, actionCount(available));
+}
+
+bool Explorer::observeReward(Value reward, Value& unitBefore) {
+    unitBefore = range_.unit();
+    return range_.observe(reward) && range_.unit() != unitBefore;
 }
 
 }  // namespace core

@@ -6,6 +6,7 @@
 // an optional decay schedule ("epsilon could be set to a high value at the
 // beginning of the learning process and then be decreased over time", paper).
 #include "core/best_actions.h"
+#include "core/reward_range.h"
 #include "core/rng.h"
 
 namespace crawlerlab {
@@ -30,16 +31,23 @@ struct EpsilonSchedule {
 
 /** How an agent chooses among tied greedy actions. */
 enum class TieBreak : uint8_t {
-    Random,       ///< uniformly at random with the agent's seeded Rng (the default)
-    FirstInOrder  ///< the first in the order up, down, left, right: a microcontroller's `if (q > best)` loop
+    Random,        ///< uniformly at random with the agent's seeded Rng (the default)
+    FirstInOrder,  ///< the first in the order up, down, left, right: a microcontroller's `if (q > best)` loop
+    /**
+     * The previous action when it is among the tied best, else uniformly at random: a stroke of the arm goes on
+     * while nothing speaks against it, instead of jittering back and forth among equally unknown moves.
+     */
+    RepeatLast
 };
 
 /**
  * The greedy action among `available` by `q`, ties broken by `tie` (by
  * default uniformly at random: the documented, seeded tie rule for agents).
+ * `last` is the previous action, for TieBreak::RepeatLast (-1: none).
  * -1 when nothing is available.
  */
-int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, TieBreak tie = TieBreak::Random);
+int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, TieBreak tie = TieBreak::Random,
+                 int last = -1);
 
 /**
  * With probability epsilon a uniformly random available action, otherwise
@@ -47,7 +55,7 @@ int greedyAction(const Value q[kActionCount], ActionMask available, Rng& rng, Ti
  * random numbers does not depend on the values.
  */
 int epsilonGreedyAction(const Value q[kActionCount], ActionMask available, Value epsilon, Rng& rng,
-                        TieBreak tie = TieBreak::Random);
+                        TieBreak tie = TieBreak::Random, int last = -1);
 
 // ---------------------------------------------------------------------------
 // Exploration rules beyond epsilon-greedy. The paper names
@@ -60,7 +68,13 @@ enum class ExplorationRule : uint8_t {
     EpsilonGreedy,  ///< epsilonGreedyAction() with the agent's EpsilonSchedule (the default, as before)
     Softmax,        ///< Boltzmann: P(a) = exp(q(a)/T) / sum_b exp(q(b)/T), T from `temperature`
     Counter,        ///< counter-based: argmax_a q(a) + c / sqrt(1 + n(s,a)), n = times (s,a) was taken
-    Vdbe            ///< epsilon-greedy with a per-state epsilon adapted from value differences (Tokic 2010)
+    Vdbe,           ///< epsilon-greedy with a per-state epsilon adapted from value differences (Tokic 2010)
+    /**
+     * The counter rule in the units u of the reward range seen so far (RewardRange): argmax_a q(a) +
+     * rangeBonus u / sqrt(1 + n(s,a)), and a pair not yet tried believed to pay rangeOptimism u (the online agent;
+     * Q-learning starts it at rangeOptimism u / (1 - gamma)). Scale-free: rewards times k give the same actions.
+     */
+    RangeCounter
 };
 
 /** Parameters of the rules other than epsilon-greedy; the defaults are the ones documented in docs/performance.md. */
@@ -77,9 +91,16 @@ struct ExplorationOptions {
     Value vdbeSigma = 1.0f;
     /** VDBE: epsilon(s) of a state never learned in (Tokic 2010 starts at 1: explore everywhere at first). */
     Value vdbeInitialEpsilon = 1.0f;
-    /** Among tied greedy actions (epsilon-greedy, VDBE and the counter rule). */
+    /** Among tied greedy actions (epsilon-greedy, VDBE and the counter rules). */
     TieBreak tieBreak = TieBreak::Random;
+    /** RangeCounter: the bonus c in units of the reward range seen so far (tuned, docs/performance.md). */
+    Value rangeBonus = 2.0f;
+    /** RangeCounter: the optimistic reward of a pair not yet tried, in the same units. */
+    Value rangeOptimism = 0.1f;
 };
+
+/** The scale-free counter rule with the parameters of docs/performance.md: c 2, rho 0.1, ties RepeatLast. */
+ExplorationOptions rangeCounterExploration();
 
 /**
  * Softmax (Boltzmann) probabilities of the available actions at temperature
@@ -111,7 +132,7 @@ int softmaxAction(const Value q[kActionCount], ActionMask available, Value tempe
  * negative.
  */
 int counterAction(const Value q[kActionCount], ActionMask available, const uint16_t counts[kActionCount], Value bonus,
-                  Rng& rng, TieBreak tie = TieBreak::Random);
+                  Rng& rng, TieBreak tie = TieBreak::Random, int last = -1);
 
 /**
  * The VDBE step of Tokic (2010), "Adaptive epsilon-greedy exploration in
@@ -138,7 +159,7 @@ struct ExplorationStorage {
  */
 class Explorer {
 public:
-    Explorer() : states_(0), storage_{nullptr, nullptr} {}
+    Explorer() : states_(0), storage_{nullptr, nullptr}, lastAction_(-1) {}
 
     /**
      * Attach the storage for `states` states and reset it (counts 0,
@@ -148,7 +169,7 @@ public:
      */
     void attach(StateId states, const ExplorationStorage& storage, const ExplorationOptions& options);
 
-    /** Counts to 0 and epsilon(s) to `options.vdbeInitialEpsilon`. */
+    /** Counts to 0, epsilon(s) to `options.vdbeInitialEpsilon`, the reward range empty, no previous action. */
     void reset(const ExplorationOptions& options);
 
     /**
@@ -165,6 +186,15 @@ public:
      */
     void observe(const ExplorationOptions& options, StateId s, int action, ActionMask available, Value valueDifference);
 
+    /**
+     * The reward of a learning step, before the agent updates its tables: widens the reward range. True when
+     * the range's unit changed; `unitBefore` then holds the old unit.
+     */
+    bool observeReward(Value reward, Value& unitBefore);
+
+    /** The range of the rewards seen so far; its unit() is the RangeCounter rule's unit. */
+    const RewardRange& rewardRange() const { return range_; }
+
     /** n(s,a); 0 without count storage. */
     uint16_t count(StateId s, int action) const;
     /** VDBE's epsilon(s); `fallback` without that storage. */
@@ -174,6 +204,8 @@ public:
 private:
     StateId states_;
     ExplorationStorage storage_;
+    RewardRange range_;
+    int lastAction_;  ///< the action of the last observe(), for TieBreak::RepeatLast
 };
 
 }  // namespace core

@@ -18,32 +18,40 @@ OnlineValueIteration::OnlineValueIteration(StateId states, const StateId* next, 
 }
 
 void OnlineValueIteration::reset() {
+    explorer_.reset(options_.exploration);
     for (StateId s = 0; s < states_; ++s) {
         values_[s] = 0;
         visited_[s] = 0;
+        for (int a = 0; a < kActionCount; ++a) rewards_[s * kActionCount + a] = 0;
+    }
+    writeUnvisitedRewards();
+    steps_ = 0;
+}
+
+Value OnlineValueIteration::unvisitedReward() const {
+    if (options_.exploration.rule == ExplorationRule::RangeCounter)
+        return options_.exploration.rangeOptimism * explorer_.rewardRange().unit();
+    return options_.initialReward;
+}
+
+void OnlineValueIteration::writeUnvisitedRewards() {
+    const Value r0 = unvisitedReward();
+    for (StateId s = 0; s < states_; ++s)
         for (int a = 0; a < kActionCount; ++a) {
             const StateId i = s * kActionCount + a;
-            rewards_[i] = next_[i] != kNoState ? options_.initialReward : 0;
+            if (next_[i] != kNoState && !hasAction(visited_[s], a)) rewards_[i] = r0;
         }
-    }
-    steps_ = 0;
-    explorer_.reset(options_.exploration);
 }
 
 void OnlineValueIteration::setOptions(const OnlineValueIterationOptions& options) {
-    const bool newInitialReward = options.initialReward != options_.initialReward;
+    const Value r0Before = unvisitedReward();
     const bool newInitialEpsilon = options.exploration.vdbeInitialEpsilon != options_.exploration.vdbeInitialEpsilon;
     options_ = options;
     Value* stateEpsilon = explorer_.storage().stateEpsilon;
-    for (StateId s = 0; s < states_; ++s) {
-        if (newInitialEpsilon && stateEpsilon && visited_[s] == 0)
-            stateEpsilon[s] = options_.exploration.vdbeInitialEpsilon;
-        if (!newInitialReward) continue;
-        for (int a = 0; a < kActionCount; ++a) {
-            const StateId i = s * kActionCount + a;
-            if (next_[i] != kNoState && !hasAction(visited_[s], a)) rewards_[i] = options_.initialReward;
-        }
-    }
+    if (newInitialEpsilon && stateEpsilon)
+        for (StateId s = 0; s < states_; ++s)
+            if (visited_[s] == 0) stateEpsilon[s] = options_.exploration.vdbeInitialEpsilon;
+    if (unvisitedReward() != r0Before) writeUnvisitedRewards();
 }
 
 void OnlineValueIteration::setExplorationStorage(const ExplorationStorage& storage) {
@@ -66,6 +74,16 @@ Value OnlineValueIteration::learn(StateId s, int action, Value reward) {
     rewards_[s * kActionCount + action] = reward;
     visited_[s] |= actionBit(action);
     ++steps_;
+    Value unitBefore;
+    const bool wasEmpty = explorer_.rewardRange().empty();
+    if (explorer_.observeReward(reward, unitBefore) && options_.exploration.rule == ExplorationRule::RangeCounter) {
+        if (wasEmpty) {
+            // V holds only optimism in the placeholder unit (every reward so far was 0): rescale it exactly.
+            const Value scale = explorer_.rewardRange().unit() / unitBefore;
+            for (StateId i = 0; i < states_; ++i) values_[i] *= scale;
+        }
+        writeUnvisitedRewards();
+    }
     Value residual;
     if (options_.inPlace || scratch_ == nullptr) {
         residual = sweepModel(model(), options_.gamma, values_, values_);

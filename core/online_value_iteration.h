@@ -28,7 +28,8 @@ struct OnlineValueIterationOptions {
     /**
      * Optimistic initial values: r(s,a) of every available (s,a) not yet
      * visited, so that planning draws the agent to try it (0 = Algorithm 1's
-     * r = 0). Replaced by the observed reward on the first visit.
+     * r = 0). Replaced by the observed reward on the first visit. The
+     * RangeCounter rule uses rangeOptimism times the reward range's unit instead.
      */
     Value initialReward = 0;
 };
@@ -71,8 +72,17 @@ public:
      */
     int act(StateId s, Rng& rng);
 
-    /** Lines 12-16: store r(s,a), then one sweep over all states. Returns the sweep's residual. */
+    /**
+     * Lines 12-16: store r(s,a), then one sweep over all states. Returns the sweep's residual. Under the
+     * RangeCounter rule a reward that widens the range first rewrites r(s,a) of the pairs not yet tried to
+     * rangeOptimism times the new unit; the first reward that is not 0 also multiplies V by the new unit, since
+     * V then holds nothing but the optimism in the placeholder unit 1 (reward_range.h): so the agent acts as
+     * if it had known the unit from the start, and rewards times k give the same actions.
+     */
     Value learn(StateId s, int action, Value reward);
+
+    /** r(s,a) of an available pair not yet tried: initialReward, or the RangeCounter rule's optimism. */
+    Value unvisitedReward() const;
 
     /** The greedy actions of `s` with ties kept (line 15's pi(s)). */
     ActionMask greedy(StateId s) const;
@@ -87,6 +97,8 @@ public:
     const ActionMask* visited() const { return visited_; }
 
 private:
+    void writeUnvisitedRewards();
+
     StateId states_;
     const StateId* next_;
     Value* rewards_;

@@ -18,11 +18,30 @@ QLearning::QLearning(StateId states, Value* q, ActionMask* visited)
 }
 
 void QLearning::reset() {
-    for (StateId i = 0; i < states_ * kActionCount; ++i) q_[i] = options_.initialValue;
+    explorer_.reset(options_.exploration);
     for (StateId s = 0; s < states_; ++s) visited_[s] = 0;
+    writeUnvisitedValues();
     steps_ = 0;
     pendingState_ = kNoState;
-    explorer_.reset(options_.exploration);
+}
+
+void QLearning::setOptions(const QLearningOptions& options) {
+    const Value before = unvisitedValue();
+    options_ = options;
+    if (unvisitedValue() != before) writeUnvisitedValues();
+}
+
+Value QLearning::unvisitedValue() const {
+    if (options_.exploration.rule != ExplorationRule::RangeCounter) return options_.initialValue;
+    const Value horizon = options_.gamma < 1 ? 1 / (1 - options_.gamma) : 1;
+    return options_.exploration.rangeOptimism * explorer_.rewardRange().unit() * horizon;
+}
+
+void QLearning::writeUnvisitedValues() {
+    const Value q0 = unvisitedValue();
+    for (StateId s = 0; s < states_; ++s)
+        for (int a = 0; a < kActionCount; ++a)
+            if (!hasAction(visited_[s], a)) q_[s * kActionCount + a] = q0;
 }
 
 int QLearning::act(StateId s, ActionMask available, Rng& rng) {
@@ -50,6 +69,16 @@ Value QLearning::learn(StateId s, int action, Value reward, StateId next, Action
                        Rng& rng) {
     ++steps_;
     visited_[s] |= actionBit(action);
+    Value unitBefore;
+    const bool wasEmpty = explorer_.rewardRange().empty();
+    if (explorer_.observeReward(reward, unitBefore) && options_.exploration.rule == ExplorationRule::RangeCounter) {
+        if (wasEmpty) {
+            // Q holds only optimism in the placeholder unit and backups of zero rewards: it scales exactly.
+            const Value scale = explorer_.rewardRange().unit() / unitBefore;
+            for (StateId i = 0; i < states_ * kActionCount; ++i) q_[i] *= scale;
+        }
+        writeUnvisitedValues();
+    }
     Value future = 0;
     if (!terminal && nextAvailable != 0) {
         if (options_.sarsa) {

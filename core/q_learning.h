@@ -16,7 +16,11 @@ struct QLearningOptions {
     EpsilonSchedule epsilon;
     /** SARSA: the target uses the next action actually chosen, not the max. */
     bool sarsa = false;
-    /** Q(s,a) after reset(); a high value explores optimistically. */
+    /**
+     * Q(s,a) after reset(); a high value explores optimistically. Under the RangeCounter rule a pair not yet
+     * tried holds rangeOptimism u / (1 - gamma) instead, u the reward range's unit (rewritten when it changes,
+     * and Q rescaled at the first reward that is not 0, as the online agent does).
+     */
     Value initialValue = 0;
     /**
      * The action-selection rule on Q(s, .); the default is epsilon-greedy
@@ -34,7 +38,7 @@ public:
 
     void reset();
 
-    void setOptions(const QLearningOptions& options) { options_ = options; }
+    void setOptions(const QLearningOptions& options);
 
     /**
      * Caller-owned storage for the counter rule (states*4 counts) and VDBE
@@ -65,6 +69,9 @@ public:
 
     ActionMask greedy(StateId s, ActionMask available) const;
 
+    /** Q(s,a) of a pair not yet tried: initialValue, or the RangeCounter rule's optimism. */
+    Value unvisitedValue() const;
+
     /** max over available a of Q(s,a); 0 when none. */
     Value stateValue(StateId s, ActionMask available) const;
 
@@ -74,6 +81,8 @@ public:
     const ActionMask* visited() const { return visited_; }
 
 private:
+    void writeUnvisitedValues();
+
     StateId states_;
     Value* q_;
     ActionMask* visited_;

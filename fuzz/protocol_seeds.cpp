@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
         case MessageType::SetTelemetry: m = proto::makeSetTelemetry(t, true); break;
         case MessageType::RemoteStep: m = proto::makeRemoteStep(t, 2); break;
         case MessageType::SetAlgorithm: m = proto::makeSetAlgorithm(t, proto::Algorithm::QLearning); break;
+        case MessageType::SetExploration: m = proto::makeSetExploration(t, proto::Exploration::Counter); break;
+        case MessageType::SetSeed: m = proto::makeSetSeed(t, 0x12345678u); break;
         case MessageType::Telemetry: continue;  // never a command
         default: break;
         }

@@ -135,6 +135,12 @@ void RobotLink::setParameter(proto::MessageType type, uint16_t q15) {
 void RobotLink::setAlgorithm(proto::Algorithm algorithm) {
     transact(proto::makeSetAlgorithm(nextSeq(), algorithm), 0);
 }
+void RobotLink::setExploration(proto::Exploration rule) {
+    transact(proto::makeSetExploration(nextSeq(), rule), 0);
+}
+void RobotLink::setSeed(uint32_t seed) {
+    transact(proto::makeSetSeed(nextSeq(), seed), 0);
+}
 void RobotLink::setTelemetry(bool enabled) {
     transact(proto::makeSetTelemetry(nextSeq(), enabled), 0);
 }

@@ -84,6 +84,10 @@ public:
     /** SetGamma, SetEpsilon or SetAlpha with a Q1.15 value. */
     void setParameter(proto::MessageType type, uint16_t q15);
     void setAlgorithm(proto::Algorithm algorithm);
+    /** SetExploration: epsilon-greedy or the counter rule (the robot NAKs Unsupported without CapExploration). */
+    void setExploration(proto::Exploration rule);
+    /** SetSeed: the seed of the robot's exploration random numbers. */
+    void setSeed(uint32_t seed);
     void setTelemetry(bool enabled);
     int32_t readCounter();
 

@@ -302,12 +302,12 @@
         <location line="+3"/>
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
-set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,
-monitor [--seconds N]</source>
+set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,
+reset-counter, monitor [--seconds N]</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
-set gamma|epsilon|alpha|algorithm WERT, counter, reset-counter,
-monitor [--seconds N]</translation>
+set gamma|epsilon|alpha|algorithm|exploration|seed WERT, counter,
+reset-counter, monitor [--seconds N]</translation>
     </message>
     <message>
         <location line="+8"/>

@@ -40,8 +40,8 @@ const Command kCommands[] = {
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"
                        "COMMAND: hello, status, start, stop, get [--out FILE], put FILE,\n"
-                       "set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-                       "monitor [--seconds N]"),
+                       "set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,\n"
+                       "reset-counter, monitor [--seconds N]"),
      Application::Core, robotCommand},
 };
 

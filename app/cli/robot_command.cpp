@@ -12,6 +12,7 @@
 
 #include "arguments.h"
 #include "commands.h"
+#include "core/robot_gait.h"
 #include "robotlink/robot_link.h"
 #include "robotlink/serial_transport.h"
 #include "sdk/atomic_save.h"
@@ -26,8 +27,8 @@ using robot::RobotLink;
 
 const char* const kRobotUsage =
     "robot --port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND, COMMAND one of hello, status, start,\n"
-    "stop, get [--out FILE], put FILE, set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-    "monitor [--seconds N]";
+    "stop, get [--out FILE], put FILE, set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,\n"
+    "reset-counter, monitor [--seconds N]";
 
 QJsonObject statsJson(const robot::LinkStats& s) {
     return {{"frames_good", double(s.framesGood)},
@@ -46,6 +47,7 @@ QJsonObject statusJson(const proto::StatusInfo& s) {
     return {{"walking", (s.mode & proto::ModeWalking) != 0},
             {"telemetry", (s.mode & proto::ModeTelemetry) != 0},
             {"algorithm", s.algorithm == 1 ? "qlearning" : "value-iteration"},
+            {"exploration", s.mode & proto::ModeCounterExploration ? "counter" : "epsilon-greedy"},
             {"gamma", proto::fromQ15(s.gamma)},
             {"epsilon", proto::fromQ15(s.epsilon)},
             {"alpha", proto::fromQ15(s.alpha)},
@@ -69,6 +71,27 @@ QJsonObject tablesJson(const proto::HelloInfo& h, const std::vector<uint8_t>& r,
             {"values", values},
             {"rewards_crc", proto::crc16(r.data(), r.size())},
             {"values_crc", proto::crc16(v.data(), v.size())}};
+}
+
+// The robot's greedy cycle from the start cell on its own R and V, computed as the GUI's robot panel and the
+// virtual crawler's report compute it (core/robot_gait.h); its average is in the robot's own (learned) counts.
+core::PolicyCycle greedyCycle(const proto::HelloInfo& h, const std::vector<uint8_t>& r, const std::vector<uint8_t>& v,
+                              uint16_t gammaQ15) {
+    const core::CompactGrid grid = {h.rows, h.cols};
+    const int states = grid.states();
+    std::vector<int16_t> rewards(states * 4);
+    std::vector<core::Value> values(states), beliefRewards(states * 4);
+    std::vector<core::StateId> next(states * 4);
+    std::vector<core::ActionMask> policy(states);
+    for (int i = 0; i < states * 4; ++i) {
+        rewards[i] = proto::readI16(&r[i * 2]);
+        beliefRewards[i] = rewards[i];
+        next[i] = core::compactNext(grid, static_cast<uint16_t>(i / 4), i % 4);
+    }
+    for (int s = 0; s < states; ++s) values[s] = proto::fromQ16_16(proto::readI32(&v[s * 4]));
+    core::robotGreedyPolicy(grid, rewards.data(), values.data(), proto::fromQ15(gammaQ15), policy.data());
+    const core::DeterministicModel belief = {states, next.data(), beliefRewards.data()};
+    return core::findPolicyCycle(belief, policy.data(), (h.rows / 2) * h.cols + h.cols / 2);
 }
 
 QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, const std::vector<uint8_t>& v) {
@@ -162,6 +185,19 @@ int run(RobotLink& link, const Arguments& a) {
                     throw UsageError(QCoreApplication::translate(
                         "CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
                 link.setAlgorithm(q ? proto::Algorithm::QLearning : proto::Algorithm::ValueIteration);
+            } else if (p[1] == "exploration") {
+                const QString v = p[2];
+                if (v != "counter" && v != "epsilon-greedy")
+                    throw UsageError(
+                        QCoreApplication::translate("CrawlerLabCli", "exploration is counter or epsilon-greedy"));
+                link.setExploration(v == "counter" ? proto::Exploration::Counter : proto::Exploration::EpsilonGreedy);
+            } else if (p[1] == "seed") {
+                bool ok = false;
+                const qulonglong seed = p[2].toULongLong(&ok, 0);
+                if (!ok || seed > 0xFFFFFFFFull)
+                    throw UsageError(QCoreApplication::translate(
+                        "CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
+                link.setSeed(static_cast<uint32_t>(seed));
             } else {
                 bool ok = false;
                 const double x = p[2].toDouble(&ok);
@@ -174,7 +210,7 @@ int run(RobotLink& link, const Arguments& a) {
         // `set` reads the parameters back: what the robot reports is what it applied.
         const proto::StatusInfo s = link.status();
         report(json, statusJson(s),
-               QString("%1, %2, gamma %3, epsilon %4, alpha %5, counter %6, steps %7, state %8\n")
+               QString("%1, %2, %9, gamma %3, epsilon %4, alpha %5, counter %6, steps %7, state %8\n")
                    .arg(s.mode & proto::ModeWalking ? "walking" : "stopped")
                    .arg(s.algorithm == 1 ? "Q-learning" : "value iteration")
                    .arg(proto::fromQ15(s.gamma), 0, 'f', 4)
@@ -182,7 +218,8 @@ int run(RobotLink& link, const Arguments& a) {
                    .arg(proto::fromQ15(s.alpha), 0, 'f', 4)
                    .arg(s.counter)
                    .arg(s.steps)
-                   .arg(s.state),
+                   .arg(s.state)
+                   .arg(s.mode & proto::ModeCounterExploration ? "counter exploration" : "epsilon-greedy"),
                link);
     } else if (command == "start" || command == "stop" || command == "reset-counter") {
         link.simple(command == "start"  ? proto::MessageType::StartWalking
@@ -201,7 +238,17 @@ int run(RobotLink& link, const Arguments& a) {
             if (!writeFileAtomically(a.text("out"), QJsonDocument(tables).toJson(), &reason))
                 throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1: %2").arg(a.text("out"), reason));
         }
-        report(json, tables, tablesText(h, r, v), link);
+        const core::PolicyCycle c = greedyCycle(h, r, v, link.status().gamma);
+        QJsonObject result = tables;
+        result["cycle_length"] = c.found ? c.length : 0;
+        result["cycle_average"] = c.found ? c.averageReward : 0.0;
+        report(json, result,
+               tablesText(h, r, v) +
+                   (c.found ? QString("greedy cycle from the start: %1 moves, %2 counts per move (on R)\n")
+                                  .arg(c.length)
+                                  .arg(c.averageReward, 0, 'f', 3)
+                            : QString("greedy path from the start: no cycle\n")),
+               link);
     } else if (command == "put") {
         if (p.size() != 2)
             throw UsageError(

@@ -75,6 +75,18 @@ Message makeSetAlgorithm(uint8_t seq, Algorithm algorithm) {
     return m;
 }
 
+Message makeSetExploration(uint8_t seq, Exploration rule) {
+    Message m = makeMessage(MessageType::SetExploration, seq, 0);
+    m.exploration = static_cast<uint8_t>(rule);
+    return m;
+}
+
+Message makeSetSeed(uint8_t seq, uint32_t seed) {
+    Message m = makeMessage(MessageType::SetSeed, seq, 0);
+    m.seed = seed;
+    return m;
+}
+
 Message makeAck(MessageType type, uint8_t seq) { return makeMessage(type, seq, FlagResponse); }
 
 Message makeNak(MessageType type, uint8_t seq, ErrorCode code, uint16_t detail) {

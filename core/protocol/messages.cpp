@@ -10,7 +10,7 @@ namespace {
 /** Which member of Message a (type, direction) pair carries. */
 enum class Kind : uint8_t {
     Invalid, Empty, Hello, Status, Range, Begin, Chunk, Table, Parameter, Counter, Enabled, Action, Algorithm,
-    Step, Error
+    Exploration, Seed, Step, Error
 };
 
 const uint8_t kHelloSize = 13, kStatusSize = 18, kRangeSize = 5, kBeginSize = 5, kChunkHeaderSize = 3,
@@ -48,6 +48,8 @@ Kind payloadKind(MessageType type, uint8_t flags) {
     case MessageType::SetTelemetry: return Kind::Enabled;
     case MessageType::RemoteStep: return Kind::Action;
     case MessageType::SetAlgorithm: return Kind::Algorithm;
+    case MessageType::SetExploration: return Kind::Exploration;
+    case MessageType::SetSeed: return Kind::Seed;
     default: return Kind::Empty;
     }
 }
@@ -62,9 +64,11 @@ uint8_t fixedSize(Kind kind) {
     case Kind::Table:
     case Kind::Enabled:
     case Kind::Action:
-    case Kind::Algorithm: return 1;
+    case Kind::Algorithm:
+    case Kind::Exploration: return 1;
     case Kind::Parameter: return 2;
-    case Kind::Counter: return 4;
+    case Kind::Counter:
+    case Kind::Seed: return 4;
     case Kind::Step: return kStepSize;
     case Kind::Error: return kErrorSize;
     default: return 0;
@@ -154,6 +158,11 @@ Status parseMessage(const FrameView& frame, Message& out) {
         out.algorithm = p[0];
         if (p[0] > 1) return Status::OutOfRange;
         break;
+    case Kind::Exploration:
+        out.exploration = p[0];
+        if (p[0] > static_cast<uint8_t>(Exploration::Counter)) return Status::OutOfRange;
+        break;
+    case Kind::Seed: out.seed = readU32(p); break;
     case Kind::Step:
         parseStep(p, out.step);
         if (out.step.action > 3) return Status::OutOfRange;
@@ -216,6 +225,8 @@ size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
     case Kind::Enabled: w.put(m.enabled); break;
     case Kind::Action: w.put(m.action); break;
     case Kind::Algorithm: w.put(m.algorithm); break;
+    case Kind::Exploration: w.put(m.exploration); break;
+    case Kind::Seed: w.putU32(m.seed); break;
     case Kind::Step: writeStep(w, m.step); break;
     case Kind::Error:
         w.put(m.error.code);

@@ -32,8 +32,10 @@ enum class MessageType : uint8_t {
     SetAlgorithm = 0x11,
     ResetLearning = 0x12,
     SaveToEeprom = 0x13,
+    SetExploration = 0x14,
+    SetSeed = 0x15,
 };
-const uint8_t kLastMessageType = 0x13;
+const uint8_t kLastMessageType = 0x15;
 
 /** The robot's tables. R holds int16 rewards in encoder counts; V and Q hold Q16.16 values. */
 enum class TableId : uint8_t { Rewards = 0, Values = 1, QValues = 2 };
@@ -43,6 +45,13 @@ uint8_t tableElementSize(uint8_t table);
 
 enum class Algorithm : uint8_t { ValueIteration = 0, QLearning = 1 };
 
+/**
+ * The robot's exploration rule (SetExploration): the paper's epsilon-greedy, or the counter rule of
+ * core/exploration.h in the units of the reward range seen so far (the default after a reset where the robot has
+ * the capability CapExploration).
+ */
+enum class Exploration : uint8_t { EpsilonGreedy = 0, Counter = 1 };
+
 /** Bits of HelloInfo::capabilities. */
 enum Capability : uint16_t {
     CapValueIteration = 0x0001,
@@ -50,6 +59,7 @@ enum Capability : uint16_t {
     CapTelemetry = 0x0004,
     CapRemoteStepping = 0x0008,
     CapEeprom = 0x0010,
+    CapExploration = 0x0020,  ///< the counter rule (SetExploration 1) and the running mean of r(s,a)
 };
 
 /** Encoding identifiers in HelloInfo, so that a later firmware can change them and the host notices. */
@@ -81,7 +91,7 @@ struct HelloInfo {
 };
 
 /** Bits of StatusInfo::mode. */
-enum StatusMode : uint8_t { ModeWalking = 0x01, ModeTelemetry = 0x02 };
+enum StatusMode : uint8_t { ModeWalking = 0x01, ModeTelemetry = 0x02, ModeCounterExploration = 0x04 };
 
 struct StatusInfo {
     uint8_t mode;
@@ -149,6 +159,8 @@ struct Message {
         uint8_t enabled;    ///< SetTelemetry
         uint8_t action;     ///< RemoteStep request
         uint8_t algorithm;  ///< SetAlgorithm
+        uint8_t exploration;  ///< SetExploration (Exploration)
+        uint32_t seed;        ///< SetSeed
         StepReport step;    ///< Telemetry, RemoteStep response
         ErrorReport error;  ///< any NAK
     };
@@ -187,6 +199,8 @@ Message makeSetAlpha(uint8_t seq, uint16_t alphaQ15);
 Message makeSetTelemetry(uint8_t seq, bool enabled);
 Message makeRemoteStep(uint8_t seq, uint8_t action);
 Message makeSetAlgorithm(uint8_t seq, Algorithm algorithm);
+Message makeSetExploration(uint8_t seq, Exploration rule);
+Message makeSetSeed(uint8_t seq, uint32_t seed);
 
 /** An empty ACK of a command. */
 Message makeAck(MessageType type, uint8_t seq);

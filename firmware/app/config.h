@@ -22,7 +22,7 @@ const uint8_t kCols = CRAWLER_GRID_COLS;
 const uint16_t kStates = kRows * kCols;
 static_assert(kRows >= 2 && kCols >= 2 && kRows <= 10 && kCols <= 10, "grids from 2x2 to 10x10 fit the ATmega32");
 
-const uint8_t kFirmwareMajor = 0, kFirmwareMinor = 3, kFirmwarePatch = 1;
+const uint8_t kFirmwareMajor = 0, kFirmwareMinor = 4, kFirmwarePatch = 0;
 
 /**
  * The payload limit announced in the hello: the protocol's minimum. With 2 KB of SRAM the receive body,
@@ -42,7 +42,7 @@ const uint16_t kDefaultGamma = 29491;
 const uint16_t kDefaultEpsilon = 3277;
 const uint16_t kDefaultAlpha = 16384;
 
-/** Seed of the exploration's random numbers (xoshiro128**, core/rng.h). */
+/** Seed of the exploration's random numbers (xoshiro128**, core/rng.h) at power-up; SetSeed changes it. */
 const uint32_t kRandomSeed = 0x5EED;
 
 }  // namespace firmware

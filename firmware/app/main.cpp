@@ -11,6 +11,13 @@ namespace {
 crawlerlab::firmware::Robot robot;  // static: its tables show in avr-size's .bss, not on the stack
 }
 
+/** The robot's tables for the virtual crawler's report (firmware/app/robot.h, RobotProbe); C linkage: it finds
+ *  the symbol by name. */
+extern "C" {
+extern const crawlerlab::firmware::RobotProbe crawler_probe;
+__attribute__((used)) const crawlerlab::firmware::RobotProbe crawler_probe = robot.probe();
+}
+
 int main() {
     hal_init();
     robot.begin();

@@ -34,6 +34,8 @@ Robot::Robot()
       moving_(false),
       remoteMove_(false),
       telemetry_(false),
+      settled_(false),
+      bootMs_(0),
       moveStartMs_(0),
       moveStartTicks_(0),
       counterBase_(0),
@@ -51,6 +53,7 @@ void Robot::begin() {
     if (!(switches & HAL_DIP_RESET_LEARNING)) learner_.load();
     counterBase_ = hal_encoder_count();
     moveServos(state_);
+    bootMs_ = hal_millis();
     walking_ = (switches & HAL_DIP_AUTOSTART) != 0;
 }
 
@@ -70,8 +73,13 @@ bool Robot::poll() {
             busy = true;
         }
     } else if (walking_) {
-        startMove(learner_.act(state_, rng_));  // lines 5-10 of Algorithm 1
-        busy = true;
+        // Not before the servos can have reached the start cell: a first move from anywhere else would pay a
+        // wrong reward (and a host has the time to set a seed before the first action).
+        if (!settled_) settled_ = now - bootMs_ >= kMoveMs;
+        if (settled_) {
+            startMove(learner_.act(state_, rng_));  // lines 5-10 of Algorithm 1
+            busy = true;
+        }
     }
     return busy;
 }

@@ -15,6 +15,18 @@
 namespace crawlerlab {
 namespace firmware {
 
+/**
+ * Where the robot's own tables are, for the virtual crawler's report (firmware/sim reads the symbol
+ * `crawler_probe` in simulated RAM after every move): the Learner's tables (R: states * 4 int16, then V: states
+ * int32; or Q: states * 4 int16 under Q-learning), its LearnerParameters and the step count (uint32).
+ * On the ATmega32 these are three 16-bit addresses, 6 bytes of RAM.
+ */
+struct RobotProbe {
+    const void* tables;
+    const LearnerParameters* parameters;
+    const uint32_t* steps;
+};
+
 class Robot {
 public:
     Robot();
@@ -32,6 +44,7 @@ public:
     /** The distance counter c: encoder ticks since the last ResetCounter (negative when walking backwards). */
     int32_t counter() const;
     const Learner& learner() const { return learner_; }
+    RobotProbe probe() const { return RobotProbe{learner_.tables(), &learner_.parameters(), &steps_}; }
     const core::protocol::LinkCounters& linkCounters() const { return decoder_.counters(); }
 
     /** The servo pulse widths of a grid cell (docs/hardware.md, "Servo mapping"). */
@@ -62,6 +75,9 @@ private:
     uint16_t moveNext_;
     uint8_t moveAction_;
     bool walking_, moving_, remoteMove_, telemetry_;
+    /** At power-up the servos first go to the start cell: no move is learned before they are there. */
+    bool settled_;
+    uint32_t bootMs_;
     uint32_t moveStartMs_;
     int32_t moveStartTicks_;
     int32_t counterBase_;

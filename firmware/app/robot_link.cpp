@@ -88,10 +88,12 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     switch (m.type) {
     case MessageType::Hello: {
         duplicates_.forget();  // a new session: no old command may match as a retry
+        const uint16_t capabilities =
+            static_cast<uint16_t>(proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
+                                  proto::CapRemoteStepping | proto::CapEeprom) |
+            static_cast<uint16_t>(kCounterExploration ? static_cast<uint16_t>(proto::CapExploration) : 0u);
         const proto::HelloInfo info = {proto::kProtocolVersion, kFirmwareMajor, kFirmwareMinor, kFirmwarePatch,
-                                       kRows, kCols,
-                                       proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
-                                           proto::CapRemoteStepping | proto::CapEeprom,
+                                       kRows, kCols, capabilities,
                                        kLinkPayload, proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
                                        proto::kParameterEncodingQ1_15};
         reply(frame, proto::makeHelloReply(m.seq, info));
@@ -99,8 +101,10 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     }
     case MessageType::GetStatus: {
         const LearnerParameters& p = learner_.parameters();
+        const bool counterRule = learner_.exploration() == core::CompactRule::Counter;
         const proto::StatusInfo info = {
-            static_cast<uint8_t>((walking_ ? proto::ModeWalking : 0) | (telemetry_ ? proto::ModeTelemetry : 0)),
+            static_cast<uint8_t>((walking_ ? proto::ModeWalking : 0) | (telemetry_ ? proto::ModeTelemetry : 0) |
+                                 (counterRule ? proto::ModeCounterExploration : 0)),
             p.algorithm, p.gamma, p.epsilon, p.alpha, counter(), steps_, state_};
         reply(frame, proto::makeStatusReply(m.seq, info));
         break;
@@ -158,6 +162,15 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         break;
     case MessageType::SetAlgorithm:
         learner_.setAlgorithm(static_cast<proto::Algorithm>(m.algorithm));
+        acknowledge(frame, m);
+        break;
+    case MessageType::SetExploration:
+        if (!learner_.setExploration(static_cast<core::CompactRule>(m.exploration)))
+            return nak(frame, proto::ErrorCode::Unsupported);
+        acknowledge(frame, m);
+        break;
+    case MessageType::SetSeed:
+        rng_.reseed(m.seed);
         acknowledge(frame, m);
         break;
     case MessageType::ResetLearning:

@@ -85,6 +85,7 @@ WriteResult TableWriter::commit(Learner& learner, uint8_t table) {
             proto::writeU32(element, static_cast<uint32_t>(static_cast<int32_t>(proto::readI16(element)) * (1L << kQWireShift)));
         learner.writeElement(table_, i, element);
     }
+    learner.tableWritten(table_);
     return accepted();
 }
 

@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SIMAVR REQUIRED IMPORTED_TARGET simavr simavrparts)
 find_package(Threads REQUIRED)
 
-add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp)
+add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp gait_watch.cpp)
 target_include_directories(crawlerlab_vcrawler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_vcrawler PUBLIC crawlerlab_core PkgConfig::SIMAVR Threads::Threads)
 # The firmware must exist before anything runs it.

@@ -3,8 +3,9 @@
 
 // crawlerlab-vcrawler: the virtual crawler on a pseudo-terminal, so that
 // CrawlerLab (or any serial program) connects to it exactly as to the robot.
-//   crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--speed realtime|max|FACTOR]
-//                       [--drop P] [--corrupt P] [--seed N] [--seconds N] [--grid RxC] [--report]
+//   crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]
+//                       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]
+//                       [--grid RxC] [--surface carpet|table|snow] [--slip S] [--report]
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
@@ -18,8 +19,10 @@
 #include <string>
 #include <thread>
 
+#include "firmware/sim/gait_watch.h"
 #include "firmware/sim/virtual_crawler.h"
 
+using crawlerlab::firmware::GaitWatch;
 using crawlerlab::firmware::VirtualCrawler;
 using crawlerlab::firmware::VirtualCrawlerOptions;
 
@@ -33,7 +36,7 @@ int usage(const char* message) {
                  "crawlerlab-vcrawler: %s\n"
                  "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
                  "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
-                 "       [--grid RxC] [--report]\n",
+                 "       [--grid RxC] [--surface carpet|table|snow] [--slip S] [--report]\n",
                  message);
     return 2;
 }
@@ -60,6 +63,22 @@ int openBridge(const std::string& link, int& slave) {
     return master;
 }
 
+/** The gait lines of --report (docs/hardware.md, "The virtual crawler"). */
+void printGait(const GaitWatch& gait, const VirtualCrawlerOptions& options) {
+    const auto& best = gait.best();
+    std::printf("gait: surface %s, gamma %.4f, best cycle %d moves, %.3f counts per move\n",
+                crawlerlab::core::surfaceName(options.surface), gait.gamma() / 32768.0, best.length,
+                best.averageReward);
+    const auto& c = gait.cycle();
+    if (gait.reachedStep() >= 0)
+        std::printf("gait: the greedy cycle is the best from step %lld (%.2f s) to the end (step %u)\n",
+                    static_cast<long long>(gait.reachedStep()), gait.reachedSeconds(), gait.steps());
+    else
+        std::printf("gait: the greedy cycle is not the best at the end (step %u): %s, %.3f counts per move\n",
+                    gait.steps(), c.found ? (std::to_string(c.length) + " moves").c_str() : "no cycle",
+                    c.found ? c.averageReward : 0.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,7 +100,22 @@ int main(int argc, char** argv) {
         else if (arg == "--pty" && (v = value())) link = v;
         else if (arg == "--drop" && (v = value())) options.dropRate = std::atof(v);
         else if (arg == "--corrupt" && (v = value())) options.corruptRate = std::atof(v);
-        else if (arg == "--seed" && (v = value())) options.noiseSeed = static_cast<uint32_t>(std::atol(v));
+        else if (arg == "--seed" && (v = value())) {
+            // The radio's and the wheel's noise, and the robot's exploration (SetSeed at power-up): runs differ.
+            char* end = nullptr;
+            const unsigned long long seed = std::strtoull(v, &end, 0);
+            if (end == v || *end != 0 || seed > 0xFFFFFFFFull) return usage("--seed wants a whole number up to 4294967295");
+            options.noiseSeed = static_cast<uint32_t>(seed);
+            options.robotSeed = static_cast<int64_t>(seed);
+        } else if (arg == "--slip" && (v = value())) {
+            char* end = nullptr;
+            options.slip = std::strtod(v, &end);
+            if (end == v || *end != 0 || !(options.slip >= 0 && options.slip <= 1))
+                return usage("--slip wants a number from 0 to 1 (the standard deviation of the wheel's slip)");
+        } else if (arg == "--surface" && (v = value())) {
+            if (!crawlerlab::core::surfaceFromName(v, &options.surface))
+                return usage("--surface wants carpet, table or snow");
+        }
         else if (arg == "--seconds" && (v = value())) seconds = std::atof(v);
         else if (arg == "--grid" && (v = value())) {
             if (std::sscanf(v, "%dx%d", &options.rows, &options.cols) != 2) return usage("--grid wants RxC");
@@ -95,6 +129,8 @@ int main(int argc, char** argv) {
     VirtualCrawler crawler;
     std::string error;
     if (!crawler.start(options, error)) return usage(error.c_str());
+    GaitWatch gait(crawler, options);
+    if (report && !gait.ok()) std::fprintf(stderr, "crawlerlab-vcrawler: the firmware has no crawler_probe: no gait report\n");
     int slave = -1;
     const int master = openBridge(link, slave);
     if (master < 0) return usage("cannot open a pseudo-terminal");
@@ -132,6 +168,9 @@ int main(int argc, char** argv) {
                     crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
                     static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
                     m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
+        std::printf("stack: %d of %d bytes between .bss and the top of RAM never used\n", crawler.stackNeverUsed(),
+                    crawler.stackSpace());
+        if (gait.ok()) printGait(gait, options);
     }
     if (!link.empty()) unlink(link.c_str());
     close(master);

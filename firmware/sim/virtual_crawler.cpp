@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "core/protocol/messages.h"
+
 extern "C" {
 #include <avr_extint.h>
 #include <avr_ioport.h>
@@ -53,6 +55,11 @@ struct ElfImage {
 
 VirtualCrawler::VirtualCrawler() : geometry_(core::cs188Crawler().geometry), surface_(core::carpetSurface()) {}
 
+namespace {
+// The stack paint of firmware/hal/avr/stack_paint.c.
+const uint8_t kStackPaint = 0xC5;
+}  // namespace
+
 VirtualCrawler::~VirtualCrawler() {
     if (avr_) avr_terminate(avr_);
 }
@@ -60,8 +67,9 @@ VirtualCrawler::~VirtualCrawler() {
 bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& error) {
     options_ = options;
     noise_.seed(options.noiseSeed);
-    geometry_.rows = options.rows;
-    geometry_.cols = options.cols;
+    slipNoise_.seed(options.noiseSeed ^ 0x5117u);  // its own stream: the radio's noise does not shift the slip
+    surface_ = core::defaultSurface(options.surface);
+    geometry_ = core::robotCrawler(options.rows, options.cols, surface_).geometry;
     ElfImage image;
     elf_firmware_t& firmware = image.firmware;
     if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
@@ -78,6 +86,9 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     firmware.frequency = kClock;
     avr_load_firmware(avr_, &firmware);
     avr_->frequency = kClock;
+    symbols_.clear();
+    for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
+        symbols_.emplace_back(firmware.symbol[i]->symbol, firmware.symbol[i]->addr);
     // simavr's default sleep callback usleep()s through the firmware's idle time; simulated time should jump
     // instead (main.cpp throttles to the wall clock itself).
     avr_->sleep = [](avr_t*, avr_cycle_count_t) {};
@@ -112,7 +123,44 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN0), onMarkPin, this);
 
     avr_cycle_timer_register(avr_, kModelPeriod, onModelTick, this);
+    if (options.robotSeed >= 0) {
+        // As a host would: SetSeed before the first move (the firmware waits for the servos at power-up, 150 ms);
+        // the ACK stays here, so that a host connecting later sees only its own answers.
+        uint8_t frame[core::protocol::kMaxWireSize];
+        const size_t n = core::protocol::encodeMessage(
+            core::protocol::makeSetSeed(0, static_cast<uint32_t>(options.robotSeed)), frame, sizeof frame);
+        send(frame, n);
+        if (!run(0.02)) {
+            error = "the firmware stopped while its seed was set";
+            return false;
+        }
+        receive();
+    }
     return true;
+}
+
+int32_t VirtualCrawler::symbol(const std::string& name) const {
+    // avr-gcc places data space at 0x800000 in the ELF; simavr's data[] starts at 0.
+    for (const auto& s : symbols_)
+        if (s.first == name) return static_cast<int32_t>(s.second & 0xFFFF);
+    return -1;
+}
+
+uint8_t VirtualCrawler::ram(uint32_t address) const {
+    return address <= avr_->ramend ? avr_->data[address] : 0;
+}
+
+int VirtualCrawler::stackSpace() const {
+    const int32_t end = symbol("_end"), top = symbol("__stack");
+    return end < 0 || top < end ? -1 : top - end + 1;
+}
+
+int VirtualCrawler::stackNeverUsed() const {
+    const int32_t end = symbol("_end"), top = symbol("__stack");
+    if (end < 0 || top < end) return -1;
+    int32_t a = end;
+    while (a <= top && ram(static_cast<uint32_t>(a)) == kStackPaint) ++a;
+    return a - end;
 }
 
 bool VirtualCrawler::run(double seconds) {
@@ -198,7 +246,7 @@ double VirtualCrawler::readPulseUs(int channel) const {
 uint64_t VirtualCrawler::onModelTick(avr_t*, uint64_t when, void* param) {
     auto* self = static_cast<VirtualCrawler*>(param);
     self->updateModel();
-    const int64_t target = static_cast<int64_t>(std::floor(self->bodyX_ * self->options_.countsPerUnit));
+    const int64_t target = static_cast<int64_t>(std::floor(self->wheelX_ * self->options_.countsPerUnit));
     if (!self->encoderScheduled_ && target != self->emitted_) {
         self->encoderScheduled_ = true;
         avr_cycle_timer_register(self->avr_, kEncoderHalfPeriod, onEncoderEdge, self);
@@ -209,6 +257,12 @@ uint64_t VirtualCrawler::onModelTick(avr_t*, uint64_t when, void* param) {
 void VirtualCrawler::updateModel() {
     // Servo speed model: each joint slews towards its commanded pulse width at a constant rate.
     const double arm = readPulseUs(0), hand = readPulseUs(1);
+    if ((arm > 0 && arm != armTarget_) || (hand > 0 && hand != handTarget_)) {
+        // A new move: the wheel's grip for it, and the watchers learn that the previous move was learned from.
+        std::normal_distribution<double> gauss(0, 1);
+        slipFactor_ = std::fmax(0, 1 + options_.slip * gauss(slipNoise_));
+        if (moveStart_) moveStart_();
+    }
     if (arm > 0) armTarget_ = arm;
     if (hand > 0) handTarget_ = hand;
     const double step = options_.servoSpeed * kModelPeriod / kClock;
@@ -227,8 +281,11 @@ void VirtualCrawler::updateModel() {
     slew(armUs_, armTarget_);
     slew(handUs_, handTarget_);
     const core::JointAngles after = angles(armUs_, handUs_);
-    if (before.arm != after.arm || before.hand != after.hand)
-        bodyX_ += core::subMoveDisplacement(geometry_, surface_, before, after);
+    if (before.arm != after.arm || before.hand != after.hand) {
+        const double dx = core::subMoveDisplacement(geometry_, surface_, before, after);
+        bodyX_ += dx;
+        wheelX_ += dx * slipFactor_;
+    }
 }
 
 uint64_t VirtualCrawler::onEncoderEdge(avr_t*, uint64_t when, void* param) {
@@ -239,7 +296,7 @@ uint64_t VirtualCrawler::onEncoderEdge(avr_t*, uint64_t when, void* param) {
         self->encoderHigh_ = false;
         return when + kEncoderHalfPeriod;
     }
-    const int64_t target = static_cast<int64_t>(std::floor(self->bodyX_ * self->options_.countsPerUnit));
+    const int64_t target = static_cast<int64_t>(std::floor(self->wheelX_ * self->options_.countsPerUnit));
     if (target != self->emitted_) {
         const bool forward = target > self->emitted_;
         avr_raise_irq(self->directionPin_, forward ? 1 : 0);

@@ -11,6 +11,7 @@
 // pseudo-terminal, tests drive it directly.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -34,6 +35,14 @@ struct VirtualCrawlerOptions {
     int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
     double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
     double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    core::SurfaceKind surface = core::SurfaceKind::Carpet;  ///< with the defaults of core/crawler_surface.h
+    /**
+     * The wheel's slip: every move the encoder counts its travel times 1 + slip * N(0, 1), drawn per move
+     * (docs/hardware.md, "Encoder noise", says where 0.1 comes from); 0 counts the body's travel exactly. On top
+     * of it the count is always whole ticks, so a move's count is off by up to one tick.
+     */
+    double slip = 0.1;
+    int64_t robotSeed = -1;        ///< >= 0: sent to the robot as SetSeed at power-up (its ACK is not passed on)
 };
 
 /** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */
@@ -65,11 +74,31 @@ public:
     bool sendQueueEmpty() const { return toRobot_.empty(); }
 
     double bodyX() const { return bodyX_; }
+    /** What the wheel rolled (and the encoder counts): the body's travel with the slip. */
+    double wheelX() const { return wheelX_; }
     int64_t encoderTicks() const { return emitted_; }
     double armPulseUs() const { return armTarget_; }
     double handPulseUs() const { return handTarget_; }
     const MarkStats& marks() const { return marks_; }
     void resetMarks() { marks_ = MarkStats(); }
+
+    /** The data-space address of a firmware symbol (from the ELF), or -1. */
+    int32_t symbol(const std::string& name) const;
+    /** A byte and little-endian words of the simulated SRAM (data-space addresses). */
+    uint8_t ram(uint32_t address) const;
+    uint16_t ram16(uint32_t address) const { return static_cast<uint16_t>(ram(address) | ram(address + 1) << 8); }
+    uint32_t ram32(uint32_t address) const { return ram16(address) | static_cast<uint32_t>(ram16(address + 2)) << 16; }
+
+    /**
+     * Bytes between the end of .bss and the top of RAM that the stack never reached: still the 0xC5 the
+     * firmware painted at reset (firmware/hal/avr/stack_paint.c). -1 when the ELF lacks the symbols.
+     */
+    int stackNeverUsed() const;
+    /** Bytes between the end of .bss and the top of RAM: the most the stack could have. */
+    int stackSpace() const;
+
+    /** Called whenever the servos are commanded to a new cell: a move begins, the one before it was learned. */
+    void onMoveStart(std::function<void()> callback) { moveStart_ = std::move(callback); }
 
 private:
     static uint64_t onModelTick(avr_t* avr, uint64_t when, void* self);
@@ -90,7 +119,11 @@ private:
     core::CrawlerGeometry geometry_;
     core::Surface surface_;
     double armUs_ = 1500, handUs_ = 1500, armTarget_ = 1500, handTarget_ = 1500;
-    double bodyX_ = 0;
+    double bodyX_ = 0, wheelX_ = 0;
+    double slipFactor_ = 1;
+    std::mt19937 slipNoise_;
+    std::function<void()> moveStart_;
+    std::vector<std::pair<std::string, uint32_t>> symbols_;
     int64_t emitted_ = 0;
     bool encoderHigh_ = false, encoderScheduled_ = false, uartScheduled_ = false;
     std::deque<uint8_t> toRobot_;

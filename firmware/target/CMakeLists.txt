@@ -25,7 +25,8 @@ set(app_sources learner.cpp table_writer.cpp robot.cpp robot_link.cpp main.cpp)
 list(TRANSFORM app_sources PREPEND ${root}/firmware/app/)
 
 add_executable(${CRAWLERLAB_FIRMWARE_NAME} ${app_sources}
-               ${root}/firmware/hal/avr/hal_avr.cpp ${root}/firmware/hal/avr/mcu_section.c)
+               ${root}/firmware/hal/avr/hal_avr.cpp ${root}/firmware/hal/avr/mcu_section.c
+               ${root}/firmware/hal/avr/stack_paint.c)
 set_target_properties(${CRAWLERLAB_FIRMWARE_NAME} PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON C_STANDARD 11)
 target_include_directories(${CRAWLERLAB_FIRMWARE_NAME} PRIVATE ${root})
 # avr_mcu_section.h (simavr's .mmcu tag) only for the C file that uses it.

@@ -14,26 +14,33 @@
 namespace crawlerlab {
 namespace exploration_parameters {
 
-/** `exploration`, `tie_break`, `temperature`, `counter_bonus`, `vdbe_sigma`, `epsilon_decay`, `epsilon_min`. */
+/**
+ * `exploration`, `tie_break`, `temperature`, `counter_bonus`, `vdbe_sigma`, `range_bonus`, `range_optimism`,
+ * `epsilon_decay`, `epsilon_min`.
+ */
 inline ParameterDescriptions descriptions() {
     return {
         ParameterDescription::choice(
             QStringLiteral("exploration"), QCoreApplication::translate("ExplorationParameters", "Exploration rule"),
             {QStringLiteral("epsilon-greedy"), QStringLiteral("softmax"), QStringLiteral("counter"),
-             QStringLiteral("vdbe")},
+             QStringLiteral("vdbe"), QStringLiteral("scale-free-counter")},
             QStringLiteral("epsilon-greedy"),
             QCoreApplication::translate(
                 "ExplorationParameters",
                 "epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); "
                 "counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε "
-                "adapted from value differences (Tokic 2010)")),
+                "adapted from value differences (Tokic 2010); scale-free-counter: the counter rule in units u "
+                "of the reward range seen so far, argmax q(a) + c·u/√(1 + n(s,a)), untried pairs believed "
+                "to pay ρ·u (the robot's rule)")),
         ParameterDescription::choice(
             QStringLiteral("tie_break"), QCoreApplication::translate("ExplorationParameters", "Ties"),
-            {QStringLiteral("random"), QStringLiteral("first")}, QStringLiteral("random"),
+            {QStringLiteral("random"), QStringLiteral("first"), QStringLiteral("repeat-last")},
+            QStringLiteral("random"),
             QCoreApplication::translate("ExplorationParameters",
-                                        "among tied greedy actions: random (seeded), or first in the "
+                                        "among tied greedy actions: random (seeded), first in the "
                                         "order up, down, left, right, as a microcontroller's "
-                                        "`if (q > best)` loop keeps it")),
+                                        "`if (q > best)` loop keeps it, or repeat-last: the previous "
+                                        "action if it is among them, else random")),
         ParameterDescription::real(
             QStringLiteral("epsilon_decay"), QCoreApplication::translate("ExplorationParameters", "ε decay per step"),
             1, 0, 1,
@@ -51,6 +58,17 @@ inline ParameterDescriptions descriptions() {
             QCoreApplication::translate("ExplorationParameters",
                                         "counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried "
                                         "actions")),
+        ParameterDescription::real(
+            QStringLiteral("range_bonus"),
+            QCoreApplication::translate("ExplorationParameters", "Scale-free bonus c"), 2, 0, 1e6,
+            QCoreApplication::translate("ExplorationParameters",
+                                        "scale-free-counter: the bonus c·u/√(1 + n(s,a)), u the range of "
+                                        "the rewards seen so far")),
+        ParameterDescription::real(
+            QStringLiteral("range_optimism"),
+            QCoreApplication::translate("ExplorationParameters", "Scale-free optimism ρ"), 0.1, 0, 1e6,
+            QCoreApplication::translate("ExplorationParameters",
+                                        "scale-free-counter: an untried pair is believed to pay ρ·u")),
         ParameterDescription::real(
             QStringLiteral("vdbe_sigma"), QCoreApplication::translate("ExplorationParameters", "VDBE σ"), 1, 0, 1e6,
             QCoreApplication::translate("ExplorationParameters",
@@ -74,13 +92,17 @@ inline void apply(const ParameterSet& p, core::EpsilonSchedule& epsilon, core::E
     exploration.rule = rule == QLatin1String("softmax")   ? core::ExplorationRule::Softmax
                        : rule == QLatin1String("counter") ? core::ExplorationRule::Counter
                        : rule == QLatin1String("vdbe")    ? core::ExplorationRule::Vdbe
+                       : rule == QLatin1String("scale-free-counter") ? core::ExplorationRule::RangeCounter
                                                           : core::ExplorationRule::EpsilonGreedy;
-    exploration.tieBreak = p.value(QStringLiteral("tie_break")).toString() == QLatin1String("first")
-                               ? core::TieBreak::FirstInOrder
-                               : core::TieBreak::Random;
+    const QString tie = p.value(QStringLiteral("tie_break")).toString();
+    exploration.tieBreak = tie == QLatin1String("first")         ? core::TieBreak::FirstInOrder
+                           : tie == QLatin1String("repeat-last") ? core::TieBreak::RepeatLast
+                                                                 : core::TieBreak::Random;
     exploration.temperature.start = real("temperature");
     exploration.counterBonus = real("counter_bonus");
     exploration.vdbeSigma = real("vdbe_sigma");
+    exploration.rangeBonus = real("range_bonus");
+    exploration.rangeOptimism = real("range_optimism");
 }
 
 }  // namespace exploration_parameters

@@ -9,6 +9,7 @@ crawlerlab_add_test(core_tests
     online_value_iteration_test.cpp
     q_learning_test.cpp
     exploration_rules_test.cpp
+    scale_free_exploration_test.cpp
     crawler_kinematics_test.cpp
     crawler_surface_test.cpp
     protocol_codec_test.cpp

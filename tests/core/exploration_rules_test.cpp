@@ -8,7 +8,7 @@
 #include "core/exploration.h"
 #include "core/online_value_iteration.h"
 #include "core/q_learning.h"
-#include "bench/sample_efficiency.h"
+#include "bench/exploration_setups.h"
 #include "test_worlds.h"
 
 using namespace crawlerlab::core;
@@ -318,33 +318,14 @@ TEST(Exploration, DefaultRuleIsTheOldEpsilonGreedy) {
     }
 }
 
-TEST(SampleEfficiency, BestRuleFindsTheGaitFastOnEverySeed) {
-    // The claim in docs/performance.md ("Sample efficiency of exploration rules"), seeds 1-100.
-    using namespace crawlerlab::testing;
+TEST(SampleEfficiency, CounterRuleWithFirstTiesIsTheSameRunForEverySeed) {
+    // Why the first-ties counter rule's figures are one run, not a sample (docs/performance.md): with
+    // first-in-order ties the counter rule never draws a random number, so the seed cannot change what it does.
     using namespace crawlerlab::bench;
-    const OnlineValueIterationOptions best = bestOnlineRule();
-    const SampleEfficiency flat = measureSeeds([&](uint32_t seed) { return onlineStepsToGait(kFlatGait, best, seed); });
-    const SampleEfficiency rough =
-        measureSeeds([&](uint32_t seed) { return onlineStepsToGait(kRoughGait, best, seed); });
-    std::printf(
-        "best rule (counter c 3, r0 0.3, first ties): flat median %.1f p90 %d worst %d; rough median %.1f p90 %d "
-        "worst %d\n",
-        flat.median, flat.percentile90, flat.worst, rough.median, rough.percentile90, rough.worst);
-    EXPECT_EQ(flat.withinWindow, 1.0);
-    EXPECT_EQ(rough.withinWindow, 1.0);
-    EXPECT_LE(flat.median, 66);
-    EXPECT_LE(rough.median, 66);
-}
-
-TEST(SampleEfficiency, BestRuleWithFirstTiesIsTheSameRunForEverySeed) {
-    // Why the best rule's figures are one run, not a sample (docs/performance.md): with first-in-order ties the
-    // counter rule never draws a random number, so the seed cannot change what it does.
-    using namespace crawlerlab::testing;
-    using namespace crawlerlab::bench;
-    const OnlineValueIterationOptions best = bestOnlineRule();
-    for (const GaitWorld* world : {&kFlatGait, &kRoughGait}) {
-        const int first = onlineStepsToGait(*world, best, 1);
+    const OnlineValueIterationOptions rule = counterFirstTiesRule();
+    for (const GaitProblem* world : {gaitProblems().flat.get(), gaitProblems().rough.get()}) {
+        const int first = onlineStepsToGait(*world, rule, 1);
         for (uint32_t seed : {2u, 17u, 101u, 4000000000u})
-            EXPECT_EQ(onlineStepsToGait(*world, best, seed), first) << world->name << ", seed " << seed;
+            EXPECT_EQ(onlineStepsToGait(*world, rule, seed), first) << world->name << ", seed " << seed;
     }
 }

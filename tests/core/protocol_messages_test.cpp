@@ -47,7 +47,8 @@ std::vector<Message> everyMessage() {
             makeCommand(MessageType::ResetCounter, 14), makeAck(MessageType::ResetCounter, 14),
             makeSetTelemetry(15, true), makeTelemetry(16, step), makeRemoteStep(17, 3), makeStepReply(17, step),
             makeSetAlgorithm(18, Algorithm::QLearning), makeCommand(MessageType::ResetLearning, 19),
-            makeCommand(MessageType::SaveToEeprom, 20),
+            makeCommand(MessageType::SaveToEeprom, 20), makeSetExploration(21, Exploration::Counter),
+            makeSetExploration(22, Exploration::EpsilonGreedy), makeSetSeed(23, 0xFFFFFFFFu), makeSetSeed(24, 0),
             makeHelloReply(1, HelloInfo{1, 2, 3, 4, 10, 10, 0x1F, 64, 1, 1, 1}),
             makeStatusReply(2, StatusInfo{ModeWalking, 1, 29491, 3277, 8192, 77, 1000000, 99}),
             makeNak(MessageType::WriteTableChunk, 7, ErrorCode::OutOfOrder, 15)};

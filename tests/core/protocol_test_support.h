@@ -22,7 +22,8 @@ inline const char* const* typeNames() {
                                         "StopWalking", "ReadTable",      "WriteTableBegin", "WriteTableChunk",
                                         "WriteTableCommit", "SetGamma",  "SetEpsilon",      "SetAlpha",
                                         "ReadCounter", "ResetCounter",   "SetTelemetry",    "Telemetry",
-                                        "RemoteStep",  "SetAlgorithm",   "ResetLearning",   "SaveToEeprom"};
+                                        "RemoteStep",  "SetAlgorithm",   "ResetLearning",   "SaveToEeprom",
+                                        "SetExploration", "SetSeed"};
     return names;
 }
 
@@ -51,6 +52,8 @@ inline std::string payloadName(MessageType type, uint8_t flags) {
     case MessageType::SetTelemetry: return "enabled";
     case MessageType::RemoteStep: return "action";
     case MessageType::SetAlgorithm: return "algorithm";
+    case MessageType::SetExploration: return "exploration";
+    case MessageType::SetSeed: return "seed";
     default: return "";
     }
 }
@@ -111,6 +114,10 @@ inline std::string describe(const Message& m) {
         s << " action=" << int(m.action);
     } else if (kind == "algorithm") {
         s << " algorithm=" << int(m.algorithm);
+    } else if (kind == "exploration") {
+        s << " exploration=" << int(m.exploration);
+    } else if (kind == "seed") {
+        s << " seed=" << m.seed;
     } else if (kind == "step") {
         const StepReport& r = m.step;
         s << " step=" << r.step << " state=" << r.state << " action=" << int(r.action) << " next=" << r.nextState
@@ -164,6 +171,10 @@ inline Message buildMessage(const std::string& text, std::vector<uint8_t>& stora
         m.action = uint8_t(n("action"));
     } else if (kind == "algorithm") {
         m.algorithm = uint8_t(n("algorithm"));
+    } else if (kind == "exploration") {
+        m.exploration = uint8_t(n("exploration"));
+    } else if (kind == "seed") {
+        m.seed = static_cast<uint32_t>(std::stoul(f.at("seed")));
     } else if (kind == "step") {
         m.step = StepReport{uint32_t(n("step")), uint16_t(n("state")), uint8_t(n("action")), uint16_t(n("next")),
                             int16_t(n("reward")), int32_t(n("counter"))};

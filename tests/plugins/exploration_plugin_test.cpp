@@ -11,7 +11,7 @@
 #include "core/policy_cycle.h"
 #include "plugin_test_support.h"
 #include "sdk/world.h"
-#include "bench/sample_efficiency.h"
+#include "bench/exploration_setups.h"
 
 using namespace crawlerlab;
 using namespace crawlerlab::core;
@@ -20,8 +20,13 @@ using crawlerlab::testing::scannedRegistry;
 
 namespace {
 
-// The best rule of docs/performance.md as --set would give it.
+// The best rule of docs/performance.md as --set would give it (its c 2 and rho 0.1 are the defaults).
 ParameterSet bestRuleParameters() {
+    return {{"gamma", 0.95}, {"exploration", "scale-free-counter"}, {"tie_break", "repeat-last"}};
+}
+
+// The first-ties counter rule in reward units, the best before the scale-free one.
+ParameterSet counterFirstTiesParameters() {
     return {{"gamma", 0.95},       {"exploration", "counter"}, {"counter_bonus", 3.0},
             {"initial_reward", 0.3}, {"tie_break", "first"}};
 }
@@ -88,24 +93,31 @@ TEST(ExplorationPlugins, BestRuleReproducesTheCoreFigures) {
     std::unique_ptr<PluginRegistry> registry = scannedRegistry({inTreePluginDir()});
     ASSERT_NE(registry->agentPlugin("valueiteration"), nullptr);
     namespace lab = crawlerlab::bench;
+    const lab::GaitProblem& flat = *lab::gaitProblems().flat;
+    const lab::GaitProblem& rough = *lab::gaitProblems().rough;
     const ParameterSet best = bestRuleParameters();
     for (uint32_t seed : {1u, 2u, 3u, 50u}) {
-        const int flat = pluginStepsToGait(*registry, "preset:flat", lab::kFlatGait.optimalAverage, best, seed);
-        const int rough = pluginStepsToGait(*registry, "preset:rough", lab::kRoughGait.optimalAverage, best, seed);
-        EXPECT_EQ(flat, lab::onlineStepsToGait(lab::kFlatGait, lab::bestOnlineRule(), seed)) << "seed " << seed;
-        EXPECT_EQ(rough, lab::onlineStepsToGait(lab::kRoughGait, lab::bestOnlineRule(), seed)) << "seed " << seed;
-        EXPECT_GT(flat, 0);
-        EXPECT_LE(flat, 66);
-        EXPECT_LE(rough, 66);
+        const int f = pluginStepsToGait(*registry, "preset:flat", flat.optimalAverage, best, seed);
+        const int r = pluginStepsToGait(*registry, "preset:rough", rough.optimalAverage, best, seed);
+        EXPECT_EQ(f, lab::onlineStepsToGait(flat, lab::bestOnlineRule(), seed)) << "seed " << seed;
+        EXPECT_EQ(r, lab::onlineStepsToGait(rough, lab::bestOnlineRule(), seed)) << "seed " << seed;
+        EXPECT_GT(f, 0);
+        EXPECT_LE(f, 100);
+        EXPECT_LE(r, 100);
     }
-    // The best rule with random ties draws random numbers, so this compares runs that differ from seed to seed.
-    ParameterSet randomTies = best;
+    const ParameterSet firstTies = counterFirstTiesParameters();
+    for (uint32_t seed : {1u, 50u})
+        EXPECT_EQ(pluginStepsToGait(*registry, "preset:flat", flat.optimalAverage, firstTies, seed),
+                  lab::onlineStepsToGait(flat, lab::counterFirstTiesRule(), seed))
+            << "seed " << seed;
+    // The counter rule with random ties draws random numbers, so this compares runs that differ by seed.
+    ParameterSet randomTies = firstTies;
     randomTies["counter_bonus"] = 2.5;
     randomTies["initial_reward"] = 0.2;
     randomTies["tie_break"] = "random";
     for (uint32_t seed : {1u, 2u, 3u, 50u})
-        EXPECT_EQ(pluginStepsToGait(*registry, "preset:flat", lab::kFlatGait.optimalAverage, randomTies, seed),
-                  lab::onlineStepsToGait(lab::kFlatGait, lab::bestRandomTieRule(), seed))
+        EXPECT_EQ(pluginStepsToGait(*registry, "preset:flat", flat.optimalAverage, randomTies, seed),
+                  lab::onlineStepsToGait(flat, lab::counterRandomTiesRule(), seed))
             << "seed " << seed;
 }
 

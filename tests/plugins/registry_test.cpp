@@ -42,9 +42,9 @@ TEST(PluginRegistry, LoadsTheSevenInTreePlugins) {
     }
     EXPECT_EQ(registry->environmentPlugin("gridworld")->name(), "Grid world");
     EXPECT_EQ(registry->agentPlugin("gridworld"), nullptr);
-    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 13)
+    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 15)
         << "gamma, epsilon, mode, sweep, theta, exploration, tie_break, epsilon_decay, epsilon_min, temperature, "
-           "counter_bonus, vdbe_sigma, initial_reward";
+           "counter_bonus, range_bonus, range_optimism, vdbe_sigma, initial_reward";
 }
 
 TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {

@@ -16,7 +16,7 @@ RESPONSE, NAK, MORE, UNSOLICITED = 0x01, 0x02, 0x04, 0x08
 TYPES = {"Hello": 1, "GetStatus": 2, "StartWalking": 3, "StopWalking": 4, "ReadTable": 5, "WriteTableBegin": 6,
          "WriteTableChunk": 7, "WriteTableCommit": 8, "SetGamma": 9, "SetEpsilon": 10, "SetAlpha": 11,
          "ReadCounter": 12, "ResetCounter": 13, "SetTelemetry": 14, "Telemetry": 15, "RemoteStep": 16,
-         "SetAlgorithm": 17, "ResetLearning": 18, "SaveToEeprom": 19}
+         "SetAlgorithm": 17, "ResetLearning": 18, "SaveToEeprom": 19, "SetExploration": 20, "SetSeed": 21}
 
 
 def crc16(data: bytes) -> int:
@@ -79,15 +79,21 @@ vector("set_alpha_0_1", "SetAlpha", 17, 0, struct.pack("<H", round(0.1 * 32768))
 vector("telemetry_on", "SetTelemetry", 18, 0, b"\x01", enabled=1)
 vector("remote_step_left", "RemoteStep", 19, 0, b"\x02", action=2)
 vector("choose_q_learning", "SetAlgorithm", 20, 0, b"\x01", algorithm=1)
+vector("choose_epsilon_greedy", "SetExploration", 21, 0, b"\x00", exploration=0)
+vector("choose_counter_exploration", "SetExploration", 22, 0, b"\x01", exploration=1)
+vector("set_seed", "SetSeed", 23, 0, struct.pack("<I", 0xC0FFEE42), seed=0xC0FFEE42)
 vector("sequence_number_zero", "StartWalking", 0, 0, b"")
 vector("sequence_number_255", "StopWalking", 255, 0, b"")
 # Responses.
-hello = bytes([1, 0, 3, 1, 5, 5]) + struct.pack("<H", 0x1F) + bytes([64, 1, 1, 1, 0])
+hello = bytes([1, 0, 4, 0, 5, 5]) + struct.pack("<H", 0x3F) + bytes([64, 1, 1, 1, 0])
 vector("hello_reply", "Hello", 1, RESPONSE, hello,
-       protocol=1, fw_major=0, fw_minor=3, fw_patch=1, rows=5, cols=5, caps=0x1F, max_payload=64, reward_enc=1,
+       protocol=1, fw_major=0, fw_minor=4, fw_patch=0, rows=5, cols=5, caps=0x3F, max_payload=64, reward_enc=1,
        value_enc=1, param_enc=1)
 vector("status_reply", "GetStatus", 2, RESPONSE, struct.pack("<BBHHHiIH", 3, 0, 29491, 3277, 0, -1234, 70000, 12),
        mode=3, algorithm=0, gamma=29491, epsilon=3277, alpha=0, counter=-1234, steps=70000, state=12)
+vector("status_reply_counter_rule", "GetStatus", 2, RESPONSE,
+       struct.pack("<BBHHHiIH", 5, 1, 29491, 3277, 16384, 0, 66, 7),
+       mode=5, algorithm=1, gamma=29491, epsilon=3277, alpha=16384, counter=0, steps=66, state=7)
 vector("ack_start", "StartWalking", 3, RESPONSE, b"")
 values = struct.pack("<3i", 0, 65536, -98304)  # 0, 1.0, -1.5 in Q16.16
 vector("values_chunk_more", "ReadTable", 11, RESPONSE | MORE, struct.pack("<BH", 1, 15) + values, table=1,
@@ -104,6 +110,7 @@ vector("telemetry", "Telemetry", 200, UNSOLICITED, struct.pack("<IHBHhi", 1000, 
 vector("nak_out_of_order", "WriteTableChunk", 13, RESPONSE | NAK, struct.pack("<BH", 6, 60), code=6, detail=60)
 vector("nak_out_of_range", "SetGamma", 15, RESPONSE | NAK, struct.pack("<BH", 3, 1), code=3, detail=1)
 vector("nak_busy", "RemoteStep", 19, RESPONSE | NAK, struct.pack("<BH", 4, 0), code=4, detail=0)
+vector("nak_unsupported", "SetExploration", 22, RESPONSE | NAK, struct.pack("<BH", 9, 0), code=9, detail=0)
 
 print("# SPDX-License-Identifier: MIT")
 print("# Robot link test vectors (docs/protocol.md), written by make_vectors.py; do not edit by hand.")
