@@ -15,7 +15,7 @@ function(crawlerlab_add_bench name)
   # -O2, not the Release default -O3: the figures should not hinge on
   # aggressive unrolling in the harness. Target options come after
   # CMAKE_CXX_FLAGS_<CONFIG> on the command line, so this one wins.
-  target_compile_options(${name} PRIVATE -O2 -Wall -Wextra)
+  target_compile_options(${name} PRIVATE -O2)
 endfunction()
 
 crawlerlab_add_bench(crawlerlab_bench_sweep sweep_bench.cpp read_baseline_bench.cpp)
