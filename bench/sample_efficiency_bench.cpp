@@ -81,7 +81,7 @@ Tables tables;
 using StepsToGait = std::function<int(const lab::GaitProblem&, uint32_t)>;
 
 void measure(benchmark::State& state, const char* agent, const char* rule, const StepsToGait& run) {
-    Row small{agent, rule, {}}, large{agent, rule, {}};
+    Row small{agent, rule, {}, {}}, large{agent, rule, {}, {}};
     for (auto _ : state) {
         small.cells.clear();
         large.cells.clear();
@@ -93,6 +93,22 @@ void measure(benchmark::State& state, const char* agent, const char* rule, const
     state.counters["flat_median"] = small.cells[0].median;
     state.counters["rough_median"] = small.cells[1].median;
     state.counters["cs188_median"] = large.cells.back().median;
+    // Against the baseline measured in this run, the first row of the agent: epsilon-greedy 0.1, the paper's rule
+    // (a median of "> 1000" counts as 1000, so a ratio against it is at most what it says).
+    const Row* baseline = nullptr;
+    for (const Row& r : tables.small)
+        if (r.agent == agent) {
+            baseline = &r;
+            break;
+        }
+    auto ratio = [](const lab::SampleEfficiency& e, const lab::SampleEfficiency& b) {
+        const double m = e.median < 0 ? 1000 : e.median, mb = b.median < 0 ? 1000 : b.median;
+        return m / mb;
+    };
+    if (baseline) {
+        state.counters["flat_vs_paper"] = ratio(small.cells[0], baseline->cells[0]);
+        state.counters["carpet_vs_paper"] = ratio(small.cells[2], baseline->cells[2]);
+    }
     tables.small.push_back(small);
     tables.large.push_back(large);
 }

@@ -90,6 +90,12 @@ void Learner::writeUnvisited() {
 }
 
 int Learner::act(uint16_t s, core::Rng& rng) const {
+    // Without the counter rule, the learners' own epsilon-greedy: no action values copied to this frame, which
+    // the 10x10 image's stack cannot spare (docs/performance.md, "Firmware").
+    if (!kCounterExploration) {
+        if (algorithm() == proto::Algorithm::QLearning) return qLearning_.act(s, parameters_.epsilon, rng);
+        return valueIteration_.act(s, parameters_.gamma, parameters_.epsilon, rng);
+    }
     int32_t q[4];
     core::ActionMask available;
     if (algorithm() == proto::Algorithm::QLearning) {
@@ -99,7 +105,6 @@ int Learner::act(uint16_t s, core::Rng& rng) const {
     } else {
         available = valueIteration_.actionValues(s, parameters_.gamma, q);
     }
-    if (!kCounterExploration) return core::compactEpsilonGreedy(q, available, parameters_.epsilon, rng);
     return explorer_.choose(exploration(), q, available, s, parameters_.epsilon, rng);
 }
 

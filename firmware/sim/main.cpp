@@ -5,7 +5,8 @@
 // CrawlerLab (or any serial program) connects to it exactly as to the robot.
 //   crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]
 //                       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]
-//                       [--grid RxC] [--surface carpet|table|snow] [--slip S] [--report]
+//                       [--grid RxC] [--surface carpet|table|snow] [--slip S]
+//                       [--exploration counter|epsilon-greedy] [--report]
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
@@ -36,7 +37,8 @@ int usage(const char* message) {
                  "crawlerlab-vcrawler: %s\n"
                  "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
                  "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
-                 "       [--grid RxC] [--surface carpet|table|snow] [--slip S] [--report]\n",
+                 "       [--grid RxC] [--surface carpet|table|snow] [--slip S]\n"
+                 "       [--exploration counter|epsilon-greedy] [--report]\n",
                  message);
     return 2;
 }
@@ -112,6 +114,11 @@ int main(int argc, char** argv) {
             options.slip = std::strtod(v, &end);
             if (end == v || *end != 0 || !(options.slip >= 0 && options.slip <= 1))
                 return usage("--slip wants a number from 0 to 1 (the standard deviation of the wheel's slip)");
+        } else if (arg == "--exploration" && (v = value())) {
+            // SetExploration at power-up: the robot's default is the counter rule where it has it.
+            if (std::strcmp(v, "counter") == 0) options.robotExploration = 1;
+            else if (std::strcmp(v, "epsilon-greedy") == 0) options.robotExploration = 0;
+            else return usage("--exploration wants counter or epsilon-greedy");
         } else if (arg == "--surface" && (v = value())) {
             if (!crawlerlab::core::surfaceFromName(v, &options.surface))
                 return usage("--surface wants carpet, table or snow");

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/protocol/frame_decoder.h"
 #include "core/protocol/messages.h"
 
 extern "C" {
@@ -123,20 +124,39 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     avr_irq_register_notify(avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('B'), IOPORT_IRQ_PIN0), onMarkPin, this);
 
     avr_cycle_timer_register(avr_, kModelPeriod, onModelTick, this);
-    if (options.robotSeed >= 0) {
-        // As a host would: SetSeed before the first move (the firmware waits for the servos at power-up, 150 ms);
-        // the ACK stays here, so that a host connecting later sees only its own answers.
-        uint8_t frame[core::protocol::kMaxWireSize];
-        const size_t n = core::protocol::encodeMessage(
-            core::protocol::makeSetSeed(0, static_cast<uint32_t>(options.robotSeed)), frame, sizeof frame);
-        send(frame, n);
-        if (!run(0.02)) {
-            error = "the firmware stopped while its seed was set";
-            return false;
-        }
-        receive();
-    }
+    // As a host would: SetSeed and SetExploration before the first move (the firmware waits for the servos at
+    // power-up, 150 ms); the ACKs stay here, so that a host connecting later sees only its own answers.
+    if (options.robotSeed >= 0 &&
+        !command(core::protocol::makeSetSeed(0, static_cast<uint32_t>(options.robotSeed)), "SetSeed", error))
+        return false;
+    if (options.robotExploration >= 0 &&
+        !command(core::protocol::makeSetExploration(1, static_cast<core::protocol::Exploration>(options.robotExploration)),
+                 "SetExploration", error))
+        return false;
     return true;
+}
+
+bool VirtualCrawler::command(const core::protocol::Message& m, const char* name, std::string& error) {
+    // Not before the firmware has enabled its receiver (bytes sent at cycle 1 would be lost).
+    uint8_t frame[core::protocol::kMaxWireSize];
+    const size_t n = core::protocol::encodeMessage(m, frame, sizeof frame);
+    const bool ran = run(0.01);
+    if (ran) send(frame, n);
+    if (!ran || !run(0.02)) {
+        error = std::string("the firmware stopped during ") + name;
+        return false;
+    }
+    const std::vector<uint8_t> reply = receive();
+    if (options_.dropRate > 0 || options_.corruptRate > 0) return true;  // the noisy line may eat either way
+    uint8_t body[core::protocol::kMaxBodySize];
+    core::protocol::FrameDecoder decoder(body, sizeof body);
+    core::protocol::Message answer;
+    bool acknowledged = false;
+    for (uint8_t b : reply)
+        if (decoder.push(b) && core::protocol::parseMessage(decoder.frame(), answer) == core::protocol::Status::Ok)
+            acknowledged = acknowledged || (answer.type == m.type && !answer.isNak());
+    if (!acknowledged) error = std::string("the firmware did not acknowledge ") + name;
+    return acknowledged;
 }
 
 int32_t VirtualCrawler::symbol(const std::string& name) const {
@@ -150,13 +170,17 @@ uint8_t VirtualCrawler::ram(uint32_t address) const {
     return address <= avr_->ramend ? avr_->data[address] : 0;
 }
 
+// The end of .bss from the ELF (simavr keeps data symbols such as __bss_end, not the linker's _end or __stack);
+// the stack starts at the top of the RAM.
+int32_t VirtualCrawler::bssEnd() const { return symbol("__bss_end"); }
+
 int VirtualCrawler::stackSpace() const {
-    const int32_t end = symbol("_end"), top = symbol("__stack");
+    const int32_t end = bssEnd(), top = static_cast<int32_t>(avr_->ramend);
     return end < 0 || top < end ? -1 : top - end + 1;
 }
 
 int VirtualCrawler::stackNeverUsed() const {
-    const int32_t end = symbol("_end"), top = symbol("__stack");
+    const int32_t end = bssEnd(), top = static_cast<int32_t>(avr_->ramend);
     if (end < 0 || top < end) return -1;
     int32_t a = end;
     while (a <= top && ram(static_cast<uint32_t>(a)) == kStackPaint) ++a;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/protocol/messages.h"
 #include "core/crawler_kinematics.h"
 
 struct avr_t;
@@ -43,6 +44,8 @@ struct VirtualCrawlerOptions {
      */
     double slip = 0.1;
     int64_t robotSeed = -1;        ///< >= 0: sent to the robot as SetSeed at power-up (its ACK is not passed on)
+    /** >= 0: sent to the robot as SetExploration (protocol::Exploration) at power-up, after the seed. */
+    int robotExploration = -1;
 };
 
 /** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */
@@ -96,6 +99,14 @@ public:
     int stackNeverUsed() const;
     /** Bytes between the end of .bss and the top of RAM: the most the stack could have. */
     int stackSpace() const;
+    /** The data-space address just past .bss (where the stack paint begins), or -1. */
+    int32_t bssEnd() const;
+
+private:
+    /** One command at power-up, its answer checked (an ACK of the same type). */
+    bool command(const core::protocol::Message& m, const char* name, std::string& error);
+
+public:
 
     /** Called whenever the servos are commanded to a new cell: a move begins, the one before it was learned. */
     void onMoveStart(std::function<void()> callback) { moveStart_ = std::move(callback); }

@@ -5,7 +5,7 @@ endif()
 
 # The firmware's logic on the fake HAL, and core's fixed-point learners against the float ones.
 crawlerlab_add_test(firmware_logic_test
-  SOURCES compact_learning_test.cpp firmware_logic_test.cpp
+  SOURCES compact_exploration_test.cpp compact_learning_test.cpp firmware_logic_test.cpp
   LIBS crawlerlab_firmware_host)
 
 # The real ELF in simavr: the protocol vectors, learning to crawl, the invert switch, garbage, the sweep's cycles.

@@ -102,7 +102,8 @@ TEST_F(FirmwareFixture, HelloAnnouncesTheGridTheCapabilitiesAndThePayloadLimit) 
     EXPECT_EQ(replies[0].message.seq, seq_);
     EXPECT_EQ(h.rows, firmware::kRows);
     EXPECT_EQ(h.cols, firmware::kCols);
-    EXPECT_EQ(h.capabilities, 0x1F);
+    // The 5x5 image has the counter rule (CapExploration); a 10x10 ATmega32 image has no RAM for it.
+    EXPECT_EQ(h.capabilities, firmware::kCounterExploration ? 0x3F : 0x1F);
     EXPECT_EQ(h.maxPayload, 64);
 }
 
@@ -183,13 +184,14 @@ TEST_F(FirmwareFixture, RewardsWrittenInChunksAreReadBackAndABadChecksumKeepsThe
     std::vector<uint8_t> table(firmware::kStates * 4 * 2);
     for (size_t i = 0; i < table.size() / 2; ++i) proto::writeU16(&table[i * 2], static_cast<uint16_t>(i * 7 - 50));
     proto::TableSender sender(proto::TableId::Rewards, table.data(), 0, firmware::kStates * 4, 64);
+    const int16_t before = robot_->learner().rewards()[1];  // 0, or the counter rule's optimism
     auto replies = exchange(proto::makeWriteTableBegin(seq_++, proto::TableId::Rewards, firmware::kStates * 4,
                                                        static_cast<uint16_t>(sender.crc() ^ 1)));
     while (!sender.done()) exchange(sender.next(seq_++, false));
     replies = exchange(proto::makeWriteTableCommit(seq_++, proto::TableId::Rewards));
     ASSERT_EQ(replies.size(), 1u);
     EXPECT_EQ(replies[0].message.error.code, static_cast<uint8_t>(proto::ErrorCode::ChecksumMismatch));
-    EXPECT_EQ(robot_->learner().rewards()[1], 0);
+    EXPECT_EQ(robot_->learner().rewards()[1], before);
 
     sender.rewind(0);
     exchange(proto::makeWriteTableBegin(seq_++, proto::TableId::Rewards, firmware::kStates * 4, sender.crc()));
@@ -283,3 +285,50 @@ TEST_F(FirmwareFixture, TelemetryReportsEveryStep) {
 }
 
 }  // namespace
+
+TEST_F(FirmwareFixture, TheCounterRuleIsTheDefaultAfterPowerUpAndEpsilonGreedyCanBeChosen) {
+    if (!firmware::kCounterExploration) GTEST_SKIP() << "this image has no counter rule";
+    auto status = [&] {
+        const auto replies = exchange(proto::makeCommand(proto::MessageType::GetStatus, seq_++));
+        EXPECT_EQ(replies.size(), 1u);
+        return replies.empty() ? proto::StatusInfo{} : replies[0].message.status;
+    };
+    EXPECT_TRUE(status().mode & proto::ModeCounterExploration);
+    auto replies = exchange(proto::makeSetExploration(seq_++, proto::Exploration::EpsilonGreedy));
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_FALSE(replies[0].message.isNak());
+    EXPECT_FALSE(status().mode & proto::ModeCounterExploration);
+    EXPECT_EQ(robot_->learner().exploration(), core::CompactRule::EpsilonGreedy);
+    EXPECT_EQ(robot_->learner().rewards()[1], 0) << "epsilon-greedy: Algorithm 1's r = 0 for untried pairs";
+    replies = exchange(proto::makeSetExploration(seq_++, proto::Exploration::Counter));
+    EXPECT_FALSE(replies[0].message.isNak());
+    EXPECT_EQ(robot_->learner().rewards()[1], robot_->learner().explorer().optimism()) << "the optimism again";
+    // A rule the protocol does not have: a NAK naming the field, the rule unchanged.
+    proto::Message bad = proto::makeSetExploration(seq_++, proto::Exploration::Counter);
+    bad.exploration = 7;
+    replies = exchange(bad);
+    ASSERT_EQ(replies.size(), 1u);
+    EXPECT_EQ(replies[0].message.error.code, static_cast<uint8_t>(proto::ErrorCode::OutOfRange));
+    EXPECT_EQ(robot_->learner().exploration(), core::CompactRule::Counter);
+    exchange(proto::makeSetExploration(seq_++, proto::Exploration::EpsilonGreedy));
+    boot();
+    EXPECT_EQ(robot_->learner().exploration(), core::CompactRule::Counter) << "the default after a reset";
+}
+
+TEST_F(FirmwareFixture, TheSeedMakesRunsDifferAndTheSameSeedRepeatsARun) {
+    auto walk = [&](uint32_t seed) {
+        fake::reset();
+        boot();
+        exchange(proto::makeSetSeed(seq_++, seed));
+        exchange(proto::makeCommand(proto::MessageType::StartWalking, seq_++));
+        std::vector<int> states;
+        for (int i = 0; i < 60; ++i) {
+            run_one_step();
+            states.push_back(robot_->state());
+        }
+        return states;
+    };
+    const std::vector<int> a = walk(7), b = walk(7), c = walk(8);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+}

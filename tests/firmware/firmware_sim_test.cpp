@@ -152,10 +152,17 @@ std::vector<int64_t> walk(VirtualCrawler& crawler, double learn, int windows) {
     return gains;
 }
 
+/** The paper's epsilon-greedy (epsilon 0.1): the walking-speed figures below are its; the counter rule, the
+ *  default, keeps trying rarely tried moves for longer (docs/performance.md, "Time to the gait"). */
+VirtualCrawlerOptions paperRule(VirtualCrawlerOptions o) {
+    o.robotExploration = static_cast<int>(proto::Exploration::EpsilonGreedy);
+    return o;
+}
+
 TEST(VirtualCrawler, TheFirmwareLearnsToCrawlFasterThanRealTime) {
     VirtualCrawler crawler;
     std::string error;
-    ASSERT_TRUE(crawler.start(options(true), error)) << error;
+    ASSERT_TRUE(crawler.start(paperRule(options(true)), error)) << error;
     const auto wallStart = std::chrono::steady_clock::now();
     const std::vector<int64_t> gains = walk(crawler, 60, 3);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -186,7 +193,7 @@ TEST(VirtualCrawler, WithTheInvertSwitchItWalksBackwards) {
 TEST(VirtualCrawler, ItSurvivesAMinuteOfGarbageAndAnswersTheNextCommand) {
     VirtualCrawler crawler;
     std::string error;
-    ASSERT_TRUE(crawler.start(options(true), error)) << error;
+    ASSERT_TRUE(crawler.start(paperRule(options(true)), error)) << error;
     ASSERT_TRUE(crawler.run(20));
     crawlerlab::core::Rng rng(2024);
     const int64_t before = crawler.encoderTicks();
