@@ -40,13 +40,26 @@ struct Row {
     std::string note;  ///< the scaled rows: how many seeds took exactly as many steps as at x 1
 };
 
-// Printed when the program ends, after Google Benchmark's own table.
+struct WorldName {
+    std::string name;
+    double optimalAverage;
+};
+
+std::vector<WorldName> namesOf(const std::vector<const lab::GaitProblem*>& worlds) {
+    std::vector<WorldName> names;
+    for (const lab::GaitProblem* w : worlds) names.push_back({w->name, w->optimalAverage});
+    return names;
+}
+
+// Printed when the program ends, after Google Benchmark's own table. The worlds' names are copies: the worlds
+// (a function's static, made after this object) are gone by then.
 struct Tables {
     std::vector<Row> small, large, scaled;
     std::vector<std::string> scaledColumns;
+    std::vector<WorldName> smallWorlds, largeWorlds;
     ~Tables() {
-        print("5x5: the paper's surfaces and the robot's", lab::gaitProblems().fiveByFive(), small);
-        print("9x13: the crawler plugin's surfaces and CS188", lab::gaitProblems().nineByThirteen(), large);
+        print("5x5: the paper's surfaces and the robot's", smallWorlds, small);
+        print("9x13: the crawler plugin's surfaces and CS188", largeWorlds, large);
         if (scaled.empty()) return;
         std::printf("\nEvery reward times a factor (the columns), best rule and epsilon-greedy 0.1:\n\n| world | rule |");
         for (const std::string& c : scaledColumns) std::printf(" %s |", c.c_str());
@@ -59,13 +72,12 @@ struct Tables {
             std::printf(" %s |\n", r.note.c_str());
         }
     }
-    static void print(const char* title, const std::vector<const lab::GaitProblem*>& worlds,
-                      const std::vector<Row>& rows) {
+    static void print(const char* title, const std::vector<WorldName>& worlds, const std::vector<Row>& rows) {
         if (rows.empty()) return;
         std::printf("\n%s (optimal average per step:", title);
-        for (const lab::GaitProblem* w : worlds) std::printf(" %s %.4f,", w->name.c_str(), w->optimalAverage);
+        for (const WorldName& w : worlds) std::printf(" %s %.4f,", w.name.c_str(), w.optimalAverage);
         std::printf(")\n\n| agent | rule |");
-        for (const lab::GaitProblem* w : worlds) std::printf(" %s |", w->name.c_str());
+        for (const WorldName& w : worlds) std::printf(" %s |", w.name.c_str());
         std::printf("\n|---|---|");
         for (size_t i = 0; i < worlds.size(); ++i) std::printf("---:|");
         std::printf("\n");
@@ -108,6 +120,10 @@ void measure(benchmark::State& state, const char* agent, const char* rule, const
     if (baseline) {
         state.counters["flat_vs_paper"] = ratio(small.cells[0], baseline->cells[0]);
         state.counters["carpet_vs_paper"] = ratio(small.cells[2], baseline->cells[2]);
+    }
+    if (tables.smallWorlds.empty()) {
+        tables.smallWorlds = namesOf(lab::gaitProblems().fiveByFive());
+        tables.largeWorlds = namesOf(lab::gaitProblems().nineByThirteen());
     }
     tables.small.push_back(small);
     tables.large.push_back(large);

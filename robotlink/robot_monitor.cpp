@@ -268,6 +268,20 @@ void RobotMonitor::setAlgorithm(proto::Algorithm algorithm) {
         });
 }
 
+void RobotMonitor::setExploration(proto::Exploration rule) {
+    post(
+        tr("Set exploration"), [rule](RobotLink& l) { l.setExploration(rule); },
+        [this] {
+            emit commandDone(tr("Exploration set"));
+            refresh();
+        });
+}
+
+void RobotMonitor::setSeed(uint32_t seed) {
+    post(
+        tr("Set seed"), [seed](RobotLink& l) { l.setSeed(seed); }, [this] { emit commandDone(tr("Seed set")); });
+}
+
 void RobotMonitor::setTelemetry(bool enabled) {
     post(
         enabled ? tr("Telemetry on") : tr("Telemetry off"), [enabled](RobotLink& l) { l.setTelemetry(enabled); },

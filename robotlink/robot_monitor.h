@@ -49,6 +49,10 @@ public:
     /** Q-learning's learning rate. */
     void setAlpha(double alpha);
     void setAlgorithm(proto::Algorithm algorithm);
+    /** The robot's exploration rule (the counter rule needs CapExploration; without it the robot NAKs). */
+    void setExploration(proto::Exploration rule);
+    /** The seed of the robot's exploration random numbers. */
+    void setSeed(uint32_t seed);
     /** Asks the robot to send (or stop sending) a telemetry frame after every step. */
     void setTelemetry(bool enabled);
     /** Collects the telemetry frames that arrived; telemetryReceived() follows if there were any. */

@@ -202,7 +202,11 @@ void Robot::readTable(const proto::Message& m) {
     }
     const uint16_t perChunk = proto::chunkCapacity(static_cast<proto::TableId>(range.table), kLinkPayload);
     const uint16_t end = range.offset + range.count;
-    uint8_t data[kLinkPayload];
+    // The chunks are built in the frame decoder's body buffer, not on the stack (64 B that the 10x10 image's
+    // stack cannot spare): the command was parsed into `m`, and the next frame's bytes wait in the UART ring
+    // until the next poll.
+    static_assert(sizeof body_ >= kLinkPayload, "a chunk's data fits the body buffer");
+    uint8_t* const data = body_;
     for (uint16_t offset = range.offset; offset < end;) {
         const uint16_t count = end - offset < perChunk ? end - offset : perChunk;
         uint8_t* out = data;

@@ -76,6 +76,13 @@ void GaitWatch::onMove() {
     }
     cycle_ = core::findPolicyCycle(truth_, policy.data(), start_);
     best_ = bestFor(gamma_);
+    const bool near = cycle_.found && best_.found && cycle_.averageReward >= kNearShare * best_.averageReward;
+    if (!near) {
+        nearStep_ = -1;
+    } else if (nearStep_ < 0) {
+        nearStep_ = steps;
+        nearSeconds_ = crawler_.seconds();
+    }
     if (!core::isBestGait(cycle_, best_)) {
         reachedStep_ = -1;
     } else if (reachedStep_ < 0) {

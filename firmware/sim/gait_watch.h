@@ -32,6 +32,13 @@ public:
     int64_t reachedStep() const { return reachedStep_; }
     /** The simulated time at which that step had been learned. */
     double reachedSeconds() const { return reachedSeconds_; }
+    /**
+     * The same for a cycle that pays at least kNearShare of the best gait's average on the true surface: the
+     * whole-count encoder cannot always tell the best gait from one a few percent slower (docs/performance.md).
+     */
+    int64_t nearStep() const { return nearStep_; }
+    double nearSeconds() const { return nearSeconds_; }
+    static constexpr double kNearShare = 0.9;
     /** The robot's greedy cycle after the last step, followed through the true surface. */
     const core::PolicyCycle& cycle() const { return cycle_; }
     /** The surface's best gait at the robot's current gamma. */
@@ -58,6 +65,8 @@ private:
     uint32_t steps_ = 0;
     int64_t reachedStep_ = -1;
     double reachedSeconds_ = 0;
+    int64_t nearStep_ = -1;
+    double nearSeconds_ = 0;
     core::PolicyCycle cycle_{};
     core::PolicyCycle best_{};
     uint16_t gamma_ = 0;

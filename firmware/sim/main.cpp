@@ -72,6 +72,11 @@ void printGait(const GaitWatch& gait, const VirtualCrawlerOptions& options) {
                 crawlerlab::core::surfaceName(options.surface), gait.gamma() / 32768.0, best.length,
                 best.averageReward);
     const auto& c = gait.cycle();
+    if (gait.nearStep() >= 0)
+        std::printf("gait: the greedy cycle pays >= 90 %% of the best from step %lld (%.2f s) to the end\n",
+                    static_cast<long long>(gait.nearStep()), gait.nearSeconds());
+    else
+        std::printf("gait: the greedy cycle pays < 90 %% of the best at the end\n");
     if (gait.reachedStep() >= 0)
         std::printf("gait: the greedy cycle is the best from step %lld (%.2f s) to the end (step %u)\n",
                     static_cast<long long>(gait.reachedStep()), gait.reachedSeconds(), gait.steps());

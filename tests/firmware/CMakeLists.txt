@@ -10,7 +10,7 @@ crawlerlab_add_test(firmware_logic_test
 
 # The real ELF in simavr: the protocol vectors, learning to crawl, the invert switch, garbage, the sweep's cycles.
 crawlerlab_add_test(firmware_sim_test
-  SOURCES firmware_sim_test.cpp
+  SOURCES firmware_gait_test.cpp firmware_sim_test.cpp
   LIBS crawlerlab_vcrawler)
 target_compile_definitions(firmware_sim_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_10X10_ELF="${CRAWLERLAB_FIRMWARE_10X10_ELF}"

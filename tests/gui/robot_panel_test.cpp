@@ -94,6 +94,14 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     ASSERT_TRUE(monitor.hasStatus());
     EXPECT_TRUE(monitor.status().mode & robot::proto::ModeWalking);
 
+    // The robot's exploration: the counter rule after a reset, epsilon-greedy when chosen in the panel.
+    EXPECT_TRUE(monitor.status().mode & robot::proto::ModeCounterExploration);
+    panel->explorationBox()->setCurrentIndex(panel->explorationBox()->findData(0));
+    panel->setExplorationOnRobot();
+    ASSERT_TRUE(processUntil(
+        [&] { return monitor.pending() == 0 && !(monitor.status().mode & robot::proto::ModeCounterExploration); },
+        20000));
+
     // Download V and R: the value table shows the robot's values on its 5x5 grid with the greedy cycle.
     const QImage before = window->valueTable()->grab().toImage();
     bool downloaded = false;

@@ -12,8 +12,10 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSerialPortInfo>
+#include <QSpinBox>
 #include <QVBoxLayout>
 #include <cmath>
+#include <limits>
 
 #include "app/gui/robot/counter_chart.h"
 #include "app/gui/run/value_table_view.h"
@@ -87,13 +89,28 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     grid->addWidget(algorithm_, 7, 1);
     button(tr("Set"), 7, 2,
            [this] { monitor_.setAlgorithm(static_cast<proto::Algorithm>(algorithm_->currentData().toInt())); });
+    exploration_ = new QComboBox(commands_);
+    exploration_->addItem(tr("Counter rule"), static_cast<int>(proto::Exploration::Counter));
+    exploration_->addItem(tr("ε-greedy"), static_cast<int>(proto::Exploration::EpsilonGreedy));
+    exploration_->setToolTip(tr("Counter rule: tries the moves it knows least, with a bonus in units of the "
+                                "rewards seen so far (the default after a reset); ε-greedy: the paper's rule"));
+    grid->addWidget(new QLabel(tr("Exploration"), commands_), 8, 0);
+    grid->addWidget(exploration_, 8, 1);
+    button(tr("Set"), 8, 2, [this] { setExplorationOnRobot(); });
+    seed_ = new QSpinBox(commands_);
+    seed_->setRange(0, std::numeric_limits<int>::max());
+    seed_->setValue(1);
+    seed_->setToolTip(tr("The seed of the robot's exploration: different seeds give different runs"));
+    grid->addWidget(new QLabel(tr("Seed"), commands_), 9, 0);
+    grid->addWidget(seed_, 9, 1);
+    button(tr("Set seed"), 9, 2, [this] { monitor_.setSeed(static_cast<uint32_t>(seed_->value())); });
     telemetry_ = new QCheckBox(tr("Telemetry: every step"), commands_);
     telemetry_->setToolTip(tr("The robot reports each step: the chart of c and the shown R follow it live"));
     telemetry_->setChecked(true);
-    grid->addWidget(telemetry_, 8, 0, 1, 3);
+    grid->addWidget(telemetry_, 10, 0, 1, 3);
     autoDownload_ = new QCheckBox(tr("Download R and V every refresh"), commands_);
     autoDownload_->setToolTip(tr("Keeps the value table on the robot's current V and R"));
-    grid->addWidget(autoDownload_, 9, 0, 1, 3);
+    grid->addWidget(autoDownload_, 11, 0, 1, 3);
     layout->addWidget(commands_);
 
     status_ = new QLabel(this);
@@ -257,6 +274,16 @@ void RobotPanel::uploadValues() {
     monitor_.uploadTables({}, values);
 }
 
+void RobotPanel::setExplorationOnRobot() {
+    const auto rule = static_cast<proto::Exploration>(exploration_->currentData().toInt());
+    if (rule == proto::Exploration::Counter && !(monitor_.info().capabilities & proto::CapExploration)) {
+        message_->setText(tr("This robot has no counter rule (its firmware does not announce it): it explores "
+                             "ε-greedily"));
+        return;
+    }
+    monitor_.setExploration(rule);
+}
+
 void RobotPanel::updateConnection(bool connected) {
     connection_->setText(statusLine());
     connect_->setEnabled(!connected);
@@ -274,14 +301,16 @@ void RobotPanel::updateStatus() {
     const proto::StatusInfo& s = monitor_.status();
     const QString algorithm =
         s.algorithm == static_cast<uint8_t>(proto::Algorithm::QLearning) ? tr("Q-learning") : tr("value iteration");
-    status_->setText(tr("%1, %2; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8")
+    const QString exploration = (s.mode & proto::ModeCounterExploration) ? tr("counter rule") : tr("ε-greedy");
+    status_->setText(tr("%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8")
                          .arg((s.mode & proto::ModeWalking) ? tr("walking") : tr("standing"), algorithm)
                          .arg(s.gamma / 32768.0, 0, 'f', 3)
                          .arg(s.epsilon / 32768.0, 0, 'f', 3)
                          .arg(s.alpha / 32768.0, 0, 'f', 3)
                          .arg(s.steps)
                          .arg(s.state)
-                         .arg(monitor_.counter()));
+                         .arg(monitor_.counter())
+                         .arg(exploration));
 }
 
 void RobotPanel::updateStatistics() {

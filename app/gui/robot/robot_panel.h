@@ -19,6 +19,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QSpinBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -51,6 +52,10 @@ public:
     /** The refresh period; 0 stops it. */
     void setRefreshInterval(int ms);
     QCheckBox* telemetryBox() const { return telemetry_; }
+    /** The exploration rule to set: data 0 epsilon-greedy, 1 the counter rule (protocol::Exploration). */
+    QComboBox* explorationBox() const { return exploration_; }
+    /** Sets the rule chosen in explorationBox() on the robot (its Set button). */
+    void setExplorationOnRobot();
     QCheckBox* autoDownloadBox() const { return autoDownload_; }
     CounterChart* counterChart() const { return chart_; }
     /** Telemetry frames received since the panel was made. */
@@ -98,6 +103,8 @@ private:
     QDoubleSpinBox* epsilon_ = nullptr;
     QDoubleSpinBox* alpha_ = nullptr;
     QComboBox* algorithm_ = nullptr;
+    QComboBox* exploration_ = nullptr;
+    QSpinBox* seed_ = nullptr;
     QWidget* commands_ = nullptr;
     QCheckBox* telemetry_ = nullptr;
     QCheckBox* autoDownload_ = nullptr;
