@@ -24,7 +24,8 @@ public:
     /** Watches `crawler` (started, with the options it was started with); false in `ok()` without the probe. */
     GaitWatch(VirtualCrawler& crawler, const VirtualCrawlerOptions& options);
 
-    bool ok() const { return probe_ >= 0; }
+    /** The firmware has the probe and the grid is one a firmware can have (2x2 to 10x10; it must be the ELF's). */
+    bool ok() const { return probe_ >= 0 && grid_.rows >= 2 && grid_.cols >= 2 && grid_.rows <= 10 && grid_.cols <= 10; }
 
     /** The robot's learned steps so far. */
     uint32_t steps() const { return steps_; }

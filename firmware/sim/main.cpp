@@ -142,7 +142,9 @@ int main(int argc, char** argv) {
     std::string error;
     if (!crawler.start(options, error)) return usage(error.c_str());
     GaitWatch gait(crawler, options);
-    if (report && !gait.ok()) std::fprintf(stderr, "crawlerlab-vcrawler: the firmware has no crawler_probe: no gait report\n");
+    if (report && !gait.ok())
+        std::fprintf(stderr, "crawlerlab-vcrawler: no gait report: the firmware has no crawler_probe, or --grid is not "
+                             "2x2 to 10x10\n");
     int slave = -1;
     const int master = openBridge(link, slave);
     if (master < 0) return usage("cannot open a pseudo-terminal");

@@ -57,6 +57,15 @@ TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
     EXPECT_EQ(r.json()["algorithm"].toString(), "qlearning");
     r = robot(port, {"set", "algorithm", "value-iteration"});
     EXPECT_EQ(r.exitCode, 0);
+    // The exploration rule: the counter rule after a reset, the paper's epsilon-greedy when asked for.
+    EXPECT_EQ(robot(port, {"status", "--json"}).json()["exploration"].toString(), "counter");
+    EXPECT_EQ(robot(port, {"set", "exploration", "epsilon-greedy"}).exitCode, 0);
+    EXPECT_EQ(robot(port, {"status", "--json"}).json()["exploration"].toString(), "epsilon-greedy");
+    EXPECT_EQ(robot(port, {"set", "exploration", "counter"}).exitCode, 0);
+    EXPECT_EQ(robot(port, {"status", "--json"}).json()["exploration"].toString(), "counter");
+    EXPECT_EQ(robot(port, {"set", "seed", "4294967295"}).exitCode, 0);
+    for (const char* bad : {"softmax", ""}) EXPECT_EQ(robot(port, {"set", "exploration", bad}).exitCode, 2) << bad;
+    for (const char* bad : {"-1", "4294967296", "x", "1.5"}) EXPECT_EQ(robot(port, {"set", "seed", bad}).exitCode, 2) << bad;
     EXPECT_EQ(robot(port, {"start"}).exitCode, 0);
     r = robot(port, {"monitor", "--seconds", "1.5"});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
