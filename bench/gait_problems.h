@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/owned_world.h"
 #include "core/crawler_kinematics.h"
 #include "core/deterministic_model.h"
 #include "core/policy_cycle.h"
 #include "core/robot_gait.h"
-#include "bench/owned_world.h"
 
 namespace crawlerlab::bench {
 

@@ -12,9 +12,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "bench/gait_problems.h"
 #include "core/online_value_iteration.h"
 #include "core/q_learning.h"
-#include "bench/gait_problems.h"
 
 namespace crawlerlab::bench {
 
@@ -131,7 +131,7 @@ inline SampleEfficiency summarise(std::vector<int> steps) {
 }
 
 constexpr uint32_t kSampleEfficiencySeeds = 100;  ///< seeds 1..100 are reported
-constexpr uint32_t kTuningSeedsFrom = 101;         ///< seeds 101..200 were tuned on, never reported
+constexpr uint32_t kTuningSeedsFrom = 101;        ///< seeds 101..200 were tuned on, never reported
 
 template <typename Run>
 SampleEfficiency measureSeeds(Run run, uint32_t first = 1) {
@@ -141,5 +141,3 @@ SampleEfficiency measureSeeds(Run run, uint32_t first = 1) {
 }
 
 }  // namespace crawlerlab::bench
-
-

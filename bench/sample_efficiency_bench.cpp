@@ -61,7 +61,8 @@ struct Tables {
         print("5x5: the paper's surfaces and the robot's", smallWorlds, small);
         print("9x13: the crawler plugin's surfaces and CS188", largeWorlds, large);
         if (scaled.empty()) return;
-        std::printf("\nEvery reward times a factor (the columns), best rule and epsilon-greedy 0.1:\n\n| world | rule |");
+        std::printf(
+            "\nEvery reward times a factor (the columns), best rule and epsilon-greedy 0.1:\n\n| world | rule |");
         for (const std::string& c : scaledColumns) std::printf(" %s |", c.c_str());
         std::printf(" seeds as at x 1 |\n|---|---|");
         for (size_t i = 0; i <= scaledColumns.size(); ++i) std::printf("---:|");

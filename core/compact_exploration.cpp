@@ -18,10 +18,14 @@ const uint16_t kOptimismQ15 = 3277;
 const int32_t kMaxUnit = 16382;
 
 // d / k rounded to nearest, half away from zero; k > 0.
-int32_t divideRounded(int32_t d, int32_t k) { return d >= 0 ? (d + k / 2) / k : -((-d + k / 2) / k); }
+int32_t divideRounded(int32_t d, int32_t k) {
+    return d >= 0 ? (d + k / 2) / k : -((-d + k / 2) / k);
+}
 
 // The mean's remainder, a signed nibble -8..7 in the low four bits.
-int32_t remainderOf(uint8_t memory) { return static_cast<int32_t>((memory & 0x0F) ^ 0x08) - 8; }
+int32_t remainderOf(uint8_t memory) {
+    return static_cast<int32_t>((memory & 0x0F) ^ 0x08) - 8;
+}
 
 }  // namespace
 

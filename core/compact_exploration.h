@@ -63,7 +63,9 @@ public:
      */
     void markAllVisited(const int16_t* rewards);
 
-    uint8_t visits(uint16_t s, int action) const { return static_cast<uint8_t>(memory_[s * kActionCount + action] >> 4); }
+    uint8_t visits(uint16_t s, int action) const {
+        return static_cast<uint8_t>(memory_[s * kActionCount + action] >> 4);
+    }
     /** The range's unit in counts (the placeholder while it is empty), at most 16382 (|r| <= 8191 in the sweep). */
     int32_t unit() const;
     bool rangeEmpty() const { return range_.empty(); }

@@ -24,7 +24,8 @@ void robotGreedyPolicy(const CompactGrid& grid, const int16_t* rewards, const Va
 }
 
 void robotGreedyPolicyFromQ(const CompactGrid& grid, const Value* q, ActionMask* policy) {
-    for (uint16_t s = 0; s < grid.states(); ++s) policy[s] = bestActions(q + s * kActionCount, compactAvailable(grid, s));
+    for (uint16_t s = 0; s < grid.states(); ++s)
+        policy[s] = bestActions(q + s * kActionCount, compactAvailable(grid, s));
 }
 
 PolicyCycle bestGait(const GridWorld& world, Value gamma, const BestGaitScratch& scratch) {

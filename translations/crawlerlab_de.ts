@@ -124,7 +124,7 @@
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../app/cli/robot_command.cpp" line="+202"/>
+        <location filename="../app/cli/robot_command.cpp" line="+239"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -154,7 +154,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-109"/>
+        <location filename="../app/cli/robot_command.cpp" line="-123"/>
         <source>the file has %1 elements of a table, the robot %2</source>
         <translation>die Datei hat %1 Tabellenelemente, der Roboter %2</translation>
     </message>
@@ -184,12 +184,22 @@
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
+        <location line="+7"/>
+        <source>exploration is counter or epsilon-greedy</source>
+        <translation>exploration ist counter oder epsilon-greedy</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>seed wants a whole number from 0 to 4294967295</source>
+        <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
+    </message>
+    <message>
         <location line="+8"/>
         <source>%1 wants a number in [0, 1]</source>
         <translation>%1 braucht eine Zahl in [0, 1]</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+49"/>
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
@@ -447,27 +457,27 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>ExplorationParameters</name>
     <message>
-        <location filename="../sdk/plugin/exploration_parameters.h" line="+21"/>
+        <location filename="../sdk/plugin/exploration_parameters.h" line="+24"/>
         <source>Exploration rule</source>
         <translation>Erkundungsregel</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010)</source>
-        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst aus Wertdifferenzen (Tokic 2010)</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+12"/>
         <source>Ties</source>
         <translation>Gleichstände</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>among tied greedy actions: random (seeded), or first in the order up, down, left, right, as a microcontroller&apos;s `if (q &gt; best)` loop keeps it</source>
-        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Seed) oder die erste in der Reihenfolge oben, unten, links, rechts, so wie die Schleife `if (q &gt; best)` eines Mikrocontrollers sie behält</translation>
+        <location line="-8"/>
+        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010); scale-free-counter: the counter rule in units u of the reward range seen so far, argmax q(a) + c·u/√(1 + n(s,a)), untried pairs believed to pay ρ·u (the robot&apos;s rule)</source>
+        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst an Wertänderungen (Tokic 2010); scale-free-counter: die Zählerregel in Einheiten u der bisher gesehenen Belohnungsspanne, argmax q(a) + c·u/√(1 + n(s,a)), nie versuchte Paare gelten als ρ·u wert (die Regel des Roboters)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
+        <source>among tied greedy actions: random (seeded), first in the order up, down, left, right, as a microcontroller&apos;s `if (q &gt; best)` loop keeps it, or repeat-last: the previous action if it is among them, else random</source>
+        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Startwert), die erste in der Reihenfolge oben, unten, links, rechts, wie sie die Schleife `if (q &gt; best)` eines Mikrocontrollers behält, oder repeat-last: die vorige Aktion, wenn sie darunter ist, sonst zufällig</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>ε decay per step</source>
         <translation>ε-Abnahme pro Schritt</translation>
     </message>
@@ -507,7 +517,27 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>counter: Gewicht des Bonus c/√(1 + n(s,a)) selten versuchter Aktionen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
+        <source>Scale-free bonus c</source>
+        <translation>Skalenfreier Bonus c</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>scale-free-counter: the bonus c·u/√(1 + n(s,a)), u the range of the rewards seen so far</source>
+        <translation>scale-free-counter: der Bonus c·u/√(1 + n(s,a)), u die Spanne der bisher gesehenen Belohnungen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Scale-free optimism ρ</source>
+        <translation>Skalenfreier Optimismus ρ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>scale-free-counter: an untried pair is believed to pay ρ·u</source>
+        <translation>scale-free-counter: ein nie versuchtes Paar gilt als ρ·u wert</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>VDBE σ</source>
         <translation>VDBE σ</translation>
     </message>
@@ -2248,7 +2278,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The current setup: %1 with %2</source>
         <translation>Der aktuelle Aufbau: %1 mit %2</translation>
     </message>
@@ -2258,7 +2288,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der aktuelle Aufbau: %1 (%2) mit %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>
@@ -2266,7 +2296,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+29"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+31"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -2297,12 +2327,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+5"/>
-        <location line="+251"/>
+        <location line="+278"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-243"/>
+        <location line="-270"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2378,22 +2408,59 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+1"/>
-        <location line="+191"/>
+        <location line="+216"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-190"/>
+        <location line="-215"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+9"/>
         <source>Set</source>
         <translation>Setzen</translation>
     </message>
     <message>
+        <location line="-6"/>
+        <source>Counter rule</source>
+        <translation>Zählerregel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+210"/>
+        <source>ε-greedy</source>
+        <translation>ε-greedy</translation>
+    </message>
+    <message>
+        <location line="-209"/>
+        <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper&apos;s rule</source>
+        <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>Exploration</source>
+        <translation>Erkundung</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The seed of the robot&apos;s exploration: different seeds give different runs</source>
+        <translation>Der Startwert der Erkundung des Roboters: verschiedene Startwerte ergeben verschiedene Läufe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set seed</source>
+        <translation>Startwert setzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Telemetry: every step</source>
         <translation>Telemetrie: jeder Schritt</translation>
     </message>
@@ -2456,14 +2523,24 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+9"/>
+        <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
+        <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>%1, %2; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
-        <translation>%1, %2; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
+        <source>counter rule</source>
+        <translation>Zählerregel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
+        <translation>%1, %2, %9; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -3206,6 +3283,26 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+7"/>
+        <source>Set exploration</source>
+        <translation>Erkundung setzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Exploration set</source>
+        <translation>Erkundung gesetzt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Set seed</source>
+        <translation>Startwert setzen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Seed set</source>
+        <translation>Startwert gesetzt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <location line="+2"/>
         <source>Telemetry on</source>
         <translation>Telemetrie an</translation>

@@ -195,8 +195,8 @@ int run(RobotLink& link, const Arguments& a) {
                 bool ok = false;
                 const qulonglong seed = p[2].toULongLong(&ok, 0);
                 if (!ok || seed > 0xFFFFFFFFull)
-                    throw UsageError(QCoreApplication::translate(
-                        "CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
+                    throw UsageError(
+                        QCoreApplication::translate("CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
                 link.setSeed(static_cast<uint32_t>(seed));
             } else {
                 bool ok = false;

@@ -9,8 +9,23 @@ namespace {
 
 /** Which member of Message a (type, direction) pair carries. */
 enum class Kind : uint8_t {
-    Invalid, Empty, Hello, Status, Range, Begin, Chunk, Table, Parameter, Counter, Enabled, Action, Algorithm,
-    Exploration, Seed, Step, Error
+    Invalid,
+    Empty,
+    Hello,
+    Status,
+    Range,
+    Begin,
+    Chunk,
+    Table,
+    Parameter,
+    Counter,
+    Enabled,
+    Action,
+    Algorithm,
+    Exploration,
+    Seed,
+    Step,
+    Error
 };
 
 const uint8_t kHelloSize = 13, kStatusSize = 18, kRangeSize = 5, kBeginSize = 5, kChunkHeaderSize = 3,

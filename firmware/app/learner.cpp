@@ -101,7 +101,8 @@ int Learner::act(uint16_t s, core::Rng& rng) const {
     if (algorithm() == proto::Algorithm::QLearning) {
         available = core::compactAvailable(kGrid, s);
         // Q.6 to Q16.16, the scale of the counter rule's bonus (epsilon-greedy does not care).
-        for (int a = 0; a < 4; ++a) q[a] = static_cast<int32_t>(tables_.q[s * 4 + a]) * (1 << (16 - core::kQFractionBits));
+        for (int a = 0; a < 4; ++a)
+            q[a] = static_cast<int32_t>(tables_.q[s * 4 + a]) * (1 << (16 - core::kQFractionBits));
     } else {
         available = valueIteration_.actionValues(s, parameters_.gamma, q);
     }
@@ -205,8 +206,14 @@ void Learner::writeElement(uint8_t table, uint16_t i, const uint8_t* in) {
 void Learner::save() const {
     // R for Algorithm 1 (V follows from R by sweeping), Q for Q-learning: both states * 4 int16.
     const int16_t* table = algorithm() == proto::Algorithm::QLearning ? tables_.q : tables_.vi.rewards;
-    SavedHeader header = {kSaveMagic, kSaveLayout, kRows, kCols, parameters_.algorithm, parameters_.gamma,
-                          parameters_.epsilon, parameters_.alpha,
+    SavedHeader header = {kSaveMagic,
+                          kSaveLayout,
+                          kRows,
+                          kCols,
+                          parameters_.algorithm,
+                          parameters_.gamma,
+                          parameters_.epsilon,
+                          parameters_.alpha,
                           proto::crc16(reinterpret_cast<const uint8_t*>(table), kSavedTableBytes),
                           parameters_.exploration};
     hal_eeprom_write(kEepromHeaderSize, table, kSavedTableBytes);

@@ -92,9 +92,16 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
             static_cast<uint16_t>(proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
                                   proto::CapRemoteStepping | proto::CapEeprom) |
             static_cast<uint16_t>(kCounterExploration ? static_cast<uint16_t>(proto::CapExploration) : 0u);
-        const proto::HelloInfo info = {proto::kProtocolVersion, kFirmwareMajor, kFirmwareMinor, kFirmwarePatch,
-                                       kRows, kCols, capabilities,
-                                       kLinkPayload, proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
+        const proto::HelloInfo info = {proto::kProtocolVersion,
+                                       kFirmwareMajor,
+                                       kFirmwareMinor,
+                                       kFirmwarePatch,
+                                       kRows,
+                                       kCols,
+                                       capabilities,
+                                       kLinkPayload,
+                                       proto::kRewardEncodingInt16Counts,
+                                       proto::kValueEncodingQ16_16,
                                        proto::kParameterEncodingQ1_15};
         reply(frame, proto::makeHelloReply(m.seq, info));
         break;
@@ -105,7 +112,13 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         const proto::StatusInfo info = {
             static_cast<uint8_t>((walking_ ? proto::ModeWalking : 0) | (telemetry_ ? proto::ModeTelemetry : 0) |
                                  (counterRule ? proto::ModeCounterExploration : 0)),
-            p.algorithm, p.gamma, p.epsilon, p.alpha, counter(), steps_, state_};
+            p.algorithm,
+            p.gamma,
+            p.epsilon,
+            p.alpha,
+            counter(),
+            steps_,
+            state_};
         reply(frame, proto::makeStatusReply(m.seq, info));
         break;
     }

@@ -23,7 +23,8 @@ GaitWatch::GaitWatch(VirtualCrawler& crawler, const VirtualCrawlerOptions& optio
       grid_{static_cast<uint8_t>(options.rows), static_cast<uint8_t>(options.cols)},
       start_(static_cast<uint16_t>((options.rows / 2) * options.cols + options.cols / 2)),
       probe_(crawler.symbol("crawler_probe")) {
-    const core::CrawlerConfig config = core::robotCrawler(options.rows, options.cols, core::defaultSurface(options.surface));
+    const core::CrawlerConfig config =
+        core::robotCrawler(options.rows, options.cols, core::defaultSurface(options.surface));
     truthRewards_.resize(core::stateCount(config) * core::kActionCount);
     core::tabulateCrawlerRewards(config, truthRewards_.data());
     // Counts per unit of travel: the encoder's scale (the slip has mean 1).
@@ -43,8 +44,9 @@ const core::PolicyCycle& GaitWatch::bestFor(uint16_t gammaQ15) {
     std::vector<core::Value> first(n), second(n), reward(n * core::kActionCount);
     std::vector<core::StateId> next(n * core::kActionCount);
     std::vector<core::ActionMask> policy(n);
-    const core::PolicyCycle best = core::bestGait(world_, core::protocol::fromQ15(gammaQ15),
-                                                  {first.data(), second.data(), next.data(), reward.data(), policy.data()});
+    const core::PolicyCycle best =
+        core::bestGait(world_, core::protocol::fromQ15(gammaQ15),
+                       {first.data(), second.data(), next.data(), reward.data(), policy.data()});
     return bestByGamma_[gammaQ15] = best;
 }
 

@@ -25,7 +25,9 @@ public:
     GaitWatch(VirtualCrawler& crawler, const VirtualCrawlerOptions& options);
 
     /** The firmware has the probe and the grid is one a firmware can have (2x2 to 10x10; it must be the ELF's). */
-    bool ok() const { return probe_ >= 0 && grid_.rows >= 2 && grid_.cols >= 2 && grid_.rows <= 10 && grid_.cols <= 10; }
+    bool ok() const {
+        return probe_ >= 0 && grid_.rows >= 2 && grid_.cols >= 2 && grid_.rows <= 10 && grid_.cols <= 10;
+    }
 
     /** The robot's learned steps so far. */
     uint32_t steps() const { return steps_; }

@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
             // The radio's and the wheel's noise, and the robot's exploration (SetSeed at power-up): runs differ.
             char* end = nullptr;
             const unsigned long long seed = std::strtoull(v, &end, 0);
-            if (end == v || *end != 0 || seed > 0xFFFFFFFFull) return usage("--seed wants a whole number up to 4294967295");
+            if (end == v || *end != 0 || seed > 0xFFFFFFFFull)
+                return usage("--seed wants a whole number up to 4294967295");
             options.noiseSeed = static_cast<uint32_t>(seed);
             options.robotSeed = static_cast<int64_t>(seed);
         } else if (arg == "--slip" && (v = value())) {
@@ -121,14 +122,17 @@ int main(int argc, char** argv) {
                 return usage("--slip wants a number from 0 to 1 (the standard deviation of the wheel's slip)");
         } else if (arg == "--exploration" && (v = value())) {
             // SetExploration at power-up: the robot's default is the counter rule where it has it.
-            if (std::strcmp(v, "counter") == 0) options.robotExploration = 1;
-            else if (std::strcmp(v, "epsilon-greedy") == 0) options.robotExploration = 0;
-            else return usage("--exploration wants counter or epsilon-greedy");
+            if (std::strcmp(v, "counter") == 0)
+                options.robotExploration = 1;
+            else if (std::strcmp(v, "epsilon-greedy") == 0)
+                options.robotExploration = 0;
+            else
+                return usage("--exploration wants counter or epsilon-greedy");
         } else if (arg == "--surface" && (v = value())) {
             if (!crawlerlab::core::surfaceFromName(v, &options.surface))
                 return usage("--surface wants carpet, table or snow");
-        }
-        else if (arg == "--seconds" && (v = value())) seconds = std::atof(v);
+        } else if (arg == "--seconds" && (v = value()))
+            seconds = std::atof(v);
         else if (arg == "--grid" && (v = value())) {
             if (std::sscanf(v, "%dx%d", &options.rows, &options.cols) != 2) return usage("--grid wants RxC");
         } else if (arg == "--speed" && (v = value())) {
@@ -143,8 +147,9 @@ int main(int argc, char** argv) {
     if (!crawler.start(options, error)) return usage(error.c_str());
     GaitWatch gait(crawler, options);
     if (report && !gait.ok())
-        std::fprintf(stderr, "crawlerlab-vcrawler: no gait report: the firmware has no crawler_probe, or --grid is not "
-                             "2x2 to 10x10\n");
+        std::fprintf(stderr,
+                     "crawlerlab-vcrawler: no gait report: the firmware has no crawler_probe, or --grid is not "
+                     "2x2 to 10x10\n");
     int slave = -1;
     const int master = openBridge(link, slave);
     if (master < 0) return usage("cannot open a pseudo-terminal");

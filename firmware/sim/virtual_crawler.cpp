@@ -2,9 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
-#include <cstdlib>
-
 #include <cmath>
+#include <cstdlib>
 
 #include "core/protocol/frame_decoder.h"
 #include "core/protocol/messages.h"
@@ -130,8 +129,9 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
         !command(core::protocol::makeSetSeed(0, static_cast<uint32_t>(options.robotSeed)), "SetSeed", error))
         return false;
     if (options.robotExploration >= 0 &&
-        !command(core::protocol::makeSetExploration(1, static_cast<core::protocol::Exploration>(options.robotExploration)),
-                 "SetExploration", error))
+        !command(
+            core::protocol::makeSetExploration(1, static_cast<core::protocol::Exploration>(options.robotExploration)),
+            "SetExploration", error))
         return false;
     return true;
 }
@@ -172,7 +172,9 @@ uint8_t VirtualCrawler::ram(uint32_t address) const {
 
 // The end of .bss from the ELF (simavr keeps data symbols such as __bss_end, not the linker's _end or __stack);
 // the stack starts at the top of the RAM.
-int32_t VirtualCrawler::bssEnd() const { return symbol("__bss_end"); }
+int32_t VirtualCrawler::bssEnd() const {
+    return symbol("__bss_end");
+}
 
 int VirtualCrawler::stackSpace() const {
     const int32_t end = bssEnd(), top = static_cast<int32_t>(avr_->ramend);

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "core/protocol/messages.h"
 #include "core/crawler_kinematics.h"
+#include "core/protocol/messages.h"
 
 struct avr_t;
 struct avr_irq_t;
@@ -43,7 +43,7 @@ struct VirtualCrawlerOptions {
      * of it the count is always whole ticks, so a move's count is off by up to one tick.
      */
     double slip = 0.1;
-    int64_t robotSeed = -1;        ///< >= 0: sent to the robot as SetSeed at power-up (its ACK is not passed on)
+    int64_t robotSeed = -1;  ///< >= 0: sent to the robot as SetSeed at power-up (its ACK is not passed on)
     /** >= 0: sent to the robot as SetExploration (protocol::Exploration) at power-up, after the seed. */
     int robotExploration = -1;
 };
@@ -107,7 +107,6 @@ private:
     bool command(const core::protocol::Message& m, const char* name, std::string& error);
 
 public:
-
     /** Called whenever the servos are commanded to a new cell: a move begins, the one before it was learned. */
     void onMoveStart(std::function<void()> callback) { moveStart_ = std::move(callback); }
 

@@ -59,8 +59,8 @@ inline ParameterDescriptions descriptions() {
                                         "counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried "
                                         "actions")),
         ParameterDescription::real(
-            QStringLiteral("range_bonus"),
-            QCoreApplication::translate("ExplorationParameters", "Scale-free bonus c"), 2, 0, 1e6,
+            QStringLiteral("range_bonus"), QCoreApplication::translate("ExplorationParameters", "Scale-free bonus c"),
+            2, 0, 1e6,
             QCoreApplication::translate("ExplorationParameters",
                                         "scale-free-counter: the bonus c·u/√(1 + n(s,a)), u the range of "
                                         "the rewards seen so far")),
@@ -89,11 +89,11 @@ inline void apply(const ParameterSet& p, core::EpsilonSchedule& epsilon, core::E
     epsilon.rate = decay;
     epsilon.end = real("epsilon_min");
     const QString rule = p.value(QStringLiteral("exploration")).toString();
-    exploration.rule = rule == QLatin1String("softmax")   ? core::ExplorationRule::Softmax
-                       : rule == QLatin1String("counter") ? core::ExplorationRule::Counter
-                       : rule == QLatin1String("vdbe")    ? core::ExplorationRule::Vdbe
+    exploration.rule = rule == QLatin1String("softmax")              ? core::ExplorationRule::Softmax
+                       : rule == QLatin1String("counter")            ? core::ExplorationRule::Counter
+                       : rule == QLatin1String("vdbe")               ? core::ExplorationRule::Vdbe
                        : rule == QLatin1String("scale-free-counter") ? core::ExplorationRule::RangeCounter
-                                                          : core::ExplorationRule::EpsilonGreedy;
+                                                                     : core::ExplorationRule::EpsilonGreedy;
     const QString tie = p.value(QStringLiteral("tie_break")).toString();
     exploration.tieBreak = tie == QLatin1String("first")         ? core::TieBreak::FirstInOrder
                            : tie == QLatin1String("repeat-last") ? core::TieBreak::RepeatLast

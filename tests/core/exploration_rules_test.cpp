@@ -5,10 +5,10 @@
 #include <cmath>
 #include <vector>
 
+#include "bench/exploration_setups.h"
 #include "core/exploration.h"
 #include "core/online_value_iteration.h"
 #include "core/q_learning.h"
-#include "bench/exploration_setups.h"
 #include "test_worlds.h"
 
 using namespace crawlerlab::core;

@@ -18,12 +18,28 @@ namespace protocol_test {
 using namespace crawlerlab::core::protocol;
 
 inline const char* const* typeNames() {
-    static const char* const names[] = {"",           "Hello",           "GetStatus",       "StartWalking",
-                                        "StopWalking", "ReadTable",      "WriteTableBegin", "WriteTableChunk",
-                                        "WriteTableCommit", "SetGamma",  "SetEpsilon",      "SetAlpha",
-                                        "ReadCounter", "ResetCounter",   "SetTelemetry",    "Telemetry",
-                                        "RemoteStep",  "SetAlgorithm",   "ResetLearning",   "SaveToEeprom",
-                                        "SetExploration", "SetSeed"};
+    static const char* const names[] = {"",
+                                        "Hello",
+                                        "GetStatus",
+                                        "StartWalking",
+                                        "StopWalking",
+                                        "ReadTable",
+                                        "WriteTableBegin",
+                                        "WriteTableChunk",
+                                        "WriteTableCommit",
+                                        "SetGamma",
+                                        "SetEpsilon",
+                                        "SetAlpha",
+                                        "ReadCounter",
+                                        "ResetCounter",
+                                        "SetTelemetry",
+                                        "Telemetry",
+                                        "RemoteStep",
+                                        "SetAlgorithm",
+                                        "ResetLearning",
+                                        "SaveToEeprom",
+                                        "SetExploration",
+                                        "SetSeed"};
     return names;
 }
 

@@ -11,10 +11,10 @@
 #include <set>
 #include <vector>
 
+#include "bench/exploration_setups.h"
 #include "core/online_value_iteration.h"
 #include "core/q_learning.h"
 #include "core/reward_range.h"
-#include "bench/exploration_setups.h"
 #include "test_worlds.h"
 
 using namespace crawlerlab::core;
@@ -124,8 +124,8 @@ TEST(SampleEfficiency, ScaleFreeRuleFindsEvery5x5GaitWithin66StepsAtTheMedian) {
 TEST(SampleEfficiency, ScaleFreeRuleFindsEvery9x13GaitWithin1000Steps) {
     // Not within 66 (docs/performance.md says why); the documented medians are 200-340 steps.
     for (const lab::GaitProblem* w : lab::gaitProblems().nineByThirteen()) {
-        const lab::SampleEfficiency e = lab::measureSeeds(
-            [&](uint32_t seed) { return lab::onlineStepsToGait(*w, lab::bestOnlineRule(), seed); });
+        const lab::SampleEfficiency e =
+            lab::measureSeeds([&](uint32_t seed) { return lab::onlineStepsToGait(*w, lab::bestOnlineRule(), seed); });
         std::printf("%s: median %.1f, p90 %d, worst %d\n", w->name.c_str(), e.median, e.percentile90, e.worst);
         EXPECT_EQ(e.withinWindow, 1.0) << w->name;
         EXPECT_LE(e.median, 400) << w->name;

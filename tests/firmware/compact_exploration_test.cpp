@@ -4,6 +4,8 @@
 // core/compact_exploration.h, the robot's fixed-point exploration, against independent references: the bonus
 // table against sqrt, the running mean against the mean of the counts computed in double, the choice against the
 // float counter rule of core/exploration.h, and its scale-freeness (counts times k give the same actions).
+#include "core/compact_exploration.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <set>
 #include <vector>
 
-#include "core/compact_exploration.h"
 #include "core/exploration.h"
 
 using namespace crawlerlab::core;
@@ -182,7 +183,8 @@ TEST(CompactExploration, EpsilonGreedyIsThePapersRule) {
     const int32_t q[4] = {0, 10, 5, 10};
     Rng a(9), b(9);
     for (int i = 0; i < 500; ++i)
-        EXPECT_EQ(e.explorer.choose(CompactRule::EpsilonGreedy, q, 0xF, 0, 3277, a), compactEpsilonGreedy(q, 0xF, 3277, b));
+        EXPECT_EQ(e.explorer.choose(CompactRule::EpsilonGreedy, q, 0xF, 0, 3277, a),
+                  compactEpsilonGreedy(q, 0xF, 3277, b));
 }
 
 TEST(CompactExploration, MarkAllVisitedTakesTheRangeFromTheWrittenRewards) {

@@ -16,6 +16,7 @@
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <set>
 
 #include "app/gui/robot/counter_chart.h"
 #include "app/gui/run/run_commands.h"
@@ -172,7 +173,15 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     QObject::connect(&monitor, &robot::RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
     panel->downloadTables();
     ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
-    for (int16_t r : monitor.rewards()) ASSERT_EQ(r, 0) << "Reset learning clears R";
+    // A robot with the exploration rules (the 5x5 image) keeps a running mean of the counts in R and starts
+    // untried pairs at its optimism: telemetry cannot patch that table, and the panel does not try.
+    const bool runningMean = (monitor.info().capabilities & robot::proto::CapExploration) != 0;
+    const std::vector<int16_t> cleared = monitor.rewards();
+    const std::set<int16_t> clearedValues(cleared.begin(), cleared.end());
+    if (runningMean)
+        EXPECT_LE(clearedValues.size(), 2u) << "R after a reset: 0 for blocked moves, one optimism for the others";
+    else
+        for (int16_t r : cleared) ASSERT_EQ(r, 0) << "Reset learning clears R";
     monitor.startWalking();
     const size_t before = received.size();
     ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
@@ -183,14 +192,20 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     processFor(600);
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;
-    for (core::Value r : shown) changed += r != 0;
-    EXPECT_GT(changed, 0) << "telemetry wrote measured rewards into the shown R";
+    for (size_t i = 0; i < shown.size(); ++i) changed += shown[i] != cleared[i];
+    if (runningMean)
+        EXPECT_EQ(changed, 0) << "the shown R waits for the next download";
+    else
+        EXPECT_GT(changed, 0) << "telemetry wrote measured rewards into the shown R";
     EXPECT_EQ(monitor.stats().telemetryLost, 0u);
     downloaded = false;
     panel->downloadTables();
     ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
     ASSERT_EQ(monitor.rewards().size(), shown.size());
-    for (size_t i = 0; i < shown.size(); ++i) EXPECT_EQ(shown[i], monitor.rewards()[i]) << "R entry " << i;
+    if (runningMean)
+        EXPECT_NE(monitor.rewards(), cleared) << "the robot learned; the download shows it";
+    else
+        for (size_t i = 0; i < shown.size(); ++i) EXPECT_EQ(shown[i], monitor.rewards()[i]) << "R entry " << i;
     monitor.readCounter();
     ASSERT_TRUE(waitIdle());
     EXPECT_EQ(panel->counterChart()->lastCounter(), monitor.counter());

@@ -8,10 +8,10 @@
 
 #include <vector>
 
+#include "bench/exploration_setups.h"
 #include "core/policy_cycle.h"
 #include "plugin_test_support.h"
 #include "sdk/world.h"
-#include "bench/exploration_setups.h"
 
 using namespace crawlerlab;
 using namespace crawlerlab::core;

@@ -65,7 +65,8 @@ TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
     EXPECT_EQ(robot(port, {"status", "--json"}).json()["exploration"].toString(), "counter");
     EXPECT_EQ(robot(port, {"set", "seed", "4294967295"}).exitCode, 0);
     for (const char* bad : {"softmax", ""}) EXPECT_EQ(robot(port, {"set", "exploration", bad}).exitCode, 2) << bad;
-    for (const char* bad : {"-1", "4294967296", "x", "1.5"}) EXPECT_EQ(robot(port, {"set", "seed", bad}).exitCode, 2) << bad;
+    for (const char* bad : {"-1", "4294967296", "x", "1.5"})
+        EXPECT_EQ(robot(port, {"set", "seed", bad}).exitCode, 2) << bad;
     EXPECT_EQ(robot(port, {"start"}).exitCode, 0);
     r = robot(port, {"monitor", "--seconds", "1.5"});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();

@@ -92,8 +92,9 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     exploration_ = new QComboBox(commands_);
     exploration_->addItem(tr("Counter rule"), static_cast<int>(proto::Exploration::Counter));
     exploration_->addItem(tr("ε-greedy"), static_cast<int>(proto::Exploration::EpsilonGreedy));
-    exploration_->setToolTip(tr("Counter rule: tries the moves it knows least, with a bonus in units of the "
-                                "rewards seen so far (the default after a reset); ε-greedy: the paper's rule"));
+    exploration_->setToolTip(
+        tr("Counter rule: tries the moves it knows least, with a bonus in units of the "
+           "rewards seen so far (the default after a reset); ε-greedy: the paper's rule"));
     grid->addWidget(new QLabel(tr("Exploration"), commands_), 8, 0);
     grid->addWidget(exploration_, 8, 1);
     button(tr("Set"), 8, 2, [this] { setExplorationOnRobot(); });
@@ -218,12 +219,18 @@ void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
     const double now = clock_.elapsed() / 1000.0;
     const double spacing = 0.25 / static_cast<double>(steps.size());
     const int states = robotWorld_.rows * robotWorld_.cols;
-    const bool learnsR = !monitor_.hasStatus() ||
-                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
+    // A robot with the exploration rules stores the running mean of a pair's counts, and rewrites untried pairs
+    // when its reward range grows: the panel cannot follow that from one step's count, so its R waits for the
+    // next download (or "Download R and V every refresh").
+    const bool runningMean = (monitor_.info().capabilities & proto::CapExploration) != 0;
+    const bool learnsR =
+        !runningMean && (!monitor_.hasStatus() ||
+                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration));
     for (size_t i = 0; i < steps.size(); ++i) {
         const proto::StepReport& step = steps[i];
         chart_->addPoint(now - spacing * static_cast<double>(steps.size() - 1 - i), step.counter);
-        // Algorithm 1 stores the reward it just measured as R(s, a) (line 12): the shown R follows it.
+        // Algorithm 1 as the paper's robot stores the count it just measured as R(s, a) (line 12): the shown R
+        // follows it.
         if (hasRobotTables_ && learnsR && step.state < states && step.action < core::kActionCount)
             robotWorld_.rewards[static_cast<size_t>(step.state) * core::kActionCount + step.action] = step.reward;
     }
@@ -277,8 +284,9 @@ void RobotPanel::uploadValues() {
 void RobotPanel::setExplorationOnRobot() {
     const auto rule = static_cast<proto::Exploration>(exploration_->currentData().toInt());
     if (rule == proto::Exploration::Counter && !(monitor_.info().capabilities & proto::CapExploration)) {
-        message_->setText(tr("This robot has no counter rule (its firmware does not announce it): it explores "
-                             "ε-greedily"));
+        message_->setText(
+            tr("This robot has no counter rule (its firmware does not announce it): it explores "
+               "ε-greedily"));
         return;
     }
     monitor_.setExploration(rule);
