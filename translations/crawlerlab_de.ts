@@ -30,17 +30,12 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+43"/>
+        <location filename="../app/cli/experiment_command.cpp" line="+40"/>
         <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+32"/>
+        <location line="+12"/>
         <source>expected exactly one experiment FILE (*.experiment.json)</source>
         <translation>erwartet: genau eine Experiment-DATEI (*.experiment.json)</translation>
     </message>
@@ -50,12 +45,7 @@
         <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>--out %1: cannot make the folder</source>
-        <translation>--out %1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+18"/>
+        <location line="+26"/>
         <location filename="../app/cli/solve_command.cpp" line="+38"/>
         <location line="+4"/>
         <source>%1: %2</source>
@@ -88,12 +78,27 @@
     </message>
     <message>
         <location line="+16"/>
-        <location line="+24"/>
+        <location line="+33"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-25"/>
+        <source>--algorithm %1: this plugin is an environment, not an algorithm (see crawlerlab-cli plugins)</source>
+        <translation>--algorithm %1: dieses Plugin ist eine Umgebung, kein Algorithmus (siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>--algorithm %1: no such file</source>
+        <translation>--algorithm %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--algorithm: unknown algorithm &quot;%1&quot; (loaded: %2; see crawlerlab-cli plugins)</source>
+        <translation>--algorithm: unbekannter Algorithmus „%1“ (geladen: %2; siehe crawlerlab-cli plugins)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>--%1: the algorithm %2 has no parameter %1</source>
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
@@ -108,33 +113,32 @@
         <translation>plugins nimmt keine Argumente</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+38"/>
+        <location filename="../app/cli/render_command.cpp" line="+36"/>
         <source>--size: expected WxH between 64x48 and 8192x8192, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+13"/>
+        <source>cannot write %1</source>
+        <translation>%1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+36"/>
         <source>--frames: cannot create %1</source>
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="-34"/>
-        <source>cannot encode %1</source>
-        <translation>%1 kann nicht kodiert werden</translation>
-    </message>
-    <message>
-        <location line="+3"/>
         <location filename="../app/cli/robot_command.cpp" line="+239"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location filename="../app/cli/render_command.cpp" line="+35"/>
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>expected exactly one WORLD, e.g. crawler:carpet</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:carpet</translation>
     </message>
@@ -144,7 +148,12 @@
         <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+2"/>
+        <source>--sheet %1: give a .png, .svg or .pdf file</source>
+        <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 has no robot to draw (try crawler:carpet, table, snow or cs188)</source>
         <translation>%1 hat keinen Roboter zum Zeichnen (crawler:carpet, table, snow oder cs188 versuchen)</translation>
     </message>
@@ -189,12 +198,12 @@
         <translation>exploration ist counter oder epsilon-greedy</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>seed wants a whole number from 0 to 4294967295</source>
         <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>%1 wants a number in [0, 1]</source>
         <translation>%1 braucht eine Zahl in [0, 1]</translation>
     </message>
@@ -279,10 +288,10 @@
     </message>
     <message>
         <location line="+5"/>
-        <source>WORLD|crawler[:PRESET] --algorithm ID|PLUGIN-FILE
+        <source>WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]</source>
-        <translation>WELT|crawler[:PRESET] --algorithm ID|PLUGIN-DATEI
+        <translation>WELT|crawler[:PRESET] [--algorithm ID|PLUGIN-DATEI]
 [--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]
 [--set SCHLÜSSEL=WERT,...] [--csv DATEI] [--window W] [--json] [--quiet]</translation>
     </message>
@@ -345,6 +354,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <source>crawlerlab-cli: unknown command &quot;%1&quot; (expected %2)
 </source>
         <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: %2)
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+95"/>
+        <source>crawlerlab-cli: --language needs a language, e.g. --language de
+</source>
+        <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
 </translation>
     </message>
 </context>
@@ -517,12 +533,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>counter: Gewicht des Bonus c/√(1 + n(s,a)) selten versuchter Aktionen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Scale-free bonus c</source>
         <translation>Skalenfreier Bonus c</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>scale-free-counter: the bonus c·u/√(1 + n(s,a)), u the range of the rewards seen so far</source>
         <translation>scale-free-counter: der Bonus c·u/√(1 + n(s,a)), u die Spanne der bisher gesehenen Belohnungen</translation>
     </message>
@@ -1703,7 +1719,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::ExperimentDialog</name>
     <message>
-        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+39"/>
+        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+38"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
@@ -1898,12 +1914,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Zuerst ein Experiment starten</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>%1: cannot make the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location line="+21"/>
+        <location line="+5"/>
         <source>Exported to %1</source>
         <translation>Exportiert nach %1</translation>
     </message>
@@ -2327,12 +2338,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+5"/>
-        <location line="+278"/>
+        <location line="+286"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-270"/>
+        <location line="-278"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2408,34 +2419,34 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+1"/>
-        <location line="+216"/>
+        <location line="+224"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-215"/>
+        <location line="-223"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Set</source>
         <translation>Setzen</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-7"/>
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+210"/>
+        <location line="+218"/>
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-209"/>
+        <location line="-216"/>
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper&apos;s rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -2452,7 +2463,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     <message>
         <location line="+1"/>
         <source>Seed</source>
-        <translation>Startwert</translation>
+        <translation>Seed</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -2505,7 +2516,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Verbinde mit %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+41"/>
+        <location line="+47"/>
         <source>%n telemetry frame(s) lost: downloading R and V again</source>
         <translation>
             <numerusform>%n Telemetrie-Rahmen verloren: R und V werden neu heruntergeladen</numerusform>
@@ -2523,7 +2534,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
         <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
     </message>
