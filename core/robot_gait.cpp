@@ -32,7 +32,7 @@ PolicyCycle bestGait(const GridWorld& world, Value gamma, const BestGaitScratch&
     PlannerOptions options;
     options.gamma = gamma;
     options.theta = 1e-6f;
-    ValueIterationPlanner planner(world, options, scratch.first, scratch.second);
+    ValueIterationPlanner planner(world, options, scratch.first, scratch.second, nullptr);  // the robot's γ < 1
     planner.run();
     buildDeterministicModel(world, scratch.next, scratch.reward);
     const DeterministicModel truth = {stateCount(world), scratch.next, scratch.reward};

@@ -41,7 +41,7 @@ const Command kCommands[] = {
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"
                        "COMMAND: hello, status, start, stop, get [--out FILE], put FILE,\n"
                        "set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,\n"
-                       "reset-counter, monitor [--seconds N]"),
+                       "reset-counter, monitor [--seconds N], servos"),
      Application::Core, robotCommand},
 };
 

@@ -91,18 +91,15 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         const uint16_t capabilities =
             static_cast<uint16_t>(proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
                                   proto::CapRemoteStepping | proto::CapEeprom) |
-            static_cast<uint16_t>(kCounterExploration ? static_cast<uint16_t>(proto::CapExploration) : 0u);
-        const proto::HelloInfo info = {proto::kProtocolVersion,
-                                       kFirmwareMajor,
-                                       kFirmwareMinor,
-                                       kFirmwarePatch,
-                                       kRows,
-                                       kCols,
-                                       capabilities,
-                                       kLinkPayload,
-                                       proto::kRewardEncodingInt16Counts,
-                                       proto::kValueEncodingQ16_16,
-                                       proto::kParameterEncodingQ1_15};
+            static_cast<uint16_t>(kCounterExploration ? static_cast<uint16_t>(proto::CapExploration) : 0u) |
+            static_cast<uint16_t>(kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0u);
+        const proto::RobotKind kind = kLabBoard ? proto::RobotKind::Lab : proto::RobotKind::Prototype;
+        const proto::HelloInfo info = {proto::kProtocolVersion,        kFirmwareMajor,
+                                       kFirmwareMinor,                 kFirmwarePatch,
+                                       kRows,                          kCols,
+                                       capabilities,                   kLinkPayload,
+                                       proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
+                                       proto::kParameterEncodingQ1_15, static_cast<uint8_t>(kind)};
         reply(frame, proto::makeHelloReply(m.seq, info));
         break;
     }
@@ -168,7 +165,8 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         acknowledge(frame, m);
         break;
     case MessageType::RemoteStep:
-        if (walking_ || moving_) return nak(frame, proto::ErrorCode::Busy);
+        // Busy also while the lab robot's servos recover from a fault: the host asks again after a while.
+        if (walking_ || moving_ || !joints_.ready()) return nak(frame, proto::ErrorCode::Busy);
         remoteCommand_ = frame;
         remoteMove_ = true;
         startMove(m.action);
@@ -195,6 +193,16 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         learner_.save();
         acknowledge(frame, m);
         break;
+    case MessageType::GetServoStatus: {
+#if CRAWLER_LAB_BOARD
+        proto::ServoStatusInfo status;
+        joints_.status(status);
+        reply(frame, proto::makeServoStatusReply(m.seq, status));
+#else
+        nak(frame, proto::ErrorCode::Unsupported);  // hobby servos say nothing back
+#endif
+        break;
+    }
     default: nak(frame, proto::ErrorCode::UnknownType); break;
     }
 }

@@ -9,23 +9,38 @@
 // as encoder pulses on INT0 with a direction level on PD3. The UART is a byte
 // queue in each direction with optional radio noise; main.cpp bridges it to a
 // pseudo-terminal, tests drive it directly.
+//
+// The laboratory crawler (VirtualRobot::Lab) runs the lab image on an
+// ATmega644P: its joints are two simulated AX-12s on USART1 (lab_servo_bus.h)
+// that carry the load of the crawler's kinematics (lab_crawler_load.h), and
+// its belt encoder pulses PB2 (a pin-change interrupt) with the direction on
+// PB1.
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/crawler_kinematics.h"
 #include "core/protocol/messages.h"
+#include "firmware/sim/ax12_servo.h"
+#include "firmware/sim/lab_crawler_load.h"
 
 struct avr_t;
 struct avr_irq_t;
+struct elf_firmware_t;
 
 namespace crawlerlab {
 namespace firmware {
 
+class LabServoBus;
+
+enum class VirtualRobot { Prototype, Lab };
+
 struct VirtualCrawlerOptions {
+    VirtualRobot robot = VirtualRobot::Prototype;
     std::string elf;
     bool invert = false;           ///< DIP switch 1: the encoder counts backwards
     bool autostart = false;        ///< DIP switch 2: walk at power-up
@@ -44,8 +59,12 @@ struct VirtualCrawlerOptions {
      */
     double slip = 0.1;
     int64_t robotSeed = -1;  ///< >= 0: sent to the robot as SetSeed at power-up (its ACK is not passed on)
-    /** >= 0: sent to the robot as SetExploration (protocol::Exploration) at power-up, after the seed. */
+    /** >= 0: sent to the robot as SetAlgorithm (protocol::Algorithm) at power-up, after the seed. */
+    int robotAlgorithm = -1;
+    /** >= 0: sent to the robot as SetExploration (protocol::Exploration) at power-up, after the algorithm. */
     int robotExploration = -1;
+    LabCrawlerMasses masses;       ///< the lab crawler's masses, for its servos' loads
+    Ax12Physics servos;            ///< the lab crawler's AX-12s
 };
 
 /** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */
@@ -79,10 +98,21 @@ public:
     double bodyX() const { return bodyX_; }
     /** What the wheel rolled (and the encoder counts): the body's travel with the slip. */
     double wheelX() const { return wheelX_; }
+    /** The lab crawler's servo bus; null for the prototype. */
+    LabServoBus* servoBus() { return bus_.get(); }
+    /** The loads on the lab crawler's joints at the last model tick. */
+    const JointLoads& loads() const { return loads_; }
     int64_t encoderTicks() const { return emitted_; }
     double armPulseUs() const { return armTarget_; }
     double handPulseUs() const { return handTarget_; }
     const MarkStats& marks() const { return marks_; }
+    /**
+     * Bytes of SRAM between the end of .bss and the deepest the stack has reached so far (its high-water mark,
+     * from the SRAM painted at power-on); -1 when the ELF has no __bss_end symbol.
+     */
+    int stackHeadroom() const;
+    /** The image's flash bytes (.text and .data), as simavr loaded them. */
+    uint32_t flashBytes() const { return flashBytes_; }
     void resetMarks() { marks_ = MarkStats(); }
 
     /** The data-space address of a firmware symbol (from the ELF), or -1. */
@@ -92,15 +122,8 @@ public:
     uint16_t ram16(uint32_t address) const { return static_cast<uint16_t>(ram(address) | ram(address + 1) << 8); }
     uint32_t ram32(uint32_t address) const { return ram16(address) | static_cast<uint32_t>(ram16(address + 2)) << 16; }
 
-    /**
-     * Bytes between the end of .bss and the top of RAM that the stack never reached: still the 0xC5 the
-     * firmware painted at reset (firmware/hal/avr/stack_paint.c). -1 when the ELF lacks the symbols.
-     */
-    int stackNeverUsed() const;
-    /** Bytes between the end of .bss and the top of RAM: the most the stack could have. */
+    /** Bytes between the end of .bss and the top of RAM: the most the stack could have; -1 as stackHeadroom(). */
     int stackSpace() const;
-    /** The data-space address just past .bss (where the stack paint begins), or -1. */
-    int32_t bssEnd() const;
 
 private:
     /** One command at power-up, its answer checked (an ACK of the same type). */
@@ -115,9 +138,16 @@ private:
     static uint64_t onEncoderEdge(avr_t* avr, uint64_t when, void* self);
     static uint64_t onUartByte(avr_t* avr, uint64_t when, void* self);
     static void onUartOutput(avr_irq_t* irq, uint32_t value, void* self);
+    static void onUartXoff(avr_irq_t* irq, uint32_t value, void* self);
+    static void onUartXon(avr_irq_t* irq, uint32_t value, void* self);
     static void onMarkPin(avr_irq_t* irq, uint32_t value, void* self);
 
     void updateModel();
+    /** The servos were sent to a new cell: the wheel's slip for the move, and the move-start callback. */
+    void newMove();
+    void paintStack(const elf_firmware_t& firmware);
+    /** The joints' positions as fractions of their grid range (0 the first row or column, 1 the last). */
+    void jointFractions(double& arm, double& hand);
     double readPulseUs(int channel) const;
     bool noisy(uint8_t& byte);
 
@@ -134,14 +164,22 @@ private:
     std::mt19937 slipNoise_;
     std::function<void()> moveStart_;
     std::vector<std::pair<std::string, uint32_t>> symbols_;
+    uint32_t labGoals_ = 0;  ///< both AX-12s' goal positions at the last tick: a change starts a move
+    double lastDisplacement_ = 0;
+    std::unique_ptr<LabServoBus> bus_;
+    JointLoads loads_{0, 0, false};
     int64_t emitted_ = 0;
     bool encoderHigh_ = false, encoderScheduled_ = false, uartScheduled_ = false;
+    bool uartFull_ = false;  ///< simavr's receive FIFO is full (XOFF): hold the bytes until XON
     std::deque<uint8_t> toRobot_;
     std::vector<uint8_t> fromRobot_;
     std::mt19937 noise_;
     uint64_t markStart_ = 0;
     bool markHigh_ = false;
     MarkStats marks_;
+    static const uint8_t kStackPaint = 0xA5;
+    uint16_t stackFloor_ = 0;
+    uint32_t flashBytes_ = 0;
 };
 
 }  // namespace firmware

@@ -20,6 +20,7 @@ FILES = {
     "app/gui/window/m.cpp": '#include "app/gui/reports/e.h"\n#include "app/gui/robot/r.h"\n',
     "tests/t.cpp": '#include "plugins/one/p.h"\n#include "app/gui/w.h"\n',
     "bench/b.cpp": '#include "plugins/one/p.h"\n',
+    "python/bindings/m.cpp": '#include "sdk/s.h"\n#include "robotlink/l.h"\n#include "python/bindings/b.h"\n',
     # forbidden, one per rule
     "core/bad.cpp": '#include "sdk/s.h"\n',
     "sdk/bad.cpp": '#include "app/gui/w.h"\n',
@@ -28,6 +29,9 @@ FILES = {
     "bench/bad.cpp": '#include "tests/t.h"\n',
     "firmware/app/bad.cpp": '#include "sdk/s.h"\n',
     "robotlink/bad.cpp": '#include "app/gui/w.h"\n',
+    "python/bindings/bad.cpp": '#include "plugins/one/p.h"\n',
+    "python/bindings/bad_app.cpp": '#include "app/cli/c.h"\n',
+    "sdk/bad_python.cpp": '#include "python/bindings/b.h"\n',
     "app/gui/world/bad.cpp": '#include "app/gui/run/v.h"\n',
     "app/gui/robot/bad.cpp": '#include "app/gui/reports/e.h"\n',
     # forbidden, written so that a line-by-line pattern would miss them
@@ -54,7 +58,7 @@ for name, text in FILES.items():
     path.write_text(text, encoding="utf-8")
 for header in ["core/b.h", "sdk/s.h", "sdk/t.h", "plugins/one/p.h", "plugins/one/local.h", "robotlink/l.h",
                "app/charts/c.h", "app/gui/w.h", "app/gui/world/d.h", "app/gui/run/v.h", "app/gui/reports/e.h",
-               "app/gui/robot/r.h", "tests/t.h", "app/cli/fine.h"]:
+               "app/gui/robot/r.h", "tests/t.h", "app/cli/fine.h", "app/cli/c.h", "python/bindings/b.h"]:
     (work / header).parent.mkdir(parents=True, exist_ok=True)
     (work / header).touch()
 result = subprocess.run([sys.executable, checker, str(work)], capture_output=True, text=True)

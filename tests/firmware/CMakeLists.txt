@@ -3,10 +3,31 @@ if(NOT CRAWLERLAB_BUILD_FIRMWARE)
   return()
 endif()
 
+# Every image against its MCU's flash and RAM (cmake/check_avr_image.cmake; tests/CMakeLists.txt shows the check
+# refusing an image too large). The stack's reserve in RAM is measured in simavr (lab_sim_test).
+find_program(AVR_SIZE avr-size REQUIRED)
+# The ATmega32's 32 KB and 2 KB, the ATmega644P's 64 KB and 4 KB.
+foreach(image IN ITEMS "FIRMWARE;32768;2048" "FIRMWARE_10X10;32768;2048" "FIRMWARE_LAB;65536;4096"
+                       "FIRMWARE_LAB_10X10;65536;4096")
+  list(GET image 0 var)
+  list(GET image 1 flash)
+  list(GET image 2 ram)
+  set(elf ${CRAWLERLAB_${var}_ELF})
+  get_filename_component(name ${elf} NAME_WE)
+  add_test(NAME firmware.ImageFitsItsMcu.${name}
+           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${AVR_SIZE} -DELF=${elf} -DFLASH=${flash} -DRAM=${ram}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/check_avr_image.cmake)
+endforeach()
+
 # The firmware's logic on the fake HAL, and core's fixed-point learners against the float ones.
 crawlerlab_add_test(firmware_logic_test
   SOURCES compact_exploration_test.cpp compact_learning_test.cpp firmware_logic_test.cpp
   LIBS crawlerlab_firmware_host)
+
+# The lab board's logic on the fake HAL with two simulated AX-12s on its bus.
+crawlerlab_add_test(lab_firmware_test
+  SOURCES lab_firmware_test.cpp ax12_servo_test.cpp
+  LIBS crawlerlab_firmware_lab_host crawlerlab_ax12_sim)
 
 # The real ELF in simavr: the protocol vectors, learning to crawl, the invert switch, garbage, the sweep's cycles.
 crawlerlab_add_test(firmware_sim_test
@@ -16,3 +37,12 @@ target_compile_definitions(firmware_sim_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_10X10_ELF="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
   CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
 add_dependencies(firmware_sim_test crawlerlab-vcrawler)
+
+# The lab image in simavr on the virtual lab crawler (two simulated AX-12s on USART1).
+crawlerlab_add_test(lab_sim_test
+  SOURCES lab_sim_test.cpp
+  LIBS crawlerlab_vcrawler)
+target_compile_definitions(lab_sim_test PRIVATE
+  CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_10X10_ELF="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
+  CRAWLERLAB_FIRMWARE_LAB_ELF="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
+  CRAWLERLAB_FIRMWARE_LAB_10X10_ELF="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")

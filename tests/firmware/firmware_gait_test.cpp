@@ -3,8 +3,8 @@
 
 // The real ELF in simavr as `crawlerlab-vcrawler --report` measures it (docs/performance.md, "Time to the gait"):
 // when the robot's own greedy cycle, computed from its R and V in the simulated RAM, pays nearly the best gait's
-// average on the true surface, for the counter rule against the paper's epsilon-greedy; and the stack's
-// high-water mark of both images. Step counts and bytes, not wall times.
+// average on the true surface, for the counter rule against the paper's epsilon-greedy. Step counts, not wall
+// times.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,10 +35,12 @@ VirtualCrawlerOptions walking(proto::Exploration rule, uint32_t seed) {
 }
 
 /** The step from which the greedy cycle pays >= 90 % of the best to the end of `seconds`; 100000: never. */
-int64_t nearStep(proto::Exploration rule, uint32_t seed, double seconds) {
+int64_t nearStep(proto::Exploration rule, uint32_t seed, double seconds,
+                 proto::Algorithm algorithm = proto::Algorithm::ValueIteration) {
     VirtualCrawler crawler;
     std::string error;
-    const VirtualCrawlerOptions o = walking(rule, seed);
+    VirtualCrawlerOptions o = walking(rule, seed);
+    o.robotAlgorithm = static_cast<int>(algorithm);
     EXPECT_TRUE(crawler.start(o, error)) << error;
     GaitWatch gait(crawler, o);
     EXPECT_TRUE(gait.ok());
@@ -68,35 +70,18 @@ TEST(VirtualCrawlerGait, TheCounterRuleHasANearlyBestGaitSoonerThanEpsilonGreedy
     EXPECT_LT(median(counter), median(epsilon));
 }
 
-TEST(VirtualCrawlerGait, TheStackKeepsItsReserveWhileWalkingAndAnsweringTheHost) {
-    // 20 s of walking with telemetry, then a full table read: the deepest paths (the sweep under the tick and
-    // UART interrupts, a ReadTable reply). The painted bytes never reached are what the stack has left.
-    struct Image {
-        const char* elf;
-        int rows, cols;
-        int atLeast;
-    };
-    // 64 B for 5x5; the 10x10 image is short of that goal (docs/performance.md, "Firmware"): this guards what
-    // it has.
-    const Image images[] = {{CRAWLERLAB_FIRMWARE_ELF, 5, 5, 64}, {CRAWLERLAB_FIRMWARE_10X10_ELF, 10, 10, 16}};
-    for (const Image& image : images) {
-        VirtualCrawlerOptions o = walking(proto::Exploration::Counter, 1);
-        o.elf = image.elf;
-        o.rows = image.rows;
-        o.cols = image.cols;
-        o.robotExploration = -1;  // the image's own default
-        VirtualCrawler crawler;
-        std::string error;
-        ASSERT_TRUE(crawler.start(o, error)) << error;
-        crawler.send(firmware_test::encode(proto::makeSetTelemetry(2, true)));
-        ASSERT_TRUE(crawler.run(20));
-        const uint16_t count = static_cast<uint16_t>(image.rows * image.cols * 4);
-        crawler.send(firmware_test::encode(proto::makeReadTable(3, proto::TableId::Rewards, 0, count)));
-        ASSERT_TRUE(crawler.run(1));
-        EXPECT_FALSE(crawler.receive().empty());
-        const int left = crawler.stackNeverUsed();
-        std::printf("%dx%d: %d of %d bytes above .bss never used by the stack\n", image.rows, image.cols, left,
-                    crawler.stackSpace());
-        EXPECT_GE(left, image.atLeast) << image.rows << "x" << image.cols;
+TEST(VirtualCrawlerGait, ExerciseSixValueIterationFindsTheGaitWhileQLearningIsStillExploring) {
+    // docs/exercises.md, exercise 6: both on-board algorithms with the robot's default exploration (the counter
+    // rule) on carpet, seeds 1-3 of experiments/onboard_algorithms.py's 10, 40 s (about 260 moves) each.
+    // Value iteration backs every count up through its model after each move; Q-learning moves one value one
+    // step per move, so within the same moves it has no gait near the best yet.
+    std::vector<int64_t> vi, q;
+    for (uint32_t seed = 1; seed <= 3; ++seed) {
+        vi.push_back(nearStep(proto::Exploration::Counter, seed, 40, proto::Algorithm::ValueIteration));
+        q.push_back(nearStep(proto::Exploration::Counter, seed, 40, proto::Algorithm::QLearning));
     }
+    std::printf("steps to >= 90 %% of the best gait, median of 3: value iteration %lld, Q-learning %lld\n",
+                static_cast<long long>(median(vi)), static_cast<long long>(median(q)));
+    EXPECT_LE(median(vi), 100) << "the exercise's expected outcome";
+    EXPECT_GE(median(q), 200) << "the exercise's expected outcome: not before 200 moves, if at all";
 }
