@@ -46,3 +46,13 @@ target_compile_definitions(lab_sim_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_10X10_ELF="${CRAWLERLAB_FIRMWARE_10X10_ELF}"
   CRAWLERLAB_FIRMWARE_LAB_ELF="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
   CRAWLERLAB_FIRMWARE_LAB_10X10_ELF="${CRAWLERLAB_FIRMWARE_LAB_10X10_ELF}")
+
+# Exercise 6's experiment script (docs/exercises.md) on one short run per algorithm: it runs the virtual crawler,
+# reads its gait report and writes the CSV and the chart. The exercise's outcome is firmware_gait_test's.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME firmware.OnboardAlgorithmsExperimentRuns
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/experiments/onboard_algorithms.py
+                 --vcrawler $<TARGET_FILE:crawlerlab-vcrawler> --out ${CMAKE_CURRENT_BINARY_DIR}/onboard
+                 --seeds 1 --seconds 15)
+set_tests_properties(firmware.OnboardAlgorithmsExperimentRuns PROPERTIES
+                     PASS_REGULAR_EXPRESSION "value-iteration: >= 90 % of the best gait: median [0-9.]+ steps, 1 of 1 runs")
