@@ -33,7 +33,10 @@ def run(vcrawler, algorithm, seed, args):
                "--seed", str(seed), "--surface", args.surface, "--algorithm", algorithm, "--report"]
     if args.exploration:
         command += ["--exploration", args.exploration]
-    out = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    try:
+        out = subprocess.run(command, capture_output=True, text=True, timeout=600)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        sys.exit(f"{vcrawler}: cannot run it: {e}")
     if out.returncode != 0:
         sys.exit(f"{' '.join(command)} failed ({out.returncode}): {out.stderr.strip()}")
     near, best, steps = NEAR.search(out.stdout), BEST.search(out.stdout), STEPS.search(out.stdout)
@@ -95,8 +98,8 @@ def main():
     parser.add_argument("--surface", default="carpet", choices=("carpet", "table", "snow"))
     parser.add_argument("--exploration", choices=("counter", "epsilon-greedy"))
     args = parser.parse_args()
-    if args.seeds < 1 or not args.seconds > 0:
-        sys.exit("--seeds wants a positive number, --seconds a positive time")
+    if args.seeds < 1 or not (0 < args.seconds <= 3600):
+        sys.exit("--seeds wants a positive number, --seconds a time from 0 to 3600 s")
     os.makedirs(args.out, exist_ok=True)
     rows, runs_end = [], 0
     for algorithm in ALGORITHMS:
@@ -104,6 +107,8 @@ def main():
             near, best, steps = run(args.vcrawler, algorithm, seed, args)
             rows.append({"algorithm": algorithm, "seed": seed, "near": near, "best": best, "steps": steps})
             runs_end = max(runs_end, steps)
+    if runs_end == 0:
+        sys.exit(f"no run made a move within {args.seconds:g} s: give the robot more time (--seconds)")
     with open(os.path.join(args.out, "onboard.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["algorithm", "seed", "steps_to_90_percent", "steps_to_best", "run_steps"])

@@ -56,3 +56,8 @@ add_test(NAME firmware.OnboardAlgorithmsExperimentRuns
                  --seeds 1 --seconds 15)
 set_tests_properties(firmware.OnboardAlgorithmsExperimentRuns PROPERTIES
                      PASS_REGULAR_EXPRESSION "value-iteration: >= 90 % of the best gait: median [0-9.]+ steps, 1 of 1 runs")
+# A misspelt algorithm is refused by name, not run as the default.
+add_test(NAME firmware.VirtualCrawlerRefusesAnUnknownAlgorithm
+         COMMAND crawlerlab-vcrawler --algorithm sarsa --seconds 1)
+set_tests_properties(firmware.VirtualCrawlerRefusesAnUnknownAlgorithm PROPERTIES
+                     PASS_REGULAR_EXPRESSION "--algorithm wants value-iteration or qlearning")
