@@ -33,11 +33,12 @@ if(CRAWLERLAB_FIRMWARE_BOARD STREQUAL "lab")
     message(FATAL_ERROR "the lab board is an ATmega644P: configure with -DAVR_MCU=atmega644p")
   endif()
   list(APPEND app_sources servo_joints.cpp bus_exchange.cpp)
-  set(hal_sources ${root}/firmware/hal/avr_lab/hal_avr_lab.cpp ${root}/firmware/hal/avr_lab/servo_bus_avr_lab.cpp)
+  set(hal_sources ${root}/firmware/hal/avr_lab/hal_avr_lab.cpp ${root}/firmware/hal/avr_lab/servo_bus_avr_lab.cpp
+                  ${root}/firmware/hal/avr/hal_avr_shared.cpp)
   set(lab_board 1)
 elseif(CRAWLERLAB_FIRMWARE_BOARD STREQUAL "prototype")
   list(APPEND app_sources pwm_joints.cpp)
-  set(hal_sources ${root}/firmware/hal/avr/hal_avr.cpp)
+  set(hal_sources ${root}/firmware/hal/avr/hal_avr.cpp ${root}/firmware/hal/avr/hal_avr_shared.cpp)
   set(lab_board 0)
 else()
   message(FATAL_ERROR "CRAWLERLAB_FIRMWARE_BOARD is prototype or lab, not ${CRAWLERLAB_FIRMWARE_BOARD}")
@@ -61,3 +62,17 @@ add_custom_command(TARGET ${CRAWLERLAB_FIRMWARE_NAME} POST_BUILD
     COMMENT "${CRAWLERLAB_FIRMWARE_NAME} (${CRAWLERLAB_FIRMWARE_ROWS}x${CRAWLERLAB_FIRMWARE_COLS}): hex and size"
     VERBATIM)
 install(FILES ${elf} ${CMAKE_CURRENT_BINARY_DIR}/${CRAWLERLAB_FIRMWARE_NAME}.hex DESTINATION .)
+
+# The HAL's test images (tests/firmware/avr), linked from this board's HAL sources, where the top-level build asks
+# for them (one configuration per board): the UART echo for the ring flood, the Q1.15 multiply check.
+if(CRAWLERLAB_FIRMWARE_HAL_CHECKS)
+  foreach(check uart_echo q15_multiply)
+    string(REPLACE "_" "-" suffix ${check})
+    set(image ${CRAWLERLAB_FIRMWARE_NAME}-${suffix})
+    add_executable(${image} ${root}/tests/firmware/avr/${check}.cpp ${hal_sources} ${root}/firmware/hal/avr/mcu_section.c)
+    set_target_properties(${image} PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS ON C_STANDARD 11)
+    target_include_directories(${image} PRIVATE ${root})
+    target_compile_definitions(${image} PRIVATE CRAWLER_LAB_BOARD=${lab_board})
+    target_link_libraries(${image} PRIVATE crawlerlab_core)
+  endforeach()
+endif()
