@@ -204,6 +204,21 @@ proto::Algorithm algorithmValue(const QString& v) {
         QCoreApplication::translate("CrawlerLabCli", "algorithm is value-iteration (vi, 0) or qlearning (q, 1)"));
 }
 
+proto::Exploration explorationValue(const QString& v) {
+    if (v == "counter") return proto::Exploration::Counter;
+    if (v == "epsilon-greedy") return proto::Exploration::EpsilonGreedy;
+    throw UsageError(QCoreApplication::translate("CrawlerLabCli", "exploration is counter or epsilon-greedy"));
+}
+
+uint32_t seedValue(const QString& v) {
+    bool ok = false;
+    const qulonglong seed = v.toULongLong(&ok, 0);
+    if (!ok || seed > 0xFFFFFFFFull)
+        throw UsageError(
+            QCoreApplication::translate("CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
+    return static_cast<uint32_t>(seed);
+}
+
 void report(bool json, const QJsonObject& object, const QString& text, RobotLink& link) {
     if (json) {
         QJsonObject o = object;
@@ -250,18 +265,9 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
             if (p[1] == "algorithm") {
                 link.setAlgorithm(algorithmValue(p[2]));
             } else if (p[1] == "exploration") {
-                const QString v = p[2];
-                if (v != "counter" && v != "epsilon-greedy")
-                    throw UsageError(
-                        QCoreApplication::translate("CrawlerLabCli", "exploration is counter or epsilon-greedy"));
-                link.setExploration(v == "counter" ? proto::Exploration::Counter : proto::Exploration::EpsilonGreedy);
+                link.setExploration(explorationValue(p[2]));
             } else if (p[1] == "seed") {
-                bool ok = false;
-                const qulonglong seed = p[2].toULongLong(&ok, 0);
-                if (!ok || seed > 0xFFFFFFFFull)
-                    throw UsageError(
-                        QCoreApplication::translate("CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
-                link.setSeed(static_cast<uint32_t>(seed));
+                link.setSeed(seedValue(p[2]));
             } else {
                 link.setParameter(parameterType(p[1]), parameterValue(p[1], p[2]));
             }
@@ -380,6 +386,10 @@ int robotCommand(const QStringList& args) {
     if (p[0] == "set" && p.size() == 3) {
         if (p[1] == "algorithm") {
             algorithmValue(p[2]);
+        } else if (p[1] == "exploration") {
+            explorationValue(p[2]);
+        } else if (p[1] == "seed") {
+            seedValue(p[2]);
         } else {
             parameterType(p[1]);
             parameterValue(p[1], p[2]);

@@ -37,13 +37,14 @@ volatile std::sig_atomic_t stopRequested = 0;
 void onSignal(int) { stopRequested = 1; }
 
 int usage(const char* message) {
-    std::fprintf(stderr,
-                 "crawlerlab-vcrawler: %s\n"
-                 "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert]\n"
-                 "       [--autostart] [--reset-learning] [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N]\n"
-                 "       [--seconds N] [--grid RxC] [--payload KG] [--surface carpet|table|snow] [--slip S]\n"
-                 "       [--algorithm value-iteration|qlearning] [--exploration counter|epsilon-greedy] [--report]\n",
-                 message);
+    std::fprintf(
+        stderr,
+        "crawlerlab-vcrawler: %s\n"
+        "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert]\n"
+        "       [--autostart] [--reset-learning] [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N]\n"
+        "       [--seconds N] [--grid RxC] [--payload KG] [--surface carpet|table|snow] [--slip S]\n"
+        "       [--algorithm value-iteration|qlearning] [--exploration counter|epsilon-greedy] [--report]\n",
+        message);
     return 2;
 }
 

@@ -304,10 +304,11 @@ TEST(VirtualLabCrawler, EveryImageFitsItsMcuWithStackToSpare) {
         ASSERT_TRUE(crawler.run(5));
         const auto& m = crawler.marks();
         ASSERT_GT(m.count, 20u);
-        std::printf("%s: flash %u B of %u; stack headroom %d B of %d (high-water mark after 20 s); sweep cycles min "
-                    "%llu mean %.0f max %llu\n",
-                    image.name, crawler.flashBytes(), image.flash, crawler.stackHeadroom(), crawler.stackSpace(),
-                    (unsigned long long)m.min, double(m.total) / m.count, (unsigned long long)m.max);
+        std::printf(
+            "%s: flash %u B of %u; stack headroom %d B of %d (high-water mark after 20 s); sweep cycles min "
+            "%llu mean %.0f max %llu\n",
+            image.name, crawler.flashBytes(), image.flash, crawler.stackHeadroom(), crawler.stackSpace(),
+            (unsigned long long)m.min, double(m.total) / m.count, (unsigned long long)m.max);
         EXPECT_LE(crawler.flashBytes(), image.flash) << image.name;
         EXPECT_GE(crawler.stackHeadroom(), 64) << image.name;
         EXPECT_LT(crawler.stackHeadroom(), int(image.sram)) << image.name << ": the paint was read";
