@@ -18,7 +18,9 @@ def test_the_robot_follows_the_env_contract(virtual_crawler):
     observation, info = env.reset(seed=1)
     assert observation in env.observation_space and isinstance(info, dict)
     moved = 0.0
-    for _ in range(20):
+    # The virtual crawler walks the robot's kinematic crawler at its grid (core::robotCrawler): its tip reaches the
+    # carpet in the upper rows only, so a short random walk from the middle cell may count nothing at all.
+    for _ in range(80):
         observation, reward, terminated, truncated, info = env.step(env.action_space.sample(info["action_mask"]))
         assert observation in env.observation_space and isinstance(reward, Real)
         assert (terminated, truncated) == (False, False), "the crawler's task never ends"
