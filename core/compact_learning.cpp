@@ -145,18 +145,16 @@ int32_t CompactValueIteration::sweepCached(uint16_t gammaQ15) {
 }
 
 int32_t CompactValueIteration::sweepRollingRows(uint16_t gammaQ15) {
-    // gamma V(s') is what every action of a neighbour needs: computed once per value, not once per action,
-    // in three rolling rows (the row above, already updated; this row, updated up to the current cell; the
-    // row below, not yet). That halves the multiplies, the AVR's dearest operation here. Row and column are
-    // carried along instead of divided out of s (a 16-bit division costs ~200 cycles).
+    // gamma V(s') is what every action of a neighbour needs: computed once per value before the state's update
+    // and once after it, not once per action. That halves the multiplies, the AVR's dearest operation here. Two
+    // rows hold them, not three (the 10x10 image's stack has no 40 bytes to spare): `updated` is this row's
+    // new gamma V left of the cell and the row above's from the cell on (Left and Up), `before` this row's old
+    // gamma V right of the cell and the row below's up to it (Right, and Down once the cell has read it). Row
+    // and column are carried along instead of divided out of s (a 16-bit division costs ~200 cycles).
     const uint8_t rows = grid_.rows, cols = grid_.cols;
-    int32_t buffers[3][kCompactMaxCols];
-    int32_t* above = buffers[0];
-    int32_t* here = buffers[1];
-    int32_t* below = buffers[2];
-    for (uint8_t c = 0; c < cols; ++c) here[c] = gammaTimes(values_[c], gammaQ15);
-    if (rows > 1)
-        for (uint8_t c = 0; c < cols; ++c) below[c] = gammaTimes(values_[cols + c], gammaQ15);
+    int32_t updated[kCompactMaxCols];
+    int32_t before[kCompactMaxCols];
+    for (uint8_t c = 0; c < cols; ++c) before[c] = gammaTimes(values_[c], gammaQ15);
     int32_t residual = 0;
     uint16_t s = 0;
     for (uint8_t row = 0; row < rows; ++row) {
@@ -164,17 +162,18 @@ int32_t CompactValueIteration::sweepRollingRows(uint16_t gammaQ15) {
         for (uint8_t col = 0; col < cols; ++col, ++s) {
             const int16_t* r = rewards_ + s * kActionCount;
             int32_t best = kInt32Min;
-            if (hasAbove) best = rewardFixed(r[Up]) + above[col];
+            if (hasAbove) best = rewardFixed(r[Up]) + updated[col];
             if (hasBelow) {
-                const int32_t q = rewardFixed(r[Down]) + below[col];
+                before[col] = gammaTimes(values_[s + cols], gammaQ15);  // this row's own is no longer needed
+                const int32_t q = rewardFixed(r[Down]) + before[col];
                 if (q > best) best = q;
             }
             if (col > 0) {
-                const int32_t q = rewardFixed(r[Left]) + here[col - 1];
+                const int32_t q = rewardFixed(r[Left]) + updated[col - 1];
                 if (q > best) best = q;
             }
             if (col + 1 < cols) {
-                const int32_t q = rewardFixed(r[Right]) + here[col + 1];
+                const int32_t q = rewardFixed(r[Right]) + before[col + 1];
                 if (q > best) best = q;
             }
             if (best == kInt32Min) continue;  // a 1x1 grid: no action at all
@@ -182,15 +181,8 @@ int32_t CompactValueIteration::sweepRollingRows(uint16_t gammaQ15) {
             const int32_t change = best > values_[s] ? best - values_[s] : values_[s] - best;
             if (change > residual) residual = change;
             values_[s] = best;
-            here[col] = gammaTimes(best, gammaQ15);
+            updated[col] = gammaTimes(best, gammaQ15);
         }
-        // Roll the rows: this one becomes the row above, the row below this one, and the next is read fresh.
-        int32_t* done = above;
-        above = here;
-        here = below;
-        below = done;
-        if (row + 2 < rows)
-            for (uint8_t c = 0; c < cols; ++c) below[c] = gammaTimes(values_[(row + 2) * cols + c], gammaQ15);
     }
     return residual;
 }

@@ -177,7 +177,7 @@ public:
     int32_t sweep(uint16_t gammaQ15);
 
     /**
-     * sweep() with the gamma V table (useGammaValues) or with three rolling rows of gamma V on the stack. Its
+     * sweep() with the gamma V table (useGammaValues) or with two rolling rows of gamma V on the stack. Its
      * own entry points so that a build which knows its choice at compile time links only one of them.
      */
     int32_t sweepCached(uint16_t gammaQ15);

@@ -296,7 +296,7 @@
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+262" />
+        <location filename="../app/cli/robot_command.cpp" line="+305" />
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -331,7 +331,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-166" />
+        <location filename="../app/cli/robot_command.cpp" line="-186" />
         <source>put %1: %2</source>
         <translation>put %1: %2</translation>
     </message>
@@ -371,27 +371,37 @@
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+54" />
+        <location line="+15" />
+        <source>exploration is counter or epsilon-greedy</source>
+        <translation>exploration ist counter oder epsilon-greedy</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>seed wants a whole number from 0 to 4294967295</source>
+        <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
+    </message>
+    <message>
+        <location line="+46" />
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="-45" />
+        <location line="-60" />
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+164" />
+        <location line="+198" />
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="-225" />
+        <location line="-259" />
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+198" />
+        <location line="+228" />
         <source>unknown robot command "%1"
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
@@ -514,12 +524,12 @@
         <location line="+4" />
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
-set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,
-monitor [--seconds N], servos</source>
+set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,
+reset-counter, monitor [--seconds N], servos</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
-set gamma|epsilon|alpha|algorithm WERT, counter, reset-counter,
-monitor [--seconds N], servos</translation>
+set gamma|epsilon|alpha|algorithm|exploration|seed WERT, counter,
+reset-counter, monitor [--seconds N], servos</translation>
     </message>
     <message>
         <location line="+7" />
@@ -723,27 +733,27 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>ExplorationParameters</name>
     <message>
-        <location filename="../sdk/plugin/exploration_parameters.h" line="+21" />
+        <location filename="../sdk/plugin/exploration_parameters.h" line="+24" />
         <source>Exploration rule</source>
         <translation>Erkundungsregel</translation>
     </message>
     <message>
-        <location line="+4" />
-        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010)</source>
-        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst aus Wertdifferenzen (Tokic 2010)</translation>
-    </message>
-    <message>
-        <location line="+6" />
+        <location line="+12" />
         <source>Ties</source>
         <translation>Gleichstände</translation>
     </message>
     <message>
-        <location line="+2" />
-        <source>among tied greedy actions: random (seeded), or first in the order up, down, left, right, as a microcontroller's `if (q &gt; best)` loop keeps it</source>
-        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Seed) oder die erste in der Reihenfolge oben, unten, links, rechts, so wie die Schleife `if (q &gt; best)` eines Mikrocontrollers sie behält</translation>
+        <location line="-8" />
+        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010); scale-free-counter: the counter rule in units u of the reward range seen so far, argmax q(a) + c·u/√(1 + n(s,a)), untried pairs believed to pay ρ·u (the robot's rule)</source>
+        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst an Wertänderungen (Tokic 2010); scale-free-counter: die Zählerregel in Einheiten u der bisher gesehenen Belohnungsspanne, argmax q(a) + c·u/√(1 + n(s,a)), nie versuchte Paare gelten als ρ·u wert (die Regel des Roboters)</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+11" />
+        <source>among tied greedy actions: random (seeded), first in the order up, down, left, right, as a microcontroller's `if (q &gt; best)` loop keeps it, or repeat-last: the previous action if it is among them, else random</source>
+        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Startwert), die erste in der Reihenfolge oben, unten, links, rechts, wie sie die Schleife `if (q &gt; best)` eines Mikrocontrollers behält, oder repeat-last: die vorige Aktion, wenn sie darunter ist, sonst zufällig</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>ε decay per step</source>
         <translation>ε-Abnahme pro Schritt</translation>
     </message>
@@ -784,6 +794,26 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+4" />
+        <source>Scale-free bonus c</source>
+        <translation>Skalenfreier Bonus c</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>scale-free-counter: the bonus c·u/√(1 + n(s,a)), u the range of the rewards seen so far</source>
+        <translation>scale-free-counter: der Bonus c·u/√(1 + n(s,a)), u die Spanne der bisher gesehenen Belohnungen</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Scale-free optimism ρ</source>
+        <translation>Skalenfreier Optimismus ρ</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>scale-free-counter: an untried pair is believed to pay ρ·u</source>
+        <translation>scale-free-counter: ein nie versuchtes Paar gilt als ρ·u wert</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>VDBE σ</source>
         <translation>VDBE σ</translation>
     </message>
@@ -3084,7 +3114,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+30" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+32" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -3115,12 +3145,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+5" />
-        <location line="+276" />
+        <location line="+311" />
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-268" />
+        <location line="-303" />
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -3196,22 +3226,59 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+1" />
-        <location line="+216" />
+        <location line="+249" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-215" />
+        <location line="-248" />
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
     <message>
         <location line="+2" />
+        <location line="+10" />
         <source>Set</source>
         <translation>Setzen</translation>
     </message>
     <message>
+        <location line="-7" />
+        <source>Counter rule</source>
+        <translation>Zählerregel</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <location line="+243" />
+        <source>ε-greedy</source>
+        <translation>ε-greedy</translation>
+    </message>
+    <message>
+        <location line="-241" />
+        <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
+        <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
+    </message>
+    <message>
         <location line="+2" />
+        <source>Exploration</source>
+        <translation>Erkundung</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>The seed of the robot's exploration: different seeds give different runs</source>
+        <translation>Der Startwert der Erkundung des Roboters: verschiedene Startwerte ergeben verschiedene Läufe</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Set seed</source>
+        <translation>Startwert setzen</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>Telemetry: every step</source>
         <translation>Telemetrie: jeder Schritt</translation>
     </message>
@@ -3261,7 +3328,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Verbinde mit %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+41" />
+        <location line="+47" />
         <source>%n telemetry frame(s) lost: downloading R and V again</source>
         <translation>
             <numerusform>%n Telemetrie-Rahmen verloren: R und V werden neu heruntergeladen</numerusform>
@@ -3284,14 +3351,24 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+29" />
+        <location line="+10" />
+        <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
+        <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
+    </message>
+    <message>
+        <location line="+30" />
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
     <message>
         <location line="+1" />
-        <source>%1, %2; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
-        <translation>%1, %2; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
+        <source>counter rule</source>
+        <translation>Zählerregel</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
+        <translation>%1, %2, %9; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
     </message>
     <message>
         <location line="+1" />
@@ -4267,6 +4344,26 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+7" />
+        <source>Set exploration</source>
+        <translation>Erkundung setzen</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Exploration set</source>
+        <translation>Erkundung gesetzt</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>Set seed</source>
+        <translation>Startwert setzen</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Seed set</source>
+        <translation>Startwert gesetzt</translation>
+    </message>
+    <message>
+        <location line="+5" />
         <location line="+2" />
         <source>Telemetry on</source>
         <translation>Telemetrie an</translation>

@@ -30,7 +30,8 @@ void PwmJoints::set(uint16_t cell) {
     hal_servo_set(HAL_SERVO_HAND, handPulse(cell));
 }
 
-void PwmJoints::begin(uint16_t cell, uint32_t) {
+void PwmJoints::begin(uint16_t cell, uint32_t now) {
+    startMs_ = now;
     set(cell);
 }
 
@@ -40,7 +41,9 @@ void PwmJoints::start(uint16_t cell, uint32_t now) {
 }
 
 MoveProgress PwmJoints::poll(uint32_t now) {
-    return now - startMs_ < kMoveMs ? MoveProgress::Moving : MoveProgress::Done;
+    if (now - startMs_ < kMoveMs) return MoveProgress::Moving;
+    settled_ = true;
+    return MoveProgress::Done;
 }
 
 }  // namespace firmware

@@ -13,12 +13,15 @@ namespace firmware {
 
 class PwmJoints {
 public:
-    PwmJoints() : startMs_(0) {}
+    PwmJoints() : startMs_(0), settled_(false) {}
 
     void begin(uint16_t cell, uint32_t now);
     void start(uint16_t cell, uint32_t now);
     MoveProgress poll(uint32_t now);
     bool ready() const { return true; }
+    /** After power-up, once the servos can have reached the start cell: a first learned move from anywhere else
+     *  would pay a wrong reward (and a host has the time to set a seed before the first action). */
+    bool settled() const { return settled_; }
 
     /** The servo pulse widths of a grid cell (docs/hardware.md, "Servo mapping"). */
     static uint16_t armPulse(uint16_t cell);
@@ -27,6 +30,7 @@ public:
 private:
     static void set(uint16_t cell);
     uint32_t startMs_;
+    bool settled_;
 };
 
 }  // namespace firmware

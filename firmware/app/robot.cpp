@@ -62,7 +62,7 @@ bool Robot::poll() {
             finishMove(now);
             busy = true;
         }
-    } else if (walking_ && joints_.ready()) {
+    } else if (walking_ && joints_.ready() && joints_.settled()) {
         startMove(nextAction());  // lines 5-10 of Algorithm 1
         busy = true;
     }

@@ -88,9 +88,11 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     switch (m.type) {
     case MessageType::Hello: {
         duplicates_.forget();  // a new session: no old command may match as a retry
-        const uint16_t capabilities = proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
-                                      proto::CapRemoteStepping | proto::CapEeprom |
-                                      (kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0);
+        const uint16_t capabilities =
+            static_cast<uint16_t>(proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
+                                  proto::CapRemoteStepping | proto::CapEeprom) |
+            static_cast<uint16_t>(kCounterExploration ? static_cast<uint16_t>(proto::CapExploration) : 0u) |
+            static_cast<uint16_t>(kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0u);
         const proto::RobotKind kind = kLabBoard ? proto::RobotKind::Lab : proto::RobotKind::Prototype;
         const proto::HelloInfo info = {proto::kProtocolVersion,        kFirmwareMajor,
                                        kFirmwareMinor,                 kFirmwarePatch,
@@ -103,9 +105,17 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     }
     case MessageType::GetStatus: {
         const LearnerParameters& p = learner_.parameters();
+        const bool counterRule = learner_.exploration() == core::CompactRule::Counter;
         const proto::StatusInfo info = {
-            static_cast<uint8_t>((walking_ ? proto::ModeWalking : 0) | (telemetry_ ? proto::ModeTelemetry : 0)),
-            p.algorithm, p.gamma, p.epsilon, p.alpha, counter(), steps_, state_};
+            static_cast<uint8_t>((walking_ ? proto::ModeWalking : 0) | (telemetry_ ? proto::ModeTelemetry : 0) |
+                                 (counterRule ? proto::ModeCounterExploration : 0)),
+            p.algorithm,
+            p.gamma,
+            p.epsilon,
+            p.alpha,
+            counter(),
+            steps_,
+            state_};
         reply(frame, proto::makeStatusReply(m.seq, info));
         break;
     }
@@ -165,6 +175,15 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         learner_.setAlgorithm(static_cast<proto::Algorithm>(m.algorithm));
         acknowledge(frame, m);
         break;
+    case MessageType::SetExploration:
+        if (!learner_.setExploration(static_cast<core::CompactRule>(m.exploration)))
+            return nak(frame, proto::ErrorCode::Unsupported);
+        acknowledge(frame, m);
+        break;
+    case MessageType::SetSeed:
+        rng_.reseed(m.seed);
+        acknowledge(frame, m);
+        break;
     case MessageType::ResetLearning:
         learner_.resetTables();
         steps_ = 0;
@@ -204,7 +223,11 @@ void Robot::readTable(const proto::Message& m) {
     }
     const uint16_t perChunk = proto::chunkCapacity(static_cast<proto::TableId>(range.table), kLinkPayload);
     const uint16_t end = range.offset + range.count;
-    uint8_t data[kLinkPayload];
+    // The chunks are built in the frame decoder's body buffer, not on the stack (64 B that the 10x10 image's
+    // stack cannot spare): the command was parsed into `m`, and the next frame's bytes wait in the UART ring
+    // until the next poll.
+    static_assert(sizeof body_ >= kLinkPayload, "a chunk's data fits the body buffer");
+    uint8_t* const data = body_;
     for (uint16_t offset = range.offset; offset < end;) {
         const uint16_t count = end - offset < perChunk ? end - offset : perChunk;
         uint8_t* out = data;

@@ -49,6 +49,8 @@ public:
     MoveProgress poll(uint32_t now);
     /** Configured, at rest and not recovering from a fault. */
     bool ready() const { return phase_ == Phase::Ready && !startPending_; }
+    /** At the start cell after power-up: ready() already waits for the servos to get there. */
+    bool settled() const { return true; }
 
     const JointFault& lastFault() const { return lastFault_; }
     uint16_t faults() const { return faults_; }

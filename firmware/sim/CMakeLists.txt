@@ -10,7 +10,7 @@ add_library(crawlerlab_ax12_sim STATIC ax12_servo.cpp lab_crawler_load.cpp)
 target_include_directories(crawlerlab_ax12_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_ax12_sim PUBLIC crawlerlab_core)
 
-add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp lab_servo_bus.cpp)
+add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp lab_servo_bus.cpp gait_watch.cpp)
 target_include_directories(crawlerlab_vcrawler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_vcrawler PUBLIC crawlerlab_ax12_sim crawlerlab_core PkgConfig::SIMAVR Threads::Threads)
 # The firmware must exist before anything runs it.

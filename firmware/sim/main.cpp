@@ -2,7 +2,6 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 
 // crawlerlab-vcrawler: the virtual crawler on a pseudo-terminal, so that
-// CrawlerLab (or any serial program) connects to it exactly as to the robot.
 // CrawlerLab (or any serial program) connects to it exactly as to the robot. `--help` tells the options; the
 // manual page is made from it.
 #include <fcntl.h>
@@ -20,9 +19,11 @@
 #include <string>
 #include <thread>
 
+#include "firmware/sim/gait_watch.h"
 #include "firmware/sim/lab_servo_bus.h"
 #include "firmware/sim/virtual_crawler.h"
 
+using crawlerlab::firmware::GaitWatch;
 using crawlerlab::firmware::VirtualCrawler;
 using crawlerlab::firmware::VirtualCrawlerOptions;
 using crawlerlab::firmware::VirtualRobot;
@@ -37,7 +38,8 @@ void onSignal(int) {
 const char* const kUsage =
     "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert] [--autostart]\n"
     "       [--reset-learning] [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N]\n"
-    "       [--seconds N] [--grid RxC] [--payload KG] [--report]\n";
+    "       [--seconds N] [--grid RxC] [--payload KG] [--surface carpet|table|snow] [--slip S]\n"
+    "       [--algorithm value-iteration|qlearning] [--exploration counter|epsilon-greedy] [--report]\n";
 
 const char* const kHelp =
     "The Crawler robot's firmware running in a simulated ATmega32 (simavr), with the kinematic crawler as its\n"
@@ -56,11 +58,17 @@ const char* const kHelp =
     "  --speed S         realtime (default), max, or a factor of real time greater than 0\n"
     "  --drop P          probability in [0, 1] that the radio loses a byte, each direction\n"
     "  --corrupt P       probability in [0, 1] that a byte arrives with bits flipped\n"
-    "  --seed N          the seed of the radio's noise (0 to 4294967295, default 1)\n"
+    "  --seed N          the seed of the radio's and the wheel's noise and of the robot's exploration\n"
+    "                    (0 to 4294967295, default 1)\n"
     "  --seconds N       stop after N simulated seconds (default: run until SIGINT or SIGTERM)\n"
     "  --grid RxC        the firmware's grid, 2x2 to 10x10 (default 5x5)\n"
     "  --payload KG      the lab robot's load in kg, 0 to 20\n"
-    "  --report          print the simulated time, the encoder and the sweeps' timing at the end\n"
+    "  --surface S       the ground: carpet (default), table or snow\n"
+    "  --slip S          the standard deviation of the prototype's wheel slip, 0 to 1\n"
+    "  --algorithm A     value-iteration (the robot's default) or qlearning, set at power-up\n"
+    "  --exploration E   counter (the robot's default where it has it) or epsilon-greedy, set at power-up\n"
+    "  --report          print the simulated time, the encoder, the sweeps' timing and the time to the gait\n"
+    "                    at the end\n"
     "  --help            print this help and exit\n"
     "  --version         print the version and exit\n"
     "\n"
@@ -155,6 +163,27 @@ int openBridge(const std::string& link, int& slave) {
     return master;
 }
 
+/** The gait lines of --report (docs/hardware.md, "The virtual crawler"). */
+void printGait(const GaitWatch& gait, const VirtualCrawlerOptions& options) {
+    const auto& best = gait.best();
+    std::printf("gait: surface %s, gamma %.4f, best cycle %d moves, %.3f counts per move\n",
+                crawlerlab::core::surfaceName(options.surface), gait.gamma() / 32768.0, best.length,
+                best.averageReward);
+    const auto& c = gait.cycle();
+    if (gait.nearStep() >= 0)
+        std::printf("gait: the greedy cycle pays >= 90 %% of the best from step %lld (%.2f s) to the end\n",
+                    static_cast<long long>(gait.nearStep()), gait.nearSeconds());
+    else
+        std::printf("gait: the greedy cycle pays < 90 %% of the best at the end\n");
+    if (gait.reachedStep() >= 0)
+        std::printf("gait: the greedy cycle is the best from step %lld (%.2f s) to the end (step %u)\n",
+                    static_cast<long long>(gait.reachedStep()), gait.reachedSeconds(), gait.steps());
+    else
+        std::printf("gait: the greedy cycle is not the best at the end (step %u): %s, %.3f counts per move\n",
+                    gait.steps(), c.found ? (std::to_string(c.length) + " moves").c_str() : "no cycle",
+                    c.found ? c.averageReward : 0.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -207,7 +236,9 @@ int main(int argc, char** argv) {
             } else if (arg == "--seed") {
                 if (!parseNumber(v, 0, 4294967295.0, number) || number != std::floor(number))
                     return usage(bad + "wants a whole number from 0 to 4294967295");
+                // The radio's and the wheel's noise, and the robot's exploration (SetSeed at power-up): runs differ.
                 options.noiseSeed = static_cast<uint32_t>(number);
+                options.robotSeed = static_cast<int64_t>(number);
             } else if (arg == "--seconds") {
                 if (!parseNumber(v, 0, 1e9, number)) return usage(bad + "wants seconds from 0 to 1e9");
                 seconds = number;
@@ -223,6 +254,28 @@ int main(int argc, char** argv) {
                     speed = 1;
                 else if (!parseNumber(v, 1e-6, 1e6, speed))
                     return usage(bad + "wants realtime, max or a factor from 1e-6 to 1e6");
+            } else if (arg == "--slip") {
+                if (!parseNumber(v, 0, 1, options.slip))
+                    return usage(bad + "wants a number from 0 to 1 (the standard deviation of the wheel's slip)");
+            } else if (arg == "--surface") {
+                if (!crawlerlab::core::surfaceFromName(v, &options.surface))
+                    return usage(bad + "wants carpet, table or snow");
+            } else if (arg == "--exploration") {
+                // SetExploration at power-up: the robot's default is the counter rule where it has it.
+                if (std::strcmp(v, "counter") == 0)
+                    options.robotExploration = 1;
+                else if (std::strcmp(v, "epsilon-greedy") == 0)
+                    options.robotExploration = 0;
+                else
+                    return usage(bad + "wants counter or epsilon-greedy");
+            } else if (arg == "--algorithm") {
+                // SetAlgorithm at power-up, before the exploration: the robot's default is value iteration.
+                if (std::strcmp(v, "value-iteration") == 0)
+                    options.robotAlgorithm = 0;
+                else if (std::strcmp(v, "qlearning") == 0)
+                    options.robotAlgorithm = 1;
+                else
+                    return usage(bad + "wants value-iteration or qlearning");
             } else {
                 return usage("unknown argument " + arg);
             }
@@ -247,6 +300,11 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::fprintf(stderr, "crawlerlab-vcrawler: firmware %s\n", options.elf.c_str());
+    GaitWatch gait(crawler, options);
+    if (report && !gait.ok())
+        std::fprintf(stderr,
+                     "crawlerlab-vcrawler: no gait report: the firmware has no crawler_probe, or --grid is not "
+                     "2x2 to 10x10\n");
     int slave = -1;
     const int master = openBridge(link, slave);
     if (master < 0) {
@@ -295,6 +353,9 @@ int main(int argc, char** argv) {
                         static_cast<unsigned long long>(b.bytesFromServos), static_cast<unsigned long long>(b.answers),
                         b.busyMicroseconds);
         }
+        std::printf("stack: %d of %d bytes between .bss and the top of RAM never used\n", crawler.stackHeadroom(),
+                    crawler.stackSpace());
+        if (gait.ok()) printGait(gait, options);
     }
     if (!link.empty()) unlink(link.c_str());
     close(master);

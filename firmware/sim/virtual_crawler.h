@@ -17,12 +17,14 @@
 // PB1.
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/crawler_kinematics.h"
+#include "core/protocol/messages.h"
 #include "firmware/sim/ax12_servo.h"
 #include "firmware/sim/lab_crawler_load.h"
 
@@ -49,6 +51,18 @@ struct VirtualCrawlerOptions {
     int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
     double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
     double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    core::SurfaceKind surface = core::SurfaceKind::Carpet;  ///< with the defaults of core/crawler_surface.h
+    /**
+     * The wheel's slip: every move the encoder counts its travel times 1 + slip * N(0, 1), drawn per move
+     * (docs/hardware.md, "Encoder noise", says where 0.1 comes from); 0 counts the body's travel exactly. On top
+     * of it the count is always whole ticks, so a move's count is off by up to one tick.
+     */
+    double slip = 0.1;
+    int64_t robotSeed = -1;  ///< >= 0: sent to the robot as SetSeed at power-up (its ACK is not passed on)
+    /** >= 0: sent to the robot as SetAlgorithm (protocol::Algorithm) at power-up, after the seed. */
+    int robotAlgorithm = -1;
+    /** >= 0: sent to the robot as SetExploration (protocol::Exploration) at power-up, after the algorithm. */
+    int robotExploration = -1;
     LabCrawlerMasses masses;       ///< the lab crawler's masses, for its servos' loads
     Ax12Physics servos;            ///< the lab crawler's AX-12s
 };
@@ -82,6 +96,8 @@ public:
     bool sendQueueEmpty() const { return toRobot_.empty(); }
 
     double bodyX() const { return bodyX_; }
+    /** What the wheel rolled (and the encoder counts): the body's travel with the slip. */
+    double wheelX() const { return wheelX_; }
     /** The lab crawler's servo bus; null for the prototype. */
     LabServoBus* servoBus() { return bus_.get(); }
     /** The loads on the lab crawler's joints at the last model tick. */
@@ -99,6 +115,24 @@ public:
     uint32_t flashBytes() const { return flashBytes_; }
     void resetMarks() { marks_ = MarkStats(); }
 
+    /** The data-space address of a firmware symbol (from the ELF), or -1. */
+    int32_t symbol(const std::string& name) const;
+    /** A byte and little-endian words of the simulated SRAM (data-space addresses). */
+    uint8_t ram(uint32_t address) const;
+    uint16_t ram16(uint32_t address) const { return static_cast<uint16_t>(ram(address) | ram(address + 1) << 8); }
+    uint32_t ram32(uint32_t address) const { return ram16(address) | static_cast<uint32_t>(ram16(address + 2)) << 16; }
+
+    /** Bytes between the end of .bss and the top of RAM: the most the stack could have; -1 as stackHeadroom(). */
+    int stackSpace() const;
+
+private:
+    /** One command at power-up, its answer checked (an ACK of the same type). */
+    bool command(const core::protocol::Message& m, const char* name, std::string& error);
+
+public:
+    /** Called whenever the servos are commanded to a new cell: a move begins, the one before it was learned. */
+    void onMoveStart(std::function<void()> callback) { moveStart_ = std::move(callback); }
+
 private:
     static uint64_t onModelTick(avr_t* avr, uint64_t when, void* self);
     static uint64_t onEncoderEdge(avr_t* avr, uint64_t when, void* self);
@@ -109,6 +143,8 @@ private:
     static void onMarkPin(avr_irq_t* irq, uint32_t value, void* self);
 
     void updateModel();
+    /** The servos were sent to a new cell: the wheel's slip for the move, and the move-start callback. */
+    void newMove();
     void paintStack(const elf_firmware_t& firmware);
     /** The joints' positions as fractions of their grid range (0 the first row or column, 1 the last). */
     void jointFractions(double& arm, double& hand);
@@ -123,7 +159,12 @@ private:
     core::CrawlerGeometry geometry_;
     core::Surface surface_;
     double armUs_ = 1500, handUs_ = 1500, armTarget_ = 1500, handTarget_ = 1500;
-    double bodyX_ = 0;
+    double bodyX_ = 0, wheelX_ = 0;
+    double slipFactor_ = 1;
+    std::mt19937 slipNoise_;
+    std::function<void()> moveStart_;
+    std::vector<std::pair<std::string, uint32_t>> symbols_;
+    uint32_t labGoals_ = 0;  ///< both AX-12s' goal positions at the last tick: a change starts a move
     double lastDisplacement_ = 0;
     std::unique_ptr<LabServoBus> bus_;
     JointLoads loads_{0, 0, false};

@@ -100,8 +100,8 @@ TEST(CompactLearning, SweepsMatchCoresFloatAlgorithmOne) {
 TEST(CompactLearning, GammaValueTableSweepsExactlyAsTheRollingRows) {
     // The firmware's 5x5 build keeps gamma V in a table between sweeps: bit for bit the same V and residuals as
     // the rolling rows, across gamma changes, resets and V written from outside (which invalidate the table).
-    for (const CompactGrid grid : {CompactGrid{1, 1}, CompactGrid{2, 2}, CompactGrid{5, 5}, CompactGrid{5, 6},
-                                   CompactGrid{7, 3}, CompactGrid{10, 10}}) {
+    for (const CompactGrid grid : {CompactGrid{1, 1}, CompactGrid{1, 4}, CompactGrid{4, 1}, CompactGrid{2, 2},
+                                   CompactGrid{5, 5}, CompactGrid{5, 6}, CompactGrid{7, 3}, CompactGrid{10, 10}}) {
         const int states = grid.states();
         std::vector<int16_t> r(states * 4);
         std::vector<int32_t> rolling(states), cached(states), gammaValues(states);

@@ -21,6 +21,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <set>
 
 #include "app/gui/robot/counter_chart.h"
 #include "app/gui/robot/servo_view.h"
@@ -100,6 +101,14 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     EXPECT_GT(monitor.counter(), first);
     ASSERT_TRUE(monitor.hasStatus());
     EXPECT_TRUE(monitor.status().mode & robot::proto::ModeWalking);
+
+    // The robot's exploration: the counter rule after a reset, epsilon-greedy when chosen in the panel.
+    EXPECT_TRUE(monitor.status().mode & robot::proto::ModeCounterExploration);
+    panel->explorationBox()->setCurrentIndex(panel->explorationBox()->findData(0));
+    panel->setExplorationOnRobot();
+    ASSERT_TRUE(processUntil(
+        [&] { return monitor.pending() == 0 && !(monitor.status().mode & robot::proto::ModeCounterExploration); },
+        20000));
 
     // Download V and R: the value table shows the robot's values on its 5x5 grid with the greedy cycle.
     const QImage before = window->valueTable()->grab().toImage();
@@ -199,7 +208,15 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     QObject::connect(&monitor, &robot::RobotMonitor::tablesDownloaded, [&] { downloaded = true; });
     panel->downloadTables();
     ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
-    for (int16_t r : monitor.rewards()) ASSERT_EQ(r, 0) << "Reset learning clears R";
+    // A robot with the exploration rules (the 5x5 image) keeps a running mean of the counts in R and starts
+    // untried pairs at its optimism: telemetry cannot patch that table, and the panel does not try.
+    const bool runningMean = (monitor.info().capabilities & robot::proto::CapExploration) != 0;
+    const std::vector<int16_t> cleared = monitor.rewards();
+    const std::set<int16_t> clearedValues(cleared.begin(), cleared.end());
+    if (runningMean)
+        EXPECT_LE(clearedValues.size(), 2u) << "R after a reset: 0 for blocked moves, one optimism for the others";
+    else
+        for (int16_t r : cleared) ASSERT_EQ(r, 0) << "Reset learning clears R";
     monitor.startWalking();
     const size_t before = received.size();
     ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
@@ -210,14 +227,20 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     ASSERT_TRUE(telemetrySettled());
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;
-    for (core::Value r : shown) changed += r != 0;
-    EXPECT_GT(changed, 0) << "telemetry wrote measured rewards into the shown R";
+    for (size_t i = 0; i < shown.size(); ++i) changed += shown[i] != cleared[i];
+    if (runningMean)
+        EXPECT_EQ(changed, 0) << "the shown R waits for the next download";
+    else
+        EXPECT_GT(changed, 0) << "telemetry wrote measured rewards into the shown R";
     EXPECT_EQ(monitor.stats().telemetryLost, 0u);
     downloaded = false;
     panel->downloadTables();
     ASSERT_TRUE(processUntil([&] { return downloaded; }, 30000));
     ASSERT_EQ(monitor.rewards().size(), shown.size());
-    for (size_t i = 0; i < shown.size(); ++i) EXPECT_EQ(shown[i], monitor.rewards()[i]) << "R entry " << i;
+    if (runningMean)
+        EXPECT_NE(monitor.rewards(), cleared) << "the robot learned; the download shows it";
+    else
+        for (size_t i = 0; i < shown.size(); ++i) EXPECT_EQ(shown[i], monitor.rewards()[i]) << "R entry " << i;
     monitor.readCounter();
     ASSERT_TRUE(waitIdle());
     EXPECT_EQ(panel->counterChart()->lastCounter(), monitor.counter());

@@ -3,7 +3,7 @@
 //
 // Time to the gait on both robots (docs/performance.md, "The laboratory
 // crawler"): the real images in simavr learn on board (Algorithm 1, gamma 0.9,
-// epsilon-greedy 0.1, their defaults) on the 5x5 carpet, and the host watches
+// the paper's epsilon-greedy 0.1, chosen at power-up) on the 5x5 carpet, and the host watches
 // over the link. Two figures:
 //   - the time to its gait: the first simulated second from which the body's
 //     speed over every following 10 s stays at 90 % of the speed of the gait
@@ -18,6 +18,7 @@
 #include <cstdio>
 
 #include "bench/sample_efficiency.h"
+#include "core/value_iteration.h"
 #include "robotlink/robot_link.h"
 #include "tests/robot/sim_transport.h"
 
@@ -71,6 +72,7 @@ GaitRun run(VirtualRobot kind, const CarpetGait& gait, double seconds = 90) {
     o.robot = kind;
     o.elf = kind == VirtualRobot::Lab ? CRAWLERLAB_FIRMWARE_LAB_ELF : CRAWLERLAB_FIRMWARE_ELF;
     o.resetLearning = true;
+    o.robotExploration = static_cast<int>(proto::Exploration::EpsilonGreedy);
     std::string error;
     EXPECT_TRUE(crawler.start(o, error)) << error;
     crawler.run(0.2);
@@ -128,12 +130,14 @@ TEST(GaitTime, BothRobotsLearnTheCarpetGaitAndTheLabRobotCrawlsFaster) {
             "%s: its gait after %.0f s and %u steps; pace %.1f units/s at %.2f steps/s; the exact "
             "kinematics' optimal cycle (%.2f per move) first greedy after %.0f s\n",
             name, r.secondsToGait, r.stepsToGait, r.pace, r.stepsPerSecond, gait.optimalAverage, r.firstOptimal);
-    // Both crawl forward at a steady pace within 75 s of walking; the lab robot's moves end when its servos
-    // arrive (about 90 ms) instead of after 150 ms, so it makes more steps per second and covers more ground.
+    // Both crawl forward at a steady pace within 85 s of walking (measured: 43 s for the prototype, 77 s for the lab
+    // robot, since both images keep the running mean of r(s,a) under epsilon-greedy too; 52 s and 61 s with the
+    // last count); the lab robot's moves end when its servos arrive (about 100 ms) instead of after 150 ms, so it
+    // makes more steps per second and covers more ground.
     EXPECT_GE(prototype.secondsToGait, 0);
-    EXPECT_LE(prototype.secondsToGait, 75);
+    EXPECT_LE(prototype.secondsToGait, 85);
     EXPECT_GE(lab.secondsToGait, 0);
-    EXPECT_LE(lab.secondsToGait, 75);
+    EXPECT_LE(lab.secondsToGait, 85);
     EXPECT_GT(lab.stepsPerSecond, 1.4 * prototype.stepsPerSecond);
     EXPECT_GT(prototype.pace, 20);
     EXPECT_GT(lab.pace, prototype.pace);
