@@ -16,6 +16,7 @@ packages=(
   python3
   help2man                                  # the manual pages, from each program's --help
   dpkg-dev file lintian appstream desktop-file-utils  # the Debian package and its checks
+  avrdude                                   # crawlerlab-cli robot flash and its test
   xvfb xauth                                # a real X screen for the GUI tests that need a window manager
   python3-dev pybind11-dev python3-numpy python3-pytest  # the crawlerlab Python module and the python plugin
   clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)

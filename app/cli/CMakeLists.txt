@@ -26,6 +26,12 @@ install(TARGETS crawlerlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The installed CLI finds the installed libcrawlerlab-sdk.so in ../lib (and its plugins in ../lib/crawlerlab/plugins).
 set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/${CRAWLERLAB_BINDIR_TO_LIBDIR}")
 # robot: the Crawler over its serial link (docs/robot.md).
-target_sources(crawlerlab-cli PRIVATE robot_command.cpp robot_servos.cpp)
+target_sources(crawlerlab-cli PRIVATE robot_command.cpp robot_servos.cpp robot_flash.cpp)
+# robot flash writes the installed firmware image, found from the program's folder like the virtual crawler's,
+# else the one this build made.
+target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_BINDIR_TO_FIRMWAREDIR="${CRAWLERLAB_BINDIR_TO_FIRMWAREDIR}")
+if(CRAWLERLAB_BUILD_FIRMWARE)
+  target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_BUILD_FIRMWARE_DIR="${PROJECT_BINARY_DIR}/firmware")
+endif()
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_robotlink)
 crawlerlab_precompile(crawlerlab-cli CORE)

@@ -45,7 +45,9 @@ const Command kCommands[] = {
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"
                        "COMMAND: hello, status, start, stop, get [--out FILE], put FILE,\n"
                        "set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-                       "monitor [--seconds N], servos"),
+                       "monitor [--seconds N], servos\n"
+                       "or: flash --programmer ID [--port P] [--robot prototype|lab] [--grid 5x5|10x10]\n"
+                       "[--image FILE.hex] [--no-fuses]"),
      Application::Core, robotCommand},
 };
 

@@ -13,6 +13,8 @@ int learnCommand(const QStringList& args);
 int pluginsCommand(const QStringList& args);
 int tabulateCommand(const QStringList& args);
 int robotCommand(const QStringList& args);
+/** `robot flash ...` (robot_flash.cpp): robotCommand() hands it the arguments after `flash`. */
+int robotFlashCommand(const QStringList& args);
 /** `render` paints with QPainter: it runs in a QGuiApplication (command_table.cpp). */
 int renderCommand(const QStringList& args);
 /** `experiment` draws Qt Charts: it runs in a QApplication (command_table.cpp). */

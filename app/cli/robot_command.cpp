@@ -323,6 +323,8 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
 }  // namespace
 
 int robotCommand(const QStringList& args) {
+    // flash talks to a programmer, not to the robot's radio: its own options (--port is the programmer's).
+    if (!args.isEmpty() && args.first() == QLatin1String("flash")) return robotFlashCommand(args.mid(1));
     const Arguments a(args, {"port", "baud", "retries", "timeout", "out", "seconds"}, {"json"});
     if (!a.has("port") || a.positional().isEmpty()) throw UsageError(kRobotUsage);
     robot::LinkOptions options;

@@ -10,14 +10,15 @@ add_library(crawlerlab_ax12_sim STATIC ax12_servo.cpp lab_crawler_load.cpp)
 target_include_directories(crawlerlab_ax12_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_ax12_sim PUBLIC crawlerlab_core)
 
-add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp lab_servo_bus.cpp)
+# The robot's MCU with its STK500v1 programmer (stk500_programmer.h: what avrdude -c arduino speaks).
+add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp lab_servo_bus.cpp stk500_programmer.cpp)
 target_include_directories(crawlerlab_vcrawler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_vcrawler PUBLIC crawlerlab_ax12_sim crawlerlab_core PkgConfig::SIMAVR Threads::Threads)
 # The firmware must exist before anything runs it.
 add_dependencies(crawlerlab_vcrawler crawlerlab-firmware crawlerlab-firmware-10x10 crawlerlab-firmware-lab
                  crawlerlab-firmware-lab-10x10)
 
-add_executable(crawlerlab-vcrawler main.cpp)
+add_executable(crawlerlab-vcrawler main.cpp pty_bridge.cpp)
 target_link_libraries(crawlerlab-vcrawler PRIVATE crawlerlab_vcrawler util)
 # The default images: the installed ones, found from the program's own folder, else the build's.
 target_compile_definitions(crawlerlab-vcrawler PRIVATE CRAWLERLAB_DEFAULT_FIRMWARE="${CRAWLERLAB_FIRMWARE_ELF}"

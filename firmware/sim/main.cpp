@@ -5,11 +5,9 @@
 // CrawlerLab (or any serial program) connects to it exactly as to the robot.
 // CrawlerLab (or any serial program) connects to it exactly as to the robot. `--help` tells the options; the
 // manual page is made from it.
-#include <fcntl.h>
-#include <pty.h>
-#include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -17,12 +15,18 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "firmware/sim/lab_servo_bus.h"
+#include "firmware/sim/pty_bridge.h"
+#include "firmware/sim/stk500_programmer.h"
 #include "firmware/sim/virtual_crawler.h"
 
+using crawlerlab::firmware::openBridge;
+using crawlerlab::firmware::ProgrammableChip;
+using crawlerlab::firmware::Stk500Programmer;
 using crawlerlab::firmware::VirtualCrawler;
 using crawlerlab::firmware::VirtualCrawlerOptions;
 using crawlerlab::firmware::VirtualRobot;
@@ -37,12 +41,13 @@ void onSignal(int) {
 const char* const kUsage =
     "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert] [--autostart]\n"
     "       [--reset-learning] [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N]\n"
-    "       [--seconds N] [--grid RxC] [--payload KG] [--report]\n";
+    "       [--seconds N] [--grid RxC] [--payload KG] [--programmer-pty PATH [--blank] [--worn-flash]]\n"
+    "       [--report]\n";
 
 const char* const kHelp =
-    "The Crawler robot's firmware running in a simulated ATmega32 (simavr), with the kinematic crawler as its\n"
-    "body, behind a pseudo-terminal that crawlerlab-cli robot, the workbench or any serial program opens like\n"
-    "the robot's radio link.\n"
+    "The Crawler robot's firmware running in a simulated ATmega32 or ATmega644P (simavr), with the kinematic\n"
+    "crawler as its body, behind a pseudo-terminal that crawlerlab-cli robot, the workbench or any serial program\n"
+    "opens like the robot's radio link.\n"
     "\n"
     "Options:\n"
     "  --robot R         prototype (default: the ATmega32 with two PWM servos) or lab (the ATmega644P with\n"
@@ -60,12 +65,18 @@ const char* const kHelp =
     "  --seconds N       stop after N simulated seconds (default: run until SIGINT or SIGTERM)\n"
     "  --grid RxC        the firmware's grid, 2x2 to 10x10 (default 5x5)\n"
     "  --payload KG      the lab robot's load in kg, 0 to 20\n"
+    "  --programmer-pty PATH\n"
+    "                    an STK500v1 in-system programmer on the robot's MCU, at a second pseudo-terminal\n"
+    "                    with a symlink at PATH, for avrdude -c arduino (crawlerlab-cli robot flash): the MCU\n"
+    "                    stops while it is programmed and runs the new flash when the programmer lets go\n"
+    "  --blank           the MCU's memories are erased, as a new chip's: nothing runs until it is flashed\n"
+    "  --worn-flash      the MCU's flash has a worn cell (byte 0 reads 0x00), so that a verify fails\n"
     "  --report          print the simulated time, the encoder and the sweeps' timing at the end\n"
     "  --help            print this help and exit\n"
     "  --version         print the version and exit\n"
     "\n"
-    "Exit status: 0 when stopped, 1 when the firmware stopped or crashed or the terminal could not be opened,\n"
-    "2 for a bad command line.\n";
+    "Exit status: 0 when stopped, 1 when the firmware stopped or crashed (without --programmer-pty) or the\n"
+    "terminal could not be opened, 2 for a bad command line.\n";
 
 int usage(const std::string& message) {
     std::fprintf(stderr, "crawlerlab-vcrawler: %s\n%s", message.c_str(), kUsage);
@@ -101,65 +112,21 @@ std::string defaultFirmware(const std::string& name, const char* built) {
     return built;
 }
 
-/**
- * Removes `link` when this process ends, however it ends: a child waits on a pipe whose only writer is this
- * process, so the pipe's end of file comes with our exit, even a SIGKILL. A killed robot's port must vanish,
- * as an unplugged robot's /dev/ttyUSB0 does: Linux hands the freed pseudo-terminal's number to the next program
- * that asks, and a host reconnecting through a stale link would talk to that program's robot instead.
- */
-bool removeLinkAtExit(const std::string& link, const char* target) {
-    int fds[2];
-    if (pipe(fds) != 0) return false;
-    const pid_t child = fork();
-    if (child < 0) return false;
-    if (child == 0) {
-        // Only the pipe's reading end stays open here: the pseudo-terminal must close when the parent dies, and
-        // whoever reads the parent's output sees its end when the parent ends.
-        for (int fd = 0; fd < 1024; ++fd)
-            if (fd != fds[0]) close(fd);
-        char byte;
-        ssize_t n;
-        do n = read(fds[0], &byte, 1);
-        while (n > 0 || (n < 0 && errno == EINTR));
-        // A crawler started again on the same path has made its own link: leave that one.
-        char now[128] = {};
-        if (readlink(link.c_str(), now, sizeof now - 1) > 0 && std::strcmp(now, target) == 0) unlink(link.c_str());
-        _exit(0);  // no atexit handlers (the sanitizers' leak check belongs to the parent)
+/** Writes `bytes` to the terminal `fd`; what does not fit (nobody reads and its buffer is full) is lost. */
+void writeAll(int fd, const std::vector<uint8_t>& bytes) {
+    for (size_t done = 0; done < bytes.size();) {
+        const ssize_t w = write(fd, bytes.data() + done, bytes.size() - done);
+        if (w <= 0) break;
+        done += static_cast<size_t>(w);
     }
-    close(fds[0]);  // the writing end stays open, unused, until this process ends
-    return true;
-}
-
-/** A raw pseudo-terminal pair; the slave's name gets a symlink at `link`. -1 on failure. */
-int openBridge(const std::string& link, int& slave) {
-    int master = -1;
-    char name[128];
-    if (openpty(&master, &slave, name, nullptr, nullptr) != 0) return -1;
-    termios t;
-    tcgetattr(slave, &t);
-    cfmakeraw(&t);  // binary frames: no echo, no line editing, no CR/LF mapping
-    tcsetattr(slave, TCSANOW, &t);
-    fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
-    if (!link.empty()) {
-        unlink(link.c_str());
-        if (symlink(name, link.c_str()) != 0) {
-            std::perror("symlink");
-            return -1;
-        }
-    }
-    if (!link.empty() && !removeLinkAtExit(link, name)) {
-        std::perror("fork");
-        return -1;
-    }
-    std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ", link.c_str());
-    return master;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     VirtualCrawlerOptions options;
-    std::string link;
+    std::string link, programmerLink;
+    bool blank = false, worn = false;
     double speed = 1;  // 0 = as fast as possible
     double seconds = 0;
     bool report = false;
@@ -181,6 +148,10 @@ int main(int argc, char** argv) {
             options.resetLearning = true;
         else if (arg == "--report")
             report = true;
+        else if (arg == "--blank")
+            blank = true;
+        else if (arg == "--worn-flash")
+            worn = true;
         else if (arg.rfind("--", 0) != 0 || i + 1 >= argc)
             return usage("unknown or incomplete argument " + arg);
         else {
@@ -201,6 +172,8 @@ int main(int argc, char** argv) {
                     return usage(bad + "wants a mass in kg from 0 to 20");
             } else if (arg == "--pty")
                 link = v;
+            else if (arg == "--programmer-pty")
+                programmerLink = v;
             else if (arg == "--drop" || arg == "--corrupt") {
                 if (!parseNumber(v, 0, 1, number)) return usage(bad + "wants a probability from 0 to 1");
                 (arg == "--drop" ? options.dropRate : options.corruptRate) = number;
@@ -228,7 +201,9 @@ int main(int argc, char** argv) {
             }
         }
     }
-    if (options.elf.empty()) {
+    if ((blank || worn) && programmerLink.empty()) return usage("--blank and --worn-flash want --programmer-pty");
+    if (blank && !options.elf.empty()) return usage("--blank and --elf: a blank chip runs no image");
+    if (options.elf.empty() && !blank) {
         // The built images are 5x5 and 10x10; another grid needs its own build (firmware/README.md).
         const bool lab = options.robot == VirtualRobot::Lab;
         if (options.rows == 5 && options.cols == 5)
@@ -240,55 +215,107 @@ int main(int argc, char** argv) {
         else
             return usage("no image is built for that grid: build one (firmware/README.md) and give it with --elf");
     }
-    VirtualCrawler crawler;
     std::string error;
-    if (!crawler.start(options, error)) {
-        std::fprintf(stderr, "crawlerlab-vcrawler: %s\n", error.c_str());
-        return 1;
+    // The programmer's chip is the robot's MCU: erased for --blank, else holding the image it runs.
+    ProgrammableChip chip;
+    std::unique_ptr<Stk500Programmer> programmer;
+    if (!programmerLink.empty()) {
+        if (!VirtualCrawler::blankChip(options.robot, chip, error)) {
+            std::fprintf(stderr, "crawlerlab-vcrawler: %s\n", error.c_str());
+            return 1;
+        }
+        if (worn) chip.wornFlashByte = 0;
+        programmer.reset(new Stk500Programmer(chip));
     }
-    std::fprintf(stderr, "crawlerlab-vcrawler: firmware %s\n", options.elf.c_str());
-    int slave = -1;
-    const int master = openBridge(link, slave);
-    if (master < 0) {
+    std::unique_ptr<VirtualCrawler> crawler;
+    if (!blank) {
+        crawler.reset(new VirtualCrawler);
+        if (!crawler->start(options, error)) {
+            std::fprintf(stderr, "crawlerlab-vcrawler: %s\n", error.c_str());
+            return 1;
+        }
+        std::fprintf(stderr, "crawlerlab-vcrawler: firmware %s\n", options.elf.c_str());
+        if (programmer) crawler->copyMemories(chip);
+    } else {
+        std::fprintf(stderr, "crawlerlab-vcrawler: a blank MCU: nothing runs until it is flashed\n");
+    }
+    int slave = -1, programmerSlave = -1, programmerMaster = -1;
+    const int master = openBridge(link, "serial port", slave);
+    if (programmer) programmerMaster = openBridge(programmerLink, "programmer", programmerSlave);
+    if (master < 0 || (programmer && programmerMaster < 0)) {
         std::fprintf(stderr, "crawlerlab-vcrawler: cannot open a pseudo-terminal\n");
         return 1;
     }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
 
-    // Slices of 1 ms of simulated time: read what the host wrote, run, write what the robot sent, and at a finite
-    // speed sleep until the wall clock has caught up with simulated time / speed.
+    // Slices of 1 ms of simulated time: answer the programmer, read what the host wrote, run, write what the
+    // robot sent, and at a finite speed sleep until the wall clock has caught up with simulated time / speed.
+    // While the MCU is held in reset (or blank) the time passes without it: the radio's bytes go nowhere.
     const auto wallStart = std::chrono::steady_clock::now();
     const double slice = 0.001;
+    double clock = 0;
     int status = 0;
-    while (!stopRequested && (seconds <= 0 || crawler.seconds() < seconds)) {
-        uint8_t in[256];
+    while (!stopRequested && (seconds <= 0 || clock < seconds)) {
+        uint8_t in[512];
+        if (programmer) {
+            const ssize_t p = read(programmerMaster, in, sizeof in);
+            if (p > 0) writeAll(programmerMaster, programmer->receive(in, static_cast<size_t>(p)));
+            if (programmer->programming() && crawler) {
+                std::fprintf(stderr, "crawlerlab-vcrawler: programming: the MCU is held in reset\n");
+                crawler.reset();
+            }
+            // Out of reset, the MCU runs what its flash holds; an erased one stays silent.
+            if (programmer->takeRelease()) {
+                const bool erased =
+                    std::all_of(chip.flash.begin(), chip.flash.end(), [](uint8_t b) { return b == 0xFF; });
+                std::fprintf(stderr, "crawlerlab-vcrawler: the programmer let go: %s; %s\n",
+                             programmer->sessionSummary().c_str(),
+                             erased ? "the flash is erased, nothing runs" : "the MCU runs its flash");
+                options.flash = chip.flash;
+                options.eeprom = chip.eeprom;
+                if (!erased) {
+                    crawler.reset(new VirtualCrawler);
+                    if (!crawler->start(options, error)) {
+                        std::fprintf(stderr, "crawlerlab-vcrawler: %s\n", error.c_str());
+                        crawler.reset();
+                    }
+                }
+            }
+        }
         const ssize_t n = read(master, in, sizeof in);
-        if (n > 0) crawler.send(in, static_cast<size_t>(n));
-        if (!crawler.run(slice)) {
-            std::fprintf(stderr, "crawlerlab-vcrawler: the firmware stopped or crashed at %.3f s\n", crawler.seconds());
-            status = 1;
-            break;
+        if (crawler) {
+            if (n > 0) crawler->send(in, static_cast<size_t>(n));
+            if (!crawler->run(slice)) {
+                std::fprintf(stderr, "crawlerlab-vcrawler: the firmware stopped or crashed at %.3f s%s\n",
+                             crawler->seconds(), programmer ? "; the programmer can flash another" : "");
+                // With a programmer on it the MCU stays there to be flashed again, as a real robot's does; its
+                // line must not vanish under avrdude, which may still be reading the last answer.
+                if (programmer) {
+                    crawler.reset();
+                    continue;
+                }
+                status = 1;
+                break;
+            }
+            writeAll(master, crawler->receive());
         }
-        const std::vector<uint8_t> out = crawler.receive();
-        for (size_t done = 0; done < out.size();) {
-            const ssize_t w = write(master, out.data() + done, out.size() - done);
-            if (w <= 0) break;  // nobody reads the terminal and its buffer is full: the radio loses the bytes
-            done += static_cast<size_t>(w);
-        }
-        if (speed > 0) {
-            const auto due = wallStart + std::chrono::duration<double>(crawler.seconds() / speed);
-            std::this_thread::sleep_until(due);
+        clock += slice;
+        // Real time, or a pause of a millisecond now and then at full speed while nothing runs.
+        if (speed > 0 || !crawler) {
+            const auto due = wallStart + std::chrono::duration<double>(clock / (speed > 0 ? speed : 1));
+            std::this_thread::sleep_until(speed > 0 ? due
+                                                    : std::chrono::steady_clock::now() + std::chrono::milliseconds(1));
         }
     }
-    if (report) {
-        const auto& m = crawler.marks();
+    if (report && crawler) {
+        const auto& m = crawler->marks();
         std::printf(
             "simulated %.3f s; encoder %lld ticks; body x %.1f; sweeps %llu, cycles min %llu mean %.0f max %llu\n",
-            crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
+            crawler->seconds(), static_cast<long long>(crawler->encoderTicks()), crawler->bodyX(),
             static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
             m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
-        if (crawlerlab::firmware::LabServoBus* bus = crawler.servoBus()) {
+        if (crawlerlab::firmware::LabServoBus* bus = crawler->servoBus()) {
             const auto& b = bus->stats();
             std::printf("servo bus: %llu bytes to the servos, %llu back in %llu answers, %.0f us of line time\n",
                         static_cast<unsigned long long>(b.bytesToServos),
@@ -297,7 +324,12 @@ int main(int argc, char** argv) {
         }
     }
     if (!link.empty()) unlink(link.c_str());
+    if (!programmerLink.empty()) unlink(programmerLink.c_str());
     close(master);
     close(slave);
+    if (programmer) {
+        close(programmerMaster);
+        close(programmerSlave);
+    }
     return status;
 }

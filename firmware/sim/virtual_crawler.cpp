@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include "firmware/sim/lab_servo_bus.h"
 
 extern "C" {
+#include <avr_eeprom.h>
 #include <avr_extint.h>
 #include <avr_ioport.h>
 #include <avr_uart.h>
@@ -54,6 +56,8 @@ struct ElfImage {
 
 }  // namespace
 
+const char* mcuName(VirtualRobot robot) { return robot == VirtualRobot::Lab ? "atmega644p" : "atmega32"; }
+
 VirtualCrawler::VirtualCrawler() : geometry_(core::cs188Crawler().geometry), surface_(core::carpetSurface()) {}
 
 VirtualCrawler::~VirtualCrawler() {
@@ -67,12 +71,22 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     geometry_.cols = options.cols;
     ElfImage image;
     elf_firmware_t& firmware = image.firmware;
-    if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
+    const bool lab = options.robot == VirtualRobot::Lab;
+    const char* mcu = mcuName(options.robot);
+    if (!options.flash.empty()) {
+        // A programmed chip: its flash up to the last programmed byte, its EEPROM as it is (ElfImage frees both).
+        size_t used = options.flash.size();
+        while (used > 0 && options.flash[used - 1] == 0xFF) --used;
+        firmware.flashsize = static_cast<uint32_t>(used);
+        firmware.flash = static_cast<uint8_t*>(std::malloc(std::max<size_t>(used, 1)));
+        std::memcpy(firmware.flash, options.flash.data(), used);
+        firmware.eesize = static_cast<uint32_t>(options.eeprom.size());
+        firmware.eeprom = static_cast<uint8_t*>(std::malloc(std::max<size_t>(options.eeprom.size(), 1)));
+        std::memcpy(firmware.eeprom, options.eeprom.data(), options.eeprom.size());
+    } else if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
         error = "cannot read the firmware " + options.elf;
         return false;
     }
-    const bool lab = options.robot == VirtualRobot::Lab;
-    const char* mcu = lab ? "atmega644p" : "atmega32";
     // The other robot's image would run on the wrong pins and registers and do nothing. The linker drops the
     // .mmcu section, but the vector table tells the MCUs apart: the ATmega32 has 21 vectors, the 644P 31.
     bool has644Vectors = false;
@@ -150,6 +164,32 @@ void VirtualCrawler::paintStack(const elf_firmware_t& firmware) {
     for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
         if (std::strcmp(firmware.symbol[i]->symbol, "__bss_end") == 0) stackFloor_ = firmware.symbol[i]->addr & 0xFFFF;
     for (uint32_t a = stackFloor_; stackFloor_ != 0 && a <= avr_->ramend; ++a) avr_->data[a] = kStackPaint;
+}
+
+bool VirtualCrawler::blankChip(VirtualRobot robot, ProgrammableChip& chip, std::string& error) {
+    avr_t* avr = avr_make_mcu_by_name(mcuName(robot));
+    if (!avr) {
+        error = std::string("simavr has no ") + mcuName(robot) + " core";
+        return false;
+    }
+    avr_init(avr);
+    chip.flash.assign(avr->flashend + 1, 0xFF);
+    chip.eeprom.assign(avr->e2end + 1, 0xFF);
+    std::copy(avr->signature, avr->signature + 3, chip.signature);
+    chip.lowFuse = avr->fuse[0];
+    chip.highFuse = avr->fuse[1];
+    chip.extendedFuse = avr->fuse[2];
+    chip.lockBits = 0xFF;
+    avr_terminate(avr);
+    return true;
+}
+
+void VirtualCrawler::copyMemories(ProgrammableChip& chip) const {
+    chip.flash.assign(avr_->flash, avr_->flash + avr_->flashend + 1);
+    // The EEPROM is a peripheral in simavr: read it through its ioctl.
+    std::vector<uint8_t> eeprom(avr_->e2end + 1, 0xFF);
+    avr_eeprom_desc_t all = {eeprom.data(), 0, static_cast<uint32_t>(eeprom.size())};
+    if (avr_ioctl(avr_, AVR_IOCTL_EEPROM_GET, &all) == 0) chip.eeprom = eeprom;
 }
 
 int VirtualCrawler::stackHeadroom() const {

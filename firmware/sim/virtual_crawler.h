@@ -25,6 +25,7 @@
 #include "core/crawler_kinematics.h"
 #include "firmware/sim/ax12_servo.h"
 #include "firmware/sim/lab_crawler_load.h"
+#include "firmware/sim/stk500_programmer.h"
 
 struct avr_t;
 struct avr_irq_t;
@@ -40,17 +41,22 @@ enum class VirtualRobot { Prototype, Lab };
 struct VirtualCrawlerOptions {
     VirtualRobot robot = VirtualRobot::Prototype;
     std::string elf;
-    bool invert = false;           ///< DIP switch 1: the encoder counts backwards
-    bool autostart = false;        ///< DIP switch 2: walk at power-up
-    bool resetLearning = false;    ///< DIP switch 3: ignore the EEPROM's tables
-    double dropRate = 0;           ///< probability that a byte is lost, each direction
-    double corruptRate = 0;        ///< probability that a byte arrives with random bits flipped
+    bool invert = false;         ///< DIP switch 1: the encoder counts backwards
+    bool autostart = false;      ///< DIP switch 2: walk at power-up
+    bool resetLearning = false;  ///< DIP switch 3: ignore the EEPROM's tables
+    double dropRate = 0;         ///< probability that a byte is lost, each direction
+    double corruptRate = 0;      ///< probability that a byte arrives with random bits flipped
     uint32_t noiseSeed = 1;
-    int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
-    double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
-    double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
-    LabCrawlerMasses masses;       ///< the lab crawler's masses, for its servos' loads
-    Ax12Physics servos;            ///< the lab crawler's AX-12s
+    int rows = 5, cols = 5;    ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
+    double countsPerUnit = 1;  ///< encoder counts per unit of body travel (CS188 units)
+    double servoSpeed = 2222;  ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    LabCrawlerMasses masses;   ///< the lab crawler's masses, for its servos' loads
+    Ax12Physics servos;        ///< the lab crawler's AX-12s
+    /**
+     * A programmed chip's memories (a programmer wrote them, stk500_programmer.h), run instead of the ELF when
+     * `flash` is not empty: the MCU starts them from its reset vector.
+     */
+    std::vector<uint8_t> flash, eeprom;
 };
 
 /** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */
@@ -65,8 +71,16 @@ public:
     VirtualCrawler(const VirtualCrawler&) = delete;
     VirtualCrawler& operator=(const VirtualCrawler&) = delete;
 
-    /** Loads the ELF and powers the robot on; false with a message in `error`. */
+    /** Loads the ELF (or the programmed flash) and powers the robot on; false with a message in `error`. */
     bool start(const VirtualCrawlerOptions& options, std::string& error);
+
+    /**
+     * The chip of `robot`, erased, as it comes from the factory: its signature, default fuses and memory sizes
+     * from simavr's core of that MCU. False with a message when simavr has no such core.
+     */
+    static bool blankChip(VirtualRobot robot, ProgrammableChip& chip, std::string& error);
+    /** The running MCU's flash and EEPROM into `chip` (which blankChip() made for this robot). */
+    void copyMemories(ProgrammableChip& chip) const;
 
     /** Runs the simulation for `seconds` of simulated time; false if the firmware crashed or stopped. */
     bool run(double seconds);

@@ -13,6 +13,11 @@ crawlerlab_add_test(lab_firmware_test
   SOURCES lab_firmware_test.cpp ax12_servo_test.cpp
   LIBS crawlerlab_firmware_lab_host crawlerlab_ax12_sim)
 
+# The STK500v1 programmer of the virtual crawler, byte for byte.
+crawlerlab_add_test(stk500_programmer_test
+  SOURCES stk500_programmer_test.cpp
+  LIBS crawlerlab_vcrawler)
+
 # The real ELF in simavr: the protocol vectors, learning to crawl, the invert switch, garbage, the sweep's cycles.
 crawlerlab_add_test(firmware_sim_test
   SOURCES firmware_sim_test.cpp

@@ -14,6 +14,20 @@ target_compile_definitions(robot_link_test PRIVATE
   CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
 add_dependencies(robot_link_test crawlerlab-vcrawler crawlerlab-cli)
 
+# robot flash: avrdude (-c arduino) into a blank virtual crawler through its STK500v1 programmer line.
+# Debian's avrdude (scripts/setup.sh installs it) is what the command runs, so the test needs it.
+find_program(CRAWLERLAB_AVRDUDE avrdude)
+if(NOT CRAWLERLAB_AVRDUDE)
+  message(FATAL_ERROR "the robot flash test needs avrdude (apt-get install avrdude; scripts/setup.sh)")
+endif()
+crawlerlab_add_test(robot_flash_test
+  SOURCES robot_flash_test.cpp
+  LIBS Qt6::Core)
+target_include_directories(robot_flash_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(robot_flash_test PRIVATE CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>"
+  CRAWLERLAB_FIRMWARE_10X10_HEX="${PROJECT_BINARY_DIR}/firmware/crawlerlab-firmware-10x10/crawlerlab-firmware-10x10.hex")
+add_dependencies(robot_flash_test crawlerlab-vcrawler crawlerlab-cli)
+
 # Remote mode: the serial-crawler plugin against crawlerlab-vcrawler, the qlearning plugin through the Runner.
 crawlerlab_add_test(robot_remote_test
   SOURCES robot_remote_test.cpp

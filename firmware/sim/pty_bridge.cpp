@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "firmware/sim/pty_bridge.h"
+
+#include <fcntl.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace crawlerlab {
+namespace firmware {
+
+namespace {
+
+/**
+ * Removes `link` when this process ends, however it ends: a child waits on a pipe whose only writer is this
+ * process, so the pipe's end of file comes with our exit, even a SIGKILL. A killed robot's port must vanish,
+ * as an unplugged robot's /dev/ttyUSB0 does: Linux hands the freed pseudo-terminal's number to the next program
+ * that asks, and a host reconnecting through a stale link would talk to that program's robot instead.
+ */
+bool removeLinkAtExit(const std::string& link, const char* target) {
+    int fds[2];
+    if (pipe(fds) != 0) return false;
+    const pid_t child = fork();
+    if (child < 0) return false;
+    if (child == 0) {
+        // Only the pipe's reading end stays open here: the pseudo-terminal must close when the parent dies, and
+        // whoever reads the parent's output sees its end when the parent ends.
+        for (int fd = 0; fd < 1024; ++fd)
+            if (fd != fds[0]) close(fd);
+        char byte;
+        ssize_t n;
+        do n = read(fds[0], &byte, 1);
+        while (n > 0 || (n < 0 && errno == EINTR));
+        // A crawler started again on the same path has made its own link: leave that one.
+        char now[128] = {};
+        if (readlink(link.c_str(), now, sizeof now - 1) > 0 && std::strcmp(now, target) == 0) unlink(link.c_str());
+        _exit(0);  // no atexit handlers (the sanitizers' leak check belongs to the parent)
+    }
+    close(fds[0]);  // the writing end stays open, unused, until this process ends
+    return true;
+}
+
+}  // namespace
+
+int openBridge(const std::string& link, const char* what, int& slave) {
+    int master = -1;
+    char name[128];
+    if (openpty(&master, &slave, name, nullptr, nullptr) != 0) return -1;
+    termios t;
+    tcgetattr(slave, &t);
+    cfmakeraw(&t);  // binary frames: no echo, no line editing, no CR/LF mapping
+    tcsetattr(slave, TCSANOW, &t);
+    fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
+    if (!link.empty()) {
+        unlink(link.c_str());
+        if (symlink(name, link.c_str()) != 0) {
+            std::perror("symlink");
+            return -1;
+        }
+    }
+    if (!link.empty() && !removeLinkAtExit(link, name)) {
+        std::perror("fork");
+        return -1;
+    }
+    std::fprintf(stderr, "crawlerlab-vcrawler: %s %s%s%s\n", what, name, link.empty() ? "" : " -> ", link.c_str());
+    return master;
+}
+
+}  // namespace firmware
+}  // namespace crawlerlab
