@@ -7,6 +7,7 @@
 #include <QApplication>
 #endif
 #include <QGuiApplication>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -52,10 +53,13 @@ bool applyLanguage() {
     return false;
 }
 
+// Why standard output could not be written (a full disk, a closed pipe with SIGPIPE ignored); 0 while it could.
+int outputError = 0;
+
 // Everything printed goes through here: no control character from a file or a plugin reaches the terminal.
 void out(const QString& text) {
-    std::fputs(terminalText(text).toUtf8().constData(), stdout);
-    std::fflush(stdout);
+    if (std::fputs(terminalText(text).toUtf8().constData(), stdout) == EOF || std::fflush(stdout) != 0)
+        if (!outputError) outputError = errno ? errno : EIO;
 }
 void err(const QString& text) {
     std::fputs(terminalText(text).toUtf8().constData(), stderr);
@@ -93,7 +97,8 @@ bool asksForCommandHelp(int argc, char** argv) {
     return false;
 }
 
-int main(int argc, char** argv) {
+namespace {
+int runCommandLine(int argc, char** argv) {
     takeLanguageOption(argc, argv);
     const Command* command = argc > 1 ? findCommand(QString::fromLocal8Bit(argv[1])) : nullptr;
     const bool commandHelp = command && asksForCommandHelp(argc, argv);
@@ -125,6 +130,11 @@ int main(int argc, char** argv) {
         out(commandUsage(*command));
         return 0;
     }
+    // As after the program's name: `crawlerlab-cli solve --version` is no usage error.
+    if (args.contains(QStringLiteral("--version"))) {
+        out(QStringLiteral("crawlerlab-cli " CRAWLERLAB_VERSION "\n"));
+        return 0;
+    }
     try {
         return command->run(args);
     } catch (const UsageError& e) {
@@ -134,4 +144,17 @@ int main(int argc, char** argv) {
         err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
         return 1;
     }
+}
+}  // namespace
+
+// An output that did not reach standard output is a run-time failure, whatever the command said (`> /dev/full`).
+int main(int argc, char** argv) {
+    const int status = runCommandLine(argc, argv);
+    if (std::fflush(stdout) != 0 && !crawlerlab::cli::outputError) crawlerlab::cli::outputError = errno ? errno : EIO;
+    if (crawlerlab::cli::outputError) {
+        std::fprintf(stderr, "crawlerlab-cli: cannot write standard output: %s\n",
+                     std::strerror(crawlerlab::cli::outputError));
+        return status == 0 ? 1 : status;
+    }
+    return status;
 }

@@ -53,6 +53,23 @@ TEST(CliConventions, EveryProgramPrintsItsVersion) {
     const auto gui = runProgram("crawlerlab", {"--version"});
     EXPECT_EQ(gui.exitCode, 0);
     EXPECT_EQ(gui.out, "CrawlerLab " CRAWLERLAB_VERSION "\n");
+    // After a command and its options too, as --help: no usage error, nothing run.
+    const auto late = runCli({"solve", "preset:flat", "--json", "--version"});
+    EXPECT_EQ(late.exitCode, 0) << late.err.toStdString();
+    EXPECT_EQ(late.out, "crawlerlab-cli " CRAWLERLAB_VERSION "\n");
+}
+
+// A result that does not reach standard output (a full disk) is a run-time failure, not a silent success.
+TEST(CliConventions, AStandardOutputThatCannotBeWrittenIsARunTimeFailure) {
+    for (const QStringList& args : {QStringList{"solve", "preset:sutton-3.5", "--json"},
+                                    QStringList{"learn", "preset:flat", "--steps", "100", "--csv", "-"}}) {
+        QProcess p;
+        p.setStandardOutputFile(QStringLiteral("/dev/full"));
+        const CliResult r = runCliIn(p, args);
+        EXPECT_EQ(r.exitCode, 1) << args.join(' ').toStdString();
+        EXPECT_TRUE(r.err.endsWith("crawlerlab-cli: cannot write standard output: No space left on device\n"))
+            << r.err.toStdString();
+    }
 }
 
 TEST(CliConventions, TheFourExitCodesAreDistinct) {
