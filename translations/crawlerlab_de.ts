@@ -391,12 +391,12 @@
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+198" />
+        <location line="+200" />
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="-259" />
+        <location line="-261" />
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
@@ -525,14 +525,18 @@
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
 set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,
-reset-counter, monitor [--seconds N], servos</source>
+reset-counter, monitor [--seconds N], servos
+or: flash --programmer ID [--port P] [--robot prototype|lab] [--grid 5x5|10x10]
+[--image FILE.hex] [--no-fuses]</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
 set gamma|epsilon|alpha|algorithm|exploration|seed WERT, counter,
-reset-counter, monitor [--seconds N], servos</translation>
+reset-counter, monitor [--seconds N], servos
+oder: flash --programmer ID [--port P] [--robot prototype|lab] [--grid 5x5|10x10]
+[--image DATEI.hex] [--no-fuses]</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+9" />
         <source>ASSIGNMENT --algorithm FILE | --submissions DIR [--summary FILE]
 [--json] [--junit FILE]</source>
         <translation>AUFGABE --algorithm DATEI | --submissions ORDNER [--summary DATEI]
@@ -567,7 +571,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+107" />
+        <location filename="../app/cli/main.cpp" line="+112" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -612,6 +616,60 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+3" />
         <source>--submissions %1: no agent files (.py, .so) or student folders in it</source>
         <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/robot_flash.cpp" line="+83" />
+        <source>--robot %1: wants prototype or lab</source>
+        <translation>--robot %1: erwartet prototype oder lab</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>--grid %1: images are built for 5x5 and 10x10; give another one with --image</source>
+        <translation>--grid %1: Images gibt es für 5x5 und 10x10; ein anderes mit --image angeben</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>--image and --grid: give one of them</source>
+        <translation>--image und --grid: nur eines von beiden angeben</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>--image %1: no such file</source>
+        <translation>--image %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>no firmware image %1.hex is installed beside %2 (the package installs it into /usr/lib/crawlerlab/firmware); give one with --image</source>
+        <translation>kein Firmware-Image %1.hex neben %2 installiert (das Paket installiert es nach /usr/lib/crawlerlab/firmware); eines mit --image angeben</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>avrdude is not installed: it writes the image (apt-get install avrdude)</source>
+        <translation>avrdude ist nicht installiert: es schreibt das Image (apt-get install avrdude)</translation>
+    </message>
+    <message>
+        <location line="+19" />
+        <source>cannot start %1: %2</source>
+        <translation>%1 lässt sich nicht starten: %2</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>avrdude did not finish within 5 minutes</source>
+        <translation>avrdude ist nicht innerhalb von 5 Minuten fertig geworden</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>avrdude %1 failed (exit code %2):
+%3</source>
+        <translation>avrdude %1 ist fehlgeschlagen (Exit-Code %2):
+%3</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>flashed %1 into the %2 robot's %3 (avrdude %4)
+</source>
+        <translation>%1 in den %3 des Roboters %2 geschrieben (avrdude %4)
+</translation>
     </message>
 </context>
 <context>
