@@ -82,4 +82,4 @@ set_tests_properties(firmware.OnboardAlgorithmsExperimentRuns PROPERTIES
 add_test(NAME firmware.VirtualCrawlerRefusesAnUnknownAlgorithm
          COMMAND crawlerlab-vcrawler --algorithm sarsa --seconds 1)
 set_tests_properties(firmware.VirtualCrawlerRefusesAnUnknownAlgorithm PROPERTIES
-                     PASS_REGULAR_EXPRESSION "--algorithm wants value-iteration or qlearning")
+                     PASS_REGULAR_EXPRESSION "--algorithm sarsa: wants value-iteration or qlearning")
