@@ -49,3 +49,9 @@ if(CRAWLERLAB_PYTHON)
       CRAWLERLAB_TEMPLATE="${PROJECT_SOURCE_DIR}/templates/python-agent/q_learning_agent.py")
   add_dependencies(crawlerlab_bench_python crawlerlab_gridworld crawlerlab_python_agent crawlerlab_python)
 endif()
+
+# The frame check under byte corruption: simulated on the frames of a robot-panel refresh, and derived from the
+# check's linearity (docs/protocol.md, "Frame check"). A plain program: its figure is a count, not a time.
+add_executable(crawlerlab_bench_frame_check frame_check_noise.cpp frame_check_analysis.cpp)
+target_link_libraries(crawlerlab_bench_frame_check PRIVATE crawlerlab_core)
+target_include_directories(crawlerlab_bench_frame_check PRIVATE ${PROJECT_SOURCE_DIR})

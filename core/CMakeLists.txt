@@ -23,6 +23,7 @@ set(CRAWLERLAB_CORE_SOURCES
 # The robot link's codec (docs/protocol.md), shared by the firmware and the host.
 list(APPEND CRAWLERLAB_CORE_SOURCES
     protocol/wire.cpp
+    protocol/crc32.cpp
     protocol/frame_decoder.cpp
     protocol/messages.cpp
     protocol/message_builders.cpp

@@ -5,7 +5,7 @@
 #   (the largest grid), for the laboratory crawler's ATmega644P crawlerlab-firmware-lab and
 #   crawlerlab-firmware-lab-10x10;
 # - crawlerlab_firmware_host and crawlerlab_firmware_lab_host: the same firmware logic on the fake HAL, for
-#   tests/firmware;
+#   tests/firmware; crawlerlab_firmware_crc16_host: the prototype's without the CRC-32 frame check (an old robot);
 # - crawlerlab-vcrawler (firmware/sim): the virtual crawler running the real ELF in simavr.
 include(ExternalProject)
 
@@ -57,7 +57,10 @@ set(firmware_logic app/learner.cpp app/table_writer.cpp app/robot.cpp app/robot_
 add_library(crawlerlab_firmware_host STATIC ${firmware_logic} app/pwm_joints.cpp)
 add_library(crawlerlab_firmware_lab_host STATIC ${firmware_logic} app/servo_joints.cpp app/bus_exchange.cpp)
 target_compile_definitions(crawlerlab_firmware_lab_host PUBLIC CRAWLER_LAB_BOARD=1)
-foreach(lib crawlerlab_firmware_host crawlerlab_firmware_lab_host)
+# The prototype's logic as the firmware before the CRC-32 frame check answered: the host's fallback is tested on it.
+add_library(crawlerlab_firmware_crc16_host STATIC ${firmware_logic} app/pwm_joints.cpp)
+target_compile_definitions(crawlerlab_firmware_crc16_host PUBLIC CRAWLER_LINK_CRC32=0)
+foreach(lib crawlerlab_firmware_host crawlerlab_firmware_lab_host crawlerlab_firmware_crc16_host)
   target_include_directories(${lib} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${lib} PUBLIC crawlerlab_core)
 endforeach()

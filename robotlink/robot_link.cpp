@@ -10,7 +10,7 @@ namespace {
 const char* const kErrorNames[] = {"?",          "UnknownType", "BadLength",  "OutOfRange",       "Busy",
                                    "NoTransfer", "OutOfOrder",  "Incomplete", "ChecksumMismatch", "Unsupported",
                                    "BadVersion", "ServoFault"};
-const size_t kFrameWire = 8;  // delimiters, COBS code, header, length, CRC (docs/protocol.md, "Link budget")
+const size_t kFrameWire = 10;  // delimiters, COBS code, header, length, CRC-32 (docs/protocol.md, "Link budget")
 
 /** Why parseMessage() refused a frame that passed the wire's checks. */
 std::string malformedReason(proto::Status status) {
@@ -86,18 +86,24 @@ bool RobotLink::receive(double deadline, const std::function<bool(const proto::M
     }
 }
 
+proto::FrameCheck RobotLink::attemptCheck(const proto::Message& command, int attempt) const {
+    // A Hello offering the CRC-32 may find the robot on either check (an earlier session may have left it on the
+    // CRC-32, or a lost answer to this Hello): its attempts alternate, the check last in use first.
+    if (command.type != proto::MessageType::Hello || command.offer == 0 || attempt % 2 == 0) return check_;
+    return check_ == proto::FrameCheck::Crc32 ? proto::FrameCheck::Crc16 : proto::FrameCheck::Crc32;
+}
+
 RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t responsePayload, int extraTimeoutMs) {
     uint8_t frame[proto::kMaxWireSize];
     proto::Message current = command;
+    // Alternating Hellos get twice the attempts, so that each check is tried as often as any other command.
+    const int attempts = (options_.retries + 1) * (command.type == proto::MessageType::Hello && command.offer ? 2 : 1);
     for (;;) {
-        const size_t length = proto::encodeMessage(current, frame, sizeof frame);
-        if (length == 0) throw LinkError(LinkError::Kind::Protocol, "cannot encode the command");
-        const int timeout = timeoutMs(length, responsePayload + kFrameWire) + extraTimeoutMs;
         Outcome outcome{proto::makeMessage(current.type, current.seq, 0), 0};
         malformedStatus_ = proto::Status::Ok;
         bool answered = false;
         while (!answered) {
-            if (outcome.attempts > options_.retries) {
+            if (outcome.attempts >= attempts) {
                 // A robot that answers what this host cannot read is not silent: say which.
                 if (malformedStatus_ != proto::Status::Ok && malformedHeader_.seq == current.seq &&
                     malformedHeader_.type == static_cast<uint8_t>(current.type))
@@ -108,6 +114,11 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
                 throw LinkError(LinkError::Kind::Disconnected,
                                 "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts");
             }
+            const proto::FrameCheck check = attemptCheck(current, outcome.attempts);
+            const size_t length = proto::encodeMessage(current, frame, sizeof frame, check);
+            if (length == 0) throw LinkError(LinkError::Kind::Protocol, "cannot encode the command");
+            decoder_.setCheck(check);  // the robot answers with the check of the frame it understood
+            const int timeout = timeoutMs(length, responsePayload + kFrameWire) + extraTimeoutMs;
             if (outcome.attempts > 0) ++stats_.framesRetried;
             ++outcome.attempts;
             // A retry is the identical frame: the robot's duplicate filter answers it without executing it twice.
@@ -138,7 +149,20 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
 }
 
 proto::HelloInfo RobotLink::hello() {
-    const Outcome o = transact(proto::makeCommand(proto::MessageType::Hello, nextSeq()), 14);
+    const uint8_t offer = options_.offerCrc32 ? proto::OfferCrc32 : 0;
+    Outcome o{proto::makeMessage(proto::MessageType::Hello, 0, 0), 0};
+    try {
+        o = transact(proto::makeHello(nextSeq(), offer), 14);
+    } catch (const LinkError& e) {
+        // Firmware from before the CRC-32 knows only the Hello without payload: it refuses the offer.
+        if (offer == 0 || e.kind != LinkError::Kind::Nak || e.code != static_cast<uint8_t>(proto::ErrorCode::BadLength))
+            throw;
+        check_ = proto::FrameCheck::Crc16;
+        o = transact(proto::makeHello(nextSeq(), 0), 14);
+    }
+    const bool crc32 = offer != 0 && (o.message.hello.capabilities & proto::CapCrc32) != 0;
+    check_ = crc32 ? proto::FrameCheck::Crc32 : proto::FrameCheck::Crc16;
+    decoder_.setCheck(check_);
     hello_ = o.message.hello;
     if (hello_.protocolVersion != proto::kProtocolVersion)
         throw LinkError(LinkError::Kind::Protocol,

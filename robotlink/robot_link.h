@@ -42,6 +42,7 @@ struct LinkOptions {
     int retries = 5;          ///< re-sends of an unanswered command before the link counts as lost
     int busyDelayMs = 200;    ///< wait before asking again after a Busy NAK
     int moveTimeoutMs = 1500; ///< added to a RemoteStep's timeout: the answer comes when the move has ended
+    bool offerCrc32 = true;   ///< the Hello offers the CRC-32 frame check (false: a host of before it)
 };
 
 struct LinkStats {
@@ -75,9 +76,14 @@ class RobotLink {
 public:
     explicit RobotLink(RobotTransport& transport, LinkOptions options = {});
 
-    /** Starts the session (clears the robot's duplicate filter) and learns its grid and payload limit. */
+    /**
+     * Starts the session (clears the robot's duplicate filter), learns its grid and payload limit and negotiates
+     * the frame check: the CRC-32 with a robot that announces CapCrc32, else the CRC-16.
+     */
     proto::HelloInfo hello();
     const proto::HelloInfo& info() const { return hello_; }
+    /** The check of every frame after the Hello. */
+    proto::FrameCheck frameCheck() const { return check_; }
     uint16_t tableSize(proto::TableId table) const;
 
     proto::StatusInfo status();
@@ -113,6 +119,8 @@ private:
         int attempts;
     };
     Outcome transact(const proto::Message& command, size_t responsePayload, int extraTimeoutMs = 0);
+    /** The check of attempt `attempt` (0-based) of `command`: a Hello tries both, the check last in use first. */
+    proto::FrameCheck attemptCheck(const proto::Message& command, int attempt) const;
     int timeoutMs(size_t commandBytes, size_t responseBytes) const;
     /** Receives until `accept` takes a frame or `deadline`; false on timeout. Throws when the port is gone. */
     bool receive(double deadline, const std::function<bool(const proto::Message&)>& accept);
@@ -127,6 +135,7 @@ private:
     uint8_t seq_ = 1;
     uint8_t body_[proto::kMaxBodySize];
     proto::FrameDecoder decoder_;
+    proto::FrameCheck check_ = proto::FrameCheck::Crc16;  ///< what the last Hello negotiated
     std::vector<uint8_t> pending_;  ///< bytes read but not yet decoded (after the frame a wait was waiting for)
     size_t pendingAt_ = 0;
     std::deque<proto::StepReport> telemetry_;

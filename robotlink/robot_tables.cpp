@@ -12,7 +12,7 @@
 namespace crawlerlab::robot {
 
 namespace {
-const size_t kFrameWire = 8;
+const size_t kFrameWire = 10;  // delimiters, COBS code, header, length, CRC-32
 const uint16_t kSmallestChunk = 11;  // payload bytes: the chunk header and 4 rewards or 2 values
 }  // namespace
 
@@ -44,7 +44,7 @@ std::vector<uint8_t> RobotLink::readTable(proto::TableId table) {
         const uint16_t count = chunkPayload_ >= largest ? left : std::min(left, perChunk);
         const proto::Message request = proto::makeReadTable(nextSeq(), table, offset, count);
         uint8_t frame[proto::kMaxWireSize];
-        const size_t length = proto::encodeMessage(request, frame, sizeof frame);
+        const size_t length = proto::encodeMessage(request, frame, sizeof frame, check_);
         if (!transport_.write(frame, length))
             throw LinkError(LinkError::Kind::Disconnected, "disconnected: the serial port went away");
         stats_.bytesSent += length;

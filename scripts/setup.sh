@@ -11,6 +11,7 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev qt6-svg-dev qt6-l10n-tools
   qt6-tools-dev qt6-translations-l10n
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  zlib1g-dev  # zlib's crc32(), the reference the CRC-32 frame check is tested against
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
   socat xvfb xauth python3
   python3-dev pybind11-dev python3-numpy python3-pytest  # the crawlerlab Python module and the python plugin

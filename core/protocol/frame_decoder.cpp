@@ -68,7 +68,7 @@ bool FrameDecoder::endOfFrame() {
         return false;
     }
     FrameView view;
-    lastError_ = checkFrameBody(buffer_, size, view);
+    lastError_ = checkFrameBody(buffer_, size, view, check_);
     switch (lastError_) {
     case Status::Ok:
         frame_ = view;

@@ -15,7 +15,7 @@ namespace protocol {
 struct LinkCounters {
     uint32_t framesGood;
     uint32_t badCobs;   ///< a block ran past the delimiter (a lost or inserted byte)
-    uint32_t tooShort;  ///< fewer bytes than header + length + CRC
+    uint32_t tooShort;  ///< fewer bytes than header + length + check
     uint32_t tooLong;   ///< no delimiter within kMaxBodySize bytes (garbage, or a lost delimiter)
     uint32_t badCrc;
     uint32_t badLength;  ///< the length byte disagrees with the frame's size (good CRC)
@@ -23,7 +23,7 @@ struct LinkCounters {
 };
 
 /**
- * Streaming COBS + CRC decoder. `push()` takes one byte; when it returns true a checked frame is available
+ * Streaming COBS + CRC decoder; it checks frames with the CRC-16 until setCheck() says otherwise. `push()` takes one byte; when it returns true a checked frame is available
  * from `frame()` until the next push. Damaged frames are counted and dropped; the decoder resynchronises
  * at the next 0x00. The body buffer is the caller's (kMaxBodySize bytes hold any frame).
  */
@@ -46,6 +46,10 @@ public:
     /** Forgets a partly received frame (e.g. after the port was reopened). */
     void reset();
 
+    /** The check every frame from now on must pass: the one the link negotiated (docs/protocol.md). */
+    void setCheck(FrameCheck check) { check_ = check; }
+    FrameCheck check() const { return check_; }
+
 private:
     bool endOfFrame();
     uint8_t* buffer_;
@@ -55,6 +59,7 @@ private:
     bool zeroPending_;    ///< the current block ends in an implicit zero, emitted if another block follows
     bool started_;        ///< at least one code byte since the last delimiter
     bool overflow_;       ///< this frame is too long; skip to the next delimiter
+    FrameCheck check_ = FrameCheck::Crc16;
     FrameView frame_;
     Status lastError_;
     LinkCounters counters_;

@@ -19,6 +19,12 @@ Message makeMessage(MessageType type, uint8_t seq, uint8_t flags) {
 
 Message makeCommand(MessageType type, uint8_t seq) { return makeMessage(type, seq, 0); }
 
+Message makeHello(uint8_t seq, uint8_t offer) {
+    Message m = makeMessage(MessageType::Hello, seq, 0);
+    m.offer = offer;
+    return m;
+}
+
 Message makeReadTable(uint8_t seq, TableId table, uint16_t offset, uint16_t count) {
     Message m = makeMessage(MessageType::ReadTable, seq, 0);
     m.range = TableRange{static_cast<uint8_t>(table), offset, count};

@@ -10,7 +10,8 @@ namespace {
 /** Which member of Message a (type, direction) pair carries. */
 enum class Kind : uint8_t {
     Invalid, Empty, Hello, Status, Range, Begin, Chunk, Table, Parameter, Counter, Enabled, Action, Algorithm,
-    Step, Error, Servos
+    Step, Error, Servos,
+    Offer  // the Hello command: nothing, or the byte of frame checks the host offers
 };
 
 // A Hello of the prototype has 13 bytes; one more, the robot kind, follows from robots that have another kind.
@@ -52,6 +53,7 @@ Kind payloadKind(MessageType type, uint8_t flags) {
     case MessageType::SetTelemetry: return Kind::Enabled;
     case MessageType::RemoteStep: return Kind::Action;
     case MessageType::SetAlgorithm: return Kind::Algorithm;
+    case MessageType::Hello: return Kind::Offer;
     default: return Kind::Empty;
     }
 }
@@ -145,6 +147,7 @@ Status parseMessage(const FrameView& frame, Message& out) {
     const bool sizeFits = kind == Kind::Chunk    ? n > kChunkHeaderSize
                         : kind == Kind::Servos ? n >= kServoStatusHeaderSize
                         : kind == Kind::Hello  ? n == kHelloSize || n == kHelloWithKindSize
+                        : kind == Kind::Offer  ? n <= 1
                                                : n == fixedSize(kind);
     if (!sizeFits) return Status::BadLength;
     out = makeMessage(type, frame.header.seq, frame.header.flags);
@@ -155,6 +158,11 @@ Status parseMessage(const FrameView& frame, Message& out) {
         // p[12] is reserved (zero) so that the layout has room for one more encoding without a version bump.
         // The prototype is the robot without a kind byte: a kind byte of 0 would be a second spelling of it.
         if (n == kHelloWithKindSize && p[13] == static_cast<uint8_t>(RobotKind::Prototype)) return Status::OutOfRange;
+        break;
+    case Kind::Offer:
+        out.offer = n == 1 ? p[0] : 0;
+        // No offer is the Hello without payload, which every robot knows; a zero byte would be a second spelling.
+        if (n == 1 && p[0] == 0) return Status::OutOfRange;
         break;
     case Kind::Status:
         out.status = StatusInfo{p[0], p[1], readU16(p + 2), readU16(p + 4), readU16(p + 6), readI32(p + 8),
@@ -214,10 +222,10 @@ Status parseMessage(const FrameView& frame, Message& out) {
     return Status::Ok;
 }
 
-size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
+size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity, FrameCheck check) {
     const Kind kind = payloadKind(m.type, m.flags);
     if (kind == Kind::Invalid || (m.flags & ~kKnownFlags) != 0) return 0;
-    FrameWriter w(out, capacity);
+    FrameWriter w(out, capacity, check);
     w.begin(FrameHeader{static_cast<uint8_t>(m.type), m.seq, m.flags});
     switch (kind) {
     case Kind::Hello: {
@@ -258,6 +266,9 @@ size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
         w.put(m.chunk.data, bytes);
         break;
     }
+    case Kind::Offer:
+        if (m.offer != 0) w.put(m.offer);
+        break;
     case Kind::Table: w.put(m.table); break;
     case Kind::Parameter: w.putU16(m.parameter); break;
     case Kind::Counter: w.putU32(static_cast<uint32_t>(m.counter)); break;

@@ -56,7 +56,11 @@ enum Capability : uint16_t {
     CapRemoteStepping = 0x0008,
     CapEeprom = 0x0010,
     CapServoBus = 0x0040,  ///< servos on a bus that report back (the lab robot's AX-12s): GetServoStatus
+    CapCrc32 = 0x0080,     ///< the CRC-32 frame check, used after a Hello that offered it
 };
+
+/** Bits of the Hello command's optional byte: the frame checks the host offers (docs/protocol.md). */
+enum CheckOffer : uint8_t { OfferCrc32 = 0x01 };
 
 /** Which robot answers: the Hello's optional last byte (absent: the prototype). */
 enum class RobotKind : uint8_t {
@@ -216,6 +220,7 @@ struct Message {
         StepReport step;    ///< Telemetry, RemoteStep response
         ErrorReport error;  ///< any NAK
         ServoStatusInfo servos;  ///< GetServoStatus response, or unsolicited (a fault report)
+        uint8_t offer;      ///< Hello command: CheckOffer bits (0: none, and no payload byte)
     };
 
     bool isResponse() const { return (flags & FlagResponse) != 0; }
@@ -230,8 +235,11 @@ struct Message {
  */
 Status parseMessage(const FrameView& frame, Message& out);
 
-/** Encodes a message into a complete wire frame; its size, or 0 if it is invalid or does not fit. */
-size_t encodeMessage(const Message& message, uint8_t* out, size_t capacity);
+/**
+ * Encodes a message into a complete wire frame ending in `check`; its size, or 0 if it is invalid or does not
+ * fit.
+ */
+size_t encodeMessage(const Message& message, uint8_t* out, size_t capacity, FrameCheck check = FrameCheck::Crc16);
 
 // Builders. Commands carry the host's sequence number; responses copy their command's.
 
@@ -240,6 +248,8 @@ Message makeMessage(MessageType type, uint8_t seq, uint8_t flags);
 
 /** A command without payload (Hello, GetStatus, StartWalking, StopWalking, ReadCounter, ResetCounter, ...). */
 Message makeCommand(MessageType type, uint8_t seq);
+/** The host's Hello offering the frame checks `offer` (CheckOffer bits; 0 is the plain Hello). */
+Message makeHello(uint8_t seq, uint8_t offer);
 Message makeReadTable(uint8_t seq, TableId table, uint16_t offset, uint16_t count);
 Message makeWriteTableBegin(uint8_t seq, TableId table, uint16_t count, uint16_t crc);
 /** WriteTableChunk (a command) or, with `response`, a ReadTable chunk; `data` must outlive the message. */

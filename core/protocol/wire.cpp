@@ -68,13 +68,21 @@ Status cobsDecode(const uint8_t* data, size_t length, uint8_t* out, size_t capac
     return Status::Ok;
 }
 
-Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out) {
-    if (length < kFrameOverhead) return Status::TooShort;
-    if (length > kMaxBodySize) return Status::TooLong;
-    const size_t covered = length - kCrcSize;
-    const uint16_t crc = readU16(body + covered);
-    if (crc16(body, covered) != crc) return Status::BadCrc;
-    const size_t payloadLength = length - kFrameOverhead;
+Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out, FrameCheck check) {
+    const size_t overhead = frameOverhead(check);
+    if (length < overhead) return Status::TooShort;
+    if (length > kMaxBodySize || length - overhead > kMaxPayload) return Status::TooLong;
+    const size_t covered = length - checkSize(check);
+    uint16_t crc;
+    if (check == FrameCheck::Crc32) {
+        const uint32_t crc32Value = readU32(body + covered);
+        if (crc32(body, covered) != crc32Value) return Status::BadCrc;
+        crc = static_cast<uint16_t>(crc32Value);
+    } else {
+        crc = readU16(body + covered);
+        if (crc16(body, covered) != crc) return Status::BadCrc;
+    }
+    const size_t payloadLength = length - overhead;
     if (body[covered - 1] != payloadLength) return Status::BadLength;
     if ((body[0] >> 6) != kProtocolVersion) return Status::BadVersion;
     const uint8_t flags = body[2];
@@ -92,7 +100,7 @@ Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out) {
 void FrameWriter::begin(const FrameHeader& header) {
     size_ = 0;
     bodySize_ = 0;
-    crc_ = kCrcInit;
+    crc_ = check_ == FrameCheck::Crc32 ? kCrc32Init : kCrcInit;
     overflow_ = capacity_ < 2;
     if (!overflow_) {
         out_[size_++] = 0;  // leading delimiter
@@ -125,7 +133,7 @@ void FrameWriter::putStuffed(uint8_t byte) {
 }
 
 void FrameWriter::put(uint8_t byte) {
-    crc_ = crc16Update(crc_, byte);
+    crc_ = check_ == FrameCheck::Crc32 ? crc32Update(crc_, byte) : crc16Update(static_cast<uint16_t>(crc_), byte);
     putStuffed(byte);
 }
 
@@ -144,11 +152,11 @@ void FrameWriter::putU32(uint32_t v) {
 }
 
 size_t FrameWriter::finish() {
-    put(static_cast<uint8_t>(bodySize_ - kHeaderSize));  // the payload length
-    const uint16_t crc = crc_;
-    putStuffed(static_cast<uint8_t>(crc));
-    putStuffed(static_cast<uint8_t>(crc >> 8));
-    if (overflow_ || bodySize_ > kMaxBodySize || size_ >= capacity_) return 0;
+    const size_t payloadLength = bodySize_ - kHeaderSize;
+    put(static_cast<uint8_t>(payloadLength));
+    const uint32_t crc = check_ == FrameCheck::Crc32 ? crc_ ^ kCrc32Init : crc_;
+    for (size_t i = 0; i < checkSize(check_); ++i) putStuffed(static_cast<uint8_t>(crc >> (8 * i)));
+    if (overflow_ || payloadLength > kMaxPayload || size_ >= capacity_) return 0;
     out_[codeAt_] = static_cast<uint8_t>(size_ - codeAt_);
     out_[size_++] = 0;  // trailing delimiter
     return size_;

@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// The lowest layer of the robot link (docs/protocol.md): CRC-16, COBS, the
-// frame header and a frame writer that stuffs bytes as they are produced, so
+// The lowest layer of the robot link (docs/protocol.md): the frame checks
+// (CRC-16, CRC-32), COBS, the frame header and a frame writer that stuffs bytes as they are produced, so
 // neither end needs a second buffer for the unstuffed frame. Freestanding:
 // this compiles with avr-g++ 5.4 for the ATmega32.
 #include <stddef.h>
@@ -27,22 +27,34 @@ const size_t kMaxPayload = 128;
 const size_t kMinPayload = 64;
 
 /**
- * Header bytes (version/type, sequence number, flags), the trailer's payload-length byte and the CRC bytes of
+ * Header bytes (version/type, sequence number, flags), the trailer's payload-length byte and the check bytes of
  * every frame. The length sits after the payload because the writer streams and learns it only at the end.
  * It is redundant with the frame's size on purpose: a lost or inserted byte changes the size by one, which
  * the length always catches, and damage that scrambles the frame must pass it (1 in 256) as well as the
- * CRC-16 (1 in 65 536).
+ * check (CRC-16: 1 in 65 536; CRC-32: 1 in 4.3 * 10^9).
  */
 const size_t kHeaderSize = 3;
 const size_t kLengthSize = 1;
-const size_t kCrcSize = 2;
+const size_t kCrcSize = 2;    ///< the CRC-16 every link starts with
+const size_t kCrc32Size = 4;  ///< the CRC-32 both ends switch to when the Hello negotiated it
+/** The smallest frame body (an empty payload with the CRC-16). */
 const size_t kFrameOverhead = kHeaderSize + kLengthSize + kCrcSize;
 
-/** Largest frame body (header + payload + length + CRC) before COBS stuffing: the decoder's buffer size. */
-const size_t kMaxBodySize = kMaxPayload + kFrameOverhead;
+/**
+ * The check that ends every frame. A link starts with the CRC-16 and switches to the CRC-32 after a Hello in
+ * which the host offered it and the robot announced CapCrc32 (docs/protocol.md, "Frame check").
+ */
+enum class FrameCheck : uint8_t { Crc16 = 0, Crc32 = 1 };
 
-/** Frame body and wire size for a payload limit (a robot's buffers for its announced maxPayload). */
-constexpr size_t bodySizeFor(size_t maxPayload) { return maxPayload + kFrameOverhead; }
+constexpr size_t checkSize(FrameCheck check) { return check == FrameCheck::Crc32 ? kCrc32Size : kCrcSize; }
+/** Header, length byte and check: the body of a frame with an empty payload. */
+constexpr size_t frameOverhead(FrameCheck check) { return kHeaderSize + kLengthSize + checkSize(check); }
+
+/** Largest frame body (header + payload + length + the longer check) before COBS stuffing: the decoder's buffer. */
+const size_t kMaxBodySize = kMaxPayload + kHeaderSize + kLengthSize + kCrc32Size;
+
+/** Frame body and wire size for a payload limit (a robot's buffers for its announced maxPayload, either check). */
+constexpr size_t bodySizeFor(size_t maxPayload) { return maxPayload + kHeaderSize + kLengthSize + kCrc32Size; }
 constexpr size_t wireSizeFor(size_t maxPayload) { return 1 + 1 + bodySizeFor(maxPayload) + 1; }
 
 /**
@@ -65,9 +77,9 @@ enum class Status : uint8_t {
     Ok = 0,
     BufferTooSmall,  ///< the caller's buffer cannot hold the result
     BadCobs,         ///< a COBS code byte points past the end of the frame
-    TooShort,        ///< fewer bytes than header + length + CRC
-    TooLong,         ///< more than kMaxBodySize bytes before the delimiter
-    BadCrc,          ///< the CRC-16 does not match
+    TooShort,        ///< fewer bytes than header + length + check
+    TooLong,         ///< more than kMaxBodySize bytes before the delimiter, or a payload above kMaxPayload
+    BadCrc,          ///< the frame's check (CRC-16 or CRC-32) does not match
     BadVersion,      ///< the version bits are not kProtocolVersion
     BadFlags,        ///< a reserved flag bit is set, or NAK/MORE without RESPONSE
     UnknownType,     ///< the type is not one of MessageType
@@ -86,6 +98,18 @@ uint16_t crc16(const uint8_t* data, size_t length, uint16_t crc = kCrcInit);
 
 /** One byte of crc16(), for callers that see bytes one at a time. */
 uint16_t crc16Update(uint16_t crc, uint8_t byte);
+
+/** Initial register of CRC-32 (crc32Update() runs on the register; crc32() applies the final XOR). */
+const uint32_t kCrc32Init = 0xFFFFFFFFu;
+
+/**
+ * CRC-32 as zlib and Ethernet compute it (polynomial 0x04C11DB7 reflected, init and final XOR 0xFFFFFFFF); check
+ * value of "123456789" is 0xCBF43926. Pass a previous result as `crc` to continue over more bytes, as with zlib.
+ */
+uint32_t crc32(const uint8_t* data, size_t length, uint32_t crc = 0);
+
+/** One byte into the CRC-32 register (without the final XOR), for the frame writer's streaming. */
+uint32_t crc32Update(uint32_t reg, uint8_t byte);
 
 /**
  * COBS-encodes `length` bytes into `out` (no delimiters). Writes at most `length + length / 254 + 1` bytes;
@@ -127,15 +151,18 @@ struct FrameView {
     FrameHeader header;
     const uint8_t* payload;
     uint8_t payloadLength;
-    /** The CRC of the frame; equal CRCs with equal sequence numbers identify a retried command. */
+    /**
+     * The frame's CRC-16, or the low half of its CRC-32; with equal sequence numbers and types it identifies a
+     * retried command (a retry is the identical frame).
+     */
     uint16_t crc;
 };
 
 /**
- * Checks a COBS-decoded body (header, payload, length, CRC): size, CRC, length byte, version and flags. The payload is
- * not interpreted here (parseMessage() does that); `out.payload` points into `body`.
+ * Checks a COBS-decoded body (header, payload, length, check): size, check, length byte, version and flags. The
+ * payload is not interpreted here (parseMessage() does that); `out.payload` points into `body`.
  */
-Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out);
+Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out, FrameCheck check = FrameCheck::Crc16);
 
 /**
  * Writes one frame, COBS-stuffing each byte as it arrives: delimiter, stuffed header, payload, length and
@@ -144,7 +171,10 @@ Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out);
  */
 class FrameWriter {
 public:
-    FrameWriter(uint8_t* out, size_t capacity) : out_(out), capacity_(capacity) { begin(FrameHeader{0, 0, 0}); }
+    FrameWriter(uint8_t* out, size_t capacity, FrameCheck check = FrameCheck::Crc16)
+        : out_(out), capacity_(capacity), check_(check) {
+        begin(FrameHeader{0, 0, 0});
+    }
 
     /** Starts a frame (the version bits are added here). */
     void begin(const FrameHeader& header);
@@ -153,7 +183,7 @@ public:
     void putU16(uint16_t v);
     void putU32(uint32_t v);
 
-    /** Appends the length, the CRC and the delimiter; the frame's size on the wire, or 0 if it did not fit. */
+    /** Appends the length, the check and the delimiter; the frame's size on the wire, or 0 if it did not fit. */
     size_t finish();
 
 private:
@@ -163,7 +193,8 @@ private:
     size_t size_;
     size_t codeAt_;
     size_t bodySize_;
-    uint16_t crc_;
+    uint32_t crc_;  ///< the CRC-16, or the CRC-32 register
+    FrameCheck check_;
     bool overflow_;
 };
 

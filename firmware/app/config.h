@@ -19,6 +19,12 @@
 #define CRAWLER_LAB_BOARD 0
 #endif
 
+// The CRC-32 frame check (docs/protocol.md, "Frame check"): 1 in every image. A build with 0 answers the Hello
+// exactly as the firmware before the CRC-32 did, and so stands for old robots in the host's tests.
+#ifndef CRAWLER_LINK_CRC32
+#define CRAWLER_LINK_CRC32 1
+#endif
+
 namespace crawlerlab {
 namespace firmware {
 
@@ -30,6 +36,7 @@ static_assert(kRows >= 2 && kCols >= 2 && kRows <= 10 && kCols <= 10, "grids fro
 const uint8_t kFirmwareMajor = 0, kFirmwareMinor = 3, kFirmwarePatch = 1;
 
 const bool kLabBoard = CRAWLER_LAB_BOARD != 0;
+const bool kLinkCrc32 = CRAWLER_LINK_CRC32 != 0;
 
 /**
  * The payload limit announced in the hello. The prototype's is the protocol's minimum: with 2 KB of SRAM the

@@ -37,7 +37,8 @@ bool Robot::pollLink() {
 }
 
 size_t Robot::send(const proto::Message& message) {
-    const size_t length = proto::encodeMessage(message, frame_, sizeof frame_);
+    // Every frame goes out with the check the robot receives with: the one the last Hello negotiated.
+    const size_t length = proto::encodeMessage(message, frame_, sizeof frame_, decoder_.check());
     for (size_t i = 0; i < length; ++i)
         while (!hal_uart_write(frame_[i])) {
             // The transmit ring is full: the UDRE interrupt empties it at 1.9 bytes per ms.
@@ -87,10 +88,13 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     using proto::MessageType;
     switch (m.type) {
     case MessageType::Hello: {
+        // The firmware before the CRC-32 knew only the Hello without payload and refused the offer as BadLength.
+        if (!kLinkCrc32 && m.offer != 0) return nak(frame, proto::ErrorCode::BadLength);
         duplicates_.forget();  // a new session: no old command may match as a retry
         const uint16_t capabilities = proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
                                       proto::CapRemoteStepping | proto::CapEeprom |
-                                      (kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0);
+                                      (kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0) |
+                                      (kLinkCrc32 ? static_cast<uint16_t>(proto::CapCrc32) : 0);
         const proto::RobotKind kind = kLabBoard ? proto::RobotKind::Lab : proto::RobotKind::Prototype;
         const proto::HelloInfo info = {proto::kProtocolVersion,        kFirmwareMajor,
                                        kFirmwareMinor,                 kFirmwarePatch,
@@ -98,7 +102,11 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
                                        capabilities,                   kLinkPayload,
                                        proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
                                        proto::kParameterEncodingQ1_15, static_cast<uint8_t>(kind)};
+        // The answer still carries the check the Hello came with; both ends switch after it. A Hello that does
+        // not offer the CRC-32 (an old host, or a new session's first try) returns the robot to the CRC-16.
         reply(frame, proto::makeHelloReply(m.seq, info));
+        const bool crc32 = kLinkCrc32 && (m.offer & proto::OfferCrc32) != 0;
+        decoder_.setCheck(crc32 ? proto::FrameCheck::Crc32 : proto::FrameCheck::Crc16);
         break;
     }
     case MessageType::GetStatus: {
@@ -204,7 +212,10 @@ void Robot::readTable(const proto::Message& m) {
     }
     const uint16_t perChunk = proto::chunkCapacity(static_cast<proto::TableId>(range.table), kLinkPayload);
     const uint16_t end = range.offset + range.count;
-    uint8_t data[kLinkPayload];
+    // The chunk's elements are gathered in the retry cache, which the read emptied above: a buffer of their
+    // own on the stack would cost the 10x10 prototype the last of its headroom.
+    static_assert(sizeof cache_ >= kLinkPayload, "the retry cache holds a chunk's elements");
+    uint8_t* const data = cache_;
     for (uint16_t offset = range.offset; offset < end;) {
         const uint16_t count = end - offset < perChunk ? end - offset : perChunk;
         uint8_t* out = data;

@@ -80,6 +80,11 @@ public:
     /** Everything the robot transmitted since the last call (noise applied). */
     std::vector<uint8_t> receive();
     bool sendQueueEmpty() const { return toRobot_.empty(); }
+    /** Changes the line's noise from now on (a soak reads the true tables over a clean line between noisy ones). */
+    void setNoise(double dropRate, double corruptRate) {
+        options_.dropRate = dropRate;
+        options_.corruptRate = corruptRate;
+    }
 
     double bodyX() const { return bodyX_; }
     /** The lab crawler's servo bus; null for the prototype. */

@@ -1,4 +1,6 @@
 # SPDX-License-Identifier: MIT
+# zlib's crc32() is the independent reference for core's CRC-32 (protocol_crc32_test.cpp).
+find_package(ZLIB REQUIRED)
 crawlerlab_add_test(core_tests
   SOURCES
     rng_test.cpp
@@ -15,6 +17,7 @@ crawlerlab_add_test(core_tests
     protocol_messages_test.cpp
     protocol_vectors_test.cpp
     protocol_noise_test.cpp
+    protocol_crc32_test.cpp
     dynamixel_packet_test.cpp
     dynamixel_parser_test.cpp
-  LIBS crawlerlab_core)
+  LIBS crawlerlab_core ZLIB::ZLIB)

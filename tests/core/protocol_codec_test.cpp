@@ -104,9 +104,10 @@ TEST(ProtocolFrameWriter, StuffsTheSameBytesAsEncodingTheWholeBody) {
     writer.begin(FrameHeader{7, 42, 0});
     writer.put(payload, sizeof payload);
     const size_t n = writer.finish();
-    ASSERT_EQ(n, kMaxWireSize);
+    // The buffers are sized for the CRC-32's two bytes more.
+    ASSERT_EQ(n, kMaxWireSize - (kCrc32Size - kCrcSize));
 
-    uint8_t body[kMaxBodySize] = {uint8_t(0x40 | 7), 42, 0};
+    uint8_t body[kMaxPayload + kFrameOverhead] = {uint8_t(0x40 | 7), 42, 0};
     for (size_t i = 0; i < sizeof payload; ++i) body[3 + i] = payload[i];
     body[3 + kMaxPayload] = uint8_t(kMaxPayload);
     writeU16(body + 4 + kMaxPayload, crc16(body, 4 + kMaxPayload));

@@ -8,6 +8,11 @@ crawlerlab_add_test(firmware_logic_test
   SOURCES compact_learning_test.cpp firmware_logic_test.cpp
   LIBS crawlerlab_firmware_host)
 
+# The host's RobotLink against firmware from before the CRC-32 frame check: it falls back to the CRC-16.
+crawlerlab_add_test(old_firmware_link_test
+  SOURCES old_firmware_link_test.cpp
+  LIBS crawlerlab_firmware_crc16_host crawlerlab_robotlink)
+
 # The lab board's logic on the fake HAL with two simulated AX-12s on its bus.
 crawlerlab_add_test(lab_firmware_test
   SOURCES lab_firmware_test.cpp ax12_servo_test.cpp

@@ -102,7 +102,7 @@ TEST_F(FirmwareFixture, HelloAnnouncesTheGridTheCapabilitiesAndThePayloadLimit) 
     EXPECT_EQ(replies[0].message.seq, seq_);
     EXPECT_EQ(h.rows, firmware::kRows);
     EXPECT_EQ(h.cols, firmware::kCols);
-    EXPECT_EQ(h.capabilities, 0x1F);
+    EXPECT_EQ(h.capabilities, 0x9F);  // 0x1F and the CRC-32 frame check
     EXPECT_EQ(h.maxPayload, 64);
 }
 

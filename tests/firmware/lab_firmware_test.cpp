@@ -23,7 +23,7 @@ TEST_F(Fixture, HelloSaysTheLabRobotWithItsServoBus) {
     ASSERT_EQ(replies.size(), 1u);
     const proto::HelloInfo& h = replies[0].message.hello;
     EXPECT_EQ(h.robotKind, static_cast<uint8_t>(proto::RobotKind::Lab));
-    EXPECT_EQ(h.capabilities, 0x1F | proto::CapServoBus);
+    EXPECT_EQ(h.capabilities, 0x1F | proto::CapServoBus | proto::CapCrc32);
     EXPECT_EQ(h.maxPayload, 128);
 }
 

@@ -7,7 +7,7 @@ endif()
 # end to end through crawlerlab-cli robot and crawlerlab-vcrawler on a pseudo-terminal.
 crawlerlab_add_test(robot_link_test
   SOURCES robot_link_test.cpp robot_cli_test.cpp robot_lab_link_test.cpp robot_gait_time_test.cpp
-    robot_cli_replies_test.cpp
+    robot_cli_replies_test.cpp robot_frame_check_test.cpp
   LIBS crawlerlab_robotlink crawlerlab_vcrawler Qt6::Core)
 target_compile_definitions(robot_link_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_LAB_ELF="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
@@ -22,3 +22,10 @@ target_compile_definitions(robot_remote_test PRIVATE
   CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>" CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 add_dependencies(robot_remote_test
   crawlerlab-vcrawler crawlerlab_serial_crawler crawlerlab_qlearning crawlerlab_valueiteration)
+
+# The robot panel's monitoring link as a soak under 1 % drop and 1 % corruption (60 simulated seconds here;
+# scripts/soak.sh runs an hour).
+crawlerlab_add_test(robot_soak_test
+  SOURCES robot_soak_test.cpp
+  LIBS crawlerlab_robotlink crawlerlab_vcrawler Qt6::Core)
+target_compile_definitions(robot_soak_test PRIVATE CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}")

@@ -82,9 +82,10 @@ vector("choose_q_learning", "SetAlgorithm", 20, 0, b"\x01", algorithm=1)
 vector("sequence_number_zero", "StartWalking", 0, 0, b"")
 vector("sequence_number_255", "StopWalking", 255, 0, b"")
 # Responses.
-hello = bytes([1, 0, 3, 1, 5, 5]) + struct.pack("<H", 0x1F) + bytes([64, 1, 1, 1, 0])
+# Capabilities: on-board learning, telemetry, remote steps, EEPROM (0x1F) and the CRC-32 frame check (0x80).
+hello = bytes([1, 0, 3, 1, 5, 5]) + struct.pack("<H", 0x9F) + bytes([64, 1, 1, 1, 0])
 vector("hello_reply", "Hello", 1, RESPONSE, hello,
-       protocol=1, fw_major=0, fw_minor=3, fw_patch=1, rows=5, cols=5, caps=0x1F, max_payload=64, reward_enc=1,
+       protocol=1, fw_major=0, fw_minor=3, fw_patch=1, rows=5, cols=5, caps=0x9F, max_payload=64, reward_enc=1,
        value_enc=1, param_enc=1)
 vector("status_reply", "GetStatus", 2, RESPONSE, struct.pack("<BBHHHiIH", 3, 0, 29491, 3277, 0, -1234, 70000, 12),
        mode=3, algorithm=0, gamma=29491, epsilon=3277, alpha=0, counter=-1234, steps=70000, state=12)
@@ -107,9 +108,9 @@ vector("nak_busy", "RemoteStep", 19, RESPONSE | NAK, struct.pack("<BH", 4, 0), c
 
 # The laboratory crawler (Hello revision 2, docs/protocol.md "Robot kind" and "Servo status").
 vector("getServoStatus_command", "GetServoStatus", 21, 0, b"")
-lab_hello = bytes([1, 0, 3, 1, 5, 5]) + struct.pack("<H", 0x5F) + bytes([128, 1, 1, 1, 0]) + bytes([1])
+lab_hello = bytes([1, 0, 3, 1, 5, 5]) + struct.pack("<H", 0xDF) + bytes([128, 1, 1, 1, 0]) + bytes([1])
 vector("hello_reply_lab", "Hello", 1, RESPONSE, lab_hello,
-       protocol=1, fw_major=0, fw_minor=3, fw_patch=1, rows=5, cols=5, caps=0x5F, max_payload=128, reward_enc=1,
+       protocol=1, fw_major=0, fw_minor=3, fw_patch=1, rows=5, cols=5, caps=0xDF, max_payload=128, reward_enc=1,
        value_enc=1, param_enc=1, robot_kind=1)
 
 
