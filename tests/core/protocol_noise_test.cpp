@@ -38,21 +38,32 @@ Message randomMessage(Rng& rng, uint8_t* data) {
     }
 }
 
+void runNoise(FrameCheck check);
+
 }  // namespace
 
-TEST(ProtocolNoise, NoCorruptedFrameIsAcceptedAndIntactFramesAreAllFound) {
+TEST(ProtocolNoise, NoCorruptedFrameIsAcceptedAndIntactFramesAreAllFound) { runNoise(FrameCheck::Crc16); }
+
+TEST(ProtocolNoise, WithTheCrc32TooNoCorruptedFrameIsAcceptedAndIntactFramesAreAllFound) {
+    runNoise(FrameCheck::Crc32);
+}
+
+namespace {
+
+void runNoise(FrameCheck check) {
     const int kFrames = 100000;
     const uint32_t kPerMille = 10;  // 1 % dropped and 1 % corrupted bytes
     Rng rng(20240601);
     std::set<std::string> sent;
     uint8_t buffer[kMaxBodySize], data[kMaxPayload];
     FrameDecoder decoder(buffer, sizeof buffer);
+    decoder.setCheck(check);
     int intact = 0, accepted = 0, foreign = 0, garbageBytes = 0;
 
     for (int f = 0; f < kFrames; ++f) {
         const Message m = randomMessage(rng, data);
         uint8_t wire[kMaxWireSize];
-        const size_t n = encodeMessage(m, wire, sizeof wire);
+        const size_t n = encodeMessage(m, wire, sizeof wire, check);
         ASSERT_GT(n, 0u);
         // The body as the decoder will present it: undo the stuffing of the bytes between the delimiters.
         uint8_t body[kMaxBodySize];
@@ -82,7 +93,7 @@ TEST(ProtocolNoise, NoCorruptedFrameIsAcceptedAndIntactFramesAreAllFound) {
             if (!decoder.push(b)) continue;
             const FrameView& v = decoder.frame();
             const std::string got(reinterpret_cast<const char*>(v.payload - kHeaderSize),
-                                  v.payloadLength + kFrameOverhead);
+                                  v.payloadLength + frameOverhead(check));
             ++accepted;
             if (!sent.count(got)) ++foreign;
         }
@@ -96,7 +107,10 @@ TEST(ProtocolNoise, NoCorruptedFrameIsAcceptedAndIntactFramesAreAllFound) {
     EXPECT_EQ(c.framesGood, uint32_t(accepted));
     const uint32_t dropped = c.badCrc + c.badCobs + c.tooShort + c.tooLong + c.badLength + c.badHeader;
     EXPECT_GT(dropped, uint32_t(kFrames / 10));
-    std::printf("%d frames, %d intact, %d accepted, %d garbage bytes; dropped: crc %u cobs %u short %u long %u "
+    std::printf("%s: %d frames, %d intact, %d accepted, %d garbage bytes; dropped: crc %u cobs %u short %u long %u "
                 "length %u header %u\n",
-                kFrames, intact, accepted, garbageBytes, c.badCrc, c.badCobs, c.tooShort, c.tooLong, c.badLength, c.badHeader);
+                check == FrameCheck::Crc32 ? "crc32" : "crc16", kFrames, intact, accepted, garbageBytes, c.badCrc,
+                c.badCobs, c.tooShort, c.tooLong, c.badLength, c.badHeader);
 }
+
+}  // namespace
