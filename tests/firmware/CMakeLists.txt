@@ -8,6 +8,11 @@ crawlerlab_add_test(firmware_logic_test
   SOURCES compact_learning_test.cpp firmware_logic_test.cpp
   LIBS crawlerlab_firmware_host)
 
+# The firmware's side of the frame check negotiated in the Hello.
+crawlerlab_add_test(firmware_frame_check_test
+  SOURCES firmware_frame_check_test.cpp
+  LIBS crawlerlab_firmware_host)
+
 # The host's RobotLink against firmware from before the CRC-32 frame check: it falls back to the CRC-16.
 crawlerlab_add_test(old_firmware_link_test
   SOURCES old_firmware_link_test.cpp
