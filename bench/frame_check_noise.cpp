@@ -7,7 +7,8 @@
 // byte with probability p (XOR with a uniform non-zero byte: a UART that reads
 // a wrong value), and the decoder counts frames it accepts whose body is not
 // the one sent. Analysis: the undetected rate of the same frames from the
-// check's linearity (frame_check_analysis.h). Usage:
+// check's linearity (frame_check_analysis.h); "crc32" is the negotiated check,
+// the CRC-16 followed by the CRC-32. Usage:
 //   crawlerlab_bench_frame_check [--check crc16|crc32] [--frames N] [--corrupt P] [--payload 11..128] [--seed S]
 // --payload is the chunks' payload: 64 the prototype's, 128 the lab robot's, 11 the smallest the host asks for.
 #include <cstdio>
@@ -112,7 +113,16 @@ int main(int argc, char** argv) {
                      "[--payload 11..128] [--seed S]\n");
         return 2;
     }
-    const char* name = o.check == proto::FrameCheck::Crc32 ? "crc32" : "crc16";
+    const char* name = o.check == proto::FrameCheck::Crc32 ? "crc16+crc32" : "crc16";
+    if (o.check == proto::FrameCheck::Crc32) {
+        // The 48-bit bound below holds only if no error polynomial can hide from both checks at once more often
+        // than from their product: the generators must have no common factor.
+        const uint64_t gcd = FrameCheckAnalysis::gcdGf2(0x11021u, 0x104C11DB7ull);
+        std::printf("gcd over GF(2) of the CRC-16's 0x11021 and the CRC-32's 0x104C11DB7: 0x%llx (%s)\n",
+                    static_cast<unsigned long long>(gcd),
+                    FrameCheckAnalysis::generatorsAreCoprime() ? "coprime: a 48-bit check" : "NOT coprime");
+        if (!FrameCheckAnalysis::generatorsAreCoprime()) return 1;
+    }
     Rng rng(o.seed);
     uint8_t buffer[proto::kMaxBodySize];
     proto::FrameDecoder decoder(buffer, sizeof buffer);

@@ -10,7 +10,8 @@ namespace {
 const char* const kErrorNames[] = {"?",          "UnknownType", "BadLength",  "OutOfRange",       "Busy",
                                    "NoTransfer", "OutOfOrder",  "Incomplete", "ChecksumMismatch", "Unsupported",
                                    "BadVersion", "ServoFault"};
-const size_t kFrameWire = 10;  // delimiters, COBS code, header, length, CRC-32 (docs/protocol.md, "Link budget")
+// Delimiters, COBS code, header, length, CRC-16 and CRC-32 (docs/protocol.md, "Link budget").
+const size_t kFrameWire = 12;
 
 /** Why parseMessage() refused a frame that passed the wire's checks. */
 std::string malformedReason(proto::Status status) {

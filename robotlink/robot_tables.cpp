@@ -12,7 +12,7 @@
 namespace crawlerlab::robot {
 
 namespace {
-const size_t kFrameWire = 10;  // delimiters, COBS code, header, length, CRC-32
+const size_t kFrameWire = 12;  // delimiters, COBS code, header, length, CRC-16 and CRC-32
 const uint16_t kSmallestChunk = 11;  // payload bytes: the chunk header and 4 rewards or 2 values
 }  // namespace
 

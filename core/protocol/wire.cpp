@@ -73,15 +73,9 @@ Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out, FrameC
     if (length < overhead) return Status::TooShort;
     if (length > kMaxBodySize || length - overhead > kMaxPayload) return Status::TooLong;
     const size_t covered = length - checkSize(check);
-    uint16_t crc;
-    if (check == FrameCheck::Crc32) {
-        const uint32_t crc32Value = readU32(body + covered);
-        if (crc32(body, covered) != crc32Value) return Status::BadCrc;
-        crc = static_cast<uint16_t>(crc32Value);
-    } else {
-        crc = readU16(body + covered);
-        if (crc16(body, covered) != crc) return Status::BadCrc;
-    }
+    const uint16_t crc = readU16(body + covered);
+    if (crc16(body, covered) != crc) return Status::BadCrc;
+    if (check == FrameCheck::Crc32 && crc32(body, covered) != readU32(body + covered + kCrcSize)) return Status::BadCrc;
     const size_t payloadLength = length - overhead;
     if (body[covered - 1] != payloadLength) return Status::BadLength;
     if ((body[0] >> 6) != kProtocolVersion) return Status::BadVersion;
@@ -100,7 +94,8 @@ Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out, FrameC
 void FrameWriter::begin(const FrameHeader& header) {
     size_ = 0;
     bodySize_ = 0;
-    crc_ = check_ == FrameCheck::Crc32 ? kCrc32Init : kCrcInit;
+    crc_ = kCrcInit;
+    crc32_ = kCrc32Init;
     overflow_ = capacity_ < 2;
     if (!overflow_) {
         out_[size_++] = 0;  // leading delimiter
@@ -133,7 +128,8 @@ void FrameWriter::putStuffed(uint8_t byte) {
 }
 
 void FrameWriter::put(uint8_t byte) {
-    crc_ = check_ == FrameCheck::Crc32 ? crc32Update(crc_, byte) : crc16Update(static_cast<uint16_t>(crc_), byte);
+    crc_ = crc16Update(crc_, byte);
+    if (check_ == FrameCheck::Crc32) crc32_ = crc32Update(crc32_, byte);
     putStuffed(byte);
 }
 
@@ -154,8 +150,11 @@ void FrameWriter::putU32(uint32_t v) {
 size_t FrameWriter::finish() {
     const size_t payloadLength = bodySize_ - kHeaderSize;
     put(static_cast<uint8_t>(payloadLength));
-    const uint32_t crc = check_ == FrameCheck::Crc32 ? crc_ ^ kCrc32Init : crc_;
-    for (size_t i = 0; i < checkSize(check_); ++i) putStuffed(static_cast<uint8_t>(crc >> (8 * i)));
+    const uint16_t crc = crc_;
+    const uint32_t crc32Value = crc32_ ^ kCrc32Init;
+    for (size_t i = 0; i < kCrcSize; ++i) putStuffed(static_cast<uint8_t>(crc >> (8 * i)));
+    if (check_ == FrameCheck::Crc32)
+        for (size_t i = 0; i < kCrc32Size; ++i) putStuffed(static_cast<uint8_t>(crc32Value >> (8 * i)));
     if (overflow_ || payloadLength > kMaxPayload || size_ >= capacity_) return 0;
     out_[codeAt_] = static_cast<uint8_t>(size_ - codeAt_);
     out_[size_++] = 0;  // trailing delimiter

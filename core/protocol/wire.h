@@ -31,30 +31,34 @@ const size_t kMinPayload = 64;
  * every frame. The length sits after the payload because the writer streams and learns it only at the end.
  * It is redundant with the frame's size on purpose: a lost or inserted byte changes the size by one, which
  * the length always catches, and damage that scrambles the frame must pass it (1 in 256) as well as the
- * check (CRC-16: 1 in 65 536; CRC-32: 1 in 4.3 * 10^9).
+ * check (CRC-16: 1 in 65 536; CRC-16 and CRC-32 together: 1 in 2.8 * 10^14).
  */
 const size_t kHeaderSize = 3;
 const size_t kLengthSize = 1;
 const size_t kCrcSize = 2;    ///< the CRC-16 every link starts with
-const size_t kCrc32Size = 4;  ///< the CRC-32 both ends switch to when the Hello negotiated it
+const size_t kCrc32Size = 4;  ///< the CRC-32 both ends add after the CRC-16 when the Hello negotiated it
 /** The smallest frame body (an empty payload with the CRC-16). */
 const size_t kFrameOverhead = kHeaderSize + kLengthSize + kCrcSize;
 
 /**
- * The check that ends every frame. A link starts with the CRC-16 and switches to the CRC-32 after a Hello in
- * which the host offered it and the robot announced CapCrc32 (docs/protocol.md, "Frame check").
+ * The check that ends every frame. A link starts with the CRC-16 alone; after a Hello in which the host offered
+ * the CRC-32 and the robot announced CapCrc32, every frame carries the CRC-16 and then the CRC-32, both over
+ * header, payload and length, and must pass both (docs/protocol.md, "Frame check"). Keeping the CRC-16 makes
+ * the two checks one of 48 bits: their generators are coprime, so random damage passes both with about 2^-48.
  */
 enum class FrameCheck : uint8_t { Crc16 = 0, Crc32 = 1 };
 
-constexpr size_t checkSize(FrameCheck check) { return check == FrameCheck::Crc32 ? kCrc32Size : kCrcSize; }
+constexpr size_t checkSize(FrameCheck check) { return check == FrameCheck::Crc32 ? kCrcSize + kCrc32Size : kCrcSize; }
 /** Header, length byte and check: the body of a frame with an empty payload. */
 constexpr size_t frameOverhead(FrameCheck check) { return kHeaderSize + kLengthSize + checkSize(check); }
 
-/** Largest frame body (header + payload + length + the longer check) before COBS stuffing: the decoder's buffer. */
-const size_t kMaxBodySize = kMaxPayload + kHeaderSize + kLengthSize + kCrc32Size;
+/** Largest frame body (header + payload + length + both checks) before COBS stuffing: the decoder's buffer. */
+const size_t kMaxBodySize = kMaxPayload + kHeaderSize + kLengthSize + kCrcSize + kCrc32Size;
 
 /** Frame body and wire size for a payload limit (a robot's buffers for its announced maxPayload, either check). */
-constexpr size_t bodySizeFor(size_t maxPayload) { return maxPayload + kHeaderSize + kLengthSize + kCrc32Size; }
+constexpr size_t bodySizeFor(size_t maxPayload) {
+    return maxPayload + kHeaderSize + kLengthSize + kCrcSize + kCrc32Size;
+}
 constexpr size_t wireSizeFor(size_t maxPayload) { return 1 + 1 + bodySizeFor(maxPayload) + 1; }
 
 /**
@@ -79,7 +83,7 @@ enum class Status : uint8_t {
     BadCobs,         ///< a COBS code byte points past the end of the frame
     TooShort,        ///< fewer bytes than header + length + check
     TooLong,         ///< more than kMaxBodySize bytes before the delimiter, or a payload above kMaxPayload
-    BadCrc,          ///< the frame's check (CRC-16 or CRC-32) does not match
+    BadCrc,          ///< the frame's CRC-16, or with FrameCheck::Crc32 its CRC-16 or its CRC-32, does not match
     BadVersion,      ///< the version bits are not kProtocolVersion
     BadFlags,        ///< a reserved flag bit is set, or NAK/MORE without RESPONSE
     UnknownType,     ///< the type is not one of MessageType
@@ -152,8 +156,8 @@ struct FrameView {
     const uint8_t* payload;
     uint8_t payloadLength;
     /**
-     * The frame's CRC-16, or the low half of its CRC-32; with equal sequence numbers and types it identifies a
-     * retried command (a retry is the identical frame).
+     * The frame's CRC-16 (in every frame); with equal sequence numbers and types it identifies a retried command
+     * (a retry is the identical frame).
      */
     uint16_t crc;
 };
@@ -193,7 +197,8 @@ private:
     size_t size_;
     size_t codeAt_;
     size_t bodySize_;
-    uint32_t crc_;  ///< the CRC-16, or the CRC-32 register
+    uint16_t crc_;    ///< the CRC-16, in every frame
+    uint32_t crc32_;  ///< the CRC-32 register, appended after the CRC-16 with FrameCheck::Crc32
     FrameCheck check_;
     bool overflow_;
 };

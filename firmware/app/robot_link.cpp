@@ -106,7 +106,11 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
         // not offer the CRC-32 (an old host, or a new session's first try) returns the robot to the CRC-16.
         reply(frame, proto::makeHelloReply(m.seq, info));
         const bool crc32 = kLinkCrc32 && (m.offer & proto::OfferCrc32) != 0;
-        decoder_.setCheck(crc32 ? proto::FrameCheck::Crc32 : proto::FrameCheck::Crc16);
+        const proto::FrameCheck check = crc32 ? proto::FrameCheck::Crc32 : proto::FrameCheck::Crc16;
+        // The cached answer has the old check. A retry of this Hello with the new one (a new host's second
+        // attempt) has the same CRC-16 and would get it replayed, unreadable: it is answered anew instead.
+        if (check != decoder_.check()) duplicates_.forget();
+        decoder_.setCheck(check);
         break;
     }
     case MessageType::GetStatus: {

@@ -104,8 +104,8 @@ TEST(ProtocolFrameWriter, StuffsTheSameBytesAsEncodingTheWholeBody) {
     writer.begin(FrameHeader{7, 42, 0});
     writer.put(payload, sizeof payload);
     const size_t n = writer.finish();
-    // The buffers are sized for the CRC-32's two bytes more.
-    ASSERT_EQ(n, kMaxWireSize - (kCrc32Size - kCrcSize));
+    // The buffers are sized for the CRC-32 that follows the CRC-16 when negotiated: four bytes more.
+    ASSERT_EQ(n, kMaxWireSize - kCrc32Size);
 
     uint8_t body[kMaxPayload + kFrameOverhead] = {uint8_t(0x40 | 7), 42, 0};
     for (size_t i = 0; i < sizeof payload; ++i) body[3 + i] = payload[i];

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// The CRC-32 frame check: core's table-free CRC-32 against its published check
-// value and against zlib's crc32() on random data; frames with the CRC-32
-// against a body built here with zlib's CRC; the two checks never accept each
-// other's frames; the Hello's offer of the CRC-32.
+// The negotiated frame check, the CRC-16 followed by the CRC-32: core's
+// table-free CRC-32 against its published check value and against zlib's
+// crc32() on random data; such frames against a body built here with zlib's
+// CRC; a frame must pass both CRCs; the two framings never accept each other's
+// frames; the Hello's offer of the CRC-32.
 #include <gtest/gtest.h>
 #include <zlib.h>
+
+#include <algorithm>
 
 #include "core/rng.h"
 #include "tests/core/protocol_test_support.h"
@@ -74,7 +77,30 @@ TEST(ProtocolCrc32, EqualsZlibOnRandomData) {
     }
 }
 
-TEST(ProtocolCrc32, AFrameEndsInTheZlibCrcOfItsBodyLittleEndian) {
+namespace {
+
+/** The body of a frame with both checks, built here: header, payload, length, CRC-16, then zlib's CRC-32. */
+std::vector<uint8_t> bodyWithBothChecks(const std::vector<uint8_t>& covered) {
+    std::vector<uint8_t> body = covered;
+    body.resize(covered.size() + kCrcSize + kCrc32Size);
+    writeU16(body.data() + covered.size(), crc16(covered.data(), covered.size()));
+    writeU32(body.data() + covered.size() + kCrcSize, zlibCrc(covered.data(), covered.size()));
+    return body;
+}
+
+std::vector<uint8_t> wireOfBody(const std::vector<uint8_t>& body) {
+    std::vector<uint8_t> wire(kMaxWireSize + 8);
+    size_t m = 0;
+    if (cobsEncode(body.data(), body.size(), wire.data() + 1, wire.size() - 2, m) != Status::Ok) return {};
+    wire[0] = 0;
+    wire[m + 1] = 0;
+    wire.resize(m + 2);
+    return wire;
+}
+
+}  // namespace
+
+TEST(ProtocolCrc32, AFrameEndsInItsCrc16AndThenTheZlibCrc32LittleEndian) {
     uint8_t payload[kMaxPayload];
     for (size_t i = 0; i < sizeof payload; ++i) payload[i] = uint8_t(i % 5 == 0 ? 0 : 3 * i);
     uint8_t wire[kMaxWireSize];
@@ -82,21 +108,39 @@ TEST(ProtocolCrc32, AFrameEndsInTheZlibCrcOfItsBodyLittleEndian) {
     writer.begin(FrameHeader{7, 42, 0});
     writer.put(payload, sizeof payload);
     const size_t n = writer.finish();
-    ASSERT_EQ(n, kMaxWireSize) << "the largest frame is the one with the CRC-32";
+    ASSERT_EQ(n, kMaxWireSize) << "the largest frame is the one with both checks";
 
-    uint8_t body[kMaxBodySize] = {uint8_t(0x40 | 7), 42, 0};
-    for (size_t i = 0; i < sizeof payload; ++i) body[3 + i] = payload[i];
-    body[3 + kMaxPayload] = uint8_t(kMaxPayload);
-    writeU32(body + 4 + kMaxPayload, zlibCrc(body, 4 + kMaxPayload));
-    uint8_t expected[kMaxWireSize];
-    size_t m = 0;
-    ASSERT_EQ(cobsEncode(body, sizeof body, expected, sizeof expected, m), Status::Ok);
-    EXPECT_EQ(toHex(wire + 1, n - 2), toHex(expected, m));
+    std::vector<uint8_t> covered = {uint8_t(0x40 | 7), 42, 0};
+    covered.insert(covered.end(), payload, payload + kMaxPayload);
+    covered.push_back(uint8_t(kMaxPayload));
+    const std::vector<uint8_t> body = bodyWithBothChecks(covered);
+    ASSERT_EQ(body.size(), kMaxBodySize);
+    EXPECT_EQ(toHex(wire, n), toHex(wireOfBody(body).data(), wireOfBody(body).size()));
 
     FrameView view{};
     ASSERT_EQ(decodeWith(FrameCheck::Crc32, std::vector<uint8_t>(wire, wire + n), &view), Status::Ok);
     EXPECT_EQ(view.payloadLength, kMaxPayload);
-    EXPECT_EQ(view.crc, uint16_t(zlibCrc(body, 4 + kMaxPayload))) << "the low half identifies retries";
+    EXPECT_EQ(view.crc, crc16(covered.data(), covered.size())) << "the CRC-16 identifies retries";
+}
+
+TEST(ProtocolCrc32, AFrameMustPassBothChecks) {
+    const std::vector<uint8_t> covered = {uint8_t(0x40 | uint8_t(MessageType::GetStatus)), 9, 0, 0};
+    std::vector<uint8_t> body = bodyWithBothChecks(covered);
+    ASSERT_EQ(decodeWith(FrameCheck::Crc32, wireOfBody(body)), Status::Ok);
+    // Another sequence number with a CRC-16 to match but the old CRC-32, and the other way round.
+    std::vector<uint8_t> other = covered;
+    other[1] = 10;
+    const std::vector<uint8_t> good = bodyWithBothChecks(other);
+    std::vector<uint8_t> crc16Only = good, crc32Only = good;
+    std::copy(body.begin() + 6, body.end(), crc16Only.begin() + 6);        // stale CRC-32
+    std::copy(body.begin() + 4, body.begin() + 6, crc32Only.begin() + 4);  // stale CRC-16
+    EXPECT_EQ(decodeWith(FrameCheck::Crc32, wireOfBody(good)), Status::Ok);
+    EXPECT_EQ(decodeWith(FrameCheck::Crc32, wireOfBody(crc16Only)), Status::BadCrc) << "the CRC-32 is checked";
+    EXPECT_EQ(decodeWith(FrameCheck::Crc32, wireOfBody(crc32Only)), Status::BadCrc) << "the CRC-16 is checked";
+    // Without the CRC-32 the same frame is the CRC-16 frame every robot knows: the first six bytes of the body.
+    EXPECT_EQ(wireOf(makeCommand(MessageType::GetStatus, 9), FrameCheck::Crc16),
+              wireOfBody(std::vector<uint8_t>(body.begin(), body.begin() + 6)));
+    EXPECT_EQ(wireOf(makeCommand(MessageType::GetStatus, 9), FrameCheck::Crc32), wireOfBody(body));
 }
 
 TEST(ProtocolCrc32, EachCheckRefusesTheOthersFrames) {
@@ -105,7 +149,7 @@ TEST(ProtocolCrc32, EachCheckRefusesTheOthersFrames) {
     EXPECT_EQ(decodeWith(FrameCheck::Crc32, wireOf(m, FrameCheck::Crc32)), Status::Ok);
     EXPECT_EQ(decodeWith(FrameCheck::Crc32, wireOf(m, FrameCheck::Crc16)), Status::BadCrc);
     EXPECT_EQ(decodeWith(FrameCheck::Crc16, wireOf(m, FrameCheck::Crc32)), Status::BadCrc);
-    // The smallest CRC-32 frame is two bytes longer: a CRC-16 frame of an empty payload is too short for it.
+    // With both checks the smallest frame is four bytes longer: a CRC-16 frame of an empty payload is too short.
     EXPECT_EQ(decodeWith(FrameCheck::Crc32, wireOf(makeCommand(MessageType::GetStatus, 1), FrameCheck::Crc16)),
               Status::TooShort);
 }

@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // The firmware's side of the frame check (on the fake HAL): it answers a Hello
-// with the check the Hello came with, switches to the CRC-32 after one that
-// offered it, then drops CRC-16 frames (a CRC-16 Hello included), and a plain
+// with the check the Hello came with, adds the CRC-32 after one that offered
+// it, then drops CRC-16-only frames (a CRC-16 Hello included), and a plain
 // Hello sent with the CRC-32 returns it to the CRC-16.
 #include <gtest/gtest.h>
 
@@ -59,10 +59,10 @@ TEST_F(FrameCheckFixture, TheRobotSwitchesAfterTheHelloThatOfferedTheCrc32) {
     auto r = exchange(proto::makeHello(1, proto::OfferCrc32), kCrc16, kCrc16);
     ASSERT_EQ(r.size(), 1u) << "the answer still has the CRC-16";
     EXPECT_NE(r[0].hello.capabilities & proto::CapCrc32, 0);
-    // From now on a CRC-16 frame is damage to it, and its answers end in the CRC-32.
-    // (An empty CRC-16 frame is too short for the CRC-32; SetEpsilon's is long enough to fail its check.)
+    // From now on a frame with the CRC-16 alone is damage to it, and its answers end in the CRC-16 and the CRC-32.
+    // (A CRC-16 frame of up to 3 payload bytes is too short for both checks; ReadTable's 5 fail them.)
     const uint32_t badBefore = robot_->linkCounters().badCrc;
-    EXPECT_TRUE(exchange(proto::makeSetEpsilon(2, proto::toQ15(0.5f)), kCrc16, kCrc16).empty());
+    EXPECT_TRUE(exchange(proto::makeReadTable(2, proto::TableId::Values, 0, 1), kCrc16, kCrc16).empty());
     EXPECT_EQ(robot_->linkCounters().badCrc, badBefore + 1);
     const uint32_t shortBefore = robot_->linkCounters().tooShort;
     EXPECT_TRUE(exchange(proto::makeCommand(proto::MessageType::ReadCounter, 2), kCrc16, kCrc16).empty());
@@ -77,6 +77,18 @@ TEST_F(FrameCheckFixture, TheRobotSwitchesAfterTheHelloThatOfferedTheCrc32) {
     r = exchange(proto::makeHello(6, 0), kCrc32, kCrc32);
     ASSERT_EQ(r.size(), 1u);
     r = exchange(proto::makeCommand(proto::MessageType::ReadCounter, 7), kCrc16, kCrc16);
+    ASSERT_EQ(r.size(), 1u);
+}
+
+TEST_F(FrameCheckFixture, TheSameHelloWithTheOtherCheckIsAnsweredAnewNotReplayed) {
+    // A new host's attempts alternate: the same Hello (same sequence number, same CRC-16) first with the
+    // CRC-16, then with both checks. The robot must not replay the first answer, which has the CRC-16 alone.
+    ASSERT_EQ(exchange(proto::makeHello(1, proto::OfferCrc32), kCrc16, kCrc16).size(), 1u);
+    auto r = exchange(proto::makeHello(1, proto::OfferCrc32), kCrc32, kCrc32);
+    ASSERT_EQ(r.size(), 1u) << "answered with both checks";
+    EXPECT_EQ(r[0].type, proto::MessageType::Hello);
+    // A retry with the check in use (answered from the cache) has that check too.
+    r = exchange(proto::makeHello(1, proto::OfferCrc32), kCrc32, kCrc32);
     ASSERT_EQ(r.size(), 1u);
 }
 

@@ -134,8 +134,9 @@ TEST(RobotSoak, MonitoringUnderNoiseNeverAppliesACorruptedTableAndHoldsItsMemory
         static_cast<unsigned long long>(s.framesRetried), static_cast<unsigned long long>(s.telemetry),
         static_cast<unsigned long long>(s.telemetryLost), warmKb, endKb, growth);
     EXPECT_EQ(f.tablesWrong, 0);
-    // At this noise a table read fails now and then after every retry (the panel reconnects); most get through.
-    EXPECT_GE(f.refreshes, static_cast<int>(seconds / 30)) << "the noisy link still carries the refreshes";
+    // At this noise a table read fails now and then after every retry (the panel reconnects); many get through:
+    // one in 23 s over an hour with both frame checks (docs/testing.md), so at least one a minute.
+    EXPECT_GE(f.refreshes, static_cast<int>(seconds / 60)) << "the noisy link still carries the refreshes";
     EXPECT_GT(s.framesBad, 0u) << "the noise reached the decoder";
     ASSERT_GT(warmKb, 0) << "no VmRSS in /proc/self/status";
     EXPECT_LT(growth, 5.0) << "memory grew after the warm-up";
