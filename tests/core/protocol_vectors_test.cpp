@@ -3,7 +3,8 @@
 //
 // The shared vectors (tests/data/protocol/vectors.txt, written by an
 // independent Python implementation of docs/protocol.md) against the codec:
-// decoding gives the listed fields, encoding the fields gives the bytes.
+// decoding gives the listed fields, encoding the fields gives the bytes; the
+// same for the frames with the CRC-16 and the CRC-32 (vectors_crc32.txt).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -25,8 +26,9 @@ std::string trim(const std::string& s) {
     return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
-std::vector<Vector> loadVectors() {
-    std::ifstream in(std::string(CRAWLERLAB_SOURCE_DIR) + "/tests/data/protocol/vectors.txt");
+/** vectors.txt has CRC-16 frames; vectors_crc32.txt the same frames with both checks, as after the Hello's offer. */
+std::vector<Vector> loadVectors(const char* file = "vectors.txt") {
+    std::ifstream in(std::string(CRAWLERLAB_SOURCE_DIR) + "/tests/data/protocol/" + file);
     std::vector<Vector> out;
     std::string line;
     while (std::getline(in, line)) {
@@ -83,4 +85,27 @@ TEST(ProtocolVectors, AllFramesBackToBackDecodeInOrder) {
     FrameDecoder decoder(buffer, sizeof buffer);
     EXPECT_EQ(decodeAll(decoder, stream), expected);
     EXPECT_EQ(decoder.counters().framesGood, expected.size());
+}
+
+TEST(ProtocolVectors, WithBothChecksEachFrameDecodesAndEncodesByteForByte) {
+    const std::vector<Vector> plain = loadVectors(), both = loadVectors("vectors_crc32.txt");
+    ASSERT_EQ(both.size(), plain.size());
+    uint8_t buffer[kMaxBodySize];
+    for (size_t i = 0; i < both.size(); ++i) {
+        const Vector& v = both[i];
+        ASSERT_EQ(v.name, plain[i].name);
+        EXPECT_EQ(v.wire.size(), plain[i].wire.size() + kCrc32Size) << v.name;
+        FrameDecoder decoder(buffer, sizeof buffer);
+        decoder.setCheck(FrameCheck::Crc32);
+        const std::vector<std::string> decoded = decodeAll(decoder, v.wire);
+        ASSERT_EQ(decoded.size(), 1u) << v.name;
+        EXPECT_EQ(decoded[0], v.fields) << v.name;
+        FrameDecoder crc16Only(buffer, sizeof buffer);
+        EXPECT_TRUE(decodeAll(crc16Only, v.wire).empty()) << v.name << ": not a CRC-16 frame";
+        std::vector<uint8_t> storage;
+        const Message m = buildMessage(v.fields, storage);
+        uint8_t wire[kMaxWireSize];
+        const size_t n = encodeMessage(m, wire, sizeof wire, FrameCheck::Crc32);
+        EXPECT_EQ(toHex(wire, n, " "), toHex(v.wire.data(), v.wire.size(), " ")) << v.name;
+    }
 }

@@ -8,8 +8,14 @@ packing, a bitwise CRC written from the CRC-16/CCITT-FALSE definition, COBS
 from Cheshire & Baker), so that the host test and the firmware test in simavr
 check the codec against the specification rather than against itself.
 Run: python3 tests/data/protocol/make_vectors.py > tests/data/protocol/vectors.txt
+With --crc32 the same frames end in the CRC-16 and then the CRC-32 (zlib's, the
+check a Hello negotiates): python3 ... --crc32 > tests/data/protocol/vectors_crc32.txt
 """
 import struct
+import sys
+import zlib
+
+BOTH_CHECKS = "--crc32" in sys.argv[1:]
 
 VERSION = 1
 RESPONSE, NAK, MORE, UNSOLICITED = 0x01, 0x02, 0x04, 0x08
@@ -44,7 +50,10 @@ def cobs(data: bytes) -> bytes:
 
 def frame(type_name: str, seq: int, flags: int, payload: bytes) -> bytes:
     body = bytes([(VERSION << 6) | TYPES[type_name], seq, flags]) + payload + bytes([len(payload)])
-    body += struct.pack("<H", crc16(body))
+    covered = body
+    body += struct.pack("<H", crc16(covered))
+    if BOTH_CHECKS:
+        body += struct.pack("<I", zlib.crc32(covered) & 0xFFFFFFFF)
     return b"\x00" + cobs(body) + b"\x00"
 
 
@@ -133,7 +142,8 @@ vector("nak_servo_status_unsupported", "GetServoStatus", 21, RESPONSE | NAK, str
 vector("nak_servo_fault", "RemoteStep", 19, RESPONSE | NAK, struct.pack("<BH", 11, 0x0202), code=11, detail=0x0202)
 
 print("# SPDX-License-Identifier: MIT")
-print("# Robot link test vectors (docs/protocol.md), written by make_vectors.py; do not edit by hand.")
+print("# Robot link test vectors (docs/protocol.md), written by make_vectors.py"
+      + (" --crc32 (CRC-16 then CRC-32)" if BOTH_CHECKS else "") + "; do not edit by hand.")
 print("# One vector per line: name | frame bytes in hex, delimiters included | decoded fields.")
 print("# Numbers are decimal; data= is the chunk's little-endian element bytes in hex.")
 for name, wire, text in VECTORS:
