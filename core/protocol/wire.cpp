@@ -68,13 +68,15 @@ Status cobsDecode(const uint8_t* data, size_t length, uint8_t* out, size_t capac
     return Status::Ok;
 }
 
-Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out) {
-    if (length < kFrameOverhead) return Status::TooShort;
-    if (length > kMaxBodySize) return Status::TooLong;
-    const size_t covered = length - kCrcSize;
+Status checkFrameBody(const uint8_t* body, size_t length, FrameView& out, FrameCheck check) {
+    const size_t overhead = frameOverhead(check);
+    if (length < overhead) return Status::TooShort;
+    if (length > kMaxBodySize || length - overhead > kMaxPayload) return Status::TooLong;
+    const size_t covered = length - checkSize(check);
     const uint16_t crc = readU16(body + covered);
     if (crc16(body, covered) != crc) return Status::BadCrc;
-    const size_t payloadLength = length - kFrameOverhead;
+    if (check == FrameCheck::Crc32 && crc32(body, covered) != readU32(body + covered + kCrcSize)) return Status::BadCrc;
+    const size_t payloadLength = length - overhead;
     if (body[covered - 1] != payloadLength) return Status::BadLength;
     if ((body[0] >> 6) != kProtocolVersion) return Status::BadVersion;
     const uint8_t flags = body[2];
@@ -93,6 +95,7 @@ void FrameWriter::begin(const FrameHeader& header) {
     size_ = 0;
     bodySize_ = 0;
     crc_ = kCrcInit;
+    crc32_ = kCrc32Init;
     overflow_ = capacity_ < 2;
     if (!overflow_) {
         out_[size_++] = 0;  // leading delimiter
@@ -126,6 +129,7 @@ void FrameWriter::putStuffed(uint8_t byte) {
 
 void FrameWriter::put(uint8_t byte) {
     crc_ = crc16Update(crc_, byte);
+    if (check_ == FrameCheck::Crc32) crc32_ = crc32Update(crc32_, byte);
     putStuffed(byte);
 }
 
@@ -144,11 +148,14 @@ void FrameWriter::putU32(uint32_t v) {
 }
 
 size_t FrameWriter::finish() {
-    put(static_cast<uint8_t>(bodySize_ - kHeaderSize));  // the payload length
+    const size_t payloadLength = bodySize_ - kHeaderSize;
+    put(static_cast<uint8_t>(payloadLength));
     const uint16_t crc = crc_;
-    putStuffed(static_cast<uint8_t>(crc));
-    putStuffed(static_cast<uint8_t>(crc >> 8));
-    if (overflow_ || bodySize_ > kMaxBodySize || size_ >= capacity_) return 0;
+    const uint32_t crc32Value = crc32_ ^ kCrc32Init;
+    for (size_t i = 0; i < kCrcSize; ++i) putStuffed(static_cast<uint8_t>(crc >> (8 * i)));
+    if (check_ == FrameCheck::Crc32)
+        for (size_t i = 0; i < kCrc32Size; ++i) putStuffed(static_cast<uint8_t>(crc32Value >> (8 * i)));
+    if (overflow_ || payloadLength > kMaxPayload || size_ >= capacity_) return 0;
     out_[codeAt_] = static_cast<uint8_t>(size_ - codeAt_);
     out_[size_++] = 0;  // trailing delimiter
     return size_;

@@ -37,7 +37,8 @@ bool Robot::pollLink() {
 }
 
 size_t Robot::send(const proto::Message& message) {
-    const size_t length = proto::encodeMessage(message, frame_, sizeof frame_);
+    // Every frame goes out with the check the robot receives with: the one the last Hello negotiated.
+    const size_t length = proto::encodeMessage(message, frame_, sizeof frame_, decoder_.check());
     for (size_t i = 0; i < length; ++i)
         while (!hal_uart_write(frame_[i])) {
             // The transmit ring is full: the UDRE interrupt empties it at 1.9 bytes per ms.
@@ -87,12 +88,15 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
     using proto::MessageType;
     switch (m.type) {
     case MessageType::Hello: {
+        // The firmware before the CRC-32 knew only the Hello without payload and refused the offer as BadLength.
+        if (!kLinkCrc32 && m.offer != 0) return nak(frame, proto::ErrorCode::BadLength);
         duplicates_.forget();  // a new session: no old command may match as a retry
         const uint16_t capabilities =
             static_cast<uint16_t>(proto::CapValueIteration | proto::CapQLearning | proto::CapTelemetry |
                                   proto::CapRemoteStepping | proto::CapEeprom) |
             static_cast<uint16_t>(kCounterExploration ? static_cast<uint16_t>(proto::CapExploration) : 0u) |
-            static_cast<uint16_t>(kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0u);
+            static_cast<uint16_t>(kLabBoard ? static_cast<uint16_t>(proto::CapServoBus) : 0u) |
+            static_cast<uint16_t>(kLinkCrc32 ? static_cast<uint16_t>(proto::CapCrc32) : 0u);
         const proto::RobotKind kind = kLabBoard ? proto::RobotKind::Lab : proto::RobotKind::Prototype;
         const proto::HelloInfo info = {proto::kProtocolVersion,        kFirmwareMajor,
                                        kFirmwareMinor,                 kFirmwarePatch,
@@ -100,7 +104,15 @@ void Robot::execute(const proto::FrameView& frame, const proto::Message& m) {
                                        capabilities,                   kLinkPayload,
                                        proto::kRewardEncodingInt16Counts, proto::kValueEncodingQ16_16,
                                        proto::kParameterEncodingQ1_15, static_cast<uint8_t>(kind)};
+        // The answer still carries the check the Hello came with; both ends switch after it. A Hello that does
+        // not offer the CRC-32 (an old host, or a new session's first try) returns the robot to the CRC-16.
         reply(frame, proto::makeHelloReply(m.seq, info));
+        const bool crc32 = kLinkCrc32 && (m.offer & proto::OfferCrc32) != 0;
+        const proto::FrameCheck check = crc32 ? proto::FrameCheck::Crc32 : proto::FrameCheck::Crc16;
+        // The cached answer has the old check. A retry of this Hello with the new one (a new host's second
+        // attempt) has the same CRC-16 and would get it replayed, unreadable: it is answered anew instead.
+        if (check != decoder_.check()) duplicates_.forget();
+        decoder_.setCheck(check);
         break;
     }
     case MessageType::GetStatus: {

@@ -102,8 +102,9 @@ TEST_F(FirmwareFixture, HelloAnnouncesTheGridTheCapabilitiesAndThePayloadLimit) 
     EXPECT_EQ(replies[0].message.seq, seq_);
     EXPECT_EQ(h.rows, firmware::kRows);
     EXPECT_EQ(h.cols, firmware::kCols);
-    // The 5x5 image has the counter rule (CapExploration); a 10x10 ATmega32 image has no RAM for it.
-    EXPECT_EQ(h.capabilities, firmware::kCounterExploration ? 0x3F : 0x1F);
+    // The 5x5 image has the counter rule (CapExploration); a 10x10 ATmega32 image has no RAM for it. Both have
+    // the CRC-32 frame check.
+    EXPECT_EQ(h.capabilities, firmware::kCounterExploration ? 0xBF : 0x9F);
     EXPECT_EQ(h.maxPayload, 64);
 }
 

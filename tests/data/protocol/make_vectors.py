@@ -8,8 +8,14 @@ packing, a bitwise CRC written from the CRC-16/CCITT-FALSE definition, COBS
 from Cheshire & Baker), so that the host test and the firmware test in simavr
 check the codec against the specification rather than against itself.
 Run: python3 tests/data/protocol/make_vectors.py > tests/data/protocol/vectors.txt
+With --crc32 the same frames end in the CRC-16 and then the CRC-32 (zlib's, the
+check a Hello negotiates): python3 ... --crc32 > tests/data/protocol/vectors_crc32.txt
 """
 import struct
+import sys
+import zlib
+
+BOTH_CHECKS = "--crc32" in sys.argv[1:]
 
 VERSION = 1
 RESPONSE, NAK, MORE, UNSOLICITED = 0x01, 0x02, 0x04, 0x08
@@ -45,7 +51,10 @@ def cobs(data: bytes) -> bytes:
 
 def frame(type_name: str, seq: int, flags: int, payload: bytes) -> bytes:
     body = bytes([(VERSION << 6) | TYPES[type_name], seq, flags]) + payload + bytes([len(payload)])
-    body += struct.pack("<H", crc16(body))
+    covered = body
+    body += struct.pack("<H", crc16(covered))
+    if BOTH_CHECKS:
+        body += struct.pack("<I", zlib.crc32(covered) & 0xFFFFFFFF)
     return b"\x00" + cobs(body) + b"\x00"
 
 
@@ -86,9 +95,11 @@ vector("set_seed", "SetSeed", 23, 0, struct.pack("<I", 0xC0FFEE42), seed=0xC0FFE
 vector("sequence_number_zero", "StartWalking", 0, 0, b"")
 vector("sequence_number_255", "StopWalking", 255, 0, b"")
 # Responses.
-hello = bytes([1, 0, 4, 0, 5, 5]) + struct.pack("<H", 0x3F) + bytes([64, 1, 1, 1, 0])
+# Capabilities: on-board learning, telemetry, remote steps, EEPROM (0x1F), the counter rule (0x20) and the
+# CRC-32 frame check (0x80).
+hello = bytes([1, 0, 4, 0, 5, 5]) + struct.pack("<H", 0xBF) + bytes([64, 1, 1, 1, 0])
 vector("hello_reply", "Hello", 1, RESPONSE, hello,
-       protocol=1, fw_major=0, fw_minor=4, fw_patch=0, rows=5, cols=5, caps=0x3F, max_payload=64, reward_enc=1,
+       protocol=1, fw_major=0, fw_minor=4, fw_patch=0, rows=5, cols=5, caps=0xBF, max_payload=64, reward_enc=1,
        value_enc=1, param_enc=1)
 vector("status_reply", "GetStatus", 2, RESPONSE, struct.pack("<BBHHHiIH", 3, 0, 29491, 3277, 0, -1234, 70000, 12),
        mode=3, algorithm=0, gamma=29491, epsilon=3277, alpha=0, counter=-1234, steps=70000, state=12)
@@ -115,9 +126,9 @@ vector("nak_unsupported", "SetExploration", 22, RESPONSE | NAK, struct.pack("<BH
 
 # The laboratory crawler (Hello revision 2, docs/protocol.md "Robot kind" and "Servo status").
 vector("getServoStatus_command", "GetServoStatus", 21, 0, b"")
-lab_hello = bytes([1, 0, 4, 0, 5, 5]) + struct.pack("<H", 0x7F) + bytes([128, 1, 1, 1, 0]) + bytes([1])
+lab_hello = bytes([1, 0, 4, 0, 5, 5]) + struct.pack("<H", 0xFF) + bytes([128, 1, 1, 1, 0]) + bytes([1])
 vector("hello_reply_lab", "Hello", 1, RESPONSE, lab_hello,
-       protocol=1, fw_major=0, fw_minor=4, fw_patch=0, rows=5, cols=5, caps=0x7F, max_payload=128, reward_enc=1,
+       protocol=1, fw_major=0, fw_minor=4, fw_patch=0, rows=5, cols=5, caps=0xFF, max_payload=128, reward_enc=1,
        value_enc=1, param_enc=1, robot_kind=1)
 
 
@@ -140,7 +151,8 @@ vector("nak_servo_status_unsupported", "GetServoStatus", 21, RESPONSE | NAK, str
 vector("nak_servo_fault", "RemoteStep", 19, RESPONSE | NAK, struct.pack("<BH", 11, 0x0202), code=11, detail=0x0202)
 
 print("# SPDX-License-Identifier: MIT")
-print("# Robot link test vectors (docs/protocol.md), written by make_vectors.py; do not edit by hand.")
+print("# Robot link test vectors (docs/protocol.md), written by make_vectors.py"
+      + (" --crc32 (CRC-16 then CRC-32)" if BOTH_CHECKS else "") + "; do not edit by hand.")
 print("# One vector per line: name | frame bytes in hex, delimiters included | decoded fields.")
 print("# Numbers are decimal; data= is the chunk's little-endian element bytes in hex.")
 for name, wire, text in VECTORS:
