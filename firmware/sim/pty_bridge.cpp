@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <pty.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -45,9 +46,26 @@ bool removeLinkAtExit(const std::string& link, const char* target) {
     return true;
 }
 
+/**
+ * Whether `link` may be replaced by our symlink: nothing is there, or a symlink to a pseudo-terminal (a robot's
+ * port, live or left behind). Anything else is the user's file, and the path was mistyped: it is never deleted.
+ */
+bool replaceable(const std::string& link) {
+    struct stat st;
+    if (lstat(link.c_str(), &st) != 0) return errno == ENOENT;
+    if (!S_ISLNK(st.st_mode)) return false;
+    char target[128] = {};
+    return readlink(link.c_str(), target, sizeof target - 1) > 0 && std::strncmp(target, "/dev/pts/", 9) == 0;
+}
+
 }  // namespace
 
 int openBridge(const std::string& link, const char* what, int& slave) {
+    if (!link.empty() && !replaceable(link)) {
+        std::fprintf(stderr, "crawlerlab-vcrawler: %s: something other than a pseudo-terminal's link is there; "
+                     "it stays as it is\n", link.c_str());
+        return -1;
+    }
     int master = -1;
     char name[128];
     if (openpty(&master, &slave, name, nullptr, nullptr) != 0) return -1;

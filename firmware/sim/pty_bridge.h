@@ -11,7 +11,8 @@ namespace firmware {
 
 /**
  * A raw, non-blocking pseudo-terminal pair; the slave's name gets a symlink at `link` (none when empty) and is
- * printed on stderr after `what`. Returns the master, -1 on failure (with the reason printed).
+ * printed on stderr after `what`. A path that holds anything but a pseudo-terminal's link is refused, never
+ * replaced. Returns the master, -1 on failure (with the reason printed).
  */
 int openBridge(const std::string& link, const char* what, int& slave);
 

@@ -93,3 +93,7 @@ add_test(NAME firmware.VirtualCrawlerRefusesAnUnknownAlgorithm
          COMMAND crawlerlab-vcrawler --algorithm sarsa --seconds 1)
 set_tests_properties(firmware.VirtualCrawlerRefusesAnUnknownAlgorithm PROPERTIES
                      PASS_REGULAR_EXPRESSION "--algorithm sarsa: wants value-iteration or qlearning")
+
+# A mistyped --pty path that names a file of the user's (or /etc/passwd, as root) is refused and the file stays.
+add_test(NAME firmware.VirtualCrawlerNeverReplacesAFileAtItsPtyPath
+         COMMAND sh -c "d=$(mktemp -d) && echo keep > $d/f && ! $<TARGET_FILE:crawlerlab-vcrawler> --pty $d/f --seconds 0.1 --speed max 2> $d/err && grep -q 'it stays as it is' $d/err && grep -qx keep $d/f && test ! -L $d/f && rm -r $d")

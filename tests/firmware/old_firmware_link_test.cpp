@@ -57,7 +57,8 @@ TEST(OldFirmwareLink, TheHostFallsBackToTheCrc16AndTheSessionWorks) {
 
     const proto::HelloInfo h = link.hello();
     EXPECT_EQ(h.capabilities & proto::CapCrc32, 0) << "an old robot does not announce the CRC-32";
-    EXPECT_EQ(h.capabilities, 0x1F);
+    // What an old robot has besides: on-board learning, telemetry, remote steps, EEPROM and the counter rule.
+    EXPECT_EQ(h.capabilities, 0x1F | (firmware::kCounterExploration ? proto::CapExploration : 0));
     EXPECT_EQ(link.frameCheck(), proto::FrameCheck::Crc16);
     EXPECT_EQ(link.stats().naks, 1u) << "the offer is refused once (BadLength), then the plain Hello answered";
 
@@ -80,7 +81,7 @@ TEST(OldFirmwareLink, AnOldHostThatOffersNothingIsAnsweredAtOnce) {
     robot::LinkOptions options;
     options.offerCrc32 = false;
     robot::RobotLink link(transport, options);
-    EXPECT_EQ(link.hello().capabilities, 0x1F);
+    EXPECT_EQ(link.hello().capabilities, 0x1F | (firmware::kCounterExploration ? proto::CapExploration : 0));
     EXPECT_EQ(link.stats().naks, 0u);
     EXPECT_EQ(link.frameCheck(), proto::FrameCheck::Crc16);
     EXPECT_EQ(link.readCounter(), 0);
