@@ -139,7 +139,13 @@ TEST(RobotSoak, MonitoringUnderNoiseNeverAppliesACorruptedTableAndHoldsItsMemory
     EXPECT_GE(f.refreshes, static_cast<int>(seconds / 60)) << "the noisy link still carries the refreshes";
     EXPECT_GT(s.framesBad, 0u) << "the noise reached the decoder";
     ASSERT_GT(warmKb, 0) << "no VmRSS in /proc/self/status";
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed blocks in its quarantine (up to 256 MB) so that late uses are caught: the
+    // resident size grows by design there, and its LeakSanitizer checks at exit what this bound checks here.
+    std::printf("soak: the memory bound is checked in the build without AddressSanitizer\n");
+#else
     EXPECT_LT(growth, 5.0) << "memory grew after the warm-up";
+#endif
 }
 
 }  // namespace crawlerlab::robot
