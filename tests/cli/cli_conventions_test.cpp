@@ -19,22 +19,14 @@ using namespace crawlerlab::testing;
 
 namespace {
 
+// The programs in English and without a display, as in the other CLI tests.
 CliResult runProgram(const QString& program, const QStringList& args, const QByteArray& input = {}) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("QT_QPA_PLATFORM", "offscreen");
     env.insert("LANGUAGE", "en");
     p.setProcessEnvironment(env);
-    p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/") + program, args);
-    p.waitForStarted();
-    p.write(input);
-    p.closeWriteChannel();
-    p.waitForFinished(120000);
-    CliResult r;
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    return runProgramIn(p, program, args, input);
 }
 
 QByteArray contentOf(const QString& path) {

@@ -18,15 +18,27 @@ struct CliResult {
     QJsonObject json() const { return QJsonDocument::fromJson(out.toUtf8()).object(); }
 };
 
-/** Runs crawlerlab-cli in `p` (set up by the caller: environment, child modifier) and collects its result. */
-inline CliResult runCliIn(QProcess& p, const QStringList& args) {
-    p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"), args);
+/**
+ * Runs the built `program` (crawlerlab-cli, crawlerlab-vcrawler, ...) in `p` (set up by the caller: environment,
+ * child modifier), writes `input` to its standard input and closes it, and collects its result.
+ */
+inline CliResult runProgramIn(QProcess& p, const QString& program, const QStringList& args,
+                              const QByteArray& input = {}) {
+    p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/") + program, args);
+    p.waitForStarted();
+    p.write(input);
+    p.closeWriteChannel();
     p.waitForFinished(120000);
     CliResult r;
     r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
     r.out = QString::fromUtf8(p.readAllStandardOutput());
     r.err = QString::fromUtf8(p.readAllStandardError());
     return r;
+}
+
+/** Runs crawlerlab-cli in `p` (set up by the caller: environment, child modifier) and collects its result. */
+inline CliResult runCliIn(QProcess& p, const QStringList& args) {
+    return runProgramIn(p, QStringLiteral("crawlerlab-cli"), args);
 }
 
 inline CliResult runCli(const QStringList& args, const QStringList& environment = {}) {
