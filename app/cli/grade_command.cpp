@@ -11,6 +11,7 @@
 #include "app/grading/grade_report.h"
 #include "app/grading/grader.h"
 #include "app/grading/isolated_run.h"
+#include "app/grading/reference_values.h"
 #include "arguments.h"
 #include "commands.h"
 #include "sdk/atomic_save.h"
@@ -85,6 +86,9 @@ int gradeCommand(const QStringList& args) {
     QString error;
     const std::optional<Assignment> assignment = loadAssignment(a.positional()[0], &error);
     if (!assignment) throw UsageError(error);
+    // A test whose expected values the planner cannot give is the teacher's to fix, before any student is graded.
+    const QString problem = referenceProblem(*assignment);
+    if (!problem.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + problem);
 
     std::vector<Submission> submissions;
     if (a.has("algorithm")) {

@@ -14,7 +14,9 @@ add_library(crawlerlab_grading STATIC
     grading_run.cpp
     grading_run.h
     isolated_run.cpp
-    isolated_run.h)
+    isolated_run.h
+    reference_values.cpp
+    reference_values.h)
 target_link_libraries(crawlerlab_grading PUBLIC crawlerlab_sdk crawlerlab_gridworld_environment)
 crawlerlab_precompile(crawlerlab_grading CORE)
 if(CRAWLERLAB_SANITIZE)

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "core/bellman.h"
+#include "reference_values.h"
 #include "sdk/number_text.h"
-#include "sdk/planning.h"
 
 namespace crawlerlab::grading {
 
@@ -23,8 +23,14 @@ QString cell(const World& w, core::StateId s) {
 }
 
 QString num(double v) {
+    if (std::isinf(v)) return v > 0 ? Text::tr("infinity") : Text::tr("minus infinity");
     return std::isfinite(v) ? QString::number(v, 'f', 4) : Text::tr("not a number");
 }
+
+// Values cross the agent interface as 32-bit floats (core::Value): a float carries about 7 digits, 0.004 at
+// |V| = 40 000, and an agent's float sweeps round once per backup. So a value passes within the test's tolerance
+// plus 2^-20 of its size (about 8 float steps); below |V| = 1000 that adds less than 0.001.
+const double kFloatAllowance = 1.0 / 1048576.0;
 
 QString actionNames(int mask) {
     QStringList names;
@@ -33,15 +39,14 @@ QString actionNames(int mask) {
     return names.isEmpty() ? Text::tr("none") : names.join(QLatin1Char(' '));
 }
 
-PlanReport plan(const World& w, core::Value gamma, core::Backup backup, core::SweepMode sweep, int sweeps,
-                const core::ActionMask* policy = nullptr) {
+// The value of a policy's listed actions (the mean over them), run until it converges.
+PlanReport evaluatePolicy(const World& w, core::Value gamma, const core::ActionMask* policy) {
     core::PlannerOptions o;
     o.gamma = gamma;
-    o.backup = backup;
-    o.mode = sweep;
+    o.backup = core::Backup::GivenPolicy;
     o.policy = policy;
-    o.theta = sweeps > 0 ? 0 : 1e-6f;
-    o.maxSweeps = sweeps > 0 ? sweeps : 100000;
+    o.theta = 1e-6f;
+    o.maxSweeps = 100000;
     return planWorld(w, o);
 }
 
@@ -53,15 +58,16 @@ QString shapeProblem(const World& w, const RunResult& r) {
     return QString();
 }
 
-QString checkValues(const GradingTest& t, const PlanReport& expected, const RunResult& r) {
+QString checkValues(const GradingTest& t, const std::vector<double>& expected, const RunResult& r) {
     const World& w = t.world.world;
     int wrong = 0;
     core::StateId worst = core::kNoState;
     double worstError = -1;
     for (core::StateId s = 0; s < w.stateCount(); ++s) {
         if (w.cells[static_cast<size_t>(s)] == core::CellKind::Wall) continue;
-        const double error = std::fabs(r.values[static_cast<size_t>(s)] - expected.values[static_cast<size_t>(s)]);
-        if (!(error <= t.tolerance)) {
+        const double e = expected[static_cast<size_t>(s)];
+        const double error = std::fabs(r.values[static_cast<size_t>(s)] - e);
+        if (!(error <= t.tolerance + std::fabs(e) * kFloatAllowance)) {
             ++wrong;
             if (!(error <= worstError)) {
                 worstError = std::isfinite(error) ? error : HUGE_VAL;
@@ -71,9 +77,12 @@ QString checkValues(const GradingTest& t, const PlanReport& expected, const RunR
     }
     if (wrong == 0) return QString();
     const size_t i = static_cast<size_t>(worst);
-    return Text::tr("V%1 = %2, expected %3 (tolerance %4); %5 of the values are off")
-        .arg(cell(w, worst), num(r.values[i]), num(expected.values[i]), shortestText(t.tolerance))
-        .arg(wrong);
+    QString why = Text::tr("V%1 = %2, expected %3 (tolerance %4); %5 of the values are off")
+                      .arg(cell(w, worst), num(r.values[i]), num(expected[i]), shortestText(t.tolerance))
+                      .arg(wrong);
+    if (std::isinf(r.values[i]))
+        why += Text::tr(" (values cross the agent interface as 32-bit floats: beyond 3.4e38 they become infinity)");
+    return why;
 }
 
 QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunResult& r) {
@@ -105,7 +114,12 @@ QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunRe
                 .arg(cell(w, s), actionNames(listed), actionNames(best));
     }
     // The policy's own value, by policy evaluation (the mean over its listed actions), against the optimum.
-    const PlanReport own = plan(w, gamma, core::Backup::GivenPolicy, core::SweepMode::Synchronous, 0, policy.data());
+    const PlanReport own = evaluatePolicy(w, gamma, policy.data());
+    if (own.stop != core::StopReason::Converged)
+        return Text::tr("under policy evaluation the policy's values do not converge (%1 after %2 sweeps): from some "
+                        "state it never reaches a terminal, while the optimal policy does")
+            .arg(QLatin1String(core::stopReasonName(own.stop)))
+            .arg(own.sweeps);
     for (core::StateId s = 0; s < w.stateCount(); ++s) {
         const size_t i = static_cast<size_t>(s);
         if (w.cells[i] == core::CellKind::Wall) continue;
@@ -188,16 +202,18 @@ std::vector<RunRequest> runRequests(const GradingTest& test) {
 
 Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs) {
     const World& w = test.world.world;
-    const core::Value gamma = test.gamma ? *test.gamma : 0.9f;
-    PlanReport expected;
-    if (test.check == CheckKind::Values)
-        expected = plan(w, gamma, test.backup, test.sweep, test.plannerSweeps);
-    else if (test.check == CheckKind::Policy || test.optimalPath || test.optimalCycle)
-        expected = plan(w, gamma, core::Backup::Optimal, core::SweepMode::Synchronous, 0);
+    const Reference reference = referenceOf(test);
+    Verdict verdict;
+    if (!reference.problem.isEmpty()) {
+        // The grade command refuses such an assignment before grading (referenceProblem()); never grade against it.
+        verdict.reason = reference.problem;
+        verdict.seed = test.seeds.front();
+        return verdict;
+    }
+    const PlanReport& expected = reference.optimal;
     const double cycleThreshold =
         test.optimalCycle ? expected.cycle.cycle.averageReward : test.minAverageReward.value_or(0);
 
-    Verdict verdict;
     const int per = test.check == CheckKind::Determinism ? 2 : 1;
     const int needed = test.minPassing > 0 ? test.minPassing : static_cast<int>(test.seeds.size());
     int passed = 0;
@@ -212,7 +228,7 @@ Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs) {
         }
         if (why.isEmpty()) {
             switch (test.check) {
-            case CheckKind::Values: why = checkValues(test, expected, r); break;
+            case CheckKind::Values: why = checkValues(test, reference.values, r); break;
             case CheckKind::Policy: why = checkPolicy(test, expected, r); break;
             case CheckKind::Determinism: break;
             case CheckKind::Learning: why = checkPath(test, test.optimalPath ? &expected : nullptr, r); break;

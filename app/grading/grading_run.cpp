@@ -19,16 +19,29 @@ namespace crawlerlab::grading {
 
 namespace {
 
+// JSON has no NaN or infinity: an infinite value (a float agent's overflow) travels as "inf" or "-inf" so that the
+// report can say so, and NaN as null.
+QJsonValue number(double v) {
+    if (std::isinf(v)) return QJsonValue(v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf"));
+    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+}
+
 QJsonArray numbers(const std::vector<double>& values) {
     QJsonArray a;
-    for (double v : values) a.append(std::isfinite(v) ? QJsonValue(v) : QJsonValue());  // JSON has no NaN
+    for (double v : values) a.append(number(v));
     return a;
 }
 
 std::vector<double> numbersFrom(const QJsonValue& v) {
     std::vector<double> out;
-    for (const QJsonValue& x : v.toArray())
-        out.push_back(x.isDouble() ? x.toDouble() : std::numeric_limits<double>::quiet_NaN());
+    for (const QJsonValue& x : v.toArray()) {
+        if (x.isDouble())
+            out.push_back(x.toDouble());
+        else if (x.toString() == QLatin1String("inf") || x.toString() == QLatin1String("-inf"))
+            out.push_back(x.toString().startsWith(QLatin1Char('-')) ? -HUGE_VAL : HUGE_VAL);
+        else
+            out.push_back(std::numeric_limits<double>::quiet_NaN());
+    }
     return out;
 }
 
