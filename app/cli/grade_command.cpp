@@ -12,6 +12,7 @@
 #include "app/grading/grader.h"
 #include "app/grading/isolated_run.h"
 #include "app/grading/reference_values.h"
+#include "app/grading/submission_folder.h"
 #include "arguments.h"
 #include "commands.h"
 #include "sdk/atomic_save.h"
@@ -26,38 +27,6 @@ namespace {
 struct Text {
     Q_DECLARE_TR_FUNCTIONS(CrawlerLabCli)
 };
-
-bool isAgentFile(const QFileInfo& f) {
-    return f.isFile() && (f.suffix() == QLatin1String("py") || f.suffix() == QLatin1String("so"));
-}
-
-// A folder's submissions: each agent file in it, and each subfolder's one agent file (a student's folder).
-// A subfolder without exactly one is a submission that cannot be graded: `problem` says why.
-struct Submission {
-    QString label;
-    QString file;
-    QString problem;
-};
-
-std::vector<Submission> submissionsIn(const QString& folder) {
-    std::vector<Submission> out;
-    const QDir dir(folder);
-    for (const QFileInfo& f : dir.entryInfoList(QDir::Files | QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name)) {
-        if (isAgentFile(f)) {
-            out.push_back({f.fileName(), f.filePath(), QString()});
-        } else if (f.isDir()) {
-            QStringList files;
-            for (const QFileInfo& g : QDir(f.filePath()).entryInfoList(QDir::Files, QDir::Name))
-                if (isAgentFile(g)) files << g.filePath();
-            Submission s{f.fileName(), files.value(0), QString()};
-            if (files.size() != 1)
-                s.problem = files.isEmpty() ? Text::tr("no agent file (.py or .so) in the folder")
-                                            : Text::tr("%1 agent files in the folder; expected one").arg(files.size());
-            out.push_back(s);
-        }
-    }
-    return out;
-}
 
 // Every test failed with the same reason: a submission that could not be run at all still gets its row.
 GradeReport ungradable(const Assignment& a, const Submission& s) {

@@ -16,7 +16,9 @@ add_library(crawlerlab_grading STATIC
     isolated_run.cpp
     isolated_run.h
     reference_values.cpp
-    reference_values.h)
+    reference_values.h
+    submission_folder.cpp
+    submission_folder.h)
 target_link_libraries(crawlerlab_grading PUBLIC crawlerlab_sdk crawlerlab_gridworld_environment)
 crawlerlab_precompile(crawlerlab_grading CORE)
 if(CRAWLERLAB_SANITIZE)

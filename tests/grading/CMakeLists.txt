@@ -8,6 +8,7 @@ crawlerlab_add_test(grading_tests
     grading_assignment_test.cpp
     grading_checks_test.cpp
     grading_reference_test.cpp
+    grading_submission_folder_test.cpp
   LIBS crawlerlab_grading)
 target_include_directories(grading_tests PRIVATE ${PROJECT_SOURCE_DIR})
 
