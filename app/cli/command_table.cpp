@@ -54,7 +54,7 @@ const Command kCommands[] = {
                        "ASSIGNMENT --algorithm FILE | --submissions DIR [--summary FILE]\n"
                        "[--json] [--junit FILE]"),
      Application::Core, gradeCommand},
-    {"grade-worker", "JOB RESULT", Application::Core, gradeWorkerCommand, true},
+    {"grade-worker", "", Application::Core, gradeWorkerCommand, true},
 };
 
 const char* const kUsageFooter = QT_TRANSLATE_NOOP(

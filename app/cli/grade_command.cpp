@@ -13,6 +13,7 @@
 #include "app/grading/isolated_run.h"
 #include "app/grading/reference_values.h"
 #include "app/grading/submission_folder.h"
+#include "app/grading/worker_namespace.h"
 #include "arguments.h"
 #include "commands.h"
 #include "sdk/atomic_save.h"
@@ -73,6 +74,12 @@ int gradeCommand(const QStringList& args) {
                                  .arg(a.text("submissions")));
     }
 
+    QString why;
+    if (!agentNamespaceAvailable(&why))
+        err(Text::tr("crawlerlab-cli grade: warning: the agents run without namespaces of their own (%1), so an "
+                     "agent can signal the grader")
+                .arg(why) +
+            QLatin1Char('\n'));
     WorkerCommand worker{QCoreApplication::applicationFilePath(), {}};
     if (!chosenLanguageCode().isEmpty()) worker.arguments << QStringLiteral("--language") << chosenLanguageCode();
     std::vector<GradeReport> reports;
@@ -94,8 +101,8 @@ int gradeCommand(const QStringList& args) {
 }
 
 int gradeWorkerCommand(const QStringList& args) {
-    if (args.size() != 2) throw UsageError(QStringLiteral("expected JOB RESULT"));
-    return workerMain(args[0], args[1]);
+    if (!args.isEmpty()) throw UsageError(QStringLiteral("expected no arguments (the job comes on stdin)"));
+    return workerMain();
 }
 
 }  // namespace crawlerlab::cli

@@ -18,7 +18,9 @@ add_library(crawlerlab_grading STATIC
     reference_values.cpp
     reference_values.h
     submission_folder.cpp
-    submission_folder.h)
+    submission_folder.h
+    worker_namespace.cpp
+    worker_namespace.h)
 target_link_libraries(crawlerlab_grading PUBLIC crawlerlab_sdk crawlerlab_gridworld_environment)
 crawlerlab_precompile(crawlerlab_grading CORE)
 if(CRAWLERLAB_SANITIZE)

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "isolated_run.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -10,11 +11,13 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QTemporaryDir>
+#include <cerrno>
 #include <cstring>
+#include <optional>
 
-#include "sdk/atomic_save.h"
-#include "sdk/input_file.h"
+#include "worker_namespace.h"
 
 namespace crawlerlab::grading {
 
@@ -44,6 +47,9 @@ const bool kLimitAddressSpace = false;
 const bool kLimitAddressSpace = true;
 #endif
 
+// More results than any world's tables need: a worker that sends more is flooding the grader.
+const qsizetype kMaxResultBytes = 64 * 1024 * 1024;
+
 // Ends the child's whole process group: the worker and anything the agent forked.
 void killGroup(qint64 pid) {
     if (pid > 0) ::kill(-static_cast<pid_t>(pid), SIGKILL);
@@ -58,21 +64,18 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
         outcome.failure = Text::tr("the grader could not make a temporary folder: %1").arg(dir.errorString());
         return outcome;
     }
-    const QString jobFile = dir.filePath(QStringLiteral("job.json"));
-    const QString resultFile = dir.filePath(QStringLiteral("result.json"));
     const QString errorFile = dir.filePath(QStringLiteral("stderr.txt"));
-    {
-        QFile f(jobFile);
-        if (!f.open(QIODevice::WriteOnly) || f.write(jobToJson(job)) < 0) {
-            outcome.failure = Text::tr("the grader could not write %1: %2").arg(jobFile, f.errorString());
-            return outcome;
-        }
-    }
 
+    // The job goes in over stdin and the results come back over stdout: no file the agent could find by its name
+    // holds the job (the hidden world) or could be forged as the results.
     QProcess process;
-    process.setStandardInputFile(QProcess::nullDevice());
-    process.setStandardOutputFile(QProcess::nullDevice());  // an agent's prints never reach the report
     process.setStandardErrorFile(errorFile);
+    if (!limits.environment.isEmpty()) {
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        for (auto it = limits.environment.cbegin(); it != limits.environment.cend(); ++it)
+            environment.insert(it.key(), it.value());
+        process.setProcessEnvironment(environment);
+    }
     const rlim_t memory = static_cast<rlim_t>(limits.memoryMb) * 1024 * 1024;
     const rlim_t output = static_cast<rlim_t>(limits.outputBytes);
     const rlim_t cpu = static_cast<rlim_t>(limits.seconds) + 2;  // a backstop should the grader itself be stopped
@@ -90,19 +93,35 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     });
     QElapsedTimer clock;
     clock.start();
-    process.start(worker.program, worker.arguments + QStringList{QStringLiteral("grade-worker"), jobFile, resultFile});
+    process.start(worker.program, worker.arguments + QStringList{QStringLiteral("grade-worker")});
     if (!process.waitForStarted(10000)) {
         outcome.failure = Text::tr("the grader could not start %1: %2").arg(worker.program, process.errorString());
         return outcome;
     }
     const qint64 pid = process.processId();
-    const bool finished = process.waitForFinished(static_cast<int>(limits.seconds * 1000));
+    process.write(jobToJson(job));
+    process.closeWriteChannel();
+    // Waits in slices, taking the results as they come, so that a worker that floods stdout is stopped at
+    // kMaxResultBytes rather than filling the grader's memory.
+    QByteArray results;
+    bool finished = false, flooded = false;
+    const qint64 limit = static_cast<qint64>(limits.seconds * 1000);
+    while (!finished && !flooded && clock.elapsed() < limit) {
+        finished = process.waitForFinished(static_cast<int>(qMin<qint64>(100, limit - clock.elapsed())));
+        results += process.readAllStandardOutput();
+        flooded = results.size() > kMaxResultBytes;
+        if (!finished && process.state() == QProcess::NotRunning) finished = true;
+    }
     killGroup(pid);  // a hung worker, and whatever the agent forked and left behind
     if (!finished) process.waitForFinished(5000);
     outcome.seconds = clock.elapsed() / 1000.0;
     const QString tail = stderrTail(errorFile, 6);
     const QString detail = tail.isEmpty() ? QString() : QStringLiteral("\n") + tail;
 
+    if (flooded) {
+        outcome.failure = Text::tr("the agent's process sent more than %1 MB of results").arg(kMaxResultBytes >> 20);
+        return outcome;
+    }
     if (!finished) {
         outcome.failure = Text::tr("did not finish within the time limit of %1 s").arg(limits.seconds);
         return outcome;
@@ -121,10 +140,9 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
                               detail;
         return outcome;
     }
-    QString reason;
-    const std::optional<QByteArray> bytes = readInputFile(resultFile, 256 * 1024 * 1024, &reason);
     QString setupError;
-    if (!bytes || !resultsFromJson(*bytes, &outcome.runs, &setupError) || outcome.runs.size() != job.runs.size()) {
+    if (process.exitCode() != 0 || !resultsFromJson(results, &outcome.runs, &setupError) ||
+        outcome.runs.size() != job.runs.size()) {
         outcome.runs.clear();
         if (!setupError.isEmpty())
             outcome.failure = setupError;
@@ -137,16 +155,52 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     return outcome;
 }
 
-int workerMain(const QString& jobFile, const QString& resultFile) {
-    QString reason;
-    const std::optional<QByteArray> bytes = readInputFile(jobFile, 256 * 1024 * 1024, &reason);
+namespace {
+
+// Reads all of `fd` (at most `limit` bytes); nullopt on an error or a longer input.
+std::optional<QByteArray> readAll(int fd, qint64 limit) {
+    QByteArray bytes;
+    char buffer[65536];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return std::nullopt;
+        if (n == 0) return bytes;
+        bytes.append(buffer, static_cast<qsizetype>(n));
+        if (bytes.size() > limit) return std::nullopt;
+    }
+}
+
+bool writeAll(int fd, const QByteArray& bytes) {
+    qsizetype done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.constData() + done, static_cast<size_t>(bytes.size() - done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += n;
+    }
+    return true;
+}
+
+}  // namespace
+
+int workerMain() {
+    const std::optional<QByteArray> bytes = readAll(STDIN_FILENO, 256 * 1024 * 1024);
+    // The agent gets neither the job nor the results channel as a standard stream: stdin and stdout become
+    // /dev/null, and the results leave through a copy of stdout that is closed on exec.
+    const int null = ::open("/dev/null", O_RDWR | O_CLOEXEC);
+    const int results = ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+    if (null < 0 || results < 0 || ::dup2(null, STDIN_FILENO) < 0 || ::dup2(null, STDOUT_FILENO) < 0) return 3;
+    ::close(null);
     if (!bytes) return 3;
+    QString reason;
     std::optional<WorkerJob> job = jobFromJson(*bytes, &reason);
     if (!job) return 3;
+    // Without the namespaces (the grader warned once) the agent runs in this process as before.
+    enterAgentNamespace(&reason);
     QString setupError;
     const std::vector<RunResult> runs = runJob(*job, &setupError);
-    // Atomic: a worker killed while writing leaves no half result the grader could misread.
-    return writeFileAtomically(resultFile, resultsToJson(runs, setupError), &reason) ? 0 : 3;
+    return writeAll(results, resultsToJson(runs, setupError)) ? 0 : 3;
 }
 
 }  // namespace crawlerlab::grading

@@ -2,10 +2,12 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// A student's agent runs in a child process: `crawlerlab-cli grade-worker JOB RESULT`, under a wall-clock limit,
-// an address-space limit (RLIMIT_AS) and an output limit, in a process group of its own. A crash, a hang, an
-// exception, a memory blow-up, a flood of output or a fork fail the test that ran it, with the reason; the grader
-// goes on with the next test.
+// A student's agent runs in a child process: `crawlerlab-cli grade-worker`, which reads the job on stdin and
+// sends the results back on stdout, under a wall-clock limit, an address-space limit (RLIMIT_AS) and an output
+// limit, in a process group of its own and, where Linux allows it, in namespaces of its own (worker_namespace.h).
+// A crash, a hang, an exception, a memory blow-up, a flood of output or a fork fail the test that ran it, with the
+// reason; the grader goes on with the next test.
+#include <QMap>
 #include <QString>
 #include <QStringList>
 #include <vector>
@@ -18,6 +20,7 @@ struct IsolationLimits {
     double seconds = 10;
     int memoryMb = 1024;
     qint64 outputBytes = 16 * 1024 * 1024;  ///< what the agent may write to stderr (stdout goes nowhere)
+    QMap<QString, QString> environment;     ///< variables set for the worker beyond the grader's own
 };
 
 struct IsolatedOutcome {
@@ -26,7 +29,7 @@ struct IsolatedOutcome {
     double seconds = 0;
 };
 
-/** The program that runs a job: `program ARGUMENTS... grade-worker JOB RESULT` (the CLI itself, its --language). */
+/** The program that runs a job: `program ARGUMENTS... grade-worker` (the CLI itself, its --language). */
 struct WorkerCommand {
     QString program;
     QStringList arguments;
@@ -35,7 +38,7 @@ struct WorkerCommand {
 /** Runs `job` in the worker within `limits`. */
 IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, const IsolationLimits& limits);
 
-/** The worker's side: reads the job file, runs it (runJob), writes the result file; the process exit code. */
-int workerMain(const QString& jobFile, const QString& resultFile);
+/** The worker's side: reads the job from stdin, runs it (runJob), writes the results to stdout; the exit code. */
+int workerMain();
 
 }  // namespace crawlerlab::grading
