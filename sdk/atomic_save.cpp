@@ -11,6 +11,7 @@
 #include "sdk/atomic_save.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <QDir>
 #include <QFile>
@@ -18,6 +19,7 @@
 #include <QSaveFile>
 #include <QStringList>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 namespace crawlerlab {
@@ -50,9 +52,50 @@ bool writeIntoSpecialFile(const QString& path, const QByteArray& data, QString* 
     if (reason) reason->clear();
     return true;
 }
+
+// The descriptor a path names when it is one of this process's own (/dev/stdout, /dev/stderr, /dev/fd/N,
+// /proc/self/fd/N, directly or through links); -1 for any other path. With stdout redirected to a file,
+// /dev/stdout leads to that file: renaming over it would replace the redirect's target, and opening it again
+// would truncate what this process already wrote there, so such a path is written to the descriptor itself.
+int ownDescriptor(const QString& path) {
+    QByteArray at = QFile::encodeName(path);
+    for (int hop = 0; hop < 8 && !at.isEmpty(); ++hop) {
+        if (at == "/dev/stdout") return STDOUT_FILENO;
+        if (at == "/dev/stderr") return STDERR_FILENO;
+        for (const char* folder : {"/dev/fd/", "/proc/self/fd/"}) {
+            if (!at.startsWith(folder)) continue;
+            bool ok = false;
+            const int fd = at.mid(static_cast<qsizetype>(std::strlen(folder))).toInt(&ok);
+            return ok && fd >= 0 ? fd : -1;
+        }
+        char target[4096];
+        const ssize_t n = ::readlink(at.constData(), target, sizeof target - 1);
+        if (n <= 0) return -1;
+        at = QByteArray(target, static_cast<qsizetype>(n));
+    }
+    return -1;
+}
+
+bool writeIntoDescriptor(int fd, const QByteArray& data, QString* reason) {
+    std::fflush(nullptr);  // what this process printed before comes first
+    qsizetype done = 0;
+    while (done < data.size()) {
+        const ssize_t n = ::write(fd, data.constData() + done, static_cast<size_t>(data.size() - done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            if (reason) *reason = QString::fromLocal8Bit(std::strerror(n < 0 ? errno : EIO));
+            return false;
+        }
+        done += n;
+    }
+    if (reason) reason->clear();
+    return true;
+}
 }  // namespace
 
 bool writeFileAtomically(const QString& path, const QByteArray& data, QString* reason) {
+    const int fd = ownDescriptor(path);
+    if (fd >= 0) return writeIntoDescriptor(fd, data, reason);
     const QFileInfo existing(path);
     if (existing.exists() && !existing.isFile() && !existing.isDir()) return writeIntoSpecialFile(path, data, reason);
     QSaveFile file(path);

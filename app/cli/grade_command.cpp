@@ -39,6 +39,23 @@ GradeReport ungradable(const Assignment& a, const Submission& s) {
     return r;
 }
 
+// An output that cannot be written is found before grading a class for minutes, not after: its folder must be
+// there and writable, and the path must not be a folder. A device or a pipe (/dev/stdout) is written into.
+void checkOutput(const Arguments& a, const char* option) {
+    if (!a.has(option)) return;
+    const QString path = a.text(option);
+    const QFileInfo target(path);
+    const auto fail = [&](const QString& why) {
+        throw UsageError(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + why);
+    };
+    if (target.isDir()) fail(Text::tr("is a folder"));
+    if (target.exists() && !target.isFile()) return;
+    const QFileInfo folder(target.absolutePath());
+    if (!folder.isDir()) fail(Text::tr("the folder %1 does not exist").arg(folder.filePath()));
+    if (!folder.isWritable()) fail(Text::tr("the folder %1 is not writable").arg(folder.filePath()));
+    if (target.exists() && !target.isWritable()) fail(Text::tr("the file is not writable"));
+}
+
 void save(const QString& option, const QString& path, const QByteArray& data) {
     QString error;
     if (!writeFileAtomically(path, data, &error))
@@ -59,6 +76,9 @@ int gradeCommand(const QStringList& args) {
     // A test whose expected values the planner cannot give is the teacher's to fix, before any student is graded.
     const QString problem = referenceProblem(*assignment);
     if (!problem.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + problem);
+
+    checkOutput(a, "summary");
+    checkOutput(a, "junit");
 
     std::vector<Submission> submissions;
     if (a.has("algorithm")) {

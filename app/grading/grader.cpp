@@ -47,6 +47,29 @@ QString reproduction(const GradingTest& t, const QString& algorithm, uint32_t se
     return text + QStringLiteral(": ") + command;
 }
 
+// The determinism check's two runs of each seed, in two worker processes: what one process keeps the same
+// between its runs (Python's string hashes, salted once per process; addresses) must not make them agree. The
+// hash salts are set, and differ, so that the check gives the same verdict every time it is run.
+IsolatedOutcome runTwice(const WorkerCommand& worker, const WorkerJob& job, IsolationLimits limits) {
+    WorkerJob half = job;
+    half.runs.clear();
+    for (size_t k = 0; k < job.runs.size(); k += 2) half.runs.push_back(job.runs[k]);
+    limits.environment[QStringLiteral("PYTHONHASHSEED")] = QStringLiteral("1");
+    IsolatedOutcome first = runIsolated(worker, half, limits);
+    if (!first.failure.isEmpty()) return first;
+    limits.environment[QStringLiteral("PYTHONHASHSEED")] = QStringLiteral("2");
+    const IsolatedOutcome second = runIsolated(worker, half, limits);
+    IsolatedOutcome both;
+    both.failure = second.failure;
+    both.seconds = first.seconds + second.seconds;
+    if (both.failure.isEmpty())
+        for (size_t k = 0; k < half.runs.size(); ++k) {
+            both.runs.push_back(first.runs[k]);
+            both.runs.push_back(second.runs[k]);
+        }
+    return both;
+}
+
 }  // namespace
 
 double GradeReport::earned() const {
@@ -84,7 +107,8 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
         IsolationLimits limits;
         limits.seconds = t.timeLimit;
         limits.memoryMb = t.memoryLimitMb;
-        const IsolatedOutcome outcome = runIsolated(worker, job, limits);
+        const IsolatedOutcome outcome =
+            t.check == CheckKind::Determinism ? runTwice(worker, job, limits) : runIsolated(worker, job, limits);
 
         TestReport r;
         r.name = t.name;

@@ -116,6 +116,24 @@ TEST(AtomicSave, APipeOrADeviceIsWrittenIntoAndStaysWhatItWas) {
     }
 }
 
+// `--junit /dev/stdout > report.txt`: /dev/stdout leads to report.txt, which must keep what was printed before
+// and get the new bytes after it, neither be renamed over nor truncated.
+TEST(AtomicSave, TheProcesssOwnStdoutIsWrittenToWhereverItGoes) {
+    QTemporaryDir dir;
+    const QString report = dir.filePath(QStringLiteral("report.txt"));
+    std::fflush(stdout);
+    const int saved = dup(STDOUT_FILENO);
+    ASSERT_TRUE(std::freopen(QFile::encodeName(report).constData(), "w", stdout) != nullptr);
+    std::fputs("the report\n", stdout);  // still in stdio's buffer: must come first
+    QString reason;
+    const bool written = writeFileAtomically(QStringLiteral("/dev/stdout"), "<xml/>\n", &reason);
+    std::fflush(stdout);
+    dup2(saved, STDOUT_FILENO);
+    close(saved);
+    EXPECT_TRUE(written) << reason.toStdString();
+    EXPECT_EQ(contentOf(report), QByteArray("the report\n<xml/>\n"));
+}
+
 // An output folder that cannot be made says why in the system's words, not just "cannot make the folder".
 TEST(AtomicSave, AFolderThatCannotBeMadeSaysWhy) {
     QTemporaryDir dir;

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// What the grade command checks before it grades anyone: an assignment whose expected values the planner cannot
+// give, and an output that cannot be written, end the command at once (exit 2) with the reason, before a class
+// is graded for minutes in vain.
+#include <gtest/gtest.h>
+
+#include <QFile>
+#include <QTemporaryDir>
+
+#include "tests/cli/cli_runner.h"
+
+namespace crawlerlab::testing {
+namespace {
+
+const QString kAgent = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/agents/well_behaved.py");
+
+QString assignmentIn(const QTemporaryDir& dir, const QByteArray& test) {
+    const QString path = dir.filePath(QStringLiteral("a.json"));
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "crawlerlab-assignment-1", "name": "A", "tests": [)" + test + "]}");
+    return path;
+}
+
+TEST(GradingCliChecks, ATestWithoutConvergedValuesIsTheAssignmentsError) {
+    QTemporaryDir dir;
+    // At γ = 1 on a grid without a terminal no state's value has a limit.
+    const QString a = assignmentIn(dir, R"({"name": "forever", "check": "values", "gamma": 1,
+        "world": {"random": {"seed": 1, "rows": 3, "cols": 3, "terminals": 0}}})");
+    const CliResult r = runCli({"grade", a, "--algorithm", kAgent}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(r.exitCode, 2) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("a.json: tests[0] \"forever\": at gamma 1 the planner's values diverge")))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();
+}
+
+TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
+    QTemporaryDir dir;
+    const QString a = assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff"})");
+    const QString missing = dir.filePath(QStringLiteral("missing/summary.csv"));
+    const CliResult r = runCli({"grade", a, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/solutions",
+                                "--summary", missing},
+                               {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("--summary ") + missing + QStringLiteral(": the folder ")))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();  // no one was graded
+    const CliResult folder = runCli({"grade", a, "--algorithm", kAgent, "--junit", dir.path()});
+    EXPECT_EQ(folder.exitCode, 2);
+    EXPECT_TRUE(folder.out.isEmpty()) << folder.out.toStdString();
+}
+
+}  // namespace
+}  // namespace crawlerlab::testing
