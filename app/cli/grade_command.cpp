@@ -105,6 +105,7 @@ int gradeCommand(const QStringList& args) {
     std::vector<GradeReport> reports;
     for (const Submission& s : submissions) {
         GradeReport r = s.problem.isEmpty() ? grade(*assignment, s.file, worker) : ungradable(*assignment, s);
+        if (!r.assignmentError.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + r.assignmentError);
         r.submission = s.label;
         if (a.has("json"))
             out(QString::fromUtf8(QJsonDocument(reportJson(r)).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));

@@ -70,6 +70,14 @@ IsolatedOutcome runTwice(const WorkerCommand& worker, const WorkerJob& job, Isol
     return both;
 }
 
+// A worker that died before it loaded the agent: did the memory limit stop the runtime itself (the dynamic
+// loader, the Python interpreter)? Then loading the agent alone, with room to spare, works.
+bool startsWithMoreMemory(const WorkerCommand& worker, WorkerJob job, IsolationLimits limits) {
+    job.runs.clear();
+    limits.memoryMb = qMax(4096, limits.memoryMb * 4);
+    return runIsolated(worker, job, limits).agentLoaded;
+}
+
 }  // namespace
 
 double GradeReport::earned() const {
@@ -109,6 +117,15 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
         limits.memoryMb = t.memoryLimitMb;
         const IsolatedOutcome outcome =
             t.check == CheckKind::Determinism ? runTwice(worker, job, limits) : runIsolated(worker, job, limits);
+        if (!outcome.failure.isEmpty() && !outcome.agentLoaded && !outcome.timedOut && !outcome.answered &&
+            startsWithMoreMemory(worker, job, limits)) {
+            report.assignmentError =
+                QStringLiteral("tests[%1] \"%2\": ").arg(&t - assignment.tests.data()).arg(t.name) +
+                Text::tr("the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); "
+                         "raise memory_limit_mb")
+                    .arg(t.memoryLimitMb);
+            return report;
+        }
 
         TestReport r;
         r.name = t.name;

@@ -27,6 +27,9 @@ struct GradeReport {
     QString assignment;  ///< its name
     QString submission;  ///< the agent file
     std::vector<TestReport> tests;
+    /// Set when grading stopped at a test the assignment itself makes impossible (a memory limit the agent's
+    /// runtime cannot start in): not the student's failure; `tests` holds the tests before it.
+    QString assignmentError;
 
     double earned() const;
     double total() const;

@@ -179,7 +179,7 @@ bool resultsFromJson(const QByteArray& json, std::vector<RunResult>* runs, QStri
     return true;
 }
 
-std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError) {
+std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError, const std::function<void()>& loaded) {
     PluginRegistry registry;
     registry.scan();
     const AgentChoice choice = agentChoice(registry, job.algorithm);
@@ -190,6 +190,7 @@ std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError) {
                           : choice.error;
         return {};
     }
+    if (loaded) loaded();
     ParameterSet parameters = choice.parameters;
     for (auto it = job.parameters.cbegin(); it != job.parameters.cend(); ++it) {
         bool described = false;

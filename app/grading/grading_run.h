@@ -8,6 +8,7 @@
 // these results, so a student's code never runs beside the planner that checks it.
 #include <QByteArray>
 #include <QString>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -48,7 +49,10 @@ std::optional<WorkerJob> jobFromJson(const QByteArray& json, QString* error);
 QByteArray resultsToJson(const std::vector<RunResult>& runs, const QString& setupError);
 bool resultsFromJson(const QByteArray& json, std::vector<RunResult>* runs, QString* setupError);
 
-/** Runs `job` in this process; empty with `setupError` set when the agent cannot be loaded or configured. */
-std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError);
+/**
+ * Runs `job` in this process; empty with `setupError` set when the agent cannot be loaded or configured.
+ * `loaded`, if set, is called once the agent's plugin (for a script, its runtime and the script) has loaded.
+ */
+std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError, const std::function<void()>& loaded = {});
 
 }  // namespace crawlerlab::grading

@@ -50,6 +50,8 @@ const bool kLimitAddressSpace = true;
 // More results than any world's tables need: a worker that sends more is flooding the grader.
 const qsizetype kMaxResultBytes = 64 * 1024 * 1024;
 
+const char kLoadedMark = 'L';
+
 // Ends the child's whole process group: the worker and anything the agent forked.
 void killGroup(qint64 pid) {
     if (pid > 0) ::kill(-static_cast<pid_t>(pid), SIGKILL);
@@ -118,11 +120,15 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     const QString tail = stderrTail(errorFile, 6);
     const QString detail = tail.isEmpty() ? QString() : QStringLiteral("\n") + tail;
 
+    // The worker announces the loaded agent with one byte before the results (a JSON object).
+    outcome.agentLoaded = results.startsWith(kLoadedMark);
+    if (outcome.agentLoaded) results.remove(0, 1);
     if (flooded) {
         outcome.failure = Text::tr("the agent's process sent more than %1 MB of results").arg(kMaxResultBytes >> 20);
         return outcome;
     }
     if (!finished) {
+        outcome.timedOut = true;
         outcome.failure = Text::tr("did not finish within the time limit of %1 s").arg(limits.seconds);
         return outcome;
     }
@@ -141,8 +147,8 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
         return outcome;
     }
     QString setupError;
-    if (process.exitCode() != 0 || !resultsFromJson(results, &outcome.runs, &setupError) ||
-        outcome.runs.size() != job.runs.size()) {
+    outcome.answered = process.exitCode() == 0 && resultsFromJson(results, &outcome.runs, &setupError);
+    if (!outcome.answered || outcome.runs.size() != job.runs.size()) {
         outcome.runs.clear();
         if (!setupError.isEmpty())
             outcome.failure = setupError;
@@ -199,7 +205,8 @@ int workerMain() {
     // Without the namespaces (the grader warned once) the agent runs in this process as before.
     enterAgentNamespace(&reason);
     QString setupError;
-    const std::vector<RunResult> runs = runJob(*job, &setupError);
+    const std::vector<RunResult> runs =
+        runJob(*job, &setupError, [results] { writeAll(results, QByteArray(1, kLoadedMark)); });
     return writeAll(results, resultsToJson(runs, setupError)) ? 0 : 3;
 }
 

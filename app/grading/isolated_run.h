@@ -27,6 +27,9 @@ struct IsolatedOutcome {
     QString failure;  ///< the child did not deliver results: why (a crash, the time limit, a setup error)
     std::vector<RunResult> runs;
     double seconds = 0;
+    bool agentLoaded = false;  ///< the worker got as far as loading the agent (its runtime started)
+    bool timedOut = false;
+    bool answered = false;  ///< the worker sent its results (perhaps only the agent's setup error)
 };
 
 /** The program that runs a job: `program ARGUMENTS... grade-worker` (the CLI itself, its --language). */

@@ -52,5 +52,18 @@ TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     EXPECT_TRUE(folder.out.isEmpty()) << folder.out.toStdString();
 }
 
+#ifndef CRAWLERLAB_SANITIZED_BUILD  // the sanitizer build grades without the memory limit
+TEST(GradingCliChecks, AMemoryLimitTheRuntimeCannotStartInIsTheAssignmentsError) {
+    QTemporaryDir dir;
+    // 64 MB, the least a file may give, is too little for the worker's libraries (Qt's ICU data alone is 30 MB).
+    const QString a = assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff",
+        "memory_limit_mb": 64})");
+    const CliResult r = runCli({"grade", a, "--algorithm", kAgent}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(r.exitCode, 2) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains(QStringLiteral("tests[0] \"t\": the memory limit of 64 MB is too low")))
+        << r.err.toStdString();
+}
+#endif
+
 }  // namespace
 }  // namespace crawlerlab::testing
