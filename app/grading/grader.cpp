@@ -112,6 +112,7 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
         if (t.gamma) job.parameters[QStringLiteral("gamma")] = shortestText(*t.gamma);
         job.runs = runRequests(t);
         job.episodeStepLimit = t.world.world.endsEpisodes() || t.episodes > 0 ? kEpisodeStepLimit : 0;
+        job.hideModel = t.steps > 0 || t.episodes > 0;
         IsolationLimits limits;
         limits.seconds = t.timeLimit;
         limits.memoryMb = t.memoryLimitMb;

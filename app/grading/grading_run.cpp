@@ -56,6 +56,13 @@ struct Digest {
     }
 };
 
+// The grid world without its model: what a learning agent may know is its actions, and what its steps show it.
+class ModelFreeGridWorld : public GridWorldEnvironment {
+public:
+    using GridWorldEnvironment::GridWorldEnvironment;
+    const World* model() const override { return nullptr; }
+};
+
 RunResult runOne(const WorkerJob& job, AgentPlugin& plugin, const AgentChoice& choice, const ParameterSet& parameters,
                  const RunRequest& request) {
     RunResult r;
@@ -65,7 +72,10 @@ RunResult runOne(const WorkerJob& job, AgentPlugin& plugin, const AgentChoice& c
         r.failure = error;
         return r;
     }
-    GridWorldEnvironment environment(job.world);
+    const std::unique_ptr<GridWorldEnvironment> world = job.hideModel
+                                                            ? std::make_unique<ModelFreeGridWorld>(job.world)
+                                                            : std::make_unique<GridWorldEnvironment>(job.world);
+    GridWorldEnvironment& environment = *world;
     environment.seed(request.seed);
     Stepper stepper;
     stepper.attach(environment, *agent, job.episodeStepLimit, {choice.id, QString()});
@@ -116,6 +126,7 @@ QByteArray jobToJson(const WorkerJob& job) {
                                 {"episodes", static_cast<double>(r.episodes)}});
     o["runs"] = runs;
     o["episode_step_limit"] = static_cast<double>(job.episodeStepLimit);
+    o["hide_model"] = job.hideModel;
     return QJsonDocument(o).toJson(QJsonDocument::Compact);
 }
 
@@ -135,6 +146,7 @@ std::optional<WorkerJob> jobFromJson(const QByteArray& json, QString* error) {
                             static_cast<long long>(r.value("episodes").toDouble())});
     }
     job.episodeStepLimit = static_cast<long long>(o.value("episode_step_limit").toDouble());
+    job.hideModel = o.value("hide_model").toBool(true);
     return job;
 }
 

@@ -40,6 +40,9 @@ struct WorkerJob {
     ParameterSet parameters;  ///< the agent's parameters (texts, as --set gives them)
     std::vector<RunRequest> runs;
     long long episodeStepLimit = 0;  ///< an episode is cut off after this many steps; 0 for never
+    /// A learning test's agent gets no model of the world (EnvironmentInfo::model is null): it must learn from
+    /// its steps, not plan on a hidden world it was never meant to see.
+    bool hideModel = false;
 };
 
 QByteArray jobToJson(const WorkerJob& job);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
+#include <QJsonArray>
 #include <QTemporaryDir>
 
 #include "tests/cli/cli_runner.h"
@@ -50,6 +51,25 @@ TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     const CliResult folder = runCli({"grade", a, "--algorithm", kAgent, "--junit", dir.path()});
     EXPECT_EQ(folder.exitCode, 2);
     EXPECT_TRUE(folder.out.isEmpty()) << folder.out.toStdString();
+}
+
+// A learning test's agent learns from its steps: a planner that reads the (hidden) world's model and solves it
+// gets no model there, and scores nothing.
+TEST(GradingCliChecks, ALearningTestGivesTheAgentNoModel) {
+    QTemporaryDir dir;
+    const QString a = assignmentIn(dir, R"({"name": "after steps", "check": "values", "steps": 5, "gamma": 0.9,
+        "tolerance": 1000, "world": {"random": {"seed": 3, "rows": 3, "cols": 3, "terminals": 1}}},
+        {"name": "planning", "check": "values", "gamma": 0.9, "parameters": {"sweeps": 1000},
+         "world": {"random": {"seed": 3, "rows": 3, "cols": 3, "terminals": 1}}})");
+    const CliResult r = runCli({"grade", a, "--algorithm", CRAWLERLAB_SOLUTION_DIR "/libcrawlerlab_solution_value_iteration.so",
+                                "--json"},
+                               {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
+    const QJsonArray tests = r.json().value("tests").toArray();
+    ASSERT_EQ(tests.size(), 2) << r.out.toStdString();
+    EXPECT_TRUE(tests[0].toObject().value("reason").toString().contains(QStringLiteral("needs the environment's model")))
+        << r.out.toStdString();
+    EXPECT_TRUE(tests[1].toObject().value("passed").toBool()) << r.out.toStdString();
 }
 
 #ifndef CRAWLERLAB_SANITIZED_BUILD  // the sanitizer build grades without the memory limit
