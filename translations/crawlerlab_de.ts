@@ -578,17 +578,27 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/grade_command.cpp" line="+53" />
-        <source>no agent file (.py or .so) in the folder</source>
-        <translation>keine Agentendatei (.py oder .so) im Ordner</translation>
+        <location filename="../app/cli/grade_command.cpp" line="+51" />
+        <source>is a folder</source>
+        <translation>ist ein Ordner</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the folder %1 does not exist</source>
+        <translation>der Ordner %1 existiert nicht</translation>
     </message>
     <message>
         <location line="+1" />
-        <source>%1 agent files in the folder; expected one</source>
-        <translation>%1 Agentendateien im Ordner; erwartet: eine</translation>
+        <source>the folder %1 is not writable</source>
+        <translation>in den Ordner %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+27" />
+        <location line="+1" />
+        <source>the file is not writable</source>
+        <translation>in die Datei kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+13" />
         <source>expected exactly one ASSIGNMENT file</source>
         <translation>erwartet: genau eine AUFGABE-Datei</translation>
     </message>
@@ -603,7 +613,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--summary braucht --submissions ORDNER</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+14" />
         <source>--algorithm %1: no such file</source>
         <translation>--algorithm %1: keine solche Datei</translation>
     </message>
@@ -616,6 +626,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+3" />
         <source>--submissions %1: no agent files (.py, .so) or student folders in it</source>
         <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>crawlerlab-cli grade: warning: the agents run without namespaces of their own (%1), so an agent can signal the grader</source>
+        <translation>crawlerlab-cli grade: Warnung: die Agenten laufen ohne eigene Namensräume (%1), ein Agent kann also dem Bewerter Signale senden</translation>
     </message>
     <message>
         <location filename="../app/cli/robot_flash.cpp" line="+83" />
@@ -918,32 +933,52 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Welt %1, Seed des Agenten %2</translation>
     </message>
     <message>
-        <location line="+71" />
+        <location line="+90" />
+        <source>the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); raise memory_limit_mb</source>
+        <translation>die Speichergrenze von %1 MB ist zu niedrig, als dass die Laufzeitumgebung des Agenten starten könnte (mit mehr lädt er); memory_limit_mb erhöhen</translation>
+    </message>
+    <message>
+        <location line="+23" />
         <source> (the memory limit is %1 MB)</source>
         <translation> (die Speichergrenze ist %1 MB)</translation>
     </message>
     <message>
         <location filename="../app/grading/grading_checks.cpp" line="+26" />
+        <source>infinity</source>
+        <translation>unendlich</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>minus infinity</source>
+        <translation>minus unendlich</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>not a number</source>
         <translation>keine Zahl</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+12" />
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location line="+19" />
+        <location line="+18" />
         <source>the agent's tables do not fit the %1x%2 world</source>
         <translation>die Tabellen des Agenten passen nicht zur %1x%2-Welt</translation>
     </message>
     <message>
-        <location line="+22" />
+        <location line="+23" />
         <source>V%1 = %2, expected %3 (tolerance %4); %5 of the values are off</source>
         <translation>V%1 = %2, erwartet: %3 (Toleranz %4); %5 der Werte weichen ab</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+4" />
+        <source> (values cross the agent interface as 32-bit floats: beyond 3.4e38 they become infinity)</source>
+        <translation> (Werte gehen als 32-Bit-Gleitkommazahlen durch die Agentenschnittstelle: jenseits von 3.4e38 werden sie unendlich)</translation>
+    </message>
+    <message>
+        <location line="+14" />
         <source>in %1 the policy takes %2, but only %3 are available</source>
         <translation>in %1 wählt die Strategie %2, verfügbar sind aber nur %3</translation>
     </message>
@@ -963,7 +998,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>in %1 nennt die Strategie %2; optimal sind %3 (jede gleichwertige Aktion wird erwartet)</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+6" />
+        <source>under policy evaluation the policy's values do not converge (%1 after %2 sweeps): from some state it never reaches a terminal, while the optimal policy does</source>
+        <translation>bei der Strategiebewertung konvergieren die Werte der Strategie nicht (%1 nach %2 Durchläufen): von einem Zustand aus erreicht sie nie einen Endzustand, die optimale Strategie aber schon</translation>
+    </message>
+    <message>
+        <location line="+8" />
         <source>the policy is worth %1 in %2 under policy evaluation; the optimal value is %3</source>
         <translation>die Strategie ist laut Strategiebewertung in %2 %1 wert; der optimale Wert ist %3</translation>
     </message>
@@ -1028,37 +1068,37 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die beiden Läufe enden mit verschiedenen Q-Werten</translation>
     </message>
     <message>
-        <location line="+60" />
+        <location line="+62" />
         <source>%1 of %2 seeds passed, %3 needed; seed %4: %5</source>
         <translation>%1 von %2 Seeds bestanden, %3 nötig; Seed %4: %5</translation>
     </message>
     <message>
-        <location filename="../app/grading/grading_run.cpp" line="+175" />
+        <location filename="../app/grading/grading_run.cpp" line="+200" />
         <source>%1 is not an agent plugin or an agent script</source>
         <translation>%1 ist weder ein Agenten-Plugin noch ein Agentenskript</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+15" />
         <source>the agent has no parameter %1 (it has: %2)</source>
         <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+58" />
+        <location filename="../app/grading/isolated_run.cpp" line="+66" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
     <message>
-        <location line="+9" />
-        <source>the grader could not write %1: %2</source>
-        <translation>der Bewerter konnte %1 nicht schreiben: %2</translation>
-    </message>
-    <message>
-        <location line="+28" />
+        <location line="+34" />
         <source>the grader could not start %1: %2</source>
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+27" />
+        <source>the agent's process sent more than %1 MB of results</source>
+        <translation>der Prozess des Agenten hat mehr als %1 MB Ergebnisse gesendet</translation>
+    </message>
+    <message>
+        <location line="+5" />
         <source>did not finish within the time limit of %1 s</source>
         <translation>nicht innerhalb der Zeitgrenze von %1 s fertig</translation>
     </message>
@@ -1078,9 +1118,59 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Prozess des Agenten ist abgestürzt (Signal %1, %2)</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+14" />
         <source>the agent's process ended (exit code %1) before the test finished</source>
         <translation>der Prozess des Agenten endete (Exit-Code %1), bevor der Test fertig war</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/reference_values.cpp" line="+70" />
+        <source>at gamma 1 the planner's values diverge (the planner stopped after sweep %1): a state cannot reach a terminal, so its value has no limit; use a gamma below 1, a world whose states all reach a terminal, or a values check after a fixed number of planner sweeps</source>
+        <translation>bei gamma 1 divergieren die Werte des Planers (er hielt nach Durchlauf %1 an): ein Zustand kann keinen Endzustand erreichen, sein Wert hat also keinen Grenzwert; ein gamma unter 1 verwenden, eine Welt, in der jeder Zustand einen Endzustand erreicht, oder eine Werteprüfung nach einer festen Zahl von Durchläufen des Planers</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>the planner's values overflow the floating-point range (at sweep %1)</source>
+        <translation>die Werte des Planers überschreiten den Gleitkommabereich (in Durchlauf %1)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>the planner did not converge within %1 sweeps</source>
+        <translation>der Planer ist in %1 Durchläufen nicht konvergiert</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>the planner's values overflow after %1 sweeps</source>
+        <translation>die Werte des Planers laufen nach %1 Durchläufen über</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/submission_folder.cpp" line="+25" />
+        <source>a link to %1, which does not exist</source>
+        <translation>ein Verweis auf %1, das nicht existiert</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>not a regular file (a pipe, a device or a socket)</source>
+        <translation>keine gewöhnliche Datei (eine Pipe, ein Gerät oder ein Socket)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the name ends in .%1; agent files end in .py or .so</source>
+        <translation>der Name endet auf .%1; Agentendateien enden auf .py oder .so</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>both agent.py and agent.so in the folder; expected one agent</source>
+        <translation>agent.py und agent.so im Ordner; erwartet: ein Agent</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>no agent file (.py or .so) in the folder</source>
+        <translation>keine Agentendatei (.py oder .so) im Ordner</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>%1 agent files in the folder and none is named agent.py; name the agent agent.py (the other .py files are its helper modules)</source>
+        <translation>%1 Agentendateien im Ordner und keine heißt agent.py; den Agenten agent.py nennen (die anderen .py-Dateien sind seine Hilfsmodule)</translation>
     </message>
 </context>
 <context>
