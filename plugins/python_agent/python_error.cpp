@@ -10,8 +10,11 @@ namespace py = pybind11;
 
 namespace {
 
+// A message may hold what UTF-8 cannot encode (a lone surrogate, "\ud800"): it is shown escaped rather than
+// lost to a failed conversion.
 QString text(const py::handle& object) {
-    return QString::fromStdString(py::str(object).cast<std::string>());
+    const py::bytes utf8 = py::str(object).attr("encode")("utf-8", "backslashreplace");
+    return QString::fromStdString(utf8.cast<std::string>());
 }
 
 // "my_agent.py, line 12, in act" for the innermost traceback frame in `scriptFile`, or the innermost of all.
