@@ -4,9 +4,14 @@
 <context>
     <name>Assignment</name>
     <message>
-        <location filename="../app/grading/assignment.cpp" line="+47" />
-        <source>an array</source>
-        <translation>ein Array</translation>
+        <location filename="../app/grading/assignment.cpp" line="+48" />
+        <source>an empty list</source>
+        <translation>eine leere Liste</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>a list of %1</source>
+        <translation>eine Liste mit %1 Einträgen</translation>
     </message>
     <message>
         <location line="+1" />
@@ -40,14 +45,14 @@
     </message>
     <message>
         <location line="+22" />
-        <location line="+82" />
+        <location line="+86" />
         <location line="+85" />
         <location line="+91" />
         <source>expected an object, got </source>
         <translation>erwartet: ein Objekt, erhalten: </translation>
     </message>
     <message>
-        <location line="-253" />
+        <location line="-257" />
         <source>expected preset:NAME, a world file or {"random": {...}}, got %1</source>
         <translation>erwartet: preset:NAME, eine Weltdatei oder {"random": {...}}, erhalten: %1</translation>
     </message>
@@ -67,7 +72,12 @@
         <translation>erwartet: eine Anzahl oder eine Liste von 1 bis 1000 Seeds, erhalten: %1</translation>
     </message>
     <message>
-        <location line="+23" />
+        <location line="+7" />
+        <source>the seed %1 is listed twice</source>
+        <translation>der Seed %1 steht zweimal in der Liste</translation>
+    </message>
+    <message>
+        <location line="+20" />
         <source>give gamma beside parameters: the planner and the agent share it</source>
         <translation>gamma neben parameters angeben: Planer und Agent teilen es</translation>
     </message>
@@ -613,7 +623,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--summary braucht --submissions ORDNER</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+15" />
+        <source>--algorithm %1: is a folder; give the agent file, or the folder as --submissions</source>
+        <translation>--algorithm %1: ist ein Ordner; die Agentendatei angeben oder den Ordner als --submissions</translation>
+    </message>
+    <message>
+        <location line="+2" />
         <source>--algorithm %1: no such file</source>
         <translation>--algorithm %1: keine solche Datei</translation>
     </message>
@@ -1078,12 +1093,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 ist weder ein Agenten-Plugin noch ein Agentenskript</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+16" />
+        <source>the agent has no parameter %1 (it has none)</source>
+        <translation>der Agent hat keinen Parameter %1 (er hat keine)</translation>
+    </message>
+    <message>
+        <location line="+2" />
         <source>the agent has no parameter %1 (it has: %2)</source>
         <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+66" />
+        <location filename="../app/grading/isolated_run.cpp" line="+67" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
@@ -1093,7 +1113,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>
     <message>
-        <location line="+27" />
+        <location line="+33" />
         <source>the agent's process sent more than %1 MB of results</source>
         <translation>der Prozess des Agenten hat mehr als %1 MB Ergebnisse gesendet</translation>
     </message>
@@ -1103,7 +1123,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>nicht innerhalb der Zeitgrenze von %1 s fertig</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="-9" />
+        <location line="+16" />
         <source>the agent wrote more than %1 MB of output</source>
         <translation>der Agent hat mehr als %1 MB ausgegeben</translation>
     </message>

@@ -44,7 +44,8 @@ QString describe(const QJsonValue& v) {
     case QJsonValue::Double: return shortestText(v.toDouble());
     case QJsonValue::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
     case QJsonValue::Null: return QStringLiteral("null");
-    case QJsonValue::Array: return Text::tr("an array");
+    case QJsonValue::Array:
+        return v.toArray().isEmpty() ? Text::tr("an empty list") : Text::tr("a list of %1").arg(v.toArray().size());
     case QJsonValue::Object: return Text::tr("an object");
     default: return Text::tr("nothing");
     }
@@ -203,6 +204,10 @@ bool Reader::seeds(const QJsonObject& o, GradingTest* t) {
         t->seeds.clear();
         for (int i = 0; i < a.size(); ++i) {
             if (!integer(a[i], QStringLiteral("seeds[%1]").arg(i), 0, 4294967295.0, &n)) return false;
+            // A seed twice would run the same run twice, and count it twice towards min_passing.
+            for (uint32_t seen : t->seeds)
+                if (seen == static_cast<uint32_t>(n))
+                    return fail(QStringLiteral("seeds[%1]").arg(i), Text::tr("the seed %1 is listed twice").arg(n));
             t->seeds.push_back(static_cast<uint32_t>(n));
         }
     }

@@ -212,8 +212,11 @@ std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError, const s
             keys << d.key;
         }
         if (!described) {
-            *setupError = QCoreApplication::translate("Grading", "the agent has no parameter %1 (it has: %2)")
-                              .arg(it.key(), keys.join(QStringLiteral(", ")));
+            *setupError = keys.isEmpty()
+                              ? QCoreApplication::translate("Grading", "the agent has no parameter %1 (it has none)")
+                                    .arg(it.key())
+                              : QCoreApplication::translate("Grading", "the agent has no parameter %1 (it has: %2)")
+                                    .arg(it.key(), keys.join(QStringLiteral(", ")));
             return {};
         }
         parameters[it.key()] = it.value();

@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
@@ -123,6 +124,12 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     // The worker announces the loaded agent with one byte before the results (a JSON object).
     outcome.agentLoaded = results.startsWith(kLoadedMark);
     if (outcome.agentLoaded) results.remove(0, 1);
+    // One write larger than RLIMIT_FSIZE is cut short without SIGXFSZ (that comes with the next write): a stderr
+    // file at the limit is a flood too.
+    if (QFileInfo(errorFile).size() >= limits.outputBytes) {
+        outcome.failure = Text::tr("the agent wrote more than %1 MB of output").arg(limits.outputBytes / (1024 * 1024));
+        return outcome;
+    }
     if (flooded) {
         outcome.failure = Text::tr("the agent's process sent more than %1 MB of results").arg(kMaxResultBytes >> 20);
         return outcome;

@@ -87,7 +87,7 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
                {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en")});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 11) << r.out.toStdString();  // nothing the agents printed got in between the lines
+    ASSERT_EQ(reports.size(), 12) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
     // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
@@ -122,6 +122,7 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(reason("hash_order.py").startsWith(QStringLiteral("the two runs end with different values")))
         << reason("hash_order.py").toStdString();
     EXPECT_EQ(reason("floods_stderr.py"), QStringLiteral("the agent wrote more than 16 MB of output"));
+    EXPECT_EQ(reason("floods_stderr_at_once.py"), QStringLiteral("the agent wrote more than 16 MB of output"));
     EXPECT_TRUE(reason("exits.py")
                     .startsWith(QStringLiteral("the agent's process ended (exit code 0) before the test finished")))
         << reason("exits.py").toStdString();
