@@ -84,8 +84,9 @@ int gradeCommand(const QStringList& args) {
     if (a.has("algorithm")) {
         const QFileInfo f(a.text("algorithm"));
         if (f.isDir())
-            throw UsageError(Text::tr("--algorithm %1: is a folder; give the agent file, or the folder as --submissions")
-                                 .arg(a.text("algorithm")));
+            throw UsageError(
+                Text::tr("--algorithm %1: is a folder; give the agent file, or the folder as --submissions")
+                    .arg(a.text("algorithm")));
         if (!f.isFile()) throw UsageError(Text::tr("--algorithm %1: no such file").arg(a.text("algorithm")));
         submissions.push_back({a.text("algorithm"), a.text("algorithm"), QString()});
     } else {

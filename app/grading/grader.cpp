@@ -122,8 +122,9 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
             startsWithMoreMemory(worker, job, limits)) {
             report.assignmentError =
                 QStringLiteral("tests[%1] \"%2\": ").arg(&t - assignment.tests.data()).arg(t.name) +
-                Text::tr("the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); "
-                         "raise memory_limit_mb")
+                Text::tr(
+                    "the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); "
+                    "raise memory_limit_mb")
                     .arg(t.memoryLimitMb);
             return report;
         }

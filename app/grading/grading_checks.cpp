@@ -116,8 +116,9 @@ QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunRe
     // The policy's own value, by policy evaluation (the mean over its listed actions), against the optimum.
     const PlanReport own = evaluatePolicy(w, gamma, policy.data());
     if (own.stop != core::StopReason::Converged)
-        return Text::tr("under policy evaluation the policy's values do not converge (%1 after %2 sweeps): from some "
-                        "state it never reaches a terminal, while the optimal policy does")
+        return Text::tr(
+                   "under policy evaluation the policy's values do not converge (%1 after %2 sweeps): from some "
+                   "state it never reaches a terminal, while the optimal policy does")
             .arg(QLatin1String(core::stopReasonName(own.stop)))
             .arg(own.sweeps);
     for (core::StateId s = 0; s < w.stateCount(); ++s) {

@@ -67,9 +67,11 @@ PlanReport converged(const World& world, core::Value gamma, core::Backup backup,
 QString notConverged(const PlanReport& p, core::Value gamma) {
     if (p.stop == core::StopReason::Converged) return QString();
     if (p.stop == core::StopReason::Diverging && gamma >= 1)
-        return Text::tr("at gamma 1 the planner's values diverge (the planner stopped after sweep %1): a state cannot reach a terminal, "
-                        "so its value has no limit; use a gamma below 1, a world whose states all reach a "
-                        "terminal, or a values check after a fixed number of planner sweeps")
+        return Text::tr(
+                   "at gamma 1 the planner's values diverge (the planner stopped after sweep %1): a state cannot reach "
+                   "a terminal, "
+                   "so its value has no limit; use a gamma below 1, a world whose states all reach a "
+                   "terminal, or a values check after a fixed number of planner sweeps")
             .arg(p.sweeps);
     if (p.stop == core::StopReason::Diverging)
         return Text::tr("the planner's values overflow the floating-point range (at sweep %1)").arg(p.sweeps);
@@ -78,7 +80,9 @@ QString notConverged(const PlanReport& p, core::Value gamma) {
 
 }  // namespace
 
-core::Value plannerGamma(const GradingTest& test) { return test.gamma ? *test.gamma : 0.9f; }
+core::Value plannerGamma(const GradingTest& test) {
+    return test.gamma ? *test.gamma : 0.9f;
+}
 
 Reference referenceOf(const GradingTest& test) {
     const World& w = test.world.world;

@@ -15,7 +15,7 @@
 namespace crawlerlab::grading {
 
 struct Reference {
-    QString problem;  ///< why the test cannot be graded (the assignment's error); empty when the values hold
+    QString problem;             ///< why the test cannot be graded (the assignment's error); empty when the values hold
     std::vector<double> values;  ///< the expected V(s) of a values check, rows*cols
     PlanReport optimal;          ///< the optimal values and policy, for the checks that need them
 };

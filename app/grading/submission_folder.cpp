@@ -48,8 +48,9 @@ Submission folderSubmission(const QFileInfo& folder) {
     else if (agents.isEmpty())
         s.problem = Text::tr("no agent file (.py or .so) in the folder");
     else
-        s.problem = Text::tr("%1 agent files in the folder and none is named agent.py; name the agent agent.py (the "
-                             "other .py files are its helper modules)")
+        s.problem = Text::tr(
+                        "%1 agent files in the folder and none is named agent.py; name the agent agent.py (the "
+                        "other .py files are its helper modules)")
                         .arg(agents.size());
     if (!chosen.isEmpty()) {
         const QFileInfo f(QDir(folder.filePath()).filePath(chosen));

@@ -43,8 +43,8 @@ QString describe(const py::object& type, const py::object& value, const py::obje
     // text repeats it: "expected ':' (my_agent.py, line 2)", so the message alone is taken).
     if (PyErr_GivenExceptionMatches(type.ptr(), PyExc_SyntaxError) && py::hasattr(value, "filename") &&
         !value.attr("filename").is_none()) {
-        where = QStringLiteral("%1, line %2").arg(QFileInfo(text(value.attr("filename"))).fileName(),
-                                                  text(value.attr("lineno")));
+        where = QStringLiteral("%1, line %2")
+                    .arg(QFileInfo(text(value.attr("filename"))).fileName(), text(value.attr("lineno")));
         if (py::hasattr(value, "msg")) message = text(value.attr("msg"));
     } else {
         where = whereOf(traceback, scriptFile);

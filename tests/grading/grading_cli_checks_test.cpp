@@ -39,11 +39,12 @@ TEST(GradingCliChecks, ATestWithoutConvergedValuesIsTheAssignmentsError) {
 
 TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     QTemporaryDir dir;
-    const QString a = assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff"})");
+    const QString a =
+        assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff"})");
     const QString missing = dir.filePath(QStringLiteral("missing/summary.csv"));
-    const CliResult r = runCli({"grade", a, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/solutions",
-                                "--summary", missing},
-                               {QStringLiteral("LANGUAGE=en")});
+    const CliResult r =
+        runCli({"grade", a, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/solutions", "--summary", missing},
+               {QStringLiteral("LANGUAGE=en")});
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.err.contains(QStringLiteral("--summary ") + missing + QStringLiteral(": the folder ")))
         << r.err.toStdString();
@@ -61,13 +62,14 @@ TEST(GradingCliChecks, ALearningTestGivesTheAgentNoModel) {
         "tolerance": 1000, "world": {"random": {"seed": 3, "rows": 3, "cols": 3, "terminals": 1}}},
         {"name": "planning", "check": "values", "gamma": 0.9, "parameters": {"sweeps": 1000},
          "world": {"random": {"seed": 3, "rows": 3, "cols": 3, "terminals": 1}}})");
-    const CliResult r = runCli({"grade", a, "--algorithm", CRAWLERLAB_SOLUTION_DIR "/libcrawlerlab_solution_value_iteration.so",
-                                "--json"},
-                               {QStringLiteral("LANGUAGE=en")});
+    const CliResult r = runCli(
+        {"grade", a, "--algorithm", CRAWLERLAB_SOLUTION_DIR "/libcrawlerlab_solution_value_iteration.so", "--json"},
+        {QStringLiteral("LANGUAGE=en")});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QJsonArray tests = r.json().value("tests").toArray();
     ASSERT_EQ(tests.size(), 2) << r.out.toStdString();
-    EXPECT_TRUE(tests[0].toObject().value("reason").toString().contains(QStringLiteral("needs the environment's model")))
+    EXPECT_TRUE(
+        tests[0].toObject().value("reason").toString().contains(QStringLiteral("needs the environment's model")))
         << r.out.toStdString();
     EXPECT_TRUE(tests[1].toObject().value("passed").toBool()) << r.out.toStdString();
 }

@@ -3,8 +3,6 @@
 //
 // Which file of a folder of submissions is whose agent, and that an entry which cannot be graded still gets its
 // row with the reason.
-#include "app/grading/submission_folder.h"
-
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
@@ -12,6 +10,8 @@
 #include <QFile>
 #include <QTemporaryDir>
 #include <map>
+
+#include "app/grading/submission_folder.h"
 
 namespace crawlerlab::grading {
 namespace {
@@ -46,13 +46,15 @@ TEST(GradingSubmissionFolder, AFoldersAgentIsAgentPyOrItsOnlyAgentFile) {
     EXPECT_EQ(rows["alice"].problem, QString());
     EXPECT_EQ(rows["bob"].file, d + "bob/solution.py");
     EXPECT_EQ(rows["bob"].problem, QString());
-    EXPECT_TRUE(rows["carol"].problem.startsWith(QStringLiteral("2 agent files in the folder and none is named agent.py")))
+    EXPECT_TRUE(
+        rows["carol"].problem.startsWith(QStringLiteral("2 agent files in the folder and none is named agent.py")))
         << rows["carol"].problem.toStdString();
     EXPECT_TRUE(rows["dave"].problem.startsWith(QStringLiteral("both agent.py and agent.so")));
     EXPECT_EQ(rows["erin"].problem, QStringLiteral("no agent file (.py or .so) in the folder"));
     EXPECT_EQ(rows["frank.py"].problem, QString());
     EXPECT_EQ(rows["UPPER.PY"].problem, QStringLiteral("the name ends in .PY; agent files end in .py or .so"));
-    EXPECT_TRUE(rows["dangling.py"].problem.startsWith(QStringLiteral("a link to "))) << rows["dangling.py"].problem.toStdString();
+    EXPECT_TRUE(rows["dangling.py"].problem.startsWith(QStringLiteral("a link to ")))
+        << rows["dangling.py"].problem.toStdString();
     EXPECT_TRUE(rows["fifo.py"].problem.startsWith(QStringLiteral("not a regular file")));
 }
 

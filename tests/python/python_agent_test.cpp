@@ -85,7 +85,8 @@ TEST(PythonAgentPlugin, MistakesInAFileAreReportedWithWhatAndWhere) {
     EXPECT_EQ(raised.substr(0, raised.find('\n')),
               "student.py, line 1, in <module>: ModuleNotFoundError: No module named 'no_such_module_anywhere'");
     const std::string surrogate = errorFor("raise ValueError('bad \\ud800 end')\n");
-    EXPECT_EQ(surrogate.substr(0, surrogate.find('\n')), "student.py, line 1, in <module>: ValueError: bad \\ud800 end");
+    EXPECT_EQ(surrogate.substr(0, surrogate.find('\n')),
+              "student.py, line 1, in <module>: ValueError: bad \\ud800 end");
     const std::string syntax = errorFor("class Agent:\n    def act(self, s)\n        return 0\n");
     EXPECT_EQ(syntax.substr(0, syntax.find('\n')), "student.py, line 2: SyntaxError: expected ':'");
 }
