@@ -74,7 +74,8 @@ int gradeCommand(const QStringList& args) {
     const std::optional<Assignment> assignment = loadAssignment(a.positional()[0], &error);
     if (!assignment) throw UsageError(error);
     // A test whose expected values the planner cannot give is the teacher's to fix, before any student is graded.
-    const QString problem = referenceProblem(*assignment);
+    const std::vector<Reference> references = referencesOf(*assignment);
+    const QString problem = referenceProblem(*assignment, references);
     if (!problem.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + problem);
 
     checkOutput(a, "summary");
@@ -108,7 +109,8 @@ int gradeCommand(const QStringList& args) {
     if (!chosenLanguageCode().isEmpty()) worker.arguments << QStringLiteral("--language") << chosenLanguageCode();
     std::vector<GradeReport> reports;
     for (const Submission& s : submissions) {
-        GradeReport r = s.problem.isEmpty() ? grade(*assignment, s.file, worker) : ungradable(*assignment, s);
+        GradeReport r =
+            s.problem.isEmpty() ? grade(*assignment, s.file, worker, &references) : ungradable(*assignment, s);
         if (!r.assignmentError.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + r.assignmentError);
         r.submission = s.label;
         if (a.has("json"))

@@ -99,7 +99,7 @@ int GradeReport::failures() const {
 }
 
 GradeReport grade(const Assignment& assignment, const QString& algorithm, const WorkerCommand& worker,
-                  const std::function<void(const TestReport&)>& progress) {
+                  const std::vector<Reference>* references, const std::function<void(const TestReport&)>& progress) {
     GradeReport report;
     report.assignment = assignment.name;
     report.submission = algorithm;
@@ -139,7 +139,9 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
             verdict.reason = outcome.failure;
             verdict.seed = t.seeds.front();
         } else {
-            verdict = judge(t, outcome.runs);
+            const size_t i = static_cast<size_t>(&t - assignment.tests.data());
+            verdict = references && i < references->size() ? judge(t, outcome.runs, (*references)[i])
+                                                           : judge(t, outcome.runs);
         }
         r.passed = verdict.passed;
         if (!r.passed) {

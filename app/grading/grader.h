@@ -10,6 +10,7 @@
 
 #include "assignment.h"
 #include "isolated_run.h"
+#include "reference_values.h"
 
 namespace crawlerlab::grading {
 
@@ -38,9 +39,11 @@ struct GradeReport {
 
 /**
  * Grades `algorithm` (a plugin file or an agent script) on every test of `assignment`, each in a child process of
- * `worker` (the CLI). `progress`, when given, hears of each test as it is done.
+ * `worker` (the CLI), against `references` (referencesOf(assignment), computed once for a class; null to compute
+ * them here). `progress`, when given, hears of each test as it is done.
  */
 GradeReport grade(const Assignment& assignment, const QString& algorithm, const WorkerCommand& worker,
+                  const std::vector<Reference>* references = nullptr,
                   const std::function<void(const TestReport&)>& progress = {});
 
 }  // namespace crawlerlab::grading

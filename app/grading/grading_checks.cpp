@@ -202,8 +202,11 @@ std::vector<RunRequest> runRequests(const GradingTest& test) {
 }
 
 Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs) {
+    return judge(test, runs, referenceOf(test));
+}
+
+Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs, const Reference& reference) {
     const World& w = test.world.world;
-    const Reference reference = referenceOf(test);
     Verdict verdict;
     if (!reference.problem.isEmpty()) {
         // The grade command refuses such an assignment before grading (referenceProblem()); never grade against it.

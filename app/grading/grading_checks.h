@@ -10,6 +10,7 @@
 
 #include "assignment.h"
 #include "grading_run.h"
+#include "reference_values.h"
 
 namespace crawlerlab::grading {
 
@@ -22,7 +23,10 @@ struct Verdict {
 /** The runs a test asks the worker for: one per seed, two per seed for determinism. */
 std::vector<RunRequest> runRequests(const GradingTest& test);
 
-/** Judges `runs` (as runRequests() asked for them). */
+/** Judges `runs` (as runRequests() asked for them) against the test's reference (reference_values.h). */
+Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs, const Reference& reference);
+
+/** The same, computing the reference. */
 Verdict judge(const GradingTest& test, const std::vector<RunResult>& runs);
 
 }  // namespace crawlerlab::grading

@@ -16,37 +16,51 @@ struct Text {
 
 // Exactly `sweeps` backups of every state from V = 0, in double precision. The planner's stop rules (a proof of
 // divergence at γ = 1, float stalls) are for runs to convergence; a test that asks for k sweeps asks for the
-// values after k sweeps, which exist whether or not the sweeps would converge.
+// values after k sweeps, which exist whether or not the sweeps would converge. The outcomes of every (s, a) are
+// listed once, so that 100 000 sweeps of a 64 x 64 world take seconds, not minutes.
 std::vector<double> sweptValues(const World& world, core::Value gamma, core::Backup backup, core::SweepMode mode,
                                 int sweeps) {
+    struct Edge {
+        size_t next;
+        double probability, reward;
+    };
     const core::GridWorld w = world.view();
     const core::StateId n = core::stateCount(w);
-    std::vector<double> v(static_cast<size_t>(n), 0.0), next(v.size(), 0.0);
-    const bool inPlace = mode == core::SweepMode::InPlace;
-    for (int k = 0; k < sweeps; ++k) {
-        std::vector<double>& to = inPlace ? v : next;
-        for (core::StateId s = 0; s < n; ++s) {
-            const size_t i = static_cast<size_t>(s);
-            const core::ActionMask actions = core::availableActions(w, s);
-            if (core::isWall(w, s) || !actions) {
-                to[i] = 0;
-                continue;
-            }
-            double best = 0, sum = 0;
-            bool any = false;
+    std::vector<Edge> edges;
+    std::vector<size_t> actionEnd;                         // where each listed action's edges end, per state in order
+    std::vector<size_t> stateEnd(static_cast<size_t>(n));  // where each state's actions end in actionEnd
+    for (core::StateId s = 0; s < n; ++s) {
+        const core::ActionMask actions = core::availableActions(w, s);
+        if (!core::isWall(w, s))
             for (int a = 0; a < core::kActionCount; ++a) {
                 if (!core::hasAction(actions, a)) continue;
                 core::Outcome out[core::kMaxOutcomes];
                 const int count = core::transitionOutcomes(w, s, a, out);
-                double q = 0;
                 for (int o = 0; o < count; ++o)
-                    q += double(out[o].probability) *
-                         (double(out[o].reward) + double(gamma) * v[static_cast<size_t>(out[o].next)]);
-                if (!any || q > best) best = q;
-                sum += q;
-                any = true;
+                    edges.push_back(
+                        {static_cast<size_t>(out[o].next), double(out[o].probability), double(out[o].reward)});
+                actionEnd.push_back(edges.size());
             }
-            to[i] = backup == core::Backup::Optimal ? best : sum / core::actionCount(actions);
+        stateEnd[static_cast<size_t>(s)] = actionEnd.size();
+    }
+    std::vector<double> v(static_cast<size_t>(n), 0.0), next(v.size(), 0.0);
+    const bool inPlace = mode == core::SweepMode::InPlace;
+    const double g = gamma;
+    for (int k = 0; k < sweeps; ++k) {
+        std::vector<double>& to = inPlace ? v : next;
+        size_t action = 0, edge = 0;
+        for (size_t s = 0; s < v.size(); ++s) {
+            const size_t first = action;
+            double best = 0, sum = 0;
+            for (; action < stateEnd[s]; ++action) {
+                double q = 0;
+                for (; edge < actionEnd[action]; ++edge)
+                    q += edges[edge].probability * (edges[edge].reward + g * v[edges[edge].next]);
+                if (action == first || q > best) best = q;
+                sum += q;
+            }
+            const size_t count = action - first;  // walls and terminals have none: their value stays 0
+            to[s] = count == 0 ? 0 : backup == core::Backup::Optimal ? best : sum / static_cast<double>(count);
         }
         if (!inPlace) v.swap(next);
     }
@@ -106,9 +120,19 @@ Reference referenceOf(const GradingTest& test) {
     return r;
 }
 
+std::vector<Reference> referencesOf(const Assignment& assignment) {
+    std::vector<Reference> references;
+    for (const GradingTest& t : assignment.tests) references.push_back(referenceOf(t));
+    return references;
+}
+
 QString referenceProblem(const Assignment& assignment) {
-    for (size_t i = 0; i < assignment.tests.size(); ++i) {
-        const Reference r = referenceOf(assignment.tests[i]);
+    return referenceProblem(assignment, referencesOf(assignment));
+}
+
+QString referenceProblem(const Assignment& assignment, const std::vector<Reference>& references) {
+    for (size_t i = 0; i < assignment.tests.size() && i < references.size(); ++i) {
+        const Reference& r = references[i];
         if (!r.problem.isEmpty())
             return QStringLiteral("tests[%1] \"%2\": %3").arg(i).arg(assignment.tests[i].name, r.problem);
     }

@@ -27,6 +27,12 @@ struct Reference {
  */
 Reference referenceOf(const GradingTest& test);
 
+/** The reference of each of `assignment`'s tests, computed once for all of the submissions. */
+std::vector<Reference> referencesOf(const Assignment& assignment);
+
+/** The first of `references` (of `assignment`'s tests) with a problem, as `tests[I] "NAME": PROBLEM`; empty if none. */
+QString referenceProblem(const Assignment& assignment, const std::vector<Reference>& references);
+
 /** The first test of `assignment` whose reference has a problem, as "test "NAME": PROBLEM"; empty if none. */
 QString referenceProblem(const Assignment& assignment);
 
