@@ -6,15 +6,20 @@
 #include <QFile>
 #include <QFileInfo>
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 
 #ifdef Q_OS_UNIX
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #endif
 
 namespace crawlerlab {
 
 namespace {
+bool standardInputClosed = false;  // found so by holdClosedStandardInput()
+
 void setReason(QString* reason, const QString& text) {
     if (reason) *reason = text;
 }
@@ -88,13 +93,39 @@ std::optional<QByteArray> readInputFile(const QString& path, qint64 limit, QStri
     return readAtMost(file, limit, reason);
 }
 
+void holdClosedStandardInput() {
+#ifdef Q_OS_UNIX
+    if (::fcntl(0, F_GETFD) == -1 && errno == EBADF) {
+        standardInputClosed = true;
+        const int held = ::open("/dev/null", O_RDONLY);  // the lowest free descriptor: 0
+        if (held > 0) ::close(held);                     // 0 was taken meanwhile: leave it be
+    }
+#endif
+}
+
 std::optional<QByteArray> readStandardInput(qint64 limit, QString* reason) {
+#ifdef Q_OS_UNIX
+    // A closed standard input (`<&-`) or a folder (`< /tmp`) reads as nothing: say so, rather than "empty".
+    struct stat status;
+    if (standardInputClosed || ::fstat(0, &status) != 0) {
+        setReason(reason, QCoreApplication::translate("InputFile", "standard input is closed"));
+        return std::nullopt;
+    }
+    if (S_ISDIR(status.st_mode)) {
+        setReason(reason, QCoreApplication::translate("InputFile", "standard input is a directory, not a file"));
+        return std::nullopt;
+    }
+#endif
     QFile in;
     if (!in.open(stdin, QIODevice::ReadOnly)) {
         setReason(reason, in.errorString());
         return std::nullopt;
     }
     return readAtMost(in, limit, reason);
+}
+
+std::optional<QByteArray> readInput(const QString& path, qint64 limit, QString* reason) {
+    return path == QLatin1String("-") ? readStandardInput(limit, reason) : readInputFile(path, limit, reason);
 }
 
 }  // namespace crawlerlab

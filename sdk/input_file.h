@@ -28,8 +28,18 @@ CRAWLERLAB_SDK_EXPORT std::optional<QByteArray> readAtMost(QIODevice& device, qi
  */
 CRAWLERLAB_SDK_EXPORT std::optional<QByteArray> readInputFile(const QString& path, qint64 limit, QString* reason);
 
+/**
+ * Call first in main() of a program that reads "-": a closed standard input's descriptor 0 would go to the next
+ * file the program opens, and be read as if it were standard input. This holds it with /dev/null and remembers,
+ * so that readStandardInput() says "standard input is closed".
+ */
+CRAWLERLAB_SDK_EXPORT void holdClosedStandardInput();
+
 /** Standard input to its end, at most `limit` bytes (for the path "-"). */
 CRAWLERLAB_SDK_EXPORT std::optional<QByteArray> readStandardInput(qint64 limit, QString* reason);
+
+/** readStandardInput() for the path "-", readInputFile() for any other. */
+CRAWLERLAB_SDK_EXPORT std::optional<QByteArray> readInput(const QString& path, qint64 limit, QString* reason);
 
 /** "256 MB", "64 KB", "12 bytes": a limit as the messages say it. */
 CRAWLERLAB_SDK_EXPORT QString sizeText(qint64 bytes);

@@ -29,8 +29,7 @@ void setError(QString* error, const QString& text) {
 std::optional<World> readFile(const QString& path, const QString& source, QString* error) {
     QString reason;
     // "-" is standard input, read with the same bound (a pipe has no size to check beforehand).
-    const std::optional<QByteArray> text = path == QLatin1String("-") ? readStandardInput(kMaxFileSize, &reason)
-                                                                      : readInputFile(path, kMaxFileSize, &reason);
+    const std::optional<QByteArray> text = readInput(path, kMaxFileSize, &reason);
     if (!text) {
         setError(error, source + QCoreApplication::translate("WorldFile", ": cannot read: ") + reason);
         return std::nullopt;
@@ -49,6 +48,8 @@ QStringList presetNames() {
 }
 
 std::optional<World> loadWorld(const QString& pathOrPreset, QString* error) {
+    // Messages name standard input "stdin", as a reader of them expects.
+    if (pathOrPreset == QLatin1String("-")) return readFile(pathOrPreset, QStringLiteral("stdin"), error);
     if (!pathOrPreset.startsWith(QLatin1String(kPresetPrefix))) return readFile(pathOrPreset, pathOrPreset, error);
     const QString name = pathOrPreset.mid(static_cast<int>(qstrlen(kPresetPrefix)));
     const QStringList known = presetNames();

@@ -20,7 +20,7 @@ namespace crawlerlab {
  */
 CRAWLERLAB_SDK_EXPORT std::optional<World> parseWorld(const QByteArray& json, const QString& source, QString* error);
 
-/** Loads a world from a file path or from "preset:NAME". */
+/** Loads a world from a file path, from "preset:NAME" or from standard input ("-", named "stdin" in errors). */
 CRAWLERLAB_SDK_EXPORT std::optional<World> loadWorld(const QString& pathOrPreset, QString* error);
 
 /** The world as format-v1 JSON; parseWorld() of it gives an equal World. */

@@ -186,7 +186,7 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+41" />
+        <location filename="../app/cli/experiment_command.cpp" line="+37" />
         <source>--size: expected WxH between 200x150 and 10000x10000, got "%1"</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
@@ -201,8 +201,13 @@
         <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
     </message>
     <message>
-        <location line="+26" />
-        <location filename="../app/cli/solve_command.cpp" line="+57" />
+        <location line="+4" />
+        <source>--out -: the results are a folder of CSV, JSON and chart files, not one output; give a folder</source>
+        <translation>--out -: die Ergebnisse sind ein Ordner mit CSV-, JSON- und Diagrammdateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
+    </message>
+    <message>
+        <location line="+28" />
+        <location filename="../app/cli/solve_command.cpp" line="+59" />
         <location line="+4" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
@@ -291,17 +296,12 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+36" />
-        <source>--frames: cannot create %1</source>
-        <translation>--frames: %1 kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/robot_command.cpp" line="+305" />
+        <location filename="../app/cli/robot_command.cpp" line="+315" />
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+35" />
+        <location filename="../app/cli/render_command.cpp" line="+71" />
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
@@ -316,7 +316,12 @@
         <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
+        <source>--frames -: the frames are a folder of PNG files, not one output; give a folder</source>
+        <translation>--frames -: die Bilder sind ein Ordner mit PNG-Dateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>--sheet %1: give a .png, .svg or .pdf file</source>
         <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
     </message>
@@ -331,7 +336,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-186" />
+        <location filename="../app/cli/robot_command.cpp" line="-194" />
         <source>put %1: %2</source>
         <translation>put %1: %2</translation>
     </message>
@@ -381,34 +386,35 @@
         <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
     </message>
     <message>
-        <location line="+46" />
+        <location line="+50" />
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="-60" />
+        <location line="-64" />
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+200" />
+        <location line="+230" />
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="-261" />
+        <location line="-291" />
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+228" />
+        <location line="+236" />
+        <location line="+32" />
         <source>unknown robot command "%1"
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
 %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/solve_command.cpp" line="-30" />
+        <location filename="../app/cli/solve_command.cpp" line="-32" />
         <source>--sweep: expected sync or inplace, got "%1"</source>
         <translation>--sweep: erwartet: sync oder inplace, erhalten: „%1“</translation>
     </message>
@@ -418,7 +424,7 @@
         <translation>keine</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+10" />
         <source>%1: %2: %3</source>
         <translation>%1: %2: %3</translation>
     </message>
@@ -463,6 +469,11 @@
         <translation>--policy gehört zu evaluate</translation>
     </message>
     <message>
+        <location line="+2" />
+        <source>the WORLD and --policy cannot both be - (standard input holds one file)</source>
+        <translation>WORLD und --policy können nicht beide - sein (die Standardeingabe enthält eine Datei)</translation>
+    </message>
+    <message>
         <location filename="../app/cli/tabulate_command.cpp" line="+20" />
         <source>expected exactly one WORLD, e.g. crawler:snow</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:snow</translation>
@@ -473,7 +484,12 @@
         <translation>--out DATEI ist nötig (eine *.world.json)</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+2" />
+        <source>--out: the file name is empty (give a *.world.json, or - for standard output)</source>
+        <translation>--out: der Dateiname ist leer (geben Sie eine *.world.json an, oder - für die Standardausgabe)</translation>
+    </message>
+    <message>
+        <location line="+8" />
         <source>%1 has no model to tabulate</source>
         <translation>%1 hat kein Modell zum Tabellieren</translation>
     </message>
@@ -571,7 +587,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+112" />
+        <location filename="../app/cli/main.cpp" line="+113" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -1086,7 +1102,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>InputFile</name>
     <message>
-        <location filename="../sdk/input_file.cpp" line="+38" />
+        <location filename="../sdk/input_file.cpp" line="+43" />
         <source>%1 MB</source>
         <translation>%1 MB</translation>
     </message>
@@ -1119,6 +1135,16 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+4" />
         <source>it is a device or a pipe, not a regular file</source>
         <translation>das ist ein Gerät oder eine Pipe, keine gewöhnliche Datei</translation>
+    </message>
+    <message>
+        <location line="+26" />
+        <source>standard input is closed</source>
+        <translation>die Standardeingabe ist geschlossen</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>standard input is a directory, not a file</source>
+        <translation>die Standardeingabe ist ein Verzeichnis, keine Datei</translation>
     </message>
 </context>
 <context>
@@ -1793,12 +1819,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>WorldFile</name>
     <message>
-        <location filename="../sdk/world_file.cpp" line="+35" />
+        <location filename="../sdk/world_file.cpp" line="+34" />
         <source>: cannot read: </source>
         <translation>: kann nicht gelesen werden: </translation>
     </message>
     <message>
-        <location line="+21" />
+        <location line="+23" />
         <source>: unknown preset (known presets: </source>
         <translation>: unbekannte Vorgabe (bekannte Vorgaben: </translation>
     </message>

@@ -13,7 +13,7 @@ int learnCommand(const QStringList& args);
 int pluginsCommand(const QStringList& args);
 int tabulateCommand(const QStringList& args);
 int robotCommand(const QStringList& args);
-/** `robot flash ...` (robot_flash.cpp): robotCommand() hands it the arguments after `flash`. */
+/** `robot flash ...` (robot_flash.cpp): robotCommand() hands it the arguments without the word `flash`. */
 int robotFlashCommand(const QStringList& args);
 /** `render` paints with QPainter: it runs in a QGuiApplication (command_table.cpp). */
 int renderCommand(const QStringList& args);
@@ -36,5 +36,7 @@ bool applyLanguage();
 /** Prints `text` to stdout / stderr as UTF-8. */
 void out(const QString& text);
 void err(const QString& text);
+/** Why standard output could not be written (an errno), 0 while everything printed reached it. */
+extern int outputError;
 
 }  // namespace crawlerlab::cli

@@ -29,10 +29,6 @@ extern "C" void onInterrupt(int) {
     if (interrupted) interrupted->cancel();
 }
 
-void check(bool ok, const QString& error) {
-    if (!ok) throw UsageError(error);
-}
-
 QSize chartSize(const Arguments& a) {
     const QStringList wh = a.text("size", "1000x600").split('x');
     bool okW = false, okH = false;
@@ -54,13 +50,19 @@ int experimentCommand(const QStringList& args) {
     if (!a.has("out"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli",
                                                      "--out DIR is required: the folder the CSVs and charts go to"));
+    // The results are a folder of CSVs, JSON and charts: no single stream can hold them.
+    if (a.text("out") == QLatin1String("-"))
+        throw UsageError(QCoreApplication::translate(
+            "CrawlerLabCli",
+            "--out -: the results are a folder of CSV, JSON and chart files, not one output; "
+            "give a folder"));
     const int threads = static_cast<int>(a.integer("threads", 0, 1, 1024));
     const QSize size = chartSize(a);
     QString error;
     const std::optional<ExperimentSpec> spec = loadExperiment(a.positional()[0], &error);
     if (!spec) throw UsageError(error);
     const QDir dir(a.text("out"));
-    if (!makeFolder(dir.path(), &error)) throw UsageError(QStringLiteral("--out ") + error);
+    if (!makeFolder(dir.path(), &error)) throw RunFailure(QStringLiteral("--out ") + error);
 
     PluginSetup plugins;
     ExperimentRunner runner(plugins.registry());
@@ -101,7 +103,7 @@ int experimentCommand(const QStringList& args) {
                              .arg(a.positional()[0])
                              .arg(total));
 
-    check(writeExperimentReport(*results, plugins.registry(), dir.path(), size, &error), error);
+    if (!writeExperimentReport(*results, plugins.registry(), dir.path(), size, &error)) throw RunFailure(error);
 
     out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")
             .arg(displayText(spec->name))

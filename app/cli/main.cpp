@@ -16,6 +16,7 @@
 #include "arguments.h"
 #include "command_table.h"
 #include "commands.h"
+#include "sdk/input_file.h"
 #include "sdk/translation.h"
 #include "terminal_text.h"
 
@@ -153,6 +154,7 @@ int runCommandLine(int argc, char** argv) {
 
 // An output that did not reach standard output is a run-time failure, whatever the command said (`> /dev/full`).
 int main(int argc, char** argv) {
+    crawlerlab::holdClosedStandardInput();  // before anything opens a file
     const int status = runCommandLine(argc, argv);
     if (std::fflush(stdout) != 0 && !crawlerlab::cli::outputError) crawlerlab::cli::outputError = errno ? errno : EIO;
     if (crawlerlab::cli::outputError) {

@@ -81,8 +81,8 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
                  const QSize& size, const QString& title) {
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
-    if (!QDir().mkpath(dir))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: cannot create %1").arg(dir));
+    QString error;
+    if (!makeFolder(dir, &error)) throw RunFailure(QStringLiteral("--frames ") + error);
     QByteArray manifest;
     QTextStream csv(&manifest, QIODevice::WriteOnly);
     csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
@@ -117,7 +117,7 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
     csv.flush();
     QString reason;
     if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2")
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2")
                              .arg(QDir(dir).filePath("frames.csv"), reason));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
@@ -130,6 +130,10 @@ int renderCommand(const QStringList& args) {
             QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:carpet"));
     if (!a.has("frames") && !a.has("sheet"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "give --frames DIR and/or --sheet FILE"));
+    // The frames are a folder of PNG files and a manifest: no single stream can hold them.
+    if (a.text("frames") == QLatin1String("-"))
+        throw UsageError(QCoreApplication::translate(
+            "CrawlerLabCli", "--frames -: the frames are a folder of PNG files, not one output; give a folder"));
     if (a.has("sheet") && pictureFormatOf(a.text("sheet")) == PictureFormat::Unknown)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--sheet %1: give a .png, .svg or .pdf file")
                              .arg(a.text("sheet")));

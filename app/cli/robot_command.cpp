@@ -114,14 +114,16 @@ struct TableFile {
 // A table file is a few kilobytes; anything this large is not one.
 const qint64 kMaxTableFileSize = 4 * 1024 * 1024;
 
-TableFile readTableFile(const QString& path) {
+TableFile readTableFile(const QString& file) {
+    // `put -` reads the tables from standard input (`robot get --out - | ... | robot put -`).
+    const QString path = file == QLatin1String("-") ? QStringLiteral("stdin") : file;
     const auto fail = [&](const QString& what) {
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "put %1: %2").arg(path, what));
     };
     TableFile t;
     t.path = path;
     QString reason;
-    const std::optional<QByteArray> text = readInputFile(path, kMaxTableFileSize, &reason);
+    const std::optional<QByteArray> text = readInput(file, kMaxTableFileSize, &reason);
     if (!text) fail(reason);
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
@@ -219,14 +221,18 @@ uint32_t seedValue(const QString& v) {
     return static_cast<uint32_t>(seed);
 }
 
-void report(bool json, const QJsonObject& object, const QString& text, RobotLink& link) {
+void report(bool json, const QJsonObject& object, void (*print)(const QString&), const QString& text, RobotLink& link) {
     if (json) {
         QJsonObject o = object;
         o["link"] = statsJson(link.stats());
-        out(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + "\n");
+        print(QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact)) + "\n");
     } else {
-        out(text);
+        print(text);
     }
+}
+
+void report(bool json, const QJsonObject& object, const QString& text, RobotLink& link) {
+    report(json, object, out, text, link);
 }
 
 int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put) {
@@ -298,7 +304,11 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
         const std::vector<uint8_t> r = link.readTable(proto::TableId::Rewards);
         const std::vector<uint8_t> v = link.readTable(proto::TableId::Values);
         const QJsonObject tables = robot::tablesToJson(h.rows, h.cols, r, v);
-        if (a.has("out")) {
+        // `--out -`: the tables are the whole of standard output, and the report goes to standard error.
+        const bool toStdout = a.text("out") == QLatin1String("-");
+        if (toStdout) {
+            out(QString::fromUtf8(QJsonDocument(tables).toJson()));
+        } else if (a.has("out")) {
             QString reason;
             if (!writeFileAtomically(a.text("out"), QJsonDocument(tables).toJson(), &reason))
                 throw RunFailure(
@@ -308,7 +318,7 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
         QJsonObject result = tables;
         result["cycle_length"] = c.found ? c.length : 0;
         result["cycle_average"] = c.found ? c.averageReward : 0.0;
-        report(json, result,
+        report(json, result, toStdout ? err : out,
                tablesText(h, r, v) +
                    (c.found ? QString("greedy cycle from the start: %1 moves, %2 counts per move (on R)\n")
                                   .arg(c.length)
@@ -341,8 +351,8 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
         proto::StepReport s;
         while (clock.elapsed() < seconds * 1000) {
             // A lab robot's fault reports come while it makes no steps: wait in short slices to print them.
-            const bool step = link.nextTelemetry(
-                s, static_cast<int>(std::clamp<qint64>(seconds * 1000 - clock.elapsed(), 1, 200)));
+            const bool step =
+                link.nextTelemetry(s, static_cast<int>(std::clamp<qint64>(seconds * 1000 - clock.elapsed(), 1, 200)));
             for (robot::ServoStatus fault; link.nextServoFault(fault);)
                 out(json ? QString::fromUtf8(QJsonDocument(QJsonObject{{"servo_fault", servosJson(fault)}})
                                                  .toJson(QJsonDocument::Compact)) +
@@ -373,13 +383,35 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
     return 0;
 }
 
+const QSet<QString> kLinkOptions = {"port", "baud", "retries", "timeout", "out", "seconds"};
+const QStringList kRobotCommands = {"hello", "status",  "start",   "stop",          "get",   "put",
+                                    "set",   "counter", "monitor", "reset-counter", "servos"};
+
+// Where the command word stands in `args` (after the link options, `robot --port P flash`), -1 when none does.
+int commandIndex(const QStringList& args) {
+    for (int i = 0; i < args.size(); ++i) {
+        if (!args[i].startsWith(QLatin1String("--"))) return i;
+        if (!args[i].contains(QLatin1Char('=')) && kLinkOptions.contains(args[i].mid(2))) ++i;  // its value
+    }
+    return -1;
+}
+
 }  // namespace
 
 int robotCommand(const QStringList& args) {
     // flash talks to a programmer, not to the robot's radio: its own options (--port is the programmer's).
-    if (!args.isEmpty() && args.first() == QLatin1String("flash")) return robotFlashCommand(args.mid(1));
-    const Arguments a(args, {"port", "baud", "retries", "timeout", "out", "seconds"}, {"json"});
+    const int at = commandIndex(args);
+    if (at >= 0 && args[at] == QLatin1String("flash")) {
+        QStringList flashArgs = args;
+        flashArgs.removeAt(at);
+        return robotFlashCommand(flashArgs);
+    }
+    const Arguments a(args, kLinkOptions, {"json"});
     if (!a.has("port") || a.positional().isEmpty()) throw UsageError(kRobotUsage);
+    // An unknown command is a usage error before the port is opened (a missing port is a run-time failure).
+    if (!kRobotCommands.contains(a.positional()[0]))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "unknown robot command \"%1\"\n%2")
+                             .arg(a.positional()[0], kRobotUsage));
     robot::LinkOptions options;
     options.retries = static_cast<int>(a.integer("retries", options.retries, 0, 1000));
     options.baseTimeoutMs = static_cast<int>(a.integer("timeout", options.baseTimeoutMs, 1, 60000));

@@ -48,12 +48,14 @@ QString availableText(ActionMask mask) {
 // Reads a policy written by `solve --json` (or by hand): {"policy": rows x cols of action names or null}. Every
 // cell names one of its available actions, or null where it has none: a policy that takes an action a cell does
 // not have, or none where it has some, is not a policy of this world.
-std::vector<ActionMask> readPolicy(const QString& path, const World& world) {
+std::vector<ActionMask> readPolicy(const QString& file, const World& world) {
+    // `-` is standard input, named as the world read from it is named.
+    const QString path = file == QLatin1String("-") ? QStringLiteral("stdin") : file;
     const auto fail = [&](const QString& where, const QString& what) {
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2: %3").arg(path, where, what));
     };
     QString reason;
-    const std::optional<QByteArray> text = readInputFile(path, kMaxPolicySize, &reason);
+    const std::optional<QByteArray> text = readInput(file, kMaxPolicySize, &reason);
     if (!text) throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(path, reason));
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
@@ -108,6 +110,9 @@ int plan(const QStringList& args, bool evaluate) {
             QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD (a file or preset:NAME)"));
     if (!evaluate && a.has("policy"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--policy belongs to evaluate"));
+    if (a.positional()[0] == QLatin1String("-") && a.text("policy") == QLatin1String("-"))
+        throw UsageError(QCoreApplication::translate(
+            "CrawlerLabCli", "the WORLD and --policy cannot both be - (standard input holds one file)"));
     const World world = loadWorldOrThrow(a.positional()[0]);
     PlannerOptions o = plannerOptions(a);
     std::vector<ActionMask> given;

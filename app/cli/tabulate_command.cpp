@@ -20,6 +20,10 @@ int tabulateCommand(const QStringList& args) {
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:snow"));
     if (!a.has("out"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--out FILE is required (a *.world.json)"));
+    if (a.text("out").isEmpty())
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--out: the file name is empty (give a "
+                                                     "*.world.json, or - for standard output)"));
     PluginSetup plugins;
     const std::unique_ptr<Environment> environment = plugins.environment(a.positional()[0], 1);
     const World* model = environment->model();
@@ -43,13 +47,15 @@ int tabulateCommand(const QStringList& args) {
             if (core::hasAction(available, action))
                 largest = std::max(largest, std::fabs(model->rewards[s * core::kActionCount + action]));
     }
+    // A world that did not reach standard output (a full disk) was not written: main() says so, not this line.
+    if (toStdout && outputError) return 1;
     (toStdout ? err : out)(QString("%1: %2 x %3 states, %4 (state, action) pairs, largest |R(s,a)| %5, written to %6\n")
                                .arg(model->name)
                                .arg(model->rows)
                                .arg(model->cols)
                                .arg(pairs)
                                .arg(largest, 0, 'f', 3)
-                               .arg(a.text("out")));
+                               .arg(toStdout ? QStringLiteral("standard output") : a.text("out")));
     return 0;
 }
 

@@ -2,9 +2,6 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "world_text.h"
 
-#include <QFile>
-#include <cstdio>
-
 #include "arguments.h"
 #include "sdk/world_file.h"
 
@@ -57,15 +54,8 @@ QString cycleText(const World& world, const CycleReport& cycle) {
 
 World loadWorldOrThrow(const QString& pathOrPreset) {
     QString error;
-    std::optional<World> world;
-    if (pathOrPreset == QLatin1String("-")) {
-        // `-`: the world file on standard input, so that a pipe can feed it; messages name "stdin".
-        QFile in;
-        if (!in.open(stdin, QIODevice::ReadOnly)) throw UsageError(QStringLiteral("-: cannot read standard input"));
-        world = parseWorld(in.readAll(), QStringLiteral("stdin"), &error);
-    } else {
-        world = loadWorld(pathOrPreset, &error);
-    }
+    // `-` is the world file on standard input, so that a pipe can feed it (bounded as a file is).
+    const std::optional<World> world = loadWorld(pathOrPreset, &error);
     if (!world) throw UsageError(error);
     return *world;
 }

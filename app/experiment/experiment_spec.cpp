@@ -345,14 +345,17 @@ std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* e
 
 std::optional<ExperimentSpec> loadExperiment(const QString& path, QString* error) {
     QString reason;
-    const std::optional<QByteArray> text = readInputFile(path, kMaxFileSize, &reason);
+    // "-" is standard input: its relative world files are read from the current folder.
+    const bool standardInput = path == QLatin1String("-");
+    const QString source = standardInput ? QStringLiteral("stdin") : path;
+    const std::optional<QByteArray> text = readInput(path, kMaxFileSize, &reason);
     if (!text) {
-        if (error) *error = path + QStringLiteral(": ") + reason;
+        if (error) *error = source + QStringLiteral(": ") + reason;
         return std::nullopt;
     }
-    std::optional<ExperimentSpec> spec = parseExperiment(*text, error, path);
+    std::optional<ExperimentSpec> spec = parseExperiment(*text, error, source);
     if (!spec) return spec;
-    const QDir dir = QFileInfo(path).absoluteDir();
+    const QDir dir = standardInput ? QDir::current() : QFileInfo(path).absoluteDir();
     resolvePaths(spec->environmentParameters, dir);
     for (EnvironmentChoice& choice : spec->sweepEnvironments) resolvePaths(choice.parameters, dir);
     if (spec->sweepKey.startsWith(QLatin1String("environment."))) {

@@ -76,9 +76,11 @@ std::optional<ExperimentSpec> parseExperiment(const QByteArray& json, QString* e
                                               const QString& source = QString());
 
 /**
- * Reads and parses `path`; the error starts with the file name. A relative world file path (a text ending in
+ * Reads and parses `path` ("-" for standard input, named "stdin"); the error starts with the file name. A relative
+ * world file path (a text ending in
  * ".json") among the environment parameters or the swept environment values is read from the experiment
- * file's folder when the file is there, so an experiment and the reward tables it uses travel together.
+ * file's folder (the current folder for standard input) when the file is there, so an experiment and the reward tables
+ * it uses travel together.
  */
 std::optional<ExperimentSpec> loadExperiment(const QString& path, QString* error);
 

@@ -64,10 +64,10 @@ const char* const kHelp =
     "  --drop P          probability in [0, 1] that the radio loses a byte, each direction\n"
     "  --corrupt P       probability in [0, 1] that a byte arrives with bits flipped\n"
     "  --seed N          the seed of the radio's and the wheel's noise and of the robot's exploration\n"
-    "                    (0 to 4294967295, default 1)\n"
-    "  --seconds N       stop after N simulated seconds (default: run until SIGINT or SIGTERM)\n"
+    "                    (decimal, 0 to 4294967295, default 1)\n"
+    "  --seconds N       stop after N simulated seconds, N > 0 (default: run until SIGINT or SIGTERM)\n"
     "  --grid RxC        the firmware's grid, 2x2 to 10x10 (default 5x5)\n"
-    "  --payload KG      the lab robot's load in kg, 0 to 20\n"
+    "  --payload KG      the lab robot's load in kg, 0 to 20 (--robot lab only)\n"
     "  --surface S       the ground: carpet (default), table or snow\n"
     "  --slip S          the standard deviation of the prototype's wheel slip, 0 to 1\n"
     "  --algorithm A     value-iteration (the robot's default) or qlearning, set at power-up\n"
@@ -85,6 +85,13 @@ const char* const kHelp =
     "\n"
     "Exit status: 0 when stopped, 1 when the firmware stopped or crashed (without --programmer-pty) or the\n"
     "terminal could not be opened, 2 for a bad command line.\n";
+
+// --help and --version: what did not reach standard output (a full disk) is a failure, as for crawlerlab-cli.
+int printed() {
+    if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return 0;
+    std::fprintf(stderr, "crawlerlab-vcrawler: cannot write standard output: %s\n", std::strerror(errno));
+    return 1;
+}
 
 int usage(const std::string& message) {
     std::fprintf(stderr, "crawlerlab-vcrawler: %s\n%s", message.c_str(), kUsage);
@@ -158,16 +165,16 @@ int main(int argc, char** argv) {
     bool blank = false, worn = false;
     double speed = 1;  // 0 = as fast as possible
     double seconds = 0;
-    bool report = false;
+    bool report = false, payloadGiven = false;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--help" || arg == "-h") {
             std::printf("%s\n%s", kUsage, kHelp);
-            return 0;
+            return printed();
         }
         if (arg == "--version") {
             std::printf("crawlerlab-vcrawler " CRAWLERLAB_VERSION "\n");
-            return 0;
+            return printed();
         }
         if (arg == "--invert")
             options.invert = true;
@@ -197,6 +204,7 @@ int main(int argc, char** argv) {
                 else
                     return usage(bad + "wants prototype or lab");
             } else if (arg == "--payload") {
+                payloadGiven = true;
                 if (!parseNumber(v, 0, 20, options.masses.payloadKg))
                     return usage(bad + "wants a mass in kg from 0 to 20");
             } else if (arg == "--pty")
@@ -207,13 +215,16 @@ int main(int argc, char** argv) {
                 if (!parseNumber(v, 0, 1, number)) return usage(bad + "wants a probability from 0 to 1");
                 (arg == "--drop" ? options.dropRate : options.corruptRate) = number;
             } else if (arg == "--seed") {
-                if (!parseNumber(v, 0, 4294967295.0, number) || number != std::floor(number))
+                // Decimal digits only: strtod would also take 0x10 or 1e3, which the help does not promise.
+                if (std::strspn(v, "0123456789") != std::strlen(v) || !parseNumber(v, 0, 4294967295.0, number))
                     return usage(bad + "wants a whole number from 0 to 4294967295");
                 // The radio's and the wheel's noise, and the robot's exploration (SetSeed at power-up): runs differ.
                 options.noiseSeed = static_cast<uint32_t>(number);
                 options.robotSeed = static_cast<int64_t>(number);
             } else if (arg == "--seconds") {
-                if (!parseNumber(v, 0, 1e9, number)) return usage(bad + "wants seconds from 0 to 1e9");
+                // 0 would be "forever", which leaving the option out already says.
+                if (!parseNumber(v, 0, 1e9, number) || number <= 0)
+                    return usage(bad + "wants seconds greater than 0, up to 1e9");
                 seconds = number;
             } else if (arg == "--grid") {
                 char tail = 0;
@@ -255,6 +266,10 @@ int main(int argc, char** argv) {
         }
     }
     if ((blank || worn) && programmerLink.empty()) return usage("--blank and --worn-flash want --programmer-pty");
+    if (!link.empty() && link == programmerLink)
+        return usage("--pty and --programmer-pty " + link + ": the two terminals want two paths");
+    if (payloadGiven && options.robot != VirtualRobot::Lab)
+        return usage("--payload: only the lab robot (--robot lab) carries a load");
     if (blank && !options.elf.empty()) return usage("--blank and --elf: a blank chip runs no image");
     if (options.elf.empty() && !blank) {
         // The built images are 5x5 and 10x10; another grid needs its own build (firmware/README.md).

@@ -5,13 +5,18 @@
 // standard input and output, JSON numbers as the shortest text that reads back to the stored float, and
 // crawlerlab-vcrawler's checked options; the manual pages hold what --help says.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <charconv>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_runner.h"
 
@@ -53,6 +58,13 @@ TEST(CliConventions, EveryProgramPrintsItsVersion) {
 
 // A result that does not reach standard output (a full disk) is a run-time failure, not a silent success.
 TEST(CliConventions, AStandardOutputThatCannotBeWrittenIsARunTimeFailure) {
+    for (const QString& program : {QStringLiteral("crawlerlab-cli"), QStringLiteral("crawlerlab-vcrawler")}) {
+        QProcess p;
+        p.setStandardOutputFile(QStringLiteral("/dev/full"));
+        const CliResult r = runProgramIn(p, program, {"--version"});
+        EXPECT_EQ(r.exitCode, 1) << program.toStdString();
+        EXPECT_EQ(r.err, program + ": cannot write standard output: No space left on device\n");
+    }
     for (const QStringList& args : {QStringList{"solve", "preset:sutton-3.5", "--json"},
                                     QStringList{"learn", "preset:flat", "--steps", "100", "--csv", "-"}}) {
         QProcess p;
@@ -104,6 +116,89 @@ TEST(CliConventions, DashWritesTheOutputToStandardOutputAndTheSummaryToStandardE
     EXPECT_TRUE(learned.err.contains("after 50 steps")) << learned.err.toStdString();
 }
 
+// `-` everywhere a file is read: evaluate's policy, an experiment; an output that is a folder refuses it.
+TEST(CliConventions, DashIsStandardInputOrOutputWhereverAFileIsReadOrWritten) {
+    const auto solved = runCli({"solve", "preset:sutton-3.5", "--json"});
+    ASSERT_EQ(solved.exitCode, 0);
+    QTemporaryDir dir;
+    const QString policy = dir.filePath("p.json");
+    QFile file(policy);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(solved.out.toUtf8());
+    file.close();
+    const auto fromFile = runCli({"evaluate", "preset:sutton-3.5", "--policy", policy, "--json"});
+    const auto piped =
+        runProgram("crawlerlab-cli", {"evaluate", "preset:sutton-3.5", "--policy", "-", "--json"}, solved.out.toUtf8());
+    ASSERT_EQ(piped.exitCode, 0) << piped.err.toStdString();
+    EXPECT_EQ(piped.out, fromFile.out);
+    const auto both = runProgram("crawlerlab-cli", {"evaluate", "-", "--policy", "-"}, solved.out.toUtf8());
+    EXPECT_EQ(both.exitCode, 2);
+    EXPECT_TRUE(both.err.contains("cannot both be -")) << both.err.toStdString();
+
+    // An experiment on standard input, its results into a folder.
+    const QByteArray experiment = R"({"name": "piped", "steps": 20, "seeds": 1,
+        "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+        "algorithm": {"plugin": "valueiteration", "parameters": {}}})";
+    const auto ran =
+        runProgram("crawlerlab-cli", {"experiment", "-", "--out", dir.filePath("e"), "--quiet"}, experiment);
+    ASSERT_EQ(ran.exitCode, 0) << ran.err.toStdString();
+    EXPECT_TRUE(ran.out.startsWith("piped: 1 runs")) << ran.out.toStdString();
+    EXPECT_TRUE(QFile::exists(dir.filePath("e/summary.json")));
+    const auto badExperiment = runProgram("crawlerlab-cli", {"experiment", "-", "--out", dir.filePath("f")}, "[");
+    EXPECT_EQ(badExperiment.exitCode, 2);
+    EXPECT_TRUE(badExperiment.err.contains("crawlerlab-cli experiment: stdin: not JSON"))
+        << badExperiment.err.toStdString();
+
+    // Folders of files cannot be one stream: a usage error that says so, and nothing is made.
+    const auto frames = runCli({"render", "crawler:carpet", "--frames", "-"});
+    EXPECT_EQ(frames.exitCode, 2);
+    EXPECT_TRUE(frames.err.contains("--frames -: the frames are a folder")) << frames.err.toStdString();
+    const auto results = runCli({"experiment", "-", "--out", "-"});
+    EXPECT_EQ(results.exitCode, 2);
+    EXPECT_TRUE(results.err.contains("--out -: the results are a folder")) << results.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists("-"));
+}
+
+// A standard input that is closed or a folder says so, rather than "the file is empty".
+TEST(CliConventions, AClosedStandardInputIsNamedAsSuch) {
+    QProcess closed;
+    closed.setChildProcessModifier([] { ::close(0); });
+    const auto r = runProgramIn(closed, "crawlerlab-cli", {"solve", "-"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.endsWith("stdin: cannot read: standard input is closed\n")) << r.err.toStdString();
+    QProcess folder;
+    folder.setStandardInputFile(QDir::tempPath());
+    const auto f = runProgramIn(folder, "crawlerlab-cli", {"solve", "-"});
+    EXPECT_EQ(f.exitCode, 2);
+    EXPECT_TRUE(f.err.endsWith("stdin: cannot read: standard input is a directory, not a file\n"))
+        << f.err.toStdString();
+}
+
+// Exit codes as docs/cli.md has them: an output that cannot be made is a run-time failure (1), whatever the
+// command; a bad command line (an empty file name) a usage error (2), before anything is computed.
+TEST(CliConventions, AnOutputThatCannotBeMadeIsARunTimeFailure) {
+    const auto frames = runCli({"render", "crawler:carpet", "--frames", "/proc/crawlerlab-x", "--steps", "1"});
+    EXPECT_EQ(frames.exitCode, 1) << frames.err.toStdString();
+    EXPECT_TRUE(frames.err.contains("crawlerlab-cli render: --frames /proc/crawlerlab-x: "))
+        << frames.err.toStdString();
+    const auto results = runProgram("crawlerlab-cli", {"experiment", "-", "--out", "/proc/crawlerlab-xx"},
+                                    R"({"name": "x", "steps": 5, "seeds": 1,
+        "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+        "algorithm": {"plugin": "valueiteration", "parameters": {}}})");
+    EXPECT_EQ(results.exitCode, 1) << results.err.toStdString();
+    EXPECT_TRUE(results.err.contains("--out /proc/crawlerlab-xx: ")) << results.err.toStdString();
+    const auto empty = runCli({"tabulate", "crawler:snow", "--out", ""});
+    EXPECT_EQ(empty.exitCode, 2);
+    EXPECT_TRUE(empty.err.startsWith("crawlerlab-cli tabulate: --out: the file name is empty"))
+        << empty.err.toStdString();
+    // A world that did not reach standard output is not reported as written.
+    QProcess full;
+    full.setStandardOutputFile(QStringLiteral("/dev/full"));
+    const auto tabulated = runCliIn(full, {"tabulate", "crawler:snow", "--out", "-"});
+    EXPECT_EQ(tabulated.exitCode, 1);
+    EXPECT_FALSE(tabulated.err.contains("written to")) << tabulated.err.toStdString();
+}
+
 TEST(CliConventions, JsonNumbersAreTheShortestTextOfTheStoredFloat) {
     const auto r = runCli({"solve", "preset:flat", "--gamma", "0.95", "--json"});
     ASSERT_EQ(r.exitCode, 0);
@@ -147,6 +242,36 @@ TEST(VcrawlerOptions, BadNumbersAreUsageErrorsNamingTheOption) {
         EXPECT_EQ(r.exitCode, 2) << c.says;
         EXPECT_TRUE(r.err.startsWith(QString("crawlerlab-vcrawler: ") + c.says)) << r.err.toStdString();
         EXPECT_TRUE(r.err.contains("usage: crawlerlab-vcrawler")) << c.says;
+    }
+    // Options that the help does not promise, or that contradict each other.
+    const struct {
+        QStringList args;
+        const char* says;
+    } refused[] = {
+        {{"--seed", "0x10"}, "--seed 0x10: wants a whole number"},
+        {{"--seed", "1e3"}, "--seed 1e3: wants a whole number"},
+        {{"--seconds", "0"}, "--seconds 0: wants seconds greater than 0"},
+        {{"--payload", "3"}, "--payload: only the lab robot (--robot lab) carries a load"},
+        {{"--pty", "/tmp/crawlerlab-same", "--programmer-pty", "/tmp/crawlerlab-same"},
+         "--pty and --programmer-pty /tmp/crawlerlab-same: the two terminals want two paths"},
+    };
+    for (const auto& c : refused) {
+        const auto r = runProgram("crawlerlab-vcrawler", c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.says;
+        EXPECT_TRUE(r.err.startsWith(QString("crawlerlab-vcrawler: ") + c.says)) << r.err.toStdString();
+    }
+    // A firmware file simavr cannot take is named for what it is (simavr itself says "Success" or crashes).
+    QTemporaryDir dir;
+    QFile empty(dir.filePath("empty.elf"));
+    ASSERT_TRUE(empty.open(QIODevice::WriteOnly));
+    empty.close();
+    for (const auto& [elf, says] :
+         std::vector<std::pair<QString, QString>>{{dir.path(), "is a folder, not a firmware image"},
+                                                  {"/dev/null", "is a device or a pipe, not a firmware image"},
+                                                  {dir.filePath("empty.elf"), "is empty, not a firmware image"}}) {
+        const auto r = runProgram("crawlerlab-vcrawler", {"--elf", elf, "--seconds", "0.01"});
+        EXPECT_EQ(r.exitCode, 1) << elf.toStdString();
+        EXPECT_EQ(r.err, "crawlerlab-vcrawler: cannot read the firmware " + elf + ": " + says + "\n");
     }
     const auto missing = runProgram("crawlerlab-vcrawler", {"--elf", "/nonexistent.elf", "--seconds", "0.01"});
     EXPECT_EQ(missing.exitCode, 1);

@@ -46,6 +46,24 @@ TEST(CliRobotInput, ParametersThatAreNotNumbersInZeroToOneAreRefused) {
     EXPECT_EQ(robot({"set", "algorithm", "q"}).exitCode, 1);
 }
 
+// A command the robot does not have is a usage error found before the port is opened (which would fail, 1);
+// flash may follow the link options as --help shows it, and `put -` reads the table from standard input.
+TEST(CliRobotInput, TheCommandIsCheckedBeforeThePortIsOpened) {
+    auto r = robot({"bogus"});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.startsWith("crawlerlab-cli robot: unknown robot command \"bogus\"")) << r.err.toStdString();
+    r = robot({"flash"});  // robot --port P flash: flash's own usage (it wants --programmer), not "unknown"
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains("robot flash --programmer ID")) << r.err.toStdString();
+    QProcess p;
+    QProcessEnvironment english = QProcessEnvironment::systemEnvironment();
+    english.insert("LANGUAGE", "en");
+    p.setProcessEnvironment(english);
+    r = runProgramIn(p, "crawlerlab-cli", {"robot", "--port", kNoPort, "put", "-"}, "{\"rows\": 5}");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err, "crawlerlab-cli robot: put stdin: the file has no rewards or values\n");
+}
+
 // A 5 x 5 robot's tables, with one element replaced.
 QString tableFile(const QTemporaryDir& dir, const char* table, int index, const QJsonValue& element) {
     QJsonArray rewards, values;

@@ -93,6 +93,18 @@ TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
     EXPECT_EQ(r.json()["values"].toArray(), tablesWithRewards(3)["values"].toArray());
     EXPECT_TRUE(QFileInfo::exists(back));
     EXPECT_EQ(robot(port, {"put", back}).exitCode, 0);  // what get wrote, put takes
+    // `-`: get writes the tables to standard output and its report to standard error; put reads standard input.
+    r = robot(port, {"get", "--out", "-"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    QFile written(back);
+    ASSERT_TRUE(written.open(QIODevice::ReadOnly));
+    EXPECT_EQ(r.out.toUtf8(), written.readAll());
+    EXPECT_TRUE(r.err.contains("V\n")) << r.err.toStdString();
+    QProcess piped;
+    r = runProgramIn(piped, "crawlerlab-cli", {"robot", "--port", port, "--timeout", "400", "put", "-"},
+                     QJsonDocument(tablesWithRewards(5)).toJson());
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(robot(port, {"get", "--json"}).json()["rewards"].toArray(), tablesWithRewards(5)["rewards"].toArray());
     // A bad value is a usage error, not a robot error.
     EXPECT_EQ(robot(port, {"set", "gamma", "2"}).exitCode, 2);
 }
