@@ -634,7 +634,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_flash.cpp" line="+83" />
+        <location filename="../app/cli/robot_flash.cpp" line="+54" />
+        <source>--image %1: %2</source>
+        <translation>--image %1: %2</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>%1 is not an image for the %2 robot's %3 (%4 KB of flash, %5 interrupt vectors): it has %6 bytes and %7 vectors%8</source>
+        <translation>%1 ist kein Abbild für den %3 des Roboters %2 (%4 KB Flash, %5 Interruptvektoren): es hat %6 Bytes und %7 Vektoren%8</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>, as the %1's; give --robot %2</source>
+        <translation>, wie der %1; geben Sie --robot %2 an</translation>
+    </message>
+    <message>
+        <location line="+53" />
         <source>--robot %1: wants prototype or lab</source>
         <translation>--robot %1: erwartet prototype oder lab</translation>
     </message>
@@ -649,32 +664,61 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--image und --grid: nur eines von beiden angeben</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+7" />
+        <source>--image %1: is a folder, not an image</source>
+        <translation>--image %1: ist ein Ordner, kein Abbild</translation>
+    </message>
+    <message>
+        <location line="+2" />
         <source>--image %1: no such file</source>
         <translation>--image %1: keine solche Datei</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+6" />
         <source>no firmware image %1.hex is installed beside %2 (the package installs it into /usr/lib/crawlerlab/firmware); give one with --image</source>
         <translation>kein Firmware-Image %1.hex neben %2 installiert (das Paket installiert es nach /usr/lib/crawlerlab/firmware); eines mit --image angeben</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+9" />
         <source>avrdude is not installed: it writes the image (apt-get install avrdude)</source>
         <translation>avrdude ist nicht installiert: es schreibt das Image (apt-get install avrdude)</translation>
     </message>
     <message>
-        <location line="+19" />
+        <location line="+22" />
         <source>cannot start %1: %2</source>
         <translation>%1 lässt sich nicht starten: %2</translation>
     </message>
     <message>
-        <location line="+6" />
-        <source>avrdude did not finish within 5 minutes</source>
-        <translation>avrdude ist nicht innerhalb von 5 Minuten fertig geworden</translation>
+        <location line="+16" />
+        <source>the port %1 is gone (unplugged?) while avrdude was writing: avrdude is stopped; the chip may hold part of the image, flash it again</source>
+        <translation>der Anschluss %1 ist verschwunden (abgezogen?), während avrdude schrieb: avrdude wurde beendet; der Chip enthält vielleicht nur einen Teil des Abbilds, flashen Sie ihn erneut</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
+        <source>avrdude has said nothing for %1 s (the programmer does not answer): it is stopped</source>
+        <translation>avrdude hat %1 s lang nichts ausgegeben (der Programmer antwortet nicht): es wurde beendet</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>avrdude did not finish within %1 minutes</source>
+        <translation>avrdude wurde nicht innerhalb von %1 Minuten fertig</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>crawlerlab-cli robot flash: avrdude at work, %1 s
+</source>
+        <translation>crawlerlab-cli robot flash: avrdude arbeitet, %1 s
+</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>avrdude %1 was killed by signal %2 (%3):
+%4</source>
+        <translation>avrdude %1 wurde durch Signal %2 (%3) beendet:
+%4</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>avrdude %1 failed (exit code %2):
 %3</source>
         <translation>avrdude %1 ist fehlgeschlagen (Exit-Code %2):
@@ -686,6 +730,36 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </source>
         <translation>%1 in den %3 des Roboters %2 geschrieben (avrdude %4)
 </translation>
+    </message>
+    <message>
+        <location filename="../app/cli/flash_image.cpp" line="+37" />
+        <source>not an Intel HEX record (avrdude's :i format, as the firmware build writes)</source>
+        <translation>kein Intel-HEX-Datensatz (das Format :i von avrdude, wie es der Firmware-Build schreibt)</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>the record's length does not match its count</source>
+        <translation>die Länge des Datensatzes passt nicht zu seiner Anzahl</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the checksum does not add up</source>
+        <translation>die Prüfsumme stimmt nicht</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the image goes beyond 16 MB</source>
+        <translation>das Abbild reicht über 16 MB hinaus</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>an unknown record type</source>
+        <translation>ein unbekannter Datensatztyp</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the end-of-file record is missing (a truncated file?)</source>
+        <translation>der Dateiende-Datensatz fehlt (eine abgeschnittene Datei?)</translation>
     </message>
 </context>
 <context>

@@ -5,12 +5,15 @@
 // Debian's avrdude, with the part and the fuses of that robot (docs/hardware.md says why those fuses).
 #include <QCoreApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QProcess>
 #include <QStandardPaths>
+#include <cstring>
 
 #include "arguments.h"
 #include "commands.h"
+#include "flash_image.h"
 
 namespace crawlerlab::cli {
 
@@ -23,15 +26,50 @@ const char* const kFlashUsage =
 struct RobotBoard {
     const char* name;
     const char* part;   ///< avrdude's part id
+    const char* chip;   ///< the MCU's name, as messages say it
+    int flashBytes;     ///< the MCU's flash
+    int vectors;        ///< its interrupt vector table's entries (datasheet, "Interrupts")
     const char* image;  ///< the firmware image's base name, 5x5
     const char* fuses;  ///< avrdude -U operations for the fuses
 };
 
 // The prototype's ATmega32 and the lab board's ATmega644P, both on a 16 MHz crystal with JTAG off.
 const RobotBoard kBoards[] = {
-    {"prototype", "m32", "crawlerlab-firmware", "lfuse:w:0xff:m hfuse:w:0xc9:m"},
-    {"lab", "m644p", "crawlerlab-firmware-lab", "lfuse:w:0xff:m hfuse:w:0xd1:m efuse:w:0xfd:m"},
+    {"prototype", "m32", "ATmega32", 32 * 1024, 21, "crawlerlab-firmware", "lfuse:w:0xff:m hfuse:w:0xc9:m"},
+    {"lab", "m644p", "ATmega644P", 64 * 1024, 31, "crawlerlab-firmware-lab",
+     "lfuse:w:0xff:m hfuse:w:0xd1:m efuse:w:0xfd:m"},
 };
+
+// A programmer that says nothing this long while it writes (its progress bars print every few hundred bytes)
+// is stuck: avrdude retries a vanished port without end.
+const int kSilenceMs = 30 * 1000;
+// Writing and verifying 64 KiB over a slow ISP takes a minute at most.
+const int kLimitMs = 5 * 60 * 1000;
+const int kProgressEveryMs = 10 * 1000;
+
+/** Refuses an image that is not for `board`'s chip: too large for its flash, or with another MCU's vector table. */
+void checkImageFits(const QString& image, const RobotBoard& board) {
+    QString reason;
+    const std::optional<QByteArray> flash = readIntelHex(image, &reason);
+    if (!flash) throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "--image %1: %2").arg(image, reason));
+    const int vectors = avrVectorCount(*flash);
+    const RobotBoard* other = nullptr;
+    for (const RobotBoard& b : kBoards)
+        if (&b != &board && (vectors == b.vectors || (b.vectors > board.vectors && vectors >= b.vectors))) other = &b;
+    if (flash->size() > board.flashBytes || vectors < board.vectors || other)
+        throw RunFailure(
+            QCoreApplication::translate("CrawlerLabCli",
+                                        "%1 is not an image for the %2 robot's %3 (%4 KB of flash, %5 interrupt "
+                                        "vectors): it has %6 bytes and %7 vectors%8")
+                .arg(image, QLatin1String(board.name), QLatin1String(board.chip))
+                .arg(board.flashBytes / 1024)
+                .arg(board.vectors)
+                .arg(flash->size())
+                .arg(vectors)
+                .arg(other ? QCoreApplication::translate("CrawlerLabCli", ", as the %1's; give --robot %2")
+                                 .arg(QLatin1String(other->chip), QLatin1String(other->name))
+                           : QString()));
+}
 
 /**
  * The image `name`.hex: the installed one beside the program (bin/ -> CRAWLERLAB_BINDIR_TO_FIRMWAREDIR), as the
@@ -59,7 +97,8 @@ QString avrdudeError(const QString& output) {
         if (line.contains(QLatin1String("error")) || line.contains(QLatin1String("mismatch")) ||
             line.contains(QLatin1String("expected signature")) || line.contains(QLatin1String("not responding")) ||
             line.contains(QLatin1String("can't open")) || line.contains(QLatin1String("cannot open")) ||
-            line.contains(QLatin1String("not found")) || line.contains(QLatin1String("Double check")))
+            line.contains(QLatin1String("not found")) || line.contains(QLatin1String("Double check")) ||
+            line.contains(QLatin1String("signature")))
             lines << line;
     }
     if (lines.isEmpty()) {
@@ -93,8 +132,12 @@ int robotFlashCommand(const QStringList& args) {
     QString image;
     if (a.has("image")) {
         image = a.text("image");
+        if (QFileInfo(image).isDir())
+            throw RunFailure(
+                QCoreApplication::translate("CrawlerLabCli", "--image %1: is a folder, not an image").arg(image));
         if (!QFileInfo(image).isFile())
             throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "--image %1: no such file").arg(image));
+        image = QFileInfo(image).absoluteFilePath();
     } else {
         const QString name = QLatin1String(board->image) + (grid == QLatin1String("10x10") ? "-10x10" : "");
         image = findImage(name);
@@ -105,6 +148,7 @@ int robotFlashCommand(const QStringList& args) {
                                  "/usr/lib/crawlerlab/firmware); give one with --image")
                                  .arg(name, QCoreApplication::applicationDirPath()));
     }
+    checkImageFits(image, *board);
     const QString avrdude = QStandardPaths::findExecutable(QStringLiteral("avrdude"));
     if (avrdude.isEmpty())
         throw RunFailure(QCoreApplication::translate(
@@ -118,6 +162,9 @@ int robotFlashCommand(const QStringList& args) {
         for (const QString& fuse : QString::fromLatin1(board->fuses).split(QLatin1Char(' ')))
             command << QStringLiteral("-U") << fuse;
     const QFileInfo file(image);
+    // What the messages echo: the command with the image's full path, as a user would type it anywhere.
+    const QString echoed =
+        (command + QStringList{QStringLiteral("-U"), QStringLiteral("flash:w:%1:i").arg(image)}).join(QLatin1Char(' '));
     command << QStringLiteral("-U") << QStringLiteral("flash:w:%1:i").arg(file.fileName());
 
     QProcess process;
@@ -127,22 +174,59 @@ int robotFlashCommand(const QStringList& args) {
     if (!process.waitForStarted())
         throw RunFailure(
             QCoreApplication::translate("CrawlerLabCli", "cannot start %1: %2").arg(avrdude, process.errorString()));
-    // Writing and verifying 64 KiB over a slow ISP takes a minute at most; a programmer that hangs is not waited
-    // for forever.
-    if (!process.waitForFinished(5 * 60 * 1000)) {
-        process.kill();
-        process.waitForFinished();
-        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "avrdude did not finish within 5 minutes"));
+    QByteArray output;
+    QElapsedTimer clock;
+    clock.start();
+    qint64 lastOutput = 0, lastProgress = 0;
+    // A port given as a path (a serial adapter, a pseudo-terminal) that vanishes (unplugged) stops avrdude at once.
+    const QString port = a.text("port");
+    const bool portIsPath = a.has("port") && QFileInfo::exists(port);
+    while (!process.waitForFinished(250)) {
+        const QByteArray part = process.readAll();
+        if (!part.isEmpty()) {
+            output += part;
+            lastOutput = clock.elapsed();
+        }
+        QString stop;
+        if (portIsPath && !QFileInfo::exists(port))
+            stop = QCoreApplication::translate("CrawlerLabCli",
+                                               "the port %1 is gone (unplugged?) while avrdude was writing: avrdude "
+                                               "is stopped; the chip may hold part of the image, flash it again")
+                       .arg(port);
+        else if (clock.elapsed() - lastOutput > kSilenceMs)
+            stop = QCoreApplication::translate("CrawlerLabCli",
+                                               "avrdude has said nothing for %1 s (the programmer does not answer): "
+                                               "it is stopped")
+                       .arg(kSilenceMs / 1000);
+        else if (clock.elapsed() > kLimitMs)
+            stop = QCoreApplication::translate("CrawlerLabCli", "avrdude did not finish within %1 minutes")
+                       .arg(kLimitMs / 60000);
+        if (!stop.isEmpty()) {
+            process.kill();
+            process.waitForFinished();
+            throw RunFailure(stop + QStringLiteral(" (avrdude %1)").arg(echoed));
+        }
+        if (clock.elapsed() - lastProgress >= kProgressEveryMs) {
+            lastProgress = clock.elapsed();
+            err(QCoreApplication::translate("CrawlerLabCli", "crawlerlab-cli robot flash: avrdude at work, %1 s\n")
+                    .arg(lastProgress / 1000));
+        }
     }
-    const QString output = QString::fromLocal8Bit(process.readAll());
-    if (process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0)
-        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "avrdude %1 failed (exit code %2):\n%3")
-                             .arg(command.join(QLatin1Char(' ')))
+    output += process.readAll();
+    const QString said = QString::fromLocal8Bit(output);
+    if (process.exitStatus() != QProcess::NormalExit)  // Qt then holds the signal's number as the exit code
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "avrdude %1 was killed by signal %2 (%3):\n%4")
+                             .arg(echoed)
                              .arg(process.exitCode())
-                             .arg(avrdudeError(output)));
+                             .arg(QString::fromLocal8Bit(strsignal(process.exitCode())))
+                             .arg(avrdudeError(said)));
+    if (process.exitCode() != 0)
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "avrdude %1 failed (exit code %2):\n%3")
+                             .arg(echoed)
+                             .arg(process.exitCode())
+                             .arg(avrdudeError(said)));
     out(QCoreApplication::translate("CrawlerLabCli", "flashed %1 into the %2 robot's %3 (avrdude %4)\n")
-            .arg(QDir::toNativeSeparators(image), QLatin1String(board->name), QLatin1String(board->part),
-                 command.join(QLatin1Char(' '))));
+            .arg(QDir::toNativeSeparators(image), QLatin1String(board->name), QLatin1String(board->part), echoed));
     return 0;
 }
 

@@ -25,7 +25,8 @@ crawlerlab_add_test(robot_flash_test
   LIBS Qt6::Core)
 target_include_directories(robot_flash_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(robot_flash_test PRIVATE CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>"
-  CRAWLERLAB_FIRMWARE_10X10_HEX="${PROJECT_BINARY_DIR}/firmware/crawlerlab-firmware-10x10/crawlerlab-firmware-10x10.hex")
+  CRAWLERLAB_FIRMWARE_10X10_HEX="${PROJECT_BINARY_DIR}/firmware/crawlerlab-firmware-10x10/crawlerlab-firmware-10x10.hex"
+  CRAWLERLAB_FIRMWARE_LAB_HEX="${PROJECT_BINARY_DIR}/firmware/crawlerlab-firmware-lab/crawlerlab-firmware-lab.hex")
 add_dependencies(robot_flash_test crawlerlab-vcrawler crawlerlab-cli)
 
 # Remote mode: the serial-crawler plugin against crawlerlab-vcrawler, the qlearning plugin through the Runner.

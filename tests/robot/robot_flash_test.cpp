@@ -114,6 +114,74 @@ TEST(RobotFlash, TheLabImageOnThePrototypesChipFailsTheSignatureCheck) {
         << r.err.toStdString();
 }
 
+// A port that vanishes while avrdude writes (the programmer unplugged) stops avrdude at once with a message,
+// instead of letting it retry the dead port for minutes.
+TEST(RobotFlash, APortThatVanishesStopsAvrdudeAtOnce) {
+    ProgrammableCrawler crawler;
+    ASSERT_TRUE(crawler.start({}));  // a running robot, which says when the programmer takes its MCU
+    QProcess flash;
+    flash.start(
+        QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"),
+        {"robot", "flash", "--programmer", "arduino", "--port", crawler.programmer, "--grid", "10x10", "--no-fuses"});
+    // Unplugged once avrdude has begun: the virtual programmer holds the MCU in reset.
+    QByteArray log;
+    QElapsedTimer t;
+    t.start();
+    while (!log.contains("programming: the MCU is held in reset") && t.elapsed() < 30000 &&
+           flash.state() != QProcess::NotRunning) {
+        crawler.process.waitForReadyRead(10);
+        log += crawler.process.readAllStandardError();
+    }
+    ASSERT_TRUE(log.contains("held in reset")) << log.toStdString();
+    crawler.process.terminate();  // it removes its ports as it ends
+    ASSERT_TRUE(flash.waitForFinished(20000));
+    const QString err = QString::fromUtf8(flash.readAllStandardError());
+    EXPECT_EQ(flash.exitCode(), 1);
+    EXPECT_TRUE(err.startsWith("crawlerlab-cli robot: the port " + crawler.programmer + " is gone (unplugged?)"))
+        << err.toStdString();
+}
+
+// The image is checked against the robot's chip before avrdude runs; a stopped avrdude is reported as killed by a
+// signal (here a stand-in avrdude on the PATH that kills itself), and the echoed command names the image in full.
+TEST(RobotFlash, AnImageForAnotherChipIsRefusedAndASignalIsNamed) {
+    const QString lab = QStringLiteral(CRAWLERLAB_FIRMWARE_LAB_HEX);
+    CliResult r = runCli({"robot", "flash", "--programmer", "usbasp", "--image", lab});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.startsWith("crawlerlab-cli robot: " + lab +
+                                 " is not an image for the prototype robot's ATmega32 (32 KB of flash, 21 interrupt "
+                                 "vectors): it has "))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.err.endsWith(" bytes and 31 vectors, as the ATmega644P's; give --robot lab\n"))
+        << r.err.toStdString();
+    r = runCli(
+        {"robot", "flash", "--programmer", "usbasp", "--robot", "lab", "--image", CRAWLERLAB_FIRMWARE_10X10_HEX});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("and 21 vectors, as the ATmega32's; give --robot prototype")) << r.err.toStdString();
+    QTemporaryDir dir;
+    r = runCli({"robot", "flash", "--programmer", "usbasp", "--image", dir.path()});
+    EXPECT_EQ(r.err, "crawlerlab-cli robot: --image " + dir.path() + ": is a folder, not an image\n");
+    QFile notHex(dir.filePath("x.hex"));
+    ASSERT_TRUE(notHex.open(QIODevice::WriteOnly));
+    notHex.write(":10000000ZZ\n");
+    notHex.close();
+    r = runCli({"robot", "flash", "--programmer", "usbasp", "--image", dir.filePath("x.hex")});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("x.hex: line 1: not an Intel HEX record")) << r.err.toStdString();
+
+    QFile fake(dir.filePath("avrdude"));
+    ASSERT_TRUE(fake.open(QIODevice::WriteOnly));
+    fake.write("#!/bin/sh\nkill -TERM $$\n");
+    fake.close();
+    fake.setPermissions(QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    r = runCli({"robot", "flash", "--programmer", "usbasp", "--image", CRAWLERLAB_FIRMWARE_10X10_HEX, "--no-fuses"},
+               {"PATH=" + dir.path()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(
+        r.err.startsWith("crawlerlab-cli robot: avrdude -c usbasp -p m32 -U flash:w:" CRAWLERLAB_FIRMWARE_10X10_HEX
+                         ":i was killed by signal 15"))
+        << r.err.toStdString();
+}
+
 TEST(RobotFlash, MissingPiecesAreNamed) {
     // No programmer: a usage error; an image that is not there and a programmer avrdude does not know: failures.
     EXPECT_EQ(runCli({"robot", "flash"}).exitCode, 2);
