@@ -11,8 +11,9 @@
 # executables. Out of tree it links the imported CrawlerLab::sdk and lands in
 # the project's build folder (${PROJECT_BINARY_DIR}), which a student names in
 # CRAWLERLAB_PLUGIN_PATH. OUTPUT_DIRECTORY overrides either. INSTALL installs
-# the module into ${CRAWLERLAB_INSTALL_PLUGINDIR} (lib/crawlerlab/plugins)
-# of the install prefix, where an installed crawlerlab-cli finds it.
+# the module into ${CRAWLERLAB_INSTALL_PLUGINDIR}: in the tree lib/crawlerlab/plugins
+# of the install prefix; out of tree the plugin folder of the CrawlerLab that
+# find_package() found (CrawlerLabConfig.cmake), where its programs search.
 #
 # A plain add_library(MODULE), not qt_add_plugin(): in Qt 6.4,
 # qt_add_plugin(target CLASS_NAME X) silently drops the sources passed to it.

@@ -91,8 +91,9 @@ QStringList PluginRegistry::defaultSearchPaths() {
         const QString installed = QDir::cleanPath(libraryDir + QStringLiteral("/" CRAWLERLAB_LIBDIR_TO_PLUGINDIR));
         if (!folders.contains(installed)) folders << installed;
     }
-    const QString appData = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    if (!appData.isEmpty()) folders << appData + QStringLiteral("/plugins");
+    // One per-user folder for every program (the CLI, the GUI, Python), whatever its application name.
+    const QString userData = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation);
+    if (!userData.isEmpty()) folders << userData + QStringLiteral("/crawlerlab/plugins");
     const QString extra = qEnvironmentVariable("CRAWLERLAB_PLUGIN_PATH");
     for (const QString& folder : extra.split(QLatin1Char(':'), Qt::SkipEmptyParts)) folders << folder;
     return folders;

@@ -46,8 +46,9 @@ public:
      * The folders searched by default, in order: the executable's folder, its
      * `plugins/` subfolder and the installed plugin folder (`../lib/crawlerlab/plugins`), the installed
      * plugin folder beside this SDK library (`crawlerlab/plugins` next to libcrawlerlab-sdk.so, for a
-     * program without an application object, e.g. Python), the user's plugin folder (AppDataLocation +
-     * "/plugins"), then every entry of the ':'-separated CRAWLERLAB_PLUGIN_PATH. Folders that do not exist
+     * program without an application object, e.g. Python), the user's plugin folder
+     * (`$XDG_DATA_HOME/crawlerlab/plugins`, `~/.local/share/crawlerlab/plugins`: the same for every program),
+     * then every entry of the ':'-separated CRAWLERLAB_PLUGIN_PATH. Folders that do not exist
      * are kept; scan() skips them.
      */
     static QStringList defaultSearchPaths();

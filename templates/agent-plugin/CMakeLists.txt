@@ -19,7 +19,8 @@ find_package(CrawlerLab 0.1 REQUIRED)
 
 # Replace this: the target name (the plugin file becomes lib<name>.so) and your source file. Keep
 # plugin.json in SOURCES, so that a change to it rebuilds the plugin's metadata. INSTALL makes
-# `cmake --install` put the plugin where an installed crawlerlab-cli finds it by itself.
+# `cmake --install my-plugin/build` put the plugin into the plugin folder of the CrawlerLab found above, where
+# its crawlerlab-cli and GUI find it by themselves (or copy it into ~/.local/share/crawlerlab/plugins).
 crawlerlab_add_plugin(expected_sarsa_plugin
   SOURCES
     expected_sarsa_plugin.cpp

@@ -3,7 +3,8 @@
 #  1. cmake --install the build into WORK_DIR/prefix;
 #  2. configure and build templates/agent-plugin out of tree with CMAKE_PREFIX_PATH=WORK_DIR/prefix;
 #  3. the installed crawlerlab-cli lists the template as loaded (CRAWLERLAB_PLUGIN_PATH) and the
-#     installed in-tree plugins from the prefix;
+#     installed in-tree plugins from the prefix; installed (cmake --install), the template loads without
+#     CRAWLERLAB_PLUGIN_PATH from the installation's plugin folder, and from the per-user folder;
 #  4. it learns preset:cliff with the template, and the greedy policy walks from the start to the goal
 #     without stepping into the cliff (checked on the cells of worlds/cliff.world.json).
 cmake_minimum_required(VERSION 3.25)
@@ -127,6 +128,41 @@ endif()
 if(NOT gridworld_file MATCHES "^${prefix}/${LIBDIR}/crawlerlab/plugins/")
   message(FATAL_ERROR "gridworld is not loaded from the installed plugin folder:\n${listing}")
 endif()
+
+# 3b. Installed, the template lands in a folder the installed CLI searches by itself: the installation's plugin
+# folder (CrawlerLabConfig.cmake's CRAWLERLAB_INSTALL_PLUGINDIR); copied into the per-user folder it loads too.
+unset(ENV{CRAWLERLAB_PLUGIN_PATH})
+# Into a DESTDIR, so that a wrong destination can never write outside the work folder; it must be the prefix's.
+set(ENV{DESTDIR} ${WORK_DIR}/destdir)
+run_step("install the template" ignored ${CMAKE_COMMAND} --install ${plugin_build} ${config_args})
+unset(ENV{DESTDIR})
+get_filename_component(template_name ${template_module} NAME)
+set(installed_template ${prefix}/${LIBDIR}/crawlerlab/plugins/${template_name})
+file(STRINGS ${plugin_build}/install_manifest.txt destination)  # without the DESTDIR
+if(NOT destination STREQUAL installed_template OR NOT EXISTS ${WORK_DIR}/destdir${installed_template})
+  message(FATAL_ERROR "cmake --install put the template into ${destination}, not ${installed_template}")
+endif()
+file(RENAME ${WORK_DIR}/destdir${installed_template} ${installed_template})
+function(expect_loaded_from folder)
+  execute_process(COMMAND ${cli} plugins --json OUTPUT_VARIABLE listing RESULT_VARIABLE result)
+  string(JSON count LENGTH "${listing}" plugins)
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE ${last})
+    string(JSON id GET "${listing}" plugins ${i} id)
+    string(JSON status GET "${listing}" plugins ${i} status)
+    string(JSON file GET "${listing}" plugins ${i} file)
+    if(id STREQUAL "expected-sarsa" AND status STREQUAL "loaded" AND file STREQUAL "${folder}/${template_name}")
+      message(STATUS "the template loads from ${folder}")
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "expected-sarsa is not loaded from ${folder}:\n${listing}")
+endfunction()
+expect_loaded_from(${prefix}/${LIBDIR}/crawlerlab/plugins)
+file(MAKE_DIRECTORY ${WORK_DIR}/data/crawlerlab/plugins)
+file(RENAME ${installed_template} ${WORK_DIR}/data/crawlerlab/plugins/${template_name})
+expect_loaded_from(${WORK_DIR}/data/crawlerlab/plugins)
+set(ENV{CRAWLERLAB_PLUGIN_PATH} ${plugin_build})
 
 # 4. Learn the cliff with the template.
 run_step("crawlerlab-cli learn" result_json ${cli} learn preset:cliff --algorithm expected-sarsa --episodes 500
