@@ -170,13 +170,13 @@
         <translation>unbekannte Option --%1</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+16" />
         <source>--%1: expected a number, got "%2"</source>
         <translation>--%1: erwartet: eine Zahl, erhalten: „%2“</translation>
     </message>
     <message>
         <location line="+4" />
-        <location line="+13" />
+        <location line="+14" />
         <source>--%1: %2 is out of range [%3, %4]</source>
         <translation>--%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
     </message>
@@ -250,7 +250,7 @@
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+26" />
+        <location filename="../app/cli/plugin_setup.cpp" line="+27" />
         <source>--set: expected key=value, got "%1"</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
@@ -276,7 +276,12 @@
         <translation>%1: die Umgebung hat kein Modell, das sich zeigen ließe</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+11" />
+        <source>%1: unknown crawler (the kinematic crawler: crawler:carpet, table, snow or cs188; a reward table: crawler:flat, rough or crawler:PRESET)</source>
+        <translation>%1: unbekannter Crawler (der kinematische Crawler: crawler:carpet, table, snow oder cs188; eine Belohnungstabelle: crawler:flat, rough oder crawler:PRESET)</translation>
+    </message>
+    <message>
+        <location line="+8" />
         <source>the %1 environment plugin is not loaded (see crawlerlab-cli plugins)</source>
         <translation>das Umgebungs-Plugin %1 ist nicht geladen (siehe crawlerlab-cli plugins)</translation>
     </message>
@@ -587,10 +592,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+113" />
+        <location filename="../app/cli/main.cpp" line="+123" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
+</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>crawlerlab-cli: argument %1 (%2) is not UTF-8 text: CrawlerLab reads file names as UTF-8; rename the file
+</source>
+        <translation>crawlerlab-cli: Argument %1 (%2) ist kein UTF-8-Text: CrawlerLab liest Dateinamen als UTF-8; benennen Sie die Datei um
 </translation>
     </message>
     <message>

@@ -46,8 +46,10 @@ QString Arguments::text(const QString& option, const QString& fallback) const {
 double Arguments::number(const QString& option, double fallback, double low, double high) const {
     if (!values_.contains(option)) return fallback;
     bool ok = false;
-    const double v = values_[option].toDouble(&ok);
-    if (!ok || !std::isfinite(v))
+    // toDouble() skips spaces around the number; a command line's number has none (" 0.5" is a quoting slip).
+    const QString& text = values_[option];
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v) || text != text.trimmed())
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a number, got \"%2\"")
                              .arg(option, values_[option]));
     // Shortest round-trip digits: 1.0000001 must not print as 1, which would look in range.
@@ -60,8 +62,9 @@ double Arguments::number(const QString& option, double fallback, double low, dou
 long long Arguments::integer(const QString& option, long long fallback, long long low, long long high) const {
     if (!values_.contains(option)) return fallback;
     bool ok = false;
-    const long long v = values_[option].toLongLong(&ok);
-    if (!ok)
+    const QString& text = values_[option];
+    const long long v = text.toLongLong(&ok);
+    if (!ok || text != text.trimmed())
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a whole number, got \"%2\"")
                              .arg(option, values_[option]));
     if (v < low || v > high)

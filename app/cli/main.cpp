@@ -102,6 +102,16 @@ bool asksForCommandHelp(int argc, char** argv) {
     return false;
 }
 
+// The first argument that is not UTF-8 (a file name in another encoding), or 0: Qt reads arguments and file names
+// as UTF-8, so such a name would turn into another one that does not exist ("No such file").
+int firstNonUtf8Argument(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray raw(argv[i]);
+        if (QString::fromUtf8(raw).toUtf8() != raw) return i;
+    }
+    return 0;
+}
+
 namespace {
 int runCommandLine(int argc, char** argv) {
     takeLanguageOption(argc, argv);
@@ -113,6 +123,14 @@ int runCommandLine(int argc, char** argv) {
         err(QCoreApplication::translate("CrawlerLabCli",
                                         "crawlerlab-cli: --language needs a language, e.g. "
                                         "--language de\n"));
+        return 2;
+    }
+    if (const int bad = firstNonUtf8Argument(argc, argv)) {
+        err(QCoreApplication::translate("CrawlerLabCli",
+                                        "crawlerlab-cli: argument %1 (%2) is not UTF-8 text: CrawlerLab reads file "
+                                        "names as UTF-8; rename the file\n")
+                .arg(bad)
+                .arg(QString::fromUtf8(argv[bad])));
         return 2;
     }
     QStringList args = QCoreApplication::arguments().mid(1);

@@ -7,6 +7,7 @@
 #include "sdk/plugin/plugin_choice.h"
 #include "sdk/plugin/plugin_factory.h"
 #include "sdk/world.h"
+#include "sdk/world_file.h"
 
 namespace crawlerlab::cli {
 
@@ -74,6 +75,15 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
 }
 
 std::unique_ptr<Environment> PluginSetup::environment(const QString& world, uint32_t seed) {
+    // crawler:NAME is a surface or a preset's reward table: an unknown NAME is named as the user wrote it.
+    const QString surface = world.startsWith(QLatin1String("crawler:")) ? world.mid(8) : QString();
+    static const QStringList kNamed = {"carpet", "table", "snow", "cs188", "flat", "rough"};
+    if (world.startsWith(QLatin1String("crawler:")) && !kNamed.contains(surface) && !presetNames().contains(surface))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "%1: unknown crawler (the kinematic crawler: crawler:carpet, "
+                                                     "table, snow or cs188; a reward table: crawler:flat, rough or "
+                                                     "crawler:PRESET)")
+                             .arg(world));
     const EnvironmentChoice choice = crawlerlab::environmentChoice(world);
     EnvironmentPlugin* plugin = registry_.environmentPlugin(choice.plugin);
     if (!plugin)

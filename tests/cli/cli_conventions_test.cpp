@@ -199,6 +199,32 @@ TEST(CliConventions, AnOutputThatCannotBeMadeIsARunTimeFailure) {
     EXPECT_FALSE(tabulated.err.contains("written to")) << tabulated.err.toStdString();
 }
 
+// What is wrong is named as the user wrote it: a file name that is not UTF-8 (Qt would read it as another name,
+// "No such file"), a crawler that does not exist (not the preset it would be looked up as), a number with a space.
+TEST(CliConventions, MessagesNameWhatTheUserWrote) {
+    QProcess shell;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("LANGUAGE", "en");
+    shell.setProcessEnvironment(env);
+    shell.start("/bin/sh", {"-c", "exec \"$0\" solve \"$(printf 'caf\\351.world.json')\"",
+                            CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"});
+    ASSERT_TRUE(shell.waitForFinished(30000));
+    EXPECT_EQ(shell.exitCode(), 2);
+    const QString said = QString::fromUtf8(shell.readAllStandardError());
+    EXPECT_TRUE(said.contains("crawlerlab-cli: argument 2 (caf")) << said.toStdString();
+    EXPECT_TRUE(said.contains("is not UTF-8 text")) << said.toStdString();
+
+    const auto crawler = runCli({"learn", "crawler:nosuch", "--steps", "5"}, {"LANGUAGE=en"});
+    EXPECT_EQ(crawler.exitCode, 2);
+    EXPECT_TRUE(crawler.err.startsWith("crawlerlab-cli learn: crawler:nosuch: unknown crawler"))
+        << crawler.err.toStdString();
+    EXPECT_EQ(runCli({"learn", "crawler:sutton-3.5", "--steps", "5", "--quiet"}).exitCode, 0);  // a preset's table
+
+    const auto spaced = runCli({"solve", "preset:flat", "--gamma", " 0.5"}, {"LANGUAGE=en"});
+    EXPECT_EQ(spaced.exitCode, 2);
+    EXPECT_EQ(spaced.err, "crawlerlab-cli solve: --gamma: expected a number, got \" 0.5\"\n");
+}
+
 TEST(CliConventions, JsonNumbersAreTheShortestTextOfTheStoredFloat) {
     const auto r = runCli({"solve", "preset:flat", "--gamma", "0.95", "--json"});
     ASSERT_EQ(r.exitCode, 0);
