@@ -18,31 +18,73 @@ if(NOT CRAWLERLAB_HELP2MAN)
   message(FATAL_ERROR "help2man is needed for the manual pages (apt-get install help2man; scripts/setup.sh)")
 endif()
 find_program(CRAWLERLAB_GZIP gzip REQUIRED)
-# SEE ALSO names the other pages and where the installed documentation is.
-configure_file(man/see-also.h2m.in ${CMAKE_CURRENT_BINARY_DIR}/man/see-also.h2m @ONLY)
 set(man_pages)
-# crawlerlab_man_page(TARGET "WHAT IT IS"): TARGET.1 and TARGET.1.gz from `TARGET --help` and `TARGET --version`.
-function(crawlerlab_man_page target what)
+# crawlerlab_man_page(TARGET "WHAT IT IS" EXIT_CODES [VERSION_STRING V]): TARGET.1 and TARGET.1.gz from
+# `TARGET --help` and `TARGET --version` (or V). EXIT_CODES is where its EXIT STATUS section comes from: a markdown
+# file with an "Exit codes" table, HELP for the "Exit status:" block of its --help (man/exit_status.cmake), or
+# NONE.
+function(crawlerlab_man_page target what exit_codes)
+  cmake_parse_arguments(P "" "VERSION_STRING" "" ${ARGN})
   set(page ${CMAKE_CURRENT_BINARY_DIR}/man/${target}.1)
+  # SEE ALSO names the other pages (not this one) and where the installed documentation is.
+  set(others)
+  foreach(other crawlerlab crawlerlab-cli crawlerlab-vcrawler)
+    if(NOT other STREQUAL target)
+      string(APPEND others ".BR ${other} (1),\n")
+    endif()
+  endforeach()
+  set(CRAWLERLAB_MAN_OTHERS "${others}")
+  configure_file(man/see-also.h2m.in ${CMAKE_CURRENT_BINARY_DIR}/man/${target}-see-also.h2m @ONLY)
+  set(exit_status ${CMAKE_CURRENT_BINARY_DIR}/man/${target}-exit-status.h2m)
+  set(exit_include --include=${exit_status})
+  if(exit_codes STREQUAL "NONE")
+    set(exit_source)
+    set(exit_depends)
+    set(exit_include)
+  elseif(exit_codes STREQUAL "HELP")
+    set(exit_source -DPROGRAM=$<TARGET_FILE:${target}>)
+    set(exit_depends ${target})
+  else()
+    set(exit_source -DMARKDOWN=${exit_codes})
+    set(exit_depends ${exit_codes})
+  endif()
+  set(exit_command)
+  if(exit_source)
+    set(exit_command COMMAND ${CMAKE_COMMAND} -E env LANGUAGE=en LC_ALL=C.UTF-8 ${CMAKE_COMMAND}
+                     -DOUTPUT=${exit_status} ${exit_source} -P ${CMAKE_CURRENT_SOURCE_DIR}/man/exit_status.cmake)
+  endif()
+  set(version_option)
+  if(P_VERSION_STRING)
+    set(version_option --version-string=${P_VERSION_STRING})
+  endif()
   add_custom_command(
       OUTPUT ${page} ${page}.gz
+      ${exit_command}
+      # By its name on the PATH, so that a usage line that prints argv[0] shows the name, not the build's path.
       COMMAND ${CMAKE_COMMAND} -E env LANGUAGE=en LC_ALL=C.UTF-8 QT_QPA_PLATFORM=offscreen
-              ${CRAWLERLAB_HELP2MAN} --no-info --section=1 --source=CrawlerLab "--name=${what}"
-              --include=${CMAKE_CURRENT_BINARY_DIR}/man/see-also.h2m --output=${page} $<TARGET_FILE:${target}>
+              "PATH=$<TARGET_FILE_DIR:${target}>:$ENV{PATH}"
+              ${CRAWLERLAB_HELP2MAN} --no-info --section=1 --source=CrawlerLab "--name=${what}" ${version_option}
+              ${exit_include} --include=${CMAKE_CURRENT_BINARY_DIR}/man/${target}-see-also.h2m
+              --output=${page} ${target}
       # -n: no name or time stamp inside, so the same page compresses to the same bytes.
       COMMAND ${CRAWLERLAB_GZIP} -9nf -k ${page}
-      DEPENDS ${target} ${CMAKE_CURRENT_BINARY_DIR}/man/see-also.h2m
+      DEPENDS ${target} ${exit_depends} ${CMAKE_CURRENT_SOURCE_DIR}/man/exit_status.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/man/${target}-see-also.h2m
       COMMENT "Manual page ${target}(1)"
       VERBATIM)
   install(FILES ${page}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   set(man_pages ${man_pages} ${page} PARENT_SCOPE)
 endfunction()
-crawlerlab_man_page(crawlerlab-cli "every result of the CrawlerLab workbench on the command line")
+crawlerlab_man_page(crawlerlab-cli "every result of the CrawlerLab workbench on the command line"
+                    ${PROJECT_SOURCE_DIR}/docs/cli.md)
 if(TARGET crawlerlab-vcrawler)
-  crawlerlab_man_page(crawlerlab-vcrawler "the Crawler robot's firmware in a simulator, behind a pseudo-terminal")
+  crawlerlab_man_page(crawlerlab-vcrawler "the Crawler robot's firmware in a simulator, behind a pseudo-terminal"
+                      HELP)
 endif()
 if(CRAWLERLAB_BUILD_GUI)
-  crawlerlab_man_page(crawlerlab "the CrawlerLab workbench: reinforcement learning around a crawling robot")
+  # The workbench's --version says "CrawlerLab VERSION", which help2man would take for the program's name.
+  crawlerlab_man_page(crawlerlab "the CrawlerLab workbench: reinforcement learning around a crawling robot"
+                      NONE VERSION_STRING ${PROJECT_VERSION})
 endif()
 add_custom_target(crawlerlab_man_pages ALL DEPENDS ${man_pages})
 set(CRAWLERLAB_MAN_PAGES ${man_pages} CACHE INTERNAL "The generated manual pages (uncompressed), for the man-page test")

@@ -88,14 +88,15 @@ const Command* findCommand(const QString& name) {
 }
 
 QString usageText() {
-    // The names padded to the longest one, so the synopses line up.
+    // The names padded to the longest one and two spaces, so the synopses line up and every name stands apart
+    // from its synopsis as an option from its text (help2man, which makes the manual page, reads it so).
     int width = 0;
     for (const Command& c : kCommands)
         if (!c.hidden) width = std::max(width, int(qstrlen(c.name)));
     QString text = QCoreApplication::translate("CrawlerLabCli", "usage:") + QLatin1Char('\n');
     for (const Command& c : kCommands)
         if (!c.hidden)
-            text += synopsisLines(c, QStringLiteral("  crawlerlab-cli %1 ").arg(QLatin1String(c.name), -width));
+            text += synopsisLines(c, QStringLiteral("  crawlerlab-cli %1  ").arg(QLatin1String(c.name), -width));
     return text + translated(kUsageFooter);
 }
 

@@ -83,8 +83,11 @@ const char* const kHelp =
     "  --help            print this help and exit\n"
     "  --version         print the version and exit\n"
     "\n"
-    "Exit status: 0 when stopped, 1 when the firmware stopped or crashed (without --programmer-pty) or the\n"
-    "terminal could not be opened, 2 for a bad command line.\n";
+    "Exit status:\n"
+    "  0                 stopped (SIGINT, SIGTERM or --seconds)\n"
+    "  1                 the firmware stopped or crashed (without --programmer-pty), or a terminal or the\n"
+    "                    firmware could not be opened\n"
+    "  2                 a bad command line\n";
 
 // --help and --version: what did not reach standard output (a full disk) is a failure, as for crawlerlab-cli.
 int printed() {
@@ -169,7 +172,9 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         if (arg == "--help" || arg == "-h") {
-            std::printf("%s\n%s", kUsage, kHelp);
+            // One synopsis line, as manual pages have it (help2man makes this program's page from --help); every
+            // option is in the list below, and a usage error prints the long synopsis.
+            std::printf("Usage: crawlerlab-vcrawler [OPTION]...\n\n%s", kHelp);
             return printed();
         }
         if (arg == "--version") {

@@ -323,6 +323,30 @@ TEST(ManPages, HoldEveryOptionAndCommandThatHelpNames) {
             ++found;
         }
         EXPECT_GT(found, 5) << program.toStdString();
+        // The NAME line names the program as it is called, and SEE ALSO names the other pages, not this one.
+        EXPECT_TRUE(page.contains(".SH NAME\n" + program + " \\- ")) << program.toStdString();
+        const QString seeAlso = page.section(".SH \"SEE ALSO\"", 1);
+        EXPECT_TRUE(seeAlso.contains(".BR avrdude (1)")) << program.toStdString();
+        EXPECT_FALSE(seeAlso.contains(".BR " + program + " (1)")) << program.toStdString();
     }
+    // Each command of the CLI is an entry of its own (the longest name once ran into the next command's line).
+    const QString cli = QString::fromUtf8(contentOf(CRAWLERLAB_BINARY_DIR "/packaging/man/crawlerlab-cli.1"));
+    for (const char* command : {"solve", "evaluate", "learn", "tabulate", "experiment", "robot", "grade"})
+        EXPECT_TRUE(cli.contains(QString(".TP\ncrawlerlab\\-cli %1\n").arg(command))) << command;
+    // EXIT STATUS is docs/cli.md's table of exit codes, every code with its first words.
+    const QString docs = QString::fromUtf8(contentOf(CRAWLERLAB_SOURCE_DIR "/docs/cli.md"));
+    const QString table = docs.section("## Exit codes", 1).section("\n## ", 0, 0);
+    const QString exitStatus = cli.section(".SH \"EXIT STATUS\"", 1).section(".SH ", 0, 0);
+    int codes = 0;
+    for (const QRegularExpressionMatch& m : QRegularExpression("\\| ([0-9]) \\| ([a-z -]+)").globalMatch(table)) {
+        EXPECT_TRUE(exitStatus.contains(".TP\n.B " + m.captured(1) + "\n" + m.captured(2)))
+            << m.captured(1).toStdString() << ": " << exitStatus.toStdString();
+        ++codes;
+    }
+    EXPECT_EQ(codes, 4);
+    // crawlerlab-vcrawler's EXIT STATUS is its --help's.
+    const QString vcrawler = QString::fromUtf8(contentOf(CRAWLERLAB_BINARY_DIR "/packaging/man/crawlerlab-vcrawler.1"));
+    EXPECT_TRUE(vcrawler.section(".SH \"EXIT STATUS\"", 1).startsWith("\n.TP\n.B 0\nstopped (SIGINT, SIGTERM or"))
+        << vcrawler.toStdString();
 }
 #endif
