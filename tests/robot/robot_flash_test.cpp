@@ -112,6 +112,10 @@ TEST(RobotFlash, TheLabImageOnThePrototypesChipFailsTheSignatureCheck) {
     EXPECT_TRUE(r.err.contains("-p m644p")) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains(QRegularExpression("1E 96 0A", QRegularExpression::CaseInsensitiveOption)))
         << r.err.toStdString();
+    // And the signature the chip gave, which says what it is.
+    EXPECT_TRUE(
+        r.err.contains(QRegularExpression("device signature = 0x1e9502", QRegularExpression::CaseInsensitiveOption)))
+        << r.err.toStdString();
 }
 
 // A port that vanishes while avrdude writes (the programmer unplugged) stops avrdude at once with a message,
