@@ -29,7 +29,7 @@ set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/${CRAWLER
 target_sources(crawlerlab-cli PRIVATE grade_command.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_grading)
 # robot: the Crawler over its serial link (docs/robot.md).
-target_sources(crawlerlab-cli PRIVATE robot_command.cpp robot_servos.cpp robot_flash.cpp flash_image.cpp)
+target_sources(crawlerlab-cli PRIVATE robot_command.cpp robot_servos.cpp robot_table_file.cpp robot_flash.cpp flash_image.cpp)
 # robot flash writes the installed firmware image, found from the program's folder like the virtual crawler's,
 # else the one this build made.
 target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_BINDIR_TO_FIRMWAREDIR="${CRAWLERLAB_BINDIR_TO_FIRMWAREDIR}")

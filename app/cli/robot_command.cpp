@@ -10,19 +10,17 @@
 #include <QJsonObject>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <optional>
 
 #include "arguments.h"
 #include "commands.h"
 #include "core/robot_gait.h"
 #include "robot_servos.h"
+#include "robot_table_file.h"
 #include "robotlink/robot_link.h"
 #include "robotlink/serial_transport.h"
 #include "robotlink/table_json.h"
 #include "sdk/atomic_save.h"
-#include "sdk/input_file.h"
-#include "sdk/json_duplicate_keys.h"
 
 namespace crawlerlab::cli {
 
@@ -101,81 +99,6 @@ QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, con
         text += "\n";
     }
     return text;
-}
-
-// A table file for `put` (docs/robot.md): read and checked before the port is opened, so a bad file never
-// reaches the robot; its size is checked against the robot's grid after the Hello.
-struct TableFile {
-    QString path;
-    int rows = 0, cols = 0;  ///< 0 when the file does not say
-    std::optional<std::vector<uint8_t>> rewards, values;
-};
-
-// A table file is a few kilobytes; anything this large is not one.
-const qint64 kMaxTableFileSize = 4 * 1024 * 1024;
-
-TableFile readTableFile(const QString& file) {
-    // `put -` reads the tables from standard input (`robot get --out - | ... | robot put -`).
-    const QString path = file == QLatin1String("-") ? QStringLiteral("stdin") : file;
-    const auto fail = [&](const QString& what) {
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "put %1: %2").arg(path, what));
-    };
-    TableFile t;
-    t.path = path;
-    QString reason;
-    const std::optional<QByteArray> text = readInput(file, kMaxTableFileSize, &reason);
-    if (!text) fail(reason);
-    QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
-    if (doc.isNull()) fail(parseError.errorString());
-    if (!doc.isObject())
-        fail(QCoreApplication::translate("CrawlerLabCli", "expected a JSON object, as get --out writes"));
-    if (const QString repeated = firstDuplicateKey(*text); !repeated.isEmpty())
-        fail(QCoreApplication::translate("CrawlerLabCli", "%1: the key appears twice").arg(repeated));
-    const QJsonObject o = doc.object();
-    for (const char* key : {"rows", "cols"}) {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined()) continue;
-        const double d = v.toDouble(-1);
-        if (!v.isDouble() || d < 1 || d > 255 || d != std::floor(d))
-            fail(QCoreApplication::translate("CrawlerLabCli", "%1: expected a whole number from 1 to 255").arg(key));
-        (std::strcmp(key, "rows") == 0 ? t.rows : t.cols) = static_cast<int>(d);
-    }
-    if (!o.contains("rewards") && !o.contains("values"))
-        fail(QCoreApplication::translate("CrawlerLabCli", "the file has no rewards or values"));
-    if (o.contains("rewards") &&
-        !(t.rewards = robot::tableFromJson(o["rewards"], proto::TableId::Rewards, t.cols, &reason)))
-        fail(reason);
-    if (o.contains("values") &&
-        !(t.values = robot::tableFromJson(o["values"], proto::TableId::Values, t.cols, &reason)))
-        fail(reason);
-    return t;
-}
-
-// The file's tables must be the robot's size.
-void checkAgainstRobot(const TableFile& t, const proto::HelloInfo& h) {
-    if ((t.rows != 0 && t.rows != h.rows) || (t.cols != 0 && t.cols != h.cols))
-        throw UsageError(
-            QCoreApplication::translate("CrawlerLabCli", "put %1: the file is for a %2x%3 grid, the robot has %4x%5")
-                .arg(t.path)
-                .arg(t.rows)
-                .arg(t.cols)
-                .arg(h.rows)
-                .arg(h.cols));
-    const size_t states = static_cast<size_t>(h.rows) * h.cols;
-    const auto check = [&](const std::optional<std::vector<uint8_t>>& table, const char* key, size_t count,
-                           size_t size) {
-        if (table && table->size() != count * size)
-            throw UsageError(QCoreApplication::translate(
-                                 "CrawlerLabCli", "put %1: %2: the file has %3 elements, the robot's %4x%5 grid %6")
-                                 .arg(t.path, QLatin1String(key))
-                                 .arg(table->size() / size)
-                                 .arg(h.rows)
-                                 .arg(h.cols)
-                                 .arg(count));
-    };
-    check(t.rewards, "rewards", states * 4, 2);
-    check(t.values, "values", states, 4);
 }
 
 // `set NAME VALUE`'s value as Q1.15: a number in [0, 1]; "nan", "inf" or text are refused, not sent as 0.

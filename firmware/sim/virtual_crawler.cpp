@@ -2,18 +2,15 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
-#include <sys/stat.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 
 #include "core/protocol/frame_decoder.h"
 #include "core/protocol/messages.h"
 #include "firmware/app/lab_joint_map.h"
+#include "firmware/sim/firmware_file.h"
 #include "firmware/sim/lab_servo_bus.h"
 
 extern "C" {
@@ -61,22 +58,6 @@ struct ElfImage {
 };
 
 }  // namespace
-
-// Why `path` is no firmware image simavr can load, empty when it looks like one. simavr's own reader crashes on a
-// folder and reports "Success" for an empty file, so what it cannot take is refused before it sees it.
-static std::string notAnElf(const std::string& path) {
-    struct stat status;
-    if (::stat(path.c_str(), &status) != 0) return std::strerror(errno);
-    if (S_ISDIR(status.st_mode)) return "is a folder, not a firmware image";
-    if (!S_ISREG(status.st_mode)) return "is a device or a pipe, not a firmware image";
-    char magic[4] = {};
-    std::ifstream file(path, std::ios::binary);
-    if (!file) return "cannot be opened";
-    file.read(magic, sizeof magic);
-    if (file.gcount() != 4 || magic[0] != 0x7f || std::memcmp(magic + 1, "ELF", 3) != 0)
-        return status.st_size == 0 ? "is empty, not a firmware image" : "is not an ELF file (avr-gcc's .elf)";
-    return std::string();
-}
 
 const char* mcuName(VirtualRobot robot) { return robot == VirtualRobot::Lab ? "atmega644p" : "atmega32"; }
 
