@@ -180,13 +180,13 @@
         <translation>unbekannte Option --%1</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+16" />
         <source>--%1: expected a number, got "%2"</source>
         <translation>--%1: erwartet: eine Zahl, erhalten: „%2“</translation>
     </message>
     <message>
         <location line="+4" />
-        <location line="+13" />
+        <location line="+14" />
         <source>--%1: %2 is out of range [%3, %4]</source>
         <translation>--%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
     </message>
@@ -196,7 +196,7 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+41" />
+        <location filename="../app/cli/experiment_command.cpp" line="+37" />
         <source>--size: expected WxH between 200x150 and 10000x10000, got "%1"</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
@@ -211,8 +211,13 @@
         <translation>--out VERZ ist nötig: der Ordner für die CSV-Dateien und Diagramme</translation>
     </message>
     <message>
-        <location line="+26" />
-        <location filename="../app/cli/solve_command.cpp" line="+57" />
+        <location line="+4" />
+        <source>--out -: the results are a folder of CSV, JSON and chart files, not one output; give a folder</source>
+        <translation>--out -: die Ergebnisse sind ein Ordner mit CSV-, JSON- und Diagrammdateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
+    </message>
+    <message>
+        <location line="+28" />
+        <location filename="../app/cli/solve_command.cpp" line="+59" />
         <location line="+4" />
         <source>%1: %2</source>
         <translation>%1: %2</translation>
@@ -255,7 +260,7 @@
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+26" />
+        <location filename="../app/cli/plugin_setup.cpp" line="+27" />
         <source>--set: expected key=value, got "%1"</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
@@ -281,7 +286,12 @@
         <translation>%1: die Umgebung hat kein Modell, das sich zeigen ließe</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+11" />
+        <source>%1: unknown crawler (the kinematic crawler: crawler:carpet, table, snow or cs188; a reward table: crawler:flat, rough or crawler:PRESET)</source>
+        <translation>%1: unbekannter Crawler (der kinematische Crawler: crawler:carpet, table, snow oder cs188; eine Belohnungstabelle: crawler:flat, rough oder crawler:PRESET)</translation>
+    </message>
+    <message>
+        <location line="+8" />
         <source>the %1 environment plugin is not loaded (see crawlerlab-cli plugins)</source>
         <translation>das Umgebungs-Plugin %1 ist nicht geladen (siehe crawlerlab-cli plugins)</translation>
     </message>
@@ -301,17 +311,12 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+36" />
-        <source>--frames: cannot create %1</source>
-        <translation>--frames: %1 kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <location filename="../app/cli/robot_command.cpp" line="+305" />
+        <location filename="../app/cli/robot_command.cpp" line="+238" />
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+35" />
+        <location filename="../app/cli/render_command.cpp" line="+71" />
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
@@ -326,7 +331,12 @@
         <translation>--frames VERZ und/oder --sheet DATEI angeben</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
+        <source>--frames -: the frames are a folder of PNG files, not one output; give a folder</source>
+        <translation>--frames -: die Bilder sind ein Ordner mit PNG-Dateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>--sheet %1: give a .png, .svg or .pdf file</source>
         <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
     </message>
@@ -341,7 +351,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-186" />
+        <location filename="../app/cli/robot_table_file.cpp" line="+31" />
         <source>put %1: %2</source>
         <translation>put %1: %2</translation>
     </message>
@@ -371,7 +381,7 @@
         <translation>put %1: %2: die Datei hat %3 Elemente, das %4x%5-Raster des Roboters %6</translation>
     </message>
     <message>
-        <location line="+20" />
+        <location filename="../app/cli/robot_command.cpp" line="-126" />
         <source>%1 wants a number in [0, 1], got "%2"</source>
         <translation>%1 braucht eine Zahl in [0, 1], erhalten: „%2“</translation>
     </message>
@@ -391,34 +401,35 @@
         <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
     </message>
     <message>
-        <location line="+46" />
+        <location line="+50" />
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="-60" />
+        <location line="-64" />
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+200" />
+        <location line="+230" />
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="-261" />
+        <location filename="../app/cli/robot_table_file.cpp" line="-24" />
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+228" />
+        <location filename="../app/cli/robot_command.cpp" line="-55" />
+        <location line="+32" />
         <source>unknown robot command "%1"
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
 %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/solve_command.cpp" line="-30" />
+        <location filename="../app/cli/solve_command.cpp" line="-32" />
         <source>--sweep: expected sync or inplace, got "%1"</source>
         <translation>--sweep: erwartet: sync oder inplace, erhalten: „%1“</translation>
     </message>
@@ -428,7 +439,7 @@
         <translation>keine</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+10" />
         <source>%1: %2: %3</source>
         <translation>%1: %2: %3</translation>
     </message>
@@ -473,6 +484,11 @@
         <translation>--policy gehört zu evaluate</translation>
     </message>
     <message>
+        <location line="+2" />
+        <source>the WORLD and --policy cannot both be - (standard input holds one file)</source>
+        <translation>WORLD und --policy können nicht beide - sein (die Standardeingabe enthält eine Datei)</translation>
+    </message>
+    <message>
         <location filename="../app/cli/tabulate_command.cpp" line="+20" />
         <source>expected exactly one WORLD, e.g. crawler:snow</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:snow</translation>
@@ -483,7 +499,12 @@
         <translation>--out DATEI ist nötig (eine *.world.json)</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+2" />
+        <source>--out: the file name is empty (give a *.world.json, or - for standard output)</source>
+        <translation>--out: der Dateiname ist leer (geben Sie eine *.world.json an, oder - für die Standardausgabe)</translation>
+    </message>
+    <message>
+        <location line="+8" />
         <source>%1 has no model to tabulate</source>
         <translation>%1 hat kein Modell zum Tabellieren</translation>
     </message>
@@ -568,7 +589,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location line="+35" />
+        <location line="+36" />
         <location line="+8" />
         <source>usage:</source>
         <translation>Aufruf:</translation>
@@ -581,10 +602,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+112" />
+        <location filename="../app/cli/main.cpp" line="+123" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
+</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>crawlerlab-cli: argument %1 (%2) is not UTF-8 text: CrawlerLab reads file names as UTF-8; rename the file
+</source>
+        <translation>crawlerlab-cli: Argument %1 (%2) ist kein UTF-8-Text: CrawlerLab liest Dateinamen als UTF-8; benennen Sie die Datei um
 </translation>
     </message>
     <message>
@@ -623,7 +651,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--summary braucht --submissions ORDNER</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+17" />
         <source>--algorithm %1: is a folder; give the agent file, or the folder as --submissions</source>
         <translation>--algorithm %1: ist ein Ordner; die Agentendatei angeben oder den Ordner als --submissions</translation>
     </message>
@@ -648,7 +676,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>crawlerlab-cli grade: Warnung: die Agenten laufen ohne eigene Namensräume (%1), ein Agent kann also dem Bewerter Signale senden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_flash.cpp" line="+83" />
+        <location filename="../app/cli/robot_flash.cpp" line="+54" />
+        <source>--image %1: %2</source>
+        <translation>--image %1: %2</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>%1 is not an image for the %2 robot's %3 (%4 KB of flash, %5 interrupt vectors): it has %6 bytes and %7 vectors%8</source>
+        <translation>%1 ist kein Abbild für den %3 des Roboters %2 (%4 KB Flash, %5 Interruptvektoren): es hat %6 Bytes und %7 Vektoren%8</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>, as the %1's; give --robot %2</source>
+        <translation>, wie der %1; geben Sie --robot %2 an</translation>
+    </message>
+    <message>
+        <location line="+53" />
         <source>--robot %1: wants prototype or lab</source>
         <translation>--robot %1: erwartet prototype oder lab</translation>
     </message>
@@ -663,32 +706,61 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--image und --grid: nur eines von beiden angeben</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+7" />
+        <source>--image %1: is a folder, not an image</source>
+        <translation>--image %1: ist ein Ordner, kein Abbild</translation>
+    </message>
+    <message>
+        <location line="+2" />
         <source>--image %1: no such file</source>
         <translation>--image %1: keine solche Datei</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+6" />
         <source>no firmware image %1.hex is installed beside %2 (the package installs it into /usr/lib/crawlerlab/firmware); give one with --image</source>
         <translation>kein Firmware-Image %1.hex neben %2 installiert (das Paket installiert es nach /usr/lib/crawlerlab/firmware); eines mit --image angeben</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+9" />
         <source>avrdude is not installed: it writes the image (apt-get install avrdude)</source>
         <translation>avrdude ist nicht installiert: es schreibt das Image (apt-get install avrdude)</translation>
     </message>
     <message>
-        <location line="+19" />
+        <location line="+22" />
         <source>cannot start %1: %2</source>
         <translation>%1 lässt sich nicht starten: %2</translation>
     </message>
     <message>
-        <location line="+6" />
-        <source>avrdude did not finish within 5 minutes</source>
-        <translation>avrdude ist nicht innerhalb von 5 Minuten fertig geworden</translation>
+        <location line="+16" />
+        <source>the port %1 is gone (unplugged?) while avrdude was writing: avrdude is stopped; the chip may hold part of the image, flash it again</source>
+        <translation>der Anschluss %1 ist verschwunden (abgezogen?), während avrdude schrieb: avrdude wurde beendet; der Chip enthält vielleicht nur einen Teil des Abbilds, flashen Sie ihn erneut</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
+        <source>avrdude has said nothing for %1 s (the programmer does not answer): it is stopped</source>
+        <translation>avrdude hat %1 s lang nichts ausgegeben (der Programmer antwortet nicht): es wurde beendet</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>avrdude did not finish within %1 minutes</source>
+        <translation>avrdude wurde nicht innerhalb von %1 Minuten fertig</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>crawlerlab-cli robot flash: avrdude at work, %1 s
+</source>
+        <translation>crawlerlab-cli robot flash: avrdude arbeitet, %1 s
+</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>avrdude %1 was killed by signal %2 (%3):
+%4</source>
+        <translation>avrdude %1 wurde durch Signal %2 (%3) beendet:
+%4</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>avrdude %1 failed (exit code %2):
 %3</source>
         <translation>avrdude %1 ist fehlgeschlagen (Exit-Code %2):
@@ -700,6 +772,36 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </source>
         <translation>%1 in den %3 des Roboters %2 geschrieben (avrdude %4)
 </translation>
+    </message>
+    <message>
+        <location filename="../app/cli/flash_image.cpp" line="+37" />
+        <source>not an Intel HEX record (avrdude's :i format, as the firmware build writes)</source>
+        <translation>kein Intel-HEX-Datensatz (das Format :i von avrdude, wie es der Firmware-Build schreibt)</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>the record's length does not match its count</source>
+        <translation>die Länge des Datensatzes passt nicht zu seiner Anzahl</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the checksum does not add up</source>
+        <translation>die Prüfsumme stimmt nicht</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the image goes beyond 16 MB</source>
+        <translation>das Abbild reicht über 16 MB hinaus</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>an unknown record type</source>
+        <translation>ein unbekannter Datensatztyp</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the end-of-file record is missing (a truncated file?)</source>
+        <translation>der Dateiende-Datensatz fehlt (eine abgeschnittene Datei?)</translation>
     </message>
 </context>
 <context>
@@ -953,7 +1055,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die Speichergrenze von %1 MB ist zu niedrig, als dass die Laufzeitumgebung des Agenten starten könnte (mit mehr lädt er); memory_limit_mb erhöhen</translation>
     </message>
     <message>
-        <location line="+23" />
+        <location line="+26" />
         <source> (the memory limit is %1 MB)</source>
         <translation> (die Speichergrenze ist %1 MB)</translation>
     </message>
@@ -1018,7 +1120,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>bei der Strategiebewertung konvergieren die Werte der Strategie nicht (%1 nach %2 Durchläufen): von einem Zustand aus erreicht sie nie einen Endzustand, die optimale Strategie aber schon</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+9" />
         <source>the policy is worth %1 in %2 under policy evaluation; the optimal value is %3</source>
         <translation>die Strategie ist laut Strategiebewertung in %2 %1 wert; der optimale Wert ist %3</translation>
     </message>
@@ -1083,7 +1185,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die beiden Läufe enden mit verschiedenen Q-Werten</translation>
     </message>
     <message>
-        <location line="+62" />
+        <location line="+65" />
         <source>%1 of %2 seeds passed, %3 needed; seed %4: %5</source>
         <translation>%1 von %2 Seeds bestanden, %3 nötig; Seed %4: %5</translation>
     </message>
@@ -1144,12 +1246,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Prozess des Agenten endete (Exit-Code %1), bevor der Test fertig war</translation>
     </message>
     <message>
-        <location filename="../app/grading/reference_values.cpp" line="+70" />
+        <location filename="../app/grading/reference_values.cpp" line="+84" />
         <source>at gamma 1 the planner's values diverge (the planner stopped after sweep %1): a state cannot reach a terminal, so its value has no limit; use a gamma below 1, a world whose states all reach a terminal, or a values check after a fixed number of planner sweeps</source>
         <translation>bei gamma 1 divergieren die Werte des Planers (er hielt nach Durchlauf %1 an): ein Zustand kann keinen Endzustand erreichen, sein Wert hat also keinen Grenzwert; ein gamma unter 1 verwenden, eine Welt, in der jeder Zustand einen Endzustand erreicht, oder eine Werteprüfung nach einer festen Zahl von Durchläufen des Planers</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+7" />
         <source>the planner's values overflow the floating-point range (at sweep %1)</source>
         <translation>die Werte des Planers überschreiten den Gleitkommabereich (in Durchlauf %1)</translation>
     </message>
@@ -1159,7 +1261,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Planer ist in %1 Durchläufen nicht konvergiert</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+17" />
         <source>the planner's values overflow after %1 sweeps</source>
         <translation>die Werte des Planers laufen nach %1 Durchläufen über</translation>
     </message>
@@ -1197,7 +1299,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>InputFile</name>
     <message>
-        <location filename="../sdk/input_file.cpp" line="+38" />
+        <location filename="../sdk/input_file.cpp" line="+43" />
         <source>%1 MB</source>
         <translation>%1 MB</translation>
     </message>
@@ -1230,6 +1332,16 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+4" />
         <source>it is a device or a pipe, not a regular file</source>
         <translation>das ist ein Gerät oder eine Pipe, keine gewöhnliche Datei</translation>
+    </message>
+    <message>
+        <location line="+26" />
+        <source>standard input is closed</source>
+        <translation>die Standardeingabe ist geschlossen</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>standard input is a directory, not a file</source>
+        <translation>die Standardeingabe ist ein Verzeichnis, keine Datei</translation>
     </message>
 </context>
 <context>
@@ -1904,12 +2016,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>WorldFile</name>
     <message>
-        <location filename="../sdk/world_file.cpp" line="+35" />
+        <location filename="../sdk/world_file.cpp" line="+34" />
         <source>: cannot read: </source>
         <translation>: kann nicht gelesen werden: </translation>
     </message>
     <message>
-        <location line="+21" />
+        <location line="+23" />
         <source>: unknown preset (known presets: </source>
         <translation>: unbekannte Vorgabe (bekannte Vorgaben: </translation>
     </message>

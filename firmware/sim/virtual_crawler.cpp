@@ -10,6 +10,7 @@
 #include "core/protocol/frame_decoder.h"
 #include "core/protocol/messages.h"
 #include "firmware/app/lab_joint_map.h"
+#include "firmware/sim/firmware_file.h"
 #include "firmware/sim/lab_servo_bus.h"
 
 extern "C" {
@@ -86,6 +87,9 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
         firmware.eesize = static_cast<uint32_t>(options.eeprom.size());
         firmware.eeprom = static_cast<uint8_t*>(std::malloc(std::max<size_t>(options.eeprom.size(), 1)));
         std::memcpy(firmware.eeprom, options.eeprom.data(), options.eeprom.size());
+    } else if (const std::string why = notAnElf(options.elf); !why.empty()) {
+        error = "cannot read the firmware " + options.elf + ": " + why;
+        return false;
     } else if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
         error = "cannot read the firmware " + options.elf;
         return false;
