@@ -162,13 +162,20 @@ TEST(Runner, TimedRunWaitsBetweenSteps) {
     Runner runner;
     QString error;
     ASSERT_TRUE(runner.setup(s.environment("preset:flat", 1), s.agent("valueiteration", {}, 1), {}, &error));
+    const auto start = std::chrono::steady_clock::now();
     runner.runContinuously(50);
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    // At least two steps (however loaded the machine), then Pause: the run can have made no more steps than
+    // 50 ms waits fit into the time it ran, plus the first one, which does not wait.
+    const auto deadline = start + std::chrono::seconds(20);
+    while (runner.metrics().steps() < 2 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
     runner.pause();
+    const double ranMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     ASSERT_TRUE(runner.waitForIdle(20000));
-    // 300 ms at 50 ms per step: about 6; generous bounds for a loaded machine.
-    EXPECT_GE(runner.metrics().steps(), 1);
-    EXPECT_LE(runner.metrics().steps(), 12);
+    EXPECT_GE(runner.metrics().steps(), 2);
+    EXPECT_LE(runner.metrics().steps(), static_cast<long long>(ranMs / 50) + 1) << "ran " << ranMs << " ms";
 }
 
 TEST(Runner, PostedTasksRunBetweenStepsAndChangeParametersWhileRunning) {
