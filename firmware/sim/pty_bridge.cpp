@@ -22,17 +22,21 @@ namespace {
  * process, so the pipe's end of file comes with our exit, even a SIGKILL. A killed robot's port must vanish,
  * as an unplugged robot's /dev/ttyUSB0 does: Linux hands the freed pseudo-terminal's number to the next program
  * that asks, and a host reconnecting through a stale link would talk to that program's robot instead.
+ * The child also keeps `slave` open until the link is gone. Linux frees a pseudo-terminal's number only when
+ * both ends are closed, so no other program can get ours while the link still names it: without this, a host
+ * that closed its end after the kill could reconnect through the link in the moment before the child removes
+ * it (long on a loaded machine) and reach whichever robot had just been given the number.
  */
-bool removeLinkAtExit(const std::string& link, const char* target) {
+bool removeLinkAtExit(const std::string& link, const char* target, int slave) {
     int fds[2];
     if (pipe(fds) != 0) return false;
     const pid_t child = fork();
     if (child < 0) return false;
     if (child == 0) {
-        // Only the pipe's reading end stays open here: the pseudo-terminal must close when the parent dies, and
-        // whoever reads the parent's output sees its end when the parent ends.
+        // Only the pipe's reading end and the slave stay open here: the master must close when the parent dies
+        // (the host's end then hangs up), and whoever reads the parent's output sees its end when the parent ends.
         for (int fd = 0; fd < 1024; ++fd)
-            if (fd != fds[0]) close(fd);
+            if (fd != fds[0] && fd != slave) close(fd);
         char byte;
         ssize_t n;
         do n = read(fds[0], &byte, 1);
@@ -40,6 +44,7 @@ bool removeLinkAtExit(const std::string& link, const char* target) {
         // A crawler started again on the same path has made its own link: leave that one.
         char now[128] = {};
         if (readlink(link.c_str(), now, sizeof now - 1) > 0 && std::strcmp(now, target) == 0) unlink(link.c_str());
+        close(slave);  // only now may the number go to another program
         _exit(0);  // no atexit handlers (the sanitizers' leak check belongs to the parent)
     }
     close(fds[0]);  // the writing end stays open, unused, until this process ends
@@ -81,7 +86,7 @@ int openBridge(const std::string& link, const char* what, int& slave) {
             return -1;
         }
     }
-    if (!link.empty() && !removeLinkAtExit(link, name)) {
+    if (!link.empty() && !removeLinkAtExit(link, name, slave)) {
         std::perror("fork");
         return -1;
     }

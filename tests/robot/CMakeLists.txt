@@ -7,7 +7,7 @@ endif()
 # end to end through crawlerlab-cli robot and crawlerlab-vcrawler on a pseudo-terminal.
 crawlerlab_add_test(robot_link_test
   SOURCES robot_link_test.cpp robot_cli_test.cpp robot_lab_link_test.cpp robot_gait_time_test.cpp
-    robot_cli_replies_test.cpp robot_frame_check_test.cpp
+    robot_cli_replies_test.cpp robot_frame_check_test.cpp killed_crawler_port_test.cpp
   LIBS crawlerlab_robotlink crawlerlab_vcrawler Qt6::Core)
 target_compile_definitions(robot_link_test PRIVATE
   CRAWLERLAB_FIRMWARE_ELF="${CRAWLERLAB_FIRMWARE_ELF}" CRAWLERLAB_FIRMWARE_LAB_ELF="${CRAWLERLAB_FIRMWARE_LAB_ELF}"
