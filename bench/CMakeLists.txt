@@ -55,3 +55,12 @@ endif()
 add_executable(crawlerlab_bench_frame_check frame_check_noise.cpp frame_check_analysis.cpp)
 target_link_libraries(crawlerlab_bench_frame_check PRIVATE crawlerlab_core)
 target_include_directories(crawlerlab_bench_frame_check PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The workbench's repaint rate and learning speed at full speed, each against a baseline in the same run (a timed
+# run's repaint rate, a headless runner): the window in its real event loop on Qt's offscreen platform.
+if(CRAWLERLAB_BUILD_GUI)
+  crawlerlab_add_bench(crawlerlab_bench_window window_frames_bench.cpp)
+  target_link_libraries(crawlerlab_bench_window PRIVATE crawlerlab_gui)
+  target_compile_definitions(crawlerlab_bench_window PRIVATE CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+  add_dependencies(crawlerlab_bench_window crawlerlab_gridworld crawlerlab_valueiteration)
+endif()

@@ -9,7 +9,9 @@
 // Convention: a family whose name ends in "Baseline" is a baseline. A
 // benchmark that reports bytes/s is compared with the bytes/s baseline of the
 // same argument (falling back to the one without arguments); one that reports
-// items/s with the items/s baseline. With --benchmark_repetitions=N and
+// items/s with the items/s baseline; where a program has several, the one whose
+// name without "Baseline" begins the benchmark's (BM_FramesBaseline for
+// BM_FramesAtFullSpeed). With --benchmark_repetitions=N and
 // --benchmark_enable_random_interleaving=true, repetition k of a benchmark and
 // repetition k of its baseline run in the same round, so the ratio is taken per
 // round and the table shows the median (and the range) over the rounds.
@@ -17,6 +19,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <string>
 #include <vector>
@@ -127,14 +130,20 @@ public:
 
 private:
     const Series* baselineFor(const Series& s) const {
+        // A program with several baselines of one unit names each benchmark after its own: BM_FramesBaseline is
+        // the baseline of BM_FramesAtFullSpeed. A baseline whose stem begins the benchmark's name comes first.
+        const Series* named = nullptr;
         const Series* fallback = nullptr;
         for (const auto& entry : series_) {
             const Series& b = entry.second;
             if (!endsWith(b.family, "Baseline") || b.bytes != s.bytes) continue;
-            if (b.args == s.args) return &b;
-            if (b.args.empty()) fallback = &b;
+            const std::string stem = b.family.substr(0, b.family.size() - std::strlen("Baseline"));
+            const bool ownStem = s.family.compare(0, stem.size(), stem) == 0;
+            if (b.args == s.args && ownStem) return &b;
+            if (b.args == s.args && !named) named = &b;
+            if (b.args.empty() && (!fallback || ownStem)) fallback = &b;
         }
-        return fallback;
+        return named ? named : fallback;
     }
 
     std::map<std::string, Series> series_;

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The GUI driven offscreen: the window, the value table, the run controls, the
-# screenshots, and the responsiveness figures (repaints per second and
-# learning speed at full speed against a headless run); the window's
+# screenshots, and responsiveness by counts (frames keep coming while a
+# full-speed run steps; the figures are in bench/); the window's
 # controllers without a window, and the picture exporter (app/export).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 
@@ -43,6 +43,7 @@ if(CRAWLERLAB_BUILD_FIRMWARE)
 endif()
 add_dependencies(gui_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning crawlerlab_crawler
                  crawlerlab_crawler_table crawlerlab_nnapprox)
-# The responsiveness test compares two timed runs: other tests running at the same time would skew it.
+# One test at a time, as since the start: each drives a window's real event loop and frame timer, the robot
+# panel's against a crawler in real time. (The responsiveness test, which once timed two runs, now counts.)
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" RUN_SERIAL TRUE TIMEOUT 120)

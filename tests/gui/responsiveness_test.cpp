@@ -1,87 +1,59 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// The responsiveness figures: at full speed on the 5x5 crawler the window repaints
-// at 30 frames/s or more, and learning runs at 50 % or more of the speed of
-// the same setup on a headless Runner, measured here in the same process.
-#include <QElapsedTimer>
-#include <QEventLoop>
-#include <QTimer>
-#include <cstdio>
+// Responsiveness at full speed on the 5x5 crawler, by counts that no machine's speed or load can change: the
+// window keeps painting frames while the run keeps stepping, paints per frame and not per step, and paints
+// nothing once the run has stopped. The figures themselves (frames per second, the learning speed against a
+// headless run) are times, measured by bench/window_frames_bench.cpp (docs/performance.md).
+#include <vector>
 
 #include "app/gui/run/run_commands.h"
+#include "app/gui/run/run_controls.h"
 #include "app/gui/run/value_table_view.h"
 #include "gui_test_support.h"
 
 namespace crawlerlab::gui::testing {
 
-namespace {
-const int kMeasureMs = 2000;
-
-struct Rate {
-    double stepsPerSecond = 0;
-    double framesPerSecond = 0;
-};
-
-// The window's own setup (LearningSession::start), without a window.
-double headlessStepsPerSecond(LearningSession& session) {
-    QString error;
-    const SessionChoice& choice = session.choice();
-    auto environment =
-        session.registry().environmentPlugin(choice.environmentId)->create(choice.environmentParameters, &error);
-    auto agent = session.registry().agentPlugin(choice.agentId)->create(choice.agentParameters, &error);
-    EXPECT_TRUE(environment && agent) << error.toStdString();
-    if (!environment || !agent) return 0;
-    environment->seed(choice.seed);
-    agent->seed(choice.seed);
-    Runner runner;
-    RunnerOptions options;
-    options.publishIntervalMs = 25;
-    EXPECT_TRUE(runner.setup(std::move(environment), std::move(agent), options, &error));
-    QElapsedTimer clock;
-    clock.start();
-    runner.runContinuously(0);
-    QThread::msleep(kMeasureMs);
-    runner.pause();
-    runner.waitForIdle();
-    const double seconds = clock.nsecsElapsed() / 1e9;
-    return runner.snapshot().steps / seconds;
-}
-
-Rate windowRate(MainWindow& window) {
-    const long long paintsBefore = window.valueTable()->paintCount();
-    QElapsedTimer clock;
-    clock.start();
-    window.runCommands()->runFullSpeed();
-    // The window's real event loop, as when a person watches it.
-    QEventLoop loop;
-    QTimer::singleShot(kMeasureMs, &loop, &QEventLoop::quit);
-    loop.exec();
-    window.runCommands()->pause();
-    window.session().runner().waitForIdle();
-    const double seconds = clock.nsecsElapsed() / 1e9;
-    Rate rate;
-    rate.stepsPerSecond = window.session().runner().snapshot().steps / seconds;
-    rate.framesPerSecond = (window.valueTable()->paintCount() - paintsBefore) / seconds;
-    return rate;
-}
-}  // namespace
-
-TEST_F(GuiTest, FullSpeedOnTheCrawlerRepaintsAt30FpsAndLearnsAtHalfTheHeadlessSpeed) {
+TEST_F(GuiTest, FullSpeedOnTheCrawlerPaintsFramesWhileItStepsAndNoneOncePaused) {
     ASSERT_EQ(session->rows() * session->cols(), 25);
-    // Headless before and after the window's run, so a machine busy with something else affects both sides.
-    const double headlessBefore = headlessStepsPerSecond(*session);
-    const Rate window = windowRate(*this->window);
-    const double headlessAfter = headlessStepsPerSecond(*session);
-    const double headless = (headlessBefore + headlessAfter) / 2;
-    const double share = headless > 0 ? window.stepsPerSecond / headless : 0;
-    std::printf("[ figures  ] value table repaints: %.1f frames/s\n", window.framesPerSecond);
-    std::printf("[ figures  ] learning: window %.0f steps/s, headless %.0f steps/s (%.0f and %.0f): %.0f %%\n",
-                window.stepsPerSecond, headless, headlessBefore, headlessAfter, 100 * share);
-    RecordProperty("frames_per_second", QString::number(window.framesPerSecond, 'f', 1).toStdString());
-    RecordProperty("learning_share_percent", QString::number(100 * share, 'f', 0).toStdString());
-    EXPECT_GE(window.framesPerSecond, 30.0);
-    EXPECT_GE(share, 0.5);
+    const ValueTableView& table = *window->valueTable();
+    const int kFrames = 12;
+    const long long paintsBefore = table.paintCount();
+    window->runCommands()->runFullSpeed();
+
+    // The step count the runner had when each new frame was seen painted. The time limit only ends a hang.
+    std::vector<long long> stepsAtFrame;
+    long long paintsSeen = paintsBefore;
+    const bool painted = processUntil(
+        [&] {
+            if (table.paintCount() > paintsSeen) {
+                paintsSeen = table.paintCount();
+                stepsAtFrame.push_back(runner().snapshot().steps);
+            }
+            return static_cast<int>(stepsAtFrame.size()) >= kFrames || !runner().isRunning();
+        },
+        60000);
+    const bool stillRunning = runner().isRunning();
+    window->runCommands()->pause();
+    settle();
+    ASSERT_TRUE(painted) << "frames painted at full speed: " << stepsAtFrame.size();
+    ASSERT_TRUE(stillRunning) << runner().snapshot().failure.toStdString();
+    ASSERT_EQ(static_cast<int>(stepsAtFrame.size()), kFrames);
+
+    // Learning goes on between the frames: painting never holds the run up.
+    EXPECT_GT(stepsAtFrame.back(), stepsAtFrame.front());
+    // Paints are coalesced into frames: never one per step (the window would then fall behind a fast run).
+    const long long paints = table.paintCount() - paintsBefore;
+    const long long steps = runner().snapshot().steps;
+    EXPECT_LT(paints, steps) << paints << " paints for " << steps << " steps";
+
+    // Stopped, the table is not repainted again and again: only a change is drawn. The last change is the frame
+    // that shows the run stopped; its paint has been handled once the controls show it and events are through.
+    ASSERT_TRUE(processUntil([&] { return !window->runControls()->showsRunning(); }, 10000));
+    QApplication::processEvents();
+    const long long paintsWhenIdle = table.paintCount();
+    processFor(300);  // a dozen frame-timer ticks, however slowly they come
+    EXPECT_EQ(table.paintCount(), paintsWhenIdle);
 }
 
 }  // namespace crawlerlab::gui::testing
