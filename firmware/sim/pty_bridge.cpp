@@ -9,8 +9,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 
 namespace crawlerlab {
 namespace firmware {
@@ -37,6 +39,8 @@ bool removeLinkAtExit(const std::string& link, const char* target, int slave) {
         // (the host's end then hangs up), and whoever reads the parent's output sees its end when the parent ends.
         for (int fd = 0; fd < 1024; ++fd)
             if (fd != fds[0] && fd != slave) close(fd);
+        // Ctrl-C or a hang-up reaches the whole process group: this child ends with the parent, never before.
+        for (const int sig : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) std::signal(sig, SIG_IGN);
         char byte;
         ssize_t n;
         do n = read(fds[0], &byte, 1);

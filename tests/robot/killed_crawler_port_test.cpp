@@ -86,5 +86,21 @@ TEST(VirtualCrawlerPort, AKilledCrawlersNumberIsGivenToNobodyWhileItsLinkIsThere
     EXPECT_FALSE(VirtualCrawler::present(dead.port));
 }
 
+// Closing the terminal a crawler was started from hangs up its whole process group, the link-removing child with
+// it. The crawler itself dies of the hang-up; the child ignores it and still removes the link.
+TEST(VirtualCrawlerPort, AHangUpOfTheCrawlersWholeGroupLeavesNoLink) {
+    VirtualCrawler crawler({"--speed", "max"});
+    ASSERT_TRUE(crawler.start());
+    const pid_t remover = onlyChildOf(crawler.process.processId());
+    ASSERT_GT(remover, 0) << "crawlerlab-vcrawler has no link-removing child";
+    ASSERT_EQ(kill(remover, SIGHUP), 0);  // the child first: it must outlive the crawler
+    ASSERT_EQ(kill(static_cast<pid_t>(crawler.process.processId()), SIGHUP), 0);
+    ASSERT_TRUE(crawler.process.waitForFinished(10000));
+    QElapsedTimer t;
+    t.start();
+    while (VirtualCrawler::present(crawler.port) && t.elapsed() < 10000) QThread::msleep(5);
+    EXPECT_FALSE(VirtualCrawler::present(crawler.port)) << "the hung-up crawler's link is still there";
+}
+
 }  // namespace
 }  // namespace crawlerlab::testing
