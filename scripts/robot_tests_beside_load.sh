@@ -39,5 +39,6 @@ run telemetry gui_tests 'RobotPanelTest.TelemetryMovesTheCounterChartAndTheShown
 b=$!
 wait "$a" || failed=1
 wait "$b" || failed=1
-echo "beside them: $(grep -c '^\[       OK \]' "$log/busy.txt") busy tests passed, $(grep -c 'busy test failed' "$log/busy.txt" || true) runs failed"
+echo "beside them: $(grep -c '^\[       OK \]' "$log/busy.txt") busy tests passed, $(grep -c '^\[  FAILED  \].*ms)' "$log/busy.txt" || true) failed"
+grep -E -B2 -A6 "Failure" "$log/busy.txt" | head -60
 exit "$failed"

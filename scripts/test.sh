@@ -13,9 +13,7 @@ step "install and build"
 step "tests"
 ctest --test-dir build --output-on-failure -j2
 step "tests under AddressSanitizer and UndefinedBehaviorSanitizer"
-# One test at a time: two virtual-crawler tests (a robot killed mid-step, telemetry in real time) have failed
-# intermittently when a second sanitized test ran beside them on two cores; alone they pass (docs/sanitizers.md).
-CTEST_JOBS=1 ./scripts/sanitize.sh
+./scripts/sanitize.sh
 step "fuzzing, ${FUZZ_SECONDS:-30} s per target"
 ./scripts/fuzz.sh "${FUZZ_SECONDS:-30}"
 step "all passed"
