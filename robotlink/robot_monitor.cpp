@@ -59,6 +59,10 @@ void RobotMonitor::post(const QString& what, std::function<void(RobotLink&)> job
                 } catch (const LinkError& e) {
                     error = QString::fromStdString(e.what());
                     lost = e.kind == LinkError::Kind::Disconnected;
+                    // Which sign of a lost port the transport saw (an error of the port, or the descriptor's
+                    // hang-up): a robot that is still there but was given up names the cause this way.
+                    if (lost && worker->transport && !worker->transport->error().isEmpty())
+                        error += QStringLiteral(" (%1)").arg(worker->transport->error());
                 } catch (const std::exception& e) {
                     error = QString::fromStdString(e.what());
                 }
