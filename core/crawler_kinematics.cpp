@@ -36,7 +36,9 @@ Point worldPoint(Point body, Value bodyX, Value pitch) {
     return p;
 }
 
-CrawlerPose poseAt(const CrawlerConfig& config, JointAngles q, Value bodyX) {
+}  // namespace
+
+CrawlerPose crawlerPoseAt(const CrawlerConfig& config, JointAngles q, Value bodyX) {
     const CrawlerGeometry& g = config.geometry;
     const Value depth = groundDepth(config.surface);
     const Point tip = tipInBody(g, q);
@@ -57,7 +59,6 @@ CrawlerPose poseAt(const CrawlerConfig& config, JointAngles q, Value bodyX) {
     pose.tip = worldPoint(tip, bodyX, pose.pitch);
     return pose;
 }
-}  // namespace
 
 CrawlerEncoder exactEncoder() {
     CrawlerEncoder e = {1, false, EncoderNoise::None, 0, 1};
@@ -130,8 +131,8 @@ Value moveDisplacement(const CrawlerConfig& config, StateId s, int action, Value
         if (u0 >= t) break;
         Value u1 = static_cast<Value>(k + 1) / static_cast<Value>(n);
         if (u1 > t) u1 = t;
-        total += subMoveDisplacement(config.geometry, config.surface, lerpAngles(from, to, u0),
-                                     lerpAngles(from, to, u1));
+        total +=
+            subMoveDisplacement(config.geometry, config.surface, lerpAngles(from, to, u0), lerpAngles(from, to, u1));
     }
     return total;
 }
@@ -156,7 +157,7 @@ CrawlerStep crawlerStep(const CrawlerConfig& config, CrawlerState& state, int ac
 }
 
 CrawlerPose crawlerPose(const CrawlerConfig& config, StateId s, Value bodyX) {
-    return poseAt(config, cellAngles(config.geometry, s), bodyX);
+    return crawlerPoseAt(config, cellAngles(config.geometry, s), bodyX);
 }
 
 CrawlerPose crawlerMovePose(const CrawlerConfig& config, StateId s, int action, Value bodyX, Value t) {
@@ -165,7 +166,7 @@ CrawlerPose crawlerMovePose(const CrawlerConfig& config, StateId s, int action, 
     if (t < 0) t = 0;
     if (t > 1) t = 1;
     const JointAngles q = lerpAngles(cellAngles(config.geometry, s), cellAngles(config.geometry, next), t);
-    return poseAt(config, q, bodyX + moveDisplacement(config, s, action, t));
+    return crawlerPoseAt(config, q, bodyX + moveDisplacement(config, s, action, t));
 }
 
 void tabulateCrawlerRewards(const CrawlerConfig& config, Value* rewards) {
@@ -175,8 +176,8 @@ void tabulateCrawlerRewards(const CrawlerConfig& config, Value* rewards) {
 }
 
 GridWorld crawlerGridWorld(const CrawlerConfig& config, const Value* rewards) {
-    GridWorld w = {config.geometry.rows, config.geometry.cols, nullptr, rewards, nullptr, nullptr, 0,
-                   nullptr, 0, EdgeRule::Block, config.start};
+    GridWorld w = {config.geometry.rows, config.geometry.cols, nullptr, rewards, nullptr, nullptr, 0, nullptr, 0,
+                   EdgeRule::Block,      config.start};
     return w;
 }
 

@@ -60,7 +60,9 @@ struct CrawlerState {
 /** Puts the crawler at the start cell, x = 0, and seeds its noise. */
 void resetCrawler(const CrawlerConfig& config, CrawlerState& state);
 
-inline StateId stateCount(const CrawlerConfig& config) { return config.geometry.rows * config.geometry.cols; }
+inline StateId stateCount(const CrawlerConfig& config) {
+    return config.geometry.rows * config.geometry.cols;
+}
 
 /** The cell one action away, or kNoState at a joint limit (EdgeRule::Block). */
 StateId crawlerNeighbour(const CrawlerConfig& config, StateId s, int action);
@@ -101,6 +103,9 @@ struct CrawlerPose {
     Point tip;
     bool contact;  ///< the tip is on the ground (it tilts the body and pushes)
 };
+
+/** The pose at joint angles `q` with the rear wheels at x = bodyX: the body tilts onto a grounded tip. */
+CrawlerPose crawlerPoseAt(const CrawlerConfig& config, JointAngles q, Value bodyX);
 
 /** The pose of cell `s` with the rear wheels at x = bodyX. */
 CrawlerPose crawlerPose(const CrawlerConfig& config, StateId s, Value bodyX);

@@ -12,7 +12,7 @@ packages=(
   qt6-tools-dev qt6-translations-l10n
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
-  socat xvfb xauth python3
+  socat xvfb xauth openbox x11-utils python3  # openbox, xprop: the lesson test's desktop (tests/gui/on_x_display.sh)
   clang-14 libclang-rt-14-dev  # the libFuzzer targets (scripts/fuzz.sh)
 )
 

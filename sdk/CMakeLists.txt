@@ -47,6 +47,8 @@ target_sources(crawlerlab_sdk PRIVATE
     runner/runner.cpp
     runner/runner.h
     runner/runner_worker.cpp
+    runner/series_summary.cpp
+    runner/series_summary.h
     runner/step_log_csv.cpp
     runner/step_log_csv.h
     runner/stepper.cpp

@@ -447,7 +447,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>ExplorationParameters</name>
     <message>
-        <location filename="../sdk/plugin/exploration_parameters.h" line="+21"/>
+        <location filename="../sdk/plugin/exploration_parameters.h" line="+31"/>
         <source>Exploration rule</source>
         <translation>Erkundungsregel</translation>
     </message>
@@ -467,7 +467,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>unter gleich guten gierigen Aktionen: zufällig (mit Seed) oder die erste in der Reihenfolge oben, unten, links, rechts, so wie die Schleife `if (q &gt; best)` eines Mikrocontrollers sie behält</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>ε decay per step</source>
         <translation>ε-Abnahme pro Schritt</translation>
     </message>
@@ -477,7 +477,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>ε(t) = max(ε_min, ε · decay^t); 1 hält ε konstant</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>ε minimum</source>
         <translation>ε-Minimum</translation>
     </message>
@@ -487,7 +487,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>die Untergrenze eines abnehmenden ε</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Softmax temperature T</source>
         <translation>Softmax-Temperatur T</translation>
     </message>
@@ -497,7 +497,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>softmax: höher erkundet mehr; 0 ist gierig</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Counter bonus c</source>
         <translation>Zählerbonus c</translation>
     </message>
@@ -507,7 +507,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>counter: Gewicht des Bonus c/√(1 + n(s,a)) selten versuchter Aktionen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>VDBE σ</source>
         <translation>VDBE σ</translation>
     </message>
@@ -520,7 +520,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>LanguageMenu</name>
     <message>
-        <location filename="../app/gui/window/language_menu.cpp" line="+46"/>
+        <location filename="../app/gui/window/language_menu.cpp" line="+42"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -573,7 +573,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>online: Wahrscheinlichkeit einer zufälligen statt der gierigen Aktion</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Hidden layers</source>
         <translation>Verborgene Schichten</translation>
     </message>
@@ -613,7 +613,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>rbf: die Standardabweichung der Gaußglocken, in Zellen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Training</source>
         <translation>Training</translation>
     </message>
@@ -633,7 +633,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>backprop: Schritt entlang des negativen Gradienten</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Momentum α</source>
         <translation>Momentum α</translation>
     </message>
@@ -643,7 +643,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>backprop: beibehaltener Anteil der vorigen Gewichtsänderung</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Epochs per iteration</source>
         <translation>Epochen pro Iteration</translation>
     </message>
@@ -663,7 +663,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>RPROP: Wachstum der Schrittweite, solange ein Gradient sein Vorzeichen behält</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>RPROP η−</source>
         <translation>RPROP η−</translation>
     </message>
@@ -673,7 +673,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>RPROP: Verkleinerung der Schrittweite, wenn ein Gradient das Vorzeichen wechselt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>RPROP Δ0</source>
         <translation>RPROP Δ0</translation>
     </message>
@@ -683,7 +683,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>RPROP: anfängliche Schrittweite jedes Gewichts</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>RPROP Δmax</source>
         <translation>RPROP Δmax</translation>
     </message>
@@ -693,7 +693,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>RPROP: größte Schrittweite</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>RPROP Δmin</source>
         <translation>RPROP Δmin</translation>
     </message>
@@ -706,7 +706,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>Parameter</name>
     <message>
-        <location filename="../sdk/plugin/parameter.cpp" line="+32"/>
+        <location filename="../sdk/plugin/parameter.cpp" line="+49"/>
         <source>parameter &apos;%1&apos;</source>
         <translation>Parameter &apos;%1&apos;</translation>
     </message>
@@ -780,7 +780,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Wahrscheinlichkeit einer zufälligen statt der gierigen Aktion</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Variant</source>
         <translation>Variante</translation>
     </message>
@@ -915,7 +915,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>StartOptions</name>
     <message>
-        <location filename="../app/gui/window/start_options.cpp" line="+36"/>
+        <location filename="../app/gui/window/start_options.cpp" line="+38"/>
         <source>The CrawlerLab workbench: value tables and policies of reinforcement learning on grid worlds and the Crawler.</source>
         <translation>Die CrawlerLab-Werkbank: Wertetabellen und Strategien des bestärkenden Lernens auf Gitterwelten und dem Crawler.</translation>
     </message>
@@ -938,6 +938,16 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+4"/>
         <source>The language of the window: de or en (default: the one chosen in View &gt; Language, else the system&apos;s).</source>
         <translation>Die Sprache des Fensters: de oder en (Vorgabe: die unter Ansicht &gt; Sprache gewählte, sonst die des Systems).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>A world file (*.world.json) or a session file (*.session.json) to open.</source>
+        <translation>Eine Weltdatei (*.world.json) oder eine Sitzungsdatei (*.session.json), die geöffnet wird.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>crawlerlab: one file at most, not %1</source>
+        <translation>crawlerlab: höchstens eine Datei, nicht %1</translation>
     </message>
 </context>
 <context>
@@ -971,7 +981,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Wahrscheinlichkeit einer zufälligen statt der gierigen Aktion (nur im Modus online)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Mode</source>
         <translation>Modus</translation>
     </message>
@@ -991,7 +1001,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>planner und evaluation: sync liest die Werte des vorigen Durchlaufs (Jacobi), inplace die bereits aktualisierten Werte (Gauß-Seidel)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Threshold θ</source>
         <translation>Schwelle θ</translation>
     </message>
@@ -1001,7 +1011,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>planner und evaluation: keine weiteren Durchläufe, sobald das Bellman-Residuum unter θ fällt</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Initial reward r₀</source>
         <translation>Anfangsbelohnung r₀</translation>
     </message>
@@ -1457,14 +1467,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     <name>crawlerlab::NnApproxPlugin</name>
     <message>
         <location filename="../plugins/nnapprox/nnapprox_plugin.h" line="+22"/>
-        <source>Neural V-function (backpropagation, RPROP)</source>
-        <translation>Neuronale Wertfunktion V (Backpropagation, RPROP)</translation>
+        <source>Neural V-function</source>
+        <translation>Neuronale Wertfunktion V</translation>
     </message>
 </context>
 <context>
     <name>crawlerlab::PictureExport</name>
     <message>
-        <location filename="../app/export/picture_export.cpp" line="+40"/>
+        <location filename="../app/export/picture_export.cpp" line="+43"/>
         <source>cannot encode the PNG</source>
         <translation>das PNG kann nicht kodiert werden</translation>
     </message>
@@ -1479,7 +1489,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>das PDF kann nicht gezeichnet werden</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+32"/>
         <source>unknown format &quot;%1&quot; (expected .png, .svg or .pdf)</source>
         <translation>unbekanntes Format „%1“ (erwartet: .png, .svg oder .pdf)</translation>
     </message>
@@ -1587,8 +1597,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     <name>crawlerlab::ValueIterationPlugin</name>
     <message>
         <location filename="../plugins/valueiteration/value_iteration_plugin.h" line="+22"/>
-        <source>Value iteration (online, planner, evaluation)</source>
-        <translation>Wertiteration (online, Planer, Bewertung)</translation>
+        <source>Value iteration</source>
+        <translation>Wertiteration</translation>
     </message>
 </context>
 <context>
@@ -1894,7 +1904,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::Exports</name>
     <message>
-        <location filename="../app/gui/reports/exports.cpp" line="+29"/>
+        <location filename="../app/gui/reports/exports.cpp" line="+44"/>
+        <source>step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1: the value table shows nothing yet</source>
+        <translation>%1: die Wertetabelle zeigt noch nichts</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Value table exported to %1</source>
         <translation>Wertetabelle exportiert nach %1</translation>
     </message>
@@ -1922,7 +1942,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+61"/>
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+65"/>
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
     </message>
@@ -1957,7 +1977,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Länge</translation>
     </message>
     <message>
-        <location line="+112"/>
+        <location line="+97"/>
         <source>Episode return (left) and length (right) by episode</source>
         <translation>Return (links) und Länge (rechts) je Episode</translation>
     </message>
@@ -1985,7 +2005,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+24"/>
+        <source>%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 has none, its moves and rewards are only known by trying them. Choose an algorithm that learns without a model: Q-learning or SARSA.</source>
+        <translation>%1 kann auf %2 nicht lernen: es plant mit einem Modell der Welt, den Zügen δ(s,a) (%3), und %2 hat keines, seine Züge und Belohnungen kennt man nur durch Ausprobieren. Wählen Sie ein Verfahren, das ohne Modell lernt: Q-Learning oder SARSA.</translation>
+    </message>
+    <message>
+        <location line="+52"/>
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -1998,37 +2023,67 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+31"/>
+        <location filename="../app/gui/window/main_window.cpp" line="+45"/>
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+43"/>
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+44"/>
         <source>Ready: the simulated crawler on the flat surface with value iteration, γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space).</source>
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+29"/>
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
+        <source>Learning is running</source>
+        <translation>Das Lernen läuft</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Learning is running. Start over with %1? What was learned so far is discarded.</source>
+        <translation>Das Lernen läuft. Mit %1 neu beginnen? Was bisher gelernt wurde, wird verworfen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Start over</source>
+        <translation>Neu beginnen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Keep learning</source>
+        <translation>Weiterlernen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Unknown algorithm &quot;%1&quot; (loaded: %2)</source>
         <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+13"/>
         <source>Algorithm: %1</source>
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+21"/>
+        <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
+        <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Remote mode: %1 learns on the robot at %2, one move per step</source>
+        <translation>Fernmodus: %1 lernt auf dem Roboter an %2, ein Zug pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>%1 = %2: learning starts over</source>
         <translation>%1 = %2: das Lernen beginnt von vorn</translation>
     </message>
@@ -2038,7 +2093,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>%1 = %2: gilt ab dem nächsten Schritt</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+18"/>
         <source>Environment changed: learning starts over</source>
         <translation>Umgebung geändert: das Lernen beginnt von vorn</translation>
     </message>
@@ -2048,7 +2103,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+23"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+51"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -2058,9 +2113,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+9"/>
         <source>Robot link</source>
-        <translation>Roboterverbindung</translation>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>The layout is as at the first start</source>
+        <translation>Die Anordnung ist wie beim ersten Start</translation>
     </message>
     <message>
         <location line="+28"/>
@@ -2083,27 +2143,32 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Belohnung geändert: gilt ab dem nächsten Schritt; das Gelernte bleibt</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>untitled world</source>
         <translation>unbenannte Welt</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>%1[*] — CrawlerLab</source>
-        <translation>%1[*] — CrawlerLab</translation>
+        <location line="+4"/>
+        <source>%1%2[*] — CrawlerLab</source>
+        <translation>%1%2[*] — CrawlerLab</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+14"/>
         <source>The kinematic crawler on %1: watch it in the Robot view</source>
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+53"/>
+        <location filename="../app/gui/window/main_window_files.cpp" line="+61"/>
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
     <message>
         <location line="+6"/>
+        <source>Open &amp;recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;Save world</source>
         <translation>Welt &amp;speichern</translation>
     </message>
@@ -2118,12 +2183,27 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>S&amp;itzung öffnen…</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Save sess&amp;ion…</source>
         <translation>Sitzung spei&amp;chern…</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="+24"/>
+        <location line="+20"/>
+        <source>No recent files</source>
+        <translation>Keine zuletzt geöffneten Dateien</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Clear the list</source>
+        <translation>Liste &amp;leeren</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: cannot open the file: %2</source>
+        <translation>%1: die Datei lässt sich nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+27"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -2133,12 +2213,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Run</source>
         <translation>&amp;Lauf</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+17"/>
+        <source>%1 (%2) is not available now</source>
+        <translation>%1 (%2) ist jetzt nicht verfügbar</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (%2) is not available now: %3</source>
+        <translation>%1 (%2) ist jetzt nicht verfügbar: %3</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
@@ -2148,12 +2238,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>&amp;Q-Werte zeigen</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Four wedges per cell with Q(s,a), for algorithms that learn Q (Q-learning)</source>
-        <translation>Vier Keile pro Zelle mit Q(s,a), für Algorithmen, die Q lernen (Q-Learning)</translation>
-    </message>
-    <message>
-        <location line="+15"/>
+        <location line="-15"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
@@ -2168,7 +2253,32 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+16"/>
+        <source>Four wedges per cell with the learned Q(s,a), for algorithms that learn Q (Q-learning, SARSA)</source>
+        <translation>Vier Keile pro Zelle mit dem gelernten Q(s,a), für Verfahren, die Q lernen (Q-Learning, SARSA)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>this algorithm learns V, not Q (choose Q-learning or SARSA)</source>
+        <translation>dieses Verfahren lernt V, nicht Q (wählen Sie Q-Learning oder SARSA)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Full screen</source>
+        <translation>&amp;Vollbild</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Reset layout</source>
+        <translation>Anordnung &amp;zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The docks and the window as at the first start</source>
+        <translation>Die Docks und das Fenster wie beim ersten Start</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Reset with seed %1: learning starts over</source>
         <translation>Zurückgesetzt mit Seed %1: das Lernen beginnt von vorn</translation>
     </message>
@@ -2248,7 +2358,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>The current setup: %1 with %2</source>
         <translation>Der aktuelle Aufbau: %1 mit %2</translation>
     </message>
@@ -2258,20 +2368,98 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der aktuelle Aufbau: %1 (%2) mit %3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/window/main_window_help.cpp" line="+44"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;User guide</source>
+        <translation>&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Keyboard shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;About CrawlerLab</source>
+        <translation>&amp;Über CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>About CrawlerLab</source>
+        <translation>Über CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>CrawlerLab %1
+A reinforcement-learning lab around the Crawler robot (Tokic, Fessler and Ertel).
+
+Qt %2 (built with %3)
+%4</source>
+        <translation>CrawlerLab %1
+Ein Labor für bestärkendes Lernen rund um den Crawler-Roboter (Tokic, Fessler und Ertel).
+
+Qt %2 (gebaut mit %3)
+%4</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Robot: none connected</source>
+        <translation>Roboter: keiner verbunden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot firmware %1 at %2</source>
+        <translation>Roboter-Firmware %1 an %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The user guide (user-guide.md) is neither installed nor in the source tree</source>
+        <translation>Das Benutzerhandbuch (user-guide.md) ist weder installiert noch im Quellbaum</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: no program to show it with</source>
+        <translation>%1: kein Programm, um es anzuzeigen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The user guide: %1</source>
+        <translation>Das Benutzerhandbuch: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Keyboard shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Keys</source>
+        <translation>Tasten</translation>
     </message>
 </context>
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+29"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+84"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+10"/>
         <source>A serial port, or any path such as the virtual crawler&apos;s pseudo-terminal</source>
         <translation>Eine serielle Schnittstelle oder ein beliebiger Pfad wie das Pseudo-Terminal des virtuellen Crawlers</translation>
     </message>
@@ -2286,7 +2474,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Trennen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Port</source>
         <translation>Schnittstelle</translation>
     </message>
@@ -2296,13 +2484,64 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Baud</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+251"/>
+        <location line="+6"/>
+        <source>carpet</source>
+        <translation>Teppich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>slippery table</source>
+        <translation>glatter Tisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>snow</source>
+        <translation>Schnee</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>real time</source>
+        <translation>Echtzeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>as fast as it runs</source>
+        <translation>so schnell es geht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Start virtual robot</source>
+        <translation>Virtuellen Roboter starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Starts crawlerlab-vcrawler (the robot&apos;s firmware in a simulated crawler) and connects to it; Disconnect stops it</source>
+        <translation>Startet crawlerlab-vcrawler (die Firmware des Roboters in einem simulierten Crawler) und verbindet sich mit ihm; Trennen beendet ihn</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Surface</source>
+        <translation>Untergrund</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Speed</source>
+        <translation>Tempo</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+130"/>
+        <source>Virtual robot: %1</source>
+        <translation>Virtueller Roboter: %1</translation>
+    </message>
+    <message>
+        <location line="-122"/>
+        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+82"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="-243"/>
+        <location line="+9"/>
         <source>Start walking</source>
         <translation>Laufen starten</translation>
     </message>
@@ -2347,7 +2586,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Im EEPROM speichern</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Set %1</source>
         <translation>%1 setzen</translation>
     </message>
@@ -2367,7 +2606,37 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Die Lernrate des Q-Learnings auf dem Roboter</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="+4"/>
+        <source>The algorithm the robot learns with on board</source>
+        <translation>Das Verfahren, mit dem der Roboter an Bord lernt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Set algorithm</source>
+        <translation>Verfahren setzen</translation>
+    </message>
+    <message>
+        <location line="+71"/>
+        <source>The virtual robot was stopped</source>
+        <translation>Der virtuelle Roboter wurde beendet</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Starting the virtual robot on %1…</source>
+        <translation>Der virtuelle Roboter startet an %1…</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>%1 is in remote mode: the host&apos;s algorithm drives the robot</source>
+        <translation>%1 ist im Fernmodus: das Verfahren des Rechners steuert den Roboter</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>crawlerlab-vcrawler is not found next to this program</source>
+        <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
+    </message>
+    <message>
+        <location line="-164"/>
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -2378,22 +2647,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+1"/>
-        <location line="+191"/>
+        <location line="+173"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-190"/>
-        <source>Algorithm</source>
-        <translation>Algorithmus</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Set</source>
-        <translation>Setzen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="-168"/>
         <source>Telemetry: every step</source>
         <translation>Telemetrie: jeder Schritt</translation>
     </message>
@@ -2413,7 +2672,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+14"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
@@ -2433,12 +2692,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Eine Schnittstelle wählen oder einen Pfad eingeben</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Connecting to %1…</source>
         <translation>Verbinde mit %1…</translation>
     </message>
     <message numerus="yes">
-        <location line="+41"/>
+        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="-42"/>
         <source>%n telemetry frame(s) lost: downloading R and V again</source>
         <translation>
             <numerusform>%n Telemetrie-Rahmen verloren: R und V werden neu heruntergeladen</numerusform>
@@ -2446,7 +2705,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+12"/>
         <source>Upload R needs a connected robot and a world of its grid (%1x%2)</source>
         <translation>R hochladen braucht einen verbundenen Roboter und eine Welt mit seinem Gitter (%1x%2)</translation>
     </message>
@@ -2456,7 +2715,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
+        <source>The robot&apos;s R and V, downloaded at %1 from %2 (firmware %3)</source>
+        <translation>R und V des Roboters, um %1 von %2 geladen (Firmware %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+124"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -2485,8 +2749,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+70"/>
-        <source>This environment has no robot to draw. Choose the kinematic crawler (Environment: Kinematic crawler) to watch it move.</source>
-        <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Den kinematischen Crawler wählen (Umgebung: Kinematischer Crawler), um ihm zuzusehen.</translation>
+        <source>This environment has no robot to draw. The reward-table crawler and the kinematic crawler (Environment: Kind) are drawn here as they learn.</source>
+        <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Der Crawler mit Belohnungstabelle und der kinematische Crawler (Umgebung: Art) werden hier beim Lernen gezeichnet.</translation>
     </message>
     <message>
         <location line="+8"/>
@@ -2502,7 +2766,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Läuft mit %1 ms zwischen den Schritten</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Running at full speed</source>
         <translation>Läuft mit voller Geschwindigkeit</translation>
     </message>
@@ -2515,7 +2779,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::RunControls</name>
     <message>
-        <location filename="../app/gui/run/run_controls.cpp" line="+20"/>
+        <location filename="../app/gui/run/run_controls.cpp" line="+25"/>
         <source>&amp;Next iteration</source>
         <translation>&amp;Nächste Iteration</translation>
     </message>
@@ -2565,34 +2829,51 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Das Gelernte vergessen und mit dem Seed von vorn beginnen</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+17"/>
         <source>Delay</source>
         <translation>Verzögerung</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Pause between two steps of a timed run, 0 to 1000 ms</source>
         <translation>Pause zwischen zwei Schritten eines getakteten Laufs, 0 bis 1000 ms</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <location line="+2"/>
         <location line="+3"/>
         <source>%1 ms</source>
         <translation>%1 ms</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+27"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+19"/>
+        <source>learning runs; Pause (P) first</source>
+        <translation>das Lernen läuft; zuerst Anhalten (P)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>it runs at full speed already</source>
+        <translation>es läuft schon mit voller Geschwindigkeit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>nothing is running</source>
+        <translation>nichts läuft</translation>
+    </message>
+    <message>
+        <location line="-36"/>
+        <location line="+41"/>
         <source>Step %1</source>
         <translation>Schritt %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-39"/>
+        <location line="+40"/>
         <source>Episode %1</source>
         <translation>Episode %1</translation>
     </message>
@@ -2638,12 +2919,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::SetupPanel</name>
     <message>
-        <location filename="../app/gui/run/setup_panel.cpp" line="+24"/>
+        <location filename="../app/gui/run/setup_panel.cpp" line="+35"/>
         <source>Environment</source>
         <translation>Umgebung</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
@@ -2654,22 +2935,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+3"/>
-        <location line="+16"/>
+        <location line="+13"/>
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-2"/>
         <source>Seed of the agent&apos;s and the world&apos;s random numbers; applies at the next Reset, and the same seed repeats the same run</source>
         <translation>Seed der Zufallszahlen von Agent und Welt; gilt ab dem nächsten Zurücksetzen, und derselbe Seed wiederholt denselben Lauf</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+4"/>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+57"/>
         <source>
 The window starts with γ = 0.95: on the flat surface the paper&apos;s γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
@@ -2679,12 +2960,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::ValueTableView</name>
     <message>
-        <location filename="../app/gui/run/value_table_view.cpp" line="+29"/>
+        <location filename="../app/gui/run/value_table_view.cpp" line="+45"/>
         <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
         <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (bernsteinfarbener Rahmen).</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+49"/>
         <source>No run yet</source>
         <translation>Noch kein Lauf</translation>
     </message>
@@ -2703,31 +2984,58 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <source>The greedy path from the current state ends: no policy cycle</source>
         <translation>Der gierige Pfad ab dem aktuellen Zustand endet: kein Strategiezyklus</translation>
     </message>
-    <message numerus="yes">
-        <location line="+1"/>
-        <source>Policy cycle ⊙: %n steps, average reward %1 per step</source>
-        <translation>
-            <numerusform>Strategiezyklus ⊙: %n Schritt, mittlere Belohnung %1 pro Schritt</numerusform>
-            <numerusform>Strategiezyklus ⊙: %n Schritte, mittlere Belohnung %1 pro Schritt</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+103"/>
-        <source>Q(s,a) per wedge · heavy outline: greedy · hatched: not tried yet · amber: current state</source>
-        <translation>Q(s,a) pro Keil · kräftiger Rand: gierig · schraffiert: noch nicht versucht · bernsteinfarben: aktueller Zustand</translation>
-    </message>
     <message>
         <location line="+2"/>
+        <source>Policy cycle ⊙: 1 step, average reward %1 per step</source>
+        <translation>Strategiezyklus ⊙: 1 Schritt, mittlere Belohnung %1 pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Policy cycle ⊙: %1 steps, average reward %2 per step</source>
+        <translation>Strategiezyklus ⊙: %1 Schritte, mittlere Belohnung %2 pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Q(s,a) per wedge · heavy outline: greedy · hatched: not tried yet · amber: current state</source>
+        <translation>Q(s,a) pro Keil · kräftiger Rand: gierig · schraffiert: unversucht · Bernstein: aktueller Zustand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>V(s) · arrows: greedy actions (ties all shown) · dashed, hollow head: not tried yet · amber: current state</source>
-        <translation>V(s) · Pfeile: gierige Aktionen (alle Gleichstände gezeigt) · gestrichelt, hohle Spitze: noch nicht versucht · bernsteinfarben: aktueller Zustand</translation>
+        <translation>V(s) · Pfeile: gierige Aktionen (alle Gleichstände) · gestrichelt, hohl: unversucht · Bernstein: aktueller Zustand</translation>
     </message>
 </context>
 <context>
-    <name>crawlerlab::gui::WidgetExport</name>
+    <name>crawlerlab::gui::VirtualRobot</name>
     <message>
-        <location filename="../app/gui/reports/widget_export.cpp" line="+32"/>
-        <source>the view has no size (is it shown?)</source>
-        <translation>die Ansicht hat keine Größe (wird sie angezeigt?)</translation>
+        <location filename="../app/gui/robot/virtual_robot.cpp" line="+29"/>
+        <source>the virtual robot made no terminal within %1 s</source>
+        <translation>der virtuelle Roboter hat binnen %1 s kein Terminal angelegt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 does not start: %2</source>
+        <translation>%1 startet nicht: %2</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>%1 is not found next to this program (set CRAWLERLAB_VCRAWLER to its path)</source>
+        <translation>%1 liegt nicht neben diesem Programm (setzen Sie CRAWLERLAB_VCRAWLER auf seinen Pfad)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no temporary folder for the virtual robot: %1</source>
+        <translation>kein temporärer Ordner für den virtuellen Roboter: %1</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>the virtual robot crashed</source>
+        <translation>der virtuelle Roboter ist abgestürzt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the virtual robot ended (exit code %1)</source>
+        <translation>der virtuelle Roboter hat sich beendet (Exit-Code %1)</translation>
     </message>
 </context>
 <context>
@@ -2756,7 +3064,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Die Gitterwelt: eine Vorgabe (flat und rough sind die Crawler-Untergründe des Artikels) oder eine Weltdatei (*.world.json)</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+2"/>
+        <source>none: this kind computes its world</source>
+        <translation>keine: diese Art berechnet ihre Welt</translation>
+    </message>
+    <message>
+        <location line="+35"/>
         <source>Open world file</source>
         <translation>Weltdatei öffnen</translation>
     </message>
@@ -2820,6 +3133,16 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+6"/>
+        <source>Name = %1</source>
+        <translation>Name = %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Description changed</source>
+        <translation>Beschreibung geändert</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Edges block</source>
         <translation>Ränder sperren</translation>
     </message>
@@ -2837,7 +3160,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldEditorPanel</name>
     <message>
-        <location filename="../app/gui/world/world_editor_panel.cpp" line="+59"/>
+        <location filename="../app/gui/world/world_editor_panel.cpp" line="+92"/>
         <source>Rewards</source>
         <translation>Belohnungen</translation>
     </message>
@@ -2897,7 +3220,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Klippen malen: Ankunft schickt den Agenten zurück zum Start</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+13"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Undo</source>
         <translation>Rückgängig</translation>
     </message>
@@ -2907,7 +3235,17 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Wiederholen</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+12"/>
+        <source>The world&apos;s name: the window&apos;s title and a saved file show it</source>
+        <translation>Der Name der Welt: der Fenstertitel und eine gespeicherte Datei zeigen ihn</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>What the world is and where it comes from, saved in its file</source>
+        <translation>Was die Welt ist und woher sie kommt, in ihrer Datei gespeichert</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>x</source>
         <translation>x</translation>
     </message>
@@ -2943,6 +3281,16 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+6"/>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Size (rows x cols)</source>
         <translation>Größe (Zeilen x Spalten)</translation>
     </message>
@@ -2957,12 +3305,17 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Ränder</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-114"/>
         <source>Arrival reward</source>
         <translation>Ankunftsbelohnung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-15"/>
+        <source>World: name, size, slip, edges, presets</source>
+        <translation>Welt: Name, Größe, Rutschen, Ränder, Vorlagen</translation>
+    </message>
+    <message>
+        <location line="+130"/>
         <source>Preset</source>
         <translation>Vorgabe</translation>
     </message>

@@ -8,6 +8,8 @@ add_library(crawlerlab_charts STATIC
     chart_export.h
     experiment_charts.h
     learning_curve_chart.cpp
+    nice_axis.cpp
+    nice_axis.h
     summary_chart.cpp)
 target_include_directories(crawlerlab_charts PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_charts PUBLIC crawlerlab_experiment crawlerlab_export Qt6::Charts Qt6::Widgets)

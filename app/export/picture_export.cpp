@@ -9,6 +9,7 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSvgGenerator>
+#include <cmath>
 
 #include "sdk/atomic_save.h"
 
@@ -23,21 +24,23 @@ struct Text {
 
 // Painted between begin() and end() of one painter on `device`, into the whole device; false when the device
 // would not paint. Antialiasing is for pixels: SVG and PDF are drawn by their viewer.
-bool paintOnto(QPaintDevice& device, const PaintPicture& paint, bool antialias) {
+bool paintOnto(QPaintDevice& device, const PaintPicture& paint, bool antialias, double scale = 1) {
     QPainter painter;
     if (!painter.begin(&device)) return false;
     if (antialias) painter.setRenderHint(QPainter::Antialiasing);
-    paint(painter, QRectF(painter.viewport()));
+    const QRectF viewport(painter.viewport());
+    painter.scale(scale, scale);
+    paint(painter, QRectF(viewport.topLeft(), viewport.size() / scale));
     return painter.end();
 }
 
 // The picture's bytes in `format`, or an empty array and `why`.
 QByteArray encode(PictureFormat format, const QSize& size, const PaintPicture& paint, const QString& title,
-                  QString* why) {
+                  double pixelRatio, QString* why) {
     QBuffer bytes;
     bytes.open(QIODevice::WriteOnly);
     if (format == PictureFormat::Png) {
-        if (!paintPicture(size, paint).save(&bytes, "PNG")) *why = Text::tr("cannot encode the PNG");
+        if (!paintPicture(size, paint, pixelRatio).save(&bytes, "PNG")) *why = Text::tr("cannot encode the PNG");
     } else if (format == PictureFormat::Svg) {
         QSvgGenerator svg;
         svg.setOutputDevice(&bytes);
@@ -67,20 +70,25 @@ PictureFormat pictureFormatOf(const QString& path) {
     return PictureFormat::Unknown;
 }
 
-QImage paintPicture(const QSize& size, const PaintPicture& paint) {
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
+QImage paintPicture(const QSize& size, const PaintPicture& paint, double pixelRatio) {
+    pixelRatio = pixelRatio > 0 ? pixelRatio : 1;
+    QImage image((QSizeF(size) * pixelRatio).toSize(), QImage::Format_ARGB32_Premultiplied);
     image.fill(Qt::white);
-    paintOnto(image, paint, true);
+    paintOnto(image, paint, true, pixelRatio);
+    // 96 dpi times the ratio: a document shows the picture at its size in points, only sharper.
+    const int dotsPerMeter = static_cast<int>(std::lround(96 / 0.0254 * pixelRatio));
+    image.setDotsPerMeterX(dotsPerMeter);
+    image.setDotsPerMeterY(dotsPerMeter);
     return image;
 }
 
 bool exportPicture(const QString& path, const QSize& size, const PaintPicture& paint, QString* error,
-                   const QString& title) {
+                   const QString& title, double pixelRatio) {
     const PictureFormat format = pictureFormatOf(path);
     QString why;
     if (format == PictureFormat::Unknown)
         why = Text::tr("unknown format \"%1\" (expected .png, .svg or .pdf)").arg(QFileInfo(path).suffix().toLower());
-    const QByteArray bytes = why.isEmpty() ? encode(format, size, paint, title, &why) : QByteArray();
+    const QByteArray bytes = why.isEmpty() ? encode(format, size, paint, title, pixelRatio, &why) : QByteArray();
     if (why.isEmpty() && writeFileAtomically(path, bytes, &why)) return true;
     if (error) *error = path + QStringLiteral(": ") + why;
     return false;

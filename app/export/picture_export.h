@@ -29,14 +29,18 @@ enum class PictureFormat { Png, Svg, Pdf, Unknown };
 /** The format named by `path`'s suffix, in any case: .png, .svg or .pdf. */
 PictureFormat pictureFormatOf(const QString& path);
 
-/** The picture painted once, antialiased, on white: an ARGB image of `size`. */
-QImage paintPicture(const QSize& size, const PaintPicture& paint);
+/**
+ * The picture painted once, antialiased, on white: an ARGB image of `size` times `pixelRatio` pixels (2: as sharp
+ * as on a high-density screen, or in print), painted in the coordinates of `size`.
+ */
+QImage paintPicture(const QSize& size, const PaintPicture& paint, double pixelRatio = 1);
 
 /**
  * Writes the picture to `path`, the format from its suffix; `title` goes into the SVG's and the PDF's
- * metadata. Returns false and sets `error` ("PATH: reason") when it cannot encode, paint or write it.
+ * metadata, `pixelRatio` is the PNG's (paintPicture; SVG and PDF are vector drawings of `size`). Returns false
+ * and sets `error` ("PATH: reason") when it cannot encode, paint or write it.
  */
 bool exportPicture(const QString& path, const QSize& size, const PaintPicture& paint, QString* error,
-                   const QString& title = QString());
+                   const QString& title = QString(), double pixelRatio = 1);
 
 }  // namespace crawlerlab

@@ -4,7 +4,8 @@
 // crawlerlab-vcrawler: the virtual crawler on a pseudo-terminal, so that
 // CrawlerLab (or any serial program) connects to it exactly as to the robot.
 //   crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--speed realtime|max|FACTOR]
-//                       [--drop P] [--corrupt P] [--seed N] [--seconds N] [--grid RxC] [--report]
+//                       [--surface carpet|table|snow] [--drop P] [--corrupt P] [--seed N] [--seconds N]
+//                       [--grid RxC] [--report]
 #include <fcntl.h>
 #include <pty.h>
 #include <termios.h>
@@ -26,14 +27,16 @@ using crawlerlab::firmware::VirtualCrawlerOptions;
 namespace {
 
 volatile std::sig_atomic_t stopRequested = 0;
-void onSignal(int) { stopRequested = 1; }
+void onSignal(int) {
+    stopRequested = 1;
+}
 
 int usage(const char* message) {
     std::fprintf(stderr,
                  "crawlerlab-vcrawler: %s\n"
                  "usage: crawlerlab-vcrawler [--elf FILE] [--pty PATH] [--invert] [--autostart] [--reset-learning]\n"
-                 "       [--speed realtime|max|FACTOR] [--drop P] [--corrupt P] [--seed N] [--seconds N]\n"
-                 "       [--grid RxC] [--report]\n",
+                 "       [--speed realtime|max|FACTOR] [--surface carpet|table|snow] [--drop P] [--corrupt P]\n"
+                 "       [--seed N] [--seconds N] [--grid RxC] [--report]\n",
                  message);
     return 2;
 }
@@ -55,8 +58,7 @@ int openBridge(const std::string& link, int& slave) {
             return -1;
         }
     }
-    std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ",
-                 link.c_str());
+    std::fprintf(stderr, "crawlerlab-vcrawler: serial port %s%s%s\n", name, link.empty() ? "" : " -> ", link.c_str());
     return master;
 }
 
@@ -73,18 +75,38 @@ int main(int argc, char** argv) {
         const std::string arg = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
         const char* v = nullptr;
-        if (arg == "--invert") options.invert = true;
-        else if (arg == "--autostart") options.autostart = true;
-        else if (arg == "--reset-learning") options.resetLearning = true;
-        else if (arg == "--report") report = true;
-        else if (arg == "--elf" && (v = value())) options.elf = v;
-        else if (arg == "--pty" && (v = value())) link = v;
-        else if (arg == "--drop" && (v = value())) options.dropRate = std::atof(v);
-        else if (arg == "--corrupt" && (v = value())) options.corruptRate = std::atof(v);
-        else if (arg == "--seed" && (v = value())) options.noiseSeed = static_cast<uint32_t>(std::atol(v));
-        else if (arg == "--seconds" && (v = value())) seconds = std::atof(v);
+        if (arg == "--invert")
+            options.invert = true;
+        else if (arg == "--autostart")
+            options.autostart = true;
+        else if (arg == "--reset-learning")
+            options.resetLearning = true;
+        else if (arg == "--report")
+            report = true;
+        else if (arg == "--elf" && (v = value()))
+            options.elf = v;
+        else if (arg == "--pty" && (v = value()))
+            link = v;
+        else if (arg == "--drop" && (v = value()))
+            options.dropRate = std::atof(v);
+        else if (arg == "--corrupt" && (v = value()))
+            options.corruptRate = std::atof(v);
+        else if (arg == "--seed" && (v = value()))
+            options.noiseSeed = static_cast<uint32_t>(std::atol(v));
+        else if (arg == "--seconds" && (v = value()))
+            seconds = std::atof(v);
         else if (arg == "--grid" && (v = value())) {
             if (std::sscanf(v, "%dx%d", &options.rows, &options.cols) != 2) return usage("--grid wants RxC");
+        } else if (arg == "--surface" && (v = value())) {
+            // The kinematic crawler's surfaces with its defaults (docs/crawler.md).
+            if (std::strcmp(v, "carpet") == 0)
+                options.surface = crawlerlab::core::carpetSurface();
+            else if (std::strcmp(v, "table") == 0)
+                options.surface = crawlerlab::core::tableSurface(0.75f, 0.35f);
+            else if (std::strcmp(v, "snow") == 0)
+                options.surface = crawlerlab::core::snowSurface(12, 0.5f);
+            else
+                return usage("--surface wants carpet, table or snow");
         } else if (arg == "--speed" && (v = value())) {
             speed = std::strcmp(v, "max") == 0 ? 0 : std::strcmp(v, "realtime") == 0 ? 1 : std::atof(v);
             if (speed < 0) return usage("--speed wants realtime, max or a positive factor");
@@ -128,10 +150,11 @@ int main(int argc, char** argv) {
     }
     if (report) {
         const auto& m = crawler.marks();
-        std::printf("simulated %.3f s; encoder %lld ticks; body x %.1f; sweeps %llu, cycles min %llu mean %.0f max %llu\n",
-                    crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
-                    static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
-                    m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
+        std::printf(
+            "simulated %.3f s; encoder %lld ticks; body x %.1f; sweeps %llu, cycles min %llu mean %.0f max %llu\n",
+            crawler.seconds(), static_cast<long long>(crawler.encoderTicks()), crawler.bodyX(),
+            static_cast<unsigned long long>(m.count), static_cast<unsigned long long>(m.min),
+            m.count ? static_cast<double>(m.total) / m.count : 0.0, static_cast<unsigned long long>(m.max));
     }
     if (!link.empty()) unlink(link.c_str());
     close(master);

@@ -2,9 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
-#include <cstdlib>
-
 #include <cmath>
+#include <cstdlib>
 
 extern "C" {
 #include <avr_extint.h>
@@ -21,9 +20,9 @@ namespace firmware {
 namespace {
 
 const uint32_t kClock = 16000000;
-const uint64_t kModelPeriod = kClock / 4000;  // 250 us: a servo moves 0.6 us of pulse width per tick
+const uint64_t kModelPeriod = kClock / 4000;         // 250 us: a servo moves 0.6 us of pulse width per tick
 const uint64_t kEncoderHalfPeriod = kClock / 40000;  // 25 us high, 25 us low: up to 20 000 counts/s
-const uint64_t kUartByteCycles = kClock / 1920;  // 10 bits (8N1) at 19200 baud
+const uint64_t kUartByteCycles = kClock / 1920;      // 10 bits (8N1) at 19200 baud
 
 // Timer1 of the ATmega32 in data space (I/O address + 0x20; datasheet "Register Summary"). The simulator plays
 // the servos, which see the PWM pins; reading the compare registers is the same as timing the pulses.
@@ -59,6 +58,7 @@ VirtualCrawler::~VirtualCrawler() {
 
 bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& error) {
     options_ = options;
+    surface_ = options.surface;
     noise_.seed(options.noiseSeed);
     geometry_.rows = options.rows;
     geometry_.cols = options.cols;
@@ -96,8 +96,8 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     directionPin_ = avr_io_getirq(avr_, AVR_IOCTL_IOPORT_GETIRQ('D'), IOPORT_IRQ_PIN3);
     // The firmware turns on the pull-ups of these inputs; simavr then reads the port's "external" levels
     // (what the wiring drives), not the pull-ups, where they are set.
-    const uint8_t dip = static_cast<uint8_t>((options.invert ? 0 : 1) | (options.autostart ? 0 : 2) |
-                                             (options.resetLearning ? 0 : 4));
+    const uint8_t dip =
+        static_cast<uint8_t>((options.invert ? 0 : 1) | (options.autostart ? 0 : 2) | (options.resetLearning ? 0 : 4));
     avr_ioport_external_t switches = {'A', 0x07, dip};
     avr_ioctl(avr_, AVR_IOCTL_IOPORT_SET_EXTERNAL('A'), &switches);
     avr_ioport_external_t encoder = {'D', (1 << 2) | (1 << 3), 1 << 3};
@@ -124,8 +124,12 @@ bool VirtualCrawler::run(double seconds) {
     return true;
 }
 
-double VirtualCrawler::seconds() const { return static_cast<double>(avr_->cycle) / kClock; }
-uint64_t VirtualCrawler::cycles() const { return avr_->cycle; }
+double VirtualCrawler::seconds() const {
+    return static_cast<double>(avr_->cycle) / kClock;
+}
+uint64_t VirtualCrawler::cycles() const {
+    return avr_->cycle;
+}
 
 bool VirtualCrawler::noisy(uint8_t& byte) {
     std::uniform_real_distribution<double> u(0, 1);
@@ -220,8 +224,9 @@ void VirtualCrawler::updateModel() {
     auto angles = [this](double armUs, double handUs) {
         const double a = std::fmin(1, std::fmax(0, (armUs - 1000) / 1000));
         const double h = std::fmin(1, std::fmax(0, (handUs - 1000) / 1000));
-        return core::JointAngles{static_cast<core::Value>(geometry_.armMin + a * (geometry_.armMax - geometry_.armMin)),
-                                 static_cast<core::Value>(geometry_.handMin + h * (geometry_.handMax - geometry_.handMin))};
+        return core::JointAngles{
+            static_cast<core::Value>(geometry_.armMin + a * (geometry_.armMax - geometry_.armMin)),
+            static_cast<core::Value>(geometry_.handMin + h * (geometry_.handMax - geometry_.handMin))};
     };
     const core::JointAngles before = angles(armUs_, handUs_);
     slew(armUs_, armTarget_);

@@ -25,15 +25,16 @@ namespace firmware {
 
 struct VirtualCrawlerOptions {
     std::string elf;
-    bool invert = false;           ///< DIP switch 1: the encoder counts backwards
-    bool autostart = false;        ///< DIP switch 2: walk at power-up
-    bool resetLearning = false;    ///< DIP switch 3: ignore the EEPROM's tables
-    double dropRate = 0;           ///< probability that a byte is lost, each direction
-    double corruptRate = 0;        ///< probability that a byte arrives with random bits flipped
+    bool invert = false;         ///< DIP switch 1: the encoder counts backwards
+    bool autostart = false;      ///< DIP switch 2: walk at power-up
+    bool resetLearning = false;  ///< DIP switch 3: ignore the EEPROM's tables
+    double dropRate = 0;         ///< probability that a byte is lost, each direction
+    double corruptRate = 0;      ///< probability that a byte arrives with random bits flipped
     uint32_t noiseSeed = 1;
-    int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
-    double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
-    double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    int rows = 5, cols = 5;    ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
+    double countsPerUnit = 1;  ///< encoder counts per unit of body travel (CS188 units)
+    double servoSpeed = 2222;  ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    core::Surface surface = core::carpetSurface();  ///< the floor: carpet, the slippery table or snow
 };
 
 /** Cycle counts of the sections the firmware marks on PB0 (hal_mark: the value-iteration sweep). */

@@ -10,11 +10,14 @@ crawlerlab_add_plugin(crawlerlab_crawler
     plugin.json
   INSTALL)
 
-# The reward table is a grid world: the sdk's grid-world environment, as the gridworld plugin uses it.
+# The reward table is a grid world: the sdk's grid-world environment, as the gridworld plugin uses it, with a
+# crawler drawn from core's kinematics (the joints of the grid state, the body moved by the reward).
 crawlerlab_add_plugin(crawlerlab_crawler_table
   SOURCES
     crawler_table_plugin.cpp
     crawler_table_plugin.h
     crawler_table.json
+    table_crawler_environment.cpp
+    table_crawler_environment.h
   LIBS crawlerlab_gridworld_environment
   INSTALL)

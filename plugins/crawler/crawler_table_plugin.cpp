@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "crawler_table_plugin.h"
 
-#include "sdk/gridworld/grid_world_environment.h"
 #include "sdk/world_file.h"
+#include "table_crawler_environment.h"
 
 namespace crawlerlab {
 
@@ -21,8 +21,8 @@ std::unique_ptr<Environment> CrawlerTablePlugin::create(const ParameterSet& para
     if (table == QLatin1String("flat") || table == QLatin1String("rough")) table.prepend(QLatin1String("preset:"));
     std::optional<World> world = loadWorld(table, error);
     if (!world) return nullptr;
-    // A reward table is a grid world: the same environment the gridworld plugin creates.
-    return std::make_unique<GridWorldEnvironment>(std::move(*world));
+    // A reward table is a grid world (the environment the gridworld plugin creates) with the crawler to draw.
+    return std::make_unique<TableCrawlerEnvironment>(std::move(*world));
 }
 
 }  // namespace crawlerlab

@@ -41,7 +41,8 @@ ParameterDescriptions NnApproxAgent::parameterDescriptions() {
         real("gamma", QT_TRANSLATE_NOOP("NnApproxAgent", "Discount γ"), 0.95, 0, 1,
              QT_TRANSLATE_NOOP("NnApproxAgent", "Weight of future rewards; the flat surface needs 0.95")),
         real("epsilon", QT_TRANSLATE_NOOP("NnApproxAgent", "Exploration ε"), 0.1, 0, 1,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "online: probability of a random action instead of the greedy one")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "online: probability of a random action instead of the greedy one"))
+            .onlyWhen(QStringLiteral("mode"), {QStringLiteral("online")}),
         ParameterDescription::text(
             QStringLiteral("hidden"), QCoreApplication::translate("NnApproxAgent", "Hidden layers"),
             QStringLiteral("16"),
@@ -55,30 +56,38 @@ ParameterDescriptions NnApproxAgent::parameterDescriptions() {
                                  "onehot: one input per cell; rbf: a Gaussian centred on every cell; "
                                  "scaled: (row, col) mapped onto [-1, 1]")),
         real("rbf_width", QT_TRANSLATE_NOOP("NnApproxAgent", "RBF width"), 1.0, 0.05, 100,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "rbf: the Gaussians' standard deviation, in cells")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "rbf: the Gaussians' standard deviation, in cells"))
+            .onlyWhen(QStringLiteral("encoding"), {QStringLiteral("rbf")}),
         choice(
             "trainer", QT_TRANSLATE_NOOP("NnApproxAgent", "Training"), {"irprop+", "irprop-", "backprop"}, "irprop+",
             QT_TRANSLATE_NOOP("NnApproxAgent",
                               "irprop+ / irprop-: resilient propagation (Riedmiller & Braun 1992; Igel & Hüsken 2000); "
                               "backprop: gradient descent with momentum")),
         real("learning_rate", QT_TRANSLATE_NOOP("NnApproxAgent", "Learning rate η"), 0.05, 0, 10,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "backprop: step along the negative gradient")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "backprop: step along the negative gradient"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("backprop")}),
         real("momentum", QT_TRANSLATE_NOOP("NnApproxAgent", "Momentum α"), 0.9, 0, 0.999,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "backprop: share of the previous weight change kept")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "backprop: share of the previous weight change kept"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("backprop")}),
         ParameterDescription::integer(
             QStringLiteral("epochs"), QCoreApplication::translate("NnApproxAgent", "Epochs per iteration"), 50, 1,
             100000,
             QCoreApplication::translate("NnApproxAgent", "Full-batch training epochs on each iteration's targets")),
         real("eta_plus", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP η+"), 1.2, 1, 10,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: step-size growth while a gradient keeps its sign")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: step-size growth while a gradient keeps its sign"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("irprop+"), QStringLiteral("irprop-")}),
         real("eta_minus", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP η−"), 0.5, 0, 1,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: step-size shrink when a gradient changes sign")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: step-size shrink when a gradient changes sign"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("irprop+"), QStringLiteral("irprop-")}),
         real("delta0", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP Δ0"), 0.1, 1e-9, 1000,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: initial step size of every weight")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: initial step size of every weight"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("irprop+"), QStringLiteral("irprop-")}),
         real("delta_max", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP Δmax"), 50, 1e-9, 1e6,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: largest step size")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: largest step size"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("irprop+"), QStringLiteral("irprop-")}),
         real("delta_min", QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP Δmin"), 1e-6, 0, 1,
-             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: smallest step size")),
+             QT_TRANSLATE_NOOP("NnApproxAgent", "RPROP: smallest step size"))
+            .onlyWhen(QStringLiteral("trainer"), {QStringLiteral("irprop+"), QStringLiteral("irprop-")}),
     };
 }
 

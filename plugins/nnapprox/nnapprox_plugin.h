@@ -19,7 +19,7 @@ class NnApproxPlugin : public QObject, public AgentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("nnapprox"); }
-    QString name() const override { return tr("Neural V-function (backpropagation, RPROP)"); }
+    QString name() const override { return tr("Neural V-function"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Agent> create(const ParameterSet& parameters, QString* error) const override;
 };

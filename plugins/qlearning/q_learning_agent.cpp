@@ -19,7 +19,8 @@ ParameterDescriptions QLearningAgent::parameterDescriptions() {
                                    QCoreApplication::translate("QLearningAgent", "Weight of future rewards")),
         ParameterDescription::real(
             QStringLiteral("epsilon"), QCoreApplication::translate("QLearningAgent", "Exploration ε"), 0.1, 0, 1,
-            QCoreApplication::translate("QLearningAgent", "Probability of a random action instead of the greedy one")),
+            QCoreApplication::translate("QLearningAgent", "Probability of a random action instead of the greedy one"))
+            .onlyWhen(QStringLiteral("exploration"), exploration_parameters::epsilonRules()),
         ParameterDescription::choice(
             QStringLiteral("variant"), QCoreApplication::translate("QLearningAgent", "Variant"),
             {QStringLiteral("qlearning"), QStringLiteral("sarsa")}, QStringLiteral("qlearning"),
@@ -108,6 +109,7 @@ AgentSnapshot QLearningAgent::snapshot() const {
         s.policy[state] = learner_->greedy(state, available);
     }
     s.q = q_;
+    s.learnsQ = true;
     s.visited = visited_;
     s.epsilon = learner_->epsilonNow();
     s.bellmanResidual = lastError_ < 0 ? -lastError_ : lastError_;

@@ -25,7 +25,9 @@ ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
             QStringLiteral("epsilon"), QCoreApplication::translate("ValueIterationAgent", "Exploration ε"), 0.1, 0, 1,
             QCoreApplication::translate("ValueIterationAgent",
                                         "Probability of a random action instead of the greedy one "
-                                        "(online mode only)")),
+                                        "(online mode only)"))
+            .onlyWhen(QStringLiteral("mode"), {QStringLiteral("online")})
+            .onlyWhen(QStringLiteral("exploration"), exploration_parameters::epsilonRules()),
         ParameterDescription::choice(
             QStringLiteral("mode"), QCoreApplication::translate("ValueIterationAgent", "Mode"),
             {QStringLiteral("online"), QStringLiteral("planner"), QStringLiteral("evaluation")},
@@ -40,22 +42,26 @@ ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
             {QStringLiteral("sync"), QStringLiteral("inplace")}, QStringLiteral("sync"),
             QCoreApplication::translate("ValueIterationAgent",
                                         "planner and evaluation: sync reads the previous sweep's values "
-                                        "(Jacobi), inplace the values already updated (Gauss-Seidel)")),
+                                        "(Jacobi), inplace the values already updated (Gauss-Seidel)"))
+            .onlyWhen(QStringLiteral("mode"), {QStringLiteral("planner"), QStringLiteral("evaluation")}),
         ParameterDescription::real(
             QStringLiteral("theta"), QCoreApplication::translate("ValueIterationAgent", "Threshold θ"), 1e-4, 0, 1,
             QCoreApplication::translate("ValueIterationAgent",
                                         "planner and evaluation: no more sweeps once the Bellman residual "
-                                        "falls under θ")),
+                                        "falls under θ"))
+            .onlyWhen(QStringLiteral("mode"), {QStringLiteral("planner"), QStringLiteral("evaluation")}),
     };
     // Online mode only: how Algorithm 1 chooses its action, and its optimistic initial rewards.
-    descriptions += exploration_parameters::descriptions();
+    for (ParameterDescription d : exploration_parameters::descriptions())
+        descriptions += d.onlyWhen(QStringLiteral("mode"), {QStringLiteral("online")});
     descriptions += ParameterDescription::real(
-        QStringLiteral("initial_reward"), QCoreApplication::translate("ValueIterationAgent", "Initial reward r₀"), 0,
-        -1e6, 1e6,
-        QCoreApplication::translate(
-            "ValueIterationAgent",
-            "online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and "
-            "draws the agent to try it (Algorithm 1 has 0)"));
+                        QStringLiteral("initial_reward"),
+                        QCoreApplication::translate("ValueIterationAgent", "Initial reward r₀"), 0, -1e6, 1e6,
+                        QCoreApplication::translate(
+                            "ValueIterationAgent",
+                            "online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and "
+                            "draws the agent to try it (Algorithm 1 has 0)"))
+                        .onlyWhen(QStringLiteral("mode"), {QStringLiteral("online")});
     return descriptions;
 }
 

@@ -19,7 +19,7 @@ class ValueIterationPlugin : public QObject, public AgentPlugin {
 
 public:
     QString id() const override { return QStringLiteral("valueiteration"); }
-    QString name() const override { return tr("Value iteration (online, planner, evaluation)"); }
+    QString name() const override { return tr("Value iteration"); }
     ParameterDescriptions parameters() const override;
     std::unique_ptr<Agent> create(const ParameterSet& parameters, QString* error) const override;
 };

@@ -48,9 +48,12 @@ struct Transition {
 
 /** A copy of the agent's belief; the optional vectors are empty when the agent has none. */
 struct AgentSnapshot {
-    std::vector<core::Value> values;        ///< V(s), one per state
-    std::vector<core::ActionMask> policy;   ///< greedy actions per state, ties kept
-    std::vector<core::Value> q;             ///< optional Q(s,a), states*4 at [s*4 + a]
+    std::vector<core::Value> values;       ///< V(s), one per state
+    std::vector<core::ActionMask> policy;  ///< greedy actions per state, ties kept
+    std::vector<core::Value> q;            ///< optional Q(s,a), states*4 at [s*4 + a]
+    /// q is what the agent learns (Q-learning, SARSA); false when it is worked out from V as r(s,a) + γV(δ(s,a))
+    /// (value iteration), which the views then do not offer as a Q table.
+    bool learnsQ = false;
     std::vector<core::Value> rewards;       ///< optional learned R(s,a), states*4
     std::vector<core::ActionMask> visited;  ///< (s, a) pairs tried, one mask per state
     core::Value epsilon = 0;                ///< exploration rate of the next action

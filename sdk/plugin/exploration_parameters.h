@@ -14,8 +14,18 @@
 namespace crawlerlab {
 namespace exploration_parameters {
 
-/** `exploration`, `tie_break`, `temperature`, `counter_bonus`, `vdbe_sigma`, `epsilon_decay`, `epsilon_min`. */
+/** The rules under which a plugin's own ε (its `epsilon`) is used: ε-greedy only (VDBE keeps an ε per state). */
+inline QStringList epsilonRules() {
+    return {QStringLiteral("epsilon-greedy")};
+}
+
+/**
+ * `exploration`, `tie_break`, `temperature`, `counter_bonus`, `vdbe_sigma`, `epsilon_decay`, `epsilon_min`; each
+ * but the rule itself is used only under the rules it belongs to (ParameterDescription::usedWhen), so a form shows
+ * the softmax temperature for softmax only.
+ */
 inline ParameterDescriptions descriptions() {
+    const QString rule = QStringLiteral("exploration");
     return {
         ParameterDescription::choice(
             QStringLiteral("exploration"), QCoreApplication::translate("ExplorationParameters", "Exploration rule"),
@@ -33,29 +43,35 @@ inline ParameterDescriptions descriptions() {
             QCoreApplication::translate("ExplorationParameters",
                                         "among tied greedy actions: random (seeded), or first in the "
                                         "order up, down, left, right, as a microcontroller's "
-                                        "`if (q > best)` loop keeps it")),
+                                        "`if (q > best)` loop keeps it"))
+            .onlyWhen(rule, {QStringLiteral("epsilon-greedy"), QStringLiteral("counter"), QStringLiteral("vdbe")}),
         ParameterDescription::real(
             QStringLiteral("epsilon_decay"), QCoreApplication::translate("ExplorationParameters", "ε decay per step"),
             1, 0, 1,
-            QCoreApplication::translate("ExplorationParameters", "ε(t) = max(ε_min, ε · decay^t); 1 keeps ε constant")),
+            QCoreApplication::translate("ExplorationParameters", "ε(t) = max(ε_min, ε · decay^t); 1 keeps ε constant"))
+            .onlyWhen(rule, epsilonRules()),
         ParameterDescription::real(QStringLiteral("epsilon_min"),
                                    QCoreApplication::translate("ExplorationParameters", "ε minimum"), 0, 0, 1,
-                                   QCoreApplication::translate("ExplorationParameters", "the floor of a decaying ε")),
+                                   QCoreApplication::translate("ExplorationParameters", "the floor of a decaying ε"))
+            .onlyWhen(rule, epsilonRules()),
         ParameterDescription::real(
             QStringLiteral("temperature"),
             QCoreApplication::translate("ExplorationParameters", "Softmax temperature T"), 1, 0, 1e6,
-            QCoreApplication::translate("ExplorationParameters", "softmax: higher explores more; 0 is greedy")),
+            QCoreApplication::translate("ExplorationParameters", "softmax: higher explores more; 0 is greedy"))
+            .onlyWhen(rule, {QStringLiteral("softmax")}),
         ParameterDescription::real(
             QStringLiteral("counter_bonus"), QCoreApplication::translate("ExplorationParameters", "Counter bonus c"), 1,
             0, 1e6,
             QCoreApplication::translate("ExplorationParameters",
                                         "counter: weight of the bonus c/√(1 + n(s,a)) of rarely tried "
-                                        "actions")),
+                                        "actions"))
+            .onlyWhen(rule, {QStringLiteral("counter")}),
         ParameterDescription::real(
             QStringLiteral("vdbe_sigma"), QCoreApplication::translate("ExplorationParameters", "VDBE σ"), 1, 0, 1e6,
             QCoreApplication::translate("ExplorationParameters",
                                         "vdbe: inverse sensitivity of ε(s) to the value change of a "
-                                        "step")),
+                                        "step"))
+            .onlyWhen(rule, {QStringLiteral("vdbe")}),
     };
 }
 

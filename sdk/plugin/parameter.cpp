@@ -21,6 +21,23 @@ ParameterDescription describe(const QString& key, const QString& label, Paramete
     return d;
 }
 
+bool fail(QString* error, const QString& message);
+
+}  // namespace
+
+ParameterDescription& ParameterDescription::onlyWhen(const QString& key, const QStringList& values) {
+    usedWhen[key] += values;
+    return *this;
+}
+
+bool ParameterDescription::isUsedWith(const QVariantMap& values) const {
+    for (auto it = usedWhen.begin(); it != usedWhen.end(); ++it)
+        if (!it.value().contains(values.value(it.key()).toString())) return false;
+    return true;
+}
+
+namespace {
+
 bool fail(QString* error, const QString& message) {
     if (error) *error = message;
     return false;

@@ -28,6 +28,17 @@ struct CRAWLERLAB_SDK_EXPORT ParameterDescription {
     QVariant maximum;
     QStringList choices;  ///< the allowed values of a Choice
     QString help;
+    /**
+     * When the setting matters: for each key, the values of that (choice) parameter under which it is used;
+     * every condition must hold. Empty: always. The GUI shows the setting only then (a softmax temperature
+     * only for the softmax rule); it is accepted and stored either way.
+     */
+    QMap<QString, QStringList> usedWhen;
+
+    /** Adds the condition "`key` is one of `values`" to usedWhen; returns *this for chaining. */
+    ParameterDescription& onlyWhen(const QString& key, const QStringList& values);
+    /** Whether every condition of usedWhen holds for `values` (a missing key counts as its default's absence). */
+    bool isUsedWith(const QVariantMap& values) const;
 
     /** A real number in [minimum, maximum]. */
     static ParameterDescription real(const QString& key, const QString& label, double defaultValue, double minimum,

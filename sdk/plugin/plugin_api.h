@@ -11,8 +11,8 @@
 /** The plugin API version; a plugin.json carries it as "apiVersion". */
 #define CRAWLERLAB_PLUGIN_API_VERSION 1
 
-#define CRAWLERLAB_ENVIRONMENT_PLUGIN_IID "org.crawlerlab.EnvironmentPlugin/1.0"
-#define CRAWLERLAB_AGENT_PLUGIN_IID "org.crawlerlab.AgentPlugin/1.0"
+#define CRAWLERLAB_ENVIRONMENT_PLUGIN_IID "org.crawlerlab.EnvironmentPlugin/1.1"
+#define CRAWLERLAB_AGENT_PLUGIN_IID "org.crawlerlab.AgentPlugin/1.1"
 
 /*
  * A plugin.json (next to the plugin's sources, named in Q_PLUGIN_METADATA):

@@ -6,6 +6,11 @@
 
 namespace crawlerlab {
 
+void MetricCurves::clear() {
+    for (SeriesSummary* s : {&movingAverage, &cumulative, &residual, &epsilon, &episodeReturn, &episodeLength})
+        s->clear();
+}
+
 MetricLog::MetricLog(int window, long long capacity)
     : window_(std::max(1, window)), inverseWindow_(1.0 / window_), capacity_(capacity) {}
 
@@ -23,6 +28,7 @@ void MetricLog::clear() {
     cumulative_ = 0;
     movingAverage_ = 0;
     episodes_.clear();
+    curves_.clear();
     episodeStart_ = 0;
     episodeReturn_ = 0;
 }
@@ -42,9 +48,14 @@ const StepMetrics& MetricLog::addStep(core::StateId state, int action, core::Val
     recentNext_ = recentNext_ + 1 == static_cast<size_t>(window_) ? 0 : recentNext_ + 1;
     recentSum_ += reward;
     movingAverage_ = recent_.size() == static_cast<size_t>(window_) ? recentSum_ * inverseWindow_
-                                                               : recentSum_ / static_cast<double>(recent_.size());
+                                                                    : recentSum_ / static_cast<double>(recent_.size());
     std::vector<StepMetrics>& batch = batches_.empty() ? openBatch() : batches_.back();
     batch.push_back({steps_, state, action, reward, cumulative_, movingAverage_, epsilon, residual});
+    const double x = static_cast<double>(steps_);
+    curves_.movingAverage.add(x, movingAverage_);
+    curves_.cumulative.add(x, cumulative_);
+    curves_.residual.add(x, residual);
+    curves_.epsilon.add(x, epsilon);
     if (static_cast<long long>(++rowCount_) > capacity_) trim();
     return batch.back();
 }
@@ -108,6 +119,9 @@ void MetricLog::moveRowsTo(MetricLog& target) {
 void MetricLog::endEpisode() {
     const long long length = steps_ - episodeStart_;
     episodes_.push_back({static_cast<long long>(episodes_.size()) + 1, steps_, length, episodeReturn_});
+    const double episode = static_cast<double>(episodes_.size());
+    curves_.episodeReturn.add(episode, episodeReturn_);
+    curves_.episodeLength.add(episode, static_cast<double>(length));
     episodeStart_ = steps_;
     episodeReturn_ = 0;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "sdk/runner/series_summary.h"
 #include "sdk/sdk_export.h"
 
 namespace crawlerlab {
@@ -30,6 +31,17 @@ struct EpisodeMetrics {
     double episodeReturn;
 };
 
+/**
+ * The whole run's learning curves in bounded memory, min and max per bucket (series_summary.h): every step's
+ * moving average, cumulative reward, residual and ε by step, and every episode's return and length by episode.
+ * Unlike the step rows they are never trimmed, so a chart of a run of millions of steps shows it from step 1.
+ */
+struct CRAWLERLAB_SDK_EXPORT MetricCurves {
+    SeriesSummary movingAverage, cumulative, residual, epsilon;
+    SeriesSummary episodeReturn, episodeLength;
+    void clear();
+};
+
 class CRAWLERLAB_SDK_EXPORT MetricLog {
 public:
     /**
@@ -49,6 +61,10 @@ public:
     double cumulative() const { return cumulative_; }
     double movingAverage() const { return movingAverage_; }
     const std::vector<EpisodeMetrics>& episodes() const { return episodes_; }
+    /** Every step and episode so far as learning curves, also those whose rows were dropped or moved on. */
+    const MetricCurves& curves() const { return curves_; }
+    /** Gives `target` this log's curves (the runner does so when it publishes, not at every hand-over). */
+    void copyCurvesTo(MetricLog& target) const { target.curves_ = curves_; }
 
     /** The step rows kept, oldest first; the first one's `step` tells where they begin. */
     std::vector<StepMetrics> stepRows() const;
@@ -95,6 +111,7 @@ private:
     double cumulative_ = 0;
     double movingAverage_ = 0;
     std::vector<EpisodeMetrics> episodes_;
+    MetricCurves curves_;
     long long episodeStart_ = 0;
     double episodeReturn_ = 0;
 };

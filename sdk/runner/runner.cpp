@@ -152,6 +152,11 @@ MetricLog Runner::metrics() const {
     return sharedLog_;
 }
 
+MetricCurves Runner::curves() const {
+    std::lock_guard<std::mutex> lock(publishMutex_);
+    return sharedLog_.curves();
+}
+
 std::vector<StepMetrics> Runner::stepsAfter(long long step) const {
     std::lock_guard<std::mutex> lock(publishMutex_);
     return sharedLog_.stepsAfter(step);

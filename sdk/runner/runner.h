@@ -99,6 +99,8 @@ public:
 
     /** The published metric log: complete whenever the runner is idle. */
     MetricLog metrics() const;
+    /** The published learning curves of the whole run (bounded: a few hundred kilobytes at any length). */
+    MetricCurves curves() const;
     std::vector<StepMetrics> stepsAfter(long long step) const;
 
 signals:

@@ -113,6 +113,7 @@ void Runner::publish(bool running) {
     s.failure = published_.failure;
     published_ = std::move(s);
     log_.moveRowsTo(sharedLog_);
+    log_.copyCurvesTo(sharedLog_);
     emit published();
 }
 

@@ -107,6 +107,7 @@ public:
             s.values[state] = best < 0 ? 0 : qOf(state)[best];
         }
         s.q = q_;
+        s.learnsQ = true;  // the Q view shows Q as learned
         s.visited = visited_;
         s.epsilon = epsilon_;
         s.bellmanResidual = residual_;

@@ -8,6 +8,7 @@ add_executable(experiment_tests
     experiment_faults_test.cpp
     experiment_gamma_test.cpp
     experiment_spec_test.cpp
+    nice_axis_test.cpp
     experiment_test_main.cpp
     experiment_test_support.h)
 target_link_libraries(experiment_tests PRIVATE crawlerlab_charts Qt6::Svg GTest::gtest)

@@ -25,7 +25,9 @@ add_executable(gui_tests
     export_test.cpp
     language_test.cpp
     controllers_test.cpp
-    picture_export_test.cpp)
+    picture_export_test.cpp
+    layout_checks.h
+    window_fit_test.cpp)
 target_link_libraries(gui_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test Qt6::Svg)
 crawlerlab_precompile(gui_tests WIDGETS GTEST)
 target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -41,3 +43,25 @@ add_dependencies(gui_tests crawlerlab_gridworld crawlerlab_valueiteration crawle
 # The responsiveness test compares two timed runs: other tests running at the same time would skew it.
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" RUN_SERIAL TRUE TIMEOUT 120)
+
+# The lesson (lesson_test.cpp): the real window on an X server of a projector's 1024x768 with a window manager
+# (Xvfb and Openbox, started by on_x_display.sh for each run), in English and German; its own binary, since the
+# other tests' window is the offscreen platform's 1280x800.
+add_executable(gui_lesson_tests gui_test_main.cpp gui_test_support.h lesson_driver.h layout_checks.h lesson_test.cpp)
+target_link_libraries(gui_lesson_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test)
+target_compile_definitions(gui_lesson_tests PRIVATE CRAWLERLAB_LESSON_TESTS CRAWLERLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+add_dependencies(gui_lesson_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning crawlerlab_crawler
+                 crawlerlab_crawler_table crawlerlab_nnapprox)
+foreach(language IN ITEMS en de)
+  if(language STREQUAL "en")
+    set(instance 0)
+  else()
+    set(instance 1)
+  endif()
+  add_test(NAME Lesson.TheTeachersPathWorksWithRealKeysAndClicks.${language}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/on_x_display.sh 1024x768 $<TARGET_FILE:gui_lesson_tests>
+                   --gtest_filter=Languages/Lesson.*/${instance})
+  # Its own X server, but the timing of its runs would suffer beside the responsiveness figures.
+  set_tests_properties(Lesson.TheTeachersPathWorksWithRealKeysAndClicks.${language} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+endforeach()

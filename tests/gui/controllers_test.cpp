@@ -6,6 +6,7 @@
 // and Exports writes from the views it is given; each says what happened by its signals.
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -152,11 +153,16 @@ TEST(Exports, WritesWhatTheViewsShowAndNamesTheFileWhenItCannot) {
     QTemporaryDir dir;
 
     const QString picture = dir.filePath(QStringLiteral("table.png"));
-    table.resize(0, 0);  // never shown: nothing to paint
+    // Given no table yet: nothing to paint, and the message says so.
     EXPECT_FALSE(exports.exportValueTable(picture));
     ASSERT_EQ(errors.size(), 1);
-    EXPECT_EQ(errors.at(0).at(0).toString(), picture + ": the view has no size (is it shown?)");
+    EXPECT_EQ(errors.at(0).at(0).toString(), picture + ": the value table shows nothing yet");
     EXPECT_FALSE(QFile::exists(picture));
+    // Given the run's table, never shown: exported at its content's size all the same (cropped, captioned).
+    table.showSnapshot(session.runner().snapshot(), session.model(), 5, 5);
+    ASSERT_TRUE(exports.exportValueTable(picture));
+    EXPECT_FALSE(QImage(picture).isNull());
+    errors.clear();
 
     const QString metrics = dir.filePath(QStringLiteral("metrics.csv"));
     ASSERT_TRUE(exports.exportMetricsCsv(metrics));

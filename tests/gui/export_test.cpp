@@ -139,7 +139,7 @@ TEST_F(GuiTest, ReportScreenshotsShowTheCurvesAndAFinishedExperiment) {
     ASSERT_EQ(writer.written().size(), 2);
     for (const QString& path : writer.written()) expectReadable(path);
     const QImage curves(dir.filePath(QStringLiteral("learning-curves.png")));
-    EXPECT_GT(curves.width(), 1000);  // the dock spans the window
+    EXPECT_GT(curves.width(), 900);  // the dock spans the table's column, under it
     ASSERT_TRUE(window->experimentDialog()->results());
     EXPECT_EQ(window->experimentDialog()->results()->runs.size(), 50u);
 }

@@ -68,7 +68,7 @@ protected:
 TEST_F(LanguageTest, GermanReachesMenusActionsAndPluginTexts) {
     ASSERT_EQ(installTranslations(QStringLiteral("de")), "de");
     openWindow();
-    EXPECT_EQ(menuTitles(), QStringList({"&Datei", "&Bearbeiten", "&Lauf", "&Ansicht"}));
+    EXPECT_EQ(menuTitles(), QStringList({"&Datei", "&Bearbeiten", "&Lauf", "&Ansicht", "&Hilfe"}));
     EXPECT_TRUE(actionTexts("&Datei").contains("&Beenden")) << actionTexts("&Datei").join('|').toStdString();
     EXPECT_TRUE(actionTexts("&Ansicht").contains("&Q-Werte zeigen"));
     EXPECT_TRUE(actionTexts("&Ansicht").contains("&Sprache"));
@@ -79,7 +79,7 @@ TEST_F(LanguageTest, GermanReachesMenusActionsAndPluginTexts) {
     QStringList names;
     for (const QComboBox* box : boxes)
         for (int i = 0; i < box->count(); ++i) names << box->itemText(i);
-    EXPECT_TRUE(names.contains("Wertiteration (online, Planer, Bewertung)")) << names.join('|').toStdString();
+    EXPECT_TRUE(names.contains("Wertiteration")) << names.join('|').toStdString();
     EXPECT_TRUE(names.contains("Gitterwelt"));
     EXPECT_TRUE(agentEditorHasLabel("Diskontfaktor γ"));
     EXPECT_TRUE(agentEditorHasLabel("Erkundung ε"));
@@ -87,7 +87,7 @@ TEST_F(LanguageTest, GermanReachesMenusActionsAndPluginTexts) {
 
 TEST_F(LanguageTest, EnglishIsTheDefaultAndAnUnknownLanguageIsRefused) {
     openWindow();  // no translator: what crawlerlab shows without a language, on an English or C locale
-    EXPECT_EQ(menuTitles(), QStringList({"&File", "&Edit", "&Run", "&View"}));
+    EXPECT_EQ(menuTitles(), QStringList({"&File", "&Edit", "&Run", "&View", "&Help"}));
     EXPECT_EQ(window->runControls()->runAction()->text(), "&Run");
     EXPECT_TRUE(agentEditorHasLabel("Discount γ"));
     window.reset();
@@ -95,7 +95,7 @@ TEST_F(LanguageTest, EnglishIsTheDefaultAndAnUnknownLanguageIsRefused) {
 
     EXPECT_EQ(installTranslations(QStringLiteral("en")), "en");
     openWindow();
-    EXPECT_EQ(menuTitles(), QStringList({"&File", "&Edit", "&Run", "&View"}));
+    EXPECT_EQ(menuTitles(), QStringList({"&File", "&Edit", "&Run", "&View", "&Help"}));
 
     QString error;
     EXPECT_EQ(installTranslations(QStringLiteral("xx"), &error), QString());

@@ -1,32 +1,19 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// The learning-curves dock takes the runner's metric rows while it runs, downsampled to a bounded
-// number of points, and starts over with a new run.
+// The learning-curves dock draws the runner's curves of the whole run while it runs, in a bounded number of
+// points, from step 1 however long the run, with nice axis labels; and starts over with a new run.
+#include <QCategoryAxis>
 #include <QChartView>
 #include <QDockWidget>
 #include <QLineSeries>
+#include <QRegularExpression>
 
-#include "app/gui/run/curve_buffer.h"
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/run_commands.h"
 #include "gui_test_support.h"
 
 namespace crawlerlab::gui::testing {
-
-TEST(CurveBuffer, KeepsAtMostItsPointsAndTheirAverages) {
-    CurveBuffer buffer(100);
-    for (int i = 1; i <= 100000; ++i) buffer.add(i, i % 2 == 0 ? 1.0 : 0.0);
-    const QList<QPointF> points = buffer.points();
-    EXPECT_LE(points.size(), 101);
-    EXPECT_GE(points.size(), 50);
-    EXPECT_EQ(buffer.samples(), 100000);
-    // Buckets of an even number of alternating 0s and 1s average to one half.
-    for (qsizetype i = 0; i + 1 < points.size(); ++i) EXPECT_DOUBLE_EQ(points[i].y(), 0.5);
-    for (qsizetype i = 1; i < points.size(); ++i) EXPECT_GT(points[i].x(), points[i - 1].x());
-    buffer.clear();
-    EXPECT_TRUE(buffer.points().isEmpty());
-}
 
 TEST_F(GuiTest, CurvesDockReceivesPointsWhileRunning) {
     window->curvesDock()->show();
@@ -45,7 +32,7 @@ TEST_F(GuiTest, CurvesDockReceivesPointsWhileRunning) {
     for (auto chart : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative, LearningCurvesPanel::Residual,
                        LearningCurvesPanel::Epsilon}) {
         EXPECT_GT(curves.pointCount(chart), 0) << LearningCurvesPanel::chartKey(chart).toStdString();
-        EXPECT_LE(curves.pointCount(chart), LearningCurvesPanel::kMaxPoints + 1);
+        EXPECT_LE(curves.pointCount(chart), 2 * 513);
     }
     // The cumulative curve ends near the runner's own total.
     auto* cumulative = qobject_cast<QLineSeries*>(curves.chart(LearningCurvesPanel::Cumulative)->series().front());
@@ -75,6 +62,48 @@ TEST_F(GuiTest, CurvesGatherWhileTheDockIsHiddenAndShowEpisodes) {
     EXPECT_EQ(curves.episodesSeen(), runner().snapshot().episodes);
     EXPECT_GT(curves.pointCount(LearningCurvesPanel::Episodes), 0);
     EXPECT_GT(curves.pointCount(LearningCurvesPanel::Reward), 0);
+}
+
+TEST_F(GuiTest, AFullSpeedRunIsShownFromStepOneWithinHalfASecondAndWithReadableAxes) {
+    window->curvesDock()->show();
+    QApplication::processEvents();
+    LearningCurvesPanel& curves = *window->curves();
+    QElapsedTimer clock;
+    clock.start();
+    window->runCommands()->runFullSpeed();
+    ASSERT_TRUE(processUntil([&] { return curves.pointCount(LearningCurvesPanel::Reward) > 0; }, 5000));
+    EXPECT_LT(clock.elapsed(), 500) << "the first curve points came after " << clock.elapsed() << " ms";
+    // Far more steps than the metric log keeps rows of (100000): the curves must still begin at step 1.
+    ASSERT_TRUE(processUntil([&] { return runner().snapshot().steps > 1500000; }, 60000));
+    window->runCommands()->pause();
+    settle();
+    const long long steps = runner().snapshot().steps;
+    EXPECT_EQ(curves.stepsSeen(), steps);
+    auto* reward = qobject_cast<QLineSeries*>(curves.chart(LearningCurvesPanel::Reward)->series().front());
+    auto* cumulative = qobject_cast<QLineSeries*>(curves.chart(LearningCurvesPanel::Cumulative)->series().front());
+    ASSERT_TRUE(reward && cumulative);
+    const double bucket = static_cast<double>(steps) / 200;  // at least 256 buckets cover the run
+    EXPECT_LE(reward->at(0).x(), bucket);
+    EXPECT_LE(cumulative->at(0).x(), bucket);
+    EXPECT_GE(cumulative->at(cumulative->count() - 1).x(), steps - bucket);
+    // The rise is there: the moving average starts at 0 and reaches the optimal gait's 0.4.
+    double low = 1, high = 0;
+    for (const QPointF& p : reward->points()) low = std::min(low, p.y()), high = std::max(high, p.y());
+    EXPECT_LE(low, 0.05);
+    // The envelope of a 50-step average: exploration's lucky moves lift a window a little above the gait's 0.4.
+    EXPECT_GE(high, 0.37);
+    EXPECT_LE(high, 0.5);
+    // Every axis label is a nice number with k or M: "0", "500k", "1.5M", "0.35", never "1270145.0".
+    const QRegularExpression nice(QStringLiteral("^-?\\d{1,3}(\\.\\d{1,2})?[kM]?$"));
+    for (auto chart : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative, LearningCurvesPanel::Epsilon}) {
+        for (QAbstractAxis* axis : curves.chart(chart)->axes()) {
+            auto* category = qobject_cast<QCategoryAxis*>(axis);
+            ASSERT_TRUE(category) << LearningCurvesPanel::chartKey(chart).toStdString();
+            EXPECT_GE(category->categoriesLabels().size(), 2);
+            for (const QString& label : category->categoriesLabels())
+                EXPECT_TRUE(nice.match(label).hasMatch()) << label.toStdString();
+        }
+    }
 }
 
 }  // namespace crawlerlab::gui::testing

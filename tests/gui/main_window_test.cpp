@@ -27,8 +27,9 @@
 namespace crawlerlab::gui::testing {
 
 TEST_F(GuiTest, StartsAsTheClassroomDemoReadyToRun) {
-    EXPECT_EQ(session->choice().environmentId, "gridworld");
-    EXPECT_EQ(session->choice().environmentParameters.value("world").toString(), "preset:flat");
+    // The paper's own simulation: the reward-table crawler on flat.
+    EXPECT_EQ(session->choice().environmentId, "crawler-table");
+    EXPECT_EQ(session->choice().environmentParameters.value("table").toString(), "preset:flat");
     EXPECT_EQ(session->choice().agentId, "valueiteration");
     EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.95);
     auto* gamma = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("gamma"));
@@ -95,7 +96,7 @@ TEST_F(GuiTest, PauseStopsTheRun) {
     processFor(200);
     EXPECT_FALSE(runner().isRunning());
     EXPECT_EQ(runner().snapshot().steps, stopped);
-    EXPECT_EQ(window->runControls()->stepText(), QString("Step %1").arg(stopped));
+    EXPECT_EQ(window->runControls()->stepText(), QString("Step %1").arg(QLocale().toString(stopped)));
 }
 
 TEST_F(GuiTest, AnAgentParameterChangedWhileRunningAppliesBetweenSteps) {
@@ -126,7 +127,7 @@ TEST_F(GuiTest, AMalformedWorldFileShowsTheLoadersErrorAndKeepsTheRun) {
     EXPECT_EQ(window->errorBanner()->message(), loaderError);
     EXPECT_FALSE(window->errorBanner()->isHidden());
     // Nothing was lost: the same world, the same learned step, the chooser still on flat.
-    EXPECT_EQ(session->choice().environmentParameters.value("world").toString(), "preset:flat");
+    EXPECT_EQ(session->choice().environmentParameters.value("table").toString(), "preset:flat");
     ASSERT_NE(session->model(), nullptr);
     EXPECT_EQ(session->model()->rows, 5);
     EXPECT_EQ(runner().snapshot().steps, 1);
@@ -152,7 +153,7 @@ TEST(MainWindowStart, ABadWorldOrAlgorithmOnTheCommandLineStillOpensTheDemo) {
     MainWindow window(session);
     EXPECT_FALSE(window.startDefault("no-such-file.world.json", "no-such-algorithm"));
     EXPECT_TRUE(session.isStarted());
-    EXPECT_EQ(session.choice().environmentParameters.value("world").toString(), "preset:flat");
+    EXPECT_EQ(session.choice().environmentParameters.value("table").toString(), "preset:flat");
     EXPECT_EQ(session.choice().agentId, "valueiteration");
     EXPECT_TRUE(window.errorBanner()->message().contains("no-such-file.world.json"))
         << window.errorBanner()->message().toStdString();

@@ -32,8 +32,8 @@ TEST_F(GuiTest, TheRobotViewFollowsTheKinematicCrawlersPose) {
         const CrawlerScene unit = animation->scene(snapshot.state, -1, 1.0, 0);
         const double bodyX = snapshot.cumulative / (unit.counts / unit.distance);
         const CrawlerScene expected = animation->scene(snapshot.state, -1, bodyX, 0);
-        const QPointF tip = CrawlerPainter::worldToView(expected, view.rect())
-                                .map(QPointF(expected.pose.tip.x, expected.pose.tip.z));
+        const QPointF tip =
+            CrawlerPainter::worldToView(expected, view.rect()).map(QPointF(expected.pose.tip.x, expected.pose.tip.z));
         EXPECT_LT(std::hypot(view.paintedTip().x() - tip.x(), view.paintedTip().y() - tip.y()), 1.0)
             << "step " << snapshot.steps;
     }
@@ -58,6 +58,10 @@ TEST_F(GuiTest, TheRobotViewMovesTheTipDuringAStep) {
 }
 
 TEST_F(GuiTest, AGridWorldHasNoRobot) {
+    // The demo's reward-table crawler is drawn; a grid world that is no crawler has nothing to draw.
+    EXPECT_TRUE(window->robotView()->hasAnimation());
+    ASSERT_TRUE(window->openWorld("preset:cliff"));
+    ASSERT_EQ(session->choice().environmentId, "gridworld");
     EXPECT_FALSE(window->robotView()->hasAnimation());
     EXPECT_FALSE(window->robotView()->grab().isNull());
 }

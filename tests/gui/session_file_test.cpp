@@ -33,7 +33,7 @@ TEST_F(GuiTest, ASessionSavedAndReopenedRestoresSetupWorldAndLearnedTables) {
     MainWindow reopened(other);
     ASSERT_TRUE(reopened.startDefault("preset:cliff", "qlearning"));
     ASSERT_TRUE(reopened.openSession(path)) << reopened.errorBanner()->message().toStdString();
-    EXPECT_EQ(other.choice().environmentId, "gridworld");
+    EXPECT_EQ(other.choice().environmentId, "crawler-table");
     EXPECT_EQ(other.choice().agentId, "valueiteration");
     EXPECT_EQ(other.choice().agentParameters, session->choice().agentParameters);
     EXPECT_EQ(other.choice().seed, 5u);

@@ -53,6 +53,10 @@ TEST(ValueTableView, TheQViewNeedsQ) {
     EXPECT_FALSE(view.hasQ());
     RunSnapshot withQ = uniformSnapshot(4, 0, 0);
     withQ.agent.q.assign(16, 0.5f);
+    // A Q worked out from V (value iteration's) is no learned Q: the view does not offer it.
+    view.showSnapshot(withQ, nullptr, 2, 2);
+    EXPECT_FALSE(view.hasQ());
+    withQ.agent.learnsQ = true;
     view.showSnapshot(withQ, nullptr, 2, 2);
     EXPECT_TRUE(view.hasQ());
 }

@@ -27,6 +27,7 @@ crawlerlab_add_test(plugin_tests
     plugin_learning_test.cpp
     runner_test.cpp
     step_log_csv_test.cpp
+    series_summary_test.cpp
     value_iteration_modes_test.cpp
     value_iteration_divergence_test.cpp
     exploration_plugin_test.cpp

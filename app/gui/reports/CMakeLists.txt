@@ -7,9 +7,7 @@ add_library(crawlerlab_gui_reports STATIC
     experiment_job.cpp
     experiment_job.h
     exports.cpp
-    exports.h
-    widget_export.cpp
-    widget_export.h)
+    exports.h)
 target_link_libraries(crawlerlab_gui_reports PUBLIC crawlerlab_gui_run crawlerlab_gui_session crawlerlab_export
                                                     crawlerlab_charts crawlerlab_experiment Qt6::Widgets Qt6::Charts)
 crawlerlab_precompile_from(crawlerlab_gui_reports crawlerlab_gui_world)

@@ -2,8 +2,13 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/reports/exports.h"
 
+#include <QGuiApplication>
+#include <QPainter>
+#include <QScreen>
+#include <cmath>
+
 #include "app/experiment/experiment_export.h"
-#include "app/gui/reports/widget_export.h"
+#include "app/export/picture_export.h"
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/session/learning_session.h"
@@ -23,9 +28,39 @@ bool Exports::report(bool ok, const QString& error, const QString& done) {
     return true;
 }
 
+QString Exports::valueTableTitle() const {
+    const SessionChoice& choice = session_.choice();
+    const World* model = session_.model();
+    const AgentPlugin* agent = session_.registry().agentPlugin(choice.agentId);
+    QStringList parts;
+    parts << (model && !model->name.isEmpty() ? model->name : choice.environmentId);
+    parts << (agent ? agent->name() : choice.agentId);
+    const auto number = [&](const char* key, const QString& symbol) {
+        const QVariant v = choice.agentParameters.value(QLatin1String(key));
+        if (v.isValid()) parts << QStringLiteral("%1 %2").arg(symbol, QString::number(v.toDouble(), 'g', 4));
+    };
+    number("gamma", QStringLiteral("γ"));
+    number("epsilon", QStringLiteral("ε"));
+    parts << tr("step %1").arg(session_.runner().snapshot().steps + session_.earlierSteps());
+    return parts.join(QStringLiteral(" · "));
+}
+
 bool Exports::exportValueTable(const QString& path) {
     QString error;
-    const bool ok = exportWidget(valueTable_, path, &error);
+    if (!valueTable_.hasTable()) return report(false, tr("%1: the value table shows nothing yet").arg(path), QString());
+    // Cropped to the table and its caption, cells as large as on screen; the PNG at twice the screen's pixel
+    // ratio, so it stays sharp in a report; SVG and PDF are the same painting as vectors.
+    const QString title = valueTableTitle();
+    const double cell = std::fmax(valueTable_.shownCellSize(), 48);
+    const QSize size = valueTable_.contentSize(cell, title).toSize();
+    const QScreen* screen = valueTable_.screen() ? valueTable_.screen() : QGuiApplication::primaryScreen();
+    const double ratio = 2 * (screen ? screen->devicePixelRatio() : 1.0);
+    const bool ok = exportPicture(
+        path, size,
+        [this, title](QPainter& painter, const QRectF& target) {
+            valueTable_.paintTable(painter, target.size(), title);
+        },
+        &error, title, ratio);
     return report(ok, error, tr("Value table exported to %1").arg(path));
 }
 

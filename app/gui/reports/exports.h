@@ -22,8 +22,13 @@ public:
     Exports(LearningSession& session, ValueTableView& valueTable, LearningCurvesPanel& curves,
             QObject* parent = nullptr);
 
-    /** The value table as PNG, SVG or PDF (by suffix). */
+    /**
+     * The value table as shown (V or Q view, a downloaded table's banner) as PNG, SVG or PDF (by suffix), cropped
+     * to its content, under valueTableTitle(); the PNG at twice the screen's pixel ratio.
+     */
     bool exportValueTable(const QString& path);
+    /** The export's caption: the world, the algorithm, γ, ε and the step. */
+    QString valueTableTitle() const;
     /** The learning curves, one file per chart: `base`-reward.png, ...; `suffix` png, svg or pdf. */
     bool exportCurves(const QString& base, const QString& suffix);
     /** The run's metric log, one row per step (and `path` with -episodes.csv for the episodes). */

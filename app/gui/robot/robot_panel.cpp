@@ -4,7 +4,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -12,10 +15,12 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSerialPortInfo>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
 
 #include "app/gui/robot/counter_chart.h"
+#include "app/gui/robot/virtual_robot.h"
 #include "app/gui/run/value_table_view.h"
 #include "core/bellman.h"
 
@@ -24,78 +29,10 @@ namespace crawlerlab::gui {
 namespace proto = robot::proto;
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
+    virtualRobot_ = new VirtualRobot(this);
     auto* layout = new QVBoxLayout(this);
-
-    auto* connection = new QGroupBox(tr("Connection"), this);
-    auto* form = new QFormLayout(connection);
-    port_ = new QComboBox(connection);
-    port_->setEditable(true);
-    port_->setToolTip(tr("A serial port, or any path such as the virtual crawler's pseudo-terminal"));
-    for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) port_->addItem(info.systemLocation());
-    baud_ = new QComboBox(connection);
-    for (int rate : {9600, 19200, 38400, 57600, 115200}) baud_->addItem(QString::number(rate), rate);
-    baud_->setCurrentIndex(1);
-    connect_ = new QPushButton(tr("Connect"), connection);
-    disconnect_ = new QPushButton(tr("Disconnect"), connection);
-    auto* buttons = new QHBoxLayout;
-    buttons->addWidget(connect_);
-    buttons->addWidget(disconnect_);
-    connection_ = new QLabel(connection);
-    form->addRow(tr("Port"), port_);
-    form->addRow(tr("Baud"), baud_);
-    form->addRow(buttons);
-    form->addRow(connection_);
-    layout->addWidget(connection);
-
-    commands_ = new QGroupBox(tr("Robot"), this);
-    auto* grid = new QGridLayout(commands_);
-    auto button = [this](const QString& text, int row, int col, auto slot) {
-        auto* b = new QPushButton(text, commands_);
-        static_cast<QGridLayout*>(commands_->layout())->addWidget(b, row, col);
-        connect(b, &QPushButton::clicked, this, slot);
-        return b;
-    };
-    button(tr("Start walking"), 0, 0, [this] { monitor_.startWalking(); });
-    button(tr("Stop walking"), 0, 1, [this] { monitor_.stopWalking(); });
-    button(tr("Download R and V"), 1, 0, [this] { downloadTables(); });
-    button(tr("Read counter"), 1, 1, [this] { monitor_.readCounter(); });
-    button(tr("Upload R"), 2, 0, [this] { uploadRewards(); });
-    button(tr("Upload V"), 2, 1, [this] { uploadValues(); });
-    button(tr("Reset learning"), 3, 0, [this] { monitor_.resetLearning(); });
-    button(tr("Reset counter"), 3, 1, [this] { monitor_.resetCounter(); });
-    button(tr("Save to EEPROM"), 3, 2, [this] { monitor_.saveToEeprom(); });
-    // A parameter in [0, 1] and its Set button on one row.
-    auto parameter = [this, grid, &button](const QString& name, double value, int row, auto set) {
-        auto* box = new QDoubleSpinBox(commands_);
-        box->setRange(0, 1);
-        box->setDecimals(3);
-        box->setSingleStep(0.05);
-        box->setValue(value);
-        grid->addWidget(new QLabel(name, commands_), row, 0);
-        grid->addWidget(box, row, 1);
-        button(tr("Set %1").arg(name), row, 2, [this, box, set] { (monitor_.*set)(box->value()); });
-        return box;
-    };
-    gamma_ = parameter(tr("γ"), 0.9, 4, &robot::RobotMonitor::setGamma);
-    epsilon_ = parameter(tr("ε"), 0.1, 5, &robot::RobotMonitor::setEpsilon);
-    alpha_ = parameter(tr("α"), 0.5, 6, &robot::RobotMonitor::setAlpha);
-    alpha_->setToolTip(tr("The learning rate of the robot's Q-learning"));
-    algorithm_ = new QComboBox(commands_);
-    algorithm_->addItem(tr("Value iteration"), static_cast<int>(proto::Algorithm::ValueIteration));
-    algorithm_->addItem(tr("Q-learning"), static_cast<int>(proto::Algorithm::QLearning));
-    grid->addWidget(new QLabel(tr("Algorithm"), commands_), 7, 0);
-    grid->addWidget(algorithm_, 7, 1);
-    button(tr("Set"), 7, 2,
-           [this] { monitor_.setAlgorithm(static_cast<proto::Algorithm>(algorithm_->currentData().toInt())); });
-    telemetry_ = new QCheckBox(tr("Telemetry: every step"), commands_);
-    telemetry_->setToolTip(tr("The robot reports each step: the chart of c and the shown R follow it live"));
-    telemetry_->setChecked(true);
-    grid->addWidget(telemetry_, 8, 0, 1, 3);
-    autoDownload_ = new QCheckBox(tr("Download R and V every refresh"), commands_);
-    autoDownload_->setToolTip(tr("Keeps the value table on the robot's current V and R"));
-    grid->addWidget(autoDownload_, 9, 0, 1, 3);
-    layout->addWidget(commands_);
-
+    layout->addWidget(buildConnection());
+    layout->addWidget(buildCommands());
     status_ = new QLabel(this);
     status_->setWordWrap(true);
     statistics_ = new QLabel(this);
@@ -142,6 +79,117 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     updateConnection(false);
 }
 
+QWidget* RobotPanel::buildConnection() {
+    auto* connection = new QGroupBox(tr("Connection"), this);
+    auto* form = new QFormLayout(connection);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    port_ = new QComboBox(connection);
+    port_->setObjectName(QStringLiteral("portBox"));
+    port_->setEditable(true);
+    port_->setInsertPolicy(QComboBox::NoInsert);
+    port_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    port_->setMinimumContentsLength(14);
+    port_->setToolTip(tr("A serial port, or any path such as the virtual crawler's pseudo-terminal"));
+    for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) port_->addItem(info.systemLocation());
+    baud_ = new QComboBox(connection);
+    for (int rate : {9600, 19200, 38400, 57600, 115200}) baud_->addItem(QString::number(rate), rate);
+    baud_->setCurrentIndex(1);
+    connect_ = new QPushButton(tr("Connect"), connection);
+    disconnect_ = new QPushButton(tr("Disconnect"), connection);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(connect_);
+    buttons->addWidget(disconnect_);
+    connection_ = new QLabel(connection);
+    connection_->setWordWrap(true);
+    form->addRow(tr("Port"), port_);
+    form->addRow(tr("Baud"), baud_);
+    form->addRow(buttons);
+    form->addRow(connection_);
+    // The virtual crawler of this build, on a terminal of its own: no terminal window needed.
+    surface_ = new QComboBox(connection);
+    surface_->setObjectName(QStringLiteral("virtualSurface"));
+    surface_->addItem(tr("carpet"), QStringLiteral("carpet"));
+    surface_->addItem(tr("slippery table"), QStringLiteral("table"));
+    surface_->addItem(tr("snow"), QStringLiteral("snow"));
+    speed_ = new QComboBox(connection);
+    speed_->setObjectName(QStringLiteral("virtualSpeed"));
+    speed_->addItem(tr("real time"), int(VirtualRobot::Speed::RealTime));
+    speed_->addItem(tr("as fast as it runs"), int(VirtualRobot::Speed::Fast));
+    startVirtual_ = new QPushButton(tr("Start virtual robot"), connection);
+    startVirtual_->setToolTip(
+        tr("Starts crawlerlab-vcrawler (the robot's firmware in a simulated crawler) and "
+           "connects to it; Disconnect stops it"));
+    form->addRow(tr("Surface"), surface_);
+    form->addRow(tr("Speed"), speed_);
+    form->addRow(startVirtual_);
+    connect(startVirtual_, &QPushButton::clicked, this, &RobotPanel::startVirtualRobot);
+    connect(virtualRobot_, &VirtualRobot::started, this, [this](const QString& port) {
+        port_->setEditText(port);
+        connectToPort();
+    });
+    connect(virtualRobot_, &VirtualRobot::failed, this, [this](const QString& why) {
+        message_->setText(tr("Virtual robot: %1").arg(why));
+        emit message(message_->text());
+        updateConnection(monitor_.isConnected());
+    });
+    return connection;
+}
+
+QWidget* RobotPanel::buildCommands() {
+    commands_ = new QGroupBox(tr("Robot"), this);
+    auto* grid = new QGridLayout(commands_);
+    // Two columns of buttons: the panel fits a dock beside the value table.
+    auto button = [this, grid](const QString& text, int row, int col, auto slot) {
+        auto* b = new QPushButton(text, commands_);
+        grid->addWidget(b, row, col);
+        connect(b, &QPushButton::clicked, this, slot);
+        return b;
+    };
+    button(tr("Start walking"), 0, 0, [this] { monitor_.startWalking(); });
+    button(tr("Stop walking"), 0, 1, [this] { monitor_.stopWalking(); });
+    button(tr("Download R and V"), 1, 0, [this] { downloadTables(); });
+    button(tr("Read counter"), 1, 1, [this] { monitor_.readCounter(); });
+    button(tr("Upload R"), 2, 0, [this] { uploadRewards(); });
+    button(tr("Upload V"), 2, 1, [this] { uploadValues(); });
+    button(tr("Reset learning"), 3, 0, [this] { monitor_.resetLearning(); });
+    button(tr("Reset counter"), 3, 1, [this] { monitor_.resetCounter(); });
+    button(tr("Save to EEPROM"), 4, 0, [this] { monitor_.saveToEeprom(); });
+    // A parameter in [0, 1] and its Set button on one row.
+    auto parameter = [this, grid, &button](const QString& name, double value, int row, auto set) {
+        auto* box = new QDoubleSpinBox(commands_);
+        box->setRange(0, 1);
+        box->setDecimals(3);
+        box->setSingleStep(0.05);
+        box->setValue(value);
+        auto* pair = new QHBoxLayout;
+        pair->addWidget(new QLabel(name, commands_));
+        pair->addWidget(box, 1);
+        grid->addLayout(pair, row, 0);
+        button(tr("Set %1").arg(name), row, 1, [this, box, set] { (monitor_.*set)(box->value()); });
+        return box;
+    };
+    gamma_ = parameter(tr("γ"), 0.9, 5, &robot::RobotMonitor::setGamma);
+    epsilon_ = parameter(tr("ε"), 0.1, 6, &robot::RobotMonitor::setEpsilon);
+    alpha_ = parameter(tr("α"), 0.5, 7, &robot::RobotMonitor::setAlpha);
+    alpha_->setToolTip(tr("The learning rate of the robot's Q-learning"));
+    algorithm_ = new QComboBox(commands_);
+    algorithm_->addItem(tr("Value iteration"), static_cast<int>(proto::Algorithm::ValueIteration));
+    algorithm_->addItem(tr("Q-learning"), static_cast<int>(proto::Algorithm::QLearning));
+    algorithm_->setToolTip(tr("The algorithm the robot learns with on board"));
+    grid->addWidget(algorithm_, 8, 0);
+    button(tr("Set algorithm"), 8, 1,
+           [this] { monitor_.setAlgorithm(static_cast<proto::Algorithm>(algorithm_->currentData().toInt())); });
+    telemetry_ = new QCheckBox(tr("Telemetry: every step"), commands_);
+    telemetry_->setToolTip(tr("The robot reports each step: the chart of c and the shown R follow it live"));
+    telemetry_->setChecked(true);
+    grid->addWidget(telemetry_, 9, 0, 1, 2);
+    autoDownload_ = new QCheckBox(tr("Download R and V every refresh"), commands_);
+    autoDownload_->setToolTip(tr("Keeps the value table on the robot's current V and R"));
+    grid->addWidget(autoDownload_, 10, 0, 1, 2);
+    return commands_;
+}
+
 void RobotPanel::setRefreshInterval(int ms) {
     if (ms <= 0) {
         refreshTimer_.stop();
@@ -173,6 +221,7 @@ void RobotPanel::connectToPort() {
     }
     wantedPort_ = port;
     wantedBaud_ = baud_->currentData().toInt();
+    rememberPort(port);
     chart_->clear();
     clock_.restart();
     message_->setText(tr("Connecting to %1…").arg(port));
@@ -195,72 +244,98 @@ void RobotPanel::addCounterPoint(int counter) {
     chart_->addPoint(clock_.elapsed() / 1000.0, counter);
 }
 
-void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
-    telemetrySteps_ += static_cast<long long>(steps.size());
-    // The frames of one poll arrived within its quarter second: one point per step, the last at now.
-    const double now = clock_.elapsed() / 1000.0;
-    const double spacing = 0.25 / static_cast<double>(steps.size());
-    const int states = robotWorld_.rows * robotWorld_.cols;
-    const bool learnsR = !monitor_.hasStatus() ||
-                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
-    for (size_t i = 0; i < steps.size(); ++i) {
-        const proto::StepReport& step = steps[i];
-        chart_->addPoint(now - spacing * static_cast<double>(steps.size() - 1 - i), step.counter);
-        // Algorithm 1 stores the reward it just measured as R(s, a) (line 12): the shown R follows it.
-        if (hasRobotTables_ && learnsR && step.state < states && step.action < core::kActionCount)
-            robotWorld_.rewards[static_cast<size_t>(step.state) * core::kActionCount + step.action] = step.reward;
-    }
-    if (hasRobotTables_) paintRobotTables(steps.back().nextState, steps.back().step + 1);
-    updateStatus();
-    // A lost frame (a gap in the telemetry's sequence numbers: radio noise, or a robot faster than the port is
-    // read) leaves a reward the panel never saw: the tables are downloaded again rather than shown wrong.
-    const uint64_t lost = monitor_.stats().telemetryLost;
-    if (lost > telemetryLostSeen_ && hasRobotTables_) {
-        message_->setText(tr("%n telemetry frame(s) lost: downloading R and V again", nullptr,
-                             static_cast<int>(lost - telemetryLostSeen_)));
-        monitor_.downloadTables();
-    }
-    telemetryLostSeen_ = lost;
-}
-
 void RobotPanel::disconnectFromPort() {
     wantedPort_.clear();
     monitor_.disconnectFrom();
+    if (virtualRobot_->isRunning()) {
+        virtualRobot_->stop();
+        message_->setText(tr("The virtual robot was stopped"));
+    }
+    updateConnection(monitor_.isConnected());
+}
+
+void RobotPanel::startVirtualRobot() {
+    if (monitor_.isConnected() || !wantedPort_.isEmpty()) disconnectFromPort();
+    QString error;
+    const auto speed = static_cast<VirtualRobot::Speed>(speed_->currentData().toInt());
+    if (!virtualRobot_->start(surface_->currentData().toString(), speed, &error)) {
+        message_->setText(tr("Virtual robot: %1").arg(error));
+        emit message(message_->text());
+        return;
+    }
+    message_->setText(tr("Starting the virtual robot on %1…").arg(surface_->currentText()));
+    updateConnection(false);
+}
+
+QString RobotPanel::currentPort() const {
+    if (!wantedPort_.isEmpty()) return wantedPort_;
+    return virtualRobot_->port();
+}
+
+QString RobotPanel::firmwareVersion() const {
+    if (!monitor_.isConnected()) return {};
+    return QStringLiteral("%1.%2").arg(monitor_.info().firmwareMajor).arg(monitor_.info().firmwareMinor);
+}
+
+void RobotPanel::setTypedPorts(const QStringList& ports) {
+    typedPorts_ = ports;
+    for (const QString& port : ports)
+        if (port_->findText(port) < 0) port_->addItem(port);
+}
+
+void RobotPanel::rememberPort(const QString& port) {
+    // A path typed once (a pseudo-terminal, /dev/rfcomm0) is offered again; a virtual robot's folder is not.
+    if (!virtualRobot_->port().isEmpty() && port == virtualRobot_->port()) return;
+    if (port_->findText(port) < 0) port_->addItem(port);
+    if (typedPorts_.value(0) == port) return;
+    typedPorts_.removeAll(port);
+    typedPorts_.prepend(port);
+    while (typedPorts_.size() > 8) typedPorts_.removeLast();
+    emit typedPortsChanged(typedPorts_);
+}
+
+QString RobotPanel::handOver(int timeoutMs) {
+    const QString port = currentPort();
+    if (port.isEmpty()) return {};
+    wantedPort_.clear();
+    if (monitor_.isConnected() || monitor_.pending() > 0) {
+        monitor_.disconnectFrom();
+        QEventLoop wait;
+        QTimer poll;
+        poll.setInterval(10);
+        QElapsedTimer clock;
+        clock.start();
+        connect(&poll, &QTimer::timeout, &wait, [&] {
+            if ((!monitor_.isConnected() && monitor_.pending() == 0) || clock.elapsed() > timeoutMs) wait.quit();
+        });
+        poll.start();
+        wait.exec();
+    }
+    stopShowingTables();
+    message_->setText(tr("%1 is in remote mode: the host's algorithm drives the robot").arg(port));
+    updateConnection(monitor_.isConnected());
+    return port;
+}
+
+void RobotPanel::stopShowingTables() {
+    if (!showingTables_) return;
+    showingTables_ = false;
+    hasRobotTables_ = false;
+    if (valueTable_) valueTable_->setSourceBanner(QString());
+    emit showingRobotTablesChanged(false);
 }
 
 void RobotPanel::downloadTables() {
     monitor_.downloadTables();
 }
 
-void RobotPanel::uploadRewards() {
-    const proto::HelloInfo& h = monitor_.info();
-    const World* world = worldSource_ ? worldSource_() : nullptr;
-    if (!monitor_.isConnected() || !world || world->rows != h.rows || world->cols != h.cols) {
-        message_->setText(
-            tr("Upload R needs a connected robot and a world of its grid (%1x%2)").arg(h.rows).arg(h.cols));
-        return;
-    }
-    std::vector<int16_t> rewards;
-    for (core::Value r : world->rewards)
-        rewards.push_back(static_cast<int16_t>(std::clamp<long>(std::lround(r), INT16_MIN, INT16_MAX)));
-    monitor_.uploadTables(rewards, {});
-}
-
-void RobotPanel::uploadValues() {
-    const proto::HelloInfo& h = monitor_.info();
-    const std::vector<double> values = valueSource_ ? valueSource_() : std::vector<double>();
-    if (!monitor_.isConnected() || values.empty() || values.size() != static_cast<size_t>(h.rows * h.cols)) {
-        message_->setText(
-            tr("Upload V needs a connected robot and values of its grid (%1x%2)").arg(h.rows).arg(h.cols));
-        return;
-    }
-    monitor_.uploadTables({}, values);
-}
-
 void RobotPanel::updateConnection(bool connected) {
     connection_->setText(statusLine());
     connect_->setEnabled(!connected);
-    disconnect_->setEnabled(connected || !wantedPort_.isEmpty());
+    disconnect_->setEnabled(connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning());
+    startVirtual_->setEnabled(!virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty());
+    if (VirtualRobot::executable().isEmpty())
+        startVirtual_->setToolTip(tr("crawlerlab-vcrawler is not found next to this program"));
     commands_->setEnabled(connected);
     if (!connected) status_->clear();
     // A robot that was switched off (or a virtual crawler started again) has forgotten the telemetry switch.
@@ -286,42 +361,6 @@ void RobotPanel::updateStatus() {
 
 void RobotPanel::updateStatistics() {
     statistics_->setText(statisticsText());
-}
-
-void RobotPanel::showTables() {
-    const proto::HelloInfo& h = monitor_.info();
-    const int states = h.rows * h.cols;
-    const std::vector<int16_t>& r = monitor_.rewards();
-    const std::vector<double>& v = monitor_.values();
-    if (states <= 0 || r.size() != static_cast<size_t>(states * core::kActionCount) ||
-        v.size() != static_cast<size_t>(states))
-        return;
-    // The robot's grid with blocked edges and its learned R (encoder counts): the policy is greedy on R + γV.
-    robotWorld_ = World::blank(h.rows, h.cols);
-    robotWorld_.name = tr("Robot");
-    robotWorld_.edges = core::EdgeRule::Block;
-    for (size_t i = 0; i < r.size(); ++i) robotWorld_.rewards[i] = r[i];
-    robotValues_ = v;
-    hasRobotTables_ = true;
-    if (monitor_.hasStatus())
-        paintRobotTables(monitor_.status().state, monitor_.status().steps);
-    else
-        paintRobotTables(0, 0);
-}
-
-void RobotPanel::paintRobotTables(int state, long long steps) {
-    const int states = robotWorld_.rows * robotWorld_.cols;
-    const double gamma = monitor_.hasStatus() ? monitor_.status().gamma / 32768.0 : gamma_->value();
-    RunSnapshot snapshot;
-    snapshot.agent.values.assign(robotValues_.begin(), robotValues_.end());
-    snapshot.agent.rewards.assign(robotWorld_.rewards.begin(), robotWorld_.rewards.end());
-    snapshot.agent.policy.assign(states, 0);
-    const core::GridWorld view = robotWorld_.view();
-    core::greedyPolicy(view, snapshot.agent.values.data(), gamma, snapshot.agent.policy.data());
-    snapshot.state = state >= 0 && state < states ? state : 0;
-    snapshot.steps = steps;
-    robotWorld_.start = snapshot.state;
-    if (valueTable_) valueTable_->showSnapshot(snapshot, &robotWorld_, robotWorld_.rows, robotWorld_.cols);
 }
 
 }  // namespace crawlerlab::gui

@@ -27,6 +27,7 @@ namespace crawlerlab::gui {
 
 class CounterChart;
 class ValueTableView;
+class VirtualRobot;
 
 class RobotPanel : public QWidget {
     Q_OBJECT
@@ -43,6 +44,25 @@ public:
 
     robot::RobotMonitor& monitor() { return monitor_; }
     QComboBox* portBox() const { return port_; }
+    VirtualRobot* virtualRobot() const { return virtualRobot_; }
+    QPushButton* virtualRobotButton() const { return startVirtual_; }
+    /** The port connected to, or being reconnected to, or the virtual robot's; empty when none. */
+    QString currentPort() const;
+    /** "0.3" of a connected robot's Hello; empty when none is connected. */
+    QString firmwareVersion() const;
+    /** Paths typed into the port box (newest first), kept by the window between starts. */
+    QStringList typedPorts() const { return typedPorts_; }
+    void setTypedPorts(const QStringList& ports);
+    /**
+     * Lets go of the port for remote mode, where the host's agent drives the robot itself: disconnects the
+     * monitor (leaving the virtual robot running) and waits up to `timeoutMs` for the port to close. Returns
+     * the port, empty when there was none.
+     */
+    QString handOver(int timeoutMs = 5000);
+    /** The value table shows the robot's downloaded tables (until the run's next frame takes it back). */
+    bool showsRobotTables() const { return showingTables_; }
+    /** The value table goes back to the run's tables (the window calls it when the user asks). */
+    void stopShowingTables();
     /** "connected: firmware 1.0, 5x5" or "disconnected". */
     QString statusLine() const;
     QString statisticsText() const;
@@ -58,7 +78,10 @@ public:
 
 public slots:
     void connectToPort();
+    /** Disconnects; a virtual robot the panel started is stopped too. */
     void disconnectFromPort();
+    /** Starts the virtual crawler on the chosen surface and speed, then connects to it. */
+    void startVirtualRobot();
     void downloadTables();
     void uploadRewards();
     void uploadValues();
@@ -66,6 +89,10 @@ public slots:
 signals:
     /** A message for the window's status bar. */
     void message(const QString& text);
+    /** A new path was typed into the port box and connected to. */
+    void typedPortsChanged(const QStringList& ports);
+    /** The value table shows the robot's tables (true) or the run's again (false). */
+    void showingRobotTablesChanged(bool showing);
 
 private:
     void updateConnection(bool connected);
@@ -77,6 +104,9 @@ private:
     void onTick();
     void onTelemetry(const std::vector<robot::proto::StepReport>& steps);
     void addCounterPoint(int counter);
+    QWidget* buildConnection();
+    QWidget* buildCommands();
+    void rememberPort(const QString& port);
 
     robot::RobotMonitor monitor_;
     QTimer refreshTimer_;
@@ -86,7 +116,13 @@ private:
     std::function<const World*()> worldSource_;
     std::function<std::vector<double>()> valueSource_;
     World robotWorld_;
+    VirtualRobot* virtualRobot_ = nullptr;
     QComboBox* port_ = nullptr;
+    QComboBox* surface_ = nullptr;
+    QComboBox* speed_ = nullptr;
+    QPushButton* startVirtual_ = nullptr;
+    QStringList typedPorts_;
+    bool showingTables_ = false;
     QComboBox* baud_ = nullptr;
     QPushButton* connect_ = nullptr;
     QPushButton* disconnect_ = nullptr;

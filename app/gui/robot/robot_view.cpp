@@ -23,8 +23,9 @@ int moveBetween(core::StateId from, core::StateId to, int cols) {
 
 RobotView::RobotView(QWidget* parent) : QWidget(parent) {
     setAttribute(Qt::WA_OpaquePaintEvent);
-    setToolTip(tr("The crawler in side view (x forward, z up): body, arm, hand and the tip (magenta when it "
-                  "touches the ground and pushes). The counter shows the distance travelled."));
+    setToolTip(
+        tr("The crawler in side view (x forward, z up): body, arm, hand and the tip (magenta when it "
+           "touches the ground and pushes). The counter shows the distance travelled."));
     moveClock_.start();
 }
 
@@ -93,8 +94,8 @@ void RobotView::paintEvent(QPaintEvent*) {
         painter.setFont(font);
         painter.setPen(palette().color(QPalette::Text));
         painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
-                         tr("This environment has no robot to draw. Choose the kinematic crawler "
-                            "(Environment: Kinematic crawler) to watch it move."));
+                         tr("This environment has no robot to draw. The reward-table crawler and the kinematic "
+                            "crawler (Environment: Kind) are drawn here as they learn."));
         return;
     }
     if (fraction() >= 1) endPainted_ = true;

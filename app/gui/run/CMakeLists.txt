@@ -2,8 +2,8 @@
 # The run's views: the setup panel (environment, algorithm, parameters, seed), the value table with its policy
 # arrows, the run controls, and the learning curves.
 add_library(crawlerlab_gui_run STATIC
-    curve_buffer.cpp
-    curve_buffer.h
+    flow_layout.cpp
+    flow_layout.h
     learning_curves_panel.cpp
     learning_curves_panel.h
     parameter_editor.cpp

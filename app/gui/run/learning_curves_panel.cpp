@@ -2,16 +2,17 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/run/learning_curves_panel.h"
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QGridLayout>
 #include <QLineSeries>
 #include <QLogValueAxis>
-#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
 #include "app/charts/chart_export.h"
+#include "app/charts/nice_axis.h"
 #include "sdk/runner/runner.h"
 
 namespace crawlerlab::gui {
@@ -19,8 +20,6 @@ namespace crawlerlab::gui {
 namespace {
 // Five charts redrawn 4 times a second cost far less than the value table's 40 frames.
 const int kRedrawMs = 250;
-// The whole log is copied for its episodes: at most twice a second.
-const int kEpisodesMs = 500;
 // The log axis cannot show 0: a converged residual is drawn at this floor.
 const double kResidualFloor = 1e-6;
 const QSize kExportSize(900, 560);
@@ -40,17 +39,22 @@ void useSmallFonts(QChart* chart) {
     chart->legend()->setFont(labels);
 }
 
+QList<QPointF> pointsOf(const SeriesSummary& summary, double floor = -HUGE_VAL) {
+    QList<QPointF> points;
+    for (const SummaryPoint& p : summary.envelope()) points.append(QPointF(p.x, std::max(floor, p.y)));
+    return points;
+}
+
+// The x axis from 0 to the last sample, the y axis around the data: both with nice ticks.
 void fitAxes(QChart* chart, double xMax, double low, double high, QAbstractAxis* yAxis = nullptr) {
-    const QList<QAbstractAxis*> xs = chart->axes(Qt::Horizontal);
-    if (!xs.isEmpty()) xs.front()->setRange(0, std::max(1.0, xMax));
+    if (auto* x = qobject_cast<QCategoryAxis*>(chart->axes(Qt::Horizontal).value(0)))
+        charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), 4));
     QAbstractAxis* y = yAxis ? yAxis : chart->axes(Qt::Vertical).value(0);
     if (auto* log = qobject_cast<QLogValueAxis*>(y)) {
         log->setRange(std::max(kResidualFloor, low) / 2, std::max(kResidualFloor * 10, high) * 2);
         return;
     }
-    // A flat line (a constant ε) gets a band around it, not a range of a millionth.
-    const double margin = high - low > 1e-6 ? (high - low) * 0.05 : std::max(0.01, std::fabs(high) * 0.1);
-    if (y) y->setRange(low - margin, high + margin);
+    if (auto* category = qobject_cast<QCategoryAxis*>(y)) charts::showTicks(category, charts::niceTicks(low, high, 5));
 }
 }  // namespace
 
@@ -58,17 +62,16 @@ LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QGridLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->setSpacing(2);
-    addChart(Reward, tr("Reward per step (moving average) by step"), QString(), false);
-    addChart(Cumulative, tr("Cumulative reward (distance) by step"), QString(), false);
-    addChart(Episodes, tr("Episode return and length"), QString(), false);
-    addChart(Residual, tr("Bellman residual by step (log scale)"), QString(), true);
-    addChart(Epsilon, tr("Exploration rate ε by step"), QString(), false);
+    addChart(Reward, tr("Reward per step (moving average) by step"), false);
+    addChart(Cumulative, tr("Cumulative reward (distance) by step"), false);
+    addChart(Episodes, tr("Episode return and length"), false);
+    addChart(Residual, tr("Bellman residual by step (log scale)"), true);
+    addChart(Epsilon, tr("Exploration rate ε by step"), false);
     series_[Episodes]->setName(tr("return"));
     lengthSeries_ = new QLineSeries(charts_[Episodes]);
     lengthSeries_->setName(tr("length"));
     charts_[Episodes]->addSeries(lengthSeries_);
-    auto* lengthAxis = new QValueAxis(charts_[Episodes]);
-    lengthAxis->setLabelFormat(QStringLiteral("%d"));
+    auto* lengthAxis = new QCategoryAxis(charts_[Episodes]);
     charts_[Episodes]->addAxis(lengthAxis, Qt::AlignRight);
     lengthSeries_->attachAxis(charts_[Episodes]->axes(Qt::Horizontal).front());
     lengthSeries_->attachAxis(lengthAxis);
@@ -76,21 +79,20 @@ LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
     charts_[Episodes]->legend()->setAlignment(Qt::AlignBottom);
     for (QChart* chart : charts_) useSmallFonts(chart);
     for (int i = 0; i < ChartCount; ++i) layout->addWidget(views_[i], i / 3, i % 3);
-    setMinimumSize(480, 280);
+    // Two rows of charts under the table on a 1024x768 projector, German run controls in two lines included.
+    setMinimumSize(480, 216);
     sinceRedraw_.start();
-    sinceEpisodes_.start();
+    redraw();
 }
 
 LearningCurvesPanel::~LearningCurvesPanel() = default;
 
-void LearningCurvesPanel::addChart(Chart which, const QString& title, const QString& yTitle, bool logScale) {
+void LearningCurvesPanel::addChart(Chart which, const QString& title, bool logScale) {
     auto* chart = new QChart();
     chart->setTitle(title);
     chart->legend()->setVisible(false);
     chart->setMargins(QMargins(2, 2, 2, 2));
-    auto* x = new QValueAxis(chart);
-    x->setLabelFormat(QStringLiteral("%d"));
-    x->setTickCount(4);
+    auto* x = new QCategoryAxis(chart);
     QAbstractAxis* y = nullptr;
     if (logScale) {
         auto* log = new QLogValueAxis(chart);
@@ -99,9 +101,8 @@ void LearningCurvesPanel::addChart(Chart which, const QString& title, const QStr
         log->setMinorTickCount(0);
         y = log;
     } else {
-        y = new QValueAxis(chart);
+        y = new QCategoryAxis(chart);
     }
-    if (!yTitle.isEmpty()) y->setTitleText(yTitle);
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     auto* series = new QLineSeries(chart);
@@ -109,10 +110,9 @@ void LearningCurvesPanel::addChart(Chart which, const QString& title, const QStr
     chart->addSeries(series);
     series->attachAxis(x);
     series->attachAxis(y);
-    if (logScale) series->append(1, 1);  // a log axis needs a positive point to lay out; replaced at the first pull
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
-    view->setMinimumSize(160, 120);
+    view->setMinimumSize(150, 100);
     charts_[which] = chart;
     series_[which] = series;
     views_[which] = view;
@@ -124,59 +124,48 @@ QString LearningCurvesPanel::chartKey(Chart chart) {
 }
 
 void LearningCurvesPanel::clear() {
-    for (CurveBuffer* b : {&reward_, &cumulative_, &residual_, &epsilon_, &returns_, &lengths_}) b->clear();
-    lastStep_ = episodesSeen_ = episodesWanted_ = 0;
-    dirty_ = true;
+    curves_.clear();
+    stepsWanted_ = episodesWanted_ = 0;
+    dirty_ = false;
     redraw();
 }
 
 void LearningCurvesPanel::pull(const Runner& runner, long long steps, long long episodes, bool force) {
-    if (steps < lastStep_) clear();
-    if (steps > lastStep_) {
-        for (const StepMetrics& row : runner.stepsAfter(lastStep_)) {
-            const double x = static_cast<double>(row.step);
-            reward_.add(x, row.movingAverage);
-            cumulative_.add(x, row.cumulative);
-            residual_.add(x, std::max(kResidualFloor, static_cast<double>(row.residual)));
-            epsilon_.add(x, row.epsilon);
-            lastStep_ = row.step;
-        }
-        dirty_ = true;
-    }
+    if (steps < stepsWanted_ || steps < stepsSeen()) clear();
+    stepsWanted_ = steps;
     episodesWanted_ = episodes;
-    if (episodesWanted_ > episodesSeen_ && (force || sinceEpisodes_.elapsed() >= kEpisodesMs)) {
-        // Runner::metrics() copies the whole log: only when an episode ended, and not every frame.
-        const MetricLog log = runner.metrics();
-        for (const EpisodeMetrics& e : log.episodes()) {
-            if (e.episode <= episodesSeen_) continue;
-            returns_.add(static_cast<double>(e.episode), e.episodeReturn);
-            lengths_.add(static_cast<double>(e.episode), static_cast<double>(e.length));
-            episodesSeen_ = e.episode;
-        }
-        sinceEpisodes_.restart();
-        dirty_ = true;
-    }
-    if (dirty_ && (force || (isVisible() && sinceRedraw_.elapsed() >= kRedrawMs))) redraw();
+    if (steps != stepsSeen() || episodes != episodesSeen()) dirty_ = true;
+    if (!dirty_) return;
+    // The first steps of a run are drawn at once, later ones a few times a second.
+    const bool due = isVisible() && (stepsSeen() == 0 || sinceRedraw_.elapsed() >= kRedrawMs);
+    if (!force && !due) return;
+    curves_ = runner.curves();
+    dirty_ = false;
+    redraw();
 }
 
 void LearningCurvesPanel::redraw() {
     sinceRedraw_.restart();
-    dirty_ = false;
-    const double last = static_cast<double>(lastStep_);
-    const std::pair<Chart, CurveBuffer*> steps[] = {
-        {Reward, &reward_}, {Cumulative, &cumulative_}, {Residual, &residual_}, {Epsilon, &epsilon_}};
-    for (const auto& [chart, buffer] : steps) {
-        series_[chart]->replace(buffer->points());
-        fitAxes(charts_[chart], last, buffer->minY(), buffer->maxY());
+    const double last = curves_.cumulative.lastX();
+    const std::pair<Chart, const SeriesSummary*> steps[] = {{Reward, &curves_.movingAverage},
+                                                            {Cumulative, &curves_.cumulative},
+                                                            {Residual, &curves_.residual},
+                                                            {Epsilon, &curves_.epsilon}};
+    for (const auto& [chart, summary] : steps) {
+        const double floor = chart == Residual ? kResidualFloor : -HUGE_VAL;
+        series_[chart]->replace(pointsOf(*summary, floor));
+        fitAxes(charts_[chart], last, summary->minY(), summary->maxY());
     }
-    series_[Episodes]->replace(returns_.points());
-    lengthSeries_->replace(lengths_.points());
-    const double episodes = static_cast<double>(episodesSeen_);
-    fitAxes(charts_[Episodes], episodes, returns_.minY(), returns_.maxY());
+    series_[Episodes]->replace(pointsOf(curves_.episodeReturn));
+    lengthSeries_->replace(pointsOf(curves_.episodeLength));
+    const long long episodes = episodesSeen();
+    fitAxes(charts_[Episodes], static_cast<double>(episodes), curves_.episodeReturn.minY(),
+            curves_.episodeReturn.maxY());
     const QList<QAbstractAxis*> ys = charts_[Episodes]->axes(Qt::Vertical);
-    if (ys.size() > 1) ys[1]->setRange(0, std::max(1.0, lengths_.maxY() * 1.05));
-    for (QAbstractAxis* axis : charts_[Episodes]->axes()) axis->setLabelsVisible(episodesSeen_ > 0);
-    charts_[Episodes]->setTitle(episodesSeen_ > 0 || episodesWanted_ > 0
+    if (auto* lengths = qobject_cast<QCategoryAxis*>(ys.value(1)))
+        charts::showTicks(lengths, charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()), 5));
+    for (QAbstractAxis* axis : charts_[Episodes]->axes()) axis->setLabelsVisible(episodes > 0);
+    charts_[Episodes]->setTitle(episodes > 0 || episodesWanted_ > 0
                                     ? tr("Episode return (left) and length (right) by episode")
                                     : tr("Episodes: none, a continuing task"));
 }
@@ -186,7 +175,6 @@ int LearningCurvesPanel::pointCount(Chart chart) const {
 }
 
 bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString* error) {
-    redraw();
     QChart* c = charts_[chart];
     const QRectF geometry = c->geometry();
     const bool ok = charts::exportChart(c, path, kExportSize, error);

@@ -3,14 +3,15 @@
 #pragma once
 
 // The live learning curves: reward per step (moving average), cumulative reward, episode return and
-// length (episodic worlds), the Bellman residual (log scale) and ε, fed from the runner's metric log. The
-// window's frame timer calls pull(); the rows are downsampled as they arrive (CurveBuffer) and the charts are
-// redrawn a few times a second, only while the panel is visible, so a long full-speed run stays cheap.
+// length (episodic worlds), the Bellman residual (log scale) and ε. They draw the runner's curves of the whole
+// run (sdk/runner/series_summary.h: min and max per bucket, so a run of millions of steps is seen from step 1
+// with every spike), a few times a second while the panel is visible, and at once when the run stops. Axes
+// carry nice numbers with k and M (app/charts/nice_axis.h).
 #include <QElapsedTimer>
 #include <QWidget>
 #include <array>
 
-#include "app/gui/run/curve_buffer.h"
+#include "sdk/runner/metric_log.h"
 
 QT_BEGIN_NAMESPACE
 class QChart;
@@ -36,41 +37,37 @@ public:
     /** Forgets every point: a new run starts. */
     void clear();
     /**
-     * Takes the runner's new rows (Runner::stepsAfter) and, when `force` or enough time has passed, redraws.
-     * `steps` and `episodes` are the runner's counters; fewer steps than seen means the run was reset.
+     * Called every frame with the runner's counters; when `force`, or when the panel is visible and enough time
+     * has passed, takes the runner's curves (Runner::curves) and redraws. Fewer steps than seen: a new run.
      */
     void pull(const Runner& runner, long long steps, long long episodes, bool force = false);
 
-    /** Steps and episodes taken in so far. */
-    long long stepsSeen() const { return lastStep_; }
-    long long episodesSeen() const { return episodesSeen_; }
-    /** Points drawn in `chart`'s first series (after downsampling). */
+    /** Steps and episodes the curves drawn cover. */
+    long long stepsSeen() const { return curves_.cumulative.samples(); }
+    long long episodesSeen() const { return curves_.episodeReturn.samples(); }
+    /** Points drawn in `chart`'s first series. */
     int pointCount(Chart chart) const;
     QChart* chart(Chart chart) const { return charts_[chart]; }
     QChartView* view(Chart chart) const { return views_[chart]; }
     /** The file-name part of `chart` in exports: "reward", "cumulative", ... */
     static QString chartKey(Chart chart);
 
-    /** Writes `chart` to `path` (.png, .svg or .pdf) with app/charts' exporter; false and `error` on failure. */
+    /** Writes `chart` as shown to `path` (.png, .svg or .pdf) with app/charts' exporter; false and `error`. */
     bool exportChart(Chart chart, const QString& path, QString* error);
-
-    static constexpr int kMaxPoints = 2000;
 
 private:
     void redraw();
-    void addChart(Chart chart, const QString& title, const QString& yTitle, bool logScale);
+    void addChart(Chart chart, const QString& title, bool logScale);
 
     std::array<QChart*, ChartCount> charts_{};
     std::array<QChartView*, ChartCount> views_{};
     std::array<QLineSeries*, ChartCount> series_{};
     QLineSeries* lengthSeries_ = nullptr;  ///< episode length, on the episode chart's right axis
-    CurveBuffer reward_{kMaxPoints}, cumulative_{kMaxPoints}, residual_{kMaxPoints}, epsilon_{kMaxPoints};
-    CurveBuffer returns_{kMaxPoints}, lengths_{kMaxPoints};
-    long long lastStep_ = 0;
-    long long episodesSeen_ = 0;
+    MetricCurves curves_;                  ///< what is drawn: the runner's curves at the last redraw
+    long long stepsWanted_ = 0;
     long long episodesWanted_ = 0;
     bool dirty_ = false;
-    QElapsedTimer sinceRedraw_, sinceEpisodes_;
+    QElapsedTimer sinceRedraw_;
 };
 
 }  // namespace crawlerlab::gui

@@ -26,6 +26,8 @@ double boundOr(const QVariant& bound, double otherwise) {
 ParameterEditor::ParameterEditor(QWidget* parent) : QWidget(parent), form_(new QFormLayout(this)) {
     form_->setContentsMargins(0, 0, 0, 0);
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // A field goes under its label when both do not fit side by side (a long label in German, a narrow panel).
+    form_->setRowWrapPolicy(QFormLayout::WrapLongRows);
 }
 
 void ParameterEditor::setDescriptions(const ParameterDescriptions& descriptions, const ParameterSet& values,
@@ -44,6 +46,7 @@ void ParameterEditor::setDescriptions(const ParameterDescriptions& descriptions,
         }
     }
     editors_.clear();
+    descriptions_ = descriptions;
     values_ = defaultParameters(descriptions);
     for (auto it = values.begin(); it != values.end(); ++it) values_[it.key()] = it.value();
     for (const ParameterDescription& description : descriptions) {
@@ -57,6 +60,13 @@ void ParameterEditor::setDescriptions(const ParameterDescriptions& descriptions,
         form_->addRow(label, editor);
         editors_.insert(description.key, editor);
     }
+    showUsedRows();
+}
+
+void ParameterEditor::showUsedRows() {
+    for (const ParameterDescription& description : descriptions_)
+        if (QWidget* editor = editors_.value(description.key))
+            form_->setRowVisible(editor, description.isUsedWith(values_));
 }
 
 QWidget* ParameterEditor::createEditor(const ParameterDescription& d, const QVariant& value) {
@@ -126,6 +136,7 @@ void ParameterEditor::setValue(const QString& key, const QVariant& value) {
 void ParameterEditor::store(const QString& key, const QVariant& value) {
     if (values_.value(key) == value) return;
     values_[key] = value;
+    showUsedRows();
     emit valueChanged(key, value);
 }
 

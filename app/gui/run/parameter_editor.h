@@ -5,7 +5,9 @@
 // A form generated from a plugin's ParameterDescriptions: a spin box for a
 // number (with its range), a check box for a flag, a combo box for a choice,
 // a line edit for text; each with the description's help as its tooltip.
-// The window never knows which parameters a plugin has.
+// A setting is shown only while it is used (ParameterDescription::usedWhen:
+// the softmax temperature under the softmax rule). The window never knows
+// which parameters a plugin has.
 #include <QHash>
 #include <QWidget>
 
@@ -42,11 +44,13 @@ signals:
     void valueChanged(const QString& key, const QVariant& value);
 
 private:
+    void showUsedRows();
     QWidget* createEditor(const ParameterDescription& description, const QVariant& value);
     void store(const QString& key, const QVariant& value);
 
     QFormLayout* form_;
     ParameterSet values_;
+    ParameterDescriptions descriptions_;
     QHash<QString, QWidget*> editors_;
 };
 

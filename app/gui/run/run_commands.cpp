@@ -29,7 +29,7 @@ void RunCommands::runTimed() {
     fullSpeed_ = false;
     runner_.runContinuously(controls_.delayMs());
     // At once, not at the next frame: Pause must be usable the moment a run starts.
-    controls_.setRunning(true);
+    controls_.setRunning(true, false);
     emit statusMessage(tr("Running with %1 ms between steps").arg(controls_.delayMs()));
 }
 
@@ -42,9 +42,11 @@ void RunCommands::runOrPause() {
 }
 
 void RunCommands::runFullSpeed() {
+    if (fullSpeed_ && runner_.isRunning()) return;
+    // From a run with a delay too: the runner takes the new delay between two steps, nothing is lost.
     fullSpeed_ = true;
     runner_.runContinuously(0);
-    controls_.setRunning(true);
+    controls_.setRunning(true, true);
     emit statusMessage(tr("Running at full speed"));
 }
 

@@ -5,8 +5,10 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <limits>
 
 #include "app/gui/run/parameter_editor.h"
@@ -16,45 +18,56 @@
 namespace crawlerlab::gui {
 
 namespace {
-const QString kWorldKey = QStringLiteral("world");
+QFormLayout* narrowForm(QWidget* parent) {
+    auto* form = new QFormLayout(parent);
+    // A field goes under its label when both do not fit side by side: the panel stays narrow in any language.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    return form;
+}
 }  // namespace
 
-SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QWidget(parent), registry_(registry) {
-    auto* layout = new QVBoxLayout(this);
-    auto* environmentGroup = new QGroupBox(tr("Environment"), this);
-    auto* environmentLayout = new QFormLayout(environmentGroup);
+SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QScrollArea(parent), registry_(registry) {
+    setObjectName(QStringLiteral("setupPanel"));
+    auto* content = new QWidget(this);
+    auto* layout = new QVBoxLayout(content);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* environmentGroup = new QGroupBox(tr("Environment"), content);
+    auto* environmentLayout = narrowForm(environmentGroup);
     environmentBox_ = new QComboBox(environmentGroup);
+    environmentBox_->setObjectName(QStringLiteral("environmentBox"));
     for (const QString& id : registry_.environmentIds())
         environmentBox_->addItem(registry_.environmentPlugin(id)->name(), id);
     worldChooser_ = new WorldChooser(environmentGroup);
+    worldChooser_->setObjectName(QStringLiteral("worldChooser"));
     environmentEditor_ = new ParameterEditor(environmentGroup);
     environmentLayout->addRow(tr("Kind"), environmentBox_);
     environmentLayout->addRow(tr("World"), worldChooser_);
     environmentLayout->addRow(environmentEditor_);
 
-    auto* agentGroup = new QGroupBox(tr("Algorithm"), this);
-    auto* agentLayout = new QFormLayout(agentGroup);
+    auto* agentGroup = new QGroupBox(tr("Algorithm"), content);
+    auto* agentLayout = narrowForm(agentGroup);
     algorithmBox_ = new QComboBox(agentGroup);
+    algorithmBox_->setObjectName(QStringLiteral("algorithmBox"));
     for (const QString& id : registry_.agentIds()) algorithmBox_->addItem(registry_.agentPlugin(id)->name(), id);
     agentEditor_ = new ParameterEditor(agentGroup);
     seed_ = new QSpinBox(agentGroup);
+    seed_->setObjectName(QStringLiteral("seedBox"));
     seed_->setRange(0, std::numeric_limits<int>::max());
     seed_->setValue(1);
     seed_->setToolTip(
         tr("Seed of the agent's and the world's random numbers; applies at the next Reset, "
            "and the same seed repeats the same run"));
-    // Long plugin names must not squeeze the labels: the boxes may be narrower than their longest item.
-    for (QComboBox* box : {environmentBox_, algorithmBox_}) {
-        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        box->setMinimumContentsLength(12);
-    }
     agentLayout->addRow(tr("Algorithm"), algorithmBox_);
     agentLayout->addRow(agentEditor_);
     agentLayout->addRow(tr("Seed"), seed_);
     layout->addWidget(environmentGroup);
     layout->addWidget(agentGroup);
     layout->addStretch(1);
-    setMinimumWidth(340);
+    setWidget(content);
+    setWidgetResizable(true);
+    setFrameShape(QFrame::NoFrame);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setMaximumWidth(420);
 
     connect(environmentBox_, &QComboBox::activated, this,
@@ -66,17 +79,40 @@ SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QWidge
     connect(environmentEditor_, &ParameterEditor::valueChanged, this, &SetupPanel::environmentParametersChanged);
 }
 
+QSize SetupPanel::minimumSizeHint() const {
+    const QSize inner = widget() ? widget()->minimumSizeHint() : QSize();
+    const int bar = verticalScrollBar()->sizeHint().width();
+    return QSize(inner.width() + bar + 2 * frameWidth(), 120);
+}
+
+QSize SetupPanel::sizeHint() const {
+    return QSize(minimumSizeHint().width() + 24, widget() ? widget()->sizeHint().height() : 400);
+}
+
+QString SetupPanel::worldKeyOf(const ParameterDescriptions& descriptions) {
+    for (const QString& key : {QStringLiteral("world"), QStringLiteral("table")})
+        for (const ParameterDescription& d : descriptions)
+            if (d.key == key) return key;
+    return {};
+}
+
 void SetupPanel::showChoice(const SessionChoice& choice) {
     environmentBox_->setCurrentIndex(environmentBox_->findData(choice.environmentId));
     algorithmBox_->setCurrentIndex(algorithmBox_->findData(choice.agentId));
     QSignalBlocker quietEnvironment(environmentEditor_), quietAgent(agentEditor_);
     if (EnvironmentPlugin* plugin = registry_.environmentPlugin(choice.environmentId)) {
         const ParameterDescriptions descriptions = plugin->parameters();
-        bool hasWorld = false;
-        for (const ParameterDescription& d : descriptions) hasWorld = hasWorld || d.key == kWorldKey;
-        worldChooser_->setEnabled(hasWorld);
-        if (hasWorld) worldChooser_->setCurrentSource(choice.environmentParameters.value(kWorldKey).toString());
-        environmentEditor_->setDescriptions(descriptions, choice.environmentParameters, {kWorldKey});
+        const QString worldKey = worldKeyOf(descriptions);
+        worldChooser_->setEnabled(!worldKey.isEmpty());
+        // The world that learns: the choice's, else the plugin's default (a kind chosen anew starts on it).
+        ParameterSet shown = defaultParameters(descriptions);
+        for (auto it = choice.environmentParameters.begin(); it != choice.environmentParameters.end(); ++it)
+            shown[it.key()] = it.value();
+        if (worldKey.isEmpty())
+            worldChooser_->showNoWorld();
+        else
+            worldChooser_->setCurrentSource(shown.value(worldKey).toString());
+        environmentEditor_->setDescriptions(descriptions, choice.environmentParameters, {worldKey});
     }
     if (AgentPlugin* plugin = registry_.agentPlugin(choice.agentId)) {
         agentEditor_->setDescriptions(plugin->parameters(), choice.agentParameters);

@@ -11,15 +11,31 @@
 namespace crawlerlab::gui {
 
 namespace {
-// Room for the row and column numbers (the joint positions g_y and g_x) and for the caption.
+// Room for the row and column numbers (the joint positions g_y and g_x), for the caption and its legend of up to
+// two lines, and for a banner line over the table (the source of downloaded tables, an export's title).
 const double kAxisMargin = 26;
-const double kCaptionHeight = 64;
+const double kCaptionLine = 28;
+const double kLegendLine = 18;
+const double kCaptionHeight = kCaptionLine + 2 * kLegendLine + 4;
+const double kBannerLine = 26;
+const QColor kBannerColour(255, 236, 179);
 
 double largestMagnitude(const std::vector<core::Value>& values) {
     double largest = 0;
     for (core::Value v : values)
         if (std::isfinite(v)) largest = std::fmax(largest, std::fabs(v));
     return largest;
+}
+
+// The largest pixel size from `largest` down to `smallest` at which `text` fits `width`.
+int fittingPixels(QFont& font, const QString& text, double width, int largest, int smallest) {
+    int pixels = largest;
+    for (; pixels > smallest; --pixels) {
+        font.setPixelSize(pixels);
+        if (QFontMetricsF(font).horizontalAdvance(text) <= width) break;
+    }
+    font.setPixelSize(pixels);
+    return pixels;
 }
 }  // namespace
 
@@ -43,6 +59,15 @@ void ValueTableView::showSnapshot(const RunSnapshot& snapshot, const World* mode
         cycle_ = cycleOf(*model_, snapshot_.agent.policy.data(), snapshot_.state);
         for (core::StateId s : cycle_.states) onCycle_[s] = true;
     }
+    // An agent that learns V (value iteration, the network) has no Q of its own: the Q view would show a table
+    // it never learned, under a legend about trying pairs.
+    if (showQ_ && !hasQ()) setShowQ(false);
+    update();
+}
+
+void ValueTableView::setSourceBanner(const QString& banner) {
+    if (banner_ == banner) return;
+    banner_ = banner;
     update();
 }
 
@@ -53,6 +78,7 @@ bool ValueTableView::consistent() const {
 }
 
 void ValueTableView::setShowQ(bool showQ) {
+    if (showQ && !hasQ()) showQ = false;
     if (showQ_ == showQ) return;
     showQ_ = showQ;
     emit showQChanged(showQ);
@@ -60,7 +86,8 @@ void ValueTableView::setShowQ(bool showQ) {
 }
 
 bool ValueTableView::hasQ() const {
-    return snapshot_.agent.q.size() == static_cast<size_t>(rows_ * cols_ * core::kActionCount) && rows_ > 0;
+    return snapshot_.agent.learnsQ && rows_ > 0 &&
+           snapshot_.agent.q.size() == static_cast<size_t>(rows_ * cols_ * core::kActionCount);
 }
 
 QString ValueTableView::caption() const {
@@ -68,32 +95,112 @@ QString ValueTableView::caption() const {
     if (!model_) return tr("No model of this environment: the policy cycle cannot be computed");
     if (snapshot_.agent.policy.empty()) return tr("No policy yet");
     if (!cycle_.cycle.found) return tr("The greedy path from the current state ends: no policy cycle");
-    return tr("Policy cycle ⊙: %n steps, average reward %1 per step", nullptr, cycle_.cycle.length)
-        .arg(QString::number(cycle_.cycle.averageReward, 'f', 3));
+    const QString average = QString::number(cycle_.cycle.averageReward, 'f', 3);
+    if (cycle_.cycle.length == 1) return tr("Policy cycle ⊙: 1 step, average reward %1 per step").arg(average);
+    return tr("Policy cycle ⊙: %1 steps, average reward %2 per step").arg(cycle_.cycle.length).arg(average);
 }
 
-double ValueTableView::cellSize() const {
+QString ValueTableView::legend() const {
+    if (showQ_ && hasQ())
+        return tr("Q(s,a) per wedge · heavy outline: greedy · hatched: not tried yet · amber: current state");
+    return tr(
+        "V(s) · arrows: greedy actions (ties all shown) · dashed, hollow head: not tried yet"
+        " · amber: current state");
+}
+
+QStringList ValueTableView::wrapLegend(double width, QFont* font) const {
+    const QString text = legend();
+    if (fittingPixels(*font, text, width, 13, 11) > 11 || QFontMetricsF(*font).horizontalAdvance(text) <= width)
+        return {text};
+    // Two lines, broken where they come out most even: between two of the legend's parts, else between words.
+    const auto evenest = [width](const QFontMetricsF& metrics, const QStringList& parts, const QString& separator,
+                                 const QString& ending) {
+        QStringList best;
+        double widest = HUGE_VAL;
+        for (int split = 1; split < parts.size(); ++split) {
+            const QString first = parts.mid(0, split).join(separator) + ending;
+            const QString second = parts.mid(split).join(separator);
+            const double w = std::fmax(metrics.horizontalAdvance(first), metrics.horizontalAdvance(second));
+            if (w <= width && w < widest) {
+                widest = w;
+                best = {first, second};
+            }
+        }
+        return best;
+    };
+    const QString separator = QStringLiteral(" · ");
+    for (int pixels = 13; pixels >= 9; --pixels) {
+        font->setPixelSize(pixels);
+        const QFontMetricsF metrics(*font);
+        QStringList lines = evenest(metrics, text.split(separator), separator, QStringLiteral(" ·"));
+        if (lines.isEmpty()) lines = evenest(metrics, text.split(QLatin1Char(' ')), QStringLiteral(" "), QString());
+        if (!lines.isEmpty()) return lines;
+    }
+    return {text};
+}
+
+QStringList ValueTableView::legendLines() const {
+    QFont font = this->font();
+    return wrapLegend(width() - 16, &font);
+}
+
+bool ValueTableView::legendFits() const {
+    QFont font = this->font();
+    const double width = this->width() - 16;
+    for (const QString& line : wrapLegend(width, &font))
+        if (QFontMetricsF(font).horizontalAdvance(line) > width) return false;
+    return true;
+}
+
+double ValueTableView::topMargin(bool titled) const {
+    return kBannerLine * ((titled ? 1 : 0) + (banner_.isEmpty() ? 0 : 1));
+}
+
+double ValueTableView::cellSize(const QSizeF& area, bool titled) const {
     if (rows_ <= 0 || cols_ <= 0) return 0;
-    const double width = (this->width() - kAxisMargin - 8) / cols_;
-    const double height = (this->height() - kAxisMargin - kCaptionHeight - 4) / rows_;
+    const double width = (area.width() - kAxisMargin - 8) / cols_;
+    const double height = (area.height() - topMargin(titled) - kAxisMargin - kCaptionHeight) / rows_;
     return std::floor(std::fmax(4.0, std::fmin(width, height)));
 }
 
+QRectF ValueTableView::cellRectIn(const QSizeF& area, bool titled, int row, int col) const {
+    const double size = cellSize(area, titled);
+    const double left = kAxisMargin + std::floor((area.width() - kAxisMargin - 8 - size * cols_) / 2);
+    return QRectF(left + col * size, topMargin(titled) + kAxisMargin + row * size, size, size);
+}
+
 QRectF ValueTableView::cellRect(int row, int col) const {
-    const double size = cellSize();
-    const double left = kAxisMargin + std::floor((width() - kAxisMargin - 8 - size * cols_) / 2);
-    return QRectF(left + col * size, kAxisMargin + row * size, size, size);
+    return cellRectIn(size(), false, row, col);
 }
 
 QPointF ValueTableView::cycleMarkCentre(int row, int col) const {
     return gui::cycleMarkCentre(cellRect(row, col));
 }
 
+QSizeF ValueTableView::contentSize(double cellPixels, const QString& title) const {
+    const bool titled = !title.isEmpty();
+    // At least as wide as the caption needs at a readable size.
+    const double width = std::fmax(kAxisMargin + cols_ * cellPixels + 8, 420);
+    return QSizeF(width, topMargin(titled) + kAxisMargin + rows_ * cellPixels + kCaptionHeight);
+}
+
 void ValueTableView::paintEvent(QPaintEvent*) {
     ++paintCount_;
     QPainter painter(this);
-    painter.fillRect(rect(), palette().color(QPalette::Base));
+    paintTable(painter, size());
+}
+
+void ValueTableView::paintTable(QPainter& painter, const QSizeF& area, const QString& title) const {
+    const bool titled = !title.isEmpty();
+    painter.fillRect(QRectF(QPointF(0, 0), area), palette().color(QPalette::Base));
     painter.setRenderHint(QPainter::Antialiasing);
+    paintCells(painter, area, titled);
+    paintAxes(painter, area, titled);
+    paintCaption(painter, area, titled);
+    paintBanners(painter, area, title);
+}
+
+void ValueTableView::paintCells(QPainter& painter, const QSizeF& area, bool titled) const {
     const size_t states = static_cast<size_t>(rows_ * cols_);
     const AgentSnapshot& agent = snapshot_.agent;
     const bool withModel = consistent();
@@ -102,7 +209,7 @@ void ValueTableView::paintEvent(QPaintEvent*) {
     for (int row = 0; row < rows_; ++row) {
         for (int col = 0; col < cols_; ++col) {
             const core::StateId s = row * cols_ + col;
-            const QRectF cell = cellRect(row, col);
+            const QRectF cell = cellRectIn(area, titled, row, col);
             CellContent content;
             content.modelKnown = withModel;
             if (withModel) {
@@ -133,56 +240,61 @@ void ValueTableView::paintEvent(QPaintEvent*) {
             paintCellMarks(painter, cell, content);
         }
     }
-    paintAxes(painter);
-    paintCaption(painter);
 }
 
-void ValueTableView::paintAxes(QPainter& painter) const {
-    QFont font = painter.font();
+void ValueTableView::paintAxes(QPainter& painter, const QSizeF& area, bool titled) const {
+    QFont font = this->font();
     font.setPixelSize(14);
     painter.setFont(font);
     painter.setPen(palette().color(QPalette::Text));
+    const double top = topMargin(titled);
     for (int col = 0; col < cols_; ++col) {
-        const QRectF cell = cellRect(0, col);
-        painter.drawText(QRectF(cell.left(), 0, cell.width(), kAxisMargin), Qt::AlignCenter, QString::number(col));
+        const QRectF cell = cellRectIn(area, titled, 0, col);
+        painter.drawText(QRectF(cell.left(), top, cell.width(), kAxisMargin), Qt::AlignCenter, QString::number(col));
     }
     for (int row = 0; row < rows_; ++row) {
-        const QRectF cell = cellRect(row, 0);
+        const QRectF cell = cellRectIn(area, titled, row, 0);
         painter.drawText(QRectF(cell.left() - kAxisMargin, cell.top(), kAxisMargin - 4, cell.height()),
                          Qt::AlignRight | Qt::AlignVCenter, QString::number(row));
     }
 }
 
-void ValueTableView::paintCaption(QPainter& painter) const {
-    const double top = rows_ > 0 ? cellRect(rows_ - 1, 0).bottom() + 6 : kAxisMargin;
-    QFont font = painter.font();
+void ValueTableView::paintCaption(QPainter& painter, const QSizeF& area, bool titled) const {
+    const double top =
+        rows_ > 0 ? cellRectIn(area, titled, rows_ - 1, 0).bottom() + 4 : topMargin(titled) + kAxisMargin;
+    const double width = area.width() - 16;
+    QFont font = this->font();
     font.setBold(true);
     // The caption carries the cycle's average reward, the number students read off: shrink it to fit a
     // narrow view (docks beside it) rather than clip it.
-    int pixels = 20;
-    for (; pixels > 10; --pixels) {
-        font.setPixelSize(pixels);
-        if (QFontMetricsF(font).horizontalAdvance(caption()) <= width() - 16) break;
-    }
+    fittingPixels(font, caption(), width, 20, 10);
     painter.setFont(font);
     painter.setPen(palette().color(QPalette::Text));
-    painter.drawText(QRectF(8, top, width() - 16, 28), Qt::AlignHCenter | Qt::AlignVCenter, caption());
-    font.setPixelSize(13);
+    painter.drawText(QRectF(8, top, width, kCaptionLine), Qt::AlignHCenter | Qt::AlignVCenter, caption());
     font.setBold(false);
+    const QStringList lines = wrapLegend(width, &font);
     painter.setFont(font);
-    const QString qLegend =
-        tr("Q(s,a) per wedge · heavy outline: greedy · hatched: not tried yet · amber: current state");
-    const QString vLegend =
-        tr("V(s) · arrows: greedy actions (ties all shown) · dashed, hollow head: not tried yet"
-           " · amber: current state");
-    const QString legend = showQ_ && hasQ() ? qLegend : vLegend;
-    for (pixels = 13; pixels > 9; --pixels) {
-        font.setPixelSize(pixels);
-        if (QFontMetricsF(font).horizontalAdvance(legend) <= width() - 16) break;
-    }
-    painter.setFont(font);
-    const QString shown = QFontMetricsF(font).elidedText(legend, Qt::ElideRight, width() - 16);
-    painter.drawText(QRectF(8, top + 28, width() - 16, 22), Qt::AlignHCenter | Qt::AlignVCenter, shown);
+    for (int i = 0; i < lines.size(); ++i)
+        painter.drawText(QRectF(8, top + kCaptionLine + i * kLegendLine, width, kLegendLine),
+                         Qt::AlignHCenter | Qt::AlignVCenter, lines[i]);
+}
+
+void ValueTableView::paintBanners(QPainter& painter, const QSizeF& area, const QString& title) const {
+    double top = 0;
+    const auto line = [&](const QString& text, const QColor& background, bool bold) {
+        const QRectF strip(0, top, area.width(), kBannerLine - 2);
+        painter.fillRect(strip, background);
+        QFont font = this->font();
+        font.setBold(bold);
+        fittingPixels(font, text, area.width() - 12, 14, 9);
+        painter.setFont(font);
+        painter.setPen(QColor(40, 40, 40));
+        const QString shown = QFontMetricsF(font).elidedText(text, Qt::ElideMiddle, area.width() - 12);
+        painter.drawText(strip.adjusted(6, 0, -6, 0), Qt::AlignVCenter | Qt::AlignLeft, shown);
+        top += kBannerLine;
+    };
+    if (!title.isEmpty()) line(title, QColor(235, 235, 235), true);
+    if (!banner_.isEmpty()) line(banner_, kBannerColour, false);
 }
 
 }  // namespace crawlerlab::gui

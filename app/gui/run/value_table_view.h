@@ -4,9 +4,12 @@
 
 // The value table (the paper's Figure 5): one cell per state with V(s) as a
 // number and a colour, arrows for the greedy actions, the current state and
-// the policy cycle from it (⊙) with its average reward; or, toggled, Q(s,a)
-// as four wedges per cell. It draws whatever snapshot it was last given and
-// never talks to the runner, so painting can never stall learning.
+// the policy cycle from it (⊙) with its average reward; or, toggled, the
+// learned Q(s,a) as four wedges per cell. Tables that are not the run's (the
+// robot's downloaded R and V) carry a banner naming where and when they came
+// from. It draws whatever snapshot it was last given and never talks to the
+// runner, so painting can never stall learning. The same painting makes the
+// exported picture, cropped to the table and its caption.
 #include <QWidget>
 
 #include "sdk/planning.h"
@@ -24,12 +27,18 @@ public:
      * Shows `snapshot` of a run on `model` (null when the environment has no
      * model: then no walls, start, terminals or cycle are drawn, since they
      * would be guesses). `rows` x `cols` is the grid. Schedules a repaint.
+     * Without a learned Q the Q view turns itself off.
      */
     void showSnapshot(const RunSnapshot& snapshot, const World* model, int rows, int cols);
 
-    /** Q view (four wedges per cell) instead of the V view; only shown when the snapshot has Q. */
+    /** Tables from elsewhere (the robot's): `banner` says whence and when, over the table; empty: the run's. */
+    void setSourceBanner(const QString& banner);
+    QString sourceBanner() const { return banner_; }
+
+    /** Q view (four wedges per cell) instead of the V view; only shown when the agent learns Q. */
     void setShowQ(bool showQ);
     bool showQ() const { return showQ_; }
+    /** The snapshot has a learned Q(s,a) (Q-learning, SARSA), not one worked out from V. */
     bool hasQ() const;
 
     /** The greedy policy's cycle from the current state, computed with the model; not found without one. */
@@ -37,16 +46,34 @@ public:
     bool hasCycle() const { return cycle_.cycle.found; }
     /** The line under the table, e.g. "Policy cycle ⊙: 10 steps, average reward 0.400 per step". */
     QString caption() const;
+    /** What the legend under the caption explains: the V view's marks or the Q view's wedges. */
+    QString legend() const;
+    /** The legend as drawn at the view's width, in one or two lines. */
+    QStringList legendLines() const;
+    /** Every line of the legend fits the view's width (at worst at the smallest font): nothing is cut. */
+    bool legendFits() const;
 
     /** Where cell (row, col) and its ⊙ are drawn; the tests read the rendered table there. */
     QRectF cellRect(int row, int col) const;
     QPointF cycleMarkCentre(int row, int col) const;
 
+    /**
+     * The table painted into `size` (from the top left) as in the window, with `title` (the world, the
+     * algorithm, γ, ε, the step) over it; for the export, which gives contentSize() so nothing is blank.
+     */
+    void paintTable(QPainter& painter, const QSizeF& size, const QString& title = QString()) const;
+    /** The width and height the table, its caption and `title` need with cells of `cellPixels`. */
+    QSizeF contentSize(double cellPixels, const QString& title = QString()) const;
+    /** Whether a table was given to show (a run's or the robot's); an export of nothing is refused. */
+    bool hasTable() const { return rows_ > 0 && cols_ > 0; }
+    /** The side of a cell as shown now. */
+    double shownCellSize() const { return cellSize(size(), false); }
+
     /** Times paintEvent ran: the responsiveness test counts frames with it. */
     long long paintCount() const { return paintCount_; }
 
     QSize sizeHint() const override { return {720, 600}; }
-    QSize minimumSizeHint() const override { return {320, 280}; }
+    QSize minimumSizeHint() const override { return {300, 280}; }
 
 signals:
     void showQChanged(bool showQ);
@@ -55,9 +82,14 @@ protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
-    double cellSize() const;
-    void paintAxes(QPainter& painter) const;
-    void paintCaption(QPainter& painter) const;
+    double topMargin(bool titled) const;
+    double cellSize(const QSizeF& area, bool titled) const;
+    QRectF cellRectIn(const QSizeF& area, bool titled, int row, int col) const;
+    QStringList wrapLegend(double width, QFont* font) const;
+    void paintCells(QPainter& painter, const QSizeF& area, bool titled) const;
+    void paintAxes(QPainter& painter, const QSizeF& area, bool titled) const;
+    void paintCaption(QPainter& painter, const QSizeF& area, bool titled) const;
+    void paintBanners(QPainter& painter, const QSizeF& area, const QString& title) const;
     bool consistent() const;
 
     RunSnapshot snapshot_;
@@ -67,6 +99,7 @@ private:
     CycleReport cycle_;
     std::vector<bool> onCycle_;
     bool showQ_ = false;
+    QString banner_;
     long long paintCount_ = 0;
 };
 

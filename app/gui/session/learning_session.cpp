@@ -50,7 +50,8 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
         editable = environment->replaceModel(copy, nullptr);
     }
     if (choice.world && !environment->replaceModel(*choice.world, error)) {
-        if (error && error->isEmpty()) *error = tr("The environment \"%1\" cannot take an edited world").arg(choice.environmentId);
+        if (error && error->isEmpty())
+            *error = tr("The environment \"%1\" cannot take an edited world").arg(choice.environmentId);
         return false;
     }
     std::unique_ptr<Agent> agent = agentPlugin->create(choice.agentParameters, error);
@@ -69,7 +70,15 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
     if (hasTerminal(environment->model())) options.episodeStepLimit = 1000;
     // As often as the window redraws (every 25 ms), so most frames get a fresh snapshot.
     options.publishIntervalMs = 25;
+    const bool modelFree = !environment->model();
+    const QString environmentName = environmentPlugin->name();
     if (!runner_->setup(std::move(environment), std::move(agent), options, error)) {
+        // Said plainly: which algorithm cannot learn here, and why not, and what can.
+        if (modelFree && error)
+            *error = tr("%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 "
+                        "has none, its moves and rewards are only known by trying them. Choose an algorithm that "
+                        "learns without a model: Q-learning or SARSA.")
+                         .arg(agentPlugin->name(), environmentName, *error);
         // The runner was left without an agent: bring back the previous choice, so the window keeps a working
         // run (starting over: the runner had already let go of what it learned).
         // restoring_ stops the recursion should the previous run now fail too.
@@ -147,12 +156,23 @@ bool LearningSession::restoreTables(const AgentSnapshot& tables, QString* error)
     auto result = std::make_shared<std::pair<bool, QString>>(false, QString());
     runner_->pause();
     runner_->waitForIdle();
-    runner_->post([tables, result](Environment&, Agent& agent) { result->first = agent.restore(tables, &result->second); });
+    runner_->post(
+        [tables, result](Environment&, Agent& agent) { result->first = agent.restore(tables, &result->second); });
     runner_->waitForIdle();
     if (!result->first && error)
-        *error = result->second.isEmpty() ? tr("The algorithm \"%1\" cannot take learned tables back").arg(choice_.agentId)
-                                          : result->second;
+        *error = result->second.isEmpty()
+                     ? tr("The algorithm \"%1\" cannot take learned tables back").arg(choice_.agentId)
+                     : result->second;
     return result->first;
+}
+
+ParameterSet classroomEnvironmentDefaults(const EnvironmentPlugin& plugin) {
+    ParameterSet values = defaultParameters(plugin.parameters());
+    if (values.contains(QStringLiteral("rows")) && values.contains(QStringLiteral("cols"))) {
+        values[QStringLiteral("rows")] = 5;
+        values[QStringLiteral("cols")] = 5;
+    }
+    return values;
 }
 
 ParameterSet classroomAgentDefaults(const AgentPlugin& plugin) {

@@ -113,4 +113,11 @@ private:
  */
 ParameterSet classroomAgentDefaults(const AgentPlugin& plugin);
 
+/**
+ * The parameters the window starts an environment with: the plugin's defaults, but the paper's 5 x 5 grid where
+ * it has a size of its own (the kinematic crawler, 9 x 13 by default, stays readable on a projector that way; the
+ * form offers larger grids).
+ */
+ParameterSet classroomEnvironmentDefaults(const EnvironmentPlugin& plugin);
+
 }  // namespace crawlerlab::gui

@@ -10,13 +10,22 @@ add_library(crawlerlab_gui STATIC
     main_window.h
     main_window_docks.cpp
     main_window_files.cpp
+    main_window_help.cpp
     main_window_menus.cpp
     main_window_reports.cpp
     screenshot_reports.cpp
     screenshot_writer.cpp
     screenshot_writer.h
+    shortcut_guard.cpp
+    shortcut_guard.h
     start_options.cpp
-    start_options.h)
+    start_options.h
+    window_settings.cpp
+    window_settings.h)
 target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_gui_world crawlerlab_gui_session crawlerlab_gui_run
                                             crawlerlab_gui_robot crawlerlab_gui_reports Qt6::Widgets)
 crawlerlab_precompile_from(crawlerlab_gui crawlerlab_gui_world)
+# Help > User guide: the guide as installed beside the program, else the source tree's.
+file(RELATIVE_PATH bindir_to_docdir /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DOCDIR})
+target_compile_definitions(crawlerlab_gui PRIVATE CRAWLERLAB_BINDIR_TO_DOCDIR="${bindir_to_docdir}"
+                                                  CRAWLERLAB_SOURCE_DOCDIR="${PROJECT_SOURCE_DIR}/docs")

@@ -8,17 +8,13 @@
 #include <QMenu>
 #include <QSettings>
 
+#include "app/gui/window/window_settings.h"
 #include "sdk/translation.h"
 
 namespace crawlerlab::gui {
 
 namespace {
 const QString kLanguageKey = QStringLiteral("ui/language");
-
-QSettings settings() {
-    return QSettings(QSettings::NativeFormat, QSettings::UserScope, QStringLiteral("CrawlerLab"),
-                     QStringLiteral("crawlerlab"));
-}
 
 // A language's name in that language, so a reader who does not understand the current one still finds theirs.
 QString nativeName(const QString& code) {
@@ -33,11 +29,11 @@ struct Text {
 }  // namespace
 
 QString storedLanguage() {
-    return settings().value(kLanguageKey).toString();
+    return userSettings().value(kLanguageKey).toString();
 }
 
 void storeLanguage(const QString& code) {
-    QSettings s = settings();
+    QSettings s = userSettings();
     s.setValue(kLanguageKey, code);
     s.sync();
 }

@@ -3,11 +3,13 @@
 #include "app/gui/window/main_window.h"
 
 #include <QAction>
+#include <QMessageBox>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include "app/gui/robot/robot_panel.h"
 #include "app/gui/robot/robot_view.h"
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/parameter_editor.h"
@@ -16,6 +18,8 @@
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/error_banner.h"
+#include "app/gui/window/shortcut_guard.h"
+#include "app/gui/world/world_chooser.h"
 #include "app/gui/world/world_files.h"
 
 namespace crawlerlab::gui {
@@ -25,6 +29,16 @@ namespace {
 // at least 30 times a second. A frame of the 5x5 table costs about a millisecond.
 const int kFrameIntervalMs = 25;
 const QString kWorldKey = QStringLiteral("world");
+const QString kTableKey = QStringLiteral("table");
+const QString kGridWorld = QStringLiteral("gridworld");
+const QString kCrawlerTable = QStringLiteral("crawler-table");
+const QString kSerialCrawler = QStringLiteral("serial-crawler");
+
+// The paper's two reward tables (Figures 9 and 10) are the reward-table crawler's; every other world is a grid world.
+bool isCrawlerTable(const QString& source) {
+    return source == QLatin1String("preset:flat") || source == QLatin1String("preset:rough") ||
+           source == QLatin1String("flat") || source == QLatin1String("rough");
+}
 }  // namespace
 
 MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(parent), session_(session) {
@@ -39,15 +53,23 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     centreLayout->addWidget(valueTable_, 1);
     centreLayout->addWidget(runControls_);
     auto* splitter = new QSplitter(this);
+    splitter->setObjectName(QStringLiteral("setupSplitter"));
     setupPanel_ = new SetupPanel(session_.registry(), this);
     splitter->addWidget(setupPanel_);
     splitter->addWidget(centre);
+    splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
+    // Neither side may be squeezed to nothing: the panel scrolls, the table shrinks to its minimum.
+    splitter->setChildrenCollapsible(false);
     setCentralWidget(splitter);
     buildDocks();
+    buildRobotDocks();
     buildCurvesDock();
+    placeDocks();
+    defaultLayout_ = saveState();
     buildControllers();
     buildMenus();
+    setAcceptDrops(true);
 
     connect(setupPanel_, &SetupPanel::environmentChosen, this, &MainWindow::chooseEnvironment);
     connect(setupPanel_, &SetupPanel::algorithmChosen, this, &MainWindow::chooseAlgorithm);
@@ -56,6 +78,9 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     connect(setupPanel_, &SetupPanel::environmentParametersChanged, this, &MainWindow::onEnvironmentParameterChanged);
     connect(&session_, &LearningSession::failed, this, &MainWindow::onRunFailed);
     connect(runCommands_, &RunCommands::statusMessage, this, &MainWindow::showStatus);
+    // The run's keys act on the run, even when the robot's tables are shown: those give way to the run's.
+    for (QAction* action : runControls_->actions())
+        connect(action, &QAction::triggered, robotPanel_, &RobotPanel::stopShowingTables);
     frameTimer_.setTimerType(Qt::PreciseTimer);
     frameTimer_.setInterval(kFrameIntervalMs);
     connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::onFrame);
@@ -73,8 +98,17 @@ bool MainWindow::startWith(const SessionChoice& choice) {
     QString error;
     if (!session_.start(choice, &error)) {
         showError(error);
+        // The panel shows what runs, not what was asked for.
+        showChoice();
         return false;
     }
+    robotPanel_->stopShowingTables();
+    const QString key =
+        SetupPanel::worldKeyOf(session_.registry().environmentPlugin(choice.environmentId)
+                                   ? session_.registry().environmentPlugin(choice.environmentId)->parameters()
+                                   : ParameterDescriptions());
+    if (!key.isEmpty() && choice.environmentParameters.contains(key))
+        lastWorld_[choice.environmentId] = choice.environmentParameters.value(key).toString();
     errorBanner_->dismiss();
     curves_->clear();
     syncDocument();
@@ -84,8 +118,10 @@ bool MainWindow::startWith(const SessionChoice& choice) {
 }
 
 bool MainWindow::startDefault(const QString& world, const QString& algorithmId) {
+    // The paper's own simulation: the reward-table crawler on the flat surface, drawn in the robot view.
     SessionChoice choice;
-    choice.environmentParameters[kWorldKey] = QStringLiteral("preset:flat");
+    choice.environmentId = kCrawlerTable;
+    choice.environmentParameters[kTableKey] = QStringLiteral("preset:flat");
     if (AgentPlugin* plugin = session_.registry().agentPlugin(choice.agentId))
         choice.agentParameters = classroomAgentDefaults(*plugin);
     choice.seed = static_cast<uint32_t>(setupPanel_->seedBox()->value());
@@ -100,25 +136,45 @@ bool MainWindow::startDefault(const QString& world, const QString& algorithmId) 
     static const QStringList kKinematicSurfaces = {"carpet", "table", "snow", "cs188"};
     if (world.startsWith(QLatin1String("crawler:")) && kKinematicSurfaces.contains(world.mid(8)))
         ok = chooseCrawler(world.mid(8)) && ok;
-    else if (world != choice.environmentParameters.value(kWorldKey).toString())
+    else if (world != choice.environmentParameters.value(kTableKey).toString())
         ok = openWorld(world) && ok;
     return ok;
 }
 
 bool MainWindow::openWorld(const QString& source) {
-    if (!worldFiles_->maybeKeepEdits()) return false;
-    SessionChoice choice = session_.choice();
-    // Into the grid world, the environment a world file is for (the reward-table crawler reads tables).
-    if (choice.environmentId != QLatin1String("gridworld") && choice.environmentId != QLatin1String("crawler-table")) {
-        choice.environmentId = QStringLiteral("gridworld");
-        choice.environmentParameters.clear();
+    if (!mayDiscardRun(source) || !worldFiles_->maybeKeepEdits()) {
+        showChoice();
+        return false;
     }
-    choice.environmentParameters[choice.environmentId == QLatin1String("gridworld") ? kWorldKey
-                                                                                    : QStringLiteral("table")] = source;
+    SessionChoice choice = session_.choice();
+    // flat and rough are the reward-table crawler's; a file stays with a world-taking kind, else the grid world.
+    const bool worldKind = choice.environmentId == kGridWorld || choice.environmentId == kCrawlerTable;
+    const bool presetOnly = source.startsWith(QLatin1String("preset:"));
+    QString kind = worldKind ? choice.environmentId : kGridWorld;
+    if (isCrawlerTable(source))
+        kind = kCrawlerTable;
+    else if (presetOnly)
+        kind = kGridWorld;
+    if (kind != choice.environmentId) choice.environmentParameters.clear();
+    choice.environmentId = kind;
+    choice.environmentParameters[kind == kGridWorld ? kWorldKey : kTableKey] = source;
     choice.world.reset();
     if (!startWith(choice)) return false;
     statusBar()->showMessage(tr("World %1 loaded: learning starts over").arg(source));
     return true;
+}
+
+bool MainWindow::mayDiscardRun(const QString& what) {
+    if (!session_.runner().isRunning()) return true;
+    QMessageBox box(QMessageBox::Question, tr("Learning is running"),
+                    tr("Learning is running. Start over with %1? What was learned so far is discarded.").arg(what),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("discardRunPrompt"));
+    QPushButton* startOver = box.addButton(tr("Start over"), QMessageBox::AcceptRole);
+    box.addButton(tr("Keep learning"), QMessageBox::RejectRole);
+    box.setDefaultButton(startOver);
+    box.exec();
+    return box.clickedButton() == startOver;
 }
 
 bool MainWindow::chooseAlgorithm(const QString& agentId) {
@@ -126,6 +182,10 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
     if (!plugin) {
         showError(tr("Unknown algorithm \"%1\" (loaded: %2)")
                       .arg(agentId, session_.registry().agentIds().join(QStringLiteral(", "))));
+        showChoice();
+        return false;
+    }
+    if (!mayDiscardRun(plugin->name())) {
         showChoice();
         return false;
     }
@@ -138,15 +198,37 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
 }
 
 bool MainWindow::chooseEnvironment(const QString& environmentId) {
-    if (!worldFiles_->maybeKeepEdits()) {
+    EnvironmentPlugin* plugin = session_.registry().environmentPlugin(environmentId);
+    if (!mayDiscardRun(plugin ? plugin->name() : environmentId) || !worldFiles_->maybeKeepEdits()) {
         showChoice();
         return false;
     }
     SessionChoice choice = session_.choice();
     choice.environmentId = environmentId;
-    choice.environmentParameters.clear();
+    choice.environmentParameters = plugin ? classroomEnvironmentDefaults(*plugin) : ParameterSet();
     choice.world.reset();
-    return startWith(choice);
+    // A kind chosen again learns on the world it had: the box, the title and the editor show that one.
+    const QString key = plugin ? SetupPanel::worldKeyOf(plugin->parameters()) : QString();
+    if (!key.isEmpty() && lastWorld_.contains(environmentId))
+        choice.environmentParameters[key] = lastWorld_[environmentId];
+    if (environmentId == kSerialCrawler) {
+        // Remote mode drives the robot the robot panel talks to: the panel lets go of the port first.
+        const QString port = robotPanel_->handOver();
+        if (port.isEmpty()) {
+            showError(tr("Remote mode needs the robot: connect to it in View → Robot link, or start the virtual "
+                         "robot there, then choose %1 again")
+                          .arg(plugin ? plugin->name() : environmentId));
+            showChoice();
+            return false;
+        }
+        choice.environmentParameters[QStringLiteral("port")] = port;
+    }
+    if (!startWith(choice)) return false;
+    if (environmentId == kSerialCrawler)
+        statusBar()->showMessage(tr("Remote mode: %1 learns on the robot at %2, one move per step")
+                                     .arg(session_.registry().agentPlugin(choice.agentId)->name(),
+                                          choice.environmentParameters.value(QStringLiteral("port")).toString()));
+    return true;
 }
 
 void MainWindow::showChoice() {
@@ -182,7 +264,10 @@ bool MainWindow::restartsLearning(const QString& agentKey) const {
 void MainWindow::onEnvironmentParameterChanged() {
     SessionChoice choice = session_.choice();
     choice.environmentParameters = setupPanel_->environmentEditor()->values();
-    choice.environmentParameters[kWorldKey] = session_.choice().environmentParameters.value(kWorldKey);
+    // The world is the World box's: kept as it runs, and only for a kind that has one.
+    const QString key = worldKey();
+    if (!key.isEmpty() && session_.choice().environmentParameters.contains(key))
+        choice.environmentParameters[key] = session_.choice().environmentParameters.value(key);
     if (startWith(choice)) statusBar()->showMessage(tr("Environment changed: learning starts over"));
 }
 
@@ -212,7 +297,9 @@ void MainWindow::onFrame() {
     const bool running = session_.runner().isRunning();
     // While running every frame is drawn (30 or more a second, so a run looks smooth); when idle only a changed one.
     if (running || snapshot.steps != shownSteps_ || running != runControls_->showsRunning()) {
-        valueTable_->showSnapshot(snapshot, session_.model(), session_.rows(), session_.cols());
+        // The robot's downloaded tables stay until the run is used again (robot_panel.h).
+        if (!robotPanel_->showsRobotTables())
+            valueTable_->showSnapshot(snapshot, session_.model(), session_.rows(), session_.cols());
         runControls_->showCounters(snapshot.steps + session_.earlierSteps(),
                                    snapshot.episodes + session_.earlierEpisodes());
         robotView_->showSnapshot(session_.animation(), snapshot, session_.cols());
@@ -223,7 +310,7 @@ void MainWindow::onFrame() {
     curves_->pull(session_.runner(), snapshot.steps, snapshot.episodes, !running);
     // The robot's move is interpolated over the frames after its step arrived.
     if (robotView_->isMoving()) robotView_->update();
-    if (running != runControls_->showsRunning()) runControls_->setRunning(running);
+    if (running != runControls_->showsRunning()) runControls_->setRunning(running, runCommands_->isFullSpeed());
 }
 
 }  // namespace crawlerlab::gui

@@ -6,7 +6,9 @@
 // error banner and the run controls in the middle, the docks around them, and the menus. World files,
 // session files and exports are the controllers' it owns; it shows what they report. Learning runs on the
 // session's runner thread; a ~40 fps timer pulls its latest snapshot, so the window stays responsive at full
-// speed and never waits for a step.
+// speed and never waits for a step. Its default layout fits a 1024x768 projector with its frame, in English
+// and German, and every combination of its docks fits 1280x800 (the docks scroll rather than grow the window).
+#include <QHash>
 #include <QMainWindow>
 #include <QTimer>
 
@@ -27,6 +29,7 @@ class RunCommands;
 class RunControls;
 class SessionFiles;
 class SetupPanel;
+class ShortcutGuard;
 class ValueTableView;
 class WorldDocument;
 class WorldEditorPanel;
@@ -46,7 +49,10 @@ public:
     bool startWith(const SessionChoice& choice);
     /** The classroom default (`world`, `algorithmId`, γ 0.95) as the program starts it. */
     bool startDefault(const QString& world, const QString& algorithmId);
-    /** Loads a world file or "preset:NAME" into the grid world; an error is shown and changes nothing. */
+    /**
+     * Loads a world file or "preset:NAME" (flat and rough into the reward-table crawler, the others into the
+     * grid world); an error is shown and changes nothing. Asks first while learning runs.
+     */
     bool openWorld(const QString& source);
     bool chooseAlgorithm(const QString& agentId);
     bool chooseEnvironment(const QString& environmentId);
@@ -54,10 +60,21 @@ public:
     bool chooseCrawler(const QString& surface);
     /** Reopens a session; a malformed file shows its error and changes nothing. Asks about unsaved edits. */
     bool openSession(const QString& path);
+    /**
+     * Opens what `path` is: a session file (*.session.json, or one whose format says so) or a world file. An
+     * unreadable file shows why in the banner and changes nothing. The command line and drops come here.
+     */
+    bool openFile(const QString& path);
     /** Reset: the same setup again with the seed box's seed; learning starts over. */
     void resetRun();
     /** Pulls the runner's snapshot now instead of at the next frame. */
     void refreshNow();
+    /** View → Reset layout: the docks where they are at the first start, the window at its default size. */
+    void resetLayout();
+    /** The size, place and docks the window had when it was last closed (the program calls it at start). */
+    void restoreLayout();
+    /** The size the window opens at without a saved geometry: the screen's, within 1280x800, less its frame. */
+    QSize defaultSize() const;
 
     LearningSession& session() { return session_; }
     /** Next, Run, Full speed and Pause. */
@@ -82,9 +99,17 @@ public:
     QDockWidget* robotDock() const { return robotDock_; }
     QDockWidget* robotLinkDock() const { return robotLinkDock_; }
     QDockWidget* curvesDock() const { return curvesDock_; }
+    /** The docks in the View menu's order. */
+    QList<QDockWidget*> docks() const;
+    /** File → Open recent: the entries shown. */
+    QMenu* recentMenu() const { return recentMenu_; }
+    /** The Help menu's About text: the versions of CrawlerLab, Qt and a connected robot's firmware. */
+    QString aboutText() const;
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void buildControllers();
@@ -92,9 +117,17 @@ private:
     void buildFileMenu(QMenu* file);
     void buildExportMenu(QMenu* file);
     void buildEditMenu();
+    void buildViewMenu();
+    void buildHelpMenu();
     void buildExperimentAction(QMenu* run);
     void buildDocks();
+    void buildRobotDocks();
     void buildCurvesDock();
+    void placeDocks();
+    void updateRecentMenu();
+    void rememberFile(const QString& path);
+    void showShortcuts();
+    void showUserGuide();
     void syncDocument();
     void onWorldEdited(const World& world, bool structural);
     void onWorldSaved(const QString& path);
@@ -105,6 +138,8 @@ private:
     void onAgentParameterChanged(const QString& key, const QVariant& value);
     void onEnvironmentParameterChanged();
     bool restartsLearning(const QString& agentKey) const;
+    /** While learning runs: asks whether to start over on `what`, which would discard the run. */
+    bool mayDiscardRun(const QString& what);
     void onRunFailed(const QString& message);
     void showError(const QString& message);
     void showStatus(const QString& message);
@@ -116,6 +151,7 @@ private:
     ValueTableView* valueTable_ = nullptr;
     RunControls* runControls_ = nullptr;
     RunCommands* runCommands_ = nullptr;
+    ShortcutGuard* shortcutGuard_ = nullptr;
     QAction* showQAction_ = nullptr;
     WorldDocument* document_ = nullptr;
     WorldEditorPanel* editorPanel_ = nullptr;
@@ -126,10 +162,13 @@ private:
     QDockWidget* robotDock_ = nullptr;
     QDockWidget* robotLinkDock_ = nullptr;
     QDockWidget* curvesDock_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
     WorldFiles* worldFiles_ = nullptr;
     SessionFiles* sessionFiles_ = nullptr;
     Exports* exports_ = nullptr;
     ExperimentDialog* experimentDialog_ = nullptr;
+    QByteArray defaultLayout_;           ///< saveState() of the docks as first placed, for View → Reset layout
+    QHash<QString, QString> lastWorld_;  ///< per environment kind, the world it learned on last
     long long shownSteps_ = -1;
 };
 

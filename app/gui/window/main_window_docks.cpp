@@ -1,38 +1,63 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// The window's docks: the reward and world editor, whose edits go to the
-// running world, and the robot view; and the title that shows unsaved edits.
+// The window's docks: the reward and world editor, whose edits go to the running world, the robot view and the
+// robot link; where they go at the first start and after View → Reset layout; and the title that shows the world
+// that learns, with its unsaved edits.
 #include <QDockWidget>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 
 #include "app/gui/robot/robot_panel.h"
 #include "app/gui/robot/robot_view.h"
 #include "app/gui/run/run_commands.h"
+#include "app/gui/run/setup_panel.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/main_window.h"
+#include "app/gui/window/window_settings.h"
 #include "app/gui/world/world_document.h"
 #include "app/gui/world/world_editor_panel.h"
 #include "app/gui/world/world_files.h"
 
 namespace crawlerlab::gui {
 
+namespace {
+// A dock's content in a scroll area: a low window scrolls the dock rather than growing past the screen.
+QScrollArea* scrolled(QWidget* content, QWidget* parent) {
+    auto* area = new QScrollArea(parent);
+    area->setWidget(content);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // As wide as the content needs, so that nothing in it is cut; as low as a few rows of it.
+    area->setMinimumWidth(content->minimumSizeHint().width() + area->verticalScrollBar()->sizeHint().width());
+    return area;
+}
+
+QDockWidget* makeDock(const QString& title, const QString& name, QWidget* content, QMainWindow* window) {
+    auto* dock = new QDockWidget(title, window);
+    dock->setObjectName(name);
+    dock->setWidget(content);
+    return dock;
+}
+}  // namespace
+
 void MainWindow::buildDocks() {
     document_ = new WorldDocument(this);
     editorPanel_ = new WorldEditorPanel(*document_, this);
-    editorDock_ = new QDockWidget(tr("Reward and world editor"), this);
-    editorDock_->setObjectName(QStringLiteral("editorDock"));
-    // Set, not hinted: the brushes' tool bar would otherwise widen the window past 1280 pixels.
-    editorPanel_->setMinimumWidth(300);
-    editorDock_->setWidget(editorPanel_);
-    addDockWidget(Qt::RightDockWidgetArea, editorDock_);
+    editorDock_ =
+        makeDock(tr("Reward and world editor"), QStringLiteral("editorDock"), scrolled(editorPanel_, this), this);
+    connect(document_, &WorldDocument::edited, this, &MainWindow::onWorldEdited);
+    connect(document_, &WorldDocument::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(editorPanel_, &WorldEditorPanel::errorOccurred, this, &MainWindow::showError);
+}
+
+void MainWindow::buildRobotDocks() {
     robotView_ = new RobotView(this);
-    robotView_->setMinimumSize(240, 160);
-    robotDock_ = new QDockWidget(tr("Robot"), this);
-    robotDock_->setObjectName(QStringLiteral("robotDock"));
-    robotDock_->setWidget(robotView_);
-    addDockWidget(Qt::RightDockWidgetArea, robotDock_);
-    resizeDocks({editorDock_, robotDock_}, {520, 240}, Qt::Vertical);
+    robotDock_ = makeDock(tr("Robot"), QStringLiteral("robotDock"), robotView_, this);
     // Monitor mode: the robot learns on board, the panel shows its V and R in the value table.
     robotPanel_ = new RobotPanel(this);
     robotPanel_->setValueTable(valueTable_);
@@ -41,22 +66,61 @@ void MainWindow::buildDocks() {
         const std::vector<core::Value> v = session_.runner().snapshot().agent.values;
         return std::vector<double>(v.begin(), v.end());
     });
-    robotLinkDock_ = new QDockWidget(tr("Robot link"), this);
-    robotLinkDock_->setObjectName(QStringLiteral("robotLinkDock"));
-    robotLinkDock_->setWidget(robotPanel_);
+    robotLinkDock_ = makeDock(tr("Robot link"), QStringLiteral("robotLinkDock"), scrolled(robotPanel_, this), this);
+    connect(robotPanel_, &RobotPanel::message, this, &MainWindow::showStatus);
+}
+
+void MainWindow::placeDocks() {
+    // The right column reaches down to the bottom: the curves then sit under the table only, and the window's
+    // height is the taller of the two columns, not their sum.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    addDockWidget(Qt::RightDockWidgetArea, editorDock_);
+    addDockWidget(Qt::RightDockWidgetArea, robotDock_);
     addDockWidget(Qt::RightDockWidgetArea, robotLinkDock_);
     tabifyDockWidget(robotDock_, robotLinkDock_);
+    robotDock_->raise();
+    addDockWidget(Qt::BottomDockWidgetArea, curvesDock_);
+    for (QDockWidget* dock : docks()) dock->setFloating(false);
+    editorDock_->show();
+    robotDock_->show();
+    // Shown from View → Robot link and View → Learning curves: the table keeps its size on a projector.
     robotLinkDock_->hide();
-    connect(robotPanel_, &RobotPanel::message, this, &MainWindow::showStatus);
-    resizeDocks({editorDock_}, {470}, Qt::Horizontal);
-    connect(document_, &WorldDocument::edited, this, &MainWindow::onWorldEdited);
-    connect(document_, &WorldDocument::modifiedChanged, this, &MainWindow::updateTitle);
-    connect(editorPanel_, &WorldEditorPanel::errorOccurred, this, &MainWindow::showError);
+    curvesDock_->hide();
+    resizeDocks({editorDock_, robotDock_}, {420, 220}, Qt::Vertical);
+}
+
+QSize MainWindow::defaultSize() const {
+    // A frame of a title bar and borders around it, as desktops draw them; a projector's 1024x768 is the least.
+    const QSize frame(8, 40);
+    const QScreen* shown = screen() ? screen() : QGuiApplication::primaryScreen();
+    const QSize available = shown ? shown->availableGeometry().size() - frame : QSize(1280, 800);
+    return QSize(std::min(1280, available.width()), std::min(800, available.height())).expandedTo(minimumSizeHint());
+}
+
+void MainWindow::resetLayout() {
+    restoreState(defaultLayout_);
+    placeDocks();
+    if (isFullScreen() || isMaximized()) showNormal();
+    resize(defaultSize());
+    forgetWindowLayout();
+    showStatus(tr("The layout is as at the first start"));
+}
+
+void MainWindow::restoreLayout() {
+    const QByteArray geometry = savedGeometry(), layout = savedLayout();
+    if (geometry.isEmpty() || !restoreGeometry(geometry)) resize(defaultSize());
+    if (!layout.isEmpty()) restoreState(layout);
+}
+
+QList<QDockWidget*> MainWindow::docks() const {
+    return {editorDock_, robotDock_, robotLinkDock_, curvesDock_};
 }
 
 QString MainWindow::worldKey() const {
-    return session_.choice().environmentId == QLatin1String("crawler-table") ? QStringLiteral("table")
-                                                                             : QStringLiteral("world");
+    const EnvironmentPlugin* plugin = session_.registry().environmentPlugin(session_.choice().environmentId);
+    return plugin ? SetupPanel::worldKeyOf(plugin->parameters()) : QString();
 }
 
 void MainWindow::syncDocument() {
@@ -71,10 +135,10 @@ void MainWindow::syncDocument() {
     document_->load(model ? *model : World(), isWorldFileSource(source) ? source : QString());
     if (choice.world) document_->edit(*choice.world, tr("Session world"));
     const bool editable = session_.isWorldEditable();
-    editorPanel_->setEditable(
-        editable, editable ? QString()
-                           : tr("This environment computes its rewards itself (shown here read-only). "
-                                "Save it as a world file and open that to edit it."));
+    editorPanel_->setEditable(editable, editable
+                                            ? QString()
+                                            : tr("This environment computes its rewards itself (shown here read-only). "
+                                                 "Save it as a world file and open that to edit it."));
     updateTitle();
 }
 
@@ -100,19 +164,26 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
 }
 
 void MainWindow::updateTitle() {
+    // The world that learns: its name (a saved copy keeps it), its file's name when it has no name of its own.
     const QString path = document_->path();
-    const QString name = !path.isEmpty() ? path.section(QLatin1Char('/'), -1)
-                                         : !document_->world().name.isEmpty() ? document_->world().name
-                                                                              : tr("untitled world");
-    setWindowTitle(tr("%1[*] — CrawlerLab").arg(name));
+    const QString name = !document_->world().name.isEmpty() ? document_->world().name
+                         : !path.isEmpty()                  ? path.section(QLatin1Char('/'), -1)
+                                                            : tr("untitled world");
+    const QString file = !path.isEmpty() && !document_->world().name.isEmpty()
+                             ? QStringLiteral(" (%1)").arg(path.section(QLatin1Char('/'), -1))
+                             : QString();
+    setWindowTitle(tr("%1%2[*] — CrawlerLab").arg(name, file));
     setWindowModified(document_->isModified());
 }
 
 bool MainWindow::chooseCrawler(const QString& surface) {
-    if (!worldFiles_->maybeKeepEdits()) return false;
+    if (!mayDiscardRun(surface) || !worldFiles_->maybeKeepEdits()) return false;
     SessionChoice choice = session_.choice();
     choice.environmentId = QStringLiteral("crawler");
     choice.environmentParameters = {{QStringLiteral("surface"), surface}};
+    if (EnvironmentPlugin* plugin = session_.registry().environmentPlugin(choice.environmentId))
+        for (auto [key, value] : classroomEnvironmentDefaults(*plugin).asKeyValueRange())
+            if (!choice.environmentParameters.contains(key)) choice.environmentParameters[key] = value;
     choice.world.reset();
     if (!startWith(choice)) return false;
     statusBar()->showMessage(tr("The kinematic crawler on %1: watch it in the Robot view").arg(surface));

@@ -2,10 +2,16 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // The controllers the window owns (world files, session files, exports) and what it does with their reports,
-// and the File menu's world and session entries.
+// the File menu's world and session entries with the recent files, and what opens a file: the menu, the
+// command line and a file dropped on the window.
 #include <QAction>
 #include <QCloseEvent>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileInfo>
 #include <QMenu>
+#include <QMimeData>
 #include <QSpinBox>
 #include <QStatusBar>
 
@@ -14,6 +20,8 @@
 #include "app/gui/session/session_files.h"
 #include "app/gui/window/error_banner.h"
 #include "app/gui/window/main_window.h"
+#include "app/gui/window/shortcut_guard.h"
+#include "app/gui/window/window_settings.h"
 #include "app/gui/world/world_chooser.h"
 #include "app/gui/world/world_document.h"
 #include "app/gui/world/world_files.h"
@@ -54,32 +62,90 @@ void MainWindow::buildFileMenu(QMenu* file) {
     open->setShortcut(QKeySequence::Open);
     connect(open, &QAction::triggered, this, [this] {
         const QString path = worldFiles_->askOpenPath();
-        if (!path.isEmpty()) openWorld(path);
+        if (!path.isEmpty() && openWorld(path)) rememberFile(path);
     });
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+    updateRecentMenu();
     QAction* save = file->addAction(tr("&Save world"));
     save->setShortcut(QKeySequence::Save);
     connect(save, &QAction::triggered, worldFiles_, &WorldFiles::save);
     QAction* saveAs = file->addAction(tr("Save world &as…"));
-    saveAs->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+    saveAs->setShortcuts(standardKeys(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
     connect(saveAs, &QAction::triggered, worldFiles_, &WorldFiles::saveAs);
     file->addSeparator();
     QAction* openSessionAction = file->addAction(tr("Open s&ession…"));
+    openSessionAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     connect(openSessionAction, &QAction::triggered, this, [this] {
         const QString path = sessionFiles_->askOpenPath();
-        if (!path.isEmpty()) openSession(path);
+        if (!path.isEmpty() && openSession(path)) rememberFile(path);
     });
     QAction* saveSessionAction = file->addAction(tr("Save sess&ion…"));
     connect(saveSessionAction, &QAction::triggered, sessionFiles_, &SessionFiles::saveAs);
-    addActions({open, save, saveAs});
+    addActions({open, save, saveAs, openSessionAction});
+}
+
+void MainWindow::rememberFile(const QString& path) {
+    addRecentFile(path);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = recentFiles();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString path = files[i];
+        QAction* entry = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        entry->setToolTip(path);
+        entry->setData(path);
+        connect(entry, &QAction::triggered, this, [this, path] { openFile(path); });
+    }
+    if (files.isEmpty()) recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
+    recentMenu_->addSeparator();
+    QAction* clear = recentMenu_->addAction(tr("&Clear the list"));
+    clear->setEnabled(!files.isEmpty());
+    connect(clear, &QAction::triggered, this, [this] {
+        clearRecentFiles();
+        updateRecentMenu();
+    });
+}
+
+bool MainWindow::openFile(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        showError(tr("%1: cannot open the file: %2").arg(path, file.errorString()));
+        return false;
+    }
+    // A session says so in its format field; anything else is read as a world, whose loader names what is wrong.
+    const QByteArray head = file.read(4096);
+    const bool session = path.endsWith(QLatin1String(".session.json")) || head.contains("\"crawlerlab.session\"");
+    const bool opened = session ? openSession(path) : openWorld(QFileInfo(path).absoluteFilePath());
+    if (opened) rememberFile(path);
+    return opened;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.front().isLocalFile() && urls.front().toLocalFile().endsWith(QLatin1String(".json")))
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() != 1 || !urls.front().isLocalFile()) return;
+    event->acceptProposedAction();
+    openFile(urls.front().toLocalFile());
 }
 
 void MainWindow::onWorldSaved(const QString& path) {
     // The run's world is that file now: a Reset reloads what was saved, and the chooser lists it.
-    if (session_.choice().environmentId == QLatin1String("gridworld") ||
-        session_.choice().environmentId == QLatin1String("crawler-table")) {
-        session_.setWorldSource(worldKey(), path);
-        if (worldKey() == QLatin1String("world")) setupPanel_->worldChooser()->setCurrentSource(path);
+    const QString key = worldKey();
+    if (!key.isEmpty()) {
+        session_.setWorldSource(key, path);
+        setupPanel_->worldChooser()->setCurrentSource(path);
+        lastWorld_[session_.choice().environmentId] = path;
     }
+    rememberFile(path);
     errorBanner_->dismiss();
     updateTitle();
 }
@@ -87,7 +153,9 @@ void MainWindow::onWorldSaved(const QString& path) {
 bool MainWindow::openSession(const QString& path) {
     // Read and checked completely before anything changes: a broken file loses nothing.
     const std::optional<SessionFile> file = sessionFiles_->read(path);
-    if (!file || !worldFiles_->maybeKeepEdits() || !startWith(file->choice)) return false;
+    if (!file || !mayDiscardRun(QFileInfo(path).fileName()) || !worldFiles_->maybeKeepEdits() ||
+        !startWith(file->choice))
+        return false;
     {
         QSignalBlocker quiet(setupPanel_->seedBox());
         setupPanel_->seedBox()->setValue(static_cast<int>(file->choice.seed));
@@ -98,11 +166,13 @@ bool MainWindow::openSession(const QString& path) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (worldFiles_->mayClose()) {
-        event->accept();
-    } else {
+    if (!worldFiles_->mayClose()) {
         event->ignore();
+        return;
     }
+    // The next start opens as this one closes: its size, place and docks.
+    saveWindowLayout(saveGeometry(), saveState());
+    event->accept();
 }
 
 }  // namespace crawlerlab::gui

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// The window's menus: the run controls' actions sit in the Run menu and on the
-// buttons under the value table, with one set of shortcuts.
+// The window's menus: the run controls' actions sit in the Run menu and on the buttons under the value table,
+// with one set of shortcuts that no chooser can take (ShortcutGuard); the Edit menu's undo and redo, the View
+// menu's views, docks, layout and language. Standard actions have the platform's standard keys.
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
@@ -16,6 +17,8 @@
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/language_menu.h"
 #include "app/gui/window/main_window.h"
+#include "app/gui/window/shortcut_guard.h"
+#include "app/gui/window/window_settings.h"
 #include "app/gui/world/world_document.h"
 
 namespace crawlerlab::gui {
@@ -27,6 +30,7 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"));
     quit->setShortcut(QKeySequence::Quit);
+    quit->setMenuRole(QAction::QuitRole);
     connect(quit, &QAction::triggered, this, &QWidget::close);
 
     buildEditMenu();
@@ -37,12 +41,47 @@ void MainWindow::buildMenus() {
     // Next, Run, Full speed and Pause are the run commands' (app/gui/run); Reset builds a new run.
     connect(runControls_->resetAction(), &QAction::triggered, this, &MainWindow::resetRun);
     buildExperimentAction(run);
+    buildViewMenu();
+    buildHelpMenu();
 
+    // A disabled run key is taken, not passed to the focused chooser, and the status bar says why.
+    QList<QAction*> guarded = runControls_->actions();
+    guarded << showQAction_;
+    shortcutGuard_ = new ShortcutGuard(*this, guarded);
+    connect(shortcutGuard_, &ShortcutGuard::unavailable, this, [this](QAction* action) {
+        const QString name = action->text().remove(QLatin1Char('&'));
+        const QString why = action->property(RunControls::unavailableProperty()).toString();
+        showStatus(why.isEmpty()
+                       ? tr("%1 (%2) is not available now").arg(name, action->shortcut().toString())
+                       : tr("%1 (%2) is not available now: %3").arg(name, action->shortcut().toString(), why));
+    });
+}
+
+void MainWindow::buildEditMenu() {
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+    // The platform's redo (Ctrl+Shift+Z, and Ctrl+Y where that is usual) and Ctrl+Shift+Z everywhere.
+    QList<QKeySequence> redoKeys = standardKeys(QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z));
+    if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y))) redoKeys.append(QKeySequence(Qt::CTRL | Qt::Key_Y));
+    redo->setShortcuts(redoKeys);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    addActions({undo, redo});
+}
+
+void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu(tr("&View"));
     showQAction_ = view->addAction(tr("Show &Q values"));
     showQAction_->setCheckable(true);
     showQAction_->setShortcut(Qt::Key_Q);
-    showQAction_->setToolTip(tr("Four wedges per cell with Q(s,a), for algorithms that learn Q (Q-learning)"));
+    showQAction_->setShortcutContext(Qt::WindowShortcut);
+    showQAction_->setToolTip(
+        tr("Four wedges per cell with the learned Q(s,a), for algorithms that learn Q "
+           "(Q-learning, SARSA)"));
+    showQAction_->setProperty(RunControls::unavailableProperty(),
+                              tr("this algorithm learns V, not Q (choose Q-learning or SARSA)"));
     showQAction_->setEnabled(false);
     addAction(showQAction_);
     connect(showQAction_, &QAction::toggled, valueTable_, &ValueTableView::setShowQ);
@@ -52,20 +91,19 @@ void MainWindow::buildMenus() {
     view->addAction(robotDock_->toggleViewAction());
     view->addAction(robotLinkDock_->toggleViewAction());
     view->addAction(curvesDock_->toggleViewAction());
+    curvesDock_->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+    addAction(curvesDock_->toggleViewAction());
+    QAction* fullScreen = view->addAction(tr("&Full screen"));
+    fullScreen->setCheckable(true);
+    fullScreen->setShortcuts(standardKeys(QKeySequence::FullScreen, QKeySequence(Qt::Key_F11)));
+    addAction(fullScreen);
+    connect(fullScreen, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+    QAction* reset = view->addAction(tr("&Reset layout"));
+    reset->setObjectName(QStringLiteral("resetLayoutAction"));
+    reset->setToolTip(tr("The docks and the window as at the first start"));
+    connect(reset, &QAction::triggered, this, &MainWindow::resetLayout);
     view->addSeparator();
     view->addMenu(createLanguageMenu(view, [this](const QString& when) { showStatus(when); }));
-}
-
-void MainWindow::buildEditMenu() {
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Z)});
-    QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
-    // Ctrl+Shift+Z everywhere, and Ctrl+Y where that is the platform's redo.
-    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-    edit->addAction(undo);
-    edit->addAction(redo);
-    addActions({undo, redo});
 }
 
 void MainWindow::resetRun() {

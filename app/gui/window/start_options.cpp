@@ -4,6 +4,8 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <cstdio>
+#include <cstdlib>
 
 #include "sdk/world_file.h"
 
@@ -40,9 +42,10 @@ StartOptions parseStartOptions(const QStringList& arguments) {
     parser.addVersionOption();
     const QCommandLineOption world(
         QStringLiteral("world"),
-        QCoreApplication::translate("StartOptions",
-                                    "The world: a *.world.json file, preset:NAME, or crawler:carpet|table|snow|cs188 for the kinematic "
-                                    "crawler (default preset:flat)."),
+        QCoreApplication::translate(
+            "StartOptions",
+            "The world: a *.world.json file, preset:NAME, or crawler:carpet|table|snow|cs188 for the kinematic "
+            "crawler (default preset:flat)."),
         QStringLiteral("W"));
     const QCommandLineOption algorithm(
         QStringLiteral("algorithm"),
@@ -59,13 +62,26 @@ StartOptions parseStartOptions(const QStringList& arguments) {
                                     "Language, else the system's)."),
         QStringLiteral("CODE"));
     parser.addOptions({world, algorithm, screenshot, language});
+    parser.addPositionalArgument(
+        QStringLiteral("FILE"),
+        QCoreApplication::translate("StartOptions",
+                                    "A world file (*.world.json) or a session file (*.session.json) "
+                                    "to open."),
+        QStringLiteral("[FILE]"));
     parser.process(arguments);
+    if (parser.positionalArguments().size() > 1) {
+        std::fprintf(stderr, "%s\n",
+                     qPrintable(QCoreApplication::translate("StartOptions", "crawlerlab: one file at most, not %1")
+                                    .arg(parser.positionalArguments().join(QStringLiteral(" ")))));
+        std::exit(2);
+    }
 
     StartOptions options;
     if (parser.isSet(world)) options.world = worldSource(parser.value(world));
     if (parser.isSet(algorithm)) options.algorithm = parser.value(algorithm);
     options.screenshotDirectory = parser.value(screenshot);
     options.language = parser.value(language);
+    options.file = parser.positionalArguments().value(0);
     return options;
 }
 

@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #pragma once
 
-// `crawlerlab [--world W] [--algorithm ID] [--language CODE] [--screenshot DIR]`.
+// `crawlerlab [--world W] [--algorithm ID] [--language CODE] [--screenshot DIR] [FILE]`.
 #include <QString>
 #include <QStringList>
 
@@ -13,6 +13,7 @@ struct StartOptions {
     QString algorithm = QStringLiteral("valueiteration");
     QString screenshotDirectory;  ///< when set: save the screenshots there and quit
     QString language;             ///< "de", "en"; empty: the stored choice, else the system's language
+    QString file;                 ///< a world or session file to open; empty: none
 };
 
 /**
@@ -24,7 +25,8 @@ QString languageArgument(const QStringList& arguments);
 
 /**
  * Reads the options from `arguments` (argv, program name first). Prints help,
- * the version or a usage error and exits, as command-line programs do.
+ * the version or a usage error and exits, as command-line programs do; needs
+ * only a QCoreApplication, so that all of it works without a display.
  */
 StartOptions parseStartOptions(const QStringList& arguments);
 

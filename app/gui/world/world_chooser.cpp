@@ -21,6 +21,7 @@ WorldChooser::WorldChooser(QWidget* parent) : QComboBox(parent) {
     setToolTip(
         tr("The grid world: a preset (flat and rough are the paper's crawler surfaces) or a world file "
            "(*.world.json)"));
+    setPlaceholderText(tr("none: this kind computes its world"));
     connect(this, &QComboBox::activated, this, &WorldChooser::onActivated);
 }
 
@@ -30,8 +31,10 @@ int WorldChooser::indexOfSource(const QString& source) const {
     return -1;
 }
 
-void WorldChooser::setCurrentSource(const QString& source) {
-    if (source.isEmpty()) return;
+void WorldChooser::setCurrentSource(const QString& given) {
+    if (given.isEmpty()) return;
+    // The reward-table crawler names its tables "flat" and "rough": the presets of those names.
+    const QString source = presetNames().contains(given) ? QStringLiteral("preset:") + given : given;
     int index = indexOfSource(source);
     if (index < 0) {
         // Opened files go just above "Open world file…", so the presets keep their places.
@@ -44,6 +47,12 @@ void WorldChooser::setCurrentSource(const QString& source) {
     setCurrentIndex(index);
 }
 
+void WorldChooser::showNoWorld() {
+    current_.clear();
+    QSignalBlocker quiet(this);
+    setCurrentIndex(-1);
+}
+
 void WorldChooser::onActivated(int index) {
     QString source = itemData(index).toString();
     if (source.isEmpty()) {
@@ -51,7 +60,10 @@ void WorldChooser::onActivated(int index) {
                                               tr("World files (*.world.json *.json);;All files (*)"));
     }
     // Until the window has loaded the world, the chooser keeps showing the one in use.
-    setCurrentSource(current_);
+    if (current_.isEmpty())
+        showNoWorld();
+    else
+        setCurrentSource(current_);
     if (!source.isEmpty() && source != current_) emit worldRequested(source);
 }
 

@@ -14,8 +14,13 @@ class WorldChooser : public QComboBox {
 public:
     explicit WorldChooser(QWidget* parent = nullptr);
 
-    /** Shows `source` ("preset:NAME" or a file path) as chosen, adding a file to the list; emits nothing. */
+    /**
+     * Shows `source` ("preset:NAME", a bare preset name, or a file path) as chosen, adding a file to the list;
+     * emits nothing.
+     */
     void setCurrentSource(const QString& source);
+    /** Shows that the environment has no world to choose (the kinematic crawler, the robot); emits nothing. */
+    void showNoWorld();
     QString currentSource() const { return current_; }
 
 signals:

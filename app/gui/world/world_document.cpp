@@ -11,10 +11,9 @@ namespace crawlerlab::gui {
 
 namespace {
 const char* actionName(int action) {
-    static const char* const names[] = {QT_TRANSLATE_NOOP("WorldDocument", "up"),
-                                        QT_TRANSLATE_NOOP("WorldDocument", "down"),
-                                        QT_TRANSLATE_NOOP("WorldDocument", "left"),
-                                        QT_TRANSLATE_NOOP("WorldDocument", "right")};
+    static const char* const names[] = {
+        QT_TRANSLATE_NOOP("WorldDocument", "up"), QT_TRANSLATE_NOOP("WorldDocument", "down"),
+        QT_TRANSLATE_NOOP("WorldDocument", "left"), QT_TRANSLATE_NOOP("WorldDocument", "right")};
     return action >= 0 && action < core::kActionCount ? names[action] : "?";
 }
 }  // namespace
@@ -147,6 +146,18 @@ void WorldDocument::setSlip(double slip) {
     World after = world_;
     after.slip = static_cast<core::Value>(slip);
     edit(after, tr("Slip = %1").arg(slip));
+}
+
+void WorldDocument::setName(const QString& name) {
+    World after = world_;
+    after.name = name;
+    edit(after, tr("Name = %1").arg(name));
+}
+
+void WorldDocument::setDescription(const QString& description) {
+    World after = world_;
+    after.description = description;
+    edit(after, tr("Description changed"));
 }
 
 void WorldDocument::setEdges(core::EdgeRule edges) {

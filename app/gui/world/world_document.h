@@ -37,6 +37,9 @@ public:
     void setArrivalReward(int row, int col, double value);
     void resize(int rows, int cols);
     void setSlip(double slip);
+    /** The world's name and description, as the title, the chooser and a saved file show them. */
+    void setName(const QString& name);
+    void setDescription(const QString& description);
     void setEdges(core::EdgeRule edges);
     /** Loads the preset's world into the editor as one undoable edit. */
     bool loadPreset(const QString& name, QString* error);

@@ -6,10 +6,12 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -30,7 +32,26 @@ WorldEditorPanel::WorldEditorPanel(WorldDocument& document, QWidget* parent)
     auto* controlsLayout = new QVBoxLayout(controls_);
     controlsLayout->setContentsMargins(0, 0, 0, 0);
     controlsLayout->addWidget(buildBrushes());
-    controlsLayout->addWidget(buildSettings());
+    // The world's settings fold away, so the reward grid keeps the dock's height on a small screen.
+    settingsToggle_ = new QToolButton(controls_);
+    settingsToggle_->setObjectName(QStringLiteral("worldSettingsToggle"));
+    settingsToggle_->setText(tr("World: name, size, slip, edges, presets"));
+    settingsToggle_->setCheckable(true);
+    settingsToggle_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    settingsToggle_->setArrowType(Qt::RightArrow);
+    settingsToggle_->setAutoRaise(true);
+    controlsLayout->addWidget(settingsToggle_);
+    QWidget* settings = buildSettings();
+    settings->setVisible(false);
+    controlsLayout->addWidget(settings);
+    connect(settingsToggle_, &QToolButton::toggled, this, [this, settings](bool open) {
+        settings->setVisible(open);
+        settingsToggle_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+    });
+    auto* arrivalRow = new QFormLayout;
+    arrivalRow->setContentsMargins(4, 0, 4, 0);
+    arrivalRow->addRow(tr("Arrival reward"), arrival_);
+    controlsLayout->addLayout(arrivalRow);
     note_ = new QLabel(this);
     note_->setWordWrap(true);
     note_->hide();
@@ -45,15 +66,27 @@ WorldEditorPanel::WorldEditorPanel(WorldDocument& document, QWidget* parent)
 }
 
 QWidget* WorldEditorPanel::buildBrushes() {
-    auto* bar = new QToolBar(this);
-    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    auto* box = new QWidget(this);
+    auto* grid = new QGridLayout(box);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setSpacing(2);
     brushes_ = new QActionGroup(this);
+    int placed = 0;
+    const auto place = [&](QAction* action) {
+        auto* button = new QToolButton(box);
+        button->setDefaultAction(action);
+        button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        grid->addWidget(button, placed / 3, placed % 3);
+        ++placed;
+    };
     const auto add = [&](const QString& text, int kind, const QString& help) {
-        QAction* action = bar->addAction(text);
+        auto* action = new QAction(text, this);
         action->setCheckable(true);
         action->setData(kind);
         action->setToolTip(help);
         brushes_->addAction(action);
+        place(action);
         return action;
     };
     add(tr("Rewards"), -1, tr("Click a triangle to edit the reward of that action"))->setChecked(true);
@@ -66,18 +99,37 @@ QWidget* WorldEditorPanel::buildBrushes() {
         const int kind = action->data().toInt();
         grid_->setBrush(kind < 0 ? std::nullopt : std::optional<core::CellKind>(core::CellKind(kind)));
     });
-    bar->addSeparator();
-    QAction* undo = document_.undoStack()->createUndoAction(this, tr("Undo"));
-    QAction* redo = document_.undoStack()->createRedoAction(this, tr("Redo"));
-    bar->addAction(undo);
-    bar->addAction(redo);
-    return bar;
+    // The buttons say Undo and Redo only: the stack's own actions read "Undo Name = …", which would widen the
+    // dock past a projector's screen with a long edit; the edit is named in the tooltip.
+    QUndoStack* stack = document_.undoStack();
+    const auto stackAction = [&](const QString& text, bool undo) {
+        auto* action = new QAction(text, this);
+        action->setEnabled(undo ? stack->canUndo() : stack->canRedo());
+        connect(stack, undo ? &QUndoStack::canUndoChanged : &QUndoStack::canRedoChanged, action, &QAction::setEnabled);
+        connect(stack, undo ? &QUndoStack::undoTextChanged : &QUndoStack::redoTextChanged, action,
+                [action, text](const QString& edit) {
+                    action->setToolTip(edit.isEmpty() ? text : tr("%1: %2").arg(text, edit));
+                });
+        connect(action, &QAction::triggered, stack, undo ? &QUndoStack::undo : &QUndoStack::redo);
+        return action;
+    };
+    place(stackAction(tr("Undo"), true));
+    place(stackAction(tr("Redo"), false));
+    return box;
 }
 
 QWidget* WorldEditorPanel::buildSettings() {
     auto* box = new QWidget(this);
     auto* form = new QFormLayout(box);
     form->setContentsMargins(4, 0, 4, 0);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    name_ = new QLineEdit(box);
+    name_->setObjectName(QStringLiteral("worldName"));
+    name_->setToolTip(tr("The world's name: the window's title and a saved file show it"));
+    description_ = new QLineEdit(box);
+    description_->setObjectName(QStringLiteral("worldDescription"));
+    description_->setToolTip(tr("What the world is and where it comes from, saved in its file"));
     rows_ = new QSpinBox(box);
     cols_ = new QSpinBox(box);
     rows_->setRange(1, kMaximumSide);
@@ -95,7 +147,7 @@ QWidget* WorldEditorPanel::buildSettings() {
     edges_ = new QComboBox(box);
     edges_->addItem(tr("Block (not an action)"), int(core::EdgeRule::Block));
     edges_->addItem(tr("Bounce (stay in place)"), int(core::EdgeRule::Bounce));
-    arrival_ = new QDoubleSpinBox(box);
+    arrival_ = new QDoubleSpinBox(this);
     arrival_->setRange(-1e6, 1e6);
     arrival_->setDecimals(3);
     arrival_->setToolTip(tr("Paid on arriving in the selected cell, on top of the move's reward"));
@@ -110,10 +162,11 @@ QWidget* WorldEditorPanel::buildSettings() {
     presetLayout->setContentsMargins(0, 0, 0, 0);
     presetLayout->addWidget(presets_, 1);
     presetLayout->addWidget(loadPreset);
+    form->addRow(tr("Name"), name_);
+    form->addRow(tr("Description"), description_);
     form->addRow(tr("Size (rows x cols)"), size);
     form->addRow(tr("Slip"), slip_);
     form->addRow(tr("Edges"), edges_);
-    form->addRow(tr("Arrival reward"), arrival_);
     form->addRow(tr("Preset"), presetRow);
 
     const auto resize = [this] {
@@ -129,6 +182,13 @@ QWidget* WorldEditorPanel::buildSettings() {
     connect(arrival_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         if (!updating_) document_.setArrivalReward(grid_->selectedRow(), grid_->selectedCol(), v);
     });
+    connect(name_, &QLineEdit::editingFinished, this, [this] {
+        if (!updating_ && name_->text() != document_.world().name) document_.setName(name_->text());
+    });
+    connect(description_, &QLineEdit::editingFinished, this, [this] {
+        if (!updating_ && description_->text() != document_.world().description)
+            document_.setDescription(description_->text());
+    });
     connect(loadPreset, &QPushButton::clicked, this, [this] {
         QString error;
         if (!document_.loadPreset(presets_->currentText(), &error)) emit errorOccurred(error);
@@ -143,6 +203,9 @@ void WorldEditorPanel::showWorld() {
     cols_->setValue(w.cols);
     slip_->setValue(w.slip);
     edges_->setCurrentIndex(edges_->findData(int(w.edges)));
+    if (!name_->hasFocus()) name_->setText(w.name);
+    if (!description_->hasFocus()) description_->setText(w.description);
+    description_->setCursorPosition(0);
     updating_ = false;
     showSelectedArrival();
     grid_->update();
