@@ -131,7 +131,8 @@ TEST(CrawlerPlugin, TheRewardTableCrawlerServesThePapersPresetsAndWorldFiles) {
         std::unique_ptr<Environment> crawler = table->create({{"table", preset}}, &error);
         ASSERT_NE(crawler, nullptr) << error.toStdString();
         EXPECT_EQ(*crawler->model(), *loadWorld(QString("preset:%1").arg(preset), &error));
-        EXPECT_EQ(crawler->animation(), nullptr);
+        // Drawn in the robot view as the paper's GUI animates it (the pose from the grid state).
+        EXPECT_NE(crawler->animation(), nullptr);
     }
 
     // A tabulated surface, saved as a world file, loads back as the same reward table.
