@@ -9,6 +9,7 @@ add_executable(crawlerlab-cli
     plugins_command.cpp
     render_command.cpp
     tabulate_command.cpp
+    terminal_text.cpp
     world_text.cpp)
 # experiment: seeds x values on a thread pool, charts exported offscreen.
 target_sources(crawlerlab-cli PRIVATE experiment_command.cpp)
@@ -21,6 +22,6 @@ install(TARGETS crawlerlab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The installed CLI finds the installed libcrawlerlab-sdk.so in ../lib (and its plugins in ../lib/crawlerlab/plugins).
 set_target_properties(crawlerlab-cli PROPERTIES INSTALL_RPATH "$ORIGIN/${CRAWLERLAB_BINDIR_TO_LIBDIR}")
 # robot: the Crawler over its serial link (docs/robot.md).
-target_sources(crawlerlab-cli PRIVATE robot_command.cpp)
+target_sources(crawlerlab-cli PRIVATE robot_command.cpp robot_servos.cpp)
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_robotlink)
 crawlerlab_precompile(crawlerlab-cli CORE)

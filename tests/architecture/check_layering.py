@@ -46,10 +46,10 @@ RULES = [
     ]
 ] + [
     ("app/", ["core/", "sdk/", "robotlink/", "app/"]),
+    ("python/", ["core/", "sdk/", "robotlink/", "python/"]),
     ("firmware/", ["core/", "firmware/"]),
     ("fuzz/", ["core/", "sdk/", "robotlink/", "plugins/", "app/", "fuzz/"]),
-    ("bench/", ["core/", "sdk/", "robotlink/", "plugins/", "app/", "bench/", "firmware/"]),
-    ("python/", ["core/", "sdk/", "robotlink/", "plugins/", "python/"]),
+    ("bench/", ["core/", "sdk/", "robotlink/", "plugins/", "app/", "python/", "bench/", "firmware/"]),
     ("packaging/", ["core/", "sdk/", "app/", "packaging/"]),
     ("templates/", ["core/", "sdk/"]),
     ("tests/", None),  # tests may include anything

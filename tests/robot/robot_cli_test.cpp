@@ -87,6 +87,51 @@ TEST(RobotCli, EveryCommandAgainstTheVirtualCrawler) {
     EXPECT_EQ(robot(port, {"set", "gamma", "2"}).exitCode, 2);
 }
 
+TEST(RobotCli, TheLabTwinAnswersAsTheLabRobotAndShowsItsServos) {
+    VirtualCrawler crawler({"--robot", "lab", "--speed", "max"});
+    ASSERT_TRUE(crawler.start());
+    const QString port = crawler.port;
+    CliResult r = robot(port, {"hello", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json()["robot_kind"].toString(), "lab");
+    EXPECT_EQ(r.json()["capabilities"].toInt() & 0x0040, 0x0040) << "the servo bus";
+    EXPECT_EQ(robot(port, {"start"}).exitCode, 0);
+    r = robot(port, {"monitor", "--seconds", "1.5"});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_GE(r.out.count("\nstep ") + (r.out.startsWith("step ") ? 1 : 0), 3) << r.out.toStdString();
+    EXPECT_EQ(robot(port, {"stop"}).exitCode, 0);
+    r = robot(port, {"get", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_EQ(r.json()["rewards"].toArray().size(), 100);
+    r = robot(port, {"servos", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonArray servos = r.json()["servos"].toArray();
+    ASSERT_EQ(servos.size(), 2);
+    for (const QJsonValue& v : servos) {
+        const QJsonObject s = v.toObject();
+        EXPECT_TRUE(s["answering"].toBool());
+        // The AX-12's data: 9 to 12 V, 0 to 300 degrees; a servo that has just walked is above freezing.
+        EXPECT_GE(s["volts"].toDouble(), 9.0);
+        EXPECT_LE(s["volts"].toDouble(), 12.0);
+        EXPECT_GE(s["degrees"].toDouble(), 0.0);
+        EXPECT_LE(s["degrees"].toDouble(), 300.0);
+        EXPECT_GT(s["celsius"].toInt(), 0);
+    }
+    EXPECT_EQ(servos[0].toObject()["name"].toString(), "arm");
+    EXPECT_EQ(servos[1].toObject()["name"].toString(), "hand");
+    EXPECT_EQ(r.json()["faults"].toInt(), 0);
+    r = robot(port, {"servos"});
+    EXPECT_TRUE(r.out.contains("arm (ID 1)")) << r.out.toStdString();
+}
+
+TEST(RobotCli, ThePrototypeHasNoServosToShow) {
+    VirtualCrawler crawler({"--speed", "max"});
+    ASSERT_TRUE(crawler.start());
+    const CliResult r = robot(crawler.port, {"servos"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("no servo bus")) << r.err.toStdString();
+}
+
 TEST(RobotCli, OnANoisyRadioEveryCommandCompletesAndTheStatisticsShowTheLosses) {
     VirtualCrawler crawler({"--speed", "max", "--drop", "0.01", "--corrupt", "0.01", "--seed", "3"});
     ASSERT_TRUE(crawler.start());
@@ -125,7 +170,7 @@ TEST(RobotCli, KillingTheVirtualCrawlerMidTransferSaysDisconnected) {
               {"robot", "--port", crawler.port, "--timeout", "1000", "put", file});
     ASSERT_TRUE(cli.waitForStarted(10000));
     ASSERT_FALSE(cli.waitForFinished(1000)) << "the upload ended before the kill";
-    crawler.stop();
+    ASSERT_TRUE(crawler.stop());
     QElapsedTimer t;
     t.start();
     ASSERT_TRUE(cli.waitForFinished(40000)) << "the CLI hangs";
@@ -134,6 +179,28 @@ TEST(RobotCli, KillingTheVirtualCrawlerMidTransferSaysDisconnected) {
     const QString err = QString::fromUtf8(cli.readAllStandardError());
     EXPECT_TRUE(err.contains("disconnected")) << err.toStdString();
     std::printf("disconnected reported %.1f s after the kill\n", t.elapsed() / 1000.0);
+}
+
+// Linux gives a freed pseudo-terminal's number to the next program that asks for one: a link left behind by a
+// killed crawler leads to the next crawler (another test's, beside this one), which answers for the dead robot.
+// The killed crawler's port goes with it, so a host reconnecting on that path finds nothing.
+TEST(RobotCli, AKilledVirtualCrawlersPortVanishesAndLeadsToNoOtherRobot) {
+    VirtualCrawler dead({"--speed", "max"});
+    ASSERT_TRUE(dead.start());
+    dead.process.kill();  // SIGKILL: the crawler itself cannot clean up
+    ASSERT_TRUE(dead.process.waitForFinished(10000));
+    VirtualCrawler next({"--speed", "max"});
+    ASSERT_TRUE(next.start());
+    QElapsedTimer t;
+    t.start();
+    while (VirtualCrawler::present(dead.port) && t.elapsed() < 10000) QThread::msleep(5);
+    EXPECT_FALSE(VirtualCrawler::present(dead.port))
+        << "-> " << QFileInfo(dead.port).symLinkTarget().toStdString() << ", the next crawler is at "
+        << QFileInfo(next.port).symLinkTarget().toStdString();
+    const CliResult r = robot(dead.port, {"hello"});
+    EXPECT_EQ(r.exitCode, 1) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains("cannot open")) << r.err.toStdString();
+    EXPECT_EQ(robot(next.port, {"hello"}).exitCode, 0);
 }
 
 }  // namespace

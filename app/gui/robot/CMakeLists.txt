@@ -9,6 +9,8 @@ add_library(crawlerlab_gui_robot STATIC
     robot_panel_tables.cpp
     robot_view.cpp
     robot_view.h
+    servo_view.cpp
+    servo_view.h
     virtual_robot.cpp
     virtual_robot.h)
 target_link_libraries(crawlerlab_gui_robot PUBLIC crawlerlab_gui_run crawlerlab_robotlink crawlerlab_painting Qt6::Widgets Qt6::Charts)

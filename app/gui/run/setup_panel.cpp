@@ -12,8 +12,10 @@
 #include <limits>
 
 #include "app/gui/run/parameter_editor.h"
+#include "app/gui/run/script_chooser.h"
 #include "app/gui/world/world_chooser.h"
 #include "sdk/plugin/registry.h"
+#include "sdk/plugin/script_agent.h"
 
 namespace crawlerlab::gui {
 
@@ -51,6 +53,7 @@ SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QScrol
     algorithmBox_->setObjectName(QStringLiteral("algorithmBox"));
     for (const QString& id : registry_.agentIds()) algorithmBox_->addItem(registry_.agentPlugin(id)->name(), id);
     agentEditor_ = new ParameterEditor(agentGroup);
+    scriptChooser_ = new ScriptChooser(agentGroup);
     seed_ = new QSpinBox(agentGroup);
     seed_->setObjectName(QStringLiteral("seedBox"));
     seed_->setRange(0, std::numeric_limits<int>::max());
@@ -59,6 +62,8 @@ SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QScrol
         tr("Seed of the agent's and the world's random numbers; applies at the next Reset, "
            "and the same seed repeats the same run"));
     agentLayout->addRow(tr("Algorithm"), algorithmBox_);
+    agentLayout->addRow(tr("File"), scriptChooser_);
+    scriptLabel_ = agentLayout->labelForField(scriptChooser_);
     agentLayout->addRow(agentEditor_);
     agentLayout->addRow(tr("Seed"), seed_);
     layout->addWidget(environmentGroup);
@@ -75,6 +80,8 @@ SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QScrol
     connect(algorithmBox_, &QComboBox::activated, this,
             [this](int index) { emit algorithmChosen(algorithmBox_->itemData(index).toString()); });
     connect(worldChooser_, &WorldChooser::worldRequested, this, &SetupPanel::worldRequested);
+    connect(scriptChooser_, &ScriptChooser::fileChosen, this, &SetupPanel::scriptChosen);
+    connect(scriptChooser_, &ScriptChooser::reloadRequested, this, &SetupPanel::scriptReloadRequested);
     connect(agentEditor_, &ParameterEditor::valueChanged, this, &SetupPanel::agentParameterChanged);
     connect(environmentEditor_, &ParameterEditor::valueChanged, this, &SetupPanel::environmentParametersChanged);
 }
@@ -96,7 +103,7 @@ QString SetupPanel::worldKeyOf(const ParameterDescriptions& descriptions) {
     return {};
 }
 
-void SetupPanel::showChoice(const SessionChoice& choice) {
+void SetupPanel::showChoice(const SessionChoice& choice, const ParameterDescriptions& agentDescriptions) {
     environmentBox_->setCurrentIndex(environmentBox_->findData(choice.environmentId));
     algorithmBox_->setCurrentIndex(algorithmBox_->findData(choice.agentId));
     QSignalBlocker quietEnvironment(environmentEditor_), quietAgent(agentEditor_);
@@ -114,8 +121,14 @@ void SetupPanel::showChoice(const SessionChoice& choice) {
             worldChooser_->setCurrentSource(shown.value(worldKey).toString());
         environmentEditor_->setDescriptions(descriptions, choice.environmentParameters, {worldKey});
     }
-    if (AgentPlugin* plugin = registry_.agentPlugin(choice.agentId)) {
-        agentEditor_->setDescriptions(plugin->parameters(), choice.agentParameters);
+    const bool script = registry_.scriptAgentPlugin(choice.agentId) != nullptr;
+    scriptChooser_->setVisible(script);
+    scriptLabel_->setVisible(script);
+    const QString fileKey = QLatin1String(scriptFileKey());
+    scriptChooser_->setFile(script ? choice.agentParameters.value(fileKey).toString() : QString());
+    if (registry_.agentPlugin(choice.agentId)) {
+        // A script's file has its own row above the editor.
+        agentEditor_->setDescriptions(agentDescriptions, choice.agentParameters, script ? QStringList{fileKey} : QStringList{});
         if (QWidget* gamma = agentEditor_->editorFor(QStringLiteral("gamma")))
             gamma->setToolTip(gamma->toolTip() + tr("\nThe window starts with γ = 0.95: on the flat surface the "
                                                     "paper's γ = 0.9 learns a slower 8-step gait (0.375 per step)."));

@@ -4,6 +4,9 @@
 
 #include <utility>
 
+#include "sdk/plugin/plugin_factory.h"
+#include "sdk/plugin/script_agent.h"
+
 namespace crawlerlab::gui {
 
 namespace {
@@ -41,23 +44,33 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
         if (error) *error = tr("The algorithm plugin \"%1\" is not loaded").arg(choice.agentId);
         return false;
     }
-    std::unique_ptr<Environment> environment = environmentPlugin->create(choice.environmentParameters, error);
+    std::unique_ptr<Environment> environment =
+        createEnvironment(*environmentPlugin, choice.environmentId, choice.environmentParameters, choice.seed, error);
     if (!environment) return false;
-    // Probed with its own model: an environment that takes it back takes edited worlds too.
+    // A script's parameters are its own: read from the file now, as the agent will read it.
+    ParameterDescriptions agentDescriptions = agentPlugin->parameters();
+    const QString script = choice.agentParameters.value(QLatin1String(scriptFileKey())).toString();
+    if (ScriptAgentPlugin* scripts = registry_.scriptAgentPlugin(choice.agentId); scripts && !script.isEmpty()) {
+        const std::optional<ParameterDescriptions> described = scripts->scriptParameters(script, error);
+        if (!described) return false;
+        agentDescriptions = *described;
+    }
+    std::unique_ptr<Agent> agent =
+        createAgent(*agentPlugin, choice.agentId, choice.agentParameters, choice.seed, error);
+    if (!agent) return false;
+    // Probed with its own model: an environment that takes it back takes edited worlds too. Through a stepper,
+    // so that a plugin that throws here is named like one that throws while learning.
+    Stepper probe;
+    probe.attach(*environment, *agent, 0, {choice.agentId, choice.environmentId});
     bool editable = false;
     if (const World* own = environment->model()) {
         const World copy = *own;
-        editable = environment->replaceModel(copy, nullptr);
+        editable = probe.replaceModel(copy, nullptr);
     }
-    if (choice.world && !environment->replaceModel(*choice.world, error)) {
-        if (error && error->isEmpty())
-            *error = tr("The environment \"%1\" cannot take an edited world").arg(choice.environmentId);
+    if (choice.world && !probe.replaceModel(*choice.world, error)) {
+        if (error && error->isEmpty()) *error = tr("The environment \"%1\" cannot take an edited world").arg(choice.environmentId);
         return false;
     }
-    std::unique_ptr<Agent> agent = agentPlugin->create(choice.agentParameters, error);
-    if (!agent) return false;
-    environment->seed(choice.seed);
-    agent->seed(choice.seed);
 
     // The model is copied so the views can read it while the runner owns the environment.
     const int rows = environment->rows(), cols = environment->cols();
@@ -68,6 +81,7 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
     // An episodic world restarts after reaching a terminal; a step limit keeps a trapped agent from
     // looping forever. The crawler never ends an episode.
     if (hasTerminal(environment->model())) options.episodeStepLimit = 1000;
+    options.names = {choice.agentId, choice.environmentId};
     // As often as the window redraws (every 25 ms), so most frames get a fresh snapshot.
     options.publishIntervalMs = 25;
     const bool modelFree = !environment->model();
@@ -92,6 +106,7 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
         return false;
     }
     choice_ = choice;
+    agentDescriptions_ = agentDescriptions;
     model_ = std::move(model);
     animation_ = animation;
     worldEditable_ = editable;
@@ -114,13 +129,12 @@ bool LearningSession::restart(QString* error) {
 }
 
 bool LearningSession::applyAgentParameters(const ParameterSet& parameters, QString* error) {
-    AgentPlugin* plugin = registry_.agentPlugin(choice_.agentId);
-    if (!plugin) return false;
-    const std::optional<ParameterSet> resolved = resolveParameters(plugin->parameters(), parameters, error);
+    if (!registry_.agentPlugin(choice_.agentId)) return false;
+    const std::optional<ParameterSet> resolved = resolveParameters(agentDescriptions_, parameters, error);
     if (!resolved) return false;
     choice_.agentParameters = *resolved;
     const ParameterSet values = *resolved;
-    runner_->post([values](Environment&, Agent& agent) { agent.setParameters(values, nullptr); });
+    runner_->post([values](Stepper& stepper) { stepper.setParameters(values, nullptr); });
     return true;
 }
 
@@ -141,8 +155,8 @@ bool LearningSession::applyWorldEdit(const World& world, bool structural, bool* 
     // The planners copy the model at reset(); the online learners keep their tables and meet the new rewards.
     const QString mode = choice_.agentParameters.value(QStringLiteral("mode")).toString();
     const bool replans = !mode.isEmpty() && mode != QLatin1String("online");
-    runner_->post([world, replans](Environment& environment, Agent& agent) {
-        if (environment.replaceModel(world, nullptr) && replans) agent.reset(EnvironmentInfo::of(environment), nullptr);
+    runner_->post([world, replans](Stepper& stepper) {
+        if (stepper.replaceModel(world, nullptr) && replans) stepper.resetAgent(nullptr);
     });
     return true;
 }
@@ -156,8 +170,7 @@ bool LearningSession::restoreTables(const AgentSnapshot& tables, QString* error)
     auto result = std::make_shared<std::pair<bool, QString>>(false, QString());
     runner_->pause();
     runner_->waitForIdle();
-    runner_->post(
-        [tables, result](Environment&, Agent& agent) { result->first = agent.restore(tables, &result->second); });
+    runner_->post([tables, result](Stepper& stepper) { result->first = stepper.restore(tables, &result->second); });
     runner_->waitForIdle();
     if (!result->first && error)
         *error = result->second.isEmpty()

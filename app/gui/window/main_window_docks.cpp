@@ -66,6 +66,7 @@ void MainWindow::buildRobotDocks() {
         const std::vector<core::Value> v = session_.runner().snapshot().agent.values;
         return std::vector<double>(v.begin(), v.end());
     });
+    // The panel scrolls: with the lab robot's servos it is taller than a 768-pixel screen leaves the dock.
     robotLinkDock_ = makeDock(tr("Robot link"), QStringLiteral("robotLinkDock"), scrolled(robotPanel_, this), this);
     connect(robotPanel_, &RobotPanel::message, this, &MainWindow::showStatus);
 }
