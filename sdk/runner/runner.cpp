@@ -144,6 +144,11 @@ bool Runner::isRunning() const {
     return busy_;
 }
 
+bool Runner::isLearning() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return continuous_ || budget_ > 0 || episodeTarget_ != 0;
+}
+
 RunSnapshot Runner::snapshot() const {
     std::lock_guard<std::mutex> lock(publishMutex_);
     return published_;

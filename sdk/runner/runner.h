@@ -83,6 +83,11 @@ public:
     bool waitForIdle(int timeoutMs = -1);
 
     bool isRunning() const;
+    /**
+     * A run is under way: continuous, or steps or episodes still to go. Unlike isRunning(), a posted task (a
+     * world edit, a parameter) is not a run: the window asks before it discards a run, not an edit in flight.
+     */
+    bool isLearning() const;
 
     /**
      * Runs `task` on the runner's thread between two steps (parameters

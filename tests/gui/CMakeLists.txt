@@ -27,7 +27,9 @@ add_executable(gui_tests
     controllers_test.cpp
     picture_export_test.cpp
     layout_checks.h
-    window_fit_test.cpp)
+    window_fit_test.cpp
+    lesson_driver.h
+    world_box_test.cpp)
 if(CRAWLERLAB_PYTHON)
   target_sources(gui_tests PRIVATE python_agent_gui_test.cpp)
   add_dependencies(gui_tests crawlerlab_python_agent)
@@ -67,6 +69,17 @@ foreach(language IN ITEMS en de)
   add_test(NAME Lesson.TheTeachersPathWorksWithRealKeysAndClicks.${language}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/on_x_display.sh 1024x768 $<TARGET_FILE:gui_lesson_tests>
                    --gtest_filter=Languages/Lesson.*/${instance})
-  # Its own X server, but the timing of its runs would suffer beside the responsiveness figures.
-  set_tests_properties(Lesson.TheTeachersPathWorksWithRealKeysAndClicks.${language} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+  # Its own X server, but the timing of its runs would suffer beside the responsiveness figures. Every stage's
+  # screenshot stays in the build tree (lesson-shots/en-01-start.png, ...), to be looked at.
+  set_tests_properties(Lesson.TheTeachersPathWorksWithRealKeysAndClicks.${language} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180
+                       ENVIRONMENT "CRAWLERLAB_LESSON_SHOTS=${PROJECT_BINARY_DIR}/lesson-shots")
 endforeach()
+# The user guide's pictures (docs/images) from the lesson's screenshots, English then German:
+# `cmake --build build --target crawlerlab_doc_images`. Not part of the build: it rewrites files in the sources.
+add_custom_target(crawlerlab_doc_images
+    COMMAND ${CMAKE_COMMAND} -E env CRAWLERLAB_DOC_IMAGES=${PROJECT_SOURCE_DIR}/docs/images
+            CRAWLERLAB_LESSON_SHOTS=${PROJECT_BINARY_DIR}/lesson-shots
+            ${CMAKE_CURRENT_SOURCE_DIR}/on_x_display.sh 1024x768 $<TARGET_FILE:gui_lesson_tests> --gtest_filter=Languages/Lesson.*
+    DEPENDS gui_lesson_tests
+    COMMENT "Playing the lesson on Xvfb at 1024x768 for the user guide's pictures in docs/images"
+    VERBATIM)

@@ -13,8 +13,10 @@
 #include <QComboBox>
 #include <QCompleter>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -135,32 +137,38 @@ inline void whenDialogOpens(std::function<void(QWidget*)> answer) {
     poll->start();
 }
 
-/** Types `path` as a file dialog's file name and accepts it. */
+/**
+ * Answers a file dialog with `path` as a person types it: the folder, Enter (the dialog goes there), the file's
+ * name, Enter. The name's completer lists the folder's files under the field once the folder is read (a thread of
+ * the dialog's file model does, so the list may open at any moment); while it is open it takes the keys, and a
+ * click beside it (on Save) only closes it, as it does for a person. So: Escape closes the list when it is open,
+ * and Enter is given again until the dialog has done what it was asked.
+ */
 inline void answerFileDialog(QWidget* dialog, const QString& path) {
     auto* files = qobject_cast<QFileDialog*>(dialog);
     ASSERT_TRUE(files) << "not a file dialog: " << dialog->metaObject()->className();
     QLineEdit* name = files->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
     ASSERT_TRUE(name);
-    name->setFocus();
-    QTest::keyClick(name, Qt::Key_A, Qt::ControlModifier);
-    QTest::keyClicks(name, path);
-    // The name's completer opens its list over the field once the folder is read, and the list would take the
-    // Return: Escape closes it, as a person does.
     QAbstractItemView* list = name->completer() ? name->completer()->popup() : nullptr;
-    QTest::qWait(300);
-    if (list && list->isVisible()) {
-        QTest::keyClick(list, Qt::Key_Escape);
-        ASSERT_TRUE(waitFor([&] { return !list->isVisible(); }, 2000));
-    }
-    ASSERT_EQ(name->text(), path);
-    // Then a click on the dialog's Save or Open button.
-    auto* buttons = files->findChild<QDialogButtonBox*>(QStringLiteral("buttonBox"));
-    ASSERT_TRUE(buttons);
-    QPushButton* accept = nullptr;
-    for (QAbstractButton* button : buttons->buttons())
-        if (buttons->buttonRole(button) == QDialogButtonBox::AcceptRole) accept = qobject_cast<QPushButton*>(button);
-    ASSERT_TRUE(accept && accept->isEnabled());
-    QTest::mouseClick(accept, Qt::LeftButton);
+    const QFileInfo target(path);
+    const auto enter = [&](const QString& text, const std::function<bool()>& done) {
+        for (int attempt = 0; attempt < 10 && !done(); ++attempt) {
+            name->setFocus();
+            QTest::keyClick(name, Qt::Key_A, Qt::ControlModifier);
+            QTest::keyClicks(name, text);
+            QTest::qWait(100);
+            if (list && list->isVisible()) {
+                QTest::keyClick(list, Qt::Key_Escape);  // the list's: it has the keyboard while it is open
+                waitFor([&] { return !list->isVisible(); }, 2000);
+            }
+            QTest::keyClick(name, Qt::Key_Return);
+            waitFor(done, 500);
+        }
+    };
+    enter(target.absolutePath(), [&] { return files->directory().absolutePath() == target.absolutePath(); });
+    ASSERT_EQ(files->directory().absolutePath(), target.absolutePath());
+    enter(target.fileName(), [&] { return !files->isVisible(); });
+    ASSERT_FALSE(files->isVisible()) << "the file dialog did not take " << path.toStdString();
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -4,14 +4,17 @@
 // The lesson, played on the real window of an X server with a window manager (tests/gui/on_x_display.sh) at
 // 1024x768, with clicks and keys as a teacher gives them, once in English and once in German: the first start,
 // flat, Next iteration three times, a run with a delay, full speed from it, pause (the curves from step 0),
-// γ 0.5 and 0.99, ε 0 and 1, the flat table made rough in the editor, undo and redo. At every stage the window's
-// frame is on the screen and a screenshot is written to $CRAWLERLAB_LESSON_SHOTS (a temporary folder without
-// it); with CRAWLERLAB_DOC_IMAGES=DIR the user guide's pictures are written there too.
+// γ 0.5 and 0.99, ε 0 and 1, the flat table made rough in the editor, undo and redo, save and reopen,
+// Q-learning, the neural V-function, the exports of the table and a chart (the robot's stages are still to
+// come). At every stage the window's frame is on the screen and a screenshot is written to
+// $CRAWLERLAB_LESSON_SHOTS (a temporary folder without it); with CRAWLERLAB_DOC_IMAGES=DIR the user guide's
+// pictures are written there too.
 #include <QChart>
 #include <QCheckBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QLineSeries>
@@ -100,6 +103,11 @@ protected:
         }
     }
     void key(Qt::Key k, Qt::KeyboardModifiers modifiers = {}) {
+        // The window manager gives the window its focus back a moment after a dialog closed; until it has, the
+        // window's shortcuts are not its to take (a person's key would go to the closing dialog, or nowhere).
+        if (!QApplication::activeModalWidget()) {
+            EXPECT_TRUE(QTest::qWaitForWindowActive(window.get(), 3000));
+        }
         // Where the focus is, as a key press lands: the shortcuts are the window's.
         QWidget* target = QApplication::focusWidget() ? QApplication::focusWidget() : window.get();
         QTest::keyClick(target, k, modifiers);
@@ -145,7 +153,7 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     QElapsedTimer lessonClock;
     lessonClock.start();
     ASSERT_EQ(window->screen()->geometry().size(), kProjector) << "the test's screen is the projector's";
-    ASSERT_LE((window->frameGeometry().size()).width(), kProjector.width());
+    EXPECT_LE((window->frameGeometry().size()).width(), kProjector.width());
     EXPECT_LE(window->height() + kFrame.height(), kProjector.height());
 
     // First start: the paper's reward-table crawler on flat, drawn in the robot view, nothing cut.
@@ -268,6 +276,79 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     EXPECT_EQ(window->worldDocument()->world().rewards, rough->rewards);
     EXPECT_EQ(window->worldDocument()->world().name, "Rough, edited in class");
     shoot("undo-redo");
+
+    // Save as a world file (Ctrl+Shift+S), then open it again (Ctrl+O): the box, the title and the editor name
+    // the file, and it learns the rough surface's optimal gait, 4/7 per step (the paper's Figure 10).
+    const QString saved = QDir(shots).filePath(language + QStringLiteral("-my-rough.world.json"));
+    QFile::remove(saved);
+    whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, saved); });
+    key(Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(saved); }, 10000)) << "the world was not saved";
+    ASSERT_TRUE(waitFor([&] { return !window->isWindowModified(); }, 5000));
+    whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, saved); });
+    key(Qt::Key_O, Qt::ControlModifier);
+    ASSERT_TRUE(waitFor([&] { return window->worldDocument()->path() == saved; }, 10000));
+    EXPECT_EQ(window->setupPanel()->worldChooser()->currentSource(), saved);
+    EXPECT_EQ(session->choice().environmentParameters.value("table").toString(), saved);
+    EXPECT_EQ(window->worldDocument()->world().rewards, rough->rewards);
+    EXPECT_EQ(window->worldDocument()->world().name, "Rough, edited in class");
+    EXPECT_TRUE(window->windowTitle().contains(QFileInfo(saved).fileName())) << window->windowTitle().toStdString();
+    EXPECT_EQ(steps(), 0) << "learning starts over on the file";
+    key(Qt::Key_F);
+    ASSERT_TRUE(waitFor(
+        [&] {
+            return window->valueTable()->hasCycle() &&
+                   std::fabs(window->valueTable()->cycle().cycle.averageReward - 4.0 / 7) < 1e-3;
+        },
+        30000))
+        << window->valueTable()->caption().toStdString() << " after " << steps() << " steps, γ "
+        << session->choice().agentParameters.value("gamma").toDouble() << ", ε "
+        << session->choice().agentParameters.value("epsilon").toDouble();
+    key(Qt::Key_P);
+    waitIdle();
+    shoot("saved-and-reopened");
+
+    // Q-learning, chosen in the Algorithm box; Q shows what it learned in the Q view.
+    choose(window->setupPanel()->algorithmBox(), QStringLiteral("qlearning"));
+    ASSERT_EQ(session->choice().agentId, "qlearning");
+    key(Qt::Key_F);
+    ASSERT_TRUE(waitFor([&] { return steps() > 20000; }, 30000));
+    key(Qt::Key_P);
+    waitIdle();
+    window->valueTable()->setFocus();
+    key(Qt::Key_Q);
+    EXPECT_TRUE(window->valueTable()->showQ());
+    shoot("q-learning", window->valueTable(), "value-table-q.png");
+    key(Qt::Key_Q);
+
+    // The neural V-function approximator: it learns V (a few hundred steps show the start of it).
+    choose(window->setupPanel()->algorithmBox(), QStringLiteral("nnapprox"));
+    ASSERT_EQ(session->choice().agentId, "nnapprox");
+    key(Qt::Key_F);
+    ASSERT_TRUE(waitFor([&] { return steps() >= 150; }, 60000));
+    key(Qt::Key_P);
+    waitIdle();
+    shoot("neural-v", window->valueTable(), "value-table-nnapprox.png");
+
+    // THE ROBOT STAGES: start a virtual robot from the robot panel, walk, download R and V, read the counter,
+    // remote mode with Q-learning. They come with the robot panel's work and go here, before the exports.
+
+    // Export the table and a chart, through File → Export and their file dialogs.
+    const QString table = QDir(shots).filePath(language + QStringLiteral("-table.png"));
+    QFile::remove(table);
+    whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, table); });
+    chooseMenu(*window, shown(kWindow, "&File"), shown(kWindow, "&Value table…"), shown(kWindow, "&Export…"));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(table); }, 10000)) << "the table was not exported";
+    const QImage exported(table);
+    EXPECT_GE(exported.width(), 2 * 300) << "written at twice the screen's pixel ratio";
+    const QString chart = QDir(shots).filePath(language + QStringLiteral("-curves.png"));
+    const QString rewardChart = QDir(shots).filePath(language + QStringLiteral("-curves-reward.png"));
+    QFile::remove(rewardChart);
+    whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, chart); });
+    chooseMenu(*window, shown(kWindow, "&File"), shown(kWindow, "&Learning curves…"), shown(kWindow, "&Export…"));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(rewardChart); }, 10000)) << "the chart was not exported";
+    EXPECT_FALSE(QImage(rewardChart).isNull());
+    shoot("exported");
 
     std::printf("[%s] the lesson took %.1f s\n", GetParam(), lessonClock.elapsed() / 1000.0);
 }

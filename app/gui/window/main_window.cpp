@@ -189,7 +189,8 @@ bool MainWindow::openWorld(const QString& source) {
 }
 
 bool MainWindow::mayDiscardRun(const QString& what) {
-    if (!session_.runner().isRunning()) return true;
+    // A run, not an edit or a parameter on its way to the agent (those keep the runner busy for a moment too).
+    if (!session_.runner().isLearning()) return true;
     QMessageBox box(QMessageBox::Question, tr("Learning is running"),
                     tr("Learning is running. Start over with %1? What was learned so far is discarded.").arg(what),
                     QMessageBox::NoButton, this);
