@@ -138,11 +138,11 @@ inline void whenDialogOpens(std::function<void(QWidget*)> answer) {
 }
 
 /**
- * Answers a file dialog with `path` as a person types it: the folder, Enter (the dialog goes there), the file's
- * name, Enter. The name's completer lists the folder's files under the field once the folder is read (a thread of
- * the dialog's file model does, so the list may open at any moment); while it is open it takes the keys, and a
- * click beside it (on Save) only closes it, as it does for a person. So: Escape closes the list when it is open,
- * and Enter is given again until the dialog has done what it was asked.
+ * Answers a file dialog with `path` as a person types it: the whole path and Enter, or else the folder, Enter (the
+ * dialog goes there), the file's name, Enter. The name's completer lists the folder's files under the field once the
+ * folder is read (a thread of the dialog's file model does, so the list may open at any moment); while it is open it
+ * takes the keys, and a click beside it (on Save) only closes it, as it does for a person. So: Escape closes the list
+ * when it is open, and Enter is given again until the dialog has done what it was asked.
  */
 inline void answerFileDialog(QWidget* dialog, const QString& path) {
     auto* files = qobject_cast<QFileDialog*>(dialog);
@@ -162,12 +162,24 @@ inline void answerFileDialog(QWidget* dialog, const QString& path) {
                 waitFor([&] { return !list->isVisible(); }, 2000);
             }
             QTest::keyClick(name, Qt::Key_Return);
-            waitFor(done, 500);
+            if (waitFor(done, 300)) break;
+            // Where Enter does not reach the dialog's default button (no window manager), its Save or Open.
+            if (auto* buttons = files->findChild<QDialogButtonBox*>(QStringLiteral("buttonBox")))
+                for (QAbstractButton* button : buttons->buttons())
+                    if (buttons->buttonRole(button) == QDialogButtonBox::AcceptRole && button->isEnabled() &&
+                        (!list || !list->isVisible()))
+                        QTest::mouseClick(button, Qt::LeftButton);
+            waitFor(done, 300);
         }
     };
-    enter(target.absolutePath(), [&] { return files->directory().absolutePath() == target.absolutePath(); });
-    ASSERT_EQ(files->directory().absolutePath(), target.absolutePath());
-    enter(target.fileName(), [&] { return !files->isVisible(); });
+    // The whole path first; where the list's choice has made it the bare name in another folder, the folder.
+    for (int attempt = 0; attempt < 3 && files->isVisible(); ++attempt) {
+        enter(path, [&] { return !files->isVisible() || name->text() != path; });
+        if (!files->isVisible()) break;
+        enter(target.absolutePath(), [&] { return files->directory().absolutePath() == target.absolutePath(); });
+        if (files->directory().absolutePath() == target.absolutePath())
+            enter(target.fileName(), [&] { return !files->isVisible(); });
+    }
     ASSERT_FALSE(files->isVisible()) << "the file dialog did not take " << path.toStdString();
 }
 

@@ -77,6 +77,8 @@ protected:
         window->show();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
         window->activateWindow();
+        // The window manager frames and places the window a moment after it is shown.
+        waitFor([&] { return window->screen()->geometry().contains(window->frameGeometry()); }, 2000);
     }
     void TearDown() override {
         window.reset();
@@ -153,7 +155,7 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     QElapsedTimer lessonClock;
     lessonClock.start();
     ASSERT_EQ(window->screen()->geometry().size(), kProjector) << "the test's screen is the projector's";
-    EXPECT_LE((window->frameGeometry().size()).width(), kProjector.width());
+    ASSERT_LE((window->frameGeometry().size()).width(), kProjector.width());
     EXPECT_LE(window->height() + kFrame.height(), kProjector.height());
 
     // First start: the paper's reward-table crawler on flat, drawn in the robot view, nothing cut.

@@ -80,6 +80,11 @@ public:
     void restoreLayout();
     /** The size the window opens at without a saved geometry: the screen's, within 1280x800, less its frame. */
     QSize defaultSize() const;
+    /**
+     * Shrinks the window, frame included, to its screen's available area where its minimum allows. Before the
+     * first show the window's minimum is larger than once laid out (the run controls are in one row then).
+     */
+    void fitToScreen();
 
     LearningSession& session() { return session_; }
     /** Next, Run, Full speed and Pause. */
@@ -113,6 +118,8 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    /** At the first show: a window wider or higher than its screen is brought back onto it (fitToScreen). */
+    void showEvent(QShowEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -174,6 +181,7 @@ private:
     ExperimentDialog* experimentDialog_ = nullptr;
     QByteArray defaultLayout_;           ///< saveState() of the docks as first placed, for View → Reset layout
     QHash<QString, QString> lastWorld_;  ///< per environment kind, the world it learned on last
+    bool fitted_ = false;                ///< fitToScreen has been called once, after the first show
     long long shownSteps_ = -1;
 };
 

@@ -9,7 +9,9 @@
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QShowEvent>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "app/gui/robot/robot_panel.h"
 #include "app/gui/robot/robot_view.h"
@@ -26,6 +28,9 @@ namespace crawlerlab::gui {
 
 namespace {
 // A dock's content in a scroll area: a low window scrolls the dock rather than growing past the screen.
+// A frame of a title bar and borders, as desktops draw them around a window.
+const QSize kUsualFrame(8, 40);
+
 QScrollArea* scrolled(QWidget* content, QWidget* parent) {
     auto* area = new QScrollArea(parent);
     area->setWidget(content);
@@ -94,10 +99,32 @@ void MainWindow::placeDocks() {
 
 QSize MainWindow::defaultSize() const {
     // A frame of a title bar and borders around it, as desktops draw them; a projector's 1024x768 is the least.
-    const QSize frame(8, 40);
+    const QSize frame = kUsualFrame;
     const QScreen* shown = screen() ? screen() : QGuiApplication::primaryScreen();
     const QSize available = shown ? shown->availableGeometry().size() - frame : QSize(1280, 800);
-    return QSize(std::min(1280, available.width()), std::min(800, available.height())).expandedTo(minimumSizeHint());
+    // Never wider than the screen: before the window is first shown its minimum is that of one row of run
+    // controls (they flow into two rows once laid out), more than a projector's 1024 in German.
+    return QSize(std::min(1280, available.width()), std::min(800, available.height()))
+        .expandedTo(minimumSizeHint())
+        .boundedTo(available);
+}
+
+void MainWindow::fitToScreen() {
+    const QScreen* shown = screen() ? screen() : QGuiApplication::primaryScreen();
+    if (!shown || isFullScreen() || isMaximized()) return;
+    // The window manager's frame, once it has framed the window; a usual one until then.
+    const QSize frame = (frameGeometry().size() - size()).expandedTo(kUsualFrame);
+    const QSize room = shown->availableGeometry().size() - frame;
+    if (width() <= room.width() && height() <= room.height()) return;
+    resize(size().boundedTo(room));  // the layout keeps it at its minimum at least
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (fitted_ || event->spontaneous()) return;
+    fitted_ = true;
+    // Once the layout has settled with the window on the screen.
+    QTimer::singleShot(0, this, &MainWindow::fitToScreen);
 }
 
 void MainWindow::resetLayout() {
