@@ -7,6 +7,7 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 
+#include "firmware/hal/byte_ring.h"
 #include "firmware/hal/servo_bus.h"
 
 namespace {
@@ -14,21 +15,17 @@ namespace {
 const uint8_t kDirection = 1 << PD6;
 
 // Answers are at most 23 bytes (a 17-byte read); a packet out at most HAL_BUS_MAX_PACKET.
-const uint8_t kRxSize = 32;
-uint8_t rxRing[kRxSize];
-volatile uint8_t rxHead, rxTail;
-uint8_t txBuffer[HAL_BUS_MAX_PACKET];
+ByteRing<32> rxRing;
+// Volatile like the ring (hal/byte_ring.h) and for the same reason: the packet's bytes must be stored before the
+// volatile stores below that start the UDRE ISR reading them.
+volatile uint8_t txBuffer[HAL_BUS_MAX_PACKET];
 volatile uint8_t txNext, txLength;
 volatile bool sending;
 
 }  // namespace
 
 ISR(USART1_RX_vect) {
-    const uint8_t byte = UDR1;
-    const uint8_t next = (rxHead + 1) & (kRxSize - 1);
-    if (next == rxTail) return;  // full: the answer is lost, its exchange times out and is retried
-    rxRing[rxHead] = byte;
-    rxHead = next;
+    rxRing.push(UDR1);  // false when full: the answer is lost, its exchange times out and is retried
 }
 
 ISR(USART1_UDRE_vect) {
@@ -72,7 +69,9 @@ bool hal_bus_send(const uint8_t* data, uint8_t length) {
     txLength = length;
     sending = true;
     PORTD |= kDirection;
-    UCSR1A |= (1 << TXC1);  // writing one clears an old transmit-complete flag
+    // Writing one clears an old transmit-complete flag. A plain write, not |=: FE1, DOR1 and UPE1 must be written
+    // zero ("UCSRnA"), and U2X1 and MPCM1 are zero as hal_bus_init() set them.
+    UCSR1A = (1 << TXC1);
     UCSR1B |= (1 << UDRIE1);
     return true;
 }
@@ -82,14 +81,11 @@ bool hal_bus_sending(void) {
 }
 
 bool hal_bus_read(uint8_t* byte) {
-    if (rxHead == rxTail) return false;
-    *byte = rxRing[rxTail];
-    rxTail = (rxTail + 1) & (kRxSize - 1);
-    return true;
+    return rxRing.pop(byte);
 }
 
 void hal_bus_discard_input(void) {
-    rxTail = rxHead;
+    rxRing.discard();
 }
 
 }  // extern "C"
