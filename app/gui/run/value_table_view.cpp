@@ -266,8 +266,9 @@ void ValueTableView::paintCaption(QPainter& painter, const QSizeF& area, bool ti
     QFont font = this->font();
     font.setBold(true);
     // The caption carries the cycle's average reward, the number students read off: shrink it to fit a
-    // narrow view (docks beside it) rather than clip it.
-    fittingPixels(font, caption(), width, 20, 10);
+    // narrow view (docks beside it) rather than clip it: at 1024x768 with the editor dock the view is about
+    // 300 pixels wide, where a 14-step cycle's caption needs 9-pixel letters.
+    fittingPixels(font, caption(), width, 20, 8);
     painter.setFont(font);
     painter.setPen(palette().color(QPalette::Text));
     painter.drawText(QRectF(8, top, width, kCaptionLine), Qt::AlignHCenter | Qt::AlignVCenter, caption());
