@@ -217,7 +217,7 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     EXPECT_GE(high, 0.37);
     EXPECT_LE(high, 0.5);
     shoot("pause", nullptr, language == "en" ? "main-window.png" : QString());
-    shoot("curves", window->curvesDock(), "learning-curves.png");
+    shoot("curves", window->curvesDock());
     shoot("value-table", window->valueTable(), "value-table.png");
     window->curvesDock()->toggleViewAction()->trigger();
 
