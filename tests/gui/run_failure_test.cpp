@@ -72,6 +72,8 @@ private:
 
 TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
     // The window's own world with a broken agent, handed to the runner as a plugin's would be.
+    // The window on the grid world first: its views then draw no robot of an environment the runner lets go.
+    ASSERT_TRUE(window->chooseEnvironment(QStringLiteral("gridworld")));
     QString error;
     std::unique_ptr<Environment> environment =
         session->registry().environmentPlugin("gridworld")->create({{"world", "preset:flat"}}, &error);
@@ -98,6 +100,8 @@ TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
 namespace crawlerlab::gui::testing {
 
 TEST_F(GuiTest, NaNFromAPluginStopsTheRunAndShowsTheMessage) {
+    // The window on the grid world first: its views then draw no robot of an environment the runner lets go.
+    ASSERT_TRUE(window->chooseEnvironment(QStringLiteral("gridworld")));
     QString error;
     std::unique_ptr<Environment> environment =
         session->registry().environmentPlugin("gridworld")->create({{"world", "preset:flat"}}, &error);
