@@ -5,6 +5,8 @@
 #include <QCoreApplication>
 #include <cmath>
 
+#include "sdk/number_text.h"
+
 namespace crawlerlab::cli {
 
 Arguments::Arguments(const QStringList& args, const QSet<QString>& valued, const QSet<QString>& flags) {
@@ -48,12 +50,10 @@ double Arguments::number(const QString& option, double fallback, double low, dou
     if (!ok || !std::isfinite(v))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a number, got \"%2\"")
                              .arg(option, values_[option]));
+    // Shortest round-trip digits: 1.0000001 must not print as 1, which would look in range.
     if (v < low || v > high)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: %2 is out of range [%3, %4]")
-                             .arg(option)
-                             .arg(v)
-                             .arg(low)
-                             .arg(high));
+                             .arg(option, shortestText(v), shortestText(low), shortestText(high)));
     return v;
 }
 
