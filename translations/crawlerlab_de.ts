@@ -2364,7 +2364,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::LearningSession</name>
     <message>
-        <location filename="../app/gui/session/learning_session.cpp" line="+48" />
+        <location filename="../app/gui/session/learning_session.cpp" line="+66" />
         <source>The environment plugin "%1" is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -2379,12 +2379,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="-59" />
+        <location line="-77" />
         <source>%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 has none, its moves and rewards are only known by trying them. Choose an algorithm that learns without a model: Q-learning or SARSA.</source>
         <translation>%1 kann auf %2 nicht lernen: es plant mit einem Modell der Welt, den Zügen δ(s,a) (%3), und %2 hat keines, seine Züge und Belohnungen kennt man nur durch Ausprobieren. Wählen Sie ein Verfahren, das ohne Modell lernt: Q-Learning oder SARSA.</translation>
     </message>
     <message>
-        <location line="+145" />
+        <location line="+163" />
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -2915,12 +2915,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+8" />
-        <location line="+141" />
+        <location line="+143" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-133" />
+        <location line="-135" />
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+82" />
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -3006,7 +3006,7 @@ Qt %2 (gebaut mit %3)
         <translation>%1, Laborroboter</translation>
     </message>
     <message>
-        <location line="+46" />
+        <location line="+48" />
         <source>Servo fault: %1; the move is not learned from</source>
         <translation>Servofehler: %1; aus diesem Zug wird nicht gelernt</translation>
     </message>
@@ -3016,7 +3016,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der virtuelle Roboter wurde beendet</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+15" />
         <source>Starting the virtual robot on %1…</source>
         <translation>Der virtuelle Roboter startet an %1…</translation>
     </message>
@@ -3031,7 +3031,7 @@ Qt %2 (gebaut mit %3)
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
     <message>
-        <location line="-176" />
+        <location line="-179" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -3042,12 +3042,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+192" />
+        <location line="+195" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-187" />
+        <location line="-190" />
         <source>Telemetry: every step</source>
         <translation>Telemetrie: jeder Schritt</translation>
     </message>
@@ -3059,7 +3059,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+3" />
         <source>Download R and V every refresh</source>
-        <translation>R und V bei jeder Aktualisierung herunterladen</translation>
+        <translation>R und V laufend laden</translation>
     </message>
     <message>
         <location line="+1" />
@@ -3110,7 +3110,12 @@ Qt %2 (gebaut mit %3)
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+24" />
+        <location line="+26" />
+        <source>the virtual robot on %1</source>
+        <translation>dem virtuellen Roboter auf %1</translation>
+    </message>
+    <message>
+        <location line="+2" />
         <source>the robot's R and V from %1 (firmware %2), downloaded at %3</source>
         <translation>R und V des Roboters von %1 (Firmware %2), heruntergeladen um %3</translation>
     </message>
@@ -3120,7 +3125,7 @@ Qt %2 (gebaut mit %3)
         <translation>R und V des Roboters, um %1 von %2 geladen (Firmware %3)</translation>
     </message>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+140" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+143" />
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "serial_crawler_environment.h"
 
+#include <QAbstractEventDispatcher>
 #include <chrono>
 #include <stdexcept>
 
@@ -38,8 +39,35 @@ SerialCrawlerEnvironment::SerialCrawlerEnvironment(SerialCrawlerOptions options)
 }
 
 SerialCrawlerEnvironment::~SerialCrawlerEnvironment() {
+    dropConnection();
+}
+
+void SerialCrawlerEnvironment::dropConnection() {
+    if (link_) add(previous_, link_->stats());
+    // A QSerialPort must be closed and destroyed in the thread that opened it, where its notifiers are registered
+    // with that thread's event loop (a window's): from another thread, that event loop is asked to do it.
+    QAbstractEventDispatcher* owner =
+        thread_ && thread_ != QThread::currentThread() ? QAbstractEventDispatcher::instance(thread_) : nullptr;
+    if (owner && transport_) {
+        QMetaObject::invokeMethod(
+            owner,
+            [link = link_.release(), transport = transport_.release()] {
+                delete link;
+                delete transport;
+            },
+            Qt::QueuedConnection);
+        return;
+    }
     link_.reset();
-    if (transport_) transport_->close();
+    transport_.reset();
+}
+
+void SerialCrawlerEnvironment::releaseForRunner() {
+    // The window's thread checks and resets the robot (create, a runner's setup); the steps come from the runner's
+    // own thread, which then opens its own connection, on a port this thread has closed (a port opens once).
+    if (!link_ || !QAbstractEventDispatcher::instance(QThread::currentThread())) return;
+    dropConnection();
+    checkedOnly_ = true;
 }
 
 bool SerialCrawlerEnvironment::connect(QString* error) {
@@ -55,14 +83,17 @@ bool SerialCrawlerEnvironment::connect(QString* error) {
         if (error) *error = QString("%1: the robot does not support remote stepping").arg(options_.port);
         return false;
     }
+    // A QSerialPort belongs to the thread that opened it and must be closed and destroyed there: this check's
+    // connection is let go here, and the thread that steps (a runner's own) opens its own at its first call.
+    // Destroyed from the runner's thread instead, the port left its notifier behind in this thread's event loop.
+    dropConnection();
+    checkedOnly_ = true;
     return true;
 }
 
 bool SerialCrawlerEnvironment::open(QString* error) {
     lastAttemptMs_ = nowMs();
-    if (link_) add(previous_, link_->stats());
-    link_.reset();
-    if (transport_) transport_->close();
+    dropConnection();
     transport_ = std::make_unique<robot::SerialTransport>();
     thread_ = QThread::currentThread();
     if (!transport_->open(options_.port, options_.baud)) {
@@ -78,7 +109,11 @@ bool SerialCrawlerEnvironment::open(QString* error) {
         if (rows_ != 0 && (h.rows != rows_ || h.cols != cols_)) {
             if (error)
                 *error = QString("%1: the robot now has a %2x%3 grid, not %4x%5")
-                             .arg(options_.port).arg(h.rows).arg(h.cols).arg(rows_).arg(cols_);
+                             .arg(options_.port)
+                             .arg(h.rows)
+                             .arg(h.cols)
+                             .arg(rows_)
+                             .arg(cols_);
             return false;
         }
     } catch (const robot::LinkError& e) {
@@ -98,7 +133,9 @@ bool SerialCrawlerEnvironment::ensureConnected() {
     const qint64 deadline = nowMs() + options_.reconnectMs;
     for (;;) {
         const qint64 wait = lastAttemptMs_ + options_.reconnectPeriodMs - nowMs();
-        const bool wasConnected = link_ != nullptr;
+        // The first open after connect()'s check is no reconnection, and does not wait.
+        const bool wasConnected = link_ != nullptr || checkedOnly_;
+        checkedOnly_ = false;
         if (!wasConnected && wait > 0) {
             if (nowMs() + wait > deadline) break;
             QThread::msleep(static_cast<unsigned long>(wait));
@@ -118,9 +155,7 @@ bool SerialCrawlerEnvironment::ensureConnected() {
 
 void SerialCrawlerEnvironment::lose(const std::string& what) {
     lastError_ = QString("%1: %2").arg(options_.port, QString::fromStdString(what));
-    if (link_) add(previous_, link_->stats());
-    link_.reset();
-    if (transport_) transport_->close();
+    dropConnection();
     lastAttemptMs_ = nowMs();
 }
 
@@ -136,6 +171,7 @@ core::StateId SerialCrawlerEnvironment::reset() {
         if (link_->status().mode & 1) link_->simple(proto::MessageType::StopWalking);
         const proto::StatusInfo s = link_->status();  // after the last on-board move has ended
         lastError_.clear();
+        releaseForRunner();
         return s.state < stateCount() ? static_cast<core::StateId>(s.state) : 0;
     } catch (const robot::LinkError& e) {
         lose(e.what());

@@ -9,6 +9,7 @@
 // works). When the link is lost, step() throws a std::runtime_error whose text
 // says "disconnected" (the runner stops and shows it); the next call tries to
 // reconnect, a Hello at most every second, without a restart.
+#include <QPointer>
 #include <QString>
 #include <QThread>
 #include <memory>
@@ -23,8 +24,8 @@ struct SerialCrawlerOptions {
     QString port;
     int baud = 19200;
     int retries = 5;
-    int timeoutMs = 100;        ///< the link's base timeout (docs/protocol.md, "Reliability")
-    int reconnectMs = 3000;     ///< how long a call keeps trying (a Hello every second) before it reports the loss
+    int timeoutMs = 100;     ///< the link's base timeout (docs/protocol.md, "Reliability")
+    int reconnectMs = 3000;  ///< how long a call keeps trying (a Hello every second) before it reports the loss
     int reconnectPeriodMs = 1000;
 };
 
@@ -33,7 +34,10 @@ public:
     explicit SerialCrawlerEnvironment(SerialCrawlerOptions options);
     ~SerialCrawlerEnvironment() override;
 
-    /** Opens the port and says Hello; false with "PORT: what failed" in `error`. */
+    /**
+     * Opens the port, says Hello and closes it again (the first call opens it in its own thread); false with
+     * "PORT: what failed" in `error`.
+     */
     bool connect(QString* error);
 
     QString name() const override;
@@ -59,15 +63,21 @@ private:
     /** Connected, or reconnected within options_.reconnectMs; false with lastError_ set. */
     bool ensureConnected();
     void lose(const std::string& what);
+    /** Closes and destroys the link and its port, in the thread that opened them. */
+    void dropConnection();
+    /** In a thread with an event loop (a window's), which never steps: lets go of the port for the runner's. */
+    void releaseForRunner();
 
     SerialCrawlerOptions options_;
     std::unique_ptr<robot::SerialTransport> transport_;
     std::unique_ptr<robot::RobotLink> link_;
-    QThread* thread_ = nullptr;  ///< the thread the port was opened in (a QSerialPort stays in its thread)
+    /// The thread the port was opened in (a QSerialPort stays in its thread); null once that thread has ended.
+    QPointer<QThread> thread_;
     int rows_ = 0, cols_ = 0;
     QString lastError_;
     qint64 lastAttemptMs_ = -1;
     int reconnects_ = 0;
+    bool checkedOnly_ = false;   ///< connect() checked the robot and closed its port again; no call opened it yet
     robot::LinkStats previous_;  ///< statistics of the links before the last reconnect
 };
 

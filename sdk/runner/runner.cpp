@@ -50,6 +50,15 @@ bool Runner::setup(std::unique_ptr<Environment> environment, std::unique_ptr<Age
     return true;
 }
 
+void Runner::release() {
+    pause();
+    waitForIdle();
+    std::lock_guard<std::mutex> lock(mutex_);
+    // The worker checks for both before it uses the stepper, which still names them.
+    agent_.reset();
+    environment_.reset();
+}
+
 bool Runner::reset(QString* error) {
     pause();
     waitForIdle();

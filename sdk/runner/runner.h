@@ -63,6 +63,12 @@ public:
     /** Forgets what the agent learned and starts over (the same environment and agent). */
     bool reset(QString* error = nullptr);
 
+    /**
+     * Waits until idle, then destroys the environment and the agent, so that what they hold (a robot's port, which
+     * opens once) is let go before the next setup() builds their successors. Nothing runs until that setup().
+     */
+    void release();
+
     /** Runs `steps` more steps, then idles. step() is run(1). */
     void run(long long steps);
     void step() { run(1); }

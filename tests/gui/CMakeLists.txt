@@ -39,7 +39,7 @@ target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_SOURCE_DIR="${PROJECT_SO
                                              CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
 # Monitor mode against the virtual crawler: compiled only where the virtual crawler is built.
 if(CRAWLERLAB_BUILD_FIRMWARE)
-  target_sources(gui_tests PRIVATE robot_panel_test.cpp)
+  target_sources(gui_tests PRIVATE robot_panel_test.cpp virtual_robot_test.cpp)
   target_compile_definitions(gui_tests PRIVATE CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
   add_dependencies(gui_tests crawlerlab-vcrawler)
 endif()
@@ -70,3 +70,27 @@ foreach(language IN ITEMS en de)
   # Its own X server, but the timing of its runs would suffer beside the responsiveness figures.
   set_tests_properties(Lesson.TheTeachersPathWorksWithRealKeysAndClicks.${language} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
 endforeach()
+
+# The lesson's robot stages (lesson_robot_stages.cpp, also for the lesson test): the virtual robot from the panel,
+# its tables, remote mode; where the virtual robot is built.
+if(CRAWLERLAB_BUILD_FIRMWARE)
+  add_executable(gui_lesson_robot_tests gui_test_main.cpp gui_test_support.h lesson_driver.h lesson_robot_stages.h
+                                        lesson_robot_stages.cpp lesson_robot_test.cpp)
+  target_link_libraries(gui_lesson_robot_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test)
+  target_compile_definitions(gui_lesson_robot_tests PRIVATE CRAWLERLAB_LESSON_TESTS
+                                                            CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
+  add_dependencies(gui_lesson_robot_tests crawlerlab-vcrawler crawlerlab_crawler_table crawlerlab_qlearning
+                   crawlerlab_valueiteration crawlerlab_nnapprox crawlerlab_serial_crawler)
+  foreach(language IN ITEMS en de)
+    if(language STREQUAL "en")
+      set(instance 0)
+    else()
+      set(instance 1)
+    endif()
+    add_test(NAME Lesson.TheRobotStagesWorkWithRealKeysAndClicks.${language}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/on_x_display.sh 1024x768 $<TARGET_FILE:gui_lesson_robot_tests>
+                     --gtest_filter=Languages/LessonRobot.*/${instance})
+    set_tests_properties(Lesson.TheRobotStagesWorkWithRealKeysAndClicks.${language} PROPERTIES
+                         RUN_SERIAL TRUE TIMEOUT 180)
+  endforeach()
+endif()

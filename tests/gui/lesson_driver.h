@@ -73,9 +73,13 @@ inline void choose(QComboBox* box, const QVariant& data) {
     const QModelIndex entry = list->model()->index(index, box->modelColumn(), list->rootIndex());
     list->scrollTo(entry);
     const QPoint at = list->visualRect(entry).center();
-    // A view's item is chosen on release, after a press on it.
-    QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, at);
-    ASSERT_TRUE(waitFor([&] { return !list->isVisible(); }, 3000));
+    // A view's item is chosen on release, after a press on it. On a loaded machine the list may still take the
+    // release for its opening click's: a person then clicks again.
+    for (int attempt = 0; attempt < 3 && list->isVisible(); ++attempt) {
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, at);
+        waitFor([&] { return !list->isVisible(); }, 1000);
+    }
+    ASSERT_FALSE(list->isVisible()) << "the list did not take the click on " << data.toString().toStdString();
 }
 
 /** Selects what is in `field` and types `text` over it, then Enter. */

@@ -236,6 +236,8 @@ void RobotPanel::connectToPort() {
     clock_.restart();
     message_->setText(tr("Connecting to %1…").arg(port));
     monitor_.connectTo(wantedPort_, wantedBaud_);
+    // Disconnect also stops the attempts at a port that does not answer (yet).
+    updateConnection(monitor_.isConnected());
 }
 
 void RobotPanel::onTick() {
@@ -281,7 +283,8 @@ void RobotPanel::startVirtualRobot() {
         emit message(message_->text());
         return;
     }
-    message_->setText(tr("Starting the virtual robot on %1…").arg(surface_->currentText()));
+    virtualSurface_ = surface_->currentText();
+    message_->setText(tr("Starting the virtual robot on %1…").arg(virtualSurface_));
     updateConnection(false);
 }
 
@@ -339,6 +342,7 @@ void RobotPanel::stopShowingTables() {
     if (!showingTables_) return;
     showingTables_ = false;
     hasRobotTables_ = false;
+    tableSource_.clear();
     if (valueTable_) valueTable_->setSourceBanner(QString());
     emit showingRobotTablesChanged(false);
 }

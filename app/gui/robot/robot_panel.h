@@ -64,6 +64,8 @@ public:
     QString handOver(int timeoutMs = 5000);
     /** The value table shows the robot's downloaded tables (until the run's next frame takes it back). */
     bool showsRobotTables() const { return showingTables_; }
+    /** Whence and when the shown robot tables came ("the robot's R and V from PORT (firmware 1.0), ..."). */
+    QString tableSource() const { return tableSource_; }
     /** The value table goes back to the run's tables (the window calls it when the user asks). */
     void stopShowingTables();
     /** "connected: firmware 1.0, 5x5" (", lab robot" for the lab robot) or "disconnected". */
@@ -96,7 +98,7 @@ signals:
     void message(const QString& text);
     /** A new path was typed into the port box and connected to. */
     void typedPortsChanged(const QStringList& ports);
-    /** The value table shows the robot's tables (true) or the run's again (false). */
+    /** The value table shows the robot's tables (true, at every download) or the run's again (false). */
     void showingRobotTablesChanged(bool showing);
 
 private:
@@ -125,10 +127,12 @@ private:
     VirtualRobot* virtualRobot_ = nullptr;
     QComboBox* port_ = nullptr;
     QComboBox* surface_ = nullptr;
+    QString virtualSurface_;  ///< the surface the running virtual robot was started on, as the panel named it
     QComboBox* speed_ = nullptr;
     QPushButton* startVirtual_ = nullptr;
     QStringList typedPorts_;
     bool showingTables_ = false;
+    QString tableSource_;
     QComboBox* baud_ = nullptr;
     QPushButton* connect_ = nullptr;
     QPushButton* disconnect_ = nullptr;

@@ -9,6 +9,7 @@
 
 #include "app/gui/robot/counter_chart.h"
 #include "app/gui/robot/robot_panel.h"
+#include "app/gui/robot/virtual_robot.h"
 #include "app/gui/run/value_table_view.h"
 #include "core/bellman.h"
 
@@ -85,14 +86,18 @@ void RobotPanel::showTables() {
     robotValues_ = v;
     hasRobotTables_ = true;
     // The table is the robot's now, not the run's: the banner says so, with where and when.
+    const QString time = QTime::currentTime().toString(QStringLiteral("HH:mm:ss"));
+    const QString port = wantedPort_.isEmpty() ? currentPort() : wantedPort_;
+    // The virtual robot's terminal is a private temporary path: it is named as what it is.
+    const bool virtualOne = !virtualRobot_->port().isEmpty() && port == virtualRobot_->port();
+    const QString where = virtualOne ? tr("the virtual robot on %1").arg(virtualSurface_) : port;
+    tableSource_ =
+        tr("the robot's R and V from %1 (firmware %2), downloaded at %3").arg(where, firmwareVersion(), time);
     if (valueTable_)
-        valueTable_->setSourceBanner(tr("The robot's R and V, downloaded at %1 from %2 (firmware %3)")
-                                         .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")),
-                                              wantedPort_.isEmpty() ? currentPort() : wantedPort_, firmwareVersion()));
-    if (!showingTables_) {
-        showingTables_ = true;
-        emit showingRobotTablesChanged(true);
-    }
+        valueTable_->setSourceBanner(
+            tr("The robot's R and V, downloaded at %1 from %2 (firmware %3)").arg(time, where, firmwareVersion()));
+    showingTables_ = true;
+    emit showingRobotTablesChanged(true);
     if (monitor_.hasStatus())
         paintRobotTables(monitor_.status().state, monitor_.status().steps);
     else

@@ -5,6 +5,10 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <csignal>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
 
 namespace crawlerlab::gui {
 
@@ -16,6 +20,10 @@ const QString kProgram = QStringLiteral("crawlerlab-vcrawler");
 
 VirtualRobot::VirtualRobot(QObject* parent) : QObject(parent) {
     process_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+#ifdef __linux__
+    // A window that is killed (or crashes) never runs its destructor: the kernel then ends the robot with it.
+    process_.setChildProcessModifier([] { prctl(PR_SET_PDEATHSIG, SIGTERM); });
+#endif
     waitForPort_.setInterval(kPollMs);
     connect(&waitForPort_, &QTimer::timeout, this, [this] {
         waited_ += kPollMs;

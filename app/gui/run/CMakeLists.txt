@@ -16,6 +16,8 @@ add_library(crawlerlab_gui_run STATIC
     script_chooser.h
     setup_panel.cpp
     setup_panel.h
+    table_source_note.cpp
+    table_source_note.h
     value_table_view.cpp
     value_table_view.h)
 target_link_libraries(crawlerlab_gui_run PUBLIC crawlerlab_gui_painting crawlerlab_gui_world crawlerlab_session_file

@@ -13,6 +13,7 @@
 
 #include "app/gui/run/parameter_editor.h"
 #include "app/gui/run/script_chooser.h"
+#include "app/gui/run/table_source_note.h"
 #include "app/gui/world/world_chooser.h"
 #include "sdk/plugin/registry.h"
 #include "sdk/plugin/script_agent.h"
@@ -34,6 +35,8 @@ SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QScrol
     auto* content = new QWidget(this);
     auto* layout = new QVBoxLayout(content);
     layout->setContentsMargins(4, 4, 4, 4);
+    tableSource_ = new TableSourceNote(content);
+    layout->addWidget(tableSource_);
     auto* environmentGroup = new QGroupBox(tr("Environment"), content);
     auto* environmentLayout = narrowForm(environmentGroup);
     environmentBox_ = new QComboBox(environmentGroup);

@@ -22,6 +22,7 @@ namespace crawlerlab::gui {
 
 class ParameterEditor;
 class ScriptChooser;
+class TableSourceNote;
 class WorldChooser;
 
 class SetupPanel : public QScrollArea {
@@ -38,6 +39,8 @@ public:
     ParameterEditor* agentEditor() const { return agentEditor_; }
     /** The script row of an algorithm that runs one (the python plugin); hidden for the others. */
     ScriptChooser* scriptChooser() const { return scriptChooser_; }
+    /** Over the settings while the value table shows tables from elsewhere (the robot's). */
+    TableSourceNote* tableSourceNote() const { return tableSource_; }
     /** The seed the next Reset applies. */
     QSpinBox* seedBox() const { return seed_; }
 
@@ -76,6 +79,7 @@ private:
     ScriptChooser* scriptChooser_;
     QWidget* scriptLabel_;
     QSpinBox* seed_;
+    TableSourceNote* tableSource_;
 };
 
 }  // namespace crawlerlab::gui

@@ -16,6 +16,15 @@ bool hasTerminal(const World* world) {
         if (kind == core::CellKind::Terminal) return true;
     return false;
 }
+
+// `agent` refused a world without a model with `reason`: why, and what can learn there instead.
+QString needsModelMessage(const QString& agent, const QString& environment, const QString& reason) {
+    return LearningSession::tr(
+               "%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 "
+               "has none, its moves and rewards are only known by trying them. Choose an algorithm that "
+               "learns without a model: Q-learning or SARSA.")
+        .arg(agent, environment, reason);
+}
 }  // namespace
 
 LearningSession::LearningSession(const QStringList& pluginFolders, QObject* parent)
@@ -34,6 +43,24 @@ LearningSession::~LearningSession() {
 }
 
 bool LearningSession::start(const SessionChoice& choice, QString* error) {
+    const QString portKey = QStringLiteral("port");
+    const QString port = choice.environmentParameters.value(portKey).toString();
+    if (!started_ || port.isEmpty() || choice_.environmentParameters.value(portKey).toString() != port)
+        return startNow(choice, error);
+    // A robot's port opens once: the run that holds it lets go first, and starts over should the new one fail.
+    runner_->release();
+    if (startNow(choice, error)) return true;
+    if (!restoring_) {
+        const QString message = error ? *error : QString();
+        restoring_ = true;
+        started_ = startNow(choice_, nullptr);
+        restoring_ = false;
+        if (error) *error = message;
+    }
+    return false;
+}
+
+bool LearningSession::startNow(const SessionChoice& choice, QString* error) {
     EnvironmentPlugin* environmentPlugin = registry_.environmentPlugin(choice.environmentId);
     if (!environmentPlugin) {
         if (error) *error = tr("The environment plugin \"%1\" is not loaded").arg(choice.environmentId);
@@ -89,11 +116,7 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
     const QString environmentName = environmentPlugin->name();
     if (!runner_->setup(std::move(environment), std::move(agent), options, error)) {
         // Said plainly: which algorithm cannot learn here, and why not, and what can.
-        if (modelFree && error)
-            *error = tr("%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 "
-                        "has none, its moves and rewards are only known by trying them. Choose an algorithm that "
-                        "learns without a model: Q-learning or SARSA.")
-                         .arg(agentPlugin->name(), environmentName, *error);
+        if (modelFree && error) *error = needsModelMessage(agentPlugin->name(), environmentName, *error);
         // The runner was left without an agent: bring back the previous choice, so the window keeps a working
         // run (starting over: the runner had already let go of what it learned).
         // restoring_ stops the recursion should the previous run now fail too.
@@ -117,6 +140,23 @@ bool LearningSession::start(const SessionChoice& choice, QString* error) {
     // A new run counts from zero; bringing the previous one back after a failed start keeps its counts.
     if (!restoring_) earlierSteps_ = earlierEpisodes_ = 0;
     return true;
+}
+
+QString LearningSession::whyNotWithoutModel(const SessionChoice& choice, const QString& environmentName) const {
+    AgentPlugin* plugin = registry_.agentPlugin(choice.agentId);
+    if (!plugin) return {};
+    QString error;
+    std::unique_ptr<Agent> agent = createAgent(*plugin, choice.agentId, choice.agentParameters, choice.seed, &error);
+    // An algorithm that cannot even be made says why when it is started; only a refused world is answered here.
+    if (!agent) return {};
+    // The paper's grid with every move allowed, and no model: what a robot gives an algorithm.
+    EnvironmentInfo world;
+    world.rows = world.cols = 5;
+    world.availableActions = [](core::StateId) {
+        return static_cast<core::ActionMask>((1u << core::kActionCount) - 1);
+    };
+    if (agent->reset(world, &error)) return {};
+    return needsModelMessage(plugin->name(), environmentName, error);
 }
 
 void LearningSession::setEarlierCounts(long long steps, long long episodes) {

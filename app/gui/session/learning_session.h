@@ -33,12 +33,18 @@ public:
     /**
      * Builds the environment and agent of `choice` and hands them to the runner,
      * which starts from nothing. On failure returns false with a one-line
-     * `error` and the previous run stays as it was.
+     * `error` and the previous run stays as it was (on a robot's port, which opens once, it starts over).
      */
     bool start(const SessionChoice& choice, QString* error);
 
     /** Rebuilds the current choice: what was learned is forgotten, the seed applies again. */
     bool restart(QString* error);
+
+    /**
+     * Why the algorithm of `choice` cannot learn on `environmentName`, an environment without a model (a robot),
+     * and what can; empty when it can. The algorithm itself is asked: made and reset on a grid without a model.
+     */
+    QString whyNotWithoutModel(const SessionChoice& choice, const QString& environmentName) const;
 
     const SessionChoice& choice() const { return choice_; }
     /**
@@ -96,6 +102,9 @@ signals:
     void failed(const QString& message);
 
 private:
+    /** start() once the port `choice` needs is free. */
+    bool startNow(const SessionChoice& choice, QString* error);
+
     PluginRegistry registry_;
     std::unique_ptr<Runner> runner_;
     SessionChoice choice_;

@@ -216,6 +216,17 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
     SessionChoice choice = session_.choice();
     choice.agentId = agentId;
     choice.agentParameters = classroomAgentDefaults(*plugin);
+    if (!session_.model()) {
+        // On the robot: one that cannot learn there is refused before the robot's run is touched.
+        EnvironmentPlugin* environment = session_.registry().environmentPlugin(choice.environmentId);
+        const QString refusal =
+            session_.whyNotWithoutModel(choice, environment ? environment->name() : choice.environmentId);
+        if (!refusal.isEmpty()) {
+            showError(refusal);
+            showChoice();
+            return false;
+        }
+    }
     if (session_.registry().scriptAgentPlugin(agentId)) {
         // Without its file such an algorithm cannot start: the file comes first.
         const QString file = ScriptChooser::askForFile(this, QString());
@@ -275,12 +286,21 @@ bool MainWindow::chooseEnvironment(const QString& environmentId) {
     if (!key.isEmpty() && lastWorld_.contains(environmentId))
         choice.environmentParameters[key] = lastWorld_[environmentId];
     if (environmentId == kSerialCrawler) {
+        // An algorithm that plans with a model cannot drive a robot: said before the robot is let go of.
+        const QString refusal = session_.whyNotWithoutModel(choice, plugin ? plugin->name() : environmentId);
+        if (!refusal.isEmpty()) {
+            showError(refusal);
+            showChoice();
+            return false;
+        }
         // Remote mode drives the robot the robot panel talks to: the panel lets go of the port first.
         const QString port = robotPanel_->handOver();
         if (port.isEmpty()) {
             showError(tr("Remote mode needs the robot: connect to it in View → Robot link, or start the virtual "
                          "robot there, then choose %1 again")
                           .arg(plugin ? plugin->name() : environmentId));
+            robotLinkDock_->show();
+            robotLinkDock_->raise();
             showChoice();
             return false;
         }

@@ -15,6 +15,7 @@
 #include "app/gui/robot/robot_view.h"
 #include "app/gui/run/run_commands.h"
 #include "app/gui/run/setup_panel.h"
+#include "app/gui/run/table_source_note.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/main_window.h"
 #include "app/gui/window/window_settings.h"
@@ -66,7 +67,18 @@ void MainWindow::buildRobotDocks() {
         const std::vector<core::Value> v = session_.runner().snapshot().agent.values;
         return std::vector<double>(v.begin(), v.end());
     });
+    // The paths typed into the port box are offered again at the next start.
+    robotPanel_->setTypedPorts(rememberedPorts());
+    connect(robotPanel_, &RobotPanel::typedPortsChanged, this,
+            [](const QStringList& ports) { setRememberedPorts(ports); });
     robotLinkDock_ = makeDock(tr("Robot link"), QStringLiteral("robotLinkDock"), scrolled(robotPanel_, this), this);
+    // The setup panel says so while the table is the robot's, and takes the run's tables back.
+    connect(robotPanel_, &RobotPanel::showingRobotTablesChanged, this, [this](bool showing) {
+        setupPanel_->tableSourceNote()->setSource(showing ? robotPanel_->tableSource() : QString());
+        if (!showing) refreshNow();
+    });
+    connect(setupPanel_->tableSourceNote(), &TableSourceNote::backRequested, robotPanel_,
+            &RobotPanel::stopShowingTables);
     connect(robotPanel_, &RobotPanel::message, this, &MainWindow::showStatus);
 }
 

@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The robot panel's virtual robot and what the views say about their source, with clicks as a person gives
+// them: "Start virtual robot" starts crawlerlab-vcrawler with the panel's surface and speed and connects;
+// Disconnect and closing the window end it (no process is left); downloaded tables carry their source in the
+// table's banner and the setup panel's note until the run's tables are asked back; a typed port is offered
+// again at the next start; an algorithm without Q has no Q view, and the legend follows the view.
+#include "app/gui/robot/virtual_robot.h"
+
+#include <QDockWidget>
+#include <QFile>
+#include <QFileInfo>
+#include <QLineEdit>
+#include <QStatusBar>
+#include <csignal>
+
+#include "app/gui/robot/robot_panel.h"
+#include "app/gui/run/setup_panel.h"
+#include "app/gui/run/table_source_note.h"
+#include "app/gui/run/value_table_view.h"
+#include "app/gui/window/window_settings.h"
+#include "gui_test_support.h"
+#include "lesson_driver.h"
+
+namespace crawlerlab::gui::testing {
+namespace {
+
+/** The process `pid` exists (a zombie counts as gone: it has ended). */
+bool processAlive(qint64 pid) {
+    QFile status(QStringLiteral("/proc/%1/stat").arg(pid));
+    if (!status.open(QIODevice::ReadOnly)) return false;
+    // "pid (name) S ...": the state follows the name's closing parenthesis.
+    const QByteArray line = status.readAll();
+    const int close = line.lastIndexOf(')');
+    return close > 0 && close + 2 < line.size() && line[close + 2] != 'Z';
+}
+
+QStringList commandLineOf(qint64 pid) {
+    QFile file(QStringLiteral("/proc/%1/cmdline").arg(pid));
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    QStringList arguments;
+    for (const QByteArray& part : file.readAll().split('\0'))
+        if (!part.isEmpty()) arguments << QString::fromLocal8Bit(part);
+    return arguments;
+}
+
+class VirtualRobotTest : public GuiTest {
+protected:
+    void SetUp() override {
+        qputenv("CRAWLERLAB_VCRAWLER", CRAWLERLAB_VCRAWLER);
+        GuiTest::SetUp();
+        window->robotLinkDock()->show();
+        window->robotLinkDock()->raise();
+        QApplication::processEvents();
+    }
+    RobotPanel& panel() { return *window->robotPanel(); }
+    /** Chooses `surface` and `speed` in the panel and clicks Start virtual robot; waits for the connection. */
+    void startFromPanel(const QString& surface, VirtualRobot::Speed speed) {
+        choose(panel().findChild<QComboBox*>(QStringLiteral("virtualSurface")), surface);
+        choose(panel().findChild<QComboBox*>(QStringLiteral("virtualSpeed")), int(speed));
+        click(panel(), QStringLiteral("Start virtual robot"));
+        ASSERT_TRUE(
+            processUntil([&] { return panel().monitor().isConnected() && panel().monitor().pending() == 0; }, 30000))
+            << "the virtual robot did not connect";
+    }
+};
+
+TEST_F(VirtualRobotTest, StartsWithThePanelsChoicesAndLeavesNoProcessBehind) {
+    startFromPanel(QStringLiteral("snow"), VirtualRobot::Speed::Fast);
+    const qint64 first = panel().virtualRobot()->processId();
+    ASSERT_GT(first, 0);
+    const QStringList arguments = commandLineOf(first);
+    EXPECT_EQ(arguments.value(arguments.indexOf("--surface") + 1), "snow") << arguments.join(' ').toStdString();
+    EXPECT_EQ(arguments.value(arguments.indexOf("--speed") + 1), "max") << arguments.join(' ').toStdString();
+    const QString port = panel().currentPort();
+    EXPECT_TRUE(QFileInfo::exists(port));
+    EXPECT_FALSE(panel().typedPorts().contains(port)) << "a virtual robot's private terminal is not remembered";
+
+    // Disconnect stops it, and its terminal goes with it.
+    click(panel(), QStringLiteral("Disconnect"));
+    EXPECT_TRUE(processUntil([&] { return !processAlive(first); }, 10000)) << "the virtual robot still runs";
+    EXPECT_FALSE(QFileInfo::exists(port));
+    EXPECT_FALSE(panel().monitor().isConnected());
+
+    // Started again, then the window closes (as the program quits): no virtual robot is left.
+    startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::Fast);
+    const qint64 second = panel().virtualRobot()->processId();
+    ASSERT_TRUE(processAlive(second));
+    window->close();
+    window.reset();
+    EXPECT_TRUE(processUntil([&] { return !processAlive(second); }, 10000)) << "an orphan virtual robot";
+}
+
+TEST_F(VirtualRobotTest, AVirtualRobotThatDiesIsSaidAndCanBeStartedAgain) {
+    startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::Fast);
+    const qint64 pid = panel().virtualRobot()->processId();
+    ASSERT_EQ(::kill(static_cast<pid_t>(pid), SIGKILL), 0);
+    ASSERT_TRUE(processUntil([&] { return !panel().virtualRobot()->isRunning(); }, 10000));
+    // The status bar says it, rather than a panel that silently shows "disconnected".
+    EXPECT_TRUE(processUntil([&] { return window->statusBar()->currentMessage().startsWith("Virtual robot: "); }, 5000))
+        << window->statusBar()->currentMessage().toStdString();
+    QAbstractButton* start = buttonNamed(panel(), QStringLiteral("Start virtual robot"));
+    ASSERT_TRUE(start);
+    EXPECT_TRUE(processUntil([&] { return start->isEnabled(); }, 5000)) << "Start virtual robot stays greyed";
+    startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::Fast);
+    EXPECT_NE(panel().virtualRobot()->processId(), pid);
+}
+
+TEST_F(VirtualRobotTest, DownloadedTablesNameTheirSourceUntilTheRunsTablesAreBack) {
+    startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::Fast);
+    TableSourceNote* note = window->setupPanel()->tableSourceNote();
+    EXPECT_FALSE(note->isVisibleTo(window.get()));
+    click(panel(), QStringLiteral("Download R and V"));
+    ASSERT_TRUE(processUntil([&] { return panel().showsRobotTables(); }, 20000));
+    const QString banner = window->valueTable()->sourceBanner();
+    EXPECT_TRUE(banner.startsWith("The robot's R and V, downloaded at ")) << banner.toStdString();
+    EXPECT_TRUE(banner.contains("from the virtual robot on carpet (firmware " + panel().firmwareVersion() + ")"))
+        << banner.toStdString();
+    EXPECT_TRUE(note->isVisibleTo(window.get()));
+    EXPECT_TRUE(note->text().contains("the virtual robot on carpet")) << note->text().toStdString();
+    EXPECT_TRUE(note->text().contains("not the run set up below")) << note->text().toStdString();
+    // The run's table is not drawn over the robot's while it runs.
+    window->refreshNow();
+    EXPECT_EQ(window->valueTable()->sourceBanner(), banner);
+
+    // The note's button: the table is the run's again, the banner and the note go.
+    QTest::mouseClick(note->backButton(), Qt::LeftButton);
+    EXPECT_FALSE(panel().showsRobotTables());
+    EXPECT_TRUE(window->valueTable()->sourceBanner().isEmpty());
+    EXPECT_FALSE(note->isVisibleTo(window.get()));
+    processFor(100);
+    EXPECT_TRUE(window->valueTable()->hasTable());
+}
+
+TEST_F(VirtualRobotTest, TypedPortsAreOfferedAgainAtTheNextStart) {
+    setRememberedPorts({});
+    const QString typed = QStringLiteral("/tmp/crawlerlab-no-such-port-%1").arg(QCoreApplication::applicationPid());
+    QComboBox* ports = panel().portBox();
+    typeInto(ports->lineEdit(), typed);
+    click(panel(), QStringLiteral("Connect"));
+    EXPECT_EQ(panel().typedPorts().value(0), typed);
+    click(panel(), QStringLiteral("Disconnect"));
+    window.reset();
+    window = std::make_unique<MainWindow>(*session);
+    EXPECT_GE(window->robotPanel()->portBox()->findText(typed), 0) << "the typed path is not offered again";
+    setRememberedPorts({});
+}
+
+TEST_F(VirtualRobotTest, AnAlgorithmWithoutQHasNoQViewAndTheLegendFollows) {
+    SetupPanel& setup = *window->setupPanel();
+    choose(setup.algorithmBox(), QStringLiteral("qlearning"));
+    QTest::keyClick(window.get(), Qt::Key_Q);
+    ASSERT_TRUE(window->valueTable()->showQ());
+    EXPECT_TRUE(window->valueTable()->legend().startsWith("Q(s,a)")) << window->valueTable()->legend().toStdString();
+    choose(setup.algorithmBox(), QStringLiteral("nnapprox"));
+    ASSERT_EQ(session->choice().agentId, "nnapprox");
+    settle();
+    EXPECT_FALSE(window->valueTable()->showQ());
+    EXPECT_TRUE(window->valueTable()->legend().startsWith("V(s)")) << window->valueTable()->legend().toStdString();
+    QAction* showQ = nullptr;
+    for (QAction* action : window->findChildren<QAction*>())
+        if (action->shortcut() == QKeySequence(Qt::Key_Q)) showQ = action;
+    ASSERT_TRUE(showQ);
+    EXPECT_FALSE(showQ->isEnabled());
+    EXPECT_FALSE(showQ->isChecked());
+    QTest::keyClick(window.get(), Qt::Key_Q);
+    EXPECT_FALSE(window->valueTable()->showQ()) << "Q for an algorithm that learns none";
+}
+
+}  // namespace
+}  // namespace crawlerlab::gui::testing
