@@ -114,9 +114,8 @@ TEST_F(VirtualRobotTest, DownloadedTablesNameTheirSourceUntilTheRunsTablesAreBac
     click(panel(), QStringLiteral("Download R and V"));
     ASSERT_TRUE(processUntil([&] { return panel().showsRobotTables(); }, 20000));
     const QString banner = window->valueTable()->sourceBanner();
-    EXPECT_TRUE(banner.startsWith("The robot's R and V, downloaded at ")) << banner.toStdString();
-    EXPECT_TRUE(banner.contains("from the virtual robot on carpet (firmware " + panel().firmwareVersion() + ")"))
-        << banner.toStdString();
+    EXPECT_TRUE(banner.startsWith("R, V from the virtual robot on carpet")) << banner.toStdString();
+    EXPECT_TRUE(banner.contains(" · firmware " + panel().firmwareVersion() + " · ")) << banner.toStdString();
     EXPECT_TRUE(note->isVisibleTo(window.get()));
     EXPECT_TRUE(note->text().contains("the virtual robot on carpet")) << note->text().toStdString();
     EXPECT_TRUE(note->text().contains("not the run set up below")) << note->text().toStdString();

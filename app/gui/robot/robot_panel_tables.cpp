@@ -95,7 +95,8 @@ void RobotPanel::showTables() {
         tr("the robot's R and V from %1 (firmware %2), downloaded at %3").arg(where, firmwareVersion(), time);
     if (valueTable_)
         valueTable_->setSourceBanner(
-            tr("The robot's R and V, downloaded at %1 from %2 (firmware %3)").arg(time, where, firmwareVersion()));
+            // Short, for a table beside the docks: the setup panel's note says it in a sentence.
+            tr("R, V from %2 · firmware %3 · %1").arg(time, where, firmwareVersion()));
     showingTables_ = true;
     emit showingRobotTablesChanged(true);
     if (monitor_.hasStatus())

@@ -270,7 +270,9 @@ void ValueTableView::paintCaption(QPainter& painter, const QSizeF& area, bool ti
     fittingPixels(font, caption(), width, 20, 10);
     painter.setFont(font);
     painter.setPen(palette().color(QPalette::Text));
-    painter.drawText(QRectF(8, top, width, kCaptionLine), Qt::AlignHCenter | Qt::AlignVCenter, caption());
+    // Still too long at the smallest size (a long reason in a narrow view): its end gives way, never both ends.
+    const QString text = QFontMetricsF(font).elidedText(caption(), Qt::ElideRight, width);
+    painter.drawText(QRectF(8, top, width, kCaptionLine), Qt::AlignHCenter | Qt::AlignVCenter, text);
     font.setBold(false);
     const QStringList lines = wrapLegend(width, &font);
     painter.setFont(font);
