@@ -2921,7 +2921,7 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="-135" />
-        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+82" />
+        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+83" />
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
@@ -3120,9 +3120,9 @@ Qt %2 (gebaut mit %3)
         <translation>R und V des Roboters von %1 (Firmware %2), heruntergeladen um %3</translation>
     </message>
     <message>
-        <location line="+3" />
-        <source>The robot's R and V, downloaded at %1 from %2 (firmware %3)</source>
-        <translation>R und V des Roboters, um %1 von %2 geladen (Firmware %3)</translation>
+        <location line="+4" />
+        <source>R, V from %2 · firmware %3 · %1</source>
+        <translation>R, V von %2 · Firmware %3 · %1</translation>
     </message>
     <message>
         <location filename="../app/gui/robot/robot_panel.cpp" line="+143" />
