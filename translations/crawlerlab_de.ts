@@ -2364,7 +2364,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
 <context>
     <name>crawlerlab::gui::LearningSession</name>
     <message>
-        <location filename="../app/gui/session/learning_session.cpp" line="+39" />
+        <location filename="../app/gui/session/learning_session.cpp" line="+66" />
         <source>The environment plugin "%1" is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -2374,17 +2374,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Das Algorithmus-Plugin „%1“ ist nicht geladen</translation>
     </message>
     <message>
-        <location line="+27" />
+        <location line="+28" />
         <source>The environment "%1" cannot take an edited world</source>
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+21" />
+        <location line="-77" />
         <source>%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 has none, its moves and rewards are only known by trying them. Choose an algorithm that learns without a model: Q-learning or SARSA.</source>
         <translation>%1 kann auf %2 nicht lernen: es plant mit einem Modell der Welt, den Zügen δ(s,a) (%3), und %2 hat keines, seine Züge und Belohnungen kennt man nur durch Ausprobieren. Wählen Sie ein Verfahren, das ohne Modell lernt: Q-Learning oder SARSA.</translation>
     </message>
     <message>
-        <location line="+52" />
+        <location line="+163" />
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -2413,17 +2413,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+12" />
-        <location line="+85" />
+        <location line="+97" />
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
     <message>
-        <location line="-54" />
+        <location line="-66" />
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+7" />
         <source>Learning is running</source>
         <translation>Das Lernen läuft</translation>
     </message>
@@ -2448,7 +2448,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
     </message>
     <message>
-        <location line="+22" />
+        <location line="+33" />
         <source>Algorithm: %1</source>
         <translation>Algorithmus: %1</translation>
     </message>
@@ -2458,12 +2458,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+22" />
+        <location line="+29" />
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+12" />
         <source>Remote mode: %1 learns on the robot at %2, one move per step</source>
         <translation>Fernmodus: %1 lernt auf dem Roboter an %2, ein Zug pro Schritt</translation>
     </message>
@@ -2488,7 +2488,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+52" />
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+58" />
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -2498,12 +2498,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+14" />
         <source>Robot link</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location line="+39" />
+        <location line="+68" />
         <source>The layout is as at the first start</source>
         <translation>Die Anordnung ist wie beim ersten Start</translation>
     </message>
@@ -2839,7 +2839,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+92" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+90" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -2915,13 +2915,13 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+8" />
-        <location line="+141" />
+        <location line="+143" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-133" />
-        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+82" />
+        <location line="-135" />
+        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+83" />
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
@@ -3006,7 +3006,7 @@ Qt %2 (gebaut mit %3)
         <translation>%1, Laborroboter</translation>
     </message>
     <message>
-        <location line="+46" />
+        <location line="+48" />
         <source>Servo fault: %1; the move is not learned from</source>
         <translation>Servofehler: %1; aus diesem Zug wird nicht gelernt</translation>
     </message>
@@ -3016,7 +3016,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der virtuelle Roboter wurde beendet</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+15" />
         <source>Starting the virtual robot on %1…</source>
         <translation>Der virtuelle Roboter startet an %1…</translation>
     </message>
@@ -3026,12 +3026,12 @@ Qt %2 (gebaut mit %3)
         <translation>%1 ist im Fernmodus: das Verfahren des Rechners steuert den Roboter</translation>
     </message>
     <message>
-        <location line="+23" />
+        <location line="+24" />
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
     <message>
-        <location line="-175" />
+        <location line="-179" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -3042,12 +3042,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+191" />
+        <location line="+195" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-186" />
+        <location line="-190" />
         <source>Telemetry: every step</source>
         <translation>Telemetrie: jeder Schritt</translation>
     </message>
@@ -3110,12 +3110,22 @@ Qt %2 (gebaut mit %3)
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+23" />
-        <source>The robot's R and V, downloaded at %1 from %2 (firmware %3)</source>
-        <translation>R und V des Roboters, um %1 von %2 geladen (Firmware %3)</translation>
+        <location line="+26" />
+        <source>the virtual robot on %1</source>
+        <translation>dem virtuellen Roboter auf %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+139" />
+        <location line="+2" />
+        <source>the robot's R and V from %1 (firmware %2), downloaded at %3</source>
+        <translation>R und V des Roboters von %1 (Firmware %2), heruntergeladen um %3</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>R, V from %2 · firmware %3 · %1</source>
+        <translation>R, V von %2 · Firmware %3 · %1</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+143" />
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -3531,7 +3541,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::SetupPanel</name>
     <message>
-        <location filename="../app/gui/run/setup_panel.cpp" line="+37" />
+        <location filename="../app/gui/run/setup_panel.cpp" line="+40" />
         <source>Environment</source>
         <translation>Umgebung</translation>
     </message>
@@ -3572,6 +3582,24 @@ Qt %2 (gebaut mit %3)
 The window starts with γ = 0.95: on the flat surface the paper's γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
 Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9 des Artikels eine langsamere 8-Schritt-Gangart (0,375 pro Schritt).</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::TableSourceNote</name>
+    <message>
+        <location filename="../app/gui/run/table_source_note.cpp" line="+24" />
+        <source>Show the run's tables</source>
+        <translation>Tabellen des Laufs zeigen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>The value table shows what the algorithm below learns again</source>
+        <translation>Die Wertetabelle zeigt wieder, was das Verfahren unten lernt</translation>
+    </message>
+    <message>
+        <location line="+13" />
+        <source>The value table shows %1, not the run set up below.</source>
+        <translation>Die Wertetabelle zeigt %1, nicht den unten eingestellten Lauf.</translation>
     </message>
 </context>
 <context>
@@ -3625,7 +3653,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::VirtualRobot</name>
     <message>
-        <location filename="../app/gui/robot/virtual_robot.cpp" line="+29" />
+        <location filename="../app/gui/robot/virtual_robot.cpp" line="+37" />
         <source>the virtual robot made no terminal within %1 s</source>
         <translation>der virtuelle Roboter hat binnen %1 s kein Terminal angelegt</translation>
     </message>

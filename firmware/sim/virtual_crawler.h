@@ -49,6 +49,7 @@ struct VirtualCrawlerOptions {
     int rows = 5, cols = 5;        ///< the firmware's grid (the pulse-to-angle mapping uses the full servo travel)
     double countsPerUnit = 1;      ///< encoder counts per unit of body travel (CS188 units)
     double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
+    core::Surface surface = core::carpetSurface();  ///< the floor: carpet, the slippery table or snow
     LabCrawlerMasses masses;       ///< the lab crawler's masses, for its servos' loads
     core::Surface surface = core::carpetSurface();  ///< the floor: carpet, the slippery table or snow
     Ax12Physics servos;            ///< the lab crawler's AX-12s

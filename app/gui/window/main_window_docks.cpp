@@ -17,6 +17,7 @@
 #include "app/gui/robot/robot_view.h"
 #include "app/gui/run/run_commands.h"
 #include "app/gui/run/setup_panel.h"
+#include "app/gui/run/table_source_note.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/main_window.h"
 #include "app/gui/window/window_settings.h"
@@ -72,7 +73,18 @@ void MainWindow::buildRobotDocks() {
         return std::vector<double>(v.begin(), v.end());
     });
     // The panel scrolls: with the lab robot's servos it is taller than a 768-pixel screen leaves the dock.
+    // The paths typed into the port box are offered again at the next start.
+    robotPanel_->setTypedPorts(rememberedPorts());
+    connect(robotPanel_, &RobotPanel::typedPortsChanged, this,
+            [](const QStringList& ports) { setRememberedPorts(ports); });
     robotLinkDock_ = makeDock(tr("Robot link"), QStringLiteral("robotLinkDock"), scrolled(robotPanel_, this), this);
+    // The setup panel says so while the table is the robot's, and takes the run's tables back.
+    connect(robotPanel_, &RobotPanel::showingRobotTablesChanged, this, [this](bool showing) {
+        setupPanel_->tableSourceNote()->setSource(showing ? robotPanel_->tableSource() : QString());
+        if (!showing) refreshNow();
+    });
+    connect(setupPanel_->tableSourceNote(), &TableSourceNote::backRequested, robotPanel_,
+            &RobotPanel::stopShowingTables);
     connect(robotPanel_, &RobotPanel::message, this, &MainWindow::showStatus);
 }
 
