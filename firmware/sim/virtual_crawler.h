@@ -51,7 +51,6 @@ struct VirtualCrawlerOptions {
     double servoSpeed = 2222;      ///< servo slew in microseconds of pulse width per second (60 degrees in 0.15 s)
     core::Surface surface = core::carpetSurface();  ///< the floor: carpet, the slippery table or snow
     LabCrawlerMasses masses;       ///< the lab crawler's masses, for its servos' loads
-    core::Surface surface = core::carpetSurface();  ///< the floor: carpet, the slippery table or snow
     Ax12Physics servos;            ///< the lab crawler's AX-12s
 };
 
