@@ -8,6 +8,7 @@ add_library(crawlerlab_sdk SHARED
     json_duplicate_keys.cpp
     number_text.cpp
     planning.cpp
+    random_world.cpp
     world.cpp
     world_file.cpp
     world_json_read.cpp
@@ -95,6 +96,6 @@ install(TARGETS crawlerlab_sdk EXPORT CrawlerLabTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/crawlerlab)
 # The static libraries beside it, which the in-tree targets link and the installed SDK does not carry.
 add_subdirectory(gridworld)
-if(NOT CRAWLERLAB_FUZZ)  # the fuzz build has Qt Core only
+if(TARGET Qt6::Gui)  # the fuzz build has Qt Core only, a build without the GUI perhaps no Qt Gui
   add_subdirectory(painting)
 endif()

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sdk/number_text.h"
+
 namespace crawlerlab {
 
 using namespace core;
@@ -138,8 +140,12 @@ CycleReport cycleOf(const World& world, const ActionMask* policy, StateId from) 
 }
 
 namespace {
-// JSON has no NaN or infinity; a diverged value is reported as null rather than an invalid document.
-QJsonValue number(Value v) { return isFiniteValue(v) ? QJsonValue(static_cast<double>(v)) : QJsonValue(); }
+// JSON has no NaN or infinity; a diverged value is reported as null rather than an invalid document. A value is
+// a float: it goes out as the shortest decimal that reads back to that float (0.4, not the 0.4000000059604645 of
+// its exact double; sdk/number_text.h), and reading that decimal back as a float gives the same bits.
+QJsonValue number(Value v) {
+    return isFiniteValue(v) ? QJsonValue(shortestText(v).toDouble()) : QJsonValue();
+}
 }  // namespace
 
 QJsonObject policyJson(const World& world, const Value* values, const ActionMask* policy, const CycleReport& cycle) {

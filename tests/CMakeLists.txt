@@ -24,20 +24,41 @@ add_subdirectory(nnapprox)
 add_subdirectory(cli)
 add_subdirectory(install)
 add_subdirectory(crawler)
-add_subdirectory(experiment)
-add_subdirectory(gui)
+add_subdirectory(grading)
+# The experiments' tests check their charts; a build without the GUI has neither charts nor the workbench.
+if(TARGET crawlerlab_charts)
+  add_subdirectory(experiment)
+endif()
+if(TARGET crawlerlab)
+  add_subdirectory(gui)
+endif()
 add_subdirectory(firmware)
 add_subdirectory(robot)
 add_subdirectory(translations)
-add_subdirectory(fuzz)
+# The fuzz targets' regression runs include the session files, which belong to the workbench.
+if(TARGET crawlerlab_session_file)
+  add_subdirectory(fuzz)
+endif()
 add_subdirectory(architecture)
 if(CRAWLERLAB_PYTHON)
   add_subdirectory(python)
 endif()
 
 if(CRAWLERLAB_AVR_CHECK)
-  # The ATmega32 build is part of ALL; this prints its size in the test log
-  # and fails if it was not produced.
+  # The ATmega32 build is part of ALL; this fails if it was not produced or does not fit the ATmega32's 32 KB of
+  # flash and 2 KB of RAM (cmake/check_avr_image.cmake).
   add_test(NAME core.AvrBuildFitsTheAtmega32
-           COMMAND ${AVR_SIZE} -C --mcu=atmega32 ${PROJECT_BINARY_DIR}/avr-check/core_avr_check.elf)
+           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${AVR_SIZE} -DELF=${PROJECT_BINARY_DIR}/avr-check/core_avr_check.elf
+                   -DFLASH=32768 -DRAM=2048 -P ${PROJECT_SOURCE_DIR}/cmake/check_avr_image.cmake)
+  # The check itself: the same image against an MCU too small for it, by flash and by RAM, is refused by name.
+  add_test(NAME core.AvrFitCheckRefusesTooLittleFlash
+           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${AVR_SIZE} -DELF=${PROJECT_BINARY_DIR}/avr-check/core_avr_check.elf
+                   -DFLASH=1024 -DRAM=2048 -P ${PROJECT_SOURCE_DIR}/cmake/check_avr_image.cmake)
+  add_test(NAME core.AvrFitCheckRefusesTooLittleRam
+           COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${AVR_SIZE} -DELF=${PROJECT_BINARY_DIR}/avr-check/core_avr_check.elf
+                   -DFLASH=32768 -DRAM=16 -P ${PROJECT_SOURCE_DIR}/cmake/check_avr_image.cmake)
+  set_tests_properties(core.AvrFitCheckRefusesTooLittleFlash PROPERTIES
+                       PASS_REGULAR_EXPRESSION "does not fit:.*flash: [0-9]+ B .* exceeds the MCU's 1024 B")
+  set_tests_properties(core.AvrFitCheckRefusesTooLittleRam PROPERTIES
+                       PASS_REGULAR_EXPRESSION "does not fit:.*RAM: [0-9]+ B .* exceeds the MCU's 16 B")
 endif()

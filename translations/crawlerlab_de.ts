@@ -2,6 +2,162 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>Assignment</name>
+    <message>
+        <location filename="../app/grading/assignment.cpp" line="+47" />
+        <source>an array</source>
+        <translation>ein Array</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <location line="+35" />
+        <source>expected a number from %1 to %2, got %3</source>
+        <translation>erwartet: eine Zahl von %1 bis %2, erhalten: %3</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>expected an integer from %1 to %2, got %3</source>
+        <translation>erwartet: eine ganze Zahl von %1 bis %2, erhalten: %3</translation>
+    </message>
+    <message>
+        <location line="+13" />
+        <source>expected one of %1, got %2</source>
+        <translation>erwartet: eines von %1, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>unknown key (expected one of %1)</source>
+        <translation>unbekannter Schlüssel (erwartet: einer von %1)</translation>
+    </message>
+    <message>
+        <location line="+22" />
+        <location line="+82" />
+        <location line="+85" />
+        <location line="+91" />
+        <source>expected an object, got </source>
+        <translation>erwartet: ein Objekt, erhalten: </translation>
+    </message>
+    <message>
+        <location line="-253" />
+        <source>expected preset:NAME, a world file or {"random": {...}}, got %1</source>
+        <translation>erwartet: preset:NAME, eine Weltdatei oder {"random": {...}}, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+25" />
+        <source>missing (the world's seed)</source>
+        <translation>fehlt (der Seed der Welt)</translation>
+    </message>
+    <message>
+        <location line="+19" />
+        <source>give seed or seeds, not both</source>
+        <translation>seed oder seeds angeben, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>expected a count or a list of 1 to 1000 seeds, got %1</source>
+        <translation>erwartet: eine Anzahl oder eine Liste von 1 bis 1000 Seeds, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+23" />
+        <source>give gamma beside parameters: the planner and the agent share it</source>
+        <translation>gamma neben parameters angeben: Planer und Agent teilen es</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>expected a number, a string or true/false, got </source>
+        <translation>erwartet: eine Zahl, ein Text oder true/false, erhalten: </translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>missing (one of %1)</source>
+        <translation>fehlt (eines von %1)</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>not a key of a %1 test (its keys: %2)</source>
+        <translation>kein Schlüssel eines %1-Tests (seine Schlüssel: %2)</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>expected a number above 0, got %1</source>
+        <translation>erwartet: eine Zahl über 0, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>missing</source>
+        <translation>fehlt</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>missing (the planner's discount, 0 to 1)</source>
+        <translation>fehlt (der Diskontfaktor des Planers, 0 bis 1)</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>give steps or episodes, not both</source>
+        <translation>steps oder episodes angeben, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>%1 has no terminal cell and no dead end, so an episode never ends; use steps</source>
+        <translation>%1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; steps verwenden</translation>
+    </message>
+    <message>
+        <location line="+49" />
+        <source>a learning test needs path "optimal", min_return or max_return</source>
+        <translation>ein learning-Test braucht path "optimal", min_return oder max_return</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>expected a number or "optimal", got %1</source>
+        <translation>erwartet: eine Zahl oder "optimal", erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+30" />
+        <source>expected a JSON object</source>
+        <translation>erwartet: ein JSON-Objekt</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the key "%1" appears twice</source>
+        <translation>der Schlüssel "%1" kommt zweimal vor</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>expected "crawlerlab-assignment-1", got %1</source>
+        <translation>erwartet: "crawlerlab-assignment-1", erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>expected a list of 1 to %1 tests, got %2</source>
+        <translation>erwartet: eine Liste von 1 bis %1 Tests, erhalten: %2</translation>
+    </message>
+    <message>
+        <location line="+13" />
+        <source>expected the test's name, got %1</source>
+        <translation>erwartet: der Name des Tests, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>the name holds a control or formatting character (U+%1)</source>
+        <translation>der Name enthält ein Steuer- oder Formatierungszeichen (U+%1)</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>another test has this name; each needs its own</source>
+        <translation>ein anderer Test hat diesen Namen; jeder braucht einen eigenen</translation>
+    </message>
+</context>
+<context>
     <name>CrawlerLabCli</name>
     <message>
         <location filename="../app/cli/arguments.cpp" line="+32" />
@@ -84,7 +240,7 @@
         <translation>--episodes: %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; nimm --steps N</translation>
     </message>
     <message>
-        <location line="+29" />
+        <location line="+36" />
         <source>the run stopped: %1</source>
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
@@ -140,7 +296,7 @@
         <translation>--frames: %1 kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+261" />
+        <location filename="../app/cli/robot_command.cpp" line="+305" />
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -175,7 +331,7 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-165" />
+        <location filename="../app/cli/robot_command.cpp" line="-186" />
         <source>put %1: %2</source>
         <translation>put %1: %2</translation>
     </message>
@@ -215,27 +371,37 @@
         <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
     </message>
     <message>
-        <location line="+54" />
+        <location line="+15" />
+        <source>exploration is counter or epsilon-greedy</source>
+        <translation>exploration ist counter oder epsilon-greedy</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>seed wants a whole number from 0 to 4294967295</source>
+        <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
+    </message>
+    <message>
+        <location line="+46" />
         <source>set wants a name and a value</source>
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="-45" />
+        <location line="-60" />
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+163" />
+        <location line="+200" />
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location line="-224" />
+        <location line="-261" />
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location line="+197" />
+        <location line="+228" />
         <source>unknown robot command "%1"
 %2</source>
         <translation>unbekannter Roboterbefehl „%1“
@@ -338,66 +504,171 @@
         <translation>[--json]</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+3" />
         <source>crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]
 [--frames-per-step K] [--size WxH] [--seed S]</source>
         <translation>crawler:UNTERGRUND --frames VERZ [--sheet DATEI] [--steps N] [--gamma G]
 [--frames-per-step K] [--size BxH] [--seed S]</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
         <source>WORLD --out FILE</source>
         <translation>WELT --out DATEI</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>FILE --out DIR [--threads N] [--size WxH] [--quiet]</source>
         <translation>DATEI --out VERZ [--threads N] [--size BxH] [--quiet]</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+4" />
         <source>--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND
 COMMAND: hello, status, start, stop, get [--out FILE], put FILE,
-set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,
-monitor [--seconds N], servos</source>
+set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,
+reset-counter, monitor [--seconds N], servos
+or: flash --programmer ID [--port P] [--robot prototype|lab] [--grid 5x5|10x10]
+[--image FILE.hex] [--no-fuses]</source>
         <translation>--port P [--baud B] [--retries N] [--timeout MS] [--json] BEFEHL
 BEFEHL: hello, status, start, stop, get [--out DATEI], put DATEI,
-set gamma|epsilon|alpha|algorithm WERT, counter, reset-counter,
-monitor [--seconds N], servos</translation>
+set gamma|epsilon|alpha|algorithm|exploration|seed WERT, counter,
+reset-counter, monitor [--seconds N], servos
+oder: flash --programmer ID [--port P] [--robot prototype|lab] [--grid 5x5|10x10]
+[--image DATEI.hex] [--no-fuses]</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+9" />
+        <source>ASSIGNMENT --algorithm FILE | --submissions DIR [--summary FILE]
+[--json] [--junit FILE]</source>
+        <translation>AUFGABE --algorithm DATEI | --submissions ORDNER [--summary DATEI]
+[--json] [--junit DATEI]</translation>
+    </message>
+    <message>
+        <location line="+7" />
         <source>crawler:carpet, table, snow and cs188 are the kinematic crawler; crawler:flat and rough its reward table.
 WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,
 aima-4x3, frozenlake-4x4, frozenlake-8x8).
 --language de|en, anywhere on the line, chooses the language (default: the system's).
-crawlerlab-cli COMMAND --help shows one command's usage.
+crawlerlab-cli COMMAND --help shows one command's usage; crawlerlab-cli --version the version.
 </source>
         <translation>crawler:carpet, table, snow und cs188 sind der kinematische Crawler; crawler:flat und rough seine Belohnungstabelle.
 WELT ist eine *.world.json-Datei oder preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,
 aima-4x3, frozenlake-4x4, frozenlake-8x8).
 --language de|en, an beliebiger Stelle der Zeile, wählt die Sprache (Vorgabe: die des Systems).
-crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
+crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --version die Version.
 </translation>
     </message>
     <message>
-        <location line="+34" />
-        <location line="+7" />
+        <location line="+35" />
+        <location line="+8" />
         <source>usage:</source>
         <translation>Aufruf:</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+8" />
         <source>crawlerlab-cli: unknown command "%1" (expected %2)
 </source>
         <translation>crawlerlab-cli: unbekannter Befehl „%1“ (erwartet: %2)
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+97" />
+        <location filename="../app/cli/main.cpp" line="+112" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
+</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/grade_command.cpp" line="+53" />
+        <source>no agent file (.py or .so) in the folder</source>
+        <translation>keine Agentendatei (.py oder .so) im Ordner</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>%1 agent files in the folder; expected one</source>
+        <translation>%1 Agentendateien im Ordner; erwartet: eine</translation>
+    </message>
+    <message>
+        <location line="+27" />
+        <source>expected exactly one ASSIGNMENT file</source>
+        <translation>erwartet: genau eine AUFGABE-Datei</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>give --algorithm FILE or --submissions DIR (one of them)</source>
+        <translation>--algorithm DATEI oder --submissions ORDNER angeben (eines von beiden)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>--summary needs --submissions DIR</source>
+        <translation>--summary braucht --submissions ORDNER</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>--algorithm %1: no such file</source>
+        <translation>--algorithm %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>--submissions %1: not a folder</source>
+        <translation>--submissions %1: kein Ordner</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>--submissions %1: no agent files (.py, .so) or student folders in it</source>
+        <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/robot_flash.cpp" line="+83" />
+        <source>--robot %1: wants prototype or lab</source>
+        <translation>--robot %1: erwartet prototype oder lab</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>--grid %1: images are built for 5x5 and 10x10; give another one with --image</source>
+        <translation>--grid %1: Images gibt es für 5x5 und 10x10; ein anderes mit --image angeben</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>--image and --grid: give one of them</source>
+        <translation>--image und --grid: nur eines von beiden angeben</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>--image %1: no such file</source>
+        <translation>--image %1: keine solche Datei</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>no firmware image %1.hex is installed beside %2 (the package installs it into /usr/lib/crawlerlab/firmware); give one with --image</source>
+        <translation>kein Firmware-Image %1.hex neben %2 installiert (das Paket installiert es nach /usr/lib/crawlerlab/firmware); eines mit --image angeben</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>avrdude is not installed: it writes the image (apt-get install avrdude)</source>
+        <translation>avrdude ist nicht installiert: es schreibt das Image (apt-get install avrdude)</translation>
+    </message>
+    <message>
+        <location line="+19" />
+        <source>cannot start %1: %2</source>
+        <translation>%1 lässt sich nicht starten: %2</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>avrdude did not finish within 5 minutes</source>
+        <translation>avrdude ist nicht innerhalb von 5 Minuten fertig geworden</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>avrdude %1 failed (exit code %2):
+%3</source>
+        <translation>avrdude %1 ist fehlgeschlagen (Exit-Code %2):
+%3</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>flashed %1 into the %2 robot's %3 (avrdude %4)
+</source>
+        <translation>%1 in den %3 des Roboters %2 geschrieben (avrdude %4)
 </translation>
     </message>
 </context>
@@ -525,22 +796,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <translation>Erkundungsregel</translation>
     </message>
     <message>
-        <location line="+4" />
-        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010)</source>
-        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst aus Wertdifferenzen (Tokic 2010)</translation>
-    </message>
-    <message>
-        <location line="+6" />
+        <location line="+12" />
         <source>Ties</source>
         <translation>Gleichstände</translation>
     </message>
     <message>
-        <location line="+2" />
-        <source>among tied greedy actions: random (seeded), or first in the order up, down, left, right, as a microcontroller's `if (q &gt; best)` loop keeps it</source>
-        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Seed) oder die erste in der Reihenfolge oben, unten, links, rechts, so wie die Schleife `if (q &gt; best)` eines Mikrocontrollers sie behält</translation>
+        <location line="-8" />
+        <source>epsilon-greedy: a random action with probability ε; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy with a per-state ε adapted from value differences (Tokic 2010); scale-free-counter: the counter rule in units u of the reward range seen so far, argmax q(a) + c·u/√(1 + n(s,a)), untried pairs believed to pay ρ·u (the robot's rule)</source>
+        <translation>epsilon-greedy: mit Wahrscheinlichkeit ε eine zufällige Aktion; softmax: P(a) ∝ exp(q(a)/T); counter: argmax q(a) + c/√(1 + n(s,a)) (Thrun 1992); vdbe: ε-greedy mit einem ε je Zustand, angepasst an Wertänderungen (Tokic 2010); scale-free-counter: die Zählerregel in Einheiten u der bisher gesehenen Belohnungsspanne, argmax q(a) + c·u/√(1 + n(s,a)), nie versuchte Paare gelten als ρ·u wert (die Regel des Roboters)</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+11" />
+        <source>among tied greedy actions: random (seeded), first in the order up, down, left, right, as a microcontroller's `if (q &gt; best)` loop keeps it, or repeat-last: the previous action if it is among them, else random</source>
+        <translation>unter gleich guten gierigen Aktionen: zufällig (mit Startwert), die erste in der Reihenfolge oben, unten, links, rechts, wie sie die Schleife `if (q &gt; best)` eines Mikrocontrollers behält, oder repeat-last: die vorige Aktion, wenn sie darunter ist, sonst zufällig</translation>
+    </message>
+    <message>
+        <location line="+8" />
         <source>ε decay per step</source>
         <translation>ε-Abnahme pro Schritt</translation>
     </message>
@@ -581,6 +852,26 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
     </message>
     <message>
         <location line="+5" />
+        <source>Scale-free bonus c</source>
+        <translation>Skalenfreier Bonus c</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>scale-free-counter: the bonus c·u/√(1 + n(s,a)), u the range of the rewards seen so far</source>
+        <translation>scale-free-counter: der Bonus c·u/√(1 + n(s,a)), u die Spanne der bisher gesehenen Belohnungen</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>Scale-free optimism ρ</source>
+        <translation>Skalenfreier Optimismus ρ</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>scale-free-counter: an untried pair is believed to pay ρ·u</source>
+        <translation>scale-free-counter: ein nie versuchtes Paar gilt als ρ·u wert</translation>
+    </message>
+    <message>
+        <location line="+4" />
         <source>VDBE σ</source>
         <translation>VDBE σ</translation>
     </message>
@@ -588,6 +879,208 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+1" />
         <source>vdbe: inverse sensitivity of ε(s) to the value change of a step</source>
         <translation>vdbe: inverse Empfindlichkeit von ε(s) gegenüber der Wertänderung eines Schritts</translation>
+    </message>
+</context>
+<context>
+    <name>Grading</name>
+    <message>
+        <location filename="../app/grading/grade_report.cpp" line="+43" />
+        <source>%1: grading %2
+</source>
+        <translation>%1: Bewertung von %2
+</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>PASS</source>
+        <translation>BESTANDEN</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>FAIL</source>
+        <translation>FEHLGESCHLAGEN</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>to reproduce: %1</source>
+        <translation>zum Nachvollziehen: %1</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>total: %1 of %2 points (%3 %), %4 of %5 tests passed
+</source>
+        <translation>gesamt: %1 von %2 Punkten (%3 %), %4 von %5 Tests bestanden
+</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/grader.cpp" line="+35" />
+        <source>world %1, agent seed %2</source>
+        <translation>Welt %1, Seed des Agenten %2</translation>
+    </message>
+    <message>
+        <location line="+71" />
+        <source> (the memory limit is %1 MB)</source>
+        <translation> (die Speichergrenze ist %1 MB)</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/grading_checks.cpp" line="+26" />
+        <source>not a number</source>
+        <translation>keine Zahl</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location line="+19" />
+        <source>the agent's tables do not fit the %1x%2 world</source>
+        <translation>die Tabellen des Agenten passen nicht zur %1x%2-Welt</translation>
+    </message>
+    <message>
+        <location line="+22" />
+        <source>V%1 = %2, expected %3 (tolerance %4); %5 of the values are off</source>
+        <translation>V%1 = %2, erwartet: %3 (Toleranz %4); %5 der Werte weichen ab</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>in %1 the policy takes %2, but only %3 are available</source>
+        <translation>in %1 wählt die Strategie %2, verfügbar sind aber nur %3</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the policy has no action in %1</source>
+        <translation>die Strategie hat in %1 keine Aktion</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>in %1 the policy takes %2, worth %3; the best is %4 (%5)</source>
+        <translation>in %1 wählt die Strategie %2 mit Wert %3; der beste Wert ist %4 (%5)</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>in %1 the policy lists %2; the optimal actions are %3 (every tie is expected)</source>
+        <translation>in %1 nennt die Strategie %2; optimal sind %3 (jede gleichwertige Aktion wird erwartet)</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>the policy is worth %1 in %2 under policy evaluation; the optimal value is %3</source>
+        <translation>die Strategie ist laut Strategiebewertung in %2 %1 wert; der optimale Wert ist %3</translation>
+    </message>
+    <message>
+        <location line="+17" />
+        <source>the greedy path from the start goes round in a loop: %1</source>
+        <translation>der gierige Pfad vom Start läuft im Kreis: %1</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the greedy path from the start ends in %1 without an action</source>
+        <translation>der gierige Pfad vom Start endet in %1 ohne Aktion</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>the greedy path from the start returns %1 in %2 steps</source>
+        <translation>der gierige Pfad vom Start bringt %1 in %2 Schritten</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>; the optimal return is %1</source>
+        <translation>; der optimale Ertrag ist %1</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>; expected at least %1</source>
+        <translation>; erwartet: mindestens %1</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>; expected at most %1</source>
+        <translation>; erwartet: höchstens %1</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>the greedy policy has no cycle from the start</source>
+        <translation>die gierige Strategie hat vom Start aus keinen Zyklus</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the greedy cycle (%1 steps) averages %2 reward a step; expected at least %3</source>
+        <translation>der gierige Zyklus (%1 Schritte) bringt im Mittel %2 Belohnung je Schritt; erwartet: mindestens %3</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>the two runs took different actions</source>
+        <translation>die beiden Läufe wählten verschiedene Aktionen</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the two runs end with different values: V%1 = %2 and %3</source>
+        <translation>die beiden Läufe enden mit verschiedenen Werten: V%1 = %2 und %3</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the two runs end with different policies</source>
+        <translation>die beiden Läufe enden mit verschiedenen Strategien</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the two runs end with different Q values</source>
+        <translation>die beiden Läufe enden mit verschiedenen Q-Werten</translation>
+    </message>
+    <message>
+        <location line="+60" />
+        <source>%1 of %2 seeds passed, %3 needed; seed %4: %5</source>
+        <translation>%1 von %2 Seeds bestanden, %3 nötig; Seed %4: %5</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/grading_run.cpp" line="+175" />
+        <source>%1 is not an agent plugin or an agent script</source>
+        <translation>%1 ist weder ein Agenten-Plugin noch ein Agentenskript</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>the agent has no parameter %1 (it has: %2)</source>
+        <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/isolated_run.cpp" line="+58" />
+        <source>the grader could not make a temporary folder: %1</source>
+        <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>the grader could not write %1: %2</source>
+        <translation>der Bewerter konnte %1 nicht schreiben: %2</translation>
+    </message>
+    <message>
+        <location line="+28" />
+        <source>the grader could not start %1: %2</source>
+        <translation>der Bewerter konnte %1 nicht starten: %2</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>did not finish within the time limit of %1 s</source>
+        <translation>nicht innerhalb der Zeitgrenze von %1 s fertig</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>the agent wrote more than %1 MB of output</source>
+        <translation>der Agent hat mehr als %1 MB ausgegeben</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>used more than %1 s of processor time</source>
+        <translation>mehr als %1 s Rechenzeit verbraucht</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the agent's process crashed (signal %1, %2)</source>
+        <translation>der Prozess des Agenten ist abgestürzt (Signal %1, %2)</translation>
+    </message>
+    <message>
+        <location line="+15" />
+        <source>the agent's process ended (exit code %1) before the test finished</source>
+        <translation>der Prozess des Agenten endete (Exit-Code %1), bevor der Test fertig war</translation>
     </message>
 </context>
 <context>
@@ -980,6 +1473,34 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls.
         <location line="+2" />
         <source>Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the next reset)</source>
         <translation>Q(s,a) zu Beginn; über den zu lernenden Werten ist er optimistisch (wirkt ab dem nächsten Zurücksetzen)</translation>
+    </message>
+</context>
+<context>
+    <name>RandomWorld</name>
+    <message>
+        <location filename="../sdk/random_world.cpp" line="+18" />
+        <source>the size must be 1 to %1 rows and columns, got %2x%3</source>
+        <translation>die Größe muss 1 bis %1 Zeilen und Spalten sein, erhalten: %2x%3</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>the slip must be from 0 to 1, got %1</source>
+        <translation>der Schlupf muss von 0 bis 1 sein, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the numbers of walls, terminals and cliffs cannot be negative</source>
+        <translation>die Zahlen der Wände, Endzellen und Klippen können nicht negativ sein</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1 walls, terminals and cliffs do not fit beside the start on %2x%3 cells</source>
+        <translation>%1 Wände, Endzellen und Klippen passen neben dem Start nicht auf %2x%3 Zellen</translation>
+    </message>
+    <message>
+        <location line="+39" />
+        <source>random world, seed %1: %2x%3, slip %4, walls %5, terminals %6, cliffs %7</source>
+        <translation>Zufallswelt, Seed %1: %2x%3, Schlupf %4, Wände %5, Endzellen %6, Klippen %7</translation>
     </message>
 </context>
 <context>
@@ -2839,7 +3360,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+90" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+92" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -2915,13 +3436,13 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+8" />
-        <location line="+143" />
+        <location line="+160" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-135" />
-        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+83" />
+        <location line="-152" />
+        <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89" />
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
@@ -3001,7 +3522,43 @@ Qt %2 (gebaut mit %3)
         <translation>Verfahren setzen</translation>
     </message>
     <message>
-        <location line="+25" />
+        <location line="+3" />
+        <source>Counter rule</source>
+        <translation>Zählerregel</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <location line="+217" />
+        <source>ε-greedy</source>
+        <translation>ε-greedy</translation>
+    </message>
+    <message>
+        <location line="-215" />
+        <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
+        <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Set exploration</source>
+        <translation>Erkundung setzen</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>The seed of the robot's exploration: different seeds give different runs</source>
+        <translation>Der Startwert der Erkundung des Roboters: verschiedene Startwerte ergeben verschiedene Läufe</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Set seed</source>
+        <translation>Startwert setzen</translation>
+    </message>
+    <message>
+        <location line="+24" />
         <source>%1, lab robot</source>
         <translation>%1, Laborroboter</translation>
     </message>
@@ -3026,12 +3583,27 @@ Qt %2 (gebaut mit %3)
         <translation>%1 ist im Fernmodus: das Verfahren des Rechners steuert den Roboter</translation>
     </message>
     <message>
-        <location line="+24" />
+        <location line="+22" />
+        <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
+        <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
+    </message>
+    <message>
+        <location line="+13" />
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
     <message>
-        <location line="-179" />
+        <location line="+21" />
+        <source>counter rule</source>
+        <translation>Zählerregel</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
+        <translation>%1, %2, %9; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
+    </message>
+    <message>
+        <location line="-229" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -3042,12 +3614,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+195" />
+        <location line="+223" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-190" />
+        <location line="-201" />
         <source>Telemetry: every step</source>
         <translation>Telemetrie: jeder Schritt</translation>
     </message>
@@ -3125,17 +3697,12 @@ Qt %2 (gebaut mit %3)
         <translation>R, V von %2 · Firmware %3 · %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+143" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+154" />
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
     <message>
-        <location line="+1" />
-        <source>%1, %2; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
-        <translation>%1, %2; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
-    </message>
-    <message>
-        <location line="+1" />
+        <location line="+3" />
         <source>walking</source>
         <translation>läuft</translation>
     </message>
@@ -4215,6 +4782,26 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+7" />
+        <source>Set exploration</source>
+        <translation>Erkundung setzen</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Exploration set</source>
+        <translation>Erkundung gesetzt</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>Set seed</source>
+        <translation>Startwert setzen</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Seed set</source>
+        <translation>Startwert gesetzt</translation>
+    </message>
+    <message>
+        <location line="+5" />
         <location line="+2" />
         <source>Telemetry on</source>
         <translation>Telemetrie an</translation>

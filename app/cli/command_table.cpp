@@ -28,21 +28,33 @@ const Command kCommands[] = {
                        "[--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]"),
      Application::Core, learnCommand},
     {"plugins", QT_TRANSLATE_NOOP("CrawlerLabCli", "[--json]"), Application::Core, pluginsCommand},
+#ifdef CRAWLERLAB_CLI_PICTURES  // not in a build without the GUI (app/cli/CMakeLists.txt)
     {"render",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]\n"
                        "[--frames-per-step K] [--size WxH] [--seed S]"),
      Application::Gui, renderCommand},
+#endif
     {"tabulate", QT_TRANSLATE_NOOP("CrawlerLabCli", "WORLD --out FILE"), Application::Core, tabulateCommand},
+#ifdef CRAWLERLAB_CLI_PICTURES
     {"experiment", QT_TRANSLATE_NOOP("CrawlerLabCli", "FILE --out DIR [--threads N] [--size WxH] [--quiet]"),
      Application::Widgets, experimentCommand},
+#endif
     {"robot",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "--port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND\n"
                        "COMMAND: hello, status, start, stop, get [--out FILE], put FILE,\n"
-                       "set gamma|epsilon|alpha|algorithm VALUE, counter, reset-counter,\n"
-                       "monitor [--seconds N], servos"),
+                       "set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,\n"
+                       "reset-counter, monitor [--seconds N], servos\n"
+                       "or: flash --programmer ID [--port P] [--robot prototype|lab] [--grid 5x5|10x10]\n"
+                       "[--image FILE.hex] [--no-fuses]"),
      Application::Core, robotCommand},
+    {"grade",
+     QT_TRANSLATE_NOOP("CrawlerLabCli",
+                       "ASSIGNMENT --algorithm FILE | --submissions DIR [--summary FILE]\n"
+                       "[--json] [--junit FILE]"),
+     Application::Core, gradeCommand},
+    {"grade-worker", "JOB RESULT", Application::Core, gradeWorkerCommand, true},
 };
 
 const char* const kUsageFooter = QT_TRANSLATE_NOOP(
@@ -51,7 +63,7 @@ const char* const kUsageFooter = QT_TRANSLATE_NOOP(
     "WORLD is a *.world.json file or preset:NAME (flat, rough, sutton-3.5, sutton-4.1, cliff, windy,\n"
     "aima-4x3, frozenlake-4x4, frozenlake-8x8).\n"
     "--language de|en, anywhere on the line, chooses the language (default: the system's).\n"
-    "crawlerlab-cli COMMAND --help shows one command's usage.\n");
+    "crawlerlab-cli COMMAND --help shows one command's usage; crawlerlab-cli --version the version.\n");
 
 // The translation of a text marked with QT_TRANSLATE_NOOP("CrawlerLabCli", ...) above.
 QString translated(const char* text) {
@@ -78,10 +90,12 @@ const Command* findCommand(const QString& name) {
 QString usageText() {
     // The names padded to the longest one, so the synopses line up.
     int width = 0;
-    for (const Command& c : kCommands) width = std::max(width, int(qstrlen(c.name)));
+    for (const Command& c : kCommands)
+        if (!c.hidden) width = std::max(width, int(qstrlen(c.name)));
     QString text = QCoreApplication::translate("CrawlerLabCli", "usage:") + QLatin1Char('\n');
     for (const Command& c : kCommands)
-        text += synopsisLines(c, QStringLiteral("  crawlerlab-cli %1 ").arg(QLatin1String(c.name), -width));
+        if (!c.hidden)
+            text += synopsisLines(c, QStringLiteral("  crawlerlab-cli %1 ").arg(QLatin1String(c.name), -width));
     return text + translated(kUsageFooter);
 }
 
@@ -92,7 +106,8 @@ QString commandUsage(const Command& command) {
 
 QString unknownCommandMessage(const QString& name) {
     QStringList names;
-    for (const Command& c : kCommands) names << QLatin1String(c.name);
+    for (const Command& c : kCommands)
+        if (!c.hidden) names << QLatin1String(c.name);
     return QCoreApplication::translate("CrawlerLabCli", "crawlerlab-cli: unknown command \"%1\" (expected %2)\n")
         .arg(name, names.join(QStringLiteral(", ")));
 }

@@ -13,10 +13,19 @@ int learnCommand(const QStringList& args);
 int pluginsCommand(const QStringList& args);
 int tabulateCommand(const QStringList& args);
 int robotCommand(const QStringList& args);
+/** `robot flash ...` (robot_flash.cpp): robotCommand() hands it the arguments after `flash`. */
+int robotFlashCommand(const QStringList& args);
 /** `render` paints with QPainter: it runs in a QGuiApplication (command_table.cpp). */
 int renderCommand(const QStringList& args);
 /** `experiment` draws Qt Charts: it runs in a QApplication (command_table.cpp). */
 int experimentCommand(const QStringList& args);
+/** `grade`: an assignment's tests of one agent or a folder of submissions (docs/grading.md). */
+int gradeCommand(const QStringList& args);
+/** The grader's worker: runs one test's job in this process, started by `grade` only. */
+int gradeWorkerCommand(const QStringList& args);
+
+/** The code of --language as given on the command line, empty for the system's language. */
+QString chosenLanguageCode();
 
 /**
  * Installs the translations of `--language CODE` (taken off the command line by main()), else of the system

@@ -95,7 +95,7 @@ int experimentCommand(const QStringList& args) {
     const int total = spec->runCount();
     // With every run stopped there is nothing to summarise: a table of zeros would look like a result.
     if (stopped == total)
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli",
                                                      "%1: all %2 runs stopped (see above); nothing "
                                                      "was written")
                              .arg(a.positional()[0])
@@ -119,7 +119,7 @@ int experimentCommand(const QStringList& args) {
                                     "of the summary\n")
             .arg(stopped)
             .arg(total));
-    return 2;
+    return 1;
 }
 
 }  // namespace crawlerlab::cli

@@ -2,9 +2,12 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // crawlerlab-cli: every result the GUI shows, headless (docs/cli.md). The commands are in command_table.cpp.
-#include <QApplication>
 #include <QCoreApplication>
+#ifdef CRAWLERLAB_CLI_PICTURES
+#include <QApplication>
+#endif
 #include <QGuiApplication>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -43,6 +46,10 @@ void takeLanguageOption(int& argc, char** argv) {
 }  // namespace
 
 namespace crawlerlab::cli {
+QString chosenLanguageCode() {
+    return QString::fromStdString(chosenLanguage);
+}
+
 bool applyLanguage() {
     QString error;
     if (!installTranslations(QString::fromStdString(chosenLanguage), &error).isEmpty()) return true;
@@ -50,10 +57,13 @@ bool applyLanguage() {
     return false;
 }
 
+// Why standard output could not be written (a full disk, a closed pipe with SIGPIPE ignored); 0 while it could.
+int outputError = 0;
+
 // Everything printed goes through here: no control character from a file or a plugin reaches the terminal.
 void out(const QString& text) {
-    std::fputs(terminalText(text).toUtf8().constData(), stdout);
-    std::fflush(stdout);
+    if (std::fputs(terminalText(text).toUtf8().constData(), stdout) == EOF || std::fflush(stdout) != 0)
+        if (!outputError) outputError = errno ? errno : EIO;
 }
 void err(const QString& text) {
     std::fputs(terminalText(text).toUtf8().constData(), stderr);
@@ -70,7 +80,11 @@ std::unique_ptr<QCoreApplication> makeApplication(Application kind, int& argc, c
     switch (kind) {
     case Application::Core: app = std::make_unique<QCoreApplication>(argc, argv); break;
     case Application::Gui: app = std::make_unique<QGuiApplication>(argc, argv); break;
+#ifdef CRAWLERLAB_CLI_PICTURES
     case Application::Widgets: app = std::make_unique<QApplication>(argc, argv); break;
+#else
+    case Application::Widgets: app = std::make_unique<QGuiApplication>(argc, argv); break;
+#endif
     }
     QCoreApplication::setApplicationName("crawlerlab-cli");
     return app;
@@ -87,7 +101,8 @@ bool asksForCommandHelp(int argc, char** argv) {
     return false;
 }
 
-int main(int argc, char** argv) {
+namespace {
+int runCommandLine(int argc, char** argv) {
     takeLanguageOption(argc, argv);
     const Command* command = argc > 1 ? findCommand(QString::fromLocal8Bit(argv[1])) : nullptr;
     const bool commandHelp = command && asksForCommandHelp(argc, argv);
@@ -105,6 +120,10 @@ int main(int argc, char** argv) {
         out(usageText());
         return args.isEmpty() ? 2 : 0;
     }
+    if (args[0] == "--version") {
+        out(QStringLiteral("crawlerlab-cli " CRAWLERLAB_VERSION "\n"));
+        return 0;
+    }
     const QString name = args.takeFirst();
     command = findCommand(name);
     if (!command) {
@@ -115,10 +134,31 @@ int main(int argc, char** argv) {
         out(commandUsage(*command));
         return 0;
     }
+    // As after the program's name: `crawlerlab-cli solve --version` is no usage error.
+    if (args.contains(QStringLiteral("--version"))) {
+        out(QStringLiteral("crawlerlab-cli " CRAWLERLAB_VERSION "\n"));
+        return 0;
+    }
     try {
         return command->run(args);
     } catch (const UsageError& e) {
         err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
         return 2;
+    } catch (const RunFailure& e) {
+        err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
+        return 1;
     }
+}
+}  // namespace
+
+// An output that did not reach standard output is a run-time failure, whatever the command said (`> /dev/full`).
+int main(int argc, char** argv) {
+    const int status = runCommandLine(argc, argv);
+    if (std::fflush(stdout) != 0 && !crawlerlab::cli::outputError) crawlerlab::cli::outputError = errno ? errno : EIO;
+    if (crawlerlab::cli::outputError) {
+        std::fprintf(stderr, "crawlerlab-cli: cannot write standard output: %s\n",
+                     std::strerror(crawlerlab::cli::outputError));
+        return status == 0 ? 1 : status;
+    }
+    return status;
 }

@@ -46,7 +46,7 @@ QString cellText(const World& world, StateId s) {
 void savePicture(const QString& path, const QSize& size, const PaintPicture& paint, const QString& title) {
     QString error;
     if (!exportPicture(path, size, paint, &error, title))
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "cannot write %1").arg(error));
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "cannot write %1").arg(error));
 }
 
 // One tile per step of one round of the cycle, the pose halfway through each move (where contact shows).

@@ -19,6 +19,12 @@ Message makeMessage(MessageType type, uint8_t seq, uint8_t flags) {
 
 Message makeCommand(MessageType type, uint8_t seq) { return makeMessage(type, seq, 0); }
 
+Message makeHello(uint8_t seq, uint8_t offer) {
+    Message m = makeMessage(MessageType::Hello, seq, 0);
+    m.offer = offer;
+    return m;
+}
+
 Message makeReadTable(uint8_t seq, TableId table, uint16_t offset, uint16_t count) {
     Message m = makeMessage(MessageType::ReadTable, seq, 0);
     m.range = TableRange{static_cast<uint8_t>(table), offset, count};
@@ -74,6 +80,18 @@ Message makeRemoteStep(uint8_t seq, uint8_t action) {
 Message makeSetAlgorithm(uint8_t seq, Algorithm algorithm) {
     Message m = makeMessage(MessageType::SetAlgorithm, seq, 0);
     m.algorithm = static_cast<uint8_t>(algorithm);
+    return m;
+}
+
+Message makeSetExploration(uint8_t seq, Exploration rule) {
+    Message m = makeMessage(MessageType::SetExploration, seq, 0);
+    m.exploration = static_cast<uint8_t>(rule);
+    return m;
+}
+
+Message makeSetSeed(uint8_t seq, uint32_t seed) {
+    Message m = makeMessage(MessageType::SetSeed, seq, 0);
+    m.seed = seed;
     return m;
 }
 

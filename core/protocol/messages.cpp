@@ -10,7 +10,8 @@ namespace {
 /** Which member of Message a (type, direction) pair carries. */
 enum class Kind : uint8_t {
     Invalid, Empty, Hello, Status, Range, Begin, Chunk, Table, Parameter, Counter, Enabled, Action, Algorithm,
-    Step, Error, Servos
+    Exploration, Seed, Step, Error, Servos,
+    Offer  // the Hello command: nothing, or the byte of frame checks the host offers
 };
 
 // A Hello of the prototype has 13 bytes; one more, the robot kind, follows from robots that have another kind.
@@ -52,6 +53,9 @@ Kind payloadKind(MessageType type, uint8_t flags) {
     case MessageType::SetTelemetry: return Kind::Enabled;
     case MessageType::RemoteStep: return Kind::Action;
     case MessageType::SetAlgorithm: return Kind::Algorithm;
+    case MessageType::SetExploration: return Kind::Exploration;
+    case MessageType::SetSeed: return Kind::Seed;
+    case MessageType::Hello: return Kind::Offer;
     default: return Kind::Empty;
     }
 }
@@ -66,9 +70,11 @@ uint8_t fixedSize(Kind kind) {
     case Kind::Table:
     case Kind::Enabled:
     case Kind::Action:
-    case Kind::Algorithm: return 1;
+    case Kind::Algorithm:
+    case Kind::Exploration: return 1;
     case Kind::Parameter: return 2;
-    case Kind::Counter: return 4;
+    case Kind::Counter:
+    case Kind::Seed: return 4;
     case Kind::Step: return kStepSize;
     case Kind::Error: return kErrorSize;
     default: return 0;
@@ -112,7 +118,7 @@ void writeStep(FrameWriter& w, const StepReport& s) {
 }  // namespace
 
 bool isKnownMessageType(uint8_t type) {
-    return type != 0 && type <= kLastMessageType && type != 0x14 && type != 0x15;
+    return type != 0 && type <= kLastMessageType;
 }
 
 ServoReading servoReading(const ServoStatusInfo& status, uint8_t i) {
@@ -145,6 +151,7 @@ Status parseMessage(const FrameView& frame, Message& out) {
     const bool sizeFits = kind == Kind::Chunk    ? n > kChunkHeaderSize
                         : kind == Kind::Servos ? n >= kServoStatusHeaderSize
                         : kind == Kind::Hello  ? n == kHelloSize || n == kHelloWithKindSize
+                        : kind == Kind::Offer  ? n <= 1
                                                : n == fixedSize(kind);
     if (!sizeFits) return Status::BadLength;
     out = makeMessage(type, frame.header.seq, frame.header.flags);
@@ -155,6 +162,11 @@ Status parseMessage(const FrameView& frame, Message& out) {
         // p[12] is reserved (zero) so that the layout has room for one more encoding without a version bump.
         // The prototype is the robot without a kind byte: a kind byte of 0 would be a second spelling of it.
         if (n == kHelloWithKindSize && p[13] == static_cast<uint8_t>(RobotKind::Prototype)) return Status::OutOfRange;
+        break;
+    case Kind::Offer:
+        out.offer = n == 1 ? p[0] : 0;
+        // No offer is the Hello without payload, which every robot knows; a zero byte would be a second spelling.
+        if (n == 1 && p[0] == 0) return Status::OutOfRange;
         break;
     case Kind::Status:
         out.status = StatusInfo{p[0], p[1], readU16(p + 2), readU16(p + 4), readU16(p + 6), readI32(p + 8),
@@ -200,6 +212,11 @@ Status parseMessage(const FrameView& frame, Message& out) {
         out.algorithm = p[0];
         if (p[0] > 1) return Status::OutOfRange;
         break;
+    case Kind::Exploration:
+        out.exploration = p[0];
+        if (p[0] > static_cast<uint8_t>(Exploration::Counter)) return Status::OutOfRange;
+        break;
+    case Kind::Seed: out.seed = readU32(p); break;
     case Kind::Step:
         parseStep(p, out.step);
         if (out.step.action > 3) return Status::OutOfRange;
@@ -214,10 +231,10 @@ Status parseMessage(const FrameView& frame, Message& out) {
     return Status::Ok;
 }
 
-size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
+size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity, FrameCheck check) {
     const Kind kind = payloadKind(m.type, m.flags);
     if (kind == Kind::Invalid || (m.flags & ~kKnownFlags) != 0) return 0;
-    FrameWriter w(out, capacity);
+    FrameWriter w(out, capacity, check);
     w.begin(FrameHeader{static_cast<uint8_t>(m.type), m.seq, m.flags});
     switch (kind) {
     case Kind::Hello: {
@@ -258,12 +275,17 @@ size_t encodeMessage(const Message& m, uint8_t* out, size_t capacity) {
         w.put(m.chunk.data, bytes);
         break;
     }
+    case Kind::Offer:
+        if (m.offer != 0) w.put(m.offer);
+        break;
     case Kind::Table: w.put(m.table); break;
     case Kind::Parameter: w.putU16(m.parameter); break;
     case Kind::Counter: w.putU32(static_cast<uint32_t>(m.counter)); break;
     case Kind::Enabled: w.put(m.enabled); break;
     case Kind::Action: w.put(m.action); break;
     case Kind::Algorithm: w.put(m.algorithm); break;
+    case Kind::Exploration: w.put(m.exploration); break;
+    case Kind::Seed: w.putU32(m.seed); break;
     case Kind::Step: writeStep(w, m.step); break;
     case Kind::Error:
         w.put(m.error.code);

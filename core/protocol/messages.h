@@ -32,12 +32,13 @@ enum class MessageType : uint8_t {
     SetAlgorithm = 0x11,
     ResetLearning = 0x12,
     SaveToEeprom = 0x13,
-    // 0x14 and 0x15 are assigned to the exploration rules; this codec does not know them yet.
+    SetExploration = 0x14,
+    SetSeed = 0x15,
     GetServoStatus = 0x16,
 };
 const uint8_t kLastMessageType = 0x16;
 
-/** Whether `type` is a message this codec knows (1..kLastMessageType has gaps for types not implemented). */
+/** Whether `type` is a message this codec knows (1..kLastMessageType). */
 bool isKnownMessageType(uint8_t type);
 
 /** The robot's tables. R holds int16 rewards in encoder counts; V and Q hold Q16.16 values. */
@@ -48,6 +49,13 @@ uint8_t tableElementSize(uint8_t table);
 
 enum class Algorithm : uint8_t { ValueIteration = 0, QLearning = 1 };
 
+/**
+ * The robot's exploration rule (SetExploration): the paper's epsilon-greedy, or the counter rule of
+ * core/exploration.h in the units of the reward range seen so far (the default after a reset where the robot has
+ * the capability CapExploration).
+ */
+enum class Exploration : uint8_t { EpsilonGreedy = 0, Counter = 1 };
+
 /** Bits of HelloInfo::capabilities. */
 enum Capability : uint16_t {
     CapValueIteration = 0x0001,
@@ -55,8 +63,13 @@ enum Capability : uint16_t {
     CapTelemetry = 0x0004,
     CapRemoteStepping = 0x0008,
     CapEeprom = 0x0010,
-    CapServoBus = 0x0040,  ///< servos on a bus that report back (the lab robot's AX-12s): GetServoStatus
+    CapExploration = 0x0020,  ///< the counter rule (SetExploration 1) and the running mean of r(s,a)
+    CapServoBus = 0x0040,     ///< servos on a bus that report back (the lab robot's AX-12s): GetServoStatus
+    CapCrc32 = 0x0080,        ///< the CRC-32 frame check, used after a Hello that offered it
 };
+
+/** Bits of the Hello command's optional byte: the frame checks the host offers (docs/protocol.md). */
+enum CheckOffer : uint8_t { OfferCrc32 = 0x01 };
 
 /** Which robot answers: the Hello's optional last byte (absent: the prototype). */
 enum class RobotKind : uint8_t {
@@ -96,7 +109,7 @@ struct HelloInfo {
 };
 
 /** Bits of StatusInfo::mode. */
-enum StatusMode : uint8_t { ModeWalking = 0x01, ModeTelemetry = 0x02 };
+enum StatusMode : uint8_t { ModeWalking = 0x01, ModeTelemetry = 0x02, ModeCounterExploration = 0x04 };
 
 struct StatusInfo {
     uint8_t mode;
@@ -213,9 +226,12 @@ struct Message {
         uint8_t enabled;    ///< SetTelemetry
         uint8_t action;     ///< RemoteStep request
         uint8_t algorithm;  ///< SetAlgorithm
+        uint8_t exploration;  ///< SetExploration (Exploration)
+        uint32_t seed;        ///< SetSeed
         StepReport step;    ///< Telemetry, RemoteStep response
         ErrorReport error;  ///< any NAK
         ServoStatusInfo servos;  ///< GetServoStatus response, or unsolicited (a fault report)
+        uint8_t offer;      ///< Hello command: CheckOffer bits (0: none, and no payload byte)
     };
 
     bool isResponse() const { return (flags & FlagResponse) != 0; }
@@ -230,8 +246,11 @@ struct Message {
  */
 Status parseMessage(const FrameView& frame, Message& out);
 
-/** Encodes a message into a complete wire frame; its size, or 0 if it is invalid or does not fit. */
-size_t encodeMessage(const Message& message, uint8_t* out, size_t capacity);
+/**
+ * Encodes a message into a complete wire frame ending in `check`; its size, or 0 if it is invalid or does not
+ * fit.
+ */
+size_t encodeMessage(const Message& message, uint8_t* out, size_t capacity, FrameCheck check = FrameCheck::Crc16);
 
 // Builders. Commands carry the host's sequence number; responses copy their command's.
 
@@ -240,6 +259,8 @@ Message makeMessage(MessageType type, uint8_t seq, uint8_t flags);
 
 /** A command without payload (Hello, GetStatus, StartWalking, StopWalking, ReadCounter, ResetCounter, ...). */
 Message makeCommand(MessageType type, uint8_t seq);
+/** The host's Hello offering the frame checks `offer` (CheckOffer bits; 0 is the plain Hello). */
+Message makeHello(uint8_t seq, uint8_t offer);
 Message makeReadTable(uint8_t seq, TableId table, uint16_t offset, uint16_t count);
 Message makeWriteTableBegin(uint8_t seq, TableId table, uint16_t count, uint16_t crc);
 /** WriteTableChunk (a command) or, with `response`, a ReadTable chunk; `data` must outlive the message. */
@@ -252,6 +273,8 @@ Message makeSetAlpha(uint8_t seq, uint16_t alphaQ15);
 Message makeSetTelemetry(uint8_t seq, bool enabled);
 Message makeRemoteStep(uint8_t seq, uint8_t action);
 Message makeSetAlgorithm(uint8_t seq, Algorithm algorithm);
+Message makeSetExploration(uint8_t seq, Exploration rule);
+Message makeSetSeed(uint8_t seq, uint32_t seed);
 
 /** An empty ACK of a command. */
 Message makeAck(MessageType type, uint8_t seq);

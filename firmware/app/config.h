@@ -19,6 +19,12 @@
 #define CRAWLER_LAB_BOARD 0
 #endif
 
+// The CRC-32 frame check (docs/protocol.md, "Frame check"): 1 in every image. A build with 0 answers the Hello
+// exactly as the firmware before the CRC-32 did, and so stands for old robots in the host's tests.
+#ifndef CRAWLER_LINK_CRC32
+#define CRAWLER_LINK_CRC32 1
+#endif
+
 namespace crawlerlab {
 namespace firmware {
 
@@ -27,9 +33,10 @@ const uint8_t kCols = CRAWLER_GRID_COLS;
 const uint16_t kStates = kRows * kCols;
 static_assert(kRows >= 2 && kCols >= 2 && kRows <= 10 && kCols <= 10, "grids from 2x2 to 10x10 fit the ATmega32");
 
-const uint8_t kFirmwareMajor = 0, kFirmwareMinor = 3, kFirmwarePatch = 1;
+const uint8_t kFirmwareMajor = 0, kFirmwareMinor = 4, kFirmwarePatch = 0;
 
 const bool kLabBoard = CRAWLER_LAB_BOARD != 0;
+const bool kLinkCrc32 = CRAWLER_LINK_CRC32 != 0;
 
 /**
  * The payload limit announced in the hello. The prototype's is the protocol's minimum: with 2 KB of SRAM the
@@ -50,7 +57,7 @@ const uint16_t kDefaultGamma = 29491;
 const uint16_t kDefaultEpsilon = 3277;
 const uint16_t kDefaultAlpha = 16384;
 
-/** Seed of the exploration's random numbers (xoshiro128**, core/rng.h). */
+/** Seed of the exploration's random numbers (xoshiro128**, core/rng.h) at power-up; SetSeed changes it. */
 const uint32_t kRandomSeed = 0x5EED;
 
 }  // namespace firmware

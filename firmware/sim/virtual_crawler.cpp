@@ -2,14 +2,18 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "firmware/sim/virtual_crawler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 
+#include "core/protocol/frame_decoder.h"
+#include "core/protocol/messages.h"
 #include "firmware/app/lab_joint_map.h"
 #include "firmware/sim/lab_servo_bus.h"
 
 extern "C" {
+#include <avr_eeprom.h>
 #include <avr_extint.h>
 #include <avr_ioport.h>
 #include <avr_uart.h>
@@ -54,6 +58,8 @@ struct ElfImage {
 
 }  // namespace
 
+const char* mcuName(VirtualRobot robot) { return robot == VirtualRobot::Lab ? "atmega644p" : "atmega32"; }
+
 VirtualCrawler::VirtualCrawler() : geometry_(core::cs188Crawler().geometry), surface_(core::carpetSurface()) {}
 
 VirtualCrawler::~VirtualCrawler() {
@@ -64,16 +70,27 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     options_ = options;
     surface_ = options.surface;
     noise_.seed(options.noiseSeed);
-    geometry_.rows = options.rows;
-    geometry_.cols = options.cols;
+    slipNoise_.seed(options.noiseSeed ^ 0x5117u);  // its own stream: the radio's noise does not shift the slip
+    surface_ = core::defaultSurface(options.surface);
+    geometry_ = core::robotCrawler(options.rows, options.cols, surface_).geometry;
     ElfImage image;
     elf_firmware_t& firmware = image.firmware;
-    if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
+    const bool lab = options.robot == VirtualRobot::Lab;
+    const char* mcu = mcuName(options.robot);
+    if (!options.flash.empty()) {
+        // A programmed chip: its flash up to the last programmed byte, its EEPROM as it is (ElfImage frees both).
+        size_t used = options.flash.size();
+        while (used > 0 && options.flash[used - 1] == 0xFF) --used;
+        firmware.flashsize = static_cast<uint32_t>(used);
+        firmware.flash = static_cast<uint8_t*>(std::malloc(std::max<size_t>(used, 1)));
+        std::memcpy(firmware.flash, options.flash.data(), used);
+        firmware.eesize = static_cast<uint32_t>(options.eeprom.size());
+        firmware.eeprom = static_cast<uint8_t*>(std::malloc(std::max<size_t>(options.eeprom.size(), 1)));
+        std::memcpy(firmware.eeprom, options.eeprom.data(), options.eeprom.size());
+    } else if (elf_read_firmware(options.elf.c_str(), &firmware) != 0) {
         error = "cannot read the firmware " + options.elf;
         return false;
     }
-    const bool lab = options.robot == VirtualRobot::Lab;
-    const char* mcu = lab ? "atmega644p" : "atmega32";
     // The other robot's image would run on the wrong pins and registers and do nothing. The linker drops the
     // .mmcu section, but the vector table tells the MCUs apart: the ATmega32 has 21 vectors, the 644P 31.
     bool has644Vectors = false;
@@ -96,6 +113,9 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     avr_->frequency = kClock;
     flashBytes_ = firmware.flashsize;
     paintStack(firmware);
+    symbols_.clear();
+    for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
+        symbols_.emplace_back(firmware.symbol[i]->symbol, firmware.symbol[i]->addr);
     // simavr's default sleep callback usleep()s through the firmware's idle time; simulated time should jump
     // instead (main.cpp throttles to the wall clock itself).
     avr_->sleep = [](avr_t*, avr_cycle_count_t) {};
@@ -142,7 +162,59 @@ bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& er
     if (lab) bus_.reset(new LabServoBus(avr_, kClock, options.servos));
 
     avr_cycle_timer_register(avr_, kModelPeriod, onModelTick, this);
+    // As a host would: SetSeed, SetAlgorithm and SetExploration before the first move (the firmware waits for the
+    // servos at power-up, 150 ms); the ACKs stay here, so that a host connecting later sees only its own answers.
+    if (options.robotSeed >= 0 &&
+        !command(core::protocol::makeSetSeed(0, static_cast<uint32_t>(options.robotSeed)), "SetSeed", error))
+        return false;
+    if (options.robotAlgorithm >= 0 &&
+        !command(core::protocol::makeSetAlgorithm(2, static_cast<core::protocol::Algorithm>(options.robotAlgorithm)),
+                 "SetAlgorithm", error))
+        return false;
+    if (options.robotExploration >= 0 &&
+        !command(
+            core::protocol::makeSetExploration(1, static_cast<core::protocol::Exploration>(options.robotExploration)),
+            "SetExploration", error))
+        return false;
     return true;
+}
+
+bool VirtualCrawler::command(const core::protocol::Message& m, const char* name, std::string& error) {
+    // Not before the firmware has enabled its receiver (bytes sent at cycle 1 would be lost).
+    uint8_t frame[core::protocol::kMaxWireSize];
+    const size_t n = core::protocol::encodeMessage(m, frame, sizeof frame);
+    const bool ran = run(0.01);
+    if (ran) send(frame, n);
+    if (!ran || !run(0.02)) {
+        error = std::string("the firmware stopped during ") + name;
+        return false;
+    }
+    const std::vector<uint8_t> reply = receive();
+    if (options_.dropRate > 0 || options_.corruptRate > 0) return true;  // the noisy line may eat either way
+    uint8_t body[core::protocol::kMaxBodySize];
+    core::protocol::FrameDecoder decoder(body, sizeof body);
+    core::protocol::Message answer;
+    bool acknowledged = false;
+    for (uint8_t b : reply)
+        if (decoder.push(b) && core::protocol::parseMessage(decoder.frame(), answer) == core::protocol::Status::Ok)
+            acknowledged = acknowledged || (answer.type == m.type && !answer.isNak());
+    if (!acknowledged) error = std::string("the firmware did not acknowledge ") + name;
+    return acknowledged;
+}
+
+int32_t VirtualCrawler::symbol(const std::string& name) const {
+    // avr-gcc places data space at 0x800000 in the ELF; simavr's data[] starts at 0.
+    for (const auto& s : symbols_)
+        if (s.first == name) return static_cast<int32_t>(s.second & 0xFFFF);
+    return -1;
+}
+
+uint8_t VirtualCrawler::ram(uint32_t address) const {
+    return address <= avr_->ramend ? avr_->data[address] : 0;
+}
+
+int VirtualCrawler::stackSpace() const {
+    return stackFloor_ == 0 ? -1 : static_cast<int>(avr_->ramend) - stackFloor_ + 1;
 }
 
 void VirtualCrawler::paintStack(const elf_firmware_t& firmware) {
@@ -151,6 +223,32 @@ void VirtualCrawler::paintStack(const elf_firmware_t& firmware) {
     for (uint32_t i = 0; firmware.symbol && i < firmware.symbolcount; ++i)
         if (std::strcmp(firmware.symbol[i]->symbol, "__bss_end") == 0) stackFloor_ = firmware.symbol[i]->addr & 0xFFFF;
     for (uint32_t a = stackFloor_; stackFloor_ != 0 && a <= avr_->ramend; ++a) avr_->data[a] = kStackPaint;
+}
+
+bool VirtualCrawler::blankChip(VirtualRobot robot, ProgrammableChip& chip, std::string& error) {
+    avr_t* avr = avr_make_mcu_by_name(mcuName(robot));
+    if (!avr) {
+        error = std::string("simavr has no ") + mcuName(robot) + " core";
+        return false;
+    }
+    avr_init(avr);
+    chip.flash.assign(avr->flashend + 1, 0xFF);
+    chip.eeprom.assign(avr->e2end + 1, 0xFF);
+    std::copy(avr->signature, avr->signature + 3, chip.signature);
+    chip.lowFuse = avr->fuse[0];
+    chip.highFuse = avr->fuse[1];
+    chip.extendedFuse = avr->fuse[2];
+    chip.lockBits = 0xFF;
+    avr_terminate(avr);
+    return true;
+}
+
+void VirtualCrawler::copyMemories(ProgrammableChip& chip) const {
+    chip.flash.assign(avr_->flash, avr_->flash + avr_->flashend + 1);
+    // The EEPROM is a peripheral in simavr: read it through its ioctl.
+    std::vector<uint8_t> eeprom(avr_->e2end + 1, 0xFF);
+    avr_eeprom_desc_t all = {eeprom.data(), 0, static_cast<uint32_t>(eeprom.size())};
+    if (avr_ioctl(avr_, AVR_IOCTL_EEPROM_GET, &all) == 0) chip.eeprom = eeprom;
 }
 
 int VirtualCrawler::stackHeadroom() const {
@@ -256,7 +354,7 @@ double VirtualCrawler::readPulseUs(int channel) const {
 uint64_t VirtualCrawler::onModelTick(avr_t*, uint64_t when, void* param) {
     auto* self = static_cast<VirtualCrawler*>(param);
     self->updateModel();
-    const int64_t target = static_cast<int64_t>(std::floor(self->bodyX_ * self->options_.countsPerUnit));
+    const int64_t target = static_cast<int64_t>(std::floor(self->wheelX_ * self->options_.countsPerUnit));
     if (!self->encoderScheduled_ && target != self->emitted_) {
         self->encoderScheduled_ = true;
         avr_cycle_timer_register(self->avr_, kEncoderHalfPeriod, onEncoderEdge, self);
@@ -280,6 +378,13 @@ void VirtualCrawler::jointFractions(double& arm, double& hand) {
     hand = std::fmin(1, std::fmax(0, hand));
 }
 
+void VirtualCrawler::newMove() {
+    // The prototype's passive wheel slips anew on every stroke; the lab crawler's belt does not slip.
+    std::normal_distribution<double> gauss(0, 1);
+    slipFactor_ = bus_ ? 1 : std::fmax(0, 1 + options_.slip * gauss(slipNoise_));
+    if (moveStart_) moveStart_();
+}
+
 void VirtualCrawler::updateModel() {
     // Between grid cells the joints are anywhere, not just on the grid.
     auto angles = [this]() {
@@ -297,9 +402,14 @@ void VirtualCrawler::updateModel() {
                                  lastDisplacement_ > 0 ? 1 : lastDisplacement_ < 0 ? -1 : 0);
         const double loads[LabServoBus::kServos] = {loads_.armNm, loads_.handNm};
         bus_->update(seconds, loads);
+        const uint32_t goals = static_cast<uint32_t>(bus_->servo(0).word(core::ax12::GoalPosition)) << 16 |
+                               bus_->servo(1).word(core::ax12::GoalPosition);
+        if (goals != labGoals_) newMove();
+        labGoals_ = goals;
     } else {
         // Servo speed model: each joint slews towards its commanded pulse width at a constant rate.
         const double arm = readPulseUs(0), hand = readPulseUs(1);
+        if ((arm > 0 && arm != armTarget_) || (hand > 0 && hand != handTarget_)) newMove();
         if (arm > 0) armTarget_ = arm;
         if (hand > 0) handTarget_ = hand;
         const double step = options_.servoSpeed * seconds;
@@ -314,6 +424,7 @@ void VirtualCrawler::updateModel() {
     if (before.arm != after.arm || before.hand != after.hand)
         lastDisplacement_ = core::subMoveDisplacement(geometry_, surface_, before, after);
     bodyX_ += lastDisplacement_;
+    wheelX_ += lastDisplacement_ * slipFactor_;
 }
 
 uint64_t VirtualCrawler::onEncoderEdge(avr_t*, uint64_t when, void* param) {
@@ -324,7 +435,7 @@ uint64_t VirtualCrawler::onEncoderEdge(avr_t*, uint64_t when, void* param) {
         self->encoderHigh_ = false;
         return when + kEncoderHalfPeriod;
     }
-    const int64_t target = static_cast<int64_t>(std::floor(self->bodyX_ * self->options_.countsPerUnit));
+    const int64_t target = static_cast<int64_t>(std::floor(self->wheelX_ * self->options_.countsPerUnit));
     if (target != self->emitted_) {
         const bool forward = target > self->emitted_;
         avr_raise_irq(self->directionPin_, forward ? 1 : 0);

@@ -44,7 +44,7 @@ TEST(CliFaults, ACsvOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
     ASSERT_LT(old.size(), 1024);
     // 250 steps are about 6 KB of CSV.
     const auto r = runCliOnAFullDisk({"learn", "preset:flat", "--steps", "250", "--csv", path, "--quiet"});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QString("--csv %1: File too large").arg(path))) << r.err.toStdString();
     EXPECT_EQ(contentOf(path), old);
 }
@@ -57,7 +57,7 @@ TEST(CliFaults, AWorldOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
     file.write("{\"old\": true}\n");
     file.close();
     const auto r = runCliOnAFullDisk({"tabulate", "crawler:snow", "--out", path});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains(QString("%1: cannot write: File too large").arg(path))) << r.err.toStdString();
     EXPECT_EQ(contentOf(path), QByteArray("{\"old\": true}\n"));
 }
@@ -65,7 +65,7 @@ TEST(CliFaults, AWorldOntoAFullDiskSaysWhyAndKeepsTheOldFile) {
 TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
     const auto r = runCli(
         {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1", "--steps", "100000", "--quiet"});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     // The step is named: the online values left their bound at γ = 1 there.
     EXPECT_TRUE(r.err.contains(QRegularExpression(
         QString::fromUtf8("the run stopped: step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
@@ -73,14 +73,15 @@ TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
 }
 
 // The same words as the GUI's runner and an experiment give for this plugin (fault_cases.h); a fault before the
-// first step refuses the run instead of stopping it. Never a crash or an abort: always exit code 2.
+// first step refuses the run instead of stopping it. Never a crash or an abort: always exit code 1, a run-time
+// failure.
 TEST(CliFaults, AFaultyAgentStopsLearningWithTheMessageEveryFrontEndGives) {
     const QString plugin = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
     for (const FaultCase& c : kFaultCases) {
         const auto r = runCli({"learn", "preset:flat", "--algorithm", plugin, "--set",
                                QString("fault=%1,after=%2").arg(c.name).arg(c.goodSteps), "--steps", "100", "--quiet"},
                               {"LANGUAGE=en"});
-        EXPECT_EQ(r.exitCode, 2) << c.name;
+        EXPECT_EQ(r.exitCode, 1) << c.name;
         EXPECT_EQ(r.err.toStdString(),
                   std::string("crawlerlab-cli learn: ") + (c.atSetup ? "" : "the run stopped: ") + c.message + "\n");
     }
@@ -101,8 +102,9 @@ TEST(CliFaults, AnExperimentWithAFaultyAgentNamesEachStoppedRunWithTheSameMessag
         f.close();
         const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
                               {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
-        // Every run failed: the command fails too.
-        EXPECT_EQ(r.exitCode, 2) << c.name;
+        // Every run failed: the command fails too, a run-time failure. A plugin that fails at the start is found
+        // while the experiment file is checked, before any run: the file cannot be used, as for a bad one (2).
+        EXPECT_EQ(r.exitCode, c.atSetup ? 2 : 1) << c.name;
         if (c.atSetup) {
             // The last line (Qt may warn about its runtime folder before it).
             EXPECT_TRUE(r.err.endsWith(

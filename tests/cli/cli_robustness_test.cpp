@@ -120,7 +120,8 @@ TEST(CliRobustness, APolicyTakingAnActionACellDoesNotHaveNamesTheCell) {
     EXPECT_EQ(withCell(QStringLiteral("right")).exitCode, 0);
 }
 
-// One value of the sweep breaks at step 6, the other never: the good runs are written, the command fails.
+// One value of the sweep breaks at step 6, the other never: the good runs are written, the command fails (a
+// run-time failure, exit code 1).
 TEST(CliRobustness, AnExperimentWithStoppedRunsWritesTheOthersAndFails) {
     QTemporaryDir dir;
     const QString file = dir.filePath("half.experiment.json");
@@ -132,7 +133,7 @@ TEST(CliRobustness, AnExperimentWithStoppedRunsWritesTheOthersAndFails) {
                                      QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)};
     const auto r =
         runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"}, environment);
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1);
     for (int seed : {1, 2})
         EXPECT_TRUE(r.err.contains(QString("5, seed %1: the run stopped: step 6: the agent test-faulty threw an "
                                            "exception in act(): student bug in act()\n")
@@ -149,7 +150,7 @@ TEST(CliRobustness, AnExperimentWithStoppedRunsWritesTheOthersAndFails) {
         "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
         "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "throw", "after": 5}}})");
     const auto none = runCli({"experiment", file, "--out", dir.filePath("none"), "--quiet"}, environment);
-    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_EQ(none.exitCode, 1);
     EXPECT_TRUE(none.err.endsWith("crawlerlab-cli experiment: " + file +
                                   ": all 2 runs stopped (see above); nothing was written\n"))
         << none.err.toStdString();

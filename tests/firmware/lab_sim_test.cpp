@@ -180,7 +180,9 @@ TEST(VirtualLabCrawler, AFrameAfterALongBurstOfGarbageIsAnswered) {
 TEST(VirtualLabCrawler, TheLabImageLearnsTheCarpetGaitFasterThanRealTime) {
     VirtualCrawler crawler;
     std::string error;
-    ASSERT_TRUE(crawler.start(labOptions(true), error)) << error;
+    VirtualCrawlerOptions o = labOptions(true);
+    o.robotExploration = static_cast<int>(proto::Exploration::EpsilonGreedy);  // the paper's, as the prototype's figure
+    ASSERT_TRUE(crawler.start(o, error)) << error;
     const auto wallStart = std::chrono::steady_clock::now();
     const std::vector<int64_t> gains = walk(crawler, 30, 2);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -289,9 +291,12 @@ TEST(VirtualLabCrawler, EveryImageFitsItsMcuWithStackToSpare) {
         o.rows = o.cols = image.rows;
         std::string error;
         ASSERT_TRUE(crawler.start(o, error)) << error;
-        ASSERT_TRUE(crawler.run(10));
-        // The deepest call chains: a whole table read in chunks, the status replies.
+        // The deepest call chains: the sweep under the tick, UART and telemetry interrupts while walking, a
+        // whole table read in chunks, the status replies.
         firmware_test::ReplyDecoder host;
+        ASSERT_TRUE(crawler.run(0.1));  // the firmware's receiver is on
+        exchange(crawler, host, proto::makeSetTelemetry(nextSeq(), true));
+        ASSERT_TRUE(crawler.run(15));
         const uint16_t rewards = static_cast<uint16_t>(image.rows * image.rows * 4);
         exchange(crawler, host, proto::makeReadTable(nextSeq(), proto::TableId::Rewards, 0, rewards));
         exchange(crawler, host, proto::makeCommand(proto::MessageType::GetServoStatus, nextSeq()));
@@ -299,10 +304,11 @@ TEST(VirtualLabCrawler, EveryImageFitsItsMcuWithStackToSpare) {
         ASSERT_TRUE(crawler.run(5));
         const auto& m = crawler.marks();
         ASSERT_GT(m.count, 20u);
-        std::printf("%s: flash %u B of %u; stack headroom %d B (its high-water mark after 15 s); sweep cycles min "
-                    "%llu mean %.0f max %llu\n",
-                    image.name, crawler.flashBytes(), image.flash, crawler.stackHeadroom(),
-                    (unsigned long long)m.min, double(m.total) / m.count, (unsigned long long)m.max);
+        std::printf(
+            "%s: flash %u B of %u; stack headroom %d B of %d (high-water mark after 20 s); sweep cycles min "
+            "%llu mean %.0f max %llu\n",
+            image.name, crawler.flashBytes(), image.flash, crawler.stackHeadroom(), crawler.stackSpace(),
+            (unsigned long long)m.min, double(m.total) / m.count, (unsigned long long)m.max);
         EXPECT_LE(crawler.flashBytes(), image.flash) << image.name;
         EXPECT_GE(crawler.stackHeadroom(), 64) << image.name;
         EXPECT_LT(crawler.stackHeadroom(), int(image.sram)) << image.name << ": the paint was read";

@@ -51,9 +51,9 @@ TEST(PluginRegistry, LoadsEveryInTreePlugin) {
     }
     EXPECT_EQ(registry->environmentPlugin("gridworld")->name(), "Grid world");
     EXPECT_EQ(registry->agentPlugin("gridworld"), nullptr);
-    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 13)
+    EXPECT_EQ(registry->agentPlugin("valueiteration")->parameters().size(), 15)
         << "gamma, epsilon, mode, sweep, theta, exploration, tie_break, epsilon_decay, epsilon_min, temperature, "
-           "counter_bonus, vdbe_sigma, initial_reward";
+           "counter_bonus, range_bonus, range_optimism, vdbe_sigma, initial_reward";
 }
 
 TEST(PluginRegistry, FindsPluginsThroughThePathVariable) {
@@ -147,7 +147,7 @@ TEST(PluginRegistry, FindsThePluginsNextToTheExecutable) {
     const QString appDir = QCoreApplication::applicationDirPath();
     ASSERT_GE(paths.size(), 3);
     EXPECT_EQ(paths.mid(0, 3),
-              QStringList({appDir, appDir + "/plugins", QDir::cleanPath(appDir + "/../lib/crawlerlab/plugins")}));
+              QStringList({appDir, appDir + "/plugins", QDir::cleanPath(appDir + "/" CRAWLERLAB_TEST_INSTALLED_PLUGINDIR)}));
     PluginRegistry registry;
     registry.scan();
     EXPECT_NE(registry.agentPlugin("valueiteration"), nullptr);

@@ -86,7 +86,7 @@ def test_an_exception_in_the_final_snapshot_is_raised_too():
         crawlerlab.learn("preset:flat", AGENTS / "late_failing_agent.py", steps=20, after=20)
     assert crawlerlab.learn("preset:flat", AGENTS / "late_failing_agent.py", steps=19, after=20).q.min() == 1
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "late_failing_agent.py", "--steps", 20)
-    assert code == 2 and "late_failing_agent.py, line 2" in err and "q() after 20 steps" in err
+    assert code == 1 and "late_failing_agent.py, line 2" in err and "q() after 20 steps" in err
 
 
 def test_an_endless_loop_is_stopped_at_the_time_limit_and_python_goes_on():
@@ -123,13 +123,15 @@ def test_the_same_agent_class_runs_in_a_loop_of_ones_own_as_in_the_runner():
     assert np.array_equal(np.array(agent.q(), dtype=np.float32).reshape(4, 12, 4), runner.q)
 
 
-def test_the_cli_reports_each_mistake_on_stderr_and_exits_2():
+def test_the_cli_reports_each_mistake_on_stderr_and_exits_1_for_a_run_and_2_for_a_command_line():
+    # A mistake in the agent's code stops the run: a run-time failure, 1.
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "throwing_agent.py", "--steps", 100)
-    assert code == 2 and "throwing_agent.py, line 20, in update: ZeroDivisionError" in err and "Traceback" in err
+    assert code == 1 and "throwing_agent.py, line 20, in update: ZeroDivisionError" in err and "Traceback" in err
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "slow_agent.py", "--set", "time_limit=0.2")
-    assert code == 2 and "did not return within 0.2 s" in err and "slow_agent.py, line 1" in err
+    assert code == 1 and "did not return within 0.2 s" in err and "slow_agent.py, line 1" in err
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "wrong_type_agent.py")
-    assert code == 2 and "wrong_type_agent.py, line 13: Agent.act(0) returned 'up' (str)" in err
+    assert code == 1 and "wrong_type_agent.py, line 13: Agent.act(0) returned 'up' (str)" in err
+    # A file or a parameter that is not there: the command line is wrong, 2.
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "no_such_agent.py")
     assert code == 2 and "no_such_agent.py: no such file" in err
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "recorder_agent.py", "--alpha", 0.5)

@@ -21,6 +21,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QSpinBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
@@ -76,6 +77,10 @@ public:
     /** The refresh period; 0 stops it. */
     void setRefreshInterval(int ms);
     QCheckBox* telemetryBox() const { return telemetry_; }
+    /** The exploration rule to set: data 0 epsilon-greedy, 1 the counter rule (protocol::Exploration). */
+    QComboBox* explorationBox() const { return exploration_; }
+    /** Sets the rule chosen in explorationBox() on the robot (its Set button). */
+    void setExplorationOnRobot();
     QCheckBox* autoDownloadBox() const { return autoDownload_; }
     CounterChart* counterChart() const { return chart_; }
     /** The lab robot's servos; hidden unless the robot has a servo bus. */
@@ -144,6 +149,8 @@ private:
     QDoubleSpinBox* epsilon_ = nullptr;
     QDoubleSpinBox* alpha_ = nullptr;
     QComboBox* algorithm_ = nullptr;
+    QComboBox* exploration_ = nullptr;
+    QSpinBox* seed_ = nullptr;
     QWidget* commands_ = nullptr;
     QCheckBox* telemetry_ = nullptr;
     QCheckBox* autoDownload_ = nullptr;

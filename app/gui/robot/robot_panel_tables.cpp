@@ -23,12 +23,18 @@ void RobotPanel::onTelemetry(const std::vector<proto::StepReport>& steps) {
     const double now = clock_.elapsed() / 1000.0;
     const double spacing = 0.25 / static_cast<double>(steps.size());
     const int states = robotWorld_.rows * robotWorld_.cols;
+    // A robot with the exploration rules stores the running mean of a pair's counts, and rewrites untried pairs
+    // when its reward range grows: the panel cannot follow that from one step's count, so its R waits for the
+    // next download (or "Download R and V every refresh").
+    const bool runningMean = (monitor_.info().capabilities & proto::CapExploration) != 0;
     const bool learnsR =
-        !monitor_.hasStatus() || monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration);
+        !runningMean && (!monitor_.hasStatus() ||
+                         monitor_.status().algorithm == static_cast<uint8_t>(proto::Algorithm::ValueIteration));
     for (size_t i = 0; i < steps.size(); ++i) {
         const proto::StepReport& step = steps[i];
         chart_->addPoint(now - spacing * static_cast<double>(steps.size() - 1 - i), step.counter);
-        // Algorithm 1 stores the reward it just measured as R(s, a) (line 12): the shown R follows it.
+        // Algorithm 1 as the paper's robot stores the count it just measured as R(s, a) (line 12): the shown R
+        // follows it.
         if (hasRobotTables_ && learnsR && step.state < states && step.action < core::kActionCount)
             robotWorld_.rewards[static_cast<size_t>(step.state) * core::kActionCount + step.action] = step.reward;
     }
