@@ -68,7 +68,6 @@ VirtualCrawler::~VirtualCrawler() {
 
 bool VirtualCrawler::start(const VirtualCrawlerOptions& options, std::string& error) {
     options_ = options;
-    surface_ = options.surface;
     noise_.seed(options.noiseSeed);
     slipNoise_.seed(options.noiseSeed ^ 0x5117u);  // its own stream: the radio's noise does not shift the slip
     surface_ = core::defaultSurface(options.surface);
