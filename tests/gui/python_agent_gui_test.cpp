@@ -154,8 +154,10 @@ TEST_F(PythonAgentGui, ReloadPicksUpTheEditedFileWithoutRestartingTheProgram) {
 
 TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn) {
     choosePythonAgentWith(sourceFile("tests/python/agents/throwing_agent.py"));
-    const int narrowest = window->minimumSizeHint().width();
     activate();
+    settle();  // the window's layout with its docks as shown, before the banner has anything to say
+    // The central widget (banner, setup and value table): the docks beside it may change which tab is in front.
+    const int narrowest = window->centralWidget()->minimumSizeHint().width();
     QTest::keyClick(window.get(), Qt::Key_Space);  // Run
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
     settle();
@@ -171,7 +173,8 @@ TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn
     EXPECT_EQ(window->statusBar()->currentMessage(), first) << "one line in the status bar";
     // On a classroom projector's 1024x768 the traceback's long lines wrap instead of widening the window (which
     // a screen that small then cuts, line numbers first).
-    EXPECT_LE(window->minimumSizeHint().width(), narrowest);
+    EXPECT_LE(window->centralWidget()->minimumSizeHint().width(), narrowest);
+    EXPECT_LE(window->minimumSizeHint().width(), 1024 - 16) << "the window with its frame fits the projector";
     window->resize(1024, 768);
     settle();
     EXPECT_LE(details->heightForWidth(details->width()), details->height());
