@@ -2837,9 +2837,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+65" />
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+77" />
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Mean reward per step</source>
+        <translation>Mittlere Belohnung je Schritt</translation>
     </message>
     <message>
         <location line="+1" />
@@ -2847,9 +2852,19 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Kumulierte Belohnung (Strecke) nach Schritten</translation>
     </message>
     <message>
+        <location line="+0" />
+        <source>Distance</source>
+        <translation>Strecke</translation>
+    </message>
+    <message>
         <location line="+1" />
         <source>Episode return and length</source>
         <translation>Return und Länge der Episoden</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Episodes</source>
+        <translation>Episoden</translation>
     </message>
     <message>
         <location line="+1" />
@@ -2857,9 +2872,19 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Bellman-Residuum nach Schritten (logarithmisch)</translation>
     </message>
     <message>
+        <location line="+0" />
+        <source>Bellman residual (log)</source>
+        <translation>Bellman-Residuum (log)</translation>
+    </message>
+    <message>
         <location line="+1" />
         <source>Exploration rate ε by step</source>
         <translation>Erkundungsrate ε nach Schritten</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Exploration rate ε</source>
+        <translation>Erkundungsrate ε</translation>
     </message>
     <message>
         <location line="+1" />
@@ -2872,7 +2897,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Länge</translation>
     </message>
     <message>
-        <location line="+97" />
+        <location line="+106" />
+        <source>Episodes: return, length</source>
+        <translation>Episoden: Return, Länge</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>No episodes (continuing)</source>
+        <translation>Keine Episoden (fortlaufend)</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>Episode return (left) and length (right) by episode</source>
         <translation>Return (links) und Länge (rechts) je Episode</translation>
     </message>
@@ -3059,7 +3094,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1%2[*] — CrawlerLab</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+16" />
         <source>The kinematic crawler on %1: watch it in the Robot view</source>
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
@@ -4281,7 +4316,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>keine: diese Art berechnet ihre Welt</translation>
     </message>
     <message>
-        <location line="+35" />
+        <location line="+15" />
+        <source>%1 (edited)</source>
+        <translation>%1 (geändert)</translation>
+    </message>
+    <message>
+        <location line="+38" />
         <source>Open world file</source>
         <translation>Weltdatei öffnen</translation>
     </message>

@@ -263,6 +263,10 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     EXPECT_EQ(edits, 8);
     EXPECT_EQ(window->worldDocument()->world().rewards, rough->rewards);
     EXPECT_EQ(session->model()->rewards, rough->rewards) << "the edits reach the running world";
+    const QString editedFlat = QCoreApplication::translate("crawlerlab::gui::WorldChooser", "%1 (edited)").arg("flat");
+    EXPECT_NE(editedFlat, "flat");
+    EXPECT_EQ(window->setupPanel()->worldChooser()->currentText(), editedFlat)
+        << "the World box does not say that flat learns no more";
     typeInto(window->worldEditor()->nameEdit(), QStringLiteral("Rough, edited in class"));
     EXPECT_EQ(window->worldDocument()->world().name, "Rough, edited in class");
     EXPECT_TRUE(window->windowTitle().startsWith("Rough, edited in class")) << window->windowTitle().toStdString();
@@ -291,6 +295,7 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     key(Qt::Key_O, Qt::ControlModifier);
     ASSERT_TRUE(waitFor([&] { return window->worldDocument()->path() == saved; }, 10000));
     EXPECT_EQ(window->setupPanel()->worldChooser()->currentSource(), saved);
+    EXPECT_EQ(window->setupPanel()->worldChooser()->currentText(), QFileInfo(saved).fileName());
     EXPECT_EQ(session->choice().environmentParameters.value("table").toString(), saved);
     EXPECT_EQ(window->worldDocument()->world().rewards, rough->rewards);
     EXPECT_EQ(window->worldDocument()->world().name, "Rough, edited in class");

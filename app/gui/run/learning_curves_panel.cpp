@@ -5,9 +5,11 @@
 #include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
+#include <QFontMetricsF>
 #include <QGridLayout>
 #include <QLineSeries>
 #include <QLogValueAxis>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
 
@@ -45,28 +47,38 @@ QList<QPointF> pointsOf(const SeriesSummary& summary, double floor = -HUGE_VAL) 
     return points;
 }
 
-// The x axis from 0 to the last sample, the y axis around the data: both with nice ticks.
-void fitAxes(QChart* chart, double xMax, double low, double high, QAbstractAxis* yAxis = nullptr) {
+}  // namespace
+
+int LearningCurvesPanel::yTickCount(const QChart* chart) {
+    // Qt Charts gives each label of a vertical axis its share of the plot's height and elides a label that does
+    // not fit it to "…": on a projector's small dock, fewer ticks that can be read.
+    const QAbstractAxis* y = chart->axes(Qt::Vertical).value(0);
+    const double line = QFontMetricsF(y ? y->labelsFont() : chart->font()).height() + 6;
+    return std::clamp(static_cast<int>(chart->plotArea().height() / (1.6 * line)), 2, 5);
+}
+
+void LearningCurvesPanel::fitAxes(QChart* chart, double xMax, double low, double high) {
     if (auto* x = qobject_cast<QCategoryAxis*>(chart->axes(Qt::Horizontal).value(0)))
         charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), 4));
-    QAbstractAxis* y = yAxis ? yAxis : chart->axes(Qt::Vertical).value(0);
+    QAbstractAxis* y = chart->axes(Qt::Vertical).value(0);
     if (auto* log = qobject_cast<QLogValueAxis*>(y)) {
         log->setRange(std::max(kResidualFloor, low) / 2, std::max(kResidualFloor * 10, high) * 2);
         return;
     }
-    if (auto* category = qobject_cast<QCategoryAxis*>(y)) charts::showTicks(category, charts::niceTicks(low, high, 5));
+    if (auto* category = qobject_cast<QCategoryAxis*>(y))
+        charts::showTicks(category, charts::niceTicks(low, high, yTickCount(chart)));
 }
-}  // namespace
 
 LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QGridLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->setSpacing(2);
-    addChart(Reward, tr("Reward per step (moving average) by step"), false);
-    addChart(Cumulative, tr("Cumulative reward (distance) by step"), false);
-    addChart(Episodes, tr("Episode return and length"), false);
-    addChart(Residual, tr("Bellman residual by step (log scale)"), true);
-    addChart(Epsilon, tr("Exploration rate ε by step"), false);
+    // Short titles fit a third of a projector's width; the long ones are the tooltips and the exports' titles.
+    addChart(Reward, tr("Mean reward per step"), tr("Reward per step (moving average) by step"), false);
+    addChart(Cumulative, tr("Distance"), tr("Cumulative reward (distance) by step"), false);
+    addChart(Episodes, tr("Episodes"), tr("Episode return and length"), false);
+    addChart(Residual, tr("Bellman residual (log)"), tr("Bellman residual by step (log scale)"), true);
+    addChart(Epsilon, tr("Exploration rate ε"), tr("Exploration rate ε by step"), false);
     series_[Episodes]->setName(tr("return"));
     lengthSeries_ = new QLineSeries(charts_[Episodes]);
     lengthSeries_->setName(tr("length"));
@@ -87,9 +99,10 @@ LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
 
 LearningCurvesPanel::~LearningCurvesPanel() = default;
 
-void LearningCurvesPanel::addChart(Chart which, const QString& title, bool logScale) {
+void LearningCurvesPanel::addChart(Chart which, const QString& title, const QString& longTitle, bool logScale) {
     auto* chart = new QChart();
     chart->setTitle(title);
+    longTitles_[which] = longTitle;
     chart->legend()->setVisible(false);
     chart->setMargins(QMargins(2, 2, 2, 2));
     auto* x = new QCategoryAxis(chart);
@@ -113,6 +126,14 @@ void LearningCurvesPanel::addChart(Chart which, const QString& title, bool logSc
     auto* view = new QChartView(chart, this);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumSize(150, 100);
+    view->setToolTip(longTitle);
+    // A dock made taller or shorter gets as many y ticks as can be read, drawn at once (not at the next run step).
+    connect(chart, &QChart::plotAreaChanged, this, [this, chart] {
+        const int count = yTickCount(chart);
+        if (count == tickCounts_.value(chart)) return;
+        tickCounts_.insert(chart, count);
+        QTimer::singleShot(0, this, [this] { redraw(); });
+    });
     charts_[which] = chart;
     series_[which] = series;
     views_[which] = view;
@@ -165,9 +186,11 @@ void LearningCurvesPanel::redraw() {
     if (auto* lengths = qobject_cast<QCategoryAxis*>(ys.value(1)))
         charts::showTicks(lengths, charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()), 5));
     for (QAbstractAxis* axis : charts_[Episodes]->axes()) axis->setLabelsVisible(episodes > 0);
-    charts_[Episodes]->setTitle(episodes > 0 || episodesWanted_ > 0
-                                    ? tr("Episode return (left) and length (right) by episode")
-                                    : tr("Episodes: none, a continuing task"));
+    const bool hasEpisodes = episodes > 0 || episodesWanted_ > 0;
+    charts_[Episodes]->setTitle(hasEpisodes ? tr("Episodes: return, length") : tr("No episodes (continuing)"));
+    longTitles_[Episodes] = hasEpisodes ? tr("Episode return (left) and length (right) by episode")
+                                        : tr("Episodes: none, a continuing task");
+    views_[Episodes]->setToolTip(longTitles_[Episodes]);
 }
 
 int LearningCurvesPanel::pointCount(Chart chart) const {
@@ -177,8 +200,11 @@ int LearningCurvesPanel::pointCount(Chart chart) const {
 bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString* error) {
     QChart* c = charts_[chart];
     const QRectF geometry = c->geometry();
+    const QString shortTitle = c->title();
+    c->setTitle(longTitles_[chart]);  // a report's chart has room to say what it shows
     const bool ok = charts::exportChart(c, path, kExportSize, error);
     // The exporter lays the chart out at its own size; the view gets it back as it was.
+    c->setTitle(shortTitle);
     c->setGeometry(geometry);
     return ok;
 }

@@ -8,6 +8,7 @@
 // with every spike), a few times a second while the panel is visible, and at once when the run stops. Axes
 // carry nice numbers with k and M (app/charts/nice_axis.h).
 #include <QElapsedTimer>
+#include <QHash>
 #include <QWidget>
 #include <array>
 
@@ -57,11 +58,17 @@ public:
 
 private:
     void redraw();
-    void addChart(Chart chart, const QString& title, bool logScale);
+    void addChart(Chart chart, const QString& title, const QString& longTitle, bool logScale);
+    /** The x axis from 0 to the last sample, the y axis around the data: both with nice ticks. */
+    static void fitAxes(QChart* chart, double xMax, double low, double high);
+    /** As many y ticks as the chart's plot is high enough to label without eliding. */
+    static int yTickCount(const QChart* chart);
 
     std::array<QChart*, ChartCount> charts_{};
     std::array<QChartView*, ChartCount> views_{};
     std::array<QLineSeries*, ChartCount> series_{};
+    std::array<QString, ChartCount> longTitles_;
+    QHash<const QChart*, int> tickCounts_;  ///< the y tick count each chart was last fitted for
     QLineSeries* lengthSeries_ = nullptr;  ///< episode length, on the episode chart's right axis
     MetricCurves curves_;                  ///< what is drawn: the runner's curves at the last redraw
     long long stepsWanted_ = 0;

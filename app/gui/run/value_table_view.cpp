@@ -269,12 +269,32 @@ void ValueTableView::paintCaption(QPainter& painter, const QSizeF& area, bool ti
     // narrow view (docks beside it) rather than clip it: at 1024x768 with the editor dock the view is about
     // 300 pixels wide, where a 14-step cycle's caption needs 9-pixel letters.
     fittingPixels(font, caption(), width, 20, 8);
-    painter.setFont(font);
     painter.setPen(palette().color(QPalette::Text));
+    const QRectF line(8, top, width, kCaptionLine);
+    if (QFontMetricsF(font).horizontalAdvance(caption()) > width) {
+        // Too long for one line even at the smallest size (German, a narrow view): two lines of 11-pixel letters
+        // fit the caption's height, so the average reward is read in full.
+        font.setPixelSize(11);
+        const QRectF wrapped =
+            QFontMetricsF(font).boundingRect(QRectF(0, 0, width, 1e6), Qt::TextWordWrap, caption());
+        if (wrapped.height() <= kCaptionLine + 1) {
+            painter.setFont(font);
+            painter.drawText(line, Qt::AlignHCenter | Qt::AlignVCenter | Qt::TextWordWrap, caption());
+            font.setBold(false);
+            paintLegend(painter, font, top, width);
+            return;
+        }
+        fittingPixels(font, caption(), width, 20, 8);
+    }
+    painter.setFont(font);
     // Still too long at the smallest size (a long reason in a narrow view): its end gives way, never both ends.
     const QString text = QFontMetricsF(font).elidedText(caption(), Qt::ElideRight, width);
-    painter.drawText(QRectF(8, top, width, kCaptionLine), Qt::AlignHCenter | Qt::AlignVCenter, text);
+    painter.drawText(line, Qt::AlignHCenter | Qt::AlignVCenter, text);
     font.setBold(false);
+    paintLegend(painter, font, top, width);
+}
+
+void ValueTableView::paintLegend(QPainter& painter, QFont font, double top, double width) const {
     const QStringList lines = wrapLegend(width, &font);
     painter.setFont(font);
     for (int i = 0; i < lines.size(); ++i)

@@ -89,6 +89,8 @@ private:
     void paintCells(QPainter& painter, const QSizeF& area, bool titled) const;
     void paintAxes(QPainter& painter, const QSizeF& area, bool titled) const;
     void paintCaption(QPainter& painter, const QSizeF& area, bool titled) const;
+    /** The legend under the caption at `top`, in `font` (not bold), wrapped to `width`. */
+    void paintLegend(QPainter& painter, QFont font, double top, double width) const;
     void paintBanners(QPainter& painter, const QSizeF& area, const QString& title) const;
     bool consistent() const;
 

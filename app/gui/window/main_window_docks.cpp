@@ -21,6 +21,7 @@
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/main_window.h"
 #include "app/gui/window/window_settings.h"
+#include "app/gui/world/world_chooser.h"
 #include "app/gui/world/world_document.h"
 #include "app/gui/world/world_editor_panel.h"
 #include "app/gui/world/world_files.h"
@@ -214,6 +215,8 @@ void MainWindow::updateTitle() {
                              : QString();
     setWindowTitle(tr("%1%2[*] — CrawlerLab").arg(name, file));
     setWindowModified(document_->isModified());
+    // The World box says so too: what learns is no longer the preset or file of that name.
+    setupPanel_->worldChooser()->setEdited(document_->isModified());
 }
 
 bool MainWindow::chooseCrawler(const QString& surface) {

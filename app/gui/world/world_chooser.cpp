@@ -31,10 +31,26 @@ int WorldChooser::indexOfSource(const QString& source) const {
     return -1;
 }
 
+void WorldChooser::setEdited(bool edited) {
+    showItemUnedited();
+    if (!edited || currentIndex() < 0) return;
+    editedIndex_ = currentIndex();
+    editedItemText_ = itemText(editedIndex_);
+    setItemText(editedIndex_, tr("%1 (edited)").arg(editedItemText_));
+}
+
+void WorldChooser::showItemUnedited() {
+    if (editedIndex_ >= 0 && editedIndex_ < count()) setItemText(editedIndex_, editedItemText_);
+    editedIndex_ = -1;
+}
+
 void WorldChooser::setCurrentSource(const QString& given) {
     if (given.isEmpty()) return;
     // The reward-table crawler names its tables "flat" and "rough": the presets of those names.
     const QString source = presetNames().contains(given) ? QStringLiteral("preset:") + given : given;
+    // The same world shown again (the setup redrawn) is still the edited one.
+    const bool stillEdited = editedIndex_ >= 0 && source == current_;
+    showItemUnedited();
     int index = indexOfSource(source);
     if (index < 0) {
         // Opened files go just above "Open world file…", so the presets keep their places.
@@ -45,9 +61,11 @@ void WorldChooser::setCurrentSource(const QString& given) {
     current_ = source;
     QSignalBlocker quiet(this);
     setCurrentIndex(index);
+    if (stillEdited) setEdited(true);
 }
 
 void WorldChooser::showNoWorld() {
+    showItemUnedited();
     current_.clear();
     QSignalBlocker quiet(this);
     setCurrentIndex(-1);

@@ -22,6 +22,11 @@ public:
     /** Shows that the environment has no world to choose (the kinematic crawler, the robot); emits nothing. */
     void showNoWorld();
     QString currentSource() const { return current_; }
+    /**
+     * Marks the shown world as edited ("flat (edited)") or not: what learns is no longer the preset or file of
+     * that name until it is saved.
+     */
+    void setEdited(bool edited);
 
 signals:
     /** The user picked another world (a preset, a listed file, or one from the file dialog). */
@@ -30,8 +35,11 @@ signals:
 private:
     void onActivated(int index);
     int indexOfSource(const QString& source) const;
+    void showItemUnedited();
 
     QString current_;
+    int editedIndex_ = -1;  ///< the item whose text says "(edited)", -1 for none
+    QString editedItemText_;
 };
 
 }  // namespace crawlerlab::gui
