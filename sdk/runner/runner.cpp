@@ -52,6 +52,15 @@ bool Runner::setup(std::unique_ptr<Environment> environment, std::unique_ptr<Age
     return true;
 }
 
+void Runner::release() {
+    pause();
+    waitForIdle();
+    std::lock_guard<std::mutex> lock(mutex_);
+    // The worker checks for both before it uses the stepper, which still names them.
+    agent_.reset();
+    environment_.reset();
+}
+
 bool Runner::reset(QString* error) {
     pause();
     waitForIdle();
@@ -146,6 +155,11 @@ bool Runner::isRunning() const {
     return busy_;
 }
 
+bool Runner::isLearning() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return continuous_ || budget_ > 0 || episodeTarget_ != 0;
+}
+
 RunSnapshot Runner::snapshot() const {
     std::lock_guard<std::mutex> lock(publishMutex_);
     return published_;
@@ -154,6 +168,11 @@ RunSnapshot Runner::snapshot() const {
 MetricLog Runner::metrics() const {
     std::lock_guard<std::mutex> lock(publishMutex_);
     return sharedLog_;
+}
+
+MetricCurves Runner::curves() const {
+    std::lock_guard<std::mutex> lock(publishMutex_);
+    return sharedLog_.curves();
 }
 
 std::vector<StepMetrics> Runner::stepsAfter(long long step) const {

@@ -69,6 +69,12 @@ public:
     /** Forgets what the agent learned and starts over (the same environment and agent). */
     bool reset(QString* error = nullptr);
 
+    /**
+     * Waits until idle, then destroys the environment and the agent, so that what they hold (a robot's port, which
+     * opens once) is let go before the next setup() builds their successors. Nothing runs until that setup().
+     */
+    void release();
+
     /** Runs `steps` more steps, then idles. step() is run(1). */
     void run(long long steps);
     void step() { run(1); }
@@ -89,6 +95,11 @@ public:
     bool waitForIdle(int timeoutMs = -1);
 
     bool isRunning() const;
+    /**
+     * A run is under way: continuous, or steps or episodes still to go. Unlike isRunning(), a posted task (a
+     * world edit, a parameter) is not a run: the window asks before it discards a run, not an edit in flight.
+     */
+    bool isLearning() const;
 
     /**
      * Runs `task` on the runner's thread between two steps (parameters
@@ -109,6 +120,8 @@ public:
 
     /** The published metric log: complete whenever the runner is idle. */
     MetricLog metrics() const;
+    /** The published learning curves of the whole run (bounded: a few hundred kilobytes at any length). */
+    MetricCurves curves() const;
     std::vector<StepMetrics> stepsAfter(long long step) const;
 
 signals:

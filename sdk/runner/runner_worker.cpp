@@ -126,6 +126,7 @@ bool Runner::publish(bool running) {
     if (!good) s.agent = std::move(published_.agent);
     published_ = std::move(s);
     log_.moveRowsTo(sharedLog_);
+    log_.copyCurvesTo(sharedLog_);
     emit published();
     return good;
 }

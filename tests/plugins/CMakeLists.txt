@@ -33,6 +33,7 @@ crawlerlab_add_test(plugin_tests
     runner_test.cpp
     runner_faults_test.cpp
     step_log_csv_test.cpp
+    series_summary_test.cpp
     value_iteration_modes_test.cpp
     value_iteration_divergence_test.cpp
     exploration_plugin_test.cpp

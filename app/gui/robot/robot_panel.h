@@ -31,6 +31,7 @@ namespace crawlerlab::gui {
 class CounterChart;
 class ServoView;
 class ValueTableView;
+class VirtualRobot;
 
 class RobotPanel : public QWidget {
     Q_OBJECT
@@ -47,6 +48,27 @@ public:
 
     robot::RobotMonitor& monitor() { return monitor_; }
     QComboBox* portBox() const { return port_; }
+    VirtualRobot* virtualRobot() const { return virtualRobot_; }
+    QPushButton* virtualRobotButton() const { return startVirtual_; }
+    /** The port connected to, or being reconnected to, or the virtual robot's; empty when none. */
+    QString currentPort() const;
+    /** "0.3" of a connected robot's Hello; empty when none is connected. */
+    QString firmwareVersion() const;
+    /** Paths typed into the port box (newest first), kept by the window between starts. */
+    QStringList typedPorts() const { return typedPorts_; }
+    void setTypedPorts(const QStringList& ports);
+    /**
+     * Lets go of the port for remote mode, where the host's agent drives the robot itself: disconnects the
+     * monitor (leaving the virtual robot running) and waits up to `timeoutMs` for the port to close. Returns
+     * the port, empty when there was none.
+     */
+    QString handOver(int timeoutMs = 5000);
+    /** The value table shows the robot's downloaded tables (until the run's next frame takes it back). */
+    bool showsRobotTables() const { return showingTables_; }
+    /** Whence and when the shown robot tables came ("the robot's R and V from PORT (firmware 1.0), ..."). */
+    QString tableSource() const { return tableSource_; }
+    /** The value table goes back to the run's tables (the window calls it when the user asks). */
+    void stopShowingTables();
     /** "connected: firmware 1.0, 5x5" (", lab robot" for the lab robot) or "disconnected". */
     QString statusLine() const;
     QString statisticsText() const;
@@ -68,7 +90,10 @@ public:
 
 public slots:
     void connectToPort();
+    /** Disconnects; a virtual robot the panel started is stopped too. */
     void disconnectFromPort();
+    /** Starts the virtual crawler on the chosen surface and speed, then connects to it. */
+    void startVirtualRobot();
     void downloadTables();
     void uploadRewards();
     void uploadValues();
@@ -76,6 +101,10 @@ public slots:
 signals:
     /** A message for the window's status bar. */
     void message(const QString& text);
+    /** A new path was typed into the port box and connected to. */
+    void typedPortsChanged(const QStringList& ports);
+    /** The value table shows the robot's tables (true, at every download) or the run's again (false). */
+    void showingRobotTablesChanged(bool showing);
 
 private:
     void updateConnection(bool connected);
@@ -87,6 +116,9 @@ private:
     void onTick();
     void onTelemetry(const std::vector<robot::proto::StepReport>& steps);
     void addCounterPoint(int counter);
+    QWidget* buildConnection();
+    QWidget* buildCommands();
+    void rememberPort(const QString& port);
     void onServoFault();
 
     robot::RobotMonitor monitor_;
@@ -97,7 +129,15 @@ private:
     std::function<const World*()> worldSource_;
     std::function<std::vector<double>()> valueSource_;
     World robotWorld_;
+    VirtualRobot* virtualRobot_ = nullptr;
     QComboBox* port_ = nullptr;
+    QComboBox* surface_ = nullptr;
+    QString virtualSurface_;  ///< the surface the running virtual robot was started on, as the panel named it
+    QComboBox* speed_ = nullptr;
+    QPushButton* startVirtual_ = nullptr;
+    QStringList typedPorts_;
+    bool showingTables_ = false;
+    QString tableSource_;
     QComboBox* baud_ = nullptr;
     QPushButton* connect_ = nullptr;
     QPushButton* disconnect_ = nullptr;

@@ -33,12 +33,18 @@ public:
     /**
      * Builds the environment and agent of `choice` and hands them to the runner,
      * which starts from nothing. On failure returns false with a one-line
-     * `error` and the previous run stays as it was.
+     * `error` and the previous run stays as it was (on a robot's port, which opens once, it starts over).
      */
     bool start(const SessionChoice& choice, QString* error);
 
     /** Rebuilds the current choice: what was learned is forgotten, the seed applies again. */
     bool restart(QString* error);
+
+    /**
+     * Why the algorithm of `choice` cannot learn on `environmentName`, an environment without a model (a robot),
+     * and what can; empty when it can. The algorithm itself is asked: made and reset on a grid without a model.
+     */
+    QString whyNotWithoutModel(const SessionChoice& choice, const QString& environmentName) const;
 
     const SessionChoice& choice() const { return choice_; }
     /**
@@ -96,6 +102,9 @@ signals:
     void failed(const QString& message);
 
 private:
+    /** start() once the port `choice` needs is free. */
+    bool startNow(const SessionChoice& choice, QString* error);
+
     PluginRegistry registry_;
     std::unique_ptr<Runner> runner_;
     SessionChoice choice_;
@@ -118,5 +127,12 @@ private:
  * tests/sdk/world_oracle_paper_test.cpp: γ = 0.9 settles on an 8-step gait of average reward 0.375).
  */
 ParameterSet classroomAgentDefaults(const AgentPlugin& plugin);
+
+/**
+ * The parameters the window starts an environment with: the plugin's defaults, but the paper's 5 x 5 grid where
+ * it has a size of its own (the kinematic crawler, 9 x 13 by default, stays readable on a projector that way; the
+ * form offers larger grids).
+ */
+ParameterSet classroomEnvironmentDefaults(const EnvironmentPlugin& plugin);
 
 }  // namespace crawlerlab::gui
