@@ -63,6 +63,9 @@ QString installTranslations(const QString& language, QString* error) {
         return {};
     }
     const QString chosen = code.isEmpty() ? systemLanguage() : code;
+    // Numbers follow the language asked for (German "0,95"); the system's language keeps the system's formats.
+    // Only texts for people use the default locale: files and JSON are written in the C locale.
+    QLocale::setDefault(code.isEmpty() ? QLocale::system() : QLocale(chosen));
     if (chosen == QLatin1String("en")) return chosen;
     const QLocale locale(chosen);
     if (!install(locale, kPrefix, kResourceDirectory)) return QStringLiteral("en");
@@ -76,6 +79,7 @@ void removeTranslations() {
         delete translator;
     }
     installed().clear();
+    QLocale::setDefault(QLocale::system());
 }
 
 }  // namespace crawlerlab

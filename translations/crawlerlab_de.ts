@@ -3279,7 +3279,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+14" />
         <source>Robot link</source>
-        <translation>Roboterverbindung</translation>
+        <translation>Verbindung</translation>
     </message>
     <message>
         <location line="+68" />
@@ -4467,12 +4467,12 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     <message>
         <location line="+5" />
         <source>Q(s,a) per wedge · heavy outline: greedy · hatched: not tried yet · amber: current state</source>
-        <translation>Q(s,a) pro Keil · kräftiger Rand: gierig · schraffiert: noch nicht versucht · bernsteinfarben: aktueller Zustand</translation>
+        <translation>Q(s,a) je Keil · kräftiger Rand: gierig · schraffiert: unversucht · orange: aktueller Zustand</translation>
     </message>
     <message>
         <location line="+1" />
         <source>V(s) · arrows: greedy actions (ties all shown) · dashed, hollow head: not tried yet · amber: current state</source>
-        <translation>V(s) · Pfeile: gierige Aktionen (alle Gleichstände gezeigt) · gestrichelt, hohle Spitze: noch nicht versucht · bernsteinfarben: aktueller Zustand</translation>
+        <translation>V(s) · Pfeile: gierige Aktionen (alle Gleichstände) · gestrichelt, hohl: unversucht · orange: aktueller Zustand</translation>
     </message>
 </context>
 <context>

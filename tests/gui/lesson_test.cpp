@@ -200,6 +200,9 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
         },
         30000))
         << window->valueTable()->caption().toStdString();
+    // The number a class reads off, with the language's decimal point.
+    EXPECT_TRUE(window->valueTable()->caption().contains(language == "de" ? "0,400" : "0.400"))
+        << window->valueTable()->caption().toStdString();
     shoot("full-speed");
 
     // Pause: the curves cover the run from step 1, the rise from 0 to 0.4 included.

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/painting/value_table_painting.h"
 
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QtMath>
@@ -66,7 +67,10 @@ QPolygonF wedge(const QRectF& cell, int action) {
 QString formatValue(double value) {
     if (!std::isfinite(value)) return QStringLiteral("∞");
     const double magnitude = std::fabs(value);
-    return QString::number(value, 'f', magnitude >= 1000 ? 0 : magnitude >= 100 ? 1 : 2);
+    // The language's decimal point ("9,06" in German), no thousands separator in a small cell.
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(value, 'f', magnitude >= 1000 ? 0 : magnitude >= 100 ? 1 : 2);
 }
 
 void paintWallCell(QPainter& painter, const QRectF& cell) {

@@ -7,6 +7,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
+#include <QLocale>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -29,7 +30,7 @@ namespace crawlerlab::gui {
 
 namespace {
 QString number(double value, int digits = 3) {
-    return QString::number(value, 'f', digits);
+    return QLocale().toString(value, 'f', digits);
 }
 }  // namespace
 

@@ -2,6 +2,8 @@
 # The run's views: the setup panel (environment, algorithm, parameters, seed), the value table with its policy
 # arrows, the run controls, and the learning curves.
 add_library(crawlerlab_gui_run STATIC
+    decimal_spin_box.cpp
+    decimal_spin_box.h
     flow_layout.cpp
     flow_layout.h
     learning_curves_panel.cpp

@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/run/parameter_editor.h"
 
+#include "app/gui/run/decimal_spin_box.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -73,7 +75,7 @@ QWidget* ParameterEditor::createEditor(const ParameterDescription& d, const QVar
     const QString key = d.key;
     switch (d.type) {
     case ParameterType::Real: {
-        auto* box = new QDoubleSpinBox(this);
+        auto* box = new DecimalSpinBox(this);
         // Small defaults (a threshold θ of 1e-4) need more digits than γ or ε to be seen at all.
         const double magnitude = std::fabs(d.defaultValue.toDouble());
         box->setDecimals(magnitude > 0 && magnitude < 0.01 ? 6 : kDecimals);

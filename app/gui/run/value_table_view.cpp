@@ -3,6 +3,7 @@
 #include "app/gui/run/value_table_view.h"
 
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPainter>
 #include <cmath>
 
@@ -95,7 +96,7 @@ QString ValueTableView::caption() const {
     if (!model_) return tr("No model of this environment: the policy cycle cannot be computed");
     if (snapshot_.agent.policy.empty()) return tr("No policy yet");
     if (!cycle_.cycle.found) return tr("The greedy path from the current state ends: no policy cycle");
-    const QString average = QString::number(cycle_.cycle.averageReward, 'f', 3);
+    const QString average = QLocale().toString(cycle_.cycle.averageReward, 'f', 3);
     if (cycle_.cycle.length == 1) return tr("Policy cycle ⊙: 1 step, average reward %1 per step").arg(average);
     return tr("Policy cycle ⊙: %1 steps, average reward %2 per step").arg(cycle_.cycle.length).arg(average);
 }

@@ -17,6 +17,8 @@ add_library(crawlerlab_gui STATIC
     screenshot_writer.cpp
     screenshot_writer.h
     shortcut_guard.cpp
+    wheel_guard.cpp
+    wheel_guard.h
     shortcut_guard.h
     start_options.cpp
     start_options.h

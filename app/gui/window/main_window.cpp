@@ -21,6 +21,7 @@
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/error_banner.h"
 #include "app/gui/window/shortcut_guard.h"
+#include "app/gui/window/wheel_guard.h"
 #include "app/gui/world/world_chooser.h"
 #include "app/gui/world/world_files.h"
 #include "sdk/plugin/script_agent.h"
@@ -72,6 +73,7 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     // Neither side may be squeezed to nothing: the panel scrolls, the table shrinks to its minimum.
     splitter->setChildrenCollapsible(false);
     setCentralWidget(splitter);
+    new WheelGuard(this);
     buildDocks();
     buildRobotDocks();
     buildCurvesDock();

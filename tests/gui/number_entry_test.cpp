@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// A parameter typed as a class types it: in German "0,5" and "0.5" are both γ = 0.5 (a dropped comma once gave
+// γ = 0), and the mouse wheel over a box that was not clicked scrolls the panel instead of changing γ.
+#include <QAbstractSpinBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QTest>
+#include <QWheelEvent>
+
+#include "app/gui/run/parameter_editor.h"
+#include "app/gui/run/setup_panel.h"
+#include "app/gui/run/value_table_view.h"
+#include "gui_test_support.h"
+#include "sdk/translation.h"
+
+namespace crawlerlab::gui {
+namespace {
+using testing::inTreePluginDir;
+using testing::processFor;
+
+QDoubleSpinBox* gammaBox(MainWindow& window) {
+    return qobject_cast<QDoubleSpinBox*>(window.setupPanel()->agentEditor()->editorFor("gamma"));
+}
+
+void typeInto(QDoubleSpinBox* box, const QString& text) {
+    box->setFocus();
+    box->selectAll();
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Return);
+}
+
+class GermanNumberEntry : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_EQ(installTranslations(QStringLiteral("de")), "de");
+        session = std::make_unique<LearningSession>(QStringList{inTreePluginDir()});
+        window = std::make_unique<MainWindow>(*session);
+        ASSERT_TRUE(window->startDefault(QStringLiteral("preset:flat"), QStringLiteral("valueiteration")));
+        window->resize(1024, 768);
+        window->show();
+        window->activateWindow();
+        processFor(50);
+    }
+    void TearDown() override {
+        window.reset();
+        session.reset();
+        removeTranslations();
+    }
+    std::unique_ptr<LearningSession> session;
+    std::unique_ptr<MainWindow> window;
+};
+
+TEST_F(GermanNumberEntry, CommaAndPointAreBothTheDecimalMark) {
+    QDoubleSpinBox* box = gammaBox(*window);
+    ASSERT_NE(box, nullptr);
+    EXPECT_EQ(box->text(), "0,950") << "German shows its decimal comma";
+    typeInto(box, "0,5");
+    EXPECT_DOUBLE_EQ(box->value(), 0.5);
+    typeInto(box, "0.25");
+    EXPECT_DOUBLE_EQ(box->value(), 0.25);
+    processFor(50);
+    EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.25)
+        << "the run learns with what was typed";
+}
+
+TEST_F(GermanNumberEntry, TheWheelChangesOnlyABoxThatWasClicked) {
+    QDoubleSpinBox* box = gammaBox(*window);
+    ASSERT_NE(box, nullptr);
+    window->valueTable()->setFocus();
+    processFor(20);
+    const double before = box->value();
+    const auto turn = [&] {
+        const QPointF at(box->width() / 2.0, box->height() / 2.0);
+        QWheelEvent wheel(at, box->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(box, &wheel);
+    };
+    turn();
+    EXPECT_DOUBLE_EQ(box->value(), before) << "a wheel turn in passing changed γ";
+    QTest::mouseClick(box->findChild<QLineEdit*>(), Qt::LeftButton);
+    ASSERT_TRUE(box->hasFocus());
+    turn();
+    EXPECT_LT(box->value(), before) << "a clicked box takes the wheel";
+}
+
+}  // namespace
+}  // namespace crawlerlab::gui
