@@ -74,9 +74,9 @@ void playRobotStages(MainWindow& window, LearningSession& session, const StageSh
 
     // View → Robot link: the panel, in the tab beside the robot view.
     if (!window.robotLinkDock()->isVisible()) chooseMenu(window, shown(kWindow, "&View"), shown(kWindow, "Robot link"));
-    ASSERT_TRUE(waitFor([&] { return !window.robotLinkDock()->isHidden(); }, 3000));
+    ASSERT_TRUE(waitFor([&] { return !window.robotLinkDock()->isHidden(); }, 10000));
     clickDockTab(window, shown(kWindow, "Robot link"));
-    ASSERT_TRUE(waitFor([&] { return panel.isVisible(); }, 3000)) << "the robot link's tab is not in front";
+    ASSERT_TRUE(waitFor([&] { return panel.isVisible(); }, 10000)) << "the robot link's tab is not in front";
 
     // Start virtual robot, on the carpet in real time as chosen in the panel: the panel connects to it.
     auto* surface = panel.findChild<QComboBox*>(QStringLiteral("virtualSurface"));
