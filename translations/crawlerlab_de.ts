@@ -805,6 +805,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
 </context>
 <context>
+    <name>CrawlerPainter</name>
+    <message>
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+171" />
+        <source>distance %L1   counts %L2</source>
+        <translation>Strecke %L1   Zähler %L2</translation>
+    </message>
+</context>
+<context>
     <name>ExperimentSpec</name>
     <message>
         <location filename="../app/experiment/experiment_spec.cpp" line="+38" />
@@ -2806,7 +2814,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::ExperimentDialog</name>
     <message>
-        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+38" />
+        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+39" />
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
@@ -3176,12 +3184,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+55" />
+        <location filename="../app/gui/window/main_window.cpp" line="+56" />
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+45" />
+        <location line="+46" />
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -4430,7 +4438,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::ValueTableView</name>
     <message>
-        <location filename="../app/gui/run/value_table_view.cpp" line="+45" />
+        <location filename="../app/gui/run/value_table_view.cpp" line="+46" />
         <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
         <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (bernsteinfarbener Rahmen).</translation>
     </message>

@@ -2,9 +2,11 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "sdk/painting/crawler_painter.h"
 
+#include <QCoreApplication>
 #include <QFont>
 #include <QPainterPath>
 #include <QPen>
+#include <algorithm>
 #include <cmath>
 
 namespace crawlerlab {
@@ -157,7 +159,8 @@ void CrawlerPainter::paintArm(QPainter& painter, const CrawlerScene& scene, cons
 void CrawlerPainter::paintCounter(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
                                   const QString& caption) {
     QFont font = painter.font();
-    font.setPixelSize(std::max(10, static_cast<int>(target.height() / 20)));
+    // Grows with a small view, not past a caption's size in a large one (a dock alone on the screen).
+    font.setPixelSize(std::clamp(static_cast<int>(target.height() / 20), 10, 16));
     font.setBold(true);
     painter.setFont(font);
     painter.setPen(kText);
@@ -165,7 +168,9 @@ void CrawlerPainter::paintCounter(QPainter& painter, const CrawlerScene& scene, 
     // + 0.0 turns a rounded -0 into 0: a counter never shows "-0".
     const double distance = std::round(scene.distance * 10) / 10 + 0.0, counts = std::round(scene.counts) + 0.0;
     painter.drawText(box, Qt::AlignLeft | Qt::AlignTop,
-                     QString("distance %1   counts %2").arg(distance, 0, 'f', 1).arg(counts, 0, 'f', 0));
+                     QCoreApplication::translate("CrawlerPainter", "distance %L1   counts %L2")
+                         .arg(distance, 0, 'f', 1)
+                         .arg(counts, 0, 'f', 0));
     if (caption.isEmpty()) return;
     font.setBold(false);
     painter.setFont(font);

@@ -23,8 +23,9 @@ TEST_F(GuiTest, TheRobotViewFollowsTheKinematicCrawlersPose) {
     for (int i = 0; i < 6; ++i) {
         const long long paints = view.paintCount();
         driver.runSteps(1);
-        // Let the replayed move finish on screen.
+        // Let the replayed move finish on screen (its end pose painted), however late a loaded machine paints.
         processFor(RobotView::moveDurationMs() + 60);
+        ASSERT_TRUE(processUntil([&] { return !view.isMoving(); }, 10000)) << "the move never ended on screen";
         EXPECT_GT(view.paintCount(), paints);
         const RunSnapshot snapshot = runner().snapshot();
         // The environment's pose of the current state, with the body where the counted reward puts it.
