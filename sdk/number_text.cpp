@@ -31,4 +31,20 @@ QString shortestText(float value) {
     return shortest(value);
 }
 
+bool readDecimal(const QString& text, double* value) {
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok || !std::isfinite(v) || text != text.trimmed()) return false;
+    *value = v;
+    return true;
+}
+
+bool readWholeNumber(const QString& text, long long* value) {
+    bool ok = false;
+    const long long v = text.toLongLong(&ok, 10);
+    if (!ok || text != text.trimmed()) return false;
+    *value = v;
+    return true;
+}
+
 }  // namespace crawlerlab

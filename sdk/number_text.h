@@ -15,4 +15,13 @@ namespace crawlerlab {
 CRAWLERLAB_SDK_EXPORT QString shortestText(double value);
 CRAWLERLAB_SDK_EXPORT QString shortestText(float value);
 
+/**
+ * The one reading of a number typed by a user (a command-line value, `--set key=value`, a robot parameter): the
+ * whole text is a finite decimal number, nothing around it. QString::toDouble() alone would take " 0.5" or "0.5\n"
+ * (a quoting slip), and integer readers with base 0 would take 0x10, which the docs never promise.
+ */
+CRAWLERLAB_SDK_EXPORT bool readDecimal(const QString& text, double* value);
+/** As readDecimal(), for a whole decimal number ("7", "-3"; not " 7", "0x10" or "7.0"). */
+CRAWLERLAB_SDK_EXPORT bool readWholeNumber(const QString& text, long long* value);
+
 }  // namespace crawlerlab

@@ -32,6 +32,12 @@ Arguments::Arguments(const QStringList& args, const QSet<QString>& valued, const
                         QCoreApplication::translate("CrawlerLabCli", "option --%1 needs a value").arg(name));
                 value = args[++i];
             }
+            // One check for every file, folder, port and name: an empty one is a quoting slip ("$UNSET"), and
+            // an empty path would mean the current folder or loop on nothing.
+            if (value.isEmpty())
+                throw UsageError(
+                    QCoreApplication::translate("CrawlerLabCli", "--%1: the value is empty (an empty file name?)")
+                        .arg(name));
             values_[name] = value;
         } else {
             throw UsageError(QCoreApplication::translate("CrawlerLabCli", "unknown option --%1").arg(name));
@@ -45,11 +51,8 @@ QString Arguments::text(const QString& option, const QString& fallback) const {
 
 double Arguments::number(const QString& option, double fallback, double low, double high) const {
     if (!values_.contains(option)) return fallback;
-    bool ok = false;
-    // toDouble() skips spaces around the number; a command line's number has none (" 0.5" is a quoting slip).
-    const QString& text = values_[option];
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v) || text != text.trimmed())
+    double v = 0;
+    if (!readDecimal(values_[option], &v))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a number, got \"%2\"")
                              .arg(option, values_[option]));
     // Shortest round-trip digits: 1.0000001 must not print as 1, which would look in range.
@@ -61,10 +64,8 @@ double Arguments::number(const QString& option, double fallback, double low, dou
 
 long long Arguments::integer(const QString& option, long long fallback, long long low, long long high) const {
     if (!values_.contains(option)) return fallback;
-    bool ok = false;
-    const QString& text = values_[option];
-    const long long v = text.toLongLong(&ok);
-    if (!ok || text != text.trimmed())
+    long long v = 0;
+    if (!readWholeNumber(values_[option], &v))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: expected a whole number, got \"%2\"")
                              .arg(option, values_[option]));
     if (v < low || v > high)

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "plugin_setup.h"
 #include "sdk/atomic_save.h"
+#include "sdk/number_text.h"
 #include "terminal_text.h"
 
 namespace crawlerlab::cli {
@@ -31,13 +32,13 @@ extern "C" void onInterrupt(int) {
 
 QSize chartSize(const Arguments& a) {
     const QStringList wh = a.text("size", "1000x600").split('x');
-    bool okW = false, okH = false;
-    const int w = wh.value(0).toInt(&okW), h = wh.value(1).toInt(&okH);
+    long long w = 0, h = 0;
+    const bool okW = readWholeNumber(wh.value(0), &w), okH = readWholeNumber(wh.value(1), &h);
     if (wh.size() != 2 || !okW || !okH || w < 200 || h < 150 || w > 10000 || h > 10000)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli",
                                                      "--size: expected WxH between 200x150 and 10000x10000, got \"%1\"")
                              .arg(a.text("size")));
-    return {w, h};
+    return {static_cast<int>(w), static_cast<int>(h)};
 }
 
 }  // namespace

@@ -31,12 +31,12 @@ void takeLanguageOption(int& argc, char** argv) {
     int kept = 1;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--language") == 0) {
-            if (i + 1 < argc)
-                chosenLanguage = argv[++i];
-            else
-                languageWithoutValue = true;
+            // `--language ""` is no language either (not "the system's").
+            if (i + 1 < argc) chosenLanguage = argv[++i];
+            languageWithoutValue = languageWithoutValue || chosenLanguage.empty();
         } else if (std::strncmp(argv[i], "--language=", 11) == 0) {
             chosenLanguage = argv[i] + 11;
+            languageWithoutValue = languageWithoutValue || chosenLanguage.empty();
         } else {
             argv[kept++] = argv[i];
         }

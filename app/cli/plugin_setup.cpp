@@ -25,7 +25,8 @@ void addSetOption(const QString& text, ParameterSet& parameters) {
         if (eq <= 0)
             throw UsageError(
                 QCoreApplication::translate("CrawlerLabCli", "--set: expected key=value, got \"%1\"").arg(pair));
-        parameters[pair.left(eq).trimmed()] = pair.mid(eq + 1).trimmed();
+        // The value untrimmed: " 0.5" is refused as on the rest of the command line.
+        parameters[pair.left(eq).trimmed()] = pair.mid(eq + 1);
     }
 }
 }  // namespace

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "plugin_setup.h"
 #include "sdk/atomic_save.h"
+#include "sdk/number_text.h"
 #include "sdk/painting/crawler_painter.h"
 #include "sdk/planning.h"
 #include "world_text.h"
@@ -28,14 +29,14 @@ const QSet<QString> kRenderOptions = {"frames", "steps", "gamma", "frames-per-st
 
 QSize parseSize(const QString& text) {
     const QStringList parts = text.split('x');
-    bool okW = false, okH = false;
-    const int w = parts.size() == 2 ? parts[0].toInt(&okW) : 0;
-    const int h = parts.size() == 2 ? parts[1].toInt(&okH) : 0;
+    long long w = 0, h = 0;
+    const bool okW = parts.size() == 2 && readWholeNumber(parts[0], &w);
+    const bool okH = parts.size() == 2 && readWholeNumber(parts[1], &h);
     if (!okW || !okH || w < 64 || h < 48 || w > 8192 || h > 8192)
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "--size: expected WxH between 64x48 and 8192x8192, got \"%1\"")
                 .arg(text));
-    return QSize(w, h);
+    return QSize(static_cast<int>(w), static_cast<int>(h));
 }
 
 QString cellText(const World& world, StateId s) {

@@ -21,6 +21,7 @@
 #include "robotlink/serial_transport.h"
 #include "robotlink/table_json.h"
 #include "sdk/atomic_save.h"
+#include "sdk/number_text.h"
 
 namespace crawlerlab::cli {
 
@@ -103,10 +104,9 @@ QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, con
 
 // `set NAME VALUE`'s value as Q1.15: a number in [0, 1]; "nan", "inf" or text are refused, not sent as 0.
 uint16_t parameterValue(const QString& name, const QString& text) {
-    bool ok = false;
-    const double x = text.toDouble(&ok);
+    double x = 0;
     QString why;
-    const std::optional<uint16_t> q15 = ok ? robot::parameterToQ15(x, &why) : std::nullopt;
+    const std::optional<uint16_t> q15 = readDecimal(text, &x) ? robot::parameterToQ15(x, &why) : std::nullopt;
     if (!q15)
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1], got \"%2\"").arg(name, text));
@@ -136,9 +136,8 @@ proto::Exploration explorationValue(const QString& v) {
 }
 
 uint32_t seedValue(const QString& v) {
-    bool ok = false;
-    const qulonglong seed = v.toULongLong(&ok, 0);
-    if (!ok || seed > 0xFFFFFFFFull)
+    long long seed = 0;
+    if (!readWholeNumber(v, &seed) || seed < 0 || seed > 0xFFFFFFFFll)
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
     return static_cast<uint32_t>(seed);
@@ -340,6 +339,11 @@ int robotCommand(const QStringList& args) {
     options.baseTimeoutMs = static_cast<int>(a.integer("timeout", options.baseTimeoutMs, 1, 60000));
     // What can be checked without the robot is checked first: a bad value or file never reaches it.
     const QStringList& p = a.positional();
+    // Words after the command would be ignored (`stop start` runs only stop): only set and put take any.
+    const int words = p[0] == "set" ? 3 : p[0] == "put" ? 2 : 1;
+    if (p.size() > words)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: unexpected argument \"%2\"\n%3")
+                             .arg(p[0], p[words], kRobotUsage));
     std::optional<TableFile> put;
     if (p[0] == "set" && p.size() == 3) {
         if (p[1] == "algorithm") {

@@ -20,10 +20,6 @@ int tabulateCommand(const QStringList& args) {
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "expected exactly one WORLD, e.g. crawler:snow"));
     if (!a.has("out"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--out FILE is required (a *.world.json)"));
-    if (a.text("out").isEmpty())
-        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
-                                                     "--out: the file name is empty (give a "
-                                                     "*.world.json, or - for standard output)"));
     PluginSetup plugins;
     const std::unique_ptr<Environment> environment = plugins.environment(a.positional()[0], 1);
     const World* model = environment->model();

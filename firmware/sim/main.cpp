@@ -101,8 +101,12 @@ int usage(const std::string& message) {
     return 2;
 }
 
-/** `text` as a number in [low, high], the whole of it; false for anything else (empty, trailing text, NaN). */
+/**
+ * `text` as a decimal number in [low, high], the whole of it; false for anything else (empty, spaces around it,
+ * hex, trailing text, NaN): strtod alone would take " 1" or 0x10, which the help does not promise.
+ */
 bool parseNumber(const char* text, double low, double high, double& value) {
+    if (*text == '\0' || std::strspn(text, "0123456789.eE+-") != std::strlen(text)) return false;
     char* end = nullptr;
     errno = 0;
     const double parsed = std::strtod(text, &end);
@@ -199,6 +203,8 @@ int main(int argc, char** argv) {
             const char* v = argv[++i];
             double number = 0;
             const std::string bad = arg + " " + v + ": ";
+            // An empty file, link or name is a quoting slip ("$UNSET"), never "the default".
+            if (*v == '\0') return usage(arg + ": the value is empty");
             if (arg == "--elf")
                 options.elf = v;
             else if (arg == "--robot") {
@@ -233,7 +239,8 @@ int main(int argc, char** argv) {
                 seconds = number;
             } else if (arg == "--grid") {
                 char tail = 0;
-                if (std::sscanf(v, "%dx%d%c", &options.rows, &options.cols, &tail) != 2 || options.rows < 2 ||
+                // sscanf's %d would skip spaces: the grid is digits, 'x' and digits only.
+                if (std::strspn(v, "0123456789x") != std::strlen(v) || std::sscanf(v, "%dx%d%c", &options.rows, &options.cols, &tail) != 2 || options.rows < 2 ||
                     options.rows > 10 || options.cols < 2 || options.cols > 10)
                     return usage(bad + "wants RxC, each from 2 to 10");
             } else if (arg == "--speed") {

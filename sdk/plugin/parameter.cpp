@@ -6,6 +6,8 @@
 #include <QtNumeric>
 #include <algorithm>
 
+#include "sdk/number_text.h"
+
 namespace crawlerlab {
 
 namespace {
@@ -34,7 +36,9 @@ bool convert(const ParameterDescription& d, const QVariant& raw, QVariant* out, 
     bool ok = false;
     switch (d.type) {
     case ParameterType::Real: {
-        const double v = raw.toDouble(&ok);
+        // Typed text (a command line, `--set key=value`) is read as every number a user types is.
+        double v = raw.toDouble(&ok);
+        if (raw.typeId() == QMetaType::QString) ok = readDecimal(raw.toString(), &v);
         if (!ok || !qIsFinite(v))
             return fail(error, QCoreApplication::translate("Parameter", "%1: '%2' is not a number").arg(where, shown));
         if ((d.minimum.isValid() && v < d.minimum.toDouble()) || (d.maximum.isValid() && v > d.maximum.toDouble()))
@@ -44,7 +48,12 @@ bool convert(const ParameterDescription& d, const QVariant& raw, QVariant* out, 
         return true;
     }
     case ParameterType::Integer: {
-        const qlonglong v = raw.toLongLong(&ok);
+        qlonglong v = raw.toLongLong(&ok);
+        if (raw.typeId() == QMetaType::QString) {
+            long long typed = 0;
+            ok = readWholeNumber(raw.toString(), &typed);
+            v = typed;
+        }
         if (!ok)
             return fail(error,
                         QCoreApplication::translate("Parameter", "%1: '%2' is not an integer").arg(where, shown));

@@ -35,6 +35,7 @@ if(TARGET crawlerlab AND TARGET crawlerlab-vcrawler)
   crawlerlab_add_test(cli_convention_tests
     SOURCES
       cli_conventions_test.cpp
+      cli_strict_input_test.cpp
       cli_runner.h
     LIBS Qt6::Core)
   add_dependencies(cli_convention_tests crawlerlab-cli crawlerlab crawlerlab-vcrawler crawlerlab_gridworld

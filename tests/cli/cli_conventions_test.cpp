@@ -189,7 +189,7 @@ TEST(CliConventions, AnOutputThatCannotBeMadeIsARunTimeFailure) {
     EXPECT_TRUE(results.err.contains("--out /proc/crawlerlab-xx: ")) << results.err.toStdString();
     const auto empty = runCli({"tabulate", "crawler:snow", "--out", ""});
     EXPECT_EQ(empty.exitCode, 2);
-    EXPECT_TRUE(empty.err.startsWith("crawlerlab-cli tabulate: --out: the file name is empty"))
+    EXPECT_TRUE(empty.err.startsWith("crawlerlab-cli tabulate: --out: the value is empty"))
         << empty.err.toStdString();
     // A world that did not reach standard output is not reported as written.
     QProcess full;
@@ -259,7 +259,7 @@ TEST(VcrawlerOptions, BadNumbersAreUsageErrorsNamingTheOption) {
         {{"--grid", "11x5"}, "--grid 11x5: wants RxC, each from 2 to 10"},
         {{"--grid", "5x5x"}, "--grid 5x5x: wants RxC"},
         {{"--speed", "0"}, "--speed 0: wants realtime, max or a factor"},
-        {{"--speed", ""}, "--speed : wants realtime, max or a factor"},
+        {{"--speed", ""}, "--speed: the value is empty"},
         {{"--elf"}, "unknown or incomplete argument --elf"},
         {{"--frobnicate", "1"}, "unknown argument --frobnicate"},
     };
