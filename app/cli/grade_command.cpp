@@ -68,10 +68,16 @@ GradeReport ungradable(const Assignment& a, const Submission& s) {
     return r;
 }
 
+// `-` is standard output (the report then goes to standard error); a file that cannot be written is a run-time
+// failure, as for every other output (docs/cli.md, "Exit codes").
 void save(const QString& option, const QString& path, const QByteArray& data) {
+    if (path == QLatin1String("-")) {
+        out(QString::fromUtf8(data));
+        return;
+    }
     QString error;
     if (!writeFileAtomically(path, data, &error))
-        throw UsageError(QStringLiteral("--%1 %2: %3").arg(option, path, error));
+        throw RunFailure(QStringLiteral("--%1 %2: %3").arg(option, path, error));
 }
 
 }  // namespace
@@ -82,6 +88,11 @@ int gradeCommand(const QStringList& args) {
     if (a.has("algorithm") == a.has("submissions"))
         throw UsageError(Text::tr("give --algorithm FILE or --submissions DIR (one of them)"));
     if (a.has("summary") && !a.has("submissions")) throw UsageError(Text::tr("--summary needs --submissions DIR"));
+    if (a.text("junit") == QLatin1String("-") && a.text("summary") == QLatin1String("-"))
+        throw UsageError(Text::tr("--junit - and --summary -: only one of them can be standard output"));
+    // With `-` the file is the whole of standard output, and the report goes to standard error.
+    const bool fileToStdout = a.text("junit") == QLatin1String("-") || a.text("summary") == QLatin1String("-");
+    void (*const print)(const QString&) = fileToStdout ? err : out;
     QString error;
     const std::optional<Assignment> assignment = loadAssignment(a.positional()[0], &error);
     if (!assignment) throw UsageError(error);
@@ -107,9 +118,9 @@ int gradeCommand(const QStringList& args) {
         GradeReport r = s.problem.isEmpty() ? grade(*assignment, s.file, worker) : ungradable(*assignment, s);
         r.submission = s.label;
         if (a.has("json"))
-            out(QString::fromUtf8(QJsonDocument(reportJson(r)).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));
+            print(QString::fromUtf8(QJsonDocument(reportJson(r)).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));
         else
-            out(reportText(r) + (submissions.size() > 1 ? QStringLiteral("\n") : QString()));
+            print(reportText(r) + (submissions.size() > 1 ? QStringLiteral("\n") : QString()));
         reports.push_back(std::move(r));
     }
     if (a.has("junit")) save(QStringLiteral("junit"), a.text("junit"), junitXml(reports));

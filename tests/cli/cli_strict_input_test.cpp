@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <QDir>
+#include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 
@@ -99,4 +101,37 @@ TEST(CliStrictInput, WordsAfterARobotCommandAreUsageErrors) {
         {cli, {"robot", "--port", kNoPort, "get", "--out", "f.json", "extra"}, "get: unexpected argument"},
         {cli, {"robot", "--port", kNoPort, "set", "gamma", "0.5", "0.6"}, "set: unexpected argument \"0.6\""},
     });
+}
+
+// `-` as a written file is standard output, as everywhere (not a file named "-"), and an output that cannot be
+// written is a run-time failure (exit 1), not a usage error.
+TEST(CliStrictInput, GradeWritesDashToStandardOutputAndFailsAtRunTimeOnAnUnwritableFile) {
+    const QString assignment = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/data/isolation.assignment.json");
+    const QString agent = QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/plugins/libcrawlerlab_valueiteration.so");
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    for (const char* option : {"--junit", "--summary"}) {
+        QProcess p;
+        p.setWorkingDirectory(dir.path());
+        // --summary grades a folder of submissions: one student's, a link to the value iteration plugin.
+        QDir(dir.path()).mkpath("handed-in");
+        QFile::link(agent, dir.filePath("handed-in/student.so"));
+        const QStringList where = QString(option) == "--summary"
+                                      ? QStringList{"--submissions", dir.filePath("handed-in")}
+                                      : QStringList{"--algorithm", agent};
+        const CliResult r =
+            runProgramIn(p, "crawlerlab-cli", QStringList{"grade", assignment} + where + QStringList{option, "-"});
+        EXPECT_EQ(r.exitCode, 0) << option << r.err.toStdString();
+        EXPECT_TRUE(r.out.startsWith(QString(option) == "--junit" ? "<?xml" : "submission")) << r.out.toStdString();
+        EXPECT_TRUE(r.err.contains("PASS  2/2  repeats itself")) << r.err.toStdString();
+        EXPECT_FALSE(QFileInfo::exists(dir.filePath("-"))) << option;
+    }
+    expectUsageErrors({{"crawlerlab-cli",
+                        {"grade", assignment, "--submissions", "/nonexistent", "--junit", "-", "--summary", "-"},
+                        "only one of them can be standard output"}});
+    QFile blocker(dir.filePath("a-file"));
+    ASSERT_TRUE(blocker.open(QIODevice::WriteOnly));
+    const CliResult r = runCli({"grade", assignment, "--algorithm", agent, "--junit", dir.filePath("a-file/j.xml")});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("--junit " + dir.filePath("a-file/j.xml") + ": ")) << r.err.toStdString();
 }
