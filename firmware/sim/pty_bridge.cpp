@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 namespace crawlerlab {
 namespace firmware {
@@ -58,12 +59,31 @@ bool replaceable(const std::string& link) {
     return readlink(link.c_str(), target, sizeof target - 1) > 0 && std::strncmp(target, "/dev/pts/", 9) == 0;
 }
 
+/**
+ * Whether `link` leads to a pseudo-terminal that is open: its node in /dev/pts/ lives while a program holds the
+ * master side (another crawler's robot, on this path). Taking such a link over would leave that robot without a
+ * port, and our exit would delete it; a link left behind leads nowhere and may be replaced.
+ */
+bool leadsToALivePseudoTerminal(const std::string& link, std::string& target) {
+    char name[128] = {};
+    if (readlink(link.c_str(), name, sizeof name - 1) <= 0) return false;
+    target = name;
+    struct stat st;
+    return stat(link.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
 }  // namespace
 
 int openBridge(const std::string& link, const char* what, int& slave) {
     if (!link.empty() && !replaceable(link)) {
         std::fprintf(stderr, "crawlerlab-vcrawler: %s: something other than a pseudo-terminal's link is there; "
                      "it stays as it is\n", link.c_str());
+        return -1;
+    }
+    std::string held;
+    if (!link.empty() && leadsToALivePseudoTerminal(link, held)) {
+        std::fprintf(stderr, "crawlerlab-vcrawler: %s: a running program's pseudo-terminal (%s) is there, probably "
+                     "another crawler's; stop it or give another path\n", link.c_str(), held.c_str());
         return -1;
     }
     int master = -1;

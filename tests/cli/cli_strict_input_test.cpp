@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QThread>
 
 #include "cli_runner.h"
 
@@ -134,4 +135,32 @@ TEST(CliStrictInput, GradeWritesDashToStandardOutputAndFailsAtRunTimeOnAnUnwrita
     const CliResult r = runCli({"grade", assignment, "--algorithm", agent, "--junit", dir.filePath("a-file/j.xml")});
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("--junit " + dir.filePath("a-file/j.xml") + ": ")) << r.err.toStdString();
+}
+
+// A second crawler on a running one's --pty path would take its link over and delete it at exit, leaving the
+// first robot without a port: it is refused. A link to a pseudo-terminal that nobody holds any more is replaced.
+TEST(CliStrictInput, ASecondCrawlerDoesNotTakeOverARunningOnesLink) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    const QString link = dir.filePath("robot");
+    QProcess first;
+    first.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-vcrawler"), {"--pty", link});
+    ASSERT_TRUE(first.waitForStarted());
+    for (int i = 0; i < 500 && QFileInfo(link).symLinkTarget().isEmpty(); ++i) QThread::msleep(10);
+    const QString target = QFileInfo(link).symLinkTarget();
+    ASSERT_FALSE(target.isEmpty());
+    QProcess p;
+    const CliResult second = runProgramIn(p, "crawlerlab-vcrawler", {"--pty", link, "--seconds", "0.01"});
+    EXPECT_EQ(second.exitCode, 1) << second.err.toStdString();
+    EXPECT_TRUE(second.err.contains(link + ": a running program's pseudo-terminal (" + target + ") is there"))
+        << second.err.toStdString();
+    EXPECT_EQ(QFileInfo(link).symLinkTarget(), target);  // still the first robot's port
+    first.terminate();
+    ASSERT_TRUE(first.waitForFinished(10000));
+    // A link left behind (its pseudo-terminal closed) is replaced.
+    QFile::remove(link);
+    ASSERT_TRUE(QFile::link(QStringLiteral("/dev/pts/999999"), link));
+    QProcess q;
+    const CliResult third = runProgramIn(q, "crawlerlab-vcrawler", {"--pty", link, "--seconds", "0.01"});
+    EXPECT_EQ(third.exitCode, 0) << third.err.toStdString();
 }
