@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <optional>
 
 #include "arguments.h"
@@ -35,6 +36,30 @@ const char* const kRobotUsage =
     "robot --port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND, COMMAND one of hello, status, start,\n"
     "stop, get [--out FILE], put FILE, set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,\n"
     "reset-counter, monitor [--seconds N], servos";
+
+// The signal that stopped `monitor` (Ctrl-C, kill, a closed pipe), 0 while none came: the loop ends, the robot's
+// telemetry is switched off (left on, it would fill every later session with frames), then the signal is raised
+// again, so that the exit status still says what stopped the program.
+volatile std::sig_atomic_t monitorStoppedBy = 0;
+extern "C" void onMonitorSignal(int signal) {
+    monitorStoppedBy = signal;
+}
+constexpr int kMonitorSignals[] = {SIGINT, SIGTERM, SIGPIPE};
+void (*previousHandlers[3])(int) = {};  // as the program had them (SIGPIPE may be ignored: then EPIPE, exit 1)
+bool monitorHandlersSet = false;
+
+void catchMonitorSignals() {
+    for (int i = 0; i < 3; ++i) previousHandlers[i] = std::signal(kMonitorSignals[i], onMonitorSignal);
+    monitorHandlersSet = true;
+}
+
+// The handlers as they were, and the signal that came raised again under them.
+void restoreMonitorSignals() {
+    if (!monitorHandlersSet) return;
+    for (int i = 0; i < 3; ++i) std::signal(kMonitorSignals[i], previousHandlers[i]);
+    monitorHandlersSet = false;
+    if (monitorStoppedBy) std::raise(monitorStoppedBy);
+}
 
 QJsonObject statsJson(const robot::LinkStats& s) {
     return {{"frames_good", double(s.framesGood)},
@@ -267,11 +292,12 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
         report(json, servosJson(s), servosText(s), link);
     } else if (command == "monitor") {
         const double seconds = a.number("seconds", 10, 0, 1e6);
+        catchMonitorSignals();
         link.setTelemetry(true);
         QElapsedTimer clock;
         clock.start();
         proto::StepReport s;
-        while (clock.elapsed() < seconds * 1000) {
+        while (clock.elapsed() < seconds * 1000 && !monitorStoppedBy && !outputError) {
             // A lab robot's fault reports come while it makes no steps: wait in short slices to print them.
             const bool step =
                 link.nextTelemetry(s, static_cast<int>(std::clamp<qint64>(seconds * 1000 - clock.elapsed(), 1, 200)));
@@ -375,6 +401,7 @@ int robotCommand(const QStringList& args) {
     } catch (const LinkError& e) {
         err(QString("crawlerlab-cli robot: %1\n").arg(QString::fromStdString(e.what())));
     }
+    restoreMonitorSignals();  // after monitor switched the telemetry off (or could not)
     const robot::LinkStats s = link.stats();
     err(QString("link: frames good %1, bad %2, retried %3, naks %4; telemetry %5 (lost %6); %7 bytes/s\n")
             .arg(s.framesGood)

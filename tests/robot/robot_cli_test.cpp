@@ -5,6 +5,7 @@
 // pseudo-terminal exactly as to the robot's radio. Timeouts are generous: the
 // machine running the tests may be loaded, and the virtual crawler shares it.
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -223,6 +224,29 @@ TEST(RobotCli, AKilledVirtualCrawlersPortVanishesAndLeadsToNoOtherRobot) {
     EXPECT_EQ(r.exitCode, 1) << r.out.toStdString();
     EXPECT_TRUE(r.err.contains("cannot open")) << r.err.toStdString();
     EXPECT_EQ(robot(next.port, {"hello"}).exitCode, 0);
+}
+
+// Ctrl-C ends `monitor` as --seconds does: the robot's telemetry is switched off on the way out, or every later
+// session would read its step reports among the replies.
+TEST(RobotCli, MonitorStoppedByCtrlCSwitchesTheTelemetryOff) {
+    VirtualCrawler crawler({"--speed", "max"});
+    ASSERT_TRUE(crawler.start());
+    ASSERT_EQ(robot(crawler.port, {"start"}).exitCode, 0);
+    QProcess monitor;
+    monitor.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"),
+                  {"robot", "--port", crawler.port, "--timeout", "400", "monitor", "--seconds", "60"});
+    ASSERT_TRUE(monitor.waitForStarted(10000));
+    QElapsedTimer t;
+    t.start();
+    while (!monitor.canReadLine() && t.elapsed() < 20000) monitor.waitForReadyRead(100);
+    ASSERT_TRUE(monitor.readLine().startsWith("step ")) << "no telemetry before the interrupt";
+    ::kill(static_cast<pid_t>(monitor.processId()), SIGINT);
+    ASSERT_TRUE(monitor.waitForFinished(20000));
+    EXPECT_EQ(monitor.exitStatus(), QProcess::CrashExit);  // ended by the signal, as the shell's 130 says
+    const CliResult status = robot(crawler.port, {"status", "--json"});
+    ASSERT_EQ(status.exitCode, 0) << status.err.toStdString();
+    EXPECT_FALSE(status.json()["telemetry"].toBool()) << status.out.toStdString();
+    EXPECT_EQ(robot(crawler.port, {"stop"}).exitCode, 0);
 }
 
 }  // namespace
