@@ -165,18 +165,23 @@
         <translation>Option --%1 braucht einen Wert</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
+        <source>--%1: the value is empty (an empty file name?)</source>
+        <translation>--%1: der Wert ist leer (ein leerer Dateiname?)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>unknown option --%1</source>
         <translation>unbekannte Option --%1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+13"/>
         <source>--%1: expected a number, got &quot;%2&quot;</source>
         <translation>--%1: erwartet: eine Zahl, erhalten: „%2“</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+14"/>
+        <location line="+12"/>
         <source>--%1: %2 is out of range [%3, %4]</source>
         <translation>--%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
     </message>
@@ -186,7 +191,7 @@
         <translation>--%1: erwartet: eine ganze Zahl, erhalten: „%2“</translation>
     </message>
     <message>
-        <location filename="../app/cli/experiment_command.cpp" line="+37"/>
+        <location filename="../app/cli/experiment_command.cpp" line="+38"/>
         <source>--size: expected WxH between 200x150 and 10000x10000, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 200x150 und 10000x10000, erhalten: „%1“</translation>
     </message>
@@ -255,7 +260,7 @@
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <location line="+23"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
@@ -291,7 +296,7 @@
         <translation>plugins nimmt keine Argumente</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+36"/>
+        <location filename="../app/cli/render_command.cpp" line="+37"/>
         <source>--size: expected WxH between 64x48 and 8192x8192, got &quot;%1&quot;</source>
         <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
     </message>
@@ -301,7 +306,7 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+238"/>
+        <location filename="../app/cli/robot_command.cpp" line="+262"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -371,7 +376,7 @@
         <translation>put %1: %2: die Datei hat %3 Elemente, das %4x%5-Raster des Roboters %6</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-126"/>
+        <location filename="../app/cli/robot_command.cpp" line="-125"/>
         <source>%1 wants a number in [0, 1], got &quot;%2&quot;</source>
         <translation>%1 braucht eine Zahl in [0, 1], erhalten: „%2“</translation>
     </message>
@@ -386,7 +391,7 @@
         <translation>exploration ist counter oder epsilon-greedy</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>seed wants a whole number from 0 to 4294967295</source>
         <translation>seed verlangt eine ganze Zahl von 0 bis 4294967295</translation>
     </message>
@@ -396,12 +401,19 @@
         <translation>set braucht einen Namen und einen Wert</translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-63"/>
         <source>algorithm is value-iteration (vi, 0) or qlearning (q, 1)</source>
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+230"/>
+        <location line="+217"/>
+        <source>%1: unexpected argument &quot;%2&quot;
+%3</source>
+        <translation>%1: unerwartetes Argument „%2“
+%3</translation>
+    </message>
+    <message>
+        <location line="+18"/>
         <source>put wants a file (as written by get --out)</source>
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
@@ -411,7 +423,7 @@
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-55"/>
+        <location filename="../app/cli/robot_command.cpp" line="-60"/>
         <location line="+32"/>
         <source>unknown robot command &quot;%1&quot;
 %2</source>
@@ -489,12 +501,7 @@
         <translation>--out DATEI ist nötig (eine *.world.json)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>--out: the file name is empty (give a *.world.json, or - for standard output)</source>
-        <translation>--out: der Dateiname ist leer (geben Sie eine *.world.json an, oder - für die Standardausgabe)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+6"/>
         <source>%1 has no model to tabulate</source>
         <translation>%1 hat kein Modell zum Tabellieren</translation>
     </message>
@@ -616,7 +623,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 Agentendateien im Ordner; erwartet: eine</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+33"/>
         <source>expected exactly one ASSIGNMENT file</source>
         <translation>erwartet: genau eine AUFGABE-Datei</translation>
     </message>
@@ -631,7 +638,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--summary braucht --submissions ORDNER</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+2"/>
+        <source>--junit - and --summary -: only one of them can be standard output</source>
+        <translation>--junit - und --summary -: nur eines von beiden kann die Standardausgabe sein</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>--algorithm %1: no such file</source>
         <translation>--algorithm %1: keine solche Datei</translation>
     </message>
@@ -1422,18 +1434,18 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>Parameter</name>
     <message>
-        <location filename="../sdk/plugin/parameter.cpp" line="+32"/>
+        <location filename="../sdk/plugin/parameter.cpp" line="+34"/>
         <source>parameter &apos;%1&apos;</source>
         <translation>Parameter &apos;%1&apos;</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+11"/>
+        <location line="+16"/>
         <source>%1: %2 is out of range [%3, %4]</source>
         <translation>%1: %2 liegt außerhalb des Bereichs [%3, %4]</translation>
     </message>
