@@ -240,7 +240,8 @@ int main(int argc, char** argv) {
             } else if (arg == "--grid") {
                 char tail = 0;
                 // sscanf's %d would skip spaces: the grid is digits, 'x' and digits only.
-                if (std::strspn(v, "0123456789x") != std::strlen(v) || std::sscanf(v, "%dx%d%c", &options.rows, &options.cols, &tail) != 2 || options.rows < 2 ||
+                if (std::strspn(v, "0123456789x") != std::strlen(v) ||
+                    std::sscanf(v, "%dx%d%c", &options.rows, &options.cols, &tail) != 2 || options.rows < 2 ||
                     options.rows > 10 || options.cols < 2 || options.cols > 10)
                     return usage(bad + "wants RxC, each from 2 to 10");
             } else if (arg == "--speed") {

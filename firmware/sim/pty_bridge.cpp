@@ -82,8 +82,10 @@ int openBridge(const std::string& link, const char* what, int& slave) {
     }
     std::string held;
     if (!link.empty() && leadsToALivePseudoTerminal(link, held)) {
-        std::fprintf(stderr, "crawlerlab-vcrawler: %s: a running program's pseudo-terminal (%s) is there, probably "
-                     "another crawler's; stop it or give another path\n", link.c_str(), held.c_str());
+        std::fprintf(stderr,
+                     "crawlerlab-vcrawler: %s: a running program's pseudo-terminal (%s) is there, probably "
+                     "another crawler's; stop it or give another path\n",
+                     link.c_str(), held.c_str());
         return -1;
     }
     int master = -1;
