@@ -32,7 +32,10 @@ void takeLanguageOption(int& argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--language") == 0) {
             // `--language ""` is no language either (not "the system's").
-            if (i + 1 < argc) chosenLanguage = argv[++i];
+            if (i + 1 < argc)
+                chosenLanguage = argv[++i];
+            else
+                chosenLanguage.clear();
             languageWithoutValue = languageWithoutValue || chosenLanguage.empty();
         } else if (std::strncmp(argv[i], "--language=", 11) == 0) {
             chosenLanguage = argv[i] + 11;

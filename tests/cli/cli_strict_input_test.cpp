@@ -65,6 +65,7 @@ TEST(CliStrictInput, EmptyNamesAreUsageErrorsBeforeAnyWork) {
         {cli, {"grade", "a.json", "--summary=", "--junit", "j.xml"}, "--summary: the value is empty"},
         {cli, {"solve", "preset:flat", "--language", ""}, "--language needs a language"},
         {cli, {"solve", "preset:flat", "--language="}, "--language needs a language"},
+        {cli, {"solve", "preset:flat", "--language", "de", "--language"}, "--language needs a language"},
         {"crawlerlab-vcrawler", {"--pty", "", "--seconds", "0.01"}, "--pty: the value is empty"},
         {"crawlerlab-vcrawler", {"--programmer-pty", "", "--seconds", "0.01"}, "--programmer-pty: the value is empty"},
         {"crawlerlab-vcrawler", {"--elf", "", "--seconds", "0.01"}, "--elf: the value is empty"},
