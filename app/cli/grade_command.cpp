@@ -40,15 +40,18 @@ GradeReport ungradable(const Assignment& a, const Submission& s) {
 }
 
 // An output that cannot be written is found before grading a class for minutes, not after: its folder must be
-// there and writable, and the path must not be a folder. A device or a pipe (/dev/stdout) is written into.
+// there and writable, and the path must not be a folder. A device or a pipe (/dev/stdout) is written into, `-` is
+// standard output. A folder named as the file is a usage error; a file that cannot be made is a run-time failure,
+// as for every other output (docs/cli.md, "Exit codes").
 void checkOutput(const Arguments& a, const char* option) {
     if (!a.has(option)) return;
     const QString path = a.text(option);
+    if (path == QLatin1String("-")) return;
     const QFileInfo target(path);
     const auto fail = [&](const QString& why) {
-        throw UsageError(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + why);
+        throw RunFailure(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + why);
     };
-    if (target.isDir()) fail(Text::tr("is a folder"));
+    if (target.isDir()) throw UsageError(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + Text::tr("is a folder"));
     if (target.exists() && !target.isFile()) return;
     const QFileInfo folder(target.absolutePath());
     if (!folder.isDir()) fail(Text::tr("the folder %1 does not exist").arg(folder.filePath()));
@@ -56,10 +59,16 @@ void checkOutput(const Arguments& a, const char* option) {
     if (target.exists() && !target.isWritable()) fail(Text::tr("the file is not writable"));
 }
 
+// `-` is standard output (the report then goes to standard error); a file that cannot be written is a run-time
+// failure, as for every other output (docs/cli.md, "Exit codes").
 void save(const QString& option, const QString& path, const QByteArray& data) {
+    if (path == QLatin1String("-")) {
+        out(QString::fromUtf8(data));
+        return;
+    }
     QString error;
     if (!writeFileAtomically(path, data, &error))
-        throw UsageError(QStringLiteral("--%1 %2: %3").arg(option, path, error));
+        throw RunFailure(QStringLiteral("--%1 %2: %3").arg(option, path, error));
 }
 
 }  // namespace
@@ -70,6 +79,11 @@ int gradeCommand(const QStringList& args) {
     if (a.has("algorithm") == a.has("submissions"))
         throw UsageError(Text::tr("give --algorithm FILE or --submissions DIR (one of them)"));
     if (a.has("summary") && !a.has("submissions")) throw UsageError(Text::tr("--summary needs --submissions DIR"));
+    if (a.text("junit") == QLatin1String("-") && a.text("summary") == QLatin1String("-"))
+        throw UsageError(Text::tr("--junit - and --summary -: only one of them can be standard output"));
+    // With `-` the file is the whole of standard output, and the report goes to standard error.
+    const bool fileToStdout = a.text("junit") == QLatin1String("-") || a.text("summary") == QLatin1String("-");
+    void (*const print)(const QString&) = fileToStdout ? err : out;
     QString error;
     const std::optional<Assignment> assignment = loadAssignment(a.positional()[0], &error);
     if (!assignment) throw UsageError(error);
@@ -114,9 +128,9 @@ int gradeCommand(const QStringList& args) {
         if (!r.assignmentError.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + r.assignmentError);
         r.submission = s.label;
         if (a.has("json"))
-            out(QString::fromUtf8(QJsonDocument(reportJson(r)).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));
+            print(QString::fromUtf8(QJsonDocument(reportJson(r)).toJson(QJsonDocument::Compact)) + QLatin1Char('\n'));
         else
-            out(reportText(r) + (submissions.size() > 1 ? QStringLiteral("\n") : QString()));
+            print(reportText(r) + (submissions.size() > 1 ? QStringLiteral("\n") : QString()));
         reports.push_back(std::move(r));
     }
     if (a.has("junit")) save(QStringLiteral("junit"), a.text("junit"), junitXml(reports));

@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <optional>
 
 #include "arguments.h"
@@ -21,6 +22,7 @@
 #include "robotlink/serial_transport.h"
 #include "robotlink/table_json.h"
 #include "sdk/atomic_save.h"
+#include "sdk/number_text.h"
 
 namespace crawlerlab::cli {
 
@@ -34,6 +36,30 @@ const char* const kRobotUsage =
     "robot --port P [--baud B] [--retries N] [--timeout MS] [--json] COMMAND, COMMAND one of hello, status, start,\n"
     "stop, get [--out FILE], put FILE, set gamma|epsilon|alpha|algorithm|exploration|seed VALUE, counter,\n"
     "reset-counter, monitor [--seconds N], servos";
+
+// The signal that stopped `monitor` (Ctrl-C, kill, a closed pipe), 0 while none came: the loop ends, the robot's
+// telemetry is switched off (left on, it would fill every later session with frames), then the signal is raised
+// again, so that the exit status still says what stopped the program.
+volatile std::sig_atomic_t monitorStoppedBy = 0;
+extern "C" void onMonitorSignal(int signal) {
+    monitorStoppedBy = signal;
+}
+constexpr int kMonitorSignals[] = {SIGINT, SIGTERM, SIGPIPE};
+void (*previousHandlers[3])(int) = {};  // as the program had them (SIGPIPE may be ignored: then EPIPE, exit 1)
+bool monitorHandlersSet = false;
+
+void catchMonitorSignals() {
+    for (int i = 0; i < 3; ++i) previousHandlers[i] = std::signal(kMonitorSignals[i], onMonitorSignal);
+    monitorHandlersSet = true;
+}
+
+// The handlers as they were, and the signal that came raised again under them.
+void restoreMonitorSignals() {
+    if (!monitorHandlersSet) return;
+    for (int i = 0; i < 3; ++i) std::signal(kMonitorSignals[i], previousHandlers[i]);
+    monitorHandlersSet = false;
+    if (monitorStoppedBy) std::raise(monitorStoppedBy);
+}
 
 QJsonObject statsJson(const robot::LinkStats& s) {
     return {{"frames_good", double(s.framesGood)},
@@ -103,10 +129,9 @@ QString tablesText(const proto::HelloInfo& h, const std::vector<uint8_t>& r, con
 
 // `set NAME VALUE`'s value as Q1.15: a number in [0, 1]; "nan", "inf" or text are refused, not sent as 0.
 uint16_t parameterValue(const QString& name, const QString& text) {
-    bool ok = false;
-    const double x = text.toDouble(&ok);
+    double x = 0;
     QString why;
-    const std::optional<uint16_t> q15 = ok ? robot::parameterToQ15(x, &why) : std::nullopt;
+    const std::optional<uint16_t> q15 = readDecimal(text, &x) ? robot::parameterToQ15(x, &why) : std::nullopt;
     if (!q15)
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1], got \"%2\"").arg(name, text));
@@ -136,9 +161,8 @@ proto::Exploration explorationValue(const QString& v) {
 }
 
 uint32_t seedValue(const QString& v) {
-    bool ok = false;
-    const qulonglong seed = v.toULongLong(&ok, 0);
-    if (!ok || seed > 0xFFFFFFFFull)
+    long long seed = 0;
+    if (!readWholeNumber(v, &seed) || seed < 0 || seed > 0xFFFFFFFFll)
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "seed wants a whole number from 0 to 4294967295"));
     return static_cast<uint32_t>(seed);
@@ -268,11 +292,12 @@ int run(RobotLink& link, const Arguments& a, const std::optional<TableFile>& put
         report(json, servosJson(s), servosText(s), link);
     } else if (command == "monitor") {
         const double seconds = a.number("seconds", 10, 0, 1e6);
+        catchMonitorSignals();
         link.setTelemetry(true);
         QElapsedTimer clock;
         clock.start();
         proto::StepReport s;
-        while (clock.elapsed() < seconds * 1000) {
+        while (clock.elapsed() < seconds * 1000 && !monitorStoppedBy && !outputError) {
             // A lab robot's fault reports come while it makes no steps: wait in short slices to print them.
             const bool step =
                 link.nextTelemetry(s, static_cast<int>(std::clamp<qint64>(seconds * 1000 - clock.elapsed(), 1, 200)));
@@ -340,6 +365,11 @@ int robotCommand(const QStringList& args) {
     options.baseTimeoutMs = static_cast<int>(a.integer("timeout", options.baseTimeoutMs, 1, 60000));
     // What can be checked without the robot is checked first: a bad value or file never reaches it.
     const QStringList& p = a.positional();
+    // Words after the command would be ignored (`stop start` runs only stop): only set and put take any.
+    const int words = p[0] == "set" ? 3 : p[0] == "put" ? 2 : 1;
+    if (p.size() > words)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: unexpected argument \"%2\"\n%3")
+                             .arg(p[0], p[words], kRobotUsage));
     std::optional<TableFile> put;
     if (p[0] == "set" && p.size() == 3) {
         if (p[1] == "algorithm") {
@@ -371,6 +401,7 @@ int robotCommand(const QStringList& args) {
     } catch (const LinkError& e) {
         err(QString("crawlerlab-cli robot: %1\n").arg(QString::fromStdString(e.what())));
     }
+    restoreMonitorSignals();  // after monitor switched the telemetry off (or could not)
     const robot::LinkStats s = link.stats();
     err(QString("link: frames good %1, bad %2, retried %3, naks %4; telemetry %5 (lost %6); %7 bytes/s\n")
             .arg(s.framesGood)

@@ -45,7 +45,7 @@ TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     const CliResult r =
         runCli({"grade", a, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/solutions", "--summary", missing},
                {QStringLiteral("LANGUAGE=en")});
-    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.exitCode, 1) << "an output that cannot be made is a run-time failure";
     EXPECT_TRUE(r.err.contains(QStringLiteral("--summary ") + missing + QStringLiteral(": the folder ")))
         << r.err.toStdString();
     EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();  // no one was graded
