@@ -109,13 +109,14 @@ TEST(CliStrictInput, WordsAfterARobotCommandAreUsageErrors) {
 // written is a run-time failure (exit 1), not a usage error.
 TEST(CliStrictInput, GradeWritesDashToStandardOutputAndFailsAtRunTimeOnAnUnwritableFile) {
     const QString assignment = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/data/isolation.assignment.json");
-    const QString agent = QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/plugins/libcrawlerlab_valueiteration.so");
+    const QString agent = QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/plugins/libcrawlerlab_qlearning.so");
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     for (const char* option : {"--junit", "--summary"}) {
         QProcess p;
         p.setWorkingDirectory(dir.path());
-        // --summary grades a folder of submissions: one student's, a link to the value iteration plugin.
+        // --summary grades a folder of submissions: one student's, a link to the Q-learning plugin (a learning test
+        // gives its agent no model, so it must learn without one).
         QDir(dir.path()).mkpath("handed-in");
         QFile::link(agent, dir.filePath("handed-in/student.so"));
         const QStringList where = QString(option) == "--summary"
