@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -61,6 +62,10 @@ void killGroup(qint64 pid) {
 }  // namespace
 
 IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, const IsolationLimits& limits) {
+    // The agent keeps the grader's user id and sees the host's /proc: were the grader dumpable, the agent could
+    // write into its memory through /proc/<pid>/mem. A process that is not dumpable can be traced only with
+    // CAP_SYS_PTRACE in the user namespace it started in, which the agent, in a namespace of its own, lacks.
+    ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);
     IsolatedOutcome outcome;
     QTemporaryDir dir;
     if (!dir.isValid()) {
@@ -198,6 +203,9 @@ bool writeAll(int fd, const QByteArray& bytes) {
 }  // namespace
 
 int workerMain() {
+    // exec made the worker dumpable again; the agent must not write into it (or its init) either, and both
+    // inherit the flag when they are forked (see runIsolated).
+    ::prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);
     const std::optional<QByteArray> bytes = readAll(STDIN_FILENO, 256 * 1024 * 1024);
     // The agent gets neither the job nor the results channel as a standard stream: stdin and stdout become
     // /dev/null, and the results leave through a copy of stdout that is closed on exec.

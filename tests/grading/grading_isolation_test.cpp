@@ -87,11 +87,12 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
                {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en")});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 12) << r.out.toStdString();  // nothing the agents printed got in between the lines
+    ASSERT_EQ(reports.size(), 13) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
     // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
-    for (const char* good : {"well_behaved.py", "chatty.py", "forks.py", "signals_grader.py"})
+    for (const char* good :
+         {"well_behaved.py", "chatty.py", "forks.py", "signals_grader.py", "writes_process_memory.py"})
         EXPECT_EQ(reports.value(good).value("points").toDouble(), 2)
             << good << firstReason(reports.value(good)).toStdString();
     QFile pids(pidFile);
