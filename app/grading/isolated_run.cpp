@@ -6,12 +6,12 @@
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QFileInfo>
 #include <QProcess>
 #include <QProcessEnvironment>
 #include <QTemporaryDir>
@@ -30,16 +30,43 @@ struct Text {
     Q_DECLARE_TR_FUNCTIONS(Grading)
 };
 
-// The last lines the agent wrote to stderr (a traceback, faulthandler's report of a crash), at most `lines`.
-QString stderrTail(const QString& path, int lines) {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return QString();
-    const qint64 size = f.size();
-    f.seek(qMax<qint64>(0, size - 4096));
-    QStringList all = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
-    if (all.size() > lines) all = all.mid(all.size() - lines);
-    return all.join(QLatin1Char('\n'));
-}
+// The agent's stderr file, opened by the grader before the worker starts and read only through this descriptor:
+// the agent can replace the file's name (with a FIFO, a link to /dev/zero), but not what the descriptor points at,
+// a regular file that RLIMIT_FSIZE keeps small.
+class CapturedStderr {
+public:
+    explicit CapturedStderr(const QString& path)
+        : fd_(::open(QFile::encodeName(path).constData(), O_RDONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600)) {
+    }
+    ~CapturedStderr() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    CapturedStderr(const CapturedStderr&) = delete;
+    CapturedStderr& operator=(const CapturedStderr&) = delete;
+    bool isOpen() const { return fd_ >= 0; }
+
+    qint64 size() const {
+        struct stat st {};
+        return fd_ >= 0 && ::fstat(fd_, &st) == 0 ? static_cast<qint64>(st.st_size) : 0;
+    }
+
+    // The last lines the agent wrote (a traceback, faulthandler's report of a crash), at most `lines`, from the
+    // last 4 KB.
+    QString tail(int lines) const {
+        if (fd_ < 0) return QString();
+        char buffer[4096];
+        const qint64 start = qMax<qint64>(0, size() - static_cast<qint64>(sizeof buffer));
+        const ssize_t n = ::pread(fd_, buffer, sizeof buffer, static_cast<off_t>(start));
+        if (n <= 0) return QString();
+        QStringList all =
+            QString::fromUtf8(buffer, static_cast<qsizetype>(n)).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        if (all.size() > lines) all = all.mid(all.size() - lines);
+        return all.join(QLatin1Char('\n'));
+    }
+
+private:
+    int fd_;
+};
 
 // AddressSanitizer reserves terabytes of address space for its shadow memory, so a sanitized worker cannot start
 // under RLIMIT_AS: the sanitizer build (docs/sanitizers.md) grades without the memory limit.
@@ -73,6 +100,12 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
         return outcome;
     }
     const QString errorFile = dir.filePath(QStringLiteral("stderr.txt"));
+    const CapturedStderr captured(errorFile);
+    if (!captured.isOpen()) {
+        outcome.failure = Text::tr("the grader could not make a temporary folder: %1")
+                              .arg(QString::fromLocal8Bit(std::strerror(errno)));
+        return outcome;
+    }
 
     // The job goes in over stdin and the results come back over stdout: no file the agent could find by its name
     // holds the job (the hidden world) or could be forged as the results.
@@ -123,7 +156,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     killGroup(pid);  // a hung worker, and whatever the agent forked and left behind
     if (!finished) process.waitForFinished(5000);
     outcome.seconds = clock.elapsed() / 1000.0;
-    const QString tail = stderrTail(errorFile, 6);
+    const QString tail = captured.tail(6);
     const QString detail = tail.isEmpty() ? QString() : QStringLiteral("\n") + tail;
 
     // The worker announces the loaded agent with one byte before the results (a JSON object).
@@ -131,7 +164,7 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     if (outcome.agentLoaded) results.remove(0, 1);
     // One write larger than RLIMIT_FSIZE is cut short without SIGXFSZ (that comes with the next write): a stderr
     // file at the limit is a flood too.
-    if (QFileInfo(errorFile).size() >= limits.outputBytes) {
+    if (captured.size() >= limits.outputBytes) {
         outcome.failure = Text::tr("the agent wrote more than %1 MB of output").arg(limits.outputBytes / (1024 * 1024));
         return outcome;
     }

@@ -87,7 +87,7 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
                {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en")});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 13) << r.out.toStdString();  // nothing the agents printed got in between the lines
+    ASSERT_EQ(reports.size(), 14) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
     // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
@@ -127,6 +127,8 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(reason("exits.py")
                     .startsWith(QStringLiteral("the agent's process ended (exit code 0) before the test finished")))
         << reason("exits.py").toStdString();
+    EXPECT_EQ(reason("replaces_stderr.py"), QStringLiteral("the agent's process ended (exit code 1) before the test "
+                                                           "finished\nthe line before the swap"));
 }
 
 #endif
