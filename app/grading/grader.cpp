@@ -71,13 +71,19 @@ IsolatedOutcome runTwice(const WorkerCommand& worker, const WorkerJob& job, Isol
 }
 
 // A worker that died before it loaded the agent: did the memory limit stop the runtime itself (the dynamic
-// loader, the Python interpreter)? Then loading the agent alone, with room to spare, works.
+// loader, the Python interpreter)? A compiled plugin's runtime is the worker: it is probed at the limit with a
+// built-in agent in the student's place, since the plugin's own static objects count against the student. A
+// script needs its interpreter, which loads with the script: then loading it alone, with room to spare, works.
 bool startsWithMoreMemory(const WorkerCommand& worker, WorkerJob job, IsolationLimits limits) {
     job.runs.clear();
+    if (!job.algorithm.endsWith(QLatin1String(".py"))) {
+        job.algorithm = QStringLiteral("qlearning");
+        job.parameters.clear();
+        if (runIsolated(worker, job, limits).agentLoaded) return false;
+    }
     limits.memoryMb = qMax(4096, limits.memoryMb * 4);
     return runIsolated(worker, job, limits).agentLoaded;
 }
-
 }  // namespace
 
 double GradeReport::earned() const {

@@ -16,7 +16,7 @@ target_include_directories(grading_tests PRIVATE ${PROJECT_SOURCE_DIR})
 set(misbehaving_dir ${CMAKE_CURRENT_BINARY_DIR}/misbehaving-plugins)
 set(misbehaving_plugins)
 set(fault_number 1)
-foreach(fault crashes hangs hogs_memory)
+foreach(fault crashes hangs hogs_memory hogs_memory_when_loaded)
   crawlerlab_add_plugin(crawlerlab_test_grading_${fault}
     SOURCES agents/misbehaving_plugin.cpp agents/misbehaving.json OUTPUT_DIRECTORY ${misbehaving_dir})
   target_compile_definitions(crawlerlab_test_grading_${fault} PRIVATE MISBEHAVIOUR=${fault_number})

@@ -46,7 +46,7 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     const CliResult r = runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_MISBEHAVING_PLUGIN_DIR, "--json"});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 3) << r.out.toStdString();
+    ASSERT_EQ(reports.size(), 4) << r.out.toStdString();
     for (const QJsonObject& report : reports) {
         EXPECT_EQ(report.value("points").toDouble(), 0);
         EXPECT_EQ(report.value("max_points").toDouble(), 2);
@@ -59,6 +59,11 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     const QString hog = firstReason(reports.value("libcrawlerlab_test_grading_hogs_memory.so"));
     EXPECT_TRUE(hog.contains(QStringLiteral("std::bad_alloc"))) << hog.toStdString();
     EXPECT_TRUE(hog.endsWith(QStringLiteral("(the memory limit is 200 MB)"))) << hog.toStdString();
+    // Too big for the limit before it is even loaded: the worker's runtime alone fits, so it is the student's
+    // failure, not the assignment's.
+    const QString loadHog = firstReason(reports.value("libcrawlerlab_test_grading_hogs_memory_when_loaded.so"));
+    EXPECT_TRUE(loadHog.startsWith(QStringLiteral("the agent's process crashed (signal 6, Aborted)")))
+        << loadHog.toStdString();
 }
 
 TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {

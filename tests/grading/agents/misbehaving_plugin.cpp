@@ -2,8 +2,9 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // A C++ agent plugin that misbehaves in act() the way MISBEHAVIOUR says (one plugin file per way): a null
-// pointer dereference, an endless loop, or allocations until memory runs out. The grader must fail the test
-// that meets it with the reason, and go on.
+// pointer dereference, an endless loop, or allocations until memory runs out; or (4) a static object that takes
+// more than the memory limit when the plugin is loaded, before the worker announces the agent. The grader must
+// fail the test that meets it with the reason, and go on.
 #include <QObject>
 #include <chrono>
 #include <thread>
@@ -20,6 +21,12 @@ int* nowhere() {
     static int* volatile pointer = nullptr;  // volatile: the compiler cannot see that it stays null
     return pointer;
 }
+#endif
+
+#if MISBEHAVIOUR == 4
+// 300 MB when the library is loaded: under a memory limit of 200 MB the allocation throws, out of a static
+// constructor, and the worker aborts.
+const std::vector<char> kHoardAtLoad(size_t(300) << 20, 'x');
 #endif
 
 class MisbehavingAgent : public Agent {
