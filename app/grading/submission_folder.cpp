@@ -2,8 +2,12 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "submission_folder.h"
 
+#include <dirent.h>
+#include <sys/stat.h>
+
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 
 namespace crawlerlab::grading {
@@ -61,6 +65,49 @@ Submission folderSubmission(const QFileInfo& folder) {
     return s;
 }
 
+// A name as the folder holds it, with each byte that is not part of valid UTF-8 shown as \xNN.
+QString escapedName(const QByteArray& bytes) {
+    QString out;
+    qsizetype i = 0;
+    while (i < bytes.size()) {
+        // The longest valid UTF-8 prefix of at most 4 bytes: one character, or an invalid byte.
+        qsizetype length = 0;
+        for (qsizetype n = 1; n <= 4 && i + n <= bytes.size() && length == 0; ++n) {
+            const QByteArray piece = bytes.mid(i, n);
+            if (QString::fromUtf8(piece).toUtf8() == piece) length = n;
+        }
+        if (length == 0) {
+            out += QStringLiteral("\\x%1").arg(static_cast<unsigned char>(bytes[i]), 2, 16, QLatin1Char('0'));
+            ++i;
+        } else {
+            out += QString::fromUtf8(bytes.mid(i, length));
+            i += length;
+        }
+    }
+    return out;
+}
+
+// Qt leaves out the entries whose names are not valid UTF-8 (it could not name them again); each folder, or
+// file named like an agent, gets its row here instead, with the reason, so that no hand-in goes unseen.
+std::vector<Submission> undecodableEntries(const QString& folder) {
+    std::vector<Submission> out;
+    const QByteArray path = QFile::encodeName(folder);
+    DIR* dir = ::opendir(path.constData());
+    if (!dir) return out;
+    while (const dirent* entry = ::readdir(dir)) {
+        const QByteArray name(entry->d_name);
+        if (name.startsWith('.') || QFile::encodeName(QFile::decodeName(name)) == name) continue;
+        struct stat st {};
+        const bool isDir = ::fstatat(::dirfd(dir), entry->d_name, &st, 0) == 0 && S_ISDIR(st.st_mode);
+        const QByteArray lower = name.toLower();
+        if (!isDir && !lower.endsWith(".py") && !lower.endsWith(".so")) continue;
+        out.push_back(
+            {escapedName(name), QString(), Text::tr("the name is not valid UTF-8, so it cannot be graded; rename it")});
+    }
+    ::closedir(dir);
+    return out;
+}
+
 }  // namespace
 
 std::vector<Submission> submissionsIn(const QString& folder) {
@@ -75,6 +122,7 @@ std::vector<Submission> submissionsIn(const QString& folder) {
         else if (looksLikeAgent(f))
             out.push_back({f.fileName(), f.filePath(), fileProblem(f)});
     }
+    for (Submission& s : undecodableEntries(folder)) out.push_back(std::move(s));
     return out;
 }
 

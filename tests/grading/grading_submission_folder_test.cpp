@@ -3,8 +3,10 @@
 //
 // Which file of a folder of submissions is whose agent, and that an entry which cannot be graded still gets its
 // row with the reason.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <QDir>
 #include <QFile>
@@ -56,6 +58,27 @@ TEST(GradingSubmissionFolder, AFoldersAgentIsAgentPyOrItsOnlyAgentFile) {
     EXPECT_TRUE(rows["dangling.py"].problem.startsWith(QStringLiteral("a link to ")))
         << rows["dangling.py"].problem.toStdString();
     EXPECT_TRUE(rows["fifo.py"].problem.startsWith(QStringLiteral("not a regular file")));
+}
+
+TEST(GradingSubmissionFolder, ANameThatIsNotUtf8GetsItsRowEscaped) {
+    QTemporaryDir dir;
+    const QByteArray d = QFile::encodeName(dir.path()) + '/';
+    // Latin-1 names, as an old archive tool leaves them: a file, and a folder with an agent in it.
+    const int fd = ::open((d + "M\xfcller.py").constData(), O_WRONLY | O_CREAT, 0600);
+    ASSERT_GE(fd, 0);
+    ::close(fd);
+    ASSERT_EQ(::mkdir((d + "J\xf6rg").constData(), 0700), 0);
+    ASSERT_EQ(::mkdir((d + "\xc3\xa9mile").constData(), 0700), 0);  // valid UTF-8: graded as usual
+    touch(dir.path() + QStringLiteral("/\u00e9mile/agent.py"));
+    ::close(::open((d + "notes\xff.txt").constData(), O_WRONLY | O_CREAT, 0600));  // not an agent: no row
+
+    std::map<QString, Submission> rows;
+    for (const Submission& s : submissionsIn(dir.path())) rows[s.label] = s;
+    ASSERT_EQ(rows.size(), 3u);
+    const QString why = QStringLiteral("the name is not valid UTF-8, so it cannot be graded; rename it");
+    EXPECT_EQ(rows[QStringLiteral("M\\xfcller.py")].problem, why);
+    EXPECT_EQ(rows[QStringLiteral("J\\xf6rg")].problem, why);
+    EXPECT_EQ(rows[QStringLiteral("\u00e9mile")].problem, QString());
 }
 
 }  // namespace
