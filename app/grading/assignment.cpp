@@ -130,6 +130,19 @@ private:
     QString folder_;
 };
 
+// A name is printed in reports, CSV headers and XML: it must print as it reads, and be text at all (JSON's \ud800
+// alone decodes to half a character, which no XML file can hold).
+bool printableName(Reader& rd, const QString& name) {
+    if (!name.isValidUtf16())
+        return rd.fail(QStringLiteral("name"),
+                       Text::tr("the text holds a lone surrogate escape (such as \\ud800), which is no character"));
+    for (const QChar c : name)
+        if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format)
+            return rd.fail(QStringLiteral("name"), Text::tr("the name holds a control or formatting character (U+%1)")
+                                                       .arg(c.unicode(), 4, 16, QLatin1Char('0')));
+    return true;
+}
+
 bool Reader::world(const QJsonValue& v, TestWorld* out) {
     if (v.isObject()) {
         const QJsonObject o = v.toObject();
@@ -384,6 +397,10 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
     a.file = source;
     a.name = root.value(QLatin1String("name")).toString(QFileInfo(source).completeBaseName());
     a.description = root.value(QLatin1String("description")).toString();
+    if (!printableName(rd, a.name)) return failed(rd.error);
+    if (!a.description.isValidUtf16())
+        return failed(source + QStringLiteral(": description: ") +
+                      Text::tr("the text holds a lone surrogate escape (such as \\ud800), which is no character"));
     double timeLimit = 10, memory = 1024;
     if (!rd.number(root, QStringLiteral("time_limit"), 0.1, 3600, &timeLimit) ||
         !rd.number(root, QStringLiteral("memory_limit_mb"), 64, 65536, &memory))
@@ -407,13 +424,7 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
             rd.fail(QStringLiteral("name"), Text::tr("expected the test's name, got %1").arg(describe(name)));
             return failed(rd.error);
         }
-        for (const QChar c : name.toString())
-            if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format) {
-                // A name is printed in reports, CSV headers and XML: it must print as it reads.
-                rd.fail(QStringLiteral("name"), Text::tr("the name holds a control or formatting character (U+%1)")
-                                                    .arg(c.unicode(), 4, 16, QLatin1Char('0')));
-                return failed(rd.error);
-            }
+        if (!printableName(rd, name.toString())) return failed(rd.error);
         rd.where = QStringLiteral("tests[%1] \"%2\": ").arg(i).arg(name.toString());
         if (names.contains(name.toString())) {
             rd.fail(QStringLiteral("name"), Text::tr("another test has this name; each needs its own"));

@@ -105,6 +105,9 @@ TEST(GradingAssignment, EveryMistakeNamesTheFileTheTestAndTheKey) {
         {R"(3)", R"(a.json: tests[0]: expected an object, got 3)"},
         {"{\"name\": \"a\\u001bb\", \"check\": \"values\"}",
          R"(a.json: tests[0]: name: the name holds a control or formatting character (U+001b))"},
+        // Half a character: no XML file can hold it, so the JUnit report would not be XML.
+        {R"({"name": "a\ud800b", "check": "values"})",
+         R"(a.json: tests[0]: name: the text holds a lone surrogate escape (such as \ud800), which is no character)"},
     };
     for (const auto& [tests, expected] : cases) {
         const QString error = errorOf(tests);
@@ -127,6 +130,18 @@ TEST(GradingAssignment, TheFileItselfIsChecked) {
     EXPECT_EQ(error, QStringLiteral("a.json: the key \"name\" appears twice"));
     EXPECT_FALSE(parseAssignment(R"({"format": "crawlerlab-assignment-1", "test": []})", "a.json", ".", &error));
     EXPECT_TRUE(error.startsWith(QStringLiteral("a.json: test: unknown key"))) << error.toStdString();
+    for (const char* key : {"name", "description"}) {
+        const QByteArray file = QByteArray(R"({"format": "crawlerlab-assignment-1", ")") + key +
+                                R"(": "A\udc00", "tests": [{"name": "t", "check": "values"}]})";
+        EXPECT_FALSE(parseAssignment(file, "a.json", ".", &error));
+        EXPECT_EQ(error, QStringLiteral("a.json: %1: the text holds a lone surrogate escape (such as \\ud800), "
+                                        "which is no character")
+                             .arg(QLatin1String(key)));
+    }
+    EXPECT_FALSE(parseAssignment(
+        R"({"format": "crawlerlab-assignment-1", "name": "a\nb", "tests": [{"name": "t", "check": "values"}]})",
+        "a.json", ".", &error));
+    EXPECT_EQ(error, QStringLiteral("a.json: name: the name holds a control or formatting character (U+000a)"));
     EXPECT_FALSE(loadAssignment(QStringLiteral("/nonexistent/a.json"), &error));
     EXPECT_TRUE(error.startsWith(QStringLiteral("/nonexistent/a.json: "))) << error.toStdString();
 }
