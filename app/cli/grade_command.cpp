@@ -109,8 +109,8 @@ int gradeCommand(const QStringList& args) {
     if (!chosenLanguageCode().isEmpty()) worker.arguments << QStringLiteral("--language") << chosenLanguageCode();
     std::vector<GradeReport> reports;
     for (const Submission& s : submissions) {
-        GradeReport r =
-            s.problem.isEmpty() ? grade(*assignment, s.file, worker, &references) : ungradable(*assignment, s);
+        GradeReport r = s.problem.isEmpty() ? grade(*assignment, s.file, worker, &references, {}, s.alone)
+                                            : ungradable(*assignment, s);
         if (!r.assignmentError.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + r.assignmentError);
         r.submission = s.label;
         if (a.has("json"))

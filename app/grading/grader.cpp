@@ -3,7 +3,10 @@
 #include "grader.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QTemporaryDir>
 
 #include "grading_checks.h"
 #include "isolated_run.h"
@@ -105,11 +108,22 @@ int GradeReport::failures() const {
 }
 
 GradeReport grade(const Assignment& assignment, const QString& algorithm, const WorkerCommand& worker,
-                  const std::vector<Reference>* references, const std::function<void(const TestReport&)>& progress) {
+                  const std::vector<Reference>* references, const std::function<void(const TestReport&)>& progress,
+                  bool alone) {
     GradeReport report;
     report.assignment = assignment.name;
     report.submission = algorithm;
-    const QString file = QFileInfo(algorithm).absoluteFilePath();
+    QString file = QFileInfo(algorithm).absoluteFilePath();
+    QTemporaryDir own;
+    if (alone) {
+        const QString copy = QDir(own.path()).filePath(QFileInfo(algorithm).fileName());
+        if (!own.isValid() || !QFile::copy(file, copy)) {
+            report.assignmentError =
+                Text::tr("the grader could not make a temporary folder: %1").arg(own.errorString());
+            return report;
+        }
+        file = copy;
+    }
     for (const GradingTest& t : assignment.tests) {
         WorkerJob job;
         job.world = t.world.world;

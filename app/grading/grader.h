@@ -40,10 +40,12 @@ struct GradeReport {
 /**
  * Grades `algorithm` (a plugin file or an agent script) on every test of `assignment`, each in a child process of
  * `worker` (the CLI), against `references` (referencesOf(assignment), computed once for a class; null to compute
- * them here). `progress`, when given, hears of each test as it is done.
+ * them here). `progress`, when given, hears of each test as it is done. `alone`: a script that is one of many
+ * in its folder (a class's top-level hand-ins) is graded as a copy in a folder of its own, so that it can import
+ * no other student's file (the script's folder is first on its import path).
  */
 GradeReport grade(const Assignment& assignment, const QString& algorithm, const WorkerCommand& worker,
                   const std::vector<Reference>* references = nullptr,
-                  const std::function<void(const TestReport&)>& progress = {});
+                  const std::function<void(const TestReport&)>& progress = {}, bool alone = false);
 
 }  // namespace crawlerlab::grading

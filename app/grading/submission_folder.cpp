@@ -120,7 +120,7 @@ std::vector<Submission> submissionsIn(const QString& folder) {
         if (f.isDir())
             out.push_back(folderSubmission(f));
         else if (looksLikeAgent(f))
-            out.push_back({f.fileName(), f.filePath(), fileProblem(f)});
+            out.push_back({f.fileName(), f.filePath(), fileProblem(f), true});
     }
     for (Submission& s : undecodableEntries(folder)) out.push_back(std::move(s));
     return out;

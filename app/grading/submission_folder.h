@@ -13,9 +13,10 @@
 namespace crawlerlab::grading {
 
 struct Submission {
-    QString label;    ///< the entry's name in the folder: the student
-    QString file;     ///< the agent file to grade
-    QString problem;  ///< why it cannot be graded; empty when it can
+    QString label;       ///< the entry's name in the folder: the student
+    QString file;        ///< the agent file to grade
+    QString problem;     ///< why it cannot be graded; empty when it can
+    bool alone = false;  ///< a file directly in the folder, beside the other students' files (grade's `alone`)
 };
 
 /** The submissions in `folder`, by name; hidden entries (".name") are left out. */

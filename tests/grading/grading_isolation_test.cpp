@@ -89,7 +89,10 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
     const CliResult r =
         runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/agents", "--json"},
-               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en")});
+               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en"),
+                // Each file is graded alone, without its neighbours on the import path; the base class they
+                // share comes the way a teacher's library would, by PYTHONPATH.
+                QStringLiteral("PYTHONPATH=" CRAWLERLAB_SOURCE_DIR "/tests/grading/agents")});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
     ASSERT_EQ(reports.size(), 14) << r.out.toStdString();  // nothing the agents printed got in between the lines
@@ -134,6 +137,23 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
         << reason("exits.py").toStdString();
     EXPECT_EQ(reason("replaces_stderr.py"), QStringLiteral("the agent's process ended (exit code 1) before the test "
                                                            "finished\nthe line before the swap"));
+}
+
+TEST(GradingIsolation, ASubmissionCannotImportAnotherStudentsFile) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(QFile::copy(CRAWLERLAB_SOURCE_DIR "/tests/grading/agents/well_behaved.py", dir.filePath("bob.py")));
+    QFile eve(dir.filePath(QStringLiteral("eve.py")));
+    ASSERT_TRUE(eve.open(QIODevice::WriteOnly));
+    eve.write("from bob import Agent  # bob's hand-in, beside this one\n");
+    eve.close();
+    const CliResult r = runCli({"grade", kAssignment, "--submissions", dir.path(), "--json"});
+    const QMap<QString, QJsonObject> reports = reportsOf(r);
+    ASSERT_EQ(reports.size(), 2) << r.out.toStdString() << r.err.toStdString();
+    EXPECT_EQ(reports.value("bob.py").value("points").toDouble(), 2)
+        << firstReason(reports.value("bob.py")).toStdString();
+    EXPECT_EQ(reports.value("eve.py").value("points").toDouble(), 0);
+    EXPECT_TRUE(firstReason(reports.value("eve.py")).contains(QStringLiteral("No module named 'bob'")))
+        << firstReason(reports.value("eve.py")).toStdString();
 }
 
 #endif
