@@ -11,6 +11,7 @@
 #include "app/grading/grade_report.h"
 #include "app/grading/grader.h"
 #include "app/grading/isolated_run.h"
+#include "app/grading/output_overlap.h"
 #include "app/grading/reference_values.h"
 #include "app/grading/submission_folder.h"
 #include "app/grading/worker_namespace.h"
@@ -98,6 +99,10 @@ int gradeCommand(const QStringList& args) {
             throw UsageError(Text::tr("--submissions %1: no agent files (.py, .so) or student folders in it")
                                  .arg(a.text("submissions")));
     }
+
+    const QString overlap = outputOverlap({{"summary", a.text("summary")}, {"junit", a.text("junit")}},
+                                          assignment->file, a.text("algorithm"), a.text("submissions"));
+    if (!overlap.isEmpty()) throw UsageError(overlap);
 
     QString why;
     if (!agentNamespaceAvailable(&why))

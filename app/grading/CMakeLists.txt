@@ -15,6 +15,8 @@ add_library(crawlerlab_grading STATIC
     grading_run.h
     isolated_run.cpp
     isolated_run.h
+    output_overlap.cpp
+    output_overlap.h
     reference_values.cpp
     reference_values.h
     submission_folder.cpp

@@ -6,9 +6,12 @@
 // is graded for minutes in vain.
 #include <gtest/gtest.h>
 
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QTemporaryDir>
+#include <utility>
+#include <vector>
 
 #include "tests/cli/cli_runner.h"
 
@@ -35,6 +38,34 @@ TEST(GradingCliChecks, ATestWithoutConvergedValuesIsTheAssignmentsError) {
     EXPECT_TRUE(r.err.contains(QStringLiteral("a.json: tests[0] \"forever\": at gamma 1 the planner's values diverge")))
         << r.err.toStdString();
     EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();
+}
+
+TEST(GradingCliChecks, AnOutputNeverReplacesAnInput) {
+    QTemporaryDir dir;
+    const QString a =
+        assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff"})");
+    const QString subs = dir.filePath(QStringLiteral("subs"));
+    ASSERT_TRUE(QDir().mkpath(subs + "/bob"));
+    ASSERT_TRUE(QFile::copy(kAgent, subs + "/alice.py"));
+    ASSERT_TRUE(QFile::copy(kAgent, subs + "/bob/agent.py"));
+    const QString summary = dir.filePath(QStringLiteral("s.csv"));
+    const std::vector<std::pair<QStringList, QString>> cases = {
+        {{"--submissions", subs, "--summary", subs + "/alice.py"}, "would replace or join a submission in " + subs},
+        {{"--submissions", subs, "--junit", subs + "/bob/report.xml"}, "would replace or join a submission in " + subs},
+        {{"--submissions", subs, "--summary", a}, "would replace the assignment file"},
+        {{"--algorithm", subs + "/alice.py", "--junit", subs + "/../subs/alice.py"},
+         "would replace the submission being graded"},
+        {{"--submissions", subs, "--summary", summary, "--junit", summary}, "is also --summary's file"},
+    };
+    for (const auto& [options, expected] : cases) {
+        const CliResult r = runCli(QStringList{"grade", a} + options, {QStringLiteral("LANGUAGE=en")});
+        EXPECT_EQ(r.exitCode, 2) << options.join(' ').toStdString();
+        EXPECT_TRUE(r.err.contains(expected)) << r.err.toStdString();
+        EXPECT_TRUE(r.out.isEmpty()) << r.out.toStdString();  // before anyone is graded
+    }
+    QFile alice(subs + "/alice.py"), original(kAgent);
+    ASSERT_TRUE(alice.open(QIODevice::ReadOnly) && original.open(QIODevice::ReadOnly));
+    EXPECT_EQ(alice.readAll(), original.readAll());
 }
 
 TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
