@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <cmath>
+#include <vector>
 
 namespace crawlerlab::grading {
 
@@ -92,6 +93,38 @@ QString notConverged(const PlanReport& p, core::Value gamma) {
     return Text::tr("the planner did not converge within %1 sweeps").arg(p.sweeps);
 }
 
+// Why no episode from the world's start can end (the start has no action, or no terminal or dead end can be
+// reached from it); empty when one can. A test that runs episodes, or follows the greedy path to its end, is
+// impossible there: every student would fail it.
+QString noEpisodeEnds(const GradingTest& test) {
+    const World& w = test.world.world;
+    const core::GridWorld g = w.view();
+    const QString where = test.world.random ? randomWorldText(*test.world.random) : w.name;
+    if (core::availableActions(g, w.start) == 0)
+        return Text::tr("the start state of %1 has no action to take, so no episode can run; choose another world")
+            .arg(where);
+    std::vector<bool> seen(static_cast<size_t>(w.stateCount()), false);
+    std::vector<core::StateId> open{w.start};
+    seen[static_cast<size_t>(w.start)] = true;
+    while (!open.empty()) {
+        const core::StateId s = open.back();
+        open.pop_back();
+        const core::ActionMask actions = core::availableActions(g, s);
+        if (core::isTerminal(g, s) || actions == 0) return QString();
+        for (int a = 0; a < core::kActionCount; ++a) {
+            core::Outcome out[core::kMaxOutcomes];
+            const int n = core::transitionOutcomes(g, s, a, out);
+            for (int k = 0; k < n; ++k)
+                if (out[k].probability > 0 && !seen[static_cast<size_t>(out[k].next)]) {
+                    seen[static_cast<size_t>(out[k].next)] = true;
+                    open.push_back(out[k].next);
+                }
+        }
+    }
+    return Text::tr("from the start of %1 no terminal can be reached, so no episode ends; choose another world")
+        .arg(where);
+}
+
 }  // namespace
 
 core::Value plannerGamma(const GradingTest& test) {
@@ -117,6 +150,8 @@ Reference referenceOf(const GradingTest& test) {
         r.optimal = converged(w, gamma, core::Backup::Optimal, core::SweepMode::Synchronous);
         r.problem = notConverged(r.optimal, gamma);
     }
+    if (r.problem.isEmpty() && test.check == CheckKind::Learning && (test.episodes > 0 || test.optimalPath))
+        r.problem = noEpisodeEnds(test);
     return r;
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "app/grading/grading_checks.h"
 #include "app/grading/reference_values.h"
@@ -91,6 +92,42 @@ TEST(GradingReference, InfiniteValuesReachTheGraderAsInfinity) {
     EXPECT_EQ(back[0].values[1], -HUGE_VAL);
     EXPECT_TRUE(std::isnan(back[0].values[2]));
     EXPECT_EQ(back[0].values[3], HUGE_VAL);
+}
+
+GradingTest episodesOn(const char* map, int rows, int cols) {
+    GradingTest t;
+    t.name = QStringLiteral("learns");
+    t.check = CheckKind::Learning;
+    t.episodes = 10;
+    t.gamma = 0.9f;
+    const QByteArray file = QByteArray(R"({"format": "crawlerlab.world", "version": 1, "name": "w", "rows": )") +
+                            QByteArray::number(rows) + R"(, "cols": )" + QByteArray::number(cols) + R"(, "map": )" +
+                            map + "}";
+    QString error;
+    const std::optional<World> w = parseWorld(file, QStringLiteral("w"), &error);
+    EXPECT_TRUE(w) << error.toStdString();
+    if (w) t.world.world = *w;
+    return t;
+}
+
+TEST(GradingReference, EpisodesThatCannotEndAreTheAssignmentsError) {
+    // The wall parts the start's column from the terminal's: at γ 0.9 the values converge, but no episode ends.
+    Assignment a;
+    a.tests = {episodesOn(R"(["S#T", ".#."])", 2, 3)};
+    EXPECT_EQ(referenceProblem(a), QStringLiteral("tests[0] \"learns\": from the start of w no terminal can be "
+                                                  "reached, so no episode ends; choose another world"));
+    a.tests[0].episodes = 0;
+    a.tests[0].optimalPath = true;  // the greedy path to the end: impossible too
+    EXPECT_FALSE(referenceProblem(a).isEmpty());
+    a.tests[0].optimalPath = false;
+    a.tests[0].steps = 50;  // a number of steps runs anywhere
+    EXPECT_EQ(referenceProblem(a), QString());
+    // Walled in on every side: the start has no move at all.
+    a.tests = {episodesOn(R"(["#.", "S#"])", 2, 2)};
+    EXPECT_EQ(referenceProblem(a), QStringLiteral("tests[0] \"learns\": the start state of w has no action to take, "
+                                                  "so no episode can run; choose another world"));
+    a.tests = {episodesOn(R"(["S.T", ".#."])", 2, 3)};  // the way round is open
+    EXPECT_EQ(referenceProblem(a), QString());
 }
 
 }  // namespace
