@@ -44,15 +44,21 @@
         <translation>unbekannter Schlüssel (erwartet: einer von %1)</translation>
     </message>
     <message>
-        <location line="+22" />
+        <location line="+21" />
+        <location line="+265" />
+        <source>the text holds a lone surrogate escape (such as \ud800), which is no character</source>
+        <translation>der Text enthält ein einzelnes Surrogat-Escape (wie \ud800), das kein Zeichen ist</translation>
+    </message>
+    <message>
+        <location line="-251" />
         <location line="+86" />
         <location line="+85" />
-        <location line="+91" />
+        <location line="+95" />
         <source>expected an object, got </source>
         <translation>erwartet: ein Objekt, erhalten: </translation>
     </message>
     <message>
-        <location line="-257" />
+        <location line="-261" />
         <source>expected preset:NAME, a world file or {"random": {...}}, got %1</source>
         <translation>erwartet: preset:NAME, eine Weltdatei oder {"random": {...}}, erhalten: %1</translation>
     </message>
@@ -147,7 +153,7 @@
         <translation>erwartet: "crawlerlab-assignment-1", erhalten: %1</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+16" />
         <source>expected a list of 1 to %1 tests, got %2</source>
         <translation>erwartet: eine Liste von 1 bis %1 Tests, erhalten: %2</translation>
     </message>
@@ -157,12 +163,12 @@
         <translation>erwartet: der Name des Tests, erhalten: %1</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="-283" />
         <source>the name holds a control or formatting character (U+%1)</source>
         <translation>der Name enthält ein Steuer- oder Formatierungszeichen (U+%1)</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+289" />
         <source>another test has this name; each needs its own</source>
         <translation>ein anderer Test hat diesen Namen; jeder braucht einen eigenen</translation>
     </message>
@@ -588,7 +594,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/grade_command.cpp" line="+51" />
+        <location filename="../app/cli/grade_command.cpp" line="+52" />
         <source>is a folder</source>
         <translation>ist ein Ordner</translation>
     </message>
@@ -623,7 +629,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--summary braucht --submissions ORDNER</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+17" />
         <source>--algorithm %1: is a folder; give the agent file, or the folder as --submissions</source>
         <translation>--algorithm %1: ist ein Ordner; die Agentendatei angeben oder den Ordner als --submissions</translation>
     </message>
@@ -643,7 +649,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="+10" />
         <source>crawlerlab-cli grade: warning: the agents run without namespaces of their own (%1), so an agent can signal the grader</source>
         <translation>crawlerlab-cli grade: Warnung: die Agenten laufen ohne eigene Namensräume (%1), ein Agent kann also dem Bewerter Signale senden</translation>
     </message>
@@ -943,17 +949,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/grading/grader.cpp" line="+35" />
+        <location filename="../app/grading/grader.cpp" line="+38" />
         <source>world %1, agent seed %2</source>
         <translation>Welt %1, Seed des Agenten %2</translation>
     </message>
     <message>
-        <location line="+90" />
+        <location line="+107" />
         <source>the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); raise memory_limit_mb</source>
         <translation>die Speichergrenze von %1 MB ist zu niedrig, als dass die Laufzeitumgebung des Agenten starten könnte (mit mehr lädt er); memory_limit_mb erhöhen</translation>
     </message>
     <message>
-        <location line="+23" />
+        <location line="+26" />
         <source> (the memory limit is %1 MB)</source>
         <translation> (die Speichergrenze ist %1 MB)</translation>
     </message>
@@ -1018,7 +1024,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>bei der Strategiebewertung konvergieren die Werte der Strategie nicht (%1 nach %2 Durchläufen): von einem Zustand aus erreicht sie nie einen Endzustand, die optimale Strategie aber schon</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+9" />
         <source>the policy is worth %1 in %2 under policy evaluation; the optimal value is %3</source>
         <translation>die Strategie ist laut Strategiebewertung in %2 %1 wert; der optimale Wert ist %3</translation>
     </message>
@@ -1083,7 +1089,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die beiden Läufe enden mit verschiedenen Q-Werten</translation>
     </message>
     <message>
-        <location line="+62" />
+        <location line="+65" />
         <source>%1 of %2 seeds passed, %3 needed; seed %4: %5</source>
         <translation>%1 von %2 Seeds bestanden, %3 nötig; Seed %4: %5</translation>
     </message>
@@ -1103,12 +1109,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+67" />
+        <location filename="../app/grading/grader.cpp" line="-49" />
+        <location filename="../app/grading/isolated_run.cpp" line="+99" />
+        <location line="+6" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
     <message>
-        <location line="+34" />
+        <location filename="../app/grading/isolated_run.cpp" line="+34" />
         <source>the grader could not start %1: %2</source>
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>
@@ -1144,12 +1152,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Prozess des Agenten endete (Exit-Code %1), bevor der Test fertig war</translation>
     </message>
     <message>
-        <location filename="../app/grading/reference_values.cpp" line="+70" />
+        <location filename="../app/grading/reference_values.cpp" line="+85" />
         <source>at gamma 1 the planner's values diverge (the planner stopped after sweep %1): a state cannot reach a terminal, so its value has no limit; use a gamma below 1, a world whose states all reach a terminal, or a values check after a fixed number of planner sweeps</source>
         <translation>bei gamma 1 divergieren die Werte des Planers (er hielt nach Durchlauf %1 an): ein Zustand kann keinen Endzustand erreichen, sein Wert hat also keinen Grenzwert; ein gamma unter 1 verwenden, eine Welt, in der jeder Zustand einen Endzustand erreicht, oder eine Werteprüfung nach einer festen Zahl von Durchläufen des Planers</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+7" />
         <source>the planner's values overflow the floating-point range (at sweep %1)</source>
         <translation>die Werte des Planers überschreiten den Gleitkommabereich (in Durchlauf %1)</translation>
     </message>
@@ -1159,12 +1167,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Planer ist in %1 Durchläufen nicht konvergiert</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+11" />
+        <source>the start state of %1 has no action to take, so no episode can run; choose another world</source>
+        <translation>der Startzustand von %1 hat keine Aktion, also kann keine Episode laufen; wähle eine andere Welt</translation>
+    </message>
+    <message>
+        <location line="+20" />
+        <source>from the start of %1 no terminal can be reached, so no episode ends; choose another world</source>
+        <translation>vom Start von %1 ist kein Endzustand erreichbar, also endet keine Episode; wähle eine andere Welt</translation>
+    </message>
+    <message>
+        <location line="+18" />
         <source>the planner's values overflow after %1 sweeps</source>
         <translation>die Werte des Planers laufen nach %1 Durchläufen über</translation>
     </message>
     <message>
-        <location filename="../app/grading/submission_folder.cpp" line="+25" />
+        <location filename="../app/grading/submission_folder.cpp" line="+29" />
         <source>a link to %1, which does not exist</source>
         <translation>ein Verweis auf %1, das nicht existiert</translation>
     </message>
@@ -1192,6 +1210,31 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+2" />
         <source>%1 agent files in the folder and none is named agent.py; name the agent agent.py (the other .py files are its helper modules)</source>
         <translation>%1 Agentendateien im Ordner und keine heißt agent.py; den Agenten agent.py nennen (die anderen .py-Dateien sind seine Hilfsmodule)</translation>
+    </message>
+    <message>
+        <location line="+50" />
+        <source>the name is not valid UTF-8, so it cannot be graded; rename it</source>
+        <translation>der Name ist kein gültiges UTF-8 und kann daher nicht bewertet werden; benenne ihn um</translation>
+    </message>
+    <message>
+        <location filename="../app/grading/output_overlap.cpp" line="+42" />
+        <source>would replace the assignment file</source>
+        <translation>würde die Aufgabendatei ersetzen</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>would replace the submission being graded</source>
+        <translation>würde die bewertete Abgabe ersetzen</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>would replace or join a submission in %1</source>
+        <translation>würde eine Abgabe in %1 ersetzen oder ergänzen</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>is also --%1's file; give each output its own</source>
+        <translation>ist auch die Datei von --%1; gib jeder Ausgabe ihre eigene</translation>
     </message>
 </context>
 <context>
