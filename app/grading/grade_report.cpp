@@ -37,10 +37,17 @@ QString indented(const QString& text) {
     return QStringLiteral("      ") + out.replace(QLatin1Char('\n'), QStringLiteral("\n      "));
 }
 
+// A submission's name on its one line of the report: a line break or tab in a file name is shown as \n, \t.
+QString oneLine(QString name) {
+    return name.replace(QLatin1Char('\n'), QStringLiteral("\\n"))
+        .replace(QLatin1Char('\r'), QStringLiteral("\\r"))
+        .replace(QLatin1Char('\t'), QStringLiteral("\\t"));
+}
+
 }  // namespace
 
 QString reportText(const GradeReport& report) {
-    QString text = Text::tr("%1: grading %2\n").arg(report.assignment, report.submission);
+    QString text = Text::tr("%1: grading %2\n").arg(report.assignment, oneLine(report.submission));
     for (const TestReport& t : report.tests) {
         text += QStringLiteral("%1  %2/%3  %4\n")
                     .arg(t.passed ? Text::tr("PASS") : Text::tr("FAIL"), points(t.passed ? t.points : 0),

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/grading/grade_report.h"
 #include "sdk/planning.h"
 #include "sdk/world_file.h"
 
@@ -173,6 +174,14 @@ TEST(GradingChecks, TablesThatDoNotFitTheWorldFail) {
     RunResult r = planned(t);
     r.values.pop_back();
     EXPECT_EQ(judge(t, {r}).reason, QStringLiteral("the agent's tables do not fit the 4x12 world"));
+}
+
+TEST(GradingReportText, ASubmissionsNameStaysOnItsLine) {
+    GradeReport r;
+    r.assignment = QStringLiteral("A");
+    r.submission = QStringLiteral("new\nline\t.py");
+    EXPECT_TRUE(reportText(r).startsWith(QStringLiteral("A: grading new\\nline\\t.py\n")))
+        << reportText(r).toStdString();
 }
 
 }  // namespace
