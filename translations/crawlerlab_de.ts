@@ -45,20 +45,20 @@
     </message>
     <message>
         <location line="+21" />
-        <location line="+265" />
+        <location line="+268" />
         <source>the text holds a lone surrogate escape (such as \ud800), which is no character</source>
         <translation>der Text enthält ein einzelnes Surrogat-Escape (wie \ud800), das kein Zeichen ist</translation>
     </message>
     <message>
-        <location line="-251" />
+        <location line="-254" />
         <location line="+86" />
         <location line="+85" />
-        <location line="+95" />
+        <location line="+98" />
         <source>expected an object, got </source>
         <translation>erwartet: ein Objekt, erhalten: </translation>
     </message>
     <message>
-        <location line="-261" />
+        <location line="-264" />
         <source>expected preset:NAME, a world file or {"random": {...}}, got %1</source>
         <translation>erwartet: preset:NAME, eine Weltdatei oder {"random": {...}}, erhalten: %1</translation>
     </message>
@@ -129,6 +129,11 @@
     </message>
     <message>
         <location line="+49" />
+        <source>below min_return (%1): no return could pass</source>
+        <translation>unter min_return (%1): kein Ertrag könnte bestehen</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>a learning test needs path "optimal", min_return or max_return</source>
         <translation>ein learning-Test braucht path "optimal", min_return oder max_return</translation>
     </message>
@@ -163,12 +168,17 @@
         <translation>erwartet: der Name des Tests, erhalten: %1</translation>
     </message>
     <message>
-        <location line="-283" />
+        <location line="-286" />
         <source>the name holds a control or formatting character (U+%1)</source>
         <translation>der Name enthält ein Steuer- oder Formatierungszeichen (U+%1)</translation>
     </message>
     <message>
-        <location line="+289" />
+        <location line="+293" />
+        <source>the summary CSV has a column of this name already; choose another</source>
+        <translation>die Übersichts-CSV hat schon eine Spalte dieses Namens; wähle einen anderen</translation>
+    </message>
+    <message>
+        <location line="+4" />
         <source>another test has this name; each needs its own</source>
         <translation>ein anderer Test hat diesen Namen; jeder braucht einen eigenen</translation>
     </message>
@@ -920,7 +930,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>Grading</name>
     <message>
-        <location filename="../app/grading/grade_report.cpp" line="+43" />
+        <location filename="../app/grading/grade_report.cpp" line="+50" />
         <source>%1: grading %2
 </source>
         <translation>%1: Bewertung von %2

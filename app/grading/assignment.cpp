@@ -339,6 +339,9 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
             if (!number(o, QStringLiteral("max_return"), -1e30, 1e30, &r)) return false;
             t->maxReturn = r;
         }
+        if (t->minReturn && t->maxReturn && *t->minReturn > *t->maxReturn)
+            return fail(QStringLiteral("max_return"),
+                        Text::tr("below min_return (%1): no return could pass").arg(shortestText(*t->minReturn)));
         if (!t->optimalPath && !t->minReturn && !t->maxReturn)
             return fail(QStringLiteral("path"),
                         Text::tr("a learning test needs path \"optimal\", min_return or max_return"));
@@ -426,11 +429,16 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
         }
         if (!printableName(rd, name.toString())) return failed(rd.error);
         rd.where = QStringLiteral("tests[%1] \"%2\": ").arg(i).arg(name.toString());
-        if (names.contains(name.toString())) {
+        if (QStringList{"submission", "points", "max_points", "percent"}.contains(name.toString())) {
+            rd.fail(QStringLiteral("name"),
+                    Text::tr("the summary CSV has a column of this name already; choose another"));
+            return failed(rd.error);
+        }
+        if (names.contains(name.toString().normalized(QString::NormalizationForm_C))) {
             rd.fail(QStringLiteral("name"), Text::tr("another test has this name; each needs its own"));
             return failed(rd.error);
         }
-        names.insert(name.toString());
+        names.insert(name.toString().normalized(QString::NormalizationForm_C));  // the same name, written two ways
         GradingTest t;
         t.name = name.toString();
         t.timeLimit = timeLimit;
