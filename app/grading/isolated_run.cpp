@@ -131,6 +131,16 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
         ::setrlimit(RLIMIT_FSIZE, &fsize);
         ::setrlimit(RLIMIT_CORE, &core);
         ::setrlimit(RLIMIT_CPU, &seconds);
+        // Whatever the grader was started with (a log, a socket, a terminal) stays out of the worker: every
+        // descriptor above the standard streams closes on exec. Qt's own are closed on exec already.
+        struct rlimit files {};
+        const int highest = ::getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < 65536
+                                ? static_cast<int>(files.rlim_cur)
+                                : 65536;
+        for (int fd = 3; fd < highest; ++fd) {
+            const int flags = ::fcntl(fd, F_GETFD);
+            if (flags >= 0 && !(flags & FD_CLOEXEC)) ::fcntl(fd, F_SETFD, flags | FD_CLOEXEC);
+        }
     });
     QElapsedTimer clock;
     clock.start();

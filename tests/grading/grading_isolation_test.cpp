@@ -4,8 +4,10 @@
 // Isolation: deliberately broken agents, C++ plugins and Python files, graded by the real CLI. A crash, a hang,
 // an exception, a memory blow-up, an output flood or an early exit fails the test that met it, with the reason;
 // garbage on stdout and a forked child change nothing. The grader itself always finishes with its report.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <QDir>
 #include <QFile>
@@ -86,16 +88,21 @@ TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
 #ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
 TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     QTemporaryDir dir;
+    // A descriptor the grader inherits, not closed on exec: uses_stray_descriptor.py must not find it open.
+    const int stray = ::open("/dev/null", O_RDONLY);
+    ASSERT_GE(stray, 3);
     const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
     const CliResult r =
         runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/agents", "--json"},
                {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en"),
                 // Each file is graded alone, without its neighbours on the import path; the base class they
                 // share comes the way a teacher's library would, by PYTHONPATH.
-                QStringLiteral("PYTHONPATH=" CRAWLERLAB_SOURCE_DIR "/tests/grading/agents")});
+                QStringLiteral("PYTHONPATH=" CRAWLERLAB_SOURCE_DIR "/tests/grading/agents"),
+                QStringLiteral("STRAY_FD=%1").arg(stray)});
+    ::close(stray);
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 14) << r.out.toStdString();  // nothing the agents printed got in between the lines
+    ASSERT_EQ(reports.size(), 15) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
     // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
