@@ -1010,6 +1010,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+14" />
+        <source>in %1 the policy's action mask is %2, which holds bits that name no action (the four actions are the bits 1, 2, 4, 8)</source>
+        <translation>in %1 ist die Aktionsmaske der Strategie %2 und enthält Bits, die keine Aktion bezeichnen (die vier Aktionen sind die Bits 1, 2, 4, 8)</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>in %1 the policy takes %2, but only %3 are available</source>
         <translation>in %1 wählt die Strategie %2, verfügbar sind aber nur %3</translation>
     </message>
@@ -1126,7 +1131,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+34" />
+        <location filename="../app/grading/isolated_run.cpp" line="+44" />
         <source>the grader could not start %1: %2</source>
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>

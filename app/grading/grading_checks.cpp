@@ -94,7 +94,13 @@ QString checkPolicy(const GradingTest& t, const PlanReport& optimal, const RunRe
         const size_t i = static_cast<size_t>(s);
         const core::ActionMask available = core::availableActions(view, s);
         const core::ActionMask listed = static_cast<core::ActionMask>(r.policy[i]);
-        if (r.policy[i] < 0 || r.policy[i] > 15 || (listed & ~available))
+        if (r.policy[i] < 0 || r.policy[i] > 15)
+            return Text::tr(
+                       "in %1 the policy's action mask is %2, which holds bits that name no action (the "
+                       "four actions are the bits 1, 2, 4, 8)")
+                .arg(cell(w, s))
+                .arg(r.policy[i]);
+        if (listed & ~available)
             return Text::tr("in %1 the policy takes %2, but only %3 are available")
                 .arg(cell(w, s), actionNames(r.policy[i]), actionNames(available));
         if (available && !listed) return Text::tr("the policy has no action in %1").arg(cell(w, s));

@@ -97,6 +97,9 @@ TEST(GradingChecks, APolicyMayListAnyOptimalActionAndAllWhenAsked) {
     const Verdict v = judge(t, {r});
     EXPECT_FALSE(v.passed);
     EXPECT_EQ(v.reason.left(36), QStringLiteral("in (1,1) the policy takes right, wor"));
+    r.policy[5] = 0xF0;  // no action's bit at all: said so, not "takes none"
+    EXPECT_EQ(judge(t, {r}).reason, QStringLiteral("in (1,1) the policy's action mask is 240, which holds bits that "
+                                                   "name no action (the four actions are the bits 1, 2, 4, 8)"));
     r.policy[5] = 0;
     EXPECT_EQ(judge(t, {r}).reason, QStringLiteral("the policy has no action in (1,1)"));
 }
