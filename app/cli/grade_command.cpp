@@ -11,6 +11,7 @@
 #include "app/grading/grade_report.h"
 #include "app/grading/grader.h"
 #include "app/grading/isolated_run.h"
+#include "app/grading/output_overlap.h"
 #include "app/grading/reference_values.h"
 #include "app/grading/submission_folder.h"
 #include "app/grading/worker_namespace.h"
@@ -113,6 +114,10 @@ int gradeCommand(const QStringList& args) {
                                  .arg(a.text("submissions")));
     }
 
+    const QString overlap = outputOverlap({{"summary", a.text("summary")}, {"junit", a.text("junit")}},
+                                          assignment->file, a.text("algorithm"), a.text("submissions"));
+    if (!overlap.isEmpty()) throw UsageError(overlap);
+
     QString why;
     if (!agentNamespaceAvailable(&why))
         err(Text::tr("crawlerlab-cli grade: warning: the agents run without namespaces of their own (%1), so an "
@@ -123,8 +128,8 @@ int gradeCommand(const QStringList& args) {
     if (!chosenLanguageCode().isEmpty()) worker.arguments << QStringLiteral("--language") << chosenLanguageCode();
     std::vector<GradeReport> reports;
     for (const Submission& s : submissions) {
-        GradeReport r =
-            s.problem.isEmpty() ? grade(*assignment, s.file, worker, &references) : ungradable(*assignment, s);
+        GradeReport r = s.problem.isEmpty() ? grade(*assignment, s.file, worker, &references, {}, s.alone)
+                                            : ungradable(*assignment, s);
         if (!r.assignmentError.isEmpty()) throw UsageError(assignment->file + QStringLiteral(": ") + r.assignmentError);
         r.submission = s.label;
         if (a.has("json"))

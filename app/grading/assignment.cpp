@@ -130,6 +130,19 @@ private:
     QString folder_;
 };
 
+// A name is printed in reports, CSV headers and XML: it must print as it reads, and be text at all (JSON's \ud800
+// alone decodes to half a character, which no XML file can hold).
+bool printableName(Reader& rd, const QString& name) {
+    if (!name.isValidUtf16())
+        return rd.fail(QStringLiteral("name"),
+                       Text::tr("the text holds a lone surrogate escape (such as \\ud800), which is no character"));
+    for (const QChar c : name)
+        if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format)
+            return rd.fail(QStringLiteral("name"), Text::tr("the name holds a control or formatting character (U+%1)")
+                                                       .arg(c.unicode(), 4, 16, QLatin1Char('0')));
+    return true;
+}
+
 bool Reader::world(const QJsonValue& v, TestWorld* out) {
     if (v.isObject()) {
         const QJsonObject o = v.toObject();
@@ -326,6 +339,9 @@ bool Reader::test(const QJsonObject& o, GradingTest* t) {
             if (!number(o, QStringLiteral("max_return"), -1e30, 1e30, &r)) return false;
             t->maxReturn = r;
         }
+        if (t->minReturn && t->maxReturn && *t->minReturn > *t->maxReturn)
+            return fail(QStringLiteral("max_return"),
+                        Text::tr("below min_return (%1): no return could pass").arg(shortestText(*t->minReturn)));
         if (!t->optimalPath && !t->minReturn && !t->maxReturn)
             return fail(QStringLiteral("path"),
                         Text::tr("a learning test needs path \"optimal\", min_return or max_return"));
@@ -384,6 +400,10 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
     a.file = source;
     a.name = root.value(QLatin1String("name")).toString(QFileInfo(source).completeBaseName());
     a.description = root.value(QLatin1String("description")).toString();
+    if (!printableName(rd, a.name)) return failed(rd.error);
+    if (!a.description.isValidUtf16())
+        return failed(source + QStringLiteral(": description: ") +
+                      Text::tr("the text holds a lone surrogate escape (such as \\ud800), which is no character"));
     double timeLimit = 10, memory = 1024;
     if (!rd.number(root, QStringLiteral("time_limit"), 0.1, 3600, &timeLimit) ||
         !rd.number(root, QStringLiteral("memory_limit_mb"), 64, 65536, &memory))
@@ -407,19 +427,18 @@ std::optional<Assignment> parseAssignment(const QByteArray& json, const QString&
             rd.fail(QStringLiteral("name"), Text::tr("expected the test's name, got %1").arg(describe(name)));
             return failed(rd.error);
         }
-        for (const QChar c : name.toString())
-            if (c.category() == QChar::Other_Control || c.category() == QChar::Other_Format) {
-                // A name is printed in reports, CSV headers and XML: it must print as it reads.
-                rd.fail(QStringLiteral("name"), Text::tr("the name holds a control or formatting character (U+%1)")
-                                                    .arg(c.unicode(), 4, 16, QLatin1Char('0')));
-                return failed(rd.error);
-            }
+        if (!printableName(rd, name.toString())) return failed(rd.error);
         rd.where = QStringLiteral("tests[%1] \"%2\": ").arg(i).arg(name.toString());
-        if (names.contains(name.toString())) {
+        if (QStringList{"submission", "points", "max_points", "percent"}.contains(name.toString())) {
+            rd.fail(QStringLiteral("name"),
+                    Text::tr("the summary CSV has a column of this name already; choose another"));
+            return failed(rd.error);
+        }
+        if (names.contains(name.toString().normalized(QString::NormalizationForm_C))) {
             rd.fail(QStringLiteral("name"), Text::tr("another test has this name; each needs its own"));
             return failed(rd.error);
         }
-        names.insert(name.toString());
+        names.insert(name.toString().normalized(QString::NormalizationForm_C));  // the same name, written two ways
         GradingTest t;
         t.name = name.toString();
         t.timeLimit = timeLimit;

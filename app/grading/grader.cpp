@@ -3,7 +3,10 @@
 #include "grader.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QTemporaryDir>
 
 #include "grading_checks.h"
 #include "isolated_run.h"
@@ -71,13 +74,19 @@ IsolatedOutcome runTwice(const WorkerCommand& worker, const WorkerJob& job, Isol
 }
 
 // A worker that died before it loaded the agent: did the memory limit stop the runtime itself (the dynamic
-// loader, the Python interpreter)? Then loading the agent alone, with room to spare, works.
+// loader, the Python interpreter)? A compiled plugin's runtime is the worker: it is probed at the limit with a
+// built-in agent in the student's place, since the plugin's own static objects count against the student. A
+// script needs its interpreter, which loads with the script: then loading it alone, with room to spare, works.
 bool startsWithMoreMemory(const WorkerCommand& worker, WorkerJob job, IsolationLimits limits) {
     job.runs.clear();
+    if (!job.algorithm.endsWith(QLatin1String(".py"))) {
+        job.algorithm = QStringLiteral("qlearning");
+        job.parameters.clear();
+        if (runIsolated(worker, job, limits).agentLoaded) return false;
+    }
     limits.memoryMb = qMax(4096, limits.memoryMb * 4);
     return runIsolated(worker, job, limits).agentLoaded;
 }
-
 }  // namespace
 
 double GradeReport::earned() const {
@@ -99,11 +108,22 @@ int GradeReport::failures() const {
 }
 
 GradeReport grade(const Assignment& assignment, const QString& algorithm, const WorkerCommand& worker,
-                  const std::vector<Reference>* references, const std::function<void(const TestReport&)>& progress) {
+                  const std::vector<Reference>* references, const std::function<void(const TestReport&)>& progress,
+                  bool alone) {
     GradeReport report;
     report.assignment = assignment.name;
     report.submission = algorithm;
-    const QString file = QFileInfo(algorithm).absoluteFilePath();
+    QString file = QFileInfo(algorithm).absoluteFilePath();
+    QTemporaryDir own;
+    if (alone) {
+        const QString copy = QDir(own.path()).filePath(QFileInfo(algorithm).fileName());
+        if (!own.isValid() || !QFile::copy(file, copy)) {
+            report.assignmentError =
+                Text::tr("the grader could not make a temporary folder: %1").arg(own.errorString());
+            return report;
+        }
+        file = copy;
+    }
     for (const GradingTest& t : assignment.tests) {
         WorkerJob job;
         job.world = t.world.world;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/grading/grade_report.h"
 #include "sdk/planning.h"
 #include "sdk/world_file.h"
 
@@ -96,6 +97,9 @@ TEST(GradingChecks, APolicyMayListAnyOptimalActionAndAllWhenAsked) {
     const Verdict v = judge(t, {r});
     EXPECT_FALSE(v.passed);
     EXPECT_EQ(v.reason.left(36), QStringLiteral("in (1,1) the policy takes right, wor"));
+    r.policy[5] = 0xF0;  // no action's bit at all: said so, not "takes none"
+    EXPECT_EQ(judge(t, {r}).reason, QStringLiteral("in (1,1) the policy's action mask is 240, which holds bits that "
+                                                   "name no action (the four actions are the bits 1, 2, 4, 8)"));
     r.policy[5] = 0;
     EXPECT_EQ(judge(t, {r}).reason, QStringLiteral("the policy has no action in (1,1)"));
 }
@@ -173,6 +177,14 @@ TEST(GradingChecks, TablesThatDoNotFitTheWorldFail) {
     RunResult r = planned(t);
     r.values.pop_back();
     EXPECT_EQ(judge(t, {r}).reason, QStringLiteral("the agent's tables do not fit the 4x12 world"));
+}
+
+TEST(GradingReportText, ASubmissionsNameStaysOnItsLine) {
+    GradeReport r;
+    r.assignment = QStringLiteral("A");
+    r.submission = QStringLiteral("new\nline\t.py");
+    EXPECT_TRUE(reportText(r).startsWith(QStringLiteral("A: grading new\\nline\\t.py\n")))
+        << reportText(r).toStdString();
 }
 
 }  // namespace

@@ -4,8 +4,10 @@
 // Isolation: deliberately broken agents, C++ plugins and Python files, graded by the real CLI. A crash, a hang,
 // an exception, a memory blow-up, an output flood or an early exit fails the test that met it, with the reason;
 // garbage on stdout and a forked child change nothing. The grader itself always finishes with its report.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <QDir>
 #include <QFile>
@@ -46,7 +48,7 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     const CliResult r = runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_MISBEHAVING_PLUGIN_DIR, "--json"});
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 3) << r.out.toStdString();
+    ASSERT_EQ(reports.size(), 4) << r.out.toStdString();
     for (const QJsonObject& report : reports) {
         EXPECT_EQ(report.value("points").toDouble(), 0);
         EXPECT_EQ(report.value("max_points").toDouble(), 2);
@@ -59,6 +61,11 @@ TEST(GradingIsolation, BrokenCppPluginsFailTheirTestsWithTheReason) {
     const QString hog = firstReason(reports.value("libcrawlerlab_test_grading_hogs_memory.so"));
     EXPECT_TRUE(hog.contains(QStringLiteral("std::bad_alloc"))) << hog.toStdString();
     EXPECT_TRUE(hog.endsWith(QStringLiteral("(the memory limit is 200 MB)"))) << hog.toStdString();
+    // Too big for the limit before it is even loaded: the worker's runtime alone fits, so it is the student's
+    // failure, not the assignment's.
+    const QString loadHog = firstReason(reports.value("libcrawlerlab_test_grading_hogs_memory_when_loaded.so"));
+    EXPECT_TRUE(loadHog.startsWith(QStringLiteral("the agent's process crashed (signal 6, Aborted)")))
+        << loadHog.toStdString();
 }
 
 TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
@@ -81,17 +88,26 @@ TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
 #ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
 TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     QTemporaryDir dir;
+    // A descriptor the grader inherits, not closed on exec: uses_stray_descriptor.py must not find it open.
+    const int stray = ::open("/dev/null", O_RDONLY);
+    ASSERT_GE(stray, 3);
     const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
     const CliResult r =
         runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/agents", "--json"},
-               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en")});
+               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en"),
+                // Each file is graded alone, without its neighbours on the import path; the base class they
+                // share comes the way a teacher's library would, by PYTHONPATH.
+                QStringLiteral("PYTHONPATH=" CRAWLERLAB_SOURCE_DIR "/tests/grading/agents"),
+                QStringLiteral("STRAY_FD=%1").arg(stray)});
+    ::close(stray);
     EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
     const QMap<QString, QJsonObject> reports = reportsOf(r);
-    ASSERT_EQ(reports.size(), 12) << r.out.toStdString();  // nothing the agents printed got in between the lines
+    ASSERT_EQ(reports.size(), 15) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
     // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
-    for (const char* good : {"well_behaved.py", "chatty.py", "forks.py", "signals_grader.py"})
+    for (const char* good :
+         {"well_behaved.py", "chatty.py", "forks.py", "signals_grader.py", "writes_process_memory.py"})
         EXPECT_EQ(reports.value(good).value("points").toDouble(), 2)
             << good << firstReason(reports.value(good)).toStdString();
     QFile pids(pidFile);
@@ -126,6 +142,25 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(reason("exits.py")
                     .startsWith(QStringLiteral("the agent's process ended (exit code 0) before the test finished")))
         << reason("exits.py").toStdString();
+    EXPECT_EQ(reason("replaces_stderr.py"), QStringLiteral("the agent's process ended (exit code 1) before the test "
+                                                           "finished\nthe line before the swap"));
+}
+
+TEST(GradingIsolation, ASubmissionCannotImportAnotherStudentsFile) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(QFile::copy(CRAWLERLAB_SOURCE_DIR "/tests/grading/agents/well_behaved.py", dir.filePath("bob.py")));
+    QFile eve(dir.filePath(QStringLiteral("eve.py")));
+    ASSERT_TRUE(eve.open(QIODevice::WriteOnly));
+    eve.write("from bob import Agent  # bob's hand-in, beside this one\n");
+    eve.close();
+    const CliResult r = runCli({"grade", kAssignment, "--submissions", dir.path(), "--json"});
+    const QMap<QString, QJsonObject> reports = reportsOf(r);
+    ASSERT_EQ(reports.size(), 2) << r.out.toStdString() << r.err.toStdString();
+    EXPECT_EQ(reports.value("bob.py").value("points").toDouble(), 2)
+        << firstReason(reports.value("bob.py")).toStdString();
+    EXPECT_EQ(reports.value("eve.py").value("points").toDouble(), 0);
+    EXPECT_TRUE(firstReason(reports.value("eve.py")).contains(QStringLiteral("No module named 'bob'")))
+        << firstReason(reports.value("eve.py")).toStdString();
 }
 
 #endif
