@@ -109,16 +109,15 @@ TEST(CliStrictInput, WordsAfterARobotCommandAreUsageErrors) {
 // written is a run-time failure (exit 1), not a usage error.
 TEST(CliStrictInput, GradeWritesDashToStandardOutputAndFailsAtRunTimeOnAnUnwritableFile) {
     const QString assignment = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/data/isolation.assignment.json");
-    const QString agent = QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/plugins/libcrawlerlab_qlearning.so");
+    const QString agent = QStringLiteral(CRAWLERLAB_SOURCE_DIR "/tests/grading/agents/well_behaved.py");
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     for (const char* option : {"--junit", "--summary"}) {
         QProcess p;
         p.setWorkingDirectory(dir.path());
-        // --summary grades a folder of submissions: one student's, a link to the Q-learning plugin (a learning test
-        // gives its agent no model, so it must learn without one).
+        // --summary grades a folder of submissions: one student's, a link to the grader tests' well-behaved agent.
         QDir(dir.path()).mkpath("handed-in");
-        QFile::link(agent, dir.filePath("handed-in/student.so"));
+        QFile::link(agent, dir.filePath("handed-in/student.py"));
         const QStringList where = QString(option) == "--summary"
                                       ? QStringList{"--submissions", dir.filePath("handed-in")}
                                       : QStringList{"--algorithm", agent};
