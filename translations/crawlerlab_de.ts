@@ -3145,7 +3145,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+0" />
         <source>Mean reward per step</source>
-        <translation>Mittlere Belohnung je Schritt</translation>
+        <translation>Ø Belohnung je Schritt</translation>
     </message>
     <message>
         <location line="+1" />
@@ -3205,7 +3205,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+0" />
         <source>No episodes (continuing)</source>
-        <translation>Keine Episoden (fortlaufend)</translation>
+        <translation>Keine Episoden</translation>
     </message>
     <message>
         <location line="+1" />
