@@ -1977,7 +1977,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Die CrawlerLab-Werkbank: Wertetabellen und Strategien des bestärkenden Lernens auf Gitterwelten und dem Crawler.</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+5" />
         <source>The world: a *.world.json file, preset:NAME, or crawler:carpet|table|snow|cs188 for the kinematic crawler (default preset:flat).</source>
         <translation>Die Welt: eine *.world.json-Datei, preset:NAME oder crawler:carpet|table|snow|cs188 für den kinematischen Crawler (Vorgabe preset:flat).</translation>
     </message>
@@ -2002,7 +2002,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Eine Weltdatei (*.world.json) oder eine Sitzungsdatei (*.session.json), die geöffnet wird.</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+10" />
+        <source>Try 'crawlerlab --help'.</source>
+        <translation>Mehr mit 'crawlerlab --help'.</translation>
+    </message>
+    <message>
+        <location line="+18" />
         <source>crawlerlab: one file at most, not %1</source>
         <translation>crawlerlab: höchstens eine Datei, nicht %1</translation>
     </message>

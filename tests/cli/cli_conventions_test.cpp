@@ -76,6 +76,24 @@ TEST(CliConventions, AStandardOutputThatCannotBeWrittenIsARunTimeFailure) {
     }
 }
 
+// The workbench's command line keeps the same conventions, before it needs a display: a wrong option or a missing
+// value is a usage error, a --version or --help that cannot be written a failure, and its help names the program.
+TEST(CliConventions, TheWorkbenchsCommandLineKeepsTheConventions) {
+    for (const QStringList& args : {QStringList{"--bogus"}, QStringList{"--language"}, QStringList{"--screenshot"}}) {
+        const CliResult r = runProgram("crawlerlab", args);
+        EXPECT_EQ(r.exitCode, 2) << args.join(' ').toStdString() << r.err.toStdString();
+        EXPECT_TRUE(r.err.startsWith("crawlerlab: ")) << r.err.toStdString();
+    }
+    for (const char* option : {"--version", "--help"}) {
+        QProcess p;
+        p.setStandardOutputFile(QStringLiteral("/dev/full"));
+        EXPECT_EQ(runProgramIn(p, "crawlerlab", {option}).exitCode, 1) << option;
+    }
+    const CliResult help = runProgram("crawlerlab", {"--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_TRUE(help.out.startsWith("Usage: crawlerlab [options] [FILE]")) << help.out.toStdString();
+}
+
 TEST(CliConventions, TheFourExitCodesAreDistinct) {
     EXPECT_EQ(runCli({"solve", "preset:flat", "--gamma", "0.9"}).exitCode, 0);
     // A run-time failure: the output cannot be written (a folder that does not exist).

@@ -38,8 +38,6 @@ StartOptions parseStartOptions(const QStringList& arguments) {
         QCoreApplication::translate("StartOptions",
                                     "The CrawlerLab workbench: value tables and policies of "
                                     "reinforcement learning on grid worlds and the Crawler."));
-    parser.addHelpOption();
-    parser.addVersionOption();
     const QCommandLineOption world(
         QStringLiteral("world"),
         QCoreApplication::translate(
@@ -68,7 +66,28 @@ StartOptions parseStartOptions(const QStringList& arguments) {
                                     "A world file (*.world.json) or a session file (*.session.json) "
                                     "to open."),
         QStringLiteral("[FILE]"));
-    parser.process(arguments);
+    // parse(), not process(): a wrong option is a usage error (exit 2, as for every CrawlerLab program), and help
+    // or version text that cannot be written (a full disk) is a failure (exit 1), not a silent success.
+    const QCommandLineOption help = parser.addHelpOption();
+    const QCommandLineOption version = parser.addVersionOption();
+    if (!parser.parse(arguments)) {
+        std::fprintf(stderr, "crawlerlab: %s\n%s\n", qPrintable(parser.errorText()),
+                     qPrintable(QCoreApplication::translate("StartOptions", "Try 'crawlerlab --help'.")));
+        std::exit(2);
+    }
+    const auto printAndExit = [](const QString& text) {
+        std::fputs(qPrintable(text), stdout);
+        std::exit(std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1);
+    };
+    if (parser.isSet(help)) {
+        // The program's name, not the path it was started by (the manual page is made from this text).
+        QString text = parser.helpText();
+        if (!arguments.isEmpty()) text.replace(arguments.first(), QStringLiteral("crawlerlab"));
+        printAndExit(text);
+    }
+    if (parser.isSet(version))
+        printAndExit(QCoreApplication::applicationName() + QLatin1Char(' ') + QCoreApplication::applicationVersion() +
+                     QLatin1Char('\n'));
     if (parser.positionalArguments().size() > 1) {
         std::fprintf(stderr, "%s\n",
                      qPrintable(QCoreApplication::translate("StartOptions", "crawlerlab: one file at most, not %1")
