@@ -38,6 +38,11 @@ volatile std::sig_atomic_t stopRequested = 0;
 void onSignal(int) {
     stopRequested = 1;
 }
+// SIGUSR1 silences the radio's noise, SIGUSR2 brings it back: a soak reads the robot's true tables in between.
+volatile std::sig_atomic_t noiseWanted = -1;  // -1: no change asked, 0: off, 1: on
+void onNoiseSignal(int signal) {
+    noiseWanted = signal == SIGUSR2 ? 1 : 0;
+}
 
 const char* const kUsage =
     "usage: crawlerlab-vcrawler [--robot prototype|lab] [--elf FILE] [--pty PATH] [--invert] [--autostart]\n"
@@ -82,6 +87,12 @@ const char* const kHelp =
     "                    at the end\n"
     "  --help            print this help and exit\n"
     "  --version         print the version and exit\n"
+    "\n"
+    "Signals:\n"
+    "  SIGINT, SIGTERM   stop\n"
+    "  SIGUSR1           the radio's noise (--drop, --corrupt) off: a clean line, e.g. for a soak to read the\n"
+    "                    robot's true tables through\n"
+    "  SIGUSR2           the noise on again\n"
     "\n"
     "Exit status:\n"
     "  0                 stopped (SIGINT, SIGTERM or --seconds)\n"
@@ -335,6 +346,8 @@ int main(int argc, char** argv) {
     }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
+    std::signal(SIGUSR1, onNoiseSignal);
+    std::signal(SIGUSR2, onNoiseSignal);
 
     // Slices of 1 ms of simulated time: answer the programmer, read what the host wrote, run, write what the
     // robot sent, and at a finite speed sleep until the wall clock has caught up with simulated time / speed.
@@ -372,6 +385,11 @@ int main(int argc, char** argv) {
                     }
                 }
             }
+        }
+        if (noiseWanted >= 0 && crawler) {
+            const bool on = noiseWanted == 1;
+            crawler->setNoise(on ? options.dropRate : 0, on ? options.corruptRate : 0);
+            noiseWanted = -1;
         }
         const ssize_t n = read(master, in, sizeof in);
         if (crawler) {

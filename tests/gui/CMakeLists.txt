@@ -86,6 +86,20 @@ add_custom_target(crawlerlab_doc_images
     COMMENT "Playing the lesson on Xvfb at 1024x768 for the user guide's pictures in docs/images"
     VERBATIM)
 
+# The soak of monitor mode in the window (robot_panel_soak_test.cpp): three simulated minutes here; scripts/soak.sh
+# runs an hour. Its own binary, so that the soak builds and runs without the other GUI tests.
+if(CRAWLERLAB_BUILD_FIRMWARE)
+  add_executable(gui_robot_soak_tests gui_test_main.cpp gui_test_support.h robot_panel_soak_test.cpp)
+  target_link_libraries(gui_robot_soak_tests PRIVATE crawlerlab_gui GTest::gtest Qt6::Test)
+  target_compile_definitions(gui_robot_soak_tests PRIVATE CRAWLERLAB_SOAK_TESTS
+                             CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins"
+                             CRAWLERLAB_VCRAWLER="$<TARGET_FILE:crawlerlab-vcrawler>")
+  add_dependencies(gui_robot_soak_tests crawlerlab-vcrawler crawlerlab_gridworld crawlerlab_valueiteration
+                   crawlerlab_crawler_table)
+  gtest_discover_tests(gui_robot_soak_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" RUN_SERIAL TRUE TIMEOUT 120)
+endif()
+
 # The lesson's robot stages (lesson_robot_stages.cpp, also for the lesson test): the virtual robot from the panel,
 # its tables, remote mode; where the virtual robot is built.
 if(CRAWLERLAB_BUILD_FIRMWARE)

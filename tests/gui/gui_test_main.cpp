@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
     QApplication application(argc, argv);
     // Autosaves of the test windows go to ~/.qttest, never into the user's own folder.
     QStandardPaths::setTestModeEnabled(true);
-#ifndef CRAWLERLAB_LESSON_TESTS
+#if !defined(CRAWLERLAB_LESSON_TESTS) && !defined(CRAWLERLAB_SOAK_TESTS)
     // The crashing session of autosave_test.cpp: this binary started again, killed by the test.
     if (const char* folder = std::getenv("CRAWLERLAB_TEST_EDIT_UNTIL_KILLED"))
         return crawlerlab::gui::testing::editUntilKilled(QString::fromLocal8Bit(folder));

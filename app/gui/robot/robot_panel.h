@@ -74,6 +74,8 @@ public:
     QString statisticsText() const;
     /** The world built from the downloaded R (blocked edges), on which the value table draws the robot's V. */
     const World& robotWorld() const { return robotWorld_; }
+    /** The robot's V as shown in the value table (the last download); empty before the first. */
+    const std::vector<double>& robotValues() const { return robotValues_; }
     /** The refresh period; 0 stops it. */
     void setRefreshInterval(int ms);
     QCheckBox* telemetryBox() const { return telemetry_; }
