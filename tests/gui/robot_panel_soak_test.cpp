@@ -101,11 +101,11 @@ TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAnd
     ASSERT_GT(seconds, 0) << "CRAWLERLAB_SOAK_SECONDS must be a positive number of simulated seconds";
     const QString port = dir.filePath(QStringLiteral("crawler0"));
     crawler.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    crawler.start(QStringLiteral(CRAWLERLAB_VCRAWLER),
-                  {QStringLiteral("--pty"), port, QStringLiteral("--speed"), soakSpeed(),
-                   QStringLiteral("--drop"), QStringLiteral("0.01"), QStringLiteral("--corrupt"),
-                   QStringLiteral("0.01"), QStringLiteral("--seed"), QStringLiteral("20261218"),
-                   QStringLiteral("--seconds"), QString::number(seconds)});
+    crawler.start(
+        QStringLiteral(CRAWLERLAB_VCRAWLER),
+        {QStringLiteral("--pty"), port, QStringLiteral("--speed"), soakSpeed(), QStringLiteral("--drop"),
+         QStringLiteral("0.01"), QStringLiteral("--corrupt"), QStringLiteral("0.01"), QStringLiteral("--seed"),
+         QStringLiteral("20261218"), QStringLiteral("--seconds"), QString::number(seconds)});
     ASSERT_TRUE(processUntil([&] { return QFileInfo::exists(port); }, 20000));
     const auto crawling = [&] { return crawler.state() == QProcess::Running; };
     const auto signalCrawler = [&](int signal) { ::kill(static_cast<pid_t>(crawler.processId()), signal); };
@@ -206,7 +206,8 @@ TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAnd
     const robot::LinkStats& s = monitor.stats();
     std::printf(
         "gui soak: %.0f simulated s in %.1f s of wall time, %lld cycles, %lld downloads of R and V, %lld checked "
-        "against the robot's, %lld wrong; %lld lost links, %lld failed commands; frames good %llu bad %llu "
+        "against the robot's, %lld wrong; %lld lost links, %lld failed commands; the last connection's frames good "
+        "%llu bad %llu "
         "retried %llu; VmRSS %ld kB after the warm-up, %ld kB at the end (%+.2f %%)\n",
         seconds, wall.elapsed() / 1000.0, cycles, downloads, checked, wrong, lostLinks, failures,
         static_cast<unsigned long long>(s.framesGood), static_cast<unsigned long long>(s.framesBad),
