@@ -4515,7 +4515,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     <message>
         <location filename="../app/gui/run/value_table_view.cpp" line="+46" />
         <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
-        <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (bernsteinfarbener Rahmen).</translation>
+        <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (oranger Rahmen).</translation>
     </message>
     <message>
         <location line="+49" />
