@@ -41,6 +41,11 @@ if(TARGET crawlerlab AND TARGET crawlerlab-vcrawler)
   add_dependencies(cli_convention_tests crawlerlab-cli crawlerlab crawlerlab-vcrawler crawlerlab_gridworld
                    crawlerlab_valueiteration crawlerlab_crawler crawlerlab_crawler_table)
   target_compile_definitions(cli_convention_tests PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
+  # The grader's `-` outputs are shown with a Python agent, which needs the Python plugin.
+  if(CRAWLERLAB_PYTHON)
+    add_dependencies(cli_convention_tests crawlerlab_python_agent)
+    target_compile_definitions(cli_convention_tests PRIVATE CRAWLERLAB_PYTHON_AGENTS=1)
+  endif()
   if(NOT CRAWLERLAB_SANITIZE)
     add_dependencies(cli_convention_tests crawlerlab_man_pages)
     target_compile_definitions(cli_convention_tests PRIVATE CRAWLERLAB_MAN_PAGES=1)

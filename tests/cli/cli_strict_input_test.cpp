@@ -105,6 +105,7 @@ TEST(CliStrictInput, WordsAfterARobotCommandAreUsageErrors) {
     });
 }
 
+#ifdef CRAWLERLAB_PYTHON_AGENTS
 // `-` as a written file is standard output, as everywhere (not a file named "-"), and an output that cannot be
 // written is a run-time failure (exit 1), not a usage error.
 TEST(CliStrictInput, GradeWritesDashToStandardOutputAndFailsAtRunTimeOnAnUnwritableFile) {
@@ -137,6 +138,7 @@ TEST(CliStrictInput, GradeWritesDashToStandardOutputAndFailsAtRunTimeOnAnUnwrita
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
     EXPECT_TRUE(r.err.contains("--junit " + dir.filePath("a-file/j.xml") + ": ")) << r.err.toStdString();
 }
+#endif
 
 // A second crawler on a running one's --pty path would take its link over and delete it at exit, leaving the
 // first robot without a port: it is refused. A link to a pseudo-terminal that nobody holds any more is replaced.
