@@ -33,6 +33,12 @@ for _ in $(seq 100); do
 done
 [ -s "$runtime/display" ] || { echo "on_x_display: Xvfb did not start:" >&2; cat "$runtime/xvfb.log" >&2; exit 1; }
 export DISPLAY=":$(head -n1 "$runtime/display")"
+# In the sanitizer build: the X keyboard library's own overread is suppressed (tests/sanitizers/asan.supp), and
+# leaks are not checked on a real X display, where Qt's xcb platform and libdbus keep buffers for the process's
+# life; the same window is leak-checked on the offscreen platform by gui_tests.
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  export ASAN_OPTIONS="$ASAN_OPTIONS:suppressions=$(cd "$(dirname "$0")/../sanitizers" && pwd)/asan.supp:detect_leaks=0"
+fi
 
 # Openbox's own configuration, not the user's: nothing of a desktop's session is needed.
 XDG_CONFIG_HOME="$runtime" openbox --sm-disable >"$runtime/openbox.log" 2>&1 &
