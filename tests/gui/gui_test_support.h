@@ -7,6 +7,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QStringList>
 #include <QThread>
 #include <functional>
 #include <memory>
@@ -15,6 +17,16 @@
 #include "app/gui/window/main_window.h"
 
 namespace crawlerlab::gui::testing {
+
+/** The command line a process was started with, one argument per entry (Linux). */
+inline QStringList commandLineOf(qint64 pid) {
+    QFile file(QStringLiteral("/proc/%1/cmdline").arg(pid));
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    QStringList arguments;
+    for (const QByteArray& part : file.readAll().split('\0'))
+        if (!part.isEmpty()) arguments << QString::fromLocal8Bit(part);
+    return arguments;
+}
 
 inline QString inTreePluginDir() {
     return QStringLiteral(CRAWLERLAB_PLUGIN_DIR);

@@ -19,6 +19,7 @@
 #include "app/gui/session/learning_session.h"
 #include "app/gui/window/error_banner.h"
 #include "app/gui/window/main_window.h"
+#include "gui_test_support.h"
 #include "lesson_driver.h"
 
 namespace crawlerlab::gui::testing {
@@ -51,16 +52,6 @@ void clickInPanel(RobotPanel& panel, const char* text) {
     ASSERT_TRUE(button) << text;
     scrollTo(button);
     click(panel, shown(kPanel, text));
-}
-
-/** The command line a process was started with, one argument per entry (Linux). */
-QStringList commandLineOf(qint64 pid) {
-    QFile file(QStringLiteral("/proc/%1/cmdline").arg(pid));
-    if (!file.open(QIODevice::ReadOnly)) return {};
-    QStringList arguments;
-    for (const QByteArray& part : file.readAll().split('\0'))
-        if (!part.isEmpty()) arguments << QString::fromLocal8Bit(part);
-    return arguments;
 }
 
 long long steps(LearningSession& session) {

@@ -36,15 +36,6 @@ bool processAlive(qint64 pid) {
     return close > 0 && close + 2 < line.size() && line[close + 2] != 'Z';
 }
 
-QStringList commandLineOf(qint64 pid) {
-    QFile file(QStringLiteral("/proc/%1/cmdline").arg(pid));
-    if (!file.open(QIODevice::ReadOnly)) return {};
-    QStringList arguments;
-    for (const QByteArray& part : file.readAll().split('\0'))
-        if (!part.isEmpty()) arguments << QString::fromLocal8Bit(part);
-    return arguments;
-}
-
 class VirtualRobotTest : public GuiTest {
 protected:
     void SetUp() override {
