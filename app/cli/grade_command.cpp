@@ -52,7 +52,8 @@ void checkOutput(const Arguments& a, const char* option) {
     const auto fail = [&](const QString& why) {
         throw RunFailure(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + why);
     };
-    if (target.isDir()) throw UsageError(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + Text::tr("is a folder"));
+    if (target.isDir())
+        throw UsageError(QStringLiteral("--%1 %2: ").arg(QLatin1String(option), path) + Text::tr("is a folder"));
     if (target.exists() && !target.isFile()) return;
     const QFileInfo folder(target.absolutePath());
     if (!folder.isDir()) fail(Text::tr("the folder %1 does not exist").arg(folder.filePath()));
