@@ -10,7 +10,9 @@
 #include <QSpinBox>
 #include <QTest>
 #include <QUndoStack>
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include "app/gui/window/screenshot_writer.h"
 #include "app/gui/world/world_document.h"
@@ -118,6 +120,27 @@ TEST_F(GuiTest, AWallBrushIsAStructuralEditThatRestartsOnTheEditedWorld) {
     window->worldDocument()->undoStack()->undo();
     EXPECT_EQ(session->rows(), 5);
     EXPECT_EQ(session->model()->cells[24], core::CellKind::Wall);
+}
+
+// An edit on its way to the agent keeps the runner busy for a moment; that is no run. A structural edit made
+// then (a reward, then the slip, quickly) must not start learning, nor Space pause a run that is not there.
+// (Found under AddressSanitizer, where the first edit's task is slow: the window then started a timed run.)
+TEST_F(GuiTest, AnEditWhileTheLastOneIsOnItsWayStartsNoRun) {
+    const auto slowTask = [this] {
+        runner().post([](Stepper&) { std::this_thread::sleep_for(std::chrono::milliseconds(200)); });
+    };
+    slowTask();
+    ASSERT_TRUE(runner().isRunning());
+    window->worldDocument()->setSlip(0.1);
+    EXPECT_FALSE(runner().isLearning());
+    settle();
+    EXPECT_EQ(runner().snapshot().steps, 0);
+
+    slowTask();
+    QTest::keyClick(window.get(), Qt::Key_Space);
+    EXPECT_TRUE(runner().isLearning()) << "Space while an edit is on its way runs";
+    runner().pause();
+    settle();
 }
 
 TEST_F(GuiTest, APresetLoadsIntoTheEditorAsOneUndoableEdit) {

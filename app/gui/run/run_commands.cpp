@@ -16,12 +16,14 @@ RunCommands::RunCommands(Runner& runner, RunControls& controls, QObject* parent)
     connect(controls_.fullSpeedAction(), &QAction::triggered, this, &RunCommands::runFullSpeed);
     connect(controls_.pauseAction(), &QAction::triggered, this, &RunCommands::pause);
     connect(&controls_, &RunControls::delayChanged, this, [this](int ms) {
-        if (!fullSpeed_ && runner_.isRunning()) runner_.setDelay(ms);
+        if (!fullSpeed_ && runner_.isLearning()) runner_.setDelay(ms);
     });
 }
 
+// Learning, not merely busy: an edit on its way to the agent keeps the runner busy for a moment, and a key
+// pressed then means what it says (Space runs, N steps).
 void RunCommands::step() {
-    if (runner_.isRunning()) return;
+    if (runner_.isLearning()) return;
     runner_.step();
 }
 
@@ -34,7 +36,7 @@ void RunCommands::runTimed() {
 }
 
 void RunCommands::runOrPause() {
-    if (runner_.isRunning()) {
+    if (runner_.isLearning()) {
         pause();
     } else {
         runTimed();
@@ -42,7 +44,7 @@ void RunCommands::runOrPause() {
 }
 
 void RunCommands::runFullSpeed() {
-    if (fullSpeed_ && runner_.isRunning()) return;
+    if (fullSpeed_ && runner_.isLearning()) return;
     // From a run with a delay too: the runner takes the new delay between two steps, nothing is lost.
     fullSpeed_ = true;
     runner_.runContinuously(0);

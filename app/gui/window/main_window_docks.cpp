@@ -184,7 +184,8 @@ void MainWindow::syncDocument() {
 }
 
 void MainWindow::onWorldEdited(const World& world, bool structural) {
-    const bool wasRunning = session_.runner().isRunning();
+    // Learning, not merely busy: the previous edit may still be on its way to the agent, and that is no run.
+    const bool wasRunning = session_.runner().isLearning();
     const bool wasFullSpeed = runCommands_->isFullSpeed();
     bool restarted = false;
     QString error;
