@@ -19,6 +19,7 @@
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/window/screenshot_writer.h"
 #include "gui_test_support.h"
+#include "lesson_driver.h"
 
 namespace crawlerlab::gui::testing {
 
@@ -125,6 +126,34 @@ TEST_F(GuiTest, MetricsAndPolicyExportToCsvAndJson) {
     QFile csvFile(csv);
     ASSERT_TRUE(csvFile.open(QIODevice::ReadOnly));
     EXPECT_EQ(csvFile.readAll().trimmed().split('\n').size(), 26);  // header and the 25 cells of the 5x5 crawler
+}
+
+// A name typed without a suffix gets the suffix of the filter chosen in the dialog, as Save world adds its own:
+// "vt" with "SVG drawing" chosen is vt.svg, not a refusal of the format "".
+TEST_F(GuiTest, AnExportNamedWithoutASuffixTakesTheChosenFiltersSuffix) {
+    runner().run(200);
+    settle();
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    QString refused;
+    QObject::connect(window->exports(), &Exports::errorOccurred, window.get(), [&](const QString& e) { refused = e; });
+    whenDialogOpens([&](QWidget* dialog) {
+        choose(dialog->findChild<QComboBox*>(QStringLiteral("fileTypeCombo")), QStringLiteral("SVG drawing (*.svg)"));
+        answerFileDialog(dialog, dir.filePath(QStringLiteral("vt")));
+    });
+    chooseMenu(*window, QStringLiteral("&File"), QStringLiteral("&Value table…"), QStringLiteral("&Export…"));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(dir.filePath(QStringLiteral("vt.svg"))) || !refused.isEmpty(); },
+                        10000));
+    EXPECT_TRUE(refused.isEmpty()) << refused.toStdString();
+    expectReadable(dir.filePath(QStringLiteral("vt.svg")));
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath(QStringLiteral("vt"))));
+
+    // The policy's first filter, JSON, the dialog's default.
+    whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, dir.filePath(QStringLiteral("policy"))); });
+    chooseMenu(*window, QStringLiteral("&File"), QStringLiteral("&Policy, V and Q…"), QStringLiteral("&Export…"));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(dir.filePath(QStringLiteral("policy.json"))); }, 10000))
+        << refused.toStdString();
+    EXPECT_TRUE(refused.isEmpty()) << refused.toStdString();
 }
 
 }  // namespace crawlerlab::gui::testing

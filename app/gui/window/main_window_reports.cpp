@@ -10,6 +10,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
+#include <QRegularExpression>
 
 #include "app/gui/reports/experiment_dialog.h"
 #include "app/gui/reports/exports.h"
@@ -17,6 +18,28 @@
 #include "app/gui/window/main_window.h"
 
 namespace crawlerlab::gui {
+
+namespace {
+
+/**
+ * `path` as typed, with the suffix of the file dialog's chosen `filter` ("PNG image (*.png)" gives png) when the
+ * name has none: a name typed without one is meant in the format the dialog was set to, as Save world adds its.
+ */
+QString withFilterSuffix(const QString& path, const QString& filter) {
+    if (path.isEmpty() || !QFileInfo(path).suffix().isEmpty()) return path;
+    const int star = filter.indexOf(QLatin1String("(*."));
+    if (star < 0) return path;
+    const int end = filter.indexOf(QRegularExpression(QStringLiteral("[ );]")), star + 3);
+    return path + QLatin1Char('.') + filter.mid(star + 3, end < 0 ? -1 : end - star - 3);
+}
+
+/** The save dialog's path, with its chosen filter's suffix when the name typed has none. */
+QString saveFileName(QWidget* parent, const QString& caption, const QString& filters) {
+    QString filter;
+    return withFilterSuffix(QFileDialog::getSaveFileName(parent, caption, QString(), filters, &filter), filter);
+}
+
+}  // namespace
 
 void MainWindow::buildCurvesDock() {
     curves_ = new LearningCurvesPanel(this);
@@ -41,30 +64,22 @@ void MainWindow::buildExportMenu(QMenu* file) {
     QMenu* menu = file->addMenu(tr("&Export…"));
     const QString pictures = tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
     connect(menu->addAction(tr("&Value table…")), &QAction::triggered, this, [this, pictures] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export the value table"), QString(), pictures);
+        const QString path = saveFileName(this, tr("Export the value table"), pictures);
         if (!path.isEmpty()) exports_->exportValueTable(path);
     });
     connect(menu->addAction(tr("&Learning curves…")), &QAction::triggered, this, [this, pictures] {
-        QString filter;
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Export the learning curves"), QString(), pictures, &filter);
+        const QString path = saveFileName(this, tr("Export the learning curves"), pictures);
         if (path.isEmpty()) return;
-        QString suffix = QFileInfo(path).suffix().toLower();
-        if (suffix.isEmpty())
-            suffix = filter.contains(QLatin1String("svg"))   ? QStringLiteral("svg")
-                     : filter.contains(QLatin1String("pdf")) ? QStringLiteral("pdf")
-                                                             : QStringLiteral("png");
         const QFileInfo info(path);
-        exports_->exportCurves(info.dir().filePath(info.completeBaseName()), suffix);
+        exports_->exportCurves(info.dir().filePath(info.completeBaseName()), info.suffix().toLower());
     });
     menu->addSeparator();
     connect(menu->addAction(tr("&Metrics (CSV)…")), &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export the metrics"), QString(), tr("CSV (*.csv)"));
+        const QString path = saveFileName(this, tr("Export the metrics"), tr("CSV (*.csv)"));
         if (!path.isEmpty()) exports_->exportMetricsCsv(path);
     });
     connect(menu->addAction(tr("&Policy, V and Q…")), &QAction::triggered, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Export the policy, V and Q"), QString(),
-                                                          tr("JSON (*.json);;CSV (*.csv)"));
+        const QString path = saveFileName(this, tr("Export the policy, V and Q"), tr("JSON (*.json);;CSV (*.csv)"));
         if (!path.isEmpty()) exports_->exportPolicy(path);
     });
 }
