@@ -3269,7 +3269,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Welt und Algorithmus wählen</translation>
     </message>
     <message>
-        <location line="+44" />
+        <location line="+49" />
         <source>Ready: the simulated crawler on the flat surface with value iteration, γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space).</source>
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
@@ -3530,7 +3530,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Zurückgesetzt mit Seed %1: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_reports.cpp" line="+23" />
+        <location filename="../app/gui/window/main_window_reports.cpp" line="+46" />
         <source>Learning curves</source>
         <translation>Lernkurven</translation>
     </message>
@@ -3560,12 +3560,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>&amp;Lernkurven…</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+1" />
         <source>Export the learning curves</source>
         <translation>Lernkurven exportieren</translation>
     </message>
     <message>
-        <location line="+11" />
+        <location line="+6" />
         <source>&amp;Metrics (CSV)…</source>
         <translation>&amp;Messwerte (CSV)…</translation>
     </message>
@@ -3585,12 +3585,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>&amp;Strategie, V und Q…</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>Export the policy, V and Q</source>
         <translation>Strategie, V und Q exportieren</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+0" />
         <source>JSON (*.json);;CSV (*.csv)</source>
         <translation>JSON (*.json);;CSV (*.csv)</translation>
     </message>
@@ -3883,7 +3883,12 @@ Qt %2 (gebaut mit %3)
         <translation>%1 ist im Fernmodus: das Verfahren des Rechners steuert den Roboter</translation>
     </message>
     <message>
-        <location line="-172" />
+        <location line="+9" />
+        <source>Remote mode has ended: connecting to %1 again</source>
+        <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
+    </message>
+    <message>
+        <location line="-181" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -3894,23 +3899,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+223" />
+        <location line="+230" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-217" />
+        <location line="-224" />
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1" />
-        <location line="+217" />
+        <location line="+224" />
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-215" />
+        <location line="-222" />
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4018,7 +4023,7 @@ Qt %2 (gebaut mit %3)
         <translation>R, V von %2 · Firmware %3 · %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+97" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+104" />
         <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
         <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
     </message>

@@ -52,7 +52,12 @@ void Runner::workerLoop() {
         }
         if (environment_ && agent_ && !failed) {
             auto lastPublish = Clock::now();
+            auto lastLook = lastPublish;
             const auto interval = std::chrono::milliseconds(options_.publishIntervalMs);
+            // At full speed the clock is read every (lookMask + 1)-th step: reading it costs more than a tabular
+            // step, so the stride grows to 64 while steps are quick; a slow step (a robot's move over its
+            // radio) brings it back to every step, or a slow robot's window would wait 64 moves for a frame.
+            unsigned lookMask = 0;
             const auto episodesLeft = [&] {
                 return episodeTarget > 0 && static_cast<long long>(log_.episodes().size()) < episodeTarget;
             };
@@ -64,8 +69,17 @@ void Runner::workerLoop() {
                     break;
                 }
                 ++done;
-                // Reading the clock costs more than a tabular step, so only every 64th step at full speed.
-                if ((delayMs > 0 || (done & 63) == 0) && Clock::now() - lastPublish >= interval) {
+                bool due = false;
+                if (delayMs > 0 || (done & lookMask) == 0) {
+                    const auto now = Clock::now();
+                    if (now - lastLook < interval / 8)
+                        lookMask = lookMask < 63 ? lookMask * 2 + 1 : 63;
+                    else
+                        lookMask = 0;
+                    lastLook = now;
+                    due = now - lastPublish >= interval;
+                }
+                if (due) {
                     if (!publish(true)) {
                         fail(stepper_.failure());
                         failed = true;

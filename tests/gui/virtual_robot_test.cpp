@@ -13,9 +13,12 @@
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QStatusBar>
+#include <algorithm>
 #include <csignal>
+#include <set>
 
 #include "app/gui/robot/robot_panel.h"
+#include "app/gui/run/run_controls.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/table_source_note.h"
 #include "app/gui/run/value_table_view.h"
@@ -165,6 +168,51 @@ TEST_F(VirtualRobotTest, AnAlgorithmWithoutQHasNoQViewAndTheLegendFollows) {
     EXPECT_FALSE(showQ->isChecked());
     QTest::keyClick(window.get(), Qt::Key_Q);
     EXPECT_FALSE(window->valueTable()->showQ()) << "Q for an algorithm that learns none";
+}
+
+// Remote mode on a robot that moves in real time: Full speed (F) keeps the window's step counter and table
+// moving with the robot's steps, as Run does; leaving remote mode gives the robot back to the panel, which
+// connects to it again, its commands usable.
+TEST_F(VirtualRobotTest, RemoteModeAtFullSpeedShowsEveryMoveAndGivesTheRobotBackAfterwards) {
+    startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::RealTime);
+    const QString port = panel().currentPort();
+    SetupPanel& setup = *window->setupPanel();
+    choose(setup.algorithmBox(), QStringLiteral("qlearning"));
+    choose(setup.environmentBox(), QStringLiteral("serial-crawler"));
+    ASSERT_EQ(session->choice().environmentId, "serial-crawler");
+    ASSERT_FALSE(panel().monitor().isConnected()) << "remote mode has the port";
+
+    QTest::keyClick(window.get(), Qt::Key_F);
+    ASSERT_TRUE(runner().isRunning());
+    const auto shownSteps = [&] {
+        return window->runControls()->stepText().section(QLatin1Char(' '), 1, 1).remove(QLatin1Char(',')).toLongLong();
+    };
+    // The counter follows the robot's moves one by one (a move takes far longer than a frame), rather than in
+    // jumps of the 64 steps a tabular run makes between two looks at the clock.
+    const long long start = shownSteps();
+    std::set<long long> seen;
+    EXPECT_TRUE(processUntil(
+        [&] {
+            seen.insert(shownSteps());
+            return shownSteps() >= start + 20;
+        },
+        60000))
+        << "the window still shows " << window->runControls()->stepText().toStdString() << " at full speed";
+    const auto between =
+        std::count_if(seen.begin(), seen.end(), [&](long long n) { return n > start && n <= start + 20; });
+    EXPECT_GE(between, 5) << "the window showed " << between << " counts on the way to " << start + 20;
+    QTest::keyClick(window.get(), Qt::Key_P);
+    ASSERT_TRUE(processUntil([&] { return !runner().isRunning(); }, 20000));
+
+    choose(setup.environmentBox(), QStringLiteral("crawler-table"));
+    ASSERT_EQ(session->choice().environmentId, "crawler-table");
+    EXPECT_TRUE(
+        processUntil([&] { return panel().monitor().isConnected() && panel().monitor().pending() == 0; }, 20000))
+        << "the panel did not take the robot back: " << panel().statusLine().toStdString();
+    EXPECT_EQ(panel().currentPort(), port);
+    QAbstractButton* walk = buttonNamed(panel(), QStringLiteral("Start walking"));
+    ASSERT_TRUE(walk);
+    EXPECT_TRUE(walk->isEnabled()) << "the robot's commands stay greyed";
 }
 
 }  // namespace

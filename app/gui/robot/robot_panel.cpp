@@ -357,6 +357,13 @@ QString RobotPanel::handOver(int timeoutMs) {
     return port;
 }
 
+void RobotPanel::takeBack(const QString& port) {
+    if (port.isEmpty() || monitor_.isConnected() || !wantedPort_.isEmpty()) return;
+    port_->setCurrentText(port);
+    connectToPort();
+    message_->setText(tr("Remote mode has ended: connecting to %1 again").arg(port));
+}
+
 void RobotPanel::stopShowingTables() {
     if (!showingTables_) return;
     showingTables_ = false;

@@ -63,6 +63,11 @@ public:
      * the port, empty when there was none.
      */
     QString handOver(int timeoutMs = 5000);
+    /**
+     * Remote mode has ended and let go of `port`: the panel connects to it again (and keeps trying, as for a
+     * lost link), so the robot is monitored as before remote mode took it.
+     */
+    void takeBack(const QString& port);
     /** The value table shows the robot's downloaded tables (until the run's next frame takes it back). */
     bool showsRobotTables() const { return showingTables_; }
     /** Whence and when the shown robot tables came ("the robot's R and V from PORT (firmware 1.0), ..."). */

@@ -109,6 +109,10 @@ MainWindow::~MainWindow() {
 
 bool MainWindow::startWith(const SessionChoice& choice) {
     runCommands_->forgetFullSpeed();
+    // The robot remote mode drove, given back to the robot panel when the new run is not remote mode.
+    const QString remotePort = session_.choice().environmentId == kSerialCrawler
+                                   ? session_.choice().environmentParameters.value(QStringLiteral("port")).toString()
+                                   : QString();
     QString error;
     if (!session_.start(choice, &error)) {
         showError(error);
@@ -117,6 +121,7 @@ bool MainWindow::startWith(const SessionChoice& choice) {
         return false;
     }
     robotPanel_->stopShowingTables();
+    if (!remotePort.isEmpty() && choice.environmentId != kSerialCrawler) robotPanel_->takeBack(remotePort);
     const QString key =
         SetupPanel::worldKeyOf(session_.registry().environmentPlugin(choice.environmentId)
                                    ? session_.registry().environmentPlugin(choice.environmentId)->parameters()
