@@ -5,7 +5,11 @@
 // and the cycle it computes with one.
 #include "app/gui/run/value_table_view.h"
 
+#include <QDockWidget>
+
+#include "app/gui/run/setup_panel.h"
 #include "gui_test_support.h"
+#include "lesson_driver.h"
 #include "sdk/world_file.h"
 
 namespace crawlerlab::gui::testing {
@@ -59,6 +63,56 @@ TEST(ValueTableView, TheQViewNeedsQ) {
     withQ.agent.learnsQ = true;
     view.showSnapshot(withQ, nullptr, 2, 2);
     EXPECT_TRUE(view.hasQ());
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+// The Q view in a projector's 1024x768 window with the learning curves open (Ctrl+L, then Q): the numbers of two
+// neighbouring cells' facing wedges stay apart, a clear strip on either side of the line between the cells
+// ("24.31 | 24.60", never "24.3124.60"). Ink is a pixel far from its wedge's colour.
+TEST_F(GuiTest, QNumbersOfNeighbouringCellsStayApartInASmallTable) {
+    window->resize(1024, 768);
+    choose(window->setupPanel()->algorithmBox(), QStringLiteral("qlearning"));
+    runner().run(20000);
+    settle();
+    QTest::keyClick(window.get(), Qt::Key_L, Qt::ControlModifier);
+    QTest::keyClick(window.get(), Qt::Key_Q);
+    ASSERT_TRUE(processUntil([&] { return window->curvesDock()->isVisible() && window->valueTable()->showQ(); }, 5000));
+    window->refreshNow();
+    processFor(100);
+    ValueTableView& view = *window->valueTable();
+    const QImage image = view.grab().toImage();
+    const int current = runner().snapshot().state;
+    const auto distance = [](QColor a, QColor b) {
+        return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue());
+    };
+    int pairs = 0;
+    for (int row = 0; row < session->rows(); ++row)
+        for (int col = 0; col + 1 < session->cols(); ++col) {
+            if (row * session->cols() + col == current || row * session->cols() + col + 1 == current) continue;
+            const QRectF left = view.cellRect(row, col), right = view.cellRect(row, col + 1);
+            const int border = qRound(left.right());
+            const double size = qMin(left.width(), left.height());
+            // Each wedge's colour, away from its number; then the band of the numbers beside the border.
+            const QColor leftFill = image.pixelColor(qRound(left.center().x() + 0.38 * left.width()),
+                                                     qRound(left.center().y() + 0.22 * left.height()));
+            const QColor rightFill = image.pixelColor(qRound(right.center().x() - 0.38 * right.width()),
+                                                      qRound(right.center().y() + 0.22 * right.height()));
+            // An untried wedge is hatched, and its "–" is short: not a pair whose numbers could meet.
+            const QColor untried(235, 235, 235);
+            if (leftFill == untried || rightFill == untried) continue;
+            for (int y = qRound(left.center().y() - 0.08 * size); y <= qRound(left.center().y() + 0.08 * size); ++y) {
+                SCOPED_TRACE(::testing::Message() << "cells (" << row << "," << col << ") and (" << row << ","
+                                                  << col + 1 << "), y " << y << ", cell " << size << " px");
+                EXPECT_LT(distance(image.pixelColor(border - 3, y), leftFill), 120);
+                EXPECT_LT(distance(image.pixelColor(border + 3, y), rightFill), 120);
+            }
+            ++pairs;
+        }
+    EXPECT_GE(pairs, 10);
+    EXPECT_LT(view.shownCellSize(), 90) << "the table is a small one at 1024x768";
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/painting/value_table_painting.h"
 
+#include <QFontMetricsF>
 #include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
@@ -64,13 +65,29 @@ QPolygonF wedge(const QRectF& cell, int action) {
 }
 }  // namespace
 
-QString formatValue(double value) {
+QString formatValue(double value, int decimals) {
     if (!std::isfinite(value)) return QStringLiteral("∞");
     const double magnitude = std::fabs(value);
     // The language's decimal point ("9,06" in German), no thousands separator in a small cell.
     QLocale locale;
     locale.setNumberOptions(QLocale::OmitGroupSeparator);
-    return locale.toString(value, 'f', magnitude >= 1000 ? 0 : magnitude >= 100 ? 1 : 2);
+    return locale.toString(value, 'f', qMin(decimals, magnitude >= 1000 ? 0 : magnitude >= 100 ? 1 : 2));
+}
+
+QString fitNumber(QPainter& painter, const QFont& font, double value, double width) {
+    painter.setFont(font);
+    const QFontMetricsF metrics(font);
+    QString text;
+    for (int decimals = 2; decimals >= 0; --decimals) {
+        text = formatValue(value, decimals);
+        if (metrics.horizontalAdvance(text) <= width) return text;
+    }
+    // Still too wide without decimals (a large value in a small cell): a smaller font, as small as still reads.
+    QFont smaller = font;
+    const double scale = width / metrics.horizontalAdvance(text);
+    smaller.setPixelSize(qMax(6, static_cast<int>(std::floor(font.pixelSize() * scale))));
+    painter.setFont(smaller);
+    return text;
 }
 
 void paintWallCell(QPainter& painter, const QRectF& cell) {
@@ -104,7 +121,7 @@ void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& co
 
 void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map) {
     const double size = qMin(cell.width(), cell.height());
-    painter.setFont(fontOfHeight(painter, size * 0.13, false));
+    const QFont labelFont = fontOfHeight(painter, size * 0.13, false);
     for (int a = 0; a < core::kActionCount; ++a) {
         const QPolygonF shape = wedge(cell, a);
         const bool available = core::hasAction(content.available, a);
@@ -127,7 +144,12 @@ void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& conten
         const QRectF labelBox(labelCentre - QPointF(size * boxWidth / 2, size * 0.09),
                               QSizeF(size * boxWidth, size * 0.18));
         painter.setPen(tried ? DivergingColourMap::textColourOn(fill) : kUntried);
-        painter.drawText(labelBox, Qt::AlignCenter, tried ? formatValue(content.q[a]) : QStringLiteral("–"));
+        // Within its box with a margin, so that the numbers of two neighbouring cells stay apart.
+        painter.setFont(labelFont);
+        const QString label =
+            tried ? fitNumber(painter, labelFont, content.q[a], labelBox.width() * (sideways ? 0.65 : 0.9))
+                  : QStringLiteral("–");
+        painter.drawText(labelBox, Qt::AlignCenter, label);
     }
     painter.setBrush(Qt::NoBrush);
     // The greedy wedges get a heavy outline: the policy, read off the Q table.

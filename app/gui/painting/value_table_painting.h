@@ -12,6 +12,7 @@
 #include "app/gui/painting/diverging_colour_map.h"
 #include "core/grid_world.h"
 
+class QFont;
 class QPainter;
 
 namespace crawlerlab::gui {
@@ -32,8 +33,13 @@ struct CellContent {
     bool onCycle = false;
 };
 
-/** The number as the table shows it: two decimals, fewer for large values. */
-QString formatValue(double value);
+/** The number as the table shows it: two decimals (at most `decimals`), fewer for large values. */
+QString formatValue(double value, int decimals = 2);
+/**
+ * `value` as it fits `width` in `font`: with fewer decimals where two do not fit, and in a smaller font (set on
+ * `painter`) where none still does not. `painter` is left with the font to draw it in.
+ */
+QString fitNumber(QPainter& painter, const QFont& font, double value, double width);
 
 void paintWallCell(QPainter& painter, const QRectF& cell);
 void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map);
