@@ -86,7 +86,7 @@ add_custom_target(crawlerlab_doc_images
     COMMENT "Playing the lesson on Xvfb at 1024x768 for the user guide's pictures in docs/images"
     VERBATIM)
 
-# The soak of monitor mode in the window (robot_panel_soak_test.cpp): three simulated minutes here; scripts/soak.sh
+# The soak of monitor mode in the window (robot_panel_soak_test.cpp): 80 simulated seconds here; scripts/soak.sh
 # runs an hour. Its own binary, so that the soak builds and runs without the other GUI tests.
 if(CRAWLERLAB_BUILD_FIRMWARE)
   add_executable(gui_robot_soak_tests gui_test_main.cpp gui_test_support.h robot_panel_soak_test.cpp)

@@ -9,7 +9,7 @@
 // through a clean line (the crawler's SIGUSR1 silences the noise, SIGUSR2
 // brings it back), and compares what the panel shows after the next noisy
 // download with them. CRAWLERLAB_SOAK_SECONDS sets the simulated time
-// (scripts/soak.sh: an hour; the suite: 80 s), CRAWLERLAB_SOAK_SPEED the
+// (scripts/soak.sh: an hour; the suite: 80 s, longer until a download is checked), CRAWLERLAB_SOAK_SPEED the
 // crawler's --speed (scripts/soak.sh: max; the suite: 5). The process's VmRSS
 // after the warm-up (a tenth of the run's wall time) and at the end must
 // differ by less than 5 %.
@@ -59,10 +59,17 @@ long residentKb() {
     return kb;
 }
 
+/** The simulated seconds of scripts/soak.sh (CRAWLERLAB_SOAK_SECONDS); 0 in the suite. */
 double soakSeconds() {
     const char* text = std::getenv("CRAWLERLAB_SOAK_SECONDS");
-    return text ? std::atof(text) : 80.0;
+    return text ? std::atof(text) : 0.0;
 }
+
+/**
+ * The suite's short soak: 80 simulated seconds, and longer (up to 400) until one download has been checked, since
+ * a loaded machine gets fewer downloads through in the same simulated time (the timeouts are the wall clock's).
+ */
+const double kSuiteSeconds = 80.0, kSuiteLongestSeconds = 400.0;
 
 /**
  * The crawler's --speed: CRAWLERLAB_SOAK_SPEED, else five times real time. The link's timeouts are the wall
@@ -97,7 +104,8 @@ protected:
 }  // namespace
 
 TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAndHoldsItsMemory) {
-    const double seconds = soakSeconds();
+    const bool suite = soakSeconds() == 0.0;
+    const double seconds = suite ? kSuiteLongestSeconds : soakSeconds();
     ASSERT_GT(seconds, 0) << "CRAWLERLAB_SOAK_SECONDS must be a positive number of simulated seconds";
     const QString port = dir.filePath(QStringLiteral("crawler0"));
     crawler.setProcessChannelMode(QProcess::ForwardedErrorChannel);
@@ -161,7 +169,12 @@ TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAnd
     QElapsedTimer wall;
     wall.start();
     std::vector<std::pair<qint64, long>> memory;  // (wall ms, VmRSS kB) at the end of every cycle
-    while (crawling()) {
+    // The suite's soak ends once its simulated time is over (read from the wall clock at the crawler's speed) and
+    // a download has been checked; a soak of scripts/soak.sh when the crawler has run its time.
+    const double speed = soakSpeed().toDouble();
+    const double suiteWallMs = speed > 0 ? 1000 * kSuiteSeconds / speed : 0;  // "max": as soon as one is checked
+    const auto suiteDone = [&] { return suite && wall.elapsed() >= suiteWallMs && checked > 0; };
+    while (crawling() && !suiteDone()) {
         ++cycles;
         // Walking: the robot learns, the panel refreshes (and downloads tables that are moving on).
         phase = Phase::Walking;
@@ -193,8 +206,10 @@ TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAnd
         memory.emplace_back(wall.elapsed(), residentKb());
     }
     phase = Phase::Walking;
-    ASSERT_EQ(crawler.exitStatus(), QProcess::NormalExit);
-    EXPECT_EQ(crawler.exitCode(), 0) << "the crawler ran its simulated time";
+    if (!suite) {
+        ASSERT_EQ(crawler.exitStatus(), QProcess::NormalExit);
+        EXPECT_EQ(crawler.exitCode(), 0) << "the crawler ran its simulated time";
+    }
     const long endKb = residentKb();
     long warmKb = memory.empty() ? endKb : memory.back().second;
     for (const auto& sample : memory)
@@ -209,7 +224,7 @@ TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAnd
         "against the robot's, %lld wrong; %lld lost links, %lld failed commands; the last connection's frames good "
         "%llu bad %llu "
         "retried %llu; VmRSS %ld kB after the warm-up, %ld kB at the end (%+.2f %%)\n",
-        seconds, wall.elapsed() / 1000.0, cycles, downloads, checked, wrong, lostLinks, failures,
+        suite && speed > 0 ? wall.elapsed() * speed / 1000.0 : seconds, wall.elapsed() / 1000.0, cycles, downloads, checked, wrong, lostLinks, failures,
         static_cast<unsigned long long>(s.framesGood), static_cast<unsigned long long>(s.framesBad),
         static_cast<unsigned long long>(s.framesRetried), warmKb, endKb, growth);
     ASSERT_FALSE(memory.empty()) << "no cycle read the robot's true tables";
