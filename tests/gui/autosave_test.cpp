@@ -5,6 +5,9 @@
 // editing (the crash) leaves its edits in an autosave, and the next window
 // recovers exactly those, as unsaved edits of the original file. A clean
 // close, a save or a discard leaves no autosave behind.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <QAbstractButton>
 #include <QDir>
 #include <QElapsedTimer>
@@ -53,6 +56,19 @@ QString leftAutosaveName() {
     const qint64 pid = done.processId();  // 0 once it has finished
     done.waitForFinished();
     return QStringLiteral("world-%1.autosave.json").arg(pid);
+}
+
+// An autosave of the preset flat with one edit, as the process `writer` would have left it in `folder`.
+void writeAutosaveOf(qint64 writer, const QString& folder) {
+    World edited = *loadWorld(QStringLiteral("preset:flat"), nullptr);
+    edited.reward(1, 1, core::Up) = 9;
+    const QJsonObject root{
+        {"format", "crawlerlab.autosave"},   {"version", 1},
+        {"environment", "crawler-table"},    {"source", "preset:flat"},
+        {"saved_at", "2026-12-18T14:00:00"}, {"world", QJsonDocument::fromJson(worldToJson(edited)).object()}};
+    QFile file(QDir(folder).filePath(QStringLiteral("world-%1.autosave.json").arg(writer)));
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(root).toJson());
 }
 
 // Answers the next modal question with the button `pick` finds in it; records the question's object name.
@@ -119,6 +135,8 @@ TEST_F(GuiTest, ACrashedSessionsEditsAreRecoveredAsUnsavedEditsOfTheirFile) {
         },
         30000));
     ASSERT_EQ(crashing.state(), QProcess::Running) << "exit code " << crashing.exitCode();
+    window->worldFiles()->autosave()->setFolder(QDir(dir.path()).filePath(QStringLiteral("autosave")));
+    EXPECT_FALSE(window->worldFiles()->autosave()->findLeft()) << "a CrawlerLab that still runs has not crashed";
     crashing.kill();  // SIGKILL: no destructor, no close event, as in a crash
     ASSERT_TRUE(crashing.waitForFinished());
     const QString autosaveFolder = QDir(dir.path()).filePath(QStringLiteral("autosave"));
@@ -261,6 +279,34 @@ TEST_F(GuiTest, AnAutosaveOfARunningWindowIsNotOffered) {
     window->worldDocument()->setReward(2, 1, core::Left, -1.5);
     ASSERT_TRUE(processUntil([&] { return QFile::exists(window->worldFiles()->autosave()->file()); }, 5000));
     EXPECT_FALSE(window->worldFiles()->autosave()->findLeft()) << "this process is alive: its autosave is no crash";
+}
+
+// Killed and not yet collected by its parent (a zombie), or its number given since to another program: either way
+// the window that wrote the autosave is gone, and the next start offers it (it used to wait for a later start).
+TEST_F(GuiTest, AnAutosaveIsOfferedWhenItsWriterIsAZombieOrItsNumberIsAnotherPrograms) {
+    QTemporaryDir dir;
+    window->worldFiles()->autosave()->setFolder(dir.path());
+    const pid_t zombie = ::fork();
+    if (zombie == 0) ::_exit(0);
+    ASSERT_GT(zombie, 0);
+    ASSERT_TRUE(processUntil(
+        [&] {
+            QFile stat(QStringLiteral("/proc/%1/stat").arg(zombie));
+            return stat.open(QIODevice::ReadOnly) && stat.readAll().contains(") Z ");
+        },
+        5000));
+    writeAutosaveOf(zombie, dir.path());
+    EXPECT_TRUE(window->worldFiles()->autosave()->findLeft()) << "the writer was killed: a zombie runs no window";
+    ::waitpid(zombie, nullptr, 0);
+    QFile::remove(QDir(dir.path()).filePath(QStringLiteral("world-%1.autosave.json").arg(zombie)));
+
+    QProcess other;
+    other.start(QStringLiteral("sleep"), {QStringLiteral("30")});
+    ASSERT_TRUE(other.waitForStarted());
+    writeAutosaveOf(other.processId(), dir.path());
+    EXPECT_TRUE(window->worldFiles()->autosave()->findLeft()) << "the writer's number is a sleep's now";
+    other.kill();
+    other.waitForFinished();
 }
 
 }  // namespace crawlerlab::gui::testing

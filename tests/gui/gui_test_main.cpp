@@ -33,8 +33,8 @@ void watchForUnansweredDialogs(QApplication& application) {
         }
         if (!modal || since->elapsed() < 30000) return;
         const auto* box = qobject_cast<QMessageBox*>(modal);
-        ADD_FAILURE() << "a modal dialog stayed unanswered for 30 s: \"" << modal->objectName().toStdString()
-                      << "\", " << modal->windowTitle().toStdString() << ": "
+        ADD_FAILURE() << "a modal dialog stayed unanswered for 30 s: \"" << modal->objectName().toStdString() << "\", "
+                      << modal->windowTitle().toStdString() << ": "
                       << (box ? box->text().toStdString() : std::string());
         if (auto* dialog = qobject_cast<QDialog*>(modal)) dialog->reject();
         since->start();

@@ -8,6 +8,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QStandardPaths>
@@ -36,9 +37,22 @@ qint64 writerOf(const QString& fileName) {
     return ok ? pid : 0;
 }
 
-// Gone, not merely another user's: kill(pid, 0) says ESRCH only when there is no such process.
+// The writer is gone: there is no such process (kill says ESRCH; EPERM is another user's, alive), or it is a
+// zombie that only waits for its parent to collect it (killed, not yet reaped), or Linux has since given its
+// number to another program (the executable's name is not ours).
 bool processIsGone(qint64 pid) {
-    return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) return true;
+    QFile stat(QStringLiteral("/proc/%1/stat").arg(pid));
+    if (!stat.open(QIODevice::ReadOnly)) return false;
+    // "pid (name) state ...": the name may hold spaces and parentheses, the state follows the last ')'.
+    const QByteArray fields = stat.readAll();
+    const qsizetype nameEnd = fields.lastIndexOf(')');
+    const char state = nameEnd >= 0 && nameEnd + 2 < fields.size() ? fields.at(nameEnd + 2) : '?';
+    if (state == 'Z' || state == 'X') return true;
+    QString executable = QFileInfo(QStringLiteral("/proc/%1/exe").arg(pid)).symLinkTarget();
+    if (executable.isEmpty()) return false;          // not ours to read: cannot tell, so taken as alive
+    executable.remove(QLatin1String(" (deleted)"));  // a program rebuilt or upgraded while it runs
+    return QFileInfo(executable).fileName() != QFileInfo(QCoreApplication::applicationFilePath()).fileName();
 }
 
 std::optional<LeftAutosave> readLeft(const QString& path) {
