@@ -63,4 +63,7 @@ if(CRAWLERLAB_BUILD_GUI)
   target_link_libraries(crawlerlab_bench_window PRIVATE crawlerlab_gui)
   target_compile_definitions(crawlerlab_bench_window PRIVATE CRAWLERLAB_PLUGIN_DIR="${PROJECT_BINARY_DIR}/bin/plugins")
   add_dependencies(crawlerlab_bench_window crawlerlab_gridworld crawlerlab_valueiteration)
+  # The value table's paint time for a 400x400 world against the crawler's 5x5 one.
+  crawlerlab_add_bench(crawlerlab_bench_table_paint value_table_paint_bench.cpp)
+  target_link_libraries(crawlerlab_bench_table_paint PRIVATE crawlerlab_gui)
 endif()

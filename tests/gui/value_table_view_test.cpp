@@ -7,6 +7,7 @@
 
 #include <QDockWidget>
 
+#include "app/gui/painting/value_table_painting.h"
 #include "app/gui/run/setup_panel.h"
 #include "gui_test_support.h"
 #include "lesson_driver.h"
@@ -49,6 +50,34 @@ TEST(ValueTableView, FindsTheCycleOfAPolicyWithTheModel) {
     ASSERT_TRUE(view.hasCycle());
     EXPECT_EQ(view.cycle().cycle.length, 2);  // (3,4) down to (4,4), up again
     EXPECT_TRUE(view.caption().contains("2 steps"));
+}
+
+// A 400 x 400 world in a 300-pixel view: every cell is in sight (the table used to keep cells of 4 pixels at least
+// and ran off the view) and shows its value's colour, the best as red as the map's top, the current state an amber
+// square that stays in sight.
+TEST(ValueTableView, AWorldWithMoreCellsThanPixelsFitsAndShowsEveryCellsColour) {
+    const int side = 400;
+    const World world = World::blank(side, side);
+    RunSnapshot snapshot = uniformSnapshot(side * side, core::actionBit(core::Right), 0);
+    snapshot.agent.values.assign(side * side, 0.0f);
+    for (int row = side - 20; row < side; ++row)  // the best: a block of 20 x 20 cells at the bottom right
+        for (int col = side - 20; col < side; ++col) snapshot.agent.values[row * side + col] = 5.0f;
+    ValueTableView view;
+    view.resize(300, 420);
+    view.showSnapshot(snapshot, &world, side, side);
+    const QRectF first = view.cellRect(0, 0), last = view.cellRect(side - 1, side - 1);
+    EXPECT_TRUE(QRectF(view.rect()).contains(first.topLeft()));
+    EXPECT_TRUE(QRectF(view.rect()).contains(last.bottomRight())) << "the last cell ends in sight";
+    const QImage image = view.grab().toImage();
+    const DivergingColourMap map(5.0);
+    const auto colourAt = [&](const QRectF& cell) { return image.pixelColor(cell.center().toPoint()); };
+    const QColor bestColour = colourAt(view.cellRect(side - 10, side - 10));
+    EXPECT_LE(
+        std::abs(bestColour.red() - map.colourOf(5.0).red()) + std::abs(bestColour.blue() - map.colourOf(5.0).blue()),
+        6)
+        << "the best cell has its value's colour";
+    EXPECT_EQ(colourAt(view.cellRect(0, 0)), currentStateColour()) << "the current state is amber";
+    EXPECT_EQ(colourAt(view.cellRect(200, 200)), map.colourOf(0.0));
 }
 
 TEST(ValueTableView, TheQViewNeedsQ) {

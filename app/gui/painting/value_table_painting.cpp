@@ -90,8 +90,24 @@ QString fitNumber(QPainter& painter, const QFont& font, double value, double wid
     return text;
 }
 
+int axisLabelStep(double cellPixels) {
+    // 1, 2, 5, 10, 20, 50, ...: numbers a reader counts in.
+    const double least = kAxisLabelSpacing / std::fmax(cellPixels, 1e-6);
+    for (int decade = 1;; decade *= 10)
+        for (int factor : {1, 2, 5})
+            if (factor * decade >= least || decade > 100000000) return factor * decade;
+}
+
+QColor wallColour() {
+    return QColor(70, 70, 70);
+}
+
+QColor currentStateColour() {
+    return kCurrent;
+}
+
 void paintWallCell(QPainter& painter, const QRectF& cell) {
-    painter.fillRect(cell, QColor(70, 70, 70));
+    painter.fillRect(cell, wallColour());
     painter.fillRect(cell, QBrush(QColor(110, 110, 110), Qt::DiagCrossPattern));
     painter.setPen(QPen(kGridLine, 1));
     painter.drawRect(cell);

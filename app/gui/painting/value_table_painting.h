@@ -41,6 +41,13 @@ QString formatValue(double value, int decimals = 2);
  */
 QString fitNumber(QPainter& painter, const QFont& font, double value, double width);
 
+/** Row and column numbers stand at least this many pixels apart (numbers of up to four digits). */
+const double kAxisLabelSpacing = 36;
+/** Which row and column numbers a grid of `cellPixels` cells shows: every step-th (1, 2, 5, 10, 20, ...), from 0. */
+int axisLabelStep(double cellPixels);
+/** The colour of a wall cell, and the amber that marks the current state (also in the colour picture). */
+QColor wallColour();
+QColor currentStateColour();
 void paintWallCell(QPainter& painter, const QRectF& cell);
 void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map);
 void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map);

@@ -3,6 +3,7 @@
 #include "app/gui/run/value_table_view.h"
 
 #include <QFontMetricsF>
+#include <QImage>
 #include <QLocale>
 #include <QPainter>
 #include <cmath>
@@ -21,6 +22,9 @@ const double kCaptionHeight = kCaptionLine + 2 * kLegendLine + 4;
 const double kBannerLine = 26;
 const QColor kBannerColour(255, 236, 179);
 
+// Below this side a cell's number and arrows cannot be read: the table is drawn as the picture of its colours,
+// one pixel a cell scaled up, so that a 400 x 400 world draws as quickly as a small one and is no grey mass.
+const double kSmallestDetailedCell = 12;
 double largestMagnitude(const std::vector<core::Value>& values) {
     double largest = 0;
     for (core::Value v : values)
@@ -161,7 +165,9 @@ double ValueTableView::cellSize(const QSizeF& area, bool titled) const {
     if (rows_ <= 0 || cols_ <= 0) return 0;
     const double width = (area.width() - kAxisMargin - 8) / cols_;
     const double height = (area.height() - topMargin(titled) - kAxisMargin - kCaptionHeight) / rows_;
-    return std::floor(std::fmax(4.0, std::fmin(width, height)));
+    // Whole pixels, so that cells line up; a table with more cells than pixels is drawn as a picture that shrinks.
+    const double side = std::fmin(width, height);
+    return side >= 2 ? std::floor(side) : std::fmax(side, 0.01);
 }
 
 QRectF ValueTableView::cellRectIn(const QSizeF& area, bool titled, int row, int col) const {
@@ -207,6 +213,10 @@ void ValueTableView::paintCells(QPainter& painter, const QSizeF& area, bool titl
     const bool withModel = consistent();
     const bool qView = showQ_ && hasQ();
     const DivergingColourMap map(largestMagnitude(qView ? agent.q : agent.values));
+    if (cellSize(area, titled) < kSmallestDetailedCell) {
+        paintCellColours(painter, area, titled, map);
+        return;
+    }
     for (int row = 0; row < rows_; ++row) {
         for (int col = 0; col < cols_; ++col) {
             const core::StateId s = row * cols_ + col;
@@ -243,19 +253,54 @@ void ValueTableView::paintCells(QPainter& painter, const QSizeF& area, bool titl
     }
 }
 
+void ValueTableView::paintCellColours(QPainter& painter, const QSizeF& area, bool titled,
+                                      const DivergingColourMap& map) const {
+    const size_t states = static_cast<size_t>(rows_ * cols_);
+    const std::vector<core::Value>& values = snapshot_.agent.values;
+    const bool withModel = consistent();
+    QImage picture(cols_, rows_, QImage::Format_RGB32);
+    for (int row = 0; row < rows_; ++row) {
+        auto* line = reinterpret_cast<QRgb*>(picture.scanLine(row));
+        for (int col = 0; col < cols_; ++col) {
+            const core::StateId s = row * cols_ + col;
+            if (withModel && model_->cells[s] == core::CellKind::Wall)
+                line[col] = wallColour().rgb();
+            else
+                line[col] = values.size() == states ? map.colourOf(values[s]).rgb() : qRgb(255, 255, 255);
+        }
+    }
+    const QRectF first = cellRectIn(area, titled, 0, 0);
+    painter.save();
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    painter.drawImage(QRectF(first.topLeft(), QSizeF(first.width() * cols_, first.height() * rows_)), picture);
+    // The current state stays in sight however small its cell: an amber square of five pixels at least.
+    if (snapshot_.state >= 0 && static_cast<size_t>(snapshot_.state) < states) {
+        const QRectF cell = cellRectIn(area, titled, snapshot_.state / cols_, snapshot_.state % cols_);
+        const double side = std::fmax(cell.width(), 5.0);
+        painter.fillRect(QRectF(cell.center().x() - side / 2, cell.center().y() - side / 2, side, side),
+                         currentStateColour());
+    }
+    painter.restore();
+}
+
 void ValueTableView::paintAxes(QPainter& painter, const QSizeF& area, bool titled) const {
     QFont font = this->font();
-    font.setPixelSize(14);
+    font.setPixelSize(rows_ > 100 ? 10 : 14);  // three-digit row numbers fit the margin
     painter.setFont(font);
     painter.setPen(palette().color(QPalette::Text));
     const double top = topMargin(titled);
-    for (int col = 0; col < cols_; ++col) {
+    // Every step-th number where cells are narrower than a number; each in a box as wide as the numbers' spacing.
+    const int step = axisLabelStep(cellSize(area, titled));
+    for (int col = 0; col < cols_; col += step) {
         const QRectF cell = cellRectIn(area, titled, 0, col);
-        painter.drawText(QRectF(cell.left(), top, cell.width(), kAxisMargin), Qt::AlignCenter, QString::number(col));
+        const double width = std::fmax(cell.width(), kAxisLabelSpacing);
+        painter.drawText(QRectF(cell.center().x() - width / 2, top, width, kAxisMargin), Qt::AlignCenter,
+                         QString::number(col));
     }
-    for (int row = 0; row < rows_; ++row) {
+    for (int row = 0; row < rows_; row += step) {
         const QRectF cell = cellRectIn(area, titled, row, 0);
-        painter.drawText(QRectF(cell.left() - kAxisMargin, cell.top(), kAxisMargin - 4, cell.height()),
+        const double height = std::fmax(cell.height(), kAxisLabelSpacing);
+        painter.drawText(QRectF(cell.left() - kAxisMargin, cell.center().y() - height / 2, kAxisMargin - 4, height),
                          Qt::AlignRight | Qt::AlignVCenter, QString::number(row));
     }
 }
@@ -276,8 +321,7 @@ void ValueTableView::paintCaption(QPainter& painter, const QSizeF& area, bool ti
         // Too long for one line even at the smallest size (German, a narrow view): two lines of 11-pixel letters
         // fit the caption's height, so the average reward is read in full.
         font.setPixelSize(11);
-        const QRectF wrapped =
-            QFontMetricsF(font).boundingRect(QRectF(0, 0, width, 1e6), Qt::TextWordWrap, caption());
+        const QRectF wrapped = QFontMetricsF(font).boundingRect(QRectF(0, 0, width, 1e6), Qt::TextWordWrap, caption());
         if (wrapped.height() <= kCaptionLine + 1) {
             painter.setFont(font);
             painter.drawText(line, Qt::AlignHCenter | Qt::AlignVCenter | Qt::TextWordWrap, caption());

@@ -17,6 +17,8 @@
 
 namespace crawlerlab::gui {
 
+class DivergingColourMap;
+
 class ValueTableView : public QWidget {
     Q_OBJECT
 
@@ -87,6 +89,8 @@ private:
     QRectF cellRectIn(const QSizeF& area, bool titled, int row, int col) const;
     QStringList wrapLegend(double width, QFont* font) const;
     void paintCells(QPainter& painter, const QSizeF& area, bool titled) const;
+    /** The cells as one pixel each, scaled up: for cells too small to carry a number. */
+    void paintCellColours(QPainter& painter, const QSizeF& area, bool titled, const DivergingColourMap& map) const;
     void paintAxes(QPainter& painter, const QSizeF& area, bool titled) const;
     void paintCaption(QPainter& painter, const QSizeF& area, bool titled) const;
     /** The legend under the caption at `top`, in `font` (not bold), wrapped to `width`. */

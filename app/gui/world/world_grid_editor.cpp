@@ -5,10 +5,13 @@
 #include <QDoubleValidator>
 #include <QKeyEvent>
 #include <QLineEdit>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
 #include <cmath>
 
+#include "app/gui/painting/value_table_painting.h"
 #include "app/gui/painting/world_grid_painting.h"
 #include "app/gui/world/world_document.h"
 
@@ -77,14 +80,20 @@ bool WorldGridEditor::slotAt(const QPointF& point, int* row, int* col, int* acti
     return true;
 }
 
-void WorldGridEditor::paintEvent(QPaintEvent*) {
+void WorldGridEditor::paintEvent(QPaintEvent* event) {
     QPainter painter(this);
     painter.fillRect(rect(), palette().color(QPalette::Base));
     painter.setRenderHint(QPainter::Antialiasing);
     const World& w = document_.world();
     const DivergingColourMap map = rewardColourMap(w);
-    for (int row = 0; row < w.rows; ++row)
-        for (int col = 0; col < w.cols; ++col)
+    // Only the cells in sight: a large world reaches far beyond the widget, and a click repaints the whole of it.
+    const double size = cellSize();
+    const QRectF exposed = QRectF(event->rect()).intersected(QRectF(rect()));
+    const auto firstOf = [size](double from) { return std::max(0, static_cast<int>((from - kMargin) / size)); };
+    const int lastRow = std::min(w.rows - 1, firstOf(exposed.bottom()));
+    const int lastCol = std::min(w.cols - 1, firstOf(exposed.right()));
+    for (int row = firstOf(exposed.top()); size > 0 && row <= lastRow; ++row)
+        for (int col = firstOf(exposed.left()); col <= lastCol; ++col)
             paintWorldCell(painter, cellRect(row, col), w, row, col, map);
     if (w.rows > 0) {
         paintSelection(painter, cellRect(row_, col_), action_);
@@ -92,11 +101,13 @@ void WorldGridEditor::paintEvent(QPaintEvent*) {
         font.setPixelSize(13);
         painter.setFont(font);
         painter.setPen(palette().color(QPalette::Text));
-        for (int col = 0; col < w.cols; ++col)
-            painter.drawText(QRectF(cellRect(0, col).left(), 0, cellSize(), kMargin), Qt::AlignCenter,
+        const int step = axisLabelStep(size);
+        const double box = std::fmax(size, kAxisLabelSpacing);
+        for (int col = 0; col < w.cols; col += step)
+            painter.drawText(QRectF(cellRect(0, col).center().x() - box / 2, 0, box, kMargin), Qt::AlignCenter,
                              QString::number(col));
-        for (int row = 0; row < w.rows; ++row)
-            painter.drawText(QRectF(0, cellRect(row, 0).top(), kMargin - 4, cellSize()),
+        for (int row = 0; row < w.rows; row += step)
+            painter.drawText(QRectF(0, cellRect(row, 0).center().y() - box / 2, kMargin - 4, box),
                              Qt::AlignRight | Qt::AlignVCenter, QString::number(row));
     }
 }
