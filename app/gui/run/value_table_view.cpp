@@ -25,6 +25,7 @@ const QColor kBannerColour(255, 236, 179);
 // Below this side a cell's number and arrows cannot be read: the table is drawn as the picture of its colours,
 // one pixel a cell scaled up, so that a 400 x 400 world draws as quickly as a small one and is no grey mass.
 const double kSmallestDetailedCell = 12;
+
 double largestMagnitude(const std::vector<core::Value>& values) {
     double largest = 0;
     for (core::Value v : values)
@@ -212,11 +213,11 @@ void ValueTableView::paintCells(QPainter& painter, const QSizeF& area, bool titl
     const AgentSnapshot& agent = snapshot_.agent;
     const bool withModel = consistent();
     const bool qView = showQ_ && hasQ();
-    const DivergingColourMap map(largestMagnitude(qView ? agent.q : agent.values));
-    if (cellSize(area, titled) < kSmallestDetailedCell) {
-        paintCellColours(painter, area, titled, map);
+    if (cellSize(area, titled) < kSmallestDetailedCell) {  // V's colours, also in the Q view: wedges would not show
+        paintCellColours(painter, area, titled, DivergingColourMap(largestMagnitude(agent.values)));
         return;
     }
+    const DivergingColourMap map(largestMagnitude(qView ? agent.q : agent.values));
     for (int row = 0; row < rows_; ++row) {
         for (int col = 0; col < cols_; ++col) {
             const core::StateId s = row * cols_ + col;
