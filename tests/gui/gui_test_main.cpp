@@ -21,23 +21,21 @@ namespace {
 // A modal question that no test answers would hold the test until ctest's timeout, with nothing in the log to
 // say why. After 30 s it fails the test that is running, names the dialog and what it asks, and closes it.
 void watchForUnansweredDialogs(QApplication& application) {
-    auto* timer = new QTimer(&application);
-    auto* since = new QElapsedTimer;
-    auto* seen = new QPointer<QWidget>;
-    QObject::connect(timer, &QTimer::timeout, [since, seen] {
+    auto* timer = new QTimer(&application);  // the application's child: gone with it, as is the lambda's state
+    QObject::connect(timer, &QTimer::timeout, [since = QElapsedTimer(), seen = QPointer<QWidget>()]() mutable {
         QWidget* modal = QApplication::activeModalWidget();
-        if (modal != seen->data()) {
-            *seen = modal;
-            since->start();
+        if (modal != seen.data()) {
+            seen = modal;
+            since.start();
             return;
         }
-        if (!modal || since->elapsed() < 30000) return;
+        if (!modal || since.elapsed() < 30000) return;
         const auto* box = qobject_cast<QMessageBox*>(modal);
         ADD_FAILURE() << "a modal dialog stayed unanswered for 30 s: \"" << modal->objectName().toStdString() << "\", "
                       << modal->windowTitle().toStdString() << ": "
                       << (box ? box->text().toStdString() : std::string());
         if (auto* dialog = qobject_cast<QDialog*>(modal)) dialog->reject();
-        since->start();
+        since.start();
     });
     timer->start(500);
 }
