@@ -5,6 +5,7 @@
 // surface's optimal gait, one step at a time, pause, a parameter changed while
 // learning runs, and a broken world file that changes nothing.
 #include <QAction>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
@@ -22,6 +23,7 @@
 #include "app/gui/window/screenshot_writer.h"
 #include "app/gui/world/world_chooser.h"
 #include "gui_test_support.h"
+#include "lesson_driver.h"
 #include "sdk/world_file.h"
 
 namespace crawlerlab::gui::testing {
@@ -146,6 +148,21 @@ TEST_F(GuiTest, QLearningOffersTheQView) {
     window->valueTable()->setShowQ(true);
     EXPECT_TRUE(window->valueTable()->showQ());
     EXPECT_FALSE(window->valueTable()->grab().isNull());
+}
+
+TEST_F(GuiTest, ADockChosenInTheViewMenuComesToTheFrontOfItsTabs) {
+    // The robot link is tabbed behind the robot view at the first start: chosen, it is the one seen.
+    ASSERT_FALSE(window->robotLinkDock()->isVisible());
+    chooseMenu(*window, QStringLiteral("View"), QStringLiteral("Robot link"));
+    ASSERT_TRUE(processUntil([&] { return window->robotLinkDock()->isVisible(); }, 3000));
+    processFor(100);
+    EXPECT_FALSE(window->robotLinkDock()->visibleRegion().isEmpty()) << "behind the Robot tab";
+    EXPECT_TRUE(window->robotDock()->visibleRegion().isEmpty()) << "still in front";
+    // And the robot view, chosen again after being closed, comes back in front of the link.
+    window->robotDock()->close();
+    chooseMenu(*window, QStringLiteral("View"), QStringLiteral("Robot"));
+    processFor(100);
+    EXPECT_FALSE(window->robotDock()->visibleRegion().isEmpty());
 }
 
 TEST(MainWindowStart, ABadWorldOrAlgorithmOnTheCommandLineStillOpensTheDemo) {

@@ -172,6 +172,8 @@ TEST_F(VirtualRobotTest, RemoteModeAtFullSpeedShowsEveryMoveAndGivesTheRobotBack
     choose(setup.environmentBox(), QStringLiteral("serial-crawler"));
     ASSERT_EQ(session->choice().environmentId, "serial-crawler");
     ASSERT_FALSE(panel().monitor().isConnected()) << "remote mode has the port";
+    // The title names what learns: the robot at its port, not an untitled world.
+    EXPECT_EQ(window->windowTitle(), QStringLiteral("Crawler robot (serial link) at %1[*] — CrawlerLab").arg(port));
 
     QTest::keyClick(window.get(), Qt::Key_F);
     ASSERT_TRUE(runner().isRunning());

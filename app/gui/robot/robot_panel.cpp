@@ -74,7 +74,14 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     });
     connect(&monitor_, &robot::RobotMonitor::commandFailed, this, [this](const QString& text) {
         message_->setText(text);
+        // The retries at a port that does not answer fail the same way every two seconds: the window is told
+        // once, so what the teacher does next is not overwritten by an old failure. The panel keeps saying it.
+        if (text == lastFailure_) return;
+        lastFailure_ = text;
         emit message(text);
+    });
+    connect(&monitor_, &robot::RobotMonitor::connectionChanged, this, [this](bool connected) {
+        if (connected) lastFailure_.clear();
     });
     refreshTimer_.setInterval(2000);
     connect(&refreshTimer_, &QTimer::timeout, this, &RobotPanel::onTick);
@@ -250,6 +257,8 @@ void RobotPanel::connectToPort() {
     }
     wantedPort_ = port;
     wantedBaud_ = baud_->currentData().toInt();
+    // A Connect clicked again is told again.
+    lastFailure_.clear();
     rememberPort(port);
     chart_->clear();
     clock_.restart();

@@ -165,7 +165,8 @@ private:
     uint64_t telemetryLostSeen_ = 0;
     bool hasRobotTables_ = false;  ///< robotWorld_ holds a download that telemetry may update
     std::vector<double> robotValues_;
-    QString wantedPort_;  ///< reconnected to while the link is lost
+    QString wantedPort_;   ///< reconnected to while the link is lost
+    QString lastFailure_;  ///< the failure the window was last told of, not repeated while retrying
     int wantedBaud_ = 19200;
 };
 

@@ -32,6 +32,8 @@ namespace {
 // A dock's content in a scroll area: a low window scrolls the dock rather than growing past the screen.
 // A frame of a title bar and borders, as desktops draw them around a window.
 const QSize kUsualFrame(8, 40);
+// Long enough to read a failure twice; the robot panel keeps showing it after.
+const int kRobotMessageMs = 10000;
 
 QScrollArea* scrolled(QWidget* content, QWidget* parent) {
     auto* area = new QScrollArea(parent);
@@ -86,7 +88,9 @@ void MainWindow::buildRobotDocks() {
     });
     connect(setupPanel_->tableSourceNote(), &TableSourceNote::backRequested, robotPanel_,
             &RobotPanel::stopShowingTables);
-    connect(robotPanel_, &RobotPanel::message, this, &MainWindow::showStatus);
+    // The robot's news is timed: the panel keeps it, and the status bar goes back to what the run is doing.
+    connect(robotPanel_, &RobotPanel::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text, kRobotMessageMs); });
 }
 
 void MainWindow::placeDocks() {
@@ -208,9 +212,17 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
 void MainWindow::updateTitle() {
     // The world that learns: its name (a saved copy keeps it), its file's name when it has no name of its own.
     const QString path = document_->path();
-    const QString name = !document_->world().name.isEmpty() ? document_->world().name
-                         : !path.isEmpty()                  ? path.section(QLatin1Char('/'), -1)
-                                                            : tr("untitled world");
+    // Without a world of its own (the robot in remote mode) what learns is the environment, named with its port.
+    const SessionChoice& choice = session_.choice();
+    const EnvironmentPlugin* environment = session_.registry().environmentPlugin(choice.environmentId);
+    const QString port = choice.environmentParameters.value(QStringLiteral("port")).toString();
+    const QString learner = !environment     ? QString()
+                            : port.isEmpty() ? environment->name()
+                                             : tr("%1 at %2").arg(environment->name(), port);
+    const QString name = !document_->world().name.isEmpty()        ? document_->world().name
+                         : !path.isEmpty()                         ? path.section(QLatin1Char('/'), -1)
+                         : !session_.model() && !learner.isEmpty() ? learner
+                                                                   : tr("untitled world");
     const QString file = !path.isEmpty() && !document_->world().name.isEmpty()
                              ? QStringLiteral(" (%1)").arg(path.section(QLatin1Char('/'), -1))
                              : QString();

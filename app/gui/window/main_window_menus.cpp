@@ -87,10 +87,13 @@ void MainWindow::buildViewMenu() {
     connect(showQAction_, &QAction::toggled, valueTable_, &ValueTableView::setShowQ);
     connect(valueTable_, &ValueTableView::showQChanged, showQAction_, &QAction::setChecked);
     view->addSeparator();
-    view->addAction(editorDock_->toggleViewAction());
-    view->addAction(robotDock_->toggleViewAction());
-    view->addAction(robotLinkDock_->toggleViewAction());
-    view->addAction(curvesDock_->toggleViewAction());
+    for (QDockWidget* dock : docks()) {
+        view->addAction(dock->toggleViewAction());
+        // A dock tabbed behind another comes to the front when chosen: the teacher sees what was asked for.
+        connect(dock->toggleViewAction(), &QAction::triggered, dock, [dock](bool shown) {
+            if (shown) dock->raise();
+        });
+    }
     curvesDock_->toggleViewAction()->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
     addAction(curvesDock_->toggleViewAction());
     QAction* fullScreen = view->addAction(tr("&Full screen"));
