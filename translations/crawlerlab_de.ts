@@ -639,7 +639,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/grade_command.cpp" line="+55" />
+        <location filename="../app/cli/grade_command.cpp" line="+56" />
         <source>is a folder</source>
         <translation>ist ein Ordner</translation>
     </message>
@@ -2863,7 +2863,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::CounterChart</name>
     <message>
-        <location filename="../app/gui/robot/counter_chart.cpp" line="+21" />
+        <location filename="../app/gui/robot/counter_chart.cpp" line="+23" />
         <source>Counter c</source>
         <translation>Zähler c</translation>
     </message>
@@ -3143,7 +3143,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+77" />
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+80" />
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
     </message>
@@ -3194,16 +3194,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+1" />
+        <location line="+127" />
         <source>return</source>
         <translation>Return</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="-125" />
         <source>length</source>
         <translation>Länge</translation>
     </message>
     <message>
-        <location line="+106" />
+        <location line="+107" />
         <source>Episodes: return, length</source>
         <translation>Episoden: Return, Länge</translation>
     </message>
@@ -3221,6 +3222,44 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+1" />
         <source>Episodes: none, a continuing task</source>
         <translation>Episoden: keine, eine fortlaufende Aufgabe</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <location line="+2" />
+        <location line="+4" />
+        <location line="+5" />
+        <source>step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <location line="-11" />
+        <source>reward per step</source>
+        <translation>Belohnung pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>cumulative reward (distance)</source>
+        <translation>kumulierte Belohnung (Strecke)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>episode</source>
+        <translation>Episode</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>length (steps)</source>
+        <translation>Länge (Schritte)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Bellman residual</source>
+        <translation>Bellman-Residuum</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>ε</source>
+        <translation>ε</translation>
     </message>
 </context>
 <context>
@@ -3350,7 +3389,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+59" />
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+61" />
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -3365,7 +3404,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location line="+68" />
+        <location line="+70" />
         <source>The layout is as at the first start</source>
         <translation>Die Anordnung ist wie beim ersten Start</translation>
     </message>
@@ -3380,7 +3419,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Diese Umgebung berechnet ihre Belohnungen selbst (hier nur lesbar). Als Weltdatei speichern und diese öffnen, um sie zu bearbeiten.</translation>
     </message>
     <message>
-        <location line="+19" />
+        <location line="+20" />
         <source>World changed: learning starts over on the edited world</source>
         <translation>Welt geändert: das Lernen beginnt auf der bearbeiteten Welt von vorn</translation>
     </message>
@@ -3390,7 +3429,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Belohnung geändert: gilt ab dem nächsten Schritt; das Gelernte bleibt</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+14" />
+        <source>%1 at %2</source>
+        <translation>%1 an %2</translation>
+    </message>
+    <message>
+        <location line="+4" />
         <source>untitled world</source>
         <translation>unbenannte Welt</translation>
     </message>
@@ -3510,7 +3554,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>dieses Verfahren lernt V, nicht Q (wählen Sie Q-Learning oder SARSA)</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+15" />
         <source>&amp;Full screen</source>
         <translation>&amp;Vollbild</translation>
     </message>
@@ -3585,7 +3629,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>&amp;Strategie, V und Q…</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+1" />
         <source>Export the policy, V and Q</source>
         <translation>Strategie, V und Q exportieren</translation>
     </message>
@@ -3701,7 +3745,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+92" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+99" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -3777,12 +3821,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+8" />
-        <location line="+160" />
+        <location line="+162" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-152" />
+        <location line="-154" />
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89" />
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -3868,7 +3912,7 @@ Qt %2 (gebaut mit %3)
         <translation>Erkundung setzen</translation>
     </message>
     <message>
-        <location line="+92" />
+        <location line="+94" />
         <source>The virtual robot was stopped</source>
         <translation>Der virtuelle Roboter wurde beendet</translation>
     </message>
@@ -3888,7 +3932,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-181" />
+        <location line="-183" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -3899,23 +3943,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+230" />
+        <location line="+232" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-224" />
+        <location line="-226" />
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1" />
-        <location line="+224" />
+        <location line="+226" />
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-222" />
+        <location line="-224" />
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -3980,7 +4024,7 @@ Qt %2 (gebaut mit %3)
         <translation>Eine Schnittstelle wählen oder einen Pfad eingeben</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+10" />
         <source>Connecting to %1…</source>
         <translation>Verbinde mit %1…</translation>
     </message>
@@ -4079,7 +4123,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RunCommands</name>
     <message>
-        <location filename="../app/gui/run/run_commands.cpp" line="+33" />
+        <location filename="../app/gui/run/run_commands.cpp" line="+35" />
         <source>Running with %1 ms between steps</source>
         <translation>Läuft mit %1 ms zwischen den Schritten</translation>
     </message>

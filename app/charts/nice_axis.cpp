@@ -11,15 +11,20 @@ namespace crawlerlab::charts {
 
 namespace {
 // The smallest of 1, 2, 2.5, 5, 10 times a power of ten that is at least `rough`.
-double niceStep(double rough) {
+// 1, 2, 2.5 or 5 times a power of ten, at least `rough`; of counts only whole numbers (no 0.5 or 2.5 steps).
+double niceStep(double rough, bool wholeNumbers) {
+    if (wholeNumbers) rough = std::max(rough, 1.0);
     const double magnitude = std::pow(10.0, std::floor(std::log10(rough)));
-    for (double factor : {1.0, 2.0, 2.5, 5.0})
-        if (factor * magnitude >= rough * (1 - 1e-9)) return factor * magnitude;
+    for (double factor : {1.0, 2.0, 2.5, 5.0}) {
+        const double step = factor * magnitude;
+        if (wholeNumbers && step != std::floor(step)) continue;
+        if (step >= rough * (1 - 1e-9)) return step;
+    }
     return 10 * magnitude;
 }
 }  // namespace
 
-AxisTicks niceTicks(double low, double high, int maxTicks) {
+AxisTicks niceTicks(double low, double high, int maxTicks, bool wholeNumbers) {
     maxTicks = std::max(2, maxTicks);
     if (!std::isfinite(low) || !std::isfinite(high)) low = 0, high = 1;
     if (low > high) std::swap(low, high);
@@ -29,10 +34,14 @@ AxisTicks niceTicks(double low, double high, int maxTicks) {
         low -= pad;
         high += pad;
     }
+    // A range across zero has ticks on both sides of it: two intervals at least. With one, no step would do,
+    // and the search below ended on a single tick "0" (an axis of no range, which kept the range it had).
+    if (low < 0 && high > 0) maxTicks = std::max(maxTicks, 3);
     AxisTicks ticks;
     // The step that fits the range into maxTicks - 1 intervals once the ends are rounded outwards.
-    double step = niceStep((high - low) / (maxTicks - 1));
-    while (std::ceil(high / step - 1e-9) - std::floor(low / step + 1e-9) > maxTicks - 1) step = niceStep(step * 1.01);
+    double step = niceStep((high - low) / (maxTicks - 1), wholeNumbers);
+    while (std::ceil(high / step - 1e-9) - std::floor(low / step + 1e-9) > maxTicks - 1)
+        step = niceStep(step * 1.01, wholeNumbers);
     const long long first = static_cast<long long>(std::floor(low / step + 1e-9));
     const long long last = static_cast<long long>(std::ceil(high / step - 1e-9));
     ticks.step = step;

@@ -26,9 +26,10 @@ struct AxisTicks {
 
 /**
  * At most `maxTicks` (at least 2) nice ticks that cover [low, high]. An empty or reversed range is widened
- * around its value; non-finite bounds give the range [0, 1].
+ * around its value; non-finite bounds give the range [0, 1]. `wholeNumbers` (an axis of steps, episodes or a
+ * counter) keeps the ticks on whole numbers: 0, 1, 2 rather than 0, 0.5, 1.
  */
-AxisTicks niceTicks(double low, double high, int maxTicks = 5);
+AxisTicks niceTicks(double low, double high, int maxTicks = 5, bool wholeNumbers = false);
 
 /** `value` as a tick label for ticks `step` apart: "1.5M", "250k", "0.05", "-2". */
 QString tickLabel(double value, double step, double largestMagnitude);

@@ -70,6 +70,26 @@ TEST(NiceAxis, AConstantOrBrokenRangeStillGetsAnAxis) {
     EXPECT_EQ(broken.high, 1);
 }
 
+TEST(NiceAxis, ALowChartsTwoTicksAcrossZeroStillCoverTheRange) {
+    // A chart too low for more than two labels, on a new run's empty curve (0 padded to +-0.01) and on rewards
+    // either side of 0: no single interval can end on nice multiples at both sides, so three ticks.
+    EXPECT_EQ(joined(niceTicks(0, 0, 2)), "-0.01 0 0.01");
+    const AxisTicks mixed = niceTicks(-0.2, 0.5, 2);
+    EXPECT_LE(mixed.low, -0.2);
+    EXPECT_GE(mixed.high, 0.5);
+    EXPECT_EQ(mixed.values.size(), 3u);
+    EXPECT_EQ(joined(niceTicks(0, 20000, 2)), "0 20k");
+}
+
+TEST(NiceAxis, CountsHaveWholeNumberTicks) {
+    // Steps and episodes: 0 1 rather than 0 0.5 1.0, and no 2.5 between 0 and 7.5.
+    EXPECT_EQ(joined(niceTicks(0, 1, 4, true)), "0 1");
+    EXPECT_EQ(joined(niceTicks(0, 3, 4, true)), "0 1 2 3");
+    EXPECT_EQ(joined(niceTicks(0, 7.5, 4, true)), "0 5 10");
+    EXPECT_EQ(joined(niceTicks(0, 1e6, 4, true)), "0 0.5M 1.0M");
+    EXPECT_EQ(joined(niceTicks(0, 1, 4)), "0 0.5 1.0");
+}
+
 TEST(NiceAxis, ACategoryAxisShowsExactlyTheTicks) {
     QCategoryAxis axis;
     showTicks(&axis, niceTicks(0, 51183207, 5));

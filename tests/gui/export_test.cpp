@@ -3,6 +3,7 @@
 //
 // File → Export writes the learning curves and the value table as PNG, SVG and PDF that read back,
 // the metric log as CSV, and the policy with V and Q as JSON and CSV; and the user guide's screenshots of them.
+#include <QAbstractAxis>
 #include <QChart>
 #include <QChartView>
 #include <QDockWidget>
@@ -11,6 +12,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 
@@ -99,6 +101,30 @@ TEST_F(GuiTest, ChartsAndTheValueTableExportToPngSvgAndPdf) {
         std::printf("kept %s\n", qPrintable(dir.path()));
     }
     EXPECT_FALSE(window->exports()->exportValueTable(dir.filePath(QStringLiteral("table.bmpx"))));
+}
+
+TEST_F(GuiTest, AnExportedChartHasAxisTitlesAndReadableLabels) {
+    window->curvesDock()->show();
+    runner().run(3000);
+    settle();
+    QTemporaryDir dir;
+    ASSERT_TRUE(window->exports()->exportCurves(dir.filePath(QStringLiteral("curves")), QStringLiteral("svg")));
+    QFile file(dir.filePath(QStringLiteral("curves-cumulative.svg")));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QString svg = QString::fromUtf8(file.readAll());
+    EXPECT_TRUE(svg.contains(QStringLiteral(">step<"))) << "no x axis title";
+    EXPECT_TRUE(svg.contains(QStringLiteral(">cumulative reward (distance)<"))) << "no y axis title";
+    // Every text of the picture (900x560) at 11 points or more: the dock's 7.5 cannot be read on a slide.
+    const QRegularExpression fontSize(QStringLiteral("<text [^>]*font-size=\"([0-9.]+)\""));
+    int texts = 0;
+    for (auto it = fontSize.globalMatch(svg); it.hasNext(); ++texts) EXPECT_GE(it.next().captured(1).toDouble(), 11);
+    EXPECT_GT(texts, 3);
+    // The dock's chart is as it was: no axis titles, small labels.
+    QChart* shown = window->curves()->chart(LearningCurvesPanel::Cumulative);
+    for (QAbstractAxis* axis : shown->axes()) {
+        EXPECT_TRUE(axis->titleText().isEmpty());
+        EXPECT_LT(axis->labelsFont().pointSizeF(), 9);
+    }
 }
 
 TEST_F(GuiTest, MetricsAndPolicyExportToCsvAndJson) {

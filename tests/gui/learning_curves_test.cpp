@@ -8,6 +8,8 @@
 #include <QDockWidget>
 #include <QLineSeries>
 #include <QRegularExpression>
+#include <QTest>
+#include <cmath>
 
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/run_commands.h"
@@ -104,6 +106,51 @@ TEST_F(GuiTest, AFullSpeedRunIsShownFromStepOneWithinHalfASecondAndWithReadableA
                 EXPECT_TRUE(nice.match(label).hasMatch()) << label.toStdString();
         }
     }
+}
+
+namespace {
+/** The tick labels of `chart`'s axis along `orientation` (the first one), as the chart shows them. */
+QStringList tickLabels(QChart* chart, Qt::Orientation orientation) {
+    auto* axis = qobject_cast<QCategoryAxis*>(chart->axes(orientation).value(0));
+    return axis ? axis->categoriesLabels() : QStringList();
+}
+/** A tick label's number: "10k" is 10000, "2.5M" 2500000. */
+double tickValue(QString label) {
+    double unit = 1;
+    if (label.endsWith(QLatin1Char('k'))) unit = 1e3;
+    if (label.endsWith(QLatin1Char('M'))) unit = 1e6;
+    if (unit != 1) label.chop(1);
+    return label.toDouble() * unit;
+}
+}  // namespace
+
+TEST_F(GuiTest, AfterAStartOverTheAxesFitTheNewRunAndStepsAreWholeNumbers) {
+    window->curvesDock()->show();
+    LearningCurvesPanel& curves = *window->curves();
+    QChart* distance = curves.chart(LearningCurvesPanel::Cumulative);
+    runner().run(20000);
+    settle();
+    // The flat crawler walks about 0.3 a step: a distance in the thousands.
+    ASSERT_GT(tickValue(tickLabels(distance, Qt::Vertical).last()), 1000)
+        << tickLabels(distance, Qt::Vertical).join(' ').toStdString();
+    // Start over (Reset) and one step (N): the distance axis is that of one step, the step axis counts whole steps.
+    window->resetRun();
+    settle();
+    processFor(300);
+    const auto* y = qobject_cast<QCategoryAxis*>(distance->axes(Qt::Vertical).value(0));
+    ASSERT_TRUE(y);
+    EXPECT_LE(y->max(), 1) << "at step 0, the old run's range: "
+                           << tickLabels(distance, Qt::Vertical).join(' ').toStdString();
+    EXPECT_GE(tickLabels(distance, Qt::Vertical).size(), 2);
+    QTest::keyClick(window.get(), Qt::Key_N);
+    settle();
+    processFor(300);
+    ASSERT_EQ(curves.stepsSeen(), 1);
+    EXPECT_LE(y->max(), 10) << "the old run's range: " << tickLabels(distance, Qt::Vertical).join(' ').toStdString();
+    EXPECT_GE(tickLabels(distance, Qt::Vertical).size(), 2);
+    for (auto chart : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative, LearningCurvesPanel::Epsilon})
+        for (const QString& label : tickLabels(curves.chart(chart), Qt::Horizontal))
+            EXPECT_FALSE(label.contains(QLatin1Char('.'))) << "a fractional step: " << label.toStdString();
 }
 
 }  // namespace crawlerlab::gui::testing

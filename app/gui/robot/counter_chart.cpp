@@ -6,6 +6,8 @@
 #include <QValueAxis>
 #include <algorithm>
 
+#include "app/charts/nice_axis.h"
+
 namespace crawlerlab::gui {
 
 namespace {
@@ -43,17 +45,23 @@ void CounterChart::addPoint(double seconds, int counter) {
     minCounter_ = std::min<double>(minCounter_, counter);
     maxCounter_ = std::max<double>(maxCounter_, counter);
     const double first = series_->at(0).x();
-    time_->setRange(first, std::max(first + 10, seconds));
-    // A little headroom, and never a zero-height range when c has not moved yet.
-    const double span = std::max(10.0, maxCounter_ - minCounter_);
-    counter_->setRange(minCounter_, minCounter_ + span * 1.05);
+    showTicks(time_, charts::niceTicks(first, std::max(first + 10, seconds), 5, /*wholeNumbers=*/true));
+    // Never a zero-height range when c has not moved yet.
+    showTicks(counter_, charts::niceTicks(minCounter_, std::max(minCounter_ + 10, maxCounter_), 5, true));
+}
+
+void CounterChart::showTicks(QValueAxis* axis, const charts::AxisTicks& ticks) {
+    // The axis' own ticks, evenly spread from end to end, fall on the nice values when the ends are nice:
+    // 0 50 100 150, not -26 10 46 82 as from the data's own ends.
+    axis->setRange(ticks.low, ticks.high);
+    axis->setTickCount(static_cast<int>(ticks.values.size()));
 }
 
 void CounterChart::clear() {
     series_->clear();
     minCounter_ = maxCounter_ = 0;
-    time_->setRange(0, 10);
-    counter_->setRange(0, 10);
+    showTicks(time_, charts::niceTicks(0, 10, 5, true));
+    showTicks(counter_, charts::niceTicks(0, 10, 5, true));
 }
 
 int CounterChart::pointCount() const {

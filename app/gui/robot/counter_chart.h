@@ -10,6 +10,10 @@
 class QLineSeries;
 class QValueAxis;
 
+namespace crawlerlab::charts {
+struct AxisTicks;
+}
+
 namespace crawlerlab::gui {
 
 class CounterChart : public QChartView {
@@ -24,8 +28,12 @@ public:
     int pointCount() const;
     /** The newest point's counter; 0 when empty. */
     int lastCounter() const;
+    /** The axis of c, with nice ticks (app/charts/nice_axis.h) like the learning curves'. */
+    QValueAxis* counterAxis() const { return counter_; }
 
 private:
+    static void showTicks(QValueAxis* axis, const charts::AxisTicks& ticks);
+
     QLineSeries* series_ = nullptr;
     QValueAxis* time_ = nullptr;
     QValueAxis* counter_ = nullptr;

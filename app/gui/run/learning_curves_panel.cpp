@@ -25,6 +25,9 @@ const int kRedrawMs = 250;
 // The log axis cannot show 0: a converged residual is drawn at this floor.
 const double kResidualFloor = 1e-6;
 const QSize kExportSize(900, 560);
+// An exported chart is read on a slide or a page: twice the dock's sizes.
+const double kExportTitlePoints = 15;
+const double kExportLabelPoints = 12;
 
 // Five charts share a dock a third of the window high: small labels, so none is elided.
 void useSmallFonts(QChart* chart) {
@@ -59,7 +62,7 @@ int LearningCurvesPanel::yTickCount(const QChart* chart) {
 
 void LearningCurvesPanel::fitAxes(QChart* chart, double xMax, double low, double high) {
     if (auto* x = qobject_cast<QCategoryAxis*>(chart->axes(Qt::Horizontal).value(0)))
-        charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), 4));
+        charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), 4, /*wholeNumbers=*/true));
     QAbstractAxis* y = chart->axes(Qt::Vertical).value(0);
     if (auto* log = qobject_cast<QLogValueAxis*>(y)) {
         log->setRange(std::max(kResidualFloor, low) / 2, std::max(kResidualFloor * 10, high) * 2);
@@ -184,7 +187,8 @@ void LearningCurvesPanel::redraw() {
             curves_.episodeReturn.maxY());
     const QList<QAbstractAxis*> ys = charts_[Episodes]->axes(Qt::Vertical);
     if (auto* lengths = qobject_cast<QCategoryAxis*>(ys.value(1)))
-        charts::showTicks(lengths, charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()), 5));
+        charts::showTicks(lengths,
+                          charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()), 5, /*wholeNumbers=*/true));
     for (QAbstractAxis* axis : charts_[Episodes]->axes()) axis->setLabelsVisible(episodes > 0);
     const bool hasEpisodes = episodes > 0 || episodesWanted_ > 0;
     charts_[Episodes]->setTitle(hasEpisodes ? tr("Episodes: return, length") : tr("No episodes (continuing)"));
@@ -197,14 +201,52 @@ int LearningCurvesPanel::pointCount(Chart chart) const {
     return static_cast<int>(series_[chart]->count());
 }
 
+QStringList LearningCurvesPanel::axisTitles(Chart chart) {
+    // In the order of the chart's axes: x, y (and the episode chart's second y, the length).
+    switch (chart) {
+    case Reward: return {tr("step"), tr("reward per step")};
+    case Cumulative: return {tr("step"), tr("cumulative reward (distance)")};
+    case Episodes: return {tr("episode"), tr("return"), tr("length (steps)")};
+    case Residual: return {tr("step"), tr("Bellman residual")};
+    case Epsilon:
+    case ChartCount: break;
+    }
+    return {tr("step"), tr("ε")};
+}
+
 bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString* error) {
     QChart* c = charts_[chart];
     const QRectF geometry = c->geometry();
     const QString shortTitle = c->title();
-    c->setTitle(longTitles_[chart]);  // a report's chart has room to say what it shows
+    const QFont titleFont = c->titleFont();
+    const QFont legendFont = c->legend()->font();
+    // A report's chart has room to say what it shows, with axis titles and fonts that read on a printed page.
+    c->setTitle(longTitles_[chart]);
+    QFont title = titleFont;
+    title.setPointSizeF(kExportTitlePoints);
+    c->setTitleFont(title);
+    QFont labels = c->font();
+    labels.setPointSizeF(kExportLabelPoints);
+    c->legend()->setFont(labels);
+    const QList<QAbstractAxis*> axes = c->axes(Qt::Horizontal) + c->axes(Qt::Vertical);
+    const QStringList titles = axisTitles(chart);
+    QList<QFont> axisFonts;
+    for (int i = 0; i < axes.size(); ++i) {
+        axisFonts << axes[i]->labelsFont();
+        axes[i]->setLabelsFont(labels);
+        axes[i]->setTitleFont(labels);
+        axes[i]->setTitleText(titles.value(i));
+    }
     const bool ok = charts::exportChart(c, path, kExportSize, error);
     // The exporter lays the chart out at its own size; the view gets it back as it was.
     c->setTitle(shortTitle);
+    c->setTitleFont(titleFont);
+    c->legend()->setFont(legendFont);
+    for (int i = 0; i < axes.size(); ++i) {
+        axes[i]->setLabelsFont(axisFonts[i]);
+        axes[i]->setTitleFont(axisFonts[i]);
+        axes[i]->setTitleText(QString());
+    }
     c->setGeometry(geometry);
     return ok;
 }

@@ -53,7 +53,12 @@ public:
     /** The file-name part of `chart` in exports: "reward", "cumulative", ... */
     static QString chartKey(Chart chart);
 
-    /** Writes `chart` as shown to `path` (.png, .svg or .pdf) with app/charts' exporter; false and `error`. */
+    /** The titles an export gives `chart`'s axes, in the order of its axes: x, y (and a second y). */
+    static QStringList axisTitles(Chart chart);
+    /**
+     * Writes `chart` as shown to `path` (.png, .svg or .pdf) with app/charts' exporter, with its long title,
+     * axis titles and fonts larger than the dock's; false and `error`.
+     */
     bool exportChart(Chart chart, const QString& path, QString* error);
 
 private:
@@ -69,8 +74,8 @@ private:
     std::array<QLineSeries*, ChartCount> series_{};
     std::array<QString, ChartCount> longTitles_;
     QHash<const QChart*, int> tickCounts_;  ///< the y tick count each chart was last fitted for
-    QLineSeries* lengthSeries_ = nullptr;  ///< episode length, on the episode chart's right axis
-    MetricCurves curves_;                  ///< what is drawn: the runner's curves at the last redraw
+    QLineSeries* lengthSeries_ = nullptr;   ///< episode length, on the episode chart's right axis
+    MetricCurves curves_;                   ///< what is drawn: the runner's curves at the last redraw
     long long stepsWanted_ = 0;
     long long episodesWanted_ = 0;
     bool dirty_ = false;
