@@ -835,9 +835,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>CrawlerPainter</name>
     <message>
-        <location filename="../sdk/painting/crawler_painter.cpp" line="+171" />
-        <source>distance %L1   counts %L2</source>
-        <translation>Strecke %L1   Zähler %L2</translation>
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+165" />
+        <source>distance %L1 counts</source>
+        <translation>Strecke %L1 Encoder-Schritte</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>body at x = %L1</source>
+        <translation>Körper bei x = %L1</translation>
     </message>
 </context>
 <context>
@@ -3153,17 +3158,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Ø Belohnung je Schritt</translation>
     </message>
     <message>
-        <location line="+1" />
-        <source>Cumulative reward (distance) by step</source>
-        <translation>Kumulierte Belohnung (Strecke) nach Schritten</translation>
-    </message>
-    <message>
-        <location line="+0" />
-        <source>Distance</source>
-        <translation>Strecke</translation>
-    </message>
-    <message>
-        <location line="+1" />
+        <location line="+3" />
         <source>Episode return and length</source>
         <translation>Return und Länge der Episoden</translation>
     </message>
@@ -3194,17 +3189,37 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+1" />
-        <location line="+127" />
+        <location line="+133" />
         <source>return</source>
         <translation>Return</translation>
     </message>
     <message>
-        <location line="-125" />
+        <location line="-131" />
         <source>length</source>
         <translation>Länge</translation>
     </message>
     <message>
-        <location line="+107" />
+        <location line="+21" />
+        <source>Distance (counts)</source>
+        <translation>Strecke (Encoder-Schritte)</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Cumulative reward</source>
+        <translation>Kumulierte Belohnung</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Cumulative reward by step: the distance in encoder counts</source>
+        <translation>Kumulierte Belohnung nach Schritten: die Strecke in Encoder-Schritten</translation>
+    </message>
+    <message>
+        <location line="+0" />
+        <source>Cumulative reward by step</source>
+        <translation>Kumulierte Belohnung nach Schritten</translation>
+    </message>
+    <message>
+        <location line="+93" />
         <source>Episodes: return, length</source>
         <translation>Episoden: Return, Länge</translation>
     </message>
@@ -3224,25 +3239,30 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Episoden: keine, eine fortlaufende Aufgabe</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+11" />
+        <location line="+1" />
         <location line="+2" />
         <location line="+4" />
-        <location line="+5" />
         <source>step</source>
         <translation>Schritt</translation>
     </message>
     <message>
-        <location line="-11" />
+        <location line="-7" />
         <source>reward per step</source>
         <translation>Belohnung pro Schritt</translation>
     </message>
     <message>
-        <location line="+2" />
-        <source>cumulative reward (distance)</source>
-        <translation>kumulierte Belohnung (Strecke)</translation>
+        <location line="+1" />
+        <source>distance (encoder counts)</source>
+        <translation>Strecke (Encoder-Schritte)</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+0" />
+        <source>cumulative reward</source>
+        <translation>kumulierte Belohnung</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>episode</source>
         <translation>Episode</translation>
     </message>
@@ -3252,12 +3272,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Länge (Schritte)</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+1" />
         <source>Bellman residual</source>
         <translation>Bellman-Residuum</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+4" />
         <source>ε</source>
         <translation>ε</translation>
     </message>
@@ -3308,7 +3328,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Welt und Algorithmus wählen</translation>
     </message>
     <message>
-        <location line="+49" />
+        <location line="+51" />
         <source>Ready: the simulated crawler on the flat surface with value iteration, γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space).</source>
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>

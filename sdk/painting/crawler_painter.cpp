@@ -6,6 +6,7 @@
 #include <QFont>
 #include <QPainterPath>
 #include <QPen>
+#include <QStringList>
 #include <algorithm>
 #include <cmath>
 
@@ -25,7 +26,9 @@ const QColor kHand(60, 150, 80);
 const QColor kJoint(30, 30, 30);
 const QColor kText(20, 20, 20);
 
-QPointF mapped(const QTransform& view, core::Point p) { return view.map(QPointF(p.x, p.z)); }
+QPointF mapped(const QTransform& view, core::Point p) {
+    return view.map(QPointF(p.x, p.z));
+}
 
 QColor groundColour(core::SurfaceKind kind) {
     switch (kind) {
@@ -63,8 +66,7 @@ QTransform CrawlerPainter::worldToView(const CrawlerScene& scene, const QRectF& 
     return QTransform(scale, 0, 0, -scale, originX, originY);
 }
 
-void CrawlerPainter::paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
-                           const QString& caption) {
+void CrawlerPainter::paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QString& caption) {
     painter.save();
     painter.setClipRect(target);
     painter.setRenderHint(QPainter::Antialiasing, true);
@@ -156,6 +158,14 @@ void CrawlerPainter::paintArm(QPainter& painter, const CrawlerScene& scene, cons
     }
 }
 
+QString CrawlerPainter::counterText(const CrawlerScene& scene) {
+    // + 0.0 turns a rounded -0 into 0: a counter never shows "-0". The body's x is in the ruler's units, which
+    // are not the counts (the reward-table crawler moves 12 of them for a count): each number says what it is.
+    const double bodyX = std::round(scene.distance * 10) / 10 + 0.0, counts = std::round(scene.counts) + 0.0;
+    return QCoreApplication::translate("CrawlerPainter", "distance %L1 counts").arg(counts, 0, 'f', 0) +
+           QLatin1Char('\n') + QCoreApplication::translate("CrawlerPainter", "body at x = %L1").arg(bodyX, 0, 'f', 1);
+}
+
 void CrawlerPainter::paintCounter(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
                                   const QString& caption) {
     QFont font = painter.font();
@@ -165,16 +175,13 @@ void CrawlerPainter::paintCounter(QPainter& painter, const CrawlerScene& scene, 
     painter.setFont(font);
     painter.setPen(kText);
     const QRectF box = target.adjusted(10, 8, -10, -8);
-    // + 0.0 turns a rounded -0 into 0: a counter never shows "-0".
-    const double distance = std::round(scene.distance * 10) / 10 + 0.0, counts = std::round(scene.counts) + 0.0;
-    painter.drawText(box, Qt::AlignLeft | Qt::AlignTop,
-                     QCoreApplication::translate("CrawlerPainter", "distance %L1   counts %L2")
-                         .arg(distance, 0, 'f', 1)
-                         .arg(counts, 0, 'f', 0));
-    if (caption.isEmpty()) return;
+    const QStringList lines = counterText(scene).split(QLatin1Char('\n'));
+    painter.drawText(box, Qt::AlignLeft | Qt::AlignTop, lines.value(0));
+    // The body's place and the caption in plain type under the counter: the count is what the class compares.
     font.setBold(false);
     painter.setFont(font);
-    painter.drawText(box.adjusted(0, font.pixelSize() * 1.4, 0, 0), Qt::AlignLeft | Qt::AlignTop, caption);
+    const QString second = caption.isEmpty() ? lines.value(1) : caption + QStringLiteral("   ") + lines.value(1);
+    painter.drawText(box.adjusted(0, font.pixelSize() * 1.4, 0, 0), Qt::AlignLeft | Qt::AlignTop, second);
 }
 
 }  // namespace crawlerlab

@@ -36,6 +36,12 @@ public:
     static void paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
                       const QString& caption = QString());
 
+    /**
+     * The counter's two lines: the distance in encoder counts (the run's cumulative reward, the Distance
+     * chart's quantity), and where the body is on the drawn ruler (another unit: not the counts).
+     */
+    static QString counterText(const CrawlerScene& scene);
+
 private:
     static void paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QTransform& view);
     static void paintBody(QPainter& painter, const CrawlerScene& scene, const QTransform& view, double pixelsPerUnit);

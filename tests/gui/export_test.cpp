@@ -113,7 +113,7 @@ TEST_F(GuiTest, AnExportedChartHasAxisTitlesAndReadableLabels) {
     ASSERT_TRUE(file.open(QIODevice::ReadOnly));
     const QString svg = QString::fromUtf8(file.readAll());
     EXPECT_TRUE(svg.contains(QStringLiteral(">step<"))) << "no x axis title";
-    EXPECT_TRUE(svg.contains(QStringLiteral(">cumulative reward (distance)<"))) << "no y axis title";
+    EXPECT_TRUE(svg.contains(QStringLiteral(">distance (encoder counts)<"))) << "no y axis title";
     // Every text of the picture (900x560) at 11 points or more: the dock's 7.5 cannot be read on a slide.
     const QRegularExpression fontSize(QStringLiteral("<text [^>]*font-size=\"([0-9.]+)\""));
     int texts = 0;

@@ -5,9 +5,14 @@
 // where the environment's own pose puts it, and a grid world gets a note.
 #include "app/gui/robot/robot_view.h"
 
+#include <QChart>
+#include <QDockWidget>
+#include <QLineSeries>
+#include <QRegularExpression>
 #include <QTest>
 #include <cmath>
 
+#include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/window/screenshot_writer.h"
 #include "gui_test_support.h"
 #include "sdk/painting/crawler_painter.h"
@@ -56,6 +61,34 @@ TEST_F(GuiTest, TheRobotViewMovesTheTipDuringAStep) {
         moved = std::hypot(middle.x() - start.x(), middle.y() - start.y()) > 0.5;
     }
     EXPECT_TRUE(moved);
+}
+
+TEST_F(GuiTest, TheRobotDocksDistanceIsTheDistanceChartsInCounts) {
+    // The classroom default (the reward-table crawler on flat), where the drawn body moves 12 ruler units a count.
+    window->curvesDock()->show();
+    runner().run(2000);
+    settle();
+    processFor(RobotView::moveDurationMs() + 60);
+    LearningCurvesPanel& curves = *window->curves();
+    QChart* distance = curves.chart(LearningCurvesPanel::Cumulative);
+    EXPECT_EQ(distance->title(), QStringLiteral("Distance (counts)"));
+    auto* series = qobject_cast<QLineSeries*>(distance->series().front());
+    ASSERT_TRUE(series && series->count() > 0);
+    const double charted = series->at(series->count() - 1).y();
+    ASSERT_GT(charted, 100);
+    const QStringList lines = CrawlerPainter::counterText(window->robotView()->currentScene()).split('\n');
+    ASSERT_EQ(lines.size(), 2);
+    // "distance 658 counts": the chart's last value, with its unit.
+    const QRegularExpression counts(QStringLiteral("^distance ([0-9,]+) counts$"));
+    const QRegularExpressionMatch match = counts.match(lines[0]);
+    ASSERT_TRUE(match.hasMatch()) << lines[0].toStdString();
+    EXPECT_NEAR(match.captured(1).remove(',').toDouble(), charted, 0.5);
+    EXPECT_NEAR(match.captured(1).remove(',').toDouble(), runner().snapshot().cumulative, 0.5);
+    // The body's place is in the ruler's units, which are not counts, and says so.
+    EXPECT_TRUE(lines[1].startsWith(QStringLiteral("body at x = "))) << lines[1].toStdString();
+    // A grid world's cumulative reward is no distance.
+    ASSERT_TRUE(window->openWorld(QStringLiteral("preset:cliff")));
+    EXPECT_EQ(distance->title(), QStringLiteral("Cumulative reward"));
 }
 
 TEST_F(GuiTest, AGridWorldHasNoRobot) {

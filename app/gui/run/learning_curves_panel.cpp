@@ -78,7 +78,8 @@ LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
     layout->setSpacing(2);
     // Short titles fit a third of a projector's width; the long ones are the tooltips and the exports' titles.
     addChart(Reward, tr("Mean reward per step"), tr("Reward per step (moving average) by step"), false);
-    addChart(Cumulative, tr("Distance"), tr("Cumulative reward (distance) by step"), false);
+    addChart(Cumulative, QString(), QString(), false);
+    setDistanceInCounts(true);
     addChart(Episodes, tr("Episodes"), tr("Episode return and length"), false);
     addChart(Residual, tr("Bellman residual (log)"), tr("Bellman residual by step (log scale)"), true);
     addChart(Epsilon, tr("Exploration rate ε"), tr("Exploration rate ε by step"), false);
@@ -101,6 +102,15 @@ LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
 }
 
 LearningCurvesPanel::~LearningCurvesPanel() = default;
+
+void LearningCurvesPanel::setDistanceInCounts(bool counts) {
+    distanceInCounts_ = counts;
+    // On a crawler the reward is the encoder's count of the body's travel: the Robot dock's "distance … counts".
+    charts_[Cumulative]->setTitle(counts ? tr("Distance (counts)") : tr("Cumulative reward"));
+    longTitles_[Cumulative] =
+        counts ? tr("Cumulative reward by step: the distance in encoder counts") : tr("Cumulative reward by step");
+    views_[Cumulative]->setToolTip(longTitles_[Cumulative]);
+}
 
 void LearningCurvesPanel::addChart(Chart which, const QString& title, const QString& longTitle, bool logScale) {
     auto* chart = new QChart();
@@ -201,11 +211,11 @@ int LearningCurvesPanel::pointCount(Chart chart) const {
     return static_cast<int>(series_[chart]->count());
 }
 
-QStringList LearningCurvesPanel::axisTitles(Chart chart) {
+QStringList LearningCurvesPanel::axisTitles(Chart chart) const {
     // In the order of the chart's axes: x, y (and the episode chart's second y, the length).
     switch (chart) {
     case Reward: return {tr("step"), tr("reward per step")};
-    case Cumulative: return {tr("step"), tr("cumulative reward (distance)")};
+    case Cumulative: return {tr("step"), distanceInCounts_ ? tr("distance (encoder counts)") : tr("cumulative reward")};
     case Episodes: return {tr("episode"), tr("return"), tr("length (steps)")};
     case Residual: return {tr("step"), tr("Bellman residual")};
     case Epsilon:

@@ -54,7 +54,12 @@ public:
     static QString chartKey(Chart chart);
 
     /** The titles an export gives `chart`'s axes, in the order of its axes: x, y (and a second y). */
-    static QStringList axisTitles(Chart chart);
+    QStringList axisTitles(Chart chart) const;
+    /**
+     * Whether the cumulative reward is a distance in encoder counts (a crawler's reward, as the Robot dock
+     * counts it): the chart is titled "Distance (counts)" then, "Cumulative reward" otherwise.
+     */
+    void setDistanceInCounts(bool counts);
     /**
      * Writes `chart` as shown to `path` (.png, .svg or .pdf) with app/charts' exporter, with its long title,
      * axis titles and fonts larger than the dock's; false and `error`.
@@ -79,6 +84,7 @@ private:
     long long stepsWanted_ = 0;
     long long episodesWanted_ = 0;
     bool dirty_ = false;
+    bool distanceInCounts_ = true;
     QElapsedTimer sinceRedraw_;
 };
 

@@ -130,6 +130,8 @@ bool MainWindow::startWith(const SessionChoice& choice) {
         lastWorld_[choice.environmentId] = choice.environmentParameters.value(key).toString();
     errorBanner_->dismiss();
     curves_->clear();
+    // A crawler's reward is its encoder's count of the distance (the robot in remote mode has no animation).
+    curves_->setDistanceInCounts(session_.animation() != nullptr || choice.environmentId == kSerialCrawler);
     syncDocument();
     showChoice();
     refreshNow();
