@@ -3355,13 +3355,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+3" />
-        <source>Start over</source>
-        <translation>Neu beginnen</translation>
+        <source>&amp;Start over</source>
+        <translation>&amp;Neu beginnen</translation>
     </message>
     <message>
         <location line="+1" />
-        <source>Keep learning</source>
-        <translation>Weiterlernen</translation>
+        <source>&amp;Keep learning</source>
+        <translation>&amp;Weiterlernen</translation>
     </message>
     <message>
         <location line="+9" />
@@ -4985,7 +4985,23 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Die Welt hat nicht gespeicherte Änderungen. Vor dem Verlust speichern?</translation>
     </message>
     <message>
-        <location line="+27" />
+        <location line="+5" />
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <location line="+36" />
+        <source>&amp;Discard</source>
+        <translation>&amp;Verwerfen</translation>
+    </message>
+    <message>
+        <location line="-35" />
+        <source>&amp;Cancel</source>
+        <translation>&amp;Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+25" />
         <source>Recovered, they open as unsaved edits of %1; Save writes them there.</source>
         <translation>Wiederhergestellt öffnen sie sich als ungespeicherte Änderungen von %1; Speichern schreibt sie dorthin.</translation>
     </message>
@@ -5010,16 +5026,11 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
     </message>
     <message>
         <location line="+5" />
-        <source>Recover</source>
-        <translation>Wiederherstellen</translation>
+        <source>&amp;Recover</source>
+        <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="+1" />
-        <source>Discard</source>
-        <translation>Verwerfen</translation>
-    </message>
-    <message>
-        <location line="+12" />
+        <location line="+13" />
         <source>The autosaved world edits were discarded</source>
         <translation>Die automatisch gesicherten Änderungen an der Welt wurden verworfen</translation>
     </message>

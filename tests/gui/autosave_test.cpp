@@ -68,7 +68,7 @@ void answerWith(const QString& text, QString* asked) {
     answerWith(
         [text](QMessageBox* box) -> QAbstractButton* {
             for (QAbstractButton* button : box->buttons())
-                if (button->text() == text) return button;
+                if (QString(button->text()).remove(QLatin1Char('&')) == text) return button;
             return nullptr;
         },
         asked);

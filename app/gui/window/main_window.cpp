@@ -204,8 +204,8 @@ bool MainWindow::mayDiscardRun(const QString& what) {
                     tr("Learning is running. Start over with %1? What was learned so far is discarded.").arg(what),
                     QMessageBox::NoButton, this);
     box.setObjectName(QStringLiteral("discardRunPrompt"));
-    QPushButton* startOver = box.addButton(tr("Start over"), QMessageBox::AcceptRole);
-    box.addButton(tr("Keep learning"), QMessageBox::RejectRole);
+    QPushButton* startOver = box.addButton(tr("&Start over"), QMessageBox::AcceptRole);
+    box.addButton(tr("&Keep learning"), QMessageBox::RejectRole);
     box.setDefaultButton(startOver);
     box.exec();
     return box.clickedButton() == startOver;

@@ -63,6 +63,11 @@ bool WorldFiles::maybeKeepEdits() {
                     tr("The world has edits that are not saved. Save them before they are lost?"),
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, dialogParent_);
     box.setObjectName(QStringLiteral("unsavedChangesPrompt"));
+    // Our own texts rather than Qt's: each button with its Alt key in every language (Qt's German "Verwerfen"
+    // has none).
+    box.button(QMessageBox::Save)->setText(tr("&Save"));
+    box.button(QMessageBox::Discard)->setText(tr("&Discard"));
+    box.button(QMessageBox::Cancel)->setText(tr("&Cancel"));
     box.setDefaultButton(QMessageBox::Save);
     const int answer = box.exec();
     if (answer == QMessageBox::Save) return save();
@@ -96,8 +101,8 @@ WorldFiles::RecoveryChoice WorldFiles::askAboutRecovery(const LeftAutosave& left
             .arg(left.world.name.isEmpty() ? QFileInfo(source).fileName() : left.world.name, left.savedAt, where),
         QMessageBox::NoButton, dialogParent_);
     box.setObjectName(QStringLiteral("recoveryPrompt"));
-    QPushButton* recover = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
-    box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    QPushButton* recover = box.addButton(tr("&Recover"), QMessageBox::AcceptRole);
+    box.addButton(tr("&Discard"), QMessageBox::DestructiveRole);
     box.setDefaultButton(recover);
     box.exec();
     return box.clickedButton() == recover ? RecoveryChoice::Recover : RecoveryChoice::Discard;

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// The questions the window asks (unsaved world edits, a run that would be discarded) can be answered from the
+// keyboard in English and German: every button has its own Alt key, and pressing it gives that answer.
+#include <QAbstractButton>
+#include <QKeySequence>
+#include <QMessageBox>
+#include <QSet>
+#include <QTest>
+#include <QTimer>
+#include <string>
+
+#include "app/gui/run/run_commands.h"
+#include "app/gui/world/world_document.h"
+#include "gui_test_support.h"
+#include "lesson_driver.h"
+#include "sdk/translation.h"
+
+namespace crawlerlab::gui::testing {
+namespace {
+
+class PromptMnemonics : public GuiTest, public ::testing::WithParamInterface<const char*> {
+protected:
+    void SetUp() override {
+        ASSERT_EQ(installTranslations(QString::fromLatin1(GetParam())), QString::fromLatin1(GetParam()));
+        GuiTest::SetUp();
+    }
+    void TearDown() override {
+        GuiTest::TearDown();
+        removeTranslations();
+    }
+    static bool german() { return std::string(GetParam()) == "de"; }
+    /**
+     * When the next prompt opens: checks that each of its buttons has an Alt key of its own, then presses the
+     * Alt key of the button `role` names (`answered` is that button's text).
+     */
+    void pressAltKeyOf(QMessageBox::ButtonRole role, QString* answered) {
+        whenDialogOpens([role, answered](QWidget* dialog) {
+            auto* box = qobject_cast<QMessageBox*>(dialog);
+            ASSERT_TRUE(box) << dialog->metaObject()->className();
+            QSet<QKeySequence> keys;
+            QKeySequence wanted;
+            for (QAbstractButton* button : box->buttons()) {
+                const QKeySequence key = QKeySequence::mnemonic(button->text());
+                EXPECT_FALSE(key.isEmpty()) << "no Alt key: " << button->text().toStdString();
+                EXPECT_FALSE(keys.contains(key)) << "a second " << key.toString().toStdString();
+                keys.insert(key);
+                if (box->buttonRole(button) == role) {
+                    wanted = key;
+                    *answered = plain(button->text());
+                }
+            }
+            ASSERT_FALSE(wanted.isEmpty());
+            QTest::keySequence(box, wanted);
+            // A key that did nothing would leave the prompt open and the test blocked: closed, as Escape would.
+            QTimer::singleShot(2000, box, [box] {
+                if (box->isVisible()) box->done(QMessageBox::Cancel);
+            });
+        });
+    }
+};
+
+TEST_P(PromptMnemonics, TheUnsavedEditsPromptIsAnsweredWithItsAltKeys) {
+    window->worldDocument()->setReward(1, 1, core::Up, 5);
+    QString answered;
+    pressAltKeyOf(QMessageBox::DestructiveRole, &answered);
+    EXPECT_TRUE(window->openWorld(QStringLiteral("preset:cliff"))) << "not discarded";
+    EXPECT_EQ(answered, QString::fromUtf8(german() ? "Verwerfen" : "Discard"));
+    EXPECT_FALSE(window->isWindowModified());
+}
+
+TEST_P(PromptMnemonics, TheDiscardRunPromptIsAnsweredWithItsAltKeys) {
+    QTest::keyClick(window.get(), Qt::Key_Space);
+    ASSERT_TRUE(runner().isLearning());
+    QString answered;
+    pressAltKeyOf(QMessageBox::RejectRole, &answered);
+    EXPECT_FALSE(window->openWorld(QStringLiteral("preset:cliff")));
+    EXPECT_EQ(answered, QString::fromUtf8(german() ? "Weiterlernen" : "Keep learning"));
+    EXPECT_TRUE(runner().isLearning()) << "the run was to go on";
+    EXPECT_EQ(session->rows(), 5);
+    window->runCommands()->pause();
+    settle();
+}
+
+INSTANTIATE_TEST_SUITE_P(Languages, PromptMnemonics, ::testing::Values("en", "de"));
+
+}  // namespace
+}  // namespace crawlerlab::gui::testing
