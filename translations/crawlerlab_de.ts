@@ -1494,8 +1494,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+3" />
-        <source>Hidden units</source>
-        <translation>Verborgene Neuronen</translation>
+        <source>Activation</source>
+        <translation>Aktivierungsfunktion</translation>
     </message>
     <message>
         <location line="+1" />

@@ -49,7 +49,7 @@ ParameterDescriptions NnApproxAgent::parameterDescriptions() {
             QCoreApplication::translate("NnApproxAgent",
                                         "Units per hidden layer, e.g. 16 or 16,16 (on the command line "
                                         "16x16); empty for a linear network")),
-        choice("activation", QT_TRANSLATE_NOOP("NnApproxAgent", "Hidden units"), {"tanh", "logistic"}, "tanh",
+        choice("activation", QT_TRANSLATE_NOOP("NnApproxAgent", "Activation"), {"tanh", "logistic"}, "tanh",
                QT_TRANSLATE_NOOP("NnApproxAgent", "The hidden layers' activation function; the output is linear")),
         choice("encoding", QT_TRANSLATE_NOOP("NnApproxAgent", "State encoding"), {"onehot", "rbf", "scaled"}, "onehot",
                QT_TRANSLATE_NOOP("NnApproxAgent",

@@ -33,7 +33,8 @@ add_executable(gui_tests
     number_entry_test.cpp
     status_bar_test.cpp
     counter_chart_test.cpp
-    prompt_mnemonics_test.cpp)
+    prompt_mnemonics_test.cpp
+    parameter_labels_test.cpp)
 if(CRAWLERLAB_PYTHON)
   target_sources(gui_tests PRIVATE python_agent_gui_test.cpp)
   add_dependencies(gui_tests crawlerlab_python_agent)
