@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/painting/world_grid_painting.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 #include <cmath>
@@ -70,7 +71,23 @@ QString formatReward(double value) {
     if (!std::isfinite(value)) return QStringLiteral("∞");
     return QString::number(value, 'g', 3);
 }
+
+// A left or right label wider than its box would reach into the next cell's label.
+const double kLabelOverflow = 1.0;
 }  // namespace
+
+int slotFontPixels(double cellWidth) {
+    return static_cast<int>(std::fmax(9, std::fmin(18, cellWidth * 0.15)));
+}
+
+QString slotLabel(double value, const QFont& font, const QRectF& box) {
+    const QString typed = formatReward(value);
+    const QFontMetricsF metrics(font);
+    if (!std::isfinite(value) || metrics.horizontalAdvance(typed) <= box.width() * kLabelOverflow) return typed;
+    // A computed table's rewards (the kinematic crawler's -21.93) in a small cell: fewer digits, still the value.
+    const double rounded = std::fabs(value) >= 10 ? std::round(value) : QString::number(value, 'g', 2).toDouble();
+    return QString::number(rounded + 0.0, 'g', 6);
+}
 
 void paintWorldCell(QPainter& painter, const QRectF& cell, const World& world, int row, int col,
                     const DivergingColourMap& map) {
@@ -82,7 +99,7 @@ void paintWorldCell(QPainter& painter, const QRectF& cell, const World& world, i
     }
     const core::ActionMask available = core::availableActions(world.view(), s);
     QFont font = painter.font();
-    font.setPixelSize(static_cast<int>(std::fmax(9, std::fmin(18, cell.width() * 0.15))));
+    font.setPixelSize(slotFontPixels(cell.width()));
     painter.setFont(font);
     for (int a = 0; a < core::kActionCount; ++a) {
         const double reward = world.reward(row, col, a);
@@ -93,7 +110,8 @@ void paintWorldCell(QPainter& painter, const QRectF& cell, const World& world, i
         painter.setBrush(fill);
         painter.drawPolygon(triangle(cell, a));
         painter.setPen(allowed ? DivergingColourMap::textColourOn(fill) : QColor(120, 120, 120));
-        painter.drawText(slotLabelRect(cell, a), Qt::AlignCenter, formatReward(reward));
+        const QRectF box = slotLabelRect(cell, a);
+        painter.drawText(box, Qt::AlignCenter, slotLabel(reward, font, box));
     }
     // The kind and the arrival reward in the middle, on the cell's kind colour.
     const double inner = cell.width() * 0.22;

@@ -10,6 +10,7 @@
 #include "app/gui/painting/diverging_colour_map.h"
 #include "sdk/world.h"
 
+class QFont;
 class QPainter;
 
 namespace crawlerlab::gui {
@@ -19,6 +20,15 @@ QRectF slotLabelRect(const QRectF& cell, int action);
 
 /** The colours of `world`'s rewards: the largest magnitude gets the strongest colour. */
 DivergingColourMap rewardColourMap(const World& world);
+
+/** The pixel size of the reward numbers in a cell `cellWidth` wide. */
+int slotFontPixels(double cellWidth);
+
+/**
+ * `value` as its triangle shows it in `box` with `font`: as typed ("-1", "0.04", "21.9") where that fits,
+ * else rounded to two significant digits or a whole number ("-22", "6.4"), so neighbours never overlap.
+ */
+QString slotLabel(double value, const QFont& font, const QRectF& box);
 
 void paintWorldCell(QPainter& painter, const QRectF& cell, const World& world, int row, int col,
                     const DivergingColourMap& map);

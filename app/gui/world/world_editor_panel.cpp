@@ -221,7 +221,9 @@ void WorldEditorPanel::showSelectedArrival() {
 
 void WorldEditorPanel::setEditable(bool editable, const QString& reason) {
     editable_ = editable;
-    controls_->setEnabled(editable);
+    // Read-only, the brushes and the world's settings would only be greyed: hidden, the table gets their room
+    // (a projector's dock shows the kinematic crawler's whole table, numbers readable).
+    controls_->setVisible(editable);
     grid_->setEnabled(editable);
     note_->setText(reason);
     note_->setVisible(!editable && !reason.isEmpty());

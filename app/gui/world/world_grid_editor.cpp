@@ -3,10 +3,12 @@
 #include "app/gui/world/world_grid_editor.h"
 
 #include <QDoubleValidator>
+#include <QFontMetrics>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
 #include <cmath>
 
 #include "app/gui/painting/world_grid_painting.h"
@@ -16,6 +18,7 @@ namespace crawlerlab::gui {
 
 namespace {
 const double kMargin = 24;  // room for the row and column numbers
+const int kEditorFontPixels = 16;
 }  // namespace
 
 WorldGridEditor::WorldGridEditor(WorldDocument& document, QWidget* parent)
@@ -28,6 +31,10 @@ WorldGridEditor::WorldGridEditor(WorldDocument& document, QWidget* parent)
     validator->setLocale(QLocale::c());  // "0.5" in every locale, as in world files
     lineEdit_->setValidator(validator);
     lineEdit_->setAlignment(Qt::AlignCenter);
+    // The number being typed is read from the back of a classroom: larger than the triangles' labels.
+    QFont font = lineEdit_->font();
+    font.setPixelSize(kEditorFontPixels);
+    lineEdit_->setFont(font);
     lineEdit_->hide();
     lineEdit_->installEventFilter(this);
     connect(&document_, &WorldDocument::edited, this, [this] { select(row_, col_, action_); });
@@ -84,8 +91,7 @@ void WorldGridEditor::paintEvent(QPaintEvent*) {
     const World& w = document_.world();
     const DivergingColourMap map = rewardColourMap(w);
     for (int row = 0; row < w.rows; ++row)
-        for (int col = 0; col < w.cols; ++col)
-            paintWorldCell(painter, cellRect(row, col), w, row, col, map);
+        for (int col = 0; col < w.cols; ++col) paintWorldCell(painter, cellRect(row, col), w, row, col, map);
     if (w.rows > 0) {
         paintSelection(painter, cellRect(row_, col_), action_);
         QFont font = painter.font();
@@ -159,11 +165,15 @@ bool WorldGridEditor::isEditing() const {
 }
 
 void WorldGridEditor::placeEditor() {
-    const QRectF cell = cellRect(row_, col_);
-    QRectF box = slotLabelRect(cell, action_);
-    box.setWidth(std::fmax(box.width(), 64));
-    box.moveCenter(slotLabelRect(cell, action_).center());
-    lineEdit_->setGeometry(box.toAlignedRect());
+    // Over its triangle, but as large as a number being typed needs ("-12.75" and a few more digits), whatever the
+    // cell's size; kept inside the grid.
+    const QFontMetrics metrics(lineEdit_->font());
+    const QSize size(std::max(metrics.horizontalAdvance(QStringLiteral("-0000.000")) + 16, 96), metrics.height() + 12);
+    QRect box(QPoint(0, 0), size);
+    box.moveCenter(slotLabelRect(cellRect(row_, col_), action_).center().toPoint());
+    box.moveLeft(std::clamp(box.left(), 0, std::max(0, width() - box.width())));
+    box.moveTop(std::clamp(box.top(), 0, std::max(0, height() - box.height())));
+    lineEdit_->setGeometry(box);
 }
 
 void WorldGridEditor::commitEdit() {
