@@ -25,6 +25,9 @@ protected:
     void SetUp() override {
         ASSERT_EQ(installTranslations(QString::fromLatin1(GetParam())), QString::fromLatin1(GetParam()));
         GuiTest::SetUp();
+        // The window has the keyboard, as for a person who has just used it: its prompts then get it too.
+        window->activateWindow();
+        ASSERT_TRUE(QTest::qWaitForWindowActive(window.get(), 3000));
     }
     void TearDown() override {
         GuiTest::TearDown();
@@ -52,7 +55,16 @@ protected:
                 }
             }
             ASSERT_FALSE(wanted.isEmpty());
-            QTest::keySequence(box, wanted);
+            // An Alt key is a shortcut of the active window: the prompt must have become it, as it does for a person.
+            // (The offscreen platform sometimes leaves the main window active: asked again until the prompt is.)
+            EXPECT_TRUE(processUntil(
+                [box] {
+                    box->activateWindow();
+                    return box->isActiveWindow();
+                },
+                3000));
+            QWidget* focus = QApplication::focusWidget();
+            QTest::keySequence(focus && focus->window() == box ? focus : box, wanted);
             // A key that did nothing would leave the prompt open and the test blocked: closed, as Escape would.
             QTimer::singleShot(2000, box, [box] {
                 if (box->isVisible()) box->done(QMessageBox::Cancel);
