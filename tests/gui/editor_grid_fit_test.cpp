@@ -63,6 +63,19 @@ TEST_F(GuiTest, TheKinematicCrawlersReadOnlyTableIsSeenWholeAtAProjectorsSize) {
     EXPECT_GT(rounded, 0) << "the carpet's rewards such as -21.9 were expected to be rounded in this cell size";
 }
 
+TEST(SlotLabel, ALongNumberInASmallTriangleIsRoundedAndAHugeOneStaysShort) {
+    QFont font;
+    font.setPixelSize(9);
+    const QRectF narrow(0, 0, 20, 10), wide(0, 0, 200, 20);
+    EXPECT_EQ(slotLabel(-21.93, font, wide), QStringLiteral("-21.9"));  // as typed where it fits
+    EXPECT_EQ(slotLabel(-21.93, font, narrow), QStringLiteral("-22"));
+    EXPECT_EQ(slotLabel(1.35, font, narrow), QStringLiteral("1.4"));
+    EXPECT_EQ(slotLabel(-1, font, narrow), QStringLiteral("-1"));
+    // Not "1000000", wider than "1e+06".
+    EXPECT_EQ(slotLabel(1e6, font, narrow), QStringLiteral("1e+06"));
+    EXPECT_EQ(slotLabel(-0.0001, font, narrow), QStringLiteral("-0.0001"));
+}
+
 TEST_F(GuiTest, TheInPlaceRewardFieldIsLargeEnoughToTypeAReadableNumber) {
     // An editable world (the classroom default's flat table) at the projector's size, the field over a triangle.
     window->resize(kProjectorWindow);

@@ -5,6 +5,8 @@
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
+#include <QStringList>
+#include <algorithm>
 #include <cmath>
 
 #include "app/gui/painting/value_table_painting.h"
@@ -82,11 +84,17 @@ int slotFontPixels(double cellWidth) {
 
 QString slotLabel(double value, const QFont& font, const QRectF& box) {
     const QString typed = formatReward(value);
+    if (!std::isfinite(value)) return typed;
+    // A computed table's rewards (the kinematic crawler's -21.93) in a small cell: fewer digits, still the value;
+    // the first that fits, else the shortest ("1e+06" rather than "1000000").
+    QStringList candidates{typed, QString::number(value, 'g', 2)};
+    if (std::fabs(value) >= 10 && std::fabs(value) < 1000)
+        candidates.insert(1, QString::number(std::round(value) + 0.0, 'f', 0));
     const QFontMetricsF metrics(font);
-    if (!std::isfinite(value) || metrics.horizontalAdvance(typed) <= box.width() * kLabelOverflow) return typed;
-    // A computed table's rewards (the kinematic crawler's -21.93) in a small cell: fewer digits, still the value.
-    const double rounded = std::fabs(value) >= 10 ? std::round(value) : QString::number(value, 'g', 2).toDouble();
-    return QString::number(rounded + 0.0, 'g', 6);
+    for (const QString& candidate : candidates)
+        if (metrics.horizontalAdvance(candidate) <= box.width() * kLabelOverflow) return candidate;
+    return *std::min_element(candidates.begin(), candidates.end(),
+                             [](const QString& a, const QString& b) { return a.size() < b.size(); });
 }
 
 void paintWorldCell(QPainter& painter, const QRectF& cell, const World& world, int row, int col,
