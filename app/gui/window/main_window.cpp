@@ -130,6 +130,8 @@ bool MainWindow::startWith(const SessionChoice& choice) {
         lastWorld_[choice.environmentId] = choice.environmentParameters.value(key).toString();
     errorBanner_->dismiss();
     curves_->clear();
+    // A crawler's reward is its encoder's count of the distance (the robot in remote mode has no animation).
+    curves_->setDistanceInCounts(session_.animation() != nullptr || choice.environmentId == kSerialCrawler);
     syncDocument();
     showChoice();
     refreshNow();
@@ -202,8 +204,8 @@ bool MainWindow::mayDiscardRun(const QString& what) {
                     tr("Learning is running. Start over with %1? What was learned so far is discarded.").arg(what),
                     QMessageBox::NoButton, this);
     box.setObjectName(QStringLiteral("discardRunPrompt"));
-    QPushButton* startOver = box.addButton(tr("Start over"), QMessageBox::AcceptRole);
-    box.addButton(tr("Keep learning"), QMessageBox::RejectRole);
+    QPushButton* startOver = box.addButton(tr("&Start over"), QMessageBox::AcceptRole);
+    box.addButton(tr("&Keep learning"), QMessageBox::RejectRole);
     box.setDefaultButton(startOver);
     box.exec();
     return box.clickedButton() == startOver;
