@@ -6,12 +6,16 @@
 // title, tab or legend is cut. Measured on the real window: its minimum size as the window manager gets it
 // (minimumSizeHint), then every visible widget's size against what its text needs.
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <memory>
 
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/run_commands.h"
+#include "app/gui/window/error_banner.h"
 #include "gui_test_support.h"
 #include "layout_checks.h"
 #include "sdk/translation.h"
@@ -102,6 +106,43 @@ TEST_P(WindowFit, AFullSpeedRunNeverWidensTheWindow) {
     EXPECT_EQ(window->minimumSizeHint(), before);
     const QStringList cut = clippedAt(kProjector);
     EXPECT_TRUE(cut.isEmpty()) << cut.join(QLatin1Char('\n')).toStdString();
+}
+
+TEST_P(WindowFit, ABannerOrAPythonAgentNeverGrowsTheWindowBeyondAProjector) {
+    // What a class gets wrong: a Python agent with a syntax error in a folder with a long path, whose traceback
+    // has long unbroken lines, and an error message of many words. None of it may raise the window's minimum
+    // size beyond the projector, nor widen or heighten a window laid out for it.
+    QTemporaryDir dir(QDir::tempPath() + QStringLiteral("/a-folder-whose-name-is-long-enough-to-be-a-problem-XXXXXX"));
+    ASSERT_TRUE(dir.isValid());
+    const QString broken = dir.filePath(QStringLiteral("an_agent_with_a_rather_long_file_name_and_a_syntax_error.py"));
+    QFile file(broken);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(
+        "class Agent:\n    def act(self, s) return 0 + 1 + 2 + 3 + 4 + 5 + 6 + 7 + 8 + 9 + 10 + 11 + 12 + 13 + 14"
+        "+ 15 + 16 + 17 + 18 + 19 + 20 + 21 + 22 + 23 + 24 + 25 + 26 + 27 + 28 + 29 + 30\n");
+    file.close();
+    const QSize fitted = kProjector - kFrame;
+    window->resize(fitted);
+    QApplication::processEvents();
+    const auto fitsTheProjector = [&](const char* after) {
+        for (int i = 0; i < 3; ++i) QApplication::processEvents();
+        const QSize minimum = window->minimumSizeHint();
+        EXPECT_LE(minimum.width(), fitted.width()) << after;
+        EXPECT_LE(minimum.height(), fitted.height()) << after;
+        EXPECT_LE(window->width(), fitted.width()) << after;
+        EXPECT_LE(window->height(), fitted.height()) << after;
+    };
+    window->chooseScript(QStringLiteral(CRAWLERLAB_SOURCE_DIR "/templates/python-agent/q_learning_agent.py"));
+    fitsTheProjector("a valid Python agent");
+    window->chooseScript(broken);
+    ASSERT_FALSE(window->errorBanner()->message().isEmpty());
+    fitsTheProjector("a Python agent with a syntax error");
+    window->errorBanner()->showError(QString(QStringLiteral("a message of many words that must wrap ")).repeated(20) +
+                                     QStringLiteral("\n") + QString(QLatin1Char('x')).repeated(400) +
+                                     QString(QStringLiteral("\n  a traceback line")).repeated(40));
+    fitsTheProjector("a long message with a long traceback");
+    window->errorBanner()->dismiss();
+    fitsTheProjector("the banner dismissed");
 }
 
 INSTANTIATE_TEST_SUITE_P(Languages, WindowFit, ::testing::Values("en", "de"));

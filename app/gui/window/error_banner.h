@@ -8,6 +8,7 @@
 #include <QFrame>
 
 class QLabel;
+class QScrollArea;
 
 namespace crawlerlab::gui {
 
@@ -29,6 +30,7 @@ public:
 private:
     QLabel* text_;
     QLabel* details_;
+    QScrollArea* scroll_ = nullptr;
 };
 
 }  // namespace crawlerlab::gui
