@@ -15,9 +15,11 @@
 
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/run_commands.h"
+#include "app/gui/run/setup_panel.h"
 #include "app/gui/window/error_banner.h"
 #include "gui_test_support.h"
 #include "layout_checks.h"
+#include "sdk/plugin/script_agent.h"
 #include "sdk/translation.h"
 
 namespace crawlerlab::gui::testing {
@@ -132,8 +134,15 @@ TEST_P(WindowFit, ABannerOrAPythonAgentNeverGrowsTheWindowBeyondAProjector) {
         EXPECT_LE(window->width(), fitted.width()) << after;
         EXPECT_LE(window->height(), fitted.height()) << after;
     };
-    window->chooseScript(QStringLiteral(CRAWLERLAB_SOURCE_DIR "/templates/python-agent/q_learning_agent.py"));
+    // The setup panel is as wide as its widest row; the Python agent's file row must not be wider than the rest.
+    const int panelWidth = window->setupPanel()->minimumSizeHint().width();
+    SessionChoice python = session->choice();
+    python.agentId = QStringLiteral("python");
+    python.agentParameters = {{QLatin1String(scriptFileKey()),
+                               QStringLiteral(CRAWLERLAB_SOURCE_DIR "/templates/python-agent/q_learning_agent.py")}};
+    ASSERT_TRUE(window->startWith(python));
     fitsTheProjector("a valid Python agent");
+    EXPECT_LE(window->setupPanel()->minimumSizeHint().width(), panelWidth) << "the file row widens the panel";
     window->chooseScript(broken);
     ASSERT_FALSE(window->errorBanner()->message().isEmpty());
     fitsTheProjector("a Python agent with a syntax error");

@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QVBoxLayout>
 
 namespace crawlerlab::gui {
 
@@ -23,11 +24,16 @@ ScriptChooser::ScriptChooser(QWidget* parent) : QWidget(parent) {
     reload_ = new QPushButton(tr("Reload"), this);
     reload_->setObjectName(QStringLiteral("reloadScript"));
     reload_->setToolTip(tr("Read the file again after editing it; learning starts over"));
-    auto* layout = new QHBoxLayout(this);
+    // The name above its buttons: side by side they made the setup panel the window's widest column, and with a
+    // German "Wählen…" and "Neu laden" the window no longer fit a 1024x768 projector.
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(choose_);
+    buttons->addWidget(reload_);
+    buttons->addStretch(1);
+    auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(name_, 1);
-    layout->addWidget(choose_);
-    layout->addWidget(reload_);
+    layout->addWidget(name_);
+    layout->addLayout(buttons);
     connect(choose_, &QPushButton::clicked, this, &ScriptChooser::choose);
     connect(reload_, &QPushButton::clicked, this, &ScriptChooser::reloadRequested);
     setFile(QString());

@@ -63,7 +63,8 @@ ErrorBanner::ErrorBanner(QWidget* parent) : QFrame(parent), text_(new QLabel), d
     setStyleSheet(
         QStringLiteral("#errorBanner { background: #fde2e1; border: 1px solid #b2182b; }"
                        "#errorBanner QLabel { color: #7a0c1a; font-weight: bold; }"
-                       "#errorBanner QLabel#errorDetails { font-weight: normal; }"));
+                       "#errorBanner QLabel#errorDetails { font-weight: normal; }"
+                       "#errorBanner QScrollArea, #errorBanner QWidget#errorTexts { background: transparent; }"));
     text_->setWordWrap(true);
     text_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     // A traceback keeps its lines and indentation: plain text, fixed width, selectable for copying. A long line
