@@ -87,7 +87,16 @@ QString fitNumber(QPainter& painter, const QFont& font, double value, double wid
     const double scale = width / metrics.horizontalAdvance(text);
     smaller.setPixelSize(qMax(6, static_cast<int>(std::floor(font.pixelSize() * scale))));
     painter.setFont(smaller);
-    return text;
+    if (QFontMetricsF(smaller).horizontalAdvance(text) <= width) return text;
+    // Even the smallest font is too wide (a robot's V of millions in a small cell): thousands and millions as
+    // "12k" and "-1M", rounded, rather than digits that run into the neighbour's.
+    const double magnitude = std::fabs(value);
+    if (!std::isfinite(value) || magnitude < 1000) return text;
+    const bool millions = magnitude >= 1e6;
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    return locale.toString(std::round(value / (millions ? 1e6 : 1e3)), 'f', 0) +
+           (millions ? QStringLiteral("M") : QStringLiteral("k"));
 }
 
 int axisLabelStep(double cellPixels) {
@@ -120,14 +129,19 @@ void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& co
     painter.drawRect(cell);
     const double size = qMin(cell.width(), cell.height());
     if (content.hasValue) {
-        painter.setFont(fontOfHeight(painter, size * 0.21, true));
+        // Below the corner marks (S and ⊙ end at 0.22 of the cell), so that they never cover a digit, and within
+        // the cell with a margin, so that two neighbours' numbers never run together: fewer decimals, or a
+        // smaller font, where the cell is small.
         painter.setPen(DivergingColourMap::textColourOn(background));
-        const QRectF numberBox(cell.left(), cell.top() + size * 0.05, cell.width(), size * 0.32);
-        painter.drawText(numberBox, Qt::AlignCenter, formatValue(content.value));
+        const double margin = qMax(2.0, size * 0.05);
+        const QRectF numberBox(cell.left() + margin, cell.top() + size * 0.22, cell.width() - 2 * margin, size * 0.26);
+        const QString number =
+            fitNumber(painter, fontOfHeight(painter, size * 0.21, true), content.value, numberBox.width());
+        painter.drawText(numberBox, Qt::AlignCenter, number);
     }
     // Arrows start from a common hub below the number, one per tied greedy action.
-    const QPointF hub(cell.center().x(), cell.top() + size * 0.66);
-    const double length = size * 0.27;
+    const QPointF hub(cell.center().x(), cell.top() + size * 0.72);
+    const double length = size * 0.23;
     for (int a = 0; a < core::kActionCount; ++a) {
         if (!core::hasAction(content.greedy, a)) continue;
         const bool tried = !content.visitedKnown || core::hasAction(content.visited, a);
@@ -183,6 +197,15 @@ QPointF cycleMarkCentre(const QRectF& cell) {
 void paintCellMarks(QPainter& painter, const QRectF& cell, const CellContent& content) {
     const double size = qMin(cell.width(), cell.height());
     painter.setBrush(Qt::NoBrush);
+    if (content.isCurrent) {
+        // Black outside, amber inside: visible on the red and on the blue end of the colour map. Drawn first, so
+        // that the marks inside it stay whole.
+        const double width = qMax(3.0, size * 0.05);
+        painter.setPen(QPen(Qt::black, width + 2, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin));
+        painter.drawRect(cell.adjusted(width / 2, width / 2, -width / 2, -width / 2));
+        painter.setPen(QPen(kCurrent, width, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin));
+        painter.drawRect(cell.adjusted(width / 2, width / 2, -width / 2, -width / 2));
+    }
     if (content.modelKnown) {
         const QString letter = content.kind == core::CellKind::Terminal ? QStringLiteral("T")
                                : content.kind == core::CellKind::Cliff  ? QStringLiteral("C")
@@ -213,14 +236,6 @@ void paintCellMarks(QPainter& painter, const QRectF& cell, const CellContent& co
         painter.setBrush(Qt::black);
         painter.drawEllipse(centre, radius * 0.35, radius * 0.35);
         painter.setBrush(Qt::NoBrush);
-    }
-    if (content.isCurrent) {
-        // Black outside, amber inside: visible on the red and on the blue end of the colour map.
-        const double width = qMax(3.0, size * 0.05);
-        painter.setPen(QPen(Qt::black, width + 2, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin));
-        painter.drawRect(cell.adjusted(width / 2, width / 2, -width / 2, -width / 2));
-        painter.setPen(QPen(kCurrent, width, Qt::SolidLine, Qt::SquareCap, Qt::MiterJoin));
-        painter.drawRect(cell.adjusted(width / 2, width / 2, -width / 2, -width / 2));
     }
 }
 
