@@ -7,6 +7,7 @@
 #include <QChartView>
 #include <QDockWidget>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QRegularExpression>
 #include <QTest>
 #include <cmath>
@@ -151,6 +152,60 @@ TEST_F(GuiTest, AfterAStartOverTheAxesFitTheNewRunAndStepsAreWholeNumbers) {
     for (auto chart : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative, LearningCurvesPanel::Epsilon})
         for (const QString& label : tickLabels(curves.chart(chart), Qt::Horizontal))
             EXPECT_FALSE(label.contains(QLatin1Char('.'))) << "a fractional step: " << label.toStdString();
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+/** The labels `axis` shows: a category axis's ticks, a log axis's powers of its base within its range. */
+QStringList shownLabels(QAbstractAxis* axis) {
+    if (auto* category = qobject_cast<QCategoryAxis*>(axis)) return category->categoriesLabels();
+    QStringList labels;
+    if (auto* log = qobject_cast<QLogValueAxis*>(axis)) {
+        const double step = std::log(log->base());
+        for (double e = std::ceil(std::log(log->min()) / step - 1e-9); e <= std::log(log->max()) / step + 1e-9; ++e)
+            labels << QString::asprintf("%.0e", std::pow(log->base(), e));
+    }
+    return labels;
+}
+}  // namespace
+
+// The cliff with Q-learning in a projector's 1024x768 window with the learning curves open: episodes by the
+// million, a residual over eight decades. Qt Charts gives each label its share of the plot (its height on a
+// vertical axis, its width on a horizontal one) and shows a label that does not fit as "…"; every label of
+// every chart must fit its share.
+TEST_F(GuiTest, AtAProjectorsSizeEveryChartLabelFitsItsShareOfThePlot) {
+    window->resize(1024 - 8, 768 - 40);
+    ASSERT_TRUE(window->startDefault(QStringLiteral("preset:cliff"), QStringLiteral("qlearning")));
+    window->curvesDock()->show();
+    runner().run(300000);
+    settle();
+    window->refreshNow();
+    processFor(300);
+    LearningCurvesPanel& curves = *window->curves();
+    ASSERT_GT(curves.episodesSeen(), 1000);
+    for (int c = 0; c < LearningCurvesPanel::ChartCount; ++c) {
+        QChart* chart = curves.chart(static_cast<LearningCurvesPanel::Chart>(c));
+        const QRectF plot = chart->plotArea();
+        for (QAbstractAxis* axis : chart->axes()) {
+            const QStringList labels = shownLabels(axis);
+            const QFontMetricsF metrics(axis->labelsFont());
+            SCOPED_TRACE(::testing::Message()
+                         << LearningCurvesPanel::chartKey(static_cast<LearningCurvesPanel::Chart>(c)).toStdString()
+                         << " " << (axis->orientation() == Qt::Vertical ? "y" : "x") << " axis: "
+                         << labels.join(' ').toStdString() << " in a plot of " << plot.width() << "x" << plot.height());
+            EXPECT_GE(labels.size(), 2);
+            if (axis->orientation() == Qt::Vertical) {
+                EXPECT_LE(labels.size() * metrics.height(), plot.height());
+            } else {
+                double widest = 0;
+                for (const QString& label : labels) widest = std::max(widest, metrics.horizontalAdvance(label));
+                EXPECT_LE(labels.size() * widest, plot.width());
+            }
+        }
+    }
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -149,12 +149,12 @@ TEST_F(GuiTest, QNumbersOfNeighbouringCellsStayApartInASmallTable) {
 namespace crawlerlab::gui::testing {
 
 // A V cell as the cliff and windy presets show it at 1024x768 (25-35 px) and larger: its number stays inside the
-// cell with a clear pixel on either side, so that two neighbours never run together ("-9.73-9.19"), and away
-// from the corner marks (the start's S, the cycle's ⊙), which would cover its first or last digit. Ink is a pixel
-// far from the cell's colour; the marks' places are the painter's own geometry.
+// cell with a clear pixel on either side and whole in height, so that two neighbours never run together ("-9.73-9.19"),
+// and away from the corner marks (the start's S, the cycle's ⊙), which would cover its first or last digit. Ink is a
+// pixel far from the cell's colour; the marks' places are the painter's own geometry.
 TEST(ValueCellPainting, TheNumberFitsItsCellAndLeavesTheCornerMarksFree) {
     const DivergingColourMap map(50.0);
-    for (const int size : {26, 32, 40, 53, 80}) {
+    for (const int size : {21, 26, 32, 40, 53, 80}) {
         for (const double value : {-9.73, 49.5, -12.34, 10.7, 0.22, -1234567.0}) {
             SCOPED_TRACE(::testing::Message() << "cell " << size << " px, V " << value);
             QImage image(size + 20, size + 20, QImage::Format_RGB32);
@@ -173,7 +173,7 @@ TEST(ValueCellPainting, TheNumberFitsItsCellAndLeavesTheCornerMarksFree) {
             const QRectF cycleMark(ring - QPointF(radius, radius), QSizeF(2 * radius, 2 * radius));
             const QRectF startBadge(cell.left() + size * 0.03, cell.top() + size * 0.03, size * 0.17, size * 0.17);
             int ink = 0;
-            int left = image.width(), right = -1;
+            int left = image.width(), right = -1, top = image.height(), bottom = -1;
             QStringList covered;
             for (int y = qRound(cell.top()) + 2; y < qRound(cell.bottom()) - 1; ++y)
                 for (int x = qRound(cell.left()) + 1; x < qRound(cell.right()); ++x) {
@@ -185,6 +185,8 @@ TEST(ValueCellPainting, TheNumberFitsItsCellAndLeavesTheCornerMarksFree) {
                     ++ink;
                     left = qMin(left, x);
                     right = qMax(right, x);
+                    top = qMin(top, y);
+                    bottom = qMax(bottom, y);
                     const QPointF p(x + 0.5, y + 0.5);
                     if (cycleMark.contains(p) || startBadge.contains(p))
                         covered << QStringLiteral("(%1,%2)").arg(x).arg(y);
@@ -192,6 +194,11 @@ TEST(ValueCellPainting, TheNumberFitsItsCellAndLeavesTheCornerMarksFree) {
             EXPECT_GT(ink, 5) << "a number is drawn";
             EXPECT_GE(left, cell.left() + 2) << "the number reaches the cell's left edge";
             EXPECT_LE(right, cell.right() - 2) << "the number reaches the cell's right edge";
+            // Digits are about 0.7 of the font's pixel size high (8 pixels at the least); a clipped number less.
+            // (A value of millions is drawn in a smaller font, by design.)
+            if (std::fabs(value) < 100) {
+                EXPECT_GE(bottom - top + 1, 0.6 * std::max(8.0, size * 0.21)) << "the number is cut off";
+            }
             EXPECT_TRUE(covered.isEmpty()) << "a corner mark would cover " << covered.join(' ').toStdString();
         }
     }

@@ -128,20 +128,22 @@ void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& co
     painter.setPen(QPen(kGridLine, 1));
     painter.drawRect(cell);
     const double size = qMin(cell.width(), cell.height());
+    // Below the corner marks (S and ⊙ end at 0.22 of the cell), so that they never cover a digit, and within the
+    // cell with a margin, so that two neighbours' numbers never run together: fewer decimals, or a smaller font,
+    // where the cell is small. The box is at least as high as the font, which a small cell's 8 pixels exceed.
+    const QFont numberFont = fontOfHeight(painter, size * 0.21, true);
+    const double margin = qMax(2.0, size * 0.05);
+    const QRectF numberBox(cell.left() + margin, cell.top() + size * 0.22, cell.width() - 2 * margin,
+                           qMax(size * 0.26, numberFont.pixelSize() * 1.25));
     if (content.hasValue) {
-        // Below the corner marks (S and ⊙ end at 0.22 of the cell), so that they never cover a digit, and within
-        // the cell with a margin, so that two neighbours' numbers never run together: fewer decimals, or a
-        // smaller font, where the cell is small.
         painter.setPen(DivergingColourMap::textColourOn(background));
-        const double margin = qMax(2.0, size * 0.05);
-        const QRectF numberBox(cell.left() + margin, cell.top() + size * 0.22, cell.width() - 2 * margin, size * 0.26);
-        const QString number =
-            fitNumber(painter, fontOfHeight(painter, size * 0.21, true), content.value, numberBox.width());
+        const QString number = fitNumber(painter, numberFont, content.value, numberBox.width());
         painter.drawText(numberBox, Qt::AlignCenter, number);
     }
-    // Arrows start from a common hub below the number, one per tied greedy action.
-    const QPointF hub(cell.center().x(), cell.top() + size * 0.72);
-    const double length = size * 0.23;
+    // Arrows start from a common hub below the number, one per tied greedy action, in the room the number leaves.
+    const double room = cell.bottom() - numberBox.bottom();
+    const QPointF hub(cell.center().x(), numberBox.bottom() + room / 2);
+    const double length = qMax(size * 0.15, qMin(size * 0.23, room / 2 - size * 0.04));
     for (int a = 0; a < core::kActionCount; ++a) {
         if (!core::hasAction(content.greedy, a)) continue;
         const bool tried = !content.visitedKnown || core::hasAction(content.visited, a);

@@ -25,6 +25,9 @@ const int kRedrawMs = 250;
 // The log axis cannot show 0: a converged residual is drawn at this floor.
 const double kResidualFloor = 1e-6;
 const QSize kExportSize(900, 560);
+// The lines' colours (Okabe and Ito's blue and orange, told apart also by the colour-blind).
+const QColor kReturnColour(0, 114, 178);
+const QColor kLengthColour(230, 159, 0);
 // An exported chart is read on a slide or a page: twice the dock's sizes.
 const double kExportTitlePoints = 15;
 const double kExportLabelPoints = 12;
@@ -60,12 +63,35 @@ int LearningCurvesPanel::yTickCount(const QChart* chart) {
     return std::clamp(static_cast<int>(chart->plotArea().height() / (1.6 * line)), 2, 5);
 }
 
+int LearningCurvesPanel::xTickCount(const QChart* chart) {
+    // The same for a horizontal axis: each label gets its share of the plot's width. A chart with an axis on
+    // either side (the episodes') has the narrowest plot.
+    const QAbstractAxis* x = chart->axes(Qt::Horizontal).value(0);
+    const QFontMetricsF metrics(x ? x->labelsFont() : chart->font());
+    const double label = metrics.horizontalAdvance(QStringLiteral("00.0M")) + 8;
+    return std::clamp(static_cast<int>(chart->plotArea().width() / label), 2, 4);
+}
+
 void LearningCurvesPanel::fitAxes(QChart* chart, double xMax, double low, double high) {
     if (auto* x = qobject_cast<QCategoryAxis*>(chart->axes(Qt::Horizontal).value(0)))
-        charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), 4, /*wholeNumbers=*/true));
+        charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), xTickCount(chart), /*wholeNumbers=*/true));
     QAbstractAxis* y = chart->axes(Qt::Vertical).value(0);
     if (auto* log = qobject_cast<QLogValueAxis*>(y)) {
-        log->setRange(std::max(kResidualFloor, low) / 2, std::max(kResidualFloor * 10, high) * 2);
+        // A label at every power of the base, and the range from one such power to another: a base of as many
+        // decades as keep the labels within what the plot's height can show whole (a residual from 100 down to
+        // the floor is eight decades, and a label is about 12 pixels high).
+        const double bottom = std::log10(std::max(kResidualFloor, low) / 2);
+        const double top = std::log10(std::max(kResidualFloor * 10, high) * 2);
+        const double line = QFontMetricsF(log->labelsFont()).height() + 1;
+        const int labels = std::max(2, static_cast<int>(chart->plotArea().height() / line));
+        double perLabel = 1, first = 0, last = 0;
+        for (; perLabel < 30; ++perLabel) {
+            first = std::floor(bottom / perLabel) * perLabel;
+            last = std::ceil(top / perLabel) * perLabel;
+            if ((last - first) / perLabel + 1 <= labels) break;
+        }
+        log->setBase(std::pow(10.0, perLabel));
+        log->setRange(std::pow(10.0, first), std::pow(10.0, last));
         return;
     }
     if (auto* category = qobject_cast<QCategoryAxis*>(y))
@@ -91,7 +117,12 @@ LearningCurvesPanel::LearningCurvesPanel(QWidget* parent) : QWidget(parent) {
     charts_[Episodes]->addAxis(lengthAxis, Qt::AlignRight);
     lengthSeries_->attachAxis(charts_[Episodes]->axes(Qt::Horizontal).front());
     lengthSeries_->attachAxis(lengthAxis);
-    charts_[Episodes]->legend()->setVisible(true);
+    // No legend in the dock: below a chart a sixth of a projector high it left the plot no height for two
+    // labels, and every label became "…". Each axis's labels are in its line's colour instead (return blue on
+    // the left, length orange on the right), as the tooltip says; an export has room for the legend.
+    lengthSeries_->setPen(QPen(kLengthColour, 2));
+    charts_[Episodes]->axes(Qt::Vertical).front()->setLabelsBrush(kReturnColour);
+    lengthAxis->setLabelsBrush(kLengthColour);
     charts_[Episodes]->legend()->setAlignment(Qt::AlignBottom);
     for (QChart* chart : charts_) useSmallFonts(chart);
     for (int i = 0; i < ChartCount; ++i) layout->addWidget(views_[i], i / 3, i % 3);
@@ -132,7 +163,7 @@ void LearningCurvesPanel::addChart(Chart which, const QString& title, const QStr
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     auto* series = new QLineSeries(chart);
-    series->setPen(QPen(QColor(0, 114, 178), 2));
+    series->setPen(QPen(kReturnColour, 2));
     chart->addSeries(series);
     series->attachAxis(x);
     series->attachAxis(y);
@@ -142,7 +173,7 @@ void LearningCurvesPanel::addChart(Chart which, const QString& title, const QStr
     view->setToolTip(longTitle);
     // A dock made taller or shorter gets as many y ticks as can be read, drawn at once (not at the next run step).
     connect(chart, &QChart::plotAreaChanged, this, [this, chart] {
-        const int count = yTickCount(chart);
+        const int count = yTickCount(chart) * 10 + xTickCount(chart);
         if (count == tickCounts_.value(chart)) return;
         tickCounts_.insert(chart, count);
         QTimer::singleShot(0, this, [this] { redraw(); });
@@ -197,8 +228,8 @@ void LearningCurvesPanel::redraw() {
             curves_.episodeReturn.maxY());
     const QList<QAbstractAxis*> ys = charts_[Episodes]->axes(Qt::Vertical);
     if (auto* lengths = qobject_cast<QCategoryAxis*>(ys.value(1)))
-        charts::showTicks(lengths,
-                          charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()), 5, /*wholeNumbers=*/true));
+        charts::showTicks(lengths, charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()),
+                                                     yTickCount(charts_[Episodes]), /*wholeNumbers=*/true));
     for (QAbstractAxis* axis : charts_[Episodes]->axes()) axis->setLabelsVisible(episodes > 0);
     const bool hasEpisodes = episodes > 0 || episodesWanted_ > 0;
     charts_[Episodes]->setTitle(hasEpisodes ? tr("Episodes: return, length") : tr("No episodes (continuing)"));
@@ -247,7 +278,10 @@ bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString*
         axes[i]->setTitleFont(labels);
         axes[i]->setTitleText(titles.value(i));
     }
+    const bool legend = c->legend()->isVisible();
+    c->legend()->setVisible(chart == Episodes);
     const bool ok = charts::exportChart(c, path, kExportSize, error);
+    c->legend()->setVisible(legend);
     // The exporter lays the chart out at its own size; the view gets it back as it was.
     c->setTitle(shortTitle);
     c->setTitleFont(titleFont);

@@ -73,12 +73,14 @@ private:
     static void fitAxes(QChart* chart, double xMax, double low, double high);
     /** As many y ticks as the chart's plot is high enough to label without eliding. */
     static int yTickCount(const QChart* chart);
+    /** As many x ticks as labels like "1.5M" fit side by side in the plot's width (2 to 4). */
+    static int xTickCount(const QChart* chart);
 
     std::array<QChart*, ChartCount> charts_{};
     std::array<QChartView*, ChartCount> views_{};
     std::array<QLineSeries*, ChartCount> series_{};
     std::array<QString, ChartCount> longTitles_;
-    QHash<const QChart*, int> tickCounts_;  ///< the y tick count each chart was last fitted for
+    QHash<const QChart*, int> tickCounts_;  ///< the tick counts (y, x) each chart was last fitted for
     QLineSeries* lengthSeries_ = nullptr;   ///< episode length, on the episode chart's right axis
     MetricCurves curves_;                   ///< what is drawn: the runner's curves at the last redraw
     long long stepsWanted_ = 0;
