@@ -8,13 +8,17 @@
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -165,6 +169,93 @@ TEST_F(GuiTest, RunMenuOpensTheExperimentDialogAndFileMenuHasTheExports) {
     QApplication::processEvents();
     EXPECT_TRUE(window->experimentDialog()->isVisible());
     EXPECT_EQ(exports.size(), 4) << exports.join(QStringLiteral(", ")).toStdString();
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+// Clicks the button of the next modal question whose text (without its "&") is `text`; records the question.
+void answerWith(const QString& text, QString* asked) {
+    QTimer::singleShot(50, [text, asked] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) return;
+        *asked = box->objectName();
+        for (QAbstractButton* button : box->buttons())
+            if (QString(button->text()).remove(QLatin1Char('&')) == text) return button->click();
+        box->reject();
+    });
+}
+}  // namespace
+
+// Cancel before the first run ended: no axes over nothing, no table of zeros, and nothing exported (the runs
+// under way had written a 119 MB steps.csv beside a summary of 0 runs).
+TEST_F(GuiTest, ACancelBeforeAnyRunEndedShowsAndExportsNothing) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 2, 50000000);
+    ASSERT_TRUE(dialog.start());
+    processFor(100);
+    dialog.cancel();
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
+    ASSERT_TRUE(dialog.results());
+    EXPECT_EQ(dialog.endedRuns(), 0);
+    EXPECT_EQ(dialog.summaryTable()->rowCount(), 0);
+    ASSERT_TRUE(dialog.chartView()->chart());
+    EXPECT_TRUE(dialog.chartView()->chart()->series().isEmpty());
+    EXPECT_TRUE(dialog.statusLabel()->text().contains(QStringLiteral("nothing to show or export")))
+        << dialog.statusLabel()->text().toStdString();
+    auto* exportButton = dialog.findChild<QPushButton*>();
+    for (QPushButton* button : dialog.findChildren<QPushButton*>())
+        if (button->text().contains(QStringLiteral("Export"))) exportButton = button;
+    ASSERT_NE(exportButton, nullptr);
+    EXPECT_FALSE(exportButton->isEnabled());
+    QTemporaryDir dir;
+    QString error;
+    EXPECT_FALSE(dialog.exportResults(dir.path(), &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("cancelled before any run ended"))) << error.toStdString();
+    EXPECT_TRUE(QDir(dir.path()).isEmpty()) << "files were written";
+}
+
+// An export goes into an empty or new folder, never into one an earlier export (or anything else) fills, and
+// never into the working folder for want of a name.
+TEST_F(GuiTest, AnExportRefusesAFolderThatHoldsFilesAndAnUnnamedOne) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8"), 1, 100);
+    ASSERT_TRUE(dialog.start());
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 60000));
+    QTemporaryDir dir;
+    QString error;
+    ASSERT_TRUE(dialog.exportResults(dir.filePath(QStringLiteral("first")), &error)) << error.toStdString();
+    const QDateTime written = QFileInfo(dir.filePath(QStringLiteral("first/summary.csv"))).lastModified();
+    EXPECT_FALSE(dialog.exportResults(dir.filePath(QStringLiteral("first")), &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("already holds files"))) << error.toStdString();
+    EXPECT_EQ(QFileInfo(dir.filePath(QStringLiteral("first/summary.csv"))).lastModified(), written);
+    EXPECT_FALSE(dialog.exportResults(QString(), &error));
+    EXPECT_EQ(error.toStdString(), "Choose a folder to export into");
+    EXPECT_FALSE(dialog.exportResults(QStringLiteral("  "), &error));
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("empty")));
+    EXPECT_TRUE(dialog.exportResults(dir.filePath(QStringLiteral("empty")), &error)) << error.toStdString();
+}
+
+// Quitting while an experiment runs in the background (its dialog closed) asks first; "Keep running" keeps the
+// window and the experiment.
+TEST_F(GuiTest, QuittingDuringABackgroundExperimentAsksFirst) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 2, 50000000);
+    ASSERT_TRUE(dialog.start());
+    dialog.close();
+    QString asked;
+    answerWith(QStringLiteral("Keep running"), &asked);
+    EXPECT_FALSE(window->close());
+    EXPECT_EQ(asked.toStdString(), "runningExperimentPrompt");
+    EXPECT_TRUE(dialog.isRunning());
+    asked.clear();
+    answerWith(QStringLiteral("Quit anyway"), &asked);
+    EXPECT_TRUE(window->close());
+    EXPECT_EQ(asked.toStdString(), "runningExperimentPrompt");
+    dialog.cancel();
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -7,13 +7,13 @@
 #include <QComboBox>
 #include <QDir>
 #include <QFileDialog>
-#include <QLocale>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -238,9 +238,19 @@ void ExperimentDialog::onFinished() {
         showError(job_->error());
     } else {
         const ExperimentResults& r = *job_->results();
-        showResults(r);
-        status_->setText(r.cancelled ? tr("Cancelled: the chart and the table show the runs that ended")
-                                     : tr("Done: %1 runs in %2 s").arg(r.runs.size()).arg(number(r.seconds, 1)));
+        if (endedRuns() == 0) {
+            // Cancelled before the first run ended: axes over nothing and a table of zeros would read as results.
+            QChart* old = chartView_->chart();
+            chartView_->setChart(new QChart);
+            delete old;
+            table_->setRowCount(0);
+            status_->setText(tr("Cancelled before any run ended: nothing to show or export"));
+        } else {
+            showResults(r);
+            status_->setText(r.cancelled
+                                 ? tr("Cancelled: the chart and the table show the %1 runs that ended").arg(endedRuns())
+                                 : tr("Done: %1 runs in %2 s").arg(r.runs.size()).arg(number(r.seconds, 1)));
+        }
     }
     emit experimentFinished();
 }
@@ -267,11 +277,30 @@ void ExperimentDialog::showResults(const ExperimentResults& results) {
     }
 }
 
+int ExperimentDialog::endedRuns() const {
+    if (!results()) return 0;
+    int ended = 0;
+    for (const ValueSummary& value : results()->values) ended += value.runs;
+    return ended;
+}
+
 bool ExperimentDialog::exportResults(const QString& directory, QString* error) {
-    if (!results()) {
-        if (error) *error = tr("Run an experiment first");
+    const auto refuse = [error](const QString& why) {
+        if (error) *error = why;
         return false;
-    }
+    };
+    if (!results()) return refuse(tr("Run an experiment first"));
+    if (endedRuns() == 0) return refuse(tr("Nothing to export: the experiment was cancelled before any run ended"));
+    // An empty name would be the working folder, wherever the program was started.
+    if (directory.trimmed().isEmpty()) return refuse(tr("Choose a folder to export into"));
+    const QDir folder(directory);
+    const QStringList held = folder.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+    if (!held.isEmpty())
+        return refuse(tr("%1 already holds files (%2): choose an empty folder or make a new one, so that an "
+                         "earlier export is neither overwritten nor mixed with this one")
+                          .arg(QDir::toNativeSeparators(folder.absolutePath()),
+                               held.size() > 3 ? held.mid(0, 3).join(QStringLiteral(", ")) + QStringLiteral(", …")
+                                               : held.join(QStringLiteral(", "))));
     // The files crawlerlab-cli experiment writes, under the same names, at its default chart size.
     if (!writeExperimentReport(*results(), registry_, directory, QSize(1000, 600), error)) return false;
     status_->setText(tr("Exported to %1").arg(directory));
@@ -286,7 +315,7 @@ void ExperimentDialog::updateButtons() {
     const bool running = job_->isRunning();
     run_->setEnabled(!running);
     cancel_->setEnabled(running);
-    export_->setEnabled(!running && job_->results().has_value());
+    export_->setEnabled(!running && endedRuns() > 0);
 }
 
 }  // namespace crawlerlab::gui

@@ -52,8 +52,14 @@ public:
     /** The last finished experiment's results (a cancelled one's too). */
     const std::optional<ExperimentResults>& results() const;
 
-    /** The results' files, the same as `crawlerlab-cli experiment` writes (writeExperimentReport()). */
+    /**
+     * The results' files, the same as `crawlerlab-cli experiment` writes (writeExperimentReport()), into an empty
+     * or new folder: an earlier export there would be overwritten in part and mixed with these. Refused, with
+     * `error`, when no run ended (a cancel before the first) or the folder is unnamed or holds files.
+     */
     bool exportResults(const QString& directory, QString* error);
+    /** The runs of the last results that ended (a cancel leaves the ones under way unfinished). */
+    int endedRuns() const;
 
     QProgressBar* progressBar() const { return progress_; }
     QTableWidget* summaryTable() const { return table_; }

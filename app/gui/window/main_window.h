@@ -154,6 +154,8 @@ private:
     bool mayDiscardRun(const QString& what);
     void onRunFailed(const QString& message);
     void showError(const QString& message);
+    /** True when no experiment runs in the background, or the user agrees to end it (quitting). */
+    bool mayEndExperiment();
     void showStatus(const QString& message);
 
     LearningSession& session_;

@@ -11,10 +11,14 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QMenu>
+#include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
 
+#include "app/gui/reports/experiment_dialog.h"
 #include "app/gui/reports/exports.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/session/session_files.h"
@@ -166,6 +170,10 @@ bool MainWindow::openSession(const QString& path) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!mayEndExperiment()) {
+        event->ignore();
+        return;
+    }
     if (!worldFiles_->mayClose()) {
         event->ignore();
         return;
@@ -173,6 +181,24 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     // The next start opens as this one closes: its size, place and docks.
     saveWindowLayout(saveGeometry(), saveState());
     event->accept();
+}
+
+bool MainWindow::mayEndExperiment() {
+    // An experiment goes on when its dialog is closed; quitting would end it without a trace.
+    if (!experimentDialog_ || !experimentDialog_->isRunning()) return true;
+    const QProgressBar* progress = experimentDialog_->progressBar();
+    QMessageBox box(QMessageBox::Question, tr("Quit during the experiment?"),
+                    tr("An experiment is running in the background (%1 of %2 runs done). Quitting ends it, and "
+                       "its results are lost.")
+                        .arg(progress->value())
+                        .arg(progress->maximum()),
+                    QMessageBox::NoButton, this);
+    box.setObjectName(QStringLiteral("runningExperimentPrompt"));
+    QPushButton* quit = box.addButton(tr("&Quit anyway"), QMessageBox::DestructiveRole);
+    QPushButton* keep = box.addButton(tr("&Keep running"), QMessageBox::RejectRole);
+    box.setDefaultButton(keep);
+    box.exec();
+    return box.clickedButton() == quit;
 }
 
 }  // namespace crawlerlab::gui
