@@ -3490,7 +3490,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+4" />
-        <source>Open s&amp;ession…</source>
+        <source>Open sessio&amp;n…</source>
         <translation>S&amp;itzung öffnen…</translation>
     </message>
     <message>

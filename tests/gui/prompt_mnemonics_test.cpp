@@ -5,10 +5,14 @@
 // keyboard in English and German: every button has its own Alt key, and pressing it gives that answer.
 #include <QAbstractButton>
 #include <QKeySequence>
+#include <QMap>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QSet>
 #include <QTest>
 #include <QTimer>
+#include <functional>
 #include <string>
 
 #include "app/gui/run/run_commands.h"
@@ -93,6 +97,26 @@ TEST_P(PromptMnemonics, TheDiscardRunPromptIsAnsweredWithItsAltKeys) {
     EXPECT_EQ(session->rows(), 5);
     window->runCommands()->pause();
     settle();
+}
+
+// Alt+F, then a letter: each entry of a menu has a letter of its own ("Open session" and "Export" both took E,
+// and E opened the session dialog instead of the export menu). Every menu of the menu bar, submenus too.
+TEST_P(PromptMnemonics, EveryMenuEntryHasAnAltKeyOfItsOwn) {
+    std::function<void(QMenu*)> check = [&](QMenu* menu) {
+        QMap<QKeySequence, QString> keys;
+        for (QAction* action : menu->actions()) {
+            if (action->isSeparator() || !action->isVisible()) continue;
+            const QKeySequence key = QKeySequence::mnemonic(action->text());
+            if (key.isEmpty()) continue;
+            EXPECT_FALSE(keys.contains(key))
+                << plain(menu->title()).toStdString() << ": \"" << plain(action->text()).toStdString() << "\" and \""
+                << keys.value(key).toStdString() << "\" share " << key.toString().toStdString();
+            keys.insert(key, plain(action->text()));
+            if (action->menu()) check(action->menu());
+        }
+    };
+    for (QAction* top : window->menuBar()->actions())
+        if (top->menu()) check(top->menu());
 }
 
 INSTANTIATE_TEST_SUITE_P(Languages, PromptMnemonics, ::testing::Values("en", "de"));

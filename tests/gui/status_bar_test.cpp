@@ -10,8 +10,10 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 
 #include "app/gui/robot/robot_panel.h"
+#include "app/gui/world/world_document.h"
 #include "gui_test_support.h"
 
 namespace crawlerlab::gui::testing {
@@ -61,4 +63,25 @@ TEST_F(GuiTest, AFailedRobotConnectIsToldOnceAndLaterActionsReplaceIt) {
 }
 
 }  // namespace
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+// A rename, and its undo, change no reward: the status bar says what did change.
+TEST_F(GuiTest, UndoingARenameDoesNotReportARewardChange) {
+    window->worldDocument()->setName(QStringLiteral("Class rough 1"));
+    settle();
+    EXPECT_FALSE(window->statusBar()->currentMessage().contains(QStringLiteral("Reward")))
+        << window->statusBar()->currentMessage().toStdString();
+    window->worldDocument()->undoStack()->undo();
+    settle();
+    const QString said = window->statusBar()->currentMessage();
+    EXPECT_FALSE(said.contains(QStringLiteral("Reward"))) << said.toStdString();
+    EXPECT_TRUE(said.contains(QStringLiteral("name"))) << said.toStdString();
+    // A reward edit still says so.
+    window->worldDocument()->setReward(1, 1, core::Up, 3);
+    settle();
+    EXPECT_TRUE(window->statusBar()->currentMessage().startsWith(QStringLiteral("Reward changed")));
+}
+
 }  // namespace crawlerlab::gui::testing

@@ -191,6 +191,9 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
     // Learning, not merely busy: the previous edit may still be on its way to the agent, and that is no run.
     const bool wasRunning = session_.runner().isLearning();
     const bool wasFullSpeed = runCommands_->isFullSpeed();
+    // Whether the rewards changed at all: a rename (or its undo) is an edit too, but of no reward.
+    const World* before = session_.model();
+    const bool rewardsChanged = !before || before->rewards != world.rewards || before->arrive != world.arrive;
     bool restarted = false;
     QString error;
     if (!session_.applyWorldEdit(world, structural, &restarted, &error)) {
@@ -203,8 +206,10 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
         // The run goes on as it was, on the changed world.
         if (wasRunning) wasFullSpeed ? runCommands_->runFullSpeed() : runCommands_->runTimed();
         statusBar()->showMessage(tr("World changed: learning starts over on the edited world"));
-    } else {
+    } else if (rewardsChanged) {
         statusBar()->showMessage(tr("Reward changed: applies from the next step; what was learned stays"));
+    } else {
+        statusBar()->showMessage(tr("World's name or description changed: what was learned stays"));
     }
     updateTitle();
 }

@@ -78,7 +78,7 @@ void MainWindow::buildFileMenu(QMenu* file) {
     saveAs->setShortcuts(standardKeys(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
     connect(saveAs, &QAction::triggered, worldFiles_, &WorldFiles::saveAs);
     file->addSeparator();
-    QAction* openSessionAction = file->addAction(tr("Open s&ession…"));
+    QAction* openSessionAction = file->addAction(tr("Open sessio&n…"));
     openSessionAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
     connect(openSessionAction, &QAction::triggered, this, [this] {
         const QString path = sessionFiles_->askOpenPath();
