@@ -2881,7 +2881,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::ErrorBanner</name>
     <message>
-        <location filename="../app/gui/window/error_banner.cpp" line="+30" />
+        <location filename="../app/gui/window/error_banner.cpp" line="+78" />
         <source>Dismiss</source>
         <translation>Schließen</translation>
     </message>
@@ -3059,9 +3059,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Abbruch nach den laufenden Läufen…</translation>
     </message>
     <message>
-        <location line="+18" />
-        <source>Cancelled: the chart and the table show the runs that ended</source>
-        <translation>Abgebrochen: Diagramm und Tabelle zeigen die beendeten Läufe</translation>
+        <location line="+23" />
+        <source>Cancelled before any run ended: nothing to show or export</source>
+        <translation>Abgebrochen, bevor ein Lauf fertig war: nichts anzuzeigen oder zu exportieren</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>Cancelled: the chart and the table show the %1 runs that ended</source>
+        <translation>Abgebrochen: Diagramm und Tabelle zeigen die %1 fertigen Läufe</translation>
     </message>
     <message>
         <location line="+1" />
@@ -3069,7 +3074,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Fertig: %1 Läufe in %2 s</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+16" />
         <source>not reached</source>
         <translation>nicht erreicht</translation>
     </message>
@@ -3084,12 +3089,27 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 (%2 – %3)</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+22" />
         <source>Run an experiment first</source>
         <translation>Zuerst ein Experiment starten</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+1" />
+        <source>Nothing to export: the experiment was cancelled before any run ended</source>
+        <translation>Nichts zu exportieren: das Experiment wurde abgebrochen, bevor ein Lauf fertig war</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Choose a folder to export into</source>
+        <translation>Einen Ordner für den Export wählen</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1 already holds files (%2): choose an empty folder or make a new one, so that an earlier export is neither overwritten nor mixed with this one</source>
+        <translation>%1 enthält schon Dateien (%2): einen leeren Ordner wählen oder einen neuen anlegen, damit ein früherer Export weder überschrieben noch mit diesem vermischt wird</translation>
+    </message>
+    <message>
+        <location line="+7" />
         <source>Exported to %1</source>
         <translation>Exportiert nach %1</translation>
     </message>
@@ -3148,7 +3168,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+80" />
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+106" />
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
     </message>
@@ -3189,17 +3209,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+1" />
-        <location line="+133" />
+        <location line="+138" />
         <source>return</source>
         <translation>Return</translation>
     </message>
     <message>
-        <location line="-131" />
+        <location line="-136" />
         <source>length</source>
         <translation>Länge</translation>
     </message>
     <message>
-        <location line="+21" />
+        <location line="+26" />
         <source>Distance (counts)</source>
         <translation>Strecke (Encoder-Schritte)</translation>
     </message>
@@ -3439,7 +3459,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Diese Umgebung berechnet ihre Belohnungen selbst (hier nur lesbar). Als Weltdatei speichern und diese öffnen, um sie zu bearbeiten.</translation>
     </message>
     <message>
-        <location line="+20" />
+        <location line="+23" />
         <source>World changed: learning starts over on the edited world</source>
         <translation>Welt geändert: das Lernen beginnt auf der bearbeiteten Welt von vorn</translation>
     </message>
@@ -3447,6 +3467,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+2" />
         <source>Reward changed: applies from the next step; what was learned stays</source>
         <translation>Belohnung geändert: gilt ab dem nächsten Schritt; das Gelernte bleibt</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>World's name or description changed: what was learned stays</source>
+        <translation>Name oder Beschreibung der Welt geändert: das Gelernte bleibt</translation>
     </message>
     <message>
         <location line="+14" />
@@ -3469,7 +3494,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+61" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+65" />
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
@@ -3512,6 +3537,26 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+11" />
         <source>%1: cannot open the file: %2</source>
         <translation>%1: die Datei lässt sich nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <location line="+70" />
+        <source>Quit during the experiment?</source>
+        <translation>Während des Experiments beenden?</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>An experiment is running in the background (%1 of %2 runs done). Quitting ends it, and its results are lost.</source>
+        <translation>Im Hintergrund läuft ein Experiment (%1 von %2 Läufen fertig). Beenden bricht es ab, und seine Ergebnisse gehen verloren.</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>&amp;Quit anyway</source>
+        <translation>&amp;Trotzdem beenden</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>&amp;Keep running</source>
+        <translation>&amp;Weiterlaufen lassen</translation>
     </message>
     <message>
         <location filename="../app/gui/window/main_window_menus.cpp" line="+27" />
@@ -4263,7 +4308,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::ScriptChooser</name>
     <message>
-        <location filename="../app/gui/run/script_chooser.cpp" line="+17" />
+        <location filename="../app/gui/run/script_chooser.cpp" line="+18" />
         <source>no file chosen</source>
         <translation>keine Datei gewählt</translation>
     </message>
@@ -4288,7 +4333,7 @@ Qt %2 (gebaut mit %3)
         <translation>Die Datei nach dem Bearbeiten neu einlesen; das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+25" />
+        <location line="+30" />
         <source>Choose a Python agent</source>
         <translation>Einen Python-Agenten wählen</translation>
     </message>
@@ -4582,7 +4627,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::ValueTableView</name>
     <message>
-        <location filename="../app/gui/run/value_table_view.cpp" line="+46" />
+        <location filename="../app/gui/run/value_table_view.cpp" line="+51" />
         <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
         <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (oranger Rahmen).</translation>
     </message>
@@ -4663,7 +4708,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldAutosave</name>
     <message>
-        <location filename="../app/gui/world/world_autosave.cpp" line="+117" />
+        <location filename="../app/gui/world/world_autosave.cpp" line="+131" />
         <source>cannot create the folder</source>
         <translation>der Ordner kann nicht angelegt werden</translation>
     </message>
@@ -5053,7 +5098,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldGridEditor</name>
     <message>
-        <location filename="../app/gui/world/world_grid_editor.cpp" line="+25" />
+        <location filename="../app/gui/world/world_grid_editor.cpp" line="+30" />
         <source>R(s,a): click a cell's up, down, left or right triangle and type a number (Enter applies, Esc cancels). Arrow keys move between cells, Ctrl+arrow picks the triangle of that direction.</source>
         <translation>R(s,a): das obere, untere, linke oder rechte Dreieck einer Zelle anklicken und eine Zahl eingeben (Eingabetaste übernimmt, Esc bricht ab). Pfeiltasten wechseln die Zelle, Strg+Pfeil wählt das Dreieck dieser Richtung.</translation>
     </message>
