@@ -129,9 +129,13 @@ TEST_F(GuiTest, QNumbersOfNeighbouringCellsStayApartInASmallTable) {
                                                      qRound(left.center().y() + 0.22 * left.height()));
             const QColor rightFill = image.pixelColor(qRound(right.center().x() - 0.38 * right.width()),
                                                       qRound(right.center().y() + 0.22 * right.height()));
-            // An untried wedge is hatched, and its "–" is short: not a pair whose numbers could meet.
-            const QColor untried(235, 235, 235);
-            if (leftFill == untried || rightFill == untried) continue;
+            // An untried wedge is hatched (its colour sampled could be a hatch line), and its "–" is short: not a
+            // pair whose numbers could meet.
+            const std::vector<core::ActionMask>& visited = runner().snapshot().agent.visited;
+            const int s = row * session->cols() + col;
+            if (visited.size() == static_cast<size_t>(session->rows() * session->cols()) &&
+                (!core::hasAction(visited[s], core::Right) || !core::hasAction(visited[s + 1], core::Left)))
+                continue;
             for (int y = qRound(left.center().y() - 0.08 * size); y <= qRound(left.center().y() + 0.08 * size); ++y) {
                 SCOPED_TRACE(::testing::Message() << "cells (" << row << "," << col << ") and (" << row << ","
                                                   << col + 1 << "), y " << y << ", cell " << size << " px");
