@@ -80,10 +80,11 @@ void LearningCurvesPanel::fitAxes(QChart* chart, double xMax, double low, double
         // A label at every power of the base, and the range from one such power to another: a base of as many
         // decades as keep the labels within what the plot's height can show whole (a residual from 100 down to
         // the floor is eight decades, and a label is about 12 pixels high).
-        const double bottom = std::log10(std::max(kResidualFloor, low) / 2);
-        const double top = std::log10(std::max(kResidualFloor * 10, high) * 2);
+        const double bottom = std::log10(std::max(kResidualFloor, low));
+        const double top = std::log10(std::max(kResidualFloor * 10, high));
         const double line = QFontMetricsF(log->labelsFont()).height() + 1;
-        const int labels = std::max(2, static_cast<int>(chart->plotArea().height() / line));
+        // Three at the least: a range across 1 has a label below, at and above it whatever the base.
+        const int labels = std::max(3, static_cast<int>(chart->plotArea().height() / line));
         double perLabel = 1, first = 0, last = 0;
         for (; perLabel < 30; ++perLabel) {
             first = std::floor(bottom / perLabel) * perLabel;
