@@ -6,6 +6,7 @@
 #include <QAbstractSpinBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QSpontaneKeyEvent>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -71,14 +72,21 @@ TEST_F(GermanNumberEntry, TheWheelChangesOnlyABoxThatWasClicked) {
     window->valueTable()->setFocus();
     processFor(20);
     const double before = box->value();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    // Spontaneous, as the platform's: QApplication then first gives the focus to a widget that takes it by the
+    // wheel (in an active window, as on a desktop), and the box has it by the time it sees the turn.
     const auto turn = [&] {
         const QPointF at(box->width() / 2.0, box->height() / 2.0);
         QWheelEvent wheel(at, box->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
                           Qt::NoScrollPhase, false);
-        QApplication::sendEvent(box, &wheel);
+        QSpontaneKeyEvent::setSpontaneous(&wheel);
+        qApp->notify(box, &wheel);  // sendEvent() would clear the spontaneous mark
     };
     turn();
     EXPECT_DOUBLE_EQ(box->value(), before) << "a wheel turn in passing changed γ";
+    EXPECT_FALSE(box->hasFocus()) << "a wheel turn in passing took the focus (and the next turn changes γ)";
+    turn();
+    EXPECT_DOUBLE_EQ(box->value(), before) << "a second wheel turn in passing changed γ";
     QTest::mouseClick(box->findChild<QLineEdit*>(), Qt::LeftButton);
     ASSERT_TRUE(box->hasFocus());
     turn();

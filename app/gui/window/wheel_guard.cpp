@@ -11,18 +11,29 @@
 
 namespace crawlerlab::gui {
 
+namespace {
+bool isWheelBox(QObject* object) {
+    return qobject_cast<QAbstractSpinBox*>(object) || qobject_cast<QComboBox*>(object);
+}
+}  // namespace
+
 WheelGuard::WheelGuard(QObject* parent) : QObject(parent) {
     qApp->installEventFilter(this);
+    for (QWidget* widget : QApplication::allWidgets())  // those polished before the guard came
+        if (isWheelBox(widget)) widget->setFocusPolicy(Qt::StrongFocus);
 }
 
 bool WheelGuard::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::Polish && isWheelBox(watched)) {
+        static_cast<QWidget*>(watched)->setFocusPolicy(Qt::StrongFocus);
+        return false;
+    }
     if (event->type() != QEvent::Wheel) return false;
     auto* widget = qobject_cast<QWidget*>(watched);
     // A spin box's wheel reaches its line edit first; the box is what has (or has not) the focus.
     QWidget* box = widget;
-    while (box && !qobject_cast<QAbstractSpinBox*>(box) && !qobject_cast<QComboBox*>(box)) box = box->parentWidget();
+    while (box && !isWheelBox(box)) box = box->parentWidget();
     if (!box || box != widget || box->hasFocus()) return false;
-    box->setFocusPolicy(Qt::StrongFocus);  // clicked or tabbed into, it takes the wheel again
     for (QWidget* up = box->parentWidget(); up; up = up->parentWidget())
         if (auto* area = qobject_cast<QAbstractScrollArea*>(up)) {
             QCoreApplication::sendEvent(area->verticalScrollBar(), event);
