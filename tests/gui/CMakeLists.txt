@@ -31,6 +31,7 @@ add_executable(gui_tests
     lesson_driver.h
     world_box_test.cpp
     number_entry_test.cpp
+    run_keys_test.cpp
     status_bar_test.cpp
     counter_chart_test.cpp
     prompt_mnemonics_test.cpp

@@ -17,6 +17,8 @@ add_library(crawlerlab_gui STATIC
     screenshot_writer.cpp
     screenshot_writer.h
     shortcut_guard.cpp
+    keys_back_to_the_run.cpp
+    keys_back_to_the_run.h
     wheel_guard.cpp
     wheel_guard.h
     shortcut_guard.h

@@ -20,6 +20,7 @@
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/error_banner.h"
+#include "app/gui/window/keys_back_to_the_run.h"
 #include "app/gui/window/shortcut_guard.h"
 #include "app/gui/window/wheel_guard.h"
 #include "app/gui/world/world_chooser.h"
@@ -74,6 +75,10 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     splitter->setChildrenCollapsible(false);
     setCentralWidget(splitter);
     new WheelGuard(this);
+    auto* keysBack = new KeysBackToTheRun(*this, *valueTable_);
+    for (QAction* command : {runControls_->nextAction(), runControls_->runAction(), runControls_->fullSpeedAction(),
+                             runControls_->pauseAction(), runControls_->resetAction()})
+        keysBack->giveBackAfter(*command);
     buildDocks();
     buildRobotDocks();
     buildCurvesDock();
