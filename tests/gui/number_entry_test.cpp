@@ -66,6 +66,32 @@ TEST_F(GermanNumberEntry, CommaAndPointAreBothTheDecimalMark) {
         << "the run learns with what was typed";
 }
 
+// Scientific notation is the number it says or refused (Enter brings the value before back); it used to drop
+// the "e" and what followed, and to apply each keystroke on the way, so "1e-3" became ε = 1 and "1e999" γ = 1.
+TEST_F(GermanNumberEntry, ScientificNotationIsTheNumberItSaysOrRefused) {
+    auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("epsilon"));
+    ASSERT_NE(epsilon, nullptr);
+    typeInto(epsilon, "1e-3");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.001);
+    typeInto(epsilon, "2,5E-1");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25);
+    typeInto(epsilon, "1e999");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25) << "out of range: refused, the value before back";
+    typeInto(epsilon, "1e-7");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25) << "finer than the box holds: refused, never rounded to 0";
+    typeInto(epsilon, "5");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25) << "5 alone is out of range";
+    processFor(50);
+    EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("epsilon").toDouble(), 0.25);
+    QDoubleSpinBox* gamma = gammaBox(*window);
+    typeInto(gamma, "1e999");
+    EXPECT_DOUBLE_EQ(gamma->value(), 0.95);
+    typeInto(gamma, "9.5e-1");
+    EXPECT_DOUBLE_EQ(gamma->value(), 0.95);
+    processFor(50);
+    EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.95) << "γ never passed 1";
+}
+
 TEST_F(GermanNumberEntry, TheWheelChangesOnlyABoxThatWasClicked) {
     QDoubleSpinBox* box = gammaBox(*window);
     ASSERT_NE(box, nullptr);

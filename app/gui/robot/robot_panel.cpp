@@ -24,6 +24,7 @@
 #include "app/gui/robot/counter_chart.h"
 #include "app/gui/robot/servo_view.h"
 #include "app/gui/robot/virtual_robot.h"
+#include "app/gui/run/decimal_spin_box.h"
 #include "app/gui/run/value_table_view.h"
 #include "core/bellman.h"
 
@@ -171,9 +172,9 @@ QWidget* RobotPanel::buildCommands() {
     button(tr("Reset learning"), 3, 0, [this] { monitor_.resetLearning(); });
     button(tr("Reset counter"), 3, 1, [this] { monitor_.resetCounter(); });
     button(tr("Save to EEPROM"), 4, 0, [this] { monitor_.saveToEeprom(); });
-    // A parameter in [0, 1] and its Set button on one row.
+    // A parameter in [0, 1] and its Set button on one row; typed as in the setup panel ("0,5", "1e-3").
     auto parameter = [this, grid, &button](const QString& name, double value, int row, auto set) {
-        auto* box = new QDoubleSpinBox(commands_);
+        auto* box = new DecimalSpinBox(commands_);
         box->setRange(0, 1);
         box->setDecimals(3);
         box->setSingleStep(0.05);

@@ -4,6 +4,9 @@
 
 // A parameter's number box as a class types into it: the language's decimal mark ("0,95" in German) and the
 // other one ("0.95", as in the papers and the world files) both mean the decimal point, never a digit to drop.
+// Scientific notation ("1e-3", "2,5E2") is the number it says: taken when the box can hold it (in range, within
+// its decimals), else refused, so that Enter brings the previous value back. (QDoubleSpinBox drops the "e" and
+// what follows, and "1e-3" became ε = 1.)
 #include <QDoubleSpinBox>
 
 namespace crawlerlab::gui {
@@ -18,6 +21,8 @@ public:
     double valueFromText(const QString& text) const override;
 
 private:
+    /** The validation of text with an exponent; Invalid when `text` is no number in scientific notation. */
+    QValidator::State validateScientific(const QString& text) const;
     /** `text` with the other decimal mark replaced by the locale's (no thousands separators are shown). */
     QString withLocaleDecimalMark(QString text) const;
 };

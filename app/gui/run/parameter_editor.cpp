@@ -2,8 +2,6 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/run/parameter_editor.h"
 
-#include "app/gui/run/decimal_spin_box.h"
-
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -13,6 +11,8 @@
 #include <QSpinBox>
 #include <cmath>
 #include <limits>
+
+#include "app/gui/run/decimal_spin_box.h"
 
 namespace crawlerlab::gui {
 
@@ -93,6 +93,7 @@ QWidget* ParameterEditor::createEditor(const ParameterDescription& d, const QVar
         box->setRange(static_cast<int>(std::fmax(boundOr(d.minimum, lowest), lowest)),
                       static_cast<int>(std::fmin(boundOr(d.maximum, highest), highest)));
         box->setValue(value.toInt());
+        box->setKeyboardTracking(false);  // as DecimalSpinBox: the number typed, not each digit on the way
         connect(box, &QSpinBox::valueChanged, this, [this, key](int v) { store(key, qlonglong(v)); });
         return box;
     }

@@ -61,6 +61,7 @@ SetupPanel::SetupPanel(const PluginRegistry& registry, QWidget* parent) : QScrol
     seed_->setObjectName(QStringLiteral("seedBox"));
     seed_->setRange(0, std::numeric_limits<int>::max());
     seed_->setValue(1);
+    seed_->setKeyboardTracking(false);  // a seed of 150 starts one run over, not three (1, 15, 150)
     seed_->setToolTip(
         tr("Seed of the agent's and the world's random numbers; applies at the next Reset, "
            "and the same seed repeats the same run"));
@@ -131,7 +132,8 @@ void SetupPanel::showChoice(const SessionChoice& choice, const ParameterDescript
     scriptChooser_->setFile(script ? choice.agentParameters.value(fileKey).toString() : QString());
     if (registry_.agentPlugin(choice.agentId)) {
         // A script's file has its own row above the editor.
-        agentEditor_->setDescriptions(agentDescriptions, choice.agentParameters, script ? QStringList{fileKey} : QStringList{});
+        agentEditor_->setDescriptions(agentDescriptions, choice.agentParameters,
+                                      script ? QStringList{fileKey} : QStringList{});
         if (QWidget* gamma = agentEditor_->editorFor(QStringLiteral("gamma")))
             gamma->setToolTip(gamma->toolTip() + tr("\nThe window starts with γ = 0.95: on the flat surface the "
                                                     "paper's γ = 0.9 learns a slower 8-step gait (0.375 per step)."));

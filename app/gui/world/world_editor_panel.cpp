@@ -134,6 +134,9 @@ QWidget* WorldEditorPanel::buildSettings() {
     cols_ = new QSpinBox(box);
     rows_->setRange(1, kMaximumSide);
     cols_->setRange(1, kMaximumSide);
+    // Resized once the size is typed (Enter or leaving the box), not at every digit: "12" is no 1 then 12.
+    rows_->setKeyboardTracking(false);
+    cols_->setKeyboardTracking(false);
     auto* size = new QWidget(box);
     auto* sizeLayout = new QHBoxLayout(size);
     sizeLayout->setContentsMargins(0, 0, 0, 0);
