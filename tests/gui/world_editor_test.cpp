@@ -103,6 +103,25 @@ TEST_F(GuiTest, KeyboardNavigationMovesBetweenCellsAndSlots) {
     EXPECT_FALSE(window->worldDocument()->isModified());
 }
 
+// A reward typed with the decimal comma, as German writes it, is that reward (a C-locale validator refused the
+// comma: "2,5" became 25); so is one with the point, and one in scientific notation.
+TEST_F(GuiTest, ARewardTypedInPlaceTakesTheCommaThePointAndAnExponent) {
+    WorldGridEditor& grid = *window->worldEditor()->grid();
+    const auto typeReward = [&](int row, int col, Qt::Key first, const QString& rest) {
+        QTest::mouseClick(&grid, Qt::LeftButton, {}, grid.slotCentre(row, col, core::Left).toPoint());
+        QTest::keyClick(&grid, first);
+        ASSERT_TRUE(grid.isEditing());
+        QTest::keyClicks(grid.inPlaceEditor(), rest);
+        QTest::keyClick(grid.inPlaceEditor(), Qt::Key_Return);
+    };
+    typeReward(1, 1, Qt::Key_2, ",5");
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(1, 1, core::Left), 2.5f);
+    typeReward(2, 2, Qt::Key_Minus, "0.75");
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(2, 2, core::Left), -0.75f);
+    typeReward(3, 3, Qt::Key_1, "e-3");
+    EXPECT_FLOAT_EQ(window->worldDocument()->world().reward(3, 3, core::Left), 0.001f);
+}
+
 TEST_F(GuiTest, AWallBrushIsAStructuralEditThatRestartsOnTheEditedWorld) {
     ScreenshotWriter(*window).runSteps(20);
     WorldGridEditor& grid = *window->worldEditor()->grid();

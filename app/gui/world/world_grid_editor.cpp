@@ -2,13 +2,13 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/world/world_grid_editor.h"
 
-#include <QDoubleValidator>
 #include <QFontMetrics>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QPaintEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QRegularExpressionValidator>
 #include <algorithm>
 #include <cmath>
 
@@ -29,9 +29,10 @@ WorldGridEditor::WorldGridEditor(WorldDocument& document, QWidget* parent)
     setToolTip(
         tr("R(s,a): click a cell's up, down, left or right triangle and type a number (Enter applies, Esc "
            "cancels). Arrow keys move between cells, Ctrl+arrow picks the triangle of that direction."));
-    auto* validator = new QDoubleValidator(lineEdit_);
-    validator->setLocale(QLocale::c());  // "0.5" in every locale, as in world files
-    lineEdit_->setValidator(validator);
+    // "0.5" as in world files and "0,5" as German writes it: either mark is the decimal point (a C-locale
+    // validator refused the comma, and "2,5" became 25); an exponent as in "1e-3" too.
+    lineEdit_->setValidator(new QRegularExpressionValidator(
+        QRegularExpression(QStringLiteral("[+-]?(\\d+([.,]\\d*)?|[.,]\\d+)([eE][+-]?\\d*)?")), lineEdit_));
     lineEdit_->setAlignment(Qt::AlignCenter);
     // The number being typed is read from the back of a classroom: larger than the triangles' labels.
     QFont font = lineEdit_->font();
@@ -190,7 +191,8 @@ void WorldGridEditor::placeEditor() {
 void WorldGridEditor::commitEdit() {
     if (!isEditing()) return;
     bool ok = false;
-    const double value = QLocale::c().toDouble(lineEdit_->text(), &ok);
+    const double value =
+        QLocale::c().toDouble(QString(lineEdit_->text()).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
     lineEdit_->hide();
     setFocus();
     if (ok && std::isfinite(value)) document_.setReward(row_, col_, action_, value);
