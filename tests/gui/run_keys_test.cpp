@@ -5,7 +5,9 @@
 // table or a click on a run button gives them back to the run (Space, N, F, P). Real key and mouse events, each
 // to the widget that has the focus, as a keyboard sends them.
 #include <QAbstractSpinBox>
+#include <QAbstractItemView>
 #include <QApplication>
+#include <QComboBox>
 #include <QLineEdit>
 #include <QTest>
 #include <QToolButton>
@@ -68,6 +70,26 @@ TEST_F(GuiTest, TheRunKeysComeBackAfterAFieldByEscapeOrAClickOnTheTableOrOnARunB
     EXPECT_FALSE(runner().isLearning()) << "Space pauses a run started by a click while a field had the focus";
     settle();
     EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.95) << "γ as it was";
+}
+
+// The kind or the algorithm that learns, chosen again in its box during a run (F4, Enter: the box reports the
+// same item): nothing changes and nothing is asked (it offered to discard the run).
+TEST_F(GuiTest, ChoosingTheKindOrAlgorithmThatLearnsAgainAsksNothingAndKeepsTheRun) {
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    QTest::keyClick(window.get(), Qt::Key_Space);
+    ASSERT_TRUE(runner().isLearning());
+    for (QComboBox* box : {window->setupPanel()->environmentBox(), window->setupPanel()->algorithmBox()}) {
+        const QString before = box->currentText();
+        QTest::mouseClick(box, Qt::LeftButton);  // opens its list
+        ASSERT_TRUE(processUntil([&] { return box->view()->isVisible(); }, 5000));
+        QTest::keyClick(box->view(), Qt::Key_Return);  // the item it shows
+        processFor(100);
+        EXPECT_EQ(QApplication::activeModalWidget(), nullptr) << "asked about " << before.toStdString();
+        EXPECT_EQ(box->currentText(), before);
+        EXPECT_TRUE(runner().isLearning()) << "the run goes on after " << before.toStdString();
+    }
+    runner().pause();
+    settle();
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -224,6 +224,7 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
         showChoice();
         return false;
     }
+    if (session_.isStarted() && agentId == session_.choice().agentId) return true;  // as a kind chosen again
     if (!mayDiscardRun(plugin->name())) {
         showChoice();
         return false;
@@ -287,6 +288,9 @@ bool MainWindow::reloadScript() {
 }
 
 bool MainWindow::chooseEnvironment(const QString& environmentId) {
+    // The kind that learns, chosen again in its box (a combo box reports the same item too): nothing to change,
+    // nothing to ask.
+    if (session_.isStarted() && environmentId == session_.choice().environmentId) return true;
     EnvironmentPlugin* plugin = session_.registry().environmentPlugin(environmentId);
     if (!mayDiscardRun(plugin ? plugin->name() : environmentId) || !worldFiles_->maybeKeepEdits()) {
         showChoice();
