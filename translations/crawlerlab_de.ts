@@ -3318,12 +3318,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+56" />
+        <location filename="../app/gui/window/main_window.cpp" line="+58" />
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+46" />
+        <location line="+50" />
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -3334,12 +3334,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+12" />
-        <location line="+97" />
+        <location line="+98" />
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
     <message>
-        <location line="-66" />
+        <location line="-67" />
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -3369,7 +3369,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
     </message>
     <message>
-        <location line="+33" />
+        <location line="+34" />
         <source>Algorithm: %1</source>
         <translation>Algorithmus: %1</translation>
     </message>
@@ -3379,7 +3379,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+29" />
+        <location line="+32" />
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
@@ -3389,14 +3389,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Fernmodus: %1 lernt auf dem Roboter an %2, ein Zug pro Schritt</translation>
     </message>
     <message>
-        <location line="+17" />
-        <source>%1 = %2: learning starts over</source>
-        <translation>%1 = %2: das Lernen beginnt von vorn</translation>
+        <location line="+31" />
+        <source>%1: learning starts over</source>
+        <translation>%1: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+8" />
-        <source>%1 = %2: applies from the next step</source>
-        <translation>%1 = %2: gilt ab dem nächsten Schritt</translation>
+        <location line="+9" />
+        <source>%1: applies from the next step</source>
+        <translation>%1: gilt ab dem nächsten Schritt</translation>
     </message>
     <message>
         <location line="+16" />
@@ -3765,7 +3765,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+99" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+100" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -4534,7 +4534,7 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+3" />
-        <location line="+14" />
+        <location line="+15" />
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -4554,7 +4554,7 @@ Qt %2 (gebaut mit %3)
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+65" />
+        <location line="+66" />
         <source>
 The window starts with γ = 0.95: on the flat surface the paper's γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
@@ -4582,7 +4582,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::ValueTableView</name>
     <message>
-        <location filename="../app/gui/run/value_table_view.cpp" line="+46" />
+        <location filename="../app/gui/run/value_table_view.cpp" line="+51" />
         <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
         <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (oranger Rahmen).</translation>
     </message>
@@ -4663,7 +4663,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldAutosave</name>
     <message>
-        <location filename="../app/gui/world/world_autosave.cpp" line="+117" />
+        <location filename="../app/gui/world/world_autosave.cpp" line="+131" />
         <source>cannot create the folder</source>
         <translation>der Ordner kann nicht angelegt werden</translation>
     </message>
@@ -4872,7 +4872,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Was die Welt ist und woher sie kommt, in ihrer Datei gespeichert</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+12" />
         <source>x</source>
         <translation>x</translation>
     </message>
@@ -4932,7 +4932,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Ränder</translation>
     </message>
     <message>
-        <location line="-116" />
+        <location line="-119" />
         <source>Arrival reward</source>
         <translation>Ankunftsbelohnung</translation>
     </message>
@@ -4942,7 +4942,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Welt: Name, Größe, Rutschen, Ränder, Vorlagen</translation>
     </message>
     <message>
-        <location line="+132" />
+        <location line="+135" />
         <source>Preset</source>
         <translation>Vorgabe</translation>
     </message>
@@ -5053,7 +5053,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldGridEditor</name>
     <message>
-        <location filename="../app/gui/world/world_grid_editor.cpp" line="+25" />
+        <location filename="../app/gui/world/world_grid_editor.cpp" line="+30" />
         <source>R(s,a): click a cell's up, down, left or right triangle and type a number (Enter applies, Esc cancels). Arrow keys move between cells, Ctrl+arrow picks the triangle of that direction.</source>
         <translation>R(s,a): das obere, untere, linke oder rechte Dreieck einer Zelle anklicken und eine Zahl eingeben (Eingabetaste übernimmt, Esc bricht ab). Pfeiltasten wechseln die Zelle, Strg+Pfeil wählt das Dreieck dieser Richtung.</translation>
     </message>

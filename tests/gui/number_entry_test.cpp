@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QSpontaneKeyEvent>
+#include <QStatusBar>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -59,6 +60,8 @@ TEST_F(GermanNumberEntry, CommaAndPointAreBothTheDecimalMark) {
     EXPECT_EQ(box->text(), "0,950") << "German shows its decimal comma";
     typeInto(box, "0,5");
     EXPECT_DOUBLE_EQ(box->value(), 0.5);
+    EXPECT_EQ(window->statusBar()->currentMessage(), "Diskontfaktor γ = 0,5: gilt ab dem nächsten Schritt")
+        << "the setting as the panel names it, in German numbers (it said \"gamma = 0.5\")";
     typeInto(box, "0.25");
     EXPECT_DOUBLE_EQ(box->value(), 0.25);
     processFor(50);

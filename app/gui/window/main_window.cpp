@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QSpinBox>
 #include <QSplitter>
@@ -338,13 +339,27 @@ void MainWindow::showChoice() {
     shownSteps_ = -1;
 }
 
+namespace {
+// "Discount γ = 0,5" as the setup panel names the parameter and in the language's numbers, not "gamma = 0.5".
+QString shownSetting(const ParameterDescriptions& descriptions, const QString& key, const QVariant& value) {
+    QString label = key;
+    for (const ParameterDescription& d : descriptions)
+        if (d.key == key && !d.label.isEmpty()) label = d.label;
+    const bool number = value.typeId() == QMetaType::Double || value.typeId() == QMetaType::Float;
+    return QStringLiteral("%1 = %2").arg(label,
+                                         number ? QLocale().toString(value.toDouble(), 'g', 6) : value.toString());
+}
+}  // namespace
+
 void MainWindow::onAgentParameterChanged(const QString& key, const QVariant& value) {
     // Numbers and flags (γ, ε, α) are changed between two steps of the running agent. A choice (mode,
     // variant, sweep) or a text changes what the agent is built of, so it starts learning over instead.
     if (restartsLearning(key)) {
         SessionChoice choice = session_.choice();
         choice.agentParameters = setupPanel_->agentEditor()->values();
-        if (startWith(choice)) statusBar()->showMessage(tr("%1 = %2: learning starts over").arg(key, value.toString()));
+        if (startWith(choice))
+            statusBar()->showMessage(
+                tr("%1: learning starts over").arg(shownSetting(session_.agentDescriptions(), key, value)));
         return;
     }
     QString error;
@@ -352,7 +367,8 @@ void MainWindow::onAgentParameterChanged(const QString& key, const QVariant& val
         showError(error);
         return;
     }
-    statusBar()->showMessage(tr("%1 = %2: applies from the next step").arg(key, value.toString()));
+    statusBar()->showMessage(
+        tr("%1: applies from the next step").arg(shownSetting(session_.agentDescriptions(), key, value)));
 }
 
 bool MainWindow::restartsLearning(const QString& agentKey) const {
