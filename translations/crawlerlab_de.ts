@@ -3338,12 +3338,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+56" />
+        <location filename="../app/gui/window/main_window.cpp" line="+58" />
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+46" />
+        <location line="+50" />
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -3354,12 +3354,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+12" />
-        <location line="+97" />
+        <location line="+98" />
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
     <message>
-        <location line="-66" />
+        <location line="-67" />
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -3389,7 +3389,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Unbekannter Algorithmus „%1“ (geladen: %2)</translation>
     </message>
     <message>
-        <location line="+33" />
+        <location line="+34" />
         <source>Algorithm: %1</source>
         <translation>Algorithmus: %1</translation>
     </message>
@@ -3399,7 +3399,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+29" />
+        <location line="+32" />
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
@@ -3409,14 +3409,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Fernmodus: %1 lernt auf dem Roboter an %2, ein Zug pro Schritt</translation>
     </message>
     <message>
-        <location line="+17" />
-        <source>%1 = %2: learning starts over</source>
-        <translation>%1 = %2: das Lernen beginnt von vorn</translation>
+        <location line="+31" />
+        <source>%1: learning starts over</source>
+        <translation>%1: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+8" />
-        <source>%1 = %2: applies from the next step</source>
-        <translation>%1 = %2: gilt ab dem nächsten Schritt</translation>
+        <location line="+9" />
+        <source>%1: applies from the next step</source>
+        <translation>%1: gilt ab dem nächsten Schritt</translation>
     </message>
     <message>
         <location line="+16" />
@@ -3810,7 +3810,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+99" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+100" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -4579,7 +4579,7 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+3" />
-        <location line="+14" />
+        <location line="+15" />
         <source>Algorithm</source>
         <translation>Algorithmus</translation>
     </message>
@@ -4599,7 +4599,7 @@ Qt %2 (gebaut mit %3)
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+65" />
+        <location line="+66" />
         <source>
 The window starts with γ = 0.95: on the flat surface the paper's γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
@@ -4917,7 +4917,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Was die Welt ist und woher sie kommt, in ihrer Datei gespeichert</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+12" />
         <source>x</source>
         <translation>x</translation>
     </message>
@@ -4977,7 +4977,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Ränder</translation>
     </message>
     <message>
-        <location line="-116" />
+        <location line="-119" />
         <source>Arrival reward</source>
         <translation>Ankunftsbelohnung</translation>
     </message>
@@ -4987,7 +4987,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Welt: Name, Größe, Rutschen, Ränder, Vorlagen</translation>
     </message>
     <message>
-        <location line="+132" />
+        <location line="+135" />
         <source>Preset</source>
         <translation>Vorgabe</translation>
     </message>

@@ -6,6 +6,8 @@
 #include <QAbstractSpinBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QSpontaneKeyEvent>
+#include <QStatusBar>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -58,11 +60,39 @@ TEST_F(GermanNumberEntry, CommaAndPointAreBothTheDecimalMark) {
     EXPECT_EQ(box->text(), "0,950") << "German shows its decimal comma";
     typeInto(box, "0,5");
     EXPECT_DOUBLE_EQ(box->value(), 0.5);
+    EXPECT_EQ(window->statusBar()->currentMessage(), "Diskontfaktor γ = 0,5: gilt ab dem nächsten Schritt")
+        << "the setting as the panel names it, in German numbers (it said \"gamma = 0.5\")";
     typeInto(box, "0.25");
     EXPECT_DOUBLE_EQ(box->value(), 0.25);
     processFor(50);
     EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.25)
         << "the run learns with what was typed";
+}
+
+// Scientific notation is the number it says or refused (Enter brings the value before back); it used to drop
+// the "e" and what followed, and to apply each keystroke on the way, so "1e-3" became ε = 1 and "1e999" γ = 1.
+TEST_F(GermanNumberEntry, ScientificNotationIsTheNumberItSaysOrRefused) {
+    auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("epsilon"));
+    ASSERT_NE(epsilon, nullptr);
+    typeInto(epsilon, "1e-3");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.001);
+    typeInto(epsilon, "2,5E-1");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25);
+    typeInto(epsilon, "1e999");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25) << "out of range: refused, the value before back";
+    typeInto(epsilon, "1e-7");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25) << "finer than the box holds: refused, never rounded to 0";
+    typeInto(epsilon, "5");
+    EXPECT_DOUBLE_EQ(epsilon->value(), 0.25) << "5 alone is out of range";
+    processFor(50);
+    EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("epsilon").toDouble(), 0.25);
+    QDoubleSpinBox* gamma = gammaBox(*window);
+    typeInto(gamma, "1e999");
+    EXPECT_DOUBLE_EQ(gamma->value(), 0.95);
+    typeInto(gamma, "9.5e-1");
+    EXPECT_DOUBLE_EQ(gamma->value(), 0.95);
+    processFor(50);
+    EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.95) << "γ never passed 1";
 }
 
 TEST_F(GermanNumberEntry, TheWheelChangesOnlyABoxThatWasClicked) {
@@ -71,14 +101,21 @@ TEST_F(GermanNumberEntry, TheWheelChangesOnlyABoxThatWasClicked) {
     window->valueTable()->setFocus();
     processFor(20);
     const double before = box->value();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    // Spontaneous, as the platform's: QApplication then first gives the focus to a widget that takes it by the
+    // wheel (in an active window, as on a desktop), and the box has it by the time it sees the turn.
     const auto turn = [&] {
         const QPointF at(box->width() / 2.0, box->height() / 2.0);
         QWheelEvent wheel(at, box->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier,
                           Qt::NoScrollPhase, false);
-        QApplication::sendEvent(box, &wheel);
+        QSpontaneKeyEvent::setSpontaneous(&wheel);
+        qApp->notify(box, &wheel);  // sendEvent() would clear the spontaneous mark
     };
     turn();
     EXPECT_DOUBLE_EQ(box->value(), before) << "a wheel turn in passing changed γ";
+    EXPECT_FALSE(box->hasFocus()) << "a wheel turn in passing took the focus (and the next turn changes γ)";
+    turn();
+    EXPECT_DOUBLE_EQ(box->value(), before) << "a second wheel turn in passing changed γ";
     QTest::mouseClick(box->findChild<QLineEdit*>(), Qt::LeftButton);
     ASSERT_TRUE(box->hasFocus());
     turn();

@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QSpinBox>
 #include <QSplitter>
@@ -20,6 +21,7 @@
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/error_banner.h"
+#include "app/gui/window/keys_back_to_the_run.h"
 #include "app/gui/window/shortcut_guard.h"
 #include "app/gui/window/wheel_guard.h"
 #include "app/gui/world/world_chooser.h"
@@ -74,6 +76,10 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     splitter->setChildrenCollapsible(false);
     setCentralWidget(splitter);
     new WheelGuard(this);
+    auto* keysBack = new KeysBackToTheRun(*this, *valueTable_);
+    for (QAction* command : {runControls_->nextAction(), runControls_->runAction(), runControls_->fullSpeedAction(),
+                             runControls_->pauseAction(), runControls_->resetAction()})
+        keysBack->giveBackAfter(*command);
     buildDocks();
     buildRobotDocks();
     buildCurvesDock();
@@ -219,6 +225,7 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
         showChoice();
         return false;
     }
+    if (session_.isStarted() && agentId == session_.choice().agentId) return true;  // as a kind chosen again
     if (!mayDiscardRun(plugin->name())) {
         showChoice();
         return false;
@@ -282,6 +289,9 @@ bool MainWindow::reloadScript() {
 }
 
 bool MainWindow::chooseEnvironment(const QString& environmentId) {
+    // The kind that learns, chosen again in its box (a combo box reports the same item too): nothing to change,
+    // nothing to ask.
+    if (session_.isStarted() && environmentId == session_.choice().environmentId) return true;
     EnvironmentPlugin* plugin = session_.registry().environmentPlugin(environmentId);
     if (!mayDiscardRun(plugin ? plugin->name() : environmentId) || !worldFiles_->maybeKeepEdits()) {
         showChoice();
@@ -329,13 +339,27 @@ void MainWindow::showChoice() {
     shownSteps_ = -1;
 }
 
+namespace {
+// "Discount γ = 0,5" as the setup panel names the parameter and in the language's numbers, not "gamma = 0.5".
+QString shownSetting(const ParameterDescriptions& descriptions, const QString& key, const QVariant& value) {
+    QString label = key;
+    for (const ParameterDescription& d : descriptions)
+        if (d.key == key && !d.label.isEmpty()) label = d.label;
+    const bool number = value.typeId() == QMetaType::Double || value.typeId() == QMetaType::Float;
+    return QStringLiteral("%1 = %2").arg(label,
+                                         number ? QLocale().toString(value.toDouble(), 'g', 6) : value.toString());
+}
+}  // namespace
+
 void MainWindow::onAgentParameterChanged(const QString& key, const QVariant& value) {
     // Numbers and flags (γ, ε, α) are changed between two steps of the running agent. A choice (mode,
     // variant, sweep) or a text changes what the agent is built of, so it starts learning over instead.
     if (restartsLearning(key)) {
         SessionChoice choice = session_.choice();
         choice.agentParameters = setupPanel_->agentEditor()->values();
-        if (startWith(choice)) statusBar()->showMessage(tr("%1 = %2: learning starts over").arg(key, value.toString()));
+        if (startWith(choice))
+            statusBar()->showMessage(
+                tr("%1: learning starts over").arg(shownSetting(session_.agentDescriptions(), key, value)));
         return;
     }
     QString error;
@@ -343,7 +367,8 @@ void MainWindow::onAgentParameterChanged(const QString& key, const QVariant& val
         showError(error);
         return;
     }
-    statusBar()->showMessage(tr("%1 = %2: applies from the next step").arg(key, value.toString()));
+    statusBar()->showMessage(
+        tr("%1: applies from the next step").arg(shownSetting(session_.agentDescriptions(), key, value)));
 }
 
 bool MainWindow::restartsLearning(const QString& agentKey) const {
