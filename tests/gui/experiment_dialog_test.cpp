@@ -93,7 +93,9 @@ TEST_F(GuiTest, ExperimentDialogCanBeCancelled) {
     EXPECT_TRUE(dialog.isRunning());
     dialog.cancel();
     ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
-    EXPECT_GT(pulse.ticks, 5);
+    // The window's loop turned while the runs went on (a count, not a rate: a loaded machine gave 5 ticks of the
+    // 5 ms timer in 100 ms, and the old "more than 5" failed there).
+    EXPECT_GT(pulse.ticks, 0);
     ASSERT_TRUE(dialog.results());
     EXPECT_TRUE(dialog.results()->cancelled);
     // The dialog can run again after a cancel.
