@@ -17,6 +17,22 @@ namespace crawlerlab {
 
 namespace {
 // The learned policies of the first seed of every value: what a report shows next to the charts.
+// A value's label as a file name inside the output folder: the labels are the experiment file's own text, and
+// "../../x" or "/tmp/x" wrote outside it. Letters, digits, '.', '-', '_' and '+' stay; anything else (a
+// separator, a control character) becomes '_', and leading dots go. A label that had to change gets the value's
+// number, so that two such labels never share a file.
+QString fileStemOf(const QString& label, int value) {
+    QString stem;
+    for (const QChar c : label)
+        stem += c.isLetterOrNumber() || c == QLatin1Char('.') || c == QLatin1Char('-') || c == QLatin1Char('_') ||
+                        c == QLatin1Char('+')
+                    ? c
+                    : QLatin1Char('_');
+    while (stem.startsWith(QLatin1Char('.'))) stem.remove(0, 1);
+    if (stem == label && !stem.isEmpty()) return stem;
+    return QStringLiteral("%1value%2").arg(stem.isEmpty() ? QString() : stem + QLatin1Char('-')).arg(value + 1);
+}
+
 bool writePolicies(const ExperimentResults& results, const PluginRegistry& registry, const QDir& dir, QString* error) {
     if (!makeFolder(dir.filePath(QStringLiteral("policies")), error)) return false;
     const size_t seeds = results.spec.seeds.size();
@@ -32,8 +48,8 @@ bool writePolicies(const ExperimentResults& results, const PluginRegistry& regis
                                        results.spec.environmentParametersFor(v), run.seed, &ignored)
                    : nullptr;
         if (!env || !env->model()) continue;
-        const QString base =
-            dir.filePath(QStringLiteral("policies/%1-seed%2").arg(results.spec.valueLabel(v)).arg(run.seed));
+        const QString base = dir.filePath(
+            QStringLiteral("policies/%1-seed%2").arg(fileStemOf(results.spec.valueLabel(v), v)).arg(run.seed));
         if (!writeSnapshotJson(*env->model(), run.finalSnapshot, base + QStringLiteral(".json"), error) ||
             !writeSnapshotCsv(*env->model(), run.finalSnapshot, base + QStringLiteral(".csv"), error))
             return false;

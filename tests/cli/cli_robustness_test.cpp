@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
@@ -59,6 +60,27 @@ TEST(CliRobustness, AnExperimentCountingEpisodesWhereNoneCanEndIsRefused) {
     EXPECT_TRUE(r.err.endsWith(file + ": episodes: the environment gridworld has no terminal cell and no dead end, "
                                       "so an episode never ends; give \"steps\"\n"))
         << r.err.toStdString();
+}
+
+// A value's label is the experiment file's own text: as a file name it stays inside the output folder ("../../x"
+// wrote two folders up, "/abs" at the root), and a label that had to change gets its value's number.
+TEST(CliRobustness, AnExperimentsLabelsNeverWriteOutsideItsFolder) {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("labels.experiment.json");
+    writeText(file, R"({"steps": 20, "seeds": 1,
+        "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+        "algorithm": {"plugin": "qlearning", "parameters": {}},
+        "sweep": {"parameter": "environment", "values": [
+            {"label": "../../escaped", "plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+            {"label": "/abs", "plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+            {"label": "plain", "plugin": "gridworld", "parameters": {"world": "preset:flat"}}]}})");
+    const QString out = dir.filePath("a/b/out");
+    const auto r = runCli({"experiment", file, "--out", out, "--quiet"}, kEnglish);
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_FALSE(QFile::exists(dir.filePath("a/escaped-seed1.json")));
+    EXPECT_FALSE(QFile::exists(dir.filePath("a/b/escaped-seed1.json")));
+    const QStringList written = QDir(out + "/policies").entryList({"*.json"}, QDir::Files, QDir::Name);
+    EXPECT_EQ(written, QStringList({"_.._escaped-value1-seed1.json", "_abs-value2-seed1.json", "plain-seed1.json"}));
 }
 
 // /dev/zero never ends and a FIFO without a writer never opens: both are refused before anything is read.
