@@ -24,6 +24,21 @@ QString Stepper::checkSnapshot(const AgentSnapshot& s) const {
         return wrong("rewards", s.rewards.size(), perAction);
     if (!s.visited.empty() && s.visited.size() != states)
         return wrong("visited", s.visited.size(), tr("0 or %1").arg(states));
+    // A NaN or an infinity would reach every view and export as if it were a value (it did, with rc 0).
+    const auto notFinite = [&](const char* table, const std::vector<core::Value>& entries, int perState) {
+        for (size_t i = 0; i < entries.size(); ++i)
+            if (!core::isFiniteValue(entries[i]))
+                return tr("%1: the snapshot of %2 has %3 in %4 of %5%6")
+                    .arg(where(), agentName(), QString::number(static_cast<double>(entries[i])),
+                         QString::fromLatin1(table), stateName(static_cast<core::StateId>(i / perState)),
+                         perState == 1 ? QString()
+                                       : QStringLiteral(", ") +
+                                             QString::fromLatin1(core::actionName(static_cast<int>(i % perState))));
+        return QString();
+    };
+    for (const QString& problem : {notFinite("values", s.values, 1), notFinite("q", s.q, core::kActionCount),
+                                   notFinite("rewards", s.rewards, core::kActionCount)})
+        if (!problem.isEmpty()) return problem;
     return QString();
 }
 

@@ -47,6 +47,9 @@ inline const FaultCase kFaultCases[] = {
      true},
     {"short-snapshot", 0,
      "before the first step: the snapshot of the agent test-faulty has 24 entries in policy, expected 25", true},
+    {"nan-value", 0,
+     "before the first step: the snapshot of the agent test-faulty has nan in values of state 3 (row 0, column 3)",
+     true},
 };
 
 /** The faults of test-faulty-environment, on its 1 x 4 corridor with the good test-faulty agent. */

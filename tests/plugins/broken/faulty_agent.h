@@ -25,6 +25,7 @@ enum class Fault {
     ThrowInSnapshot,
     EmptySnapshot,
     ShortSnapshot,
+    NaNValue,  ///< V of state 3 is NaN in every snapshot
 };
 
 class FaultyAgent : public Agent {
@@ -71,6 +72,7 @@ public:
             s.policy.push_back(first < 0 ? core::ActionMask(0) : core::actionBit(first));
         }
         if (fault_ == Fault::ShortSnapshot) s.policy.pop_back();
+        if (fault_ == Fault::NaNValue && s.values.size() > 3) s.values[3] = std::numeric_limits<float>::quiet_NaN();
         return s;
     }
     bool setParameters(const ParameterSet&, QString*) override { return true; }
@@ -96,6 +98,7 @@ inline Fault faultNamed(const QString& name) {
         {"throw-in-snapshot", Fault::ThrowInSnapshot},
         {"empty-snapshot", Fault::EmptySnapshot},
         {"short-snapshot", Fault::ShortSnapshot},
+        {"nan-value", Fault::NaNValue},
     };
     for (const auto& [text, fault] : kNames)
         if (name == QLatin1String(text)) return fault;
