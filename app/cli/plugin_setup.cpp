@@ -43,6 +43,10 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
             QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(algorithm, choice.error));
     AgentPlugin* agentPlugin = choice.plugin;
     const QString& id = choice.id;
+    // A plugin that is there but did not load is named with its reason, never as unknown (its create() threw).
+    if (!agentPlugin && !registry_.failureOf(id).isEmpty())
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "--algorithm: the plugin \"%1\" did not load: %2")
+                             .arg(id, registry_.failureOf(id)));
     if (!agentPlugin)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli",
                                                      "--algorithm: unknown algorithm \"%1\" (loaded: %2; see "

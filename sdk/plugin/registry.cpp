@@ -241,6 +241,12 @@ QStringList PluginRegistry::environmentIds() const {
     return ids;
 }
 
+QString PluginRegistry::failureOf(const QString& id) const {
+    for (const PluginRecord& record : records())
+        if (record.id == id && !record.loaded()) return QStringLiteral("%1: %2").arg(record.file, record.reason);
+    return QString();
+}
+
 AgentPlugin* PluginRegistry::agentPlugin(const QString& id) const {
     for (const auto& e : entries_)
         if (e->agent && e->record.id == id) return e->agent;

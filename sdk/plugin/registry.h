@@ -77,6 +77,9 @@ public:
     /** The record of `file` (absolute path), or null. */
     const PluginRecord* recordForFile(const QString& file) const;
 
+    /** Why a plugin with `id` did not load ("FILE: reason"), or empty when no plugin of that id failed. */
+    QString failureOf(const QString& id) const;
+
     QStringList agentIds() const;
     QStringList environmentIds() const;
     /** The loaded plugin with `id`, or null. Owned by the registry; valid while it lives. */

@@ -50,6 +50,18 @@ TEST(CliPlugins, ReportsBrokenPluginsWithTheirReasonAndKeepsTheGoodOnes) {
     EXPECT_EQ(recordOf(r.json(), "libcrawlerlab_qlearning.so")["status"].toString(), "loaded");
 }
 
+// A plugin that is there but did not load is named with its file and reason (it was "unknown algorithm", which
+// hid why), and it is a run-time failure, not a usage error.
+TEST(CliPlugins, AnAlgorithmWhosePluginDidNotLoadIsNamedWithItsReason) {
+    const auto r =
+        runCli({"learn", "preset:flat", "--algorithm", "test-null-factory", "--steps", "10"}, {kTestPlugins});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("the plugin \"test-null-factory\" did not load: ")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("libcrawlerlab_test_null_factory.so: ")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("null", Qt::CaseInsensitive)) << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains("unknown algorithm")) << r.err.toStdString();
+}
+
 TEST(CliPlugins, TheTextListingShowsEachFailureReason) {
     const auto r = runCli({"plugins"}, {kTestPlugins});
     ASSERT_EQ(r.exitCode, 0);
@@ -75,7 +87,7 @@ TEST(CliLearn, SetPassesAnyParameterToThePlugin) {
     const auto bad = runCli({"learn", "preset:flat", "--algorithm", "qlearning", "--set", "variant=expected"});
     EXPECT_EQ(bad.exitCode, 2);
     EXPECT_TRUE(bad.err.contains("variant")) << bad.err.toStdString();
-    const auto good = runCli({"learn", "preset:cliff", "--algorithm", "qlearning", "--set", "variant=sarsa",
-                              "--episodes", "20", "--json"});
+    const auto good = runCli(
+        {"learn", "preset:cliff", "--algorithm", "qlearning", "--set", "variant=sarsa", "--episodes", "20", "--json"});
     EXPECT_EQ(good.exitCode, 0) << good.err.toStdString();
 }
