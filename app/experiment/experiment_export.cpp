@@ -86,10 +86,16 @@ bool writeSummaryCsv(const ExperimentResults& results, const QString& path, QStr
         out << csvField(results.spec.sweepKey.isEmpty() ? QStringLiteral("algorithm") : results.spec.sweepKey)
             << ",runs,optimal_average,median_steps_to_optimal,reached_optimal,median_steps_to_final,"
                "final_average_mean,final_average_lower,final_average_upper,final_moving_average\n";
-        for (const ValueSummary& v : results.values)
+        for (const ValueSummary& v : results.values) {
+            // A value whose every run stopped has no figures: empty cells, not zeros that read as results.
+            if (v.runs == 0) {
+                out << csvField(v.label) << ",0,,,,,,,,\n";
+                continue;
+            }
             out << csvField(v.label) << ',' << v.runs << ',' << v.optimalAverage << ',' << v.medianStepsToOptimal << ','
                 << v.reachedShare << ',' << v.medianStepsToFinal << ',' << v.finalMean << ',' << v.finalLower << ','
                 << v.finalUpper << ',' << v.finalMovingMean << '\n';
+        }
     });
 }
 

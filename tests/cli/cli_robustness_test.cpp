@@ -167,6 +167,11 @@ TEST(CliRobustness, AnExperimentWithStoppedRunsWritesTheOthersAndFails) {
         << r.err.toStdString();
     EXPECT_TRUE(QFile::exists(dir.filePath("out/summary.json")));
     EXPECT_TRUE(r.out.contains(QRegularExpression("\n5 +[0-9.]+  every run stopped\n"))) << r.out.toStdString();
+    QFile summary(dir.filePath("out/summary.csv"));
+    ASSERT_TRUE(summary.open(QIODevice::ReadOnly));
+    const QStringList rows = QString::fromUtf8(summary.readAll()).split('\n', Qt::SkipEmptyParts);
+    EXPECT_TRUE(rows.contains("5,0,,,,,,,,"))
+        << "no figures for a value whose every run stopped, not zeros: " << rows.join(" | ").toStdString();
     // When every run stops there is nothing to summarise: nothing is written.
     writeText(file, R"({"name": "none", "steps": 100, "seeds": [1, 2],
         "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
