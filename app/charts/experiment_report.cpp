@@ -16,7 +16,6 @@
 namespace crawlerlab {
 
 namespace {
-// The learned policies of the first seed of every value: what a report shows next to the charts.
 // A value's label as a file name inside the output folder: the labels are the experiment file's own text, and
 // "../../x" or "/tmp/x" wrote outside it. Letters, digits, '.', '-', '_' and '+' stay; anything else (a
 // separator, a control character) becomes '_', and leading dots go. A label that had to change gets the value's
@@ -33,6 +32,7 @@ QString fileStemOf(const QString& label, int value) {
     return QStringLiteral("%1value%2").arg(stem.isEmpty() ? QString() : stem + QLatin1Char('-')).arg(value + 1);
 }
 
+// The learned policies of the first seed of every value: what a report shows next to the charts.
 bool writePolicies(const ExperimentResults& results, const PluginRegistry& registry, const QDir& dir, QString* error) {
     if (!makeFolder(dir.filePath(QStringLiteral("policies")), error)) return false;
     const size_t seeds = results.spec.seeds.size();
