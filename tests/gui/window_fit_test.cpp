@@ -136,16 +136,20 @@ TEST_P(WindowFit, ABannerOrAPythonAgentNeverGrowsTheWindowBeyondAProjector) {
     };
     // The setup panel is as wide as its widest row; the Python agent's file row must not be wider than the rest.
     const int panelWidth = window->setupPanel()->minimumSizeHint().width();
-    SessionChoice python = session->choice();
-    python.agentId = QStringLiteral("python");
-    python.agentParameters = {{QLatin1String(scriptFileKey()),
-                               QStringLiteral(CRAWLERLAB_SOURCE_DIR "/templates/python-agent/q_learning_agent.py")}};
-    ASSERT_TRUE(window->startWith(python));
-    fitsTheProjector("a valid Python agent");
-    EXPECT_LE(window->setupPanel()->minimumSizeHint().width(), panelWidth) << "the file row widens the panel";
-    window->chooseScript(broken);
-    ASSERT_FALSE(window->errorBanner()->message().isEmpty());
-    fitsTheProjector("a Python agent with a syntax error");
+    // The Python agents exist where the build has Python (not in the sanitizer build); the banner part holds anyway.
+    if (session->registry().agentPlugin(QStringLiteral("python"))) {
+        SessionChoice python = session->choice();
+        python.agentId = QStringLiteral("python");
+        python.agentParameters = {
+            {QLatin1String(scriptFileKey()),
+             QStringLiteral(CRAWLERLAB_SOURCE_DIR "/templates/python-agent/q_learning_agent.py")}};
+        ASSERT_TRUE(window->startWith(python));
+        fitsTheProjector("a valid Python agent");
+        EXPECT_LE(window->setupPanel()->minimumSizeHint().width(), panelWidth) << "the file row widens the panel";
+        window->chooseScript(broken);
+        ASSERT_FALSE(window->errorBanner()->message().isEmpty());
+        fitsTheProjector("a Python agent with a syntax error");
+    }
     window->errorBanner()->showError(QString(QStringLiteral("a message of many words that must wrap ")).repeated(20) +
                                      QStringLiteral("\n") + QString(QLatin1Char('x')).repeated(400) +
                                      QString(QStringLiteral("\n  a traceback line")).repeated(40));

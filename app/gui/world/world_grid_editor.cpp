@@ -95,11 +95,12 @@ void WorldGridEditor::paintEvent(QPaintEvent* event) {
     const DivergingColourMap map = rewardColourMap(w);
     // Only the cells in sight: a large world reaches far beyond the widget, and a click repaints the whole of it.
     const double size = cellSize();
+    if (size <= 0) return;  // no world (a robot in remote mode): nothing to draw, and no cell to divide by
     const QRectF exposed = QRectF(event->rect()).intersected(QRectF(rect()));
     const auto firstOf = [size](double from) { return std::max(0, static_cast<int>((from - kMargin) / size)); };
     const int lastRow = std::min(w.rows - 1, firstOf(exposed.bottom()));
     const int lastCol = std::min(w.cols - 1, firstOf(exposed.right()));
-    for (int row = firstOf(exposed.top()); size > 0 && row <= lastRow; ++row)
+    for (int row = firstOf(exposed.top()); row <= lastRow; ++row)
         for (int col = firstOf(exposed.left()); col <= lastCol; ++col)
             paintWorldCell(painter, cellRect(row, col), w, row, col, map);
     if (w.rows > 0) {
