@@ -36,28 +36,17 @@
 #include "app/gui/robot/robot_panel.h"
 #include "app/gui/run/run_commands.h"
 #include "gui_test_support.h"
+#include "tests/support/resident_memory.h"
 
 namespace crawlerlab::gui::testing {
 namespace {
+
+using crawlerlab::testing::residentKb;
 
 /** The wall-clock refresh period: at full speed the crawler runs about a hundred times faster than real time. */
 const int kRefreshMs = 50;
 /** How long the robot walks between two checks, of the wall clock. */
 const int kWalkMs = 200;
-
-long residentKb() {
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    long kb = -1;
-    while (status >> key) {
-        if (key == "VmRSS:") {
-            status >> kb;
-            break;
-        }
-        status.ignore(1 << 12, '\n');
-    }
-    return kb;
-}
 
 /** The simulated seconds of scripts/soak.sh (CRAWLERLAB_SOAK_SECONDS); 0 in the suite. */
 double soakSeconds() {
@@ -224,9 +213,10 @@ TEST_F(RobotPanelSoak, TheWindowMonitoringUnderNoiseNeverShowsACorruptedTableAnd
         "against the robot's, %lld wrong; %lld lost links, %lld failed commands; the last connection's frames good "
         "%llu bad %llu "
         "retried %llu; VmRSS %ld kB after the warm-up, %ld kB at the end (%+.2f %%)\n",
-        suite && speed > 0 ? wall.elapsed() * speed / 1000.0 : seconds, wall.elapsed() / 1000.0, cycles, downloads, checked, wrong, lostLinks, failures,
-        static_cast<unsigned long long>(s.framesGood), static_cast<unsigned long long>(s.framesBad),
-        static_cast<unsigned long long>(s.framesRetried), warmKb, endKb, growth);
+        suite && speed > 0 ? wall.elapsed() * speed / 1000.0 : seconds, wall.elapsed() / 1000.0, cycles, downloads,
+        checked, wrong, lostLinks, failures, static_cast<unsigned long long>(s.framesGood),
+        static_cast<unsigned long long>(s.framesBad), static_cast<unsigned long long>(s.framesRetried), warmKb, endKb,
+        growth);
     ASSERT_FALSE(memory.empty()) << "no cycle read the robot's true tables";
     EXPECT_EQ(wrong, 0);
     EXPECT_GE(checked, 1) << "the noisy line still carries the downloads";

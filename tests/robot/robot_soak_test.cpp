@@ -20,27 +20,15 @@
 #include "firmware/sim/virtual_crawler.h"
 #include "robotlink/robot_link.h"
 #include "tests/robot/sim_transport.h"
+#include "tests/support/resident_memory.h"
 
 namespace crawlerlab::robot {
 namespace {
 
 using crawlerlab::robot::testing::SimTransport;
+using crawlerlab::testing::residentKb;
 
 const double kDrop = 0.01, kCorrupt = 0.01;
-
-long residentKb() {
-    std::ifstream status("/proc/self/status");
-    std::string key;
-    long kb = -1;
-    while (status >> key) {
-        if (key == "VmRSS:") {
-            status >> kb;
-            break;
-        }
-        status.ignore(1 << 12, '\n');
-    }
-    return kb;
-}
 
 double soakSeconds() {
     const char* text = std::getenv("CRAWLERLAB_SOAK_SECONDS");
