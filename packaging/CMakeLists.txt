@@ -118,10 +118,11 @@ if(CRAWLERLAB_BUILD_GUI)
 endif()
 
 # What a student or a teacher starts from: the plugin templates, the presets' world files to copy and edit, the
-# experiment files of the exercises. And the documentation, with the Debian copyright file and changelog.
+# experiment files of the exercises, the assignments the grader runs. And the documentation, with the Debian copyright file and changelog.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/templates/ DESTINATION ${CMAKE_INSTALL_DATADIR}/crawlerlab/templates)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/crawlerlab/worlds)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/crawlerlab/experiments)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assignments/ DESTINATION ${CMAKE_INSTALL_DATADIR}/crawlerlab/assignments)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CRAWLERLAB_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CRAWLERLAB_INSTALL_DOCDIR}/docs)
 install(FILES ${PROJECT_SOURCE_DIR}/firmware/README.md DESTINATION ${CRAWLERLAB_INSTALL_DOCDIR}/firmware)

@@ -53,6 +53,7 @@ for file in usr/bin/crawlerlab usr/bin/crawlerlab-cli usr/bin/crawlerlab-vcrawle
             usr/lib/crawlerlab/firmware/crawlerlab-firmware-10x10.hex \
             "usr/$libdir/cmake/CrawlerLab/CrawlerLabConfig.cmake" usr/include/crawlerlab/sdk/plugin/agent.h \
             usr/share/crawlerlab/templates/agent-plugin/CMakeLists.txt \
+            usr/share/crawlerlab/assignments/value_iteration.assignment.json \
             usr/share/man/man1/crawlerlab.1.gz usr/share/man/man1/crawlerlab-cli.1.gz \
             usr/share/man/man1/crawlerlab-vcrawler.1.gz usr/share/applications/org.crawlerlab.CrawlerLab.desktop \
             usr/share/icons/hicolor/scalable/apps/org.crawlerlab.CrawlerLab.svg \
@@ -84,6 +85,17 @@ values = json.load(open(sys.argv[1]))["values"]
 for col, expected in enumerate((22.0, 24.4, 22.0, 19.4, 17.5)):
     if abs(values[0][col] - expected) > 0.05:
         sys.exit(f"v*(0,{col}) = {values[0][col]}, the book has {expected}")
+EOF
+
+# The installed grader runs an installed assignment: the shipped Q-learning plugin passes the exploration task.
+"$cli" grade "$root/usr/share/crawlerlab/assignments/exploration.assignment.json" \
+      --algorithm "$root/usr/$libdir/crawlerlab/plugins/libcrawlerlab_qlearning.so" --json >"$work/grade.json" ||
+  fail "grade the installed exploration assignment: $(cat "$work/grade.json")"
+python3 - "$work/grade.json" <<'EOF'
+import json, sys
+report = json.load(open(sys.argv[1]))
+if report["points"] != report["max_points"] or report["max_points"] == 0:
+    sys.exit(f"the shipped Q-learning scores {report['points']} of {report['max_points']} on the exploration task")
 EOF
 
 step "3. the workbench offscreen"
