@@ -45,6 +45,8 @@ target_sources(crawlerlab_sdk PRIVATE
     plugin/parameter.cpp
     plugin/parameter.h
     plugin/plugin_api.h
+    plugin/plugin_call_board.cpp
+    plugin/plugin_call_board.h
     plugin/plugin_choice.cpp
     plugin/plugin_choice.h
     plugin/plugin_factory.cpp

@@ -630,7 +630,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+126" />
+        <location filename="../app/cli/main.cpp" line="+128" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -835,6 +835,36 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+3" />
         <source>the end-of-file record is missing (a truncated file?)</source>
         <translation>der Dateiende-Datensatz fehlt (eine abgeschnittene Datei?)</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/plugin_supervisor.cpp" line="+73" />
+        <source>%1 while it was loaded</source>
+        <translation>%1 (beim Laden)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>the run stopped: %1: %2</source>
+        <translation>der Lauf wurde angehalten: %1: %2</translation>
+    </message>
+    <message>
+        <location line="+128" />
+        <source>%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)</source>
+        <translation>%1 ist aus %2() nicht innerhalb von %3 s zurückgekehrt (CRAWLERLAB_PLUGIN_TIMEOUT)</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>%1 crashed in %2() (signal %3)</source>
+        <translation>%1 ist in %2() abgestürzt (Signal %3)</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>%1 ended the process in %2() (exit code %3)</source>
+        <translation>%1 hat in %2() den Prozess beendet (Exit-Code %3)</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the command ended before it finished (exit code 0): a plugin called exit()</source>
+        <translation>der Befehl endete, bevor er fertig war (Exit-Code 0): ein Plugin hat exit() aufgerufen</translation>
     </message>
 </context>
 <context>
@@ -1683,7 +1713,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>PluginFactory</name>
     <message>
-        <location filename="../sdk/plugin/plugin_factory.cpp" line="+18" />
+        <location filename="../sdk/plugin/plugin_factory.cpp" line="+19" />
         <source>%1 threw an exception in %2(): %3</source>
         <translation>%1 hat in %2() eine Ausnahme geworfen: %3</translation>
     </message>
@@ -1718,12 +1748,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>das Algorithmus-Plugin %1</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+24" />
         <source>the environment plugin %1</source>
         <translation>das Umgebungs-Plugin %1</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+20" />
         <source>%1 made a grid of %2 x %3 states</source>
         <translation>%1 hat ein Raster aus %2 x %3 Zuständen erzeugt</translation>
     </message>
@@ -2672,7 +2702,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+45" />
+        <location filename="../sdk/runner/stepper.cpp" line="+54" />
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -2682,7 +2712,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Agent %1</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+2" />
         <source>the environment</source>
         <translation>die Umgebung</translation>
     </message>
@@ -2692,27 +2722,32 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die Umgebung %1</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+25" />
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+6" />
         <source>at the start</source>
         <translation>beim Start</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="-5" />
         <source>after step %1</source>
         <translation>nach Schritt %1</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="-23" />
+        <source>the plugin file %1</source>
+        <translation>die Plugin-Datei %1</translation>
+    </message>
+    <message>
+        <location line="+24" />
         <source>before the first step</source>
         <translation>vor dem ersten Schritt</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+15" />
         <source>state %1</source>
         <translation>Zustand %1</translation>
     </message>
@@ -2737,8 +2772,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
     </message>
     <message>
-        <location line="+17" />
-        <location filename="../sdk/runner/stepper_between.cpp" line="+105" />
+        <location line="+18" />
+        <location filename="../sdk/runner/stepper_between.cpp" line="+110" />
         <source>%1: %2 has a grid of %3 x %4 states</source>
         <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>
     </message>
@@ -2748,7 +2783,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2 hat eine Episode im Zustand %3 begonnen, außerhalb ihrer %4 Zustände</translation>
     </message>
     <message>
-        <location line="+11" />
+        <location line="+12" />
         <source>%1: the run has not begun (%2 refused or failed at the start)</source>
         <translation>%1: der Lauf hat nicht begonnen (%2 hat beim Start abgelehnt oder ist gescheitert)</translation>
     </message>
@@ -2793,7 +2828,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
     </message>
     <message>
-        <location filename="../sdk/runner/stepper_between.cpp" line="-92" />
+        <location filename="../sdk/runner/stepper_between.cpp" line="-97" />
         <source>%1: the snapshot of %2 has %3 entries in %4, expected %5</source>
         <translation>%1: der Schnappschuss von %2 hat %3 Einträge in %4, erwartet: %5</translation>
     </message>
@@ -2809,7 +2844,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: der Schnappschuss von %2 hat %3 in %4 von %5%6</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+18" />
         <source>%1: the run has not begun</source>
         <translation>%1: der Lauf hat nicht begonnen</translation>
     </message>

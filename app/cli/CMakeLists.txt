@@ -6,6 +6,8 @@ add_executable(crawlerlab-cli
     solve_command.cpp
     learn_command.cpp
     plugin_setup.cpp
+    plugin_supervisor.cpp
+    plugin_supervisor.h
     plugins_command.cpp
     tabulate_command.cpp
     terminal_text.cpp

@@ -26,19 +26,19 @@ const Command kCommands[] = {
                        "WORLD|crawler[:PRESET] [--algorithm ID|PLUGIN-FILE]\n"
                        "[--steps N | --episodes N] [--epsilon E] [--alpha A] [--gamma G] [--seed S]\n"
                        "[--set KEY=VALUE,...] [--csv FILE] [--window W] [--json] [--quiet]"),
-     Application::Core, learnCommand},
-    {"plugins", QT_TRANSLATE_NOOP("CrawlerLabCli", "[--json]"), Application::Core, pluginsCommand},
+     Application::Core, learnCommand, false, true},
+    {"plugins", QT_TRANSLATE_NOOP("CrawlerLabCli", "[--json]"), Application::Core, pluginsCommand, false, true},
 #ifdef CRAWLERLAB_CLI_PICTURES  // not in a build without the GUI (app/cli/CMakeLists.txt)
     {"render",
      QT_TRANSLATE_NOOP("CrawlerLabCli",
                        "crawler:SURFACE --frames DIR [--sheet FILE] [--steps N] [--gamma G]\n"
                        "[--frames-per-step K] [--size WxH] [--seed S]"),
-     Application::Gui, renderCommand},
+     Application::Gui, renderCommand, false, true},
 #endif
-    {"tabulate", QT_TRANSLATE_NOOP("CrawlerLabCli", "WORLD --out FILE"), Application::Core, tabulateCommand},
+    {"tabulate", QT_TRANSLATE_NOOP("CrawlerLabCli", "WORLD --out FILE"), Application::Core, tabulateCommand, false, true},
 #ifdef CRAWLERLAB_CLI_PICTURES
     {"experiment", QT_TRANSLATE_NOOP("CrawlerLabCli", "FILE --out DIR [--threads N] [--size WxH] [--quiet]"),
-     Application::Widgets, experimentCommand},
+     Application::Widgets, experimentCommand, false, true},
 #endif
     {"robot",
      QT_TRANSLATE_NOOP("CrawlerLabCli",

@@ -26,6 +26,11 @@ struct Command {
     int (*run)(const QStringList& args);
     /** Not in the usage (the grader's worker, which only the grader starts). */
     bool hidden = false;
+    /**
+     * It loads and runs plugins: it runs in a child process that plugin_supervisor.h watches (the grader has its
+     * own workers).
+     */
+    bool runsPlugins = false;
 };
 
 /** The command called `name`, or null. */

@@ -12,10 +12,12 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "arguments.h"
 #include "command_table.h"
 #include "commands.h"
+#include "plugin_supervisor.h"
 #include "sdk/input_file.h"
 #include "sdk/translation.h"
 #include "terminal_text.h"
@@ -173,9 +175,41 @@ int runCommandLine(int argc, char** argv) {
 }
 }  // namespace
 
+namespace {
+const Command* watchedCommand = nullptr;  // the command run in a watched child, for the watcher's message
+
+// Whether the command line's command runs plugins (the language option may stand before it).
+bool commandRunsPlugins(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--language") == 0) {
+            ++i;
+            continue;
+        }
+        if (std::strncmp(argv[i], "--language=", 11) == 0) continue;
+        const Command* command = findCommand(QString::fromLocal8Bit(argv[i]));
+        if (!command || !command->runsPlugins) return false;
+        watchedCommand = command;
+        return true;
+    }
+    return false;
+}
+
+// For the watching process's message about a plugin that ended or froze the command: the language chosen.
+void prepareMessages(int argc, char** argv) {
+    static std::vector<char*> arguments;
+    arguments.assign(argv, argv + argc + 1);
+    int count = argc;
+    takeLanguageOption(count, arguments.data());
+    static const auto app = makeApplication(Application::Core, count, arguments.data());
+    applyLanguage();
+}
+
+void reportPluginFailure(const QString& message) {
+    err(QStringLiteral("crawlerlab-cli %1: %2\n").arg(QLatin1String(watchedCommand->name), message));
+}
+
 // An output that did not reach standard output is a run-time failure, whatever the command said (`> /dev/full`).
-int main(int argc, char** argv) {
-    crawlerlab::holdClosedStandardInput();  // before anything opens a file
+int runAndCheckOutput(int argc, char** argv) {
     const int status = runCommandLine(argc, argv);
     if (std::fflush(stdout) != 0 && !crawlerlab::cli::outputError) crawlerlab::cli::outputError = errno ? errno : EIO;
     if (crawlerlab::cli::outputError) {
@@ -184,4 +218,12 @@ int main(int argc, char** argv) {
         return status == 0 ? 1 : status;
     }
     return status;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    crawlerlab::holdClosedStandardInput();  // before anything opens a file
+    if (commandRunsPlugins(argc, argv))
+        return runWatchingPlugins(argc, argv, runAndCheckOutput, prepareMessages, reportPluginFailure);
+    return runAndCheckOutput(argc, argv);
 }

@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <exception>
 
+#include "sdk/plugin/plugin_call_board.h"
 #include "sdk/world.h"
 
 namespace crawlerlab {
@@ -54,10 +55,18 @@ std::unique_ptr<Agent> createAgent(const AgentPlugin& plugin, const QString& id,
                                    uint32_t seed, QString* error) {
     const QString who = QCoreApplication::translate("PluginFactory", "the algorithm plugin %1").arg(id);
     const char* call = "create";
+    plugin_calls::CallMarks marks;  // a crash in these calls names the plugin (plugin_call_board.h)
+    marks.setNames(id, QString());
+    const plugin_calls::LeaveAtEnd leave(marks);
+    const auto calling = [&](const char* function) {
+        call = function;
+        marks.enter(plugin_calls::Callee::Agent, function, plugin_calls::Phase::Start, 0);
+    };
     try {
+        calling("create");
         std::unique_ptr<Agent> agent = plugin.create(parameters, error);
         if (!agent) return nullptr;
-        call = "seed";
+        calling("seed");
         agent->seed(seed);
         return agent;
     } catch (...) {
@@ -70,14 +79,22 @@ std::unique_ptr<Environment> createEnvironment(const EnvironmentPlugin& plugin, 
                                                const ParameterSet& parameters, uint32_t seed, QString* error) {
     const QString who = QCoreApplication::translate("PluginFactory", "the environment plugin %1").arg(id);
     const char* call = "create";
+    plugin_calls::CallMarks marks;
+    marks.setNames(QString(), id);
+    const plugin_calls::LeaveAtEnd leave(marks);
+    const auto calling = [&](const char* function) {
+        call = function;
+        marks.enter(plugin_calls::Callee::Environment, function, plugin_calls::Phase::Start, 0);
+    };
     try {
+        calling("create");
         std::unique_ptr<Environment> environment = plugin.create(parameters, error);
         if (!environment) return nullptr;
-        call = "seed";
+        calling("seed");
         environment->seed(seed);
-        call = "rows";
+        calling("rows");
         const int rows = environment->rows();
-        call = "cols";
+        calling("cols");
         const int cols = environment->cols();
         if (rows <= 0 || cols <= 0 || static_cast<long long>(rows) * cols > (1 << 26)) {
             setError(error, QCoreApplication::translate("PluginFactory", "%1 made a grid of %2 x %3 states")
@@ -86,7 +103,7 @@ std::unique_ptr<Environment> createEnvironment(const EnvironmentPlugin& plugin, 
                                 .arg(cols));
             return nullptr;
         }
-        call = "model";
+        calling("model");
         if (const World* model = environment->model()) {
             const QString mismatch = modelMismatch(*model, rows, cols);
             if (!mismatch.isEmpty()) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "sdk/plugin/plugin_call_board.h"
 #include "sdk/plugin/script_agent.h"
 
 #if defined(Q_OS_UNIX)
@@ -40,16 +41,22 @@ QString kindForIid(const QString& iid) {
 
 // Runs the factory once with its defaults: a plugin that cannot make an object is not usable, and it is
 // better to say so in the list than when a student starts a run.
+// `marks` name the file on the shared board, so that a crash inside one of these calls names it too.
 template <typename Factory>
-QString tryCreate(const Factory* factory, const QString& metadataId) {
+QString tryCreate(const Factory* factory, const QString& metadataId, plugin_calls::CallMarks& marks) {
     const char* call = "id";  // the call that threw, for the reason
+    const auto calling = [&](const char* function) {
+        call = function;
+        marks.enter(plugin_calls::Callee::PluginFile, function, plugin_calls::Phase::Loading, 0);
+    };
     try {
+        calling("id");
         // The metadata id is what the registry was judged by; the object must agree, or lookups would lie.
         const QString id = factory->id();
         if (id != metadataId) return QStringLiteral("id() returns '%1' but plugin.json says '%2'").arg(id, metadataId);
-        call = "parameters";
+        calling("parameters");
         const ParameterSet defaults = defaultParameters(factory->parameters());
-        call = "create";
+        calling("create");
         QString error;
         const auto object = factory->create(defaults, &error);
         if (!object) return QStringLiteral("create() returned null%1").arg(error.isEmpty() ? QString() : ": " + error);
@@ -186,6 +193,11 @@ void PluginRegistry::inspect(const QString& file) {
         return failWith(QStringLiteral("duplicate id '%1', already loaded from %2").arg(r.id, (*first)->record.file));
     }
 
+    // Loading runs the plugin's static constructors: the first of its code to run.
+    plugin_calls::CallMarks marks;
+    marks.setNames(file, QString());
+    const plugin_calls::LeaveAtEnd leave(marks);
+    marks.enter(plugin_calls::Callee::PluginFile, "load", plugin_calls::Phase::Loading, 0);
     QObject* root = loader->instance();
     if (!root) return failWith(QStringLiteral("cannot load: %1").arg(loader->errorString()));
     QString problem;
@@ -193,10 +205,10 @@ void PluginRegistry::inspect(const QString& file) {
         entry->agent = qobject_cast<AgentPlugin*>(root);
         entry->script = qobject_cast<ScriptAgentPlugin*>(root);
         problem =
-            entry->agent ? tryCreate(entry->agent, r.id) : QStringLiteral("the plugin object is not an AgentPlugin");
+            entry->agent ? tryCreate(entry->agent, r.id, marks) : QStringLiteral("the plugin object is not an AgentPlugin");
     } else {
         entry->environment = qobject_cast<EnvironmentPlugin*>(root);
-        problem = entry->environment ? tryCreate(entry->environment, r.id)
+        problem = entry->environment ? tryCreate(entry->environment, r.id, marks)
                                      : QStringLiteral("the plugin object is not an EnvironmentPlugin");
     }
     if (!problem.isEmpty()) {

@@ -39,20 +39,58 @@ void Stepper::attach(Environment& environment, Agent& agent, long long episodeSt
     stepsLogged_ = 0;
     states_ = 0;
     failure_.clear();
+    marks_.setNames(names.agent, names.environment);
+}
+
+void Stepper::calling(bool agent, const char* function) {
+    call_ = {agent, function};
+    long long step = 0;
+    const plugin_calls::Phase now = phase(&step);
+    marks_.enter(agent ? plugin_calls::Callee::Agent : plugin_calls::Callee::Environment, function, now, step);
+}
+
+QString Stepper::pluginName(plugin_calls::Callee callee, const QString& id) {
+    switch (callee) {
+    case plugin_calls::Callee::Agent: return id.isEmpty() ? tr("the agent") : tr("the agent %1").arg(id);
+    case plugin_calls::Callee::Environment:
+        return id.isEmpty() ? tr("the environment") : tr("the environment %1").arg(id);
+    case plugin_calls::Callee::PluginFile: break;
+    }
+    return tr("the plugin file %1").arg(id);
 }
 
 QString Stepper::agentName() const {
-    return names_.agent.isEmpty() ? tr("the agent") : tr("the agent %1").arg(names_.agent);
+    return pluginName(plugin_calls::Callee::Agent, names_.agent);
 }
 
 QString Stepper::environmentName() const {
-    return names_.environment.isEmpty() ? tr("the environment") : tr("the environment %1").arg(names_.environment);
+    return pluginName(plugin_calls::Callee::Environment, names_.environment);
+}
+
+plugin_calls::Phase Stepper::phase(long long* step) const {
+    using plugin_calls::Phase;
+    *step = inStep_ ? stepsLogged_ + 1 : stepsLogged_;
+    if (inStep_) return Phase::InStep;
+    if (beginning_ || states_ == 0) return Phase::Start;
+    return stepsLogged_ > 0 ? Phase::AfterStep : Phase::BeforeFirstStep;
+}
+
+QString Stepper::whereText(plugin_calls::Phase phase, long long step) {
+    using plugin_calls::Phase;
+    switch (phase) {
+    case Phase::InStep: return tr("step %1").arg(step);
+    case Phase::AfterStep: return tr("after step %1").arg(step);
+    case Phase::BeforeFirstStep: return tr("before the first step");
+    case Phase::Start:
+    case Phase::Loading: break;
+    }
+    return tr("at the start");
 }
 
 QString Stepper::where() const {
-    if (inStep_) return tr("step %1").arg(stepsLogged_ + 1);
-    if (beginning_ || states_ == 0) return tr("at the start");
-    return stepsLogged_ > 0 ? tr("after step %1").arg(stepsLogged_) : tr("before the first step");
+    long long step = 0;
+    const plugin_calls::Phase now = phase(&step);
+    return whereText(now, step);
 }
 
 QString Stepper::stateName(StateId state) const {
@@ -79,6 +117,7 @@ QString Stepper::messageOfCurrentException() const {
 }
 
 bool Stepper::begin(QString* error) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     const StepScope scope(beginning_);
     failure_.clear();
     inStep_ = false;
@@ -86,16 +125,16 @@ bool Stepper::begin(QString* error) {
     stepsLogged_ = 0;
     episodeSteps_ = 0;
     try {
-        call_ = {false, "rows"};
+        calling(false, "rows");
         const int rows = environment_->rows();
-        call_ = {false, "cols"};
+        calling(false, "cols");
         const int cols = environment_->cols();
         if (rows <= 0 || cols <= 0 || rows > 65536 || cols > 65536 || static_cast<long long>(rows) * cols > (1 << 26)) {
             failure_ = tr("%1: %2 has a grid of %3 x %4 states").arg(where(), environmentName()).arg(rows).arg(cols);
         } else {
-            call_ = {false, "model"};
+            calling(false, "model");
             const EnvironmentInfo info = EnvironmentInfo::of(*environment_);
-            call_ = {true, "reset"};
+            calling(true, "reset");
             QString refusal;
             if (!agent_->reset(info, &refusal)) {
                 if (error) *error = refusal;
@@ -115,7 +154,7 @@ bool Stepper::begin(QString* error) {
 }
 
 bool Stepper::startEpisode() {
-    call_ = {false, "reset"};
+    calling(false, "reset");
     const StateId start = environment_->reset();
     episodeSteps_ = 0;
     if (start >= 0 && start < states_) {
@@ -130,6 +169,7 @@ bool Stepper::startEpisode() {
 }
 
 StepReport Stepper::step(MetricLog& log) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     failure_.clear();
     stepsLogged_ = log.steps();
     if (states_ == 0)
@@ -137,9 +177,9 @@ StepReport Stepper::step(MetricLog& log) {
     const StepScope scope(inStep_);
     try {
         StepReport report;
-        call_ = {true, "act"};
+        calling(true, "act");
         const int action = agent_->act(state_);
-        call_ = {false, "availableActions"};
+        calling(false, "availableActions");
         const ActionMask available = environment_->availableActions(state_);
         if (action == -1) {
             if (available != 0)
@@ -147,7 +187,7 @@ StepReport Stepper::step(MetricLog& log) {
                                   .arg(where(), agentName(), stateName(state_), actionList(available)));
             // A dead end: the episode is over without an action.
             if (!endEpisode(log)) return failed(failure_);
-            call_ = {false, "availableActions"};
+            calling(false, "availableActions");
             if (environment_->availableActions(state_) == 0)
                 return failed(tr("%1: the start %2 has no action to take").arg(where(), stateName(state_)));
             report.status = StepReport::Status::DeadEnd;
@@ -163,7 +203,7 @@ StepReport Stepper::step(MetricLog& log) {
             return failed(
                 tr("%1: %2 chose %3 in %4, which is not available there")
                     .arg(where(), agentName(), QString::fromLatin1(core::actionName(action)), stateName(state_)));
-        call_ = {false, "step"};
+        calling(false, "step");
         const StepResult result = environment_->step(state_, action);
         if (result.next == core::kNoState)
             return failed(
@@ -180,9 +220,9 @@ StepReport Stepper::step(MetricLog& log) {
                 tr("%1: %2 returned a reward that is not a number for %3 in %4")
                     .arg(where(), environmentName(), QString::fromLatin1(core::actionName(action)), stateName(state_)));
         report.transition = {state_, action, result.reward, result.next, result.terminal};
-        call_ = {true, "learn"};
+        calling(true, "learn");
         agent_->learn(report.transition);
-        call_ = {true, "stepInfo"};
+        calling(true, "stepInfo");
         report.info = agent_->stepInfo();
         // Logged before the check, so the log shows the step whose values went wrong.
         log.addStep(state_, action, result.reward, report.info.epsilon, report.info.residual);
@@ -205,7 +245,7 @@ StepReport Stepper::step(MetricLog& log) {
 }
 
 bool Stepper::endEpisode(MetricLog& log) {
-    call_ = {true, "endEpisode"};
+    calling(true, "endEpisode");
     agent_->endEpisode();
     log.endEpisode();
     return startEpisode();

@@ -14,6 +14,7 @@
 #include <QString>
 
 #include "sdk/plugin/agent.h"
+#include "sdk/plugin/plugin_call_board.h"
 #include "sdk/runner/metric_log.h"
 
 namespace crawlerlab {
@@ -90,12 +91,20 @@ public:
     /** Forgets the last failure: the Runner calls this before each posted task, to see whether it failed. */
     void clearFailure() { failure_.clear(); }
 
+    /** Where a run is, in the messages' words: "step 5", "after step 4", "at the start", "before the first step". */
+    static QString whereText(plugin_calls::Phase phase, long long step);
+    /** "the agent ID" / "the environment ID", as the messages name a plugin. */
+    static QString pluginName(plugin_calls::Callee callee, const QString& id);
+
 private:
     /** Which plugin call is under way: the message says who threw, in what. */
     struct Call {
         bool agent = true;
         const char* function = "";
     };
+    /** Marks the plugin call about to be made: for the messages, and on the shared board (plugin_call_board.h). */
+    void calling(bool agent, const char* function);
+    plugin_calls::Phase phase(long long* step) const;
     StepReport failed(const QString& message);
     bool failBetween(const QString& message, QString* error);
     bool endEpisode(MetricLog& log);
@@ -119,6 +128,7 @@ private:
     int states_ = 0;             ///< rows * cols once begin() succeeded; 0 before
     int cols_ = 0;
     Call call_;
+    plugin_calls::CallMarks marks_;
     QString failure_;
 };
 

@@ -43,12 +43,13 @@ QString Stepper::checkSnapshot(const AgentSnapshot& s) const {
 }
 
 bool Stepper::snapshot(AgentSnapshot& out) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     if (states_ == 0) {
         out = AgentSnapshot();
         return failBetween(tr("%1: the run has not begun").arg(where()), nullptr);
     }
     try {
-        call_ = {true, "snapshot"};
+        calling(true, "snapshot");
         out = agent_->snapshot();
         const QString problem = checkSnapshot(out);
         if (problem.isEmpty()) return true;
@@ -62,8 +63,9 @@ bool Stepper::snapshot(AgentSnapshot& out) {
 }
 
 bool Stepper::setParameters(const ParameterSet& parameters, QString* error) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     try {
-        call_ = {true, "setParameters"};
+        calling(true, "setParameters");
         return agent_->setParameters(parameters, error);
     } catch (...) {
         return failBetween(messageOfCurrentException(), error);
@@ -71,8 +73,9 @@ bool Stepper::setParameters(const ParameterSet& parameters, QString* error) {
 }
 
 bool Stepper::restore(const AgentSnapshot& snapshot, QString* error) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     try {
-        call_ = {true, "restore"};
+        calling(true, "restore");
         return agent_->restore(snapshot, error);
     } catch (...) {
         return failBetween(messageOfCurrentException(), error);
@@ -80,10 +83,11 @@ bool Stepper::restore(const AgentSnapshot& snapshot, QString* error) {
 }
 
 bool Stepper::resetAgent(QString* error) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     try {
-        call_ = {false, "model"};
+        calling(false, "model");
         const EnvironmentInfo info = EnvironmentInfo::of(*environment_);
-        call_ = {true, "reset"};
+        calling(true, "reset");
         return agent_->reset(info, error);
     } catch (...) {
         return failBetween(messageOfCurrentException(), error);
@@ -91,12 +95,13 @@ bool Stepper::resetAgent(QString* error) {
 }
 
 bool Stepper::replaceModel(const World& world, QString* error) {
+    const plugin_calls::LeaveAtEnd leave(marks_);
     try {
-        call_ = {false, "replaceModel"};
+        calling(false, "replaceModel");
         if (!environment_->replaceModel(world, error)) return false;
-        call_ = {false, "rows"};
+        calling(false, "rows");
         const int rows = environment_->rows();
-        call_ = {false, "cols"};
+        calling(false, "cols");
         const int cols = environment_->cols();
         // A new size is a new run (the agent's tables are per state): the episode starts over.
         if (rows * cols != states_ || cols != cols_) {

@@ -9,6 +9,7 @@
 #include <sys/resource.h>
 
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -85,6 +86,50 @@ TEST(CliFaults, AFaultyAgentStopsLearningWithTheMessageEveryFrontEndGives) {
         EXPECT_EQ(r.err.toStdString(),
                   std::string("crawlerlab-cli learn: ") + (c.atSetup ? "" : "the run stopped: ") + c.message + "\n");
     }
+}
+
+// A crash, an exit() or a call that never returns inside a plugin: the CLI's watching process names the plugin, the
+// call and the step (the signal, the exit code, the time limit) and exits 1 — a failed run never looks like a
+// success (exit(0) gave 0 before) and never dies without a word (139, 134) or hangs.
+TEST(CliFaults, AnAgentThatCrashesExitsOrHangsIsNamedWithItsCallAndStep) {
+    const QString plugin = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
+    for (const FaultCase& c : kProcessFaultCases) {
+        const auto r = runCli({"learn", "preset:flat", "--algorithm", plugin, "--set",
+                               QString("fault=%1,after=%2").arg(c.name).arg(c.goodSteps), "--steps", "100", "--quiet"},
+                              {"LANGUAGE=en", "CRAWLERLAB_PLUGIN_TIMEOUT=1"});
+        EXPECT_EQ(r.exitCode, 1) << c.name;
+        EXPECT_EQ(r.err.toStdString(), std::string("crawlerlab-cli learn: the run stopped: ") + c.message + "\n");
+    }
+}
+
+TEST(CliFaults, AnExperimentWhosePluginCrashesSaysWhichAndFailsWritingNothing) {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("crash.experiment.json");
+    QFile f(file);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"name": "crash", "steps": 100, "seeds": [1],
+        "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+        "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "segfault", "after": 10}}})");
+    f.close();
+    const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
+                          {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.endsWith(QString("crawlerlab-cli experiment: the run stopped: %1\n")
+                                   .arg(QString::fromUtf8(kProcessFaultCases[0].message))))
+        << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/summary.json")));
+}
+
+TEST(CliFaults, APluginThatCrashesAsItIsLoadedIsNamedByItsFile) {
+    const QString plugin = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
+    const auto r = runCli({"plugins"}, {"LANGUAGE=en", "CRAWLERLAB_TEST_FAULTY_CREATE=segfault",
+                                        QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.endsWith(
+        QString("crawlerlab-cli plugins: the plugin file %1 crashed in create() (signal 11, SIGSEGV) while it was "
+                "loaded\n")
+            .arg(plugin)))
+        << r.err.toStdString();
 }
 
 TEST(CliFaults, AnExperimentWithAFaultyAgentNamesEachStoppedRunWithTheSameMessage) {

@@ -52,6 +52,19 @@ inline const FaultCase kFaultCases[] = {
      true},
 };
 
+/**
+ * Faults that end or freeze the process (a crash signal, exit(), a call that never returns): only a front end that
+ * runs the plugin in another process can name them; crawlerlab-cli watches its commands' plugins so (its tests).
+ * `message` follows "the run stopped: "; the hang's assumes CRAWLERLAB_PLUGIN_TIMEOUT=1.
+ */
+inline const FaultCase kProcessFaultCases[] = {
+    {"segfault", 10, "step 11: the agent test-faulty crashed in act() (signal 11, SIGSEGV)", false},
+    {"abort", 3, "step 4: the agent test-faulty crashed in act() (signal 6, SIGABRT)", false},
+    {"exit-0", 6, "step 7: the agent test-faulty ended the process in act() (exit code 0)", false},
+    {"hang", 2, "step 3: the agent test-faulty did not return from act() within 1 s (CRAWLERLAB_PLUGIN_TIMEOUT)",
+     false},
+};
+
 /** The faults of test-faulty-environment, on its 1 x 4 corridor with the good test-faulty agent. */
 struct EnvironmentFaultCase {
     const char* name;  ///< the environment's "fault" parameter

@@ -7,6 +7,10 @@
 // its reset() or snapshot() break from the start. The plugin test-faulty (faulty_plugin.cpp) makes it from
 // parameters, so the GUI's runner, `crawlerlab-cli learn` and an experiment all load the same broken agent; the
 // runner tests make it directly. Until it breaks it takes each state's first action.
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -26,6 +30,11 @@ enum class Fault {
     EmptySnapshot,
     ShortSnapshot,
     NaNValue,  ///< V of state 3 is NaN in every snapshot
+    // Faults no process survives (fault_cases.h: kProcessFaultCases), in act():
+    Segfault,  ///< a segmentation fault
+    Abort,     ///< std::abort(), as a failed assert() does
+    Exit0,     ///< std::exit(0): the process ends "successfully" in the middle of the run
+    Hang,      ///< never returns
 };
 
 class FaultyAgent : public Agent {
@@ -46,6 +55,11 @@ public:
         case Fault::Throw: throw std::runtime_error("student bug in act()");
         case Fault::NoAction: return -1;
         case Fault::NotAnAction: return 7;
+        case Fault::Segfault: std::raise(SIGSEGV); return core::firstAction(available);
+        case Fault::Abort: std::abort();
+        case Fault::Exit0: std::exit(0);
+        case Fault::Hang:
+            for (;;) pause();
         case Fault::UnavailableAction:
             for (int a = 0; a < core::kActionCount; ++a)
                 if (!core::hasAction(available, a)) return a;
@@ -99,6 +113,10 @@ inline Fault faultNamed(const QString& name) {
         {"empty-snapshot", Fault::EmptySnapshot},
         {"short-snapshot", Fault::ShortSnapshot},
         {"nan-value", Fault::NaNValue},
+        {"segfault", Fault::Segfault},
+        {"abort", Fault::Abort},
+        {"exit-0", Fault::Exit0},
+        {"hang", Fault::Hang},
     };
     for (const auto& [text, fault] : kNames)
         if (name == QLatin1String(text)) return fault;

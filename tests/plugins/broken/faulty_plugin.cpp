@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include <QObject>
+#include <csignal>
 
 #include "fault_cases.h"
 #include "faulty_agent.h"
@@ -21,10 +22,13 @@ public:
     ParameterDescriptions parameters() const override {
         QStringList faults;
         for (const FaultCase& c : kFaultCases) faults << QString::fromLatin1(c.name);
+        for (const FaultCase& c : kProcessFaultCases) faults << QString::fromLatin1(c.name);
         return {ParameterDescription::choice("fault", "Fault", faults, faults.front(), "how the agent breaks"),
                 ParameterDescription::integer("after", "Good steps", 5, 0, 1000000000, "act() calls before it does")};
     }
     std::unique_ptr<Agent> create(const ParameterSet& given, QString* error) const override {
+        // A plugin that crashes as it is loaded (the registry creates one agent to check it): only where asked.
+        if (qEnvironmentVariable("CRAWLERLAB_TEST_FAULTY_CREATE") == QLatin1String("segfault")) std::raise(SIGSEGV);
         const std::optional<ParameterSet> p = resolveParameters(parameters(), given, error);
         if (!p) return nullptr;
         return std::make_unique<FaultyAgent>(faultNamed(p->value("fault").toString()), p->value("after").toLongLong());

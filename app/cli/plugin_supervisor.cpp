@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+#include "plugin_supervisor.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <QCoreApplication>
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "sdk/plugin/plugin_call_board.h"
+#include "sdk/runner/stepper.h"
+
+namespace crawlerlab::cli {
+
+using plugin_calls::Board;
+using plugin_calls::Callee;
+using plugin_calls::Phase;
+using plugin_calls::ThreadRecord;
+
+namespace {
+pid_t watchedChild = 0;
+
+// A signal someone sent to this process (kill, timeout(1)) goes on to the command. One the terminal sends (Ctrl-C,
+// a hang-up) reaches the child by itself, as a member of the same process group: it is not sent twice.
+void passSignalOn(int signal, siginfo_t* info, void*) {
+    if (watchedChild > 0 && (info->si_code == SI_USER || info->si_code == SI_QUEUE)) kill(watchedChild, signal);
+}
+
+constexpr int kPassedSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
+void passSignalsOnToTheChild() {
+    struct sigaction action = {};
+    action.sa_sigaction = passSignalOn;
+    action.sa_flags = SA_SIGINFO | SA_RESTART;
+    sigemptyset(&action.sa_mask);
+    for (int signal : kPassedSignals) {
+        // An ignored signal stays ignored (nohup, a background job's SIGINT): the child ignores it too.
+        struct sigaction before = {};
+        if (sigaction(signal, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
+        sigaction(signal, &action, nullptr);
+    }
+}
+
+// Signals that end a command from outside: the command's own way to end, never a plugin's fault.
+bool endsFromOutside(int signal) {
+    for (int s : kPassedSignals)
+        if (s == signal) return true;
+    return signal == SIGPIPE;
+}
+
+QString textOf(const char* chars, std::size_t size) {
+    return QString::fromUtf8(chars, int(strnlen(chars, size)));
+}
+
+// "the run stopped: step 5: " and `what` about the call: %1 the plugin ("the agent faulty"), %2 the function, %3
+// `detail`; for a plugin being loaded, `what` and " while it was loaded".
+QString messageAbout(const ThreadRecord& record, const QString& what, const QString& detail) {
+    const auto callee = Callee(record.callee.load(std::memory_order_relaxed));
+    const auto phase = Phase(record.phase.load(std::memory_order_relaxed));
+    const QString who = Stepper::pluginName(callee, textOf(record.name, sizeof record.name));
+    const QString function = textOf(record.function, sizeof record.function);
+    const QString done = what.arg(who, function, detail);
+    if (phase == Phase::Loading)
+        return QCoreApplication::translate("CrawlerLabCli", "%1 while it was loaded").arg(done);
+    return QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1: %2")
+        .arg(Stepper::whereText(phase, record.step.load(std::memory_order_relaxed)), done);
+}
+
+QString signalName(int signal) {
+    const char* abbreviation = sigabbrev_np(signal);
+    return abbreviation ? QStringLiteral("SIG%1").arg(QLatin1String(abbreviation)) : QString();
+}
+
+// The record of the thread that took the crash signal, or else of a thread inside a plugin call; null for none.
+const ThreadRecord* culprit(const Board& board, int crashSignal) {
+    const int used = std::min(board.threadsUsed.load(std::memory_order_acquire), Board::kThreads);
+    for (int i = 0; i < used; ++i)
+        if (crashSignal && board.threads[i].crashSignal.load(std::memory_order_relaxed) == crashSignal)
+            return &board.threads[i];
+    for (int i = 0; i < used; ++i)
+        if (board.threads[i].inCall.load(std::memory_order_acquire)) return &board.threads[i];
+    return nullptr;
+}
+
+// Watches the plugin calls while the child runs: a call whose sequence number has not moved for `limit` is frozen.
+class FreezeWatch {
+public:
+    explicit FreezeWatch(std::chrono::seconds limit) : limit_(limit) {}
+
+    /** The record whose call has stood still past the limit, or null. `elapsed` is the time since the last look. */
+    const ThreadRecord* look(const Board& board, std::chrono::milliseconds elapsed) {
+        // A stopped process group (Ctrl-Z) stops this watch too: a long pause counts as one look's time at most.
+        elapsed = std::min(elapsed, std::chrono::milliseconds(1000));
+        const int used = std::min(board.threadsUsed.load(std::memory_order_acquire), Board::kThreads);
+        for (int i = 0; i < used; ++i) {
+            const ThreadRecord& record = board.threads[i];
+            const std::uint32_t sequence = record.sequence.load(std::memory_order_relaxed);
+            if (!record.inCall.load(std::memory_order_acquire) || sequence != sequence_[i]) {
+                sequence_[i] = sequence;
+                still_[i] = std::chrono::milliseconds(0);
+                continue;
+            }
+            still_[i] += elapsed;
+            if (still_[i] >= limit_) return &record;
+        }
+        return nullptr;
+    }
+
+private:
+    std::chrono::milliseconds limit_;
+    std::uint32_t sequence_[Board::kThreads] = {};
+    std::chrono::milliseconds still_[Board::kThreads] = {};
+};
+
+// Waits for the child, looking at the board four times a second. Returns the frozen call's record (the child is
+// then killed) or null, with the child's wait status in `status`.
+const ThreadRecord* waitForTheChild(pid_t child, const Board& board, int* status) {
+    FreezeWatch watch{std::chrono::seconds(pluginCallTimeoutSeconds())};
+    const int pidfd = int(syscall(SYS_pidfd_open, child, 0));
+    auto last = std::chrono::steady_clock::now();
+    for (;;) {
+        if (pidfd >= 0) {
+            pollfd ready = {pidfd, POLLIN, 0};
+            poll(&ready, 1, 250);
+        } else {
+            usleep(20 * 1000);  // an old kernel: a short nap, so that a quick command does not wait for a long one
+        }
+        const pid_t ended = waitpid(child, status, WNOHANG);
+        if (ended == child || (ended < 0 && errno != EINTR)) break;
+        const auto now = std::chrono::steady_clock::now();
+        const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(now - last);
+        if (elapsed < std::chrono::milliseconds(250)) continue;
+        last = now;
+        if (const ThreadRecord* frozen = watch.look(board, elapsed)) {
+            kill(child, SIGKILL);
+            while (waitpid(child, status, 0) < 0 && errno == EINTR) {
+            }
+            if (pidfd >= 0) close(pidfd);
+            return frozen;
+        }
+    }
+    if (pidfd >= 0) close(pidfd);
+    return nullptr;
+}
+
+// Ends this process as the child was ended, so that the shell sees the same (130 for Ctrl-C, 141 for a closed pipe).
+int endLikeTheChild(int signal) {
+    struct sigaction fallback = {};
+    fallback.sa_handler = SIG_DFL;
+    sigemptyset(&fallback.sa_mask);
+    sigaction(signal, &fallback, nullptr);
+    sigset_t just;
+    sigemptyset(&just);
+    sigaddset(&just, signal);
+    sigprocmask(SIG_UNBLOCK, &just, nullptr);
+    raise(signal);
+    return 128 + signal;
+}
+}  // namespace
+
+int pluginCallTimeoutSeconds() {
+    const QByteArray given = qgetenv("CRAWLERLAB_PLUGIN_TIMEOUT");
+    bool ok = false;
+    const int seconds = given.toInt(&ok);
+    return ok && seconds > 0 ? seconds : 300;
+}
+
+int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void (*prepareMessages)(int, char**),
+                       void (*report)(const QString&)) {
+    Board* board = plugin_calls::shareBoardWithChildren();
+    if (!board) return command(argc, argv);
+    const pid_t parent = getpid();
+    const pid_t child = fork();
+    if (child < 0) return command(argc, argv);
+    if (child == 0) {
+        // The command must not outlive the process the shell waits for (kill -9 of it).
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(1);
+        plugin_calls::markCrashesOnTheBoard();
+        const int status = command(argc, argv);
+        board->commandFinished.store(1, std::memory_order_release);
+        return status;
+    }
+    watchedChild = child;
+    passSignalsOnToTheChild();
+    int status = 0;
+    const ThreadRecord* frozen = waitForTheChild(child, *board, &status);
+    const bool finished = board->commandFinished.load(std::memory_order_acquire);
+    QString message;
+    if (frozen) {
+        prepareMessages(argc, argv);
+        message = messageAbout(*frozen,
+                               QCoreApplication::translate(
+                                   "CrawlerLabCli", "%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)"),
+                               QString::number(pluginCallTimeoutSeconds()));
+    } else if (WIFSIGNALED(status)) {
+        const int signal = WTERMSIG(status);
+        const ThreadRecord* record = endsFromOutside(signal) ? nullptr : culprit(*board, signal);
+        if (!record) return endLikeTheChild(signal);
+        prepareMessages(argc, argv);
+        message = messageAbout(*record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"),
+                               QStringLiteral("%1, %2").arg(signal).arg(signalName(signal)));
+    } else if (WIFEXITED(status)) {
+        const int code = WEXITSTATUS(status);
+        if (finished) return code;
+        const ThreadRecord* record = culprit(*board, 0);
+        // The command's own early ends (a signal handler's exit code 130) pass; an exit inside a plugin call, or a
+        // success that the command never reached, does not.
+        if (!record && code != 0) return code;
+        prepareMessages(argc, argv);
+        message = record ? messageAbout(*record,
+                                        QCoreApplication::translate("CrawlerLabCli",
+                                                                    "%1 ended the process in %2() (exit code %3)"),
+                                        QString::number(code))
+                         : QCoreApplication::translate("CrawlerLabCli",
+                                                       "the command ended before it finished (exit code 0): a "
+                                                       "plugin called exit()");
+    }
+    report(message);
+    return 1;
+}
+
+}  // namespace crawlerlab::cli
