@@ -870,7 +870,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>CrawlerPainter</name>
     <message>
-        <location filename="../sdk/painting/crawler_painter.cpp" line="+165" />
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+174" />
         <source>distance %L1 counts</source>
         <translation>Strecke %L1 Encoder-Schritte</translation>
     </message>
@@ -3213,7 +3213,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+107" />
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+109" />
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
     </message>
@@ -3254,12 +3254,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+1" />
-        <location line="+138" />
+        <location line="+150" />
         <source>return</source>
         <translation>Return</translation>
     </message>
     <message>
-        <location line="-136" />
+        <location line="-148" />
         <source>length</source>
         <translation>Länge</translation>
     </message>
@@ -3284,7 +3284,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Kumulierte Belohnung nach Schritten</translation>
     </message>
     <message>
-        <location line="+93" />
+        <location line="+105" />
         <source>Episodes: return, length</source>
         <translation>Episoden: Return, Länge</translation>
     </message>
@@ -3449,7 +3449,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+18" />
         <source>Remote mode: %1 learns on the robot at %2, one move per step</source>
         <translation>Fernmodus: %1 lernt auf dem Roboter an %2, ein Zug pro Schritt</translation>
     </message>
@@ -3931,12 +3931,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+8" />
-        <location line="+162" />
+        <location line="+163" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-154" />
+        <location line="-155" />
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89" />
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -4022,7 +4022,12 @@ Qt %2 (gebaut mit %3)
         <translation>Erkundung setzen</translation>
     </message>
     <message>
-        <location line="+94" />
+        <location line="+29" />
+        <source>in remote mode: %1</source>
+        <translation>im Fernmodus: %1</translation>
+    </message>
+    <message>
+        <location line="+66" />
         <source>The virtual robot was stopped</source>
         <translation>Der virtuelle Roboter wurde beendet</translation>
     </message>
@@ -4032,17 +4037,17 @@ Qt %2 (gebaut mit %3)
         <translation>Der virtuelle Roboter startet an %1…</translation>
     </message>
     <message>
-        <location line="+49" />
+        <location line="+50" />
         <source>%1 is in remote mode: the host's algorithm drives the robot</source>
         <translation>%1 ist im Fernmodus: das Verfahren des Rechners steuert den Roboter</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+11" />
         <source>Remote mode has ended: connecting to %1 again</source>
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-183" />
+        <location line="-187" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -4053,23 +4058,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+232" />
+        <location line="+247" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-226" />
+        <location line="-241" />
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1" />
-        <location line="+226" />
+        <location line="+241" />
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-224" />
+        <location line="-239" />
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4109,7 +4114,7 @@ Qt %2 (gebaut mit %3)
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+15" />
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
@@ -4177,12 +4182,27 @@ Qt %2 (gebaut mit %3)
         <translation>R, V von %2 · Firmware %3 · %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+104" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+107" />
         <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
         <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
     </message>
     <message>
         <location line="+13" />
+        <source>Remote mode drives the robot at %1: choose another Kind in the setup panel to give it back to this panel</source>
+        <translation>Der Fernmodus steuert den Roboter an %1: Wählen Sie im Einrichtungsbereich eine andere Art, um ihn diesem Bereich zurückzugeben</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Connects to the robot at the chosen port</source>
+        <translation>Verbindet mit dem Roboter am gewählten Anschluss</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Closes the link to the robot; a virtual robot started here is stopped</source>
+        <translation>Trennt die Verbindung zum Roboter; ein hier gestarteter virtueller Roboter wird beendet</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
@@ -4220,12 +4240,12 @@ Qt %2 (gebaut mit %3)
         <translation>Der Crawler in Seitenansicht (x vorwärts, z aufwärts): Körper, Arm, Hand und die Spitze (magenta, wenn sie den Boden berührt und schiebt). Der Zähler zeigt die zurückgelegte Strecke.</translation>
     </message>
     <message>
-        <location line="+70" />
+        <location line="+77" />
         <source>This environment has no robot to draw. The reward-table crawler and the kinematic crawler (Environment: Kind) are drawn here as they learn.</source>
         <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Der Crawler mit Belohnungstabelle und der kinematische Crawler (Umgebung: Art) werden hier beim Lernen gezeichnet.</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+11" />
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>

@@ -174,6 +174,18 @@ TEST_F(VirtualRobotTest, RemoteModeAtFullSpeedShowsEveryMoveAndGivesTheRobotBack
     ASSERT_FALSE(panel().monitor().isConnected()) << "remote mode has the port";
     // The title names what learns: the robot at its port, not an untitled world.
     EXPECT_EQ(window->windowTitle(), QStringLiteral("Crawler robot (serial link) at %1[*] — CrawlerLab").arg(port));
+    // The panel's link buttons cannot pull the robot from under the run: both are greyed and say why, and a
+    // click on them leaves the virtual robot running.
+    for (const QString& name : {QStringLiteral("Connect"), QStringLiteral("Disconnect")}) {
+        QAbstractButton* button = buttonNamed(panel(), name);
+        ASSERT_TRUE(button) << name.toStdString();
+        EXPECT_FALSE(button->isEnabled()) << name.toStdString() << " is usable in remote mode";
+        EXPECT_TRUE(button->toolTip().contains("Remote mode drives the robot at " + port))
+            << button->toolTip().toStdString();
+        QTest::mouseClick(button, Qt::LeftButton);
+    }
+    EXPECT_TRUE(panel().virtualRobot()->isRunning()) << "a click in the panel ended the robot remote mode drives";
+    EXPECT_EQ(panel().statusLine(), "in remote mode: " + port);
 
     QTest::keyClick(window.get(), Qt::Key_F);
     ASSERT_TRUE(runner().isRunning());

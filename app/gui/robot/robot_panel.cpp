@@ -233,6 +233,7 @@ void RobotPanel::setRefreshInterval(int ms) {
 }
 
 QString RobotPanel::statusLine() const {
+    if (!remotePort_.isEmpty() && !monitor_.isConnected()) return tr("in remote mode: %1").arg(remotePort_);
     if (!monitor_.isConnected()) return tr("disconnected");
     const proto::HelloInfo& h = monitor_.info();
     const QString line =
@@ -362,12 +363,15 @@ QString RobotPanel::handOver(int timeoutMs) {
         wait.exec();
     }
     stopShowingTables();
+    remotePort_ = port;
     message_->setText(tr("%1 is in remote mode: the host's algorithm drives the robot").arg(port));
     updateConnection(monitor_.isConnected());
     return port;
 }
 
 void RobotPanel::takeBack(const QString& port) {
+    if (port == remotePort_) remotePort_.clear();
+    updateConnection(monitor_.isConnected());
     if (port.isEmpty() || monitor_.isConnected() || !wantedPort_.isEmpty()) return;
     port_->setCurrentText(port);
     connectToPort();
@@ -400,9 +404,20 @@ void RobotPanel::setExplorationOnRobot() {
 
 void RobotPanel::updateConnection(bool connected) {
     connection_->setText(statusLine());
-    connect_->setEnabled(!connected);
-    disconnect_->setEnabled(connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning());
-    startVirtual_->setEnabled(!virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty());
+    // In remote mode the run drives the robot: a Disconnect here would end the virtual robot under the run, a
+    // Connect would find the port locked by it. Both wait, and say why, until another Kind gives the robot back.
+    const bool remote = !remotePort_.isEmpty();
+    const QString inRemoteMode =
+        remote ? tr("Remote mode drives the robot at %1: choose another Kind in the setup panel to give it back "
+                    "to this panel")
+                     .arg(remotePort_)
+               : QString();
+    connect_->setEnabled(!connected && !remote);
+    connect_->setToolTip(remote ? inRemoteMode : tr("Connects to the robot at the chosen port"));
+    disconnect_->setEnabled(!remote && (connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning()));
+    disconnect_->setToolTip(remote ? inRemoteMode
+                                   : tr("Closes the link to the robot; a virtual robot started here is stopped"));
+    startVirtual_->setEnabled(!remote && !virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty());
     if (VirtualRobot::executable().isEmpty())
         startVirtual_->setToolTip(tr("crawlerlab-vcrawler is not found next to this program"));
     commands_->setEnabled(connected);

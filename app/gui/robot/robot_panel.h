@@ -68,13 +68,15 @@ public:
      * lost link), so the robot is monitored as before remote mode took it.
      */
     void takeBack(const QString& port);
+    /** The port remote mode drives (between handOver() and takeBack()); empty when not in remote mode. */
+    QString remotePort() const { return remotePort_; }
     /** The value table shows the robot's downloaded tables (until the run's next frame takes it back). */
     bool showsRobotTables() const { return showingTables_; }
     /** Whence and when the shown robot tables came ("the robot's R and V from PORT (firmware 1.0), ..."). */
     QString tableSource() const { return tableSource_; }
     /** The value table goes back to the run's tables (the window calls it when the user asks). */
     void stopShowingTables();
-    /** "connected: firmware 1.0, 5x5" (", lab robot" for the lab robot) or "disconnected". */
+    /** "connected: firmware 1.0, 5x5" (", lab robot" for the lab robot), "in remote mode: PORT" or "disconnected". */
     QString statusLine() const;
     QString statisticsText() const;
     /** The world built from the downloaded R (blocked edges), on which the value table draws the robot's V. */
@@ -168,6 +170,7 @@ private:
     bool hasRobotTables_ = false;  ///< robotWorld_ holds a download that telemetry may update
     std::vector<double> robotValues_;
     QString wantedPort_;   ///< reconnected to while the link is lost
+    QString remotePort_;   ///< the port remote mode drives: the panel's link buttons leave it alone
     QString lastFailure_;  ///< the failure the window was last told of, not repeated while retrying
     int wantedBaud_ = 19200;
 };

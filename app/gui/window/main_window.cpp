@@ -325,8 +325,14 @@ bool MainWindow::chooseEnvironment(const QString& environmentId) {
             return false;
         }
         choice.environmentParameters[QStringLiteral("port")] = port;
+        // A remote run that cannot start gives the robot straight back, or the panel would wait for it.
+        if (!startWith(choice)) {
+            if (session_.choice().environmentId != kSerialCrawler) robotPanel_->takeBack(port);
+            return false;
+        }
+    } else if (!startWith(choice)) {
+        return false;
     }
-    if (!startWith(choice)) return false;
     if (environmentId == kSerialCrawler)
         statusBar()->showMessage(tr("Remote mode: %1 learns on the robot at %2, one move per step")
                                      .arg(session_.registry().agentPlugin(choice.agentId)->name(),
