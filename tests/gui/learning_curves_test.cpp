@@ -9,11 +9,14 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/run/run_commands.h"
+#include "app/gui/session/session_files.h"
+#include "app/gui/window/screenshot_writer.h"
 #include "gui_test_support.h"
 
 namespace crawlerlab::gui::testing {
@@ -205,6 +208,41 @@ TEST_F(GuiTest, AtAProjectorsSizeEveryChartLabelFitsItsShareOfThePlot) {
                 EXPECT_LE(labels.size() * widest, plot.width());
             }
         }
+    }
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+// A reopened session goes on at its own step: its curves start there, at the step numbers the counter shows,
+// rather than at 0 as if the session's steps had not happened.
+TEST_F(GuiTest, AReopenedSessionsCurvesCarryItsOwnStepNumbers) {
+    window->curvesDock()->show();
+    ScreenshotWriter(*window).runSteps(2000);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("curves.session.json"));
+    ASSERT_TRUE(window->sessionFiles()->saveTo(path));
+    ASSERT_TRUE(window->openSession(path));
+    for (int i = 0; i < 5; ++i) QTest::keyClick(window.get(), Qt::Key_N);
+    ScreenshotWriter(*window).runSteps(1000);
+    window->refreshNow();
+    settle();
+    LearningCurvesPanel& curves = *window->curves();
+    for (auto chart : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative, LearningCurvesPanel::Epsilon}) {
+        SCOPED_TRACE(LearningCurvesPanel::chartKey(chart).toStdString());
+        auto* line = qobject_cast<QLineSeries*>(curves.chart(chart)->series().value(0));
+        ASSERT_TRUE(line && line->count() > 1);
+        EXPECT_GT(line->at(0).x(), 2000) << "the curve starts before the session's step";
+        // The envelope's last bucket ends the curve at the last step, to a bucket's width.
+        EXPECT_GT(line->at(line->count() - 1).x(), 2950);
+        EXPECT_LE(line->at(line->count() - 1).x(), 3005);
+        auto* x = qobject_cast<QCategoryAxis*>(curves.chart(chart)->axes(Qt::Horizontal).value(0));
+        ASSERT_TRUE(x);
+        EXPECT_GT(x->min(), 0) << "the axis starts at 0: "
+                               << tickLabels(curves.chart(chart), Qt::Horizontal).join(' ').toStdString();
+        EXPECT_LE(x->min(), 2001);
+        EXPECT_GE(x->max(), 3005);
     }
 }
 

@@ -47,9 +47,10 @@ void useSmallFonts(QChart* chart) {
     chart->legend()->setFont(labels);
 }
 
-QList<QPointF> pointsOf(const SeriesSummary& summary, double floor = -HUGE_VAL) {
+// `summary`'s points `shift` further right (the steps before the runner's first), none below `floor`.
+QList<QPointF> pointsOf(const SeriesSummary& summary, double shift, double floor = -HUGE_VAL) {
     QList<QPointF> points;
-    for (const SummaryPoint& p : summary.envelope()) points.append(QPointF(p.x, std::max(floor, p.y)));
+    for (const SummaryPoint& p : summary.envelope()) points.append(QPointF(p.x + shift, std::max(floor, p.y)));
     return points;
 }
 
@@ -72,9 +73,10 @@ int LearningCurvesPanel::xTickCount(const QChart* chart) {
     return std::clamp(static_cast<int>(chart->plotArea().width() / label), 2, 4);
 }
 
-void LearningCurvesPanel::fitAxes(QChart* chart, double xMax, double low, double high) {
+void LearningCurvesPanel::fitAxes(QChart* chart, double xMin, double xMax, double low, double high) {
     if (auto* x = qobject_cast<QCategoryAxis*>(chart->axes(Qt::Horizontal).value(0)))
-        charts::showTicks(x, charts::niceTicks(0, std::max(1.0, xMax), xTickCount(chart), /*wholeNumbers=*/true));
+        charts::showTicks(x, charts::niceTicks(xMin, std::max(xMin + 1, xMax), xTickCount(chart),
+                                               /*wholeNumbers=*/true));
     QAbstractAxis* y = chart->axes(Qt::Vertical).value(0);
     if (auto* log = qobject_cast<QLogValueAxis*>(y)) {
         // A label at every power of the base, and the range from one such power to another: a base of as many
@@ -174,6 +176,9 @@ void LearningCurvesPanel::addChart(Chart which, const QString& title, const QStr
     view->setToolTip(longTitle);
     // A dock made taller or shorter gets as many y ticks as can be read, drawn at once (not at the next run step).
     connect(chart, &QChart::plotAreaChanged, this, [this, chart] {
+        // An export shows the numbers the window shows: ticks refitted to its larger plot, while it is laid out,
+        // were elided to "…" (the axis had been sized for the window's labels) and gave ε another range.
+        if (exporting_) return;
         const int count = yTickCount(chart) * 10 + xTickCount(chart);
         if (count == tickCounts_.value(chart)) return;
         tickCounts_.insert(chart, count);
@@ -196,6 +201,13 @@ void LearningCurvesPanel::clear() {
     redraw();
 }
 
+void LearningCurvesPanel::setEarlierCounts(long long steps, long long episodes) {
+    if (steps == earlierSteps_ && episodes == earlierEpisodes_) return;
+    earlierSteps_ = steps;
+    earlierEpisodes_ = episodes;
+    redraw();
+}
+
 void LearningCurvesPanel::pull(const Runner& runner, long long steps, long long episodes, bool force) {
     if (steps < stepsWanted_ || steps < stepsSeen()) clear();
     stepsWanted_ = steps;
@@ -212,20 +224,22 @@ void LearningCurvesPanel::pull(const Runner& runner, long long steps, long long 
 
 void LearningCurvesPanel::redraw() {
     sinceRedraw_.restart();
-    const double last = curves_.cumulative.lastX();
+    const double first = static_cast<double>(earlierSteps_);
+    const double last = first + curves_.cumulative.lastX();
     const std::pair<Chart, const SeriesSummary*> steps[] = {{Reward, &curves_.movingAverage},
                                                             {Cumulative, &curves_.cumulative},
                                                             {Residual, &curves_.residual},
                                                             {Epsilon, &curves_.epsilon}};
     for (const auto& [chart, summary] : steps) {
         const double floor = chart == Residual ? kResidualFloor : -HUGE_VAL;
-        series_[chart]->replace(pointsOf(*summary, floor));
-        fitAxes(charts_[chart], last, summary->minY(), summary->maxY());
+        series_[chart]->replace(pointsOf(*summary, first, floor));
+        fitAxes(charts_[chart], first, last, summary->minY(), summary->maxY());
     }
-    series_[Episodes]->replace(pointsOf(curves_.episodeReturn));
-    lengthSeries_->replace(pointsOf(curves_.episodeLength));
+    const double firstEpisode = static_cast<double>(earlierEpisodes_);
+    series_[Episodes]->replace(pointsOf(curves_.episodeReturn, firstEpisode));
+    lengthSeries_->replace(pointsOf(curves_.episodeLength, firstEpisode));
     const long long episodes = episodesSeen();
-    fitAxes(charts_[Episodes], static_cast<double>(episodes), curves_.episodeReturn.minY(),
+    fitAxes(charts_[Episodes], firstEpisode, firstEpisode + static_cast<double>(episodes), curves_.episodeReturn.minY(),
             curves_.episodeReturn.maxY());
     const QList<QAbstractAxis*> ys = charts_[Episodes]->axes(Qt::Vertical);
     if (auto* lengths = qobject_cast<QCategoryAxis*>(ys.value(1)))
@@ -281,6 +295,7 @@ bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString*
     }
     const bool legend = c->legend()->isVisible();
     c->legend()->setVisible(chart == Episodes);
+    exporting_ = true;
     const bool ok = charts::exportChart(c, path, kExportSize, error);
     c->legend()->setVisible(legend);
     // The exporter lays the chart out at its own size; the view gets it back as it was.
@@ -293,6 +308,7 @@ bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString*
         axes[i]->setTitleText(QString());
     }
     c->setGeometry(geometry);
+    exporting_ = false;
     return ok;
 }
 

@@ -43,6 +43,12 @@ public:
      */
     void pull(const Runner& runner, long long steps, long long episodes, bool force = false);
 
+    /**
+     * The steps and episodes of the run before the runner's first (a reopened session's): the curves are drawn
+     * at the session's own step and episode numbers, from the step it was reopened at.
+     */
+    void setEarlierCounts(long long steps, long long episodes);
+    long long earlierSteps() const { return earlierSteps_; }
     /** Steps and episodes the curves drawn cover. */
     long long stepsSeen() const { return curves_.cumulative.samples(); }
     long long episodesSeen() const { return curves_.episodeReturn.samples(); }
@@ -69,8 +75,8 @@ public:
 private:
     void redraw();
     void addChart(Chart chart, const QString& title, const QString& longTitle, bool logScale);
-    /** The x axis from 0 to the last sample, the y axis around the data: both with nice ticks. */
-    static void fitAxes(QChart* chart, double xMax, double low, double high);
+    /** The x axis from `xMin` to `xMax`, the y axis around the data: both with nice ticks. */
+    static void fitAxes(QChart* chart, double xMin, double xMax, double low, double high);
     /** As many y ticks as the chart's plot is high enough to label without eliding. */
     static int yTickCount(const QChart* chart);
     /** As many x ticks as labels like "1.5M" fit side by side in the plot's width (2 to 4). */
@@ -87,6 +93,9 @@ private:
     long long episodesWanted_ = 0;
     bool dirty_ = false;
     bool distanceInCounts_ = true;
+    bool exporting_ = false;  ///< an export lays the chart out at its own size: the ticks stay the window's
+    long long earlierSteps_ = 0;
+    long long earlierEpisodes_ = 0;
     QElapsedTimer sinceRedraw_;
 };
 

@@ -430,6 +430,7 @@ void MainWindow::onFrame() {
         shownSteps_ = snapshot.steps;
     }
     // The curves take every new metric row; they redraw a few times a second, and at once when the run stops.
+    curves_->setEarlierCounts(session_.earlierSteps(), session_.earlierEpisodes());
     curves_->pull(session_.runner(), snapshot.steps, snapshot.episodes, !running);
     // The robot's move is interpolated over the frames after its step arrived.
     if (robotView_->isMoving()) robotView_->update();
