@@ -4,6 +4,7 @@
 // File → Export writes the learning curves and the value table as PNG, SVG and PDF that read back,
 // the metric log as CSV, and the policy with V and Q as JSON and CSV; and the user guide's screenshots of them.
 #include <QAbstractAxis>
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QDockWidget>
@@ -124,6 +125,44 @@ TEST_F(GuiTest, AnExportedChartHasAxisTitlesAndReadableLabels) {
     for (QAbstractAxis* axis : shown->axes()) {
         EXPECT_TRUE(axis->titleText().isEmpty());
         EXPECT_LT(axis->labelsFont().pointSizeF(), 9);
+    }
+}
+
+// In a projector's window the dock's charts are small and have few ticks; the exported chart is larger, but it
+// shows the numbers the window shows: the same labels, none elided to "…", the same range for ε.
+TEST_F(GuiTest, AnExportedChartShowsTheNumbersTheWindowShows) {
+    window->resize(1024 - 8, 768 - 40);
+    ASSERT_TRUE(window->chooseAlgorithm(QStringLiteral("qlearning")));
+    window->curvesDock()->show();
+    runner().run(20000);
+    settle();
+    window->refreshNow();
+    processFor(300);
+    QTemporaryDir dir;
+    LearningCurvesPanel& curves = *window->curves();
+    for (auto which : {LearningCurvesPanel::Reward, LearningCurvesPanel::Epsilon}) {
+        const QString key = LearningCurvesPanel::chartKey(which);
+        SCOPED_TRACE(key.toStdString());
+        auto* y = qobject_cast<QCategoryAxis*>(curves.chart(which)->axes(Qt::Vertical).value(0));
+        auto* x = qobject_cast<QCategoryAxis*>(curves.chart(which)->axes(Qt::Horizontal).value(0));
+        ASSERT_TRUE(x && y);
+        QStringList shown = x->categoriesLabels() + y->categoriesLabels();
+        shown.removeDuplicates();
+        shown.sort();
+        const QString path = dir.filePath(key + QStringLiteral(".svg"));
+        QString error;
+        ASSERT_TRUE(curves.exportChart(which, path, &error)) << error.toStdString();
+        QFile file(path);
+        ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+        const QString svg = QString::fromUtf8(file.readAll());
+        EXPECT_FALSE(svg.contains(QChar(0x2026))) << "an elided label in the export";
+        // The numbers among the picture's texts are the window's tick labels, no more and no fewer.
+        const QRegularExpression number(QStringLiteral(">\\s*(-?[0-9][0-9.]*[kMG]?)\\s*<"));
+        QStringList exported;
+        for (auto it = number.globalMatch(svg); it.hasNext();) exported << it.next().captured(1);
+        exported.removeDuplicates();
+        exported.sort();
+        EXPECT_EQ(exported.join(' ').toStdString(), shown.join(' ').toStdString());
     }
 }
 
