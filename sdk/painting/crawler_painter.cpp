@@ -66,14 +66,23 @@ QTransform CrawlerPainter::worldToView(const CrawlerScene& scene, const QRectF& 
     return QTransform(scale, 0, 0, -scale, originX, originY);
 }
 
-void CrawlerPainter::paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QString& caption) {
+double CrawlerPainter::rulerOffsetFor(double bodyX, double extent) {
+    // A power of ten above a thousand extents: a multiple of any tick spacing (tickSpacing), and far enough from
+    // the body that it moves on without a jump for a thousand lengths. Below it the body is posed where it is.
+    if (!std::isfinite(bodyX) || !(extent > 0)) return 0;
+    const double period = std::pow(10.0, std::ceil(std::log10(1000 * extent)));
+    return std::fabs(bodyX) < period ? 0 : std::floor(bodyX / period) * period;
+}
+
+void CrawlerPainter::paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QString& caption,
+                           double rulerOffset) {
     painter.save();
     painter.setClipRect(target);
     painter.setRenderHint(QPainter::Antialiasing, true);
     painter.fillRect(target, kSky);
     const QTransform view = worldToView(scene, target);
     const double pixelsPerUnit = view.m11();
-    paintGround(painter, scene, target, view);
+    paintGround(painter, scene, target, view, rulerOffset);
     paintBody(painter, scene, view, pixelsPerUnit);
     paintArm(painter, scene, view, pixelsPerUnit);
     paintCounter(painter, scene, target, caption);
@@ -81,7 +90,7 @@ void CrawlerPainter::paint(QPainter& painter, const CrawlerScene& scene, const Q
 }
 
 void CrawlerPainter::paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
-                                 const QTransform& view) {
+                                 const QTransform& view, double rulerOffset) {
     const double groundY = view.map(QPointF(0, scene.groundZ())).y();
     painter.fillRect(QRectF(target.left(), groundY, target.width(), target.bottom() - groundY),
                      groundColour(scene.surface));
@@ -108,7 +117,7 @@ void CrawlerPainter::paintGround(QPainter& painter, const CrawlerScene& scene, c
         painter.setPen(QPen(kJoint, 1));
         painter.drawLine(QPointF(px, groundY), QPointF(px, groundY + 6));
         painter.setPen(Qt::white);
-        painter.drawText(QPointF(px + 3, groundY + 6 + font.pixelSize()), QString::number(x, 'f', 0));
+        painter.drawText(QPointF(px + 3, groundY + 6 + font.pixelSize()), QString::number(x + rulerOffset, 'f', 0));
     }
 }
 

@@ -32,9 +32,15 @@ public:
      */
     static QTransform worldToView(const CrawlerScene& scene, const QRectF& target);
 
-    /** Paints `scene` into `target`; `caption` (e.g. the surface and the step) goes under the counter. */
+    /**
+     * Paints `scene` into `target`; `caption` (e.g. the surface and the step) goes under the counter.
+     * `rulerOffset` is the ground's x where the scene's x is 0: a body far out (x = 1e15, beyond a float's
+     * precision, where its corners collapse into one point) is posed near 0 and the ruler labelled with its x.
+     */
     static void paint(QPainter& painter, const CrawlerScene& scene, const QRectF& target,
-                      const QString& caption = QString());
+                      const QString& caption = QString(), double rulerOffset = 0);
+    /** A multiple of every ruler spacing near `bodyX`: the `rulerOffset` that poses a body at `bodyX` near 0. */
+    static double rulerOffsetFor(double bodyX, double extent);
 
     /**
      * The counter's two lines: the distance in encoder counts (the run's cumulative reward, the Distance
@@ -43,7 +49,8 @@ public:
     static QString counterText(const CrawlerScene& scene);
 
 private:
-    static void paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QTransform& view);
+    static void paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QTransform& view,
+                            double rulerOffset);
     static void paintBody(QPainter& painter, const CrawlerScene& scene, const QTransform& view, double pixelsPerUnit);
     static void paintArm(QPainter& painter, const CrawlerScene& scene, const QTransform& view, double pixelsPerUnit);
     static void paintCounter(QPainter& painter, const CrawlerScene& scene, const QRectF& target,

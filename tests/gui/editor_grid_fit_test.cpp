@@ -71,8 +71,13 @@ TEST(SlotLabel, ALongNumberInASmallTriangleIsRoundedAndAHugeOneStaysShort) {
     EXPECT_EQ(slotLabel(-21.93, font, narrow), QStringLiteral("-22"));
     EXPECT_EQ(slotLabel(1.35, font, narrow), QStringLiteral("1.4"));
     EXPECT_EQ(slotLabel(-1, font, narrow), QStringLiteral("-1"));
-    // Not "1000000", wider than "1e+06".
-    EXPECT_EQ(slotLabel(1e6, font, narrow), QStringLiteral("1e+06"));
+    // Not "1000000", and not "1e+06" either: cut to its box, "1.23e+08" read ".2e+0", a small number.
+    EXPECT_EQ(slotLabel(1e6, font, narrow), QStringLiteral("1M"));
+    EXPECT_EQ(slotLabel(123456789.123, font, wide), QStringLiteral("123M"));
+    EXPECT_EQ(slotLabel(-98765432.1, font, wide), QStringLiteral("-98.8M"));
+    EXPECT_EQ(slotLabel(-98765432.1, font, QRectF(0, 0, 24, 10)), QStringLiteral("-99M"));
+    EXPECT_EQ(slotLabel(2500, font, wide), QStringLiteral("2500"));
+    EXPECT_EQ(slotLabel(2.4e15, font, wide), QStringLiteral("2.4e15"));
     EXPECT_EQ(slotLabel(-0.0001, font, narrow), QStringLiteral("-0.0001"));
 }
 

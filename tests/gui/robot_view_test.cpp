@@ -91,6 +91,30 @@ TEST_F(GuiTest, TheRobotDocksDistanceIsTheDistanceChartsInCounts) {
     EXPECT_EQ(distance->title(), QStringLiteral("Cumulative reward"));
 }
 
+// A run of huge rewards puts the body at x = 2.4e15, where a float pose has lost the body's shape: the robot is
+// drawn as at the start of the ruler, its counter still says how far it went.
+TEST_F(GuiTest, ABodyFarOutIsDrawnWholeAndItsCounterStillSaysWhereItIs) {
+    const EnvironmentAnimation* animation = session->animation();
+    ASSERT_TRUE(animation);
+    RunSnapshot snapshot = runner().snapshot();
+    snapshot.steps = 1;
+    const auto tipAt = [&](double cumulative, QString* counter) {
+        RobotView view;
+        view.resize(400, 240);
+        snapshot.cumulative = cumulative;
+        view.showSnapshot(animation, snapshot, session->cols());
+        view.grab();
+        if (counter) *counter = CrawlerPainter::counterText(view.currentScene()).section('\n', 0, 0);
+        return view.paintedTip();
+    };
+    const QPointF home = tipAt(0, nullptr);
+    QString counter;
+    const QPointF far = tipAt(2e14, &counter);
+    EXPECT_LT(std::hypot(far.x() - home.x(), far.y() - home.y()), 1.0)
+        << "the tip is drawn at " << far.x() << "," << far.y() << " rather than " << home.x() << "," << home.y();
+    EXPECT_EQ(counter, QStringLiteral("distance 200,000,000,000,000 counts"));
+}
+
 TEST_F(GuiTest, AGridWorldHasNoRobot) {
     // The demo's reward-table crawler is drawn; a grid world that is no crawler has nothing to draw.
     EXPECT_TRUE(window->robotView()->hasAnimation());

@@ -208,4 +208,20 @@ TEST(ValueCellPainting, TheNumberFitsItsCellAndLeavesTheCornerMarksFree) {
     }
 }
 
+// A V of hundreds of millions in a 70-pixel cell (a world of huge rewards): the table's short form in a font
+// near its neighbours', not nine digits shrunk to run from edge to edge.
+TEST(ValueCellPainting, AHugeValueReadsInTheShortForm) {
+    QImage image(100, 100, QImage::Format_RGB32);
+    QPainter painter(&image);
+    QFont font;
+    font.setPixelSize(15);
+    font.setBold(true);
+    EXPECT_EQ(fitNumber(painter, font, 189932960.0, 63), QStringLiteral("190M"));
+    EXPECT_GE(painter.font().pixelSize(), 15 * 3 / 4);
+    EXPECT_EQ(fitNumber(painter, font, -98765432.0, 63), QStringLiteral("-98.8M"));
+    EXPECT_EQ(fitNumber(painter, font, 12.5, 63), QStringLiteral("12.50"));
+    EXPECT_EQ(shortNumber(999960), QStringLiteral("1M"));
+    EXPECT_EQ(shortNumber(12345), QStringLiteral("12.3k"));
+}
+
 }  // namespace crawlerlab::gui::testing

@@ -74,6 +74,44 @@ QString formatValue(double value, int decimals) {
     return locale.toString(value, 'f', qMin(decimals, magnitude >= 1000 ? 0 : magnitude >= 100 ? 1 : 2));
 }
 
+QString shortNumber(double value, int significant) {
+    const double magnitude = std::fabs(value);
+    if (!std::isfinite(value) || magnitude < 1000) return formatValue(value);
+    significant = qMax(1, significant);
+    QLocale locale;
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
+    // "1M", not "1.00M": the digits that are not zeros.
+    const auto digitsOf = [&locale](double shown, int decimals) {
+        QString digits = locale.toString(shown, 'f', decimals);
+        if (decimals > 0) {
+            while (digits.endsWith(QLatin1Char('0'))) digits.chop(1);
+            if (digits.endsWith(locale.decimalPoint())) digits.chop(locale.decimalPoint().size());
+        }
+        return digits;
+    };
+    static const struct {
+        double unit;
+        const char* suffix;
+    } kUnits[] = {{1e12, "T"}, {1e9, "G"}, {1e6, "M"}, {1e3, "k"}};
+    for (const auto& u : kUnits) {
+        if (magnitude < u.unit) continue;
+        const double scaled = value / u.unit;
+        const int whole = static_cast<int>(std::floor(std::log10(std::fabs(scaled)))) + 1;
+        const int decimals = qMax(0, significant - whole);
+        const double rounded = std::round(scaled * std::pow(10.0, decimals)) / std::pow(10.0, decimals);
+        // 999.96k rounds to 1000k: that is 1M, said in the next unit (or the exponent above the largest).
+        if (std::fabs(rounded) >= 1000) {
+            if (u.unit == kUnits[0].unit) break;
+            return shortNumber(std::copysign(1000 * u.unit, value), significant);
+        }
+        return digitsOf(rounded, decimals) + QLatin1String(u.suffix);
+    }
+    // Beyond the thousands of billions: a mantissa and the power of ten, without "e+".
+    const int exponent = static_cast<int>(std::floor(std::log10(magnitude)));
+    const double mantissa = value / std::pow(10.0, exponent);
+    return digitsOf(mantissa, qMin(2, significant - 1)) + QStringLiteral("e") + QString::number(exponent);
+}
+
 QString fitNumber(QPainter& painter, const QFont& font, double value, double width) {
     painter.setFont(font);
     const QFontMetricsF metrics(font);
@@ -82,21 +120,24 @@ QString fitNumber(QPainter& painter, const QFont& font, double value, double wid
         text = formatValue(value, decimals);
         if (metrics.horizontalAdvance(text) <= width) return text;
     }
-    // Still too wide without decimals (a large value in a small cell): a smaller font, as small as still reads.
+    // Still too wide without decimals (a large value in a small cell): a somewhat smaller font, as long as it
+    // reads with its neighbours' (three quarters of theirs at the least)...
+    const double magnitude = std::fabs(value);
     QFont smaller = font;
     const double scale = width / metrics.horizontalAdvance(text);
-    smaller.setPixelSize(qMax(6, static_cast<int>(std::floor(font.pixelSize() * scale))));
+    const int least = magnitude >= 1000 ? qMax(6, (font.pixelSize() * 3 + 3) / 4) : 6;
+    smaller.setPixelSize(qMax(least, static_cast<int>(std::floor(font.pixelSize() * scale))));
     painter.setFont(smaller);
     if (QFontMetricsF(smaller).horizontalAdvance(text) <= width) return text;
-    // Even the smallest font is too wide (a robot's V of millions in a small cell): thousands and millions as
-    // "12k" and "-1M", rounded, rather than digits that run into the neighbour's.
-    const double magnitude = std::fabs(value);
+    // ...else thousands and millions as "12.3k" and "190M", rather than digits that run into the neighbour's.
     if (!std::isfinite(value) || magnitude < 1000) return text;
-    const bool millions = magnitude >= 1e6;
-    QLocale locale;
-    locale.setNumberOptions(QLocale::OmitGroupSeparator);
-    return locale.toString(std::round(value / (millions ? 1e6 : 1e3)), 'f', 0) +
-           (millions ? QStringLiteral("M") : QStringLiteral("k"));
+    painter.setFont(font);
+    for (int significant = 3; significant >= 1; --significant) {
+        text = shortNumber(value, significant);
+        if (metrics.horizontalAdvance(text) <= width) return text;
+    }
+    painter.setFont(smaller);
+    return text;
 }
 
 int axisLabelStep(double cellPixels) {

@@ -36,6 +36,11 @@ struct CellContent {
 /** The number as the table shows it: two decimals (at most `decimals`), fewer for large values. */
 QString formatValue(double value, int decimals = 2);
 /**
+ * A large number in a few characters that still read as large: "12.3k", "190M", "-98.8M", "2.5G", "1.2e15", with
+ * at most `significant` digits (at least 1). Below a thousand: formatValue()'s.
+ */
+QString shortNumber(double value, int significant = 3);
+/**
  * `value` as it fits `width` in `font`: with fewer decimals where two do not fit, and in a smaller font (set on
  * `painter`) where none still does not. `painter` is left with the font to draw it in.
  */

@@ -86,10 +86,15 @@ QString slotLabel(double value, const QFont& font, const QRectF& box) {
     const QString typed = formatReward(value);
     if (!std::isfinite(value)) return typed;
     // A computed table's rewards (the kinematic crawler's -21.93) in a small cell: fewer digits, still the value;
-    // the first that fits, else the shortest ("1e+06" rather than "1000000").
+    // the first that fits, else the shortest. A large one reads as large ("123M", "1M"): "1.23e+08" did not fit
+    // and was cut to ".2e+0", which a class reads as 0.2.
     QStringList candidates{typed, QString::number(value, 'g', 2)};
     if (std::fabs(value) >= 10 && std::fabs(value) < 1000)
         candidates.insert(1, QString::number(std::round(value) + 0.0, 'f', 0));
+    if (std::fabs(value) >= 1000) {
+        candidates = {shortNumber(value, 3), shortNumber(value, 2), shortNumber(value, 1)};
+        if (std::fabs(value) < 1e5 && value == std::round(value)) candidates.prepend(QString::number(value, 'f', 0));
+    }
     const QFontMetricsF metrics(font);
     for (const QString& candidate : candidates)
         if (metrics.horizontalAdvance(candidate) <= box.width() * kLabelOverflow) return candidate;

@@ -74,14 +74,21 @@ double RobotView::fraction() const {
     return std::fmin(1.0, moveClock_.elapsed() / static_cast<double>(moveDurationMs()));
 }
 
-CrawlerScene RobotView::currentScene() const {
+CrawlerScene RobotView::sceneShiftedBy(double shift) const {
     if (!animation_ || from_ == core::kNoState) return CrawlerScene();
     const double t = fraction();
-    if (action_ < 0 || t >= 1) {
-        // Where the counted reward puts the body, so the robot and the distance counter agree after every move.
-        return animation_->scene(state_, -1, toX_, 0);
+    // Where the counted reward puts the body, so the robot and the distance counter agree after every move.
+    const bool standing = action_ < 0 || t >= 1;
+    const auto at = [&](double x) {
+        return standing ? animation_->scene(state_, -1, toX_ - x, 0) : animation_->scene(from_, action_, fromX_ - x, t);
+    };
+    CrawlerScene scene = at(shift);
+    if (shift != 0) {
+        const CrawlerScene real = at(0);
+        scene.distance = real.distance;
+        scene.counts = real.counts;
     }
-    return animation_->scene(from_, action_, fromX_, t);
+    return scene;
 }
 
 void RobotView::paintEvent(QPaintEvent*) {
@@ -99,11 +106,14 @@ void RobotView::paintEvent(QPaintEvent*) {
         return;
     }
     if (fraction() >= 1) endPainted_ = true;
-    const CrawlerScene scene = currentScene();
+    // A body millions of lengths out is posed near 0 (a float pose there has lost its shape) on a ruler that
+    // still reads its x.
+    const double offset = CrawlerPainter::rulerOffsetFor(toX_, currentScene().extent);
+    const CrawlerScene scene = sceneShiftedBy(offset);
     const QRectF target = rect();
     painter.setRenderHint(QPainter::Antialiasing);
     const QString caption = tr("step %1").arg(steps_);
-    CrawlerPainter::paint(painter, scene, target, caption);
+    CrawlerPainter::paint(painter, scene, target, caption, offset);
     paintedTip_ = CrawlerPainter::worldToView(scene, target).map(QPointF(scene.pose.tip.x, scene.pose.tip.z));
 }
 

@@ -30,7 +30,7 @@ public:
 
     bool hasAnimation() const { return animation_ != nullptr; }
     /** The scene as painted now (with the move's interpolation). */
-    CrawlerScene currentScene() const;
+    CrawlerScene currentScene() const { return sceneShiftedBy(0); }
     /** Where the arm's tip was painted last, in widget pixels. */
     QPointF paintedTip() const { return paintedTip_; }
     long long paintCount() const { return paintCount_; }
@@ -48,6 +48,8 @@ protected:
 private:
     double fraction() const;
     double bodyXOf(const RunSnapshot& snapshot) const;
+    /** The current scene with the body `shift` further back (its counter still says where it is). */
+    CrawlerScene sceneShiftedBy(double shift) const;
 
     const EnvironmentAnimation* animation_ = nullptr;
     core::StateId from_ = core::kNoState;  // where the move shown began
