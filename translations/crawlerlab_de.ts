@@ -3175,7 +3175,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::Exports</name>
     <message>
-        <location filename="../app/gui/reports/exports.cpp" line="+44" />
+        <location filename="../app/gui/reports/exports.cpp" line="+47" />
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
@@ -3519,7 +3519,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Name oder Beschreibung der Welt geändert: das Gelernte bleibt</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+6" />
+        <source>%1[*] — CrawlerLab</source>
+        <translation>%1[*] — CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+15" />
         <source>%1 at %2</source>
         <translation>%1 an %2</translation>
     </message>
@@ -3529,17 +3534,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>unbenannte Welt</translation>
     </message>
     <message>
-        <location line="+4" />
-        <source>%1%2[*] — CrawlerLab</source>
-        <translation>%1%2[*] — CrawlerLab</translation>
-    </message>
-    <message>
-        <location line="+16" />
+        <location line="+17" />
         <source>The kinematic crawler on %1: watch it in the Robot view</source>
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+65" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+66" />
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>

@@ -21,6 +21,8 @@
 #include "app/gui/reports/exports.h"
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/window/screenshot_writer.h"
+#include "app/gui/world/world_document.h"
+#include "app/gui/world/world_files.h"
 #include "gui_test_support.h"
 #include "lesson_driver.h"
 
@@ -164,6 +166,20 @@ TEST_F(GuiTest, AnExportedChartShowsTheNumbersTheWindowShows) {
         exported.sort();
         EXPECT_EQ(exported.join(' ').toStdString(), shown.join(' ').toStdString());
     }
+}
+
+// The exported table's caption names the world that learns as the title bar does: an edited copy of the flat
+// preset saved as myrough.world.json keeps the preset's name, and its file's name says which copy it is.
+TEST_F(GuiTest, TheExportedTablesCaptionNamesTheWorldAsTheTitleDoes) {
+    window->worldDocument()->setReward(4, 4, core::Up, 2.5);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("myrough.world.json"));
+    ASSERT_TRUE(window->worldFiles()->saveTo(path));
+    ASSERT_TRUE(window->openWorld(path));
+    ASSERT_TRUE(window->windowTitle().startsWith(QStringLiteral("Flat surface (myrough.world.json)")))
+        << window->windowTitle().toStdString();
+    EXPECT_TRUE(window->exports()->valueTableTitle().startsWith(QStringLiteral("Flat surface (myrough.world.json) · ")))
+        << window->exports()->valueTableTitle().toStdString();
 }
 
 TEST_F(GuiTest, MetricsAndPolicyExportToCsvAndJson) {

@@ -33,7 +33,8 @@ QString Exports::valueTableTitle() const {
     const World* model = session_.model();
     const AgentPlugin* agent = session_.registry().agentPlugin(choice.agentId);
     QStringList parts;
-    parts << (model && !model->name.isEmpty() ? model->name : choice.environmentId);
+    const QString world = worldName_ ? worldName_() : QString();
+    parts << (!world.isEmpty() ? world : model && !model->name.isEmpty() ? model->name : choice.environmentId);
     parts << (agent ? agent->name() : choice.agentId);
     const auto number = [&](const char* key, const QString& symbol) {
         const QVariant v = choice.agentParameters.value(QLatin1String(key));

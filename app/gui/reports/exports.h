@@ -7,6 +7,7 @@
 // whether it wrote, and tells what happened by signals (the window shows errors in its banner and the rest
 // in its status bar).
 #include <QObject>
+#include <functional>
 
 namespace crawlerlab::gui {
 
@@ -29,6 +30,11 @@ public:
     bool exportValueTable(const QString& path);
     /** The export's caption: the world, the algorithm, γ, ε and the step. */
     QString valueTableTitle() const;
+    /**
+     * How the window names the world that learns ("Flat surface (myrough.world.json)"), for the caption: the
+     * same name as the title bar's. Unset: the model's own name.
+     */
+    void setWorldName(std::function<QString()> name) { worldName_ = std::move(name); }
     /** The learning curves, one file per chart: `base`-reward.png, ...; `suffix` png, svg or pdf. */
     bool exportCurves(const QString& base, const QString& suffix);
     /** The run's metric log, one row per step (and `path` with -episodes.csv for the episodes). */
@@ -41,6 +47,7 @@ signals:
     void statusMessage(const QString& message);
 
 private:
+    std::function<QString()> worldName_;
     bool report(bool ok, const QString& error, const QString& done);
 
     LearningSession& session_;

@@ -144,6 +144,8 @@ private:
     void onWorldEdited(const World& world, bool structural);
     void onWorldSaved(const QString& path);
     void updateTitle();
+    /** The world that learns as the title bar names it: "Flat surface (myrough.world.json)". */
+    QString worldTitle() const;
     QString worldKey() const;
     void showChoice();
     void onFrame();

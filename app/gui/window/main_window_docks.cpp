@@ -215,6 +215,13 @@ void MainWindow::onWorldEdited(const World& world, bool structural) {
 }
 
 void MainWindow::updateTitle() {
+    setWindowTitle(tr("%1[*] — CrawlerLab").arg(worldTitle()));
+    setWindowModified(document_->isModified());
+    // The World box says so too: what learns is no longer the preset or file of that name.
+    setupPanel_->worldChooser()->setEdited(document_->isModified());
+}
+
+QString MainWindow::worldTitle() const {
     // The world that learns: its name (a saved copy keeps it), its file's name when it has no name of its own.
     const QString path = document_->path();
     // Without a world of its own (the robot in remote mode) what learns is the environment, named with its port.
@@ -231,10 +238,7 @@ void MainWindow::updateTitle() {
     const QString file = !path.isEmpty() && !document_->world().name.isEmpty()
                              ? QStringLiteral(" (%1)").arg(path.section(QLatin1Char('/'), -1))
                              : QString();
-    setWindowTitle(tr("%1%2[*] — CrawlerLab").arg(name, file));
-    setWindowModified(document_->isModified());
-    // The World box says so too: what learns is no longer the preset or file of that name.
-    setupPanel_->worldChooser()->setEdited(document_->isModified());
+    return name + file;
 }
 
 bool MainWindow::chooseCrawler(const QString& surface) {

@@ -52,6 +52,7 @@ void MainWindow::buildControllers() {
     connect(worldFiles_, &WorldFiles::saved, this, &MainWindow::onWorldSaved);
     sessionFiles_ = new SessionFiles(session_, *document_, this);
     exports_ = new Exports(session_, *valueTable_, *curves_, this);
+    exports_->setWorldName([this] { return worldTitle(); });
     // Errors go to the banner (and the status bar), everything else to the status bar.
     connect(worldFiles_, &WorldFiles::errorOccurred, this, &MainWindow::showError);
     connect(worldFiles_, &WorldFiles::statusMessage, this, &MainWindow::showStatus);
