@@ -225,6 +225,9 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
                                           !(monitor.status().mode & robot::proto::ModeWalking); },
                              20000));
     ASSERT_TRUE(telemetrySettled());
+    // The shown table's S stays on the robot's start cell (the middle of its grid) as the robot walks away.
+    const int startCell = (monitor.info().rows / 2) * monitor.info().cols + monitor.info().cols / 2;
+    EXPECT_EQ(panel->robotWorld().start, startCell) << "the S went with the robot to " << received.back().nextState;
     const std::vector<core::Value> shown = panel->robotWorld().rewards;
     int changed = 0;
     for (size_t i = 0; i < shown.size(); ++i) changed += shown[i] != cleared[i];

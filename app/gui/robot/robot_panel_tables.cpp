@@ -88,6 +88,9 @@ void RobotPanel::showTables() {
     robotWorld_ = World::blank(h.rows, h.cols);
     robotWorld_.name = tr("Robot");
     robotWorld_.edges = core::EdgeRule::Block;
+    // The S is where the robot starts, the middle of its grid (the firmware's start cell, where it stands after a
+    // reset); the amber frame is where it is now.
+    robotWorld_.start = (h.rows / 2) * h.cols + h.cols / 2;
     for (size_t i = 0; i < r.size(); ++i) robotWorld_.rewards[i] = r[i];
     robotValues_ = v;
     hasRobotTables_ = true;
@@ -122,7 +125,6 @@ void RobotPanel::paintRobotTables(int state, long long steps) {
     core::greedyPolicy(view, snapshot.agent.values.data(), gamma, snapshot.agent.policy.data());
     snapshot.state = state >= 0 && state < states ? state : 0;
     snapshot.steps = steps;
-    robotWorld_.start = snapshot.state;
     if (valueTable_) valueTable_->showSnapshot(snapshot, &robotWorld_, robotWorld_.rows, robotWorld_.cols);
 }
 
