@@ -3175,7 +3175,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::Exports</name>
     <message>
-        <location filename="../app/gui/reports/exports.cpp" line="+47" />
+        <location filename="../app/gui/reports/exports.cpp" line="+45" />
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
@@ -3420,11 +3420,13 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+3" />
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+126" />
         <source>&amp;Start over</source>
         <translation>&amp;Neu beginnen</translation>
     </message>
     <message>
         <location line="+1" />
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+1" />
         <source>&amp;Keep learning</source>
         <translation>&amp;Weiterlernen</translation>
     </message>
@@ -3604,7 +3606,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>&amp;Weiterlaufen lassen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="+27" />
+        <location filename="../app/gui/window/main_window_menus.cpp" line="-98" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -3677,6 +3679,16 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+2" />
         <source>The docks and the window as at the first start</source>
         <translation>Die Docks und das Fenster wie beim ersten Start</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Start over with seed %1? The %L2 steps learned so far are discarded.</source>
+        <translation>Mit Seed %1 neu beginnen? Die %L2 bisher gelernten Schritte werden verworfen.</translation>
     </message>
     <message>
         <location line="+9" />
@@ -3774,7 +3786,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_help.cpp" line="+44" />
+        <location filename="../app/gui/window/main_window_help.cpp" line="+46" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -3828,16 +3840,22 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+4" />
-        <source>%1: no program to show it with</source>
-        <translation>%1: kein Programm, um es anzuzeigen</translation>
-    </message>
-    <message>
-        <location line="+3" />
+        <location line="+28" />
         <source>The user guide: %1</source>
         <translation>Das Benutzerhandbuch: %1</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="-17" />
+        <source>User guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>No program to open Markdown files was found; the guide is %1</source>
+        <translation>Es wurde kein Programm zum Öffnen von Markdown-Dateien gefunden; das Handbuch ist %1</translation>
+    </message>
+    <message>
+        <location line="+23" />
         <source>Keyboard shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -4167,7 +4185,7 @@ Qt %2 (gebaut mit %3)
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+26" />
+        <location line="+29" />
         <source>the virtual robot on %1</source>
         <translation>dem virtuellen Roboter auf %1</translation>
     </message>

@@ -18,6 +18,7 @@
 #include "app/gui/session/session_files.h"
 #include "app/gui/window/screenshot_writer.h"
 #include "gui_test_support.h"
+#include "lesson_driver.h"
 
 namespace crawlerlab::gui::testing {
 
@@ -45,7 +46,9 @@ TEST_F(GuiTest, CurvesDockReceivesPointsWhileRunning) {
     ASSERT_TRUE(cumulative);
     EXPECT_NEAR(cumulative->at(cumulative->count() - 1).x(), static_cast<double>(steps), steps * 0.01 + 1);
 
-    // Reset: a new run, new curves.
+    // Reset: a new run, new curves (a run this long at full speed is asked about first).
+    if (steps >= MainWindow::kAskBeforeResetSteps)
+        whenDialogOpens([](QWidget* dialog) { click(*dialog, QStringLiteral("Start over")); });
     window->resetRun();
     settle();
     EXPECT_EQ(curves.stepsSeen(), 0);

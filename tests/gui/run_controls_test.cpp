@@ -7,6 +7,7 @@
 #include "app/gui/run/run_controls.h"
 
 #include <QAction>
+#include <QMessageBox>
 #include <QSpinBox>
 #include <QTest>
 
@@ -14,6 +15,7 @@
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/window/screenshot_writer.h"
 #include "gui_test_support.h"
+#include "lesson_driver.h"
 
 namespace crawlerlab::gui::testing {
 
@@ -28,6 +30,30 @@ TEST_F(GuiTest, SpaceStartsATimedRunAndSpaceAgainPausesIt) {
     QTest::keyClick(window.get(), Qt::Key_Space);
     settle();
     EXPECT_FALSE(runner().isRunning());
+}
+
+// R after a long run asks first, as another world does: Keep learning keeps every step, Start over starts over.
+TEST_F(GuiTest, ResetAsksBeforeItDiscardsALongRun) {
+    ScreenshotWriter(*window).runSteps(MainWindow::kAskBeforeResetSteps);
+    window->refreshNow();
+    QString asked, text;
+    whenDialogOpens([&](QWidget* dialog) {
+        asked = dialog->objectName();
+        if (auto* box = qobject_cast<QMessageBox*>(dialog)) text = box->text();
+        click(*dialog, QStringLiteral("Keep learning"));
+    });
+    QTest::keyClick(window.get(), Qt::Key_R);
+    EXPECT_EQ(asked, "resetRunPrompt");
+    EXPECT_EQ(text, "Start over with seed 1? The 100,000 steps learned so far are discarded.");
+    EXPECT_EQ(runner().snapshot().steps, MainWindow::kAskBeforeResetSteps) << "Keep learning lost the run";
+    asked.clear();
+    whenDialogOpens([&](QWidget* dialog) {
+        asked = dialog->objectName();
+        click(*dialog, QStringLiteral("Start over"));
+    });
+    QTest::mouseClick(buttonNamed(*window, QStringLiteral("Reset")), Qt::LeftButton);
+    EXPECT_EQ(asked, "resetRunPrompt");
+    EXPECT_EQ(runner().snapshot().steps, 0);
 }
 
 TEST_F(GuiTest, ResetWithTheSameSeedRepeatsTheRun) {

@@ -39,6 +39,9 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 
 public:
+    /** Reset asks before it discards a run of this many steps or more (below, it starts over at once). */
+    static constexpr long long kAskBeforeResetSteps = 100000;
+
     explicit MainWindow(LearningSession& session, QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -71,6 +74,7 @@ public:
      */
     bool openFile(const QString& path);
     /** Reset: the same setup again with the seed box's seed; learning starts over. */
+    /** Starts over with the seed box's seed; a run of kAskBeforeResetSteps or more is asked about first. */
     void resetRun();
     /** Pulls the runner's snapshot now instead of at the next frame. */
     void refreshNow();

@@ -8,6 +8,8 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -112,6 +114,21 @@ void MainWindow::buildViewMenu() {
 void MainWindow::resetRun() {
     SessionChoice choice = session_.choice();
     choice.seed = static_cast<uint32_t>(setupPanel_->seedBox()->value());
+    // A run of many steps (a minute at full speed) is asked about first, as another world is: a hurried R among
+    // other keys cost a run of millions. A short one (a few iterations shown one by one) starts over at once.
+    const long long steps = session_.runner().snapshot().steps + session_.earlierSteps();
+    if (steps >= kAskBeforeResetSteps) {
+        QMessageBox box(
+            QMessageBox::Question, tr("Reset"),
+            tr("Start over with seed %1? The %L2 steps learned so far are discarded.").arg(choice.seed).arg(steps),
+            QMessageBox::NoButton, this);
+        box.setObjectName(QStringLiteral("resetRunPrompt"));
+        QPushButton* startOver = box.addButton(tr("&Start over"), QMessageBox::AcceptRole);
+        box.addButton(tr("&Keep learning"), QMessageBox::RejectRole);
+        box.setDefaultButton(startOver);
+        box.exec();
+        if (box.clickedButton() != startOver) return;
+    }
     if (startWith(choice)) statusBar()->showMessage(tr("Reset with seed %1: learning starts over").arg(choice.seed));
 }
 
