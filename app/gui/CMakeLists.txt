@@ -26,6 +26,5 @@ install(TARGETS crawlerlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(crawlerlab PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
 # The installed window finds the installed libcrawlerlab-sdk.so in its libdir, as crawlerlab-cli does.
 set_target_properties(crawlerlab PROPERTIES INSTALL_RPATH "$ORIGIN/${CRAWLERLAB_BINDIR_TO_LIBDIR}")
-# The user guide and its pictures, which Help > User guide opens.
-install(FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The user guide and its pictures, which Help > User guide opens, are installed with the rest of docs/
+# (packaging/CMakeLists.txt), once.

@@ -36,7 +36,8 @@ add_executable(gui_tests
     counter_chart_test.cpp
     prompt_mnemonics_test.cpp
     parameter_labels_test.cpp
-    editor_grid_fit_test.cpp)
+    editor_grid_fit_test.cpp
+    help_menu_test.cpp)
 if(CRAWLERLAB_PYTHON)
   target_sources(gui_tests PRIVATE python_agent_gui_test.cpp)
   add_dependencies(gui_tests crawlerlab_python_agent)

@@ -30,6 +30,6 @@ target_link_libraries(crawlerlab_gui PUBLIC crawlerlab_gui_world crawlerlab_gui_
                                             crawlerlab_gui_robot crawlerlab_gui_reports Qt6::Widgets)
 crawlerlab_precompile_from(crawlerlab_gui crawlerlab_gui_world)
 # Help > User guide: the guide as installed beside the program, else the source tree's.
-file(RELATIVE_PATH bindir_to_docdir /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_DOCDIR})
+file(RELATIVE_PATH bindir_to_docdir /${CMAKE_INSTALL_BINDIR} /${CRAWLERLAB_INSTALL_DOCDIR}/docs)
 target_compile_definitions(crawlerlab_gui PRIVATE CRAWLERLAB_BINDIR_TO_DOCDIR="${bindir_to_docdir}"
                                                   CRAWLERLAB_SOURCE_DOCDIR="${PROJECT_SOURCE_DIR}/docs")

@@ -144,6 +144,8 @@ private:
     void rememberFile(const QString& path);
     void showShortcuts();
     void showUserGuide();
+    /** The guide at `path` in a viewer of the window's own, where no program opens it. */
+    void showGuideHere(const QString& path);
     void syncDocument();
     void onWorldEdited(const World& world, bool structural);
     void onWorldSaved(const QString& path);

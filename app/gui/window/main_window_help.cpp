@@ -11,9 +11,11 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QTableWidget>
+#include <QTextBrowser>
 #include <QUrl>
 #include <QVBoxLayout>
 
@@ -77,11 +79,37 @@ void MainWindow::showUserGuide() {
         showError(tr("The user guide (user-guide.md) is neither installed nor in the source tree"));
         return;
     }
-    if (!QDesktopServices::openUrl(QUrl::fromLocalFile(path))) {
-        showError(tr("%1: no program to show it with").arg(path));
+    if (QDesktopServices::openUrl(QUrl::fromLocalFile(path))) {
+        showStatus(tr("The user guide: %1").arg(path));
         return;
     }
+    showGuideHere(path);
+}
+
+void MainWindow::showGuideHere(const QString& path) {
+    // No program opens Markdown files here (a classroom PC without xdg-open): the guide in a window of our own,
+    // its pictures and links followed, and its path to copy for another reader.
+    QDialog dialog(this);
+    dialog.setObjectName(QStringLiteral("userGuideViewer"));
+    dialog.setWindowTitle(tr("User guide"));
+    auto* where = new QLabel(tr("No program to open Markdown files was found; the guide is %1").arg(path), &dialog);
+    where->setObjectName(QStringLiteral("userGuidePath"));
+    where->setWordWrap(true);
+    where->setTextInteractionFlags(Qt::TextSelectableByMouse | Qt::TextSelectableByKeyboard);
+    auto* browser = new QTextBrowser(&dialog);
+    browser->setObjectName(QStringLiteral("userGuideText"));
+    browser->setOpenExternalLinks(true);
+    browser->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    auto* layout = new QVBoxLayout(&dialog);
+    layout->addWidget(where);
+    layout->addWidget(browser, 1);
+    layout->addWidget(buttons);
+    // Within a projector's 1024x768, beside the window it belongs to.
+    dialog.resize(760, 620);
     showStatus(tr("The user guide: %1").arg(path));
+    dialog.exec();
 }
 
 void MainWindow::showShortcuts() {

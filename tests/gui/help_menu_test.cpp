@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: CrawlerLab developers
+//
+// Help ▸ User guide (F1) on a machine where no program opens Markdown files: the guide is shown in the window's
+// own viewer, its text and pictures there, and its path to copy.
+#include <QDialog>
+#include <QLabel>
+#include <QTest>
+#include <QTextBrowser>
+
+#include "gui_test_support.h"
+#include "lesson_driver.h"
+
+namespace crawlerlab::gui::testing {
+
+TEST_F(GuiTest, F1WithoutAProgramForMarkdownShowsTheGuideInTheWindowsOwnViewer) {
+    // No xdg-open on the path: the desktop cannot open the file.
+    const QByteArray path = qgetenv("PATH");
+    qputenv("PATH", "/nonexistent");
+    QString title, where, text;
+    bool pictures = false;
+    whenDialogOpens([&](QWidget* dialog) {
+        title = dialog->objectName();
+        if (auto* label = dialog->findChild<QLabel*>(QStringLiteral("userGuidePath"))) where = label->text();
+        if (auto* browser = dialog->findChild<QTextBrowser*>(QStringLiteral("userGuideText"))) {
+            text = browser->toPlainText();
+            pictures = browser->document()->toHtml().contains(QStringLiteral("images/"));
+        }
+        QTest::keyClick(dialog, Qt::Key_Escape);
+    });
+    QTest::keyClick(window.get(), Qt::Key_F1);
+    qputenv("PATH", path);
+    EXPECT_EQ(title, "userGuideViewer");
+    EXPECT_TRUE(where.endsWith(QStringLiteral("docs/user-guide.md"))) << where.toStdString();
+    EXPECT_TRUE(text.startsWith(QStringLiteral("CrawlerLab user guide"))) << text.left(80).toStdString();
+    EXPECT_GT(text.size(), 5000);
+    EXPECT_TRUE(pictures) << "the guide's screenshots are not in the viewer";
+}
+
+}  // namespace crawlerlab::gui::testing
