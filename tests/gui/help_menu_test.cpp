@@ -5,8 +5,10 @@
 // own viewer, its text and pictures there, and its path to copy.
 #include <QDialog>
 #include <QLabel>
+#include <QRegularExpression>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTextDocument>
 
 #include "gui_test_support.h"
 #include "lesson_driver.h"
@@ -19,12 +21,17 @@ TEST_F(GuiTest, F1WithoutAProgramForMarkdownShowsTheGuideInTheWindowsOwnViewer) 
     qputenv("PATH", "/nonexistent");
     QString title, where, text;
     bool pictures = false;
+    double widest = 0;
     whenDialogOpens([&](QWidget* dialog) {
         title = dialog->objectName();
         if (auto* label = dialog->findChild<QLabel*>(QStringLiteral("userGuidePath"))) where = label->text();
         if (auto* browser = dialog->findChild<QTextBrowser*>(QStringLiteral("userGuideText"))) {
             text = browser->toPlainText();
             pictures = browser->document()->toHtml().contains(QStringLiteral("images/"));
+            // No scrolling sideways for a picture: the window's screenshot (1024 wide) is made as wide as the viewer.
+            const QRegularExpression window(
+                QStringLiteral("<img src=\"images/main-window.png\"[^>]* width=\"([0-9.]+)\""));
+            widest = window.match(browser->document()->toHtml()).captured(1).toDouble();
         }
         QTest::keyClick(dialog, Qt::Key_Escape);
     });
@@ -35,6 +42,8 @@ TEST_F(GuiTest, F1WithoutAProgramForMarkdownShowsTheGuideInTheWindowsOwnViewer) 
     EXPECT_TRUE(text.startsWith(QStringLiteral("CrawlerLab user guide"))) << text.left(80).toStdString();
     EXPECT_GT(text.size(), 5000);
     EXPECT_TRUE(pictures) << "the guide's screenshots are not in the viewer";
+    EXPECT_GT(widest, 0) << "the window's screenshot keeps its 1024 pixels";
+    EXPECT_LE(widest, 700) << "the window's screenshot is wider than its viewer";
 }
 
 }  // namespace crawlerlab::gui::testing

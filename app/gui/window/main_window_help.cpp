@@ -15,7 +15,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QTableWidget>
+#include <QTextBlock>
 #include <QTextBrowser>
+#include <QTextCursor>
+#include <QTextDocument>
 #include <QUrl>
 #include <QVBoxLayout>
 
@@ -39,6 +42,25 @@ QString userGuidePath() {
         if (guide.isReadable()) return guide.absoluteFilePath();
     }
     return {};
+}
+// The guide's screenshots (a whole window, 1024 pixels wide) at most `width` wide, so the viewer reads without
+// scrolling sideways; a picture keeps its proportions.
+void fitImagesTo(QTextDocument* document, int width) {
+    for (QTextBlock block = document->begin(); block.isValid(); block = block.next()) {
+        for (auto it = block.begin(); !it.atEnd(); ++it) {
+            const QTextFragment fragment = it.fragment();
+            QTextImageFormat image = fragment.charFormat().toImageFormat();
+            if (!image.isValid()) continue;
+            const QImage picture = document->resource(QTextDocument::ImageResource, QUrl(image.name())).value<QImage>();
+            if (picture.isNull() || picture.width() <= width) continue;
+            image.setWidth(width);
+            image.setHeight(picture.height() * static_cast<double>(width) / picture.width());
+            QTextCursor cursor(document);
+            cursor.setPosition(fragment.position());
+            cursor.setPosition(fragment.position() + fragment.length(), QTextCursor::KeepAnchor);
+            cursor.setCharFormat(image);
+        }
+    }
 }
 }  // namespace
 
@@ -100,6 +122,7 @@ void MainWindow::showGuideHere(const QString& path) {
     browser->setObjectName(QStringLiteral("userGuideText"));
     browser->setOpenExternalLinks(true);
     browser->setSource(QUrl::fromLocalFile(path), QTextDocument::MarkdownResource);
+    fitImagesTo(browser->document(), 700);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
     connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     auto* layout = new QVBoxLayout(&dialog);
