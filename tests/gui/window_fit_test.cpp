@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTest>
 #include <memory>
 
 #include "app/gui/run/learning_curves_panel.h"
@@ -156,6 +157,22 @@ TEST_P(WindowFit, ABannerOrAPythonAgentNeverGrowsTheWindowBeyondAProjector) {
     fitsTheProjector("a long message with a long traceback");
     window->errorBanner()->dismiss();
     fitsTheProjector("the banner dismissed");
+}
+
+// The learning curves open (Ctrl+L) under the table, and a refusal in the banner above it: the banner takes its
+// lines from the table, not from the screen (the window grew 48 pixels past a projector and stayed so).
+TEST_P(WindowFit, ABannerWithTheCurvesOpenNeverGrowsTheWindowBeyondAProjector) {
+    const QSize fitted = kProjector - kFrame;
+    window->resize(fitted);
+    QTest::keyClick(window.get(), Qt::Key_L, Qt::ControlModifier);
+    for (int i = 0; i < 3; ++i) QApplication::processEvents();
+    ASSERT_TRUE(window->curvesDock()->isVisible());
+    ASSERT_LE(window->minimumSizeHint().height(), fitted.height()) << "the curves alone do not fit";
+    window->chooseEnvironment(QStringLiteral("serial-crawler"));
+    ASSERT_FALSE(window->errorBanner()->message().isEmpty()) << "value iteration on the robot is refused";
+    for (int i = 0; i < 3; ++i) QApplication::processEvents();
+    EXPECT_LE(window->minimumSizeHint().height(), fitted.height());
+    EXPECT_LE(window->height(), fitted.height());
 }
 
 INSTANTIATE_TEST_SUITE_P(Languages, WindowFit, ::testing::Values("en", "de"));

@@ -100,15 +100,19 @@ void ErrorBanner::showError(const QString& message) {
     details_->setVisible(lineEnd >= 0);
     // All of it, also when the banner shows only its start.
     text_->setToolTip(message.left(2000));
+    const bool wasHidden = isHidden();
     show();
     scroll_->updateGeometry();
+    if (wasHidden) emit shownChanged(true);
 }
 
 void ErrorBanner::dismiss() {
     text_->clear();
     details_->clear();
     details_->hide();
+    if (isHidden()) return;
     hide();
+    emit shownChanged(false);
 }
 
 QString ErrorBanner::message() const {

@@ -27,6 +27,10 @@ public:
     /** The lines after the first (a traceback), as shown; empty when there are none. */
     QString details() const;
 
+signals:
+    /** The banner was shown (true) or hidden (false): the widget below gives up, or takes back, its lines. */
+    void shownChanged(bool shown);
+
 private:
     QLabel* text_;
     QLabel* details_;

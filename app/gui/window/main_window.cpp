@@ -52,6 +52,8 @@ ParameterSet withValuesOf(ParameterSet defaults, const ParameterSet& kept) {
         if (kept.contains(it.key())) it.value() = kept.value(it.key());
     return defaults;
 }
+// The value table's least height while the banner is above it: five rows of cells that can still be read.
+constexpr int kLeastTableHeightUnderABanner = 200;
 }  // namespace
 
 MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(parent), session_(session) {
@@ -65,6 +67,14 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     centreLayout->addWidget(errorBanner_);
     centreLayout->addWidget(valueTable_, 1);
     centreLayout->addWidget(runControls_);
+    // The banner's lines come out of the table's least height, not out of the screen: with the learning curves
+    // open under a German window the column is already a projector high (the window grew 48 pixels past it, and
+    // stayed so after the banner went).
+    connect(errorBanner_, &ErrorBanner::shownChanged, this, [this, centreLayout](bool shown) {
+        const int least = valueTable_->minimumSizeHint().height() - errorBanner_->minimumSizeHint().height() -
+                          centreLayout->spacing();
+        valueTable_->setMinimumHeight(shown ? qMax(kLeastTableHeightUnderABanner, least) : 0);
+    });
     auto* splitter = new QSplitter(this);
     splitter->setObjectName(QStringLiteral("setupSplitter"));
     setupPanel_ = new SetupPanel(session_.registry(), this);
