@@ -12,6 +12,7 @@ const char* stopReasonName(StopReason reason) {
     case StopReason::Converged: return "converged";
     case StopReason::MaxSweeps: return "max-sweeps";
     case StopReason::Diverging: return "diverging";
+    case StopReason::Overflow: return "overflow";
     default: return "running";
     }
 }
@@ -218,7 +219,7 @@ StopReason ValueIterationPlanner::step() {
     // Overflow: at γ < 1 only rewards near the float range get there (V is at most max|r| / (1 - γ)).
     if (!stats.finite) {
         divergence_ = 0;
-        return stop_ = StopReason::Diverging;
+        return stop_ = StopReason::Overflow;
     }
     if (residual_ <= options_.theta) return stop_ = StopReason::Converged;
 

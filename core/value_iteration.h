@@ -13,9 +13,9 @@ namespace core {
 
 enum class SweepMode : uint8_t { Synchronous, InPlace };
 
-enum class StopReason : uint8_t { None, Converged, MaxSweeps, Diverging };
+enum class StopReason : uint8_t { None, Converged, MaxSweeps, Diverging, Overflow };
 
-const char* stopReasonName(StopReason reason);  // "running", "converged", "max-sweeps", "diverging"
+const char* stopReasonName(StopReason reason);  // "running", "converged", "max-sweeps", "diverging", "overflow"
 const char* sweepModeName(SweepMode mode);      // "sync", "inplace"
 
 struct SweepConfig {
@@ -55,8 +55,10 @@ struct PlannerOptions {
  * Sweeps on demand ("next iteration") or until it stops (docs/cli.md, "When the sweeps stop"):
  *  - converged: the residual is at most theta, or it stays within a few float ulps of the values for
  *    kStallSweeps sweeps (float precision is exhausted; at γ = 1 planWorld goes on in double precision);
- *  - diverging: a value is no longer finite, or, at γ = 1, provenDivergence() proves that the values grow or
- *    fall without bound (checked after sweeps 1, 2, 4, 8, ... and then every 1024th);
+ *  - diverging: at γ = 1, provenDivergence() proves that the values grow or fall without bound (checked after
+ *    sweeps 1, 2, 4, 8, ... and then every 1024th);
+ *  - overflow: a value is no longer finite, which says only that it left the float range (±3.4e38): a world
+ *    paying -1e38 on each of four steps to its terminal has finite values that floats cannot hold;
  *  - max-sweeps.
  * A residual that stops shrinking is never taken for divergence: slow chains and float precision do that too.
  */
@@ -90,7 +92,7 @@ public:
     Value residual() const { return residual_; }
     Value span() const { return span_; }
     StopReason stop() const { return stop_; }
-    /** For StopReason::Diverging: whether the values grow (+1) or fall (-1) without bound; 0 when they overflowed. */
+    /** For StopReason::Diverging: whether the values grow (+1) or fall (-1) without bound; 0 otherwise. */
     int32_t divergence() const { return divergence_; }
     const PlannerOptions& options() const { return options_; }
 

@@ -10,9 +10,11 @@
 // written or the system says why not, and only then committed.
 #include "sdk/atomic_save.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -40,9 +42,41 @@ bool writeAll(QFileDevice& file, const QByteArray& data, QString* reason) {
     return true;
 }
 
+bool writeIntoDescriptor(int fd, const QByteArray& data, QString* reason);
+
+// A named pipe is opened only once a program reads from it: a plain open() would wait for a reader forever, so
+// a mistyped path (or a reader that died) froze the command without a word. It waits a few seconds for one.
+bool writeIntoNamedPipe(const QString& path, const QByteArray& data, QString* reason) {
+    const QByteArray name = QFile::encodeName(path);
+    constexpr int kWaitMs = 2000;
+    constexpr int kNapMs = 50;
+    int fd = -1;
+    for (int waited = 0;; waited += kNapMs) {
+        fd = ::open(name.constData(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd >= 0 || errno != ENXIO || waited >= kWaitMs) break;
+        ::usleep(kNapMs * 1000);
+    }
+    if (fd < 0) {
+        if (reason)
+            *reason = errno == ENXIO ? QCoreApplication::translate("AtomicSave",
+                                                                   "it is a named pipe that no program reads from "
+                                                                   "(waited %1 s)")
+                                           .arg(kWaitMs / 1000)
+                                     : QString::fromLocal8Bit(std::strerror(errno));
+        return false;
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // from here on as the shell's `>` writes
+    const bool written = writeIntoDescriptor(fd, data, reason);
+    ::close(fd);
+    return written;
+}
+
 // A device or a pipe (/dev/null, /dev/stdout, a FIFO a script reads) is written into, as a shell's `>` would:
 // renaming a temporary file over it would replace the device node itself (as root) with a plain file.
 bool writeIntoSpecialFile(const QString& path, const QByteArray& data, QString* reason) {
+    struct stat status = {};
+    if (::stat(QFile::encodeName(path).constData(), &status) == 0 && S_ISFIFO(status.st_mode))
+        return writeIntoNamedPipe(path, data, reason);
     QFile file(path);
     if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
         if (reason) *reason = file.errorString();

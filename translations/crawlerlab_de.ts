@@ -184,6 +184,14 @@
     </message>
 </context>
 <context>
+    <name>AtomicSave</name>
+    <message>
+        <location filename="../sdk/atomic_save.cpp" line="+61" />
+        <source>it is a named pipe that no program reads from (waited %1 s)</source>
+        <translation>es ist eine benannte Pipe, aus der kein Programm liest (%1 s gewartet)</translation>
+    </message>
+</context>
+<context>
     <name>CrawlerLabCli</name>
     <message>
         <location filename="../app/cli/arguments.cpp" line="+32" />
@@ -520,6 +528,13 @@
         <location line="+2" />
         <source>the WORLD and --policy cannot both be - (standard input holds one file)</source>
         <translation>WORLD und --policy können nicht beide - sein (die Standardeingabe enthält eine Datei)</translation>
+    </message>
+    <message>
+        <location line="+32" />
+        <source>crawlerlab-cli: the values left the float range (±3.4e38) after sweep %1: scale the rewards down
+</source>
+        <translation>crawlerlab-cli: die Werte haben nach Durchlauf %1 den Float-Bereich (±3,4e38) verlassen: verkleinern Sie die Belohnungen
+</translation>
     </message>
     <message>
         <location filename="../app/cli/tabulate_command.cpp" line="+20" />

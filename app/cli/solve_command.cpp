@@ -140,7 +140,15 @@ int plan(const QStringList& args, bool evaluate) {
         out(valueTableText(world, report.values.data(), report.policy.data()));
         out("cycle from the start: " + cycleText(world, report.cycle) + "\n");
     }
-    // Diverging is a result, not a failure of the program, but scripts may want to notice it.
+    // Diverging is a result, not a failure of the program, but scripts may want to notice it. Values past the
+    // float range are no result at all: the world's rewards are too large for the program.
+    if (report.stop == StopReason::Overflow) {
+        err(QCoreApplication::translate("CrawlerLabCli",
+                                        "crawlerlab-cli: the values left the float range (±3.4e38) after sweep %1: "
+                                        "scale the rewards down\n")
+                .arg(report.sweeps));
+        return 1;
+    }
     return report.stop == StopReason::Diverging ? 3 : 0;
 }
 }  // namespace

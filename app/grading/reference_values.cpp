@@ -88,7 +88,7 @@ QString notConverged(const PlanReport& p, core::Value gamma) {
                    "so its value has no limit; use a gamma below 1, a world whose states all reach a "
                    "terminal, or a values check after a fixed number of planner sweeps")
             .arg(p.sweeps);
-    if (p.stop == core::StopReason::Diverging)
+    if (p.stop == core::StopReason::Overflow || p.stop == core::StopReason::Diverging)
         return Text::tr("the planner's values overflow the floating-point range (at sweep %1)").arg(p.sweeps);
     return Text::tr("the planner did not converge within %1 sweeps").arg(p.sweeps);
 }

@@ -165,6 +165,8 @@ void ValueIterationAgent::learn(const Transition& transition) {
         if (planner_->stop() == StopReason::None) planner_->step();
         residual_ = planner_->residual();
         // The planner's own proof (core/divergence_proof.h), or values that are no longer finite.
+        if (planner_->stop() == StopReason::Overflow)
+            throw RunStopped("the values left the float range (±3.4e38): scale the rewards down");
         if (planner_->stop() == StopReason::Diverging)
             throw RunStopped(
                 divergence::message(options_.gamma, planner_->divergence(), residual_).toUtf8().constData());

@@ -39,7 +39,7 @@ class PlanResult(_TableResult):
         self.sweeps = data["sweeps"]
         self.residual = data["residual"]
         self.span = data["span"]
-        #: "converged", "max-sweeps" or "diverging"
+        #: "converged", "max-sweeps", "diverging" or "overflow"
         self.stop = data["stop"]
 
     def __repr__(self):

@@ -73,6 +73,22 @@ TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
         << r.err.toStdString();
 }
 
+// Four moves of -1e38 to the terminal: finite values (-4e38 at the start, by hand) that a float cannot hold. That is
+// no divergence (exit 3 would tell a student the values have no limit) but a world the program cannot compute.
+TEST(CliFaults, ValuesPastTheFloatRangeAreAnOverflowAndARunTimeFailure) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("huge.world.json");
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format":"crawlerlab.world","version":1,"rows":1,"cols":5,"map":["S...T"],
+                "rewards":{"right":[[-1e38,-1e38,-1e38,-1e38,0]]}})");
+    f.close();
+    const auto r = runCli({"solve", path, "--gamma", "1"}, {"LANGUAGE=en"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.out.contains("overflow after")) << r.out.toStdString();
+    EXPECT_TRUE(r.err.contains("the values left the float range")) << r.err.toStdString();
+}
+
 // The same words as the GUI's runner and an experiment give for this plugin (fault_cases.h); a fault before the
 // first step refuses the run instead of stopping it. Never a crash or an abort: always exit code 1, a run-time
 // failure.

@@ -5,7 +5,6 @@ CLI, whose interpreter has imported nothing yet; this process has the standard l
 helper modules are read again at every load, from its own folder."""
 import resource
 import shutil
-import signal
 import subprocess
 
 import crawlerlab
@@ -89,6 +88,8 @@ def test_a_crash_in_the_agents_code_names_its_file_and_line(tmp_path):
     limit_core = lambda: resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # noqa: E731 (no core file)
     result = subprocess.run([str(CLI), "learn", "preset:flat", "--algorithm", str(agent), "--steps", "5"],
                             capture_output=True, text=True, timeout=60, preexec_fn=limit_core)
-    assert result.returncode == -signal.SIGSEGV, result.stderr
+    # The traceback from Python's fault handler, then the CLI's watching process names the call (exit code 1).
+    assert result.returncode == 1, result.stderr
     assert "Fatal Python error: Segmentation fault" in result.stderr
+    assert "the agent python crashed in act() (signal 11, SIGSEGV)" in result.stderr, result.stderr
     assert f'File "{agent}", line 9 in act' in result.stderr, result.stderr

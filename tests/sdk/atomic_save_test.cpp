@@ -116,6 +116,20 @@ TEST(AtomicSave, APipeOrADeviceIsWrittenIntoAndStaysWhatItWas) {
     }
 }
 
+// Without a reader the open would wait forever (a command froze on a mistyped path); the save waits two seconds
+// for a reader, then says why it failed, and the pipe stays a pipe.
+TEST(AtomicSave, ANamedPipeThatNoProgramReadsIsRefusedAfterAShortWait) {
+    QTemporaryDir dir;
+    const QString fifo = dir.filePath(QStringLiteral("pipe"));
+    ASSERT_EQ(mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    QString reason;
+    EXPECT_FALSE(writeFileAtomically(fifo, pattern(100), &reason));
+    EXPECT_EQ(reason.toStdString(), "it is a named pipe that no program reads from (waited 2 s)");
+    struct stat status {};
+    ASSERT_EQ(stat(QFile::encodeName(fifo).constData(), &status), 0);
+    EXPECT_TRUE(S_ISFIFO(status.st_mode));
+}
+
 // `--junit /dev/stdout > report.txt`: /dev/stdout leads to report.txt, which must keep what was printed before
 // and get the new bytes after it, neither be renamed over nor truncated.
 TEST(AtomicSave, TheProcesssOwnStdoutIsWrittenToWhereverItGoes) {

@@ -74,6 +74,25 @@ TEST(WorldGammaOne, AMillionStatesPayingOneEverywhereDivergeAtOnce) {
     EXPECT_LE(r.sweeps, 2);
 }
 
+// A corridor to its terminal whose moves each cost 1e38, a finite reward: by hand V = -1e38 per step left, so
+// three steps (-3e38) fit a float and four (-4e38) do not. That is an overflow of finite values, not a divergence
+// (which says the values have no limit), and no divergence proof is claimed.
+TEST(WorldGammaOne, FiniteValuesPastTheFloatRangeAreAnOverflowNotADivergence) {
+    for (const int cells : {4, 5}) {
+        World w = World::blank(1, cells);
+        w.cells[w.stateAt(0, cells - 1)] = core::CellKind::Terminal;
+        for (int c = 0; c + 1 < cells; ++c) w.reward(0, c, core::Right) = -1e38f;
+        const PlanReport r = plan(w, Backup::Optimal, 1);
+        if (cells == 4) {
+            EXPECT_EQ(r.stop, StopReason::Converged);
+            EXPECT_FLOAT_EQ(r.values[0], -3e38f);
+        } else {
+            EXPECT_EQ(r.stop, StopReason::Overflow);
+            EXPECT_EQ(r.divergence, 0);
+        }
+    }
+}
+
 // Slip makes every move random; a proof must not need a cycle of one policy.
 TEST(WorldGammaOne, ASlipperyWorldWithoutEndDivergesUpOrDownWithItsRewards) {
     World w = World::blank(3, 3);
