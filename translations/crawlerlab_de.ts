@@ -245,7 +245,8 @@
         <translation>--out -: die Ergebnisse sind ein Ordner mit CSV-, JSON- und Diagrammdateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
     </message>
     <message>
-        <location line="+28" />
+        <location line="+29" />
+        <location line="+2" />
         <location filename="../app/cli/solve_command.cpp" line="+59" />
         <location line="+4" />
         <source>%1: %2</source>
@@ -2556,12 +2557,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::ExperimentRunner</name>
     <message>
-        <location filename="../app/experiment/experiment_runner.cpp" line="+80" />
+        <location filename="../app/experiment/experiment_runner.cpp" line="+59" />
+        <source>the plugin "%1" did not load: %2</source>
+        <translation>das Plugin „%1“ wurde nicht geladen: %2</translation>
+    </message>
+    <message>
+        <location line="+36" />
         <source>the environment %1 has no terminal cell and no dead end, so an episode never ends; give "steps"</source>
         <translation>die Umgebung %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; gib "steps" an</translation>
     </message>
     <message>
-        <location line="+146" />
+        <location line="+151" />
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -2717,7 +2723,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+54" />
+        <location filename="../sdk/runner/stepper.cpp" line="+55" />
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -2777,12 +2783,14 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
+        <location line="+3" />
         <source>%1: %2 threw an exception in %3(): %4</source>
         <translation>%1: %2 hat in %3() eine Ausnahme geworfen: %4</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="-4" />
+        <location line="+7" />
         <source>%1: %2 threw an unknown exception in %3()</source>
         <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
     </message>

@@ -80,6 +80,9 @@ int experimentCommand(const QStringList& args) {
     std::optional<ExperimentResults> results = runner.run(*spec, options, &error);
     std::signal(SIGINT, SIG_DFL);
     interrupted = nullptr;
+    // A plugin that failed at the start is a run-time failure, as in `learn`; anything else the file's mistake.
+    if (!results && runner.stoppedByAPluginAtTheStart())
+        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(a.positional()[0], error));
     if (!results)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(a.positional()[0], error));
     if (results->cancelled) err("\ninterrupted: writing the runs that finished\n");

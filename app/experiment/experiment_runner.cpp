@@ -44,10 +44,21 @@ std::mutex createMutex;
 
 }  // namespace
 
-bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
+bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* pluginFault) const {
+    if (pluginFault) *pluginFault = false;
     auto fail = [error](const QString& key, const QString& what) {
         if (error) *error = key + QStringLiteral(": ") + what;
         return false;
+    };
+    auto faultOfAPlugin = [&](const QString& key, const QString& what) {
+        if (pluginFault) *pluginFault = true;
+        return fail(key, what);
+    };
+    // A plugin that is there but did not load is named with its reason, never as unknown.
+    auto notLoaded = [&](const QString& key, const QString& id) {
+        return faultOfAPlugin(key, QCoreApplication::translate("crawlerlab::ExperimentRunner",
+                                                               "the plugin \"%1\" did not load: %2")
+                                       .arg(id, registry_.failureOf(id)));
     };
     // The environment of every value: the swept one's key names where it went wrong.
     std::vector<std::unique_ptr<Environment>> environments;
@@ -57,6 +68,10 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
         const QString where = swept ? QStringLiteral("sweep.values[%1]").arg(v) : QStringLiteral("environment");
         const QString id = spec.environmentFor(v);
         EnvironmentPlugin* envPlugin = registry_.environmentPlugin(id);
+        if (!envPlugin && !registry_.failureOf(id).isEmpty())
+            return notLoaded(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
+                                                                                    : QStringLiteral("environment.plugin"),
+                             id);
         if (!envPlugin)
             return fail(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
                                                                                : QStringLiteral("environment.plugin"),
@@ -90,6 +105,8 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
         const QString key =
             spec.sweepKey.isEmpty() ? QStringLiteral("algorithm") : QStringLiteral("sweep.values[%1]").arg(v);
         AgentPlugin* plugin = registry_.agentPlugin(spec.algorithmFor(v));
+        if (!plugin && !registry_.failureOf(spec.algorithmFor(v)).isEmpty())
+            return notLoaded(sweptAlgorithm ? key : QStringLiteral("algorithm.plugin"), spec.algorithmFor(v));
         if (!plugin)
             return fail(sweptAlgorithm ? key : QStringLiteral("algorithm.plugin"),
                         QStringLiteral("unknown algorithm \"%1\" (loaded: %2)")
@@ -112,15 +129,18 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error) const {
         Stepper stepper;
         stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v)});
         AgentSnapshot snapshot;
-        if (!stepper.begin(&why)) return fail(QStringLiteral("algorithm"), why);
-        if (!stepper.snapshot(snapshot)) return fail(QStringLiteral("algorithm"), stepper.failure());
+        // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file.
+        if (!stepper.begin(&why))
+            return stepper.failure().isEmpty() ? fail(QStringLiteral("algorithm"), why)
+                                               : faultOfAPlugin(QStringLiteral("algorithm"), why);
+        if (!stepper.snapshot(snapshot)) return faultOfAPlugin(QStringLiteral("algorithm"), stepper.failure());
     }
     return true;
 }
 
 std::optional<ExperimentResults> ExperimentRunner::run(const ExperimentSpec& spec, const ExperimentOptions& options,
                                                        QString* error) {
-    if (!check(spec, error)) return std::nullopt;
+    if (!check(spec, error, &pluginFaultAtTheStart_)) return std::nullopt;
     const auto started = std::chrono::steady_clock::now();
     cancelled_ = false;
 

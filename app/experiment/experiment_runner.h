@@ -28,15 +28,20 @@ public:
 
     /**
      * Checks the spec against the plugins (ids and parameters of every value) without running anything.
-     * Returns false and sets `error` naming the key, e.g. "sweep.values[2]: parameter 'gamma': ...".
+     * Returns false and sets `error` naming the key, e.g. "sweep.values[2]: parameter 'gamma': ...". `pluginFault`
+     * (optional) says whether a plugin failed (did not load, threw, or broke a rule at the start): a run-time
+     * failure, where anything else is a mistake in the file.
      */
-    bool check(const ExperimentSpec& spec, QString* error) const;
+    bool check(const ExperimentSpec& spec, QString* error, bool* pluginFault = nullptr) const;
 
     /**
      * Runs the experiment; blocks until every run is done or cancel() was called (then the results hold the
      * runs that finished and `cancelled` is set). Returns nothing and sets `error` when check() fails.
      */
     std::optional<ExperimentResults> run(const ExperimentSpec& spec, const ExperimentOptions& options, QString* error);
+
+    /** Whether the last run() stopped before any run because a plugin failed (check()'s `pluginFault`). */
+    bool stoppedByAPluginAtTheStart() const { return pluginFaultAtTheStart_; }
 
     /** Stops a run() in progress after the runs under way; any thread. */
     void cancel() { cancelled_ = true; }
@@ -47,6 +52,7 @@ private:
 
     const PluginRegistry& registry_;
     std::atomic<bool> cancelled_{false};
+    bool pluginFaultAtTheStart_ = false;
 };
 
 }  // namespace crawlerlab

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sdk/plugin/environment.h"
+#include "sdk/plugin/run_stopped.h"
 
 namespace crawlerlab {
 
@@ -31,7 +32,19 @@ struct EnvironmentInfo {
         EnvironmentInfo info;
         info.rows = environment.rows();
         info.cols = environment.cols();
-        info.availableActions = [&environment](core::StateId s) { return environment.availableActions(s); };
+        // An exception from the environment passes through the agent's call: it is marked as the environment's,
+        // so that the message blames the plugin whose code threw, not the agent that asked.
+        info.availableActions = [&environment](core::StateId s) {
+            try {
+                return environment.availableActions(s);
+            } catch (const RunStopped&) {
+                throw;
+            } catch (const std::exception& e) {
+                throw EnvironmentCallFailed("availableActions", e.what());
+            } catch (...) {
+                throw EnvironmentCallFailed("availableActions", nullptr);
+            }
+        };
         info.model = environment.model();
         return info;
     }

@@ -20,4 +20,22 @@ public:
     ~RunStopped() override;
 };
 
+/**
+ * An exception that an environment threw in a call an agent made through EnvironmentInfo (availableActions);
+ * the stepper names the environment. what() is the environment's own message, or empty for a non-standard one.
+ */
+class CRAWLERLAB_SDK_EXPORT EnvironmentCallFailed : public std::runtime_error {
+public:
+    EnvironmentCallFailed(const char* function, const char* message)
+        : std::runtime_error(message ? message : ""), function_(function), known_(message != nullptr) {}
+    ~EnvironmentCallFailed() override;
+    const char* function() const { return function_; }
+    /** Whether the environment threw a std::exception (else what() is empty). */
+    bool known() const { return known_; }
+
+private:
+    const char* function_;
+    bool known_;
+};
+
 }  // namespace crawlerlab

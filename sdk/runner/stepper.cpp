@@ -12,6 +12,7 @@ using core::ActionMask;
 using core::StateId;
 
 RunStopped::~RunStopped() = default;
+EnvironmentCallFailed::~EnvironmentCallFailed() = default;
 
 namespace {
 // Marks the step() or begin() it lives in: the messages say "step N" or "at the start" while it runs.
@@ -108,6 +109,11 @@ QString Stepper::messageOfCurrentException() const {
         throw;
     } catch (const RunStopped& e) {
         return tr("%1: %2").arg(where(), QString::fromUtf8(e.what()));
+    } catch (const EnvironmentCallFailed& e) {
+        const QString called = QString::fromLatin1(e.function());
+        if (!e.known()) return tr("%1: %2 threw an unknown exception in %3()").arg(where(), environmentName(), called);
+        return tr("%1: %2 threw an exception in %3(): %4")
+            .arg(where(), environmentName(), called, QString::fromLocal8Bit(e.what()));
     } catch (const std::exception& e) {
         return tr("%1: %2 threw an exception in %3(): %4")
             .arg(where(), who, function, QString::fromLocal8Bit(e.what()));

@@ -164,8 +164,9 @@ TEST(CliFaults, AnExperimentWithAFaultyAgentNamesEachStoppedRunWithTheSameMessag
         const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
                               {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
         // Every run failed: the command fails too, a run-time failure. A plugin that fails at the start is found
-        // while the experiment file is checked, before any run: the file cannot be used, as for a bad one (2).
-        EXPECT_EQ(r.exitCode, c.atSetup ? 2 : 1) << c.name;
+        // while the experiment file is checked, before any run: a run-time failure too, as in `learn` (not 2, the
+        // code of a mistake in the file).
+        EXPECT_EQ(r.exitCode, 1) << c.name;
         if (c.atSetup) {
             // The last line (Qt may warn about its runtime folder before it).
             EXPECT_TRUE(r.err.endsWith(

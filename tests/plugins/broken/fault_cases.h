@@ -93,6 +93,12 @@ inline const EnvironmentFaultCase kEnvironmentFaultCases[] = {
     {"reset-off-grid", 0,
      "at the start: the environment test-faulty-environment started an episode in state -5, outside its 4 states",
      true},
+    // The agent's first snapshot asks the environment for each state's actions, which throws: the exception
+    // passes through the agent's call, but it is the environment's.
+    {"actions-throw", 0,
+     "before the first step: the environment test-faulty-environment threw an exception in availableActions(): "
+     "student bug in availableActions()",
+     true},
 };
 
 }  // namespace crawlerlab::testing

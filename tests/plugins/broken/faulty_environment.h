@@ -13,7 +13,7 @@
 
 namespace crawlerlab::testing {
 
-enum class EnvironmentFault { StepThrows, NextOffGrid, NaNReward, RefusesListedAction, ResetOffGrid };
+enum class EnvironmentFault { StepThrows, NextOffGrid, NaNReward, RefusesListedAction, ResetOffGrid, ActionsThrow };
 
 class FaultyEnvironment : public Environment {
 public:
@@ -24,6 +24,7 @@ public:
     int cols() const override { return kCells; }
     core::StateId reset() override { return fault_ == EnvironmentFault::ResetOffGrid ? -5 : 0; }
     core::ActionMask availableActions(core::StateId s) const override {
+        if (fault_ == EnvironmentFault::ActionsThrow) throw std::runtime_error("student bug in availableActions()");
         core::ActionMask mask = 0;
         if (s > 0 && s < kCells) mask |= core::actionBit(core::Left);
         if (s >= 0 && s + 1 < kCells) mask |= core::actionBit(core::Right);
@@ -58,6 +59,7 @@ inline EnvironmentFault environmentFaultNamed(const QString& name) {
     if (name == QLatin1String("nan-reward")) return EnvironmentFault::NaNReward;
     if (name == QLatin1String("refuses-listed-action")) return EnvironmentFault::RefusesListedAction;
     if (name == QLatin1String("reset-off-grid")) return EnvironmentFault::ResetOffGrid;
+    if (name == QLatin1String("actions-throw")) return EnvironmentFault::ActionsThrow;
     return EnvironmentFault::StepThrows;
 }
 
