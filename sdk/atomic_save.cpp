@@ -53,8 +53,24 @@ bool writeIntoSpecialFile(const QString& path, const QByteArray& data, QString* 
     return true;
 }
 
-// The descriptor a path names when it is one of this process's own (/dev/stdout, /dev/stderr, /dev/fd/N,
-// /proc/self/fd/N, directly or through links); -1 for any other path. With stdout redirected to a file,
+bool writeIntoDescriptor(int fd, const QByteArray& data, QString* reason) {
+    std::fflush(nullptr);  // what this process printed before comes first
+    qsizetype done = 0;
+    while (done < data.size()) {
+        const ssize_t n = ::write(fd, data.constData() + done, static_cast<size_t>(data.size() - done));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            if (reason) *reason = QString::fromLocal8Bit(std::strerror(n < 0 ? errno : EIO));
+            return false;
+        }
+        done += n;
+    }
+    if (reason) reason->clear();
+    return true;
+}
+}  // namespace
+
+// With stdout redirected to a file,
 // /dev/stdout leads to that file: renaming over it would replace the redirect's target, and opening it again
 // would truncate what this process already wrote there, so such a path is written to the descriptor itself.
 int ownDescriptor(const QString& path) {
@@ -75,23 +91,6 @@ int ownDescriptor(const QString& path) {
     }
     return -1;
 }
-
-bool writeIntoDescriptor(int fd, const QByteArray& data, QString* reason) {
-    std::fflush(nullptr);  // what this process printed before comes first
-    qsizetype done = 0;
-    while (done < data.size()) {
-        const ssize_t n = ::write(fd, data.constData() + done, static_cast<size_t>(data.size() - done));
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            if (reason) *reason = QString::fromLocal8Bit(std::strerror(n < 0 ? errno : EIO));
-            return false;
-        }
-        done += n;
-    }
-    if (reason) reason->clear();
-    return true;
-}
-}  // namespace
 
 bool writeFileAtomically(const QString& path, const QByteArray& data, QString* reason) {
     const int fd = ownDescriptor(path);

@@ -22,6 +22,12 @@ namespace crawlerlab {
 CRAWLERLAB_SDK_EXPORT bool writeFileAtomically(const QString& path, const QByteArray& data, QString* reason);
 
 /**
+ * The descriptor `path` names when it is one of this process's own (/dev/stdout, /dev/stderr, /dev/fd/N,
+ * /proc/self/fd/N, directly or through links); -1 for any other path.
+ */
+CRAWLERLAB_SDK_EXPORT int ownDescriptor(const QString& path);
+
+/**
  * Makes the folder `path` and any missing parents. False with `error` "PATH: reason", the system's words for
  * the first folder that could not be made ("Read-only file system", "Permission denied", "Not a directory").
  */

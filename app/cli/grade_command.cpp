@@ -12,12 +12,12 @@
 #include "app/grading/grader.h"
 #include "app/grading/isolated_run.h"
 #include "app/grading/output_overlap.h"
+#include "app/grading/output_target.h"
 #include "app/grading/reference_values.h"
 #include "app/grading/submission_folder.h"
 #include "app/grading/worker_namespace.h"
 #include "arguments.h"
 #include "commands.h"
-#include "sdk/atomic_save.h"
 
 namespace crawlerlab::cli {
 
@@ -61,16 +61,26 @@ void checkOutput(const Arguments& a, const char* option) {
     if (target.exists() && !target.isWritable()) fail(Text::tr("the file is not writable"));
 }
 
-// `-` is standard output (the report then goes to standard error); a file that cannot be written is a run-time
-// failure, as for every other output (docs/cli.md, "Exit codes").
-void save(const QString& option, const QString& path, const QByteArray& data) {
-    if (path == QLatin1String("-")) {
+// What an output is, fixed before grading (output_target.h): a file that cannot be written is a run-time failure,
+// as for every other output (docs/cli.md, "Exit codes").
+std::unique_ptr<OutputTarget> openOutput(const Arguments& a, const char* option) {
+    if (!a.has(option)) return nullptr;
+    QString error;
+    std::unique_ptr<OutputTarget> target = OutputTarget::open(a.text(option), &error);
+    if (!target) throw RunFailure(QStringLiteral("--%1 %2: %3").arg(QLatin1String(option), a.text(option), error));
+    return target;
+}
+
+// `-` is standard output (the report then goes to standard error).
+void save(const char* option, const Arguments& a, OutputTarget* target, const QByteArray& data) {
+    if (!target) return;
+    if (target->kind() == OutputTarget::Kind::StandardOutput) {
         out(QString::fromUtf8(data));
         return;
     }
     QString error;
-    if (!writeFileAtomically(path, data, &error))
-        throw RunFailure(QStringLiteral("--%1 %2: %3").arg(option, path, error));
+    if (!target->write(data, &error))
+        throw RunFailure(QStringLiteral("--%1 %2: %3").arg(QLatin1String(option), a.text(option), error));
 }
 
 }  // namespace
@@ -118,6 +128,8 @@ int gradeCommand(const QStringList& args) {
     const QString overlap = outputOverlap({{"summary", a.text("summary")}, {"junit", a.text("junit")}},
                                           assignment->file, a.text("algorithm"), a.text("submissions"));
     if (!overlap.isEmpty()) throw UsageError(overlap);
+    const std::unique_ptr<OutputTarget> summary = openOutput(a, "summary");
+    const std::unique_ptr<OutputTarget> junit = openOutput(a, "junit");
 
     QString why;
     if (!agentNamespaceAvailable(&why))
@@ -139,8 +151,8 @@ int gradeCommand(const QStringList& args) {
             print(reportText(r) + (submissions.size() > 1 ? QStringLiteral("\n") : QString()));
         reports.push_back(std::move(r));
     }
-    if (a.has("junit")) save(QStringLiteral("junit"), a.text("junit"), junitXml(reports));
-    if (a.has("summary")) save(QStringLiteral("summary"), a.text("summary"), summaryCsv(*assignment, reports));
+    if (junit) save("junit", a, junit.get(), junitXml(reports));
+    if (summary) save("summary", a, summary.get(), summaryCsv(*assignment, reports));
     // A failed test is a result of grading, not a failure of the grader: exit 3 (docs/cli.md, "Exit codes").
     for (const GradeReport& r : reports)
         if (r.failures() > 0) return 3;

@@ -17,6 +17,8 @@ add_library(crawlerlab_grading STATIC
     isolated_run.h
     output_overlap.cpp
     output_overlap.h
+    output_target.cpp
+    output_target.h
     reference_values.cpp
     reference_values.h
     submission_folder.cpp

@@ -136,6 +136,10 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
         IsolationLimits limits;
         limits.seconds = t.timeLimit;
         limits.memoryMb = t.memoryLimitMb;
+        // Python salts its string hashes afresh in every process, so the order of a set of strings, and what an
+        // agent does with it, could change between two runs of the grader: every worker gets the same salt, and a
+        // grade is the same when it is run again (the determinism check sets salts of its own).
+        limits.environment[QStringLiteral("PYTHONHASHSEED")] = QStringLiteral("0");
         const IsolatedOutcome outcome =
             t.check == CheckKind::Determinism ? runTwice(worker, job, limits) : runIsolated(worker, job, limits);
         if (!outcome.failure.isEmpty() && !outcome.agentLoaded && !outcome.timedOut && !outcome.answered &&
@@ -166,6 +170,9 @@ GradeReport grade(const Assignment& assignment, const QString& algorithm, const 
         r.passed = verdict.passed;
         if (!r.passed) {
             r.reason = verdict.reason;
+            // A traceback or a loader's error names the file the worker loaded: for a copy, a temporary folder's
+            // new name on every run. The report names the student's own file, and is the same every time.
+            if (file != QFileInfo(algorithm).absoluteFilePath()) r.reason.replace(file, algorithm);
             // An allocation that failed under RLIMIT_AS reads as an exception; say which limit it met.
             if (r.reason.contains(QLatin1String("bad_alloc")) || r.reason.contains(QLatin1String("MemoryError")))
                 r.reason += Text::tr(" (the memory limit is %1 MB)").arg(t.memoryLimitMb);

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
@@ -121,8 +122,20 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     const rlim_t output = static_cast<rlim_t>(limits.outputBytes);
     const rlim_t cpu = static_cast<rlim_t>(limits.seconds) + 2;  // a backstop should the grader itself be stopped
     // Runs in the child between fork and exec: only async-signal-safe calls.
+    // The worker starts in an empty folder of its own: a relative path of the grader's (its outputs, its
+    // assignment) names nothing there.
+    const QString home = dir.filePath(QStringLiteral("cwd"));
+    if (!QDir().mkdir(home)) {
+        outcome.failure = Text::tr("the grader could not make a temporary folder: %1").arg(home);
+        return outcome;
+    }
+    process.setWorkingDirectory(home);
     process.setChildProcessModifier([memory, output, cpu] {
-        ::setpgid(0, 0);
+        // A session of its own, and so no controlling terminal: the grader's terminal (/dev/tty) cannot be
+        // opened, so the agent can neither type into the teacher's shell (TIOCSTI), nor stop or interrupt the
+        // grader with a ^Z or ^C there, nor print a forged report on it. The session is also the process group
+        // that killGroup() ends.
+        if (::setsid() < 0) ::setpgid(0, 0);
         const struct rlimit as = {memory, memory};
         const struct rlimit fsize = {output, output};
         const struct rlimit core = {0, 0};

@@ -94,8 +94,8 @@ QString notConverged(const PlanReport& p, core::Value gamma) {
 }
 
 // Why no episode from the world's start can end (the start has no action, or no terminal or dead end can be
-// reached from it); empty when one can. A test that runs episodes, or follows the greedy path to its end, is
-// impossible there: every student would fail it.
+// reached from it); empty when one can. A test that runs episodes, or follows the greedy path to its end (every
+// learning test), is impossible there: every student would fail it.
 QString noEpisodeEnds(const GradingTest& test) {
     const World& w = test.world.world;
     const core::GridWorld g = w.view();
@@ -150,8 +150,9 @@ Reference referenceOf(const GradingTest& test) {
         r.optimal = converged(w, gamma, core::Backup::Optimal, core::SweepMode::Synchronous);
         r.problem = notConverged(r.optimal, gamma);
     }
-    if (r.problem.isEmpty() && test.check == CheckKind::Learning && (test.episodes > 0 || test.optimalPath))
-        r.problem = noEpisodeEnds(test);
+    // The learning check follows the greedy path to a terminal, also after a number of steps: where none can be
+    // reached every student fails, whatever the run.
+    if (r.problem.isEmpty() && test.check == CheckKind::Learning) r.problem = noEpisodeEnds(test);
     return r;
 }
 

@@ -29,6 +29,7 @@ crawlerlab_add_test(grading_cli_tests
     grading_isolation_test.cpp
     grading_assignments_test.cpp
     grading_cli_checks_test.cpp
+    grading_reach_test.cpp
     ../cli/cli_runner.h
   LIBS Qt6::Core)
 target_include_directories(grading_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -161,6 +161,10 @@ TEST(GradingIsolation, ASubmissionCannotImportAnotherStudentsFile) {
     EXPECT_EQ(reports.value("eve.py").value("points").toDouble(), 0);
     EXPECT_TRUE(firstReason(reports.value("eve.py")).contains(QStringLiteral("No module named 'bob'")))
         << firstReason(reports.value("eve.py")).toStdString();
+    // The traceback names the student's file, not the temporary copy the worker loaded (a new name every run).
+    EXPECT_TRUE(firstReason(reports.value("eve.py"))
+                    .contains(QStringLiteral("File \"%1\", line 1").arg(QDir(dir.path()).filePath("eve.py"))))
+        << firstReason(reports.value("eve.py")).toStdString();
 }
 
 #endif

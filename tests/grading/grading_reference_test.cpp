@@ -120,7 +120,10 @@ TEST(GradingReference, EpisodesThatCannotEndAreTheAssignmentsError) {
     a.tests[0].optimalPath = true;  // the greedy path to the end: impossible too
     EXPECT_FALSE(referenceProblem(a).isEmpty());
     a.tests[0].optimalPath = false;
-    a.tests[0].steps = 50;  // a number of steps runs anywhere
+    a.tests[0].steps = 50;  // the run ends after its steps, but its greedy path, which the check follows, cannot
+    EXPECT_EQ(referenceProblem(a), QStringLiteral("tests[0] \"learns\": from the start of w no terminal can be "
+                                                  "reached, so no episode ends; choose another world"));
+    a.tests[0].check = CheckKind::Determinism;  // a number of steps runs anywhere
     EXPECT_EQ(referenceProblem(a), QString());
     // Walled in on every side: the start has no move at all.
     a.tests = {episodesOn(R"(["#.", "S#"])", 2, 2)};

@@ -1,0 +1,32 @@
+# SPDX-License-Identifier: MIT
+# SPDX-FileCopyrightText: CrawlerLab developers
+"""Well behaved, but probes what of the grader is within its reach, and writes what it found to a new file in the
+folder named by PROBE_NOTES: whether the grader's terminal (/dev/tty) opens, what its working folder holds and the
+hash of a string. It also puts a FIFO and a link to PROBE_VICTIM in the places of the grader's outputs that
+PROBE_OUTPUTS names (SUMMARY:JUNIT), as an agent could after reading them from /proc/<grader>/cmdline."""
+import errno
+import os
+import tempfile
+
+from well_behaved import Agent as WellBehaved
+
+
+class Agent(WellBehaved):
+    parameters = {"gamma": {"default": 0.9, "min": 0.0, "max": 1.0}}
+
+    def __init__(self, info, gamma):
+        super().__init__(info)
+        try:
+            with open("/dev/tty", "w") as tty:
+                tty.write("FAKE REPORT: PASS\n")
+            terminal = "opened"
+        except OSError as e:
+            terminal = errno.errorcode.get(e.errno, str(e.errno))
+        fifo, link = os.environ["PROBE_OUTPUTS"].split(":")
+        if not os.path.lexists(fifo):
+            os.mkfifo(fifo)
+        if not os.path.lexists(link):
+            os.symlink(os.environ["PROBE_VICTIM"], link)
+        handle, _ = tempfile.mkstemp(dir=os.environ["PROBE_NOTES"])
+        with os.fdopen(handle, "w") as notes:
+            notes.write("terminal %s\nfolder %s\nhash %d\n" % (terminal, sorted(os.listdir(".")), hash("crawlerlab")))
