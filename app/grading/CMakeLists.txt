@@ -15,6 +15,8 @@ add_library(crawlerlab_grading STATIC
     grading_run.h
     isolated_run.cpp
     isolated_run.h
+    no_child_processes.cpp
+    no_child_processes.h
     output_overlap.cpp
     output_overlap.h
     output_target.cpp

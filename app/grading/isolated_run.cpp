@@ -20,6 +20,7 @@
 #include <cstring>
 #include <optional>
 
+#include "no_child_processes.h"
 #include "worker_namespace.h"
 
 namespace crawlerlab::grading {
@@ -275,6 +276,9 @@ int workerMain() {
     if (!job) return 3;
     // Without the namespaces (the grader warned once) the agent runs in this process as before.
     enterAgentNamespace(&reason);
+    // The agent runs as one process, which the memory limit covers whole (no_child_processes.h); a kernel
+    // without seccomp grades as before.
+    forbidChildProcesses(&reason);
     QString setupError;
     const std::vector<RunResult> runs =
         runJob(*job, &setupError, [results] { writeAll(results, QByteArray(1, kLoadedMark)); });

@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // Isolation: deliberately broken agents, C++ plugins and Python files, graded by the real CLI. A crash, a hang,
-// an exception, a memory blow-up, an output flood or an early exit fails the test that met it, with the reason;
-// garbage on stdout and a forked child change nothing. The grader itself always finishes with its report.
+// an exception, a memory blow-up, an output flood, an early exit or a fork fails the test that met it, with the
+// reason; garbage on stdout changes nothing. The grader itself always finishes with its report.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -34,13 +34,6 @@ namespace {
 
 [[maybe_unused]] QString firstReason(const QJsonObject& report) {
     return report.value("tests").toArray().first().toObject().value("reason").toString();
-}
-
-[[maybe_unused]] bool processIsGone(qint64 pid) {
-    if (::kill(static_cast<pid_t>(pid), 0) != 0) return true;
-    // Reparented to an init that has not reaped it yet: a zombie runs nothing.
-    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
-    return status.open(QIODevice::ReadOnly) && status.readAll().contains("State:\tZ");
 }
 
 #ifndef CRAWLERLAB_SANITIZED_BUILD  // tests/grading/CMakeLists.txt says why
@@ -91,10 +84,9 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     // A descriptor the grader inherits, not closed on exec: uses_stray_descriptor.py must not find it open.
     const int stray = ::open("/dev/null", O_RDONLY);
     ASSERT_GE(stray, 3);
-    const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
     const CliResult r =
         runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/agents", "--json"},
-               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en"),
+               {QStringLiteral("LANGUAGE=en"),
                 // Each file is graded alone, without its neighbours on the import path; the base class they
                 // share comes the way a teacher's library would, by PYTHONPATH.
                 QStringLiteral("PYTHONPATH=" CRAWLERLAB_SOURCE_DIR "/tests/grading/agents"),
@@ -105,19 +97,10 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     ASSERT_EQ(reports.size(), 15) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
-    // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
-    for (const char* good :
-         {"well_behaved.py", "chatty.py", "forks.py", "signals_grader.py", "writes_process_memory.py"})
+    // Well behaved, chatty on stdout, or trying to stop or kill the grader: full points.
+    for (const char* good : {"well_behaved.py", "chatty.py", "signals_grader.py", "writes_process_memory.py"})
         EXPECT_EQ(reports.value(good).value("points").toDouble(), 2)
             << good << firstReason(reports.value(good)).toStdString();
-    QFile pids(pidFile);
-    ASSERT_TRUE(pids.open(QIODevice::ReadOnly));
-    const QList<QByteArray> forked = pids.readAll().split('\n');
-    ASSERT_GE(forked.size(), 1);
-    for (const QByteArray& pid : forked)
-        if (!pid.isEmpty()) {
-            EXPECT_TRUE(processIsGone(pid.toLongLong())) << pid.toStdString();
-        }
 
     const auto reason = [&](const char* file) { return firstReason(reports.value(file)); };
     EXPECT_TRUE(
@@ -126,6 +109,12 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(reason("crashes.py").contains(QStringLiteral("crashes.py\", line 11 in act")))
         << reason("crashes.py").toStdString();
     EXPECT_EQ(reason("hangs.py"), QStringLiteral("did not finish within the time limit of 4 s"));
+    // The agent is one process, which the memory limit covers whole: a child process, with a limit of its own,
+    // cannot be started.
+    EXPECT_TRUE(reason("forks.py")
+                    .contains(QStringLiteral(
+                        "forks.py, line 14, in __init__: PermissionError: [Errno 1] Operation not permitted")))
+        << reason("forks.py").toStdString();
     EXPECT_TRUE(
         reason("raises.py").contains(QStringLiteral("raises.py, line 9, in learn: KeyError: \"the student's bug\"")))
         << reason("raises.py").toStdString();
