@@ -664,7 +664,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>in die Datei kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+19" />
+        <location line="+29" />
         <source>expected exactly one ASSIGNMENT file</source>
         <translation>erwartet: genau eine AUFGABE-Datei</translation>
     </message>
@@ -704,7 +704,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+12" />
         <source>crawlerlab-cli grade: warning: the agents run without namespaces of their own (%1), so an agent can signal the grader</source>
         <translation>crawlerlab-cli grade: Warnung: die Agenten laufen ohne eigene Namensräume (%1), ein Agent kann also dem Bewerter Signale senden</translation>
     </message>
@@ -1092,7 +1092,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>Grading</name>
     <message>
-        <location filename="../app/grading/grade_report.cpp" line="+50" />
+        <location filename="../app/grading/grade_report.cpp" line="+51" />
         <source>%1: grading %2
 </source>
         <translation>%1: Bewertung von %2
@@ -1109,7 +1109,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>FEHLGESCHLAGEN</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
         <source>to reproduce: %1</source>
         <translation>zum Nachvollziehen: %1</translation>
     </message>
@@ -1126,12 +1126,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Welt %1, Seed des Agenten %2</translation>
     </message>
     <message>
-        <location line="+107" />
+        <location line="+111" />
         <source>the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); raise memory_limit_mb</source>
         <translation>die Speichergrenze von %1 MB ist zu niedrig, als dass die Laufzeitumgebung des Agenten starten könnte (mit mehr lädt er); memory_limit_mb erhöhen</translation>
     </message>
     <message>
-        <location line="+26" />
+        <location line="+29" />
         <source> (the memory limit is %1 MB)</source>
         <translation> (die Speichergrenze ist %1 MB)</translation>
     </message>
@@ -1286,14 +1286,15 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
     </message>
     <message>
-        <location filename="../app/grading/grader.cpp" line="-49" />
-        <location filename="../app/grading/isolated_run.cpp" line="+99" />
+        <location filename="../app/grading/grader.cpp" line="-56" />
+        <location filename="../app/grading/isolated_run.cpp" line="+101" />
         <location line="+6" />
+        <location line="+23" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+44" />
+        <location filename="../app/grading/isolated_run.cpp" line="+33" />
         <source>the grader could not start %1: %2</source>
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>
@@ -1761,6 +1762,208 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+10" />
         <source>%1 made an environment that does not fit together: %2</source>
         <translation>%1 hat eine Umgebung erzeugt, die nicht zusammenpasst: %2</translation>
+    </message>
+</context>
+<context>
+    <name>PythonAgent</name>
+    <message>
+        <location filename="../plugins/python_agent/python_agent.cpp" line="+132" />
+        <source>the python plugin has no file: name the agent's .py file (the parameter 'file', or --algorithm my_agent.py)</source>
+        <translation>das Python-Plugin hat keine Datei: bitte die .py-Datei des Agenten angeben (der Parameter 'file' oder --algorithm mein_agent.py)</translation>
+    </message>
+    <message>
+        <location line="+60" />
+        <source>%1: Agent(info, ...) did not return within %2 s: %3</source>
+        <translation>%1: Agent(info, ...) ist nicht innerhalb von %2 s zurückgekehrt: %3</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>%1: %2 did not return within %3 s (the python plugin's time_limit); it was stopped at %4</source>
+        <translation>%1: %2 ist nicht innerhalb von %3 s zurückgekehrt (time_limit des Python-Plugins); angehalten bei %4</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_interpreter.cpp" line="+40" />
+        <location line="+17" />
+        <source>cannot start Python: %1</source>
+        <translation>Python kann nicht gestartet werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_script.cpp" line="+52" />
+        <source>%1 defines no class Agent (the class the python plugin runs)</source>
+        <translation>%1 definiert keine Klasse Agent (die Klasse, die das Python-Plugin ausführt)</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1: class Agent has no method %2()</source>
+        <translation>%1: die Klasse Agent hat keine Methode %2()</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>%1: class Agent needs q(), or values() and policy(), for the views to show what it learned</source>
+        <translation>%1: die Klasse Agent braucht q() oder values() und policy(), damit die Ansichten zeigen können, was sie gelernt hat</translation>
+    </message>
+    <message>
+        <location line="+18" />
+        <source>%1: cannot read it: %2</source>
+        <translation>%1: kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location line="+25" />
+        <source>%1: its top-level code did not finish within %2 s: %3</source>
+        <translation>%1: der Code auf oberster Ebene ist nicht innerhalb von %2 s fertig geworden: %3</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_values.cpp" line="+36" />
+        <location line="+6" />
+        <source>%1 is not a number</source>
+        <translation>%1 ist keine Zahl</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1 is neither a number nor a sequence of numbers</source>
+        <translation>%1 ist weder eine Zahl noch eine Folge von Zahlen</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>iterating over %1 raised an error</source>
+        <translation>das Durchlaufen von %1 hat einen Fehler ausgelöst</translation>
+    </message>
+    <message>
+        <location line="+36" />
+        <source>returned %1; expected an action 0 (up), 1 (down), 2 (left) or 3 (right), or None when the state has none</source>
+        <translation>hat %1 zurückgegeben; erwartet: eine Aktion 0 (hoch), 1 (runter), 2 (links) oder 3 (rechts), oder None, wenn der Zustand keine hat</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>returned %1; expected %2 numbers%3</source>
+        <translation>hat %1 zurückgegeben; erwartet: %2 Zahlen%3</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>returned %1 numbers; expected %2</source>
+        <translation>hat %1 Zahlen zurückgegeben; erwartet: %2</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>more than %1</source>
+        <translation>mehr als %1</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>returned %1; expected a list of %2 entries, one list of greedy actions per state</source>
+        <translation>hat %1 zurückgegeben; erwartet: eine Liste mit %2 Einträgen, eine Liste gieriger Aktionen je Zustand</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>returned %1 entries; expected %2, one list of greedy actions per state</source>
+        <translation>hat %1 Einträge zurückgegeben; erwartet: %2, eine Liste gieriger Aktionen je Zustand</translation>
+    </message>
+    <message>
+        <location line="+17" />
+        <source>entry %1 holds %2, which is not an action 0..3</source>
+        <translation>Eintrag %1 enthält %2, das ist keine Aktion 0..3</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>entry %1 is %2; expected a list of actions 0..3</source>
+        <translation>Eintrag %1 ist %2; erwartet: eine Liste von Aktionen 0..3</translation>
+    </message>
+    <message>
+        <location line="+17" />
+        <source>returned %1; expected None or a number (its TD error, charted as the residual)</source>
+        <translation>hat %1 zurückgegeben; erwartet: None oder eine Zahl (sein TD-Fehler, als Residuum gezeichnet)</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/script_parameters.cpp" line="+60" />
+        <source>unknown key '%1' (expected %2)</source>
+        <translation>unbekannter Schlüssel '%1' (erwartet: %2)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>no 'default'</source>
+        <translation>kein 'default'</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>'type' is '%1' (expected real, integer, bool, choice or text)</source>
+        <translation>'type' ist '%1' (erwartet: real, integer, bool, choice oder text)</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>the default %1 is a %2; expected a bool, int, float or str</source>
+        <translation>der Standardwert %1 ist ein %2; erwartet: bool, int, float oder str</translation>
+    </message>
+    <message>
+        <location line="+13" />
+        <source>the default %1 is not %2</source>
+        <translation>der Standardwert %1 ist nicht %2</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <location line="+9" />
+        <source>an integer</source>
+        <translation>eine ganze Zahl</translation>
+    </message>
+    <message>
+        <location line="-9" />
+        <location line="+9" />
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <location line="-2" />
+        <source>'%1' is %2, not %3</source>
+        <translation>'%1' ist %2, nicht %3</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>'min' is greater than 'max'</source>
+        <translation>'min' ist größer als 'max'</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the default %1 is outside [min, max]</source>
+        <translation>der Standardwert %1 liegt außerhalb von [min, max]</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the default is not True or False</source>
+        <translation>der Standardwert ist nicht True oder False</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>a choice needs 'choices'</source>
+        <translation>eine Auswahl braucht 'choices'</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>'choices' must be strings, not %1</source>
+        <translation>'choices' müssen Zeichenketten sein, nicht %1</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>the default '%1' is not one of the choices</source>
+        <translation>der Standardwert '%1' ist keine der Auswahlmöglichkeiten</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the default is not a str</source>
+        <translation>der Standardwert ist kein str</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>unknown type</source>
+        <translation>unbekannter Typ</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>expected a dict of name: description, got a %1</source>
+        <translation>erwartet: ein dict aus Name: Beschreibung, bekommen: ein %1</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>the name %1 is not a Python identifier</source>
+        <translation>der Name %1 ist kein Python-Bezeichner</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QLocale>
 #include <QXmlStreamWriter>
 
 #include "sdk/number_text.h"
@@ -54,12 +55,13 @@ QString reportText(const GradeReport& report) {
                          points(t.points), t.name);
         if (t.passed) continue;
         text += indented(t.reason) + QLatin1Char('\n');
-        text += indented(Text::tr("to reproduce: %1").arg(t.reproduce)) + QLatin1Char('\n');
+        // A submission that could not be run (a folder without an agent file) has nothing to reproduce.
+        if (!t.reproduce.isEmpty()) text += indented(Text::tr("to reproduce: %1").arg(t.reproduce)) + QLatin1Char('\n');
     }
     const double total = report.total();
     text += Text::tr("total: %1 of %2 points (%3 %), %4 of %5 tests passed\n")
                 .arg(points(report.earned()), points(total))
-                .arg(total > 0 ? 100.0 * report.earned() / total : 0.0, 0, 'f', 1)
+                .arg(QLocale().toString(total > 0 ? 100.0 * report.earned() / total : 0.0, 'f', 1))
                 .arg(static_cast<int>(report.tests.size()) - report.failures())
                 .arg(report.tests.size());
     return text;
@@ -124,7 +126,7 @@ QByteArray junitXml(const std::vector<GradeReport>& reports) {
                 w.writeStartElement(QStringLiteral("failure"));
                 w.writeAttribute(QStringLiteral("message"), t.reason.section(QLatin1Char('\n'), 0, 0));
                 w.writeAttribute(QStringLiteral("type"), t.check);
-                w.writeCharacters(t.reason + QLatin1Char('\n') + t.reproduce);
+                w.writeCharacters(t.reproduce.isEmpty() ? t.reason : t.reason + QLatin1Char('\n') + t.reproduce);
                 w.writeEndElement();
             }
             w.writeEndElement();

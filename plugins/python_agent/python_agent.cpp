@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "python_agent.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <cmath>
 
@@ -15,6 +16,13 @@
 #include "sdk/plugin/script_agent.h"
 
 namespace crawlerlab::python {
+
+namespace {
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(PythonAgent)
+};
+}  // namespace
 
 namespace py = pybind11;
 
@@ -121,8 +129,8 @@ bool PythonAgent::reset(const EnvironmentInfo& environment, QString* error) {
     };
     if (file_.isEmpty())
         return failWith(
-            QStringLiteral("the python plugin has no file: name the agent's .py file (the parameter "
-                           "'file', or --algorithm my_agent.py)"));
+            Text::tr("the python plugin has no file: name the agent's .py file (the parameter "
+                     "'file', or --algorithm my_agent.py)"));
     if (!ensureInterpreter(error)) return false;
     if (!watch_ || watch_->limitSeconds() != timeLimit_) watch_ = std::make_unique<CallWatch>(timeLimit_);
     releasePython();
@@ -181,7 +189,7 @@ bool PythonAgent::reset(const EnvironmentInfo& environment, QString* error) {
     } catch (py::error_already_set& e) {
         const bool timedOut = CallWatch::isTimeLimitError(e.type().ptr());
         const QString described = describePythonError(e, file_);
-        return failWith(timedOut ? QStringLiteral("%1: Agent(info, ...) did not return within %2 s: %3")
+        return failWith(timedOut ? Text::tr("%1: Agent(info, ...) did not return within %2 s: %3")
                                        .arg(fileName(file_))
                                        .arg(timeLimit_)
                                        .arg(described)
@@ -195,8 +203,8 @@ void PythonAgent::failCall(const QString& call) const {
     const bool timedOut = CallWatch::isTimeLimitError(PyErr_Occurred());
     const QString described = takePythonError(file_);
     if (timedOut)
-        throw RunStopped(QStringLiteral("%1: %2 did not return within %3 s (the python plugin's time_limit); it "
-                                        "was stopped at %4")
+        throw RunStopped(Text::tr("%1: %2 did not return within %3 s (the python plugin's time_limit); it "
+                                  "was stopped at %4")
                              .arg(fileName(file_), call)
                              .arg(timeLimit_)
                              .arg(described)

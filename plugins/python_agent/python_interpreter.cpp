@@ -4,9 +4,17 @@
 
 #include <dlfcn.h>
 
+#include <QCoreApplication>
 #include <mutex>
 
 namespace crawlerlab::python {
+
+namespace {
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(PythonAgent)
+};
+}  // namespace
 
 namespace {
 
@@ -29,7 +37,7 @@ bool initialise(QString* error) {
     preconfig.allocator = PYMEM_ALLOCATOR_MALLOC;
     const PyStatus pre = Py_PreInitialize(&preconfig);
     if (PyStatus_Exception(pre)) {
-        if (error) *error = QStringLiteral("cannot start Python: %1").arg(QString::fromUtf8(pre.err_msg));
+        if (error) *error = Text::tr("cannot start Python: %1").arg(QString::fromUtf8(pre.err_msg));
         return false;
     }
 #endif
@@ -46,7 +54,7 @@ bool initialise(QString* error) {
     PyConfig_Clear(&config);
     if (PyStatus_Exception(status)) {
         if (error)
-            *error = QStringLiteral("cannot start Python: %1")
+            *error = Text::tr("cannot start Python: %1")
                          .arg(QString::fromUtf8(status.err_msg ? status.err_msg : "unknown error"));
         return false;
     }

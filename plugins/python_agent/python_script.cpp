@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "python_script.h"
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -11,6 +12,13 @@
 #include "script_parameters.h"
 
 namespace crawlerlab::python {
+
+namespace {
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(PythonAgent)
+};
+}  // namespace
 
 namespace py = pybind11;
 
@@ -41,15 +49,15 @@ bool hasMethod(const py::object& cls, const char* name) {
 
 bool checkAgentClass(const py::object& module, const QString& shown, PythonScript& script, QString* error) {
     if (!py::hasattr(module, "Agent") || !PyType_Check(module.attr("Agent").ptr()))
-        return fail(error, QStringLiteral("%1 defines no class Agent (the class the python plugin runs)").arg(shown));
+        return fail(error, Text::tr("%1 defines no class Agent (the class the python plugin runs)").arg(shown));
     script.agentClass = module.attr("Agent");
     for (const char* method : {"act", "learn"})
         if (!hasMethod(script.agentClass, method))
-            return fail(error, QStringLiteral("%1: class Agent has no method %2()").arg(shown, QLatin1String(method)));
-    if (!hasMethod(script.agentClass, "q") && !(hasMethod(script.agentClass, "values") &&
-                                                 hasMethod(script.agentClass, "policy")))
-        return fail(error, QStringLiteral("%1: class Agent needs q(), or values() and policy(), for the views to "
-                                          "show what it learned")
+            return fail(error, Text::tr("%1: class Agent has no method %2()").arg(shown, QLatin1String(method)));
+    if (!hasMethod(script.agentClass, "q") &&
+        !(hasMethod(script.agentClass, "values") && hasMethod(script.agentClass, "policy")))
+        return fail(error, Text::tr("%1: class Agent needs q(), or values() and policy(), for the views to "
+                                    "show what it learned")
                                .arg(shown));
     QString why;
     const py::object attribute = py::getattr(script.agentClass, "parameters", py::none());
@@ -66,7 +74,7 @@ std::optional<PythonScript> PythonScript::load(const QString& path, CallWatch& w
     const QString shown = info.fileName();
     QFile source(path);
     if (!source.open(QIODevice::ReadOnly)) {
-        fail(error, QStringLiteral("%1: cannot read it: %2").arg(path, source.errorString()));
+        fail(error, Text::tr("%1: cannot read it: %2").arg(path, source.errorString()));
         return std::nullopt;
     }
     const QByteArray text = source.readAll();
@@ -81,9 +89,8 @@ std::optional<PythonScript> PythonScript::load(const QString& path, CallWatch& w
         py::module_::import("sys").attr("modules")[py::str(name)] = module;
         const py::object builtins = py::module_::import("builtins");
         // compile() takes the bytes, so a coding declaration in the file is honoured (UTF-8 otherwise).
-        const py::object code =
-            builtins.attr("compile")(py::bytes(text.constData(), static_cast<size_t>(text.size())),
-                                     script.file.toStdString(), "exec");
+        const py::object code = builtins.attr("compile")(py::bytes(text.constData(), static_cast<size_t>(text.size())),
+                                                         script.file.toStdString(), "exec");
         {
             const WatchedCall call(watch);
             builtins.attr("exec")(code, module.attr("__dict__"));
@@ -92,7 +99,7 @@ std::optional<PythonScript> PythonScript::load(const QString& path, CallWatch& w
     } catch (py::error_already_set& e) {
         const bool timedOut = e.matches(PyExc_BaseException) && CallWatch::isTimeLimitError(e.type().ptr());
         const QString described = describePythonError(e, script.file);
-        fail(error, timedOut ? QStringLiteral("%1: its top-level code did not finish within %2 s: %3")
+        fail(error, timedOut ? Text::tr("%1: its top-level code did not finish within %2 s: %3")
                                    .arg(shown)
                                    .arg(watch.limitSeconds())
                                    .arg(described)

@@ -2,9 +2,17 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "python_values.h"
 
+#include <QCoreApplication>
 #include <cmath>
 
 namespace crawlerlab::python {
+
+namespace {
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(PythonAgent)
+};
+}  // namespace
 
 namespace {
 
@@ -15,8 +23,9 @@ bool fail(QString* why, const QString& message) {
 
 // A number: int (not bool), float, or anything with __index__ or __float__ (NumPy scalars); not a str.
 bool isNumber(PyObject* o) {
-    return !PyBool_Check(o) && !PyUnicode_Check(o) && (PyLong_Check(o) || PyFloat_Check(o) || PyIndex_Check(o) ||
-                                                        (Py_TYPE(o)->tp_as_number && Py_TYPE(o)->tp_as_number->nb_float));
+    return !PyBool_Check(o) && !PyUnicode_Check(o) &&
+           (PyLong_Check(o) || PyFloat_Check(o) || PyIndex_Check(o) ||
+            (Py_TYPE(o)->tp_as_number && Py_TYPE(o)->tp_as_number->nb_float));
 }
 
 bool collectNumbers(PyObject* o, int depth, std::vector<core::Value>& out, size_t limit, QString* why) {
@@ -24,17 +33,17 @@ bool collectNumbers(PyObject* o, int depth, std::vector<core::Value>& out, size_
         const double v = PyFloat_AsDouble(o);
         if (v == -1.0 && PyErr_Occurred()) {
             PyErr_Clear();
-            return fail(why, QStringLiteral("%1 is not a number").arg(shownValue(o)));
+            return fail(why, Text::tr("%1 is not a number").arg(shownValue(o)));
         }
         out.push_back(static_cast<core::Value>(v));
         return true;
     }
     if (depth == 0 || PyUnicode_Check(o) || PyBytes_Check(o))
-        return fail(why, QStringLiteral("%1 is not a number").arg(shownValue(o)));
+        return fail(why, Text::tr("%1 is not a number").arg(shownValue(o)));
     PyObject* iterator = PyObject_GetIter(o);
     if (!iterator) {
         PyErr_Clear();
-        return fail(why, QStringLiteral("%1 is neither a number nor a sequence of numbers").arg(shownValue(o)));
+        return fail(why, Text::tr("%1 is neither a number nor a sequence of numbers").arg(shownValue(o)));
     }
     bool ok = true;
     while (PyObject* item = PyIter_Next(iterator)) {
@@ -46,7 +55,7 @@ bool collectNumbers(PyObject* o, int depth, std::vector<core::Value>& out, size_
     Py_DECREF(iterator);
     if (ok && PyErr_Occurred()) {
         PyErr_Clear();
-        return fail(why, QStringLiteral("iterating over %1 raised an error").arg(shownValue(o)));
+        return fail(why, Text::tr("iterating over %1 raised an error").arg(shownValue(o)));
     }
     return ok;
 }
@@ -82,8 +91,8 @@ std::optional<int> actionFrom(PyObject* result, QString* why) {
         if (!(a == -1 && PyErr_Occurred()) && a >= -1 && a < core::kActionCount) return static_cast<int>(a);
         PyErr_Clear();
     }
-    fail(why, QStringLiteral("returned %1; expected an action 0 (up), 1 (down), 2 (left) or 3 (right), or None "
-                             "when the state has none")
+    fail(why, Text::tr("returned %1; expected an action 0 (up), 1 (down), 2 (left) or 3 (right), or None "
+                       "when the state has none")
                   .arg(shownValue(result)));
     return std::nullopt;
 }
@@ -93,14 +102,17 @@ std::optional<std::vector<core::Value>> numbersFrom(PyObject* result, size_t cou
     numbers.reserve(count);
     QString inner;
     if (isNumber(result) || !collectNumbers(result, depth, numbers, count, &inner)) {
-        fail(why, QStringLiteral("returned %1; expected %2 numbers%3")
+        fail(why, Text::tr("returned %1; expected %2 numbers%3")
                       .arg(shownValue(result))
                       .arg(count)
                       .arg(inner.isEmpty() ? QString() : QStringLiteral(" (") + inner + QStringLiteral(")")));
         return std::nullopt;
     }
     if (numbers.size() != count) {
-        fail(why, QStringLiteral("returned %1 numbers; expected %2").arg(numbers.size() > count ? QStringLiteral("more than %1").arg(count) : QString::number(numbers.size())).arg(count));
+        fail(why,
+             Text::tr("returned %1 numbers; expected %2")
+                 .arg(numbers.size() > count ? Text::tr("more than %1").arg(count) : QString::number(numbers.size()))
+                 .arg(count));
         return std::nullopt;
     }
     return numbers;
@@ -113,7 +125,7 @@ std::optional<std::vector<core::ActionMask>> policyFrom(PyObject* result, size_t
                             : nullptr;
     if (!entries) {
         PyErr_Clear();
-        fail(why, QStringLiteral("returned %1; expected a list of %2 entries, one list of greedy actions per state")
+        fail(why, Text::tr("returned %1; expected a list of %2 entries, one list of greedy actions per state")
                       .arg(shownValue(result))
                       .arg(count));
         return std::nullopt;
@@ -121,7 +133,7 @@ std::optional<std::vector<core::ActionMask>> policyFrom(PyObject* result, size_t
     const Py_ssize_t n = PySequence_Fast_GET_SIZE(entries);
     bool ok = static_cast<size_t>(n) == count;
     if (!ok)
-        fail(why, QStringLiteral("returned %1 entries; expected %2, one list of greedy actions per state").arg(n).arg(count));
+        fail(why, Text::tr("returned %1 entries; expected %2, one list of greedy actions per state").arg(n).arg(count));
     for (Py_ssize_t s = 0; ok && s < n; ++s) {
         PyObject* entry = PySequence_Fast_GET_ITEM(entries, s);
         core::ActionMask mask = 0;
@@ -133,20 +145,20 @@ std::optional<std::vector<core::ActionMask>> policyFrom(PyObject* result, size_t
                     PyObject* item = PyIter_Next(iterator);
                     if (!item) break;
                     const std::optional<int> a = oneAction(item);
-                    if (a) mask |= core::actionBit(*a);
+                    if (a)
+                        mask |= core::actionBit(*a);
                     else
-                        ok = fail(why, QStringLiteral("entry %1 holds %2, which is not an action 0..3")
-                                           .arg(s)
-                                           .arg(shownValue(item)));
+                        ok = fail(
+                            why,
+                            Text::tr("entry %1 holds %2, which is not an action 0..3").arg(s).arg(shownValue(item)));
                     Py_DECREF(item);
                 }
                 Py_DECREF(iterator);
                 if (PyErr_Occurred()) PyErr_Clear();
             } else {
                 PyErr_Clear();
-                ok = fail(why, QStringLiteral("entry %1 is %2; expected a list of actions 0..3")
-                                   .arg(s)
-                                   .arg(shownValue(entry)));
+                ok = fail(why,
+                          Text::tr("entry %1 is %2; expected a list of actions 0..3").arg(s).arg(shownValue(entry)));
             }
         }
         masks.push_back(mask);
@@ -163,7 +175,7 @@ std::optional<double> residualFrom(PyObject* result, QString* why) {
         if (!(v == -1.0 && PyErr_Occurred())) return std::fabs(v);
         PyErr_Clear();
     }
-    fail(why, QStringLiteral("returned %1; expected None or a number (its TD error, charted as the residual)")
+    fail(why, Text::tr("returned %1; expected None or a number (its TD error, charted as the residual)")
                   .arg(shownValue(result)));
     return std::nullopt;
 }

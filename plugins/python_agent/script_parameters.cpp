@@ -2,9 +2,17 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "script_parameters.h"
 
+#include <QCoreApplication>
 #include <QStringList>
 
 namespace crawlerlab::python {
+
+namespace {
+// A class for lupdate to see the context of the Text::tr() calls below.
+struct Text {
+    Q_DECLARE_TR_FUNCTIONS(PythonAgent)
+};
+}  // namespace
 
 namespace py = pybind11;
 
@@ -22,9 +30,15 @@ bool fail(QString* error, const QString& where, const QString& what) {
 }
 
 // Python's bool is an int: it is checked first everywhere.
-bool isBool(const py::handle& v) { return py::isinstance<py::bool_>(v); }
-bool isInteger(const py::handle& v) { return !isBool(v) && py::isinstance<py::int_>(v); }
-bool isNumber(const py::handle& v) { return isInteger(v) || py::isinstance<py::float_>(v); }
+bool isBool(const py::handle& v) {
+    return py::isinstance<py::bool_>(v);
+}
+bool isInteger(const py::handle& v) {
+    return !isBool(v) && py::isinstance<py::int_>(v);
+}
+bool isNumber(const py::handle& v) {
+    return isInteger(v) || py::isinstance<py::float_>(v);
+}
 
 std::optional<ParameterType> typeFromName(const QString& name) {
     if (name == QLatin1String("real")) return ParameterType::Real;
@@ -43,10 +57,9 @@ bool describeOne(const QString& key, const py::handle& spec, ParameterDescriptio
         for (const auto& item : fields) {
             const QString field = text(item.first);
             if (!kSpecKeys.contains(field))
-                return fail(error, where,
-                            QStringLiteral("unknown key '%1' (expected %2)").arg(field, kSpecKeys.join(", ")));
+                return fail(error, where, Text::tr("unknown key '%1' (expected %2)").arg(field, kSpecKeys.join(", ")));
         }
-        if (!fields.contains("default")) return fail(error, where, QStringLiteral("no 'default'"));
+        if (!fields.contains("default")) return fail(error, where, Text::tr("no 'default'"));
     } else {
         fields["default"] = spec;  // the shorthand: a default alone
     }
@@ -55,9 +68,9 @@ bool describeOne(const QString& key, const py::handle& spec, ParameterDescriptio
     if (fields.contains("type")) {
         type = typeFromName(text(fields["type"]));
         if (!type)
-            return fail(error, where,
-                        QStringLiteral("'type' is '%1' (expected real, integer, bool, choice or text)")
-                            .arg(text(fields["type"])));
+            return fail(
+                error, where,
+                Text::tr("'type' is '%1' (expected real, integer, bool, choice or text)").arg(text(fields["type"])));
     } else if (isBool(value)) {
         type = ParameterType::Bool;
     } else if (isInteger(value)) {
@@ -68,7 +81,7 @@ bool describeOne(const QString& key, const py::handle& spec, ParameterDescriptio
         type = fields.contains("choices") ? ParameterType::Choice : ParameterType::Text;
     } else {
         return fail(error, where,
-                    QStringLiteral("the default %1 is a %2; expected a bool, int, float or str")
+                    Text::tr("the default %1 is a %2; expected a bool, int, float or str")
                         .arg(text(py::repr(value)), text(value.get_type().attr("__name__"))));
     }
     d.key = key;
@@ -81,49 +94,50 @@ bool describeOne(const QString& key, const py::handle& spec, ParameterDescriptio
         const bool integer = d.type == ParameterType::Integer;
         if (integer ? !isInteger(value) : !isNumber(value))
             return fail(error, where,
-                        QStringLiteral("the default %1 is not %2").arg(text(py::repr(value)),
-                                                                       integer ? "an integer" : "a number"));
+                        Text::tr("the default %1 is not %2")
+                            .arg(text(py::repr(value)), integer ? Text::tr("an integer") : Text::tr("a number")));
         d.defaultValue = integer ? QVariant(value.cast<qlonglong>()) : QVariant(value.cast<double>());
         for (const char* bound : {"min", "max"}) {
             if (!fields.contains(bound)) continue;
             const py::object b = fields[bound];
             if (integer ? !isInteger(b) : !isNumber(b))
                 return fail(error, where,
-                            QStringLiteral("'%1' is %2, not %3")
-                                .arg(QLatin1String(bound), text(py::repr(b)), integer ? "an integer" : "a number"));
+                            Text::tr("'%1' is %2, not %3")
+                                .arg(QLatin1String(bound), text(py::repr(b)),
+                                     integer ? Text::tr("an integer") : Text::tr("a number")));
             (QLatin1String(bound) == QLatin1String("min") ? d.minimum : d.maximum) =
                 integer ? QVariant(b.cast<qlonglong>()) : QVariant(b.cast<double>());
         }
         if (d.minimum.isValid() && d.maximum.isValid() && d.minimum.toDouble() > d.maximum.toDouble())
-            return fail(error, where, QStringLiteral("'min' is greater than 'max'"));
+            return fail(error, where, Text::tr("'min' is greater than 'max'"));
         const double v = d.defaultValue.toDouble();
         if ((d.minimum.isValid() && v < d.minimum.toDouble()) || (d.maximum.isValid() && v > d.maximum.toDouble()))
-            return fail(error, where, QStringLiteral("the default %1 is outside [min, max]").arg(text(py::repr(value))));
+            return fail(error, where, Text::tr("the default %1 is outside [min, max]").arg(text(py::repr(value))));
         return true;
     }
     case ParameterType::Bool:
-        if (!isBool(value)) return fail(error, where, QStringLiteral("the default is not True or False"));
+        if (!isBool(value)) return fail(error, where, Text::tr("the default is not True or False"));
         d.defaultValue = value.cast<bool>();
         return true;
     case ParameterType::Choice: {
-        if (!fields.contains("choices")) return fail(error, where, QStringLiteral("a choice needs 'choices'"));
+        if (!fields.contains("choices")) return fail(error, where, Text::tr("a choice needs 'choices'"));
         for (const py::handle& c : py::iter(fields["choices"])) {
             if (!py::isinstance<py::str>(c))
-                return fail(error, where, QStringLiteral("'choices' must be strings, not %1").arg(text(py::repr(c))));
+                return fail(error, where, Text::tr("'choices' must be strings, not %1").arg(text(py::repr(c))));
             d.choices << text(c);
         }
         d.defaultValue = text(value);
         if (!d.choices.contains(d.defaultValue.toString()))
-            return fail(error, where, QStringLiteral("the default '%1' is not one of the choices")
-                                          .arg(d.defaultValue.toString()));
+            return fail(error, where,
+                        Text::tr("the default '%1' is not one of the choices").arg(d.defaultValue.toString()));
         return true;
     }
     case ParameterType::Text:
-        if (!py::isinstance<py::str>(value)) return fail(error, where, QStringLiteral("the default is not a str"));
+        if (!py::isinstance<py::str>(value)) return fail(error, where, Text::tr("the default is not a str"));
         d.defaultValue = text(value);
         return true;
     }
-    return fail(error, where, QStringLiteral("unknown type"));
+    return fail(error, where, Text::tr("unknown type"));
 }
 
 }  // namespace
@@ -133,7 +147,7 @@ std::optional<ParameterDescriptions> describeScriptParameters(const py::handle& 
     if (attribute.is_none()) return descriptions;
     if (!py::isinstance<py::dict>(attribute)) {
         fail(error, QStringLiteral("parameters"),
-             QStringLiteral("expected a dict of name: description, got a %1")
+             Text::tr("expected a dict of name: description, got a %1")
                  .arg(text(attribute.get_type().attr("__name__"))));
         return std::nullopt;
     }
@@ -142,7 +156,7 @@ std::optional<ParameterDescriptions> describeScriptParameters(const py::handle& 
             if (!py::isinstance<py::str>(item.first) || !item.first.cast<std::string>().size() ||
                 !py::str(item.first).attr("isidentifier")().cast<bool>()) {
                 fail(error, QStringLiteral("parameters"),
-                     QStringLiteral("the name %1 is not a Python identifier").arg(text(py::repr(item.first))));
+                     Text::tr("the name %1 is not a Python identifier").arg(text(py::repr(item.first))));
                 return std::nullopt;
             }
             ParameterDescription d;

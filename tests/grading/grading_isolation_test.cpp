@@ -73,7 +73,7 @@ TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
               QStringLiteral("      Schritt 1: der Agent test-misbehaving hat in act() eine Ausnahme geworfen: "
                              "std::bad_alloc (die Speichergrenze ist 200 MB)"));
     EXPECT_TRUE(lines[3].startsWith(QStringLiteral("      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3")));
-    EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0.0 %), 0 von 1 Tests bestanden"));
+    EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0,0 %), 0 von 1 Tests bestanden"));
 }
 
 #endif
@@ -133,6 +133,28 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
         << reason("exits.py").toStdString();
     EXPECT_EQ(reason("replaces_stderr.py"), QStringLiteral("the agent's process ended (exit code 1) before the test "
                                                            "finished\nthe line before the swap"));
+}
+
+TEST(GradingIsolation, ThePythonPluginsMessagesSpeakGermanToo) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("frank")));  // a student's folder without an agent file
+    QFile noAgent(dir.filePath(QStringLiteral("noagent.py")));
+    ASSERT_TRUE(noAgent.open(QIODevice::WriteOnly) && noAgent.write("x = 1\n") == 6);
+    noAgent.close();
+    const CliResult r = runCli({"--language", "de", "grade", kAssignment, "--submissions", dir.path()});
+    EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
+    // The folder's row has nothing to reproduce, so no "zum Nachvollziehen:" line; the German decimal comma.
+    EXPECT_EQ(r.out, QStringLiteral("Isolation: Bewertung von frank\n"
+                                    "FEHLGESCHLAGEN  0/2  repeats itself\n"
+                                    "      keine Agentendatei (.py oder .so) im Ordner\n"
+                                    "gesamt: 0 von 2 Punkten (0,0 %), 0 von 1 Tests bestanden\n\n"
+                                    "Isolation: Bewertung von noagent.py\n"
+                                    "FEHLGESCHLAGEN  0/2  repeats itself\n"
+                                    "      noagent.py definiert keine Klasse Agent (die Klasse, die das "
+                                    "Python-Plugin ausführt)\n"
+                                    "      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3, Schlupf 0, Wände 0, "
+                                    "Endzellen 1, Klippen 0, Seed des Agenten 1\n"
+                                    "gesamt: 0 von 2 Punkten (0,0 %), 0 von 1 Tests bestanden\n\n"));
 }
 
 TEST(GradingIsolation, ASubmissionCannotImportAnotherStudentsFile) {
