@@ -150,9 +150,17 @@ TEST(GradingAssignments, PolicyEvaluationSolutionsLoseWhatTheirMistakesCost) {
 }
 
 #ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
-TEST(GradingAssignments, QLearningFindsTheCliffsEdge) {
+TEST(GradingAssignments, QLearningFindsTheCliffsEdgeAndTheFarGoal) {
     const QJsonObject reference = gradeOne("q_learning", pythonSolution("q_learning"));
-    EXPECT_EQ(reference.value("points").toDouble(), 4) << failedTests(reference).join(", ").toStdString();
+    EXPECT_EQ(reference.value("points").toDouble(), 6) << failedTests(reference).join(", ").toStdString();
+    // Both find the cliff's edge, which is the shortest path whatever the discount and which the optimistic start
+    // (every Q is 0, every move costs 1) finds without exploring; the corridor's far goal needs both.
+    for (const char* broken : {"q_learning_without_exploration", "q_learning_gamma_ignored"}) {
+        const QJsonObject report = gradeOne("q_learning", pythonSolution(broken));
+        EXPECT_EQ(report.value("points").toDouble(), 4) << broken;
+        EXPECT_EQ(failedTests(report), QStringList{"the far goal, found by exploring, worth it at gamma 0.99"})
+            << broken;
+    }
 }
 
 TEST(GradingAssignments, SarsaKeepsAwayFromTheEdgeAndQLearningDoesNot) {
