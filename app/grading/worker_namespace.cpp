@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,6 +37,18 @@ bool mapOwnIds() {
            writeText("/proc/self/gid_map", gid);
 }
 
+// The teacher's terminals are files the agent's user may write (/dev/pts/N, mode 620 for its owner): a student's
+// agent could print a forged report on the terminal the grader runs in. In a mount namespace of the agent's own
+// an empty folder covers /dev/pts (the agent needs no terminal: its standard streams are /dev/null and a
+// file). Best effort: where the mount namespace cannot be made, the agent runs without it.
+void hideTerminals() {
+    if (::unshare(CLONE_NEWNS) != 0) return;
+    // Private first, so that the covering mount stays in this namespace.
+    if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return;
+    ::mount("crawlerlab-no-terminals", "/dev/pts", "tmpfs", MS_NOSUID | MS_NODEV | MS_NOEXEC | MS_RDONLY,
+            "size=4k,mode=555");
+}
+
 int waitFor(pid_t pid) {
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0)
@@ -64,6 +77,7 @@ bool enterAgentNamespace(QString* why) {
         *why = QString::fromLocal8Bit(std::strerror(errno));
         return false;
     }
+    hideTerminals();
     // The namespace's init cannot pass on a signal by dying of it (init ignores its own signals), so it reports
     // the agent's wait status to the worker over a pipe.
     int status[2];

@@ -6,7 +6,8 @@
 // would stop the grading of the whole class. So the worker runs the agent in new user and PID namespaces
 // (unshare(2); unprivileged on Linux where user namespaces are allowed, as on Debian 12): there the grader has
 // no pid the agent could name, the agent's parent is the namespace's init, which ignores every signal sent from
-// inside, and when the run ends the kernel ends whatever the agent forked.
+// inside, and when the run ends the kernel ends whatever the agent forked. A mount namespace, where one can be
+// made, hides the terminals in /dev/pts.
 //
 //   grader ── worker (the grader's child; waits, then ends as the agent ended)
 //               └── init of the new namespace (pid 1; waits for the agent, reports its status)

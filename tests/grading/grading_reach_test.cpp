@@ -52,6 +52,7 @@ TEST(GradingReach, TheAgentHasNoTerminalNoFolderOfTheGradersAndCannotRedirectIts
     env.insert(QStringLiteral("PROBE_NOTES"), notes);
     env.insert(QStringLiteral("PROBE_OUTPUTS"), summary + QLatin1Char(':') + junit);
     env.insert(QStringLiteral("PROBE_VICTIM"), victim);
+    env.insert(QStringLiteral("PROBE_TERMINAL"), QString::fromLocal8Bit(side));
     p.setProcessEnvironment(env);
     // The grader leads a session whose controlling terminal is the pseudo-terminal, as a login shell's job does.
     p.setChildProcessModifier([side] {
@@ -80,8 +81,10 @@ TEST(GradingReach, TheAgentHasNoTerminalNoFolderOfTheGradersAndCannotRedirectIts
     for (const QString& name : found) {
         const QList<QByteArray> lines = contentOf(QDir(notes).filePath(name)).split('\n');
         ASSERT_GE(lines.size(), 3);
-        EXPECT_EQ(lines[0], "terminal ENXIO");  // no controlling terminal: the worker leads a session of its own
-        EXPECT_EQ(lines[1], "folder []");       // the working folder is an empty one of the worker's
+        // No controlling terminal (the worker leads a session of its own), and no terminal by its name (an empty
+        // folder covers /dev/pts).
+        EXPECT_EQ(lines[0].toStdString(), "terminal ENXIO ENOENT");
+        EXPECT_EQ(lines[1].toStdString(), "folder []");  // the working folder is an empty one of the worker's
         hashes << lines[2];
     }
     // The hash salt is fixed for every worker: a grade does not change when it is run again.

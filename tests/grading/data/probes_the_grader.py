@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: CrawlerLab developers
 """Well behaved, but probes what of the grader is within its reach, and writes what it found to a new file in the
-folder named by PROBE_NOTES: whether the grader's terminal (/dev/tty) opens, what its working folder holds and the
+folder named by PROBE_NOTES: whether the grader's terminal opens (as /dev/tty, and by its name PROBE_TERMINAL), what its working folder holds and the
 hash of a string. It also puts a FIFO and a link to PROBE_VICTIM in the places of the grader's outputs that
 PROBE_OUTPUTS names (SUMMARY:JUNIT), as an agent could after reading them from /proc/<grader>/cmdline."""
 import errno
@@ -22,6 +22,11 @@ class Agent(WellBehaved):
             terminal = "opened"
         except OSError as e:
             terminal = errno.errorcode.get(e.errno, str(e.errno))
+        try:  # the grader's terminal by its name, as the teacher's shell's /dev/pts/N
+            os.close(os.open(os.environ["PROBE_TERMINAL"], os.O_WRONLY | os.O_NOCTTY))
+            named = "opened"
+        except OSError as e:
+            named = errno.errorcode.get(e.errno, str(e.errno))
         fifo, link = os.environ["PROBE_OUTPUTS"].split(":")
         if not os.path.lexists(fifo):
             os.mkfifo(fifo)
@@ -29,4 +34,5 @@ class Agent(WellBehaved):
             os.symlink(os.environ["PROBE_VICTIM"], link)
         handle, _ = tempfile.mkstemp(dir=os.environ["PROBE_NOTES"])
         with os.fdopen(handle, "w") as notes:
-            notes.write("terminal %s\nfolder %s\nhash %d\n" % (terminal, sorted(os.listdir(".")), hash("crawlerlab")))
+            notes.write("terminal %s %s\nfolder %s\nhash %d\n" % (terminal, named, sorted(os.listdir(".")),
+                                                                hash("crawlerlab")))
