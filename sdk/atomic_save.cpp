@@ -44,28 +44,9 @@ bool writeAll(QFileDevice& file, const QByteArray& data, QString* reason) {
 
 bool writeIntoDescriptor(int fd, const QByteArray& data, QString* reason);
 
-// A named pipe is opened only once a program reads from it: a plain open() would wait for a reader forever, so
-// a mistyped path (or a reader that died) froze the command without a word. It waits a few seconds for one.
 bool writeIntoNamedPipe(const QString& path, const QByteArray& data, QString* reason) {
-    const QByteArray name = QFile::encodeName(path);
-    constexpr int kWaitMs = 2000;
-    constexpr int kNapMs = 50;
-    int fd = -1;
-    for (int waited = 0;; waited += kNapMs) {
-        fd = ::open(name.constData(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
-        if (fd >= 0 || errno != ENXIO || waited >= kWaitMs) break;
-        ::usleep(kNapMs * 1000);
-    }
-    if (fd < 0) {
-        if (reason)
-            *reason = errno == ENXIO ? QCoreApplication::translate("AtomicSave",
-                                                                   "it is a named pipe that no program reads from "
-                                                                   "(waited %1 s)")
-                                           .arg(kWaitMs / 1000)
-                                     : QString::fromLocal8Bit(std::strerror(errno));
-        return false;
-    }
-    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // from here on as the shell's `>` writes
+    const int fd = openNamedPipe(path, reason);
+    if (fd < 0) return false;
     const bool written = writeIntoDescriptor(fd, data, reason);
     ::close(fd);
     return written;
@@ -103,6 +84,31 @@ bool writeIntoDescriptor(int fd, const QByteArray& data, QString* reason) {
     return true;
 }
 }  // namespace
+
+// A named pipe is opened only once a program reads from it: a plain open() would wait for a reader forever, so
+// a mistyped path (or a reader that died) froze the command without a word. It waits a few seconds for one.
+int openNamedPipe(const QString& path, QString* reason) {
+    const QByteArray name = QFile::encodeName(path);
+    constexpr int kWaitMs = 2000;
+    constexpr int kNapMs = 50;
+    int fd = -1;
+    for (int waited = 0;; waited += kNapMs) {
+        fd = ::open(name.constData(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
+        if (fd >= 0 || errno != ENXIO || waited >= kWaitMs) break;
+        ::usleep(kNapMs * 1000);
+    }
+    if (fd < 0) {
+        if (reason)
+            *reason = errno == ENXIO ? QCoreApplication::translate("AtomicSave",
+                                                                   "it is a named pipe that no program reads from "
+                                                                   "(waited %1 s)")
+                                           .arg(kWaitMs / 1000)
+                                     : QString::fromLocal8Bit(std::strerror(errno));
+        return -1;
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);  // from here on as the shell's `>` writes
+    return fd;
+}
 
 // With stdout redirected to a file,
 // /dev/stdout leads to that file: renaming over it would replace the redirect's target, and opening it again

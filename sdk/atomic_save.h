@@ -28,6 +28,12 @@ CRAWLERLAB_SDK_EXPORT bool writeFileAtomically(const QString& path, const QByteA
 CRAWLERLAB_SDK_EXPORT int ownDescriptor(const QString& path);
 
 /**
+ * Opens the named pipe `path` for writing (blocking writes, closed on exec) once a program reads from it,
+ * waiting up to two seconds for one; -1 with `reason` ("it is a named pipe that no program reads from").
+ */
+CRAWLERLAB_SDK_EXPORT int openNamedPipe(const QString& path, QString* reason);
+
+/**
  * Makes the folder `path` and any missing parents. False with `error` "PATH: reason", the system's words for
  * the first folder that could not be made ("Read-only file system", "Permission denied", "Not a directory").
  */

@@ -57,10 +57,12 @@ std::unique_ptr<OutputTarget> OutputTarget::open(const QString& path, QString* e
     struct stat st {};
     const bool exists = ::stat(name.constData(), &st) == 0;
     if (exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
-        // A pipe or device the user named: opened now, as a shell's `>` would, and written into at the end.
-        const int fd = ::open(name.constData(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+        // A pipe or device the user named: opened now, as a shell's `>` would, and written into at the end (a
+        // named pipe that nobody reads is refused now rather than waited for).
+        const int fd = S_ISFIFO(st.st_mode) ? openNamedPipe(path, error)
+                                            : ::open(name.constData(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
         if (fd < 0) {
-            *error = systemWords(errno);
+            if (!S_ISFIFO(st.st_mode)) *error = systemWords(errno);
             return nullptr;
         }
         return std::unique_ptr<OutputTarget>(new OutputTarget(Kind::Descriptor, fd, {}));

@@ -5,6 +5,7 @@
 // give, and an output that cannot be written, end the command at once (exit 2) with the reason, before a class
 // is graded for minutes in vain.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <QDir>
 #include <QFile>
@@ -83,6 +84,16 @@ TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     const CliResult folder = runCli({"grade", a, "--algorithm", kAgent, "--junit", dir.path()});
     EXPECT_EQ(folder.exitCode, 2);
     EXPECT_TRUE(folder.out.isEmpty()) << folder.out.toStdString();
+    // A named pipe that nobody reads is opened before grading, and refused after two seconds.
+    const QString pipe = dir.filePath(QStringLiteral("grades.xml"));
+    ASSERT_EQ(::mkfifo(QFile::encodeName(pipe).constData(), 0600), 0);
+    const CliResult unread =
+        runCli({"grade", a, "--algorithm", kAgent, "--junit", pipe}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(unread.exitCode, 1);
+    EXPECT_EQ(unread.err, QStringLiteral("crawlerlab-cli grade: --junit %1: it is a named pipe that no program reads "
+                                         "from (waited 2 s)\n")
+                              .arg(pipe));
+    EXPECT_TRUE(unread.out.isEmpty()) << unread.out.toStdString();  // no one was graded
 }
 
 // A learning test's agent learns from its steps: a planner that reads the (hidden) world's model and solves it
