@@ -42,6 +42,12 @@ sock_filter jump(__u16 code, __u32 k, __u8 yes, __u8 no) {
 }  // namespace
 
 bool forbidChildProcesses(QString* why) {
+#ifdef CRAWLERLAB_SANITIZED_BUILD
+    // LeakSanitizer stops the process at exit with a tracer that it clones without CLONE_THREAD: the sanitizer
+    // build (docs/sanitizers.md) grades without this limit, as it does without the memory limit.
+    *why = QStringLiteral("the sanitizer build");
+    return false;
+#endif
     if (kArchitecture == 0) {
         *why = QStringLiteral("no seccomp filter for this processor");
         return false;
