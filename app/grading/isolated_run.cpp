@@ -113,12 +113,6 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     // holds the job (the hidden world) or could be forged as the results.
     QProcess process;
     process.setStandardErrorFile(errorFile);
-    if (!limits.environment.isEmpty()) {
-        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-        for (auto it = limits.environment.cbegin(); it != limits.environment.cend(); ++it)
-            environment.insert(it.key(), it.value());
-        process.setProcessEnvironment(environment);
-    }
     const rlim_t memory = static_cast<rlim_t>(limits.memoryMb) * 1024 * 1024;
     const rlim_t output = static_cast<rlim_t>(limits.outputBytes);
     const rlim_t cpu = static_cast<rlim_t>(limits.seconds) + 2;  // a backstop should the grader itself be stopped
@@ -131,6 +125,13 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
         return outcome;
     }
     process.setWorkingDirectory(home);
+    // Nor does the shell's record of the folder it was in name the grader's.
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert(QStringLiteral("PWD"), home);
+    environment.remove(QStringLiteral("OLDPWD"));
+    for (auto it = limits.environment.cbegin(); it != limits.environment.cend(); ++it)
+        environment.insert(it.key(), it.value());
+    process.setProcessEnvironment(environment);
     process.setChildProcessModifier([memory, output, cpu] {
         // A session of its own, and so no controlling terminal: the grader's terminal (/dev/tty) cannot be
         // opened, so the agent can neither type into the teacher's shell (TIOCSTI), nor stop or interrupt the

@@ -84,7 +84,7 @@ TEST(GradingReach, TheAgentHasNoTerminalNoFolderOfTheGradersAndCannotRedirectIts
         // No controlling terminal (the worker leads a session of its own), and no terminal by its name (an empty
         // folder covers /dev/pts).
         EXPECT_EQ(lines[0].toStdString(), "terminal ENXIO ENOENT");
-        EXPECT_EQ(lines[1].toStdString(), "folder []");  // the working folder is an empty one of the worker's
+        EXPECT_EQ(lines[1].toStdString(), "folder [] True");  // an empty working folder of the worker's, $PWD too
         hashes << lines[2];
     }
     // The hash salt is fixed for every worker: a grade does not change when it is run again.
