@@ -12,6 +12,7 @@
 #include "sdk/gridworld/grid_world_environment.h"
 #include "sdk/plugin/plugin_choice.h"
 #include "sdk/plugin/plugin_factory.h"
+#include "sdk/plugin/script_agent.h"
 #include "sdk/runner/stepper.h"
 #include "sdk/world_file.h"
 
@@ -204,12 +205,17 @@ std::vector<RunResult> runJob(const WorkerJob& job, QString* setupError, const s
     }
     if (loaded) loaded();
     ParameterSet parameters = choice.parameters;
+    // A script's parameters follow its plugin's own (the python plugin's file and time_limit), which the student
+    // did not write: the list names the student's.
+    QStringList pluginOwn;
+    if (choice.parameters.contains(QLatin1String(scriptFileKey())))
+        for (const ParameterDescription& d : choice.plugin->parameters()) pluginOwn << d.key;
     for (auto it = job.parameters.cbegin(); it != job.parameters.cend(); ++it) {
         bool described = false;
         QStringList keys;
         for (const ParameterDescription& d : choice.descriptions) {
             described = described || d.key == it.key();
-            keys << d.key;
+            if (!pluginOwn.contains(d.key)) keys << d.key;
         }
         if (!described) {
             *setupError = keys.isEmpty()

@@ -116,6 +116,26 @@ TEST(GradingCliChecks, ALearningTestGivesTheAgentNoModel) {
     EXPECT_TRUE(tests[1].toObject().value("passed").toBool()) << r.out.toStdString();
 }
 
+#ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
+// A parameter the assignment sets and the student's script lacks: the list names the script's own parameters,
+// not the python plugin's (file, time_limit), which the student never wrote.
+TEST(GradingCliChecks, AMissingParameterListsTheScriptsOwn) {
+    QTemporaryDir dir;
+    const QString a = assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff",
+        "parameters": {"beta": 0.5}})");
+    const CliResult none = runCli({"grade", a, "--algorithm", kAgent, "--json"}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(none.json().value("tests").toArray().first().toObject().value("reason").toString().toStdString(),
+              "the agent has no parameter beta (it has none)")
+        << none.out.toStdString();
+    const CliResult some =
+        runCli({"grade", a, "--algorithm", CRAWLERLAB_SOURCE_DIR "/tests/grading/solutions/q_learning.py", "--json"},
+               {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(some.json().value("tests").toArray().first().toObject().value("reason").toString().toStdString(),
+              "the agent has no parameter beta (it has: alpha, gamma, epsilon)")
+        << some.out.toStdString();
+}
+#endif
+
 #ifndef CRAWLERLAB_SANITIZED_BUILD  // the sanitizer build grades without the memory limit
 TEST(GradingCliChecks, AMemoryLimitTheRuntimeCannotStartInIsTheAssignmentsError) {
     QTemporaryDir dir;
