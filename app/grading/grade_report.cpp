@@ -23,10 +23,10 @@ QString points(double p) {
     return shortestText(p);
 }
 
-// A CSV field: quoted when it holds a separator, a quote or a line break; a leading = + - @ is defused so that a
-// spreadsheet never runs a file name as a formula.
+// A CSV field: quoted when it holds a separator, a quote or a line break; a leading = + - @ tab or carriage
+// return (OWASP's list) is defused so that a spreadsheet never runs a file name as a formula.
 QString csvField(QString text) {
-    if (!text.isEmpty() && QStringLiteral("=+-@").contains(text.front())) text.prepend(QLatin1Char('\''));
+    if (!text.isEmpty() && QStringLiteral("=+-@\t\r").contains(text.front())) text.prepend(QLatin1Char('\''));
     if (text.contains(QLatin1Char(',')) || text.contains(QLatin1Char('"')) || text.contains(QLatin1Char('\n')) ||
         text.contains(QLatin1Char('\r')))
         text = QLatin1Char('"') + text.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');

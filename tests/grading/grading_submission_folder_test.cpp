@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
-// Which file of a folder of submissions is whose agent, and that an entry which cannot be graded still gets its
-// row with the reason.
+// Which file of a folder of submissions is whose agent, that an entry which cannot be graded still gets its row
+// with the reason, and that its name in the summary CSV is never run as a spreadsheet's formula.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 #include <map>
 
+#include "app/grading/grade_report.h"
 #include "app/grading/submission_folder.h"
 
 namespace crawlerlab::grading {
@@ -79,6 +80,23 @@ TEST(GradingSubmissionFolder, ANameThatIsNotUtf8GetsItsRowEscaped) {
     EXPECT_EQ(rows[QStringLiteral("M\\xfcller.py")].problem, why);
     EXPECT_EQ(rows[QStringLiteral("J\\xf6rg")].problem, why);
     EXPECT_EQ(rows[QStringLiteral("\u00e9mile")].problem, QString());
+}
+
+TEST(GradingSubmissionFolder, ANameASpreadsheetWouldRunIsDefusedInTheSummary) {
+    Assignment a;
+    a.tests.push_back(GradingTest{});
+    a.tests[0].name = QStringLiteral("t");
+    std::vector<GradeReport> reports;
+    for (const char* name : {"=1+1.py", "+a.py", "-a.py", "@a.py", "\t=1+1.py", "\r=1+1.py", "a=1.py"}) {
+        GradeReport r;
+        r.submission = QString::fromUtf8(name);
+        r.tests.push_back({QStringLiteral("t"), QStringLiteral("values"), 1, true, {}, {}, 0});
+        reports.push_back(r);
+    }
+    // The carriage return also quotes the field, as a line break does.
+    EXPECT_EQ(summaryCsv(a, reports).toStdString(),
+              "submission,points,max_points,percent,t\n'=1+1.py,1,1,100.0,1\n'+a.py,1,1,100.0,1\n'-a.py,1,1,100.0,1\n"
+              "'@a.py,1,1,100.0,1\n'\t=1+1.py,1,1,100.0,1\n\"'\r=1+1.py\",1,1,100.0,1\na=1.py,1,1,100.0,1\n");
 }
 
 }  // namespace
