@@ -186,7 +186,7 @@
 <context>
     <name>AtomicSave</name>
     <message>
-        <location filename="../sdk/atomic_save.cpp" line="+61" />
+        <location filename="../sdk/atomic_save.cpp" line="+102" />
         <source>it is a named pipe that no program reads from (waited %1 s)</source>
         <translation>es ist eine benannte Pipe, aus der kein Programm liest (%1 s gewartet)</translation>
     </message>
@@ -704,7 +704,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--algorithm %1: ist ein Ordner; die Agentendatei angeben oder den Ordner als --submissions</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
+        <source>--algorithm %1: not a regular file (a pipe, a device or a socket)</source>
+        <translation>--algorithm %1: keine reguläre Datei (eine Pipe, ein Gerät oder ein Socket)</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>--algorithm %1: no such file</source>
         <translation>--algorithm %1: keine solche Datei</translation>
     </message>
@@ -1286,12 +1291,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 von %2 Seeds bestanden, %3 nötig; Seed %4: %5</translation>
     </message>
     <message>
-        <location filename="../app/grading/grading_run.cpp" line="+200" />
+        <location filename="../app/grading/grading_run.cpp" line="+201" />
         <source>%1 is not an agent plugin or an agent script</source>
         <translation>%1 ist weder ein Agenten-Plugin noch ein Agentenskript</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+21" />
         <source>the agent has no parameter %1 (it has none)</source>
         <translation>der Agent hat keinen Parameter %1 (er hat keine)</translation>
     </message>
@@ -1304,12 +1309,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location filename="../app/grading/grader.cpp" line="-56" />
         <location filename="../app/grading/isolated_run.cpp" line="+101" />
         <location line="+6" />
-        <location line="+23" />
+        <location line="+17" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+33" />
+        <location filename="../app/grading/isolated_run.cpp" line="+40" />
         <source>the grader could not start %1: %2</source>
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>

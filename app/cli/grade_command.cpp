@@ -114,6 +114,9 @@ int gradeCommand(const QStringList& args) {
             throw UsageError(
                 Text::tr("--algorithm %1: is a folder; give the agent file, or the folder as --submissions")
                     .arg(a.text("algorithm")));
+        if (f.exists() && !f.isFile())
+            throw UsageError(
+                Text::tr("--algorithm %1: not a regular file (a pipe, a device or a socket)").arg(a.text("algorithm")));
         if (!f.isFile()) throw UsageError(Text::tr("--algorithm %1: no such file").arg(a.text("algorithm")));
         submissions.push_back({a.text("algorithm"), a.text("algorithm"), QString()});
     } else {

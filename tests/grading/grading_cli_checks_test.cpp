@@ -84,6 +84,16 @@ TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     const CliResult folder = runCli({"grade", a, "--algorithm", kAgent, "--junit", dir.path()});
     EXPECT_EQ(folder.exitCode, 2);
     EXPECT_TRUE(folder.out.isEmpty()) << folder.out.toStdString();
+    // An agent file that is a pipe is named as one, not as missing.
+    const QString agentPipe = dir.filePath(QStringLiteral("agent.py"));
+    ASSERT_EQ(::mkfifo(QFile::encodeName(agentPipe).constData(), 0600), 0);
+    const CliResult notAFile = runCli({"grade", a, "--algorithm", agentPipe}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(notAFile.exitCode, 2);
+    EXPECT_EQ(
+        notAFile.err.toStdString(),
+        QStringLiteral("crawlerlab-cli grade: --algorithm %1: not a regular file (a pipe, a device or a socket)\n")
+            .arg(agentPipe)
+            .toStdString());
     // A named pipe that nobody reads is opened before grading, and refused after two seconds.
     const QString pipe = dir.filePath(QStringLiteral("grades.xml"));
     ASSERT_EQ(::mkfifo(QFile::encodeName(pipe).constData(), 0600), 0);
