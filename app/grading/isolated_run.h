@@ -4,7 +4,8 @@
 
 // A student's agent runs in a child process: `crawlerlab-cli grade-worker`, which reads the job on stdin and
 // sends the results back on stdout, under a wall-clock limit, an address-space limit (RLIMIT_AS) and an output
-// limit, in a process group of its own and, where Linux allows it, in namespaces of its own (worker_namespace.h).
+// limit, in a session of its own (no controlling terminal) and an empty working folder, where Linux allows it in
+// namespaces of its own (worker_namespace.h), and as one process (no_child_processes.h).
 // A crash, a hang, an exception, a memory blow-up, a flood of output or a fork fail the test that ran it, with the
 // reason; the grader goes on with the next test.
 #include <QMap>
