@@ -40,13 +40,14 @@ bool mapOwnIds() {
 // The teacher's terminals are files the agent's user may write (/dev/pts/N, mode 620 for its owner): a student's
 // agent could print a forged report on the terminal the grader runs in. In a mount namespace of the agent's own
 // an empty folder covers /dev/pts (the agent needs no terminal: its standard streams are /dev/null and a
-// file). Best effort: where the mount namespace cannot be made, the agent runs without it.
-void hideTerminals() {
-    if (::unshare(CLONE_NEWNS) != 0) return;
+// file). Best effort: where the mount namespace cannot be made, the agent runs without it (false).
+bool hideTerminals() {
+    if (::unshare(CLONE_NEWNS) != 0) return false;
     // Private first, so that the covering mount stays in this namespace.
-    if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return;
+    if (::mount(nullptr, "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) return false;
     ::mount("crawlerlab-no-terminals", "/dev/pts", "tmpfs", MS_NOSUID | MS_NODEV | MS_NOEXEC | MS_RDONLY,
             "size=4k,mode=555");
+    return true;
 }
 
 int waitFor(pid_t pid) {
@@ -77,7 +78,7 @@ bool enterAgentNamespace(QString* why) {
         *why = QString::fromLocal8Bit(std::strerror(errno));
         return false;
     }
-    hideTerminals();
+    const bool ownMounts = hideTerminals();
     // The namespace's init cannot pass on a signal by dying of it (init ignores its own signals), so it reports
     // the agent's wait status to the worker over a pipe.
     int status[2];
@@ -102,6 +103,9 @@ bool enterAgentNamespace(QString* why) {
     const pid_t agent = ::fork();
     if (agent == 0) {
         ::close(status[1]);
+        // The agent's /proc shows its own PID namespace: no other process, so neither the grader's command
+        // line (the assignment's path, with its hidden seeds; the outputs' names) nor any other student's.
+        if (ownMounts) ::mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV | MS_NOEXEC, nullptr);
         return true;
     }
     const int agentStatus = agent < 0 ? (3 << 8) : waitFor(agent);

@@ -80,12 +80,15 @@ TEST(GradingReach, TheAgentHasNoTerminalNoFolderOfTheGradersAndCannotRedirectIts
     QList<QByteArray> hashes;
     for (const QString& name : found) {
         const QList<QByteArray> lines = contentOf(QDir(notes).filePath(name)).split('\n');
-        ASSERT_GE(lines.size(), 3);
+        ASSERT_GE(lines.size(), 4);
         // No controlling terminal (the worker leads a session of its own), and no terminal by its name (an empty
         // folder covers /dev/pts).
         EXPECT_EQ(lines[0].toStdString(), "terminal ENXIO ENOENT");
         EXPECT_EQ(lines[1].toStdString(), "folder [] True");  // an empty working folder of the worker's, $PWD too
         hashes << lines[2];
+        // Its /proc is its PID namespace's: the namespace's init and the agent, no grader to read the command
+        // line of.
+        EXPECT_EQ(lines[3].toStdString(), "processes 2");
     }
     // The hash salt is fixed for every worker: a grade does not change when it is run again.
     EXPECT_EQ(hashes[0], hashes[1]);

@@ -2,7 +2,8 @@
 # SPDX-FileCopyrightText: CrawlerLab developers
 """Well behaved, but probes what of the grader is within its reach, and writes what it found to a new file in the
 folder named by PROBE_NOTES: whether the grader's terminal opens (as /dev/tty, and by its name PROBE_TERMINAL),
-what its working folder holds (and whether $PWD names it) and the hash of a string. It also puts a FIFO and a
+what its working folder holds (and whether $PWD names it), the hash of a string and how many
+processes /proc shows. It also puts a FIFO and a
 link to PROBE_VICTIM in the places of the grader's outputs that PROBE_OUTPUTS names (SUMMARY:JUNIT), as an agent
 could after reading them from /proc/<grader>/cmdline."""
 import errno
@@ -35,5 +36,7 @@ class Agent(WellBehaved):
             os.symlink(os.environ["PROBE_VICTIM"], link)
         handle, _ = tempfile.mkstemp(dir=os.environ["PROBE_NOTES"])
         with os.fdopen(handle, "w") as notes:
-            notes.write("terminal %s %s\nfolder %s %s\nhash %d\n" % (
-                terminal, named, sorted(os.listdir(".")), os.environ.get("PWD") == os.getcwd(), hash("crawlerlab")))
+            processes = len([entry for entry in os.listdir("/proc") if entry.isdigit()])
+            notes.write("terminal %s %s\nfolder %s %s\nhash %d\nprocesses %d\n" % (
+                terminal, named, sorted(os.listdir(".")), os.environ.get("PWD") == os.getcwd(), hash("crawlerlab"),
+                processes))
