@@ -3614,12 +3614,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+58" />
+        <location filename="../app/gui/window/main_window.cpp" line="+54" />
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+50" />
+        <location line="+58" />
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -3630,12 +3630,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
     <message>
         <location line="+12" />
-        <location line="+98" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+235" />
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
     <message>
-        <location line="-67" />
+        <location line="+31" />
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -3672,12 +3672,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
-        <location line="+30" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+18" />
         <source>%1 reloaded: learning starts over</source>
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+32" />
+        <location filename="../app/gui/window/main_window.cpp" line="+32" />
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
@@ -3772,7 +3772,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+66" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="-186" />
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
@@ -3835,6 +3835,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+1" />
         <source>&amp;Keep running</source>
         <translation>&amp;Weiterlaufen lassen</translation>
+    </message>
+    <message>
+        <location line="+30" />
+        <source> (%1 goes on learning)</source>
+        <translation> (%1 lernt weiter)</translation>
     </message>
     <message>
         <location filename="../app/gui/window/main_window_menus.cpp" line="-98" />
@@ -4017,7 +4022,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_help.cpp" line="+46" />
+        <location filename="../app/gui/window/main_window_help.cpp" line="+68" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -4071,12 +4076,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+4" />
-        <location line="+28" />
+        <location line="+29" />
         <source>The user guide: %1</source>
         <translation>Das Benutzerhandbuch: %1</translation>
     </message>
     <message>
-        <location line="-17" />
+        <location line="-18" />
         <source>User guide</source>
         <translation>Benutzerhandbuch</translation>
     </message>
@@ -4086,7 +4091,7 @@ Qt %2 (gebaut mit %3)
         <translation>Es wurde kein Programm zum Öffnen von Markdown-Dateien gefunden; das Handbuch ist %1</translation>
     </message>
     <message>
-        <location line="+23" />
+        <location line="+24" />
         <source>Keyboard shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>

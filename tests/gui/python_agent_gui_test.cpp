@@ -204,7 +204,7 @@ TEST_F(PythonAgentGui, AFileWithASyntaxErrorIsReportedAndTheRunningAgentStays) {
     file.close();
     chooseFile(broken);
     EXPECT_EQ(window->errorBanner()->message().section('\n', 0, 0).toStdString(),
-              "broken.py, line 2: SyntaxError: expected ':'");
+              "broken.py, line 2: SyntaxError: expected ':' (q_learning_agent.py goes on learning)");
     EXPECT_EQ(chosenFile(), good) << "the previous agent goes on";
     runSteps(5);
     EXPECT_EQ(runner().snapshot().steps, 5);

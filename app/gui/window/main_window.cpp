@@ -46,12 +46,6 @@ bool isCrawlerTable(const QString& source) {
            source == QLatin1String("flat") || source == QLatin1String("rough");
 }
 
-// `defaults`, with the values `kept` has for the same keys.
-ParameterSet withValuesOf(ParameterSet defaults, const ParameterSet& kept) {
-    for (auto it = defaults.begin(); it != defaults.end(); ++it)
-        if (kept.contains(it.key())) it.value() = kept.value(it.key());
-    return defaults;
-}
 // The value table's least height while the banner is above it: five rows of cells that can still be read.
 constexpr int kLeastTableHeightUnderABanner = 200;
 }  // namespace
@@ -265,36 +259,6 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
     }
     if (!startWith(choice)) return false;
     statusBar()->showMessage(tr("Algorithm: %1").arg(plugin->name()));
-    return true;
-}
-
-bool MainWindow::chooseScript(const QString& file) {
-    SessionChoice choice = session_.choice();
-    const QString fileKey = QLatin1String(scriptFileKey());
-    // The script's own parameters start at its defaults; the plugin's (the time limit) stay as they were.
-    choice.agentParameters =
-        withValuesOf(classroomAgentDefaults(*session_.registry().agentPlugin(choice.agentId)), choice.agentParameters);
-    choice.agentParameters[fileKey] = file;
-    if (!startWith(choice)) return false;
-    statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(file).fileName()));
-    return true;
-}
-
-bool MainWindow::reloadScript() {
-    SessionChoice choice = session_.choice();
-    ScriptAgentPlugin* scripts = session_.registry().scriptAgentPlugin(choice.agentId);
-    const QString file = choice.agentParameters.value(QLatin1String(scriptFileKey())).toString();
-    if (!scripts || file.isEmpty()) return false;
-    // The edited file may describe other parameters now: the values of those it still has are kept.
-    QString error;
-    const std::optional<ParameterDescriptions> described = scripts->scriptParameters(file, &error);
-    if (!described) {
-        showError(error);
-        return false;
-    }
-    choice.agentParameters = withValuesOf(defaultParameters(*described), choice.agentParameters);
-    if (!startWith(choice)) return false;
-    statusBar()->showMessage(tr("%1 reloaded: learning starts over").arg(QFileInfo(file).fileName()));
     return true;
 }
 

@@ -29,6 +29,7 @@
 #include "app/gui/world/world_chooser.h"
 #include "app/gui/world/world_document.h"
 #include "app/gui/world/world_files.h"
+#include "sdk/plugin/script_agent.h"
 
 namespace crawlerlab::gui {
 
@@ -200,6 +201,57 @@ bool MainWindow::mayEndExperiment() {
     box.setDefaultButton(keep);
     box.exec();
     return box.clickedButton() == quit;
+}
+
+namespace {
+// `defaults`, with the values `kept` has for the same keys.
+ParameterSet withValuesOf(ParameterSet defaults, const ParameterSet& kept) {
+    for (auto it = defaults.begin(); it != defaults.end(); ++it)
+        if (kept.contains(it.key())) it.value() = kept.value(it.key());
+    return defaults;
+}
+}  // namespace
+
+// A Python agent's file, chosen in the setup panel's File row, and the same file read again after an edit.
+bool MainWindow::chooseScript(const QString& file) {
+    SessionChoice choice = session_.choice();
+    const QString fileKey = QLatin1String(scriptFileKey());
+    // The script's own parameters start at its defaults; the plugin's (the time limit) stay as they were.
+    choice.agentParameters =
+        withValuesOf(classroomAgentDefaults(*session_.registry().agentPlugin(choice.agentId)), choice.agentParameters);
+    const QString kept = session_.choice().agentParameters.value(fileKey).toString();
+    choice.agentParameters[fileKey] = file;
+    if (!startWith(choice)) {
+        // The File row shows the agent that still learns: the banner says so, or N would seem to run the refused one.
+        if (!kept.isEmpty() && session_.choice().agentParameters.value(fileKey).toString() == kept) {
+            QString message = errorBanner_->message();
+            const qsizetype lineEnd = message.indexOf(QLatin1Char('\n'));
+            message.insert(lineEnd < 0 ? message.size() : lineEnd,
+                           tr(" (%1 goes on learning)").arg(QFileInfo(kept).fileName()));
+            errorBanner_->showError(message);
+        }
+        return false;
+    }
+    statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(file).fileName()));
+    return true;
+}
+
+bool MainWindow::reloadScript() {
+    SessionChoice choice = session_.choice();
+    ScriptAgentPlugin* scripts = session_.registry().scriptAgentPlugin(choice.agentId);
+    const QString file = choice.agentParameters.value(QLatin1String(scriptFileKey())).toString();
+    if (!scripts || file.isEmpty()) return false;
+    // The edited file may describe other parameters now: the values of those it still has are kept.
+    QString error;
+    const std::optional<ParameterDescriptions> described = scripts->scriptParameters(file, &error);
+    if (!described) {
+        showError(error);
+        return false;
+    }
+    choice.agentParameters = withValuesOf(defaultParameters(*described), choice.agentParameters);
+    if (!startWith(choice)) return false;
+    statusBar()->showMessage(tr("%1 reloaded: learning starts over").arg(QFileInfo(file).fileName()));
+    return true;
 }
 
 }  // namespace crawlerlab::gui
