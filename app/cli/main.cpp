@@ -77,11 +77,24 @@ void err(const QString& text) {
 }
 }  // namespace crawlerlab::cli
 
+namespace {
+QtMessageHandler qtsOwnHandler = nullptr;
+
+// Qt's GUI platform warns on every start where no desktop session made a runtime folder (a server, a root shell,
+// CI): "QStandardPaths: XDG_RUNTIME_DIR not set". It picks a folder of its own and works; the line only buries
+// the command's own one-line error above it. Every other message goes where Qt sends it.
+void dropTheRuntimeFolderWarning(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    if (type == QtWarningMsg && message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set"))) return;
+    qtsOwnHandler(type, context, message);
+}
+}  // namespace
+
 // The application object the command needs: charts and painted text need a GUI platform, offscreen unless the user
 // chose one, so that they work without a display.
 std::unique_ptr<QCoreApplication> makeApplication(Application kind, int& argc, char** argv) {
     if (kind != Application::Core && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
         qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (!qtsOwnHandler) qtsOwnHandler = qInstallMessageHandler(dropTheRuntimeFolderWarning);
     std::unique_ptr<QCoreApplication> app;
     switch (kind) {
     case Application::Core: app = std::make_unique<QCoreApplication>(argc, argv); break;

@@ -127,12 +127,17 @@ TEST(CliFaults, AnExperimentWhosePluginCrashesSaysWhichAndFailsWritingNothing) {
         "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
         "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "segfault", "after": 10}}})");
     f.close();
-    const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
-                          {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
+    // Without a desktop session's runtime folder (a server, CI), as Qt's warning about it would bury the line.
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("XDG_RUNTIME_DIR");
+    env.insert("LANGUAGE", "en");
+    env.insert("CRAWLERLAB_PLUGIN_PATH", CRAWLERLAB_TEST_PLUGIN_DIR);
+    p.setProcessEnvironment(env);
+    const auto r = runCliIn(p, {"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(r.err.endsWith(QString("crawlerlab-cli experiment: the run stopped: %1\n")
-                                   .arg(QString::fromUtf8(kProcessFaultCases[0].message))))
-        << r.err.toStdString();
+    EXPECT_EQ(r.err, QString("crawlerlab-cli experiment: the run stopped: %1\n")
+                         .arg(QString::fromUtf8(kProcessFaultCases[0].message)));
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/summary.json")));
 }
 
