@@ -113,7 +113,8 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
                                         std::to_string(static_cast<int>(current.type)) + " after " +
                                         std::to_string(outcome.attempts) + " attempts");
                 throw LinkError(LinkError::Kind::Disconnected,
-                                "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts");
+                                "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts",
+                                LinkError::NoAnswer, static_cast<uint16_t>(outcome.attempts));
             }
             const proto::FrameCheck check = attemptCheck(current, outcome.attempts);
             const size_t length = proto::encodeMessage(current, frame, sizeof frame, check);

@@ -38,11 +38,11 @@ public:
 
 /** The policy of docs/protocol.md, "Reliability"; `retries` may be raised for a very noisy radio. */
 struct LinkOptions {
-    int baseTimeoutMs = 100;  ///< plus two line times of command and response
-    int retries = 5;          ///< re-sends of an unanswered command before the link counts as lost
-    int busyDelayMs = 200;    ///< wait before asking again after a Busy NAK
-    int moveTimeoutMs = 1500; ///< added to a RemoteStep's timeout: the answer comes when the move has ended
-    bool offerCrc32 = true;   ///< the Hello offers the CRC-32 frame check (false: a host of before it)
+    int baseTimeoutMs = 100;   ///< plus two line times of command and response
+    int retries = 5;           ///< re-sends of an unanswered command before the link counts as lost
+    int busyDelayMs = 200;     ///< wait before asking again after a Busy NAK
+    int moveTimeoutMs = 1500;  ///< added to a RemoteStep's timeout: the answer comes when the move has ended
+    bool offerCrc32 = true;    ///< the Hello offers the CRC-32 frame check (false: a host of before it)
 };
 
 struct LinkStats {
@@ -64,9 +64,11 @@ public:
     enum class Kind { Disconnected, Nak, Protocol };
     LinkError(Kind kind, const std::string& what, uint8_t code = 0, uint16_t detail = 0)
         : std::runtime_error(what), kind(kind), code(code), detail(detail) {}
+    /** Why a Disconnected link was given up (its `code`): the words the GUI translates. */
+    enum Lost : uint8_t { PortWentAway = 0, NoAnswer = 1, NoAnswerToReads = 2 };
     Kind kind;
-    uint8_t code;  ///< ErrorCode of a NAK
-    uint16_t detail;
+    uint8_t code;     ///< ErrorCode of a NAK; Lost of a Disconnected
+    uint16_t detail;  ///< a NAK's detail; the attempts (or table reads) of a Disconnected without an answer
 };
 
 /** The name of a NAK code ("OutOfRange", ...), for messages. */

@@ -12,6 +12,35 @@
 
 namespace crawlerlab::robot {
 
+namespace {
+// What a NAK's code means, for a teacher rather than a protocol reader (the link's own words name the code).
+QString refusalReason(uint8_t code) {
+    switch (static_cast<proto::ErrorCode>(code)) {
+    case proto::ErrorCode::OutOfRange: return RobotMonitor::tr("a value out of its range (OutOfRange)");
+    case proto::ErrorCode::Busy: return RobotMonitor::tr("it is busy, e.g. walking on its own (Busy)");
+    case proto::ErrorCode::Unsupported: return RobotMonitor::tr("its firmware cannot do that (Unsupported)");
+    case proto::ErrorCode::BadVersion: return RobotMonitor::tr("another protocol version (BadVersion)");
+    default: return QString::fromStdString(errorName(code));
+    }
+}
+}  // namespace
+
+QString RobotMonitor::describe(const LinkError& e) {
+    switch (e.kind) {
+    case LinkError::Kind::Disconnected:
+        switch (e.code) {
+        case LinkError::NoAnswer: return tr("disconnected: no answer after %1 attempts").arg(e.detail);
+        case LinkError::NoAnswerToReads: return tr("disconnected: no answer to %1 table reads").arg(e.detail);
+        default: return tr("disconnected: the serial port went away");
+        }
+    case LinkError::Kind::Nak:
+        if (e.code == static_cast<uint8_t>(proto::ErrorCode::ServoFault)) break;  // the servo's own words
+        return tr("the robot refused: %1").arg(refusalReason(e.code));
+    case LinkError::Kind::Protocol: break;  // a host or firmware bug: the link's exact words for the report
+    }
+    return QString::fromStdString(e.what());
+}
+
 /** What lives on the link's thread: the port and the link over it. Only that thread touches it. */
 struct RobotMonitor::Worker {
     std::unique_ptr<SerialTransport> transport;
@@ -57,7 +86,7 @@ void RobotMonitor::post(const QString& what, std::function<void(RobotLink&)> job
                 try {
                     job(*worker->link);
                 } catch (const LinkError& e) {
-                    error = QString::fromStdString(e.what());
+                    error = describe(e);
                     lost = e.kind == LinkError::Kind::Disconnected;
                     // Which sign of a lost port the transport saw (an error of the port, or the descriptor's
                     // hang-up): a robot that is still there but was given up names the cause this way.
@@ -113,6 +142,8 @@ void RobotMonitor::connectTo(const QString& port, int baud) {
                     stats = link->stats();
                     worker->transport = std::move(transport);
                     worker->link = std::move(link);
+                } catch (const LinkError& e) {
+                    error = describe(e);
                 } catch (const std::exception& e) {
                     error = QString::fromStdString(e.what());
                 }

@@ -80,6 +80,9 @@ public:
     const std::vector<int16_t>& rewards() const { return rewards_; }
     const std::vector<double>& values() const { return values_; }
 
+    /** A link error in the user's language: RobotLink's words are the CLI's, English, in a log. */
+    static QString describe(const LinkError& e);
+
 signals:
     void connectionChanged(bool connected);
     void statusUpdated();

@@ -12,7 +12,7 @@
 namespace crawlerlab::robot {
 
 namespace {
-const size_t kFrameWire = 12;  // delimiters, COBS code, header, length, CRC-16 and CRC-32
+const size_t kFrameWire = 12;        // delimiters, COBS code, header, length, CRC-16 and CRC-32
 const uint16_t kSmallestChunk = 11;  // payload bytes: the chunk header and 4 rewards or 2 values
 }  // namespace
 
@@ -75,7 +75,8 @@ std::vector<uint8_t> RobotLink::readTable(proto::TableId table) {
             idle = 0;
         } else if (++idle > options_.retries) {
             throw LinkError(LinkError::Kind::Disconnected,
-                            "disconnected: no answer to " + std::to_string(idle) + " table reads");
+                            "disconnected: no answer to " + std::to_string(idle) + " table reads",
+                            LinkError::NoAnswerToReads, static_cast<uint16_t>(idle));
         } else {
             ++stats_.framesRetried;
         }

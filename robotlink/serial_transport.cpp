@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "robotlink/serial_transport.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QSerialPortInfo>
 
@@ -23,7 +24,8 @@ bool SerialTransport::open(const QString& port, int baudRate) {
     port_.setPortName(port.contains('/') && file.exists() ? file.canonicalFilePath() : port);
     baud_ = baudRate;
     if (!port_.open(QIODevice::ReadWrite)) {
-        error_ = QString("cannot open %1: %2").arg(port, port_.errorString());
+        // In the user's language (QSerialPort's own reason too, from Qt's translations): the panel shows it.
+        error_ = QCoreApplication::translate("SerialTransport", "cannot open %1: %2").arg(port, port_.errorString());
         return false;
     }
     // Settings after open: QSerialPort applies them to the open descriptor (a pseudo-terminal accepts any rate).
@@ -54,7 +56,7 @@ bool SerialTransport::lost() {
     // reporting timeouts, so ask the descriptor.
     pollfd p{static_cast<int>(port_.handle()), POLLIN, 0};
     if (::poll(&p, 1, 0) == 1 && (p.revents & (POLLHUP | POLLERR | POLLNVAL))) {
-        error_ = "the other end hung up";
+        error_ = QCoreApplication::translate("SerialTransport", "the other end hung up");
         return true;
     }
 #endif

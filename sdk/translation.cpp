@@ -70,6 +70,8 @@ QString installTranslations(const QString& language, QString* error) {
     const QLocale locale(chosen);
     if (!install(locale, kPrefix, kResourceDirectory)) return QStringLiteral("en");
     install(locale, QStringLiteral("qtbase"), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
+    // A serial port's own reason ("No such file or directory" of a port that is not there), shown by the robot panel.
+    install(locale, QStringLiteral("qtserialport"), QLibraryInfo::path(QLibraryInfo::TranslationsPath));
     return chosen;
 }
 

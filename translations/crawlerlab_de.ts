@@ -1617,6 +1617,21 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <source>RPROP: smallest step size</source>
         <translation>RPROP: kleinste Schrittweite</translation>
     </message>
+    <message>
+        <location line="+13" />
+        <source>parameter 'hidden': "%1" is not a list of up to 8 layer sizes in [1, 1024], e.g. 16 or 16,16</source>
+        <translation>Parameter 'hidden': „%1“ ist keine Liste von bis zu 8 Schichtgrößen in [1, 1024], z. B. 16 oder 16,16</translation>
+    </message>
+    <message>
+        <location line="+19" />
+        <source>parameter 'delta_min': must not exceed delta_max</source>
+        <translation>Parameter 'delta_min': darf nicht größer als delta_max sein</translation>
+    </message>
+    <message>
+        <location line="+31" />
+        <source>the neural V-function needs a model of the world, the moves δ(s,a)</source>
+        <translation>die neuronale V-Funktion braucht ein Modell der Welt, die Züge δ(s,a)</translation>
+    </message>
 </context>
 <context>
     <name>Parameter</name>
@@ -1785,6 +1800,16 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <source>Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the next reset)</source>
         <translation>Q(s,a) zu Beginn; über den zu lernenden Werten ist er optimistisch (wirkt ab dem nächsten Zurücksetzen)</translation>
     </message>
+    <message>
+        <location line="+22" />
+        <source>Q-learning needs an environment with states and their actions</source>
+        <translation>Q-Learning braucht eine Umgebung mit Zuständen und ihren Aktionen</translation>
+    </message>
+    <message>
+        <location line="+65" />
+        <source>the saved Q table is for another number of states</source>
+        <translation>die gespeicherte Q-Tabelle gehört zu einer anderen Anzahl von Zuständen</translation>
+    </message>
 </context>
 <context>
     <name>RandomWorld</name>
@@ -1904,6 +1929,19 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+10" />
         <source>the crawler plugin is not loaded</source>
         <translation>das Plugin crawler ist nicht geladen</translation>
+    </message>
+</context>
+<context>
+    <name>SerialTransport</name>
+    <message>
+        <location filename="../robotlink/serial_transport.cpp" line="+28" />
+        <source>cannot open %1: %2</source>
+        <translation>kann %1 nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <location line="+31" />
+        <source>the other end hung up</source>
+        <translation>die Gegenseite hat aufgelegt</translation>
     </message>
 </context>
 <context>
@@ -2091,6 +2129,21 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+1" />
         <source>online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and draws the agent to try it (Algorithm 1 has 0)</source>
         <translation>Modus online: r(s,a) jedes noch nicht versuchten Zugs; über den Belohnungen ist sie optimistisch und lockt den Agenten, den Zug zu versuchen (Algorithmus 1 hat 0)</translation>
+    </message>
+    <message>
+        <location line="+39" />
+        <source>value iteration needs a model of the world, the moves δ(s,a)</source>
+        <translation>die Wertiteration braucht ein Modell der Welt, die Züge δ(s,a)</translation>
+    </message>
+    <message>
+        <location line="+130" />
+        <source>the saved values are for another number of states</source>
+        <translation>die gespeicherten Werte gehören zu einer anderen Anzahl von Zuständen</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the saved tables lack the learned rewards or visited marks</source>
+        <translation>den gespeicherten Tabellen fehlen die gelernten Belohnungen oder die Besuchsmarken</translation>
     </message>
 </context>
 <context>
@@ -2672,7 +2725,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+45" />
+        <location filename="../sdk/runner/stepper.cpp" line="+48" />
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -2692,22 +2745,23 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die Umgebung %1</translation>
     </message>
     <message>
-        <location line="+4" />
-        <source>step %1</source>
-        <translation>Schritt %1</translation>
-    </message>
-    <message>
-        <location line="+1" />
+        <location line="+9" />
         <source>at the start</source>
         <translation>beim Start</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="-1" />
+        <location line="+2" />
         <source>after step %1</source>
         <translation>nach Schritt %1</translation>
     </message>
     <message>
-        <location line="+0" />
+        <location line="-2" />
+        <source>in the first step</source>
+        <translation>im ersten Schritt</translation>
+    </message>
+    <message>
+        <location line="+2" />
         <source>before the first step</source>
         <translation>vor dem ersten Schritt</translation>
     </message>
@@ -2788,7 +2842,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2 lieferte für %3 in %4 eine Belohnung, die keine Zahl ist</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+11" />
         <source>%1: the values of %2 are no longer finite (NaN or infinity)</source>
         <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
     </message>
@@ -2830,7 +2884,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>unbekanntes Diagrammformat „%1“ (erwartet: .png, .svg oder .pdf)</translation>
     </message>
     <message>
-        <location filename="../app/charts/learning_curve_chart.cpp" line="+47" />
+        <location filename="../app/charts/learning_curve_chart.cpp" line="+54" />
         <source>Reward per step (moving average of %1), mean and 95 % band over %2 seeds</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert über %1), Mittelwert und 95-%-Band über %2 Seeds</translation>
     </message>
@@ -2847,12 +2901,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+1" />
         <source>reward per step</source>
-        <translation>Belohnung pro Schritt</translation>
+        <translation>Belohnung/Schritt</translation>
     </message>
     <message>
         <location line="+1" />
         <source>average reward of the cycle</source>
-        <translation>mittlere Belohnung des Zyklus</translation>
+        <translation>Ø Belohnung im Zyklus</translation>
     </message>
     <message>
         <location filename="../app/charts/summary_chart.cpp" line="+24" />
@@ -3190,7 +3244,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+3" />
         <source>Episode return and length</source>
-        <translation>Return und Länge der Episoden</translation>
+        <translation>Ertrag und Länge der Episoden</translation>
     </message>
     <message>
         <location line="+0" />
@@ -3221,7 +3275,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+1" />
         <location line="+138" />
         <source>return</source>
-        <translation>Return</translation>
+        <translation>Ertrag</translation>
     </message>
     <message>
         <location line="-136" />
@@ -3251,7 +3305,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+93" />
         <source>Episodes: return, length</source>
-        <translation>Episoden: Return, Länge</translation>
+        <translation>Episoden: Ertrag, Länge</translation>
     </message>
     <message>
         <location line="+0" />
@@ -3261,7 +3315,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+1" />
         <source>Episode return (left) and length (right) by episode</source>
-        <translation>Return (links) und Länge (rechts) je Episode</translation>
+        <translation>Ertrag (links) und Länge (rechts) je Episode</translation>
     </message>
     <message>
         <location line="+1" />
@@ -3316,11 +3370,11 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <name>crawlerlab::gui::LearningSession</name>
     <message>
         <location filename="../app/gui/session/learning_session.cpp" line="+22" />
-        <source>%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 has none, its moves and rewards are only known by trying them. Choose an algorithm that learns without a model: Q-learning or SARSA.</source>
-        <translation>%1 kann auf %2 nicht lernen: es plant mit einem Modell der Welt, den Zügen δ(s,a) (%3), und %2 hat keines, seine Züge und Belohnungen kennt man nur durch Ausprobieren. Wählen Sie ein Verfahren, das ohne Modell lernt: Q-Learning oder SARSA.</translation>
+        <source>%1 cannot learn on %2: %3, and %2 has none: its moves and rewards are only known by trying them. Choose an algorithm that learns without a model: Q-learning or SARSA.</source>
+        <translation>%1 kann nicht auf %2 lernen: %3, und %2 hat keins: seine Züge und Belohnungen kennt man nur durch Ausprobieren. Wählen Sie einen Algorithmus, der ohne Modell lernt: Q-Learning oder SARSA.</translation>
     </message>
     <message>
-        <location line="+44" />
+        <location line="+43" />
         <source>The environment plugin "%1" is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -5116,13 +5170,53 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::robot::RobotMonitor</name>
     <message>
-        <location filename="../robotlink/robot_monitor.cpp" line="+55" />
+        <location filename="../robotlink/robot_monitor.cpp" line="+19" />
+        <source>a value out of its range (OutOfRange)</source>
+        <translation>ein Wert außerhalb seines Bereichs (OutOfRange)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>it is busy, e.g. walking on its own (Busy)</source>
+        <translation>er ist beschäftigt, z. B. läuft er selbst (Busy)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>its firmware cannot do that (Unsupported)</source>
+        <translation>seine Firmware kann das nicht (Unsupported)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>another protocol version (BadVersion)</source>
+        <translation>eine andere Protokollversion (BadVersion)</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>disconnected: no answer after %1 attempts</source>
+        <translation>getrennt: keine Antwort nach %1 Versuchen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>disconnected: no answer to %1 table reads</source>
+        <translation>getrennt: keine Antwort auf %1 Tabellenlesungen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>disconnected: the serial port went away</source>
+        <translation>getrennt: die serielle Schnittstelle ist weg</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the robot refused: %1</source>
+        <translation>der Roboter lehnte ab: %1</translation>
+    </message>
+    <message>
+        <location line="+46" />
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
         <location line="+36" />
-        <location line="+173" />
+        <location line="+175" />
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>

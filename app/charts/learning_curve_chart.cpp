@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QLocale>
 #include <QValueAxis>
 #include <algorithm>
 
@@ -34,8 +35,14 @@ QString valueName(const ExperimentSpec& spec, int index) {
     static const QMap<QString, QString> kSymbols = {{QStringLiteral("gamma"), QStringLiteral("γ")},
                                                     {QStringLiteral("epsilon"), QStringLiteral("ε")},
                                                     {QStringLiteral("alpha"), QStringLiteral("α")}};
-    const QString label = spec.valueLabel(index);
-    if (spec.sweepKey.isEmpty() || spec.sweepKey == QLatin1String("algorithm")) return label;
+    if (spec.sweepKey.isEmpty() || spec.sweepKey == QLatin1String("algorithm")) return spec.valueLabel(index);
+    // A swept number as the reader writes numbers (German "γ = 0,5"); a label the file gives stays as it is.
+    const QVariant value = spec.sweepValues.value(index);
+    const bool number =
+        index >= spec.sweepLabels.size() && (value.typeId() == QMetaType::Double || value.typeId() == QMetaType::Int ||
+                                             value.typeId() == QMetaType::LongLong);
+    const QString label =
+        number ? QLocale().toString(value.toDouble(), 'g', QLocale::FloatingPointShortest) : spec.valueLabel(index);
     return QStringLiteral("%1 = %2").arg(kSymbols.value(spec.sweepKey, spec.sweepKey), label);
 }
 

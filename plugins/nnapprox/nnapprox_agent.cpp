@@ -99,9 +99,9 @@ bool NnApproxAgent::parseHidden(const QString& text, std::vector<int>* sizes, QS
         const int units = part.toInt(&ok);
         if (!ok || units < 1 || units > 1024 || sizes->size() >= 8) {
             if (error)
-                *error = QStringLiteral(
-                             "parameter 'hidden': \"%1\" is not a list of up to 8 layer sizes "
-                             "in [1, 1024], e.g. 16 or 16,16")
+                *error = QCoreApplication::translate("NnApproxAgent",
+                                                     "parameter 'hidden': \"%1\" is not a list of up to 8 layer "
+                                                     "sizes in [1, 1024], e.g. 16 or 16,16")
                              .arg(text);
             return false;
         }
@@ -118,7 +118,8 @@ bool NnApproxAgent::setParameters(const ParameterSet& parameters, QString* error
     std::vector<int> hidden;
     if (!parseHidden(text("hidden"), &hidden, error)) return false;
     if (number("delta_min") > number("delta_max")) {
-        if (error) *error = QStringLiteral("parameter 'delta_min': must not exceed delta_max");
+        if (error)
+            *error = QCoreApplication::translate("NnApproxAgent", "parameter 'delta_min': must not exceed delta_max");
         return false;
     }
     mode_ = text("mode") == QLatin1String("online") ? Mode::Online : Mode::Fitted;
@@ -149,7 +150,9 @@ bool NnApproxAgent::setParameters(const ParameterSet& parameters, QString* error
 
 bool NnApproxAgent::reset(const EnvironmentInfo& environment, QString* error) {
     if (!environment.model) {
-        if (error) *error = QStringLiteral("nnapprox needs an environment with a model (the moves δ(s,a))");
+        if (error)
+            *error = QCoreApplication::translate("NnApproxAgent",
+                                                 "the neural V-function needs a model of the world, the moves δ(s,a)");
         return false;
     }
     states_ = environment.model->stateCount();

@@ -54,7 +54,9 @@ bool QLearningAgent::setParameters(const ParameterSet& parameters, QString* erro
 
 bool QLearningAgent::reset(const EnvironmentInfo& environment, QString* error) {
     if (environment.stateCount() <= 0 || !environment.availableActions) {
-        if (error) *error = QStringLiteral("Q-learning needs an environment with states and their actions");
+        if (error)
+            *error = QCoreApplication::translate("QLearningAgent",
+                                                 "Q-learning needs an environment with states and their actions");
         return false;
     }
     environment_ = environment;
@@ -119,7 +121,8 @@ AgentSnapshot QLearningAgent::snapshot() const {
 
 bool QLearningAgent::restore(const AgentSnapshot& snapshot, QString* error) {
     if (!learner_ || snapshot.q.size() != q_.size() || snapshot.visited.size() != visited_.size()) {
-        if (error) *error = QStringLiteral("the saved Q table is for another number of states");
+        if (error)
+            *error = QCoreApplication::translate("QLearningAgent", "the saved Q table is for another number of states");
         return false;
     }
     // Copied into the buffers core::QLearning points at: they must not move.

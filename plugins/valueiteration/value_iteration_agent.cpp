@@ -96,7 +96,9 @@ PlannerOptions ValueIterationAgent::plannerOptions() const {
 
 bool ValueIterationAgent::reset(const EnvironmentInfo& environment, QString* error) {
     if (!environment.model) {
-        if (error) *error = QStringLiteral("value iteration needs an environment with a model (the moves δ(s,a))");
+        if (error)
+            *error = QCoreApplication::translate("ValueIterationAgent",
+                                                 "value iteration needs a model of the world, the moves δ(s,a)");
         return false;
     }
     online_.reset();
@@ -226,11 +228,15 @@ AgentSnapshot ValueIterationAgent::planningSnapshot() const {
 
 bool ValueIterationAgent::restore(const AgentSnapshot& snapshot, QString* error) {
     if (snapshot.values.size() != values_.size() || (!online_ && !planning())) {
-        if (error) *error = QStringLiteral("the saved values are for another number of states");
+        if (error)
+            *error =
+                QCoreApplication::translate("ValueIterationAgent", "the saved values are for another number of states");
         return false;
     }
     if (online_ && (snapshot.rewards.size() != rewards_.size() || snapshot.visited.size() != visited_.size())) {
-        if (error) *error = QStringLiteral("the saved tables lack the learned rewards or visited marks");
+        if (error)
+            *error = QCoreApplication::translate("ValueIterationAgent",
+                                                 "the saved tables lack the learned rewards or visited marks");
         return false;
     }
     // Copied into the buffers the learners point at: they must not move.

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "sdk/runner/stepper.h"
 
+#include <QLocale>
 #include <exception>
 
 #include "sdk/plugin/run_stopped.h"
@@ -14,7 +15,8 @@ using core::StateId;
 RunStopped::~RunStopped() = default;
 
 namespace {
-// Marks the step() or begin() it lives in: the messages say "step N" or "at the start" while it runs.
+// Marks the step() or begin() it lives in: the messages say "after step N" (the failing step is not one the
+// counter shows) or "at the start" while it runs.
 struct StepScope {
     bool& flag;
     explicit StepScope(bool& f) : flag(f) { flag = true; }
@@ -49,10 +51,14 @@ QString Stepper::environmentName() const {
     return names_.environment.isEmpty() ? tr("the environment") : tr("the environment %1").arg(names_.environment);
 }
 
+// The steps are the ones the log holds, which is what every step counter shows (the GUI's, the CLI's lines):
+// a step that fails is not counted, so naming it "step N + 1" would name a step nobody saw. A step whose values
+// went wrong was logged before the check, and so is named.
 QString Stepper::where() const {
-    if (inStep_) return tr("step %1").arg(stepsLogged_ + 1);
+    if (inStep_)
+        return stepsLogged_ > 0 ? tr("after step %1").arg(QLocale().toString(stepsLogged_)) : tr("in the first step");
     if (beginning_ || states_ == 0) return tr("at the start");
-    return stepsLogged_ > 0 ? tr("after step %1").arg(stepsLogged_) : tr("before the first step");
+    return stepsLogged_ > 0 ? tr("after step %1").arg(QLocale().toString(stepsLogged_)) : tr("before the first step");
 }
 
 QString Stepper::stateName(StateId state) const {
@@ -186,6 +192,7 @@ StepReport Stepper::step(MetricLog& log) {
         report.info = agent_->stepInfo();
         // Logged before the check, so the log shows the step whose values went wrong.
         log.addStep(state_, action, result.reward, report.info.epsilon, report.info.residual);
+        stepsLogged_ = log.steps();
         if (!core::isFiniteValue(report.info.residual) || !core::isFiniteValue(report.info.epsilon))
             return failed(tr("%1: the values of %2 are no longer finite (NaN or infinity)").arg(where(), agentName()));
         ++episodeSteps_;

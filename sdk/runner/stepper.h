@@ -113,8 +113,8 @@ private:
     long long episodeStepLimit_ = 0;
     core::StateId state_ = core::kNoState;
     long long episodeSteps_ = 0;
-    long long stepsLogged_ = 0;  ///< the log's steps after the last step: "after step N" between steps
-    bool inStep_ = false;        ///< the message says "step N" (during step()) or "after step N"
+    long long stepsLogged_ = 0;  ///< the log's steps (the counter's): "after step N" in a step and between steps
+    bool inStep_ = false;        ///< during step(): "in the first step" rather than "before the first step"
     bool beginning_ = false;     ///< during begin(): "at the start"
     int states_ = 0;             ///< rows * cols once begin() succeeded; 0 before
     int cols_ = 0;

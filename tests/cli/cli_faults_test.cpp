@@ -68,7 +68,7 @@ TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
     EXPECT_EQ(r.exitCode, 1);
     // The step is named: the online values left their bound at γ = 1 there.
     EXPECT_TRUE(r.err.contains(QRegularExpression(
-        QString::fromUtf8("the run stopped: step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
+        QString::fromUtf8("the run stopped: after step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
         << r.err.toStdString();
 }
 

@@ -157,7 +157,7 @@ TEST(CliRobustness, AnExperimentWithStoppedRunsWritesTheOthersAndFails) {
         runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"}, environment);
     EXPECT_EQ(r.exitCode, 1);
     for (int seed : {1, 2})
-        EXPECT_TRUE(r.err.contains(QString("5, seed %1: the run stopped: step 6: the agent test-faulty threw an "
+        EXPECT_TRUE(r.err.contains(QString("5, seed %1: the run stopped: after step 5: the agent test-faulty threw an "
                                            "exception in act(): student bug in act()\n")
                                        .arg(seed)))
             << r.err.toStdString();

@@ -77,7 +77,7 @@ TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
     EXPECT_EQ(lines[1], QStringLiteral("FEHLGESCHLAGEN  0/2  repeats itself"));
     // The stepper's message comes from the worker process, which was given the same language.
     EXPECT_EQ(lines[2],
-              QStringLiteral("      Schritt 1: der Agent test-misbehaving hat in act() eine Ausnahme geworfen: "
+              QStringLiteral("      im ersten Schritt: der Agent test-misbehaving hat in act() eine Ausnahme geworfen: "
                              "std::bad_alloc (die Speichergrenze ist 200 MB)"));
     EXPECT_TRUE(lines[3].startsWith(QStringLiteral("      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3")));
     EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0.0 %), 0 von 1 Tests bestanden"));

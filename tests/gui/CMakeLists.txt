@@ -36,7 +36,8 @@ add_executable(gui_tests
     counter_chart_test.cpp
     prompt_mnemonics_test.cpp
     parameter_labels_test.cpp
-    editor_grid_fit_test.cpp)
+    editor_grid_fit_test.cpp
+    german_messages_test.cpp)
 if(CRAWLERLAB_PYTHON)
   target_sources(gui_tests PRIVATE python_agent_gui_test.cpp)
   add_dependencies(gui_tests crawlerlab_python_agent)
@@ -53,7 +54,7 @@ if(CRAWLERLAB_BUILD_FIRMWARE)
   add_dependencies(gui_tests crawlerlab-vcrawler)
 endif()
 add_dependencies(gui_tests crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning crawlerlab_crawler
-                 crawlerlab_crawler_table crawlerlab_nnapprox)
+                 crawlerlab_crawler_table crawlerlab_nnapprox crawlerlab_serial_crawler)
 # One test at a time, as since the start: each drives a window's real event loop and frame timer, the robot
 # panel's against a crawler in real time. (The responsiveness test, which once timed two runs, now counts.)
 gtest_discover_tests(gui_tests DISCOVERY_TIMEOUT 60

@@ -164,7 +164,7 @@ TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn
     ErrorBanner* banner = window->errorBanner();
     const QString first = banner->message().section('\n', 0, 0);
     EXPECT_EQ(first.toStdString(),
-              "The run stopped: step 5: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+              "The run stopped: after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
     EXPECT_TRUE(banner->details().startsWith("Traceback (most recent call last):")) << banner->details().toStdString();
     EXPECT_TRUE(banner->details().contains("throwing_agent.py\", line 17, in learn"));
     auto* details = banner->findChild<QLabel*>(QStringLiteral("errorDetails"));

@@ -5,7 +5,9 @@
 // window shows the message and keeps working.
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QRegularExpression>
+#include <QTest>
 #include <limits>
 #include <stdexcept>
 
@@ -18,6 +20,12 @@
 namespace crawlerlab::gui::testing {
 
 namespace {
+// The number the step counter shows ("Step 1,234"), as digits.
+QString counterDigits(const MainWindow& window) {
+    const auto* counter = window.findChild<QLabel*>(QStringLiteral("stepCounter"));
+    return counter ? counter->text().remove(QRegularExpression(QStringLiteral("[^0-9]"))) : QString();
+}
+
 class ThrowingAgent : public Agent {
 public:
     bool reset(const EnvironmentInfo& environment, QString*) override {
@@ -79,11 +87,13 @@ TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
         session->registry().environmentPlugin("gridworld")->create({{"world", "preset:flat"}}, &error);
     ASSERT_TRUE(environment) << error.toStdString();
     ASSERT_TRUE(runner().setup(std::move(environment), std::make_unique<ThrowingAgent>(), {}, &error));
-    window->runControls()->fullSpeedAction()->trigger();
+    QTest::keyClick(window.get(), Qt::Key_F);  // full speed
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 10000));
-    EXPECT_TRUE(window->errorBanner()->message().contains("student bug in act()"))
-        << window->errorBanner()->message().toStdString();
+    // The 51st act() throws: 50 steps were done, and the banner says so in the counter's words.
+    EXPECT_EQ(window->errorBanner()->message().toStdString(),
+              "The run stopped: after step 50: the agent threw an exception in act(): student bug in act()");
     settle();
+    EXPECT_EQ(counterDigits(*window), QStringLiteral("50"));
     EXPECT_FALSE(runner().isRunning());
     EXPECT_TRUE(window->runControls()->fullSpeedAction()->isEnabled());
 
@@ -111,7 +121,7 @@ TEST_F(GuiTest, NaNFromAPluginStopsTheRunAndShowsTheMessage) {
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 10000));
     // The stepper's words, the same as the CLI's and an experiment's: where (the step), who, what.
     EXPECT_EQ(window->errorBanner()->message().toStdString(),
-              "The run stopped: step 31: the values of the agent are no longer finite (NaN or infinity)");
+              "The run stopped: after step 31: the values of the agent are no longer finite (NaN or infinity)");
     settle();
     EXPECT_EQ(runner().snapshot().steps, 31);
     EXPECT_TRUE(window->runControls()->fullSpeedAction()->isEnabled());
@@ -122,17 +132,19 @@ TEST_F(GuiTest, GammaOneOnTheFlatSurfaceStopsTheRunAndSaysTheValuesDiverge) {
     auto* gamma = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("gamma"));
     ASSERT_NE(gamma, nullptr);
     gamma->setValue(1.0);
-    window->runControls()->fullSpeedAction()->trigger();
+    QTest::keyClick(window.get(), Qt::Key_F);  // full speed
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
     const QString message = window->errorBanner()->message();
-    // The step the proof came at, then the plugin's own words.
-    EXPECT_TRUE(message.contains(
-        QRegularExpression(QString::fromUtf8("^The run stopped: step \\d+: values diverge: γ = 1 and a cycle with "
-                                             "positive reward, so V grows without bound"))))
-        << message.toStdString();
+    // The last step done (the one the counter shows, not the one that was stopped), then the plugin's own words.
+    const QRegularExpressionMatch match =
+        QRegularExpression(QString::fromUtf8("^The run stopped: after step ([0-9,]+): values diverge: γ = 1 and a "
+                                             "cycle with positive reward, so V grows without bound"))
+            .match(message);
+    ASSERT_TRUE(match.hasMatch()) << message.toStdString();
     EXPECT_TRUE(message.endsWith(QString::fromUtf8("choose γ below 1"))) << message.toStdString();
     settle();
     EXPECT_FALSE(runner().isRunning());
+    EXPECT_EQ(match.captured(1).remove(QLatin1Char(',')), counterDigits(*window));
 }
 
 TEST_F(GuiTest, GammaOneInThePlannerStopsTheRunAndSaysTheValuesDiverge) {

@@ -42,7 +42,7 @@ const char kExpected[] = "values diverge: γ = 1 and a cycle with positive rewar
 
 // The message names the step at which the run stopped, then says why.
 bool stoppedWith(const QString& failure, const char* expected) {
-    return QRegularExpression(QStringLiteral("^step [0-9]+: ") +
+    return QRegularExpression(QStringLiteral("^after step [0-9]+: ") +
                               QRegularExpression::escape(QString::fromUtf8(expected)))
         .match(failure)
         .hasMatch();
@@ -74,9 +74,10 @@ TEST(ValueIterationDivergence, AWorldWithoutEndAndOnlyCostsSaysTheValuesFall) {
     ASSERT_TRUE(saveWorld(endless, path, &error)) << error.toStdString();
     const DivergenceRun run = runValueIteration(path, "planner", 1, 100000);
     // Proved at the first sweep: every action of every state loses 1, and nothing leaves the four states.
-    EXPECT_EQ(run.failure, QString::fromUtf8("step 1: values diverge: γ = 1 and a cycle with negative reward, so V "
-                                             "falls without bound (the last sweep changed it by up to 1); choose γ "
-                                             "below 1"));
+    EXPECT_EQ(run.failure,
+              QString::fromUtf8("in the first step: values diverge: γ = 1 and a cycle with negative reward, so V "
+                                "falls without bound (the last sweep changed it by up to 1); choose γ "
+                                "below 1"));
 }
 
 TEST(ValueIterationDivergence, BelowGammaOneTheSameRunsGoOn) {

@@ -154,7 +154,7 @@ TEST(PythonAgent, AnExceptionStopsTheRunWithTheFileAndLineAndTheRunnerGoesOn) {
     const RunSnapshot s = runner.snapshot();
     const QStringList lines = s.failure.split('\n');
     EXPECT_EQ(lines.value(0).toStdString(),
-              "step 5: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+              "after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
     EXPECT_TRUE(s.failure.contains("Traceback (most recent call last):")) << s.failure.toStdString();
     EXPECT_TRUE(s.failure.contains(QStringLiteral("throwing_agent.py\", line 17, in learn")))
         << s.failure.toStdString();
@@ -174,11 +174,13 @@ TEST(PythonAgent, WrongTypesStopTheRunNamingTheMethodsLineTheCallAndWhatCameBack
         return s.failure.toStdString();
     };
     EXPECT_EQ(failureOf("act"),
-              "step 1: wrong_type_agent.py, line 13: Agent.act(0) returned 'up' (str); expected an action 0 (up), 1 "
+              "in the first step: wrong_type_agent.py, line 13: Agent.act(0) returned 'up' (str); expected an action 0 "
+              "(up), 1 "
               "(down), 2 (left) "
               "or 3 (right), or None when the state has none");
     EXPECT_EQ(failureOf("learn"),
-              "step 1: wrong_type_agent.py, line 16: Agent.learn(0, 1, 0, 5, False) returned [0.0] (list); expected "
+              "in the first step: wrong_type_agent.py, line 16: Agent.learn(0, 1, 0, 5, False) returned [0.0] (list); "
+              "expected "
               "None or a number "
               "(its TD error, charted as the residual)");
     EXPECT_EQ(
@@ -196,12 +198,13 @@ TEST(PythonAgent, AnEndlessLoopIsStoppedAtTheTimeLimitShowingWhereItWas) {
     runner.waitForIdle();
     const RunSnapshot s = runner.snapshot();
     const std::string first = s.failure.section('\n', 0, 0).toStdString();
-    EXPECT_TRUE(QRegularExpression(
-                    QStringLiteral("^step \\d+: slow_agent\\.py: Agent\\.act\\(\\d+\\) did not return within 0\\.2 s "
-                                   "\\(the python plugin's time_limit\\); it was stopped at "
-                                   "slow_agent\\.py, line 1[3-6], in act: CallTimeLimitExceeded$"))
-                    .match(QString::fromStdString(first))
-                    .hasMatch())
+    EXPECT_TRUE(
+        QRegularExpression(
+            QStringLiteral("^after step \\d+: slow_agent\\.py: Agent\\.act\\(\\d+\\) did not return within 0\\.2 s "
+                           "\\(the python plugin's time_limit\\); it was stopped at "
+                           "slow_agent\\.py, line 1[3-6], in act: CallTimeLimitExceeded$"))
+            .match(QString::fromStdString(first))
+            .hasMatch())
         << first;
     EXPECT_EQ(s.steps, 2) << "the third act() never returned";
     ASSERT_TRUE(runner.setup(gridWorld("preset:flat"), pythonAgent(agentFile("recorder_agent.py")), {}, &error));

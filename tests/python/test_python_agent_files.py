@@ -25,7 +25,7 @@ def test_a_random_py_and_a_traceback_py_beside_the_agent_change_nothing(tmp_path
     for name in ("random.py", "traceback.py"):
         (tmp_path / name).write_text("students_module = True\n")
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", tmp_path / "agent.py", "--steps", 100)
-    assert code == 1 and err.startswith("crawlerlab-cli learn: the run stopped: step 5: agent.py, line 20, in update: "
+    assert code == 1 and err.startswith("crawlerlab-cli learn: the run stopped: after step 4: agent.py, line 20, in update: "
                                         "ZeroDivisionError: division by zero\nTraceback"), err
 
 

@@ -74,7 +74,7 @@ def test_an_exception_is_raised_with_the_traceback_and_python_goes_on():
     with pytest.raises(crawlerlab.RunStopped) as stopped:
         crawlerlab.learn("preset:flat", AGENTS / "throwing_agent.py", steps=100)
     text = str(stopped.value)
-    assert text.splitlines()[0] == "step 5: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero"
+    assert text.splitlines()[0] == "after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero"
     assert "Traceback (most recent call last):" in text
     assert crawlerlab.learn("preset:flat", "qlearning", steps=100).steps == 100
 

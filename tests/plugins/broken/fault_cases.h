@@ -24,19 +24,23 @@ struct FaultCase {
 };
 
 inline const FaultCase kFaultCases[] = {
-    {"throw", 10, "step 11: the agent test-faulty threw an exception in act(): student bug in act()", false},
-    {"nan-residual", 5, "step 6: the values of the agent test-faulty are no longer finite (NaN or infinity)", false},
+    {"throw", 10, "after step 10: the agent test-faulty threw an exception in act(): student bug in act()", false},
+    {"nan-residual", 5, "after step 6: the values of the agent test-faulty are no longer finite (NaN or infinity)",
+     false},
     {"unavailable-action", 0,
-     "step 1: the agent test-faulty chose up in state 0 (row 0, column 0), which is not available there", false},
+     "in the first step: the agent test-faulty chose up in state 0 (row 0, column 0), which is not available there",
+     false},
     {"no-action", 3,
-     "step 4: the agent test-faulty chose no action in state 5 (row 1, column 0), which has actions (up, down, "
+     "after step 3: the agent test-faulty chose no action in state 5 (row 1, column 0), which has actions (up, down, "
      "right)",
      false},
     {"not-an-action", 2,
-     "step 3: the agent test-faulty chose action 7 in state 0 (row 0, column 0), which is none of up, down, left, "
+     "after step 2: the agent test-faulty chose action 7 in state 0 (row 0, column 0), which is none of up, down, "
+     "left, "
      "right (0 to 3)",
      false},
-    {"throw-in-learn", 4, "step 5: the agent test-faulty threw an exception in learn(): student bug in learn()", false},
+    {"throw-in-learn", 4, "after step 4: the agent test-faulty threw an exception in learn(): student bug in learn()",
+     false},
     {"throw-in-reset", 0, "at the start: the agent test-faulty threw an exception in reset(): student bug in reset()",
      true},
     {"throw-in-snapshot", 0,
@@ -64,17 +68,19 @@ struct EnvironmentFaultCase {
 // (its first action) from state 1: the odd steps in state 0, the even ones in state 1.
 inline const EnvironmentFaultCase kEnvironmentFaultCases[] = {
     {"step-throws", 3,
-     "step 4: the environment test-faulty-environment threw an exception in step(): student bug in step()", false},
+     "after step 3: the environment test-faulty-environment threw an exception in step(): student bug in step()",
+     false},
     {"next-off-grid", 3,
-     "step 4: the environment test-faulty-environment went to state 4 after left in state 1 (row 0, column 1), "
+     "after step 3: the environment test-faulty-environment went to state 4 after left in state 1 (row 0, column 1), "
      "outside its 4 states",
      false},
     {"nan-reward", 2,
-     "step 3: the environment test-faulty-environment returned a reward that is not a number for right in state 0 "
+     "after step 2: the environment test-faulty-environment returned a reward that is not a number for right in state "
+     "0 "
      "(row 0, column 0)",
      false},
     {"refuses-listed-action", 1,
-     "step 2: the environment test-faulty-environment refused left in state 1 (row 0, column 1), which it lists "
+     "after step 1: the environment test-faulty-environment refused left in state 1 (row 0, column 1), which it lists "
      "as available",
      false},
     {"reset-off-grid", 0,
