@@ -13,6 +13,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSerialPortInfo>
 #include <QSpinBox>
@@ -247,7 +248,7 @@ QString RobotPanel::statisticsText() const {
         .arg(s.framesGood)
         .arg(s.framesBad)
         .arg(s.framesRetried)
-        .arg(s.bytesPerSecond(), 0, 'f', 0);
+        .arg(QLocale().toString(s.bytesPerSecond(), 'f', 0));
 }
 
 void RobotPanel::connectToPort() {
@@ -426,14 +427,16 @@ void RobotPanel::updateStatus() {
     const QString algorithm =
         s.algorithm == static_cast<uint8_t>(proto::Algorithm::QLearning) ? tr("Q-learning") : tr("value iteration");
     const QString exploration = (s.mode & proto::ModeCounterExploration) ? tr("counter rule") : tr("ε-greedy");
+    // Numbers as the boxes above show them (German "0,900", "12.914").
+    const QLocale locale;
     status_->setText(tr("%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8")
                          .arg((s.mode & proto::ModeWalking) ? tr("walking") : tr("standing"), algorithm)
-                         .arg(s.gamma / 32768.0, 0, 'f', 3)
-                         .arg(s.epsilon / 32768.0, 0, 'f', 3)
-                         .arg(s.alpha / 32768.0, 0, 'f', 3)
-                         .arg(s.steps)
+                         .arg(locale.toString(s.gamma / 32768.0, 'f', 3))
+                         .arg(locale.toString(s.epsilon / 32768.0, 'f', 3))
+                         .arg(locale.toString(s.alpha / 32768.0, 'f', 3))
+                         .arg(locale.toString(static_cast<qlonglong>(s.steps)))
                          .arg(s.state)
-                         .arg(monitor_.counter())
+                         .arg(locale.toString(static_cast<qlonglong>(monitor_.counter())))
                          .arg(exploration));
 }
 

@@ -4,6 +4,7 @@
 
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -99,9 +100,9 @@ void ServoView::showStatus(const robot::ServoStatus& status) {
         if (r.error) state = tr("%1, error: %2").arg(state, errorNames(r.error));
         table_->setHorizontalHeaderItem(column, new QTableWidgetItem(servoName(r.id)));
         const QString cells[Rows] = {
-            tr("%1°").arg(robot::servoDegrees(r.position), 0, 'f', 1),
-            tr("%1 %").arg(robot::servoLoadPercent(r.load), 0, 'f', 1),
-            tr("%1 V").arg(r.voltage / 10.0, 0, 'f', 1),
+            tr("%1°").arg(QLocale().toString(robot::servoDegrees(r.position), 'f', 1)),
+            tr("%1 %").arg(QLocale().toString(robot::servoLoadPercent(r.load), 'f', 1)),
+            tr("%1 V").arg(QLocale().toString(r.voltage / 10.0, 'f', 1)),
             tr("%1 °C").arg(r.temperature),
             state,
         };

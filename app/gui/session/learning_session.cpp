@@ -20,8 +20,8 @@ bool hasTerminal(const World* world) {
 // `agent` refused a world without a model with `reason`: why, and what can learn there instead.
 QString needsModelMessage(const QString& agent, const QString& environment, const QString& reason) {
     return LearningSession::tr(
-               "%1 cannot learn on %2: %3, and %2 has none: its moves and rewards are only known by trying "
-               "them. Choose an algorithm that learns without a model: Q-learning or SARSA.")
+               "%1 cannot learn on %2: %3, and this environment has none. Choose Q-learning or SARSA, which "
+               "learn without one.")
         .arg(agent, environment, reason);
 }
 }  // namespace

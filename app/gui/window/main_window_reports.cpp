@@ -110,9 +110,14 @@ ExperimentDialog* MainWindow::experimentDialog() {
         base.sweepKey = QStringLiteral("gamma");
         base.steps = 2000;
         const QString world = choice.environmentParameters.value(worldKey()).toString();
+        // The names the window's boxes show (in the window's language), not the plugins' ids.
+        const EnvironmentPlugin* environment = session_.registry().environmentPlugin(choice.environmentId);
+        const AgentPlugin* agent = session_.registry().agentPlugin(choice.agentId);
+        const QString environmentName = environment ? environment->name() : choice.environmentId;
+        const QString agentName = agent ? agent->name() : choice.agentId;
         QString text = world.isEmpty()
-                           ? tr("The current setup: %1 with %2").arg(choice.environmentId, choice.agentId)
-                           : tr("The current setup: %1 (%2) with %3").arg(choice.environmentId, world, choice.agentId);
+                           ? tr("The current setup: %1 with %2").arg(environmentName, agentName)
+                           : tr("The current setup: %1 (%2) with %3").arg(environmentName, world, agentName);
         if (choice.world) text += tr(" (the world as saved, without the unsaved edits)");
         experimentDialog_->setSetup(base, text);
     };
