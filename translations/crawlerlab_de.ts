@@ -3393,11 +3393,6 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
-    <message>
-        <location line="+33" />
-        <source>The algorithm "%1" cannot take learned tables back</source>
-        <translation>Der Algorithmus „%1“ kann gelernte Tabellen nicht zurücknehmen</translation>
-    </message>
 </context>
 <context>
     <name>crawlerlab::gui::MainWindow</name>
@@ -4589,7 +4584,12 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::SessionFiles</name>
     <message>
-        <location filename="../app/gui/session/session_files.cpp" line="+40" />
+        <location filename="../app/gui/session/session_files.cpp" line="+49" />
+        <source>Session saved to %1, but without what %2 learned: it cannot take learned tables back, so reopening the session restores the setup and learning starts again from step 0</source>
+        <translation>Sitzung gespeichert in %1, aber ohne das, was %2 gelernt hat: es kann gelernte Tabellen nicht zurücknehmen, daher stellt das Öffnen der Sitzung nur den Aufbau wieder her, und das Lernen beginnt wieder bei Schritt 0</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>Session saved to %1</source>
         <translation>Sitzung gespeichert in %1</translation>
     </message>
@@ -4614,12 +4614,17 @@ Qt %2 (gebaut mit %3)
         <translation>Sitzungen (%1);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location line="+17" />
-        <source>%1: the setup is restored, but not the learned tables: %2</source>
-        <translation>%1: der Aufbau ist wiederhergestellt, die gelernten Tabellen nicht: %2</translation>
+        <location line="+19" />
+        <source>it cannot take learned tables back</source>
+        <translation>es kann gelernte Tabellen nicht zurücknehmen</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+1" />
+        <source>%1: the setup is restored, but not what %2 learned in the %3 steps saved (%4): it starts again from step 0</source>
+        <translation>%1: Der Aufbau ist wiederhergestellt, aber nicht, was %2 in den gespeicherten %3 Schritten gelernt hat (%4): es beginnt wieder bei Schritt 0</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>Session %1 reopened at step %2</source>
         <translation>Sitzung %1 bei Schritt %2 wieder geöffnet</translation>
     </message>

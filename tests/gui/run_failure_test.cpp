@@ -87,6 +87,8 @@ TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
         session->registry().environmentPlugin("gridworld")->create({{"world", "preset:flat"}}, &error);
     ASSERT_TRUE(environment) << error.toStdString();
     ASSERT_TRUE(runner().setup(std::move(environment), std::make_unique<ThrowingAgent>(), {}, &error));
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
     QTest::keyClick(window.get(), Qt::Key_F);  // full speed
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 10000));
     // The 51st act() throws: 50 steps were done, and the banner says so in the counter's words.
@@ -132,6 +134,8 @@ TEST_F(GuiTest, GammaOneOnTheFlatSurfaceStopsTheRunAndSaysTheValuesDiverge) {
     auto* gamma = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("gamma"));
     ASSERT_NE(gamma, nullptr);
     gamma->setValue(1.0);
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
     QTest::keyClick(window.get(), Qt::Key_F);  // full speed
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 20000));
     const QString message = window->errorBanner()->message();

@@ -16,6 +16,7 @@
 #include "app/gui/window/screenshot_writer.h"
 #include "app/gui/world/world_document.h"
 #include "gui_test_support.h"
+#include "lesson_driver.h"
 
 namespace crawlerlab::gui::testing {
 
@@ -66,6 +67,45 @@ TEST_F(GuiTest, QLearningTablesComeBackFromASession) {
     ASSERT_TRUE(window->openSession(path)) << window->errorBanner()->message().toStdString();
     EXPECT_EQ(runner().snapshot().agent.q, before.q);
     EXPECT_EQ(runner().snapshot().agent.visited, before.visited);
+}
+
+// The neural V-function's network is not in a session's tables: saving says so, and reopening starts it from step
+// 0 rather than showing the saved step count for an untrained network.
+TEST_F(GuiTest, ASessionOfTheNeuralVFunctionSaysItsNetworkIsNotSavedAndStartsFromStepZero) {
+    choose(window->setupPanel()->algorithmBox(), QStringLiteral("nnapprox"));
+    ASSERT_EQ(session->choice().agentId, "nnapprox");
+    window->activateWindow();  // back from the box's list, as after a click on the window
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    for (int i = 0; i < 3; ++i) QTest::keyClick(window.get(), Qt::Key_N);
+    ASSERT_TRUE(waitFor([&] { return runner().snapshot().steps == 3 && !runner().isRunning(); }, 20000));
+    QTemporaryDir dir;
+    const QString path = dir.filePath("nn.session.json");
+    whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, path); });
+    chooseMenu(*window, QStringLiteral("&File"), QStringLiteral("Save sess&ion…"));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(path); }, 10000));
+    const QString saved = window->errorBanner()->message();
+    EXPECT_TRUE(saved.contains(QStringLiteral("without what Neural V-function learned"))) << saved.toStdString();
+    EXPECT_TRUE(saved.contains(QStringLiteral("learning starts again from step 0"))) << saved.toStdString();
+
+    // Value iteration's V comes back: saved without a word of warning.
+    ASSERT_TRUE(window->chooseAlgorithm("valueiteration"));
+    QTest::keyClick(window.get(), Qt::Key_N);
+    ASSERT_TRUE(waitFor([&] { return runner().snapshot().steps == 1 && !runner().isRunning(); }, 20000));
+    window->errorBanner()->dismiss();
+    ASSERT_TRUE(window->sessionFiles()->saveTo(dir.filePath("vi.session.json")));
+    EXPECT_TRUE(window->errorBanner()->message().isEmpty()) << window->errorBanner()->message().toStdString();
+
+    EXPECT_FALSE(window->openSession(path));
+    EXPECT_EQ(session->choice().agentId, "nnapprox");
+    const QString reopened = window->errorBanner()->message();
+    EXPECT_TRUE(reopened.contains(QStringLiteral("not what Neural V-function learned in the 3 steps saved")))
+        << reopened.toStdString();
+    settle();
+    EXPECT_EQ(window->runControls()->stepText(), QStringLiteral("Step 0"));
+    QTest::keyClick(window.get(), Qt::Key_N);
+    ASSERT_TRUE(waitFor([&] { return runner().snapshot().steps == 1 && !runner().isRunning(); }, 20000));
+    settle();
+    EXPECT_EQ(window->runControls()->stepText(), QStringLiteral("Step 1"));
 }
 
 TEST_F(GuiTest, AMalformedSessionShowsTheErrorAndLosesNothing) {

@@ -212,11 +212,34 @@ bool LearningSession::restoreTables(const AgentSnapshot& tables, QString* error)
     runner_->waitForIdle();
     runner_->post([tables, result](Stepper& stepper) { result->first = stepper.restore(tables, &result->second); });
     runner_->waitForIdle();
-    if (!result->first && error)
-        *error = result->second.isEmpty()
-                     ? tr("The algorithm \"%1\" cannot take learned tables back").arg(choice_.agentId)
-                     : result->second;
+    // Empty when the algorithm cannot take tables back at all (Agent::restore's default): the caller says so.
+    if (!result->first && error) *error = result->second;
     return result->first;
+}
+
+bool LearningSession::canTakeTablesBack(const AgentSnapshot& tables) const {
+    AgentPlugin* plugin = registry_.agentPlugin(choice_.agentId);
+    if (!plugin || rows_ <= 0 || cols_ <= 0) return false;
+    QString error;
+    std::unique_ptr<Agent> agent = createAgent(*plugin, choice_.agentId, choice_.agentParameters, choice_.seed, &error);
+    if (!agent) return false;
+    EnvironmentInfo world;
+    world.rows = rows_;
+    world.cols = cols_;
+    world.model = model();
+    if (model_) {
+        const core::GridWorld view = model_->view();
+        world.availableActions = [view](core::StateId s) { return core::availableActions(view, s); };
+    } else {
+        world.availableActions = [](core::StateId) {
+            return static_cast<core::ActionMask>((1u << core::kActionCount) - 1);
+        };
+    }
+    try {
+        return agent->reset(world, &error) && agent->restore(tables, &error);
+    } catch (...) {
+        return false;  // a plugin's bug shows when the session is reopened, with its message
+    }
 }
 
 ParameterSet classroomEnvironmentDefaults(const EnvironmentPlugin& plugin) {

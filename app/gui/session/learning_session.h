@@ -80,8 +80,18 @@ public:
     /** After a save: the environment parameter `key` names `source` now, and the world is no longer "edited". */
     void setWorldSource(const QString& key, const QString& source);
 
-    /** Gives the agent learned tables back (Agent::restore); waits for the runner. */
+    /**
+     * Gives the agent learned tables back (Agent::restore); waits for the runner. False with the agent's reason
+     * in `error`, or an empty one when the agent cannot take tables back at all.
+     */
     bool restoreTables(const AgentSnapshot& tables, QString* error);
+
+    /**
+     * Whether the algorithm in use can take `tables` back (a session saved now, reopened): a new one of it is
+     * made, reset on this grid and asked to restore them. The neural V-function cannot: its network is not in
+     * the tables.
+     */
+    bool canTakeTablesBack(const AgentSnapshot& tables) const;
 
     /**
      * A reopened session's steps and episodes, counted before this run: the counters shown and saved go on

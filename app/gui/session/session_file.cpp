@@ -59,8 +59,10 @@ bool readArray(const QJsonObject& tables, const char* key, std::vector<T>& out, 
     out.clear();
     for (int i = 0; i < array.size(); ++i) {
         if (!array[i].isDouble() || !fits(array[i].toDouble(), static_cast<T*>(nullptr))) {
-            *problem =
-                Text::tr("tables.%1[%2] must be %3").arg(QLatin1String(key)).arg(i).arg(expected(static_cast<T*>(nullptr)));
+            *problem = Text::tr("tables.%1[%2] must be %3")
+                           .arg(QLatin1String(key))
+                           .arg(i)
+                           .arg(expected(static_cast<T*>(nullptr)));
             return false;
         }
         out.push_back(static_cast<T>(array[i].toDouble()));

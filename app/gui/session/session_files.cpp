@@ -3,6 +3,7 @@
 #include "app/gui/session/session_files.h"
 
 #include <QFileDialog>
+#include <QLocale>
 
 #include "app/gui/session/learning_session.h"
 #include "app/gui/world/world_document.h"
@@ -15,6 +16,11 @@ const QString kSessionFilter = QStringLiteral("*.session.json");
 
 SessionFiles::SessionFiles(LearningSession& session, const WorldDocument& document, QWidget* dialogParent)
     : QObject(dialogParent), session_(session), document_(document), dialogParent_(dialogParent) {}
+
+QString SessionFiles::agentName() const {
+    const AgentPlugin* plugin = session_.registry().agentPlugin(session_.choice().agentId);
+    return plugin ? plugin->name() : session_.choice().agentId;
+}
 
 SessionFile SessionFiles::current() const {
     SessionFile file;
@@ -36,6 +42,15 @@ bool SessionFiles::saveTo(const QString& path) {
     if (!saveSession(current(), path, &error)) {
         emit errorOccurred(error);
         return false;
+    }
+    // Said where it stays in sight: an algorithm whose learning is not in the tables (the neural V-function's
+    // network) starts again from step 0 when the session is reopened.
+    if (!session_.canTakeTablesBack(current().tables)) {
+        emit errorOccurred(tr("Session saved to %1, but without what %2 learned: it cannot take learned tables "
+                              "back, so reopening the session restores the setup and learning starts again from "
+                              "step 0")
+                               .arg(path, agentName()));
+        return true;
     }
     emit statusMessage(tr("Session saved to %1").arg(path));
     return true;
@@ -66,12 +81,18 @@ bool SessionFiles::restore(const SessionFile& file, const QString& path) {
     bool restored = true;
     const AgentSnapshot& tables = file.tables;
     if (!tables.values.empty() || !tables.q.empty()) restored = session_.restoreTables(tables, &error);
-    session_.setEarlierCounts(file.steps, file.episodes);
     if (!restored) {
-        emit errorOccurred(tr("%1: the setup is restored, but not the learned tables: %2").arg(path, error));
+        // Nothing learned came back, so the counters start from 0 as the algorithm does: a step count the
+        // algorithm does not have would claim learning that is not there.
+        session_.setEarlierCounts(0, 0);
+        const QString why = error.isEmpty() ? tr("it cannot take learned tables back") : error;
+        emit errorOccurred(tr("%1: the setup is restored, but not what %2 learned in the %3 steps saved (%4): it "
+                              "starts again from step 0")
+                               .arg(path, agentName(), QLocale().toString(file.steps), why));
         return false;
     }
-    emit statusMessage(tr("Session %1 reopened at step %2").arg(path).arg(file.steps));
+    session_.setEarlierCounts(file.steps, file.episodes);
+    emit statusMessage(tr("Session %1 reopened at step %2").arg(path, QLocale().toString(file.steps)));
     return true;
 }
 

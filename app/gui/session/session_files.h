@@ -45,6 +45,9 @@ signals:
     void statusMessage(const QString& message);
 
 private:
+    /** The algorithm's name as its box shows it. */
+    QString agentName() const;
+
     LearningSession& session_;
     const WorldDocument& document_;
     QWidget* dialogParent_;
