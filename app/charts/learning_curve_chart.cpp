@@ -48,6 +48,9 @@ QString valueName(const ExperimentSpec& spec, int index) {
 
 QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int maxPoints) {
     auto* chart = new QChart();
+    // Axis labels as the rest of the window writes numbers (German "0,60", "2.000").
+    chart->setLocale(QLocale());
+    chart->setLocalizeNumbers(true);
     const ExperimentSpec& spec = results.spec;
     chart->setTitle(
         curve == Curve::MovingAverage
@@ -60,7 +63,7 @@ QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int ma
     x->setTitleText(Text::tr("step"));
     y->setTitleText(curve == Curve::MovingAverage ? Text::tr("reward per step")
                                                   : Text::tr("average reward of the cycle"));
-    x->setLabelFormat(QStringLiteral("%d"));
+    x->setLabelFormat(QStringLiteral("%.0f"));
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     double low = 0, high = 0, last = 1;

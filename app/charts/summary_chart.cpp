@@ -5,6 +5,7 @@
 #include <QBarSet>
 #include <QChart>
 #include <QCoreApplication>
+#include <QLocale>
 #include <QValueAxis>
 #include <algorithm>
 
@@ -21,6 +22,9 @@ struct Text {
 
 QChart* summaryBarChart(const ExperimentResults& results) {
     auto* chart = new QChart();
+    // Axis labels as the rest of the window writes numbers (German "0,60", "2.000").
+    chart->setLocale(QLocale());
+    chart->setLocalizeNumbers(true);
     chart->setTitle(Text::tr("Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum")
                         .arg(results.spec.seeds.size()));
     // Bars of the first two palette colours, so the learned and the optimal gait read apart at a glance.

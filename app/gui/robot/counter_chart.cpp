@@ -3,6 +3,7 @@
 #include "app/gui/robot/counter_chart.h"
 
 #include <QLineSeries>
+#include <QLocale>
 #include <QValueAxis>
 #include <algorithm>
 
@@ -19,6 +20,9 @@ constexpr int kMaxPoints = 3000;
 // releases without deleting (a leak LeakSanitizer reports for every window).
 CounterChart::CounterChart(QWidget* parent) : QChartView(new QChart, parent) {
     QChart* chart = this->chart();
+    // Axis labels as the rest of the window writes numbers (German "0,60", "2.000").
+    chart->setLocale(QLocale());
+    chart->setLocalizeNumbers(true);
     chart->legend()->hide();
     chart->setTitle(tr("Counter c"));
     chart->setMargins(QMargins(2, 2, 2, 2));

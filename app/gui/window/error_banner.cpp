@@ -41,7 +41,9 @@ public:
             widget()->hasHeightForWidth() ? widget()->heightForWidth(width) : widget()->sizeHint().height();
         const int scrollBar =
             widget()->minimumSizeHint().width() > width ? horizontalScrollBar()->sizeHint().height() : 0;
-        return QSize(width, qMin(needed + scrollBar, lines(kMostLines)));
+        // Cut between two lines, never through one: the scroll bar says there is more.
+        const int most = fontMetrics().lineSpacing() * kMostLines + scrollBar;
+        return QSize(width, needed + scrollBar > lines(kMostLines) ? most : needed + scrollBar);
     }
 
 protected:
