@@ -184,6 +184,14 @@
     </message>
 </context>
 <context>
+    <name>AtomicSave</name>
+    <message>
+        <location filename="../sdk/atomic_save.cpp" line="+61" />
+        <source>it is a named pipe that no program reads from (waited %1 s)</source>
+        <translation>es ist eine benannte Pipe, aus der kein Programm liest (%1 s gewartet)</translation>
+    </message>
+</context>
+<context>
     <name>CrawlerLabCli</name>
     <message>
         <location filename="../app/cli/arguments.cpp" line="+32" />
@@ -522,6 +530,13 @@
         <translation>WORLD und --policy können nicht beide - sein (die Standardeingabe enthält eine Datei)</translation>
     </message>
     <message>
+        <location line="+32" />
+        <source>crawlerlab-cli: the values left the float range (±3.4e38) after sweep %1: scale the rewards down
+</source>
+        <translation>crawlerlab-cli: die Werte haben nach Durchlauf %1 den Float-Bereich (±3,4e38) verlassen: verkleinern Sie die Belohnungen
+</translation>
+    </message>
+    <message>
         <location filename="../app/cli/tabulate_command.cpp" line="+20" />
         <source>expected exactly one WORLD, e.g. crawler:snow</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:snow</translation>
@@ -630,7 +645,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+126" />
+        <location filename="../app/cli/main.cpp" line="+128" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -835,6 +850,36 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+3" />
         <source>the end-of-file record is missing (a truncated file?)</source>
         <translation>der Dateiende-Datensatz fehlt (eine abgeschnittene Datei?)</translation>
+    </message>
+    <message>
+        <location filename="../app/cli/plugin_supervisor.cpp" line="+73" />
+        <source>%1 while it was loaded</source>
+        <translation>%1 (beim Laden)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>the run stopped: %1: %2</source>
+        <translation>der Lauf wurde angehalten: %1: %2</translation>
+    </message>
+    <message>
+        <location line="+128" />
+        <source>%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)</source>
+        <translation>%1 ist aus %2() nicht innerhalb von %3 s zurückgekehrt (CRAWLERLAB_PLUGIN_TIMEOUT)</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>%1 crashed in %2() (signal %3)</source>
+        <translation>%1 ist in %2() abgestürzt (Signal %3)</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>%1 ended the process in %2() (exit code %3)</source>
+        <translation>%1 hat in %2() den Prozess beendet (Exit-Code %3)</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the command ended before it finished (exit code 0): a plugin called exit()</source>
+        <translation>der Befehl endete, bevor er fertig war (Exit-Code 0): ein Plugin hat exit() aufgerufen</translation>
     </message>
 </context>
 <context>
@@ -1698,7 +1743,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>PluginFactory</name>
     <message>
-        <location filename="../sdk/plugin/plugin_factory.cpp" line="+18" />
+        <location filename="../sdk/plugin/plugin_factory.cpp" line="+19" />
         <source>%1 threw an exception in %2(): %3</source>
         <translation>%1 hat in %2() eine Ausnahme geworfen: %3</translation>
     </message>
@@ -1733,12 +1778,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>das Algorithmus-Plugin %1</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+24" />
         <source>the environment plugin %1</source>
         <translation>das Umgebungs-Plugin %1</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+20" />
         <source>%1 made a grid of %2 x %3 states</source>
         <translation>%1 hat ein Raster aus %2 x %3 Zuständen erzeugt</translation>
     </message>
@@ -1962,12 +2007,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>eine ganze Zahl von 0 bis 15 (eine Menge von Aktionen)</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+16" />
         <source>tables.%1[%2] must be %3</source>
         <translation>tables.%1[%2] muss %3 sein</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+17" />
         <source>%1 must be a whole number from 0 to %2</source>
         <translation>%1 muss eine ganze Zahl von 0 bis %2 sein</translation>
     </message>
@@ -2136,7 +2181,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die Wertiteration braucht ein Modell der Welt, die Züge δ(s,a)</translation>
     </message>
     <message>
-        <location line="+133" />
+        <location line="+135" />
         <source>the saved values are for another number of states</source>
         <translation>die gespeicherten Werte gehören zu einer anderen Anzahl von Zuständen</translation>
     </message>
@@ -2725,7 +2770,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+47" />
+        <location filename="../sdk/runner/stepper.cpp" line="+56" />
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -2735,7 +2780,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Agent %1</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+2" />
         <source>the environment</source>
         <translation>die Umgebung</translation>
     </message>
@@ -2745,18 +2790,23 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die Umgebung %1</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+32" />
         <source>at the start</source>
         <translation>beim Start</translation>
     </message>
     <message>
-        <location line="-1" />
-        <location line="+2" />
+        <location line="-6" />
+        <location line="+1" />
         <source>after step %1</source>
         <translation>nach Schritt %1</translation>
     </message>
     <message>
-        <location line="-2" />
+        <location line="-24" />
+        <source>the plugin file %1</source>
+        <translation>die Plugin-Datei %1</translation>
+    </message>
+    <message>
+        <location line="+23" />
         <source>in the first step</source>
         <translation>im ersten Schritt</translation>
     </message>
@@ -2766,7 +2816,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>vor dem ersten Schritt</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+18" />
         <source>state %1</source>
         <translation>Zustand %1</translation>
     </message>
@@ -2791,8 +2841,8 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
     </message>
     <message>
-        <location line="+17" />
-        <location filename="../sdk/runner/stepper_between.cpp" line="+105" />
+        <location line="+18" />
+        <location filename="../sdk/runner/stepper_between.cpp" line="+110" />
         <source>%1: %2 has a grid of %3 x %4 states</source>
         <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>
     </message>
@@ -2802,7 +2852,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2 hat eine Episode im Zustand %3 begonnen, außerhalb ihrer %4 Zustände</translation>
     </message>
     <message>
-        <location line="+11" />
+        <location line="+12" />
         <source>%1: the run has not begun (%2 refused or failed at the start)</source>
         <translation>%1: der Lauf hat nicht begonnen (%2 hat beim Start abgelehnt oder ist gescheitert)</translation>
     </message>
@@ -2847,7 +2897,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
     </message>
     <message>
-        <location filename="../sdk/runner/stepper_between.cpp" line="-92" />
+        <location filename="../sdk/runner/stepper_between.cpp" line="-97" />
         <source>%1: the snapshot of %2 has %3 entries in %4, expected %5</source>
         <translation>%1: der Schnappschuss von %2 hat %3 Einträge in %4, erwartet: %5</translation>
     </message>
@@ -2863,7 +2913,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: der Schnappschuss von %2 hat %3 in %4 von %5%6</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+18" />
         <source>%1: the run has not begun</source>
         <translation>%1: der Lauf hat nicht begonnen</translation>
     </message>
@@ -2884,7 +2934,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>unbekanntes Diagrammformat „%1“ (erwartet: .png, .svg oder .pdf)</translation>
     </message>
     <message>
-        <location filename="../app/charts/learning_curve_chart.cpp" line="+54" />
+        <location filename="../app/charts/learning_curve_chart.cpp" line="+57" />
         <source>Reward per step (moving average of %1), mean and 95 % band over %2 seeds</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert über %1), Mittelwert und 95-%-Band über %2 Seeds</translation>
     </message>
@@ -2909,7 +2959,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Ø Belohnung im Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/charts/summary_chart.cpp" line="+24" />
+        <location filename="../app/charts/summary_chart.cpp" line="+28" />
         <source>Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum</source>
         <translation>Gangart am Ende: mittlere Belohnung des gierigen Zyklus (Mittelwert über %1 Seeds) und das Optimum</translation>
     </message>
@@ -2932,7 +2982,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::CounterChart</name>
     <message>
-        <location filename="../app/gui/robot/counter_chart.cpp" line="+23" />
+        <location filename="../app/gui/robot/counter_chart.cpp" line="+27" />
         <source>Counter c</source>
         <translation>Zähler c</translation>
     </message>
@@ -2945,7 +2995,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::gui::ErrorBanner</name>
     <message>
-        <location filename="../app/gui/window/error_banner.cpp" line="+78" />
+        <location filename="../app/gui/window/error_banner.cpp" line="+80" />
         <source>Dismiss</source>
         <translation>Schließen</translation>
     </message>
