@@ -186,7 +186,7 @@
 <context>
     <name>AtomicSave</name>
     <message>
-        <location filename="../sdk/atomic_save.cpp" line="+61" />
+        <location filename="../sdk/atomic_save.cpp" line="+102" />
         <source>it is a named pipe that no program reads from (waited %1 s)</source>
         <translation>es ist eine benannte Pipe, aus der kein Programm liest (%1 s gewartet)</translation>
     </message>
@@ -245,7 +245,8 @@
         <translation>--out -: die Ergebnisse sind ein Ordner mit CSV-, JSON- und Diagrammdateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
     </message>
     <message>
-        <location line="+28" />
+        <location line="+29" />
+        <location line="+2" />
         <location filename="../app/cli/solve_command.cpp" line="+59" />
         <location line="+4" />
         <source>%1: %2</source>
@@ -645,7 +646,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+128" />
+        <location filename="../app/cli/main.cpp" line="+141" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -679,7 +680,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>in die Datei kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+19" />
+        <location line="+29" />
         <source>expected exactly one ASSIGNMENT file</source>
         <translation>erwartet: genau eine AUFGABE-Datei</translation>
     </message>
@@ -704,7 +705,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--algorithm %1: ist ein Ordner; die Agentendatei angeben oder den Ordner als --submissions</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
+        <source>--algorithm %1: not a regular file (a pipe, a device or a socket)</source>
+        <translation>--algorithm %1: keine reguläre Datei (eine Pipe, ein Gerät oder ein Socket)</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>--algorithm %1: no such file</source>
         <translation>--algorithm %1: keine solche Datei</translation>
     </message>
@@ -719,7 +725,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>--submissions %1: enthält keine Agentendateien (.py, .so) und keine Ordner von Studierenden</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+12" />
         <source>crawlerlab-cli grade: warning: the agents run without namespaces of their own (%1), so an agent can signal the grader</source>
         <translation>crawlerlab-cli grade: Warnung: die Agenten laufen ohne eigene Namensräume (%1), ein Agent kann also dem Bewerter Signale senden</translation>
     </message>
@@ -1107,7 +1113,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>Grading</name>
     <message>
-        <location filename="../app/grading/grade_report.cpp" line="+50" />
+        <location filename="../app/grading/grade_report.cpp" line="+51" />
         <source>%1: grading %2
 </source>
         <translation>%1: Bewertung von %2
@@ -1124,7 +1130,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>FEHLGESCHLAGEN</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
         <source>to reproduce: %1</source>
         <translation>zum Nachvollziehen: %1</translation>
     </message>
@@ -1141,12 +1147,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Welt %1, Seed des Agenten %2</translation>
     </message>
     <message>
-        <location line="+107" />
+        <location line="+111" />
         <source>the memory limit of %1 MB is too low for the agent's runtime to start (it loads with more); raise memory_limit_mb</source>
         <translation>die Speichergrenze von %1 MB ist zu niedrig, als dass die Laufzeitumgebung des Agenten starten könnte (mit mehr lädt er); memory_limit_mb erhöhen</translation>
     </message>
     <message>
-        <location line="+26" />
+        <location line="+29" />
         <source> (the memory limit is %1 MB)</source>
         <translation> (die Speichergrenze ist %1 MB)</translation>
     </message>
@@ -1286,12 +1292,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 von %2 Seeds bestanden, %3 nötig; Seed %4: %5</translation>
     </message>
     <message>
-        <location filename="../app/grading/grading_run.cpp" line="+200" />
+        <location filename="../app/grading/grading_run.cpp" line="+201" />
         <source>%1 is not an agent plugin or an agent script</source>
         <translation>%1 ist weder ein Agenten-Plugin noch ein Agentenskript</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+21" />
         <source>the agent has no parameter %1 (it has none)</source>
         <translation>der Agent hat keinen Parameter %1 (er hat keine)</translation>
     </message>
@@ -1301,14 +1307,15 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Agent hat keinen Parameter %1 (er hat: %2)</translation>
     </message>
     <message>
-        <location filename="../app/grading/grader.cpp" line="-49" />
-        <location filename="../app/grading/isolated_run.cpp" line="+99" />
+        <location filename="../app/grading/grader.cpp" line="-56" />
+        <location filename="../app/grading/isolated_run.cpp" line="+101" />
         <location line="+6" />
+        <location line="+17" />
         <source>the grader could not make a temporary folder: %1</source>
         <translation>der Bewerter konnte keinen temporären Ordner anlegen: %1</translation>
     </message>
     <message>
-        <location filename="../app/grading/isolated_run.cpp" line="+44" />
+        <location filename="../app/grading/isolated_run.cpp" line="+40" />
         <source>the grader could not start %1: %2</source>
         <translation>der Bewerter konnte %1 nicht starten: %2</translation>
     </message>
@@ -1794,6 +1801,208 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
 </context>
 <context>
+    <name>PythonAgent</name>
+    <message>
+        <location filename="../plugins/python_agent/python_agent.cpp" line="+132" />
+        <source>the python plugin has no file: name the agent's .py file (the parameter 'file', or --algorithm my_agent.py)</source>
+        <translation>das Python-Plugin hat keine Datei: bitte die .py-Datei des Agenten angeben (der Parameter 'file' oder --algorithm mein_agent.py)</translation>
+    </message>
+    <message>
+        <location line="+60" />
+        <source>%1: Agent(info, ...) did not return within %2 s: %3</source>
+        <translation>%1: Agent(info, ...) ist nicht innerhalb von %2 s zurückgekehrt: %3</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>%1: %2 did not return within %3 s (the python plugin's time_limit); it was stopped at %4</source>
+        <translation>%1: %2 ist nicht innerhalb von %3 s zurückgekehrt (time_limit des Python-Plugins); angehalten bei %4</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_interpreter.cpp" line="+40" />
+        <location line="+17" />
+        <source>cannot start Python: %1</source>
+        <translation>Python kann nicht gestartet werden: %1</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_script.cpp" line="+52" />
+        <source>%1 defines no class Agent (the class the python plugin runs)</source>
+        <translation>%1 definiert keine Klasse Agent (die Klasse, die das Python-Plugin ausführt)</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1: class Agent has no method %2()</source>
+        <translation>%1: die Klasse Agent hat keine Methode %2()</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>%1: class Agent needs q(), or values() and policy(), for the views to show what it learned</source>
+        <translation>%1: die Klasse Agent braucht q() oder values() und policy(), damit die Ansichten zeigen können, was sie gelernt hat</translation>
+    </message>
+    <message>
+        <location line="+18" />
+        <source>%1: cannot read it: %2</source>
+        <translation>%1: kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location line="+25" />
+        <source>%1: its top-level code did not finish within %2 s: %3</source>
+        <translation>%1: der Code auf oberster Ebene ist nicht innerhalb von %2 s fertig geworden: %3</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/python_values.cpp" line="+36" />
+        <location line="+6" />
+        <source>%1 is not a number</source>
+        <translation>%1 ist keine Zahl</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>%1 is neither a number nor a sequence of numbers</source>
+        <translation>%1 ist weder eine Zahl noch eine Folge von Zahlen</translation>
+    </message>
+    <message>
+        <location line="+12" />
+        <source>iterating over %1 raised an error</source>
+        <translation>das Durchlaufen von %1 hat einen Fehler ausgelöst</translation>
+    </message>
+    <message>
+        <location line="+36" />
+        <source>returned %1; expected an action 0 (up), 1 (down), 2 (left) or 3 (right), or None when the state has none</source>
+        <translation>hat %1 zurückgegeben; erwartet: eine Aktion 0 (hoch), 1 (runter), 2 (links) oder 3 (rechts), oder None, wenn der Zustand keine hat</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>returned %1; expected %2 numbers%3</source>
+        <translation>hat %1 zurückgegeben; erwartet: %2 Zahlen%3</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>returned %1 numbers; expected %2</source>
+        <translation>hat %1 Zahlen zurückgegeben; erwartet: %2</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>more than %1</source>
+        <translation>mehr als %1</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>returned %1; expected a list of %2 entries, one list of greedy actions per state</source>
+        <translation>hat %1 zurückgegeben; erwartet: eine Liste mit %2 Einträgen, eine Liste gieriger Aktionen je Zustand</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>returned %1 entries; expected %2, one list of greedy actions per state</source>
+        <translation>hat %1 Einträge zurückgegeben; erwartet: %2, eine Liste gieriger Aktionen je Zustand</translation>
+    </message>
+    <message>
+        <location line="+17" />
+        <source>entry %1 holds %2, which is not an action 0..3</source>
+        <translation>Eintrag %1 enthält %2, das ist keine Aktion 0..3</translation>
+    </message>
+    <message>
+        <location line="+8" />
+        <source>entry %1 is %2; expected a list of actions 0..3</source>
+        <translation>Eintrag %1 ist %2; erwartet: eine Liste von Aktionen 0..3</translation>
+    </message>
+    <message>
+        <location line="+17" />
+        <source>returned %1; expected None or a number (its TD error, charted as the residual)</source>
+        <translation>hat %1 zurückgegeben; erwartet: None oder eine Zahl (sein TD-Fehler, als Residuum gezeichnet)</translation>
+    </message>
+    <message>
+        <location filename="../plugins/python_agent/script_parameters.cpp" line="+60" />
+        <source>unknown key '%1' (expected %2)</source>
+        <translation>unbekannter Schlüssel '%1' (erwartet: %2)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>no 'default'</source>
+        <translation>kein 'default'</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>'type' is '%1' (expected real, integer, bool, choice or text)</source>
+        <translation>'type' ist '%1' (erwartet: real, integer, bool, choice oder text)</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>the default %1 is a %2; expected a bool, int, float or str</source>
+        <translation>der Standardwert %1 ist ein %2; erwartet: bool, int, float oder str</translation>
+    </message>
+    <message>
+        <location line="+13" />
+        <source>the default %1 is not %2</source>
+        <translation>der Standardwert %1 ist nicht %2</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <location line="+9" />
+        <source>an integer</source>
+        <translation>eine ganze Zahl</translation>
+    </message>
+    <message>
+        <location line="-9" />
+        <location line="+9" />
+        <source>a number</source>
+        <translation>eine Zahl</translation>
+    </message>
+    <message>
+        <location line="-2" />
+        <source>'%1' is %2, not %3</source>
+        <translation>'%1' ist %2, nicht %3</translation>
+    </message>
+    <message>
+        <location line="+7" />
+        <source>'min' is greater than 'max'</source>
+        <translation>'min' ist größer als 'max'</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>the default %1 is outside [min, max]</source>
+        <translation>der Standardwert %1 liegt außerhalb von [min, max]</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the default is not True or False</source>
+        <translation>der Standardwert ist nicht True oder False</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>a choice needs 'choices'</source>
+        <translation>eine Auswahl braucht 'choices'</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>'choices' must be strings, not %1</source>
+        <translation>'choices' müssen Zeichenketten sein, nicht %1</translation>
+    </message>
+    <message>
+        <location line="+6" />
+        <source>the default '%1' is not one of the choices</source>
+        <translation>der Standardwert '%1' ist keine der Auswahlmöglichkeiten</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the default is not a str</source>
+        <translation>der Standardwert ist kein str</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>unknown type</source>
+        <translation>unbekannter Typ</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>expected a dict of name: description, got a %1</source>
+        <translation>erwartet: ein dict aus Name: Beschreibung, bekommen: ein %1</translation>
+    </message>
+    <message>
+        <location line="+9" />
+        <source>the name %1 is not a Python identifier</source>
+        <translation>der Name %1 ist kein Python-Bezeichner</translation>
+    </message>
+</context>
+<context>
     <name>QLearningAgent</name>
     <message>
         <location filename="../plugins/qlearning/q_learning_agent.cpp" line="+15" />
@@ -1848,7 +2057,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <message>
         <location line="+23" />
         <source>Q-learning needs an environment with states and their actions</source>
-        <translation>Q-Learning braucht eine Umgebung mit Zuständen und ihren Aktionen</translation>
+        <translation>Q-Lernen braucht eine Umgebung mit Zuständen und ihren Aktionen</translation>
     </message>
     <message>
         <location line="+67" />
@@ -2609,12 +2818,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::ExperimentRunner</name>
     <message>
-        <location filename="../app/experiment/experiment_runner.cpp" line="+80" />
+        <location filename="../app/experiment/experiment_runner.cpp" line="+59" />
+        <source>the plugin "%1" did not load: %2</source>
+        <translation>das Plugin „%1“ wurde nicht geladen: %2</translation>
+    </message>
+    <message>
+        <location line="+36" />
         <source>the environment %1 has no terminal cell and no dead end, so an episode never ends; give "steps"</source>
         <translation>die Umgebung %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; gib "steps" an</translation>
     </message>
     <message>
-        <location line="+146" />
+        <location line="+151" />
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -2770,7 +2984,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+56" />
+        <location filename="../sdk/runner/stepper.cpp" line="+57" />
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -2790,7 +3004,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>die Umgebung %1</translation>
     </message>
     <message>
-        <location line="+32" />
+        <location line="+31" />
         <source>at the start</source>
         <translation>beim Start</translation>
     </message>
@@ -2801,17 +3015,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>nach Schritt %1</translation>
     </message>
     <message>
-        <location line="-24" />
+        <location line="-23" />
         <source>the plugin file %1</source>
         <translation>die Plugin-Datei %1</translation>
     </message>
     <message>
-        <location line="+23" />
-        <source>in the first step</source>
-        <translation>im ersten Schritt</translation>
-    </message>
-    <message>
-        <location line="+2" />
+        <location line="+24" />
         <source>before the first step</source>
         <translation>vor dem ersten Schritt</translation>
     </message>
@@ -2831,17 +3040,24 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+2" />
+        <location line="+4" />
+        <location line="+3" />
         <source>%1: %2 threw an exception in %3(): %4</source>
         <translation>%1: %2 hat in %3() eine Ausnahme geworfen: %4</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="-4" />
+        <location line="+7" />
         <source>%1: %2 threw an unknown exception in %3()</source>
         <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
     </message>
     <message>
-        <location line="+18" />
+        <location line="-42" />
+        <source>in the first step</source>
+        <translation>im ersten Schritt</translation>
+    </message>
+    <message>
+        <location line="+60" />
         <location filename="../sdk/runner/stepper_between.cpp" line="+110" />
         <source>%1: %2 has a grid of %3 x %4 states</source>
         <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>

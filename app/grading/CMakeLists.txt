@@ -15,8 +15,12 @@ add_library(crawlerlab_grading STATIC
     grading_run.h
     isolated_run.cpp
     isolated_run.h
+    no_child_processes.cpp
+    no_child_processes.h
     output_overlap.cpp
     output_overlap.h
+    output_target.cpp
+    output_target.h
     reference_values.cpp
     reference_values.h
     submission_folder.cpp

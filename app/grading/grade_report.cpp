@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QLocale>
 #include <QXmlStreamWriter>
 
 #include "sdk/number_text.h"
@@ -22,10 +23,10 @@ QString points(double p) {
     return shortestText(p);
 }
 
-// A CSV field: quoted when it holds a separator, a quote or a line break; a leading = + - @ is defused so that a
-// spreadsheet never runs a file name as a formula.
+// A CSV field: quoted when it holds a separator, a quote or a line break; a leading = + - @ tab or carriage
+// return (OWASP's list) is defused so that a spreadsheet never runs a file name as a formula.
 QString csvField(QString text) {
-    if (!text.isEmpty() && QStringLiteral("=+-@").contains(text.front())) text.prepend(QLatin1Char('\''));
+    if (!text.isEmpty() && QStringLiteral("=+-@\t\r").contains(text.front())) text.prepend(QLatin1Char('\''));
     if (text.contains(QLatin1Char(',')) || text.contains(QLatin1Char('"')) || text.contains(QLatin1Char('\n')) ||
         text.contains(QLatin1Char('\r')))
         text = QLatin1Char('"') + text.replace(QLatin1Char('"'), QStringLiteral("\"\"")) + QLatin1Char('"');
@@ -54,12 +55,13 @@ QString reportText(const GradeReport& report) {
                          points(t.points), t.name);
         if (t.passed) continue;
         text += indented(t.reason) + QLatin1Char('\n');
-        text += indented(Text::tr("to reproduce: %1").arg(t.reproduce)) + QLatin1Char('\n');
+        // A submission that could not be run (a folder without an agent file) has nothing to reproduce.
+        if (!t.reproduce.isEmpty()) text += indented(Text::tr("to reproduce: %1").arg(t.reproduce)) + QLatin1Char('\n');
     }
     const double total = report.total();
     text += Text::tr("total: %1 of %2 points (%3 %), %4 of %5 tests passed\n")
                 .arg(points(report.earned()), points(total))
-                .arg(total > 0 ? 100.0 * report.earned() / total : 0.0, 0, 'f', 1)
+                .arg(QLocale().toString(total > 0 ? 100.0 * report.earned() / total : 0.0, 'f', 1))
                 .arg(static_cast<int>(report.tests.size()) - report.failures())
                 .arg(report.tests.size());
     return text;
@@ -124,7 +126,7 @@ QByteArray junitXml(const std::vector<GradeReport>& reports) {
                 w.writeStartElement(QStringLiteral("failure"));
                 w.writeAttribute(QStringLiteral("message"), t.reason.section(QLatin1Char('\n'), 0, 0));
                 w.writeAttribute(QStringLiteral("type"), t.check);
-                w.writeCharacters(t.reason + QLatin1Char('\n') + t.reproduce);
+                w.writeCharacters(t.reproduce.isEmpty() ? t.reason : t.reason + QLatin1Char('\n') + t.reproduce);
                 w.writeEndElement();
             }
             w.writeEndElement();

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
@@ -19,6 +20,7 @@
 #include <cstring>
 #include <optional>
 
+#include "no_child_processes.h"
 #include "worker_namespace.h"
 
 namespace crawlerlab::grading {
@@ -111,18 +113,31 @@ IsolatedOutcome runIsolated(const WorkerCommand& worker, const WorkerJob& job, c
     // holds the job (the hidden world) or could be forged as the results.
     QProcess process;
     process.setStandardErrorFile(errorFile);
-    if (!limits.environment.isEmpty()) {
-        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-        for (auto it = limits.environment.cbegin(); it != limits.environment.cend(); ++it)
-            environment.insert(it.key(), it.value());
-        process.setProcessEnvironment(environment);
-    }
     const rlim_t memory = static_cast<rlim_t>(limits.memoryMb) * 1024 * 1024;
     const rlim_t output = static_cast<rlim_t>(limits.outputBytes);
     const rlim_t cpu = static_cast<rlim_t>(limits.seconds) + 2;  // a backstop should the grader itself be stopped
     // Runs in the child between fork and exec: only async-signal-safe calls.
+    // The worker starts in an empty folder of its own: a relative path of the grader's (its outputs, its
+    // assignment) names nothing there.
+    const QString home = dir.filePath(QStringLiteral("cwd"));
+    if (!QDir().mkdir(home)) {
+        outcome.failure = Text::tr("the grader could not make a temporary folder: %1").arg(home);
+        return outcome;
+    }
+    process.setWorkingDirectory(home);
+    // Nor does the shell's record of the folder it was in name the grader's.
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    environment.insert(QStringLiteral("PWD"), home);
+    environment.remove(QStringLiteral("OLDPWD"));
+    for (auto it = limits.environment.cbegin(); it != limits.environment.cend(); ++it)
+        environment.insert(it.key(), it.value());
+    process.setProcessEnvironment(environment);
     process.setChildProcessModifier([memory, output, cpu] {
-        ::setpgid(0, 0);
+        // A session of its own, and so no controlling terminal: the grader's terminal (/dev/tty) cannot be
+        // opened, so the agent can neither type into the teacher's shell (TIOCSTI), nor stop or interrupt the
+        // grader with a ^Z or ^C there, nor print a forged report on it. The session is also the process group
+        // that killGroup() ends.
+        if (::setsid() < 0) ::setpgid(0, 0);
         const struct rlimit as = {memory, memory};
         const struct rlimit fsize = {output, output};
         const struct rlimit core = {0, 0};
@@ -262,6 +277,9 @@ int workerMain() {
     if (!job) return 3;
     // Without the namespaces (the grader warned once) the agent runs in this process as before.
     enterAgentNamespace(&reason);
+    // The agent runs as one process, which the memory limit covers whole (no_child_processes.h); a kernel
+    // without seccomp grades as before.
+    forbidChildProcesses(&reason);
     QString setupError;
     const std::vector<RunResult> runs =
         runJob(*job, &setupError, [results] { writeAll(results, QByteArray(1, kLoadedMark)); });

@@ -127,12 +127,17 @@ TEST(CliFaults, AnExperimentWhosePluginCrashesSaysWhichAndFailsWritingNothing) {
         "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
         "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "segfault", "after": 10}}})");
     f.close();
-    const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
-                          {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
+    // Without a desktop session's runtime folder (a server, CI), as Qt's warning about it would bury the line.
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove("XDG_RUNTIME_DIR");
+    env.insert("LANGUAGE", "en");
+    env.insert("CRAWLERLAB_PLUGIN_PATH", CRAWLERLAB_TEST_PLUGIN_DIR);
+    p.setProcessEnvironment(env);
+    const auto r = runCliIn(p, {"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(r.err.endsWith(QString("crawlerlab-cli experiment: the run stopped: %1\n")
-                                   .arg(QString::fromUtf8(kProcessFaultCases[0].message))))
-        << r.err.toStdString();
+    EXPECT_EQ(r.err, QString("crawlerlab-cli experiment: the run stopped: %1\n")
+                         .arg(QString::fromUtf8(kProcessFaultCases[0].message)));
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/summary.json")));
 }
 
@@ -164,8 +169,9 @@ TEST(CliFaults, AnExperimentWithAFaultyAgentNamesEachStoppedRunWithTheSameMessag
         const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"},
                               {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
         // Every run failed: the command fails too, a run-time failure. A plugin that fails at the start is found
-        // while the experiment file is checked, before any run: the file cannot be used, as for a bad one (2).
-        EXPECT_EQ(r.exitCode, c.atSetup ? 2 : 1) << c.name;
+        // while the experiment file is checked, before any run: a run-time failure too, as in `learn` (not 2, the
+        // code of a mistake in the file).
+        EXPECT_EQ(r.exitCode, 1) << c.name;
         if (c.atSetup) {
             // The last line (Qt may warn about its runtime folder before it).
             EXPECT_TRUE(r.err.endsWith(

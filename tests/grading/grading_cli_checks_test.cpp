@@ -5,6 +5,7 @@
 // give, and an output that cannot be written, end the command at once (exit 2) with the reason, before a class
 // is graded for minutes in vain.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <QDir>
 #include <QFile>
@@ -83,6 +84,26 @@ TEST(GradingCliChecks, OutputsAreCheckedBeforeGrading) {
     const CliResult folder = runCli({"grade", a, "--algorithm", kAgent, "--junit", dir.path()});
     EXPECT_EQ(folder.exitCode, 2);
     EXPECT_TRUE(folder.out.isEmpty()) << folder.out.toStdString();
+    // An agent file that is a pipe is named as one, not as missing.
+    const QString agentPipe = dir.filePath(QStringLiteral("agent.py"));
+    ASSERT_EQ(::mkfifo(QFile::encodeName(agentPipe).constData(), 0600), 0);
+    const CliResult notAFile = runCli({"grade", a, "--algorithm", agentPipe}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(notAFile.exitCode, 2);
+    EXPECT_EQ(
+        notAFile.err.toStdString(),
+        QStringLiteral("crawlerlab-cli grade: --algorithm %1: not a regular file (a pipe, a device or a socket)\n")
+            .arg(agentPipe)
+            .toStdString());
+    // A named pipe that nobody reads is opened before grading, and refused after two seconds.
+    const QString pipe = dir.filePath(QStringLiteral("grades.xml"));
+    ASSERT_EQ(::mkfifo(QFile::encodeName(pipe).constData(), 0600), 0);
+    const CliResult unread =
+        runCli({"grade", a, "--algorithm", kAgent, "--junit", pipe}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(unread.exitCode, 1);
+    EXPECT_EQ(unread.err, QStringLiteral("crawlerlab-cli grade: --junit %1: it is a named pipe that no program reads "
+                                         "from (waited 2 s)\n")
+                              .arg(pipe));
+    EXPECT_TRUE(unread.out.isEmpty()) << unread.out.toStdString();  // no one was graded
 }
 
 // A learning test's agent learns from its steps: a planner that reads the (hidden) world's model and solves it
@@ -104,6 +125,26 @@ TEST(GradingCliChecks, ALearningTestGivesTheAgentNoModel) {
         << r.out.toStdString();
     EXPECT_TRUE(tests[1].toObject().value("passed").toBool()) << r.out.toStdString();
 }
+
+#ifdef CRAWLERLAB_WITH_PYTHON_AGENT  // the python plugin is built only with Python's development files
+// A parameter the assignment sets and the student's script lacks: the list names the script's own parameters,
+// not the python plugin's (file, time_limit), which the student never wrote.
+TEST(GradingCliChecks, AMissingParameterListsTheScriptsOwn) {
+    QTemporaryDir dir;
+    const QString a = assignmentIn(dir, R"({"name": "t", "check": "determinism", "steps": 5, "world": "preset:cliff",
+        "parameters": {"beta": 0.5}})");
+    const CliResult none = runCli({"grade", a, "--algorithm", kAgent, "--json"}, {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(none.json().value("tests").toArray().first().toObject().value("reason").toString().toStdString(),
+              "the agent has no parameter beta (it has none)")
+        << none.out.toStdString();
+    const CliResult some =
+        runCli({"grade", a, "--algorithm", CRAWLERLAB_SOURCE_DIR "/tests/grading/solutions/q_learning.py", "--json"},
+               {QStringLiteral("LANGUAGE=en")});
+    EXPECT_EQ(some.json().value("tests").toArray().first().toObject().value("reason").toString().toStdString(),
+              "the agent has no parameter beta (it has: alpha, gamma, epsilon)")
+        << some.out.toStdString();
+}
+#endif
 
 #ifndef CRAWLERLAB_SANITIZED_BUILD  // the sanitizer build grades without the memory limit
 TEST(GradingCliChecks, AMemoryLimitTheRuntimeCannotStartInIsTheAssignmentsError) {
