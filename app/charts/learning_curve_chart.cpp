@@ -5,6 +5,7 @@
 #include <QCoreApplication>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QLocale>
 #include <QValueAxis>
 #include <algorithm>
 
@@ -34,13 +35,22 @@ QString valueName(const ExperimentSpec& spec, int index) {
     static const QMap<QString, QString> kSymbols = {{QStringLiteral("gamma"), QStringLiteral("γ")},
                                                     {QStringLiteral("epsilon"), QStringLiteral("ε")},
                                                     {QStringLiteral("alpha"), QStringLiteral("α")}};
-    const QString label = spec.valueLabel(index);
-    if (spec.sweepKey.isEmpty() || spec.sweepKey == QLatin1String("algorithm")) return label;
+    if (spec.sweepKey.isEmpty() || spec.sweepKey == QLatin1String("algorithm")) return spec.valueLabel(index);
+    // A swept number as the reader writes numbers (German "γ = 0,5"); a label the file gives stays as it is.
+    const QVariant value = spec.sweepValues.value(index);
+    const bool number =
+        index >= spec.sweepLabels.size() && (value.typeId() == QMetaType::Double || value.typeId() == QMetaType::Int ||
+                                             value.typeId() == QMetaType::LongLong);
+    const QString label =
+        number ? QLocale().toString(value.toDouble(), 'g', QLocale::FloatingPointShortest) : spec.valueLabel(index);
     return QStringLiteral("%1 = %2").arg(kSymbols.value(spec.sweepKey, spec.sweepKey), label);
 }
 
 QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int maxPoints) {
     auto* chart = new QChart();
+    // Axis labels as the rest of the window writes numbers (German "0,60", "2.000").
+    chart->setLocale(QLocale());
+    chart->setLocalizeNumbers(true);
     const ExperimentSpec& spec = results.spec;
     chart->setTitle(
         curve == Curve::MovingAverage
@@ -53,7 +63,7 @@ QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int ma
     x->setTitleText(Text::tr("step"));
     y->setTitleText(curve == Curve::MovingAverage ? Text::tr("reward per step")
                                                   : Text::tr("average reward of the cycle"));
-    x->setLabelFormat(QStringLiteral("%d"));
+    x->setLabelFormat(QStringLiteral("%.0f"));
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
     double low = 0, high = 0, last = 1;

@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "sdk/runner/stepper.h"
 
+#include <QLocale>
 #include <exception>
 
 #include "sdk/plugin/run_stopped.h"
@@ -15,7 +16,8 @@ RunStopped::~RunStopped() = default;
 EnvironmentCallFailed::~EnvironmentCallFailed() = default;
 
 namespace {
-// Marks the step() or begin() it lives in: the messages say "step N" or "at the start" while it runs.
+// Marks the step() or begin() it lives in: the messages say "after step N" (the failing step is not one the
+// counter shows) or "at the start" while it runs.
 struct StepScope {
     bool& flag;
     explicit StepScope(bool& f) : flag(f) { flag = true; }
@@ -70,7 +72,7 @@ QString Stepper::environmentName() const {
 
 plugin_calls::Phase Stepper::phase(long long* step) const {
     using plugin_calls::Phase;
-    *step = inStep_ ? stepsLogged_ + 1 : stepsLogged_;
+    *step = stepsLogged_;  // the steps done, also while the next one runs
     if (inStep_) return Phase::InStep;
     if (beginning_ || states_ == 0) return Phase::Start;
     return stepsLogged_ > 0 ? Phase::AfterStep : Phase::BeforeFirstStep;
@@ -79,8 +81,8 @@ plugin_calls::Phase Stepper::phase(long long* step) const {
 QString Stepper::whereText(plugin_calls::Phase phase, long long step) {
     using plugin_calls::Phase;
     switch (phase) {
-    case Phase::InStep: return tr("step %1").arg(step);
-    case Phase::AfterStep: return tr("after step %1").arg(step);
+    case Phase::InStep: return step > 0 ? tr("after step %1").arg(QLocale().toString(step)) : tr("in the first step");
+    case Phase::AfterStep: return tr("after step %1").arg(QLocale().toString(step));
     case Phase::BeforeFirstStep: return tr("before the first step");
     case Phase::Start:
     case Phase::Loading: break;
@@ -88,6 +90,9 @@ QString Stepper::whereText(plugin_calls::Phase phase, long long step) {
     return tr("at the start");
 }
 
+// The steps are the ones the log holds, which is what every step counter shows (the GUI's, the CLI's lines):
+// a step that fails is not counted, so naming it "step N + 1" would name a step nobody saw. A step whose values
+// went wrong was logged before the check, and so is named.
 QString Stepper::where() const {
     long long step = 0;
     const plugin_calls::Phase now = phase(&step);
@@ -232,6 +237,7 @@ StepReport Stepper::step(MetricLog& log) {
         report.info = agent_->stepInfo();
         // Logged before the check, so the log shows the step whose values went wrong.
         log.addStep(state_, action, result.reward, report.info.epsilon, report.info.residual);
+        stepsLogged_ = log.steps();
         if (!core::isFiniteValue(report.info.residual) || !core::isFiniteValue(report.info.epsilon))
             return failed(tr("%1: the values of %2 are no longer finite (NaN or infinity)").arg(where(), agentName()));
         ++episodeSteps_;
