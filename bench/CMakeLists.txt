@@ -67,3 +67,10 @@ if(CRAWLERLAB_BUILD_GUI)
   crawlerlab_add_bench(crawlerlab_bench_table_paint value_table_paint_bench.cpp)
   target_link_libraries(crawlerlab_bench_table_paint PRIVATE crawlerlab_gui)
 endif()
+
+# The grid search over the scale-free counter rule's parameters on the tuning seeds (docs/performance.md).
+# A plain program, not a Google Benchmark: it prints step counts, not rates.
+add_executable(crawlerlab_bench_exploration_search exploration_search.cpp)
+target_link_libraries(crawlerlab_bench_exploration_search PRIVATE crawlerlab_core)
+target_include_directories(crawlerlab_bench_exploration_search PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(crawlerlab_bench_exploration_search PRIVATE -O2)

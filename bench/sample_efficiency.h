@@ -33,10 +33,11 @@ inline bool reachesGait(const core::PolicyCycle& c, core::Value target) {
 /**
  * Steps of the online agent with `options` on `world` until the greedy cycle of its belief, with the true
  * rewards, first reaches `optimalAverage`; -1 if not within `limit`. The gait is checked after every learn().
+ * `pairsTried`, if given, receives the number of distinct (s, a) learned from by then (by the end if never).
  */
 inline int onlineStepsToGaitIn(const core::GridWorld& world, core::Value optimalAverage,
                                const core::OnlineValueIterationOptions& options, uint32_t seed,
-                               int limit = kSampleEfficiencyWindow) {
+                               int limit = kSampleEfficiencyWindow, int* pairsTried = nullptr) {
     const TrueModel truth(world);
     const core::StateId n = core::stateCount(world);
     std::vector<core::Value> rewards(n * core::kActionCount), values(n), epsilons(n);
@@ -48,13 +49,20 @@ inline int onlineStepsToGaitIn(const core::GridWorld& world, core::Value optimal
     agent.reset();
     core::Rng rng(seed);
     core::StateId s = world.start;
+    std::vector<bool> tried(counts.size());
+    int distinct = 0;
     for (int t = 1; t <= limit; ++t) {
         const int a = agent.act(s, rng);
         const core::StateId i = s * core::kActionCount + a;
         agent.learn(s, a, truth.reward[i]);
+        if (!tried[i]) {
+            tried[i] = true;
+            ++distinct;
+        }
+        if (pairsTried) *pairsTried = distinct;
         s = truth.next[i];
-        const core::PolicyCycle c = core::greedyCycleIn(agent.model(), agent.values(), options.gamma, truth.model,
-                                                        world.start, policy.data());
+        const core::PolicyCycle c =
+            core::greedyCycleIn(agent.model(), agent.values(), options.gamma, truth.model, world.start, policy.data());
         if (reachesGait(c, optimalAverage)) return t;
     }
     return -1;
