@@ -10,7 +10,8 @@
 //
 //   crawlerlab_bench_exploration_search [--seeds FIRST-LAST] [--top N]
 //
-// Seeds 101-140 by default (about three minutes on one core); --seeds 101-200 is the full tuning set.
+// Seeds 101-140 by default (about three minutes on one core); --seeds 101-200 is the full tuning set. The 5x5
+// defaults of docs/performance.md came from this grid; the 9x13 goal was not reached by any set (the doc says why).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -176,11 +177,11 @@ int main(int argc, char** argv) {
     for (const lab::GaitProblem* w : worlds()) std::printf(" | %s", w->name.c_str());
     std::printf("\n");
 
-    // c and rho on both tie rules that draw random numbers (first-in-order ties make every seed one run), then
-    // the agent's planning gamma: the world's (0.95 flat and rough, 0.9 the crawlers), 0.95 and 0.99 everywhere.
-    // A longer horizon lets the best cycle's value stand out against a detour's sooner.
+    // c and rho on both tie rules that draw random numbers (first-in-order ties make every seed one run), at the
+    // agent's planning gamma of the world (0.95 flat and rough, 0.9 the crawlers) and at 0.85, 0.95 and 0.99 on
+    // every world: a shorter horizon discounts far untried pairs, a longer one their long-run optimism.
     std::vector<Candidate> grid;
-    for (Value gamma : {0.0f, 0.95f, 0.99f})
+    for (Value gamma : {0.0f, 0.85f, 0.95f, 0.99f})
         for (TieBreak t : {TieBreak::RepeatLast, TieBreak::Random})
             for (Value c : {0.5f, 0.75f, 1.0f, 1.25f, 1.5f, 2.0f, 2.5f, 3.0f, 4.0f, 6.0f})
                 for (Value rho : {0.0f, 0.005f, 0.01f, 0.02f, 0.05f, 0.1f, 0.2f}) grid.push_back({c, rho, t, gamma});

@@ -173,3 +173,30 @@ TEST(SampleEfficiency, ScaleFreeRuleRunsDifferFromSeedToSeed) {
         EXPECT_GE(distinct.size(), 5u) << w->name;
     }
 }
+
+TEST(SampleEfficiency, ScaleFreeRuleTriesANewPairOnAlmostEveryStepUntilTheGait) {
+    // docs/performance.md's reason the 9x13 grids take longer: the steps follow the distinct pairs tried, and at
+    // 9x13 the rule tries about half of the 424 pairs before its greedy cycle is the best (seeds 1-20 here).
+    for (const lab::GaitProblem* w : {lab::gaitProblems().flat.get(), lab::gaitProblems().cs188.get()}) {
+        OnlineValueIterationOptions o = lab::bestOnlineRule();
+        o.gamma = w->gamma;
+        std::vector<int> steps, tried;
+        for (uint32_t seed = 1; seed <= 20; ++seed) {
+            int pairs = 0;
+            const int t =
+                lab::onlineStepsToGaitIn(w->world, w->optimalAverage, o, seed, lab::kSampleEfficiencyWindow, &pairs);
+            ASSERT_GT(t, 0) << w->name << " seed " << seed;
+            EXPECT_LE(pairs, t) << "one new pair a step at most";
+            steps.push_back(t);
+            tried.push_back(pairs);
+        }
+        const lab::TrueModel truth(w->world);
+        int available = 0;
+        for (StateId s = 0; s < stateCount(w->world); ++s) available += actionCount(modelActions(truth.model, s));
+        const double medianSteps = lab::summarise(steps).median, medianPairs = lab::summarise(tried).median;
+        std::printf("%s: %d pairs, median steps %.1f, median pairs tried %.1f\n", w->name.c_str(), available,
+                    medianSteps, medianPairs);
+        EXPECT_GE(medianPairs, 0.9 * medianSteps) << w->name;
+        EXPECT_GE(medianPairs, 0.4 * available) << w->name;
+    }
+}
