@@ -10,8 +10,8 @@
 //
 //   crawlerlab_bench_exploration_search [--seeds FIRST-LAST] [--top N]
 //
-// Seeds 101-140 by default (about three minutes on one core); --seeds 101-200 is the full tuning set. The 5x5
-// defaults of docs/performance.md came from this grid; the 9x13 goal was not reached by any set (the doc says why).
+// Seeds 101-140 by default (about two minutes of CPU); --seeds 101-200 is the full tuning set. It keeps the 5x5
+// defaults of docs/performance.md; no set of the grid reaches the 9x13 goal (the doc gives the figures and why).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -163,7 +163,13 @@ int main(int argc, char** argv) {
                 return 2;
             }
         } else if (std::strcmp(argv[i], "--top") == 0 && i + 1 < argc) {
-            top = static_cast<size_t>(std::atoi(argv[++i]));
+            char* end = nullptr;
+            const long n = std::strtol(argv[++i], &end, 10);
+            if (end == argv[i] || *end != '\0' || n < 1 || n > 10000) {
+                std::fprintf(stderr, "--top: expected a count from 1 to 10000, got '%s'\n", argv[i]);
+                return 2;
+            }
+            top = static_cast<size_t>(n);
         } else {
             std::fprintf(stderr, "usage: %s [--seeds FIRST-LAST] [--top N]\n", argv[0]);
             return 2;
