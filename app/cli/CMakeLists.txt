@@ -20,6 +20,10 @@ if(TARGET crawlerlab_charts)
   target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_CLI_PICTURES=1)
 endif()
 target_link_libraries(crawlerlab-cli PRIVATE crawlerlab_sdk crawlerlab_painting)
+if(CRAWLERLAB_SANITIZE)
+  # The watched command ends through exit() there, so that LeakSanitizer's check at exit runs (plugin_supervisor).
+  target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_SANITIZED_BUILD)
+endif()
 target_compile_definitions(crawlerlab-cli PRIVATE CRAWLERLAB_VERSION="${PROJECT_VERSION}")
 # learn runs on the plugins, so building the CLI builds them.
 add_dependencies(crawlerlab-cli crawlerlab_gridworld crawlerlab_valueiteration crawlerlab_qlearning)

@@ -176,6 +176,13 @@ int runCommandLine(int argc, char** argv) {
         out(QStringLiteral("crawlerlab-cli " CRAWLERLAB_VERSION "\n"));
         return 0;
     }
+    if (command->runsPlugins && pluginCallTimeoutIsMistyped()) {
+        err(QCoreApplication::translate("CrawlerLabCli",
+                                        "crawlerlab-cli: CRAWLERLAB_PLUGIN_TIMEOUT=%1: expected a whole number of "
+                                        "seconds from 1 to 86400\n")
+                .arg(QString::fromLocal8Bit(qgetenv("CRAWLERLAB_PLUGIN_TIMEOUT"))));
+        return 2;
+    }
     try {
         return command->run(args);
     } catch (const UsageError& e) {

@@ -10,6 +10,9 @@
 #include <unistd.h>
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -28,10 +31,12 @@ using plugin_calls::ThreadRecord;
 
 namespace {
 pid_t watchedChild = 0;
+volatile sig_atomic_t stopAsked = 0;  // a signal that asks the command to end reached this process
 
 // A signal someone sent to this process (kill, timeout(1)) goes on to the command. One the terminal sends (Ctrl-C,
 // a hang-up) reaches the child by itself, as a member of the same process group: it is not sent twice.
 void passSignalOn(int signal, siginfo_t* info, void*) {
+    stopAsked = signal;
     if (watchedChild > 0 && (info->si_code == SI_USER || info->si_code == SI_QUEUE)) kill(watchedChild, signal);
 }
 
@@ -50,11 +55,17 @@ void passSignalsOnToTheChild() {
     }
 }
 
-// Signals that end a command from outside: the command's own way to end, never a plugin's fault.
+// Whether a signal that ended the child came from outside (Ctrl-C, kill, a closed pipe): the command's own way to
+// end, never a plugin's fault. A plugin that raises one on itself, or writes to a socket of its own that closed,
+// ends the child with it while this process got no such signal and standard output still has its reader.
 bool endsFromOutside(int signal) {
+    if (signal == SIGPIPE) {
+        pollfd out = {STDOUT_FILENO, 0, 0};
+        return poll(&out, 1, 0) == 1 && (out.revents & (POLLERR | POLLHUP));
+    }
     for (int s : kPassedSignals)
-        if (s == signal) return true;
-    return signal == SIGPIPE;
+        if (s == signal) return stopAsked == signal;
+    return false;
 }
 
 QString textOf(const char* chars, std::size_t size) {
@@ -121,6 +132,59 @@ private:
     std::chrono::milliseconds still_[Board::kThreads] = {};
 };
 
+// Ends this process as the child was ended, so that the shell sees the same (130 for Ctrl-C, 141 for a closed pipe).
+int endLikeTheChild(int signal) {
+    struct sigaction fallback = {};
+    fallback.sa_handler = SIG_DFL;
+    sigemptyset(&fallback.sa_mask);
+    sigaction(signal, &fallback, nullptr);
+    sigset_t just;
+    sigemptyset(&just);
+    sigaddset(&just, signal);
+    sigprocmask(SIG_UNBLOCK, &just, nullptr);
+    raise(signal);
+    return 128 + signal;
+}
+
+// Processes a plugin started and left behind (a forked helper, a daemon) end with the command: this process is
+// their reaper (PR_SET_CHILD_SUBREAPER), so once the child is gone they are its children, found in /proc.
+void endLeftoverProcesses() {
+    const pid_t self = getpid();
+    for (int round = 0; round < 50; ++round) {
+        int found = 0;
+        QDir proc(QStringLiteral("/proc"));
+        for (const QString& entry : proc.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+            bool isPid = false;
+            const pid_t pid = entry.toInt(&isPid);
+            if (!isPid) continue;
+            QFile stat(QStringLiteral("/proc/%1/stat").arg(pid));
+            if (!stat.open(QIODevice::ReadOnly)) continue;
+            // "pid (name) state ppid ...": the name may hold spaces and parentheses, so read after the last ')'.
+            const QByteArray line = stat.readAll();
+            const QList<QByteArray> fields = line.mid(line.lastIndexOf(')') + 2).split(' ');
+            if (fields.size() > 1 && fields[1].toInt() == self) {
+                kill(pid, SIGKILL);
+                ++found;
+            }
+        }
+        while (waitpid(-1, nullptr, WNOHANG) > 0) {
+        }
+        if (found == 0) return;
+        usleep(10 * 1000);
+    }
+}
+
+// When the first signal asking to end arrived (the first time this is asked after it).
+std::chrono::steady_clock::time_point askedAt() {
+    static std::chrono::steady_clock::time_point first;
+    static bool seen = false;
+    if (!seen) {
+        seen = true;
+        first = std::chrono::steady_clock::now();
+    }
+    return first;
+}
+
 // Waits for the child, looking at the board four times a second. Returns the frozen call's record (the child is
 // then killed) or null, with the child's wait status in `status`.
 const ThreadRecord* waitForTheChild(pid_t child, const Board& board, int* status) {
@@ -136,6 +200,16 @@ const ThreadRecord* waitForTheChild(pid_t child, const Board& board, int* status
         }
         const pid_t ended = waitpid(child, status, WNOHANG);
         if (ended == child || (ended < 0 && errno != EINTR)) break;
+        // A command asked to end gets a few seconds to clean up; a plugin that ignores the signal does not keep
+        // Ctrl-C from working (it is killed then, and this process ends by the signal).
+        if (stopAsked && std::chrono::steady_clock::now() - askedAt() > std::chrono::seconds(3)) {
+            kill(child, SIGKILL);
+            while (waitpid(child, status, 0) < 0 && errno == EINTR) {
+            }
+            if (pidfd >= 0) close(pidfd);
+            endLeftoverProcesses();
+            endLikeTheChild(stopAsked);
+        }
         const auto now = std::chrono::steady_clock::now();
         const auto elapsed = std::chrono::duration_cast<std::chrono::milliseconds>(now - last);
         if (elapsed < std::chrono::milliseconds(250)) continue;
@@ -152,26 +226,20 @@ const ThreadRecord* waitForTheChild(pid_t child, const Board& board, int* status
     return nullptr;
 }
 
-// Ends this process as the child was ended, so that the shell sees the same (130 for Ctrl-C, 141 for a closed pipe).
-int endLikeTheChild(int signal) {
-    struct sigaction fallback = {};
-    fallback.sa_handler = SIG_DFL;
-    sigemptyset(&fallback.sa_mask);
-    sigaction(signal, &fallback, nullptr);
-    sigset_t just;
-    sigemptyset(&just);
-    sigaddset(&just, signal);
-    sigprocmask(SIG_UNBLOCK, &just, nullptr);
-    raise(signal);
-    return 128 + signal;
-}
 }  // namespace
 
 int pluginCallTimeoutSeconds() {
+    // A whole number of seconds from 1 to a day, written as one (no sign, spaces or leading zeros); anything else
+    // is the default here, and a usage error of the command (pluginCallTimeoutIsMistyped).
     const QByteArray given = qgetenv("CRAWLERLAB_PLUGIN_TIMEOUT");
-    bool ok = false;
-    const int seconds = given.toInt(&ok);
-    return ok && seconds > 0 ? seconds : 300;
+    static const QRegularExpression wholeNumber(QStringLiteral("^[1-9][0-9]{0,4}$"));
+    const int seconds = wholeNumber.match(QString::fromLatin1(given)).hasMatch() ? given.toInt() : 0;
+    return seconds >= 1 && seconds <= 86400 ? seconds : 300;
+}
+
+bool pluginCallTimeoutIsMistyped() {
+    return qEnvironmentVariableIsSet("CRAWLERLAB_PLUGIN_TIMEOUT") &&
+           QByteArray::number(pluginCallTimeoutSeconds()) != qgetenv("CRAWLERLAB_PLUGIN_TIMEOUT");
 }
 
 int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void (*prepareMessages)(int, char**),
@@ -179,6 +247,7 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
     Board* board = plugin_calls::shareBoardWithChildren();
     if (!board) return command(argc, argv);
     const pid_t parent = getpid();
+    prctl(PR_SET_CHILD_SUBREAPER, 1);
     const pid_t child = fork();
     if (child < 0) return command(argc, argv);
     if (child == 0) {
@@ -187,13 +256,21 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
         if (getppid() != parent) _exit(1);
         plugin_calls::markCrashesOnTheBoard();
         const int status = command(argc, argv);
+        board->commandStatus.store(status, std::memory_order_relaxed);
         board->commandFinished.store(1, std::memory_order_release);
+#ifndef CRAWLERLAB_SANITIZED_BUILD
+        // Done: the plugins' static destructors and atexit handlers are not run, so that one crashing, hanging or
+        // exiting with another code cannot turn a finished command into a failure (every output is written).
+        std::fflush(nullptr);
+        _exit(status);
+#endif
         return status;
     }
     watchedChild = child;
     passSignalsOnToTheChild();
     int status = 0;
     const ThreadRecord* frozen = waitForTheChild(child, *board, &status);
+    endLeftoverProcesses();
     const bool finished = board->commandFinished.load(std::memory_order_acquire);
     QString message;
     if (frozen) {
@@ -209,9 +286,10 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
         prepareMessages(argc, argv);
         message = messageAbout(*record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"),
                                QStringLiteral("%1, %2").arg(signal).arg(signalName(signal)));
+    } else if (finished) {
+        return board->commandStatus.load(std::memory_order_relaxed);
     } else if (WIFEXITED(status)) {
         const int code = WEXITSTATUS(status);
-        if (finished) return code;
         const ThreadRecord* record = culprit(*board, 0);
         // The command's own early ends (a signal handler's exit code 130) pass; an exit inside a plugin call, or a
         // success that the command never reached, does not.

@@ -15,6 +15,8 @@ namespace crawlerlab::cli {
 
 /** The seconds a plugin call may take before the run is stopped: CRAWLERLAB_PLUGIN_TIMEOUT, or 300. */
 int pluginCallTimeoutSeconds();
+/** Whether CRAWLERLAB_PLUGIN_TIMEOUT is set to anything but a whole number of seconds from 1 to 86400. */
+bool pluginCallTimeoutIsMistyped();
 
 /**
  * Runs `command(argc, argv)` in a child process and returns its exit code, or 1 with a message when a plugin ended

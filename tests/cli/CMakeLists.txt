@@ -5,6 +5,7 @@ crawlerlab_add_test(cli_tests
     cli_learn_test.cpp
     cli_plugins_test.cpp
     cli_faults_test.cpp
+    cli_watched_plugins_test.cpp
     cli_robustness_test.cpp
     cli_robot_input_test.cpp
     cli_language_test.cpp

@@ -67,6 +67,8 @@ inline const FaultCase kProcessFaultCases[] = {
     {"exit-0", 6, "after step 6: the agent test-faulty ended the process in act() (exit code 0)", false},
     {"hang", 2, "after step 2: the agent test-faulty did not return from act() within 1 s (CRAWLERLAB_PLUGIN_TIMEOUT)",
      false},
+    // SIGTERM that nobody sent: the plugin's own, so a crash, not a user's kill.
+    {"raise-sigterm", 4, "after step 4: the agent test-faulty crashed in act() (signal 15, SIGTERM)", false},
 };
 
 /** The faults of test-faulty-environment, on its 1 x 4 corridor with the good test-faulty agent. */

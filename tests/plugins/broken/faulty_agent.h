@@ -9,7 +9,9 @@
 // runner tests make it directly. Until it breaks it takes each state's first action.
 #include <unistd.h>
 
+#include <QByteArray>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -35,6 +37,10 @@ enum class Fault {
     Abort,     ///< std::abort(), as a failed assert() does
     Exit0,     ///< std::exit(0): the process ends "successfully" in the middle of the run
     Hang,      ///< never returns
+    IgnoreSignalsAndHang,  ///< ignores SIGINT, SIGTERM and SIGHUP, then never returns
+    RaiseSigterm,          ///< raises SIGTERM on its own process, as if someone had sent it
+    ForkAndSleep,          ///< forks a process that sleeps for minutes (its pid in $CRAWLERLAB_TEST_FAULTY_PIDFILE)
+                           ///< and goes on learning
 };
 
 class FaultyAgent : public Agent {
@@ -60,6 +66,13 @@ public:
         case Fault::Exit0: std::exit(0);
         case Fault::Hang:
             for (;;) pause();
+        case Fault::IgnoreSignalsAndHang:
+            for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, SIG_IGN);
+            for (;;) pause();
+        case Fault::RaiseSigterm: std::raise(SIGTERM); return core::firstAction(available);
+        case Fault::ForkAndSleep:
+            if (acts_ == goodSteps_ + 1) leaveAProcessBehind();
+            return core::firstAction(available);
         case Fault::UnavailableAction:
             for (int a = 0; a < core::kActionCount; ++a)
                 if (!core::hasAction(available, a)) return a;
@@ -93,6 +106,18 @@ public:
     void seed(uint32_t) override {}
 
 private:
+    static void leaveAProcessBehind() {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            sleep(300);
+            _exit(0);
+        }
+        if (FILE* f = std::fopen(qgetenv("CRAWLERLAB_TEST_FAULTY_PIDFILE").constData(), "w")) {
+            std::fprintf(f, "%d\n", int(pid));
+            std::fclose(f);
+        }
+    }
+
     Fault fault_;
     long long goodSteps_;
     long long acts_ = 0;
@@ -117,6 +142,9 @@ inline Fault faultNamed(const QString& name) {
         {"abort", Fault::Abort},
         {"exit-0", Fault::Exit0},
         {"hang", Fault::Hang},
+        {"ignore-signals-and-hang", Fault::IgnoreSignalsAndHang},
+        {"raise-sigterm", Fault::RaiseSigterm},
+        {"fork-and-sleep", Fault::ForkAndSleep},
     };
     for (const auto& [text, fault] : kNames)
         if (name == QLatin1String(text)) return fault;

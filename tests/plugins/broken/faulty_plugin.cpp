@@ -9,6 +9,14 @@
 
 namespace crawlerlab::testing {
 
+// A plugin whose static destructor crashes as the program ends, only where asked: a finished command must keep
+// its exit code (the watching CLI ends its command without running the plugins' destructors).
+struct CrashesAtExit {
+    ~CrashesAtExit() {
+        if (qEnvironmentVariable("CRAWLERLAB_TEST_FAULTY_EXIT") == QLatin1String("segfault")) std::raise(SIGSEGV);
+    }
+} crashesAtExit;
+
 // A plugin that loads and creates fine, whose agent breaks while it learns (faulty_agent.h): the same broken
 // agent for every front end, chosen with the parameters "fault" and "after".
 class FaultyPlugin : public QObject, public AgentPlugin {
@@ -23,6 +31,7 @@ public:
         QStringList faults;
         for (const FaultCase& c : kFaultCases) faults << QString::fromLatin1(c.name);
         for (const FaultCase& c : kProcessFaultCases) faults << QString::fromLatin1(c.name);
+        faults << QStringLiteral("ignore-signals-and-hang") << QStringLiteral("fork-and-sleep");  // no message
         return {ParameterDescription::choice("fault", "Fault", faults, faults.front(), "how the agent breaks"),
                 ParameterDescription::integer("after", "Good steps", 5, 0, 1000000000, "act() calls before it does")};
     }
