@@ -84,7 +84,7 @@ endif()
 if(CRAWLERLAB_BUILD_GUI)
   # The workbench's --version says "CrawlerLab VERSION", which help2man would take for the program's name.
   crawlerlab_man_page(crawlerlab "the CrawlerLab workbench: reinforcement learning around a crawling robot"
-                      NONE VERSION_STRING ${PROJECT_VERSION})
+                      HELP VERSION_STRING ${PROJECT_VERSION})
 endif()
 add_custom_target(crawlerlab_man_pages ALL DEPENDS ${man_pages})
 set(CRAWLERLAB_MAN_PAGES ${man_pages} CACHE INTERNAL "The generated manual pages (uncompressed), for the man-page test")

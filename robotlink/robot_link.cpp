@@ -98,7 +98,11 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
     uint8_t frame[proto::kMaxWireSize];
     proto::Message current = command;
     // Alternating Hellos get twice the attempts, so that each check is tried as often as any other command.
-    const int attempts = (options_.retries + 1) * (command.type == proto::MessageType::Hello && command.offer ? 2 : 1);
+    const bool alternating = command.type == proto::MessageType::Hello && command.offer;
+    const int attempts = (options_.retries + 1) * (alternating ? 2 : 1);
+    // "12 attempts" where --retries 5 promises 6 would read as a miscount: say the split.
+    const std::string eachCheck =
+        alternating ? " (" + std::to_string(options_.retries + 1) + " with each frame check)" : std::string();
     for (;;) {
         Outcome outcome{proto::makeMessage(current.type, current.seq, 0), 0};
         malformedStatus_ = proto::Status::Ok;
@@ -111,9 +115,10 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
                     throw LinkError(LinkError::Kind::Protocol,
                                     "malformed reply (" + malformedReason(malformedStatus_) + ") to message type " +
                                         std::to_string(static_cast<int>(current.type)) + " after " +
-                                        std::to_string(outcome.attempts) + " attempts");
-                throw LinkError(LinkError::Kind::Disconnected,
-                                "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts");
+                                        std::to_string(outcome.attempts) + " attempts" + eachCheck);
+                throw LinkError(
+                    LinkError::Kind::Disconnected,
+                    "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts" + eachCheck);
             }
             const proto::FrameCheck check = attemptCheck(current, outcome.attempts);
             const size_t length = proto::encodeMessage(current, frame, sizeof frame, check);

@@ -149,7 +149,7 @@ bool writeFileAtomically(const QString& path, const QByteArray& data, QString* r
     return true;
 }
 
-bool makeFolder(const QString& path, QString* error) {
+bool makeFolder(const QString& path, QString* error, QStringList* made) {
     const QFileInfo target(path);
     if (target.isDir()) return true;
     // QDir::mkpath does not say why it failed, so each missing folder is made here, from the top down, and the
@@ -160,13 +160,21 @@ bool makeFolder(const QString& path, QString* error) {
         missing.prepend(at.absoluteFilePath());
     if (missing.isEmpty()) missing << target.absoluteFilePath();  // exists, but is not a folder
     for (const QString& folder : missing) {
-        if (::mkdir(QFile::encodeName(folder).constData(), 0777) == 0 || (errno == EEXIST && QFileInfo(folder).isDir()))
+        if (::mkdir(QFile::encodeName(folder).constData(), 0777) == 0) {
+            if (made) made->append(folder);
             continue;
+        }
+        if (errno == EEXIST && QFileInfo(folder).isDir()) continue;
         const int why = errno == EEXIST ? ENOTDIR : errno;  // a file stands where the folder should be
         if (error) *error = path + QStringLiteral(": ") + QString::fromLocal8Bit(std::strerror(why));
         return false;
     }
     return true;
+}
+
+void removeEmptyFolders(const QStringList& made) {
+    for (auto folder = made.crbegin(); folder != made.crend(); ++folder)
+        if (::rmdir(QFile::encodeName(*folder).constData()) != 0) return;  // not empty: it and its parents stay
 }
 
 }  // namespace crawlerlab

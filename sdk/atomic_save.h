@@ -8,6 +8,7 @@
 // names a device or a pipe (/dev/null, a FIFO) is written into instead.
 #include <QByteArray>
 #include <QString>
+#include <QStringList>
 
 #include "sdk/sdk_export.h"
 
@@ -25,6 +26,12 @@ CRAWLERLAB_SDK_EXPORT bool writeFileAtomically(const QString& path, const QByteA
  * Makes the folder `path` and any missing parents. False with `error` "PATH: reason", the system's words for
  * the first folder that could not be made ("Read-only file system", "Permission denied", "Not a directory").
  */
-CRAWLERLAB_SDK_EXPORT bool makeFolder(const QString& path, QString* error);
+CRAWLERLAB_SDK_EXPORT bool makeFolder(const QString& path, QString* error, QStringList* made = nullptr);
+/**
+ * Takes back what makeFolder() `made` (its list, parents first) after a write into it failed: each folder that
+ * stayed empty is removed, deepest first, so that a full disk leaves no empty folder behind; one that holds a file
+ * is kept, and so are its parents.
+ */
+CRAWLERLAB_SDK_EXPORT void removeEmptyFolders(const QStringList& made);
 
 }  // namespace crawlerlab

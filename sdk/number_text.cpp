@@ -31,6 +31,10 @@ QString shortestText(float value) {
     return shortest(value);
 }
 
+QJsonValue jsonNumber(float value) {
+    return std::isfinite(value) ? QJsonValue(shortestText(value).toDouble()) : QJsonValue();
+}
+
 bool readDecimal(const QString& text, double* value) {
     bool ok = false;
     const double v = text.toDouble(&ok);

@@ -139,15 +139,8 @@ CycleReport cycleOf(const World& world, const ActionMask* policy, StateId from) 
     return report;
 }
 
-namespace {
-// JSON has no NaN or infinity; a diverged value is reported as null rather than an invalid document. A value is
-// a float: it goes out as the shortest decimal that reads back to that float (0.4, not the 0.4000000059604645 of
-// its exact double; sdk/number_text.h), and reading that decimal back as a float gives the same bits.
-QJsonValue number(Value v) {
-    return isFiniteValue(v) ? QJsonValue(shortestText(v).toDouble()) : QJsonValue();
-}
-}  // namespace
-
+// JSON has no NaN or infinity: a diverged value is null rather than an invalid document. A value is a float and
+// goes out as the shortest decimal that reads back to it (jsonNumber, sdk/number_text.h).
 QJsonObject policyJson(const World& world, const Value* values, const ActionMask* policy, const CycleReport& cycle) {
     QJsonArray valueRows, policyRows, tieRows;
     for (int r = 0; r < world.rows; ++r) {
@@ -155,7 +148,7 @@ QJsonObject policyJson(const World& world, const Value* values, const ActionMask
         for (int c = 0; c < world.cols; ++c) {
             const StateId s = world.stateAt(r, c);
             const bool wall = world.cells[s] == CellKind::Wall;
-            valueRow.append(wall ? QJsonValue() : number(values[s]));
+            valueRow.append(wall ? QJsonValue() : jsonNumber(values[s]));
             const int first = firstAction(policy[s]);
             policyRow.append(first < 0 ? QJsonValue() : QJsonValue(QString::fromLatin1(actionName(first))));
             QJsonArray ties;
@@ -180,8 +173,8 @@ QJsonObject policyJson(const World& world, const Value* values, const ActionMask
         c["actions"] = actions;
         c["length"] = cycle.cycle.length;
         c["lead_in"] = cycle.cycle.leadIn;
-        c["total_reward"] = number(cycle.cycle.totalReward);
-        c["average_reward"] = number(cycle.cycle.averageReward);
+        c["total_reward"] = jsonNumber(cycle.cycle.totalReward);
+        c["average_reward"] = jsonNumber(cycle.cycle.averageReward);
         out["cycle"] = c;
     } else {
         out["cycle"] = QJsonValue();
@@ -192,8 +185,8 @@ QJsonObject policyJson(const World& world, const Value* values, const ActionMask
 QJsonObject planJson(const World& world, const PlanReport& report) {
     QJsonObject out = policyJson(world, report.values.data(), report.policy.data(), report.cycle);
     out["sweeps"] = report.sweeps;
-    out["residual"] = number(report.residual);
-    out["span"] = number(report.span);
+    out["residual"] = jsonNumber(report.residual);
+    out["span"] = jsonNumber(report.span);
     out["stop"] = QString::fromLatin1(stopReasonName(report.stop));
     return out;
 }

@@ -194,7 +194,7 @@
 <context>
     <name>CrawlerLabCli</name>
     <message>
-        <location filename="../app/cli/arguments.cpp" line="+32" />
+        <location filename="../app/cli/arguments.cpp" line="+37" />
         <source>option --%1 needs a value</source>
         <translation>Option --%1 braucht einen Wert</translation>
     </message>
@@ -279,7 +279,12 @@
         <translation>--steps oder --episodes angeben, nicht beides</translation>
     </message>
     <message>
-        <location line="+11" />
+        <location line="+3" />
+        <source>--csv - and --json: only one of them can be standard output</source>
+        <translation>--csv - und --json: nur eines von beiden kann die Standardausgabe sein</translation>
+    </message>
+    <message>
+        <location line="+12" />
         <source>--episodes: %1 has no terminal cell and no dead end, so an episode never ends; use --steps N</source>
         <translation>--episodes: %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; nimm --steps N</translation>
     </message>
@@ -335,7 +340,7 @@
         <translation>plugins nimmt keine Argumente</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+37" />
+        <location filename="../app/cli/render_command.cpp" line="+40" />
         <source>--size: expected WxH between 64x48 and 8192x8192, got "%1"</source>
         <translation>--size: erwartet: BxH zwischen 64x48 und 8192x8192, erhalten: „%1“</translation>
     </message>
@@ -345,17 +350,17 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+262" />
+        <location filename="../app/cli/robot_command.cpp" line="+263" />
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../app/cli/render_command.cpp" line="+71" />
+        <location filename="../app/cli/render_command.cpp" line="+74" />
         <source>--frames: %1: %2</source>
         <translation>--frames: %1: %2</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+14" />
         <source>expected exactly one WORLD, e.g. crawler:carpet</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:carpet</translation>
     </message>
@@ -375,7 +380,12 @@
         <translation>--sheet %1: bitte eine .png-, .svg- oder .pdf-Datei angeben</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+6" />
+        <source>--frames: %1 steps of %2 frames are %3 frames, more than the %4 it writes at most; give fewer --steps or --frames-per-step</source>
+        <translation>--frames: %1 Schritte zu %2 Bildern sind %3 Bilder, mehr als die höchstens %4, die es schreibt; weniger --steps oder --frames-per-step angeben</translation>
+    </message>
+    <message>
+        <location line="+17" />
         <source>%1 has no robot to draw (try crawler:carpet, table, snow or cs188)</source>
         <translation>%1 hat keinen Roboter zum Zeichnen (crawler:carpet, table, snow oder cs188 versuchen)</translation>
     </message>
@@ -415,17 +425,12 @@
         <translation>put %1: %2: die Datei hat %3 Elemente, das %4x%5-Raster des Roboters %6</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-125" />
+        <location filename="../app/cli/robot_command.cpp" line="-126" />
         <source>%1 wants a number in [0, 1], got "%2"</source>
         <translation>%1 braucht eine Zahl in [0, 1], erhalten: „%2“</translation>
     </message>
     <message>
-        <location line="+8" />
-        <source>set: unknown parameter "%1" (gamma, epsilon, alpha or algorithm)</source>
-        <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha oder algorithm)</translation>
-    </message>
-    <message>
-        <location line="+15" />
+        <location line="+24" />
         <source>exploration is counter or epsilon-greedy</source>
         <translation>exploration ist counter oder epsilon-greedy</translation>
     </message>
@@ -445,7 +450,12 @@
         <translation>algorithm ist value-iteration (vi, 0) oder qlearning (q, 1)</translation>
     </message>
     <message>
-        <location line="+217" />
+        <location line="-9" />
+        <source>set: unknown parameter "%1" (gamma, epsilon, alpha, algorithm, exploration or seed)</source>
+        <translation>set: unbekannter Parameter „%1“ (gamma, epsilon, alpha, algorithm, exploration oder seed)</translation>
+    </message>
+    <message>
+        <location line="+226" />
         <source>%1: unexpected argument "%2"
 %3</source>
         <translation>%1: unerwartetes Argument „%2“
@@ -724,7 +734,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>crawlerlab-cli grade: Warnung: die Agenten laufen ohne eigene Namensräume (%1), ein Agent kann also dem Bewerter Signale senden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_flash.cpp" line="+54" />
+        <location filename="../app/cli/robot_flash.cpp" line="+55" />
         <source>--image %1: %2</source>
         <translation>--image %1: %2</translation>
     </message>
@@ -739,7 +749,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>, wie der %1; geben Sie --robot %2 an</translation>
     </message>
     <message>
-        <location line="+53" />
+        <location line="+68" />
         <source>--robot %1: wants prototype or lab</source>
         <translation>--robot %1: erwartet prototype oder lab</translation>
     </message>
@@ -794,7 +804,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>avrdude wurde nicht innerhalb von %1 Minuten fertig</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+14" />
         <source>crawlerlab-cli robot flash: avrdude at work, %1 s
 </source>
         <translation>crawlerlab-cli robot flash: avrdude arbeitet, %1 s
@@ -2027,7 +2037,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>StartOptions</name>
     <message>
-        <location filename="../app/gui/window/start_options.cpp" line="+38" />
+        <location filename="../app/gui/window/start_options.cpp" line="+30" />
+        <source>--%1: the value is empty (an empty name?)</source>
+        <translation>--%1: der Wert ist leer (ein leerer Name?)</translation>
+    </message>
+    <message>
+        <location line="+17" />
         <source>The CrawlerLab workbench: value tables and policies of reinforcement learning on grid worlds and the Crawler.</source>
         <translation>Die CrawlerLab-Werkbank: Wertetabellen und Strategien des bestärkenden Lernens auf Gitterwelten und dem Crawler.</translation>
     </message>
@@ -2042,7 +2057,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Die Kennung des Algorithmus-Plugins (Vorgabe valueiteration) oder die .py-Datei eines Python-Agenten.</translation>
     </message>
     <message>
-        <location line="+4" />
+        <location line="+5" />
         <source>Save screenshots of the window and views into DIR, then quit.</source>
         <translation>Bildschirmfotos des Fensters und der Ansichten in DIR speichern, dann beenden.</translation>
     </message>
@@ -2062,9 +2077,41 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>Mehr mit 'crawlerlab --help'.</translation>
     </message>
     <message>
-        <location line="+18" />
+        <location line="+15" />
+        <source>
+Exit status:
+  0   the window was closed; --help or --version printed; --screenshot wrote its pictures
+  1   --help, --version or --screenshot could not write what it makes (a full disk)
+  2   a bad command line (an unknown option, a missing or empty value, more than one FILE), or a
+      world, FILE or algorithm that --screenshot cannot open
+</source>
+        <translation>
+Exit-Status:
+  0   das Fenster wurde geschlossen; --help oder --version hat gedruckt; --screenshot hat seine Bilder geschrieben
+  1   --help, --version oder --screenshot konnte nicht schreiben, was es erzeugt (ein volles Laufwerk)
+  2   eine falsche Befehlszeile (eine unbekannte Option, ein fehlender oder leerer Wert, mehr als eine DATEI),
+      oder eine Welt, DATEI oder ein Algorithmus, die --screenshot nicht öffnen kann
+</translation>
+    </message>
+    <message>
+        <location line="+25" />
         <source>crawlerlab: one file at most, not %1</source>
         <translation>crawlerlab: höchstens eine Datei, nicht %1</translation>
+    </message>
+    <message>
+        <location line="+11" />
+        <source>the FILE is empty (an empty name?)</source>
+        <translation>die DATEI ist leer (ein leerer Name?)</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>-: the workbench reads no world from standard input; name its file</source>
+        <translation>-: die Werkbank liest keine Welt von der Standardeingabe; bitte ihre Datei nennen</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/main.cpp" line="+57" />
+        <source>%1: cannot be opened</source>
+        <translation>%1: kann nicht geöffnet werden</translation>
     </message>
 </context>
 <context>

@@ -12,6 +12,11 @@ namespace crawlerlab::cli {
 Arguments::Arguments(const QStringList& args, const QSet<QString>& valued, const QSet<QString>& flags) {
     for (int i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
+        // `--`, as in every Unix program: what follows are names, even one that starts with "--".
+        if (a == QLatin1String("--")) {
+            positional_ += args.mid(i + 1);
+            break;
+        }
         if (!a.startsWith("--")) {
             positional_ << a;
             continue;

@@ -45,6 +45,10 @@ int learnCommand(const QStringList& args) {
             "CrawlerLabCli", "expected exactly one WORLD (a file, preset:NAME or crawler:NAME)"));
     if (a.has("steps") && a.has("episodes"))
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "give --steps or --episodes, not both"));
+    // Both would be standard output, one after the other, which no reader could take apart.
+    if (a.text("csv") == QLatin1String("-") && a.has("json"))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--csv - and --json: only one of them can be standard output"));
     const long long steps = a.integer("steps", 1000, 1, 1000000000LL);
     const long long episodes = a.integer("episodes", 0, 1, 100000000LL);
     const uint32_t seed = static_cast<uint32_t>(a.integer("seed", 1, 0, 4294967295LL));

@@ -166,10 +166,10 @@ int runCommandLine(int argc, char** argv) {
     try {
         return command->run(args);
     } catch (const UsageError& e) {
-        err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
+        err(QString("crawlerlab-cli %1: %2\n").arg(name, withArgumentsShown(QString::fromStdString(e.what()), args)));
         return 2;
     } catch (const RunFailure& e) {
-        err(QString("crawlerlab-cli %1: %2\n").arg(name, QString::fromStdString(e.what())));
+        err(QString("crawlerlab-cli %1: %2\n").arg(name, withArgumentsShown(QString::fromStdString(e.what()), args)));
         return 1;
     }
 }

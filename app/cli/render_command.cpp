@@ -25,6 +25,9 @@ namespace crawlerlab::cli {
 using namespace core;
 
 namespace {
+// docs/cli.md, `render`: the most frames --frames writes (--steps times --frames-per-step).
+const int kMaxFrames = 6000;
+
 const QSet<QString> kRenderOptions = {"frames", "steps", "gamma", "frames-per-step", "size", "sheet", "seed"};
 
 QSize parseSize(const QString& text) {
@@ -83,43 +86,50 @@ void writeFrames(const QString& dir, Environment& environment, const PlanReport&
     const World& world = *environment.model();
     const EnvironmentAnimation& animation = *environment.animation();
     QString error;
-    if (!makeFolder(dir, &error)) throw RunFailure(QStringLiteral("--frames ") + error);
-    QByteArray manifest;
-    QTextStream csv(&manifest, QIODevice::WriteOnly);
-    csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
-    StateId s = environment.reset();
+    QStringList made;
+    if (!makeFolder(dir, &error, &made)) throw RunFailure(QStringLiteral("--frames ") + error);
+    // A folder made here that a full disk left empty goes again.
     double bodyX = 0;
     int frame = 0;
-    for (int step = 0; step < steps; ++step) {
-        const int action = firstAction(plan.policy[s]);
-        if (action < 0) break;
-        for (int k = 0; k < perStep; ++k) {
-            const double t = static_cast<double>(k) / perStep;
-            const CrawlerScene scene = animation.scene(s, action, bodyX, t);
-            const QString caption = QString("%1  step %2/%3  %4 %5")
-                                        .arg(title)
-                                        .arg(step + 1)
-                                        .arg(steps)
-                                        .arg(cellText(world, s), actionName(action));
-            const QString name = QString("frame-%1.png").arg(++frame, 4, 10, QChar('0'));
-            savePicture(
-                QDir(dir).filePath(name), size,
-                [&](QPainter& painter, const QRectF& target) {
-                    CrawlerPainter::paint(painter, scene, target, caption);
-                },
-                caption);
-            csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ',' << actionName(action)
-                << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ',' << scene.pose.tip.z << ','
-                << (scene.pose.contact ? 1 : 0) << '\n';
+    try {
+        QByteArray manifest;
+        QTextStream csv(&manifest, QIODevice::WriteOnly);
+        csv << "frame,step,row,col,action,t,body_x,tip_x,tip_z,contact\n";
+        StateId s = environment.reset();
+        for (int step = 0; step < steps; ++step) {
+            const int action = firstAction(plan.policy[s]);
+            if (action < 0) break;
+            for (int k = 0; k < perStep; ++k) {
+                const double t = static_cast<double>(k) / perStep;
+                const CrawlerScene scene = animation.scene(s, action, bodyX, t);
+                const QString caption = QString("%1  step %2/%3  %4 %5")
+                                            .arg(title)
+                                            .arg(step + 1)
+                                            .arg(steps)
+                                            .arg(cellText(world, s), actionName(action));
+                const QString name = QString("frame-%1.png").arg(++frame, 4, 10, QChar('0'));
+                savePicture(
+                    QDir(dir).filePath(name), size,
+                    [&](QPainter& painter, const QRectF& target) {
+                        CrawlerPainter::paint(painter, scene, target, caption);
+                    },
+                    caption);
+                csv << frame << ',' << step << ',' << s / world.cols << ',' << s % world.cols << ','
+                    << actionName(action) << ',' << t << ',' << scene.pose.bodyX << ',' << scene.pose.tip.x << ','
+                    << scene.pose.tip.z << ',' << (scene.pose.contact ? 1 : 0) << '\n';
+            }
+            bodyX += animation.displacement(s, action);
+            s = environment.step(s, action).next;
         }
-        bodyX += animation.displacement(s, action);
-        s = environment.step(s, action).next;
+        csv.flush();
+        QString reason;
+        if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
+            throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2")
+                                 .arg(QDir(dir).filePath("frames.csv"), reason));
+    } catch (...) {
+        removeEmptyFolders(made);
+        throw;
     }
-    csv.flush();
-    QString reason;
-    if (!writeFileAtomically(QDir(dir).filePath("frames.csv"), manifest, &reason))
-        throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "--frames: %1: %2")
-                             .arg(QDir(dir).filePath("frames.csv"), reason));
     out(QString("%1 frames in %2, body x %3 after %4 steps\n").arg(frame).arg(dir).arg(bodyX, 0, 'f', 1).arg(steps));
 }
 }  // namespace
@@ -140,6 +150,15 @@ int renderCommand(const QStringList& args) {
                              .arg(a.text("sheet")));
     const int steps = static_cast<int>(a.integer("steps", 40, 1, 100000));
     const int perStep = static_cast<int>(a.integer("frames-per-step", 4, 1, 240));
+    // Each frame is a picture file (some 20 kB at 640x360): a slip in --steps must not fill the disk.
+    if (a.has("frames") && static_cast<long long>(steps) * perStep > kMaxFrames)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "--frames: %1 steps of %2 frames are %3 frames, more than the "
+                                                     "%4 it writes at most; give fewer --steps or --frames-per-step")
+                             .arg(steps)
+                             .arg(perStep)
+                             .arg(static_cast<long long>(steps) * perStep)
+                             .arg(kMaxFrames));
     const QSize size = parseSize(a.text("size", "640x360"));
     PlannerOptions planner;
     planner.gamma = static_cast<Value>(a.number("gamma", 0.9, 1e-9, 0.999999));

@@ -142,9 +142,10 @@ proto::MessageType parameterType(const QString& name) {
     if (name == "gamma") return proto::MessageType::SetGamma;
     if (name == "epsilon") return proto::MessageType::SetEpsilon;
     if (name == "alpha") return proto::MessageType::SetAlpha;
-    throw UsageError(QCoreApplication::translate("CrawlerLabCli",
-                                                 "set: unknown parameter \"%1\" (gamma, epsilon, alpha or algorithm)")
-                         .arg(name));
+    throw UsageError(
+        QCoreApplication::translate(
+            "CrawlerLabCli", "set: unknown parameter \"%1\" (gamma, epsilon, alpha, algorithm, exploration or seed)")
+            .arg(name));
 }
 
 proto::Algorithm algorithmValue(const QString& v) {

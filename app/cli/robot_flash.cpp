@@ -41,8 +41,9 @@ const RobotBoard kBoards[] = {
 };
 
 // A programmer that says nothing this long while it writes (its progress bars print every few hundred bytes)
-// is stuck: avrdude retries a vanished port without end.
-const int kSilenceMs = 30 * 1000;
+// is stuck: avrdude retries a vanished port without end. Its complaints that the programmer does not answer are
+// no word of work (saysMoreThanNoAnswer): avrdude -c arduino repeats them for a minute before it gives up.
+const int kSilenceMs = 10 * 1000;
 // Writing and verifying 64 KiB over a slow ISP takes a minute at most.
 const int kLimitMs = 5 * 60 * 1000;
 const int kProgressEveryMs = 10 * 1000;
@@ -85,6 +86,21 @@ QString findImage(const QString& name) {
     for (const QString& c : candidates)
         if (QFileInfo(c).isFile()) return QFileInfo(c).canonicalFilePath();
     return QString();
+}
+
+/**
+ * Whether `part` of avrdude's output has more than the lines of a programmer that does not answer: "programmer
+ * is not responding", "not in sync" and the modem-line complaint of its reset toggle.
+ */
+bool saysMoreThanNoAnswer(const QByteArray& part) {
+    for (const QByteArray& line : part.split('\n')) {
+        const QByteArray words = line.trimmed();
+        // With each attempt it also toggles the reset line, which a pseudo-terminal lacks ("ioctl("TIOCMGET")").
+        if (!words.isEmpty() && !words.contains("not responding") && !words.contains("not in sync") &&
+            !words.contains("TIOCM"))
+            return true;
+    }
+    return false;
 }
 
 /** The last lines avrdude wrote that say what went wrong (it reports on stderr, with its progress bars). */
@@ -185,7 +201,7 @@ int robotFlashCommand(const QStringList& args) {
         const QByteArray part = process.readAll();
         if (!part.isEmpty()) {
             output += part;
-            lastOutput = clock.elapsed();
+            if (saysMoreThanNoAnswer(part)) lastOutput = clock.elapsed();
         }
         QString stop;
         if (portIsPath && !QFileInfo::exists(port))
@@ -204,7 +220,12 @@ int robotFlashCommand(const QStringList& args) {
         if (!stop.isEmpty()) {
             process.kill();
             process.waitForFinished();
-            throw RunFailure(stop + QStringLiteral(" (avrdude %1)").arg(echoed));
+            // What avrdude said so far, each complaint once (it repeats "not responding" with every attempt).
+            QStringList said = avrdudeError(QString::fromLocal8Bit(output)).split(QLatin1Char('\n'));
+            said.removeDuplicates();
+            said.removeAll(QString());
+            throw RunFailure(stop + QStringLiteral(" (avrdude %1)").arg(echoed) +
+                             (said.isEmpty() ? QString() : QStringLiteral(":\n") + said.join(QLatin1Char('\n'))));
         }
         if (clock.elapsed() - lastProgress >= kProgressEveryMs) {
             lastProgress = clock.elapsed();

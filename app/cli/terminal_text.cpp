@@ -36,4 +36,11 @@ QString terminalText(const QString& text) {
     return escaped(text, true);
 }
 
+QString withArgumentsShown(QString message, const QStringList& arguments) {
+    for (const QString& argument : arguments)
+        if (argument.contains(QLatin1Char('\n')) || argument.contains(QLatin1Char('\t')))
+            message.replace(argument, displayText(argument));
+    return message;
+}
+
 }  // namespace crawlerlab::cli

@@ -6,6 +6,7 @@
 // control character in it would move the cursor, change colours or split a line, and a bidirectional override
 // would reorder what follows. Such characters are shown as escapes instead.
 #include <QString>
+#include <QStringList>
 
 namespace crawlerlab::cli {
 
@@ -14,5 +15,11 @@ QString displayText(const QString& text);
 
 /** The same for a whole message: its line breaks and tabs stay, every other such character is escaped. */
 QString terminalText(const QString& text);
+
+/**
+ * `message` with each of `arguments` that holds a line break or a tab (a file name) written as displayText()
+ * shows it: terminalText() keeps a message's own lines, but a name must not split the line that names it.
+ */
+QString withArgumentsShown(QString message, const QStringList& arguments);
 
 }  // namespace crawlerlab::cli

@@ -8,6 +8,7 @@
 #include <QTextStream>
 
 #include "sdk/atomic_save.h"
+#include "sdk/number_text.h"
 #include "sdk/planning.h"
 #include "sdk/runner/step_log_csv.h"
 
@@ -104,7 +105,10 @@ QJsonObject summaryJson(const ExperimentResults& results) {
     QJsonArray seeds, values;
     for (uint32_t s : spec.seeds) seeds.append(static_cast<qint64>(s));
     for (const ValueSummary& v : results.values) {
-        QJsonObject o{{"value", v.label}, {"runs", v.runs}, {"optimal_average", v.optimalAverage}};
+        // The optimal gait's average is a float's (planWorld's cycle), kept in a double: printed as that float.
+        QJsonObject o{{"value", v.label},
+                      {"runs", v.runs},
+                      {"optimal_average", jsonNumber(static_cast<core::Value>(v.optimalAverage))}};
         // Only the metrics the experiment file asked for.
         if (spec.metrics.contains("steps_to_optimal"))
             o["median_steps_to_optimal"] =
@@ -176,7 +180,7 @@ QJsonObject snapshotJson(const World& world, const AgentSnapshot& snapshot) {
         for (int c = 0; c < world.cols; ++c) {
             QJsonArray q;
             for (int a = 0; a < core::kActionCount; ++a)
-                q.append(snapshot.q[world.stateAt(r, c) * core::kActionCount + a]);
+                q.append(jsonNumber(snapshot.q[world.stateAt(r, c) * core::kActionCount + a]));
             cols.append(q);
         }
         rows.append(cols);

@@ -9,13 +9,16 @@
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "app/gui/session/learning_session.h"
+#include "app/gui/window/error_banner.h"
 #include "app/gui/window/language_menu.h"
 #include "app/gui/window/main_window.h"
 #include "app/gui/window/screenshot_writer.h"
 #include "app/gui/window/start_options.h"
 #include "app/gui/world/world_files.h"
+#include "sdk/atomic_save.h"
 #include "sdk/translation.h"
 
 namespace {
@@ -29,6 +32,30 @@ bool translate(QString* error) {
     QString language = crawlerlab::gui::languageArgument(QCoreApplication::arguments());
     if (language.isEmpty()) language = crawlerlab::gui::storedLanguage();
     return !crawlerlab::installTranslations(language, error).isEmpty();
+}
+// --help-all: Qt's own options are a QApplication's, which needs a platform but no display (offscreen). The
+// program's name, not the path it was started by, heads the usage line, as in --help.
+int printHelpWithQtOptions(int argc, char** argv) {
+    setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    char name[] = "crawlerlab";
+    std::vector<char*> arguments(argv, argv + argc);
+    arguments[0] = name;
+    arguments.push_back(nullptr);
+    int count = argc;
+    QApplication application(count, arguments.data());
+    nameTheApplication();
+    QString languageError;
+    translate(&languageError);
+    crawlerlab::gui::parseStartOptions(QCoreApplication::arguments());  // prints the help and exits
+    return 0;
+}
+
+// What the window's banner says about a world, file or algorithm that could not be opened, on stderr too: a
+// script (or a --screenshot run) sees it, not only the window.
+void sayWhyNotOpened(const crawlerlab::gui::MainWindow& window, const QString& what) {
+    QString why = window.errorBanner()->message().section(QLatin1Char('\n'), 0, 0);
+    if (why.isEmpty()) why = QCoreApplication::translate("StartOptions", "%1: cannot be opened").arg(what);
+    std::fprintf(stderr, "crawlerlab: %s\n", qPrintable(why));
 }
 }  // namespace
 
@@ -46,6 +73,7 @@ int main(int argc, char** argv) {
         options = crawlerlab::gui::parseStartOptions(QCoreApplication::arguments());
         crawlerlab::removeTranslations();
     }
+    if (options.helpWithQtOptions) return printHelpWithQtOptions(argc, argv);
     // Screenshots need no display: grab() renders the same on the offscreen platform (docs/images is made so).
     if (!options.screenshotDirectory.isEmpty() && !std::getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
@@ -56,12 +84,23 @@ int main(int argc, char** argv) {
 
     crawlerlab::gui::LearningSession session;
     crawlerlab::gui::MainWindow window(session);
-    window.startDefault(options.world, options.algorithm);
+    const bool started = window.startDefault(options.world, options.algorithm);
+    if (!started) sayWhyNotOpened(window, options.world);
     if (!options.screenshotDirectory.isEmpty()) {
+        // Pictures of another world than the one asked for would pass for the right ones: a world, file or
+        // algorithm that cannot be opened is a usage error (docs/cli.md), and nothing is written.
+        if (!started) return 2;
+        if (!options.file.isEmpty() && !window.openFile(options.file)) {
+            sayWhyNotOpened(window, options.file);
+            return 2;
+        }
         crawlerlab::gui::ScreenshotWriter writer(window);
         QString error;
-        if (!writer.writeAll(options.screenshotDirectory, &error) ||
+        QStringList made;  // a folder made here that a full disk left empty goes again
+        if (!crawlerlab::makeFolder(options.screenshotDirectory, &error, &made) ||
+            !writer.writeAll(options.screenshotDirectory, &error) ||
             !writer.writeReports(options.screenshotDirectory, &error)) {
+            crawlerlab::removeEmptyFolders(made);
             std::fprintf(stderr, "crawlerlab: %s\n", qPrintable(error));
             return 1;
         }
@@ -71,8 +110,7 @@ int main(int argc, char** argv) {
     window.restoreLayout();
     window.show();
     // A file named on the command line opens in the window, which shows why if it cannot.
-    if (!options.file.isEmpty() && !window.openFile(options.file))
-        std::fprintf(stderr, "crawlerlab: %s: cannot be opened (the window says why)\n", qPrintable(options.file));
+    if (!options.file.isEmpty() && !window.openFile(options.file)) sayWhyNotOpened(window, options.file);
     // Edits autosaved by a session that crashed: asked once the window is up.
     QTimer::singleShot(0, &window, [&window] { window.worldFiles()->offerRecovery(); });
     return QApplication::exec();

@@ -12,7 +12,7 @@ target_link_libraries(crawlerlab_ax12_sim PUBLIC crawlerlab_core)
 
 # The robot's MCU with its STK500v1 programmer (stk500_programmer.h: what avrdude -c arduino speaks).
 add_library(crawlerlab_vcrawler STATIC virtual_crawler.cpp firmware_file.cpp lab_servo_bus.cpp gait_watch.cpp
-                                        stk500_programmer.cpp)
+                                        stk500_programmer.cpp simavr_log.cpp)
 target_include_directories(crawlerlab_vcrawler PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(crawlerlab_vcrawler PUBLIC crawlerlab_ax12_sim crawlerlab_core PkgConfig::SIMAVR Threads::Threads)
 # The firmware must exist before anything runs it.

@@ -21,6 +21,7 @@
 #include "firmware/sim/gait_watch.h"
 #include "firmware/sim/lab_servo_bus.h"
 #include "firmware/sim/pty_bridge.h"
+#include "firmware/sim/simavr_log.h"
 #include "firmware/sim/stk500_programmer.h"
 #include "firmware/sim/virtual_crawler.h"
 
@@ -96,8 +97,8 @@ const char* const kHelp =
     "\n"
     "Exit status:\n"
     "  0                 stopped (SIGINT, SIGTERM or --seconds)\n"
-    "  1                 the firmware stopped or crashed (without --programmer-pty), or a terminal or the\n"
-    "                    firmware could not be opened\n"
+    "  1                 the firmware stopped or crashed (without --programmer-pty), a terminal or the\n"
+    "                    firmware could not be opened, or the --report could not be written\n"
     "  2                 a bad command line\n";
 
 // --help and --version: what did not reach standard output (a full disk) is a failure, as for crawlerlab-cli.
@@ -178,6 +179,7 @@ void printGait(const GaitWatch& gait, const VirtualCrawlerOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    crawlerlab::firmware::sendSimavrMessagesToStderr();
     VirtualCrawlerOptions options;
     std::string link, programmerLink;
     bool blank = false, worn = false;
@@ -434,6 +436,8 @@ int main(int argc, char** argv) {
         std::printf("stack: %d of %d bytes between .bss and the top of RAM never used\n", crawler->stackHeadroom(),
                     crawler->stackSpace());
         if (gait && gait->ok()) printGait(*gait, options);
+        // A report that did not reach standard output (a full disk) is lost: a failure, as for --help.
+        if (printed() != 0) status = 1;
     }
     if (!link.empty()) unlink(link.c_str());
     if (!programmerLink.empty()) unlink(programmerLink.c_str());

@@ -36,6 +36,8 @@ if(TARGET crawlerlab AND TARGET crawlerlab-vcrawler)
     SOURCES
       cli_conventions_test.cpp
       cli_strict_input_test.cpp
+      workbench_command_line_test.cpp
+      cli_edge_cases_test.cpp
       cli_runner.h
     LIBS Qt6::Core)
   add_dependencies(cli_convention_tests crawlerlab-cli crawlerlab crawlerlab-vcrawler crawlerlab_gridworld

@@ -161,7 +161,14 @@ TEST(CliConventions, DashIsStandardInputOrOutputWhereverAFileIsReadOrWritten) {
         runProgram("crawlerlab-cli", {"experiment", "-", "--out", dir.filePath("e"), "--quiet"}, experiment);
     ASSERT_EQ(ran.exitCode, 0) << ran.err.toStdString();
     EXPECT_TRUE(ran.out.startsWith("piped: 1 runs")) << ran.out.toStdString();
-    EXPECT_TRUE(QFile::exists(dir.filePath("e/summary.json")));
+    // The optimal gait's average is a float: the shortest text of that float, not of its widening to a double.
+    const QString summary = QString::fromUtf8(contentOf(dir.filePath("e/summary.json")));
+    const QRegularExpressionMatch optimal =
+        QRegularExpression(QStringLiteral("\"optimal_average\": ([-0-9.e+]+)")).match(summary);
+    ASSERT_TRUE(optimal.hasMatch()) << summary.toStdString();
+    char shortest[32];
+    const auto end = std::to_chars(shortest, shortest + sizeof shortest, optimal.captured(1).toFloat());
+    EXPECT_EQ(optimal.captured(1).toStdString(), std::string(shortest, end.ptr)) << summary.toStdString();
     const auto badExperiment = runProgram("crawlerlab-cli", {"experiment", "-", "--out", dir.filePath("f")}, "[");
     EXPECT_EQ(badExperiment.exitCode, 2);
     EXPECT_TRUE(badExperiment.err.contains("crawlerlab-cli experiment: stdin: not JSON"))
@@ -207,8 +214,7 @@ TEST(CliConventions, AnOutputThatCannotBeMadeIsARunTimeFailure) {
     EXPECT_TRUE(results.err.contains("--out /proc/crawlerlab-xx: ")) << results.err.toStdString();
     const auto empty = runCli({"tabulate", "crawler:snow", "--out", ""});
     EXPECT_EQ(empty.exitCode, 2);
-    EXPECT_TRUE(empty.err.startsWith("crawlerlab-cli tabulate: --out: the value is empty"))
-        << empty.err.toStdString();
+    EXPECT_TRUE(empty.err.startsWith("crawlerlab-cli tabulate: --out: the value is empty")) << empty.err.toStdString();
     // A world that did not reach standard output is not reported as written.
     QProcess full;
     full.setStandardOutputFile(QStringLiteral("/dev/full"));
@@ -366,5 +372,9 @@ TEST(ManPages, HoldEveryOptionAndCommandThatHelpNames) {
     const QString vcrawler = QString::fromUtf8(contentOf(CRAWLERLAB_BINARY_DIR "/packaging/man/crawlerlab-vcrawler.1"));
     EXPECT_TRUE(vcrawler.section(".SH \"EXIT STATUS\"", 1).startsWith("\n.TP\n.B 0\nstopped (SIGINT, SIGTERM or"))
         << vcrawler.toStdString();
+    // The workbench's is its --help's too (docs/cli.md names its codes).
+    const QString workbench = QString::fromUtf8(contentOf(CRAWLERLAB_BINARY_DIR "/packaging/man/crawlerlab.1"));
+    EXPECT_TRUE(workbench.section(".SH \"EXIT STATUS\"", 1).startsWith("\n.TP\n.B 0\nthe window was closed"))
+        << workbench.toStdString();
 }
 #endif

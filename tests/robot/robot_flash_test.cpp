@@ -186,6 +186,29 @@ TEST(RobotFlash, AnImageForAnotherChipIsRefusedAndASignalIsNamed) {
         << r.err.toStdString();
 }
 
+// A programmer that does not answer: avrdude -c arduino says so once a second for a minute (here a stand-in that
+// says it for ever). Those lines are no sign of work, so the silence rule stops it, with its words.
+TEST(RobotFlash, AProgrammerThatOnlySaysItDoesNotAnswerIsStopped) {
+    QTemporaryDir dir;
+    QFile fake(dir.filePath("avrdude"));
+    ASSERT_TRUE(fake.open(QIODevice::WriteOnly));
+    // avrdude 7.1's lines for each attempt on a pseudo-terminal (the robot's UART given as the programmer's port).
+    fake.write(
+        "#!/bin/sh\nwhile :; do\n"
+        "  echo 'avrdude OS error: ioctl(\"TIOCMGET\"): Inappropriate ioctl for device' >&2\n"
+        "  echo 'avrdude error: programmer is not responding' >&2\n"
+        "  echo 'avrdude warning: attempt 1 of 10: not in sync: resp=0x00' >&2\n  sleep 1\ndone\n");
+    fake.close();
+    fake.setPermissions(QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    const CliResult r =
+        runCli({"robot", "flash", "--programmer", "arduino", "--image", CRAWLERLAB_FIRMWARE_10X10_HEX, "--no-fuses"},
+               {"PATH=" + dir.path() + ":/usr/bin:/bin"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("avrdude has said nothing for 10 s (the programmer does not answer): it is stopped"))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("programmer is not responding")) << r.err.toStdString();
+}
+
 TEST(RobotFlash, MissingPiecesAreNamed) {
     // No programmer: a usage error; an image that is not there and a programmer avrdude does not know: failures.
     EXPECT_EQ(runCli({"robot", "flash"}).exitCode, 2);

@@ -24,6 +24,15 @@ QString worldSource(const QString& world) {
 }
 }  // namespace
 
+namespace {
+[[noreturn]] void refuseEmpty(const QCommandLineOption& option) {
+    std::fprintf(stderr, "crawlerlab: %s\n",
+                 qPrintable(QCoreApplication::translate("StartOptions", "--%1: the value is empty (an empty name?)")
+                                .arg(option.names().constFirst())));
+    std::exit(2);
+}
+}  // namespace
+
 QString languageArgument(const QStringList& arguments) {
     for (int i = 1; i < arguments.size(); ++i) {
         if (arguments[i] == QLatin1String("--language") && i + 1 < arguments.size()) return arguments[i + 1];
@@ -47,7 +56,8 @@ StartOptions parseStartOptions(const QStringList& arguments) {
         QStringLiteral("W"));
     const QCommandLineOption algorithm(
         QStringLiteral("algorithm"),
-        QCoreApplication::translate("StartOptions", "The algorithm plugin's id (default valueiteration), or a Python agent's .py file."),
+        QCoreApplication::translate(
+            "StartOptions", "The algorithm plugin's id (default valueiteration), or a Python agent's .py file."),
         QStringLiteral("ID"));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
@@ -75,6 +85,9 @@ StartOptions parseStartOptions(const QStringList& arguments) {
                      qPrintable(QCoreApplication::translate("StartOptions", "Try 'crawlerlab --help'.")));
         std::exit(2);
     }
+    // An empty --language would quietly mean the stored choice: refused, as by crawlerlab-cli, before anything
+    // is printed in some language.
+    if (parser.isSet(language) && parser.value(language).isEmpty()) refuseEmpty(language);
     const auto printAndExit = [](const QString& text) {
         std::fputs(qPrintable(text), stdout);
         std::exit(std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1);
@@ -83,7 +96,26 @@ StartOptions parseStartOptions(const QStringList& arguments) {
         // The program's name, not the path it was started by (the manual page is made from this text).
         QString text = parser.helpText();
         if (!arguments.isEmpty()) text.replace(arguments.first(), QStringLiteral("crawlerlab"));
+        // The manual page's EXIT STATUS is made from this block (packaging/man/exit_status.cmake).
+        text += QCoreApplication::translate(
+            "StartOptions",
+            "\nExit status:\n"
+            "  0   the window was closed; --help or --version printed; --screenshot wrote its pictures\n"
+            "  1   --help, --version or --screenshot could not write what it makes (a full disk)\n"
+            "  2   a bad command line (an unknown option, a missing or empty value, more than one FILE), or a\n"
+            "      world, FILE or algorithm that --screenshot cannot open\n");
         printAndExit(text);
+    }
+    if (parser.isSet(QStringLiteral("help-all"))) {
+        StartOptions options;
+        options.helpWithQtOptions = true;
+        if (!QCoreApplication::instance()->inherits("QGuiApplication")) return options;
+        // process() prints the help with the options of the QApplication and exits 0; output that could not be
+        // written is a failure here too, checked as the process ends.
+        std::atexit([] {
+            if (std::fflush(stdout) != 0 || std::ferror(stdout)) std::_Exit(1);
+        });
+        parser.process(arguments);
     }
     if (parser.isSet(version))
         printAndExit(QCoreApplication::applicationName() + QLatin1Char(' ') + QCoreApplication::applicationVersion() +
@@ -95,12 +127,28 @@ StartOptions parseStartOptions(const QStringList& arguments) {
         std::exit(2);
     }
 
+    // An empty name would be taken as no option at all (an empty --screenshot opened the window for good).
+    for (const QCommandLineOption* named : {&world, &algorithm, &screenshot})
+        if (parser.isSet(*named) && parser.value(*named).isEmpty()) refuseEmpty(*named);
+    const QString file = parser.positionalArguments().value(0);
+    if (parser.positionalArguments().size() == 1 && file.isEmpty()) {
+        std::fprintf(stderr, "crawlerlab: %s\n",
+                     qPrintable(QCoreApplication::translate("StartOptions", "the FILE is empty (an empty name?)")));
+        std::exit(2);
+    }
+    if (file == QLatin1String("-")) {
+        std::fprintf(stderr, "crawlerlab: %s\n",
+                     qPrintable(QCoreApplication::translate(
+                         "StartOptions", "-: the workbench reads no world from standard input; name its file")));
+        std::exit(2);
+    }
+
     StartOptions options;
     if (parser.isSet(world)) options.world = worldSource(parser.value(world));
     if (parser.isSet(algorithm)) options.algorithm = parser.value(algorithm);
     options.screenshotDirectory = parser.value(screenshot);
     options.language = parser.value(language);
-    options.file = parser.positionalArguments().value(0);
+    options.file = file;
     return options;
 }
 
