@@ -22,9 +22,7 @@ QString worldSource(const QString& world) {
     if (presetNames().contains(world)) return QStringLiteral("preset:") + world;
     return world;
 }
-}  // namespace
 
-namespace {
 [[noreturn]] void refuseEmpty(const QCommandLineOption& option) {
     std::fprintf(stderr, "crawlerlab: %s\n",
                  qPrintable(QCoreApplication::translate("StartOptions", "--%1: the value is empty (an empty name?)")
