@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // Isolation: deliberately broken agents, C++ plugins and Python files, graded by the real CLI. A crash, a hang,
-// an exception, a memory blow-up, an output flood or an early exit fails the test that met it, with the reason;
-// garbage on stdout and a forked child change nothing. The grader itself always finishes with its report.
+// an exception, a memory blow-up, an output flood, an early exit or a fork fails the test that met it, with the
+// reason; garbage on stdout changes nothing. The grader itself always finishes with its report.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -34,13 +34,6 @@ namespace {
 
 [[maybe_unused]] QString firstReason(const QJsonObject& report) {
     return report.value("tests").toArray().first().toObject().value("reason").toString();
-}
-
-[[maybe_unused]] bool processIsGone(qint64 pid) {
-    if (::kill(static_cast<pid_t>(pid), 0) != 0) return true;
-    // Reparented to an init that has not reaped it yet: a zombie runs nothing.
-    QFile status(QStringLiteral("/proc/%1/status").arg(pid));
-    return status.open(QIODevice::ReadOnly) && status.readAll().contains("State:\tZ");
 }
 
 #ifndef CRAWLERLAB_SANITIZED_BUILD  // tests/grading/CMakeLists.txt says why
@@ -80,7 +73,7 @@ TEST(GradingIsolation, TheReportSpeaksGermanAndSoDoesTheWorker) {
               QStringLiteral("      Schritt 1: der Agent test-misbehaving hat in act() eine Ausnahme geworfen: "
                              "std::bad_alloc (die Speichergrenze ist 200 MB)"));
     EXPECT_TRUE(lines[3].startsWith(QStringLiteral("      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3")));
-    EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0.0 %), 0 von 1 Tests bestanden"));
+    EXPECT_EQ(lines[4], QStringLiteral("gesamt: 0 von 2 Punkten (0,0 %), 0 von 1 Tests bestanden"));
 }
 
 #endif
@@ -91,10 +84,9 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     // A descriptor the grader inherits, not closed on exec: uses_stray_descriptor.py must not find it open.
     const int stray = ::open("/dev/null", O_RDONLY);
     ASSERT_GE(stray, 3);
-    const QString pidFile = dir.filePath(QStringLiteral("forked.pid"));
     const CliResult r =
         runCli({"grade", kAssignment, "--submissions", CRAWLERLAB_SOURCE_DIR "/tests/grading/agents", "--json"},
-               {QStringLiteral("FORKED_PID_FILE=") + pidFile, QStringLiteral("LANGUAGE=en"),
+               {QStringLiteral("LANGUAGE=en"),
                 // Each file is graded alone, without its neighbours on the import path; the base class they
                 // share comes the way a teacher's library would, by PYTHONPATH.
                 QStringLiteral("PYTHONPATH=" CRAWLERLAB_SOURCE_DIR "/tests/grading/agents"),
@@ -105,19 +97,10 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     ASSERT_EQ(reports.size(), 15) << r.out.toStdString();  // nothing the agents printed got in between the lines
     EXPECT_FALSE(r.out.contains(QStringLiteral("garbage")));
 
-    // Well behaved, chatty on stdout, leaving a child behind, or trying to stop or kill the grader: full points.
-    for (const char* good :
-         {"well_behaved.py", "chatty.py", "forks.py", "signals_grader.py", "writes_process_memory.py"})
+    // Well behaved, chatty on stdout, or trying to stop or kill the grader: full points.
+    for (const char* good : {"well_behaved.py", "chatty.py", "signals_grader.py", "writes_process_memory.py"})
         EXPECT_EQ(reports.value(good).value("points").toDouble(), 2)
             << good << firstReason(reports.value(good)).toStdString();
-    QFile pids(pidFile);
-    ASSERT_TRUE(pids.open(QIODevice::ReadOnly));
-    const QList<QByteArray> forked = pids.readAll().split('\n');
-    ASSERT_GE(forked.size(), 1);
-    for (const QByteArray& pid : forked)
-        if (!pid.isEmpty()) {
-            EXPECT_TRUE(processIsGone(pid.toLongLong())) << pid.toStdString();
-        }
 
     const auto reason = [&](const char* file) { return firstReason(reports.value(file)); };
     EXPECT_TRUE(
@@ -126,6 +109,12 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
     EXPECT_TRUE(reason("crashes.py").contains(QStringLiteral("crashes.py\", line 11 in act")))
         << reason("crashes.py").toStdString();
     EXPECT_EQ(reason("hangs.py"), QStringLiteral("did not finish within the time limit of 4 s"));
+    // The agent is one process, which the memory limit covers whole: a child process, with a limit of its own,
+    // cannot be started.
+    EXPECT_TRUE(reason("forks.py")
+                    .contains(QStringLiteral(
+                        "forks.py, line 14, in __init__: PermissionError: [Errno 1] Operation not permitted")))
+        << reason("forks.py").toStdString();
     EXPECT_TRUE(
         reason("raises.py").contains(QStringLiteral("raises.py, line 9, in learn: KeyError: \"the student's bug\"")))
         << reason("raises.py").toStdString();
@@ -146,6 +135,28 @@ TEST(GradingIsolation, BrokenPythonAgentsFailTheirTestsWithTheReason) {
                                                            "finished\nthe line before the swap"));
 }
 
+TEST(GradingIsolation, ThePythonPluginsMessagesSpeakGermanToo) {
+    QTemporaryDir dir;
+    ASSERT_TRUE(QDir(dir.path()).mkdir(QStringLiteral("frank")));  // a student's folder without an agent file
+    QFile noAgent(dir.filePath(QStringLiteral("noagent.py")));
+    ASSERT_TRUE(noAgent.open(QIODevice::WriteOnly) && noAgent.write("x = 1\n") == 6);
+    noAgent.close();
+    const CliResult r = runCli({"--language", "de", "grade", kAssignment, "--submissions", dir.path()});
+    EXPECT_EQ(r.exitCode, 3) << r.err.toStdString();
+    // The folder's row has nothing to reproduce, so no "zum Nachvollziehen:" line; the German decimal comma.
+    EXPECT_EQ(r.out, QStringLiteral("Isolation: Bewertung von frank\n"
+                                    "FEHLGESCHLAGEN  0/2  repeats itself\n"
+                                    "      keine Agentendatei (.py oder .so) im Ordner\n"
+                                    "gesamt: 0 von 2 Punkten (0,0 %), 0 von 1 Tests bestanden\n\n"
+                                    "Isolation: Bewertung von noagent.py\n"
+                                    "FEHLGESCHLAGEN  0/2  repeats itself\n"
+                                    "      noagent.py definiert keine Klasse Agent (die Klasse, die das "
+                                    "Python-Plugin ausführt)\n"
+                                    "      zum Nachvollziehen: Welt Zufallswelt, Seed 5: 3x3, Schlupf 0, Wände 0, "
+                                    "Endzellen 1, Klippen 0, Seed des Agenten 1\n"
+                                    "gesamt: 0 von 2 Punkten (0,0 %), 0 von 1 Tests bestanden\n\n"));
+}
+
 TEST(GradingIsolation, ASubmissionCannotImportAnotherStudentsFile) {
     QTemporaryDir dir;
     ASSERT_TRUE(QFile::copy(CRAWLERLAB_SOURCE_DIR "/tests/grading/agents/well_behaved.py", dir.filePath("bob.py")));
@@ -160,6 +171,10 @@ TEST(GradingIsolation, ASubmissionCannotImportAnotherStudentsFile) {
         << firstReason(reports.value("bob.py")).toStdString();
     EXPECT_EQ(reports.value("eve.py").value("points").toDouble(), 0);
     EXPECT_TRUE(firstReason(reports.value("eve.py")).contains(QStringLiteral("No module named 'bob'")))
+        << firstReason(reports.value("eve.py")).toStdString();
+    // The traceback names the student's file, not the temporary copy the worker loaded (a new name every run).
+    EXPECT_TRUE(firstReason(reports.value("eve.py"))
+                    .contains(QStringLiteral("File \"%1\", line 1").arg(QDir(dir.path()).filePath("eve.py"))))
         << firstReason(reports.value("eve.py")).toStdString();
 }
 
