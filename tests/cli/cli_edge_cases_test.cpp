@@ -2,8 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 //
 // The edges of the conventions (docs/cli.md): two results for one standard output, a render that would fill the
-// disk, a folder a failed write leaves behind, a file name with a line break, `--` before the names, the robot's
-// parameter list, and crawlerlab-vcrawler's --report on its own standard output.
+// disk, a folder a failed write leaves behind, a file name with a line break, `--` before the names, and
+// crawlerlab-vcrawler's --report on its own standard output.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -82,13 +82,6 @@ TEST(CliEdgeCases, ANameWithALineBreakStaysOnItsLineAndDoubleDashEndsTheOptions)
     const CliResult dashed = runCliHere({"solve", "--", "preset:flat"});
     EXPECT_EQ(dashed.exitCode, 0) << dashed.err.toStdString();
     EXPECT_EQ(dashed.out, runCliHere({"solve", "preset:flat"}).out);
-}
-
-// `robot set`'s list of parameters is every one the robot takes, found before the port is opened.
-TEST(CliEdgeCases, AnUnknownRobotParameterListsEveryKnownOne) {
-    const CliResult r = runCliHere({"robot", "--port", "/nonexistent/tty", "set", "bogus", "1"});
-    EXPECT_EQ(r.exitCode, 2);
-    EXPECT_TRUE(r.err.contains("(gamma, epsilon, alpha, algorithm, exploration or seed)")) << r.err.toStdString();
 }
 
 // crawlerlab-vcrawler's --report is its standard output alone (simavr's "Loaded ... .text" went there first), and

@@ -40,7 +40,9 @@ TEST(CliRobotInput, ParametersThatAreNotNumbersInZeroToOneAreRefused) {
     EXPECT_EQ(r.err, "crawlerlab-cli robot: algorithm is value-iteration (vi, 0) or qlearning (q, 1)\n");
     r = robot({"set", "beta", "0.5"});
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_EQ(r.err, "crawlerlab-cli robot: set: unknown parameter \"beta\" (gamma, epsilon, alpha or algorithm)\n");
+    EXPECT_EQ(r.err,
+              "crawlerlab-cli robot: set: unknown parameter \"beta\" (gamma, epsilon, alpha, algorithm, exploration or "
+              "seed)\n");
     // A good value gets as far as the port.
     EXPECT_EQ(robot({"set", "alpha", "0.5"}).exitCode, 1);
     EXPECT_EQ(robot({"set", "algorithm", "q"}).exitCode, 1);

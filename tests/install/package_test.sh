@@ -7,7 +7,8 @@
 #  1. the package's control fields: the runtime packages it depends on, and the files it must hold;
 #  2. crawlerlab-cli --version, and `solve preset:sutton-3.5` gives Sutton and Barto's v* (Figure 3.5: 24.4 in
 #     A, 22.0 beside it) with the plugins loaded from the root;
-#  3. the workbench offscreen: --version, and --screenshot writes PNG pictures;
+#  3. the workbench offscreen: --version, --help-all without a display, --screenshot writes PNG pictures and
+#     fails on a world it cannot open;
 #  4. crawlerlab-vcrawler runs the installed firmware and answers Hello over its pseudo-terminal with the
 #     version that firmware/app/config.h names;
 #  5. the student template builds against the installed SDK and the installed CLI loads it;
@@ -103,6 +104,15 @@ gui=$root/usr/bin/crawlerlab
 [ "$(QT_QPA_PLATFORM=offscreen "$gui" --version)" = "CrawlerLab $version" ] || fail "crawlerlab --version"
 QT_QPA_PLATFORM=offscreen "$gui" --screenshot "$work/shots" >"$work/shots.txt" 2>"$work/shots.log" ||
   fail "crawlerlab --screenshot: $(cat "$work/shots.txt" "$work/shots.log")"
+# --help-all, which --help and the man page list, prints Qt's options too and exits, with no display at all.
+help_all=$(env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM timeout 30 "$gui" --help-all 2>"$work/help-all.log") ||
+  fail "crawlerlab --help-all did not exit 0: $(cat "$work/help-all.log")"
+case $help_all in *--platform*) ;; *) fail "crawlerlab --help-all lists no Qt option: $help_all" ;; esac
+# A screenshot run of a world that cannot be opened fails (2) and pictures nothing, not the default world.
+rc=0
+QT_QPA_PLATFORM=offscreen timeout 60 "$gui" --screenshot "$work/no-shots" --world preset:nope 2>"$work/nope.log" || rc=$?
+[ "$rc" = 2 ] && [ ! -e "$work/no-shots" ] && grep -q "preset:nope: unknown preset" "$work/nope.log" ||
+  fail "crawlerlab --screenshot --world preset:nope: rc $rc, $(cat "$work/nope.log")"
 window=$work/shots/main-window.png
 [ -s "$window" ] || fail "no $window among: $(cat "$work/shots.txt")"
 [ "$(head -c 8 "$window" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$window is no PNG"
