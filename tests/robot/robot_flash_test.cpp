@@ -100,6 +100,15 @@ TEST(RobotFlash, AWornFlashCellFailsTheVerifyWithAvrdudesMessage) {
     EXPECT_TRUE(r.err.contains("avrdude error: verification mismatch")) << r.err.toStdString();
     // A pseudo-terminal has no modem lines: avrdude's complaint about them is left out as noise.
     EXPECT_FALSE(r.err.contains("TIOCMGET")) << r.err.toStdString();
+    // The worn image crashes the MCU once it runs: simavr's report reaches a log file without its colour escapes.
+    crawler.process.setReadChannel(QProcess::StandardError);
+    QByteArray said;
+    QElapsedTimer waited;
+    waited.start();
+    while (!said.contains("CORE: ***") && waited.elapsed() < 20000)
+        if (crawler.process.waitForReadyRead(200)) said += crawler.process.readAllStandardError();
+    EXPECT_TRUE(said.contains("CORE: ***")) << said.toStdString();
+    EXPECT_FALSE(said.contains('\x1b')) << said.toStdString();
 }
 
 TEST(RobotFlash, TheLabImageOnThePrototypesChipFailsTheSignatureCheck) {
