@@ -118,7 +118,8 @@ RobotLink::Outcome RobotLink::transact(const proto::Message& command, size_t res
                                         std::to_string(outcome.attempts) + " attempts" + eachCheck);
                 throw LinkError(
                     LinkError::Kind::Disconnected,
-                    "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts" + eachCheck);
+                    "disconnected: no answer after " + std::to_string(outcome.attempts) + " attempts" + eachCheck,
+                    LinkError::NoAnswer, static_cast<uint16_t>(outcome.attempts));
             }
             const proto::FrameCheck check = attemptCheck(current, outcome.attempts);
             const size_t length = proto::encodeMessage(current, frame, sizeof frame, check);

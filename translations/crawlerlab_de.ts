@@ -656,7 +656,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+128" />
+        <location filename="../app/cli/main.cpp" line="+141" />
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -901,7 +901,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>CrawlerPainter</name>
     <message>
-        <location filename="../sdk/painting/crawler_painter.cpp" line="+165" />
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+174" />
         <source>distance %L1 counts</source>
         <translation>Strecke %L1 Encoder-Schritte</translation>
     </message>
@@ -3160,12 +3160,12 @@ Exit-Status:
     <message>
         <location line="+1" />
         <source>reward per step</source>
-        <translation>Belohnung pro Schritt</translation>
+        <translation>Belohnung/Schritt</translation>
     </message>
     <message>
         <location line="+1" />
         <source>average reward of the cycle</source>
-        <translation>mittlere Belohnung des Zyklus</translation>
+        <translation>Ø Belohnung im Zyklus</translation>
     </message>
     <message>
         <location filename="../app/charts/summary_chart.cpp" line="+24" />
@@ -3453,7 +3453,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::Exports</name>
     <message>
-        <location filename="../app/gui/reports/exports.cpp" line="+44" />
+        <location filename="../app/gui/reports/exports.cpp" line="+45" />
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
@@ -3491,7 +3491,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+107" />
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+109" />
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
     </message>
@@ -3503,7 +3503,7 @@ Exit-Status:
     <message>
         <location line="+3" />
         <source>Episode return and length</source>
-        <translation>Return und Länge der Episoden</translation>
+        <translation>Ertrag und Länge der Episoden</translation>
     </message>
     <message>
         <location line="+0" />
@@ -3532,12 +3532,12 @@ Exit-Status:
     </message>
     <message>
         <location line="+1" />
-        <location line="+138" />
+        <location line="+150" />
         <source>return</source>
-        <translation>Return</translation>
+        <translation>Ertrag</translation>
     </message>
     <message>
-        <location line="-136" />
+        <location line="-148" />
         <source>length</source>
         <translation>Länge</translation>
     </message>
@@ -3562,9 +3562,9 @@ Exit-Status:
         <translation>Kumulierte Belohnung nach Schritten</translation>
     </message>
     <message>
-        <location line="+93" />
+        <location line="+105" />
         <source>Episodes: return, length</source>
-        <translation>Episoden: Return, Länge</translation>
+        <translation>Episoden: Ertrag, Länge</translation>
     </message>
     <message>
         <location line="+0" />
@@ -3574,7 +3574,7 @@ Exit-Status:
     <message>
         <location line="+1" />
         <source>Episode return (left) and length (right) by episode</source>
-        <translation>Return (links) und Länge (rechts) je Episode</translation>
+        <translation>Ertrag (links) und Länge (rechts) je Episode</translation>
     </message>
     <message>
         <location line="+1" />
@@ -3661,12 +3661,12 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+58" />
+        <location filename="../app/gui/window/main_window.cpp" line="+54" />
         <source>CrawlerLab</source>
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+50" />
+        <location line="+58" />
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -3677,12 +3677,12 @@ Exit-Status:
     </message>
     <message>
         <location line="+12" />
-        <location line="+98" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+235" />
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
     <message>
-        <location line="-67" />
+        <location line="+31" />
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -3698,11 +3698,13 @@ Exit-Status:
     </message>
     <message>
         <location line="+3" />
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+126" />
         <source>&amp;Start over</source>
         <translation>&amp;Neu beginnen</translation>
     </message>
     <message>
         <location line="+1" />
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+1" />
         <source>&amp;Keep learning</source>
         <translation>&amp;Weiterlernen</translation>
     </message>
@@ -3717,17 +3719,17 @@ Exit-Status:
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
-        <location line="+30" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+18" />
         <source>%1 reloaded: learning starts over</source>
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location line="+32" />
+        <location filename="../app/gui/window/main_window.cpp" line="+32" />
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
     <message>
-        <location line="+12" />
+        <location line="+18" />
         <source>Remote mode: %1 learns on the robot at %2, one move per step</source>
         <translation>Fernmodus: %1 lernt auf dem Roboter an %2, ein Zug pro Schritt</translation>
     </message>
@@ -3797,7 +3799,12 @@ Exit-Status:
         <translation>Name oder Beschreibung der Welt geändert: das Gelernte bleibt</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+6" />
+        <source>%1[*] — CrawlerLab</source>
+        <translation>%1[*] — CrawlerLab</translation>
+    </message>
+    <message>
+        <location line="+15" />
         <source>%1 at %2</source>
         <translation>%1 an %2</translation>
     </message>
@@ -3807,17 +3814,12 @@ Exit-Status:
         <translation>unbenannte Welt</translation>
     </message>
     <message>
-        <location line="+4" />
-        <source>%1%2[*] — CrawlerLab</source>
-        <translation>%1%2[*] — CrawlerLab</translation>
-    </message>
-    <message>
-        <location line="+16" />
+        <location line="+17" />
         <source>The kinematic crawler on %1: watch it in the Robot view</source>
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+65" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="-186" />
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
@@ -3882,7 +3884,12 @@ Exit-Status:
         <translation>&amp;Weiterlaufen lassen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="+27" />
+        <location line="+30" />
+        <source> (%1 goes on learning)</source>
+        <translation> (%1 lernt weiter)</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="-98" />
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -3955,6 +3962,16 @@ Exit-Status:
         <location line="+2" />
         <source>The docks and the window as at the first start</source>
         <translation>Die Docks und das Fenster wie beim ersten Start</translation>
+    </message>
+    <message>
+        <location line="+14" />
+        <source>Reset</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Start over with seed %1? The %L2 steps learned so far are discarded.</source>
+        <translation>Mit Seed %1 neu beginnen? Die %L2 bisher gelernten Schritte werden verworfen.</translation>
     </message>
     <message>
         <location line="+9" />
@@ -4052,7 +4069,7 @@ Exit-Status:
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_help.cpp" line="+44" />
+        <location filename="../app/gui/window/main_window_help.cpp" line="+68" />
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -4106,16 +4123,22 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+4" />
-        <source>%1: no program to show it with</source>
-        <translation>%1: kein Programm, um es anzuzeigen</translation>
-    </message>
-    <message>
-        <location line="+3" />
+        <location line="+29" />
         <source>The user guide: %1</source>
         <translation>Das Benutzerhandbuch: %1</translation>
     </message>
     <message>
-        <location line="+6" />
+        <location line="-18" />
+        <source>User guide</source>
+        <translation>Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>No program to open Markdown files was found; the guide is %1</source>
+        <translation>Es wurde kein Programm zum Öffnen von Markdown-Dateien gefunden; das Handbuch ist %1</translation>
+    </message>
+    <message>
+        <location line="+24" />
         <source>Keyboard shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -4209,12 +4232,12 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+8" />
-        <location line="+162" />
+        <location line="+163" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-154" />
+        <location line="-155" />
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89" />
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -4300,7 +4323,12 @@ Qt %2 (gebaut mit %3)
         <translation>Erkundung setzen</translation>
     </message>
     <message>
-        <location line="+94" />
+        <location line="+29" />
+        <source>in remote mode: %1</source>
+        <translation>im Fernmodus: %1</translation>
+    </message>
+    <message>
+        <location line="+66" />
         <source>The virtual robot was stopped</source>
         <translation>Der virtuelle Roboter wurde beendet</translation>
     </message>
@@ -4310,17 +4338,17 @@ Qt %2 (gebaut mit %3)
         <translation>Der virtuelle Roboter startet an %1…</translation>
     </message>
     <message>
-        <location line="+49" />
+        <location line="+50" />
         <source>%1 is in remote mode: the host's algorithm drives the robot</source>
         <translation>%1 ist im Fernmodus: das Verfahren des Rechners steuert den Roboter</translation>
     </message>
     <message>
-        <location line="+9" />
+        <location line="+11" />
         <source>Remote mode has ended: connecting to %1 again</source>
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-183" />
+        <location line="-187" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -4331,23 +4359,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+232" />
+        <location line="+247" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-226" />
+        <location line="-241" />
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1" />
-        <location line="+226" />
+        <location line="+241" />
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-224" />
+        <location line="-239" />
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4387,7 +4415,7 @@ Qt %2 (gebaut mit %3)
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+15" />
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
@@ -4440,7 +4468,7 @@ Qt %2 (gebaut mit %3)
         <translation>V hochladen braucht einen verbundenen Roboter und Werte für sein Gitter (%1x%2)</translation>
     </message>
     <message>
-        <location line="+26" />
+        <location line="+29" />
         <source>the virtual robot on %1</source>
         <translation>dem virtuellen Roboter auf %1</translation>
     </message>
@@ -4455,12 +4483,27 @@ Qt %2 (gebaut mit %3)
         <translation>R, V von %2 · Firmware %3 · %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+104" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+107" />
         <source>This robot has no counter rule (its firmware does not announce it): it explores ε-greedily</source>
         <translation>Dieser Roboter hat keine Zählerregel (seine Firmware meldet sie nicht): er erkundet ε-greedy</translation>
     </message>
     <message>
         <location line="+13" />
+        <source>Remote mode drives the robot at %1: choose another Kind in the setup panel to give it back to this panel</source>
+        <translation>Der Fernmodus steuert den Roboter an %1: Wählen Sie im Einrichtungsbereich eine andere Art, um ihn diesem Bereich zurückzugeben</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>Connects to the robot at the chosen port</source>
+        <translation>Verbindet mit dem Roboter am gewählten Anschluss</translation>
+    </message>
+    <message>
+        <location line="+3" />
+        <source>Closes the link to the robot; a virtual robot started here is stopped</source>
+        <translation>Trennt die Verbindung zum Roboter; ein hier gestarteter virtueller Roboter wird beendet</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
@@ -4498,12 +4541,12 @@ Qt %2 (gebaut mit %3)
         <translation>Der Crawler in Seitenansicht (x vorwärts, z aufwärts): Körper, Arm, Hand und die Spitze (magenta, wenn sie den Boden berührt und schiebt). Der Zähler zeigt die zurückgelegte Strecke.</translation>
     </message>
     <message>
-        <location line="+70" />
+        <location line="+77" />
         <source>This environment has no robot to draw. The reward-table crawler and the kinematic crawler (Environment: Kind) are drawn here as they learn.</source>
         <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Der Crawler mit Belohnungstabelle und der kinematische Crawler (Umgebung: Art) werden hier beim Lernen gezeichnet.</translation>
     </message>
     <message>
-        <location line="+8" />
+        <location line="+11" />
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>

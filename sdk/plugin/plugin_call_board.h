@@ -28,7 +28,8 @@ enum class Callee : std::uint8_t {
     PluginFile,  ///< a plugin being loaded: its static constructors, id(), parameters(), create()
 };
 
-/** Where the run is, as the messages say it: "step 5", "after step 4", "at the start", "before the first step". */
+/** Where the run is, as the messages say it: "after step 4" (in step 5 or after it), "at the start", "before the first
+ * step". */
 enum class Phase : std::uint8_t { Start, InStep, AfterStep, BeforeFirstStep, Loading };
 
 /** One thread's record on the board. */
@@ -38,7 +39,7 @@ struct ThreadRecord {
     std::atomic<std::uint8_t> callee{0};
     std::atomic<std::uint8_t> phase{0};
     std::atomic<std::int32_t> crashSignal{0};  ///< the signal this thread took inside a call, set by the crash mark
-    std::atomic<std::int64_t> step{0};         ///< the step number the phase names
+    std::atomic<std::int64_t> step{0};         ///< the steps done (what a step counter shows)
     char function[32] = {};                    ///< the called function's name, e.g. "act"
     char name[192] = {};                       ///< the plugin's id (or file), UTF-8
     std::uint64_t nameOf = 0;                  ///< whose name is in `name` (CallMarks' names number): copied on change

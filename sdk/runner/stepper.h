@@ -91,7 +91,8 @@ public:
     /** Forgets the last failure: the Runner calls this before each posted task, to see whether it failed. */
     void clearFailure() { failure_.clear(); }
 
-    /** Where a run is, in the messages' words: "step 5", "after step 4", "at the start", "before the first step". */
+    /** Where a run is, in the messages' words: "after step 4" (also while step 5 runs: the steps done, as a counter
+     * shows them), "in the first step", "at the start", "before the first step". */
     static QString whereText(plugin_calls::Phase phase, long long step);
     /** "the agent ID" / "the environment ID", as the messages name a plugin. */
     static QString pluginName(plugin_calls::Callee callee, const QString& id);
@@ -122,8 +123,8 @@ private:
     long long episodeStepLimit_ = 0;
     core::StateId state_ = core::kNoState;
     long long episodeSteps_ = 0;
-    long long stepsLogged_ = 0;  ///< the log's steps after the last step: "after step N" between steps
-    bool inStep_ = false;        ///< the message says "step N" (during step()) or "after step N"
+    long long stepsLogged_ = 0;  ///< the log's steps (the counter's): "after step N" in a step and between steps
+    bool inStep_ = false;        ///< during step(): "in the first step" rather than "before the first step"
     bool beginning_ = false;     ///< during begin(): "at the start"
     int states_ = 0;             ///< rows * cols once begin() succeeded; 0 before
     int cols_ = 0;

@@ -164,7 +164,7 @@ TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn
     ErrorBanner* banner = window->errorBanner();
     const QString first = banner->message().section('\n', 0, 0);
     EXPECT_EQ(first.toStdString(),
-              "The run stopped: step 5: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+              "The run stopped: after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
     EXPECT_TRUE(banner->details().startsWith("Traceback (most recent call last):")) << banner->details().toStdString();
     EXPECT_TRUE(banner->details().contains("throwing_agent.py\", line 17, in learn"));
     auto* details = banner->findChild<QLabel*>(QStringLiteral("errorDetails"));
@@ -204,7 +204,7 @@ TEST_F(PythonAgentGui, AFileWithASyntaxErrorIsReportedAndTheRunningAgentStays) {
     file.close();
     chooseFile(broken);
     EXPECT_EQ(window->errorBanner()->message().section('\n', 0, 0).toStdString(),
-              "broken.py, line 2: SyntaxError: expected ':'");
+              "broken.py, line 2: SyntaxError: expected ':' (q_learning_agent.py goes on learning)");
     EXPECT_EQ(chosenFile(), good) << "the previous agent goes on";
     runSteps(5);
     EXPECT_EQ(runner().snapshot().steps, 5);

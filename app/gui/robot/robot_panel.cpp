@@ -13,6 +13,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSerialPortInfo>
 #include <QSpinBox>
@@ -233,6 +234,7 @@ void RobotPanel::setRefreshInterval(int ms) {
 }
 
 QString RobotPanel::statusLine() const {
+    if (!remotePort_.isEmpty() && !monitor_.isConnected()) return tr("in remote mode: %1").arg(remotePort_);
     if (!monitor_.isConnected()) return tr("disconnected");
     const proto::HelloInfo& h = monitor_.info();
     const QString line =
@@ -247,7 +249,7 @@ QString RobotPanel::statisticsText() const {
         .arg(s.framesGood)
         .arg(s.framesBad)
         .arg(s.framesRetried)
-        .arg(s.bytesPerSecond(), 0, 'f', 0);
+        .arg(QLocale().toString(s.bytesPerSecond(), 'f', 0));
 }
 
 void RobotPanel::connectToPort() {
@@ -362,12 +364,15 @@ QString RobotPanel::handOver(int timeoutMs) {
         wait.exec();
     }
     stopShowingTables();
+    remotePort_ = port;
     message_->setText(tr("%1 is in remote mode: the host's algorithm drives the robot").arg(port));
     updateConnection(monitor_.isConnected());
     return port;
 }
 
 void RobotPanel::takeBack(const QString& port) {
+    if (port == remotePort_) remotePort_.clear();
+    updateConnection(monitor_.isConnected());
     if (port.isEmpty() || monitor_.isConnected() || !wantedPort_.isEmpty()) return;
     port_->setCurrentText(port);
     connectToPort();
@@ -400,9 +405,20 @@ void RobotPanel::setExplorationOnRobot() {
 
 void RobotPanel::updateConnection(bool connected) {
     connection_->setText(statusLine());
-    connect_->setEnabled(!connected);
-    disconnect_->setEnabled(connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning());
-    startVirtual_->setEnabled(!virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty());
+    // In remote mode the run drives the robot: a Disconnect here would end the virtual robot under the run, a
+    // Connect would find the port locked by it. Both wait, and say why, until another Kind gives the robot back.
+    const bool remote = !remotePort_.isEmpty();
+    const QString inRemoteMode =
+        remote ? tr("Remote mode drives the robot at %1: choose another Kind in the setup panel to give it back "
+                    "to this panel")
+                     .arg(remotePort_)
+               : QString();
+    connect_->setEnabled(!connected && !remote);
+    connect_->setToolTip(remote ? inRemoteMode : tr("Connects to the robot at the chosen port"));
+    disconnect_->setEnabled(!remote && (connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning()));
+    disconnect_->setToolTip(remote ? inRemoteMode
+                                   : tr("Closes the link to the robot; a virtual robot started here is stopped"));
+    startVirtual_->setEnabled(!remote && !virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty());
     if (VirtualRobot::executable().isEmpty())
         startVirtual_->setToolTip(tr("crawlerlab-vcrawler is not found next to this program"));
     commands_->setEnabled(connected);
@@ -426,14 +442,16 @@ void RobotPanel::updateStatus() {
     const QString algorithm =
         s.algorithm == static_cast<uint8_t>(proto::Algorithm::QLearning) ? tr("Q-learning") : tr("value iteration");
     const QString exploration = (s.mode & proto::ModeCounterExploration) ? tr("counter rule") : tr("ε-greedy");
+    // Numbers as the boxes above show them (German "0,900", "12.914").
+    const QLocale locale;
     status_->setText(tr("%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8")
                          .arg((s.mode & proto::ModeWalking) ? tr("walking") : tr("standing"), algorithm)
-                         .arg(s.gamma / 32768.0, 0, 'f', 3)
-                         .arg(s.epsilon / 32768.0, 0, 'f', 3)
-                         .arg(s.alpha / 32768.0, 0, 'f', 3)
-                         .arg(s.steps)
+                         .arg(locale.toString(s.gamma / 32768.0, 'f', 3))
+                         .arg(locale.toString(s.epsilon / 32768.0, 'f', 3))
+                         .arg(locale.toString(s.alpha / 32768.0, 'f', 3))
+                         .arg(locale.toString(static_cast<qlonglong>(s.steps)))
                          .arg(s.state)
-                         .arg(monitor_.counter())
+                         .arg(locale.toString(static_cast<qlonglong>(monitor_.counter())))
                          .arg(exploration));
 }
 

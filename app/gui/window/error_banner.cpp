@@ -41,7 +41,9 @@ public:
             widget()->hasHeightForWidth() ? widget()->heightForWidth(width) : widget()->sizeHint().height();
         const int scrollBar =
             widget()->minimumSizeHint().width() > width ? horizontalScrollBar()->sizeHint().height() : 0;
-        return QSize(width, qMin(needed + scrollBar, lines(kMostLines)));
+        // Cut between two lines, never through one: the scroll bar says there is more.
+        const int most = fontMetrics().lineSpacing() * kMostLines + scrollBar;
+        return QSize(width, needed + scrollBar > lines(kMostLines) ? most : needed + scrollBar);
     }
 
 protected:
@@ -100,15 +102,19 @@ void ErrorBanner::showError(const QString& message) {
     details_->setVisible(lineEnd >= 0);
     // All of it, also when the banner shows only its start.
     text_->setToolTip(message.left(2000));
+    const bool wasHidden = isHidden();
     show();
     scroll_->updateGeometry();
+    if (wasHidden) emit shownChanged(true);
 }
 
 void ErrorBanner::dismiss() {
     text_->clear();
     details_->clear();
     details_->hide();
+    if (isHidden()) return;
     hide();
+    emit shownChanged(false);
 }
 
 QString ErrorBanner::message() const {

@@ -46,12 +46,8 @@ bool isCrawlerTable(const QString& source) {
            source == QLatin1String("flat") || source == QLatin1String("rough");
 }
 
-// `defaults`, with the values `kept` has for the same keys.
-ParameterSet withValuesOf(ParameterSet defaults, const ParameterSet& kept) {
-    for (auto it = defaults.begin(); it != defaults.end(); ++it)
-        if (kept.contains(it.key())) it.value() = kept.value(it.key());
-    return defaults;
-}
+// The value table's least height while the banner is above it: five rows of cells that can still be read.
+constexpr int kLeastTableHeightUnderABanner = 200;
 }  // namespace
 
 MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(parent), session_(session) {
@@ -65,6 +61,14 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     centreLayout->addWidget(errorBanner_);
     centreLayout->addWidget(valueTable_, 1);
     centreLayout->addWidget(runControls_);
+    // The banner's lines come out of the table's least height, not out of the screen: with the learning curves
+    // open under a German window the column is already a projector high (the window grew 48 pixels past it, and
+    // stayed so after the banner went).
+    connect(errorBanner_, &ErrorBanner::shownChanged, this, [this, centreLayout](bool shown) {
+        const int least = valueTable_->minimumSizeHint().height() - errorBanner_->minimumSizeHint().height() -
+                          centreLayout->spacing();
+        valueTable_->setMinimumHeight(shown ? qMax(kLeastTableHeightUnderABanner, least) : 0);
+    });
     auto* splitter = new QSplitter(this);
     splitter->setObjectName(QStringLiteral("setupSplitter"));
     setupPanel_ = new SetupPanel(session_.registry(), this);
@@ -258,36 +262,6 @@ bool MainWindow::chooseAlgorithm(const QString& agentId) {
     return true;
 }
 
-bool MainWindow::chooseScript(const QString& file) {
-    SessionChoice choice = session_.choice();
-    const QString fileKey = QLatin1String(scriptFileKey());
-    // The script's own parameters start at its defaults; the plugin's (the time limit) stay as they were.
-    choice.agentParameters =
-        withValuesOf(classroomAgentDefaults(*session_.registry().agentPlugin(choice.agentId)), choice.agentParameters);
-    choice.agentParameters[fileKey] = file;
-    if (!startWith(choice)) return false;
-    statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(file).fileName()));
-    return true;
-}
-
-bool MainWindow::reloadScript() {
-    SessionChoice choice = session_.choice();
-    ScriptAgentPlugin* scripts = session_.registry().scriptAgentPlugin(choice.agentId);
-    const QString file = choice.agentParameters.value(QLatin1String(scriptFileKey())).toString();
-    if (!scripts || file.isEmpty()) return false;
-    // The edited file may describe other parameters now: the values of those it still has are kept.
-    QString error;
-    const std::optional<ParameterDescriptions> described = scripts->scriptParameters(file, &error);
-    if (!described) {
-        showError(error);
-        return false;
-    }
-    choice.agentParameters = withValuesOf(defaultParameters(*described), choice.agentParameters);
-    if (!startWith(choice)) return false;
-    statusBar()->showMessage(tr("%1 reloaded: learning starts over").arg(QFileInfo(file).fileName()));
-    return true;
-}
-
 bool MainWindow::chooseEnvironment(const QString& environmentId) {
     // The kind that learns, chosen again in its box (a combo box reports the same item too): nothing to change,
     // nothing to ask.
@@ -325,8 +299,14 @@ bool MainWindow::chooseEnvironment(const QString& environmentId) {
             return false;
         }
         choice.environmentParameters[QStringLiteral("port")] = port;
+        // A remote run that cannot start gives the robot straight back, or the panel would wait for it.
+        if (!startWith(choice)) {
+            if (session_.choice().environmentId != kSerialCrawler) robotPanel_->takeBack(port);
+            return false;
+        }
+    } else if (!startWith(choice)) {
+        return false;
     }
-    if (!startWith(choice)) return false;
     if (environmentId == kSerialCrawler)
         statusBar()->showMessage(tr("Remote mode: %1 learns on the robot at %2, one move per step")
                                      .arg(session_.registry().agentPlugin(choice.agentId)->name(),
@@ -424,6 +404,7 @@ void MainWindow::onFrame() {
         shownSteps_ = snapshot.steps;
     }
     // The curves take every new metric row; they redraw a few times a second, and at once when the run stops.
+    curves_->setEarlierCounts(session_.earlierSteps(), session_.earlierEpisodes());
     curves_->pull(session_.runner(), snapshot.steps, snapshot.episodes, !running);
     // The robot's move is interpolated over the frames after its step arrived.
     if (robotView_->isMoving()) robotView_->update();
