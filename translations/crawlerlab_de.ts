@@ -1679,6 +1679,21 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <source>RPROP: smallest step size</source>
         <translation>RPROP: kleinste Schrittweite</translation>
     </message>
+    <message>
+        <location line="+13" />
+        <source>parameter 'hidden': "%1" is not a list of up to 8 layer sizes in [1, 1024], e.g. 16 or 16,16</source>
+        <translation>Parameter 'hidden': „%1“ ist keine Liste von bis zu 8 Schichtgrößen in [1, 1024], z. B. 16 oder 16,16</translation>
+    </message>
+    <message>
+        <location line="+20" />
+        <source>parameter 'delta_min': must not exceed delta_max</source>
+        <translation>Parameter 'delta_min': darf nicht größer als delta_max sein</translation>
+    </message>
+    <message>
+        <location line="+32" />
+        <source>the neural V-function needs a model of the world, the moves δ(s,a)</source>
+        <translation>die neuronale V-Funktion braucht ein Modell der Welt, die Züge δ(s,a)</translation>
+    </message>
 </context>
 <context>
     <name>Parameter</name>
@@ -2049,6 +2064,16 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <source>Q(s,a) at the start; above the values to be learned it is optimistic (takes effect at the next reset)</source>
         <translation>Q(s,a) zu Beginn; über den zu lernenden Werten ist er optimistisch (wirkt ab dem nächsten Zurücksetzen)</translation>
     </message>
+    <message>
+        <location line="+23" />
+        <source>Q-learning needs an environment with states and their actions</source>
+        <translation>Q-Lernen braucht eine Umgebung mit Zuständen und ihren Aktionen</translation>
+    </message>
+    <message>
+        <location line="+67" />
+        <source>the saved Q table is for another number of states</source>
+        <translation>die gespeicherte Q-Tabelle gehört zu einer anderen Anzahl von Zuständen</translation>
+    </message>
 </context>
 <context>
     <name>RandomWorld</name>
@@ -2171,6 +2196,19 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
 </context>
 <context>
+    <name>SerialTransport</name>
+    <message>
+        <location filename="../robotlink/serial_transport.cpp" line="+28" />
+        <source>cannot open %1: %2</source>
+        <translation>kann %1 nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <location line="+31" />
+        <source>the other end hung up</source>
+        <translation>die Gegenseite hat aufgelegt</translation>
+    </message>
+</context>
+<context>
     <name>SessionFile</name>
     <message>
         <location filename="../app/gui/session/session_file.cpp" line="+55" />
@@ -2188,12 +2226,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>eine ganze Zahl von 0 bis 15 (eine Menge von Aktionen)</translation>
     </message>
     <message>
-        <location line="+17" />
+        <location line="+16" />
         <source>tables.%1[%2] must be %3</source>
         <translation>tables.%1[%2] muss %3 sein</translation>
     </message>
     <message>
-        <location line="+14" />
+        <location line="+17" />
         <source>%1 must be a whole number from 0 to %2</source>
         <translation>%1 muss eine ganze Zahl von 0 bis %2 sein</translation>
     </message>
@@ -2246,7 +2284,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>StartOptions</name>
     <message>
-        <location filename="../app/gui/window/start_options.cpp" line="+30" />
+        <location filename="../app/gui/window/start_options.cpp" line="+28" />
         <source>--%1: the value is empty (an empty name?)</source>
         <translation>--%1: der Wert ist leer (ein leerer Name?)</translation>
     </message>
@@ -2392,6 +2430,21 @@ Exit-Status:
         <location line="+1" />
         <source>online mode: r(s,a) of every move not yet tried; above the rewards it is optimistic and draws the agent to try it (Algorithm 1 has 0)</source>
         <translation>Modus online: r(s,a) jedes noch nicht versuchten Zugs; über den Belohnungen ist sie optimistisch und lockt den Agenten, den Zug zu versuchen (Algorithmus 1 hat 0)</translation>
+    </message>
+    <message>
+        <location line="+40" />
+        <source>value iteration needs a model of the world, the moves δ(s,a)</source>
+        <translation>die Wertiteration braucht ein Modell der Welt, die Züge δ(s,a)</translation>
+    </message>
+    <message>
+        <location line="+135" />
+        <source>the saved values are for another number of states</source>
+        <translation>die gespeicherten Werte gehören zu einer anderen Anzahl von Zuständen</translation>
+    </message>
+    <message>
+        <location line="+5" />
+        <source>the saved tables lack the learned rewards or visited marks</source>
+        <translation>den gespeicherten Tabellen fehlen die gelernten Belohnungen oder die Besuchsmarken</translation>
     </message>
 </context>
 <context>
@@ -2978,7 +3031,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+55" />
+        <location filename="../sdk/runner/stepper.cpp" line="+57" />
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -2998,17 +3051,13 @@ Exit-Status:
         <translation>die Umgebung %1</translation>
     </message>
     <message>
-        <location line="+25" />
-        <source>step %1</source>
-        <translation>Schritt %1</translation>
-    </message>
-    <message>
-        <location line="+6" />
+        <location line="+31" />
         <source>at the start</source>
         <translation>beim Start</translation>
     </message>
     <message>
-        <location line="-5" />
+        <location line="-6" />
+        <location line="+1" />
         <source>after step %1</source>
         <translation>nach Schritt %1</translation>
     </message>
@@ -3023,7 +3072,7 @@ Exit-Status:
         <translation>vor dem ersten Schritt</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+18" />
         <source>state %1</source>
         <translation>Zustand %1</translation>
     </message>
@@ -3050,7 +3099,12 @@ Exit-Status:
         <translation>%1: %2 hat in %3() eine unbekannte Ausnahme geworfen</translation>
     </message>
     <message>
-        <location line="+18" />
+        <location line="-42" />
+        <source>in the first step</source>
+        <translation>im ersten Schritt</translation>
+    </message>
+    <message>
+        <location line="+60" />
         <location filename="../sdk/runner/stepper_between.cpp" line="+110" />
         <source>%1: %2 has a grid of %3 x %4 states</source>
         <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>
@@ -3101,7 +3155,7 @@ Exit-Status:
         <translation>%1: %2 lieferte für %3 in %4 eine Belohnung, die keine Zahl ist</translation>
     </message>
     <message>
-        <location line="+10" />
+        <location line="+11" />
         <source>%1: the values of %2 are no longer finite (NaN or infinity)</source>
         <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
     </message>
@@ -3143,7 +3197,7 @@ Exit-Status:
         <translation>unbekanntes Diagrammformat „%1“ (erwartet: .png, .svg oder .pdf)</translation>
     </message>
     <message>
-        <location filename="../app/charts/learning_curve_chart.cpp" line="+47" />
+        <location filename="../app/charts/learning_curve_chart.cpp" line="+57" />
         <source>Reward per step (moving average of %1), mean and 95 % band over %2 seeds</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert über %1), Mittelwert und 95-%-Band über %2 Seeds</translation>
     </message>
@@ -3168,7 +3222,7 @@ Exit-Status:
         <translation>Ø Belohnung im Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/charts/summary_chart.cpp" line="+24" />
+        <location filename="../app/charts/summary_chart.cpp" line="+28" />
         <source>Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum</source>
         <translation>Gangart am Ende: mittlere Belohnung des gierigen Zyklus (Mittelwert über %1 Seeds) und das Optimum</translation>
     </message>
@@ -3191,7 +3245,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::CounterChart</name>
     <message>
-        <location filename="../app/gui/robot/counter_chart.cpp" line="+23" />
+        <location filename="../app/gui/robot/counter_chart.cpp" line="+27" />
         <source>Counter c</source>
         <translation>Zähler c</translation>
     </message>
@@ -3204,7 +3258,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::ErrorBanner</name>
     <message>
-        <location filename="../app/gui/window/error_banner.cpp" line="+78" />
+        <location filename="../app/gui/window/error_banner.cpp" line="+80" />
         <source>Dismiss</source>
         <translation>Schließen</translation>
     </message>
@@ -3629,11 +3683,11 @@ Exit-Status:
     <name>crawlerlab::gui::LearningSession</name>
     <message>
         <location filename="../app/gui/session/learning_session.cpp" line="+22" />
-        <source>%1 cannot learn on %2: it plans with a model of the world, the moves δ(s,a) (%3), and %2 has none, its moves and rewards are only known by trying them. Choose an algorithm that learns without a model: Q-learning or SARSA.</source>
-        <translation>%1 kann auf %2 nicht lernen: es plant mit einem Modell der Welt, den Zügen δ(s,a) (%3), und %2 hat keines, seine Züge und Belohnungen kennt man nur durch Ausprobieren. Wählen Sie ein Verfahren, das ohne Modell lernt: Q-Learning oder SARSA.</translation>
+        <source>%1 cannot learn on %2: %3, and this environment has none. Choose Q-learning or SARSA, which learn without one.</source>
+        <translation>%1 kann nicht auf %2 lernen: %3, und diese Umgebung hat keins. Wählen Sie Q-Learning oder SARSA, die ohne Modell lernen.</translation>
     </message>
     <message>
-        <location line="+44" />
+        <location line="+43" />
         <source>The environment plugin "%1" is not loaded</source>
         <translation>Das Umgebungs-Plugin „%1“ ist nicht geladen</translation>
     </message>
@@ -3651,11 +3705,6 @@ Exit-Status:
         <location line="+86" />
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
-    </message>
-    <message>
-        <location line="+33" />
-        <source>The algorithm "%1" cannot take learned tables back</source>
-        <translation>Der Algorithmus „%1“ kann gelernte Tabellen nicht zurücknehmen</translation>
     </message>
 </context>
 <context>
@@ -4054,7 +4103,7 @@ Exit-Status:
         <translation>Einen Parameter über Werte × Seeds auf allen Kernen variieren, mit Mittelwert und 95-%-Band</translation>
     </message>
     <message>
-        <location line="+24" />
+        <location line="+29" />
         <source>The current setup: %1 with %2</source>
         <translation>Der aktuelle Aufbau: %1 mit %2</translation>
     </message>
@@ -4156,7 +4205,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+100" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+101" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -4518,7 +4567,7 @@ Qt %2 (gebaut mit %3)
         <translation>Zählerregel</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+3" />
         <source>%1, %2, %9; γ %3, ε %4, α %5; steps %6, state %7; counter c = %8</source>
         <translation>%1, %2, %9; γ %3, ε %4, α %5; Schritte %6, Zustand %7; Zähler c = %8</translation>
     </message>
@@ -4712,7 +4761,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::ServoView</name>
     <message>
-        <location filename="../app/gui/robot/servo_view.cpp" line="+17" />
+        <location filename="../app/gui/robot/servo_view.cpp" line="+18" />
         <source>Servos</source>
         <translation>Servos</translation>
     </message>
@@ -4891,7 +4940,12 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::SessionFiles</name>
     <message>
-        <location filename="../app/gui/session/session_files.cpp" line="+40" />
+        <location filename="../app/gui/session/session_files.cpp" line="+49" />
+        <source>Session saved to %1, but without what %2 learned: it cannot take learned tables back, so reopening the session restores the setup and learning starts again from step 0</source>
+        <translation>Sitzung gespeichert in %1, aber ohne das, was %2 gelernt hat: es kann gelernte Tabellen nicht zurücknehmen, daher stellt das Öffnen der Sitzung nur den Aufbau wieder her, und das Lernen beginnt wieder bei Schritt 0</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>Session saved to %1</source>
         <translation>Sitzung gespeichert in %1</translation>
     </message>
@@ -4916,12 +4970,17 @@ Qt %2 (gebaut mit %3)
         <translation>Sitzungen (%1);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location line="+17" />
-        <source>%1: the setup is restored, but not the learned tables: %2</source>
-        <translation>%1: der Aufbau ist wiederhergestellt, die gelernten Tabellen nicht: %2</translation>
+        <location line="+19" />
+        <source>it cannot take learned tables back</source>
+        <translation>es kann gelernte Tabellen nicht zurücknehmen</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+1" />
+        <source>%1: the setup is restored, but not what %2 learned in the %3 steps saved (%4): it starts again from step 0</source>
+        <translation>%1: Der Aufbau ist wiederhergestellt, aber nicht, was %2 in den gespeicherten %3 Schritten gelernt hat (%4): es beginnt wieder bei Schritt 0</translation>
+    </message>
+    <message>
+        <location line="+6" />
         <source>Session %1 reopened at step %2</source>
         <translation>Sitzung %1 bei Schritt %2 wieder geöffnet</translation>
     </message>
@@ -5472,13 +5531,53 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::robot::RobotMonitor</name>
     <message>
-        <location filename="../robotlink/robot_monitor.cpp" line="+55" />
+        <location filename="../robotlink/robot_monitor.cpp" line="+19" />
+        <source>a value out of its range (OutOfRange)</source>
+        <translation>ein Wert außerhalb seines Bereichs (OutOfRange)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>it is busy, e.g. walking on its own (Busy)</source>
+        <translation>er ist beschäftigt, z. B. läuft er selbst (Busy)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>its firmware cannot do that (Unsupported)</source>
+        <translation>seine Firmware kann das nicht (Unsupported)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>another protocol version (BadVersion)</source>
+        <translation>eine andere Protokollversion (BadVersion)</translation>
+    </message>
+    <message>
+        <location line="+10" />
+        <source>disconnected: no answer after %1 attempts</source>
+        <translation>getrennt: keine Antwort nach %1 Versuchen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>disconnected: no answer to %1 table reads</source>
+        <translation>getrennt: keine Antwort auf %1 Tabellenlesungen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>disconnected: the serial port went away</source>
+        <translation>getrennt: die serielle Schnittstelle ist weg</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>the robot refused: %1</source>
+        <translation>der Roboter lehnte ab: %1</translation>
+    </message>
+    <message>
+        <location line="+46" />
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
     <message>
         <location line="+36" />
-        <location line="+173" />
+        <location line="+175" />
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
