@@ -100,6 +100,15 @@ TEST(RobotFlash, AWornFlashCellFailsTheVerifyWithAvrdudesMessage) {
     EXPECT_TRUE(r.err.contains("avrdude error: verification mismatch")) << r.err.toStdString();
     // A pseudo-terminal has no modem lines: avrdude's complaint about them is left out as noise.
     EXPECT_FALSE(r.err.contains("TIOCMGET")) << r.err.toStdString();
+    // The worn image crashes the MCU once it runs: simavr's report reaches a log file without its colour escapes.
+    crawler.process.setReadChannel(QProcess::StandardError);
+    QByteArray said;
+    QElapsedTimer waited;
+    waited.start();
+    while (!said.contains("CORE: ***") && waited.elapsed() < 20000)
+        if (crawler.process.waitForReadyRead(200)) said += crawler.process.readAllStandardError();
+    EXPECT_TRUE(said.contains("CORE: ***")) << said.toStdString();
+    EXPECT_FALSE(said.contains('\x1b')) << said.toStdString();
 }
 
 TEST(RobotFlash, TheLabImageOnThePrototypesChipFailsTheSignatureCheck) {
@@ -184,6 +193,29 @@ TEST(RobotFlash, AnImageForAnotherChipIsRefusedAndASignalIsNamed) {
         r.err.startsWith("crawlerlab-cli robot: avrdude -c usbasp -p m32 -U flash:w:" CRAWLERLAB_FIRMWARE_10X10_HEX
                          ":i was killed by signal 15"))
         << r.err.toStdString();
+}
+
+// A programmer that does not answer: avrdude -c arduino says so once a second for a minute (here a stand-in that
+// says it for ever). Those lines are no sign of work, so the silence rule stops it, with its words.
+TEST(RobotFlash, AProgrammerThatOnlySaysItDoesNotAnswerIsStopped) {
+    QTemporaryDir dir;
+    QFile fake(dir.filePath("avrdude"));
+    ASSERT_TRUE(fake.open(QIODevice::WriteOnly));
+    // avrdude 7.1's lines for each attempt on a pseudo-terminal (the robot's UART given as the programmer's port).
+    fake.write(
+        "#!/bin/sh\nwhile :; do\n"
+        "  echo 'avrdude OS error: ioctl(\"TIOCMGET\"): Inappropriate ioctl for device' >&2\n"
+        "  echo 'avrdude error: programmer is not responding' >&2\n"
+        "  echo 'avrdude warning: attempt 1 of 10: not in sync: resp=0x00' >&2\n  sleep 1\ndone\n");
+    fake.close();
+    fake.setPermissions(QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+    const CliResult r =
+        runCli({"robot", "flash", "--programmer", "arduino", "--image", CRAWLERLAB_FIRMWARE_10X10_HEX, "--no-fuses"},
+               {"PATH=" + dir.path() + ":/usr/bin:/bin"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("avrdude has said nothing for 10 s (the programmer does not answer): it is stopped"))
+        << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("programmer is not responding")) << r.err.toStdString();
 }
 
 TEST(RobotFlash, MissingPiecesAreNamed) {
