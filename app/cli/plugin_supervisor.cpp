@@ -256,11 +256,11 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
         if (getppid() != parent) _exit(1);
         plugin_calls::markCrashesOnTheBoard();
         const int status = command(argc, argv);
-        board->commandStatus.store(status, std::memory_order_relaxed);
         board->commandFinished.store(1, std::memory_order_release);
 #ifndef CRAWLERLAB_SANITIZED_BUILD
         // Done: the plugins' static destructors and atexit handlers are not run, so that one crashing, hanging or
-        // exiting with another code cannot turn a finished command into a failure (every output is written).
+        // exiting with another code cannot turn a finished command into a failure (every output is written). The
+        // sanitizer build exits as usual: its leak check runs at exit, and its verdict must reach the tests.
         std::fflush(nullptr);
         _exit(status);
 #endif
@@ -287,7 +287,7 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
         message = messageAbout(*record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"),
                                QStringLiteral("%1, %2").arg(signal).arg(signalName(signal)));
     } else if (finished) {
-        return board->commandStatus.load(std::memory_order_relaxed);
+        return WEXITSTATUS(status);
     } else if (WIFEXITED(status)) {
         const int code = WEXITSTATUS(status);
         const ThreadRecord* record = culprit(*board, 0);

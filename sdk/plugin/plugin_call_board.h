@@ -50,7 +50,6 @@ struct Board {
     static constexpr int kThreads = 64;
     std::atomic<int> threadsUsed{0};
     std::atomic<std::uint8_t> commandFinished{0};  ///< set when the command returned: a later exit is no plugin's
-    std::atomic<int> commandStatus{0};             ///< the exit code the command returned
     ThreadRecord threads[kThreads];
 };
 

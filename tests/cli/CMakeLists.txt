@@ -14,6 +14,9 @@ crawlerlab_add_test(cli_tests
 add_dependencies(cli_tests crawlerlab-cli)
 target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins")
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+if(CRAWLERLAB_SANITIZE)
+  target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_SANITIZED_BUILD)
+endif()
 add_dependencies(cli_tests crawlerlab_test_good crawlerlab_test_wrong_iid crawlerlab_test_api_mismatch
                  crawlerlab_test_null_factory crawlerlab_test_not_a_plugin crawlerlab_test_faulty
                  crawlerlab_test_faulty_environment)

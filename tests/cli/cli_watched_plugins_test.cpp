@@ -19,9 +19,10 @@ namespace {
 
 const QString kFaulty = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
 
+#ifndef CRAWLERLAB_SANITIZED_BUILD
 // A finished command keeps its result and exit code when a plugin on the plugin path crashes in its static
 // destructor (it exited 139 after printing the whole result, and one plugin in a user's folder broke every
-// command).
+// command). Not in the sanitizer build, whose CLI runs the destructors on purpose: its leak check is at exit.
 TEST(CliWatchedPlugins, APluginThatCrashesAtExitDoesNotUndoAFinishedCommand) {
     const auto r = runCli({"learn", "preset:flat", "--steps", "100", "--quiet"},
                           {"LANGUAGE=en", "CRAWLERLAB_TEST_FAULTY_EXIT=segfault",
@@ -29,6 +30,7 @@ TEST(CliWatchedPlugins, APluginThatCrashesAtExitDoesNotUndoAFinishedCommand) {
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.contains("after 100 steps")) << r.out.toStdString();
 }
+#endif
 
 // Ctrl-C (here SIGINT to the program) ends the command within a few seconds although the plugin ignores it:
 // it once ran on until the plugin time limit and then exited 1 instead of by the signal.
