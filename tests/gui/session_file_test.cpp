@@ -76,8 +76,12 @@ TEST_F(GuiTest, ASessionOfTheNeuralVFunctionSaysItsNetworkIsNotSavedAndStartsFro
     ASSERT_EQ(session->choice().agentId, "nnapprox");
     window->activateWindow();  // back from the box's list, as after a click on the window
     ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
-    for (int i = 0; i < 3; ++i) QTest::keyClick(window.get(), Qt::Key_N);
-    ASSERT_TRUE(waitFor([&] { return runner().snapshot().steps == 3 && !runner().isRunning(); }, 20000));
+    // One N per step, each after the last has finished: Next is disabled while a step runs (an iteration of the
+    // network's training is slow in the sanitizer build, and a second N then fell on the disabled action).
+    for (int i = 1; i <= 3; ++i) {
+        QTest::keyClick(window.get(), Qt::Key_N);
+        ASSERT_TRUE(waitFor([&] { return runner().snapshot().steps == i && !runner().isRunning(); }, 20000)) << i;
+    }
     QTemporaryDir dir;
     const QString path = dir.filePath("nn.session.json");
     whenDialogOpens([&](QWidget* dialog) { answerFileDialog(dialog, path); });
