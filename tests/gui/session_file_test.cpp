@@ -5,6 +5,7 @@
 // new window, compare; a malformed session shows its error and loses nothing.
 #include "app/gui/session/session_file.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QSpinBox>
 #include <QTemporaryDir>
@@ -78,9 +79,22 @@ TEST_F(GuiTest, ASessionOfTheNeuralVFunctionSaysItsNetworkIsNotSavedAndStartsFro
     ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
     // One N per step, each after the last has finished: Next is disabled while a step runs (an iteration of the
     // network's training is slow in the sanitizer build, and a second N then fell on the disabled action).
+    // A key that still fell on a busy moment is pressed again, never once the step count is reached.
     for (int i = 1; i <= 3; ++i) {
-        QTest::keyClick(window.get(), Qt::Key_N);
-        ASSERT_TRUE(waitFor([&] { return runner().snapshot().steps == i && !runner().isRunning(); }, 20000)) << i;
+        QElapsedTimer sincePress;
+        const bool reached = waitFor(
+            [&] {
+                const bool idle = !runner().isRunning();
+                if (idle && runner().snapshot().steps == i) return true;
+                // A second or more after the last press, so that a step on its way is not asked for twice.
+                if (idle && runner().snapshot().steps < i && (!sincePress.isValid() || sincePress.elapsed() > 1000)) {
+                    QTest::keyClick(window.get(), Qt::Key_N);
+                    sincePress.start();
+                }
+                return false;
+            },
+            20000);
+        ASSERT_TRUE(reached) << "step " << i << ", at " << runner().snapshot().steps;
     }
     QTemporaryDir dir;
     const QString path = dir.filePath("nn.session.json");
