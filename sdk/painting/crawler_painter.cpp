@@ -4,6 +4,8 @@
 
 #include <QCoreApplication>
 #include <QFont>
+#include <QFontMetricsF>
+#include <QLocale>
 #include <QPainterPath>
 #include <QPen>
 #include <QStringList>
@@ -109,16 +111,47 @@ void CrawlerPainter::paintGround(QPainter& painter, const CrawlerScene& scene, c
     const QTransform inverse = view.inverted();
     const double firstX = std::floor(inverse.map(target.topLeft()).x() / spacing) * spacing;
     const double lastX = inverse.map(target.topRight()).x();
-    QFont font = painter.font();
-    font.setPixelSize(std::max(9, static_cast<int>(target.height() / 30)));
-    painter.setFont(font);
     for (double x = firstX; x <= lastX; x += spacing) {
         const double px = view.map(QPointF(x, 0)).x();
         painter.setPen(QPen(kJoint, 1));
         painter.drawLine(QPointF(px, groundY), QPointF(px, groundY + 6));
-        painter.setPen(Qt::white);
-        painter.drawText(QPointF(px + 3, groundY + 6 + font.pixelSize()), QString::number(x + rulerOffset, 'f', 0));
     }
+    QFont font = painter.font();
+    font.setPixelSize(rulerFontPixels(target));
+    painter.setFont(font);
+    painter.setPen(Qt::white);
+    for (const RulerLabel& label : rulerLabels(scene, target, rulerOffset, font))
+        painter.drawText(label.box, Qt::AlignLeft | Qt::AlignVCenter, label.text);
+}
+
+int CrawlerPainter::rulerFontPixels(const QRectF& target) {
+    // A little smaller than the counter's caption and capped alike: a tall dock must not blow the numbers up.
+    return std::clamp(static_cast<int>(target.height() / 30), 9, 13);
+}
+
+QList<CrawlerPainter::RulerLabel> CrawlerPainter::rulerLabels(const CrawlerScene& scene, const QRectF& target,
+                                                              double rulerOffset, const QFont& font) {
+    const QTransform view = worldToView(scene, target);
+    const double groundY = view.map(QPointF(0, scene.groundZ())).y();
+    const double spacing = tickSpacing(scene.extent);
+    const QTransform inverse = view.inverted();
+    const double firstX = std::floor(inverse.map(target.topLeft()).x() / spacing) * spacing;
+    const double lastX = inverse.map(target.topRight()).x();
+    const QFontMetricsF metrics(font);
+    const QLocale locale;
+    QList<RulerLabel> labels;
+    double freeFrom = target.left();
+    for (double x = firstX; x <= lastX; x += spacing) {
+        const double px = view.map(QPointF(x, 0)).x();
+        // Grouped digits as everywhere else (110,919,600); a label that would touch its neighbour or run out
+        // of the view is left out rather than drawn cut or over another: the ticks still show the spacing.
+        const QString text = locale.toString(x + rulerOffset + 0.0, 'f', 0);
+        const QRectF box(px + 3, groundY + 7, metrics.horizontalAdvance(text), metrics.height());
+        if (box.left() < freeFrom || box.right() > target.right() - 2 || box.bottom() > target.bottom()) continue;
+        labels.append({box, text});
+        freeFrom = box.right() + metrics.horizontalAdvance(QLatin1Char('0')) * 2;
+    }
+    return labels;
 }
 
 void CrawlerPainter::paintBody(QPainter& painter, const CrawlerScene& scene, const QTransform& view,

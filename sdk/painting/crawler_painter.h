@@ -7,6 +7,8 @@
 // its contact highlight, and the distance counter. One painter for the GUI's
 // robot view and for headless PNG frames (crawlerlab-cli render).
 #include <QColor>
+#include <QFont>
+#include <QList>
 #include <QPainter>
 #include <QRectF>
 #include <QString>
@@ -47,6 +49,17 @@ public:
      * chart's quantity), and where the body is on the drawn ruler (another unit: not the counts).
      */
     static QString counterText(const CrawlerScene& scene);
+
+    /** A ruler label under the ground: its text and where it is drawn. */
+    struct RulerLabel {
+        QRectF box;
+        QString text;
+    };
+    /** The ruler's labels in `font`: whole, inside `target`, none touching the next. */
+    static QList<RulerLabel> rulerLabels(const CrawlerScene& scene, const QRectF& target, double rulerOffset,
+                                         const QFont& font);
+    /** The ruler labels' pixel size for `target`: it follows a small view, capped in a tall one. */
+    static int rulerFontPixels(const QRectF& target);
 
 private:
     static void paintGround(QPainter& painter, const CrawlerScene& scene, const QRectF& target, const QTransform& view,

@@ -40,6 +40,7 @@ void Stepper::attach(Environment& environment, Agent& agent, long long episodeSt
     state_ = core::kNoState;
     episodeSteps_ = 0;
     stepsLogged_ = 0;
+    stepsBefore_ = 0;
     states_ = 0;
     failure_.clear();
     marks_.setNames(names.agent, names.environment);
@@ -72,7 +73,7 @@ QString Stepper::environmentName() const {
 
 plugin_calls::Phase Stepper::phase(long long* step) const {
     using plugin_calls::Phase;
-    *step = stepsLogged_;  // the steps done, also while the next one runs
+    *step = stepsBefore_ + stepsLogged_;  // the steps done, also while the next one runs
     if (inStep_) return Phase::InStep;
     if (beginning_ || states_ == 0) return Phase::Start;
     return stepsLogged_ > 0 ? Phase::AfterStep : Phase::BeforeFirstStep;

@@ -86,6 +86,10 @@ public:
     core::StateId state() const { return state_; }
     long long episodeSteps() const { return episodeSteps_; }
 
+    /** Steps done before this run began (a reopened session's): the messages count on from them, as the
+     * window's counter does. attach() sets them back to 0. */
+    void setStepsBefore(long long steps) { stepsBefore_ = steps; }
+
     /** Why the last call failed, one line for the student; empty while all is well. */
     const QString& failure() const { return failure_; }
     /** Forgets the last failure: the Runner calls this before each posted task, to see whether it failed. */
@@ -123,6 +127,7 @@ private:
     long long episodeStepLimit_ = 0;
     core::StateId state_ = core::kNoState;
     long long episodeSteps_ = 0;
+    long long stepsBefore_ = 0;
     long long stepsLogged_ = 0;  ///< the log's steps (the counter's): "after step N" in a step and between steps
     bool inStep_ = false;        ///< during step(): "in the first step" rather than "before the first step"
     bool beginning_ = false;     ///< during begin(): "at the start"

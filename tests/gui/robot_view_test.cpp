@@ -115,6 +115,41 @@ TEST_F(GuiTest, ABodyFarOutIsDrawnWholeAndItsCounterStillSaysWhereItIs) {
     EXPECT_EQ(counter, QStringLiteral("distance 200,000,000,000,000 counts"));
 }
 
+// A tall dock (the editor closed) must not blow the ruler's numbers up, and a far body's long labels are
+// grouped, whole and apart rather than cut or run into each other.
+TEST_F(GuiTest, TheRulerLabelsStayReadableInATallDockAndFarOut) {
+    const EnvironmentAnimation* animation = session->animation();
+    ASSERT_TRUE(animation);
+    RunSnapshot snapshot = runner().snapshot();
+    snapshot.steps = 1;
+    for (const double cumulative : {0.0, 9.2e6}) {
+        RobotView view;
+        view.resize(360, 700);
+        snapshot.cumulative = cumulative;
+        view.showSnapshot(animation, snapshot, session->cols());
+        view.grab();
+        const QRectF target = view.rect();
+        EXPECT_LE(CrawlerPainter::rulerFontPixels(target), 13);
+        QFont font = view.font();
+        font.setPixelSize(CrawlerPainter::rulerFontPixels(target));
+        const CrawlerScene scene = view.currentScene();
+        const double offset = CrawlerPainter::rulerOffsetFor(scene.pose.bodyX, scene.extent);
+        CrawlerScene posed = scene;
+        posed.pose = animation->scene(snapshot.state, -1, scene.pose.bodyX - offset, 0).pose;
+        const QList<CrawlerPainter::RulerLabel> labels = CrawlerPainter::rulerLabels(posed, target, offset, font);
+        ASSERT_GE(labels.size(), 2) << "at " << cumulative;
+        for (int i = 0; i < labels.size(); ++i) {
+            EXPECT_TRUE(target.contains(labels[i].box)) << labels[i].text.toStdString();
+            if (i > 0) {
+                EXPECT_LT(labels[i - 1].box.right(), labels[i].box.left()) << labels[i].text.toStdString();
+            }
+            if (cumulative > 0) {
+                EXPECT_TRUE(labels[i].text.contains(',')) << labels[i].text.toStdString();
+            }
+        }
+    }
+}
+
 TEST_F(GuiTest, AGridWorldHasNoRobot) {
     // The demo's reward-table crawler is drawn; a grid world that is no crawler has nothing to draw.
     EXPECT_TRUE(window->robotView()->hasAnimation());

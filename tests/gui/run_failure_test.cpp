@@ -107,6 +107,26 @@ TEST_F(GuiTest, APluginFailureStopsTheRunAndShowsTheMessage) {
     EXPECT_TRUE(runner().snapshot().failure.isEmpty());
 }
 
+// After Open session the counter goes on from the session's step; a failure's message names the step the
+// counter shows, not the steps since the reopen.
+TEST_F(GuiTest, AFailureAfterAReopenedSessionNamesTheStepTheCounterShows) {
+    ASSERT_TRUE(window->chooseEnvironment(QStringLiteral("gridworld")));
+    QString error;
+    std::unique_ptr<Environment> environment =
+        session->registry().environmentPlugin("gridworld")->create({{"world", "preset:flat"}}, &error);
+    ASSERT_TRUE(environment) << error.toStdString();
+    ASSERT_TRUE(runner().setup(std::move(environment), std::make_unique<ThrowingAgent>(), {}, &error));
+    session->setEarlierCounts(1234567, 0);  // what Open session does after its setup
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    QTest::keyClick(window.get(), Qt::Key_F);
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 10000));
+    EXPECT_EQ(window->errorBanner()->message().toStdString(),
+              "The run stopped: after step 1,234,617: the agent threw an exception in act(): student bug in act()");
+    settle();
+    EXPECT_EQ(counterDigits(*window), QStringLiteral("1234617"));
+}
+
 }  // namespace crawlerlab::gui::testing
 
 namespace crawlerlab::gui::testing {

@@ -10,6 +10,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 
+#include "app/gui/robot/robot_view.h"
 #include "app/gui/run/run_controls.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/session/session_files.h"
@@ -68,6 +69,26 @@ TEST_F(GuiTest, QLearningTablesComeBackFromASession) {
     ASSERT_TRUE(window->openSession(path)) << window->errorBanner()->message().toStdString();
     EXPECT_EQ(runner().snapshot().agent.q, before.q);
     EXPECT_EQ(runner().snapshot().agent.visited, before.visited);
+}
+
+// The robot dock's caption counts on from the session's step, grouped, as the run controls do.
+TEST_F(GuiTest, TheRobotDockShowsTheReopenedSessionsStep) {
+    ASSERT_TRUE(window->chooseAlgorithm("qlearning"));
+    ScreenshotWriter(*window).runSteps(1500);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("q.session.json");
+    ASSERT_TRUE(window->sessionFiles()->saveTo(path));
+    window->runControls()->resetAction()->trigger();
+    settle();
+    EXPECT_EQ(window->robotView()->caption(), QStringLiteral("step 0"));
+    ASSERT_TRUE(window->openSession(path)) << window->errorBanner()->message().toStdString();
+    settle();
+    EXPECT_EQ(window->robotView()->caption(), QStringLiteral("step 1,500"));
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    QTest::keyClick(window.get(), Qt::Key_N);
+    settle();
+    EXPECT_EQ(window->robotView()->caption(), QStringLiteral("step 1,501"));
 }
 
 // The neural V-function's network is not in a session's tables: saving says so, and reopening starts it from step

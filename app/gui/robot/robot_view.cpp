@@ -2,7 +2,9 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/robot/robot_view.h"
 
+#include <QLocale>
 #include <QPainter>
+#include <algorithm>
 #include <cmath>
 
 #include "sdk/painting/crawler_painter.h"
@@ -69,6 +71,17 @@ void RobotView::showSnapshot(const EnvironmentAnimation* animation, const RunSna
     update();
 }
 
+void RobotView::setEarlierSteps(long long steps) {
+    if (steps == earlierSteps_) return;
+    earlierSteps_ = steps;
+    update();
+}
+
+QString RobotView::caption() const {
+    // The run's step as the run controls count it (a reopened session goes on from its saved step), grouped.
+    return tr("step %1").arg(QLocale().toString(std::max(0LL, steps_) + earlierSteps_));
+}
+
 double RobotView::fraction() const {
     if (action_ < 0) return 1;
     return std::fmin(1.0, moveClock_.elapsed() / static_cast<double>(moveDurationMs()));
@@ -112,8 +125,7 @@ void RobotView::paintEvent(QPaintEvent*) {
     const CrawlerScene scene = sceneShiftedBy(offset);
     const QRectF target = rect();
     painter.setRenderHint(QPainter::Antialiasing);
-    const QString caption = tr("step %1").arg(steps_);
-    CrawlerPainter::paint(painter, scene, target, caption, offset);
+    CrawlerPainter::paint(painter, scene, target, caption(), offset);
     paintedTip_ = CrawlerPainter::worldToView(scene, target).map(QPointF(scene.pose.tip.x, scene.pose.tip.z));
 }
 

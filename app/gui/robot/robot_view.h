@@ -28,6 +28,11 @@ public:
      */
     void showSnapshot(const EnvironmentAnimation* animation, const RunSnapshot& snapshot, int cols);
 
+    /** Steps counted before this run began (a reopened session's), added to the step the caption shows. */
+    void setEarlierSteps(long long steps);
+    /** The caption under the counter: "step 22,235,382". */
+    QString caption() const;
+
     bool hasAnimation() const { return animation_ != nullptr; }
     /** The scene as painted now (with the move's interpolation). */
     CrawlerScene currentScene() const { return sceneShiftedBy(0); }
@@ -59,6 +64,7 @@ private:
     bool endPainted_ = true;  // the move's last pose (t = 1) was painted
     core::StateId state_ = core::kNoState;
     long long steps_ = -1;
+    long long earlierSteps_ = 0;
     QElapsedTimer moveClock_;
     QPointF paintedTip_;
     long long paintCount_ = 0;

@@ -161,6 +161,8 @@ QString LearningSession::whyNotWithoutModel(const SessionChoice& choice, const Q
 void LearningSession::setEarlierCounts(long long steps, long long episodes) {
     earlierSteps_ = steps;
     earlierEpisodes_ = episodes;
+    // A plugin's failure names its step as the counter shows it, counting on from the reopened session's.
+    if (runner_) runner_->post([steps](Stepper& stepper) { stepper.setStepsBefore(steps); });
 }
 
 bool LearningSession::restart(QString* error) {

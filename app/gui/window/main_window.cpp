@@ -399,6 +399,7 @@ void MainWindow::onFrame() {
             valueTable_->showSnapshot(snapshot, session_.model(), session_.rows(), session_.cols());
         runControls_->showCounters(snapshot.steps + session_.earlierSteps(),
                                    snapshot.episodes + session_.earlierEpisodes());
+        robotView_->setEarlierSteps(session_.earlierSteps());
         robotView_->showSnapshot(session_.animation(), snapshot, session_.cols());
         showQAction_->setEnabled(valueTable_->hasQ());
         shownSteps_ = snapshot.steps;
