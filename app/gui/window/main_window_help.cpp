@@ -135,6 +135,18 @@ void MainWindow::showGuideHere(const QString& path) {
     dialog.exec();
 }
 
+namespace {
+// A standard key sequence also lists the platform's aliases (Undo is Ctrl+Z and F14 on X11, for the Sun keyboard's
+// Undo key): only the keys of an ordinary keyboard are shown, the ones a student can press.
+bool isOnAKeyboard(const QKeySequence& sequence) {
+    for (int i = 0; i < sequence.count(); ++i) {
+        const Qt::Key key = sequence[i].key();
+        if ((key >= Qt::Key_F13 && key <= Qt::Key_F35) || key >= Qt::Key_Back) return false;
+    }
+    return !sequence.isEmpty();
+}
+}  // namespace
+
 void MainWindow::showShortcuts() {
     QDialog dialog(this);
     dialog.setObjectName(QStringLiteral("shortcutsDialog"));
@@ -152,15 +164,19 @@ void MainWindow::showShortcuts() {
             if (action->shortcuts().isEmpty() || seen.contains(action)) continue;
             seen.append(action);
             QStringList keys;
-            for (const QKeySequence& key : action->shortcuts()) keys << key.toString(QKeySequence::NativeText);
+            for (const QKeySequence& key : action->shortcuts())
+                if (isOnAKeyboard(key)) keys << key.toString(QKeySequence::NativeText);
+            if (keys.isEmpty()) continue;
             const int row = table->rowCount();
             table->insertRow(row);
             table->setItem(row, 0, new QTableWidgetItem(action->text().remove(QLatin1Char('&'))));
             table->setItem(row, 1, new QTableWidgetItem(keys.join(QStringLiteral(", "))));
         }
     }
-    table->resizeColumnsToContents();
-    table->horizontalHeader()->setStretchLastSection(true);
+    // The names whole, however long a language makes them; the keys take the rest.
+    table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    table->setWordWrap(false);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dialog);
     connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
     auto* layout = new QVBoxLayout(&dialog);
