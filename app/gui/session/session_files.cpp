@@ -6,6 +6,7 @@
 #include <QLocale>
 
 #include "app/gui/session/learning_session.h"
+#include "app/gui/world/save_places.h"
 #include "app/gui/world/world_document.h"
 
 namespace crawlerlab::gui {
@@ -57,9 +58,15 @@ bool SessionFiles::saveTo(const QString& path) {
 }
 
 bool SessionFiles::saveAs() {
-    QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save session"), QString(),
+    const ParameterSet& parameters = session_.choice().environmentParameters;
+    const QString source =
+        parameters.value(QStringLiteral("world"), parameters.value(QStringLiteral("table"))).toString();
+    const QString name = worldFileStem(document_, source) + QLatin1Char('-') + fileNamePart(session_.choice().agentId) +
+                         QStringLiteral(".session.json");
+    QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save session"), suggestedSavePath(name),
                                                 tr("Sessions (%1)").arg(kSessionFilter));
     if (path.isEmpty()) return false;
+    rememberSaveFolder(path);
     if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".session.json");
     return saveTo(path);
 }

@@ -152,6 +152,8 @@ private:
     void updateTitle();
     /** The world that learns as the title bar names it: "Flat surface (myrough.world.json)". */
     QString worldTitle() const;
+    /** A suggested export file name: the world's and the algorithm's parts, then `what` ("value-table.png"). */
+    QString exportName(const QString& what) const;
     QString worldKey() const;
     void showChoice();
     void onFrame();

@@ -16,6 +16,7 @@
 #include "app/gui/reports/exports.h"
 #include "app/gui/run/learning_curves_panel.h"
 #include "app/gui/window/main_window.h"
+#include "app/gui/world/save_places.h"
 
 namespace crawlerlab::gui {
 
@@ -33,10 +34,16 @@ QString withFilterSuffix(const QString& path, const QString& filter) {
     return path + QLatin1Char('.') + filter.mid(star + 3, end < 0 ? -1 : end - star - 3);
 }
 
-/** The save dialog's path, with its chosen filter's suffix when the name typed has none. */
-QString saveFileName(QWidget* parent, const QString& caption, const QString& filters) {
+/**
+ * The save dialog's path, with its chosen filter's suffix when the name typed has none. It starts with
+ * `suggestedName` in the folder saved into last; the folder chosen is remembered.
+ */
+QString saveFileName(QWidget* parent, const QString& caption, const QString& filters, const QString& suggestedName) {
     QString filter;
-    return withFilterSuffix(QFileDialog::getSaveFileName(parent, caption, QString(), filters, &filter), filter);
+    const QString path = withFilterSuffix(
+        QFileDialog::getSaveFileName(parent, caption, suggestedSavePath(suggestedName), filters, &filter), filter);
+    rememberSaveFolder(path);
+    return path;
 }
 
 }  // namespace
@@ -59,27 +66,40 @@ void MainWindow::buildCurvesDock() {
     });
 }
 
+QString MainWindow::exportName(const QString& what) const {
+    // "flat-qlearning-value-table.png": the world, the algorithm and what is exported.
+    const ParameterSet& parameters = session_.choice().environmentParameters;
+    const QString source =
+        parameters.value(QStringLiteral("world"), parameters.value(QStringLiteral("table"))).toString();
+    return worldFileStem(*document_, source) + QLatin1Char('-') + fileNamePart(session_.choice().agentId) +
+           QLatin1Char('-') + what;
+}
+
 void MainWindow::buildExportMenu(QMenu* file) {
     file->addSeparator();
     QMenu* menu = file->addMenu(tr("&Export…"));
     const QString pictures = tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
     connect(menu->addAction(tr("&Value table…")), &QAction::triggered, this, [this, pictures] {
-        const QString path = saveFileName(this, tr("Export the value table"), pictures);
+        const QString path =
+            saveFileName(this, tr("Export the value table"), pictures, exportName(QStringLiteral("value-table.png")));
         if (!path.isEmpty()) exports_->exportValueTable(path);
     });
     connect(menu->addAction(tr("&Learning curves…")), &QAction::triggered, this, [this, pictures] {
-        const QString path = saveFileName(this, tr("Export the learning curves"), pictures);
+        const QString path = saveFileName(this, tr("Export the learning curves"), pictures,
+                                          exportName(QStringLiteral("learning-curves.png")));
         if (path.isEmpty()) return;
         const QFileInfo info(path);
         exports_->exportCurves(info.dir().filePath(info.completeBaseName()), info.suffix().toLower());
     });
     menu->addSeparator();
     connect(menu->addAction(tr("&Metrics (CSV)…")), &QAction::triggered, this, [this] {
-        const QString path = saveFileName(this, tr("Export the metrics"), tr("CSV (*.csv)"));
+        const QString path =
+            saveFileName(this, tr("Export the metrics"), tr("CSV (*.csv)"), exportName(QStringLiteral("metrics.csv")));
         if (!path.isEmpty()) exports_->exportMetricsCsv(path);
     });
     connect(menu->addAction(tr("&Policy, V and Q…")), &QAction::triggered, this, [this] {
-        const QString path = saveFileName(this, tr("Export the policy, V and Q"), tr("JSON (*.json);;CSV (*.csv)"));
+        const QString path = saveFileName(this, tr("Export the policy, V and Q"), tr("JSON (*.json);;CSV (*.csv)"),
+                                          exportName(QStringLiteral("policy.json")));
         if (!path.isEmpty()) exports_->exportPolicy(path);
     });
 }

@@ -13,11 +13,6 @@ const QString kGeometryKey = QStringLiteral("window/geometry");
 const QString kLayoutKey = QStringLiteral("window/layout");
 }  // namespace
 
-QSettings userSettings() {
-    return QSettings(QSettings::NativeFormat, QSettings::UserScope, QStringLiteral("CrawlerLab"),
-                     QStringLiteral("crawlerlab"));
-}
-
 QStringList recentFiles() {
     QStringList files;
     for (const QString& path : userSettings().value(kRecentKey).toStringList())

@@ -9,10 +9,11 @@
 #include <QSettings>
 #include <QStringList>
 
+#include "app/gui/world/save_places.h"
+
 namespace crawlerlab::gui {
 
-/** The user's settings file of CrawlerLab. */
-QSettings userSettings();
+// userSettings(), the settings file, is the world room's (save_places.h): the save dialogs' folder is kept there too.
 
 /** The files opened last, newest first, at most `limit`; names of files that are gone are dropped. */
 QStringList recentFiles();

@@ -4,6 +4,8 @@
 add_library(crawlerlab_gui_world STATIC
     world_autosave.cpp
     world_autosave.h
+    save_places.cpp
+    save_places.h
     world_chooser.cpp
     world_chooser.h
     world_document.cpp

@@ -9,6 +9,7 @@
 #include <QPushButton>
 #include <QUndoStack>
 
+#include "app/gui/world/save_places.h"
 #include "app/gui/world/world_document.h"
 
 namespace crawlerlab::gui {
@@ -50,9 +51,14 @@ bool WorldFiles::save() {
 }
 
 bool WorldFiles::saveAs() {
-    QString path = QFileDialog::getSaveFileName(dialogParent_, tr("Save world"), document_.path(),
-                                                tr("World files (%1)").arg(kWorldFilter));
+    // Its own file, else a name from the world in the folder saved into last.
+    const QString start = !document_.path().isEmpty()
+                              ? document_.path()
+                              : suggestedSavePath(worldFileStem(document_, QString()) + QStringLiteral(".world.json"));
+    QString path =
+        QFileDialog::getSaveFileName(dialogParent_, tr("Save world"), start, tr("World files (%1)").arg(kWorldFilter));
     if (path.isEmpty()) return false;
+    rememberSaveFolder(path);
     if (!path.endsWith(QLatin1String(".json"))) path += QStringLiteral(".world.json");
     return saveTo(path);
 }
