@@ -21,7 +21,9 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QTimer>
+#include <QToolButton>
 
 #include "gui_test_support.h"
 
@@ -258,6 +260,33 @@ TEST_F(GuiTest, QuittingDuringABackgroundExperimentAsksFirst) {
     EXPECT_EQ(asked.toStdString(), "runningExperimentPrompt");
     dialog.cancel();
     ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+// An experiment whose dialog was closed runs on: the status bar says so with its progress, and a click on it
+// brings the dialog back.
+TEST_F(GuiTest, TheStatusBarShowsABackgroundExperimentAndAClickRaisesItsDialog) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    QToolButton* indicator = window->experimentIndicator();
+    ASSERT_TRUE(indicator);
+    EXPECT_FALSE(indicator->isVisible());
+    dialog.show();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 2, 5000000);
+    ASSERT_TRUE(dialog.start());
+    QTest::keyClick(&dialog, Qt::Key_Escape);  // closes the dialog; the runs go on
+    ASSERT_TRUE(processUntil([&] { return !dialog.isVisible(); }, 2000));
+    ASSERT_TRUE(dialog.isRunning());
+    EXPECT_TRUE(processUntil([&] { return indicator->isVisible(); }, 2000));
+    EXPECT_TRUE(indicator->text().startsWith(QStringLiteral("Experiment: 0 of 4 runs")))
+        << indicator->text().toStdString();
+    QTest::mouseClick(indicator, Qt::LeftButton);
+    EXPECT_TRUE(dialog.isVisible());
+    dialog.cancel();
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
+    EXPECT_FALSE(indicator->isVisible());
 }
 
 }  // namespace crawlerlab::gui::testing

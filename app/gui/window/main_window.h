@@ -16,6 +16,7 @@
 
 class QDockWidget;
 class QMenu;
+class QToolButton;
 
 namespace crawlerlab::gui {
 
@@ -98,6 +99,9 @@ public:
     Exports* exports() const { return exports_; }
     /** The Run menu's experiment dialog, made on first use from the current setup (its button takes it again). */
     ExperimentDialog* experimentDialog();
+    /** The status bar's experiment indicator: shown with the runs done while an experiment runs. */
+    void showExperimentProgress();
+    QToolButton* experimentIndicator() const { return experimentIndicator_; }
 
     SetupPanel* setupPanel() const { return setupPanel_; }
     ErrorBanner* errorBanner() const { return errorBanner_; }
@@ -191,6 +195,7 @@ private:
     SessionFiles* sessionFiles_ = nullptr;
     Exports* exports_ = nullptr;
     ExperimentDialog* experimentDialog_ = nullptr;
+    QToolButton* experimentIndicator_ = nullptr;  // in the status bar while an experiment runs
     QByteArray defaultLayout_;           ///< saveState() of the docks as first placed, for View → Reset layout
     QHash<QString, QString> lastWorld_;  ///< per environment kind, the world it learned on last
     bool fitted_ = false;                ///< fitToScreen has been called once, after the first show

@@ -9,8 +9,13 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMenu>
+#include <QProgressBar>
 #include <QRegularExpression>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
 
 #include "app/gui/reports/experiment_dialog.h"
 #include "app/gui/reports/exports.h"
@@ -143,7 +148,37 @@ ExperimentDialog* MainWindow::experimentDialog() {
     };
     useWindowSetup();
     connect(experimentDialog_, &ExperimentDialog::currentSetupRequested, this, useWindowSetup);
+    // The dialog's progress, in the status bar too: a closed dialog's experiment runs on, and the class sees it.
+    experimentIndicator_ = new QToolButton(this);
+    experimentIndicator_->setObjectName(QStringLiteral("experimentIndicator"));
+    experimentIndicator_->setAutoRaise(true);
+    experimentIndicator_->setToolTip(tr("An experiment runs in the background: click to show it"));
+    experimentIndicator_->hide();
+    statusBar()->addPermanentWidget(experimentIndicator_);
+    connect(experimentIndicator_, &QToolButton::clicked, this, [this] {
+        experimentDialog_->show();
+        experimentDialog_->raise();
+        experimentDialog_->activateWindow();
+    });
+    QProgressBar* progress = experimentDialog_->progressBar();
+    // Each ended run moves the bar; a start (whose bar may stay at 0) is seen by a look four times a second.
+    connect(progress, &QProgressBar::valueChanged, this, &MainWindow::showExperimentProgress);
+    auto* look = new QTimer(this);
+    connect(look, &QTimer::timeout, this, &MainWindow::showExperimentProgress);
+    look->start(250);
+    connect(experimentDialog_, &ExperimentDialog::experimentFinished, this, &MainWindow::showExperimentProgress);
     return experimentDialog_;
+}
+
+void MainWindow::showExperimentProgress() {
+    if (!experimentDialog_ || !experimentIndicator_) return;
+    const QProgressBar* progress = experimentDialog_->progressBar();
+    const bool running = experimentDialog_->isRunning();
+    const int percent = progress->maximum() > 0 ? 100 * progress->value() / progress->maximum() : 0;
+    experimentIndicator_->setText(tr("Experiment: %1 of %2 runs (%3 %)")
+                                      .arg(QLocale().toString(progress->value()),
+                                           QLocale().toString(progress->maximum()), QLocale().toString(percent)));
+    experimentIndicator_->setVisible(running);
 }
 
 }  // namespace crawlerlab::gui
