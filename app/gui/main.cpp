@@ -30,6 +30,7 @@ void nameTheApplication() {
 // --language, else View > Language's stored choice, else the system's language.
 bool translate(QString* error) {
     QString language = crawlerlab::gui::languageArgument(QCoreApplication::arguments());
+    crawlerlab::gui::setLanguageArgument(language);
     if (language.isEmpty()) language = crawlerlab::gui::storedLanguage();
     return !crawlerlab::installTranslations(language, error).isEmpty();
 }

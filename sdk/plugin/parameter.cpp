@@ -180,4 +180,13 @@ std::optional<ParameterSet> resolveParameters(const ParameterDescriptions& descr
     return resolved;
 }
 
+QString namedByLabels(const QString& message, const ParameterDescriptions& descriptions) {
+    QString named = message;
+    for (const ParameterDescription& d : descriptions) {
+        if (d.label.isEmpty()) continue;
+        named.replace(QCoreApplication::translate("Parameter", "parameter '%1'").arg(d.key), d.label);
+    }
+    return named;
+}
+
 }  // namespace crawlerlab

@@ -76,4 +76,11 @@ CRAWLERLAB_SDK_EXPORT ParameterSet defaultParameters(const ParameterDescriptions
 CRAWLERLAB_SDK_EXPORT std::optional<ParameterSet> resolveParameters(const ParameterDescriptions& descriptions,
                                                                     const ParameterSet& given, QString* error);
 
+/**
+ * `message` with each "parameter 'key'" of `descriptions` (in the current language) replaced by the parameter's
+ * label: the window shows "Diskontfaktor γ: …", the name beside the field, where the command line's messages keep
+ * the key the user typed there.
+ */
+CRAWLERLAB_SDK_EXPORT QString namedByLabels(const QString& message, const ParameterDescriptions& descriptions);
+
 }  // namespace crawlerlab

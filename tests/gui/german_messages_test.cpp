@@ -55,6 +55,9 @@ TEST_F(GermanMessagesTest, APluginsParameterErrorAndRefusalAreGerman) {
     ASSERT_TRUE(waitFor([&] { return !banner().isEmpty(); }, 3000));
     EXPECT_TRUE(banner().contains(QString::fromUtf8("„abc“ ist keine Liste von bis zu 8 Schichtgrößen")))
         << banner().toStdString();
+    // Named by the label beside the field, not by the command line's English key.
+    EXPECT_TRUE(banner().contains(QString::fromUtf8("Verborgene Schichten: „abc“"))) << banner().toStdString();
+    EXPECT_FALSE(banner().contains(QStringLiteral("'hidden'"))) << banner().toStdString();
 
     // The refusal of remote mode: the window's sentence and the plugin's reason, both German, no "((".
     choose(setup->environmentBox(), QStringLiteral("serial-crawler"));

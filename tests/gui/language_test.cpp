@@ -122,4 +122,21 @@ TEST_F(LanguageTest, TheLanguageMenuStoresTheChoiceForTheNextStart) {
     EXPECT_EQ(storedLanguage(), "");
 }
 
+// Started with --language de while the stored choice is the system's: the menu ticks the language the window
+// speaks, not "System language".
+TEST_F(LanguageTest, TheLanguageMenuTicksTheLanguageGivenAtTheStart) {
+    storeLanguage(QString());
+    setLanguageArgument(QStringLiteral("de"));
+    ASSERT_EQ(installTranslations(QStringLiteral("de")), "de");
+    openWindow();
+    setLanguageArgument(QString());
+    QMenu* languages = menu("&Ansicht") ? menu("&Ansicht")->findChild<QMenu*>("languageMenu") : nullptr;
+    ASSERT_NE(languages, nullptr);
+    QStringList ticked;
+    for (QAction* action : languages->actions())
+        if (action->isChecked()) ticked << action->text();
+    EXPECT_EQ(ticked, QStringList({"Deutsch"}));
+    EXPECT_EQ(storedLanguage(), "") << "showing the start's language changed the stored choice";
+}
+
 }  // namespace crawlerlab::gui::testing

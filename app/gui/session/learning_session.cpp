@@ -83,7 +83,11 @@ bool LearningSession::startNow(const SessionChoice& choice, QString* error) {
     }
     std::unique_ptr<Agent> agent =
         createAgent(*agentPlugin, choice.agentId, choice.agentParameters, choice.seed, error);
-    if (!agent) return false;
+    if (!agent) {
+        // Named as the parameter editor shows them.
+        if (error) *error = namedByLabels(*error, agentDescriptions);
+        return false;
+    }
     // Probed with its own model: an environment that takes it back takes edited worlds too. Through a stepper,
     // so that a plugin that throws here is named like one that throws while learning.
     Stepper probe;
@@ -173,7 +177,10 @@ bool LearningSession::restart(QString* error) {
 bool LearningSession::applyAgentParameters(const ParameterSet& parameters, QString* error) {
     if (!registry_.agentPlugin(choice_.agentId)) return false;
     const std::optional<ParameterSet> resolved = resolveParameters(agentDescriptions_, parameters, error);
-    if (!resolved) return false;
+    if (!resolved) {
+        if (error) *error = namedByLabels(*error, agentDescriptions_);
+        return false;
+    }
     choice_.agentParameters = *resolved;
     const ParameterSet values = *resolved;
     runner_->post([values](Stepper& stepper) { stepper.setParameters(values, nullptr); });

@@ -23,6 +23,12 @@ QString nativeName(const QString& code) {
     return name.isEmpty() ? code : name.left(1).toUpper() + name.mid(1);
 }
 
+// The --language of this start, which overrides the stored choice until the next start.
+QString& languageOfThisStart() {
+    static QString code;
+    return code;
+}
+
 struct Text {
     Q_DECLARE_TR_FUNCTIONS(LanguageMenu)
 };
@@ -30,6 +36,10 @@ struct Text {
 
 QString storedLanguage() {
     return userSettings().value(kLanguageKey).toString();
+}
+
+void setLanguageArgument(const QString& code) {
+    languageOfThisStart() = code;
 }
 
 void storeLanguage(const QString& code) {
@@ -43,7 +53,9 @@ QMenu* createLanguageMenu(QWidget* parent, const std::function<void(const QStrin
     menu->setObjectName(QStringLiteral("languageMenu"));
     menu->setToolTipsVisible(true);
     auto* group = new QActionGroup(menu);
-    const QString stored = storedLanguage();
+    // The language the window speaks is ticked: --language's when it was given (a stored "System language"
+    // ticked under a German window started with --language de said the window was not German).
+    const QString stored = languageOfThisStart().isEmpty() ? storedLanguage() : languageOfThisStart();
     QStringList codes{QString()};
     codes += availableLanguages();
     for (const QString& code : codes) {

@@ -18,6 +18,9 @@ QString storedLanguage();
 /** Stores `code` ("" for the system's language) for the next start. */
 void storeLanguage(const QString& code);
 
+/** The --language given at this start (empty: none): the menu ticks it rather than the stored choice. */
+void setLanguageArgument(const QString& code);
+
 /**
  * The language menu, its entry for the stored choice checked. Choosing an entry
  * stores it and calls `chosen` with a sentence saying when it applies.
