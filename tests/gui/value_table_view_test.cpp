@@ -6,6 +6,8 @@
 #include "app/gui/run/value_table_view.h"
 
 #include <QDockWidget>
+#include <QImage>
+#include <QPainter>
 
 #include "app/gui/painting/value_table_painting.h"
 #include "app/gui/run/setup_panel.h"
@@ -222,6 +224,65 @@ TEST(ValueCellPainting, AHugeValueReadsInTheShortForm) {
     EXPECT_EQ(fitNumber(painter, font, 12.5, 63), QStringLiteral("12.50"));
     EXPECT_EQ(shortNumber(999960), QStringLiteral("1M"));
     EXPECT_EQ(shortNumber(12345), QStringLiteral("12.3k"));
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+namespace {
+// The dark (arrow) pixels of `image` on the row through `centre`, from 3 to `reach` pixels right of it.
+int darkPixelsRightOf(const QImage& image, QPoint centre, int reach) {
+    int dark = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = 3; dx <= reach; ++dx) {
+            const QColor c = image.pixelColor(centre + QPoint(dx, dy));
+            if (c.red() < 60 && c.green() < 60 && c.blue() < 60) ++dark;
+        }
+    return dark;
+}
+}  // namespace
+
+// A small cell (the cliff world beside the curves dock) drops detail rather than shrinking it past reading: the
+// Q view's numbers give way to its greedy arrows, the arrows and the S/C/T letters keep a readable size.
+TEST(ValueTableView, ASmallCellShowsArrowsInsteadOfUnreadableQNumbers) {
+    const CellDetail small = cellDetail(44), large = cellDetail(120);
+    EXPECT_FALSE(small.qNumbers);
+    EXPECT_TRUE(large.qNumbers);
+    EXPECT_TRUE(small.valueNumber);
+    EXPECT_FALSE(cellDetail(30).valueNumber);
+    for (const double size : {24.0, 30.0, 44.0, 60.0}) {
+        EXPECT_GE(cellDetail(size).badgeSide, std::min(12.0, size * 0.4)) << size;
+        EXPECT_GE(cellDetail(size).badgeFontPixels, 8) << size;
+        EXPECT_GE(cellDetail(size).minimumArrowLength, std::min(9.0, size * 0.3)) << size;
+    }
+    // Painted: dark blue wedges (their numbers would be white), the greedy move right drawn as a dark arrow.
+    CellContent content;
+    content.hasQ = true;
+    content.available = static_cast<core::ActionMask>((1u << core::kActionCount) - 1);
+    content.greedy = core::actionBit(core::Right);
+    for (double& q : content.q) q = 50;
+    const DivergingColourMap map(50.0);
+    QImage image(44, 44, QImage::Format_ARGB32);
+    image.fill(Qt::white);
+    {
+        QPainter painter(&image);
+        painter.setRenderHint(QPainter::Antialiasing);
+        paintQCell(painter, QRectF(0, 0, 44, 44), content, map);
+    }
+    EXPECT_GE(darkPixelsRightOf(image, QPoint(22, 22), 10), 8) << "no greedy arrow in the small Q cell";
+    // The V view's arrows in a 30-pixel cell (no room for a number) are arrows, not dots.
+    CellContent value;
+    value.hasValue = true;
+    value.greedy = core::actionBit(core::Right);
+    QImage small30(30, 30, QImage::Format_ARGB32);
+    small30.fill(Qt::white);
+    {
+        QPainter painter(&small30);
+        painter.setRenderHint(QPainter::Antialiasing);
+        paintValueCell(painter, QRectF(0, 0, 30, 30), value, map);
+    }
+    EXPECT_GE(darkPixelsRightOf(small30, QPoint(15, 15), 9), 6) << "the arrow of a 30-pixel cell is a dot";
 }
 
 }  // namespace crawlerlab::gui::testing

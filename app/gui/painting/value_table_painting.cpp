@@ -156,6 +156,18 @@ QColor currentStateColour() {
     return kCurrent;
 }
 
+CellDetail cellDetail(double cellPixels) {
+    const double size = qMax(0.0, cellPixels);
+    CellDetail detail;
+    // The fonts below 8 pixels are not drawn: fontOfHeight() would raise them to 8 in boxes made for less.
+    detail.qNumbers = size * 0.13 >= 8;
+    detail.valueNumber = size * 0.21 >= 8;
+    detail.minimumArrowLength = qMin(9.0, size * 0.32);
+    detail.badgeSide = qMin(qMax(size * 0.17, 12.0), size * 0.4);
+    detail.badgeFontPixels = qMax(8.0, detail.badgeSide * 0.78);
+    return detail;
+}
+
 void paintWallCell(QPainter& painter, const QRectF& cell) {
     painter.fillRect(cell, wallColour());
     painter.fillRect(cell, QBrush(QColor(110, 110, 110), Qt::DiagCrossPattern));
@@ -176,15 +188,19 @@ void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& co
     const double margin = qMax(2.0, size * 0.05);
     const QRectF numberBox(cell.left() + margin, cell.top() + size * 0.22, cell.width() - 2 * margin,
                            qMax(size * 0.26, numberFont.pixelSize() * 1.25));
-    if (content.hasValue) {
+    const CellDetail detail = cellDetail(size);
+    if (content.hasValue && detail.valueNumber) {
         painter.setPen(DivergingColourMap::textColourOn(background));
         const QString number = fitNumber(painter, numberFont, content.value, numberBox.width());
         painter.drawText(numberBox, Qt::AlignCenter, number);
     }
-    // Arrows start from a common hub below the number, one per tied greedy action, in the room the number leaves.
-    const double room = cell.bottom() - numberBox.bottom();
-    const QPointF hub(cell.center().x(), numberBox.bottom() + room / 2);
-    const double length = qMax(size * 0.15, qMin(size * 0.23, room / 2 - size * 0.04));
+    // Arrows start from a common hub below the number, one per tied greedy action, in the room the number leaves;
+    // a cell too small for a number has its arrows in the middle, never shrunk to dots.
+    const double room = detail.valueNumber ? cell.bottom() - numberBox.bottom() : cell.height();
+    const QPointF hub(cell.center().x(), detail.valueNumber ? numberBox.bottom() + room / 2 : cell.center().y());
+    const double length =
+        qMax(detail.minimumArrowLength,
+             detail.valueNumber ? qMax(size * 0.15, qMin(size * 0.23, room / 2 - size * 0.04)) : size * 0.32);
     for (int a = 0; a < core::kActionCount; ++a) {
         if (!core::hasAction(content.greedy, a)) continue;
         const bool tried = !content.visitedKnown || core::hasAction(content.visited, a);
@@ -195,6 +211,8 @@ void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& co
 void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map) {
     const double size = qMin(cell.width(), cell.height());
     const QFont labelFont = fontOfHeight(painter, size * 0.13, false);
+    const CellDetail detail = cellDetail(size);
+    const bool showNumbers = detail.qNumbers;
     for (int a = 0; a < core::kActionCount; ++a) {
         const QPolygonF shape = wedge(cell, a);
         const bool available = core::hasAction(content.available, a);
@@ -210,6 +228,7 @@ void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& conten
             painter.drawPolygon(shape);
         }
         // Left and right labels sit nearer the centre in narrower boxes, so neighbouring cells' numbers never touch.
+        if (!showNumbers) continue;
         const QPointF d = direction(a);
         const bool sideways = d.x() != 0;
         const double offset = sideways ? 0.28 : 0.33, boxWidth = sideways ? 0.4 : 0.5;
@@ -229,6 +248,15 @@ void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& conten
     painter.setPen(QPen(kArrow, qMax(2.0, size * 0.025)));
     for (int a = 0; a < core::kActionCount; ++a)
         if (core::hasAction(content.greedy, a)) painter.drawPolygon(wedge(cell, a));
+    // Without its numbers a small cell shows the greedy actions as the V view does: the colours still tell the
+    // values apart, the arrows the policy.
+    if (!showNumbers) {
+        for (int a = 0; a < core::kActionCount; ++a) {
+            if (!core::hasAction(content.greedy, a)) continue;
+            const bool tried = !content.visitedKnown || core::hasAction(content.visited, a);
+            drawArrow(painter, cell.center(), a, qMax(detail.minimumArrowLength, size * 0.3), tried);
+        }
+    }
 }
 
 QPointF cycleMarkCentre(const QRectF& cell) {
@@ -255,12 +283,14 @@ void paintCellMarks(QPainter& painter, const QRectF& cell, const CellContent& co
                                : content.isStart                        ? QStringLiteral("S")
                                                                         : QString();
         if (!letter.isEmpty()) {
-            const QRectF badge(cell.left() + size * 0.03, cell.top() + size * 0.03, size * 0.17, size * 0.17);
+            // Never smaller than a letter can be read in: a small cell's badge keeps 12 pixels.
+            const CellDetail detail = cellDetail(size);
+            const QRectF badge(cell.left() + size * 0.03, cell.top() + size * 0.03, detail.badgeSide, detail.badgeSide);
             painter.setPen(Qt::NoPen);
             painter.setBrush(content.kind == core::CellKind::Cliff ? QColor(230, 97, 1) : QColor(40, 40, 40));
             painter.drawRoundedRect(badge, size * 0.03, size * 0.03);
             painter.setPen(Qt::white);
-            painter.setFont(fontOfHeight(painter, size * 0.13, true));
+            painter.setFont(fontOfHeight(painter, detail.badgeFontPixels, true));
             painter.drawText(badge, Qt::AlignCenter, letter);
             painter.setBrush(Qt::NoBrush);
         }

@@ -53,6 +53,19 @@ int axisLabelStep(double cellPixels);
 /** The colour of a wall cell, and the amber that marks the current state (also in the colour picture). */
 QColor wallColour();
 QColor currentStateColour();
+/**
+ * What a cell of `cellPixels` (its shorter side) shows: small cells drop detail rather than shrink it past
+ * reading. The Q view's four numbers need an 8-pixel font in their wedges, else the cell shows its greedy
+ * arrows; V's number needs as much; arrows and the S/C/T badge keep a size that reads as what it is.
+ */
+struct CellDetail {
+    bool qNumbers = true;
+    bool valueNumber = true;
+    double minimumArrowLength = 0;  ///< pixels
+    double badgeSide = 0;           ///< pixels
+    double badgeFontPixels = 0;
+};
+CellDetail cellDetail(double cellPixels);
 void paintWallCell(QPainter& painter, const QRectF& cell);
 void paintValueCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map);
 void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& content, const DivergingColourMap& map);
