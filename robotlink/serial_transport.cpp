@@ -12,6 +12,26 @@
 
 namespace crawlerlab::robot {
 
+namespace {
+// Qt's reason in our own sentence, in the user's language (Qt's text stays in brackets for whoever looks further):
+// Qt's translations do not reach every string of QSerialPort, and "Permission error while locking the device"
+// does not say what to do.
+QString reasonOf(const QSerialPort& port) {
+    const QString qt = port.errorString();
+    switch (port.error()) {
+    case QSerialPort::PermissionError:
+        return QCoreApplication::translate("SerialTransport",
+                                           "another program uses the port, or this user may not open it (%1)")
+            .arg(qt);
+    case QSerialPort::DeviceNotFoundError:
+        return QCoreApplication::translate("SerialTransport", "there is no such port (%1)").arg(qt);
+    case QSerialPort::ResourceError:
+        return QCoreApplication::translate("SerialTransport", "the device went away (%1)").arg(qt);
+    default: return qt;
+    }
+}
+}  // namespace
+
 SerialTransport::SerialTransport() {
     clock_.start();
 }
@@ -25,7 +45,7 @@ bool SerialTransport::open(const QString& port, int baudRate) {
     baud_ = baudRate;
     if (!port_.open(QIODevice::ReadWrite)) {
         // In the user's language (QSerialPort's own reason too, from Qt's translations): the panel shows it.
-        error_ = QCoreApplication::translate("SerialTransport", "cannot open %1: %2").arg(port, port_.errorString());
+        error_ = QCoreApplication::translate("SerialTransport", "cannot open %1: %2").arg(port, reasonOf(port_));
         return false;
     }
     // Settings after open: QSerialPort applies them to the open descriptor (a pseudo-terminal accepts any rate).
@@ -48,7 +68,7 @@ bool SerialTransport::lost() {
     const auto e = port_.error();
     if (!port_.isOpen() || e == QSerialPort::ResourceError || e == QSerialPort::PermissionError ||
         e == QSerialPort::DeviceNotFoundError) {
-        if (error_.isEmpty()) error_ = port_.errorString();
+        if (error_.isEmpty()) error_ = reasonOf(port_);
         return true;
     }
 #ifdef Q_OS_UNIX

@@ -1819,6 +1819,54 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     </message>
 </context>
 <context>
+    <name>PresetNames</name>
+    <message>
+        <location filename="../app/gui/world/preset_names.cpp" line="+12" />
+        <source>4x3 world</source>
+        <translation>4x3-Welt</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Cliff walking</source>
+        <translation>Klippenwanderung</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Flat surface</source>
+        <translation>Flache Oberfläche</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>FrozenLake 4x4</source>
+        <translation>Zugefrorener See 4x4</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>FrozenLake 8x8</source>
+        <translation>Zugefrorener See 8x8</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Rough surface (deep snow)</source>
+        <translation>Raue Oberfläche (tiefer Schnee)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Gridworld with A and B</source>
+        <translation>Gitterwelt mit A und B</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Small gridworld</source>
+        <translation>Kleine Gitterwelt</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Windy gridworld</source>
+        <translation>Windige Gitterwelt</translation>
+    </message>
+</context>
+<context>
     <name>PythonAgent</name>
     <message>
         <location filename="../plugins/python_agent/python_agent.cpp" line="+132" />
@@ -2206,7 +2254,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>SerialTransport</name>
     <message>
-        <location filename="../robotlink/serial_transport.cpp" line="+28" />
+        <location filename="../robotlink/serial_transport.cpp" line="+23" />
+        <source>another program uses the port, or this user may not open it (%1)</source>
+        <translation>ein anderes Programm benutzt den Anschluss, oder dieser Benutzer darf ihn nicht öffnen (%1)</translation>
+    </message>
+    <message>
+        <location line="+4" />
+        <source>there is no such port (%1)</source>
+        <translation>diesen Anschluss gibt es nicht (%1)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>the device went away (%1)</source>
+        <translation>das Gerät ist verschwunden (%1)</translation>
+    </message>
+    <message>
+        <location line="+19" />
         <source>cannot open %1: %2</source>
         <translation>kann %1 nicht öffnen: %2</translation>
     </message>
@@ -3811,7 +3874,7 @@ Exit-Status:
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+61" />
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+62" />
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -4454,7 +4517,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+2" />
         <source>Seed</source>
-        <translation>Seed</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location line="+3" />
@@ -5039,7 +5102,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+3" />
         <source>Seed</source>
-        <translation>Seed</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location line="+66" />

@@ -88,6 +88,8 @@ TEST_F(GermanMessagesTest, TheRobotLinksErrorsAreGerman) {
     EXPECT_TRUE(message.startsWith(QString::fromUtf8("Verbinden fehlgeschlagen: kann /tmp/crawlerlab-no-such-port")))
         << message.toStdString();
     EXPECT_FALSE(message.contains(QStringLiteral("cannot"))) << message.toStdString();
+    // Qt's own reason (English where Qt has no translation for it) inside a German sentence.
+    EXPECT_TRUE(message.contains(QString::fromUtf8("diesen Anschluss gibt es nicht ("))) << message.toStdString();
 }
 
 TEST_F(GermanMessagesTest, AnExperimentsSweptNumbersUseTheDecimalComma) {

@@ -18,8 +18,10 @@
 #include "app/gui/run/run_controls.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/window/language_menu.h"
+#include "app/gui/world/preset_names.h"
 #include "gui_test_support.h"
 #include "sdk/translation.h"
+#include "sdk/world_file.h"
 
 namespace crawlerlab::gui::testing {
 
@@ -120,6 +122,20 @@ TEST_F(LanguageTest, TheLanguageMenuStoresTheChoiceForTheNextStart) {
     EXPECT_EQ(window->statusBar()->currentMessage(), "The language changes at the next start of CrawlerLab.");
     languages->actions().at(0)->trigger();
     EXPECT_EQ(storedLanguage(), "");
+}
+
+// The title bar names the preset in the window's language; every bundled preset has a German name.
+TEST_F(LanguageTest, PresetNamesAreInTheWindowsLanguage) {
+    ASSERT_EQ(installTranslations(QStringLiteral("de")), "de");
+    openWindow();
+    EXPECT_TRUE(window->windowTitle().startsWith(QString::fromUtf8("Flache Oberfläche")))
+        << window->windowTitle().toStdString();
+    for (const QString& preset : presetNames()) {
+        QString error;
+        const std::optional<World> world = loadWorld(QStringLiteral("preset:") + preset, &error);
+        ASSERT_TRUE(world) << error.toStdString();
+        EXPECT_NE(presetNameInLanguage(world->name), world->name) << preset.toStdString() << " has no German name";
+    }
 }
 
 // Started with --language de while the stored choice is the system's: the menu ticks the language the window

@@ -21,6 +21,7 @@
 #include "app/gui/run/value_table_view.h"
 #include "app/gui/window/main_window.h"
 #include "app/gui/window/window_settings.h"
+#include "app/gui/world/preset_names.h"
 #include "app/gui/world/world_chooser.h"
 #include "app/gui/world/world_document.h"
 #include "app/gui/world/world_editor_panel.h"
@@ -231,7 +232,7 @@ QString MainWindow::worldTitle() const {
     const QString learner = !environment     ? QString()
                             : port.isEmpty() ? environment->name()
                                              : tr("%1 at %2").arg(environment->name(), port);
-    const QString name = !document_->world().name.isEmpty()        ? document_->world().name
+    const QString name = !document_->world().name.isEmpty()        ? presetNameInLanguage(document_->world().name)
                          : !path.isEmpty()                         ? path.section(QLatin1Char('/'), -1)
                          : !session_.model() && !learner.isEmpty() ? learner
                                                                    : tr("untitled world");

@@ -4,6 +4,8 @@
 add_library(crawlerlab_gui_world STATIC
     world_autosave.cpp
     world_autosave.h
+    preset_names.cpp
+    preset_names.h
     save_places.cpp
     save_places.h
     world_chooser.cpp
