@@ -245,8 +245,9 @@ void paintQCell(QPainter& painter, const QRectF& cell, const CellContent& conten
     }
     painter.setBrush(Qt::NoBrush);
     // The greedy wedges get a heavy outline: the policy, read off the Q table.
+    // (A small cell shows arrows instead: the outline and an arrow over it read as a blot.)
     painter.setPen(QPen(kArrow, qMax(2.0, size * 0.025)));
-    for (int a = 0; a < core::kActionCount; ++a)
+    for (int a = 0; a < core::kActionCount && showNumbers; ++a)
         if (core::hasAction(content.greedy, a)) painter.drawPolygon(wedge(cell, a));
     // Without its numbers a small cell shows the greedy actions as the V view does: the colours still tell the
     // values apart, the arrows the policy.
