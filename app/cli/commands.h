@@ -38,5 +38,10 @@ void out(const QString& text);
 void err(const QString& text);
 /** Why standard output could not be written (an errno), 0 while everything printed reached it. */
 extern int outputError;
+/**
+ * Whether standard output can no longer be written: a write failed, or it is a pipe whose reader is gone. Checked
+ * at a long command's progress lines, which then stop; with SIGPIPE at its default this does not return.
+ */
+bool standardOutputLost();
 
 }  // namespace crawlerlab::cli

@@ -96,7 +96,10 @@ int learnCommand(const QStringList& args) {
         const RunSnapshot s = runner.snapshot();
         if (!s.failure.isEmpty())
             throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1").arg(s.failure));
+        // A closed output stops the run here, not after it: main() says why.
+        if (standardOutputLost()) return 1;
         if (!quiet) print(progressLine(s, world));
+        if (standardOutputLost()) return 1;
     }
     const RunSnapshot s = runner.snapshot();
     const MetricLog log = runner.metrics();

@@ -7,7 +7,11 @@
 #include <QApplication>
 #endif
 #include <QGuiApplication>
+#include <poll.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -71,6 +75,20 @@ void out(const QString& text) {
     if (std::fputs(terminalText(text).toUtf8().constData(), stdout) == EOF || std::fflush(stdout) != 0)
         if (!outputError) outputError = errno ? errno : EIO;
 }
+// A reader that went away (`| head -1`) is noticed at the command's next progress line, not after a long run that
+// writes nothing to standard output until its end (`learn --csv -`): a pipe without a reader polls as an error.
+// The command then ends as a failed write would end it: by SIGPIPE while that signal does its default, else with
+// the error main() reports ("cannot write standard output: Broken pipe", exit code 1).
+bool standardOutputLost() {
+    if (outputError) return true;
+    pollfd output = {STDOUT_FILENO, 0, 0};
+    if (poll(&output, 1, 0) != 1 || !(output.revents & POLLERR)) return false;
+    struct sigaction now = {};
+    if (sigaction(SIGPIPE, nullptr, &now) == 0 && now.sa_handler == SIG_DFL) raise(SIGPIPE);  // blocked: pends
+    outputError = EPIPE;
+    return true;
+}
+
 void err(const QString& text) {
     std::fputs(terminalText(text).toUtf8().constData(), stderr);
     std::fflush(stderr);

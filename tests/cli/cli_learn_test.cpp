@@ -2,13 +2,36 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <QFile>
 #include <QJsonArray>
 #include <QTemporaryDir>
+#include <csignal>
 
 #include "cli_runner.h"
 
+using crawlerlab::testing::CliResult;
 using crawlerlab::testing::runCli;
+using crawlerlab::testing::runCliIn;
+
+namespace {
+// `learn ... --csv -` with standard output a pipe whose reader is gone (`| head -1` that has its line), SIGPIPE
+// as the shell left it: at its default, or ignored (`trap '' PIPE`).
+CliResult learnIntoAClosedPipe(bool ignoreSigpipe, QProcess& p) {
+    int ends[2];
+    if (pipe(ends) != 0) return {};
+    ::close(ends[0]);
+    const int writeEnd = ends[1];
+    p.setChildProcessModifier([writeEnd, ignoreSigpipe] {
+        dup2(writeEnd, STDOUT_FILENO);
+        std::signal(SIGPIPE, ignoreSigpipe ? SIG_IGN : SIG_DFL);
+    });
+    const CliResult r = runCliIn(p, {"learn", "preset:cliff", "--steps", "2000000", "--csv", "-"});
+    ::close(writeEnd);
+    return r;
+}
+}  // namespace
 
 TEST(CliLearn, OnlineValueIterationLearnsTheOptimalFlatGait) {
     const auto r = runCli({"learn", "crawler:flat", "--algorithm", "valueiteration", "--gamma", "0.95", "--epsilon",
@@ -75,4 +98,18 @@ TEST(CliLearn, SarsaRunsOnAnEpisodicWorld) {
     const auto r = runCli({"learn", "preset:windy", "--algorithm", "sarsa", "--episodes", "200", "--json"});
     ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_EQ(r.json()["episodes"].toInt(), 200);
+}
+
+// A reader that went away stops the run at its first progress line instead of after every step (`--csv -` writes
+// standard output only at the end; 20 million steps into `| head -1` once ran for minutes before failing).
+TEST(CliLearn, AClosedOutputPipeStopsTheRunAtItsFirstProgressLine) {
+    QProcess byDefault;
+    const CliResult r = learnIntoAClosedPipe(false, byDefault);
+    EXPECT_EQ(byDefault.exitStatus(), QProcess::CrashExit) << "ended by SIGPIPE, as `| head` expects";
+    EXPECT_EQ(r.err.count("step "), 0) << r.err.toStdString();
+
+    QProcess ignoring;
+    const CliResult i = learnIntoAClosedPipe(true, ignoring);
+    EXPECT_EQ(i.exitCode, 1);
+    EXPECT_EQ(i.err.toStdString(), "crawlerlab-cli: cannot write standard output: Broken pipe\n");
 }
