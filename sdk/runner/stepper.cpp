@@ -23,14 +23,14 @@ struct StepScope {
     explicit StepScope(bool& f) : flag(f) { flag = true; }
     ~StepScope() { flag = false; }
 };
+}  // namespace
 
-QString actionList(ActionMask mask) {
+QString Stepper::actionList(ActionMask mask) {
     QStringList names;
     for (int a = 0; a < core::kActionCount; ++a)
         if (core::hasAction(mask, a)) names << QString::fromLatin1(core::actionName(a));
     return names.join(QStringLiteral(", "));
 }
-}  // namespace
 
 void Stepper::attach(Environment& environment, Agent& agent, long long episodeStepLimit, const PluginNames& names) {
     environment_ = &environment;

@@ -113,8 +113,11 @@ private:
     QString agentName() const;
     QString environmentName() const;
     QString stateName(core::StateId state) const;
+    /** "down, right": the actions of `mask`, in their order. */
+    static QString actionList(core::ActionMask mask);
     QString messageOfCurrentException() const;
-    QString checkSnapshot(const AgentSnapshot& snapshot) const;
+    /** Why `snapshot` cannot be shown, given each state's `available` actions; empty when it can. */
+    QString checkSnapshot(const AgentSnapshot& snapshot, const std::vector<core::ActionMask>& available) const;
     bool startEpisode();
 
     Environment* environment_ = nullptr;

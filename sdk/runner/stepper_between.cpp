@@ -7,7 +7,7 @@
 
 namespace crawlerlab {
 
-QString Stepper::checkSnapshot(const AgentSnapshot& s) const {
+QString Stepper::checkSnapshot(const AgentSnapshot& s, const std::vector<core::ActionMask>& available) const {
     const size_t states = static_cast<size_t>(states_);
     const auto wrong = [&](const char* table, size_t size, const QString& expected) {
         return tr("%1: the snapshot of %2 has %3 entries in %4, expected %5")
@@ -39,6 +39,19 @@ QString Stepper::checkSnapshot(const AgentSnapshot& s) const {
     for (const QString& problem : {notFinite("values", s.values, 1), notFinite("q", s.q, core::kActionCount),
                                    notFinite("rewards", s.rewards, core::kActionCount)})
         if (!problem.isEmpty()) return problem;
+    // A greedy action the state does not have (into a wall, out of a terminal) would be drawn as an arrow and
+    // followed by every cycle and evaluation measured from the snapshot.
+    for (size_t i = 0; i < states; ++i) {
+        const core::ActionMask foreign = s.policy[i] & static_cast<core::ActionMask>(~available[i]);
+        if (foreign == 0) continue;
+        const auto state = static_cast<core::StateId>(i);
+        const QString actions = QString::fromLatin1(core::actionName(core::firstAction(foreign)));
+        if (available[i] == 0)
+            return tr("%1: the snapshot of %2 has %3 in its policy for %4, which has no action")
+                .arg(where(), agentName(), actions, stateName(state));
+        return tr("%1: the snapshot of %2 has %3 in its policy for %4, which has only %5")
+            .arg(where(), agentName(), actions, stateName(state), actionList(available[i]));
+    }
     return QString();
 }
 
@@ -51,7 +64,10 @@ bool Stepper::snapshot(AgentSnapshot& out) {
     try {
         calling(true, "snapshot");
         out = agent_->snapshot();
-        const QString problem = checkSnapshot(out);
+        std::vector<core::ActionMask> available(static_cast<size_t>(states_));
+        calling(false, "availableActions");
+        for (core::StateId state = 0; state < states_; ++state) available[state] = environment_->availableActions(state);
+        const QString problem = checkSnapshot(out, available);
         if (problem.isEmpty()) return true;
         failure_ = problem;
     } catch (...) {

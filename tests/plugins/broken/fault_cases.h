@@ -54,6 +54,10 @@ inline const FaultCase kFaultCases[] = {
     {"nan-value", 0,
      "before the first step: the snapshot of the agent test-faulty has nan in values of state 3 (row 0, column 3)",
      true},
+    {"unavailable-in-policy", 0,
+     "before the first step: the snapshot of the agent test-faulty has up in its policy for state 0 (row 0, column "
+     "0), which has only down, right",
+     true},
 };
 
 /**

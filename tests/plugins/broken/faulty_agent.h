@@ -32,6 +32,7 @@ enum class Fault {
     EmptySnapshot,
     ShortSnapshot,
     NaNValue,  ///< V of state 3 is NaN in every snapshot
+    UnavailableInPolicy,  ///< every snapshot's policy for state 0 holds up too, which state 0 does not have
     // Faults no process survives (fault_cases.h: kProcessFaultCases), in act():
     Segfault,  ///< a segmentation fault
     Abort,     ///< std::abort(), as a failed assert() does
@@ -100,6 +101,7 @@ public:
         }
         if (fault_ == Fault::ShortSnapshot) s.policy.pop_back();
         if (fault_ == Fault::NaNValue && s.values.size() > 3) s.values[3] = std::numeric_limits<float>::quiet_NaN();
+        if (fault_ == Fault::UnavailableInPolicy && !s.policy.empty()) s.policy[0] |= core::actionBit(0);
         return s;
     }
     bool setParameters(const ParameterSet&, QString*) override { return true; }
@@ -138,6 +140,7 @@ inline Fault faultNamed(const QString& name) {
         {"empty-snapshot", Fault::EmptySnapshot},
         {"short-snapshot", Fault::ShortSnapshot},
         {"nan-value", Fault::NaNValue},
+        {"unavailable-in-policy", Fault::UnavailableInPolicy},
         {"segfault", Fault::Segfault},
         {"abort", Fault::Abort},
         {"exit-0", Fault::Exit0},
