@@ -14,6 +14,12 @@ namespace crawlerlab {
 
 using namespace core;
 
+namespace {
+// Values (or, online, the range of the rewards seen) past the float range: no divergence, a world whose numbers
+// floats cannot hold. `solve` says the same.
+const char kOverflow[] = "the values left the float range (±3.4e38): scale the rewards down";
+}  // namespace
+
 ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
     ParameterDescriptions descriptions = {
         ParameterDescription::real(
@@ -168,7 +174,7 @@ void ValueIterationAgent::learn(const Transition& transition) {
         residual_ = planner_->residual();
         // The planner's own proof (core/divergence_proof.h), or values that are no longer finite.
         if (planner_->stop() == StopReason::Overflow)
-            throw RunStopped("the values left the float range (±3.4e38): scale the rewards down");
+            throw RunStopped(kOverflow);
         if (planner_->stop() == StopReason::Diverging)
             throw RunStopped(
                 divergence::message(options_.gamma, planner_->divergence(), residual_).toUtf8().constData());
@@ -176,6 +182,8 @@ void ValueIterationAgent::learn(const Transition& transition) {
     }
     if (!online_ || transition.action < 0 || !inRange(transition.state)) return;
     residual_ = online_->learn(transition.state, transition.action, transition.reward);
+    // Rewards of ±3e38 have a range (the optimism's unit) that a float cannot hold, though V may be finite.
+    if (!isFiniteValue(residual_)) throw RunStopped(kOverflow);
     if (options_.gamma >= 1 && divergence::onlineValuesUnbounded(values_, rewards_, options_.initialReward))
         throw RunStopped(
             divergence::message(options_.gamma, divergence::direction(values_), residual_).toUtf8().constData());

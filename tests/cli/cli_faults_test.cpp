@@ -10,6 +10,7 @@
 
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -87,6 +88,27 @@ TEST(CliFaults, ValuesPastTheFloatRangeAreAnOverflowAndARunTimeFailure) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.out.contains("overflow after")) << r.out.toStdString();
     EXPECT_TRUE(r.err.contains("the values left the float range")) << r.err.toStdString();
+}
+
+// Rewards of +-3e38 in a two-cell cycle: V = (3e38 - 0.9 * 3e38) / (1 - 0.81) = +-1.58e38 by hand, which `solve`
+// finds, but the online learner's numbers (the rewards' range, 6e38) leave the float range: that is said in the
+// planner's words, never as values turned NaN.
+TEST(CliFaults, OnlineValueIterationPastTheFloatRangeSaysSoAsThePlannerDoes) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("cycle.world.json");
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format":"crawlerlab.world","version":1,"rows":1,"cols":2,"map":["S."],
+                "rewards":{"right":[[3e38,0]],"left":[[0,-3e38]]}})");
+    f.close();
+    const auto solved = runCli({"solve", path, "--gamma", "0.9", "--json"}, {"LANGUAGE=en"});
+    ASSERT_EQ(solved.exitCode, 0) << solved.err.toStdString();
+    EXPECT_NEAR(solved.json()["values"].toArray()[0].toArray()[0].toDouble(), 1.5789e38, 1e34);
+    const auto r = runCli({"learn", path, "--gamma", "0.9", "--steps", "100", "--algorithm", "valueiteration"},
+                          {"LANGUAGE=en"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.contains("the values left the float range (±3.4e38): scale the rewards down"))
+        << r.err.toStdString();
 }
 
 // The same words as the GUI's runner and an experiment give for this plugin (fault_cases.h); a fault before the
