@@ -8,6 +8,7 @@
 #include "sdk/plugin/plugin_factory.h"
 #include "sdk/world.h"
 #include "sdk/world_file.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -68,8 +69,10 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
     setup.agent = createAgent(*agentPlugin, id, parameters, seed, &error);
     if (!setup.agent)
         throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--algorithm %1: %2").arg(algorithm, error));
-    setup.names.agent = id;
-    setup.names.environment = environmentChoice(a.positional()[0]).plugin;
+    // The names are for messages only: a line break or an escape sequence in a plugin's id must not split or
+    // colour the line that names it (also in the watching process's message, which reads them off the board).
+    setup.names.agent = displayText(id);
+    setup.names.environment = displayText(environmentChoice(a.positional()[0]).plugin);
     setup.environment = environment(a.positional()[0], seed);
     const World* model = setup.environment->model();
     if (!model)

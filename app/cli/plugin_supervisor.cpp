@@ -21,6 +21,7 @@
 
 #include "sdk/plugin/plugin_call_board.h"
 #include "sdk/runner/stepper.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -77,7 +78,8 @@ QString textOf(const char* chars, std::size_t size) {
 QString messageAbout(const ThreadRecord& record, const QString& what, const QString& detail) {
     const auto callee = Callee(record.callee.load(std::memory_order_relaxed));
     const auto phase = Phase(record.phase.load(std::memory_order_relaxed));
-    const QString who = Stepper::pluginName(callee, textOf(record.name, sizeof record.name));
+    // A plugin file's path or an experiment's plugin id can hold a line break: the message stays one line.
+    const QString who = Stepper::pluginName(callee, displayText(textOf(record.name, sizeof record.name)));
     const QString function = textOf(record.function, sizeof record.function);
     const QString done = what.arg(who, function, detail);
     if (phase == Phase::Loading)

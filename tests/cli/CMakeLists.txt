@@ -12,14 +12,15 @@ crawlerlab_add_test(cli_tests
     cli_runner.h
   LIBS Qt6::Core)
 add_dependencies(cli_tests crawlerlab-cli)
-target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins")
+target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/test-plugins"
+                                             CRAWLERLAB_ODD_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins/odd-plugins")
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 if(CRAWLERLAB_SANITIZE)
   target_compile_definitions(cli_tests PRIVATE CRAWLERLAB_SANITIZED_BUILD)
 endif()
 add_dependencies(cli_tests crawlerlab_test_good crawlerlab_test_wrong_iid crawlerlab_test_api_mismatch
                  crawlerlab_test_null_factory crawlerlab_test_not_a_plugin crawlerlab_test_faulty
-                 crawlerlab_test_faulty_environment)
+                 crawlerlab_test_faulty_environment crawlerlab_test_control_id)
 
 # The classroom exercises (docs/exercises.md): each runs a shipped experiment file with the real CLI (whose
 # experiment command needs the charts of a build with the GUI).

@@ -77,5 +77,19 @@ TEST(CliWatchedPlugins, AMistypedTimeLimitIsAUsageError) {
               0);
 }
 
+// A plugin id with a line break and an escape sequence: the message naming it stays one line, whether the run
+// stopped it (the throw) or the watching process did (the crash). It was split over two lines.
+TEST(CliWatchedPlugins, APluginIdWithControlCharactersStaysOnTheLineThatNamesIt) {
+    const QString plugin = QStringLiteral(CRAWLERLAB_ODD_PLUGIN_DIR "/libcrawlerlab_test_control_id.so");
+    for (const char* fault : {"throw", "segfault"}) {
+        const auto r = runCli({"learn", "preset:flat", "--algorithm", plugin, "--set", QString("fault=") + fault,
+                               "--steps", "100", "--quiet"},
+                              {"LANGUAGE=en"});
+        EXPECT_EQ(r.exitCode, 1) << fault;
+        EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains("after step 2: the agent test-\\x0asplit\\x1b[31m ")) << r.err.toStdString();
+    }
+}
+
 }  // namespace
 }  // namespace crawlerlab::testing

@@ -24,6 +24,10 @@ crawlerlab_add_plugin(crawlerlab_test_faulty_environment
           broken/fault_cases.h
   OUTPUT_DIRECTORY ${test_plugin_dir})
 list(APPEND test_plugins crawlerlab_test_faulty_environment)
+# An agent whose id holds control characters, in a folder of its own (the registry tests count the others).
+crawlerlab_add_plugin(crawlerlab_test_control_id
+  SOURCES broken/control_id_plugin.cpp broken/control_id.json broken/faulty_agent.h
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/odd-plugins)
 
 crawlerlab_add_test(plugin_tests
   SOURCES
