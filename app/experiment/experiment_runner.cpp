@@ -129,11 +129,23 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         Stepper stepper;
         stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v)});
         AgentSnapshot snapshot;
-        // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file.
+        // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file,
+        // and is put under the part of the file that chose the plugin the message names first (after "at the
+        // start: "), so that a broken environment is not blamed on the algorithm.
+        const QString environmentNamed = QStringLiteral(": ") +
+                                         Stepper::pluginName(plugin_calls::Callee::Environment, spec.environmentFor(v)) +
+                                         QLatin1Char(' ');
+        const auto blamed = [&](const QString& failure) {
+            const int environmentAt = failure.indexOf(environmentNamed);
+            const int agentAt = failure.indexOf(
+                QStringLiteral(": ") + Stepper::pluginName(plugin_calls::Callee::Agent, spec.algorithmFor(v)) + ' ');
+            return environmentAt >= 0 && (agentAt < 0 || environmentAt < agentAt) ? QStringLiteral("environment")
+                                                                                  : QStringLiteral("algorithm");
+        };
         if (!stepper.begin(&why))
             return stepper.failure().isEmpty() ? fail(QStringLiteral("algorithm"), why)
-                                               : faultOfAPlugin(QStringLiteral("algorithm"), why);
-        if (!stepper.snapshot(snapshot)) return faultOfAPlugin(QStringLiteral("algorithm"), stepper.failure());
+                                               : faultOfAPlugin(blamed(why), why);
+        if (!stepper.snapshot(snapshot)) return faultOfAPlugin(blamed(stepper.failure()), stepper.failure());
     }
     return true;
 }

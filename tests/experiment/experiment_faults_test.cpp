@@ -80,7 +80,7 @@ TEST(ExperimentFaults, AFaultyEnvironmentStopsEveryRunWithTheMessageTheRunnerGiv
         const std::optional<ExperimentResults> results = runExperiment(file, &error);
         if (c.atSetup) {
             EXPECT_FALSE(results) << c.name;
-            EXPECT_EQ(error.toStdString(), std::string("algorithm: ") + c.message);
+            EXPECT_EQ(error.toStdString(), std::string("environment: ") + c.message);
             continue;
         }
         ASSERT_TRUE(results) << error.toStdString();
