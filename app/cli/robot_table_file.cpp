@@ -5,13 +5,16 @@
 #include <QCoreApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QStringList>
 #include <cmath>
 #include <cstring>
 
 #include "arguments.h"
+#include "core/protocol/wire.h"
 #include "robotlink/table_json.h"
 #include "sdk/input_file.h"
 #include "sdk/json_duplicate_keys.h"
+#include "sdk/world_json_read.h"
 
 namespace crawlerlab::cli {
 
@@ -37,12 +40,19 @@ TableFile readTableFile(const QString& file) {
     if (!text) fail(reason);
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
-    if (doc.isNull()) fail(parseError.errorString());
+    if (doc.isNull())
+        fail(QStringLiteral("%1: %2").arg(worldjson::lineAndColumn(*text, parseError.offset), parseError.errorString()));
     if (!doc.isObject())
         fail(QCoreApplication::translate("CrawlerLabCli", "expected a JSON object, as get --out writes"));
     if (const QString repeated = firstDuplicateKey(*text); !repeated.isEmpty())
         fail(QCoreApplication::translate("CrawlerLabCli", "%1: the key appears twice").arg(repeated));
     const QJsonObject o = doc.object();
+    // What `robot get --out` writes, and nothing else: a misspelt key ("value") would be dropped without a word.
+    static const QStringList kKeys = {"rows", "cols", "rewards", "values", "rewards_crc", "values_crc"};
+    for (const QString& key : o.keys())
+        if (!kKeys.contains(key))
+            fail(QCoreApplication::translate("CrawlerLabCli", "%1: unknown key (expected %2)")
+                     .arg(key, kKeys.join(QStringLiteral(", "))));
     for (const char* key : {"rows", "cols"}) {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined()) continue;
@@ -59,6 +69,27 @@ TableFile readTableFile(const QString& file) {
     if (o.contains("values") &&
         !(t.values = robot::tableFromJson(o["values"], proto::TableId::Values, t.cols, &reason)))
         fail(reason);
+    // The checksums get writes: a table edited since, or a checksum typed by hand, is not put unnoticed.
+    const auto checkCrc = [&](const char* key, const std::optional<std::vector<uint8_t>>& table, const char* of) {
+        const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined()) return;
+        const double d = v.toDouble(-1);
+        if (!v.isDouble() || d < 0 || d > 65535 || d != std::floor(d))
+            fail(QCoreApplication::translate("CrawlerLabCli", "%1: expected a whole number from 0 to 65535").arg(key));
+        if (!table)
+            fail(QCoreApplication::translate("CrawlerLabCli", "%1: the file has no %2").arg(key, QLatin1String(of)));
+        const uint16_t crc = proto::crc16(table->data(), table->size());
+        if (crc != static_cast<uint16_t>(d))
+            fail(QCoreApplication::translate("CrawlerLabCli",
+                                             "%1: %2 is not the checksum of the %3 (%4): they changed after get; "
+                                             "remove the key to put them as they are")
+                     .arg(QLatin1String(key))
+                     .arg(static_cast<int>(d))
+                     .arg(QLatin1String(of))
+                     .arg(crc));
+    };
+    checkCrc("rewards_crc", t.rewards, "rewards");
+    checkCrc("values_crc", t.values, "values");
     return t;
 }
 

@@ -140,5 +140,36 @@ TEST(CliRobotInput, ATableFileWithAKeyTwiceOrNotJsonIsRefused) {
     EXPECT_EQ(r.err, "crawlerlab-cli robot: put /dev/zero: it is a device or a pipe, not a regular file\n");
 }
 
+// What `robot get --out` writes and nothing else: a misspelt key, a checksum that is not the table's (a table
+// edited after get) and a syntax error are refused, the last with its line and column. All were "put: ok" or
+// Qt's words without a place.
+TEST(CliRobotInput, AnUnknownKeyAWrongChecksumOrASyntaxErrorIsRefusedSayingWhere) {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("t.json");
+    const auto put = [&](const QByteArray& text) {
+        QFile f(path);
+        EXPECT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(text);
+        f.close();
+        return robot({"put", path});
+    };
+    auto r = put(R"({"rows": 1, "cols": 1, "values": [0], "speed": 3})");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_EQ(r.err.toStdString(), QString("crawlerlab-cli robot: put %1: speed: unknown key (expected rows, cols, "
+                                           "rewards, values, rewards_crc, values_crc)\n")
+                                       .arg(path)
+                                       .toStdString());
+    r = put(R"({"rows": 1, "cols": 1, "values": [0], "values_crc": 1})");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.startsWith(QString("crawlerlab-cli robot: put %1: values_crc: 1 is not the checksum of the "
+                                         "values (")
+                                     .arg(path)))
+        << r.err.toStdString();
+    r = put("{\n  \"values\": [1,\n    2 3]\n}\n");
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.startsWith(QString("crawlerlab-cli robot: put %1: line 3, column ").arg(path)))
+        << r.err.toStdString();
+}
+
 }  // namespace
 }  // namespace crawlerlab::testing
