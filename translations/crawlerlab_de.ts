@@ -247,6 +247,7 @@
     <message>
         <location line="+29"/>
         <location line="+2"/>
+        <location filename="../app/cli/plugin_supervisor.cpp" line="+92"/>
         <location filename="../app/cli/solve_command.cpp" line="+59"/>
         <location line="+4"/>
         <source>%1: %2</source>
@@ -254,8 +255,13 @@
     </message>
     <message>
         <location line="+8"/>
-        <source>%1, seed %2: the run stopped: %3</source>
-        <translation>%1, Seed %2: der Lauf wurde angehalten: %3</translation>
+        <source>%1: the run stopped: %2</source>
+        <translation>%1: der Lauf wurde angehalten: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, seed %2</source>
+        <translation>%1, Seed %2</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -295,7 +301,7 @@
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+27"/>
+        <location filename="../app/cli/plugin_setup.cpp" line="+28"/>
         <source>--set: expected key=value, got &quot;%1&quot;</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
@@ -321,7 +327,7 @@
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+18"/>
         <source>%1: the environment has no model to show</source>
         <translation>%1: die Umgebung hat kein Modell, das sich zeigen ließe</translation>
     </message>
@@ -396,12 +402,12 @@
         <translation>%1: die gierige Strategie hat keinen Zyklus</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_table_file.cpp" line="+31"/>
+        <location filename="../app/cli/robot_table_file.cpp" line="+34"/>
         <source>put %1: %2</source>
         <translation>put %1: %2</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>expected a JSON object, as get --out writes</source>
         <translation>erwartet: ein JSON-Objekt, wie get --out es schreibt</translation>
     </message>
@@ -411,12 +417,32 @@
         <translation>%1: der Schlüssel kommt zweimal vor</translation>
     </message>
     <message>
+        <location line="+6"/>
+        <source>%1: unknown key (expected %2)</source>
+        <translation>%1: unbekannter Schlüssel (erwartet: %2)</translation>
+    </message>
+    <message>
         <location line="+7"/>
         <source>%1: expected a whole number from 1 to 255</source>
         <translation>%1: erwartet: eine ganze Zahl von 1 bis 255</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
+        <source>%1: expected a whole number from 0 to 65535</source>
+        <translation>%1: erwartet wird eine ganze Zahl von 0 bis 65535</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the file has no %2</source>
+        <translation>%1: die Datei hat keine %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2 is not the checksum of the %3 (%4): they changed after get; remove the key to put them as they are</source>
+        <translation>%1: %2 ist nicht die Prüfsumme der %3 (%4): sie wurden nach get geändert; entfernen Sie den Schlüssel, um sie so zu übertragen, wie sie sind</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>put %1: the file is for a %2x%3 grid, the robot has %4x%5</source>
         <translation>put %1: die Datei ist für ein %2x%3-Raster, der Roboter hat %4x%5</translation>
     </message>
@@ -468,7 +494,7 @@
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_table_file.cpp" line="-24"/>
+        <location filename="../app/cli/robot_table_file.cpp" line="-45"/>
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
@@ -656,7 +682,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/main.cpp" line="+141"/>
+        <location filename="../app/cli/main.cpp" line="+159"/>
         <source>crawlerlab-cli: --language needs a language, e.g. --language de
 </source>
         <translation>crawlerlab-cli: --language braucht eine Sprache, z. B. --language de
@@ -875,7 +901,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Dateiende-Datensatz fehlt (eine abgeschnittene Datei?)</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_supervisor.cpp" line="+84"/>
+        <location filename="../app/cli/plugin_supervisor.cpp" line="-6"/>
         <source>%1 while it was loaded</source>
         <translation>%1 (beim Laden)</translation>
     </message>
@@ -885,12 +911,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>der Lauf wurde angehalten: %1: %2</translation>
     </message>
     <message>
-        <location line="+194"/>
+        <location line="+213"/>
         <source>%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)</source>
         <translation>%1 ist aus %2() nicht innerhalb von %3 s zurückgekehrt (CRAWLERLAB_PLUGIN_TIMEOUT)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+15"/>
+        <source>the process crashed (signal %3) outside a plugin call; the last call was %2() of %1</source>
+        <translation>der Prozess ist außerhalb eines Plugin-Aufrufs abgestürzt (Signal %3); der letzte Aufruf war %2() von %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>%1 crashed in %2() (signal %3)</source>
         <translation>%1 ist in %2() abgestürzt (Signal %3)</translation>
     </message>
@@ -2379,7 +2410,7 @@ Exit-Status:
 <context>
     <name>ValueIterationAgent</name>
     <message>
-        <location filename="../plugins/valueiteration/value_iteration_agent.cpp" line="+20"/>
+        <location filename="../plugins/valueiteration/value_iteration_agent.cpp" line="+26"/>
         <source>Discount γ</source>
         <translation>Diskontfaktor γ</translation>
     </message>
@@ -2444,7 +2475,7 @@ Exit-Status:
         <translation>die Wertiteration braucht ein Modell der Welt, die Züge δ(s,a)</translation>
     </message>
     <message>
-        <location line="+135"/>
+        <location line="+137"/>
         <source>the saved values are for another number of states</source>
         <translation>die gespeicherten Werte gehören zu einer anderen Anzahl von Zuständen</translation>
     </message>
@@ -2882,7 +2913,12 @@ Exit-Status:
         <translation>die Umgebung %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; gib &quot;steps&quot; an</translation>
     </message>
     <message>
-        <location line="+151"/>
+        <location line="+136"/>
+        <source>%1, seed %2</source>
+        <translation>%1, Seed %2</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -3112,7 +3148,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+60"/>
-        <location filename="../sdk/runner/stepper_between.cpp" line="+110"/>
+        <location filename="../sdk/runner/stepper_between.cpp" line="+126"/>
         <source>%1: %2 has a grid of %3 x %4 states</source>
         <translation>%1: %2 hat ein Raster aus %3 x %4 Zuständen</translation>
     </message>
@@ -3167,7 +3203,7 @@ Exit-Status:
         <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
     </message>
     <message>
-        <location filename="../sdk/runner/stepper_between.cpp" line="-97"/>
+        <location filename="../sdk/runner/stepper_between.cpp" line="-113"/>
         <source>%1: the snapshot of %2 has %3 entries in %4, expected %5</source>
         <translation>%1: der Schnappschuss von %2 hat %3 Einträge in %4, erwartet: %5</translation>
     </message>
@@ -3183,7 +3219,17 @@ Exit-Status:
         <translation>%1: der Schnappschuss von %2 hat %3 in %4 von %5%6</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
+        <source>%1: the snapshot of %2 has %3 in its policy for %4, which has no action</source>
+        <translation>%1: der Schnappschuss von %2 hat %3 in seiner Strategie für %4, das keine Aktion hat</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the snapshot of %2 has %3 in its policy for %4, which has only %5</source>
+        <translation>%1: der Schnappschuss von %2 hat %3 in seiner Strategie für %4, das nur %5 hat</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>%1: the run has not begun</source>
         <translation>%1: der Lauf hat nicht begonnen</translation>
     </message>

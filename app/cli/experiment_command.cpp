@@ -92,10 +92,11 @@ int experimentCommand(const QStringList& args) {
         for (const RunResult& run : results->runs) {
             if (run.failure.isEmpty()) continue;
             ++stopped;
-            err(QCoreApplication::translate("CrawlerLabCli", "%1, seed %2: the run stopped: %3")
-                    .arg(displayText(spec->valueLabel(run.valueIndex)))
-                    .arg(run.seed)
-                    .arg(run.failure) +
+            err(QCoreApplication::translate("CrawlerLabCli", "%1: the run stopped: %2")
+                    .arg(displayText(QCoreApplication::translate("CrawlerLabCli", "%1, seed %2")
+                                         .arg(spec->valueLabel(run.valueIndex))
+                                         .arg(run.seed)),
+                         run.failure) +
                 "\n");
         }
     const int total = spec->runCount();

@@ -84,8 +84,12 @@ QString messageAbout(const ThreadRecord& record, const QString& what, const QStr
     const QString done = what.arg(who, function, detail);
     if (phase == Phase::Loading)
         return QCoreApplication::translate("CrawlerLabCli", "%1 while it was loaded").arg(done);
-    return QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1: %2")
-        .arg(Stepper::whereText(phase, record.step.load(std::memory_order_relaxed)), done);
+    const QString stopped = QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1: %2")
+                                .arg(Stepper::whereText(phase, record.step.load(std::memory_order_relaxed)), done);
+    // An experiment's run, named as the experiment names one that stopped, so that it can be run again alone.
+    const QString run = textOf(record.run, sizeof record.run);
+    if (run.isEmpty()) return stopped;
+    return QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(displayText(run), stopped);
 }
 
 QString signalName(int signal) {
@@ -102,6 +106,21 @@ const ThreadRecord* culprit(const Board& board, int crashSignal) {
     for (int i = 0; i < used; ++i)
         if (board.threads[i].inCall.load(std::memory_order_acquire)) return &board.threads[i];
     return nullptr;
+}
+
+// The call under way, else the one with the most steps behind it (the latest of a run's threads): what the child
+// did last, for a crash outside any call. Null when no plugin was ever called.
+const ThreadRecord* lastCall(const Board& board) {
+    const int used = std::min(board.threadsUsed.load(std::memory_order_acquire), Board::kThreads);
+    const ThreadRecord* last = nullptr;
+    for (int i = 0; i < used; ++i) {
+        const ThreadRecord& record = board.threads[i];
+        if (record.inCall.load(std::memory_order_acquire)) return &record;
+        if (record.function[0] && (!last || record.step.load(std::memory_order_relaxed) >=
+                                                last->step.load(std::memory_order_relaxed)))
+            last = &record;
+    }
+    return last;
 }
 
 // Watches the plugin calls while the child runs: a call whose sequence number has not moved for `limit` is frozen.
@@ -283,11 +302,27 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
                                QString::number(pluginCallTimeoutSeconds()));
     } else if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
-        const ThreadRecord* record = endsFromOutside(signal) ? nullptr : culprit(*board, signal);
-        if (!record) return endLikeTheChild(signal);
-        prepareMessages(argc, argv);
-        message = messageAbout(*record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"),
-                               QStringLiteral("%1, %2").arg(signal).arg(signalName(signal)));
+        if (endsFromOutside(signal)) return endLikeTheChild(signal);
+        const QString taken = QStringLiteral("%1, %2").arg(signal).arg(signalName(signal));
+        // A thread outside every call took it: a thread a plugin started (also one that crashes after its call
+        // returned), or the signal a plugin sent its process (Python's os.kill). The call under way is not to
+        // blame, but what ran last is the lead the student needs.
+        if (board->crashOutsideACall.load(std::memory_order_relaxed) == signal) {
+            const ThreadRecord* last = finished ? nullptr : lastCall(*board);
+            if (!last) return endLikeTheChild(signal);
+            prepareMessages(argc, argv);
+            message = messageAbout(*last,
+                                   QCoreApplication::translate("CrawlerLabCli",
+                                                               "the process crashed (signal %3) outside a plugin "
+                                                               "call; the last call was %2() of %1"),
+                                   taken);
+        } else {
+            const ThreadRecord* record = culprit(*board, signal);
+            if (!record) return endLikeTheChild(signal);
+            prepareMessages(argc, argv);
+            message = messageAbout(
+                *record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"), taken);
+        }
     } else if (finished) {
         return WEXITSTATUS(status);
     } else if (WIFEXITED(status)) {

@@ -127,7 +127,7 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         // Whether the agent takes the environment: the run's own start, guarded (a reset that throws is named).
         Environment& env = *environments[spec.sweepsEnvironment() ? v : 0];
         Stepper stepper;
-        stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v)});
+        stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v), QString()});
         AgentSnapshot snapshot;
         // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file,
         // and is put under the part of the file that chose the plugin the message names first (after "at the
@@ -227,8 +227,12 @@ void ExperimentRunner::runOne(const ExperimentSpec& spec, const std::vector<doub
     // Episodic worlds, and every run counted in episodes, cut an episode off at the limit: an episode that can
     // never end (an environment without a model, a terminal out of reach) still ends.
     const bool limited = spec.episodes > 0 || (model && episodic(*model));
+    // The run as the experiment command names a stopped one, for a crash only a watching process can report.
+    const QString run = QCoreApplication::translate("crawlerlab::ExperimentRunner", "%1, seed %2")
+                            .arg(spec.valueLabel(valueIndex))
+                            .arg(seed);
     stepper.attach(*env, *agent, limited ? spec.episodeStepLimit : 0,
-                   {spec.algorithmFor(valueIndex), spec.environmentFor(valueIndex)});
+                   {spec.algorithmFor(valueIndex), spec.environmentFor(valueIndex), run});
     if (!stepper.begin(&why)) {
         out.failure = why;
         return;

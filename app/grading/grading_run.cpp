@@ -79,7 +79,7 @@ RunResult runOne(const WorkerJob& job, AgentPlugin& plugin, const AgentChoice& c
     GridWorldEnvironment& environment = *world;
     environment.seed(request.seed);
     Stepper stepper;
-    stepper.attach(environment, *agent, job.episodeStepLimit, {choice.id, QString()});
+    stepper.attach(environment, *agent, job.episodeStepLimit, {choice.id, QString(), QString()});
     MetricLog log(50, 1000);  // the rows are not read; a small log keeps a long run's memory flat
     if (!stepper.begin(&error)) {
         r.failure = stepper.failure().isEmpty() ? error : stepper.failure();

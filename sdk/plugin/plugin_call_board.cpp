@@ -53,6 +53,7 @@ void crashHandler(int signal, siginfo_t* info, void* context) {
         raise(signal);
         return;
     }
+    if (board) board->crashOutsideACall.store(signal, std::memory_order_relaxed);
     const struct sigaction& before = previousActions[slot];
     if (before.sa_flags & SA_SIGINFO) {
         before.sa_sigaction(signal, info, context);
@@ -89,10 +90,11 @@ void markCrashesOnTheBoard() {
     }
 }
 
-void CallMarks::setNames(const QString& agent, const QString& environment) {
+void CallMarks::setNames(const QString& agent, const QString& environment, const QString& run) {
     static std::atomic<std::uint64_t> namesGiven{0};
     agent_ = agent.toUtf8();
     environment_ = environment.toUtf8();
+    run_ = run.toUtf8();
     namesNumber_ = 2 * (namesGiven.fetch_add(1, std::memory_order_relaxed) + 1);
 }
 
@@ -105,6 +107,7 @@ void CallMarks::enter(Callee callee, const char* function, Phase phase, long lon
     const std::uint64_t nameOf = namesNumber_ + (environment ? 0 : 1);
     if (record->nameOf != nameOf) {
         copyText(record->name, sizeof record->name, name.constData(), std::size_t(name.size()));
+        copyText(record->run, sizeof record->run, run_.constData(), std::size_t(run_.size()));
         record->nameOf = nameOf;
     }
     copyText(record->function, sizeof record->function, function, std::strlen(function));

@@ -42,6 +42,7 @@ struct ThreadRecord {
     std::atomic<std::int64_t> step{0};         ///< the steps done (what a step counter shows)
     char function[32] = {};                    ///< the called function's name, e.g. "act"
     char name[192] = {};                       ///< the plugin's id (or file), UTF-8
+    char run[96] = {};                         ///< which of several runs (an experiment's "0.5, seed 3"), or empty
     std::uint64_t nameOf = 0;                  ///< whose name is in `name` (CallMarks' names number): copied on change
 };
 
@@ -50,6 +51,9 @@ struct Board {
     static constexpr int kThreads = 64;
     std::atomic<int> threadsUsed{0};
     std::atomic<std::uint8_t> commandFinished{0};  ///< set when the command returned: a later exit is no plugin's
+    /// The crash signal a thread took outside any plugin call (a thread a plugin started, a signal sent to the
+    /// process that another thread took): then no call is to blame, and the supervisor says so.
+    std::atomic<std::int32_t> crashOutsideACall{0};
     ThreadRecord threads[kThreads];
 };
 
@@ -75,14 +79,18 @@ CRAWLERLAB_SDK_EXPORT void markCrashesOnTheBoard();
  */
 class CRAWLERLAB_SDK_EXPORT CallMarks {
 public:
-    /** The ids the records name; a name is copied into a thread's record only when another caller wrote there. */
-    void setNames(const QString& agent, const QString& environment);
+    /**
+     * The ids the records name, and which run of several it is (empty for a command's only run); they are copied
+     * into a thread's record only when another caller wrote there.
+     */
+    void setNames(const QString& agent, const QString& environment, const QString& run = QString());
     void enter(Callee callee, const char* function, Phase phase, long long step);
     void leave();
 
 private:
     QByteArray agent_;
     QByteArray environment_;
+    QByteArray run_;
     std::uint64_t namesNumber_ = 0;  ///< unique to these names in this process: odd for the agent's, even the other
 };
 

@@ -42,7 +42,7 @@ void Stepper::attach(Environment& environment, Agent& agent, long long episodeSt
     stepsLogged_ = 0;
     states_ = 0;
     failure_.clear();
-    marks_.setNames(names.agent, names.environment);
+    marks_.setNames(names.agent, names.environment, names.run);
 }
 
 void Stepper::calling(bool agent, const char* function) {

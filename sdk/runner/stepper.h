@@ -36,6 +36,7 @@ struct StepReport {
 struct PluginNames {
     QString agent;
     QString environment;
+    QString run;  ///< which run of several (an experiment's "0.5, seed 3"): the watching process names it
 };
 
 class CRAWLERLAB_SDK_EXPORT Stepper {

@@ -145,7 +145,7 @@ TEST(CliFaults, AnExperimentWhosePluginCrashesSaysWhichAndFailsWritingNothing) {
     const QString file = dir.filePath("crash.experiment.json");
     QFile f(file);
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
-    f.write(R"({"name": "crash", "steps": 100, "seeds": [1],
+    f.write(R"({"name": "crash", "steps": 100, "seeds": [4],
         "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
         "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "segfault", "after": 10}}})");
     f.close();
@@ -158,8 +158,10 @@ TEST(CliFaults, AnExperimentWhosePluginCrashesSaysWhichAndFailsWritingNothing) {
     p.setProcessEnvironment(env);
     const auto r = runCliIn(p, {"experiment", file, "--out", dir.filePath("out"), "--quiet", "--size", "200x150"});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_EQ(r.err, QString("crawlerlab-cli experiment: the run stopped: %1\n")
-                         .arg(QString::fromUtf8(kProcessFaultCases[0].message)));
+    // The run is named as a run that stopped is (its value, its seed), so that it can be run again alone.
+    EXPECT_EQ(r.err.toStdString(), QString("crawlerlab-cli experiment: test-faulty, seed 4: the run stopped: %1\n")
+                                       .arg(QString::fromUtf8(kProcessFaultCases[0].message))
+                                       .toStdString());
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/summary.json")));
 }
 

@@ -77,6 +77,18 @@ TEST(CliWatchedPlugins, AMistypedTimeLimitIsAUsageError) {
               0);
 }
 
+// A thread the plugin started crashes after the call that started it returned: no call is blamed for it (it was
+// reported as a crash in a later act()), but the last call is named.
+TEST(CliWatchedPlugins, ACrashInAPluginsThreadAfterItsCallReturnedIsReportedAsOutsideACall) {
+    const auto r = runCli({"learn", "preset:flat", "--algorithm", kFaulty, "--set",
+                           "fault=crash-in-a-thread-later,after=2", "--steps", "1000000000", "--quiet"},
+                          {"LANGUAGE=en"});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("the process crashed (signal 11, SIGSEGV) outside a plugin call; the last call was "))
+        << r.err.toStdString();
+    EXPECT_FALSE(r.err.contains("crashed in act()")) << r.err.toStdString();
+}
+
 // A plugin id with a line break and an escape sequence: the message naming it stays one line, whether the run
 // stopped it (the throw) or the watching process did (the crash). It was split over two lines.
 TEST(CliWatchedPlugins, APluginIdWithControlCharactersStaysOnTheLineThatNamesIt) {

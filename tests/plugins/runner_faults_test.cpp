@@ -99,7 +99,7 @@ TEST(Runner, TheFaultyPluginStopsTheRunWithTheSameMessageAsTheCliAndExperiments)
         QStringList signalled;
         QObject::connect(&runner, &Runner::failed, [&](const QString& message) { signalled << message; });
         RunnerOptions options;
-        options.names = {"test-faulty", "gridworld"};
+        options.names = {"test-faulty", "gridworld", QString()};
         const bool started = runner.setup(s.environment("preset:flat", 1), std::move(agent), options, &error);
         if (c.atSetup) {
             // Refused at the start, with the same words; nothing runs.
@@ -131,7 +131,7 @@ TEST(Runner, TheFaultyEnvironmentStopsTheRunWithTheSameMessageAsExperiments) {
         ASSERT_TRUE(environment && agent) << error.toStdString();
         Runner runner;
         RunnerOptions options;
-        options.names = {"test-faulty", "test-faulty-environment"};
+        options.names = {"test-faulty", "test-faulty-environment", QString()};
         const bool started = runner.setup(std::move(environment), std::move(agent), options, &error);
         if (c.atSetup) {
             EXPECT_FALSE(started) << c.name;
@@ -153,7 +153,7 @@ TEST(Runner, APostedTaskWhosePluginThrowsStopsTheRunWithAMessage) {
     Runner runner;
     QString error;
     RunnerOptions options;
-    options.names = {"test-throwing-parameters", "gridworld"};
+    options.names = {"test-throwing-parameters", "gridworld", QString()};
     ASSERT_TRUE(
         runner.setup(s.environment("preset:flat", 1), std::make_unique<ThrowingParametersAgent>(), options, &error));
     runner.run(3);

@@ -138,6 +138,13 @@ def test_the_cli_reports_each_mistake_on_stderr_and_exits_1_for_a_run_and_2_for_
     assert code == 2 and "--alpha: the algorithm" in err and "has no parameter alpha" in err
 
 
+def test_a_segmentation_fault_the_agent_sends_its_process_is_reported_with_the_last_call():
+    # The signal lands on any thread, outside the marked call: it ended the CLI with 139 and Python's own words.
+    code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "kills_itself_agent.py", "--steps", 100)
+    assert code == 1, err
+    assert "crashed (signal 11, SIGSEGV) outside a plugin call; the last call was" in err, err
+
+
 def test_the_cli_passes_set_and_gamma_to_a_python_agent():
     code, out, err = run_cli("learn", "preset:cliff", "--algorithm", TEMPLATE, "--episodes", 500, "--gamma", 1,
                              "--set", "alpha=0.5,epsilon=0.1", "--json")

@@ -87,7 +87,7 @@ bool LearningSession::startNow(const SessionChoice& choice, QString* error) {
     // Probed with its own model: an environment that takes it back takes edited worlds too. Through a stepper,
     // so that a plugin that throws here is named like one that throws while learning.
     Stepper probe;
-    probe.attach(*environment, *agent, 0, {choice.agentId, choice.environmentId});
+    probe.attach(*environment, *agent, 0, {choice.agentId, choice.environmentId, QString()});
     bool editable = false;
     if (const World* own = environment->model()) {
         const World copy = *own;
@@ -108,7 +108,7 @@ bool LearningSession::startNow(const SessionChoice& choice, QString* error) {
     // An episodic world restarts after reaching a terminal; a step limit keeps a trapped agent from
     // looping forever. The crawler never ends an episode.
     if (hasTerminal(environment->model())) options.episodeStepLimit = 1000;
-    options.names = {choice.agentId, choice.environmentId};
+    options.names = {choice.agentId, choice.environmentId, QString()};
     // As often as the window redraws (every 25 ms), so most frames get a fresh snapshot.
     options.publishIntervalMs = 25;
     const bool modelFree = !environment->model();

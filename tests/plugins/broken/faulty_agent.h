@@ -10,11 +10,13 @@
 #include <unistd.h>
 
 #include <QByteArray>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "sdk/plugin/agent.h"
 
@@ -42,6 +44,7 @@ enum class Fault {
     RaiseSigterm,          ///< raises SIGTERM on its own process, as if someone had sent it
     ForkAndSleep,          ///< forks a process that sleeps for minutes (its pid in $CRAWLERLAB_TEST_FAULTY_PIDFILE)
                            ///< and goes on learning
+    CrashInAThreadLater,   ///< starts a thread that crashes (SIGSEGV) a fifth of a second after act() returned
 };
 
 class FaultyAgent : public Agent {
@@ -73,6 +76,13 @@ public:
         case Fault::RaiseSigterm: std::raise(SIGTERM); return core::firstAction(available);
         case Fault::ForkAndSleep:
             if (acts_ == goodSteps_ + 1) leaveAProcessBehind();
+            return core::firstAction(available);
+        case Fault::CrashInAThreadLater:
+            if (acts_ == goodSteps_ + 1)
+                std::thread([] {
+                    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+                    std::raise(SIGSEGV);
+                }).detach();
             return core::firstAction(available);
         case Fault::UnavailableAction:
             for (int a = 0; a < core::kActionCount; ++a)
@@ -148,6 +158,7 @@ inline Fault faultNamed(const QString& name) {
         {"ignore-signals-and-hang", Fault::IgnoreSignalsAndHang},
         {"raise-sigterm", Fault::RaiseSigterm},
         {"fork-and-sleep", Fault::ForkAndSleep},
+        {"crash-in-a-thread-later", Fault::CrashInAThreadLater},
     };
     for (const auto& [text, fault] : kNames)
         if (name == QLatin1String(text)) return fault;

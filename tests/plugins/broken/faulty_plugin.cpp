@@ -31,7 +31,9 @@ public:
         QStringList faults;
         for (const FaultCase& c : kFaultCases) faults << QString::fromLatin1(c.name);
         for (const FaultCase& c : kProcessFaultCases) faults << QString::fromLatin1(c.name);
-        faults << QStringLiteral("ignore-signals-and-hang") << QStringLiteral("fork-and-sleep");  // no message
+        // Without a message of kFaultCases: the tests that use them say what they expect.
+        faults << QStringLiteral("ignore-signals-and-hang") << QStringLiteral("fork-and-sleep")
+               << QStringLiteral("crash-in-a-thread-later");
         return {ParameterDescription::choice("fault", "Fault", faults, faults.front(), "how the agent breaks"),
                 ParameterDescription::integer("after", "Good steps", 5, 0, 1000000000, "act() calls before it does")};
     }
