@@ -6,10 +6,10 @@
 #ifdef CRAWLERLAB_CLI_PICTURES
 #include <QApplication>
 #endif
-#include <QGuiApplication>
 #include <poll.h>
 #include <unistd.h>
 
+#include <QGuiApplication>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>

@@ -116,8 +116,8 @@ const ThreadRecord* lastCall(const Board& board) {
     for (int i = 0; i < used; ++i) {
         const ThreadRecord& record = board.threads[i];
         if (record.inCall.load(std::memory_order_acquire)) return &record;
-        if (record.function[0] && (!last || record.step.load(std::memory_order_relaxed) >=
-                                                last->step.load(std::memory_order_relaxed)))
+        if (record.function[0] &&
+            (!last || record.step.load(std::memory_order_relaxed) >= last->step.load(std::memory_order_relaxed)))
             last = &record;
     }
     return last;
@@ -296,10 +296,11 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
     QString message;
     if (frozen) {
         prepareMessages(argc, argv);
-        message = messageAbout(*frozen,
-                               QCoreApplication::translate(
-                                   "CrawlerLabCli", "%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)"),
-                               QString::number(pluginCallTimeoutSeconds()));
+        message =
+            messageAbout(*frozen,
+                         QCoreApplication::translate(
+                             "CrawlerLabCli", "%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)"),
+                         QString::number(pluginCallTimeoutSeconds()));
     } else if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
         if (endsFromOutside(signal)) return endLikeTheChild(signal);

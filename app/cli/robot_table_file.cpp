@@ -41,7 +41,8 @@ TableFile readTableFile(const QString& file) {
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(*text, &parseError);
     if (doc.isNull())
-        fail(QStringLiteral("%1: %2").arg(worldjson::lineAndColumn(*text, parseError.offset), parseError.errorString()));
+        fail(
+            QStringLiteral("%1: %2").arg(worldjson::lineAndColumn(*text, parseError.offset), parseError.errorString()));
     if (!doc.isObject())
         fail(QCoreApplication::translate("CrawlerLabCli", "expected a JSON object, as get --out writes"));
     if (const QString repeated = firstDuplicateKey(*text); !repeated.isEmpty())

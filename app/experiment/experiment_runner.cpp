@@ -56,9 +56,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
     };
     // A plugin that is there but did not load is named with its reason, never as unknown.
     auto notLoaded = [&](const QString& key, const QString& id) {
-        return faultOfAPlugin(key, QCoreApplication::translate("crawlerlab::ExperimentRunner",
-                                                               "the plugin \"%1\" did not load: %2")
-                                       .arg(id, registry_.failureOf(id)));
+        return faultOfAPlugin(
+            key, QCoreApplication::translate("crawlerlab::ExperimentRunner", "the plugin \"%1\" did not load: %2")
+                     .arg(id, registry_.failureOf(id)));
     };
     // The environment of every value: the swept one's key names where it went wrong.
     std::vector<std::unique_ptr<Environment>> environments;
@@ -69,8 +69,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         const QString id = spec.environmentFor(v);
         EnvironmentPlugin* envPlugin = registry_.environmentPlugin(id);
         if (!envPlugin && !registry_.failureOf(id).isEmpty())
-            return notLoaded(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
-                                                                                    : QStringLiteral("environment.plugin"),
+            return notLoaded(swept && spec.sweepKey == QLatin1String("environment")
+                                 ? where + QStringLiteral(".plugin")
+                                 : QStringLiteral("environment.plugin"),
                              id);
         if (!envPlugin)
             return fail(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
@@ -132,9 +133,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file,
         // and is put under the part of the file that chose the plugin the message names first (after "at the
         // start: "), so that a broken environment is not blamed on the algorithm.
-        const QString environmentNamed = QStringLiteral(": ") +
-                                         Stepper::pluginName(plugin_calls::Callee::Environment, spec.environmentFor(v)) +
-                                         QLatin1Char(' ');
+        const QString environmentNamed =
+            QStringLiteral(": ") + Stepper::pluginName(plugin_calls::Callee::Environment, spec.environmentFor(v)) +
+            QLatin1Char(' ');
         const auto blamed = [&](const QString& failure) {
             const int environmentAt = failure.indexOf(environmentNamed);
             const int agentAt = failure.indexOf(

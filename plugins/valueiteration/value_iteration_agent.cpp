@@ -173,8 +173,7 @@ void ValueIterationAgent::learn(const Transition& transition) {
         if (planner_->stop() == StopReason::None) planner_->step();
         residual_ = planner_->residual();
         // The planner's own proof (core/divergence_proof.h), or values that are no longer finite.
-        if (planner_->stop() == StopReason::Overflow)
-            throw RunStopped(kOverflow);
+        if (planner_->stop() == StopReason::Overflow) throw RunStopped(kOverflow);
         if (planner_->stop() == StopReason::Diverging)
             throw RunStopped(
                 divergence::message(options_.gamma, planner_->divergence(), residual_).toUtf8().constData());

@@ -66,7 +66,8 @@ bool Stepper::snapshot(AgentSnapshot& out) {
         out = agent_->snapshot();
         std::vector<core::ActionMask> available(static_cast<size_t>(states_));
         calling(false, "availableActions");
-        for (core::StateId state = 0; state < states_; ++state) available[state] = environment_->availableActions(state);
+        for (core::StateId state = 0; state < states_; ++state)
+            available[state] = environment_->availableActions(state);
         const QString problem = checkSnapshot(out, available);
         if (problem.isEmpty()) return true;
         failure_ = problem;

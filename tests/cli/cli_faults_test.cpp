@@ -69,8 +69,8 @@ TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
         {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1", "--steps", "100000", "--quiet"});
     EXPECT_EQ(r.exitCode, 1);
     // The step is named: the online values left their bound at γ = 1 there.
-    EXPECT_TRUE(r.err.contains(QRegularExpression(
-        QString::fromUtf8("the run stopped: after step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
+    EXPECT_TRUE(r.err.contains(QRegularExpression(QString::fromUtf8(
+        "the run stopped: after step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
         << r.err.toStdString();
 }
 
@@ -104,8 +104,8 @@ TEST(CliFaults, OnlineValueIterationPastTheFloatRangeSaysSoAsThePlannerDoes) {
     const auto solved = runCli({"solve", path, "--gamma", "0.9", "--json"}, {"LANGUAGE=en"});
     ASSERT_EQ(solved.exitCode, 0) << solved.err.toStdString();
     EXPECT_NEAR(solved.json()["values"].toArray()[0].toArray()[0].toDouble(), 1.5789e38, 1e34);
-    const auto r = runCli({"learn", path, "--gamma", "0.9", "--steps", "100", "--algorithm", "valueiteration"},
-                          {"LANGUAGE=en"});
+    const auto r =
+        runCli({"learn", path, "--gamma", "0.9", "--steps", "100", "--algorithm", "valueiteration"}, {"LANGUAGE=en"});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.err.contains("the values left the float range (±3.4e38): scale the rewards down"))
         << r.err.toStdString();

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <QFile>

@@ -73,8 +73,8 @@ TEST(CliWatchedPlugins, AMistypedTimeLimitIsAUsageError) {
         EXPECT_EQ(r.exitCode, 2) << value;
         EXPECT_TRUE(r.err.contains("CRAWLERLAB_PLUGIN_TIMEOUT")) << value << ": " << r.err.toStdString();
     }
-    EXPECT_EQ(runCli({"learn", "preset:flat", "--steps", "10", "--quiet"}, {"CRAWLERLAB_PLUGIN_TIMEOUT=86400"}).exitCode,
-              0);
+    EXPECT_EQ(
+        runCli({"learn", "preset:flat", "--steps", "10", "--quiet"}, {"CRAWLERLAB_PLUGIN_TIMEOUT=86400"}).exitCode, 0);
 }
 
 // A thread the plugin started crashes after the call that started it returned: no call is blamed for it (it was

@@ -33,13 +33,13 @@ enum class Fault {
     ThrowInSnapshot,
     EmptySnapshot,
     ShortSnapshot,
-    NaNValue,  ///< V of state 3 is NaN in every snapshot
+    NaNValue,             ///< V of state 3 is NaN in every snapshot
     UnavailableInPolicy,  ///< every snapshot's policy for state 0 holds up too, which state 0 does not have
     // Faults no process survives (fault_cases.h: kProcessFaultCases), in act():
-    Segfault,  ///< a segmentation fault
-    Abort,     ///< std::abort(), as a failed assert() does
-    Exit0,     ///< std::exit(0): the process ends "successfully" in the middle of the run
-    Hang,      ///< never returns
+    Segfault,              ///< a segmentation fault
+    Abort,                 ///< std::abort(), as a failed assert() does
+    Exit0,                 ///< std::exit(0): the process ends "successfully" in the middle of the run
+    Hang,                  ///< never returns
     IgnoreSignalsAndHang,  ///< ignores SIGINT, SIGTERM and SIGHUP, then never returns
     RaiseSigterm,          ///< raises SIGTERM on its own process, as if someone had sent it
     ForkAndSleep,          ///< forks a process that sleeps for minutes (its pid in $CRAWLERLAB_TEST_FAULTY_PIDFILE)
