@@ -84,8 +84,10 @@ TEST(CliWatchedPlugins, ACrashInAPluginsThreadAfterItsCallReturnedIsReportedAsOu
                            "fault=crash-in-a-thread-later,after=2", "--steps", "1000000000", "--quiet"},
                           {"LANGUAGE=en"});
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
-    EXPECT_TRUE(r.err.contains("the process crashed (signal 11, SIGSEGV) outside a plugin call; the last call was "))
-        << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(") outside a plugin call; the last call was ")) << r.err.toStdString();
+#ifndef CRAWLERLAB_SANITIZED_BUILD  // there the sanitizer's report of the SIGSEGV ends in abort()
+    EXPECT_TRUE(r.err.contains("the process crashed (signal 11, SIGSEGV) outside")) << r.err.toStdString();
+#endif
     EXPECT_FALSE(r.err.contains("crashed in act()")) << r.err.toStdString();
 }
 

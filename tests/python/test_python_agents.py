@@ -142,7 +142,8 @@ def test_a_segmentation_fault_the_agent_sends_its_process_is_reported_with_the_l
     # The signal lands on any thread, outside the marked call: it ended the CLI with 139 and Python's own words.
     code, _, err = run_cli("learn", "preset:flat", "--algorithm", AGENTS / "kills_itself_agent.py", "--steps", 100)
     assert code == 1, err
-    assert "crashed (signal 11, SIGSEGV) outside a plugin call; the last call was" in err, err
+    # (signal 11, SIGSEGV); in the sanitizer build its report ends in abort(), SIGABRT.
+    assert "the process crashed (signal " in err and ") outside a plugin call; the last call was" in err, err
 
 
 def test_the_cli_passes_set_and_gamma_to_a_python_agent():
