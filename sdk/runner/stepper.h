@@ -36,6 +36,7 @@ struct StepReport {
 struct PluginNames {
     QString agent;
     QString environment;
+    QString run;  ///< which run of several (an experiment's "0.5, seed 3"): the watching process names it
 };
 
 class CRAWLERLAB_SDK_EXPORT Stepper {
@@ -117,8 +118,11 @@ private:
     QString agentName() const;
     QString environmentName() const;
     QString stateName(core::StateId state) const;
+    /** "down, right": the actions of `mask`, in their order. */
+    static QString actionList(core::ActionMask mask);
     QString messageOfCurrentException() const;
-    QString checkSnapshot(const AgentSnapshot& snapshot) const;
+    /** Why `snapshot` cannot be shown, given each state's `available` actions; empty when it can. */
+    QString checkSnapshot(const AgentSnapshot& snapshot, const std::vector<core::ActionMask>& available) const;
     bool startEpisode();
 
     Environment* environment_ = nullptr;
