@@ -11,6 +11,7 @@
 #include <QStringList>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace crawlerlab {
 
@@ -49,6 +50,25 @@ double tickSpacing(double extent) {
     for (double m : {1.0, 2.0, 5.0})
         if (m * decade >= rough) return m * decade;
     return 10 * decade;
+}
+
+// The ground's ticks inside the view, left to right. Counted, not stepped: far out (a body at 1e18 units, as
+// huge rewards drive it) x + spacing == x, and a loop stepping by the spacing would never end. A view that
+// would need more ticks than a ruler can show gets none.
+std::vector<double> tickPositions(const QTransform& view, const QRectF& target, double spacing) {
+    constexpr double kMostTicks = 200;
+    const QTransform inverse = view.inverted();
+    const double firstX = std::floor(inverse.map(target.topLeft()).x() / spacing) * spacing;
+    const double lastX = inverse.map(target.topRight()).x();
+    const double count = std::floor((lastX - firstX) / spacing) + 1;
+    std::vector<double> positions;
+    if (!std::isfinite(count) || count < 1 || count > kMostTicks) return positions;
+    for (int i = 0; i < static_cast<int>(count); ++i) {
+        const double x = firstX + i * spacing;
+        if (!positions.empty() && x <= positions.back()) break;  // the spacing is below the numbers' precision
+        positions.push_back(x);
+    }
+    return positions;
 }
 
 // A point given in the body frame (origin at the rear wheels' ground point), placed with the pose's tilt.
@@ -107,11 +127,7 @@ void CrawlerPainter::paintGround(QPainter& painter, const CrawlerScene& scene, c
     painter.drawLine(QPointF(target.left(), groundY), QPointF(target.right(), groundY));
 
     // Distance ticks, so the travel shows although the camera follows the body.
-    const double spacing = tickSpacing(scene.extent);
-    const QTransform inverse = view.inverted();
-    const double firstX = std::floor(inverse.map(target.topLeft()).x() / spacing) * spacing;
-    const double lastX = inverse.map(target.topRight()).x();
-    for (double x = firstX; x <= lastX; x += spacing) {
+    for (double x : tickPositions(view, target, tickSpacing(scene.extent))) {
         const double px = view.map(QPointF(x, 0)).x();
         painter.setPen(QPen(kJoint, 1));
         painter.drawLine(QPointF(px, groundY), QPointF(px, groundY + 6));
@@ -133,15 +149,11 @@ QList<CrawlerPainter::RulerLabel> CrawlerPainter::rulerLabels(const CrawlerScene
                                                               double rulerOffset, const QFont& font) {
     const QTransform view = worldToView(scene, target);
     const double groundY = view.map(QPointF(0, scene.groundZ())).y();
-    const double spacing = tickSpacing(scene.extent);
-    const QTransform inverse = view.inverted();
-    const double firstX = std::floor(inverse.map(target.topLeft()).x() / spacing) * spacing;
-    const double lastX = inverse.map(target.topRight()).x();
     const QFontMetricsF metrics(font);
     const QLocale locale;
     QList<RulerLabel> labels;
     double freeFrom = target.left();
-    for (double x = firstX; x <= lastX; x += spacing) {
+    for (double x : tickPositions(view, target, tickSpacing(scene.extent))) {
         const double px = view.map(QPointF(x, 0)).x();
         // Grouped digits as everywhere else (110,919,600); a label that would touch its neighbour or run out
         // of the view is left out rather than drawn cut or over another: the ticks still show the spacing.

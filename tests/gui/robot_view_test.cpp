@@ -7,7 +7,9 @@
 
 #include <QChart>
 #include <QDockWidget>
+#include <QImage>
 #include <QLineSeries>
+#include <QPainter>
 #include <QRegularExpression>
 #include <QTest>
 #include <cmath>
@@ -148,6 +150,21 @@ TEST_F(GuiTest, TheRulerLabelsStayReadableInATallDockAndFarOut) {
             }
         }
     }
+}
+
+// Rewards of 1e18 move the body 1e18 units in one step; the animation passes through x where adding a tick's
+// spacing changes nothing. The ruler must still end (it stepped for ever: the window froze).
+TEST_F(GuiTest, TheRulerEndsWhereTheTickSpacingIsBelowTheNumbersPrecision) {
+    const EnvironmentAnimation* animation = session->animation();
+    ASSERT_TRUE(animation);
+    CrawlerScene scene = animation->scene(0, -1, 1e18, 0);
+    ASSERT_EQ(scene.pose.bodyX + 0.1, scene.pose.bodyX) << "the test needs a body past the spacing's precision";
+    const QRectF target(0, 0, 400, 240);
+    const QList<CrawlerPainter::RulerLabel> labels = CrawlerPainter::rulerLabels(scene, target, 0, QFont());
+    EXPECT_LE(labels.size(), 1);
+    QImage image(400, 240, QImage::Format_ARGB32);
+    QPainter painter(&image);
+    CrawlerPainter::paint(painter, scene, target, QStringLiteral("far"), 0);
 }
 
 TEST_F(GuiTest, AGridWorldHasNoRobot) {
