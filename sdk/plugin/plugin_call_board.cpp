@@ -97,6 +97,13 @@ void CallMarks::setNames(const QString& agent, const QString& environment) {
 }
 
 void CallMarks::enter(Callee callee, const char* function, Phase phase, long long step) {
+    if (live_) {
+        live_->agent.store(callee != Callee::Environment, std::memory_order_relaxed);
+        live_->function.store(function, std::memory_order_relaxed);
+        live_->step.store(step, std::memory_order_relaxed);
+        live_->sequence.store(live_->sequence.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+        live_->inCall.store(true, std::memory_order_release);
+    }
     if (!board) return;
     ThreadRecord* record = threadRecord();
     if (!record) return;
@@ -116,6 +123,7 @@ void CallMarks::enter(Callee callee, const char* function, Phase phase, long lon
 }
 
 void CallMarks::leave() {
+    if (live_) live_->inCall.store(false, std::memory_order_release);
     if (!board) return;
     if (ThreadRecord* record = threadRecord()) record->inCall.store(0, std::memory_order_release);
 }

@@ -70,6 +70,19 @@ CRAWLERLAB_SDK_EXPORT Board* sharedBoard();
 CRAWLERLAB_SDK_EXPORT void markCrashesOnTheBoard();
 
 /**
+ * The call a runner's thread is in, for a window in the same process: it cannot freeze with the plugin (its own
+ * thread reads this), and tells a call that stands still (an endless loop in a student's act()) from a slow run.
+ * Written by the calling thread only; relaxed atomics, as on the board.
+ */
+struct LiveCall {
+    std::atomic<std::uint32_t> sequence{0};  ///< one more at every call entered
+    std::atomic<bool> inCall{false};
+    std::atomic<bool> agent{true};             ///< the agent's function, or the environment's
+    std::atomic<const char*> function{""};     ///< a string literal: "act", "step", ...
+    std::atomic<long long> step{0};            ///< the steps done (what a step counter shows)
+};
+
+/**
  * The marks one caller (a Stepper, the registry loading a file) makes. `enter` before each call into a plugin,
  * `leave` when the calls of one step or one task are over; both cost a test of a null pointer without a board.
  */
@@ -79,8 +92,11 @@ public:
     void setNames(const QString& agent, const QString& environment);
     void enter(Callee callee, const char* function, Phase phase, long long step);
     void leave();
+    /** Marks every call in `live` too (null: no more); it must outlive the marks' use. */
+    void showIn(LiveCall* live) { live_ = live; }
 
 private:
+    LiveCall* live_ = nullptr;
     QByteArray agent_;
     QByteArray environment_;
     std::uint64_t namesNumber_ = 0;  ///< unique to these names in this process: odd for the agent's, even the other

@@ -11,6 +11,7 @@ namespace crawlerlab {
 using Clock = std::chrono::steady_clock;
 
 Runner::Runner(QObject* parent) : QObject(parent) {
+    stepper_.showCallsIn(&liveCall_);
     worker_ = std::thread([this] { workerLoop(); });
 }
 

@@ -115,6 +115,12 @@ public:
      */
     const Environment* environment() const { return environment_.get(); }
 
+    /**
+     * The plugin call the runner's thread is in now, read without waiting for it: a window tells by it a call
+     * that stands still (an endless loop in an agent's act()) and the steps done before it.
+     */
+    const plugin_calls::LiveCall& liveCall() const { return liveCall_; }
+
     /** The last published snapshot. */
     RunSnapshot snapshot() const;
 
@@ -145,6 +151,7 @@ private:
 
     // Owned by the worker thread while it runs. log_ holds only the rows not yet published.
     MetricLog log_;
+    plugin_calls::LiveCall liveCall_;
     Stepper stepper_;
     bool failedAtStart_ = false;
 

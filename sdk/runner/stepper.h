@@ -79,6 +79,9 @@ public:
     /** Agent::reset alone: the agent plans again on the environment as it is now; the episode goes on. */
     bool resetAgent(QString* error);
 
+    /** Marks each plugin call in `live` too, for a window that watches for a call standing still. */
+    void showCallsIn(plugin_calls::LiveCall* live) { marks_.showIn(live); }
+
     /** The environment, for reading (its model); only between steps. */
     const Environment& environment() const { return *environment_; }
 

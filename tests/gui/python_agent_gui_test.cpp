@@ -18,6 +18,7 @@
 #include <QTimer>
 
 #include "app/gui/run/parameter_editor.h"
+#include "app/gui/run/run_controls.h"
 #include "app/gui/run/script_chooser.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/window/error_banner.h"
@@ -208,6 +209,66 @@ TEST_F(PythonAgentGui, AFileWithASyntaxErrorIsReportedAndTheRunningAgentStays) {
     EXPECT_EQ(chosenFile(), good) << "the previous agent goes on";
     runSteps(5);
     EXPECT_EQ(runner().snapshot().steps, 5);
+}
+
+// An endless loop in act() (from its 6th call) holds the runner's thread until the plugin's time limit ends the
+// call. Meanwhile the window says so, counts the 5 steps done, takes Pause for when the call returns and refuses
+// Reset; at the end the run stays stopped at its 5 steps under the banner, not reset behind the user's back.
+TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
+    const QTemporaryDir dir;
+    const QString file = dir.filePath("loop_agent.py");
+    QFile script(file);
+    ASSERT_TRUE(script.open(QIODevice::WriteOnly));
+    script.write("class Agent:\n"
+                 "    def __init__(self, info): self.info = info; self.n = 0\n"
+                 "    def act(self, s):\n"
+                 "        self.n += 1\n"
+                 "        while self.n > 5: pass\n"
+                 "        return self.info.actions(s)[0]\n"
+                 "    def learn(self, *t): pass\n"
+                 "    def values(self): return [0.0] * self.info.states\n"
+                 "    def policy(self): return [[] for s in range(self.info.states)]\n");
+    script.close();
+    choosePythonAgentWith(file);
+    ASSERT_EQ(chosenFile(), file);
+    // A time limit of 3 s instead of 10, typed as a student would; it applies to the agent built next (Reset).
+    QWidget* limit = window->setupPanel()->agentEditor()->editorFor(QStringLiteral("time_limit"));
+    ASSERT_NE(limit, nullptr);
+    limit->setFocus();
+    QTest::keyClick(limit, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(limit, "3");
+    QTest::keyClick(limit, Qt::Key_Return);
+    processFor(50);
+    ASSERT_EQ(session->choice().agentParameters.value(QStringLiteral("time_limit")).toDouble(), 3.0);
+    activate();
+    QTest::keyClick(window.get(), Qt::Key_R);
+    processFor(50);
+    QTest::keyClick(window.get(), Qt::Key_F);
+    const auto status = [this] { return window->statusBar()->currentMessage(); };
+    ASSERT_TRUE(processUntil([&] { return status().contains("act()"); }, 2500)) << status().toStdString();
+    EXPECT_EQ(status().toStdString(),
+              "The agent python has not returned from act() for 1 s (its time limit: 3 s); the run goes on when it "
+              "returns");
+    EXPECT_EQ(window->runControls()->stepText().toStdString(), "Step 5") << "the steps done before the call";
+    ASSERT_TRUE(processUntil([&] { return status().contains("for 2 s"); }, 1500)) << "it counts";
+
+    QTest::keyClick(window.get(), Qt::Key_P);
+    EXPECT_TRUE(status().endsWith("; the run pauses when it returns")) << status().toStdString();
+    EXPECT_TRUE(window->runControls()->showsRunning()) << "not paused yet, and the buttons say so";
+    QTest::keyClick(window.get(), Qt::Key_R);
+    EXPECT_TRUE(status().endsWith("; Reset and a new run are refused until it returns")) << status().toStdString();
+
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 4000));
+    settle();
+    processFor(100);
+    const QString banner = window->errorBanner()->message().section('\n', 0, 0);
+    EXPECT_TRUE(banner.startsWith("The run stopped: ")) << banner.toStdString();
+    EXPECT_TRUE(banner.contains("act")) << banner.toStdString();
+    EXPECT_EQ(runner().snapshot().steps, 5) << "kept, not reset";
+    EXPECT_EQ(window->runControls()->stepText().toStdString(), "Step 5");
+    EXPECT_FALSE(window->runControls()->showsRunning());
+    EXPECT_FALSE(status().contains("has not returned")) << status().toStdString();
+    window->grab().save(QDir(QStringLiteral(CRAWLERLAB_BINARY_DIR "/tests/gui")).filePath("python-agent-stuck.png"));
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -18,6 +18,8 @@ add_library(crawlerlab_gui_run STATIC
     script_chooser.h
     setup_panel.cpp
     setup_panel.h
+    stuck_call_watch.cpp
+    stuck_call_watch.h
     table_source_note.cpp
     table_source_note.h
     value_table_view.cpp

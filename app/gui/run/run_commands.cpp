@@ -10,7 +10,7 @@
 namespace crawlerlab::gui {
 
 RunCommands::RunCommands(Runner& runner, RunControls& controls, QObject* parent)
-    : QObject(parent), runner_(runner), controls_(controls) {
+    : QObject(parent), runner_(runner), controls_(controls), stuckCall_(runner) {
     connect(controls_.nextAction(), &QAction::triggered, this, &RunCommands::step);
     connect(controls_.runAction(), &QAction::triggered, this, &RunCommands::runOrPause);
     connect(controls_.fullSpeedAction(), &QAction::triggered, this, &RunCommands::runFullSpeed);
@@ -29,6 +29,7 @@ void RunCommands::step() {
 
 void RunCommands::runTimed() {
     fullSpeed_ = false;
+    stuckCall_.forgetAside();
     runner_.runContinuously(controls_.delayMs());
     // At once, not at the next frame: Pause must be usable the moment a run starts.
     controls_.setRunning(true, false);
@@ -47,6 +48,7 @@ void RunCommands::runFullSpeed() {
     if (fullSpeed_ && runner_.isLearning()) return;
     // From a run with a delay too: the runner takes the new delay between two steps, nothing is lost.
     fullSpeed_ = true;
+    stuckCall_.forgetAside();
     runner_.runContinuously(0);
     controls_.setRunning(true, true);
     emit statusMessage(tr("Running at full speed"));
@@ -55,6 +57,12 @@ void RunCommands::runFullSpeed() {
 void RunCommands::pause() {
     fullSpeed_ = false;
     runner_.pause();
+    // In a call that stands still the runner pauses only when it returns; until then the run is not paused.
+    if (stuckCall_.isStuck()) {
+        stuckCall_.notePauseWaits();
+        emit statusMessage(stuckCall_.note());
+        return;
+    }
     emit statusMessage(tr("Paused"));
 }
 

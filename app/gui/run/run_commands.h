@@ -8,6 +8,8 @@
 // is the window's part.
 #include <QObject>
 
+#include "app/gui/run/stuck_call_watch.h"
+
 namespace crawlerlab {
 class Runner;
 }
@@ -27,6 +29,8 @@ public:
     bool isFullSpeed() const { return fullSpeed_; }
     /** The run stopped without Pause (it failed, or another one was built): not at full speed any more. */
     void forgetFullSpeed() { fullSpeed_ = false; }
+    /** The runner's plugin call that stands still, if one does (the window looks at it every frame). */
+    StuckCallWatch& stuckCall() { return stuckCall_; }
 
 public slots:
     void step();
@@ -41,6 +45,7 @@ signals:
 private:
     Runner& runner_;
     RunControls& controls_;
+    StuckCallWatch stuckCall_;
     bool fullSpeed_ = false;
 };
 

@@ -118,6 +118,9 @@ MainWindow::~MainWindow() {
 }
 
 bool MainWindow::startWith(const SessionChoice& choice) {
+    // A new run waits for the runner, which a call that stands still holds until its time limit: the window
+    // would freeze and then start over behind the user's back, under the banner of the call's failure.
+    if (refusedWhileStuck()) return false;
     runCommands_->forgetFullSpeed();
     // The robot remote mode drove, given back to the robot panel when the new run is not remote mode.
     const QString remotePort = session_.choice().environmentId == kSerialCrawler
@@ -139,6 +142,8 @@ bool MainWindow::startWith(const SessionChoice& choice) {
     if (!key.isEmpty() && choice.environmentParameters.contains(key))
         lastWorld_[choice.environmentId] = choice.environmentParameters.value(key).toString();
     errorBanner_->dismiss();
+    runCommands_->stuckCall().setNames(choice.agentId, choice.environmentId,
+                                       choice.agentParameters.value(QStringLiteral("time_limit")).toDouble());
     curves_->clear();
     // A crawler's reward is its encoder's count of the distance (the robot in remote mode has no animation).
     curves_->setDistanceInCounts(session_.animation() != nullptr || choice.environmentId == kSerialCrawler);
@@ -409,6 +414,33 @@ void MainWindow::onFrame() {
     // The robot's move is interpolated over the frames after its step arrived.
     if (robotView_->isMoving()) robotView_->update();
     if (running != runControls_->showsRunning()) runControls_->setRunning(running, runCommands_->isFullSpeed());
+    showStuckCall(snapshot);
+}
+
+void MainWindow::showStuckCall(const RunSnapshot& snapshot) {
+    StuckCallWatch& stuck = runCommands_->stuckCall();
+    stuck.look();
+    if (!stuck.isStuck()) {
+        shownStuckNote_.clear();
+        return;
+    }
+    // The steps done before the call, which no snapshot has brought (the runner cannot publish from inside it).
+    if (stuck.stepsDone() > snapshot.steps)
+        runControls_->showCounters(stuck.stepsDone() + session_.earlierSteps(),
+                                   snapshot.episodes + session_.earlierEpisodes());
+    const QString note = stuck.note();
+    if (note != shownStuckNote_) statusBar()->showMessage(note);
+    shownStuckNote_ = note;
+}
+
+bool MainWindow::refusedWhileStuck() {
+    StuckCallWatch& stuck = runCommands_->stuckCall();
+    stuck.look();
+    if (!stuck.isStuck()) return false;
+    stuck.noteRefused();
+    shownStuckNote_ = stuck.note();
+    statusBar()->showMessage(shownStuckNote_);
+    return true;
 }
 
 }  // namespace crawlerlab::gui

@@ -155,6 +155,10 @@ private:
     QString worldKey() const;
     void showChoice();
     void onFrame();
+    /** The note and the steps done while the runner's plugin call stands still (StuckCallWatch). */
+    void showStuckCall(const RunSnapshot& snapshot);
+    /** True, with the note, when a command that waits for the runner cannot be done now: a call stands still. */
+    bool refusedWhileStuck();
     void onAgentParameterChanged(const QString& key, const QVariant& value);
     void onEnvironmentParameterChanged();
     bool restartsLearning(const QString& agentKey) const;
@@ -193,6 +197,7 @@ private:
     QHash<QString, QString> lastWorld_;  ///< per environment kind, the world it learned on last
     bool fitted_ = false;                ///< fitToScreen has been called once, after the first show
     long long shownSteps_ = -1;
+    QString shownStuckNote_;
 };
 
 }  // namespace crawlerlab::gui

@@ -112,6 +112,7 @@ void MainWindow::buildViewMenu() {
 }
 
 void MainWindow::resetRun() {
+    if (refusedWhileStuck()) return;
     SessionChoice choice = session_.choice();
     choice.seed = static_cast<uint32_t>(setupPanel_->seedBox()->value());
     // A run of many steps (a minute at full speed) is asked about first, as another world is: a hurried R among
