@@ -3358,12 +3358,12 @@ Exit-Status:
         <translation>&amp;Abbrechen</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+2" />
         <source>&amp;Export results…</source>
         <translation>Ergebnisse &amp;exportieren…</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+194" />
         <source>Value</source>
         <translation>Wert</translation>
     </message>
@@ -3378,22 +3378,12 @@ Exit-Status:
         <translation>Median der Schritte bis zur optimalen Gangart</translation>
     </message>
     <message>
-        <location line="+1" />
+        <location line="+0" />
         <source>Reached it</source>
         <translation>Erreicht</translation>
     </message>
     <message>
-        <location line="+0" />
-        <source>Final average reward (95 % CI)</source>
-        <translation>Mittlere Endbelohnung (95-%-KI)</translation>
-    </message>
-    <message>
-        <location line="+1" />
-        <source>Final moving average</source>
-        <translation>Gleitender Mittelwert am Ende</translation>
-    </message>
-    <message>
-        <location line="+18" />
+        <location line="-161" />
         <source>Open experiment</source>
         <translation>Experiment öffnen</translation>
     </message>
@@ -3408,12 +3398,17 @@ Exit-Status:
         <translation>Ergebnisse exportieren nach</translation>
     </message>
     <message>
-        <location line="+7" />
+        <location line="+8" />
+        <source>All %1 runs done: computing the chart and the summary…</source>
+        <translation>Alle %1 Läufe fertig: Diagramm und Zusammenfassung werden berechnet …</translation>
+    </message>
+    <message>
+        <location line="+3" />
         <source>%1 of %2 runs done</source>
         <translation>%1 von %2 Läufen fertig</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+18" />
         <source>%1 (as in the file)</source>
         <translation>%1 (wie in der Datei)</translation>
     </message>
@@ -3458,7 +3453,42 @@ Exit-Status:
         <translation>Fertig: %1 Läufe in %2 s</translation>
     </message>
     <message>
-        <location line="+16" />
+        <location line="+11" />
+        <source>Greedy gait from the start (95 % CI)</source>
+        <translation>Gierige Gangart ab dem Start (95-%-KI)</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Reward while learning (last %1 steps)</source>
+        <translation>Belohnung beim Lernen (letzte %1 Schritte)</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>The seeds that ran to the end</source>
+        <translation>Die Seeds, die bis zum Ende liefen</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>The optimal gait is the best cycle a planner with this value finds on the world (value iteration on its model); the median is over the runs whose greedy gait settled on it</source>
+        <translation>Die optimale Gangart ist der beste Zyklus, den ein Planer mit diesem Wert in der Welt findet (Wertiteration auf ihrem Modell); der Median geht über die Läufe, deren gierige Gangart bei ihr blieb</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>The share of the runs whose greedy gait settled on the optimal gait</source>
+        <translation>Der Anteil der Läufe, deren gierige Gangart bei der optimalen Gangart blieb</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <source>Reward per step of the cycle the greedy policy walks from the world's start state after the last step, with the world's rewards: mean and 95 % confidence interval over the seeds</source>
+        <translation>Belohnung pro Schritt des Zyklus, den die gierige Strategie nach dem letzten Schritt vom Startzustand der Welt aus läuft, mit den Belohnungen der Welt: Mittelwert und 95-%-Konfidenzintervall über die Seeds</translation>
+    </message>
+    <message>
+        <location line="+2" />
+        <source>Mean reward per step the exploring agent got over its last %1 steps (the chart's curve at its end), over the seeds. It exceeds the greedy gait when exploration took the agent into a better cycle than the one the greedy policy reaches from the start</source>
+        <translation>Mittlere Belohnung pro Schritt, die der erkundende Agent in seinen letzten %1 Schritten bekam (die Kurve des Diagramms an ihrem Ende), über die Seeds. Sie liegt über der gierigen Gangart, wenn die Erkundung den Agenten in einen besseren Zyklus gebracht hat als den, den die gierige Strategie vom Start aus erreicht</translation>
+    </message>
+    <message>
+        <location line="+19" />
         <source>not reached</source>
         <translation>nicht erreicht</translation>
     </message>

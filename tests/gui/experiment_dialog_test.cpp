@@ -83,6 +83,38 @@ TEST_F(GuiTest, ExperimentDialogRunsASweepWithoutBlockingTheWindow) {
     EXPECT_EQ(steps.readAll().trimmed().split('\n').size(), 1 + 6 * 200);
 }
 
+// After the last run the bands and the summary over all their steps are still to compute (half a minute for 50
+// runs of 3 M steps): the dialog says so at once, and Cancel, with nothing left to stop, is off. The two final
+// figures' columns say what each measures.
+TEST_F(GuiTest, ExperimentDialogSaysItComputesTheSummaryAndWhatEachColumnMeasures) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.5, 0.95"), 2, 300);
+    auto* cancel = dialog.findChild<QPushButton*>(QStringLiteral("cancelExperiment"));
+    ASSERT_NE(cancel, nullptr);
+    QString statusAtLastRun;
+    bool cancelAtLastRun = true;
+    QObject::connect(dialog.progressBar(), &QProgressBar::valueChanged, &dialog, [&](int value) {
+        if (value != dialog.progressBar()->maximum() || value == 0) return;
+        statusAtLastRun = dialog.statusLabel()->text();
+        cancelAtLastRun = cancel->isEnabled();
+    });
+    dialog.show();
+    ASSERT_TRUE(dialog.start());
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 60000));
+    EXPECT_EQ(statusAtLastRun.toStdString(), "All 4 runs done: computing the chart and the summary…");
+    EXPECT_FALSE(cancelAtLastRun);
+    EXPECT_TRUE(dialog.statusLabel()->text().startsWith("Done: 4 runs")) << dialog.statusLabel()->text().toStdString();
+    QTableWidget* table = dialog.summaryTable();
+    EXPECT_EQ(table->horizontalHeaderItem(4)->text().toStdString(), "Greedy gait from the start (95 % CI)");
+    EXPECT_EQ(table->horizontalHeaderItem(5)->text().toStdString(), "Reward while learning (last 50 steps)");
+    EXPECT_TRUE(table->horizontalHeaderItem(4)->toolTip().contains("greedy policy walks from the world's start"));
+    EXPECT_TRUE(table->horizontalHeaderItem(5)->toolTip().contains("exploring agent got over its last 50 steps"));
+    // The cells are the summary's two figures: the greedy cycle's and the moving average's.
+    const ValueSummary& half = dialog.results()->values.at(0);
+    EXPECT_TRUE(table->item(0, 4)->text().startsWith(QString::number(half.finalMean, 'f', 3)));
+    EXPECT_EQ(table->item(0, 5)->text(), QString::number(half.finalMovingMean, 'f', 3));
+}
+
 TEST_F(GuiTest, ExperimentDialogCanBeCancelled) {
     ExperimentDialog& dialog = *window->experimentDialog();
     // Long enough that it cannot end by itself before the cancel.

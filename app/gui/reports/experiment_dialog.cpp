@@ -70,6 +70,7 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
 
     run_ = new QPushButton(tr("&Run"), this);
     cancel_ = new QPushButton(tr("&Cancel"), this);
+    cancel_->setObjectName(QStringLiteral("cancelExperiment"));
     export_ = new QPushButton(tr("&Export results…"), this);
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 1);
@@ -85,9 +86,7 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
     chartView_->setRenderHint(QPainter::Antialiasing);
     chartView_->setMinimumHeight(260);
     table_ = new QTableWidget(0, 6, this);
-    table_->setHorizontalHeaderLabels({tr("Value"), tr("Runs"), tr("Median steps to the optimal gait"),
-                                       tr("Reached it"), tr("Final average reward (95 % CI)"),
-                                       tr("Final moving average")});
+    labelColumns(50);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->verticalHeader()->hide();
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -120,9 +119,16 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
         if (!dir.isEmpty() && !exportResults(dir, &error)) showError(error);
     });
     connect(job_.get(), &ExperimentJob::progressed, this, [this](int done, int total) {
+        // The last run's end is not the experiment's: the bands and the summary over every step of every run
+        // are computed after it (seconds for millions of steps), and Cancel has nothing left to stop then.
+        if (done == total) {
+            status_->setText(tr("All %1 runs done: computing the chart and the summary…").arg(total));
+            cancel_->setEnabled(false);
+        } else {
+            status_->setText(tr("%1 of %2 runs done").arg(done).arg(total));
+        }
         progress_->setRange(0, total);
         progress_->setValue(done);
-        status_->setText(tr("%1 of %2 runs done").arg(done).arg(total));
     });
     connect(job_.get(), &ExperimentJob::finished, this, &ExperimentDialog::onFinished);
     updateButtons();
@@ -255,7 +261,30 @@ void ExperimentDialog::onFinished() {
     emit experimentFinished();
 }
 
+void ExperimentDialog::labelColumns(int window) {
+    // The two "final" figures measure different things, and differ when the greedy policy has more than one
+    // cycle: the greedy gait is the cycle the policy walks from the world's start state, the reward while learning
+    // is what the exploring agent got where it was (the chart's curve), possibly in a better cycle elsewhere.
+    const QStringList headers = {tr("Value"), tr("Runs"), tr("Median steps to the optimal gait"), tr("Reached it"),
+                                 tr("Greedy gait from the start (95 % CI)"),
+                                 tr("Reward while learning (last %1 steps)").arg(window)};
+    const QStringList tips = {
+        QString(), tr("The seeds that ran to the end"),
+        tr("The optimal gait is the best cycle a planner with this value finds on the world (value iteration on its "
+           "model); the median is over the runs whose greedy gait settled on it"),
+        tr("The share of the runs whose greedy gait settled on the optimal gait"),
+        tr("Reward per step of the cycle the greedy policy walks from the world's start state after the last step, "
+           "with the world's rewards: mean and 95 % confidence interval over the seeds"),
+        tr("Mean reward per step the exploring agent got over its last %1 steps (the chart's curve at its end), over "
+           "the seeds. It exceeds the greedy gait when exploration took the agent into a better cycle than the one "
+           "the greedy policy reaches from the start")
+            .arg(window)};
+    table_->setHorizontalHeaderLabels(headers);
+    for (int c = 0; c < tips.size(); ++c) table_->horizontalHeaderItem(c)->setToolTip(tips[c]);
+}
+
 void ExperimentDialog::showResults(const ExperimentResults& results) {
+    labelColumns(results.spec.window);
     QChart* old = chartView_->chart();
     chartView_->setChart(charts::learningCurveChart(results, charts::Curve::MovingAverage));
     delete old;

@@ -73,6 +73,8 @@ signals:
 
 private:
     void onFinished();
+    /** The summary table's headers and their explanations; `window` is the moving average's, in steps. */
+    void labelColumns(int window);
     void showResults(const ExperimentResults& results);
     void showError(const QString& message);
     void updateButtons();
