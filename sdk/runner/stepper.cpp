@@ -196,6 +196,11 @@ StepReport Stepper::step(MetricLog& log) {
             if (available != 0)
                 return failed(tr("%1: %2 chose no action in %3, which has actions (%4)")
                                   .arg(where(), agentName(), stateName(state_), actionList(available)));
+            // A dead end where the episode began (no step taken since) is its start: ending the episode would
+            // count one that never was, and come back to the same dead end (a 1 x 1 world showed "Episode 3" at
+            // "Step 0" after three tries).
+            if (episodeSteps_ == 0)
+                return failed(tr("%1: the start %2 has no action to take").arg(where(), stateName(state_)));
             // A dead end: the episode is over without an action.
             if (!endEpisode(log)) return failed(failure_);
             calling(false, "availableActions");

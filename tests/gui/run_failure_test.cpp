@@ -7,7 +7,9 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QFile>
 #include <limits>
 #include <stdexcept>
 
@@ -162,6 +164,34 @@ TEST_F(GuiTest, GammaOneInThePlannerStopsTheRunAndSaysTheValuesDiverge) {
         << window->errorBanner()->message().toStdString();
     settle();
     EXPECT_LT(runner().snapshot().steps, 200);
+}
+
+// A 1 x 1 world's start has no action: each try (N, N, F) stops with that message, and no episode is counted
+// for it (the counters showed "Episode 3" at "Step 0").
+TEST_F(GuiTest, AWorldWhoseStartHasNoActionCountsNoEpisode) {
+    const QTemporaryDir dir;
+    const QString file = dir.filePath(QStringLiteral("tiny.world.json"));
+    QFile world(file);
+    ASSERT_TRUE(world.open(QIODevice::WriteOnly));
+    world.write(R"({"format": "crawlerlab.world", "version": 1, "name": "t", "rows": 1, "cols": 1, "map": ["S"],
+                  "edges": "block", "slip": 0,
+                  "rewards": {"up": [[0]], "down": [[0]], "left": [[0]], "right": [[0]]}})");
+    world.close();
+    ASSERT_TRUE(window->openWorld(file)) << window->errorBanner()->message().toStdString();
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    for (const Qt::Key key : {Qt::Key_N, Qt::Key_N, Qt::Key_F}) {
+        window->errorBanner()->dismiss();
+        QTest::keyClick(window.get(), key);
+        ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 5000));
+        settle();
+        EXPECT_TRUE(window->errorBanner()->message().endsWith("has no action to take"))
+            << window->errorBanner()->message().toStdString();
+    }
+    processFor(50);
+    EXPECT_EQ(runner().snapshot().episodes, 0);
+    EXPECT_EQ(window->runControls()->episodeText().toStdString(), "Episode 0");
+    EXPECT_EQ(window->runControls()->stepText().toStdString(), "Step 0");
 }
 
 }  // namespace crawlerlab::gui::testing
