@@ -3133,6 +3133,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+6" />
+        <location line="+5" />
         <source>%1: the start %2 has no action to take</source>
         <translation>%1: der Start %2 hat keine ausführbare Aktion</translation>
     </message>
@@ -3752,7 +3753,7 @@ Exit-Status:
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+58" />
+        <location line="+60" />
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
@@ -4237,6 +4238,14 @@ Qt %2 (gebaut mit %3)
         <location line="+0" />
         <source>Keys</source>
         <translation>Tasten</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::ParameterEditor</name>
+    <message>
+        <location filename="../app/gui/run/parameter_editor.cpp" line="+92" />
+        <source>%1 takes numbers from %L2 to %L3: “%4” is not one, so it stays %L5</source>
+        <translation>%1 erlaubt Zahlen von %L2 bis %L3: „%4“ gehört nicht dazu, es bleibt bei %L5</translation>
     </message>
 </context>
 <context>

@@ -95,6 +95,35 @@ TEST_F(GermanNumberEntry, ScientificNotationIsTheNumberItSaysOrRefused) {
     EXPECT_DOUBLE_EQ(session->choice().agentParameters.value("gamma").toDouble(), 0.95) << "γ never passed 1";
 }
 
+// A typed value that is not taken (a letter, a sign the range has not, a number beyond it) says why, naming the
+// range, with a red frame around the box; it was dropped without a word.
+TEST_F(GermanNumberEntry, ARefusedValueNamesTheRangeAndFramesTheBox) {
+    QDoubleSpinBox* gamma = gammaBox(*window);
+    ASSERT_NE(gamma, nullptr);
+    typeInto(gamma, "1,5");
+    processFor(20);
+    EXPECT_DOUBLE_EQ(gamma->value(), 0.95);
+    EXPECT_EQ(window->statusBar()->currentMessage().toStdString(),
+              "Diskontfaktor γ erlaubt Zahlen von 0 bis 1: „1,5“ gehört nicht dazu, es bleibt bei 0,95");
+    EXPECT_TRUE(gamma->styleSheet().contains("border")) << "a red frame";
+    QTest::keyClick(gamma, Qt::Key_Backspace);
+    EXPECT_TRUE(gamma->styleSheet().isEmpty()) << "gone at the next edit";
+    auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("epsilon"));
+    ASSERT_NE(epsilon, nullptr);
+    typeInto(epsilon, "abc");
+    processFor(20);
+    EXPECT_TRUE(window->statusBar()->currentMessage().contains("erlaubt Zahlen von 0 bis 1: „c“"))
+        << window->statusBar()->currentMessage().toStdString();
+    window->statusBar()->clearMessage();
+    // An arrow key's step stays within the range by itself: no note.
+    epsilon->setFocus();
+    QTest::keyClick(epsilon, Qt::Key_Up);
+    processFor(20);
+    EXPECT_TRUE(window->statusBar()->currentMessage().isEmpty() ||
+                !window->statusBar()->currentMessage().contains("erlaubt"))
+        << window->statusBar()->currentMessage().toStdString();
+}
+
 TEST_F(GermanNumberEntry, TheWheelChangesOnlyABoxThatWasClicked) {
     QDoubleSpinBox* box = gammaBox(*window);
     ASSERT_NE(box, nullptr);

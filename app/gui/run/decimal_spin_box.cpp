@@ -2,6 +2,8 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/run/decimal_spin_box.h"
 
+#include <QLineEdit>
+#include <QMetaObject>
 #include <QRegularExpression>
 #include <cmath>
 
@@ -52,7 +54,21 @@ QValidator::State DecimalSpinBox::validate(QString& text, int& position) const {
     const QString mark = QRegularExpression::escape(locale().decimalPoint());
     const QRegularExpression mantissa(QStringLiteral("^[+-]?(\\d+(%1\\d*)?|%1\\d+)$").arg(mark));
     if (plain == QValidator::Invalid && mantissa.match(text.trimmed()).hasMatch()) return QValidator::Intermediate;
+    if (plain == QValidator::Invalid) announceRefused(text);
     return plain;
+}
+
+void DecimalSpinBox::fixup(QString& input) const {
+    // Enter, or leaving the box, on a text that is no value of the box (out of range): the value before stays.
+    announceRefused(input);
+    QDoubleSpinBox::fixup(input);
+}
+
+void DecimalSpinBox::announceRefused(const QString& text) const {
+    // Only what the user typed: the box also validates its own texts (a value set, the arrows).
+    if (!hasFocus() || text.trimmed().isEmpty()) return;
+    auto* self = const_cast<DecimalSpinBox*>(this);
+    QMetaObject::invokeMethod(self, [self, text] { emit self->refused(text); }, Qt::QueuedConnection);
 }
 
 double DecimalSpinBox::valueFromText(const QString& text) const {

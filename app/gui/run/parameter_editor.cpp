@@ -85,6 +85,21 @@ QWidget* ParameterEditor::createEditor(const ParameterDescription& d, const QVar
         box->setSingleStep(span <= 1.0 ? 0.01 : std::pow(10.0, std::floor(std::log10(span)) - 2));
         box->setValue(value.toDouble());
         connect(box, &QDoubleSpinBox::valueChanged, this, [this, key](double v) { store(key, v); });
+        // A refused text was dropped without a word (α −5, γ 1.5, ε abc): a red frame, and the range named.
+        const QString label = d.label;
+        connect(box, &DecimalSpinBox::refused, this, [this, box, label](const QString& text) {
+            box->setStyleSheet(QStringLiteral("QDoubleSpinBox { border: 2px solid #c62828; }"));
+            emit inputRefused(tr("%1 takes numbers from %L2 to %L3: “%4” is not one, so it stays %L5")
+                                  .arg(label)
+                                  .arg(box->minimum())
+                                  .arg(box->maximum())
+                                  .arg(text.trimmed())
+                                  .arg(box->value()));
+        });
+        connect(box->findChild<QLineEdit*>(), &QLineEdit::textEdited, box, [box] { box->setStyleSheet(QString()); });
+        connect(box, &QDoubleSpinBox::editingFinished, box, [box] {
+            if (box->hasAcceptableInput()) box->setStyleSheet(QString());
+        });
         return box;
     }
     case ParameterType::Integer: {

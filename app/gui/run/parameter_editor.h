@@ -42,6 +42,8 @@ public:
 
 signals:
     void valueChanged(const QString& key, const QVariant& value);
+    /** A typed value was not taken; `message` says why ("γ (discount) takes numbers from 0 to 1: …"). */
+    void inputRefused(const QString& message);
 
 private:
     void showUsedRows();

@@ -99,6 +99,8 @@ MainWindow::MainWindow(LearningSession& session, QWidget* parent) : QMainWindow(
     connect(setupPanel_, &SetupPanel::scriptReloadRequested, this, &MainWindow::reloadScript);
     connect(setupPanel_, &SetupPanel::worldRequested, this, &MainWindow::openWorld);
     connect(setupPanel_, &SetupPanel::agentParameterChanged, this, &MainWindow::onAgentParameterChanged);
+    connect(setupPanel_->agentEditor(), &ParameterEditor::inputRefused, this, &MainWindow::showStatus);
+    connect(setupPanel_->environmentEditor(), &ParameterEditor::inputRefused, this, &MainWindow::showStatus);
     connect(setupPanel_, &SetupPanel::environmentParametersChanged, this, &MainWindow::onEnvironmentParameterChanged);
     connect(&session_, &LearningSession::failed, this, &MainWindow::onRunFailed);
     connect(runCommands_, &RunCommands::statusMessage, this, &MainWindow::showStatus);
