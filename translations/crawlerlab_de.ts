@@ -3764,7 +3764,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+12" />
-        <location filename="../app/gui/window/main_window_files.cpp" line="+235" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="+246" />
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
@@ -3906,7 +3906,7 @@ Exit-Status:
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="-186" />
+        <location filename="../app/gui/window/main_window_files.cpp" line="-196" />
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
@@ -3916,7 +3916,7 @@ Exit-Status:
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+4" />
         <source>&amp;Save world</source>
         <translation>Welt &amp;speichern</translation>
     </message>
@@ -3936,7 +3936,12 @@ Exit-Status:
         <translation>Sitzung spei&amp;chern…</translation>
     </message>
     <message>
-        <location line="+20" />
+        <location line="+24" />
+        <source>&amp;%1 %2 — %3</source>
+        <translation>&amp;%1 %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+5" />
         <source>No recent files</source>
         <translation>Keine zuletzt geöffneten Dateien</translation>
     </message>

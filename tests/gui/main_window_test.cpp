@@ -5,7 +5,9 @@
 // surface's optimal gait, one step at a time, pause, a parameter changed while
 // learning runs, and a broken world file that changes nothing.
 #include <QAction>
+#include <QDir>
 #include <QDockWidget>
+#include <QMenu>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
@@ -174,6 +176,32 @@ TEST(MainWindowStart, ABadWorldOrAlgorithmOnTheCommandLineStillOpensTheDemo) {
     EXPECT_EQ(session.choice().agentId, "valueiteration");
     EXPECT_TRUE(window.errorBanner()->message().contains("no-such-file.world.json"))
         << window.errorBanner()->message().toStdString();
+}
+
+// File → Open recent names each file's folder too: two worlds of the same name (the teacher's, a student's)
+// read alike without it.
+TEST_F(GuiTest, TheRecentFilesNameTheirFolders) {
+    const QTemporaryDir teacher, student;
+    const QByteArray world = R"({"format": "crawlerlab.world", "version": 1, "name": "line", "rows": 1, "cols": 2,
+        "map": ["S."], "edges": "block", "slip": 0, "rewards": {"up": [[0, 0]], "down": [[0, 0]],
+        "left": [[0, 0]], "right": [[0, 1]]}})";
+    QStringList paths;
+    for (const QTemporaryDir* dir : {&teacher, &student}) {
+        paths << dir->filePath(QStringLiteral("rough.world.json"));
+        QFile file(paths.last());
+        ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+        file.write(world);
+    }
+    for (QAction* action : window->recentMenu()->actions())
+        if (action->text() == QLatin1String("&Clear the list") && action->isEnabled()) action->trigger();
+    for (const QString& path : paths) ASSERT_TRUE(window->openFile(path)) << window->errorBanner()->message().toStdString();
+    const QList<QAction*> entries = window->recentMenu()->actions();
+    ASSERT_GE(entries.size(), 2);
+    // The newest first.
+    EXPECT_EQ(entries[0]->text(), QStringLiteral("&1 rough.world.json — ") + QDir::toNativeSeparators(student.path()));
+    EXPECT_EQ(entries[1]->text(), QStringLiteral("&2 rough.world.json — ") + QDir::toNativeSeparators(teacher.path()));
+    EXPECT_EQ(entries[1]->toolTip(), QDir::toNativeSeparators(paths[0]));
+    EXPECT_TRUE(window->recentMenu()->toolTipsVisible());
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -6,6 +6,7 @@
 // command line and a file dropped on the window.
 #include <QAction>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
@@ -71,6 +72,7 @@ void MainWindow::buildFileMenu(QMenu* file) {
         if (!path.isEmpty() && openWorld(path)) rememberFile(path);
     });
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    recentMenu_->setToolTipsVisible(true);
     recentMenu_->setObjectName(QStringLiteral("recentMenu"));
     updateRecentMenu();
     QAction* save = file->addAction(tr("&Save world"));
@@ -101,8 +103,17 @@ void MainWindow::updateRecentMenu() {
     const QStringList files = recentFiles();
     for (int i = 0; i < files.size(); ++i) {
         const QString path = files[i];
-        QAction* entry = recentMenu_->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
-        entry->setToolTip(path);
+        // The folder too: two "rough.world.json" (the teacher's and a student's) are told apart by it. A long one
+        // is shortened in its middle, where the menu would otherwise grow past a projector's width.
+        const QFileInfo file(path);
+        const QString folder = fontMetrics().elidedText(QDir::toNativeSeparators(file.absolutePath()), Qt::ElideMiddle,
+                                                        fontMetrics().averageCharWidth() * 48);
+        QString name = file.fileName();
+        QString where = folder;
+        where.replace(QLatin1Char('&'), QLatin1String("&&"));
+        name.replace(QLatin1Char('&'), QLatin1String("&&"));
+        QAction* entry = recentMenu_->addAction(tr("&%1 %2 — %3").arg(i + 1).arg(name, where));
+        entry->setToolTip(QDir::toNativeSeparators(path));
         entry->setData(path);
         connect(entry, &QAction::triggered, this, [this, path] { openFile(path); });
     }
