@@ -4256,7 +4256,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+101" />
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+102" />
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -4331,13 +4331,18 @@ Qt %2 (gebaut mit %3)
         <translation>Tempo</translation>
     </message>
     <message>
-        <location line="+8" />
-        <location line="+163" />
+        <location line="+15" />
+        <source>Virtual robot: %1; its port is gone with it: start it again</source>
+        <translation>Virtueller Roboter: %1; sein Port ist mit ihm verschwunden: bitte neu starten</translation>
+    </message>
+    <message>
+        <location line="+1" />
+        <location line="+165" />
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-155" />
+        <location line="-157" />
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89" />
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -4428,6 +4433,11 @@ Qt %2 (gebaut mit %3)
         <translation>im Fernmodus: %1</translation>
     </message>
     <message>
+        <location line="+2" />
+        <source>not connected: trying %1 every 2 s (Disconnect stops)</source>
+        <translation>nicht verbunden: versuche %1 alle 2 s (Trennen beendet das)</translation>
+    </message>
+    <message>
         <location line="+66" />
         <source>The virtual robot was stopped</source>
         <translation>Der virtuelle Roboter wurde beendet</translation>
@@ -4448,7 +4458,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-187" />
+        <location line="-189" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -4459,23 +4469,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+247" />
+        <location line="+263" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-241" />
+        <location line="-257" />
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1" />
-        <location line="+241" />
+        <location line="+257" />
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-239" />
+        <location line="-255" />
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4515,7 +4525,7 @@ Qt %2 (gebaut mit %3)
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+15" />
+        <location line="+17" />
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
@@ -4593,7 +4603,12 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus steuert den Roboter an %1: Wählen Sie im Einrichtungsbereich eine andere Art, um ihn diesem Bereich zurückzugeben</translation>
     </message>
     <message>
-        <location line="+5" />
+        <location line="+8" />
+        <source>Trying %1 every 2 s; Disconnect stops that</source>
+        <translation>Versucht %1 alle 2 s; Trennen beendet das</translation>
+    </message>
+    <message>
+        <location line="+1" />
         <source>Connects to the robot at the chosen port</source>
         <translation>Verbindet mit dem Roboter am gewählten Anschluss</translation>
     </message>
@@ -4603,12 +4618,12 @@ Qt %2 (gebaut mit %3)
         <translation>Trennt die Verbindung zum Roboter; ein hier gestarteter virtueller Roboter wird beendet</translation>
     </message>
     <message>
-        <location line="+3" />
+        <location line="+7" />
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
     <message>
-        <location line="+20" />
+        <location line="+26" />
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>

@@ -139,12 +139,12 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     EXPECT_GT(stats.framesGood, 4u);
     EXPECT_TRUE(panel->statisticsText().contains(QStringLiteral("frames good")));
 
-    // Killing the virtual crawler leaves the panel running and showing "disconnected".
+    // Killing the virtual crawler leaves the panel running and saying it is not connected (and tries again).
     crawler.kill();
     crawler.waitForFinished(10000);
     monitor.readCounter();
     ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
-    EXPECT_EQ(panel->statusLine(), QStringLiteral("disconnected"));
+    EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("not connected: trying "))) << panel->statusLine().toStdString();
 }
 
 TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
@@ -273,7 +273,17 @@ TEST_F(RobotPanelTest, KillingTheRobotMidDownloadShowsDisconnectedAndItReconnect
     crawler.waitForFinished(10000);
     ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
     EXPECT_FALSE(downloaded);
-    EXPECT_EQ(panel->statusLine(), QStringLiteral("disconnected"));
+    // Not connected, and tried again (a robot switched off comes back): the line says so, and Connect, which would
+    // only start the same attempts, waits.
+    EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("not connected: trying "))) << panel->statusLine().toStdString();
+    const auto button = [&](const QString& text) {
+        for (QPushButton* b : panel->findChildren<QPushButton*>())
+            if (b->text() == text) return b;
+        return static_cast<QPushButton*>(nullptr);
+    };
+    ASSERT_TRUE(button(QStringLiteral("Connect")) && button(QStringLiteral("Disconnect")));
+    EXPECT_FALSE(button(QStringLiteral("Connect"))->isEnabled());
+    EXPECT_TRUE(button(QStringLiteral("Disconnect"))->isEnabled());
     EXPECT_TRUE(failures.join('\n').contains(QStringLiteral("Download failed: disconnected")))
         << failures.join('\n').toStdString();
 

@@ -17,6 +17,8 @@
 #include <csignal>
 #include <set>
 
+#include <QScrollArea>
+
 #include "app/gui/robot/robot_panel.h"
 #include "app/gui/run/run_controls.h"
 #include "app/gui/run/setup_panel.h"
@@ -97,8 +99,43 @@ TEST_F(VirtualRobotTest, AVirtualRobotThatDiesIsSaidAndCanBeStartedAgain) {
     QAbstractButton* start = buttonNamed(panel(), QStringLiteral("Start virtual robot"));
     ASSERT_TRUE(start);
     EXPECT_TRUE(processUntil([&] { return start->isEnabled(); }, 5000)) << "Start virtual robot stays greyed";
+    // Its terminal is gone with it: no attempts every 2 s under "disconnected" with both buttons enabled.
+    EXPECT_TRUE(window->statusBar()->currentMessage().endsWith("its port is gone with it: start it again"))
+        << window->statusBar()->currentMessage().toStdString();
+    processFor(2500);  // one retry's time
+    EXPECT_FALSE(panel().monitor().isConnected());
+    EXPECT_FALSE(buttonNamed(panel(), QStringLiteral("Disconnect"))->isEnabled()) << "nothing to stop";
+    EXPECT_TRUE(buttonNamed(panel(), QStringLiteral("Connect"))->isEnabled());
+    EXPECT_EQ(panel().statusLine().toStdString(), "disconnected");
     startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::Fast);
     EXPECT_NE(panel().virtualRobot()->processId(), pid);
+}
+
+// Start virtual robot, clicked low in a short dock: the button greys as the robot starts, and the focus (and the
+// dock's scroll area after it) went down the panel, half hiding "connected: firmware …". The line stays in sight.
+TEST_F(VirtualRobotTest, StartingTheVirtualRobotKeepsTheConnectionLineInSight) {
+    QScrollArea* scroll = nullptr;
+    for (QWidget* up = panel().parentWidget(); up && !scroll; up = up->parentWidget())
+        scroll = qobject_cast<QScrollArea*>(up);
+    ASSERT_TRUE(scroll);
+    scroll->setFixedHeight(240);  // the dock under the curves on a projector
+    processFor(50);
+    QAbstractButton* start = buttonNamed(panel(), QStringLiteral("Start virtual robot"));
+    ASSERT_TRUE(start);
+    scroll->ensureWidgetVisible(start);  // scrolled down to it, as the teacher did
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    start->setFocus(Qt::MouseFocusReason);  // where the click leaves the focus
+    startFromPanel(QStringLiteral("carpet"), VirtualRobot::Speed::Fast);
+    processFor(100);
+    QLabel* line = nullptr;
+    for (QLabel* label : panel().findChildren<QLabel*>())
+        if (label->text().startsWith(QLatin1String("connected: firmware"))) line = label;
+    ASSERT_TRUE(line) << panel().statusLine().toStdString();
+    const QRect inViewport(line->mapTo(scroll->viewport(), QPoint(0, 0)), line->size());
+    EXPECT_TRUE(scroll->viewport()->rect().contains(inViewport))
+        << "the line at y " << inViewport.y() << " to " << inViewport.bottom() << " of a viewport of "
+        << scroll->viewport()->height();
 }
 
 TEST_F(VirtualRobotTest, DownloadedTablesNameTheirSourceUntilTheRunsTablesAreBack) {

@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSerialPortInfo>
 #include <QSpinBox>
 #include <QTimer>
@@ -143,11 +144,19 @@ QWidget* RobotPanel::buildConnection() {
     form->addRow(startVirtual_);
     connect(startVirtual_, &QPushButton::clicked, this, &RobotPanel::startVirtualRobot);
     connect(virtualRobot_, &VirtualRobot::started, this, [this](const QString& port) {
+        virtualPort_ = port;
         port_->setEditText(port);
         connectToPort();
     });
     connect(virtualRobot_, &VirtualRobot::failed, this, [this](const QString& why) {
-        message_->setText(tr("Virtual robot: %1").arg(why));
+        // Its terminal went with it: trying that port every 2 s (as for a robot switched off) would never connect.
+        const bool itsPort = !wantedPort_.isEmpty() && wantedPort_ == virtualPort_;
+        if (itsPort) {
+            wantedPort_.clear();
+            monitor_.disconnectFrom();
+        }
+        message_->setText(itsPort ? tr("Virtual robot: %1; its port is gone with it: start it again").arg(why)
+                                  : tr("Virtual robot: %1").arg(why));
         emit message(message_->text());
         updateConnection(monitor_.isConnected());
     });
@@ -235,6 +244,8 @@ void RobotPanel::setRefreshInterval(int ms) {
 
 QString RobotPanel::statusLine() const {
     if (!remotePort_.isEmpty() && !monitor_.isConnected()) return tr("in remote mode: %1").arg(remotePort_);
+    if (!monitor_.isConnected() && !wantedPort_.isEmpty())
+        return tr("not connected: trying %1 every 2 s (Disconnect stops)").arg(wantedPort_);
     if (!monitor_.isConnected()) return tr("disconnected");
     const proto::HelloInfo& h = monitor_.info();
     const QString line =
@@ -413,12 +424,20 @@ void RobotPanel::updateConnection(bool connected) {
                     "to this panel")
                      .arg(remotePort_)
                : QString();
-    connect_->setEnabled(!connected && !remote);
-    connect_->setToolTip(remote ? inRemoteMode : tr("Connects to the robot at the chosen port"));
+    // While a port is tried again every 2 s, Connect would only start the same attempts: Disconnect stops them.
+    const bool trying = !connected && !wantedPort_.isEmpty();
+    connect_->setEnabled(!connected && !remote && !trying);
+    connect_->setToolTip(remote   ? inRemoteMode
+                         : trying ? tr("Trying %1 every 2 s; Disconnect stops that").arg(wantedPort_)
+                                  : tr("Connects to the robot at the chosen port"));
     disconnect_->setEnabled(!remote && (connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning()));
     disconnect_->setToolTip(remote ? inRemoteMode
                                    : tr("Closes the link to the robot; a virtual robot started here is stopped"));
-    startVirtual_->setEnabled(!remote && !virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty());
+    const bool canStart = !remote && !virtualRobot_->isRunning() && !VirtualRobot::executable().isEmpty();
+    // The button greyed under the keyboard focus would hand it to the next widget down the panel, and the dock's
+    // scroll area would follow it there, half hiding the connection's line: the focus goes to Disconnect instead.
+    if (!canStart && startVirtual_->hasFocus() && disconnect_->isEnabled()) disconnect_->setFocus();
+    startVirtual_->setEnabled(canStart);
     if (VirtualRobot::executable().isEmpty())
         startVirtual_->setToolTip(tr("crawlerlab-vcrawler is not found next to this program"));
     commands_->setEnabled(connected);
@@ -426,6 +445,12 @@ void RobotPanel::updateConnection(bool connected) {
     // The servos stay shown (greyed with the panel's other robot commands) while a lost lab robot is reconnected.
     // The monitor's refresh after the Hello reads them.
     if (connected) {
+        // "connected: firmware 1.0, 5x5" in full sight, wherever the dock's scroll area was.
+        for (QWidget* up = parentWidget(); up; up = up->parentWidget())
+            if (auto* scroll = qobject_cast<QScrollArea*>(up)) {
+                scroll->ensureWidgetVisible(connection_, 0, 40);
+                break;
+            }
         servos_->setVisible(monitor_.hasServoBus());
         servos_->clear();
     }

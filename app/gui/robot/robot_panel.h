@@ -170,6 +170,7 @@ private:
     bool hasRobotTables_ = false;  ///< robotWorld_ holds a download that telemetry may update
     std::vector<double> robotValues_;
     QString wantedPort_;   ///< reconnected to while the link is lost
+    QString virtualPort_;  ///< the terminal of the virtual robot started here (gone when it ends)
     QString remotePort_;   ///< the port remote mode drives: the panel's link buttons leave it alone
     QString lastFailure_;  ///< the failure the window was last told of, not repeated while retrying
     int wantedBaud_ = 19200;
