@@ -96,7 +96,7 @@ TEST_F(GermanNumberEntry, ScientificNotationIsTheNumberItSaysOrRefused) {
 }
 
 // A typed value that is not taken (a letter, a sign the range has not, a number beyond it) says why, naming the
-// range, with a red frame around the box; it was dropped without a word.
+// range, and the box turns red; it was dropped without a word.
 TEST_F(GermanNumberEntry, ARefusedValueNamesTheRangeAndFramesTheBox) {
     QDoubleSpinBox* gamma = gammaBox(*window);
     ASSERT_NE(gamma, nullptr);
@@ -105,9 +105,9 @@ TEST_F(GermanNumberEntry, ARefusedValueNamesTheRangeAndFramesTheBox) {
     EXPECT_DOUBLE_EQ(gamma->value(), 0.95);
     EXPECT_EQ(window->statusBar()->currentMessage().toStdString(),
               "Diskontfaktor γ erlaubt Zahlen von 0 bis 1: „1,5“ gehört nicht dazu, es bleibt bei 0,95");
-    EXPECT_TRUE(gamma->styleSheet().contains("border")) << "a red frame";
+    EXPECT_EQ(gamma->palette().color(QPalette::Base), QColor(0xfd, 0xe2, 0xe1)) << "the box turns red";
     QTest::keyClick(gamma, Qt::Key_Backspace);
-    EXPECT_TRUE(gamma->styleSheet().isEmpty()) << "gone at the next edit";
+    EXPECT_NE(gamma->palette().color(QPalette::Base), QColor(0xfd, 0xe2, 0xe1)) << "not after the next edit";
     auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->setupPanel()->agentEditor()->editorFor("epsilon"));
     ASSERT_NE(epsilon, nullptr);
     typeInto(epsilon, "abc");

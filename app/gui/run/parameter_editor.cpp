@@ -8,6 +8,7 @@
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPalette>
 #include <QSpinBox>
 #include <cmath>
 #include <limits>
@@ -17,6 +18,8 @@
 namespace crawlerlab::gui {
 
 namespace {
+// The error banner's pale red: a box whose typed text was refused.
+const QColor kRefusedBackground(0xfd, 0xe2, 0xe1);
 // Enough decimals for γ = 0.95 or ε = 0.05, and for α = 0.005 in a small-step experiment.
 const int kDecimals = 3;
 
@@ -85,10 +88,13 @@ QWidget* ParameterEditor::createEditor(const ParameterDescription& d, const QVar
         box->setSingleStep(span <= 1.0 ? 0.01 : std::pow(10.0, std::floor(std::log10(span)) - 2));
         box->setValue(value.toDouble());
         connect(box, &QDoubleSpinBox::valueChanged, this, [this, key](double v) { store(key, v); });
-        // A refused text was dropped without a word (α −5, γ 1.5, ε abc): a red frame, and the range named.
+        // A refused text was dropped without a word (α −5, γ 1.5, ε abc): the box turns red, and the range is named.
+        // The palette, not a style sheet, which would draw the box without its arrows.
         const QString label = d.label;
         connect(box, &DecimalSpinBox::refused, this, [this, box, label](const QString& text) {
-            box->setStyleSheet(QStringLiteral("QDoubleSpinBox { border: 2px solid #c62828; }"));
+            QPalette refusedColours = box->palette();
+            refusedColours.setColor(QPalette::Base, kRefusedBackground);
+            box->setPalette(refusedColours);
             emit inputRefused(tr("%1 takes numbers from %L2 to %L3: “%4” is not one, so it stays %L5")
                                   .arg(label)
                                   .arg(box->minimum())
@@ -96,9 +102,9 @@ QWidget* ParameterEditor::createEditor(const ParameterDescription& d, const QVar
                                   .arg(text.trimmed())
                                   .arg(box->value()));
         });
-        connect(box->findChild<QLineEdit*>(), &QLineEdit::textEdited, box, [box] { box->setStyleSheet(QString()); });
+        connect(box->findChild<QLineEdit*>(), &QLineEdit::textEdited, box, [box] { box->setPalette(QPalette()); });
         connect(box, &QDoubleSpinBox::editingFinished, box, [box] {
-            if (box->hasAcceptableInput()) box->setStyleSheet(QString());
+            if (box->hasAcceptableInput()) box->setPalette(QPalette());
         });
         return box;
     }
