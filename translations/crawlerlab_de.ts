@@ -3806,12 +3806,17 @@ Exit-Status:
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
+        <location line="+162" />
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
         <location filename="../app/gui/window/main_window_files.cpp" line="+18" />
         <source>%1 reloaded: learning starts over</source>
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+32" />
+        <location filename="../app/gui/window/main_window.cpp" line="-130" />
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
@@ -4248,7 +4253,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::ParameterEditor</name>
     <message>
-        <location filename="../app/gui/run/parameter_editor.cpp" line="+92" />
+        <location filename="../app/gui/run/parameter_editor.cpp" line="+98" />
         <source>%1 takes numbers from %L2 to %L3: “%4” is not one, so it stays %L5</source>
         <translation>%1 erlaubt Zahlen von %L2 bis %L3: „%4“ gehört nicht dazu, es bleibt bei %L5</translation>
     </message>
@@ -4458,7 +4463,12 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-189" />
+        <location line="+41" />
+        <source>Trying %1 every 2 s: Connect tries at once and says how it went, Disconnect stops trying</source>
+        <translation>Versucht %1 alle 2 s: Verbinden versucht es sofort und sagt, wie es ausging, Trennen beendet die Versuche</translation>
+    </message>
+    <message>
+        <location line="-230" />
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -4469,23 +4479,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1" />
-        <location line="+263" />
+        <location line="+265" />
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-257" />
+        <location line="-259" />
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1" />
-        <location line="+257" />
+        <location line="+259" />
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-255" />
+        <location line="-257" />
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper's rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4603,12 +4613,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus steuert den Roboter an %1: Wählen Sie im Einrichtungsbereich eine andere Art, um ihn diesem Bereich zurückzugeben</translation>
     </message>
     <message>
-        <location line="+8" />
-        <source>Trying %1 every 2 s; Disconnect stops that</source>
-        <translation>Versucht %1 alle 2 s; Trennen beendet das</translation>
-    </message>
-    <message>
-        <location line="+1" />
+        <location line="+11" />
         <source>Connects to the robot at the chosen port</source>
         <translation>Verbindet mit dem Roboter am gewählten Anschluss</translation>
     </message>

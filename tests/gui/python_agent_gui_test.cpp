@@ -271,4 +271,39 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     window->grab().save(QDir(QStringLiteral(CRAWLERLAB_BINARY_DIR "/tests/gui")).filePath("python-agent-stuck.png"));
 }
 
+// A call that is only slow (1.5 s in the 3rd act()) is named while it lasts; Pause pressed then is done when it
+// returns, and the note gives way to "Paused" rather than staying behind.
+TEST_F(PythonAgentGui, ASlowCallIsNamedWhileItLastsAndPauseIsDoneWhenItReturns) {
+    const QTemporaryDir dir;
+    const QString file = dir.filePath("slow_agent.py");
+    QFile script(file);
+    ASSERT_TRUE(script.open(QIODevice::WriteOnly));
+    script.write("import time\n"
+                 "class Agent:\n"
+                 "    def __init__(self, info): self.info = info; self.n = 0\n"
+                 "    def act(self, s):\n"
+                 "        self.n += 1\n"
+                 "        if self.n == 3: time.sleep(1.5)\n"
+                 "        return self.info.actions(s)[0]\n"
+                 "    def learn(self, *t): pass\n"
+                 "    def values(self): return [0.0] * self.info.states\n"
+                 "    def policy(self): return [[] for s in range(self.info.states)]\n");
+    script.close();
+    choosePythonAgentWith(file);
+    ASSERT_EQ(chosenFile(), file);
+    activate();
+    QTest::keyClick(window.get(), Qt::Key_F);
+    const auto status = [this] { return window->statusBar()->currentMessage(); };
+    ASSERT_TRUE(processUntil([&] { return status().contains("act()"); }, 2500)) << status().toStdString();
+    EXPECT_EQ(window->runControls()->stepText().toStdString(), "Step 2");
+    QTest::keyClick(window.get(), Qt::Key_P);
+    EXPECT_TRUE(status().endsWith("; the run pauses when it returns")) << status().toStdString();
+    settle();
+    processFor(100);
+    EXPECT_EQ(status().toStdString(), "Paused");
+    EXPECT_EQ(runner().snapshot().steps, 3) << "the slow step, then the pause";
+    EXPECT_TRUE(window->errorBanner()->message().isEmpty());
+    EXPECT_FALSE(window->runControls()->showsRunning());
+}
+
 }  // namespace crawlerlab::gui::testing

@@ -273,8 +273,8 @@ TEST_F(RobotPanelTest, KillingTheRobotMidDownloadShowsDisconnectedAndItReconnect
     crawler.waitForFinished(10000);
     ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
     EXPECT_FALSE(downloaded);
-    // Not connected, and tried again (a robot switched off comes back): the line says so, and Connect, which would
-    // only start the same attempts, waits.
+    // Not connected, and tried again (a robot switched off comes back): the line says so; Connect is an attempt at
+    // once, Disconnect stops trying.
     EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("not connected: trying "))) << panel->statusLine().toStdString();
     const auto button = [&](const QString& text) {
         for (QPushButton* b : panel->findChildren<QPushButton*>())
@@ -282,7 +282,7 @@ TEST_F(RobotPanelTest, KillingTheRobotMidDownloadShowsDisconnectedAndItReconnect
         return static_cast<QPushButton*>(nullptr);
     };
     ASSERT_TRUE(button(QStringLiteral("Connect")) && button(QStringLiteral("Disconnect")));
-    EXPECT_FALSE(button(QStringLiteral("Connect"))->isEnabled());
+    EXPECT_TRUE(button(QStringLiteral("Connect"))->isEnabled());
     EXPECT_TRUE(button(QStringLiteral("Disconnect"))->isEnabled());
     EXPECT_TRUE(failures.join('\n').contains(QStringLiteral("Download failed: disconnected")))
         << failures.join('\n').toStdString();

@@ -424,11 +424,13 @@ void RobotPanel::updateConnection(bool connected) {
                     "to this panel")
                      .arg(remotePort_)
                : QString();
-    // While a port is tried again every 2 s, Connect would only start the same attempts: Disconnect stops them.
+    // While a port is tried again every 2 s, Connect is an attempt at once whose failure is told again.
     const bool trying = !connected && !wantedPort_.isEmpty();
-    connect_->setEnabled(!connected && !remote && !trying);
+    connect_->setEnabled(!connected && !remote);
     connect_->setToolTip(remote   ? inRemoteMode
-                         : trying ? tr("Trying %1 every 2 s; Disconnect stops that").arg(wantedPort_)
+                         : trying ? tr("Trying %1 every 2 s: Connect tries at once and says how it went, Disconnect "
+                                       "stops trying")
+                                        .arg(wantedPort_)
                                   : tr("Connects to the robot at the chosen port"));
     disconnect_->setEnabled(!remote && (connected || !wantedPort_.isEmpty() || virtualRobot_->isRunning()));
     disconnect_->setToolTip(remote ? inRemoteMode

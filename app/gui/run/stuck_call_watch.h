@@ -41,6 +41,7 @@ public:
     void setNames(const QString& agentId, const QString& environmentId, double timeLimitSeconds);
     /** Pause was pressed during the stuck call: the runner pauses when it returns, and the note says so. */
     void notePauseWaits() { aside_ = Aside::PauseWaits; }
+    bool pauseWaits() const { return aside_ == Aside::PauseWaits; }
     /** A command that waits for the runner was refused, and the note says so. */
     void noteRefused() { aside_ = Aside::Refused; }
     /** The run was started again (Run, Full speed) after a Pause that waited. */

@@ -421,8 +421,16 @@ void MainWindow::onFrame() {
 
 void MainWindow::showStuckCall(const RunSnapshot& snapshot) {
     StuckCallWatch& stuck = runCommands_->stuckCall();
+    const bool pauseWaited = stuck.isStuck() && stuck.pauseWaits();
     stuck.look();
     if (!stuck.isStuck()) {
+        // A call that returned after all (a slow one): its note goes, unless something was said since (a failure).
+        if (!shownStuckNote_.isEmpty() && statusBar()->currentMessage() == shownStuckNote_) {
+            if (pauseWaited)
+                statusBar()->showMessage(tr("Paused"));
+            else
+                statusBar()->clearMessage();
+        }
         shownStuckNote_.clear();
         return;
     }
