@@ -77,9 +77,9 @@ CRAWLERLAB_SDK_EXPORT void markCrashesOnTheBoard();
 struct LiveCall {
     std::atomic<std::uint32_t> sequence{0};  ///< one more at every call entered
     std::atomic<bool> inCall{false};
-    std::atomic<bool> agent{true};             ///< the agent's function, or the environment's
-    std::atomic<const char*> function{""};     ///< a string literal: "act", "step", ...
-    std::atomic<long long> step{0};            ///< the steps done (what a step counter shows)
+    std::atomic<bool> agent{true};          ///< the agent's function, or the environment's
+    std::atomic<const char*> function{""};  ///< a string literal: "act", "step", ...
+    std::atomic<long long> step{0};         ///< the steps done (what a step counter shows)
 };
 
 /**

@@ -7,10 +7,10 @@
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
-#include <QMenu>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
+#include <QMenu>
 #include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
@@ -194,7 +194,8 @@ TEST_F(GuiTest, TheRecentFilesNameTheirFolders) {
     }
     for (QAction* action : window->recentMenu()->actions())
         if (action->text() == QLatin1String("&Clear the list") && action->isEnabled()) action->trigger();
-    for (const QString& path : paths) ASSERT_TRUE(window->openFile(path)) << window->errorBanner()->message().toStdString();
+    for (const QString& path : paths)
+        ASSERT_TRUE(window->openFile(path)) << window->errorBanner()->message().toStdString();
     const QList<QAction*> entries = window->recentMenu()->actions();
     ASSERT_GE(entries.size(), 2);
     // The newest first.

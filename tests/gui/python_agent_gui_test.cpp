@@ -164,8 +164,9 @@ TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn
     settle();
     ErrorBanner* banner = window->errorBanner();
     const QString first = banner->message().section('\n', 0, 0);
-    EXPECT_EQ(first.toStdString(),
-              "The run stopped: after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+    EXPECT_EQ(
+        first.toStdString(),
+        "The run stopped: after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
     EXPECT_TRUE(banner->details().startsWith("Traceback (most recent call last):")) << banner->details().toStdString();
     EXPECT_TRUE(banner->details().contains("throwing_agent.py\", line 17, in learn"));
     auto* details = banner->findChild<QLabel*>(QStringLiteral("errorDetails"));
@@ -219,15 +220,16 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     const QString file = dir.filePath("loop_agent.py");
     QFile script(file);
     ASSERT_TRUE(script.open(QIODevice::WriteOnly));
-    script.write("class Agent:\n"
-                 "    def __init__(self, info): self.info = info; self.n = 0\n"
-                 "    def act(self, s):\n"
-                 "        self.n += 1\n"
-                 "        while self.n > 5: pass\n"
-                 "        return self.info.actions(s)[0]\n"
-                 "    def learn(self, *t): pass\n"
-                 "    def values(self): return [0.0] * self.info.states\n"
-                 "    def policy(self): return [[] for s in range(self.info.states)]\n");
+    script.write(
+        "class Agent:\n"
+        "    def __init__(self, info): self.info = info; self.n = 0\n"
+        "    def act(self, s):\n"
+        "        self.n += 1\n"
+        "        while self.n > 5: pass\n"
+        "        return self.info.actions(s)[0]\n"
+        "    def learn(self, *t): pass\n"
+        "    def values(self): return [0.0] * self.info.states\n"
+        "    def policy(self): return [[] for s in range(self.info.states)]\n");
     script.close();
     choosePythonAgentWith(file);
     ASSERT_EQ(chosenFile(), file);
@@ -278,16 +280,17 @@ TEST_F(PythonAgentGui, ASlowCallIsNamedWhileItLastsAndPauseIsDoneWhenItReturns) 
     const QString file = dir.filePath("slow_agent.py");
     QFile script(file);
     ASSERT_TRUE(script.open(QIODevice::WriteOnly));
-    script.write("import time\n"
-                 "class Agent:\n"
-                 "    def __init__(self, info): self.info = info; self.n = 0\n"
-                 "    def act(self, s):\n"
-                 "        self.n += 1\n"
-                 "        if self.n == 3: time.sleep(1.5)\n"
-                 "        return self.info.actions(s)[0]\n"
-                 "    def learn(self, *t): pass\n"
-                 "    def values(self): return [0.0] * self.info.states\n"
-                 "    def policy(self): return [[] for s in range(self.info.states)]\n");
+    script.write(
+        "import time\n"
+        "class Agent:\n"
+        "    def __init__(self, info): self.info = info; self.n = 0\n"
+        "    def act(self, s):\n"
+        "        self.n += 1\n"
+        "        if self.n == 3: time.sleep(1.5)\n"
+        "        return self.info.actions(s)[0]\n"
+        "    def learn(self, *t): pass\n"
+        "    def values(self): return [0.0] * self.info.states\n"
+        "    def policy(self): return [[] for s in range(self.info.states)]\n");
     script.close();
     choosePythonAgentWith(file);
     ASSERT_EQ(chosenFile(), file);

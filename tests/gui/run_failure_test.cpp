@@ -5,11 +5,11 @@
 // window shows the message and keeps working.
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLabel>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QFile>
 #include <limits>
 #include <stdexcept>
 

@@ -12,12 +12,11 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <algorithm>
 #include <csignal>
 #include <set>
-
-#include <QScrollArea>
 
 #include "app/gui/robot/robot_panel.h"
 #include "app/gui/run/run_controls.h"

@@ -265,11 +265,15 @@ void ExperimentDialog::labelColumns(int window) {
     // The two "final" figures measure different things, and differ when the greedy policy has more than one
     // cycle: the greedy gait is the cycle the policy walks from the world's start state, the reward while learning
     // is what the exploring agent got where it was (the chart's curve), possibly in a better cycle elsewhere.
-    const QStringList headers = {tr("Value"), tr("Runs"), tr("Median steps to the optimal gait"), tr("Reached it"),
+    const QStringList headers = {tr("Value"),
+                                 tr("Runs"),
+                                 tr("Median steps to the optimal gait"),
+                                 tr("Reached it"),
                                  tr("Greedy gait from the start (95 % CI)"),
                                  tr("Reward while learning (last %1 steps)").arg(window)};
     const QStringList tips = {
-        QString(), tr("The seeds that ran to the end"),
+        QString(),
+        tr("The seeds that ran to the end"),
         tr("The optimal gait is the best cycle a planner with this value finds on the world (value iteration on its "
            "model); the median is over the runs whose greedy gait settled on it"),
         tr("The share of the runs whose greedy gait settled on the optimal gait"),

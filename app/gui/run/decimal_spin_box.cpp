@@ -68,7 +68,8 @@ void DecimalSpinBox::announceRefused(const QString& text) const {
     // Only what the user typed: the box also validates its own texts (a value set, the arrows).
     if (!hasFocus() || text.trimmed().isEmpty()) return;
     auto* self = const_cast<DecimalSpinBox*>(this);
-    QMetaObject::invokeMethod(self, [self, text] { emit self->refused(text); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self, [self, text] { emit self->refused(text); }, Qt::QueuedConnection);
 }
 
 double DecimalSpinBox::valueFromText(const QString& text) const {
