@@ -21,6 +21,7 @@
 
 #include "sdk/plugin/plugin_call_board.h"
 #include "sdk/runner/stepper.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -77,13 +78,18 @@ QString textOf(const char* chars, std::size_t size) {
 QString messageAbout(const ThreadRecord& record, const QString& what, const QString& detail) {
     const auto callee = Callee(record.callee.load(std::memory_order_relaxed));
     const auto phase = Phase(record.phase.load(std::memory_order_relaxed));
-    const QString who = Stepper::pluginName(callee, textOf(record.name, sizeof record.name));
+    // A plugin file's path or an experiment's plugin id can hold a line break: the message stays one line.
+    const QString who = Stepper::pluginName(callee, displayText(textOf(record.name, sizeof record.name)));
     const QString function = textOf(record.function, sizeof record.function);
     const QString done = what.arg(who, function, detail);
     if (phase == Phase::Loading)
         return QCoreApplication::translate("CrawlerLabCli", "%1 while it was loaded").arg(done);
-    return QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1: %2")
-        .arg(Stepper::whereText(phase, record.step.load(std::memory_order_relaxed)), done);
+    const QString stopped = QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1: %2")
+                                .arg(Stepper::whereText(phase, record.step.load(std::memory_order_relaxed)), done);
+    // An experiment's run, named as the experiment names one that stopped, so that it can be run again alone.
+    const QString run = textOf(record.run, sizeof record.run);
+    if (run.isEmpty()) return stopped;
+    return QCoreApplication::translate("CrawlerLabCli", "%1: %2").arg(displayText(run), stopped);
 }
 
 QString signalName(int signal) {
@@ -100,6 +106,21 @@ const ThreadRecord* culprit(const Board& board, int crashSignal) {
     for (int i = 0; i < used; ++i)
         if (board.threads[i].inCall.load(std::memory_order_acquire)) return &board.threads[i];
     return nullptr;
+}
+
+// The call under way, else the one with the most steps behind it (the latest of a run's threads): what the child
+// did last, for a crash outside any call. Null when no plugin was ever called.
+const ThreadRecord* lastCall(const Board& board) {
+    const int used = std::min(board.threadsUsed.load(std::memory_order_acquire), Board::kThreads);
+    const ThreadRecord* last = nullptr;
+    for (int i = 0; i < used; ++i) {
+        const ThreadRecord& record = board.threads[i];
+        if (record.inCall.load(std::memory_order_acquire)) return &record;
+        if (record.function[0] &&
+            (!last || record.step.load(std::memory_order_relaxed) >= last->step.load(std::memory_order_relaxed)))
+            last = &record;
+    }
+    return last;
 }
 
 // Watches the plugin calls while the child runs: a call whose sequence number has not moved for `limit` is frozen.
@@ -275,17 +296,34 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
     QString message;
     if (frozen) {
         prepareMessages(argc, argv);
-        message = messageAbout(*frozen,
-                               QCoreApplication::translate(
-                                   "CrawlerLabCli", "%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)"),
-                               QString::number(pluginCallTimeoutSeconds()));
+        message =
+            messageAbout(*frozen,
+                         QCoreApplication::translate(
+                             "CrawlerLabCli", "%1 did not return from %2() within %3 s (CRAWLERLAB_PLUGIN_TIMEOUT)"),
+                         QString::number(pluginCallTimeoutSeconds()));
     } else if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
-        const ThreadRecord* record = endsFromOutside(signal) ? nullptr : culprit(*board, signal);
-        if (!record) return endLikeTheChild(signal);
-        prepareMessages(argc, argv);
-        message = messageAbout(*record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"),
-                               QStringLiteral("%1, %2").arg(signal).arg(signalName(signal)));
+        if (endsFromOutside(signal)) return endLikeTheChild(signal);
+        const QString taken = QStringLiteral("%1, %2").arg(signal).arg(signalName(signal));
+        // A thread outside every call took it: a thread a plugin started (also one that crashes after its call
+        // returned), or the signal a plugin sent its process (Python's os.kill). The call under way is not to
+        // blame, but what ran last is the lead the student needs.
+        if (board->crashOutsideACall.load(std::memory_order_relaxed) == signal) {
+            const ThreadRecord* last = finished ? nullptr : lastCall(*board);
+            if (!last) return endLikeTheChild(signal);
+            prepareMessages(argc, argv);
+            message = messageAbout(*last,
+                                   QCoreApplication::translate("CrawlerLabCli",
+                                                               "the process crashed (signal %3) outside a plugin "
+                                                               "call; the last call was %2() of %1"),
+                                   taken);
+        } else {
+            const ThreadRecord* record = culprit(*board, signal);
+            if (!record) return endLikeTheChild(signal);
+            prepareMessages(argc, argv);
+            message = messageAbout(
+                *record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"), taken);
+        }
     } else if (finished) {
         return WEXITSTATUS(status);
     } else if (WIFEXITED(status)) {

@@ -10,11 +10,13 @@
 #include <unistd.h>
 
 #include <QByteArray>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "sdk/plugin/agent.h"
 
@@ -31,16 +33,18 @@ enum class Fault {
     ThrowInSnapshot,
     EmptySnapshot,
     ShortSnapshot,
-    NaNValue,  ///< V of state 3 is NaN in every snapshot
+    NaNValue,             ///< V of state 3 is NaN in every snapshot
+    UnavailableInPolicy,  ///< every snapshot's policy for state 0 holds up too, which state 0 does not have
     // Faults no process survives (fault_cases.h: kProcessFaultCases), in act():
-    Segfault,  ///< a segmentation fault
-    Abort,     ///< std::abort(), as a failed assert() does
-    Exit0,     ///< std::exit(0): the process ends "successfully" in the middle of the run
-    Hang,      ///< never returns
+    Segfault,              ///< a segmentation fault
+    Abort,                 ///< std::abort(), as a failed assert() does
+    Exit0,                 ///< std::exit(0): the process ends "successfully" in the middle of the run
+    Hang,                  ///< never returns
     IgnoreSignalsAndHang,  ///< ignores SIGINT, SIGTERM and SIGHUP, then never returns
     RaiseSigterm,          ///< raises SIGTERM on its own process, as if someone had sent it
     ForkAndSleep,          ///< forks a process that sleeps for minutes (its pid in $CRAWLERLAB_TEST_FAULTY_PIDFILE)
                            ///< and goes on learning
+    CrashInAThreadLater,   ///< starts a thread that crashes (SIGSEGV) a fifth of a second after act() returned
 };
 
 class FaultyAgent : public Agent {
@@ -73,6 +77,13 @@ public:
         case Fault::ForkAndSleep:
             if (acts_ == goodSteps_ + 1) leaveAProcessBehind();
             return core::firstAction(available);
+        case Fault::CrashInAThreadLater:
+            if (acts_ == goodSteps_ + 1)
+                std::thread([] {
+                    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+                    std::raise(SIGSEGV);
+                }).detach();
+            return core::firstAction(available);
         case Fault::UnavailableAction:
             for (int a = 0; a < core::kActionCount; ++a)
                 if (!core::hasAction(available, a)) return a;
@@ -100,6 +111,7 @@ public:
         }
         if (fault_ == Fault::ShortSnapshot) s.policy.pop_back();
         if (fault_ == Fault::NaNValue && s.values.size() > 3) s.values[3] = std::numeric_limits<float>::quiet_NaN();
+        if (fault_ == Fault::UnavailableInPolicy && !s.policy.empty()) s.policy[0] |= core::actionBit(0);
         return s;
     }
     bool setParameters(const ParameterSet&, QString*) override { return true; }
@@ -138,6 +150,7 @@ inline Fault faultNamed(const QString& name) {
         {"empty-snapshot", Fault::EmptySnapshot},
         {"short-snapshot", Fault::ShortSnapshot},
         {"nan-value", Fault::NaNValue},
+        {"unavailable-in-policy", Fault::UnavailableInPolicy},
         {"segfault", Fault::Segfault},
         {"abort", Fault::Abort},
         {"exit-0", Fault::Exit0},
@@ -145,6 +158,7 @@ inline Fault faultNamed(const QString& name) {
         {"ignore-signals-and-hang", Fault::IgnoreSignalsAndHang},
         {"raise-sigterm", Fault::RaiseSigterm},
         {"fork-and-sleep", Fault::ForkAndSleep},
+        {"crash-in-a-thread-later", Fault::CrashInAThreadLater},
     };
     for (const auto& [text, fault] : kNames)
         if (name == QLatin1String(text)) return fault;
