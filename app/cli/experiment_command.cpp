@@ -76,9 +76,11 @@ int experimentCommand(const QStringList& args) {
             err(QString("run %1 of %2\n").arg(done).arg(total));
     };
     interrupted = &runner;
-    std::signal(SIGINT, onInterrupt);
+    // A SIGINT the caller ignores (nohup, a background job) stays ignored, as it does in the other commands.
+    const auto before = std::signal(SIGINT, onInterrupt);
+    if (before == SIG_IGN) std::signal(SIGINT, SIG_IGN);
     std::optional<ExperimentResults> results = runner.run(*spec, options, &error);
-    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGINT, before == SIG_IGN ? SIG_IGN : SIG_DFL);
     interrupted = nullptr;
     // A plugin that failed at the start is a run-time failure, as in `learn`; anything else the file's mistake.
     if (!results && runner.stoppedByAPluginAtTheStart())

@@ -83,6 +83,10 @@ int learnCommand(const QStringList& args) {
     // `--csv -`: the CSV is the whole of standard output; everything else the command prints goes to standard error.
     const bool csvToStdout = a.text("csv") == QLatin1String("-");
     void (*const print)(const QString&) = csvToStdout ? err : out;
+    // Standard output gets the CSV's rows as the run goes on: a reader that stops reading (`| head`) ends the run
+    // at the next chunk instead of after all of it, and nothing waits for the whole log.
+    StepLogCsv streamed(LogRows::Steps);
+    long long streamedTo = 0;
     // Ten chunks, a progress line after each.
     for (int chunk = 1; chunk <= 10; ++chunk) {
         if (episodes > 0) {
@@ -96,19 +100,22 @@ int learnCommand(const QStringList& args) {
         const RunSnapshot s = runner.snapshot();
         if (!s.failure.isEmpty())
             throw RunFailure(QCoreApplication::translate("CrawlerLabCli", "the run stopped: %1").arg(s.failure));
+        if (csvToStdout) {
+            std::vector<StepMetrics> rows = runner.stepsAfter(streamedTo);
+            if (!rows.empty()) streamedTo = rows.back().step;
+            streamed.addSteps(rows, world.cols);
+            out(QString::fromUtf8(streamed.takeText()));
+        }
         // A closed output stops the run here, not after it: main() says why.
         if (standardOutputLost()) return 1;
         if (!quiet) print(progressLine(s, world));
         if (standardOutputLost()) return 1;
     }
     const RunSnapshot s = runner.snapshot();
-    const MetricLog log = runner.metrics();
-    if (a.has("csv")) {
+    if (a.has("csv") && !csvToStdout) {
         StepLogCsv csv(LogRows::Steps);
-        csv.add(log, world.cols);
-        if (csvToStdout)
-            out(QString::fromUtf8(csv.text()));
-        else if (!csv.save(a.text("csv"), &error))
+        csv.add(runner.metrics(), world.cols);
+        if (!csv.save(a.text("csv"), &error))
             throw RunFailure(QStringLiteral("--csv ") + error);  // "--csv PATH: reason"
     }
 

@@ -42,6 +42,7 @@ void passSignalOn(int signal, siginfo_t* info, void*) {
 }
 
 constexpr int kPassedSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+constexpr int kInterruptedExitCode = 128 + SIGINT;  // what a command that handles Ctrl-C exits with
 
 void passSignalsOnToTheChild() {
     struct sigaction action = {};
@@ -308,7 +309,15 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
         // A thread outside every call took it: a thread a plugin started (also one that crashes after its call
         // returned), or the signal a plugin sent its process (Python's os.kill). The call under way is not to
         // blame, but what ran last is the lead the student needs.
-        if (board->crashOutsideACall.load(std::memory_order_relaxed) == signal) {
+        // A signal that kills without a handler of ours (SIGXFSZ, SIGUSR2, …) records nothing: it is outside a
+        // call unless a thread is in one.
+        const ThreadRecord* record =
+            board->crashOutsideACall.load(std::memory_order_relaxed) == signal ? nullptr : culprit(*board, signal);
+        if (record) {
+            prepareMessages(argc, argv);
+            message = messageAbout(
+                *record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"), taken);
+        } else {
             const ThreadRecord* last = finished ? nullptr : lastCall(*board);
             if (!last) return endLikeTheChild(signal);
             prepareMessages(argc, argv);
@@ -317,13 +326,18 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
                                                                "the process crashed (signal %3) outside a plugin "
                                                                "call; the last call was %2() of %1"),
                                    taken);
-        } else {
-            const ThreadRecord* record = culprit(*board, signal);
-            if (!record) return endLikeTheChild(signal);
-            prepareMessages(argc, argv);
-            message = messageAbout(
-                *record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"), taken);
         }
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == kInterruptedExitCode && stopAsked != SIGINT) {
+        // The command's answer to Ctrl-C (an interrupted experiment writes the runs that finished), but no SIGINT
+        // reached this process: a plugin raised it on its own process.
+        const ThreadRecord* last = lastCall(*board);
+        if (!last) return kInterruptedExitCode;
+        prepareMessages(argc, argv);
+        message = messageAbout(*last,
+                               QCoreApplication::translate("CrawlerLabCli",
+                                                           "a plugin interrupted the command (signal %3) although "
+                                                           "no one pressed Ctrl-C; the last call was %2() of %1"),
+                               QStringLiteral("2, SIGINT"));
     } else if (finished) {
         return WEXITSTATUS(status);
     } else if (WIFEXITED(status)) {

@@ -13,6 +13,12 @@ namespace crawlerlab {
 namespace {
 const char kStepColumns[] = "step,row,col,action,reward,cumulative_reward,moving_average,epsilon,residual";
 const char kEpisodeColumns[] = "episode,end_step,length,return";
+void writeStep(QTextStream& out, const QString& leading, const StepMetrics& r, int cols) {
+    const int width = std::max(1, cols);
+    out << leading << r.step << ',' << r.state / width << ',' << r.state % width << ',' << core::actionName(r.action)
+        << ',' << shortestText(r.reward) << ',' << shortestText(r.cumulative) << ',' << shortestText(r.movingAverage)
+        << ',' << shortestText(r.epsilon) << ',' << shortestText(r.residual) << '\n';
+}
 }  // namespace
 
 QString csvField(const QString& text) {
@@ -44,13 +50,18 @@ void StepLogCsv::add(const MetricLog& log, int cols, const QStringList& leadingF
                 << '\n';
         return;
     }
-    const int width = std::max(1, cols);
-    log.forEachStep([&](const StepMetrics& r) {
-        out << leading << r.step << ',' << r.state / width << ',' << r.state % width << ','
-            << core::actionName(r.action) << ',' << shortestText(r.reward) << ',' << shortestText(r.cumulative) << ','
-            << shortestText(r.movingAverage) << ',' << shortestText(r.epsilon) << ',' << shortestText(r.residual)
-            << '\n';
-    });
+    log.forEachStep([&](const StepMetrics& r) { writeStep(out, leading, r, cols); });
+}
+
+void StepLogCsv::addSteps(const std::vector<StepMetrics>& rows, int cols) {
+    QTextStream out(&text_, QIODevice::WriteOnly | QIODevice::Append);
+    for (const StepMetrics& r : rows) writeStep(out, QString(), r, cols);
+}
+
+QByteArray StepLogCsv::takeText() {
+    QByteArray taken;
+    taken.swap(text_);
+    return taken;
 }
 
 bool StepLogCsv::save(const QString& path, QString* error) const {

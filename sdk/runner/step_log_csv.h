@@ -31,6 +31,12 @@ public:
      */
     void add(const MetricLog& log, int cols, const QStringList& leadingFields = {});
 
+    /** Appends `rows` (steps as MetricLog keeps them), for a CSV written while the run goes on. */
+    void addSteps(const std::vector<StepMetrics>& rows, int cols);
+
+    /** The text appended since the last call (the header at the first), which leaves the CSV empty. */
+    QByteArray takeText();
+
     /** Writes the file atomically (sdk/atomic_save.h); false and `error` ("PATH: reason") when it cannot. */
     bool save(const QString& path, QString* error) const;
 

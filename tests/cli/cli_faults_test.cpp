@@ -165,6 +165,37 @@ TEST(CliFaults, AnExperimentWhosePluginCrashesSaysWhichAndFailsWritingNothing) {
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("out/summary.json")));
 }
 
+// An experiment answers Ctrl-C by writing the runs that finished (exit 130); a SIGINT a plugin raised itself is
+// the plugin's fault, named as one (it was taken for the user's Ctrl-C).
+TEST(CliFaults, AnExperimentWhosePluginRaisesSigintIsNotTakenForCtrlC) {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("sigint.experiment.json");
+    QFile f(file);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"name": "sigint", "steps": 100, "seeds": [4],
+        "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+        "algorithm": {"plugin": "test-faulty", "parameters": {"fault": "raise-sigint", "after": 10}}})");
+    f.close();
+    const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet"},
+                          {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("a plugin interrupted the command (signal 2, SIGINT) although no one pressed Ctrl-C; "
+                               "the last call was "))
+        << r.err.toStdString();
+}
+
+// A signal the CLI has no handler for (SIGXFSZ) that a plugin sends its process lands on whichever thread the
+// kernel picks, in a call or not: either way a message, never a silent death (rc 153).
+TEST(CliFaults, APluginThatSendsItsProcessAnUnhandledSignalIsReported) {
+    const QString plugin = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
+    const auto r = runCli({"learn", "preset:flat", "--algorithm", plugin, "--set", "fault=kill-sigxfsz,after=5",
+                           "--steps", "100", "--quiet"},
+                          {"LANGUAGE=en"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(r.err.startsWith("crawlerlab-cli learn: the run stopped: ")) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("(signal 25, SIGXFSZ)")) << r.err.toStdString();
+}
+
 TEST(CliFaults, APluginThatCrashesAsItIsLoadedIsNamedByItsFile) {
     const QString plugin = QStringLiteral(CRAWLERLAB_TEST_PLUGIN_DIR "/libcrawlerlab_test_faulty.so");
     const auto r = runCli({"plugins"}, {"LANGUAGE=en", "CRAWLERLAB_TEST_FAULTY_CREATE=segfault",

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <QFile>
@@ -99,8 +100,8 @@ TEST(CliLearn, SarsaRunsOnAnEpisodicWorld) {
     EXPECT_EQ(r.json()["episodes"].toInt(), 200);
 }
 
-// A reader that went away stops the run at its first progress line instead of after every step (`--csv -` writes
-// standard output only at the end; 20 million steps into `| head -1` once ran for minutes before failing).
+// A reader that went away stops the run at its first progress line instead of after every step (20 million steps
+// into `| head -1` once ran for minutes before failing).
 TEST(CliLearn, AClosedOutputPipeStopsTheRunAtItsFirstProgressLine) {
     QProcess byDefault;
     const CliResult r = learnIntoAClosedPipe(false, byDefault);
@@ -111,4 +112,29 @@ TEST(CliLearn, AClosedOutputPipeStopsTheRunAtItsFirstProgressLine) {
     const CliResult i = learnIntoAClosedPipe(true, ignoring);
     EXPECT_EQ(i.exitCode, 1);
     EXPECT_EQ(i.err.toStdString(), "crawlerlab-cli: cannot write standard output: Broken pipe\n");
+}
+
+// `learn --csv - | head -1`: the rows go out as the run goes on, so the reader gets its line at the first chunk
+// and its leaving ends the run at once (the CSV was written only at the end: head waited for the whole run).
+TEST(CliLearn, AReaderThatLeavesAfterTheFirstLineEndsTheRunAtTheFirstChunk) {
+    int ends[2];
+    ASSERT_EQ(pipe2(ends, O_CLOEXEC), 0);  // the child keeps only its standard output, not the read end
+    const int writeEnd = ends[1];
+    QProcess p;
+    p.setChildProcessModifier([writeEnd] {
+        dup2(writeEnd, STDOUT_FILENO);
+        std::signal(SIGPIPE, SIG_DFL);
+    });
+    p.start(QStringLiteral(CRAWLERLAB_BINARY_DIR "/bin/crawlerlab-cli"),
+            {"learn", "preset:cliff", "--steps", "2000000", "--csv", "-"});
+    ASSERT_TRUE(p.waitForStarted());
+    ::close(writeEnd);
+    char first[64];
+    const ssize_t got = ::read(ends[0], first, sizeof first);
+    ::close(ends[0]);
+    ASSERT_GT(got, 0);
+    EXPECT_TRUE(QByteArray(first, static_cast<int>(got)).startsWith("step,row,col,action"));
+    ASSERT_TRUE(p.waitForFinished(120000));
+    EXPECT_EQ(p.exitStatus(), QProcess::CrashExit) << "ended by SIGPIPE, as `| head` expects";
+    EXPECT_LE(QString::fromUtf8(p.readAllStandardError()).count("step "), 1) << "a progress line at the most";
 }

@@ -73,6 +73,7 @@ inline const FaultCase kProcessFaultCases[] = {
      false},
     // SIGTERM that nobody sent: the plugin's own, so a crash, not a user's kill.
     {"raise-sigterm", 4, "after step 4: the agent test-faulty crashed in act() (signal 15, SIGTERM)", false},
+    {"raise-sigint", 4, "after step 4: the agent test-faulty crashed in act() (signal 2, SIGINT)", false},
 };
 
 /** The faults of test-faulty-environment, on its 1 x 4 corridor with the good test-faulty agent. */

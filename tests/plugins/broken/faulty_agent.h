@@ -42,6 +42,8 @@ enum class Fault {
     Hang,                  ///< never returns
     IgnoreSignalsAndHang,  ///< ignores SIGINT, SIGTERM and SIGHUP, then never returns
     RaiseSigterm,          ///< raises SIGTERM on its own process, as if someone had sent it
+    RaiseSigint,           ///< raises SIGINT on its own process, as if Ctrl-C had been pressed
+    KillSigxfsz,           ///< sends its process SIGXFSZ, a signal no handler of the CLI's takes
     ForkAndSleep,          ///< forks a process that sleeps for minutes (its pid in $CRAWLERLAB_TEST_FAULTY_PIDFILE)
                            ///< and goes on learning
     CrashInAThreadLater,   ///< starts a thread that crashes (SIGSEGV) a fifth of a second after act() returned
@@ -74,6 +76,8 @@ public:
             for (int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, SIG_IGN);
             for (;;) pause();
         case Fault::RaiseSigterm: std::raise(SIGTERM); return core::firstAction(available);
+        case Fault::RaiseSigint: std::raise(SIGINT); return core::firstAction(available);
+        case Fault::KillSigxfsz: kill(getpid(), SIGXFSZ); return core::firstAction(available);
         case Fault::ForkAndSleep:
             if (acts_ == goodSteps_ + 1) leaveAProcessBehind();
             return core::firstAction(available);
@@ -157,6 +161,8 @@ inline Fault faultNamed(const QString& name) {
         {"hang", Fault::Hang},
         {"ignore-signals-and-hang", Fault::IgnoreSignalsAndHang},
         {"raise-sigterm", Fault::RaiseSigterm},
+        {"raise-sigint", Fault::RaiseSigint},
+        {"kill-sigxfsz", Fault::KillSigxfsz},
         {"fork-and-sleep", Fault::ForkAndSleep},
         {"crash-in-a-thread-later", Fault::CrashInAThreadLater},
     };

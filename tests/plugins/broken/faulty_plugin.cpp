@@ -33,7 +33,7 @@ public:
         for (const FaultCase& c : kProcessFaultCases) faults << QString::fromLatin1(c.name);
         // Without a message of kFaultCases: the tests that use them say what they expect.
         faults << QStringLiteral("ignore-signals-and-hang") << QStringLiteral("fork-and-sleep")
-               << QStringLiteral("crash-in-a-thread-later");
+               << QStringLiteral("crash-in-a-thread-later") << QStringLiteral("kill-sigxfsz");
         return {ParameterDescription::choice("fault", "Fault", faults, faults.front(), "how the agent breaks"),
                 ParameterDescription::integer("after", "Good steps", 5, 0, 1000000000, "act() calls before it does")};
     }
