@@ -27,6 +27,9 @@ QColor seriesColour(int index);
 /** "γ = 0.9" for a swept gamma, the label alone for an algorithm id. */
 QString valueName(const ExperimentSpec& spec, int index);
 
+/** How many seeds the lines are over: the runs that ended per value ("7", or "3–5" when the values differ). */
+QString seedsShown(const ExperimentResults& results);
+
 /** Mean line and translucent 95 % band per value, one colour each, with a legend; at most `maxPoints` per line. */
 QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int maxPoints = 500);
 

@@ -46,18 +46,31 @@ QString valueName(const ExperimentSpec& spec, int index) {
     return QStringLiteral("%1 = %2").arg(kSymbols.value(spec.sweepKey, spec.sweepKey), label);
 }
 
+QString seedsShown(const ExperimentResults& results) {
+    // A cancelled experiment's lines are over the runs that ended, not over every seed of the file.
+    int fewest = 0, most = 0;
+    for (const ValueSummary& v : results.values) {
+        if (v.runs == 0) continue;
+        fewest = fewest == 0 ? v.runs : std::min(fewest, v.runs);
+        most = std::max(most, v.runs);
+    }
+    if (results.values.empty()) return QLocale().toString(static_cast<int>(results.spec.seeds.size()));
+    return fewest == most ? QLocale().toString(most)
+                          : QStringLiteral("%1–%2").arg(QLocale().toString(fewest), QLocale().toString(most));
+}
+
 QChart* learningCurveChart(const ExperimentResults& results, Curve curve, int maxPoints) {
     auto* chart = new QChart();
     // Axis labels as the rest of the window writes numbers (German "0,60", "2.000").
     chart->setLocale(QLocale());
     chart->setLocalizeNumbers(true);
     const ExperimentSpec& spec = results.spec;
-    chart->setTitle(
-        curve == Curve::MovingAverage
-            ? Text::tr("Reward per step (moving average of %1), mean and 95 % band over %2 seeds")
-                  .arg(spec.window)
-                  .arg(spec.seeds.size())
-            : Text::tr("Average reward of the greedy gait, mean and 95 % band over %1 seeds").arg(spec.seeds.size()));
+    const QString seeds = seedsShown(results);
+    chart->setTitle(curve == Curve::MovingAverage
+                        ? Text::tr("Reward per step (moving average of %1), mean and 95 % band over %2 seeds")
+                              .arg(spec.window)
+                              .arg(seeds)
+                        : Text::tr("Average reward of the greedy gait, mean and 95 % band over %1 seeds").arg(seeds));
     auto* x = new QValueAxis(chart);
     auto* y = new QValueAxis(chart);
     x->setTitleText(Text::tr("step"));

@@ -26,7 +26,7 @@ QChart* summaryBarChart(const ExperimentResults& results) {
     chart->setLocale(QLocale());
     chart->setLocalizeNumbers(true);
     chart->setTitle(Text::tr("Final gait: average reward of the greedy cycle (mean over %1 seeds) and the optimum")
-                        .arg(results.spec.seeds.size()));
+                        .arg(seedsShown(results)));
     // Bars of the first two palette colours, so the learned and the optimal gait read apart at a glance.
     auto* learned = new QBarSet(Text::tr("learned (mean)"));
     auto* optimal = new QBarSet(Text::tr("optimal for this value"));

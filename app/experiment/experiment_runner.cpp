@@ -6,11 +6,17 @@
 // greedy cycle every cycle_interval steps.
 #include "app/experiment/experiment_runner.h"
 
+#include <unistd.h>
+
 #include <QCoreApplication>
+#include <QLocale>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <thread>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "sdk/planning.h"
 #include "sdk/plugin/plugin_factory.h"
@@ -44,6 +50,22 @@ std::mutex createMutex;
 
 }  // namespace
 
+double estimatedMemoryBytes(const ExperimentSpec& spec) {
+    if (spec.steps <= 0) return 0;
+    const double runs = spec.runCount(), steps = static_cast<double>(spec.steps);
+    const double perRunStep = sizeof(StepMetrics) + sizeof(double);      // the row and the summary's copy
+    const double perValueStep = 4 * sizeof(double) + sizeof(long long);  // a band's step, mean, lower, upper
+    const double perMeasurement = sizeof(long long) + sizeof(double) + sizeof(int);
+    return runs * steps * perRunStep + spec.valueCount() * steps * perValueStep +
+           runs * (steps / std::max(1, spec.cycleInterval) + 1) * perMeasurement;
+}
+
+double memoryForExperiments() {
+    const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+    if (pages <= 0 || size <= 0) return std::numeric_limits<double>::infinity();
+    return 0.75 * static_cast<double>(pages) * static_cast<double>(size);
+}
+
 bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* pluginFault) const {
     if (pluginFault) *pluginFault = false;
     auto fail = [error](const QString& key, const QString& what) {
@@ -56,9 +78,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
     };
     // A plugin that is there but did not load is named with its reason, never as unknown.
     auto notLoaded = [&](const QString& key, const QString& id) {
-        return faultOfAPlugin(key, QCoreApplication::translate("crawlerlab::ExperimentRunner",
-                                                               "the plugin \"%1\" did not load: %2")
-                                       .arg(id, registry_.failureOf(id)));
+        return faultOfAPlugin(
+            key, QCoreApplication::translate("crawlerlab::ExperimentRunner", "the plugin \"%1\" did not load: %2")
+                     .arg(id, registry_.failureOf(id)));
     };
     // The environment of every value: the swept one's key names where it went wrong.
     std::vector<std::unique_ptr<Environment>> environments;
@@ -69,8 +91,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         const QString id = spec.environmentFor(v);
         EnvironmentPlugin* envPlugin = registry_.environmentPlugin(id);
         if (!envPlugin && !registry_.failureOf(id).isEmpty())
-            return notLoaded(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
-                                                                                    : QStringLiteral("environment.plugin"),
+            return notLoaded(swept && spec.sweepKey == QLatin1String("environment")
+                                 ? where + QStringLiteral(".plugin")
+                                 : QStringLiteral("environment.plugin"),
                              id);
         if (!envPlugin)
             return fail(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
@@ -100,6 +123,19 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
     }
     QString why;
     if (spec.seeds.empty()) return fail(QStringLiteral("seeds"), QStringLiteral("no seeds"));
+    // Refused before it starts rather than stopped by the system when the machine's memory is gone.
+    const double bytes = estimatedMemoryBytes(spec), spare = memoryForExperiments();
+    if (bytes > spare) {
+        const QLocale locale;
+        return fail(QStringLiteral("steps"),
+                    QCoreApplication::translate("crawlerlab::ExperimentRunner",
+                                                "%1 runs of %2 steps would keep about %3 in memory (every step of "
+                                                "every run is kept for the curves and steps.csv), more than the %4 "
+                                                "this machine can spare; use fewer values, seeds or steps")
+                        .arg(locale.toString(spec.runCount()), locale.toString(spec.steps),
+                             locale.formattedDataSize(static_cast<qint64>(bytes)),
+                             locale.formattedDataSize(static_cast<qint64>(spare))));
+    }
     for (int v = 0; v < spec.valueCount(); ++v) {
         const bool sweptAlgorithm = spec.sweepKey == QLatin1String("algorithm");
         const QString key =
@@ -172,6 +208,8 @@ std::optional<ExperimentResults> ExperimentRunner::run(const ExperimentSpec& spe
         for (int j = next++; j < total && !cancelled_; j = next++) {
             runOne(spec, optimal, j / seeds, spec.seeds[j % seeds], options.keepSnapshots, results.runs[j]);
             std::lock_guard<std::mutex> lock(progressMutex);
+            // A run cut off by cancel() is not done: the count says how many runs the results hold.
+            if (cancelled_ && !results.runs[j].failure.isEmpty()) continue;
             ++done;
             if (options.progress) options.progress(done, total);
         }
@@ -186,6 +224,10 @@ std::optional<ExperimentResults> ExperimentRunner::run(const ExperimentSpec& spe
 
     results.cancelled = cancelled_;
     summarise(results);
+#if defined(__GLIBC__)
+    // The cancelled runs' rows are freed; give their pages back to the system, not only to the allocator.
+    malloc_trim(0);
+#endif
     results.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return results;
 }
@@ -238,15 +280,19 @@ void ExperimentRunner::runOne(const ExperimentSpec& spec, const std::vector<doub
     };
     bool measured = measure(0);
     while (measured && !finished()) {
+        // Between any two steps: a cancelled run stops at once and keeps nothing of its rows.
+        if (cancelled_.load(std::memory_order_relaxed)) {
+            out.failure = QCoreApplication::translate("crawlerlab::ExperimentRunner", "cancelled");
+            out.log = MetricLog();
+            out.cycleSteps = {};
+            out.cycleAverages = {};
+            out.cycleLengths = {};
+            return;
+        }
         const StepReport report = stepper.step(out.log);
         if (report.status == StepReport::Status::Failed) break;
-        if (report.status == StepReport::Status::Learned && out.log.steps() % spec.cycleInterval == 0) {
+        if (report.status == StepReport::Status::Learned && out.log.steps() % spec.cycleInterval == 0)
             measured = measure(out.log.steps());
-            if (cancelled_) {
-                out.failure = QCoreApplication::translate("crawlerlab::ExperimentRunner", "cancelled");
-                return;
-            }
-        }
     }
     if (!stepper.failure().isEmpty()) {
         out.failure = stepper.failure();

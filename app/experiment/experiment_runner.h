@@ -21,6 +21,16 @@ struct ExperimentOptions {
     bool keepSnapshots = true;  ///< keep each run's final AgentSnapshot (the policy/V/Q exports need it)
 };
 
+/**
+ * The bytes an experiment's results hold at their largest: every step row of every run (steps.csv and the
+ * curves need them), the summary's copy of each run's moving average and the bands, and the greedy cycle's
+ * measurements. 0 for a spec counted in episodes, whose length is not known before it runs.
+ */
+double estimatedMemoryBytes(const ExperimentSpec& spec);
+
+/** The memory an experiment may keep: three quarters of the machine's physical memory. */
+double memoryForExperiments();
+
 class ExperimentRunner {
 public:
     /** `registry` must have scanned its plugins and outlive the runner. */
@@ -43,7 +53,7 @@ public:
     /** Whether the last run() stopped before any run because a plugin failed (check()'s `pluginFault`). */
     bool stoppedByAPluginAtTheStart() const { return pluginFaultAtTheStart_; }
 
-    /** Stops a run() in progress after the runs under way; any thread. */
+    /** Stops a run() in progress: each run under way stops at its next step; any thread. */
     void cancel() { cancelled_ = true; }
 
 private:

@@ -160,6 +160,11 @@ bool Runner::isLearning() const {
     return continuous_ || budget_ > 0 || episodeTarget_ != 0;
 }
 
+bool Runner::runsUntilPaused() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return continuous_ || episodeTarget_ != 0;
+}
+
 RunSnapshot Runner::snapshot() const {
     std::lock_guard<std::mutex> lock(publishMutex_);
     return published_;

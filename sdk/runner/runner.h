@@ -100,6 +100,8 @@ public:
      * world edit, a parameter) is not a run: the window asks before it discards a run, not an edit in flight.
      */
     bool isLearning() const;
+    /** A run that goes on until pause(): continuous, or counting episodes (a budget of steps ends by itself). */
+    bool runsUntilPaused() const;
 
     /**
      * Runs `task` on the runner's thread between two steps (parameters

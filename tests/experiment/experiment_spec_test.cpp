@@ -4,6 +4,8 @@
 // Experiment files are written by hand: every mistake gives one line that names the key.
 #include <gtest/gtest.h>
 
+#include <QLocale>
+
 #include "experiment_test_support.h"
 
 namespace crawlerlab {
@@ -106,6 +108,32 @@ TEST(ExperimentSpec, PluginErrorsNameTheKey) {
     spec.environmentParameters["world"] = "preset:nowhere";
     EXPECT_FALSE(runner.check(spec, &error));
     EXPECT_TRUE(error.startsWith("environment.parameters: ")) << error.toStdString();
+}
+
+// 999 seeds x 9,999,999 steps x 2 values kept every step of every run until the machine's memory was gone (the
+// walk measured some 500 MB per finished run of 10 M steps): refused before it starts, with the estimate.
+TEST(ExperimentSpec, AnExperimentLargerThanTheMemoryIsRefusedWithTheEstimate) {
+    const QLocale locale;
+    QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates));
+    ExperimentRunner runner(testing::experimentRegistry());
+    QString error;
+    ExperimentSpec spec = *parseExperiment(kGood, &error);
+    EXPECT_TRUE(runner.check(spec, &error)) << error.toStdString();
+    spec.seeds.clear();
+    for (uint32_t s = 1; s <= 999; ++s) spec.seeds.push_back(s);
+    spec.steps = 9999999;
+    // Some 50 bytes per step and run, as measured: a step row (48 bytes) and the summary's copy of it.
+    const double perStep = estimatedMemoryBytes(spec) / (1998.0 * 9999999.0);
+    EXPECT_GT(perStep, 40);
+    EXPECT_LT(perStep, 80);
+    EXPECT_FALSE(runner.check(spec, &error));
+    EXPECT_TRUE(error.startsWith("steps: 1,998 runs of 9,999,999 steps would keep about 1")) << error.toStdString();
+    EXPECT_TRUE(error.contains("this machine can spare; use fewer values, seeds or steps")) << error.toStdString();
+    // The CLI's run refuses it the same way, before any run.
+    ExperimentOptions options;
+    EXPECT_FALSE(runner.run(spec, options, &error).has_value());
+    EXPECT_TRUE(error.startsWith("steps: 1,998 runs")) << error.toStdString();
+    QLocale::setDefault(locale);
 }
 
 TEST(ExperimentSpec, TheShippedFilesLoadAndCheck) {

@@ -19,11 +19,14 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 
+#include "app/gui/run/screen_fit.h"
 #include "gui_test_support.h"
+#include "sdk/translation.h"
 
 namespace crawlerlab::gui::testing {
 
@@ -258,6 +261,71 @@ TEST_F(GuiTest, QuittingDuringABackgroundExperimentAsksFirst) {
     EXPECT_EQ(asked.toStdString(), "runningExperimentPrompt");
     dialog.cancel();
     ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
+}
+
+// 999 seeds x 9,999,999 steps grew by 100 MB a second: refused at Run with the estimate, nothing started.
+TEST_F(GuiTest, AnExperimentLargerThanTheMemoryIsRefusedAtRun) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.5, 0.9"), 999, 9999999);
+    EXPECT_FALSE(dialog.start());
+    EXPECT_FALSE(dialog.isRunning());
+    EXPECT_TRUE(dialog.statusLabel()->text().contains(QStringLiteral("would keep about")))
+        << dialog.statusLabel()->text().toStdString();
+    EXPECT_TRUE(dialog.statusLabel()->text().contains(QStringLiteral("use fewer values, seeds or steps")));
+}
+
+// Cancelled after one run of the first value ended: the bar, the status, the chart's title and the table count
+// the runs shown, and the value with no run says so rather than "0.000 (0.000 – 0.000)". One thread, so that the
+// runs go one after the other: the cancel comes as the first one ends.
+TEST_F(GuiTest, ACancelledSweepCountsTheRunsItShows) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 3, 300000);
+    QObject::connect(dialog.progressBar(), &QProgressBar::valueChanged, &dialog, [&dialog](int done) {
+        if (done >= 1) dialog.cancel();
+    });
+    ASSERT_TRUE(dialog.start(1));
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 60000));
+    ASSERT_TRUE(dialog.results());
+    ASSERT_TRUE(dialog.results()->cancelled);
+    ASSERT_EQ(dialog.endedRuns(), 1);
+    EXPECT_EQ(dialog.progressBar()->value(), 1);
+    EXPECT_EQ(dialog.statusLabel()->text(),
+              QStringLiteral("Cancelled: the chart and the table show the 1 runs that ended"));
+    ASSERT_TRUE(dialog.chartView()->chart());
+    EXPECT_TRUE(dialog.chartView()->chart()->title().endsWith(QStringLiteral("over 1 seeds")))
+        << dialog.chartView()->chart()->title().toStdString();
+    ASSERT_EQ(dialog.summaryTable()->rowCount(), 2);
+    EXPECT_EQ(dialog.summaryTable()->item(0, 1)->text(), QStringLiteral("1"));
+    EXPECT_EQ(dialog.summaryTable()->item(1, 1)->text(), QStringLiteral("0"));
+    for (int column = 2; column < dialog.summaryTable()->columnCount(); ++column)
+        EXPECT_EQ(dialog.summaryTable()->item(1, column)->text(), QStringLiteral("no runs")) << column;
+    // The runs cut off keep none of their rows.
+    for (const RunResult& run : dialog.results()->runs)
+        if (!run.failure.isEmpty()) {
+            EXPECT_EQ(run.log.rowCount(), 0u);
+        }
+}
+
+// The dialog asked for 900x760 and ran off a projector's 1024x768: shown where it sticks out, it comes back onto
+// the screen whole, and in English and German it can be small enough for 1024x768 with a window's frame.
+TEST_F(GuiTest, TheExperimentDialogFitsTheScreen) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    const QRect available = dialog.screen()->availableGeometry();
+    dialog.move(available.left() + 100, available.bottom() - 300);
+    dialog.show();
+    ASSERT_TRUE(processUntil([&] { return available.contains(dialog.frameGeometry()); }, 2000))
+        << dialog.frameGeometry().y() << "+" << dialog.frameGeometry().height();
+    dialog.close();
+    const QMargins frame = usualWindowFrame();
+    const QSize projector = QSize(1024, 768) - QSize(frame.left() + frame.right(), frame.top() + frame.bottom());
+    for (const char* language : {"en", "de"}) {
+        ASSERT_EQ(installTranslations(QString::fromLatin1(language)), QString::fromLatin1(language));
+        ExperimentDialog fresh(session->registry(), window.get());
+        const QSize least = fresh.minimumSizeHint();
+        EXPECT_LE(least.width(), projector.width()) << language;
+        EXPECT_LE(least.height(), projector.height()) << language;
+        removeTranslations();
+    }
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -9,8 +9,10 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QImage>
+#include <QScreen>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QWindow>
 #include <algorithm>
 #include <cmath>
 
@@ -174,6 +176,30 @@ TEST(MainWindowStart, ABadWorldOrAlgorithmOnTheCommandLineStillOpensTheDemo) {
     EXPECT_EQ(session.choice().agentId, "valueiteration");
     EXPECT_TRUE(window.errorBanner()->message().contains("no-such-file.world.json"))
         << window.errorBanner()->message().toStdString();
+}
+
+// A floating dock restored from the last layout (View → Robot link, floated, moved, quit) was put behind the window
+// and, from a wider language or screen, past the screen's edge: it comes back above the window and on the screen.
+TEST_F(GuiTest, AFloatingDockIsRestoredAboveTheWindowAndOnTheScreen) {
+    QDockWidget* dock = window->robotLinkDock();
+    dock->show();
+    dock->setFloating(true);
+    const QRect available = window->screen()->availableGeometry();
+    dock->setGeometry(available.right() - 300, available.top() + 60, available.width() + 200, 400);
+    QApplication::processEvents();
+    const QByteArray layout = window->saveState();
+    window.reset();
+    MainWindow restored(*session);
+    ASSERT_TRUE(restored.startDefault(QStringLiteral("preset:flat"), QStringLiteral("valueiteration")));
+    restored.restoreState(layout);
+    restored.show();
+    QDockWidget* again = restored.robotLinkDock();
+    ASSERT_TRUE(again->isFloating());
+    ASSERT_TRUE(processUntil([&] { return available.contains(again->frameGeometry()); }, 2000))
+        << again->frameGeometry().x() << " " << again->frameGeometry().width();
+    EXPECT_TRUE(again->isVisible());
+    ASSERT_NE(again->windowHandle(), nullptr);
+    EXPECT_EQ(again->windowHandle()->transientParent(), restored.windowHandle());
 }
 
 }  // namespace crawlerlab::gui::testing

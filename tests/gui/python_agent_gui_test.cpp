@@ -163,8 +163,9 @@ TEST_F(PythonAgentGui, AnExceptionShowsTheTracebackInTheBannerAndTheWindowGoesOn
     settle();
     ErrorBanner* banner = window->errorBanner();
     const QString first = banner->message().section('\n', 0, 0);
-    EXPECT_EQ(first.toStdString(),
-              "The run stopped: after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
+    EXPECT_EQ(
+        first.toStdString(),
+        "The run stopped: after step 4: throwing_agent.py, line 20, in update: ZeroDivisionError: division by zero");
     EXPECT_TRUE(banner->details().startsWith("Traceback (most recent call last):")) << banner->details().toStdString();
     EXPECT_TRUE(banner->details().contains("throwing_agent.py\", line 17, in learn"));
     auto* details = banner->findChild<QLabel*>(QStringLiteral("errorDetails"));
@@ -208,6 +209,23 @@ TEST_F(PythonAgentGui, AFileWithASyntaxErrorIsReportedAndTheRunningAgentStays) {
     EXPECT_EQ(chosenFile(), good) << "the previous agent goes on";
     runSteps(5);
     EXPECT_EQ(runner().snapshot().steps, 5);
+}
+
+// `crawlerlab --world preset:nosuch --algorithm py/nonexist.py` named only the world and quietly ran value iteration;
+// `--algorithm py/nonexist.py` alone said 'Unknown algorithm'. Both are named, the file as a session names it.
+TEST_F(PythonAgentGui, AMissingAgentFileAndABadWorldAreBothNamedAtTheStart) {
+    QTemporaryDir dir;
+    const QString missing = dir.filePath(QStringLiteral("nonexist.py"));
+    window.reset();
+    MainWindow both(*session);
+    EXPECT_FALSE(both.startDefault(QStringLiteral("preset:nosuch"), missing));
+    const QString message = both.errorBanner()->message();
+    EXPECT_TRUE(message.contains(missing + QStringLiteral(": cannot read it: No such file or directory")))
+        << message.toStdString();
+    EXPECT_TRUE(message.contains(QStringLiteral("preset:nosuch"))) << message.toStdString();
+    EXPECT_FALSE(message.contains(QStringLiteral("Unknown algorithm"))) << message.toStdString();
+    // The classroom demo goes on, as after any bad start.
+    EXPECT_EQ(session->choice().agentId, "valueiteration");
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -12,6 +12,7 @@
 #include <QTest>
 
 #include "app/gui/run/parameter_editor.h"
+#include "app/gui/run/run_commands.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/window/screenshot_writer.h"
 #include "gui_test_support.h"
@@ -54,6 +55,34 @@ TEST_F(GuiTest, ResetAsksBeforeItDiscardsALongRun) {
     QTest::mouseClick(buttonNamed(*window, QStringLiteral("Reset")), Qt::LeftButton);
     EXPECT_EQ(asked, "resetRunPrompt");
     EXPECT_EQ(runner().snapshot().steps, 0);
+}
+
+// R during a run at full speed pauses it while it asks: the count in the question is the one discarded (it
+// showed 2,351,728 steps while 5,317,616 were done and counting), and Keep learning goes on at full speed.
+TEST_F(GuiTest, ResetPausesARunAtFullSpeedWhileItAsks) {
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    QTest::keyClick(window.get(), Qt::Key_F);
+    ASSERT_TRUE(processUntil([this] { return runner().snapshot().steps >= MainWindow::kAskBeforeResetSteps; }, 30000));
+    QString text;
+    bool learningWhileAsked = true;
+    long long stepsWhileAsked = -1;
+    whenDialogOpens([&](QWidget* dialog) {
+        if (auto* box = qobject_cast<QMessageBox*>(dialog)) text = box->text();
+        learningWhileAsked = runner().isLearning();
+        stepsWhileAsked = runner().snapshot().steps;
+        click(*dialog, QStringLiteral("Keep learning"));
+    });
+    QTest::keyClick(window.get(), Qt::Key_R);
+    EXPECT_FALSE(learningWhileAsked);
+    EXPECT_EQ(
+        text,
+        QStringLiteral("Start over with seed 1? The %L1 steps learned so far are discarded.").arg(stepsWhileAsked));
+    EXPECT_TRUE(runner().isLearning());
+    EXPECT_TRUE(window->runCommands()->isFullSpeed());
+    ASSERT_TRUE(processUntil([&] { return runner().snapshot().steps > stepsWhileAsked; }, 10000));
+    runner().pause();
+    settle();
 }
 
 TEST_F(GuiTest, ResetWithTheSameSeedRepeatsTheRun) {

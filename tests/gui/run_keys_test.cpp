@@ -4,13 +4,16 @@
 // The run keys after a parameter field: a field keeps the keys typed into it, and Escape, a click on the value
 // table or a click on a run button gives them back to the run (Space, N, F, P). Real key and mouse events, each
 // to the widget that has the focus, as a keyboard sends them.
-#include <QAbstractSpinBox>
 #include <QAbstractItemView>
+#include <QAbstractSpinBox>
 #include <QApplication>
 #include <QComboBox>
 #include <QLineEdit>
+#include <QStatusBar>
 #include <QTest>
 #include <QToolButton>
+#include <chrono>
+#include <thread>
 
 #include "app/gui/run/run_controls.h"
 #include "app/gui/run/setup_panel.h"
@@ -90,6 +93,25 @@ TEST_F(GuiTest, ChoosingTheKindOrAlgorithmThatLearnsAgainAsksNothingAndKeepsTheR
     }
     runner().pause();
     settle();
+}
+
+// N pressed again while the last N's step is still computed (xdotool's 12 ms apart, a slow agent) is one more
+// step, not a key dropped with "learning runs; Pause (P) first" when nothing ran on. The runner is held busy by a
+// task of 300 ms, so every press falls on a step still to be done, and a frame is drawn between the presses.
+TEST_F(GuiTest, QuickNPressesDuringAStepAreAllSteps) {
+    window->activateWindow();
+    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    const long long before = runner().snapshot().steps;
+    runner().post([](Stepper&) { std::this_thread::sleep_for(std::chrono::milliseconds(300)); });
+    for (int press = 0; press < 3; ++press) {
+        QTest::keyClick(window.get(), Qt::Key_N);
+        window->refreshNow();
+        EXPECT_TRUE(window->runControls()->nextAction()->isEnabled()) << "press " << press;
+    }
+    EXPECT_FALSE(window->statusBar()->currentMessage().contains(QStringLiteral("Pause (P) first")))
+        << window->statusBar()->currentMessage().toStdString();
+    settle();
+    EXPECT_EQ(runner().snapshot().steps, before + 3);
 }
 
 }  // namespace crawlerlab::gui::testing

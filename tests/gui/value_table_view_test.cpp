@@ -224,4 +224,23 @@ TEST(ValueCellPainting, AHugeValueReadsInTheShortForm) {
     EXPECT_EQ(shortNumber(12345), QStringLiteral("12.3k"));
 }
 
+// An export's title too long for the table's width was elided in its middle to "…SARSA · γ 0.95 · ε 0.1 · step
+// 10468665", which reads as SARSA for Q-learning: the world's name gives way, the algorithm and the numbers stay.
+TEST(ValueTableView, AnExportTitleElidesTheWorldsNameAndKeepsTheAlgorithmAndTheNumbers) {
+    QFont font;
+    font.setPixelSize(9);
+    font.setBold(true);
+    const QFontMetricsF metrics(font);
+    const QString tail = QStringLiteral(" · Q-learning / SARSA · γ 0.95 · ε 0.1 · step 10468665");
+    const QString title = QStringLiteral("Reward-table crawler on the rough surface (my own world)") + tail;
+    const double width = metrics.horizontalAdvance(tail) + metrics.horizontalAdvance(QStringLiteral("Reward-t…"));
+    const QString shown = ValueTableView::fittedTitle(title, metrics, width);
+    EXPECT_TRUE(shown.endsWith(tail)) << shown.toStdString();
+    EXPECT_TRUE(shown.startsWith(QStringLiteral("Rew"))) << shown.toStdString();
+    EXPECT_TRUE(shown.contains(QStringLiteral("…"))) << shown.toStdString();
+    EXPECT_LE(metrics.horizontalAdvance(shown), width);
+    // A title that fits is left as it is.
+    EXPECT_EQ(ValueTableView::fittedTitle(title, metrics, metrics.horizontalAdvance(title) + 1), title);
+}
+
 }  // namespace crawlerlab::gui::testing

@@ -16,15 +16,18 @@
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QShowEvent>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 
 #include "app/charts/experiment_charts.h"
 #include "app/charts/experiment_report.h"
 #include "app/gui/reports/experiment_job.h"
+#include "app/gui/run/screen_fit.h"
 
 namespace crawlerlab::gui {
 
@@ -126,6 +129,12 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
     });
     connect(job_.get(), &ExperimentJob::finished, this, &ExperimentDialog::onFinished);
     updateButtons();
+}
+
+void ExperimentDialog::showEvent(QShowEvent* event) {
+    QDialog::showEvent(event);
+    // Once the window manager has placed and framed it.
+    if (!event->spontaneous()) QTimer::singleShot(0, this, [this] { fitOnScreen(this); });
 }
 
 // The job (cancelled and joined) goes before the widgets; the view owns its chart.
@@ -247,6 +256,9 @@ void ExperimentDialog::onFinished() {
             status_->setText(tr("Cancelled before any run ended: nothing to show or export"));
         } else {
             showResults(r);
+            // The bar counts what the results hold, as the status line does.
+            progress_->setRange(0, static_cast<int>(r.runs.size()));
+            progress_->setValue(endedRuns());
             status_->setText(r.cancelled
                                  ? tr("Cancelled: the chart and the table show the %1 runs that ended").arg(endedRuns())
                                  : tr("Done: %1 runs in %2 s").arg(r.runs.size()).arg(number(r.seconds, 1)));
@@ -262,13 +274,18 @@ void ExperimentDialog::showResults(const ExperimentResults& results) {
     table_->setRowCount(static_cast<int>(results.values.size()));
     for (int v = 0; v < static_cast<int>(results.values.size()); ++v) {
         const ValueSummary& s = results.values[v];
-        const QStringList cells = {
-            charts::valueName(results.spec, v),
-            QString::number(s.runs),
-            s.medianStepsToOptimal < 0 ? tr("not reached") : QString::number(s.medianStepsToOptimal, 'f', 0),
-            tr("%1 %").arg(number(100 * s.reachedShare, 0)),
-            tr("%1 (%2 – %3)").arg(number(s.finalMean), number(s.finalLower), number(s.finalUpper)),
-            number(s.finalMovingMean)};
+        // A value none of whose runs ended (a cancelled sweep) has measured nothing: zeros would read as results.
+        const QString none = tr("no runs");
+        const QStringList cells =
+            s.runs == 0
+                ? QStringList{charts::valueName(results.spec, v), QString::number(s.runs), none, none, none, none}
+                : QStringList{
+                      charts::valueName(results.spec, v),
+                      QString::number(s.runs),
+                      s.medianStepsToOptimal < 0 ? tr("not reached") : QString::number(s.medianStepsToOptimal, 'f', 0),
+                      tr("%1 %").arg(number(100 * s.reachedShare, 0)),
+                      tr("%1 (%2 – %3)").arg(number(s.finalMean), number(s.finalLower), number(s.finalUpper)),
+                      number(s.finalMovingMean)};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (c == 0) item->setForeground(charts::seriesColour(v));

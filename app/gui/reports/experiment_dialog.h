@@ -71,6 +71,10 @@ signals:
     /** The "Use the window's setup" button: the window answers with setSetup(). */
     void currentSetupRequested();
 
+protected:
+    /** Each time it is shown: wholly on the screen, frame included (a projector's 768 pixels are less than it asks). */
+    void showEvent(QShowEvent* event) override;
+
 private:
     void onFinished();
     void showResults(const ExperimentResults& results);

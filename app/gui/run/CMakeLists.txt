@@ -15,6 +15,8 @@ add_library(crawlerlab_gui_run STATIC
     run_commands.cpp
     run_commands.h
     script_chooser.cpp
+    screen_fit.cpp
+    screen_fit.h
     script_chooser.h
     setup_panel.cpp
     setup_panel.h

@@ -295,8 +295,14 @@ bool LearningCurvesPanel::exportChart(Chart chart, const QString& path, QString*
     }
     const bool legend = c->legend()->isVisible();
     c->legend()->setVisible(chart == Episodes);
+    // The last x label is centred on the plot's right edge: half of it in the margin, which at the window's small
+    // labels was room enough and at the report's cut "15M" to "15".
+    const QMargins margins = c->margins();
+    c->setMargins(margins +
+                  QMargins(0, 0, qRound(QFontMetricsF(labels).horizontalAdvance(QStringLiteral("00.0M"))), 0));
     exporting_ = true;
     const bool ok = charts::exportChart(c, path, kExportSize, error);
+    c->setMargins(margins);
     c->legend()->setVisible(legend);
     // The exporter lays the chart out at its own size; the view gets it back as it was.
     c->setTitle(shortTitle);

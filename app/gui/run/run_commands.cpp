@@ -21,9 +21,10 @@ RunCommands::RunCommands(Runner& runner, RunControls& controls, QObject* parent)
 }
 
 // Learning, not merely busy: an edit on its way to the agent keeps the runner busy for a moment, and a key
-// pressed then means what it says (Space runs, N steps).
+// pressed then means what it says (Space runs, N steps). N pressed while the last N's step is computed is one
+// more step after it: three quick presses are three steps.
 void RunCommands::step() {
-    if (runner_.isLearning()) return;
+    if (runner_.runsUntilPaused()) return;
     runner_.step();
 }
 

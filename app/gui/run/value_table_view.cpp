@@ -13,6 +13,8 @@
 namespace crawlerlab::gui {
 
 namespace {
+// Between an export title's parts, the world's name first (Exports::valueTableTitle).
+const QString kTitleSeparator = QStringLiteral(" · ");
 // Room for the row and column numbers (the joint positions g_y and g_x), for the caption and its legend of up to
 // two lines, and for a banner line over the table (the source of downloaded tables, an export's title).
 const double kAxisMargin = 26;
@@ -348,22 +350,37 @@ void ValueTableView::paintLegend(QPainter& painter, QFont font, double top, doub
                          Qt::AlignHCenter | Qt::AlignVCenter, lines[i]);
 }
 
+QString ValueTableView::fittedTitle(const QString& title, const QFontMetricsF& metrics, double width) {
+    const QString shown = metrics.elidedText(title, Qt::ElideMiddle, width);
+    // Too long even so: the world's name gives way, the algorithm and the numbers that say what was learned
+    // never do (the middle's "…" had made Q-learning's title read as SARSA's).
+    const qsizetype nameEnd = title.indexOf(kTitleSeparator);
+    if (shown == title || nameEnd <= 0) return shown;
+    const QString rest = title.mid(nameEnd);
+    const double room = width - metrics.horizontalAdvance(rest);
+    if (room < metrics.horizontalAdvance(QStringLiteral("W…"))) return metrics.elidedText(title, Qt::ElideRight, width);
+    return metrics.elidedText(title.left(nameEnd), Qt::ElideRight, room) + rest;
+}
+
 void ValueTableView::paintBanners(QPainter& painter, const QSizeF& area, const QString& title) const {
     double top = 0;
-    const auto line = [&](const QString& text, const QColor& background, bool bold) {
+    const auto line = [&](const QString& text, const QColor& background, bool bold, bool isTitle) {
         const QRectF strip(0, top, area.width(), kBannerLine - 2);
         painter.fillRect(strip, background);
         QFont font = this->font();
         font.setBold(bold);
-        fittingPixels(font, text, area.width() - 12, 14, 9);
+        const double width = area.width() - 12;
+        fittingPixels(font, text, width, 14, 9);
         painter.setFont(font);
         painter.setPen(QColor(40, 40, 40));
-        const QString shown = QFontMetricsF(font).elidedText(text, Qt::ElideMiddle, area.width() - 12);
+        const QFontMetricsF metrics(font);
+        const QString shown =
+            isTitle ? fittedTitle(text, metrics, width) : metrics.elidedText(text, Qt::ElideMiddle, width);
         painter.drawText(strip.adjusted(6, 0, -6, 0), Qt::AlignVCenter | Qt::AlignLeft, shown);
         top += kBannerLine;
     };
-    if (!title.isEmpty()) line(title, QColor(235, 235, 235), true);
-    if (!banner_.isEmpty()) line(banner_, kBannerColour, false);
+    if (!title.isEmpty()) line(title, QColor(235, 235, 235), true, true);
+    if (!banner_.isEmpty()) line(banner_, kBannerColour, false, false);
 }
 
 }  // namespace crawlerlab::gui

@@ -10,6 +10,7 @@
 // from. It draws whatever snapshot it was last given and never talks to the
 // runner, so painting can never stall learning. The same painting makes the
 // exported picture, cropped to the table and its caption.
+#include <QFontMetricsF>
 #include <QWidget>
 
 #include "sdk/planning.h"
@@ -66,6 +67,8 @@ public:
     void paintTable(QPainter& painter, const QSizeF& size, const QString& title = QString()) const;
     /** The width and height the table, its caption and `title` need with cells of `cellPixels`. */
     QSizeF contentSize(double cellPixels, const QString& title = QString()) const;
+    /** An export's `title` ("world · algorithm · γ · ε · step") in `width`: the world's name is elided first. */
+    static QString fittedTitle(const QString& title, const QFontMetricsF& metrics, double width);
     /** Whether a table was given to show (a run's or the robot's); an export of nothing is refused. */
     bool hasTable() const { return rows_ > 0 && cols_ > 0; }
     /** The side of a cell as shown now. */

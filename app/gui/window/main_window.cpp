@@ -163,24 +163,33 @@ bool MainWindow::startDefault(const QString& world, const QString& algorithmId) 
             tr("Ready: the simulated crawler on the flat surface with value iteration, "
                "γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space)."));
     bool ok = started;
-    // `crawlerlab --algorithm my_agent.py`: the script plugin that runs such a file, with this file.
+    // A bad --world and a bad --algorithm are both named: each step's error would replace the one before.
+    QStringList errors;
+    const auto noted = [&](bool stepOk) {
+        const QString message = errorBanner_->message();
+        if (!stepOk && !message.isEmpty() && !errors.contains(message)) errors.append(message);
+        return stepOk;
+    };
+    // `crawlerlab --algorithm my_agent.py`: the script plugin that runs such a file, with this file (a missing
+    // one is the plugin's to name, "cannot read it: No such file or directory", as when a session names it).
     const QString runner = session_.registry().scriptAgentPluginFor(algorithmId);
-    if (!runner.isEmpty() && QFileInfo(algorithmId).isFile()) {
+    if (!runner.isEmpty()) {
         SessionChoice script = session_.choice();
         script.agentId = runner;
         script.agentParameters = classroomAgentDefaults(*session_.registry().agentPlugin(runner));
         script.agentParameters[QLatin1String(scriptFileKey())] = QFileInfo(algorithmId).absoluteFilePath();
-        ok = startWith(script) && ok;
+        ok = noted(startWith(script)) && ok;
         // The ready message above names value iteration; this one the agent that runs.
         if (ok) statusBar()->showMessage(tr("Python agent %1: learning starts").arg(QFileInfo(algorithmId).fileName()));
     } else if (algorithmId != choice.agentId) {
-        ok = chooseAlgorithm(algorithmId) && ok;
+        ok = noted(chooseAlgorithm(algorithmId)) && ok;
     }
     static const QStringList kKinematicSurfaces = {"carpet", "table", "snow", "cs188"};
     if (world.startsWith(QLatin1String("crawler:")) && kKinematicSurfaces.contains(world.mid(8)))
-        ok = chooseCrawler(world.mid(8)) && ok;
+        ok = noted(chooseCrawler(world.mid(8))) && ok;
     else if (world != choice.environmentParameters.value(kTableKey).toString())
-        ok = openWorld(world) && ok;
+        ok = noted(openWorld(world)) && ok;
+    if (errors.size() > 1) showError(errors.join(QLatin1Char('\n')));
     return ok;
 }
 
@@ -392,8 +401,10 @@ void MainWindow::onFrame() {
     if (!session_.isStarted()) return;
     const RunSnapshot snapshot = session_.runner().snapshot();
     const bool running = session_.runner().isRunning();
+    // The controls show a run that goes on until Pause; Next stays usable while its own steps are computed.
+    const bool learning = session_.runner().runsUntilPaused();
     // While running every frame is drawn (30 or more a second, so a run looks smooth); when idle only a changed one.
-    if (running || snapshot.steps != shownSteps_ || running != runControls_->showsRunning()) {
+    if (running || snapshot.steps != shownSteps_ || learning != runControls_->showsRunning()) {
         // The robot's downloaded tables stay until the run is used again (robot_panel.h).
         if (!robotPanel_->showsRobotTables())
             valueTable_->showSnapshot(snapshot, session_.model(), session_.rows(), session_.cols());
@@ -408,7 +419,7 @@ void MainWindow::onFrame() {
     curves_->pull(session_.runner(), snapshot.steps, snapshot.episodes, !running);
     // The robot's move is interpolated over the frames after its step arrived.
     if (robotView_->isMoving()) robotView_->update();
-    if (running != runControls_->showsRunning()) runControls_->setRunning(running, runCommands_->isFullSpeed());
+    if (learning != runControls_->showsRunning()) runControls_->setRunning(learning, runCommands_->isFullSpeed());
 }
 
 }  // namespace crawlerlab::gui

@@ -89,6 +89,8 @@ public:
      * first show the window's minimum is larger than once laid out (the run controls are in one row then).
      */
     void fitToScreen();
+    /** Floating docks above the window and on the screen (restored before the window was shown, they were not). */
+    void raiseFloatingDocks();
 
     LearningSession& session() { return session_; }
     /** Next, Run, Full speed and Pause. */

@@ -12,10 +12,12 @@
 #include <QShowEvent>
 #include <QStatusBar>
 #include <QTimer>
+#include <QWindow>
 
 #include "app/gui/robot/robot_panel.h"
 #include "app/gui/robot/robot_view.h"
 #include "app/gui/run/run_commands.h"
+#include "app/gui/run/screen_fit.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/table_source_note.h"
 #include "app/gui/run/value_table_view.h"
@@ -127,6 +129,7 @@ QSize MainWindow::defaultSize() const {
 }
 
 void MainWindow::fitToScreen() {
+    raiseFloatingDocks();
     const QScreen* shown = screen() ? screen() : QGuiApplication::primaryScreen();
     if (!shown || isFullScreen() || isMaximized()) return;
     // The window manager's frame, once it has framed the window; a usual one until then.
@@ -134,6 +137,18 @@ void MainWindow::fitToScreen() {
     const QSize room = shown->availableGeometry().size() - frame;
     if (width() <= room.width() && height() <= room.height()) return;
     resize(size().boundedTo(room));  // the layout keeps it at its minimum at least
+}
+
+void MainWindow::raiseFloatingDocks() {
+    for (QDockWidget* dock : docks()) {
+        if (!dock->isFloating() || !dock->isVisible()) continue;
+        // Restored before the window was on the screen, a floating dock was mapped without it as its parent
+        // window, and the window manager put the window over it; and its size is the one of the last screen
+        // and language (German's is wider than a projector).
+        if (dock->windowHandle() && windowHandle()) dock->windowHandle()->setTransientParent(windowHandle());
+        fitOnScreen(dock);
+        dock->raise();
+    }
 }
 
 void MainWindow::showEvent(QShowEvent* event) {

@@ -14,6 +14,7 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+#include "app/gui/run/run_commands.h"
 #include "app/gui/run/run_controls.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/run/value_table_view.h"
@@ -116,7 +117,15 @@ void MainWindow::resetRun() {
     choice.seed = static_cast<uint32_t>(setupPanel_->seedBox()->value());
     // A run of many steps (a minute at full speed) is asked about first, as another world is: a hurried R among
     // other keys cost a run of millions. A short one (a few iterations shown one by one) starts over at once.
-    const long long steps = session_.runner().snapshot().steps + session_.earlierSteps();
+    // A run going on is paused while the question is read: its count is the one discarded, not one that goes
+    // on climbing behind the box; Keep learning goes on as it ran.
+    Runner& runner = session_.runner();
+    const bool wasLearning = runner.isLearning(), wasFullSpeed = runCommands_->isFullSpeed();
+    if (wasLearning) {
+        runner.pause();
+        runner.waitForIdle(5000);
+    }
+    const long long steps = runner.snapshot().steps + session_.earlierSteps();
     if (steps >= kAskBeforeResetSteps) {
         QMessageBox box(
             QMessageBox::Question, tr("Reset"),
@@ -127,7 +136,10 @@ void MainWindow::resetRun() {
         box.addButton(tr("&Keep learning"), QMessageBox::RejectRole);
         box.setDefaultButton(startOver);
         box.exec();
-        if (box.clickedButton() != startOver) return;
+        if (box.clickedButton() != startOver) {
+            if (wasLearning) wasFullSpeed ? runCommands_->runFullSpeed() : runCommands_->runTimed();
+            return;
+        }
     }
     if (startWith(choice)) statusBar()->showMessage(tr("Reset with seed %1: learning starts over").arg(choice.seed));
 }
