@@ -2872,7 +2872,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::ExperimentRunner</name>
     <message>
-        <location filename="../app/experiment/experiment_runner.cpp" line="+59"/>
+        <location filename="../app/experiment/experiment_runner.cpp" line="+82"/>
         <source>the plugin &quot;%1&quot; did not load: %2</source>
         <translation>das Plugin „%1“ wurde nicht geladen: %2</translation>
     </message>
@@ -2882,7 +2882,12 @@ Exit-Status:
         <translation>die Umgebung %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; gib &quot;steps&quot; an</translation>
     </message>
     <message>
-        <location line="+151"/>
+        <location line="+13"/>
+        <source>%1 runs of %2 steps would keep about %3 in memory (every step of every run is kept for the curves and steps.csv), more than the %4 this machine can spare; use fewer values, seeds or steps</source>
+        <translation>%1 Läufe zu %2 Schritten würden etwa %3 im Speicher halten (jeder Schritt jedes Laufs wird für die Kurven und steps.csv behalten), mehr als die %4, die dieser Rechner übrig hat; weniger Werte, Seeds oder Schritte wählen</translation>
+    </message>
+    <message>
+        <location line="+154"/>
         <source>cancelled</source>
         <translation>abgebrochen</translation>
     </message>
@@ -3204,7 +3209,7 @@ Exit-Status:
         <translation>unbekanntes Diagrammformat „%1“ (erwartet: .png, .svg oder .pdf)</translation>
     </message>
     <message>
-        <location filename="../app/charts/learning_curve_chart.cpp" line="+57"/>
+        <location filename="../app/charts/learning_curve_chart.cpp" line="+70"/>
         <source>Reward per step (moving average of %1), mean and 95 % band over %2 seeds</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert über %1), Mittelwert und 95-%-Band über %2 Seeds</translation>
     </message>
@@ -3278,7 +3283,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::ExperimentDialog</name>
     <message>
-        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+39"/>
+        <location filename="../app/gui/reports/experiment_dialog.cpp" line="+42"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
@@ -3413,7 +3418,7 @@ Exit-Status:
         <translation>%1 von %2 Läufen fertig</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+21"/>
         <source>%1 (as in the file)</source>
         <translation>%1 (wie in der Datei)</translation>
     </message>
@@ -3448,7 +3453,7 @@ Exit-Status:
         <translation>Abgebrochen, bevor ein Lauf fertig war: nichts anzuzeigen oder zu exportieren</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Cancelled: the chart and the table show the %1 runs that ended</source>
         <translation>Abgebrochen: Diagramm und Tabelle zeigen die %1 fertigen Läufe</translation>
     </message>
@@ -3458,7 +3463,12 @@ Exit-Status:
         <translation>Fertig: %1 Läufe in %2 s</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+14"/>
+        <source>no runs</source>
+        <translation>keine Läufe</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>not reached</source>
         <translation>nicht erreicht</translation>
     </message>
@@ -3732,13 +3742,13 @@ Exit-Status:
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+20"/>
         <location filename="../app/gui/window/main_window_files.cpp" line="+235"/>
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>World %1 loaded: learning starts over</source>
         <translation>Welt %1 geladen: das Lernen beginnt von vorn</translation>
     </message>
@@ -3754,7 +3764,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="+126"/>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+135"/>
         <source>&amp;Start over</source>
         <translation>&amp;Neu beginnen</translation>
     </message>
@@ -3810,7 +3820,7 @@ Exit-Status:
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+61"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+63"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -3825,7 +3835,7 @@ Exit-Status:
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+83"/>
         <source>The layout is as at the first start</source>
         <translation>Die Anordnung ist wie beim ersten Start</translation>
     </message>
@@ -3945,7 +3955,7 @@ Exit-Status:
         <translation> (%1 lernt weiter)</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="-98"/>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="-106"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -4020,7 +4030,7 @@ Exit-Status:
         <translation>Die Docks und das Fenster wie beim ersten Start</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+22"/>
         <source>Reset</source>
         <translation>Zurücksetzen</translation>
     </message>
@@ -4030,7 +4040,7 @@ Exit-Status:
         <translation>Mit Seed %1 neu beginnen? Die %L2 bisher gelernten Schritte werden verworfen.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>Reset with seed %1: learning starts over</source>
         <translation>Zurückgesetzt mit Seed %1: das Lernen beginnt von vorn</translation>
     </message>
@@ -4610,7 +4620,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RunCommands</name>
     <message>
-        <location filename="../app/gui/run/run_commands.cpp" line="+35"/>
+        <location filename="../app/gui/run/run_commands.cpp" line="+36"/>
         <source>Running with %1 ms between steps</source>
         <translation>Läuft mit %1 ms zwischen den Schritten</translation>
     </message>
@@ -5059,7 +5069,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::ValueTableView</name>
     <message>
-        <location filename="../app/gui/run/value_table_view.cpp" line="+51"/>
+        <location filename="../app/gui/run/value_table_view.cpp" line="+53"/>
         <source>V(s) per state: blue positive, red negative. Arrows: the greedy actions (all ties); dashed and hollow: not tried yet. ⊙: the policy cycle from the current state (amber frame).</source>
         <translation>V(s) pro Zustand: blau positiv, rot negativ. Pfeile: die gierigen Aktionen (alle Gleichstände); gestrichelt und hohl: noch nicht versucht. ⊙: der Strategiezyklus ab dem aktuellen Zustand (oranger Rahmen).</translation>
     </message>

@@ -30,8 +30,9 @@ void fitOnScreen(QWidget* window) {
     const QRect inside = frameInside(frame, margins, screen->availableGeometry(),
                                      window->minimumSizeHint().expandedTo(window->minimumSize()));
     if (inside == frame) return;
-    window->resize(inside.size().shrunkBy(margins));
-    window->move(inside.topLeft());  // a top-level widget's position is that of its frame
+    // The client area, not move(): before the window manager has told the frame, move() put the client where
+    // the frame should go, and the title bar above the screen.
+    window->setGeometry(inside.marginsRemoved(margins));
 }
 
 }  // namespace crawlerlab::gui
