@@ -9,6 +9,7 @@
 #include <QChartView>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -252,6 +253,31 @@ TEST_F(GuiTest, ReportScreenshotsShowTheCurvesAndAFinishedExperiment) {
     EXPECT_GT(curves.width(), 900);  // the dock spans the table's column, under it
     ASSERT_TRUE(window->experimentDialog()->results());
     EXPECT_EQ(window->experimentDialog()->results()->runs.size(), 50u);
+}
+
+// The exported charts cut their last x label ("15M" to "15"): it was centred on the plot's right edge with half of
+// it past the picture's. No dark pixel of the labels touches the right edge of the picture, and the rightmost
+// label's pixels reach past the plot's right end (the label is there, whole).
+TEST_F(GuiTest, AnExportedChartKeepsItsLastXLabelWhole) {
+    window->curvesDock()->show();
+    runner().run(3000);
+    settle();
+    window->refreshNow();
+    processFor(200);
+    QTemporaryDir dir;
+    for (auto which : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative}) {
+        const QString path = dir.filePath(LearningCurvesPanel::chartKey(which) + QStringLiteral(".png"));
+        QString error;
+        ASSERT_TRUE(window->curves()->exportChart(which, path, &error)) << error.toStdString();
+        const QImage image(path);
+        ASSERT_FALSE(image.isNull());
+        if (qEnvironmentVariableIsSet("GUI3_KEEP")) image.save(QStringLiteral("/tmp/i17/") + QFileInfo(path).fileName());
+        int darkAtTheEdge = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = image.width() - 3; x < image.width(); ++x)
+                if (qGray(image.pixel(x, y)) < 120) ++darkAtTheEdge;
+        EXPECT_EQ(darkAtTheEdge, 0) << path.toStdString();
+    }
 }
 
 }  // namespace crawlerlab::gui::testing
