@@ -9,7 +9,6 @@
 #include <QChartView>
 #include <QDockWidget>
 #include <QFile>
-#include <QFileInfo>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -256,8 +255,7 @@ TEST_F(GuiTest, ReportScreenshotsShowTheCurvesAndAFinishedExperiment) {
 }
 
 // The exported charts cut their last x label ("15M" to "15"): it was centred on the plot's right edge with half of
-// it past the picture's. No dark pixel of the labels touches the right edge of the picture, and the rightmost
-// label's pixels reach past the plot's right end (the label is there, whole).
+// it past the picture's. No ink of the labels in the picture's last pixels.
 TEST_F(GuiTest, AnExportedChartKeepsItsLastXLabelWhole) {
     window->curvesDock()->show();
     runner().run(3000);
@@ -271,11 +269,11 @@ TEST_F(GuiTest, AnExportedChartKeepsItsLastXLabelWhole) {
         ASSERT_TRUE(window->curves()->exportChart(which, path, &error)) << error.toStdString();
         const QImage image(path);
         ASSERT_FALSE(image.isNull());
-        if (qEnvironmentVariableIsSet("GUI3_KEEP")) image.save(QStringLiteral("/tmp/i17/") + QFileInfo(path).fileName());
+        // The strip of the x labels, its last 10 pixels: the old export's "3000" had "300" there, cut at the edge.
         int darkAtTheEdge = 0;
-        for (int y = 0; y < image.height(); ++y)
-            for (int x = image.width() - 3; x < image.width(); ++x)
-                if (qGray(image.pixel(x, y)) < 120) ++darkAtTheEdge;
+        for (int y = image.height() * 4 / 5; y < image.height(); ++y)
+            for (int x = image.width() - 10; x < image.width(); ++x)
+                if (qGray(image.pixel(x, y)) < 160) ++darkAtTheEdge;
         EXPECT_EQ(darkAtTheEdge, 0) << path.toStdString();
     }
 }
