@@ -174,8 +174,8 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
         EXPECT_EQ(received[i].step, received[i - 1].step + 1)
             << "frame " << i << "; retried " << monitor.stats().framesRetried
             << "; failed: " << failures.join(QStringLiteral(" | ")).toStdString();
-    ASSERT_TRUE(processUntil(
-        [&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); }, 20000));
+    ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
+                             20000));
 
     // After a download, telemetry writes each measured reward into the shown R, as Algorithm 1 does on board.
     // From a cleared R (stopped, so no step is under way), a second download after some walking must find
@@ -221,12 +221,9 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     const size_t before = received.size();
     ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
     monitor.stopWalking();
-    ASSERT_TRUE(processUntil(
-        [&] {
-            return monitor.pending() == 0 && monitor.hasStatus() &&
-                   !(monitor.status().mode & robot::proto::ModeWalking);
-        },
-        20000));
+    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
+                                          !(monitor.status().mode & robot::proto::ModeWalking); },
+                             20000));
     ASSERT_TRUE(telemetrySettled());
     // The shown table's S stays on the robot's start cell (the middle of its grid) as the robot walks away.
     const int startCell = (monitor.info().rows / 2) * monitor.info().cols + monitor.info().cols / 2;
