@@ -272,6 +272,8 @@ TEST_F(GuiTest, AnExperimentLargerThanTheMemoryIsRefusedAtRun) {
     EXPECT_TRUE(dialog.statusLabel()->text().contains(QStringLiteral("would keep about")))
         << dialog.statusLabel()->text().toStdString();
     EXPECT_TRUE(dialog.statusLabel()->text().contains(QStringLiteral("use fewer values, seeds or steps")));
+    // The long line wraps: the dialog had grown to 1349 pixels, past a projector's 1024.
+    EXPECT_LE(dialog.minimumSizeHint().width(), 1016);
 }
 
 // Cancelled after one run of the first value ended: the bar, the status, the chart's title and the table count

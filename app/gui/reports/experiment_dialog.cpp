@@ -78,6 +78,8 @@ ExperimentDialog::ExperimentDialog(const PluginRegistry& registry, QWidget* pare
     progress_->setRange(0, 1);
     progress_->setValue(0);
     status_ = new QLabel(this);
+    // A long refusal (the memory estimate, a plugin's reason) wraps rather than widening the dialog off the screen.
+    status_->setWordWrap(true);
     auto* buttons = new QHBoxLayout();
     buttons->addWidget(progress_, 1);
     buttons->addWidget(run_);
