@@ -73,8 +73,36 @@ TEST(CliWatchedPlugins, AMistypedTimeLimitIsAUsageError) {
         EXPECT_EQ(r.exitCode, 2) << value;
         EXPECT_TRUE(r.err.contains("CRAWLERLAB_PLUGIN_TIMEOUT")) << value << ": " << r.err.toStdString();
     }
-    EXPECT_EQ(runCli({"learn", "preset:flat", "--steps", "10", "--quiet"}, {"CRAWLERLAB_PLUGIN_TIMEOUT=86400"}).exitCode,
-              0);
+    EXPECT_EQ(
+        runCli({"learn", "preset:flat", "--steps", "10", "--quiet"}, {"CRAWLERLAB_PLUGIN_TIMEOUT=86400"}).exitCode, 0);
+}
+
+// A thread the plugin started crashes after the call that started it returned: no call is blamed for it (it was
+// reported as a crash in a later act()), but the last call is named.
+TEST(CliWatchedPlugins, ACrashInAPluginsThreadAfterItsCallReturnedIsReportedAsOutsideACall) {
+    const auto r = runCli({"learn", "preset:flat", "--algorithm", kFaulty, "--set",
+                           "fault=crash-in-a-thread-later,after=2", "--steps", "1000000000", "--quiet"},
+                          {"LANGUAGE=en"});
+    EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains(") outside a plugin call; the last call was ")) << r.err.toStdString();
+#ifndef CRAWLERLAB_SANITIZED_BUILD  // there the sanitizer's report of the SIGSEGV ends in abort()
+    EXPECT_TRUE(r.err.contains("the process crashed (signal 11, SIGSEGV) outside")) << r.err.toStdString();
+#endif
+    EXPECT_FALSE(r.err.contains("crashed in act()")) << r.err.toStdString();
+}
+
+// A plugin id with a line break and an escape sequence: the message naming it stays one line, whether the run
+// stopped it (the throw) or the watching process did (the crash). It was split over two lines.
+TEST(CliWatchedPlugins, APluginIdWithControlCharactersStaysOnTheLineThatNamesIt) {
+    const QString plugin = QStringLiteral(CRAWLERLAB_ODD_PLUGIN_DIR "/libcrawlerlab_test_control_id.so");
+    for (const char* fault : {"throw", "segfault"}) {
+        const auto r = runCli({"learn", "preset:flat", "--algorithm", plugin, "--set", QString("fault=") + fault,
+                               "--steps", "100", "--quiet"},
+                              {"LANGUAGE=en"});
+        EXPECT_EQ(r.exitCode, 1) << fault;
+        EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
+        EXPECT_TRUE(r.err.contains("after step 2: the agent test-\\x0asplit\\x1b[31m ")) << r.err.toStdString();
+    }
 }
 
 }  // namespace
