@@ -939,7 +939,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>CrawlerPainter</name>
     <message>
-        <location filename="../sdk/painting/crawler_painter.cpp" line="+174"/>
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+219"/>
         <source>distance %L1 counts</source>
         <translation>Strecke %L1 Encoder-Schritte</translation>
     </message>
@@ -1535,12 +1535,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>LanguageMenu</name>
     <message>
-        <location filename="../app/gui/window/language_menu.cpp" line="+42"/>
+        <location filename="../app/gui/window/language_menu.cpp" line="+52"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
@@ -1737,11 +1737,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <name>Parameter</name>
     <message>
         <location filename="../sdk/plugin/parameter.cpp" line="+51"/>
+        <location line="+136"/>
         <source>parameter &apos;%1&apos;</source>
         <translation>Parameter &apos;%1&apos;</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-127"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
@@ -1846,6 +1847,54 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+10"/>
         <source>%1 made an environment that does not fit together: %2</source>
         <translation>%1 hat eine Umgebung erzeugt, die nicht zusammenpasst: %2</translation>
+    </message>
+</context>
+<context>
+    <name>PresetNames</name>
+    <message>
+        <location filename="../app/gui/world/preset_names.cpp" line="+12"/>
+        <source>4x3 world</source>
+        <translation>4x3-Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cliff walking</source>
+        <translation>Klippenwanderung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flat surface</source>
+        <translation>Flache Oberfläche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FrozenLake 4x4</source>
+        <translation>Zugefrorener See 4x4</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FrozenLake 8x8</source>
+        <translation>Zugefrorener See 8x8</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rough surface (deep snow)</source>
+        <translation>Raue Oberfläche (tiefer Schnee)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gridworld with A and B</source>
+        <translation>Gitterwelt mit A und B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Small gridworld</source>
+        <translation>Kleine Gitterwelt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Windy gridworld</source>
+        <translation>Windige Gitterwelt</translation>
     </message>
 </context>
 <context>
@@ -2236,7 +2285,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>SerialTransport</name>
     <message>
-        <location filename="../robotlink/serial_transport.cpp" line="+28"/>
+        <location filename="../robotlink/serial_transport.cpp" line="+23"/>
+        <source>another program uses the port, or this user may not open it (%1)</source>
+        <translation>ein anderes Programm benutzt den Anschluss, oder dieser Benutzer darf ihn nicht öffnen (%1)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>there is no such port (%1)</source>
+        <translation>diesen Anschluss gibt es nicht (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the device went away (%1)</source>
+        <translation>das Gerät ist verschwunden (%1)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>cannot open %1: %2</source>
         <translation>kann %1 nicht öffnen: %2</translation>
     </message>
@@ -2394,7 +2458,7 @@ Exit-Status:
         <translation>-: die Werkbank liest keine Welt von der Standardeingabe; bitte ihre Datei nennen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="+57"/>
+        <location filename="../app/gui/main.cpp" line="+58"/>
         <source>%1: cannot be opened</source>
         <translation>%1: kann nicht geöffnet werden</translation>
     </message>
@@ -3079,7 +3143,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+57"/>
+        <location filename="../sdk/runner/stepper.cpp" line="+58"/>
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -3174,6 +3238,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+6"/>
+        <location line="+5"/>
         <source>%1: the start %2 has no action to take</source>
         <translation>%1: der Start %2 hat keine ausführbare Aktion</translation>
     </message>
@@ -3409,22 +3474,22 @@ Exit-Status:
         <translation>&amp;Abbrechen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Export results…</source>
         <translation>Ergebnisse &amp;exportieren…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+205"/>
         <source>Value</source>
         <translation>Wert</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Median steps to the optimal gait</source>
         <translation>Median der Schritte bis zur optimalen Gangart</translation>
     </message>
@@ -3434,17 +3499,7 @@ Exit-Status:
         <translation>Erreicht</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Final average reward (95 % CI)</source>
-        <translation>Mittlere Endbelohnung (95-%-KI)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Final moving average</source>
-        <translation>Gleitender Mittelwert am Ende</translation>
-    </message>
-    <message>
-        <location line="+18"/>
+        <location line="-173"/>
         <source>Open experiment</source>
         <translation>Experiment öffnen</translation>
     </message>
@@ -3459,12 +3514,17 @@ Exit-Status:
         <translation>Ergebnisse exportieren nach</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <source>All %1 runs done: computing the chart and the summary…</source>
+        <translation>Alle %1 Läufe fertig: Diagramm und Zusammenfassung werden berechnet …</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>%1 of %2 runs done</source>
         <translation>%1 von %2 Läufen fertig</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+24"/>
         <source>%1 (as in the file)</source>
         <translation>%1 (wie in der Datei)</translation>
     </message>
@@ -3510,6 +3570,41 @@ Exit-Status:
     </message>
     <message>
         <location line="+14"/>
+        <source>Greedy gait from the start (95 % CI)</source>
+        <translation>Gierige Gangart ab dem Start (95-%-KI)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reward while learning (last %1 steps)</source>
+        <translation>Belohnung beim Lernen (letzte %1 Schritte)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The seeds that ran to the end</source>
+        <translation>Die Seeds, die bis zum Ende liefen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The optimal gait is the best cycle a planner with this value finds on the world (value iteration on its model); the median is over the runs whose greedy gait settled on it</source>
+        <translation>Die optimale Gangart ist der beste Zyklus, den ein Planer mit diesem Wert in der Welt findet (Wertiteration auf ihrem Modell); der Median geht über die Läufe, deren gierige Gangart bei ihr blieb</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The share of the runs whose greedy gait settled on the optimal gait</source>
+        <translation>Der Anteil der Läufe, deren gierige Gangart bei der optimalen Gangart blieb</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reward per step of the cycle the greedy policy walks from the world&apos;s start state after the last step, with the world&apos;s rewards: mean and 95 % confidence interval over the seeds</source>
+        <translation>Belohnung pro Schritt des Zyklus, den die gierige Strategie nach dem letzten Schritt vom Startzustand der Welt aus läuft, mit den Belohnungen der Welt: Mittelwert und 95-%-Konfidenzintervall über die Seeds</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mean reward per step the exploring agent got over its last %1 steps (the chart&apos;s curve at its end), over the seeds. It exceeds the greedy gait when exploration took the agent into a better cycle than the one the greedy policy reaches from the start</source>
+        <translation>Mittlere Belohnung pro Schritt, die der erkundende Agent in seinen letzten %1 Schritten bekam (die Kurve des Diagramms an ihrem Ende), über die Seeds. Sie liegt über der gierigen Gangart, wenn die Erkundung den Agenten in einen besseren Zyklus gebracht hat als den, den die gierige Strategie vom Start aus erreicht</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>no runs</source>
         <translation>keine Läufe</translation>
     </message>
@@ -3760,12 +3855,12 @@ Exit-Status:
         <translation>Das Algorithmus-Plugin „%1“ ist nicht geladen</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+32"/>
         <source>The environment &quot;%1&quot; cannot take an edited world</source>
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+91"/>
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -3778,18 +3873,18 @@ Exit-Status:
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+60"/>
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+56"/>
         <source>Ready: the simulated crawler on the flat surface with value iteration, γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space).</source>
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
         <location line="+20"/>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+235"/>
+        <location filename="../app/gui/window/main_window_files.cpp" line="+246"/>
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
@@ -3810,7 +3905,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="+135"/>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+136"/>
         <source>&amp;Start over</source>
         <translation>&amp;Neu beginnen</translation>
     </message>
@@ -3831,12 +3926,17 @@ Exit-Status:
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
+        <location line="+165"/>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
         <location filename="../app/gui/window/main_window_files.cpp" line="+18"/>
         <source>%1 reloaded: learning starts over</source>
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+32"/>
+        <location filename="../app/gui/window/main_window.cpp" line="-133"/>
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
@@ -3866,7 +3966,7 @@ Exit-Status:
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+63"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+64"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -3931,7 +4031,7 @@ Exit-Status:
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="-186"/>
+        <location filename="../app/gui/window/main_window_files.cpp" line="-196"/>
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
@@ -3941,7 +4041,7 @@ Exit-Status:
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Save world</source>
         <translation>Welt &amp;speichern</translation>
     </message>
@@ -3961,7 +4061,12 @@ Exit-Status:
         <translation>Sitzung spei&amp;chern…</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
+        <source>&amp;%1 %2 — %3</source>
+        <translation>&amp;%1 %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>No recent files</source>
         <translation>Keine zuletzt geöffneten Dateien</translation>
     </message>
@@ -4001,7 +4106,7 @@ Exit-Status:
         <translation> (%1 lernt weiter)</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="-106"/>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="-107"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -4076,7 +4181,7 @@ Exit-Status:
         <translation>Die Docks und das Fenster wie beim ersten Start</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Reset</source>
         <translation>Zurücksetzen</translation>
     </message>
@@ -4091,12 +4196,12 @@ Exit-Status:
         <translation>Zurückgesetzt mit Seed %1: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_reports.cpp" line="+46"/>
+        <location filename="../app/gui/window/main_window_reports.cpp" line="+58"/>
         <source>Learning curves</source>
         <translation>Lernkurven</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+27"/>
         <source>&amp;Export…</source>
         <translation>&amp;Exportieren…</translation>
     </message>
@@ -4111,7 +4216,7 @@ Exit-Status:
         <translation>&amp;Wertetabelle…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Export the value table</source>
         <translation>Wertetabelle exportieren</translation>
     </message>
@@ -4126,12 +4231,12 @@ Exit-Status:
         <translation>Lernkurven exportieren</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>&amp;Metrics (CSV)…</source>
         <translation>&amp;Messwerte (CSV)…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Export the metrics</source>
         <translation>Messwerte exportieren</translation>
     </message>
@@ -4156,7 +4261,7 @@ Exit-Status:
         <translation>JSON (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Experiment…</source>
         <translation>&amp;Experiment…</translation>
     </message>
@@ -4179,6 +4284,16 @@ Exit-Status:
         <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>An experiment runs in the background: click to show it</source>
+        <translation>Im Hintergrund läuft ein Experiment: Klicken zeigt es</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Experiment: %1 of %2 runs (%3 %)</source>
+        <translation>Experiment: %1 von %2 Läufen (%3 %)</translation>
     </message>
     <message>
         <location filename="../app/gui/window/main_window_help.cpp" line="+68"/>
@@ -4250,7 +4365,7 @@ Qt %2 (gebaut mit %3)
         <translation>Es wurde kein Programm zum Öffnen von Markdown-Dateien gefunden; das Handbuch ist %1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+36"/>
         <source>Keyboard shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -4266,9 +4381,17 @@ Qt %2 (gebaut mit %3)
     </message>
 </context>
 <context>
+    <name>crawlerlab::gui::ParameterEditor</name>
+    <message>
+        <location filename="../app/gui/run/parameter_editor.cpp" line="+98"/>
+        <source>%1 takes numbers from %L2 to %L3: “%4” is not one, so it stays %L5</source>
+        <translation>%1 erlaubt Zahlen von %L2 bis %L3: „%4“ gehört nicht dazu, es bleibt bei %L5</translation>
+    </message>
+</context>
+<context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+101"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+102"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -4343,13 +4466,18 @@ Qt %2 (gebaut mit %3)
         <translation>Tempo</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <location line="+163"/>
+        <location line="+15"/>
+        <source>Virtual robot: %1; its port is gone with it: start it again</source>
+        <translation>Virtueller Roboter: %1; sein Port ist mit ihm verschwunden: bitte neu starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+165"/>
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-155"/>
+        <location line="-157"/>
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89"/>
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -4440,6 +4568,11 @@ Qt %2 (gebaut mit %3)
         <translation>im Fernmodus: %1</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>not connected: trying %1 every 2 s (Disconnect stops)</source>
+        <translation>nicht verbunden: versuche %1 alle 2 s (Trennen beendet das)</translation>
+    </message>
+    <message>
         <location line="+66"/>
         <source>The virtual robot was stopped</source>
         <translation>Der virtuelle Roboter wurde beendet</translation>
@@ -4460,7 +4593,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-187"/>
+        <location line="-189"/>
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -4471,23 +4604,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1"/>
-        <location line="+247"/>
+        <location line="+265"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-241"/>
+        <location line="-259"/>
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+241"/>
+        <location line="+259"/>
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-257"/>
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper&apos;s rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4499,7 +4632,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+2"/>
         <source>Seed</source>
-        <translation>Seed</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -4527,7 +4660,7 @@ Qt %2 (gebaut mit %3)
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
@@ -4605,7 +4738,12 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus steuert den Roboter an %1: Wählen Sie im Einrichtungsbereich eine andere Art, um ihn diesem Bereich zurückzugeben</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
+        <source>Trying %1 every 2 s: Connect tries at once and says how it went, Disconnect stops trying</source>
+        <translation>Versucht %1 alle 2 s: Verbinden versucht es sofort und sagt, wie es ausging, Trennen beendet die Versuche</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Connects to the robot at the chosen port</source>
         <translation>Verbindet mit dem Roboter am gewählten Anschluss</translation>
     </message>
@@ -4615,12 +4753,12 @@ Qt %2 (gebaut mit %3)
         <translation>Trennt die Verbindung zum Roboter; ein hier gestarteter virtueller Roboter wird beendet</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+26"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -4648,17 +4786,17 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotView</name>
     <message>
-        <location filename="../app/gui/robot/robot_view.cpp" line="+27"/>
+        <location filename="../app/gui/robot/robot_view.cpp" line="+29"/>
         <source>The crawler in side view (x forward, z up): body, arm, hand and the tip (magenta when it touches the ground and pushes). The counter shows the distance travelled.</source>
         <translation>Der Crawler in Seitenansicht (x vorwärts, z aufwärts): Körper, Arm, Hand und die Spitze (magenta, wenn sie den Boden berührt und schiebt). Der Zähler zeigt die zurückgelegte Strecke.</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+88"/>
         <source>This environment has no robot to draw. The reward-table crawler and the kinematic crawler (Environment: Kind) are drawn here as they learn.</source>
         <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Der Crawler mit Belohnungstabelle und der kinematische Crawler (Umgebung: Art) werden hier beim Lernen gezeichnet.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="-35"/>
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
@@ -4666,17 +4804,17 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RunCommands</name>
     <message>
-        <location filename="../app/gui/run/run_commands.cpp" line="+36"/>
+        <location filename="../app/gui/run/run_commands.cpp" line="+37"/>
         <source>Running with %1 ms between steps</source>
         <translation>Läuft mit %1 ms zwischen den Schritten</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Running at full speed</source>
         <translation>Läuft mit voller Geschwindigkeit</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
         <source>Paused</source>
         <translation>Angehalten</translation>
     </message>
@@ -5003,7 +5141,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::SessionFiles</name>
     <message>
-        <location filename="../app/gui/session/session_files.cpp" line="+49"/>
+        <location filename="../app/gui/session/session_files.cpp" line="+50"/>
         <source>Session saved to %1, but without what %2 learned: it cannot take learned tables back, so reopening the session restores the setup and learning starts again from step 0</source>
         <translation>Sitzung gespeichert in %1, aber ohne das, was %2 gelernt hat: es kann gelernte Tabellen nicht zurücknehmen, daher stellt das Öffnen der Sitzung nur den Aufbau wieder her, und das Lernen beginnt wieder bei Schritt 0</translation>
     </message>
@@ -5013,7 +5151,7 @@ Qt %2 (gebaut mit %3)
         <translation>Sitzung gespeichert in %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>Save session</source>
         <translation>Sitzung speichern</translation>
     </message>
@@ -5023,7 +5161,7 @@ Qt %2 (gebaut mit %3)
         <translation>Sitzungen (%1)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
     </message>
@@ -5084,7 +5222,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+3"/>
         <source>Seed</source>
-        <translation>Seed</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location line="+66"/>
@@ -5092,6 +5230,44 @@ Qt %2 (gebaut mit %3)
 The window starts with γ = 0.95: on the flat surface the paper&apos;s γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
 Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9 des Artikels eine langsamere 8-Schritt-Gangart (0,375 pro Schritt).</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::StuckCallWatch</name>
+    <message>
+        <location filename="../app/gui/run/stuck_call_watch.cpp" line="+39"/>
+        <source>The agent %1</source>
+        <translation>Der Agent %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The environment %1</source>
+        <translation>Die Umgebung %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 has not returned from %2() for %3 s</source>
+        <translation>%1 ist seit %3 s nicht aus %2() zurückgekehrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(its time limit: %L1 s)</source>
+        <translation>(Zeitlimit: %L1 s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1; the run goes on when it returns</source>
+        <translation>%1; der Lauf geht weiter, sobald der Aufruf zurückkehrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; the run pauses when it returns</source>
+        <translation>%1; der Lauf pausiert, sobald der Aufruf zurückkehrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; Reset and a new run are refused until it returns</source>
+        <translation>%1; Zurücksetzen und ein neuer Lauf sind erst möglich, wenn der Aufruf zurückkehrt</translation>
     </message>
 </context>
 <context>
@@ -5483,7 +5659,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldFiles</name>
     <message>
-        <location filename="../app/gui/world/world_files.cpp" line="+32"/>
+        <location filename="../app/gui/world/world_files.cpp" line="+33"/>
         <source>Open world file</source>
         <translation>Weltdatei öffnen</translation>
     </message>
@@ -5498,17 +5674,17 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Welt gespeichert in %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>Save world</source>
         <translation>Welt speichern</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>World files (%1)</source>
         <translation>Weltdateien (%1)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Unsaved world edits</source>
         <translation>Ungespeicherte Änderungen an der Welt</translation>
     </message>

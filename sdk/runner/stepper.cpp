@@ -40,6 +40,7 @@ void Stepper::attach(Environment& environment, Agent& agent, long long episodeSt
     state_ = core::kNoState;
     episodeSteps_ = 0;
     stepsLogged_ = 0;
+    stepsBefore_ = 0;
     states_ = 0;
     failure_.clear();
     marks_.setNames(names.agent, names.environment, names.run);
@@ -72,7 +73,7 @@ QString Stepper::environmentName() const {
 
 plugin_calls::Phase Stepper::phase(long long* step) const {
     using plugin_calls::Phase;
-    *step = stepsLogged_;  // the steps done, also while the next one runs
+    *step = stepsBefore_ + stepsLogged_;  // the steps done, also while the next one runs
     if (inStep_) return Phase::InStep;
     if (beginning_ || states_ == 0) return Phase::Start;
     return stepsLogged_ > 0 ? Phase::AfterStep : Phase::BeforeFirstStep;
@@ -196,6 +197,11 @@ StepReport Stepper::step(MetricLog& log) {
             if (available != 0)
                 return failed(tr("%1: %2 chose no action in %3, which has actions (%4)")
                                   .arg(where(), agentName(), stateName(state_), actionList(available)));
+            // A dead end where the episode began (no step taken since) is its start: ending the episode would
+            // count one that never was, and come back to the same dead end (a 1 x 1 world showed "Episode 3" at
+            // "Step 0" after three tries).
+            if (episodeSteps_ == 0)
+                return failed(tr("%1: the start %2 has no action to take").arg(where(), stateName(state_)));
             // A dead end: the episode is over without an action.
             if (!endEpisode(log)) return failed(failure_);
             calling(false, "availableActions");

@@ -80,12 +80,19 @@ public:
     /** Agent::reset alone: the agent plans again on the environment as it is now; the episode goes on. */
     bool resetAgent(QString* error);
 
+    /** Marks each plugin call in `live` too, for a window that watches for a call standing still. */
+    void showCallsIn(plugin_calls::LiveCall* live) { marks_.showIn(live); }
+
     /** The environment, for reading (its model); only between steps. */
     const Environment& environment() const { return *environment_; }
 
     /** Where the next action will be taken. */
     core::StateId state() const { return state_; }
     long long episodeSteps() const { return episodeSteps_; }
+
+    /** Steps done before this run began (a reopened session's): the messages count on from them, as the
+     * window's counter does. attach() sets them back to 0. */
+    void setStepsBefore(long long steps) { stepsBefore_ = steps; }
 
     /** Why the last call failed, one line for the student; empty while all is well. */
     const QString& failure() const { return failure_; }
@@ -127,6 +134,7 @@ private:
     long long episodeStepLimit_ = 0;
     core::StateId state_ = core::kNoState;
     long long episodeSteps_ = 0;
+    long long stepsBefore_ = 0;
     long long stepsLogged_ = 0;  ///< the log's steps (the counter's): "after step N" in a step and between steps
     bool inStep_ = false;        ///< during step(): "in the first step" rather than "before the first step"
     bool beginning_ = false;     ///< during begin(): "at the start"

@@ -22,7 +22,9 @@
 #include <QScreen>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QTimer>
+#include <QToolButton>
 
 #include "app/gui/run/screen_fit.h"
 #include "gui_test_support.h"
@@ -84,6 +86,38 @@ TEST_F(GuiTest, ExperimentDialogRunsASweepWithoutBlockingTheWindow) {
     QFile steps(dir.filePath(QStringLiteral("steps.csv")));
     ASSERT_TRUE(steps.open(QIODevice::ReadOnly));
     EXPECT_EQ(steps.readAll().trimmed().split('\n').size(), 1 + 6 * 200);
+}
+
+// After the last run the bands and the summary over all their steps are still to compute (half a minute for 50
+// runs of 3 M steps): the dialog says so at once, and Cancel, with nothing left to stop, is off. The two final
+// figures' columns say what each measures.
+TEST_F(GuiTest, ExperimentDialogSaysItComputesTheSummaryAndWhatEachColumnMeasures) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.5, 0.95"), 2, 300);
+    auto* cancel = dialog.findChild<QPushButton*>(QStringLiteral("cancelExperiment"));
+    ASSERT_NE(cancel, nullptr);
+    QString statusAtLastRun;
+    bool cancelAtLastRun = true;
+    QObject::connect(dialog.progressBar(), &QProgressBar::valueChanged, &dialog, [&](int value) {
+        if (value != dialog.progressBar()->maximum() || value == 0) return;
+        statusAtLastRun = dialog.statusLabel()->text();
+        cancelAtLastRun = cancel->isEnabled();
+    });
+    dialog.show();
+    ASSERT_TRUE(dialog.start());
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 60000));
+    EXPECT_EQ(statusAtLastRun.toStdString(), "All 4 runs done: computing the chart and the summary…");
+    EXPECT_FALSE(cancelAtLastRun);
+    EXPECT_TRUE(dialog.statusLabel()->text().startsWith("Done: 4 runs")) << dialog.statusLabel()->text().toStdString();
+    QTableWidget* table = dialog.summaryTable();
+    EXPECT_EQ(table->horizontalHeaderItem(4)->text().toStdString(), "Greedy gait from the start (95 % CI)");
+    EXPECT_EQ(table->horizontalHeaderItem(5)->text().toStdString(), "Reward while learning (last 50 steps)");
+    EXPECT_TRUE(table->horizontalHeaderItem(4)->toolTip().contains("greedy policy walks from the world's start"));
+    EXPECT_TRUE(table->horizontalHeaderItem(5)->toolTip().contains("exploring agent got over its last 50 steps"));
+    // The cells are the summary's two figures: the greedy cycle's and the moving average's.
+    const ValueSummary& half = dialog.results()->values.at(0);
+    EXPECT_TRUE(table->item(0, 4)->text().startsWith(QString::number(half.finalMean, 'f', 3)));
+    EXPECT_EQ(table->item(0, 5)->text(), QString::number(half.finalMovingMean, 'f', 3));
 }
 
 TEST_F(GuiTest, ExperimentDialogCanBeCancelled) {
@@ -328,6 +362,33 @@ TEST_F(GuiTest, TheExperimentDialogFitsTheScreen) {
         EXPECT_LE(least.height(), projector.height()) << language;
         removeTranslations();
     }
+}
+
+}  // namespace crawlerlab::gui::testing
+
+namespace crawlerlab::gui::testing {
+
+// An experiment whose dialog was closed runs on: the status bar says so with its progress, and a click on it
+// brings the dialog back.
+TEST_F(GuiTest, TheStatusBarShowsABackgroundExperimentAndAClickRaisesItsDialog) {
+    ExperimentDialog& dialog = *window->experimentDialog();
+    QToolButton* indicator = window->experimentIndicator();
+    ASSERT_TRUE(indicator);
+    EXPECT_FALSE(indicator->isVisible());
+    dialog.show();
+    dialog.setSweep(QStringLiteral("gamma"), QStringLiteral("0.8, 0.95"), 2, 5000000);
+    ASSERT_TRUE(dialog.start());
+    QTest::keyClick(&dialog, Qt::Key_Escape);  // closes the dialog; the runs go on
+    ASSERT_TRUE(processUntil([&] { return !dialog.isVisible(); }, 2000));
+    ASSERT_TRUE(dialog.isRunning());
+    EXPECT_TRUE(processUntil([&] { return indicator->isVisible(); }, 2000));
+    EXPECT_TRUE(indicator->text().startsWith(QStringLiteral("Experiment: 0 of 4 runs")))
+        << indicator->text().toStdString();
+    QTest::mouseClick(indicator, Qt::LeftButton);
+    EXPECT_TRUE(dialog.isVisible());
+    dialog.cancel();
+    ASSERT_TRUE(processUntil([&] { return !dialog.isRunning(); }, 30000));
+    EXPECT_FALSE(indicator->isVisible());
 }
 
 }  // namespace crawlerlab::gui::testing

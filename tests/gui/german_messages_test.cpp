@@ -55,6 +55,9 @@ TEST_F(GermanMessagesTest, APluginsParameterErrorAndRefusalAreGerman) {
     ASSERT_TRUE(waitFor([&] { return !banner().isEmpty(); }, 3000));
     EXPECT_TRUE(banner().contains(QString::fromUtf8("„abc“ ist keine Liste von bis zu 8 Schichtgrößen")))
         << banner().toStdString();
+    // Named by the label beside the field, not by the command line's English key.
+    EXPECT_TRUE(banner().contains(QString::fromUtf8("Verborgene Schichten: „abc“"))) << banner().toStdString();
+    EXPECT_FALSE(banner().contains(QStringLiteral("'hidden'"))) << banner().toStdString();
 
     // The refusal of remote mode: the window's sentence and the plugin's reason, both German, no "((".
     choose(setup->environmentBox(), QStringLiteral("serial-crawler"));
@@ -85,6 +88,8 @@ TEST_F(GermanMessagesTest, TheRobotLinksErrorsAreGerman) {
     EXPECT_TRUE(message.startsWith(QString::fromUtf8("Verbinden fehlgeschlagen: kann /tmp/crawlerlab-no-such-port")))
         << message.toStdString();
     EXPECT_FALSE(message.contains(QStringLiteral("cannot"))) << message.toStdString();
+    // Qt's own reason (English where Qt has no translation for it) inside a German sentence.
+    EXPECT_TRUE(message.contains(QString::fromUtf8("diesen Anschluss gibt es nicht ("))) << message.toStdString();
 }
 
 TEST_F(GermanMessagesTest, AnExperimentsSweptNumbersUseTheDecimalComma) {

@@ -7,7 +7,9 @@
 
 #include <QChart>
 #include <QDockWidget>
+#include <QImage>
 #include <QLineSeries>
+#include <QPainter>
 #include <QRegularExpression>
 #include <QTest>
 #include <cmath>
@@ -113,6 +115,56 @@ TEST_F(GuiTest, ABodyFarOutIsDrawnWholeAndItsCounterStillSaysWhereItIs) {
     EXPECT_LT(std::hypot(far.x() - home.x(), far.y() - home.y()), 1.0)
         << "the tip is drawn at " << far.x() << "," << far.y() << " rather than " << home.x() << "," << home.y();
     EXPECT_EQ(counter, QStringLiteral("distance 200,000,000,000,000 counts"));
+}
+
+// A tall dock (the editor closed) must not blow the ruler's numbers up, and a far body's long labels are
+// grouped, whole and apart rather than cut or run into each other.
+TEST_F(GuiTest, TheRulerLabelsStayReadableInATallDockAndFarOut) {
+    const EnvironmentAnimation* animation = session->animation();
+    ASSERT_TRUE(animation);
+    RunSnapshot snapshot = runner().snapshot();
+    snapshot.steps = 1;
+    for (const double cumulative : {0.0, 9.2e6}) {
+        RobotView view;
+        view.resize(360, 700);
+        snapshot.cumulative = cumulative;
+        view.showSnapshot(animation, snapshot, session->cols());
+        view.grab();
+        const QRectF target = view.rect();
+        EXPECT_LE(CrawlerPainter::rulerFontPixels(target), 13);
+        QFont font = view.font();
+        font.setPixelSize(CrawlerPainter::rulerFontPixels(target));
+        const CrawlerScene scene = view.currentScene();
+        const double offset = CrawlerPainter::rulerOffsetFor(scene.pose.bodyX, scene.extent);
+        CrawlerScene posed = scene;
+        posed.pose = animation->scene(snapshot.state, -1, scene.pose.bodyX - offset, 0).pose;
+        const QList<CrawlerPainter::RulerLabel> labels = CrawlerPainter::rulerLabels(posed, target, offset, font);
+        ASSERT_GE(labels.size(), 2) << "at " << cumulative;
+        for (int i = 0; i < labels.size(); ++i) {
+            EXPECT_TRUE(target.contains(labels[i].box)) << labels[i].text.toStdString();
+            if (i > 0) {
+                EXPECT_LT(labels[i - 1].box.right(), labels[i].box.left()) << labels[i].text.toStdString();
+            }
+            if (cumulative > 0) {
+                EXPECT_TRUE(labels[i].text.contains(',')) << labels[i].text.toStdString();
+            }
+        }
+    }
+}
+
+// Rewards of 1e18 move the body 1e18 units in one step; the animation passes through x where adding a tick's
+// spacing changes nothing. The ruler must still end (it stepped for ever: the window froze).
+TEST_F(GuiTest, TheRulerEndsWhereTheTickSpacingIsBelowTheNumbersPrecision) {
+    const EnvironmentAnimation* animation = session->animation();
+    ASSERT_TRUE(animation);
+    CrawlerScene scene = animation->scene(0, -1, 1e18, 0);
+    ASSERT_EQ(scene.pose.bodyX + 0.1, scene.pose.bodyX) << "the test needs a body past the spacing's precision";
+    const QRectF target(0, 0, 400, 240);
+    const QList<CrawlerPainter::RulerLabel> labels = CrawlerPainter::rulerLabels(scene, target, 0, QFont());
+    EXPECT_LE(labels.size(), 1);
+    QImage image(400, 240, QImage::Format_ARGB32);
+    QPainter painter(&image);
+    CrawlerPainter::paint(painter, scene, target, QStringLiteral("far"), 0);
 }
 
 TEST_F(GuiTest, AGridWorldHasNoRobot) {

@@ -77,6 +77,8 @@ protected:
 
 private:
     void onFinished();
+    /** The summary table's headers and their explanations; `window` is the moving average's, in steps. */
+    void labelColumns(int window);
     void showResults(const ExperimentResults& results);
     void showError(const QString& message);
     void updateButtons();

@@ -16,6 +16,7 @@
 
 class QDockWidget;
 class QMenu;
+class QToolButton;
 
 namespace crawlerlab::gui {
 
@@ -100,6 +101,9 @@ public:
     Exports* exports() const { return exports_; }
     /** The Run menu's experiment dialog, made on first use from the current setup (its button takes it again). */
     ExperimentDialog* experimentDialog();
+    /** The status bar's experiment indicator: shown with the runs done while an experiment runs. */
+    void showExperimentProgress();
+    QToolButton* experimentIndicator() const { return experimentIndicator_; }
 
     SetupPanel* setupPanel() const { return setupPanel_; }
     ErrorBanner* errorBanner() const { return errorBanner_; }
@@ -154,9 +158,15 @@ private:
     void updateTitle();
     /** The world that learns as the title bar names it: "Flat surface (myrough.world.json)". */
     QString worldTitle() const;
+    /** A suggested export file name: the world's and the algorithm's parts, then `what` ("value-table.png"). */
+    QString exportName(const QString& what) const;
     QString worldKey() const;
     void showChoice();
     void onFrame();
+    /** The note and the steps done while the runner's plugin call stands still (StuckCallWatch). */
+    void showStuckCall(const RunSnapshot& snapshot);
+    /** True, with the note, when a command that waits for the runner cannot be done now: a call stands still. */
+    bool refusedWhileStuck();
     void onAgentParameterChanged(const QString& key, const QVariant& value);
     void onEnvironmentParameterChanged();
     bool restartsLearning(const QString& agentKey) const;
@@ -191,10 +201,12 @@ private:
     SessionFiles* sessionFiles_ = nullptr;
     Exports* exports_ = nullptr;
     ExperimentDialog* experimentDialog_ = nullptr;
+    QToolButton* experimentIndicator_ = nullptr;  // in the status bar while an experiment runs
     QByteArray defaultLayout_;           ///< saveState() of the docks as first placed, for View → Reset layout
     QHash<QString, QString> lastWorld_;  ///< per environment kind, the world it learned on last
     bool fitted_ = false;                ///< fitToScreen has been called once, after the first show
     long long shownSteps_ = -1;
+    QString shownStuckNote_;
 };
 
 }  // namespace crawlerlab::gui
