@@ -254,4 +254,28 @@ TEST_F(GuiTest, ReportScreenshotsShowTheCurvesAndAFinishedExperiment) {
     EXPECT_EQ(window->experimentDialog()->results()->runs.size(), 50u);
 }
 
+// The exported charts cut their last x label ("15M" to "15"): it was centred on the plot's right edge with half of
+// it past the picture's. No ink of the labels in the picture's last pixels.
+TEST_F(GuiTest, AnExportedChartKeepsItsLastXLabelWhole) {
+    window->curvesDock()->show();
+    runner().run(3000);
+    settle();
+    window->refreshNow();
+    processFor(200);
+    QTemporaryDir dir;
+    for (auto which : {LearningCurvesPanel::Reward, LearningCurvesPanel::Cumulative}) {
+        const QString path = dir.filePath(LearningCurvesPanel::chartKey(which) + QStringLiteral(".png"));
+        QString error;
+        ASSERT_TRUE(window->curves()->exportChart(which, path, &error)) << error.toStdString();
+        const QImage image(path);
+        ASSERT_FALSE(image.isNull());
+        // The strip of the x labels, its last 10 pixels: the old export's "3000" had "300" there, cut at the edge.
+        int darkAtTheEdge = 0;
+        for (int y = image.height() * 4 / 5; y < image.height(); ++y)
+            for (int x = image.width() - 10; x < image.width(); ++x)
+                if (qGray(image.pixel(x, y)) < 160) ++darkAtTheEdge;
+        EXPECT_EQ(darkAtTheEdge, 0) << path.toStdString();
+    }
+}
+
 }  // namespace crawlerlab::gui::testing

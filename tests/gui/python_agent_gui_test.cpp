@@ -212,6 +212,23 @@ TEST_F(PythonAgentGui, AFileWithASyntaxErrorIsReportedAndTheRunningAgentStays) {
     EXPECT_EQ(runner().snapshot().steps, 5);
 }
 
+// `crawlerlab --world preset:nosuch --algorithm py/nonexist.py` named only the world and quietly ran value iteration;
+// `--algorithm py/nonexist.py` alone said 'Unknown algorithm'. Both are named, the file as a session names it.
+TEST_F(PythonAgentGui, AMissingAgentFileAndABadWorldAreBothNamedAtTheStart) {
+    QTemporaryDir dir;
+    const QString missing = dir.filePath(QStringLiteral("nonexist.py"));
+    window.reset();
+    MainWindow both(*session);
+    EXPECT_FALSE(both.startDefault(QStringLiteral("preset:nosuch"), missing));
+    const QString message = both.errorBanner()->message();
+    EXPECT_TRUE(message.contains(missing + QStringLiteral(": cannot read it: No such file or directory")))
+        << message.toStdString();
+    EXPECT_TRUE(message.contains(QStringLiteral("preset:nosuch"))) << message.toStdString();
+    EXPECT_FALSE(message.contains(QStringLiteral("Unknown algorithm"))) << message.toStdString();
+    // The classroom demo goes on, as after any bad start.
+    EXPECT_EQ(session->choice().agentId, "valueiteration");
+}
+
 // An endless loop in act() (from its 6th call) holds the runner's thread until the plugin's time limit ends the
 // call. Meanwhile the window says so, counts the 5 steps done, takes Pause for when the call returns and refuses
 // Reset; at the end the run stays stopped at its 5 steps under the banner, not reset behind the user's back.
