@@ -9,6 +9,7 @@ add_library(crawlerlab_sdk SHARED
     number_text.cpp
     planning.cpp
     random_world.cpp
+    short_number.cpp
     world.cpp
     world_file.cpp
     world_json_read.cpp

@@ -7,9 +7,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sdk/short_number.h"
+
 namespace crawlerlab::charts {
 
 namespace {
+const double kLargestTick = 1e300;
+
 // The smallest of 1, 2, 2.5, 5, 10 times a power of ten that is at least `rough`.
 // 1, 2, 2.5 or 5 times a power of ten, at least `rough`; of counts only whole numbers (no 0.5 or 2.5 steps).
 double niceStep(double rough, bool wholeNumbers) {
@@ -28,6 +32,9 @@ AxisTicks niceTicks(double low, double high, int maxTicks, bool wholeNumbers) {
     maxTicks = std::max(2, maxTicks);
     if (!std::isfinite(low) || !std::isfinite(high)) low = 0, high = 1;
     if (low > high) std::swap(low, high);
+    // Within a tenth of a double's range: the span, the padding and the rounded-out ends stay finite.
+    low = std::max(low, -kLargestTick);
+    high = std::min(high, kLargestTick);
     if (high - low <= std::fabs(high) * 1e-12 || high - low < 1e-300) {
         // A constant series (ε = 0.1 all along) gets a band around its value.
         const double pad = std::max(std::fabs(high) * 0.1, 0.01);
@@ -40,10 +47,15 @@ AxisTicks niceTicks(double low, double high, int maxTicks, bool wholeNumbers) {
     AxisTicks ticks;
     // The step that fits the range into maxTicks - 1 intervals once the ends are rounded outwards.
     double step = niceStep((high - low) / (maxTicks - 1), wholeNumbers);
-    while (std::ceil(high / step - 1e-9) - std::floor(low / step + 1e-9) > maxTicks - 1)
+    // Each round takes the next nice step up, so a few dozen rounds cover any range of doubles; counted all the
+    // same, as a loop over floating-point numbers must be.
+    for (int round = 0; round < 400 && std::ceil(high / step - 1e-9) - std::floor(low / step + 1e-9) > maxTicks - 1;
+         ++round)
         step = niceStep(step * 1.01, wholeNumbers);
     const long long first = static_cast<long long>(std::floor(low / step + 1e-9));
     const long long last = static_cast<long long>(std::ceil(high / step - 1e-9));
+    // Never more ticks than asked for, whatever the rounding did (each is a label to lay out).
+    if (last - first > maxTicks) return niceTicks(0, 1, maxTicks, wholeNumbers);
     ticks.step = step;
     ticks.low = static_cast<double>(first) * step;
     ticks.high = static_cast<double>(last) * step;
@@ -57,19 +69,12 @@ AxisTicks niceTicks(double low, double high, int maxTicks, bool wholeNumbers) {
 }
 
 QString tickLabel(double value, double step, double largestMagnitude) {
-    // Thousands from 10 000 on, millions from a million on: "5000" is still read at a glance, "20000" less so.
-    double unit = 1;
-    QString suffix;
-    if (largestMagnitude >= 1e9) {
-        unit = 1e9;
-        suffix = QStringLiteral("G");
-    } else if (largestMagnitude >= 1e6) {
-        unit = 1e6;
-        suffix = QStringLiteral("M");
-    } else if (largestMagnitude >= 1e4) {
-        unit = 1e3;
-        suffix = QStringLiteral("k");
-    }
+    // The units of the table's numbers (sdk/short_number.h), from 10 000 on: "5000" is still read at a glance,
+    // "20000" less so; from a thousand T on, every label with its power of ten ("2.5e18"), as the table writes it.
+    const NumberUnit u = numberUnit(largestMagnitude, 1e4);
+    if (u.unit == 0) return value == 0 ? QStringLiteral("0") : shortNumber(value, 3);
+    const double unit = u.unit;
+    const QString suffix = QLatin1String(u.suffix);
     // As many decimals as the step has in that unit (2.5M needs one, 0.05 two).
     int decimals = 0;
     const double scaled = step / unit;

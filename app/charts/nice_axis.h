@@ -3,7 +3,8 @@
 #pragma once
 
 // Axis ticks a class can read: 1, 2, 2.5 or 5 times a power of ten, labelled with the decimals the step needs
-// and k or M for thousands and millions ("0, 20M, 40M, 60M", "0.35, 0.4"), never "57134325" or "19973193.8".
+// and k, M, G or T as the value table writes large numbers ("0, 20M, 40M, 60M", "0.35, 0.4", "1e18"), never
+// "57134325", "19973193.8" or "1000000000G".
 // niceTicks() is the arithmetic (Heckbert's nice numbers); showTicks() puts them on a Qt Charts category axis,
 // whose labels sit on the tick values.
 #include <QString>
@@ -31,7 +32,7 @@ struct AxisTicks {
  */
 AxisTicks niceTicks(double low, double high, int maxTicks = 5, bool wholeNumbers = false);
 
-/** `value` as a tick label for ticks `step` apart: "1.5M", "250k", "0.05", "-2". */
+/** `value` as a tick label for ticks `step` apart: "1.5M", "250k", "0.05", "-2", "2.5e18". */
 QString tickLabel(double value, double step, double largestMagnitude);
 
 /** Shows `ticks` on `axis`: its range, a tick line and a label at each value. */

@@ -138,7 +138,11 @@ int plan(const QStringList& args, bool evaluate) {
                 .arg(sweepModeName(o.mode))
                 .arg(report.residual, 0, 'g', 3));
         out(valueTableText(world, report.values.data(), report.policy.data()));
-        out("cycle from the start: " + cycleText(world, report.cycle) + "\n");
+        // Past the float range the values are infinite: their greedy path would be one of ties, not a result.
+        out("cycle from the start: " +
+            (report.stop == StopReason::Overflow ? QStringLiteral("none, the values are not finite numbers")
+                                                 : cycleText(world, report.cycle)) +
+            "\n");
     }
     // Diverging is a result, not a failure of the program, but scripts may want to notice it. Values past the
     // float range are no result at all: the world's rewards are too large for the program.

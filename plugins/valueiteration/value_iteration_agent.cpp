@@ -14,6 +14,15 @@ namespace crawlerlab {
 
 using namespace core;
 
+namespace {
+// Values past ±3.4e38 are no result: the world's rewards are too large for float values (the CLI's words).
+QByteArray leftTheFloatRange() {
+    return QCoreApplication::translate("ValueIterationAgent",
+                                       "the values left the float range (±3.4e38): scale the rewards down")
+        .toUtf8();
+}
+}  // namespace
+
 ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
     ParameterDescriptions descriptions = {
         ParameterDescription::real(
@@ -167,8 +176,7 @@ void ValueIterationAgent::learn(const Transition& transition) {
         if (planner_->stop() == StopReason::None) planner_->step();
         residual_ = planner_->residual();
         // The planner's own proof (core/divergence_proof.h), or values that are no longer finite.
-        if (planner_->stop() == StopReason::Overflow)
-            throw RunStopped("the values left the float range (±3.4e38): scale the rewards down");
+        if (planner_->stop() == StopReason::Overflow) throw RunStopped(leftTheFloatRange().constData());
         if (planner_->stop() == StopReason::Diverging)
             throw RunStopped(
                 divergence::message(options_.gamma, planner_->divergence(), residual_).toUtf8().constData());
@@ -176,6 +184,9 @@ void ValueIterationAgent::learn(const Transition& transition) {
     }
     if (!online_ || transition.action < 0 || !inRange(transition.state)) return;
     residual_ = online_->learn(transition.state, transition.action, transition.reward);
+    // The rewards are finite (the runner checks them): values that are not come only from leaving the float
+    // range (rewards of 1e38 at γ 0.95), which the planner's words say, with what to do.
+    if (!core::isFiniteValue(residual_)) throw RunStopped(leftTheFloatRange().constData());
     if (options_.gamma >= 1 && divergence::onlineValuesUnbounded(values_, rewards_, options_.initialReward))
         throw RunStopped(
             divergence::message(options_.gamma, divergence::direction(values_), residual_).toUtf8().constData());

@@ -68,8 +68,8 @@ TEST(CliFaults, LearningAtGammaOneOnFlatStopsAndSaysTheValuesDiverge) {
         {"learn", "preset:flat", "--algorithm", "valueiteration", "--gamma", "1", "--steps", "100000", "--quiet"});
     EXPECT_EQ(r.exitCode, 1);
     // The step is named: the online values left their bound at γ = 1 there.
-    EXPECT_TRUE(r.err.contains(QRegularExpression(
-        QString::fromUtf8("the run stopped: after step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
+    EXPECT_TRUE(r.err.contains(QRegularExpression(QString::fromUtf8(
+        "the run stopped: after step [0-9]+: values diverge: γ = 1 and a cycle with positive reward"))))
         << r.err.toStdString();
 }
 
@@ -87,6 +87,9 @@ TEST(CliFaults, ValuesPastTheFloatRangeAreAnOverflowAndARunTimeFailure) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.out.contains("overflow after")) << r.out.toStdString();
     EXPECT_TRUE(r.err.contains("the values left the float range")) << r.err.toStdString();
+    // Infinite values have no greedy path: none is claimed (this world's path does end in a terminal).
+    EXPECT_TRUE(r.out.contains("cycle from the start: none, the values are not finite numbers")) << r.out.toStdString();
+    EXPECT_FALSE(r.out.contains("ends in a terminal")) << r.out.toStdString();
 }
 
 // The same words as the GUI's runner and an experiment give for this plugin (fault_cases.h); a fault before the

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <QCategoryAxis>
+#include <cmath>
 #include <limits>
 
 namespace crawlerlab::charts {
@@ -68,6 +69,19 @@ TEST(NiceAxis, AConstantOrBrokenRangeStillGetsAnAxis) {
     const AxisTicks broken = niceTicks(std::numeric_limits<double>::quiet_NaN(), 1, 5);
     EXPECT_EQ(broken.low, 0);
     EXPECT_EQ(broken.high, 1);
+}
+
+// Rewards up to the float range (3.4e38): T, then the table's power of ten, never "1000000000G"; and never more
+// ticks than asked for, nor an infinite one, however large the range.
+TEST(NiceAxis, HugeRangesReadInTAndThenWithAPowerOfTen) {
+    EXPECT_EQ(joined(niceTicks(0, 3e12, 4)), "0 1T 2T 3T");
+    EXPECT_EQ(joined(niceTicks(0, 1e18, 5)), "0 2.5e17 5e17 7.5e17 1e18");
+    EXPECT_EQ(joined(niceTicks(-3.4e38, 3.4e38, 5)), "-4e38 -2e38 0 2e38 4e38");
+    for (const double high : {1e18, 3.4e38, 1e300, std::numeric_limits<double>::max()}) {
+        const AxisTicks t = niceTicks(-high, high, 5);
+        EXPECT_LE(t.values.size(), 5u) << high;
+        EXPECT_TRUE(std::isfinite(t.low) && std::isfinite(t.high) && t.low < t.high) << high;
+    }
 }
 
 TEST(NiceAxis, ALowChartsTwoTicksAcrossZeroStillCoverTheRange) {

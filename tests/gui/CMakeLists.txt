@@ -38,7 +38,9 @@ add_executable(gui_tests
     parameter_labels_test.cpp
     editor_grid_fit_test.cpp
     help_menu_test.cpp
-    german_messages_test.cpp)
+    german_messages_test.cpp
+    huge_values_test.cpp
+    editor_keys_test.cpp)
 if(CRAWLERLAB_PYTHON)
   target_sources(gui_tests PRIVATE python_agent_gui_test.cpp)
   add_dependencies(gui_tests crawlerlab_python_agent)

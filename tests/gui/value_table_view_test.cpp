@@ -224,4 +224,16 @@ TEST(ValueCellPainting, AHugeValueReadsInTheShortForm) {
     EXPECT_EQ(shortNumber(12345), QStringLiteral("12.3k"));
 }
 
+// The short form across the float range: T up to a thousand T, then a power of ten whose mantissa is rounded
+// first (the float nearest 1e15 is 999999986991104, once written "10e14").
+TEST(ValueCellPainting, TheShortFormReadsAcrossTheFloatRange) {
+    EXPECT_EQ(shortNumber(950e12), QStringLiteral("950T"));
+    EXPECT_EQ(shortNumber(double(1e15f)), QStringLiteral("1e15"));
+    EXPECT_EQ(shortNumber(999.96e12), QStringLiteral("1e15"));
+    EXPECT_EQ(shortNumber(double(1e18f)), QStringLiteral("1e18"));
+    EXPECT_EQ(shortNumber(-2.5e20), QStringLiteral("-2.5e20"));
+    EXPECT_EQ(shortNumber(double(3.4e38f)), QStringLiteral("3.4e38"));
+    EXPECT_EQ(shortNumber(9.96e37, 2), QStringLiteral("1e38"));
+}
+
 }  // namespace crawlerlab::gui::testing

@@ -3,7 +3,6 @@
 #include "app/gui/painting/value_table_painting.h"
 
 #include <QFontMetricsF>
-#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QtMath>
@@ -64,53 +63,6 @@ QPolygonF wedge(const QRectF& cell, int action) {
     }
 }
 }  // namespace
-
-QString formatValue(double value, int decimals) {
-    if (!std::isfinite(value)) return QStringLiteral("∞");
-    const double magnitude = std::fabs(value);
-    // The language's decimal point ("9,06" in German), no thousands separator in a small cell.
-    QLocale locale;
-    locale.setNumberOptions(QLocale::OmitGroupSeparator);
-    return locale.toString(value, 'f', qMin(decimals, magnitude >= 1000 ? 0 : magnitude >= 100 ? 1 : 2));
-}
-
-QString shortNumber(double value, int significant) {
-    const double magnitude = std::fabs(value);
-    if (!std::isfinite(value) || magnitude < 1000) return formatValue(value);
-    significant = qMax(1, significant);
-    QLocale locale;
-    locale.setNumberOptions(QLocale::OmitGroupSeparator);
-    // "1M", not "1.00M": the digits that are not zeros.
-    const auto digitsOf = [&locale](double shown, int decimals) {
-        QString digits = locale.toString(shown, 'f', decimals);
-        if (decimals > 0) {
-            while (digits.endsWith(QLatin1Char('0'))) digits.chop(1);
-            if (digits.endsWith(locale.decimalPoint())) digits.chop(locale.decimalPoint().size());
-        }
-        return digits;
-    };
-    static const struct {
-        double unit;
-        const char* suffix;
-    } kUnits[] = {{1e12, "T"}, {1e9, "G"}, {1e6, "M"}, {1e3, "k"}};
-    for (const auto& u : kUnits) {
-        if (magnitude < u.unit) continue;
-        const double scaled = value / u.unit;
-        const int whole = static_cast<int>(std::floor(std::log10(std::fabs(scaled)))) + 1;
-        const int decimals = qMax(0, significant - whole);
-        const double rounded = std::round(scaled * std::pow(10.0, decimals)) / std::pow(10.0, decimals);
-        // 999.96k rounds to 1000k: that is 1M, said in the next unit (or the exponent above the largest).
-        if (std::fabs(rounded) >= 1000) {
-            if (u.unit == kUnits[0].unit) break;
-            return shortNumber(std::copysign(1000 * u.unit, value), significant);
-        }
-        return digitsOf(rounded, decimals) + QLatin1String(u.suffix);
-    }
-    // Beyond the thousands of billions: a mantissa and the power of ten, without "e+".
-    const int exponent = static_cast<int>(std::floor(std::log10(magnitude)));
-    const double mantissa = value / std::pow(10.0, exponent);
-    return digitsOf(mantissa, qMin(2, significant - 1)) + QStringLiteral("e") + QString::number(exponent);
-}
 
 QString fitNumber(QPainter& painter, const QFont& font, double value, double width) {
     painter.setFont(font);

@@ -11,6 +11,7 @@
 
 #include "app/gui/painting/diverging_colour_map.h"
 #include "core/grid_world.h"
+#include "sdk/short_number.h"
 
 class QFont;
 class QPainter;
@@ -33,13 +34,7 @@ struct CellContent {
     bool onCycle = false;
 };
 
-/** The number as the table shows it: two decimals (at most `decimals`), fewer for large values. */
-QString formatValue(double value, int decimals = 2);
-/**
- * A large number in a few characters that still read as large: "12.3k", "190M", "-98.8M", "2.5G", "1.2e15", with
- * at most `significant` digits (at least 1). Below a thousand: formatValue()'s.
- */
-QString shortNumber(double value, int significant = 3);
+// formatValue() and shortNumber() (sdk/short_number.h): the numbers of the cells, as the charts write them.
 /**
  * `value` as it fits `width` in `font`: with fewer decimals where two do not fit, and in a smaller font (set on
  * `painter`) where none still does not. `painter` is left with the font to draw it in.

@@ -24,6 +24,8 @@ namespace {
 const int kRedrawMs = 250;
 // The log axis cannot show 0: a converged residual is drawn at this floor.
 const double kResidualFloor = 1e-6;
+// The log axis' range stays within 1e-250 to 1e280: its powers of the base (up to 1e29) are finite doubles.
+const double kMostDecades = 250;
 const QSize kExportSize(900, 560);
 // The lines' colours (Okabe and Ito's blue and orange, told apart also by the colour-blind).
 const QColor kReturnColour(0, 114, 178);
@@ -47,11 +49,25 @@ void useSmallFonts(QChart* chart) {
     chart->legend()->setFont(labels);
 }
 
-// `summary`'s points `shift` further right (the steps before the runner's first), none below `floor`.
+// `summary`'s points `shift` further right (the steps before the runner's first), none below `floor`. A value
+// that is no longer finite (the step a run failed at) is left out: Qt Charts' log axis recursed without end on
+// an infinite range, and no line can be drawn to infinity.
 QList<QPointF> pointsOf(const SeriesSummary& summary, double shift, double floor = -HUGE_VAL) {
     QList<QPointF> points;
-    for (const SummaryPoint& p : summary.envelope()) points.append(QPointF(p.x + shift, std::max(floor, p.y)));
+    for (const SummaryPoint& p : summary.envelope())
+        if (std::isfinite(p.y)) points.append(QPointF(p.x + shift, std::max(floor, p.y)));
     return points;
+}
+
+// The lowest and highest y of `points`, or 0 and 0 for none: what an axis is fitted around.
+std::pair<double, double> yRangeOf(const QList<QPointF>& points) {
+    if (points.isEmpty()) return {0, 0};
+    double low = points.front().y(), high = low;
+    for (const QPointF& p : points) {
+        low = std::min(low, p.y());
+        high = std::max(high, p.y());
+    }
+    return {low, high};
 }
 
 }  // namespace
@@ -82,8 +98,10 @@ void LearningCurvesPanel::fitAxes(QChart* chart, double xMin, double xMax, doubl
         // A label at every power of the base, and the range from one such power to another: a base of as many
         // decades as keep the labels within what the plot's height can show whole (a residual from 100 down to
         // the floor is eight decades, and a label is about 12 pixels high).
-        const double bottom = std::log10(std::max(kResidualFloor, low));
-        const double top = std::log10(std::max(kResidualFloor * 10, high));
+        // Decades within a double's range whatever the data (a float residual is below 1e39): a power of the
+        // base beyond it would be infinite, and the axis never settles on an infinite range.
+        const double bottom = std::clamp(std::log10(std::max(kResidualFloor, low)), -kMostDecades, kMostDecades);
+        const double top = std::clamp(std::log10(std::max(kResidualFloor * 10, high)), bottom + 1, kMostDecades + 1);
         const double line = QFontMetricsF(log->labelsFont()).height() + 1;
         // Three at the least: a range across 1 has a label below, at and above it whatever the base.
         const int labels = std::max(3, static_cast<int>(chart->plotArea().height() / line));
@@ -232,19 +250,24 @@ void LearningCurvesPanel::redraw() {
                                                             {Epsilon, &curves_.epsilon}};
     for (const auto& [chart, summary] : steps) {
         const double floor = chart == Residual ? kResidualFloor : -HUGE_VAL;
-        series_[chart]->replace(pointsOf(*summary, first, floor));
-        fitAxes(charts_[chart], first, last, summary->minY(), summary->maxY());
+        const QList<QPointF> points = pointsOf(*summary, first, floor);
+        series_[chart]->replace(points);
+        // Around the points drawn, not the summary's extremes, which may be the infinity left out.
+        const auto [low, high] = yRangeOf(points);
+        fitAxes(charts_[chart], first, last, low, high);
     }
     const double firstEpisode = static_cast<double>(earlierEpisodes_);
-    series_[Episodes]->replace(pointsOf(curves_.episodeReturn, firstEpisode));
-    lengthSeries_->replace(pointsOf(curves_.episodeLength, firstEpisode));
+    const QList<QPointF> returns = pointsOf(curves_.episodeReturn, firstEpisode);
+    const QList<QPointF> lengths = pointsOf(curves_.episodeLength, firstEpisode);
+    series_[Episodes]->replace(returns);
+    lengthSeries_->replace(lengths);
     const long long episodes = episodesSeen();
-    fitAxes(charts_[Episodes], firstEpisode, firstEpisode + static_cast<double>(episodes), curves_.episodeReturn.minY(),
-            curves_.episodeReturn.maxY());
+    const auto [lowReturn, highReturn] = yRangeOf(returns);
+    fitAxes(charts_[Episodes], firstEpisode, firstEpisode + static_cast<double>(episodes), lowReturn, highReturn);
     const QList<QAbstractAxis*> ys = charts_[Episodes]->axes(Qt::Vertical);
-    if (auto* lengths = qobject_cast<QCategoryAxis*>(ys.value(1)))
-        charts::showTicks(lengths, charts::niceTicks(0, std::max(1.0, curves_.episodeLength.maxY()),
-                                                     yTickCount(charts_[Episodes]), /*wholeNumbers=*/true));
+    if (auto* lengthAxis = qobject_cast<QCategoryAxis*>(ys.value(1)))
+        charts::showTicks(lengthAxis, charts::niceTicks(0, std::max(1.0, yRangeOf(lengths).second),
+                                                        yTickCount(charts_[Episodes]), /*wholeNumbers=*/true));
     for (QAbstractAxis* axis : charts_[Episodes]->axes()) axis->setLabelsVisible(episodes > 0);
     const bool hasEpisodes = episodes > 0 || episodesWanted_ > 0;
     charts_[Episodes]->setTitle(hasEpisodes ? tr("Episodes: return, length") : tr("No episodes (continuing)"));

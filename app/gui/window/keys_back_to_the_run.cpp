@@ -13,10 +13,12 @@
 namespace crawlerlab::gui {
 
 namespace {
-// A field typed into: a spin box, a line edit (on its own or in a spin box or combo box). The reward grid's
-// in-place field is not one of them: Escape there cancels the edit (WorldGridEditor).
+// A field typed into: a spin box, a line edit (on its own or in a spin box or combo box), the reward grid with a
+// triangle selected (it takes letters as a field does). The reward grid's in-place field is not one of them:
+// Escape there cancels the edit (WorldGridEditor), and a second Escape gives the keys back.
 bool isField(QObject* object) {
     auto* widget = qobject_cast<QWidget*>(object);
+    if (qobject_cast<WorldGridEditor*>(widget)) return true;
     if (!widget || !(qobject_cast<QAbstractSpinBox*>(widget) || qobject_cast<QLineEdit*>(widget))) return false;
     for (QWidget* up = widget->parentWidget(); up; up = up->parentWidget())
         if (qobject_cast<WorldGridEditor*>(up)) return false;

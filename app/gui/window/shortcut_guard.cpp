@@ -11,6 +11,8 @@
 #include <QPlainTextEdit>
 #include <QTextEdit>
 
+#include "app/gui/world/world_grid_editor.h"
+
 namespace crawlerlab::gui {
 
 QList<QKeySequence> standardKeys(QKeySequence::StandardKey standard, const QKeySequence& usual) {
@@ -21,8 +23,10 @@ QList<QKeySequence> standardKeys(QKeySequence::StandardKey standard, const QKeyS
 
 bool takesText(const QWidget* widget) {
     if (!widget) return false;
+    // The reward grid takes letters as a field does (WorldGridEditor::event): no "not available" for them.
     if (qobject_cast<const QLineEdit*>(widget) || qobject_cast<const QAbstractSpinBox*>(widget) ||
-        qobject_cast<const QTextEdit*>(widget) || qobject_cast<const QPlainTextEdit*>(widget))
+        qobject_cast<const WorldGridEditor*>(widget) || qobject_cast<const QTextEdit*>(widget) ||
+        qobject_cast<const QPlainTextEdit*>(widget))
         return true;
     const auto* combo = qobject_cast<const QComboBox*>(widget);
     return combo && combo->isEditable();

@@ -62,6 +62,7 @@ WorldEditorPanel::WorldEditorPanel(WorldDocument& document, QWidget* parent)
     connect(&document_, &WorldDocument::edited, this, &WorldEditorPanel::showWorld);
     connect(&document_, &WorldDocument::loaded, this, &WorldEditorPanel::showWorld);
     connect(grid_, &WorldGridEditor::selectionChanged, this, &WorldEditorPanel::showSelectedArrival);
+    connect(grid_, &WorldGridEditor::refused, this, &WorldEditorPanel::errorOccurred);
     showWorld();
 }
 

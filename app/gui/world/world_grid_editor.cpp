@@ -2,6 +2,7 @@
 // SPDX-FileCopyrightText: CrawlerLab developers
 #include "app/gui/world/world_grid_editor.h"
 
+#include <QCoreApplication>
 #include <QFontMetrics>
 #include <QKeyEvent>
 #include <QLineEdit>
@@ -11,6 +12,7 @@
 #include <QRegularExpressionValidator>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "app/gui/painting/value_table_painting.h"
 #include "app/gui/painting/world_grid_painting.h"
@@ -192,11 +194,42 @@ void WorldGridEditor::placeEditor() {
 void WorldGridEditor::commitEdit() {
     if (!isEditing()) return;
     bool ok = false;
-    const double value =
-        QLocale::c().toDouble(QString(lineEdit_->text()).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
+    const QString typed = lineEdit_->text();
+    const double value = QLocale::c().toDouble(QString(typed).replace(QLatin1Char(','), QLatin1Char('.')), &ok);
+    // A reward is a float: 1e39 would be stored as infinity, which no world file may hold. Refused with the
+    // loader's words, the field left open (on Enter) to correct it.
+    if (ok && !(std::fabs(value) <= std::numeric_limits<float>::max())) {
+        emit refused(
+            QStringLiteral("rewards.%1[%2][%3]: ")
+                .arg(QString::fromLatin1(core::actionName(action_)))
+                .arg(row_)
+                .arg(col_) +
+            QCoreApplication::translate("WorldFile", "expected a finite number (at most 3.4e38 in size), got ") +
+            typed);
+        if (lineEdit_->hasFocus()) {
+            lineEdit_->selectAll();
+            return;
+        }
+        ok = false;
+    }
     lineEdit_->hide();
     setFocus();
-    if (ok && std::isfinite(value)) document_.setReward(row_, col_, action_, value);
+    if (ok) document_.setReward(row_, col_, action_, value);
+}
+
+bool WorldGridEditor::event(QEvent* event) {
+    // A selected triangle takes what is typed as a field does (docs/user-guide.md): a letter or Space is the
+    // editor's, never a run key ("nan" typed here pressed N, Next iteration). Escape gives the keys back (the
+    // window's KeysBackToTheRun), Ctrl and Alt combinations stay the menus'.
+    if (event->type() == QEvent::ShortcutOverride) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        const bool plain = !(key->modifiers() & (Qt::ControlModifier | Qt::AltModifier | Qt::MetaModifier));
+        if (plain && !key->text().isEmpty() && key->text()[0].isPrint()) {
+            event->accept();
+            return true;
+        }
+    }
+    return QWidget::event(event);
 }
 
 void WorldGridEditor::cancelEdit() {

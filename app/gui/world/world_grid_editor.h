@@ -47,6 +47,8 @@ public:
 
 signals:
     void selectionChanged(int row, int col, int action);
+    /** A typed reward was refused (beyond the float range): the world file loader's words, and where. */
+    void refused(const QString& message);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -54,6 +56,7 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
+    bool event(QEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
 
 private:
