@@ -156,7 +156,14 @@ void ValueIterationAgent::resetPlanner() {
 
 int ValueIterationAgent::act(StateId state) {
     if (!inRange(state)) return -1;
-    if (online_) return online_->act(state, rng_);
+    if (online_) {
+        const int action = online_->act(state, rng_);
+        // No action where there are some: r + γV of every action is past the float range (V near 3.4e38, as
+        // after a reward of 3.4e38), and infinities compare as nothing better.
+        if (action < 0 && availableActions(world_.view(), state) != 0)
+            throw RunStopped(leftTheFloatRange().constData());
+        return action;
+    }
     if (planning()) return actPlanning(state);
     return -1;
 }

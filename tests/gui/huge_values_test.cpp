@@ -83,15 +83,21 @@ TEST_F(HugeValuesTest, NnapproxDivergingAtLearningRateFiveStopsTheRunWithTheCliW
     EXPECT_TRUE(window->isVisible());
 }
 
-// Rewards at the format's limit: the second sweep leaves the float range; the planner says so.
+// Rewards at the format's limit: the second sweep leaves the float range; the planner says so. On the
+// reward-table crawler (the window's first kind) the greedy choice over r + γV, all infinite, came first and
+// was reported as "chose no action in state 1, which has actions".
 TEST_F(HugeValuesTest, RewardsAtTheFloatLimitStopThePlannerWithItsMessage) {
     ASSERT_TRUE(folder.isValid());
     closeRobotDock();
-    ASSERT_TRUE(window->openWorld(worldOf(3.4e38)));
-    pressUntilStopped(4);
-    EXPECT_TRUE(banner().contains(QStringLiteral("left the float range (±3.4e38): scale the rewards down")))
-        << banner().toStdString();
-    expectFiniteAxes(*window->findChild<LearningCurvesPanel*>());
+    for (const QString& kind : {QStringLiteral("gridworld"), QStringLiteral("crawler-table")}) {
+        ASSERT_TRUE(window->chooseEnvironment(kind));
+        ASSERT_TRUE(window->openWorld(worldOf(3.4e38)));
+        window->errorBanner()->dismiss();
+        pressUntilStopped(4);
+        EXPECT_TRUE(banner().contains(QStringLiteral("left the float range (±3.4e38): scale the rewards down")))
+            << kind.toStdString() << ": " << banner().toStdString();
+        expectFiniteAxes(*window->findChild<LearningCurvesPanel*>());
+    }
 }
 
 // 1e38 does not overflow at once: V grows to 1e38 / (1 - γ) over the sweeps, past the float range.
