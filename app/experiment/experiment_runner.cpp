@@ -56,9 +56,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
     };
     // A plugin that is there but did not load is named with its reason, never as unknown.
     auto notLoaded = [&](const QString& key, const QString& id) {
-        return faultOfAPlugin(key, QCoreApplication::translate("crawlerlab::ExperimentRunner",
-                                                               "the plugin \"%1\" did not load: %2")
-                                       .arg(id, registry_.failureOf(id)));
+        return faultOfAPlugin(
+            key, QCoreApplication::translate("crawlerlab::ExperimentRunner", "the plugin \"%1\" did not load: %2")
+                     .arg(id, registry_.failureOf(id)));
     };
     // The environment of every value: the swept one's key names where it went wrong.
     std::vector<std::unique_ptr<Environment>> environments;
@@ -69,8 +69,9 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         const QString id = spec.environmentFor(v);
         EnvironmentPlugin* envPlugin = registry_.environmentPlugin(id);
         if (!envPlugin && !registry_.failureOf(id).isEmpty())
-            return notLoaded(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
-                                                                                    : QStringLiteral("environment.plugin"),
+            return notLoaded(swept && spec.sweepKey == QLatin1String("environment")
+                                 ? where + QStringLiteral(".plugin")
+                                 : QStringLiteral("environment.plugin"),
                              id);
         if (!envPlugin)
             return fail(swept && spec.sweepKey == QLatin1String("environment") ? where + QStringLiteral(".plugin")
@@ -127,13 +128,25 @@ bool ExperimentRunner::check(const ExperimentSpec& spec, QString* error, bool* p
         // Whether the agent takes the environment: the run's own start, guarded (a reset that throws is named).
         Environment& env = *environments[spec.sweepsEnvironment() ? v : 0];
         Stepper stepper;
-        stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v)});
+        stepper.attach(env, *agent, 0, {spec.algorithmFor(v), spec.environmentFor(v), QString()});
         AgentSnapshot snapshot;
-        // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file.
+        // The agent refusing the world is the file's mistake; a plugin failing at its start is no fault of the file,
+        // and is put under the part of the file that chose the plugin the message names first (after "at the
+        // start: "), so that a broken environment is not blamed on the algorithm.
+        const QString environmentNamed =
+            QStringLiteral(": ") + Stepper::pluginName(plugin_calls::Callee::Environment, spec.environmentFor(v)) +
+            QLatin1Char(' ');
+        const auto blamed = [&](const QString& failure) {
+            const int environmentAt = failure.indexOf(environmentNamed);
+            const int agentAt = failure.indexOf(
+                QStringLiteral(": ") + Stepper::pluginName(plugin_calls::Callee::Agent, spec.algorithmFor(v)) + ' ');
+            return environmentAt >= 0 && (agentAt < 0 || environmentAt < agentAt) ? QStringLiteral("environment")
+                                                                                  : QStringLiteral("algorithm");
+        };
         if (!stepper.begin(&why))
             return stepper.failure().isEmpty() ? fail(QStringLiteral("algorithm"), why)
-                                               : faultOfAPlugin(QStringLiteral("algorithm"), why);
-        if (!stepper.snapshot(snapshot)) return faultOfAPlugin(QStringLiteral("algorithm"), stepper.failure());
+                                               : faultOfAPlugin(blamed(why), why);
+        if (!stepper.snapshot(snapshot)) return faultOfAPlugin(blamed(stepper.failure()), stepper.failure());
     }
     return true;
 }
@@ -215,8 +228,12 @@ void ExperimentRunner::runOne(const ExperimentSpec& spec, const std::vector<doub
     // Episodic worlds, and every run counted in episodes, cut an episode off at the limit: an episode that can
     // never end (an environment without a model, a terminal out of reach) still ends.
     const bool limited = spec.episodes > 0 || (model && episodic(*model));
+    // The run as the experiment command names a stopped one, for a crash only a watching process can report.
+    const QString run = QCoreApplication::translate("crawlerlab::ExperimentRunner", "%1, seed %2")
+                            .arg(spec.valueLabel(valueIndex))
+                            .arg(seed);
     stepper.attach(*env, *agent, limited ? spec.episodeStepLimit : 0,
-                   {spec.algorithmFor(valueIndex), spec.environmentFor(valueIndex)});
+                   {spec.algorithmFor(valueIndex), spec.environmentFor(valueIndex), run});
     if (!stepper.begin(&why)) {
         out.failure = why;
         return;

@@ -15,12 +15,9 @@ namespace crawlerlab {
 using namespace core;
 
 namespace {
-// Values past ±3.4e38 are no result: the world's rewards are too large for float values (the CLI's words).
-QByteArray leftTheFloatRange() {
-    return QCoreApplication::translate("ValueIterationAgent",
-                                       "the values left the float range (±3.4e38): scale the rewards down")
-        .toUtf8();
-}
+// Values (or, online, the range of the rewards seen) past the float range: no divergence, a world whose numbers
+// floats cannot hold. `solve` says the same.
+const char kOverflow[] = "the values left the float range (±3.4e38): scale the rewards down";
 }  // namespace
 
 ParameterDescriptions ValueIterationAgent::parameterDescriptions() {
@@ -160,8 +157,7 @@ int ValueIterationAgent::act(StateId state) {
         const int action = online_->act(state, rng_);
         // No action where there are some: r + γV of every action is past the float range (V near 3.4e38, as
         // after a reward of 3.4e38), and infinities compare as nothing better.
-        if (action < 0 && availableActions(world_.view(), state) != 0)
-            throw RunStopped(leftTheFloatRange().constData());
+        if (action < 0 && availableActions(world_.view(), state) != 0) throw RunStopped(kOverflow);
         return action;
     }
     if (planning()) return actPlanning(state);
@@ -183,7 +179,7 @@ void ValueIterationAgent::learn(const Transition& transition) {
         if (planner_->stop() == StopReason::None) planner_->step();
         residual_ = planner_->residual();
         // The planner's own proof (core/divergence_proof.h), or values that are no longer finite.
-        if (planner_->stop() == StopReason::Overflow) throw RunStopped(leftTheFloatRange().constData());
+        if (planner_->stop() == StopReason::Overflow) throw RunStopped(kOverflow);
         if (planner_->stop() == StopReason::Diverging)
             throw RunStopped(
                 divergence::message(options_.gamma, planner_->divergence(), residual_).toUtf8().constData());
@@ -191,9 +187,8 @@ void ValueIterationAgent::learn(const Transition& transition) {
     }
     if (!online_ || transition.action < 0 || !inRange(transition.state)) return;
     residual_ = online_->learn(transition.state, transition.action, transition.reward);
-    // The rewards are finite (the runner checks them): values that are not come only from leaving the float
-    // range (rewards of 1e38 at γ 0.95), which the planner's words say, with what to do.
-    if (!core::isFiniteValue(residual_)) throw RunStopped(leftTheFloatRange().constData());
+    // Rewards of ±3e38 have a range (the optimism's unit) that a float cannot hold, though V may be finite.
+    if (!isFiniteValue(residual_)) throw RunStopped(kOverflow);
     if (options_.gamma >= 1 && divergence::onlineValuesUnbounded(values_, rewards_, options_.initialReward))
         throw RunStopped(
             divergence::message(options_.gamma, divergence::direction(values_), residual_).toUtf8().constData());
