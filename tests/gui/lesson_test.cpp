@@ -304,6 +304,12 @@ TEST_P(Lesson, TheTeachersPathWorksWithRealKeysAndClicks) {
     EXPECT_EQ(window->worldDocument()->world().name, "Rough, edited in class");
     EXPECT_TRUE(window->windowTitle().contains(QFileInfo(saved).fileName())) << window->windowTitle().toStdString();
     EXPECT_EQ(steps(), 0) << "learning starts over on the file";
+    // The reward grid has had the keyboard since undo and redo, and keeps letters as a field does (F typed
+    // there is no Full speed): Escape gives the keys back to the run, as the guide says.
+    key(Qt::Key_F);
+    processFor(200);
+    EXPECT_EQ(steps(), 0) << "F typed on the reward grid drove the run";
+    key(Qt::Key_Escape);
     key(Qt::Key_F);
     ASSERT_TRUE(waitFor(
         [&] {
