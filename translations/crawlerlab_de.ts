@@ -939,7 +939,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>CrawlerPainter</name>
     <message>
-        <location filename="../sdk/painting/crawler_painter.cpp" line="+174"/>
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+207"/>
         <source>distance %L1 counts</source>
         <translation>Strecke %L1 Encoder-Schritte</translation>
     </message>
@@ -1535,12 +1535,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>LanguageMenu</name>
     <message>
-        <location filename="../app/gui/window/language_menu.cpp" line="+42"/>
+        <location filename="../app/gui/window/language_menu.cpp" line="+52"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
@@ -1737,11 +1737,12 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
     <name>Parameter</name>
     <message>
         <location filename="../sdk/plugin/parameter.cpp" line="+51"/>
+        <location line="+136"/>
         <source>parameter &apos;%1&apos;</source>
         <translation>Parameter &apos;%1&apos;</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-127"/>
         <source>%1: &apos;%2&apos; is not a number</source>
         <translation>%1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
@@ -1846,6 +1847,54 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <location line="+10"/>
         <source>%1 made an environment that does not fit together: %2</source>
         <translation>%1 hat eine Umgebung erzeugt, die nicht zusammenpasst: %2</translation>
+    </message>
+</context>
+<context>
+    <name>PresetNames</name>
+    <message>
+        <location filename="../app/gui/world/preset_names.cpp" line="+12"/>
+        <source>4x3 world</source>
+        <translation>4x3-Welt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cliff walking</source>
+        <translation>Klippenwanderung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flat surface</source>
+        <translation>Flache Oberfläche</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FrozenLake 4x4</source>
+        <translation>Zugefrorener See 4x4</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FrozenLake 8x8</source>
+        <translation>Zugefrorener See 8x8</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rough surface (deep snow)</source>
+        <translation>Raue Oberfläche (tiefer Schnee)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Gridworld with A and B</source>
+        <translation>Gitterwelt mit A und B</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Small gridworld</source>
+        <translation>Kleine Gitterwelt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Windy gridworld</source>
+        <translation>Windige Gitterwelt</translation>
     </message>
 </context>
 <context>
@@ -2236,7 +2285,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>SerialTransport</name>
     <message>
-        <location filename="../robotlink/serial_transport.cpp" line="+28"/>
+        <location filename="../robotlink/serial_transport.cpp" line="+23"/>
+        <source>another program uses the port, or this user may not open it (%1)</source>
+        <translation>ein anderes Programm benutzt den Anschluss, oder dieser Benutzer darf ihn nicht öffnen (%1)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>there is no such port (%1)</source>
+        <translation>diesen Anschluss gibt es nicht (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the device went away (%1)</source>
+        <translation>das Gerät ist verschwunden (%1)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>cannot open %1: %2</source>
         <translation>kann %1 nicht öffnen: %2</translation>
     </message>
@@ -2394,7 +2458,7 @@ Exit-Status:
         <translation>-: die Werkbank liest keine Welt von der Standardeingabe; bitte ihre Datei nennen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="+57"/>
+        <location filename="../app/gui/main.cpp" line="+58"/>
         <source>%1: cannot be opened</source>
         <translation>%1: kann nicht geöffnet werden</translation>
     </message>
@@ -3075,7 +3139,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::Stepper</name>
     <message>
-        <location filename="../sdk/runner/stepper.cpp" line="+57"/>
+        <location filename="../sdk/runner/stepper.cpp" line="+58"/>
         <source>the agent</source>
         <translation>der Agent</translation>
     </message>
@@ -3751,12 +3815,12 @@ Exit-Status:
         <translation>Das Algorithmus-Plugin „%1“ ist nicht geladen</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+32"/>
         <source>The environment &quot;%1&quot; cannot take an edited world</source>
         <translation>Die Umgebung „%1“ kann keine bearbeitete Welt übernehmen</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+91"/>
         <source>This environment cannot take an edited world</source>
         <translation>Diese Umgebung kann keine bearbeitete Welt übernehmen</translation>
     </message>
@@ -3857,7 +3921,7 @@ Exit-Status:
         <translation>Der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_docks.cpp" line="+61"/>
+        <location filename="../app/gui/window/main_window_docks.cpp" line="+62"/>
         <source>Reward and world editor</source>
         <translation>Belohnungs- und Welteditor</translation>
     </message>
@@ -4082,12 +4146,12 @@ Exit-Status:
         <translation>Zurückgesetzt mit Seed %1: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_reports.cpp" line="+46"/>
+        <location filename="../app/gui/window/main_window_reports.cpp" line="+58"/>
         <source>Learning curves</source>
         <translation>Lernkurven</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+27"/>
         <source>&amp;Export…</source>
         <translation>&amp;Exportieren…</translation>
     </message>
@@ -4102,7 +4166,7 @@ Exit-Status:
         <translation>&amp;Wertetabelle…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Export the value table</source>
         <translation>Wertetabelle exportieren</translation>
     </message>
@@ -4117,12 +4181,12 @@ Exit-Status:
         <translation>Lernkurven exportieren</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>&amp;Metrics (CSV)…</source>
         <translation>&amp;Messwerte (CSV)…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Export the metrics</source>
         <translation>Messwerte exportieren</translation>
     </message>
@@ -4147,7 +4211,7 @@ Exit-Status:
         <translation>JSON (*.json);;CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Experiment…</source>
         <translation>&amp;Experiment…</translation>
     </message>
@@ -4170,6 +4234,16 @@ Exit-Status:
         <location line="+1"/>
         <source> (the world as saved, without the unsaved edits)</source>
         <translation> (die Welt wie gespeichert, ohne die ungespeicherten Änderungen)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>An experiment runs in the background: click to show it</source>
+        <translation>Im Hintergrund läuft ein Experiment: Klicken zeigt es</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Experiment: %1 of %2 runs (%3 %)</source>
+        <translation>Experiment: %1 von %2 Läufen (%3 %)</translation>
     </message>
     <message>
         <location filename="../app/gui/window/main_window_help.cpp" line="+68"/>
@@ -4241,7 +4315,7 @@ Qt %2 (gebaut mit %3)
         <translation>Es wurde kein Programm zum Öffnen von Markdown-Dateien gefunden; das Handbuch ist %1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+36"/>
         <source>Keyboard shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -4490,7 +4564,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+2"/>
         <source>Seed</source>
-        <translation>Seed</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -4639,17 +4713,17 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RobotView</name>
     <message>
-        <location filename="../app/gui/robot/robot_view.cpp" line="+27"/>
+        <location filename="../app/gui/robot/robot_view.cpp" line="+29"/>
         <source>The crawler in side view (x forward, z up): body, arm, hand and the tip (magenta when it touches the ground and pushes). The counter shows the distance travelled.</source>
         <translation>Der Crawler in Seitenansicht (x vorwärts, z aufwärts): Körper, Arm, Hand und die Spitze (magenta, wenn sie den Boden berührt und schiebt). Der Zähler zeigt die zurückgelegte Strecke.</translation>
     </message>
     <message>
-        <location line="+77"/>
+        <location line="+88"/>
         <source>This environment has no robot to draw. The reward-table crawler and the kinematic crawler (Environment: Kind) are drawn here as they learn.</source>
         <translation>Diese Umgebung hat keinen Roboter zum Zeichnen. Der Crawler mit Belohnungstabelle und der kinematische Crawler (Umgebung: Art) werden hier beim Lernen gezeichnet.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="-35"/>
         <source>step %1</source>
         <translation>Schritt %1</translation>
     </message>
@@ -4994,7 +5068,7 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::SessionFiles</name>
     <message>
-        <location filename="../app/gui/session/session_files.cpp" line="+49"/>
+        <location filename="../app/gui/session/session_files.cpp" line="+50"/>
         <source>Session saved to %1, but without what %2 learned: it cannot take learned tables back, so reopening the session restores the setup and learning starts again from step 0</source>
         <translation>Sitzung gespeichert in %1, aber ohne das, was %2 gelernt hat: es kann gelernte Tabellen nicht zurücknehmen, daher stellt das Öffnen der Sitzung nur den Aufbau wieder her, und das Lernen beginnt wieder bei Schritt 0</translation>
     </message>
@@ -5004,7 +5078,7 @@ Qt %2 (gebaut mit %3)
         <translation>Sitzung gespeichert in %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+10"/>
         <source>Save session</source>
         <translation>Sitzung speichern</translation>
     </message>
@@ -5014,7 +5088,7 @@ Qt %2 (gebaut mit %3)
         <translation>Sitzungen (%1)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
     </message>
@@ -5075,7 +5149,7 @@ Qt %2 (gebaut mit %3)
     <message>
         <location line="+3"/>
         <source>Seed</source>
-        <translation>Seed</translation>
+        <translation>Startwert</translation>
     </message>
     <message>
         <location line="+66"/>
@@ -5474,7 +5548,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldFiles</name>
     <message>
-        <location filename="../app/gui/world/world_files.cpp" line="+32"/>
+        <location filename="../app/gui/world/world_files.cpp" line="+33"/>
         <source>Open world file</source>
         <translation>Weltdatei öffnen</translation>
     </message>
@@ -5489,17 +5563,17 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Welt gespeichert in %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+15"/>
         <source>Save world</source>
         <translation>Welt speichern</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>World files (%1)</source>
         <translation>Weltdateien (%1)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Unsaved world edits</source>
         <translation>Ungespeicherte Änderungen an der Welt</translation>
     </message>
