@@ -939,7 +939,7 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
 <context>
     <name>CrawlerPainter</name>
     <message>
-        <location filename="../sdk/painting/crawler_painter.cpp" line="+207"/>
+        <location filename="../sdk/painting/crawler_painter.cpp" line="+219"/>
         <source>distance %L1 counts</source>
         <translation>Strecke %L1 Encoder-Schritte</translation>
     </message>
@@ -3234,6 +3234,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+6"/>
+        <location line="+5"/>
         <source>%1: the start %2 has no action to take</source>
         <translation>%1: der Start %2 hat keine ausführbare Aktion</translation>
     </message>
@@ -3469,22 +3470,22 @@ Exit-Status:
         <translation>&amp;Abbrechen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Export results…</source>
         <translation>Ergebnisse &amp;exportieren…</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+194"/>
         <source>Value</source>
         <translation>Wert</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Median steps to the optimal gait</source>
         <translation>Median der Schritte bis zur optimalen Gangart</translation>
     </message>
@@ -3494,17 +3495,7 @@ Exit-Status:
         <translation>Erreicht</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>Final average reward (95 % CI)</source>
-        <translation>Mittlere Endbelohnung (95-%-KI)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Final moving average</source>
-        <translation>Gleitender Mittelwert am Ende</translation>
-    </message>
-    <message>
-        <location line="+18"/>
+        <location line="-164"/>
         <source>Open experiment</source>
         <translation>Experiment öffnen</translation>
     </message>
@@ -3519,12 +3510,17 @@ Exit-Status:
         <translation>Ergebnisse exportieren nach</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <source>All %1 runs done: computing the chart and the summary…</source>
+        <translation>Alle %1 Läufe fertig: Diagramm und Zusammenfassung werden berechnet …</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>%1 of %2 runs done</source>
         <translation>%1 von %2 Läufen fertig</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+18"/>
         <source>%1 (as in the file)</source>
         <translation>%1 (wie in der Datei)</translation>
     </message>
@@ -3569,7 +3565,42 @@ Exit-Status:
         <translation>Fertig: %1 Läufe in %2 s</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+14"/>
+        <source>Greedy gait from the start (95 % CI)</source>
+        <translation>Gierige Gangart ab dem Start (95-%-KI)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reward while learning (last %1 steps)</source>
+        <translation>Belohnung beim Lernen (letzte %1 Schritte)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The seeds that ran to the end</source>
+        <translation>Die Seeds, die bis zum Ende liefen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The optimal gait is the best cycle a planner with this value finds on the world (value iteration on its model); the median is over the runs whose greedy gait settled on it</source>
+        <translation>Die optimale Gangart ist der beste Zyklus, den ein Planer mit diesem Wert in der Welt findet (Wertiteration auf ihrem Modell); der Median geht über die Läufe, deren gierige Gangart bei ihr blieb</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The share of the runs whose greedy gait settled on the optimal gait</source>
+        <translation>Der Anteil der Läufe, deren gierige Gangart bei der optimalen Gangart blieb</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reward per step of the cycle the greedy policy walks from the world&apos;s start state after the last step, with the world&apos;s rewards: mean and 95 % confidence interval over the seeds</source>
+        <translation>Belohnung pro Schritt des Zyklus, den die gierige Strategie nach dem letzten Schritt vom Startzustand der Welt aus läuft, mit den Belohnungen der Welt: Mittelwert und 95-%-Konfidenzintervall über die Seeds</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Mean reward per step the exploring agent got over its last %1 steps (the chart&apos;s curve at its end), over the seeds. It exceeds the greedy gait when exploration took the agent into a better cycle than the one the greedy policy reaches from the start</source>
+        <translation>Mittlere Belohnung pro Schritt, die der erkundende Agent in seinen letzten %1 Schritten bekam (die Kurve des Diagramms an ihrem Ende), über die Seeds. Sie liegt über der gierigen Gangart, wenn die Erkundung den Agenten in einen besseren Zyklus gebracht hat als den, den die gierige Strategie vom Start aus erreicht</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>not reached</source>
         <translation>nicht erreicht</translation>
     </message>
@@ -3833,18 +3864,18 @@ Exit-Status:
         <translation>CrawlerLab</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+60"/>
         <source>Choose a world and an algorithm</source>
         <translation>Welt und Algorithmus wählen</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+56"/>
         <source>Ready: the simulated crawler on the flat surface with value iteration, γ = 0.95 (its optimal 10-step gait needs 0.95). Press Run (Space).</source>
         <translation>Bereit: der simulierte Crawler auf dem flachen Untergrund mit Wertiteration, γ = 0,95 (seine optimale 10-Schritt-Gangart braucht 0,95). Starten drücken (Leertaste).</translation>
     </message>
     <message>
         <location line="+12"/>
-        <location filename="../app/gui/window/main_window_files.cpp" line="+235"/>
+        <location filename="../app/gui/window/main_window_files.cpp" line="+246"/>
         <source>Python agent %1: learning starts</source>
         <translation>Python-Agent %1: das Lernen beginnt</translation>
     </message>
@@ -3865,7 +3896,7 @@ Exit-Status:
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="+126"/>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="+127"/>
         <source>&amp;Start over</source>
         <translation>&amp;Neu beginnen</translation>
     </message>
@@ -3886,12 +3917,17 @@ Exit-Status:
         <translation>Algorithmus: %1</translation>
     </message>
     <message>
+        <location line="+163"/>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
         <location filename="../app/gui/window/main_window_files.cpp" line="+18"/>
         <source>%1 reloaded: learning starts over</source>
         <translation>%1 neu geladen: das Lernen beginnt von vorn</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window.cpp" line="+32"/>
+        <location filename="../app/gui/window/main_window.cpp" line="-131"/>
         <source>Remote mode needs the robot: connect to it in View → Robot link, or start the virtual robot there, then choose %1 again</source>
         <translation>Der Fernmodus braucht den Roboter: verbinden Sie sich unter Ansicht → Verbindung oder starten Sie dort den virtuellen Roboter, dann wählen Sie %1 erneut</translation>
     </message>
@@ -3986,7 +4022,7 @@ Exit-Status:
         <translation>Der kinematische Crawler auf %1: in der Roboteransicht zusehen</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_files.cpp" line="-186"/>
+        <location filename="../app/gui/window/main_window_files.cpp" line="-196"/>
         <source>&amp;Open world file…</source>
         <translation>Weltdatei ö&amp;ffnen…</translation>
     </message>
@@ -3996,7 +4032,7 @@ Exit-Status:
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Save world</source>
         <translation>Welt &amp;speichern</translation>
     </message>
@@ -4016,7 +4052,12 @@ Exit-Status:
         <translation>Sitzung spei&amp;chern…</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
+        <source>&amp;%1 %2 — %3</source>
+        <translation>&amp;%1 %2 — %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>No recent files</source>
         <translation>Keine zuletzt geöffneten Dateien</translation>
     </message>
@@ -4056,7 +4097,7 @@ Exit-Status:
         <translation> (%1 lernt weiter)</translation>
     </message>
     <message>
-        <location filename="../app/gui/window/main_window_menus.cpp" line="-98"/>
+        <location filename="../app/gui/window/main_window_menus.cpp" line="-99"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -4131,7 +4172,7 @@ Exit-Status:
         <translation>Die Docks und das Fenster wie beim ersten Start</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Reset</source>
         <translation>Zurücksetzen</translation>
     </message>
@@ -4331,9 +4372,17 @@ Qt %2 (gebaut mit %3)
     </message>
 </context>
 <context>
+    <name>crawlerlab::gui::ParameterEditor</name>
+    <message>
+        <location filename="../app/gui/run/parameter_editor.cpp" line="+98"/>
+        <source>%1 takes numbers from %L2 to %L3: “%4” is not one, so it stays %L5</source>
+        <translation>%1 erlaubt Zahlen von %L2 bis %L3: „%4“ gehört nicht dazu, es bleibt bei %L5</translation>
+    </message>
+</context>
+<context>
     <name>crawlerlab::gui::RobotPanel</name>
     <message>
-        <location filename="../app/gui/robot/robot_panel.cpp" line="+101"/>
+        <location filename="../app/gui/robot/robot_panel.cpp" line="+102"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
@@ -4408,13 +4457,18 @@ Qt %2 (gebaut mit %3)
         <translation>Tempo</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <location line="+163"/>
+        <location line="+15"/>
+        <source>Virtual robot: %1; its port is gone with it: start it again</source>
+        <translation>Virtueller Roboter: %1; sein Port ist mit ihm verschwunden: bitte neu starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+165"/>
         <source>Virtual robot: %1</source>
         <translation>Virtueller Roboter: %1</translation>
     </message>
     <message>
-        <location line="-155"/>
+        <location line="-157"/>
         <location filename="../app/gui/robot/robot_panel_tables.cpp" line="+89"/>
         <source>Robot</source>
         <translation>Roboter</translation>
@@ -4505,6 +4559,11 @@ Qt %2 (gebaut mit %3)
         <translation>im Fernmodus: %1</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>not connected: trying %1 every 2 s (Disconnect stops)</source>
+        <translation>nicht verbunden: versuche %1 alle 2 s (Trennen beendet das)</translation>
+    </message>
+    <message>
         <location line="+66"/>
         <source>The virtual robot was stopped</source>
         <translation>Der virtuelle Roboter wurde beendet</translation>
@@ -4525,7 +4584,7 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus ist beendet: %1 wird wieder verbunden</translation>
     </message>
     <message>
-        <location line="-187"/>
+        <location line="-189"/>
         <source>α</source>
         <translation>α</translation>
     </message>
@@ -4536,23 +4595,23 @@ Qt %2 (gebaut mit %3)
     </message>
     <message>
         <location line="+1"/>
-        <location line="+247"/>
+        <location line="+265"/>
         <source>Q-learning</source>
         <translation>Q-Learning</translation>
     </message>
     <message>
-        <location line="-241"/>
+        <location line="-259"/>
         <source>Counter rule</source>
         <translation>Zählerregel</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+241"/>
+        <location line="+259"/>
         <source>ε-greedy</source>
         <translation>ε-greedy</translation>
     </message>
     <message>
-        <location line="-239"/>
+        <location line="-257"/>
         <source>Counter rule: tries the moves it knows least, with a bonus in units of the rewards seen so far (the default after a reset); ε-greedy: the paper&apos;s rule</source>
         <translation>Zählerregel: versucht die Züge, die er am wenigsten kennt, mit einem Bonus in Einheiten der bisher gesehenen Belohnungen (die Vorgabe nach einem Reset); ε-greedy: die Regel des Artikels</translation>
     </message>
@@ -4592,7 +4651,7 @@ Qt %2 (gebaut mit %3)
         <translation>Hält die Wertetabelle auf dem aktuellen V und R des Roboters</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>disconnected</source>
         <translation>getrennt</translation>
     </message>
@@ -4670,7 +4729,12 @@ Qt %2 (gebaut mit %3)
         <translation>Der Fernmodus steuert den Roboter an %1: Wählen Sie im Einrichtungsbereich eine andere Art, um ihn diesem Bereich zurückzugeben</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
+        <source>Trying %1 every 2 s: Connect tries at once and says how it went, Disconnect stops trying</source>
+        <translation>Versucht %1 alle 2 s: Verbinden versucht es sofort und sagt, wie es ausging, Trennen beendet die Versuche</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Connects to the robot at the chosen port</source>
         <translation>Verbindet mit dem Roboter am gewählten Anschluss</translation>
     </message>
@@ -4680,12 +4744,12 @@ Qt %2 (gebaut mit %3)
         <translation>Trennt die Verbindung zum Roboter; ein hier gestarteter virtueller Roboter wird beendet</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>crawlerlab-vcrawler is not found next to this program</source>
         <translation>crawlerlab-vcrawler liegt nicht neben diesem Programm</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+26"/>
         <source>value iteration</source>
         <translation>Wertiteration</translation>
     </message>
@@ -4731,17 +4795,17 @@ Qt %2 (gebaut mit %3)
 <context>
     <name>crawlerlab::gui::RunCommands</name>
     <message>
-        <location filename="../app/gui/run/run_commands.cpp" line="+35"/>
+        <location filename="../app/gui/run/run_commands.cpp" line="+36"/>
         <source>Running with %1 ms between steps</source>
         <translation>Läuft mit %1 ms zwischen den Schritten</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Running at full speed</source>
         <translation>Läuft mit voller Geschwindigkeit</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
         <source>Paused</source>
         <translation>Angehalten</translation>
     </message>
@@ -5157,6 +5221,44 @@ Qt %2 (gebaut mit %3)
 The window starts with γ = 0.95: on the flat surface the paper&apos;s γ = 0.9 learns a slower 8-step gait (0.375 per step).</source>
         <translation>
 Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9 des Artikels eine langsamere 8-Schritt-Gangart (0,375 pro Schritt).</translation>
+    </message>
+</context>
+<context>
+    <name>crawlerlab::gui::StuckCallWatch</name>
+    <message>
+        <location filename="../app/gui/run/stuck_call_watch.cpp" line="+39"/>
+        <source>The agent %1</source>
+        <translation>Der Agent %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>The environment %1</source>
+        <translation>Die Umgebung %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 has not returned from %2() for %3 s</source>
+        <translation>%1 ist seit %3 s nicht aus %2() zurückgekehrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>(its time limit: %L1 s)</source>
+        <translation>(Zeitlimit: %L1 s)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1; the run goes on when it returns</source>
+        <translation>%1; der Lauf geht weiter, sobald der Aufruf zurückkehrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; the run pauses when it returns</source>
+        <translation>%1; der Lauf pausiert, sobald der Aufruf zurückkehrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1; Reset and a new run are refused until it returns</source>
+        <translation>%1; Zurücksetzen und ein neuer Lauf sind erst möglich, wenn der Aufruf zurückkehrt</translation>
     </message>
 </context>
 <context>

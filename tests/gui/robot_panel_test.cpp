@@ -139,12 +139,13 @@ TEST_F(RobotPanelTest, TheRobotLearnsOnBoardWhileTheGuiMonitors) {
     EXPECT_GT(stats.framesGood, 4u);
     EXPECT_TRUE(panel->statisticsText().contains(QStringLiteral("frames good")));
 
-    // Killing the virtual crawler leaves the panel running and showing "disconnected".
+    // Killing the virtual crawler leaves the panel running and saying it is not connected (and tries again).
     crawler.kill();
     crawler.waitForFinished(10000);
     monitor.readCounter();
     ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
-    EXPECT_EQ(panel->statusLine(), QStringLiteral("disconnected"));
+    EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("not connected: trying ")))
+        << panel->statusLine().toStdString();
 }
 
 TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
@@ -174,8 +175,8 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
         EXPECT_EQ(received[i].step, received[i - 1].step + 1)
             << "frame " << i << "; retried " << monitor.stats().framesRetried
             << "; failed: " << failures.join(QStringLiteral(" | ")).toStdString();
-    ASSERT_TRUE(processUntil([&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); },
-                             20000));
+    ASSERT_TRUE(processUntil(
+        [&] { return monitor.hasStatus() && (monitor.status().mode & robot::proto::ModeTelemetry); }, 20000));
 
     // After a download, telemetry writes each measured reward into the shown R, as Algorithm 1 does on board.
     // From a cleared R (stopped, so no step is under way), a second download after some walking must find
@@ -221,9 +222,12 @@ TEST_F(RobotPanelTest, TelemetryMovesTheCounterChartAndTheShownRewards) {
     const size_t before = received.size();
     ASSERT_TRUE(processUntil([&] { return received.size() >= before + 40; }, 20000));
     monitor.stopWalking();
-    ASSERT_TRUE(processUntil([&] { return monitor.pending() == 0 && monitor.hasStatus() &&
-                                          !(monitor.status().mode & robot::proto::ModeWalking); },
-                             20000));
+    ASSERT_TRUE(processUntil(
+        [&] {
+            return monitor.pending() == 0 && monitor.hasStatus() &&
+                   !(monitor.status().mode & robot::proto::ModeWalking);
+        },
+        20000));
     ASSERT_TRUE(telemetrySettled());
     // The shown table's S stays on the robot's start cell (the middle of its grid) as the robot walks away.
     const int startCell = (monitor.info().rows / 2) * monitor.info().cols + monitor.info().cols / 2;
@@ -273,7 +277,18 @@ TEST_F(RobotPanelTest, KillingTheRobotMidDownloadShowsDisconnectedAndItReconnect
     crawler.waitForFinished(10000);
     ASSERT_TRUE(processUntil([&] { return !monitor.isConnected(); }, 30000));
     EXPECT_FALSE(downloaded);
-    EXPECT_EQ(panel->statusLine(), QStringLiteral("disconnected"));
+    // Not connected, and tried again (a robot switched off comes back): the line says so; Connect is an attempt at
+    // once, Disconnect stops trying.
+    EXPECT_TRUE(panel->statusLine().startsWith(QStringLiteral("not connected: trying ")))
+        << panel->statusLine().toStdString();
+    const auto button = [&](const QString& text) {
+        for (QPushButton* b : panel->findChildren<QPushButton*>())
+            if (b->text() == text) return b;
+        return static_cast<QPushButton*>(nullptr);
+    };
+    ASSERT_TRUE(button(QStringLiteral("Connect")) && button(QStringLiteral("Disconnect")));
+    EXPECT_TRUE(button(QStringLiteral("Connect"))->isEnabled());
+    EXPECT_TRUE(button(QStringLiteral("Disconnect"))->isEnabled());
     EXPECT_TRUE(failures.join('\n').contains(QStringLiteral("Download failed: disconnected")))
         << failures.join('\n').toStdString();
 
