@@ -245,9 +245,9 @@
         <translation>--out -: die Ergebnisse sind ein Ordner mit CSV-, JSON- und Diagrammdateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <location line="+2"/>
-        <location filename="../app/cli/plugin_supervisor.cpp" line="+92"/>
+        <location filename="../app/cli/plugin_supervisor.cpp" line="+93"/>
         <location filename="../app/cli/solve_command.cpp" line="+59"/>
         <location line="+4"/>
         <source>%1: %2</source>
@@ -296,7 +296,7 @@
         <translation>--episodes: %1 hat keine Endzelle und keine Sackgasse, eine Episode endet also nie; nimm --steps N</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+40"/>
         <source>the run stopped: %1</source>
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
@@ -567,7 +567,7 @@
         <translation>WORLD und --policy können nicht beide - sein (die Standardeingabe enthält eine Datei)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+36"/>
         <source>crawlerlab-cli: the values left the float range (±3.4e38) after sweep %1: scale the rewards down
 </source>
         <translation>crawlerlab-cli: die Werte haben nach Durchlauf %1 den Float-Bereich (±3,4e38) verlassen: verkleinern Sie die Belohnungen
@@ -916,17 +916,22 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 ist aus %2() nicht innerhalb von %3 s zurückgekehrt (CRAWLERLAB_PLUGIN_TIMEOUT)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+23"/>
         <source>the process crashed (signal %3) outside a plugin call; the last call was %2() of %1</source>
         <translation>der Prozess ist außerhalb eines Plugin-Aufrufs abgestürzt (Signal %3); der letzte Aufruf war %2() von %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="-6"/>
         <source>%1 crashed in %2() (signal %3)</source>
         <translation>%1 ist in %2() abgestürzt (Signal %3)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+18"/>
+        <source>a plugin interrupted the command (signal %3) although no one pressed Ctrl-C; the last call was %2() of %1</source>
+        <translation>ein Plugin hat den Befehl unterbrochen (Signal %3), obwohl niemand Strg+C gedrückt hat; der letzte Aufruf war %2() von %1</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>%1 ended the process in %2() (exit code %3)</source>
         <translation>%1 hat in %2() den Prozess beendet (Exit-Code %3)</translation>
     </message>
@@ -2539,7 +2544,7 @@ Exit-Status:
         <translation>die Wertiteration braucht ein Modell der Welt, die Züge δ(s,a)</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+142"/>
         <source>the saved values are for another number of states</source>
         <translation>die gespeicherten Werte gehören zu einer anderen Anzahl von Zuständen</translation>
     </message>
@@ -2636,12 +2641,13 @@ Exit-Status:
         <translation>erwartet: eine Zahl, erhalten: </translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location filename="../app/gui/world/world_grid_editor.cpp" line="+207"/>
+        <location filename="../sdk/world_json_read.cpp" line="+4"/>
         <source>expected a finite number (at most 3.4e38 in size), got </source>
         <translation>erwartet: eine endliche Zahl (höchstens 3.4e38 groß), erhalten: </translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location filename="../sdk/world_json_read.cpp" line="+8"/>
         <source>expected an integer from %1 to %2, got %3</source>
         <translation>erwartet: eine ganze Zahl von %1 bis %2, erhalten: %3</translation>
     </message>
@@ -3703,7 +3709,7 @@ Exit-Status:
 <context>
     <name>crawlerlab::gui::LearningCurvesPanel</name>
     <message>
-        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+109"/>
+        <location filename="../app/gui/run/learning_curves_panel.cpp" line="+127"/>
         <source>Reward per step (moving average) by step</source>
         <translation>Belohnung pro Schritt (gleitender Mittelwert) nach Schritten</translation>
     </message>
@@ -3744,12 +3750,12 @@ Exit-Status:
     </message>
     <message>
         <location line="+1"/>
-        <location line="+150"/>
+        <location line="+155"/>
         <source>return</source>
         <translation>Ertrag</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-153"/>
         <source>length</source>
         <translation>Länge</translation>
     </message>
@@ -3774,7 +3780,7 @@ Exit-Status:
         <translation>Kumulierte Belohnung nach Schritten</translation>
     </message>
     <message>
-        <location line="+105"/>
+        <location line="+110"/>
         <source>Episodes: return, length</source>
         <translation>Episoden: Ertrag, Länge</translation>
     </message>
@@ -5496,7 +5502,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldEditorPanel</name>
     <message>
-        <location filename="../app/gui/world/world_editor_panel.cpp" line="+92"/>
+        <location filename="../app/gui/world/world_editor_panel.cpp" line="+93"/>
         <source>Rewards</source>
         <translation>Belohnungen</translation>
     </message>
@@ -5641,7 +5647,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Ränder</translation>
     </message>
     <message>
-        <location line="-119"/>
+        <location line="-120"/>
         <source>Arrival reward</source>
         <translation>Ankunftsbelohnung</translation>
     </message>
@@ -5651,7 +5657,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
         <translation>Welt: Name, Größe, Rutschen, Ränder, Vorlagen</translation>
     </message>
     <message>
-        <location line="+135"/>
+        <location line="+136"/>
         <source>Preset</source>
         <translation>Vorgabe</translation>
     </message>
@@ -5762,7 +5768,7 @@ Das Fenster startet mit γ = 0,95: auf dem flachen Untergrund lernt das γ = 0,9
 <context>
     <name>crawlerlab::gui::WorldGridEditor</name>
     <message>
-        <location filename="../app/gui/world/world_grid_editor.cpp" line="+30"/>
+        <location filename="../app/gui/world/world_grid_editor.cpp" line="-175"/>
         <source>R(s,a): click a cell&apos;s up, down, left or right triangle and type a number (Enter applies, Esc cancels). Arrow keys move between cells, Ctrl+arrow picks the triangle of that direction.</source>
         <translation>R(s,a): das obere, untere, linke oder rechte Dreieck einer Zelle anklicken und eine Zahl eingeben (Eingabetaste übernimmt, Esc bricht ab). Pfeiltasten wechseln die Zelle, Strg+Pfeil wählt das Dreieck dieser Richtung.</translation>
     </message>

@@ -88,6 +88,9 @@ TEST(CliFaults, ValuesPastTheFloatRangeAreAnOverflowAndARunTimeFailure) {
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(r.out.contains("overflow after")) << r.out.toStdString();
     EXPECT_TRUE(r.err.contains("the values left the float range")) << r.err.toStdString();
+    // Infinite values have no greedy path: none is claimed (this world's path does end in a terminal).
+    EXPECT_TRUE(r.out.contains("cycle from the start: none, the values are not finite numbers")) << r.out.toStdString();
+    EXPECT_FALSE(r.out.contains("ends in a terminal")) << r.out.toStdString();
 }
 
 // Rewards of +-3e38 in a two-cell cycle: V = (3e38 - 0.9 * 3e38) / (1 - 0.81) = +-1.58e38 by hand, which `solve`
