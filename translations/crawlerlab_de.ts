@@ -357,7 +357,7 @@
         <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="+263"/>
+        <location filename="../app/cli/robot_command.cpp" line="+270"/>
         <source>cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
@@ -452,12 +452,17 @@
         <translation>put %1: %2: die Datei hat %3 Elemente, das %4x%5-Raster des Roboters %6</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_command.cpp" line="-126"/>
+        <location filename="../app/cli/robot_command.cpp" line="-133"/>
         <source>%1 wants a number in [0, 1], got &quot;%2&quot;</source>
         <translation>%1 braucht eine Zahl in [0, 1], erhalten: „%2“</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+4"/>
+        <source>gamma must be below 1 on the robot (at most 0.99997), got &quot;%1&quot;: at 1 its values grow without bound</source>
+        <translation>gamma muss auf dem Roboter unter 1 liegen (höchstens 0,99997), angegeben „%1“: bei 1 wachsen seine Werte ohne Grenze</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>exploration is counter or epsilon-greedy</source>
         <translation>exploration ist counter oder epsilon-greedy</translation>
     </message>

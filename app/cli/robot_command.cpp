@@ -135,6 +135,13 @@ uint16_t parameterValue(const QString& name, const QString& text) {
     if (!q15)
         throw UsageError(
             QCoreApplication::translate("CrawlerLabCli", "%1 wants a number in [0, 1], got \"%2\"").arg(name, text));
+    // The robot refuses a γ that is 1 in Q1.15 (0.99999 rounds to it): its values would grow without bound on
+    // its never-ending task. Said here, instead of its bare "refused: OutOfRange".
+    if (name == QLatin1String("gamma") && *q15 >= proto::kQ15One)
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "gamma must be below 1 on the robot (at most 0.99997), got "
+                                                     "\"%1\": at 1 its values grow without bound")
+                             .arg(text));
     return *q15;
 }
 

@@ -34,6 +34,14 @@ TEST(CliRobotInput, ParametersThatAreNotNumbersInZeroToOneAreRefused) {
         EXPECT_EQ(r.exitCode, 2) << name.toStdString() << " " << text.toStdString();
         EXPECT_EQ(r.err, QString("crawlerlab-cli robot: %1 wants a number in [0, 1], got \"%2\"\n").arg(name, text));
     }
+    // A γ of 1, also one that rounds to it in the robot's Q1.15, is refused with the reason (the robot said only
+    // "refused: OutOfRange").
+    for (const char* one : {"1", "0.99999999999"}) {
+        const auto g = robot({"set", "gamma", one});
+        EXPECT_EQ(g.exitCode, 2) << one;
+        EXPECT_TRUE(g.err.contains("gamma must be below 1 on the robot (at most 0.99997)")) << g.err.toStdString();
+    }
+    EXPECT_EQ(robot({"set", "gamma", "0.9999"}).exitCode, 1) << "gets as far as the port";
     // So is an algorithm the robot does not have, and a parameter it does not have.
     auto r = robot({"set", "algorithm", "sarsa"});
     EXPECT_EQ(r.exitCode, 2);

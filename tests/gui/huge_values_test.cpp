@@ -5,7 +5,6 @@
 // values diverge or overflow: the run stops with the CLI's words, and no view or chart crashes or loops on the
 // infinite or huge values it is left with.
 #include <QDir>
-#include <QDockWidget>
 #include <QFile>
 #include <QLogValueAxis>
 #include <QTemporaryDir>
@@ -46,14 +45,6 @@ protected:
         settle();
         processFor(300);  // the curves' redraw, the frames of the table and the robot dock
     }
-    // The Robot dock's ground ruler loops without end at a distance of 1e38 (sdk/painting/crawler_painter.cpp
-    // steps its ticks by a spacing the distance swallows; its own change bounds that loop): closed in the tests of
-    // huge rewards until then, which cover the run, the table and the charts.
-    void closeRobotDock() {
-        auto* dock = window->findChild<QDockWidget*>(QStringLiteral("robotDock"));
-        ASSERT_NE(dock, nullptr);
-        dock->hide();
-    }
     // A 2x2 world file whose every reward is `reward`, written into the test's folder.
     QString worldOf(double reward) {
         const QString path = folder.filePath(QStringLiteral("huge.world.json"));
@@ -88,7 +79,6 @@ TEST_F(HugeValuesTest, NnapproxDivergingAtLearningRateFiveStopsTheRunWithTheCliW
 // was reported as "chose no action in state 1, which has actions".
 TEST_F(HugeValuesTest, RewardsAtTheFloatLimitStopThePlannerWithItsMessage) {
     ASSERT_TRUE(folder.isValid());
-    closeRobotDock();
     for (const QString& kind : {QStringLiteral("gridworld"), QStringLiteral("crawler-table")}) {
         ASSERT_TRUE(window->chooseEnvironment(kind));
         ASSERT_TRUE(window->openWorld(worldOf(3.4e38)));
@@ -103,7 +93,6 @@ TEST_F(HugeValuesTest, RewardsAtTheFloatLimitStopThePlannerWithItsMessage) {
 // 1e38 does not overflow at once: V grows to 1e38 / (1 - γ) over the sweeps, past the float range.
 TEST_F(HugeValuesTest, RewardsOfTenToTheThirtyEightRunUntilThePlannerStops) {
     ASSERT_TRUE(folder.isValid());
-    closeRobotDock();
     ASSERT_TRUE(window->openWorld(worldOf(1e38)));
     pressUntilStopped(40);
     EXPECT_TRUE(banner().contains(QStringLiteral("left the float range"))) << banner().toStdString();

@@ -281,7 +281,8 @@ TEST(ValueTableView, ASmallCellShowsArrowsInsteadOfUnreadableQNumbers) {
     EXPECT_FALSE(small.qNumbers);
     EXPECT_TRUE(large.qNumbers);
     EXPECT_TRUE(small.valueNumber);
-    EXPECT_FALSE(cellDetail(30).valueNumber);
+    EXPECT_TRUE(cellDetail(30).valueNumber) << "the cliff at 1024x768 shows its values";
+    EXPECT_FALSE(cellDetail(16).valueNumber);
     for (const double size : {24.0, 30.0, 44.0, 60.0}) {
         EXPECT_GE(cellDetail(size).badgeSide, std::min(12.0, size * 0.4)) << size;
         EXPECT_GE(cellDetail(size).badgeFontPixels, 8) << size;
@@ -302,7 +303,7 @@ TEST(ValueTableView, ASmallCellShowsArrowsInsteadOfUnreadableQNumbers) {
         paintQCell(painter, QRectF(0, 0, 44, 44), content, map);
     }
     EXPECT_GE(darkPixelsRightOf(image, QPoint(22, 22), 10), 8) << "no greedy arrow in the small Q cell";
-    // The V view's arrows in a 30-pixel cell (no room for a number) are arrows, not dots.
+    // The V view's arrows in a 30-pixel cell (below its number) are arrows, not dots.
     CellContent value;
     value.hasValue = true;
     value.greedy = core::actionBit(core::Right);
@@ -313,7 +314,13 @@ TEST(ValueTableView, ASmallCellShowsArrowsInsteadOfUnreadableQNumbers) {
         painter.setRenderHint(QPainter::Antialiasing);
         paintValueCell(painter, QRectF(0, 0, 30, 30), value, map);
     }
-    EXPECT_GE(darkPixelsRightOf(small30, QPoint(15, 15), 9), 6) << "the arrow of a 30-pixel cell is a dot";
+    int dark = 0;  // below the number's box (rows from 0.22 + 8 px * 1.25 of the cell down), right of the hub
+    for (int y = 18; y < 29; ++y)
+        for (int x = 17; x < 29; ++x) {
+            const QColor c = small30.pixelColor(x, y);
+            if (c.red() < 60 && c.green() < 60 && c.blue() < 60) ++dark;
+        }
+    EXPECT_GE(dark, 6) << "the arrow of a 30-pixel cell is a dot";
 }
 
 }  // namespace crawlerlab::gui::testing

@@ -113,7 +113,9 @@ CellDetail cellDetail(double cellPixels) {
     CellDetail detail;
     // The fonts below 8 pixels are not drawn: fontOfHeight() would raise them to 8 in boxes made for less.
     detail.qNumbers = size * 0.13 >= 8;
-    detail.valueNumber = size * 0.21 >= 8;
+    // V's number stays down to the cells the cliff and windy worlds get at 1024x768 (25-35 px; its font is raised
+    // to 8 pixels there, with fewer decimals): V is what the lesson reads. Below 20 px it would be cut.
+    detail.valueNumber = size >= 20;
     detail.minimumArrowLength = qMin(9.0, size * 0.32);
     detail.badgeSide = qMin(qMax(size * 0.17, 12.0), size * 0.4);
     detail.badgeFontPixels = qMax(8.0, detail.badgeSide * 0.78);
