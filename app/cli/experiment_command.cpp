@@ -63,7 +63,16 @@ int experimentCommand(const QStringList& args) {
     const std::optional<ExperimentSpec> spec = loadExperiment(a.positional()[0], &error);
     if (!spec) throw UsageError(error);
     const QDir dir(a.text("out"));
-    if (!makeFolder(dir.path(), &error)) throw RunFailure(QStringLiteral("--out ") + error);
+    // Made before the runs, so that a folder that cannot be made fails at once, not after them; taken back when
+    // the command fails before it wrote into it (a plugin the file names wrongly), so no empty folder is left.
+    struct FoldersMadeForOut {
+        QStringList made;
+        bool written = false;
+        ~FoldersMadeForOut() {
+            if (!written) removeEmptyFolders(made);
+        }
+    } folders;
+    if (!makeFolder(dir.path(), &error, &folders.made)) throw RunFailure(QStringLiteral("--out ") + error);
 
     PluginSetup plugins;
     ExperimentRunner runner(plugins.registry());
@@ -110,6 +119,7 @@ int experimentCommand(const QStringList& args) {
                              .arg(a.positional()[0])
                              .arg(total));
 
+    folders.written = true;  // a report that fails halfway keeps what it wrote, and so its folder
     if (!writeExperimentReport(*results, plugins.registry(), dir.path(), size, &error)) throw RunFailure(error);
 
     out(QString("%1: %2 runs (%3 values x %4 seeds) in %5 s\n")

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "plugin_setup.h"
 #include "sdk/world_file.h"
+#include "terminal_text.h"
 
 namespace crawlerlab::cli {
 
@@ -46,7 +47,7 @@ int tabulateCommand(const QStringList& args) {
     // A world that did not reach standard output (a full disk) was not written: main() says so, not this line.
     if (toStdout && outputError) return 1;
     (toStdout ? err : out)(QString("%1: %2 x %3 states, %4 (state, action) pairs, largest |R(s,a)| %5, written to %6\n")
-                               .arg(model->name)
+                               .arg(displayText(model->name))
                                .arg(model->rows)
                                .arg(model->cols)
                                .arg(pairs)

@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -70,6 +71,23 @@ TEST(CliEdgeCases, FramesThatCannotBeWrittenLeaveNoFolderBehind) {
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
     EXPECT_FALSE(QFileInfo::exists(dir.filePath("new"))) << r.err.toStdString();
     EXPECT_TRUE(QDir(dir.path()).exists());
+}
+
+// An experiment file that names a plugin there is none of fails after --out was made (it is made first, so that a
+// folder that cannot be made fails before the runs): the folder it made is taken back.
+TEST(CliEdgeCases, AnExperimentThatFailsBeforeWritingLeavesNoFolderBehind) {
+    QTemporaryDir dir;
+    const QString file = dir.filePath("nosuch.experiment.json");
+    QFile f(file);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"name": "nosuch", "steps": 10, "seeds": [1],
+        "environment": {"plugin": "gridworld", "parameters": {"world": "preset:flat"}},
+        "algorithm": {"plugin": "no-such-algorithm"}})");
+    f.close();
+    const CliResult r = runCli({"experiment", file, "--out", dir.filePath("new/out"), "--quiet"});
+    EXPECT_EQ(r.exitCode, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.contains("no-such-algorithm")) << r.err.toStdString();
+    EXPECT_FALSE(QFileInfo::exists(dir.filePath("new"))) << r.err.toStdString();
 }
 
 // A line break in a file name is written as \x0a, as every other control character: the error stays one line.

@@ -195,6 +195,10 @@ TEST(CliRobustness, ControlCharactersInAWorldsNameReachTheTerminalEscaped) {
     EXPECT_FALSE(r.out.contains(QChar(0x1b)));
     EXPECT_FALSE(r.out.contains(QChar(0x202e)));
     EXPECT_TRUE(r.out.startsWith("Red\\x1b[31m\\x0asplit\\u202e: converged after ")) << r.out.toStdString();
+    // tabulate's summary line too (it printed the name raw).
+    const auto tabulated = runCli({"tabulate", world, "--out", dir.filePath("evil.tsv")}, kEnglish);
+    ASSERT_EQ(tabulated.exitCode, 0) << tabulated.err.toStdString();
+    EXPECT_TRUE(tabulated.out.startsWith("Red\\x1b[31m\\x0asplit\\u202e: 1 x 2 states")) << tabulated.out.toStdString();
 }
 
 TEST(CliRobustness, ANumberJustOutsideItsRangeIsPrintedWithEnoughDigits) {
