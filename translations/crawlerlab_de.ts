@@ -245,7 +245,7 @@
         <translation>--out -: die Ergebnisse sind ein Ordner mit CSV-, JSON- und Diagrammdateien, keine einzelne Ausgabe; geben Sie einen Ordner an</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+40"/>
         <location line="+2"/>
         <location filename="../app/cli/plugin_supervisor.cpp" line="+93"/>
         <location filename="../app/cli/solve_command.cpp" line="+59"/>
@@ -269,7 +269,7 @@
         <translation>%1: alle %2 Läufe wurden angehalten (siehe oben); nichts wurde geschrieben</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>crawlerlab-cli experiment: %1 of %2 runs stopped (see above) and are left out of the summary
 </source>
         <translation>crawlerlab-cli experiment: %1 von %2 Läufen wurden angehalten (siehe oben) und fehlen in der Zusammenfassung
@@ -301,18 +301,28 @@
         <translation>der Lauf wurde angehalten: %1</translation>
     </message>
     <message>
-        <location filename="../app/cli/plugin_setup.cpp" line="+28"/>
+        <location filename="../app/cli/plugin_setup.cpp" line="+30"/>
         <source>--set: expected key=value, got &quot;%1&quot;</source>
         <translation>--set: erwartet: schlüssel=wert, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <location line="+27"/>
+        <location line="+3"/>
+        <source>--set: %1 is given twice</source>
+        <translation>--set: %1 ist doppelt angegeben</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>--set: %1 is given by --%1 too; give it once</source>
+        <translation>--set: %1 ist auch mit --%1 angegeben; nur einmal angeben</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+29"/>
         <source>--algorithm %1: %2</source>
         <translation>--algorithm %1: %2</translation>
     </message>
     <message>
-        <location line="-22"/>
+        <location line="-24"/>
         <source>--algorithm: the plugin &quot;%1&quot; did not load: %2</source>
         <translation>--algorithm: das Plugin „%1“ wurde nicht geladen: %2</translation>
     </message>
@@ -322,12 +332,12 @@
         <translation>--algorithm: unbekannter Algorithmus „%1“ (geladen: %2; siehe crawlerlab-cli plugins)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>--%1: the algorithm %2 has no parameter %1</source>
         <translation>--%1: der Algorithmus %2 hat keinen Parameter %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>%1: the environment has no model to show</source>
         <translation>%1: die Umgebung hat kein Modell, das sich zeigen ließe</translation>
     </message>
@@ -579,7 +589,7 @@
 </translation>
     </message>
     <message>
-        <location filename="../app/cli/tabulate_command.cpp" line="+20"/>
+        <location filename="../app/cli/tabulate_command.cpp" line="+21"/>
         <source>expected exactly one WORLD, e.g. crawler:snow</source>
         <translation>erwartet: genau eine WELT, z. B. crawler:snow</translation>
     </message>

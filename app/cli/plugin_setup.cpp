@@ -19,15 +19,24 @@ bool describes(const ParameterDescriptions& descriptions, const QString& key) {
     return false;
 }
 
-// --set gamma=0.9,variant=sarsa
-void addSetOption(const QString& text, ParameterSet& parameters) {
+// --set gamma=0.9,variant=sarsa. A key given twice, in --set or also by its own option (--gamma), is refused as a
+// key twice in an experiment file is: which one was meant is not for the program to guess.
+void addSetOption(const QString& text, ParameterSet& parameters, const QStringList& givenByOptions) {
+    QStringList seen;
     for (const QString& pair : text.split(',', Qt::SkipEmptyParts)) {
         const int eq = pair.indexOf('=');
         if (eq <= 0)
             throw UsageError(
                 QCoreApplication::translate("CrawlerLabCli", "--set: expected key=value, got \"%1\"").arg(pair));
+        const QString key = pair.left(eq).trimmed();
+        if (seen.contains(key))
+            throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--set: %1 is given twice").arg(key));
+        if (givenByOptions.contains(key))
+            throw UsageError(
+                QCoreApplication::translate("CrawlerLabCli", "--set: %1 is given by --%1 too; give it once").arg(key));
+        seen << key;
         // The value untrimmed: " 0.5" is refused as on the rest of the command line.
-        parameters[pair.left(eq).trimmed()] = pair.mid(eq + 1);
+        parameters[key] = pair.mid(eq + 1);
     }
 }
 }  // namespace
@@ -55,14 +64,16 @@ LearningSetup PluginSetup::learningSetup(const Arguments& a, uint32_t seed) {
                              .arg(id, registry_.agentIds().join(", ")));
     ParameterSet parameters = choice.parameters;
     const ParameterDescriptions& described = choice.descriptions;
+    QStringList givenByOptions;
     for (const char* key : {"gamma", "epsilon", "alpha"}) {
         if (!a.has(key)) continue;
         if (!describes(described, key))
             throw UsageError(QCoreApplication::translate("CrawlerLabCli", "--%1: the algorithm %2 has no parameter %1")
                                  .arg(key, algorithm));
         parameters[key] = a.text(key);
+        givenByOptions << QString::fromLatin1(key);
     }
-    if (a.has("set")) addSetOption(a.text("set"), parameters);
+    if (a.has("set")) addSetOption(a.text("set"), parameters, givenByOptions);
 
     LearningSetup setup;
     QString error;

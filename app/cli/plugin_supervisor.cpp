@@ -305,7 +305,9 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
     } else if (WIFSIGNALED(status)) {
         const int signal = WTERMSIG(status);
         if (endsFromOutside(signal)) return endLikeTheChild(signal);
-        const QString taken = QStringLiteral("%1, %2").arg(signal).arg(signalName(signal));
+        // A real-time signal (34 and up) has no abbreviation: its number alone, not "signal 34, ".
+        const QString name = signalName(signal);
+        const QString taken = name.isEmpty() ? QString::number(signal) : QStringLiteral("%1, %2").arg(signal).arg(name);
         // A thread outside every call took it: a thread a plugin started (also one that crashes after its call
         // returned), or the signal a plugin sent its process (Python's os.kill). The call under way is not to
         // blame, but what ran last is the lead the student needs.

@@ -80,6 +80,8 @@ TEST(CliStrictInput, NumbersWithSpacesOrInHexAreRefusedEverywhere) {
         {cli, {"learn", "preset:flat", "--epsilon", "\t0.5\n"}, "is not a number"},
         {cli, {"learn", "preset:flat", "--algorithm", "qlearning", "--alpha", "0.5 "}, "is not a number"},
         {cli, {"learn", "preset:flat", "--set", "gamma= 0.5"}, "is not a number"},
+        {cli, {"learn", "preset:flat", "--set", "gamma=0.5,gamma=0.6"}, "--set: gamma is given twice"},
+        {cli, {"learn", "preset:flat", "--gamma", "0.5", "--set", "gamma=0.6"}, "--set: gamma is given by --gamma too"},
         {cli, {"robot", "--port", kNoPort, "set", "gamma", " 0.5"}, "gamma wants a number in [0, 1]"},
         {cli, {"robot", "--port", kNoPort, "set", "seed", " 7"}, "seed wants a whole number"},
         {cli, {"robot", "--port", kNoPort, "set", "seed", "0x10"}, "seed wants a whole number"},
