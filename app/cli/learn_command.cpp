@@ -84,7 +84,7 @@ int learnCommand(const QStringList& args) {
     const bool csvToStdout = a.text("csv") == QLatin1String("-");
     void (*const print)(const QString&) = csvToStdout ? err : out;
     // Standard output gets the CSV's rows as the run goes on: a reader that stops reading (`| head`) ends the run
-    // at the next chunk instead of after all of it, and nothing waits for the whole log.
+    // at the next chunk instead of after all of it. (The runner still keeps every row: it hands them out from its log.)
     StepLogCsv streamed(LogRows::Steps);
     long long streamedTo = 0;
     // Ten chunks, a progress line after each.

@@ -320,7 +320,8 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
             message = messageAbout(
                 *record, QCoreApplication::translate("CrawlerLabCli", "%1 crashed in %2() (signal %3)"), taken);
         } else {
-            const ThreadRecord* last = finished ? nullptr : lastCall(*board);
+            // SIGKILL outside a call is the system's (the out-of-memory killer) or a user's, never a plugin's crash.
+            const ThreadRecord* last = finished || signal == SIGKILL ? nullptr : lastCall(*board);
             if (!last) return endLikeTheChild(signal);
             prepareMessages(argc, argv);
             message = messageAbout(*last,
@@ -329,7 +330,7 @@ int runWatchingPlugins(int argc, char** argv, int (*command)(int, char**), void 
                                                                "call; the last call was %2() of %1"),
                                    taken);
         }
-    } else if (WIFEXITED(status) && WEXITSTATUS(status) == kInterruptedExitCode && stopAsked != SIGINT) {
+    } else if (finished && WIFEXITED(status) && WEXITSTATUS(status) == kInterruptedExitCode && stopAsked != SIGINT) {
         // The command's answer to Ctrl-C (an interrupted experiment writes the runs that finished), but no SIGINT
         // reached this process: a plugin raised it on its own process.
         const ThreadRecord* last = lastCall(*board);

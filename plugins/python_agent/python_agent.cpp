@@ -352,7 +352,13 @@ AgentSnapshot PythonAgent::snapshot() const {
         if (values.empty()) s.values[state] = best ? qs[core::firstAction(best)] : 0;
     }
     if (!values.empty()) s.values = std::move(values);
-    if (!policy.empty()) s.policy = std::move(policy);
+    if (!policy.empty()) {
+        // A student's policy() that keeps ties over all four actions (argmax over Q) names the walls' and the
+        // terminals' actions too: those are left out here rather than refused by the run's check.
+        for (core::StateId state = 0; state < states; ++state)
+            policy[static_cast<size_t>(state)] &= environment_.availableActions(state);
+        s.policy = std::move(policy);
+    }
     s.q = std::move(q);
     return s;
 }

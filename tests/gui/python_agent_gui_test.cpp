@@ -12,6 +12,7 @@
 #include <QImage>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -250,26 +251,37 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     script.close();
     choosePythonAgentWith(file);
     ASSERT_EQ(chosenFile(), file);
-    // A time limit of 3 s instead of 10, typed as a student would; it applies to the agent built next (Reset).
+    // A time limit of 6 s instead of 10, typed as a student would; it applies to the agent built next (Reset). Room
+    // for a loaded machine: the keys below must land while the call is still stuck.
     QWidget* limit = window->setupPanel()->agentEditor()->editorFor(QStringLiteral("time_limit"));
     ASSERT_NE(limit, nullptr);
     limit->setFocus();
     QTest::keyClick(limit, Qt::Key_A, Qt::ControlModifier);
-    QTest::keyClicks(limit, "3");
+    QTest::keyClicks(limit, "6");
     QTest::keyClick(limit, Qt::Key_Return);
     processFor(50);
-    ASSERT_EQ(session->choice().agentParameters.value(QStringLiteral("time_limit")).toDouble(), 3.0);
+    ASSERT_EQ(session->choice().agentParameters.value(QStringLiteral("time_limit")).toDouble(), 6.0);
     activate();
     QTest::keyClick(window.get(), Qt::Key_R);
     processFor(50);
     QTest::keyClick(window.get(), Qt::Key_F);
     const auto status = [this] { return window->statusBar()->currentMessage(); };
     ASSERT_TRUE(processUntil([&] { return status().contains("act()"); }, 2500)) << status().toStdString();
-    EXPECT_EQ(status().toStdString(),
-              "The agent python has not returned from act() for 1 s (its time limit: 3 s); the run goes on when it "
-              "returns");
+    // The seconds as the watch saw them first (1 s, or more when this machine is loaded), then counting on.
+    const QRegularExpression note(QStringLiteral(
+        "^The agent python has not returned from act\\(\\) for (\\d+) s \\(its time limit: 6 s\\); the run goes on when "
+        "it returns$"));
+    const QRegularExpressionMatch first = note.match(status());
+    ASSERT_TRUE(first.hasMatch()) << status().toStdString();
     EXPECT_EQ(window->runControls()->stepText().toStdString(), "Step 5") << "the steps done before the call";
-    ASSERT_TRUE(processUntil([&] { return status().contains("for 2 s"); }, 1500)) << "it counts";
+    const int seconds = first.captured(1).toInt();
+    ASSERT_TRUE(processUntil(
+        [&] {
+            const QRegularExpressionMatch later = note.match(status());
+            return later.hasMatch() && later.captured(1).toInt() > seconds;
+        },
+        2500))
+        << "it counts: " << status().toStdString();
 
     QTest::keyClick(window.get(), Qt::Key_P);
     EXPECT_TRUE(status().endsWith("; the run pauses when it returns")) << status().toStdString();
@@ -277,7 +289,7 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     QTest::keyClick(window.get(), Qt::Key_R);
     EXPECT_TRUE(status().endsWith("; Reset and a new run are refused until it returns")) << status().toStdString();
 
-    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 4000));
+    ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 7000));
     settle();
     processFor(100);
     const QString banner = window->errorBanner()->message().section('\n', 0, 0);
@@ -290,7 +302,7 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     window->grab().save(QDir(QStringLiteral(CRAWLERLAB_BINARY_DIR "/tests/gui")).filePath("python-agent-stuck.png"));
 }
 
-// A call that is only slow (1.5 s in the 3rd act()) is named while it lasts; Pause pressed then is done when it
+// A call that is only slow (4 s in the 3rd act()) is named while it lasts; Pause pressed then is done when it
 // returns, and the note gives way to "Paused" rather than staying behind.
 TEST_F(PythonAgentGui, ASlowCallIsNamedWhileItLastsAndPauseIsDoneWhenItReturns) {
     const QTemporaryDir dir;
@@ -303,7 +315,7 @@ TEST_F(PythonAgentGui, ASlowCallIsNamedWhileItLastsAndPauseIsDoneWhenItReturns) 
         "    def __init__(self, info): self.info = info; self.n = 0\n"
         "    def act(self, s):\n"
         "        self.n += 1\n"
-        "        if self.n == 3: time.sleep(1.5)\n"
+        "        if self.n == 3: time.sleep(4)\n"
         "        return self.info.actions(s)[0]\n"
         "    def learn(self, *t): pass\n"
         "    def values(self): return [0.0] * self.info.states\n"

@@ -146,6 +146,13 @@ def test_a_segmentation_fault_the_agent_sends_its_process_is_reported_with_the_l
     assert "the process crashed (signal " in err and ") outside a plugin call; the last call was" in err, err
 
 
+def test_a_policy_that_keeps_every_tie_runs_with_the_unavailable_actions_left_out():
+    # The run's check refuses a policy naming an action a state does not have; a Python policy() is masked instead,
+    # so that the plain argmax a student writes runs on the cliff (its edges, its terminal).
+    result = crawlerlab.learn("preset:cliff", str(AGENTS / "all_ties_agent.py"), steps=200)
+    assert result.steps == 200  # it raised RunStopped at the first snapshot: "has up in its policy for state 0 ..."
+
+
 def test_the_cli_passes_set_and_gamma_to_a_python_agent():
     code, out, err = run_cli("learn", "preset:cliff", "--algorithm", TEMPLATE, "--episodes", 500, "--gamma", 1,
                              "--set", "alpha=0.5,epsilon=0.1", "--json")

@@ -8,7 +8,8 @@
 // (none, when the run had just begun) and say nothing. The window's frames look at the runner's live call
 // (Runner::liveCall); one that has not moved for a second is stuck, and the note says which and for how long.
 // Commands that would wait for the runner (Reset, another world) are refused while it is; Pause is taken and
-// done when the call returns; the note says which.
+// done when the call returns; the note says which. Only the calls on the runner's thread are watched: the
+// agent's construction and the first snapshot at a start (Runner::setup) run on the window's, which waits them out.
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QString>

@@ -447,9 +447,9 @@ void MainWindow::showStuckCall(const RunSnapshot& snapshot) {
         return;
     }
     // The steps done before the call, which no snapshot has brought (the runner cannot publish from inside it).
-    if (stuck.stepsDone() > snapshot.steps)
-        runControls_->showCounters(stuck.stepsDone() + session_.earlierSteps(),
-                                   snapshot.episodes + session_.earlierEpisodes());
+    // The call's step counts the reopened session's steps too (the Stepper's messages do); the snapshot does not.
+    if (stuck.stepsDone() - session_.earlierSteps() > snapshot.steps)
+        runControls_->showCounters(stuck.stepsDone(), snapshot.episodes + session_.earlierEpisodes());
     const QString note = stuck.note();
     if (note != shownStuckNote_) statusBar()->showMessage(note);
     shownStuckNote_ = note;

@@ -207,6 +207,7 @@ private:
     bool fitted_ = false;                ///< fitToScreen has been called once, after the first show
     long long shownSteps_ = -1;
     QString shownStuckNote_;
+    bool takingBackAnEdit_ = false;  ///< undoing a structural edit refused while a plugin call is stuck
 };
 
 }  // namespace crawlerlab::gui

@@ -204,6 +204,18 @@ void MainWindow::syncDocument() {
 }
 
 void MainWindow::onWorldEdited(const World& world, bool structural) {
+    // The world that learns is already the one the undo brings back.
+    if (takingBackAnEdit_) return;
+    // A new wall or terminal starts learning over, which waits for the plugin's call: while one is stuck that
+    // would freeze the window. The edit is taken back (after the undo stack has it) and the note says why.
+    if (structural && refusedWhileStuck()) {
+        QTimer::singleShot(0, this, [this] {
+            takingBackAnEdit_ = true;
+            document_->undoStack()->undo();
+            takingBackAnEdit_ = false;
+        });
+        return;
+    }
     // Learning, not merely busy: the previous edit may still be on its way to the agent, and that is no run.
     const bool wasRunning = session_.runner().isLearning();
     const bool wasFullSpeed = runCommands_->isFullSpeed();
