@@ -23,6 +23,7 @@
 #include "app/gui/run/script_chooser.h"
 #include "app/gui/run/setup_panel.h"
 #include "app/gui/window/error_banner.h"
+#include "app/gui/world/world_document.h"
 #include "gui_test_support.h"
 #include "sdk/plugin/script_agent.h"
 
@@ -287,6 +288,13 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     EXPECT_TRUE(status().endsWith("; the run pauses when it returns")) << status().toStdString();
     EXPECT_TRUE(window->runControls()->showsRunning()) << "not paused yet, and the buttons say so";
     QTest::keyClick(window.get(), Qt::Key_R);
+    EXPECT_TRUE(status().endsWith("; Reset and a new run are refused until it returns")) << status().toStdString();
+    // A structural edit (the slip) would start learning over, which waits for the call: it is taken back at once
+    // and the window goes on (it waited out the time limit, frozen, and then applied the edit).
+    window->worldDocument()->setSlip(0.1);
+    processFor(100);
+    EXPECT_EQ(window->worldDocument()->world().slip, 0) << "the edit is taken back";
+    EXPECT_TRUE(window->errorBanner()->message().isEmpty()) << "the call is still stuck: the window did not wait";
     EXPECT_TRUE(status().endsWith("; Reset and a new run are refused until it returns")) << status().toStdString();
 
     ASSERT_TRUE(processUntil([this] { return !window->errorBanner()->message().isEmpty(); }, 7000));
