@@ -7,8 +7,11 @@
 // file in it.
 #include <QApplication>
 #include <QTimer>
+#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 #include <vector>
 
 #include "app/gui/session/learning_session.h"
@@ -22,6 +25,16 @@
 #include "sdk/translation.h"
 
 namespace {
+// A call that is still the same one after two seconds of the window being closed: calls return in microseconds.
+bool aPluginCallNeverReturns(const crawlerlab::plugin_calls::LiveCall& call) {
+    const std::uint32_t sequence = call.sequence.load();
+    for (int i = 0; i < 40; ++i) {
+        if (!call.inCall.load() || call.sequence.load() != sequence) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return true;
+}
+
 void nameTheApplication() {
     QCoreApplication::setApplicationName(QStringLiteral("CrawlerLab"));
     QCoreApplication::setApplicationVersion(QStringLiteral(CRAWLERLAB_VERSION));
@@ -114,5 +127,13 @@ int main(int argc, char** argv) {
     if (!options.file.isEmpty() && !window.openFile(options.file)) sayWhyNotOpened(window, options.file);
     // Edits autosaved by a session that crashed: asked once the window is up.
     QTimer::singleShot(0, &window, [&window] { window.worldFiles()->offerRecovery(); });
-    return QApplication::exec();
+    const int code = QApplication::exec();
+    if (aPluginCallNeverReturns(session.runner().liveCall())) {
+        // The runner's thread is held by it (a Python agent that swallows its time limit's exception): the
+        // session's end would wait for it for ever, a hidden process at full speed. The window has closed and
+        // asked about unsaved work; nothing is left to lose.
+        std::fflush(nullptr);
+        std::_Exit(code);
+    }
+    return code;
 }
