@@ -3291,7 +3291,7 @@ Exit-Status:
     <message>
         <location line="+11"/>
         <source>%1: the values of %2 are no longer finite (NaN or infinity)</source>
-        <translation>%1: die Werte von %2 sind nicht mehr endlich (NaN oder unendlich)</translation>
+        <translation>%1: %2 hat Werte, die nicht mehr endlich sind (NaN oder unendlich)</translation>
     </message>
     <message>
         <location filename="../sdk/runner/stepper_between.cpp" line="-114"/>
