@@ -438,6 +438,11 @@
     </message>
     <message>
         <location line="+17"/>
+        <source>%1: %2 elements, the file&apos;s %3x%4 grid has %5</source>
+        <translation>%1: %2 Elemente, das %3x%4-Gitter der Datei hat %5</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>%1: expected a whole number from 0 to 65535</source>
         <translation>%1: erwartet wird eine ganze Zahl von 0 bis 65535</translation>
     </message>
@@ -509,7 +514,7 @@
         <translation>put braucht eine Datei (wie von get --out geschrieben)</translation>
     </message>
     <message>
-        <location filename="../app/cli/robot_table_file.cpp" line="-45"/>
+        <location filename="../app/cli/robot_table_file.cpp" line="-61"/>
         <source>the file has no rewards or values</source>
         <translation>die Datei hat weder Belohnungen noch Werte</translation>
     </message>
@@ -931,17 +936,17 @@ crawlerlab-cli BEFEHL --help zeigt den Aufruf eines Befehls, crawlerlab-cli --ve
         <translation>%1 ist aus %2() nicht innerhalb von %3 s zurückgekehrt (CRAWLERLAB_PLUGIN_TIMEOUT)</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+26"/>
         <source>the process crashed (signal %3) outside a plugin call; the last call was %2() of %1</source>
         <translation>der Prozess ist außerhalb eines Plugin-Aufrufs abgestürzt (Signal %3); der letzte Aufruf war %2() von %1</translation>
     </message>
     <message>
-        <location line="-6"/>
+        <location line="-7"/>
         <source>%1 crashed in %2() (signal %3)</source>
         <translation>%1 ist in %2() abgestürzt (Signal %3)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>a plugin interrupted the command (signal %3) although no one pressed Ctrl-C; the last call was %2() of %1</source>
         <translation>ein Plugin hat den Befehl unterbrochen (Signal %3), obwohl niemand Strg+C gedrückt hat; der letzte Aufruf war %2() von %1</translation>
     </message>
@@ -2478,7 +2483,7 @@ Exit-Status:
         <translation>-: die Werkbank liest keine Welt von der Standardeingabe; bitte ihre Datei nennen</translation>
     </message>
     <message>
-        <location filename="../app/gui/main.cpp" line="+58"/>
+        <location filename="../app/gui/main.cpp" line="+71"/>
         <source>%1: cannot be opened</source>
         <translation>%1: kann nicht geöffnet werden</translation>
     </message>
@@ -4017,7 +4022,7 @@ Exit-Status:
         <translation>Diese Umgebung berechnet ihre Belohnungen selbst (hier nur lesbar). Als Weltdatei speichern und diese öffnen, um sie zu bearbeiten.</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+35"/>
         <source>World changed: learning starts over on the edited world</source>
         <translation>Welt geändert: das Lernen beginnt auf der bearbeiteten Welt von vorn</translation>
     </message>

@@ -70,6 +70,22 @@ TableFile readTableFile(const QString& file) {
     if (o.contains("values") &&
         !(t.values = robot::tableFromJson(o["values"], proto::TableId::Values, t.cols, &reason)))
         fail(reason);
+    // A table of the wrong length is that, not a checksum that does not match (the robot's size is checked later).
+    if (t.rows > 0 && t.cols > 0) {
+        const size_t states = static_cast<size_t>(t.rows) * t.cols;
+        const auto counted = [&](const std::optional<std::vector<uint8_t>>& table, const char* key, size_t count,
+                                 size_t size) {
+            if (table && table->size() != count * size)
+                fail(QCoreApplication::translate("CrawlerLabCli", "%1: %2 elements, the file's %3x%4 grid has %5")
+                         .arg(QLatin1String(key))
+                         .arg(table->size() / size)
+                         .arg(t.rows)
+                         .arg(t.cols)
+                         .arg(count));
+        };
+        counted(t.rewards, "rewards", states * 4, 2);
+        counted(t.values, "values", states, 4);
+    }
     // The checksums get writes: a table edited since, or a checksum typed by hand, is not put unnoticed.
     const auto checkCrc = [&](const char* key, const std::optional<std::vector<uint8_t>>& table, const char* of) {
         const QJsonValue v = o.value(QLatin1String(key));
