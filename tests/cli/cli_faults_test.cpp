@@ -182,8 +182,9 @@ TEST(CliFaults, AnExperimentWhosePluginRaisesSigintIsNotTakenForCtrlC) {
     const auto r = runCli({"experiment", file, "--out", dir.filePath("out"), "--quiet"},
                           {"LANGUAGE=en", QStringLiteral("CRAWLERLAB_PLUGIN_PATH=" CRAWLERLAB_TEST_PLUGIN_DIR)});
     EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
-    EXPECT_TRUE(r.err.contains("a plugin interrupted the command (signal 2, SIGINT) although no one pressed Ctrl-C; "
-                               "the last call was "))
+    EXPECT_TRUE(
+        r.err.contains("a plugin interrupted the command (signal 2, SIGINT) although no one pressed Ctrl-C; "
+                       "the last call was "))
         << r.err.toStdString();
 }
 

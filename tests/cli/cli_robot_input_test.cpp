@@ -177,7 +177,9 @@ TEST(CliRobotInput, AnUnknownKeyAWrongChecksumOrASyntaxErrorIsRefusedSayingWhere
     r = put(R"({"rows": 1, "cols": 2, "values": [0], "values_crc": 1})");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_EQ(r.err.toStdString(),
-              QString("crawlerlab-cli robot: put %1: values: 1 elements, the file's 1x2 grid has 2\n").arg(path).toStdString());
+              QString("crawlerlab-cli robot: put %1: values: 1 elements, the file's 1x2 grid has 2\n")
+                  .arg(path)
+                  .toStdString());
     r = put("{\n  \"values\": [1,\n    2 3]\n}\n");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_TRUE(r.err.startsWith(QString("crawlerlab-cli robot: put %1: line 3, column ").arg(path)))

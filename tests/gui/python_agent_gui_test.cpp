@@ -269,9 +269,10 @@ TEST_F(PythonAgentGui, AnAgentStuckInActIsNamedAndTheRunStaysWhereItStopped) {
     const auto status = [this] { return window->statusBar()->currentMessage(); };
     ASSERT_TRUE(processUntil([&] { return status().contains("act()"); }, 2500)) << status().toStdString();
     // The seconds as the watch saw them first (1 s, or more when this machine is loaded), then counting on.
-    const QRegularExpression note(QStringLiteral(
-        "^The agent python has not returned from act\\(\\) for (\\d+) s \\(its time limit: 6 s\\); the run goes on when "
-        "it returns$"));
+    const QRegularExpression note(
+        QStringLiteral("^The agent python has not returned from act\\(\\) for (\\d+) s \\(its time limit: 6 s\\); the "
+                       "run goes on when "
+                       "it returns$"));
     const QRegularExpressionMatch first = note.match(status());
     ASSERT_TRUE(first.hasMatch()) << status().toStdString();
     EXPECT_EQ(window->runControls()->stepText().toStdString(), "Step 5") << "the steps done before the call";
