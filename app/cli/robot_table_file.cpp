@@ -8,6 +8,7 @@
 #include <QStringList>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "arguments.h"
 #include "core/protocol/wire.h"
@@ -25,6 +26,19 @@ namespace {
 // A table file is a few kilobytes; anything this large is not one.
 const qint64 kMaxTableFileSize = 4 * 1024 * 1024;
 
+// A table of the file whose element count does not fit a grid of `rows` x `cols` (the file's own or the robot's).
+struct CountMismatch {
+    const char* key;
+    size_t elements, wanted;
+};
+
+std::optional<CountMismatch> countMismatch(const TableFile& t, int rows, int cols) {
+    const size_t states = static_cast<size_t>(rows) * cols;
+    if (t.rewards && t.rewards->size() != states * 4 * 2)
+        return CountMismatch{"rewards", t.rewards->size() / 2, states * 4};
+    if (t.values && t.values->size() != states * 4) return CountMismatch{"values", t.values->size() / 4, states};
+    return std::nullopt;
+}
 }  // namespace
 
 TableFile readTableFile(const QString& file) {
@@ -71,21 +85,14 @@ TableFile readTableFile(const QString& file) {
         !(t.values = robot::tableFromJson(o["values"], proto::TableId::Values, t.cols, &reason)))
         fail(reason);
     // A table of the wrong length is that, not a checksum that does not match (the robot's size is checked later).
-    if (t.rows > 0 && t.cols > 0) {
-        const size_t states = static_cast<size_t>(t.rows) * t.cols;
-        const auto counted = [&](const std::optional<std::vector<uint8_t>>& table, const char* key, size_t count,
-                                 size_t size) {
-            if (table && table->size() != count * size)
-                fail(QCoreApplication::translate("CrawlerLabCli", "%1: %2 elements, the file's %3x%4 grid has %5")
-                         .arg(QLatin1String(key))
-                         .arg(table->size() / size)
-                         .arg(t.rows)
-                         .arg(t.cols)
-                         .arg(count));
-        };
-        counted(t.rewards, "rewards", states * 4, 2);
-        counted(t.values, "values", states, 4);
-    }
+    if (t.rows > 0 && t.cols > 0)
+        if (const std::optional<CountMismatch> m = countMismatch(t, t.rows, t.cols))
+            fail(QCoreApplication::translate("CrawlerLabCli", "%1: %2 elements, the file's %3x%4 grid has %5")
+                     .arg(QLatin1String(m->key))
+                     .arg(m->elements)
+                     .arg(t.rows)
+                     .arg(t.cols)
+                     .arg(m->wanted));
     // The checksums get writes: a table edited since, or a checksum typed by hand, is not put unnoticed.
     const auto checkCrc = [&](const char* key, const std::optional<std::vector<uint8_t>>& table, const char* of) {
         const QJsonValue v = o.value(QLatin1String(key));
@@ -120,20 +127,14 @@ void checkAgainstRobot(const TableFile& t, const proto::HelloInfo& h) {
                 .arg(t.cols)
                 .arg(h.rows)
                 .arg(h.cols));
-    const size_t states = static_cast<size_t>(h.rows) * h.cols;
-    const auto check = [&](const std::optional<std::vector<uint8_t>>& table, const char* key, size_t count,
-                           size_t size) {
-        if (table && table->size() != count * size)
-            throw UsageError(QCoreApplication::translate(
-                                 "CrawlerLabCli", "put %1: %2: the file has %3 elements, the robot's %4x%5 grid %6")
-                                 .arg(t.path, QLatin1String(key))
-                                 .arg(table->size() / size)
-                                 .arg(h.rows)
-                                 .arg(h.cols)
-                                 .arg(count));
-    };
-    check(t.rewards, "rewards", states * 4, 2);
-    check(t.values, "values", states, 4);
+    if (const std::optional<CountMismatch> m = countMismatch(t, h.rows, h.cols))
+        throw UsageError(QCoreApplication::translate("CrawlerLabCli",
+                                                     "put %1: %2: the file has %3 elements, the robot's %4x%5 grid %6")
+                             .arg(t.path, QLatin1String(m->key))
+                             .arg(m->elements)
+                             .arg(h.rows)
+                             .arg(h.cols)
+                             .arg(m->wanted));
 }
 
 }  // namespace crawlerlab::cli
